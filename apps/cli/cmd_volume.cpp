@@ -1,0 +1,126 @@
+// `volumetrics volume`: voxelizes one glyph, prints the size of each representation, writes the
+// middle slice as a PNG, and reports template memory for a whole data set.
+#include <fmt/format.h>
+
+#include <memory>
+
+#include "commands.h"
+#include "vol/base/error.h"
+#include "vol/data/normalize.h"
+#include "vol/glyphs/template_cache.h"
+#include "vol/io/png.h"
+#include "vol/mapping/glyph_instance.h"
+#include "vol/volume/codecs.h"
+
+namespace vol::cli {
+
+namespace {
+
+struct VolumeOptions {
+    MappingOptions mapping;
+    SourceSpec source;
+    float shape = 0.5f;
+    float sand = 0.5f;
+    int d = 128;
+    int levels = 32;
+    bool stats = false;
+    bool templates = false;
+    std::string out;
+    int scale = 1;
+};
+
+// A fixed colour per material label, for looking at shapes.
+constexpr std::uint8_t kMaterialColours[8][3] = {{0, 0, 0},     {120, 170, 255}, {250, 200, 60}, {60, 220, 200},
+                                                 {230, 80, 200}, {200, 200, 200}, {100, 255, 100}, {255, 100, 100}};
+
+RgbaImage middleSlice(const LabelVolume& v, int scale) {
+    const int d = v.dim(), k = d / 2;
+    RgbaImage img(d * scale, d * scale);
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) {
+            const int i = x / scale, j = d - 1 - y / scale;  // b up
+            const std::uint8_t label = v.at(i, j, k);
+            std::uint8_t* p = img.at(x, y);
+            for (int c = 0; c < 3; ++c) p[c] = kMaterialColours[label & 7][c];
+            p[3] = 255;
+        }
+    return img;
+}
+
+void printRow(std::string_view what, std::size_t bytes, std::size_t baseline) {
+    fmt::print("  {:<44} {:>12}  {:>10.1f}\n", what, bytes, static_cast<double>(baseline) / static_cast<double>(bytes));
+}
+
+void printStats(const GlyphType& type, const ShapeParams& p, int d) {
+    const LabelVolume vol = type.voxelize(p, d);
+    const ReducedForm reduced = type.reduce(p, d);
+    const std::size_t base = rgbaBaselineBytes(d);
+    const int bits = bitsForLabels(type.maxLabel());
+    fmt::print("{} glyph, shape {}, sand {}, resolution {}^3\n", type.name(), p.shape, p.sand, d);
+    fmt::print("voxels per material:");
+    for (std::size_t m = 0; m < type.materials().size(); ++m)
+        fmt::print(" {} {}", type.materials()[m], vol.count(static_cast<std::uint8_t>(m + 1)));
+    fmt::print("\n  {:<44} {:>12}  {:>10}\n", "representation", "bytes", "ratio");
+    printRow("32-bit RGBA volume (seed baseline)", base, base);
+    printRow("label volume, 8 bits per voxel", vol.bytes(), base);
+    printRow(fmt::format("palette-packed volume, {} bits per voxel", bits), packLabels(vol.data(), bits).bytes.size(), base);
+    printRow(fmt::format("reduced form: basic slice {}x{}", reduced.width, reduced.height), reduced.bytes(), base);
+    printRow(fmt::format("reduced form, palette-packed ({} bits)", bits), packLabels(reduced.slice, bits).bytes.size(), base);
+    printRow("reduced form, run-length encoded", rleEncode(reduced.slice).size(), base);
+    if (reduced.symmetry == Symmetry::Revolution)
+        fmt::print("  (the radius lookup shared by all revolution glyphs at d = {}: {} bytes)\n", d, RadiusTable::get(d)->bytes());
+    const bool exact = decode(reduced) == vol;
+    fmt::print("reduced form decodes to the direct voxelization: {}\n", exact ? "bit-exact" : "MISMATCH");
+    if (!exact) throw InputError("reduced form does not decode to the voxelized volume (a bug; please report it)");
+}
+
+void printTemplateStats(const VolumeOptions& o) {
+    const Table table = openSource(o.source);
+    const Mapping mapping = resolveMapping(o.mapping, table);
+    const NormalizedTable norm(table);
+    const std::vector<GlyphInstance> glyphs = makeInstances(mapping, norm);
+    TemplateCache cache(o.d, o.levels);
+    std::vector<TemplateKey> keys;
+    keys.reserve(glyphs.size());
+    for (const GlyphInstance& g : glyphs) keys.push_back(cache.keyFor(mapping.type(), mapping.type().shapeOf(g.values)));
+    cache.prepare(keys);
+    const TemplateStats s = cache.stats();
+    const double mb = static_cast<double>(s.volumeBytes) / (1024.0 * 1024.0);
+    fmt::print("templates for {} {} glyphs from {} at d = {}, {} levels: {} templates, {:.2f} MiB of volume data "
+               "({:.1f} bytes per glyph; without templates {:.1f} MiB)\n",
+               glyphs.size(), mapping.type().name(), table.source(), o.d, o.levels, s.templates, mb,
+               glyphs.empty() ? 0.0 : static_cast<double>(s.volumeBytes) / static_cast<double>(glyphs.size()),
+               static_cast<double>(glyphs.size()) * o.d * o.d * o.d / (1024.0 * 1024.0));
+}
+
+}  // namespace
+
+void addVolumeCommand(CLI::App& app) {
+    auto o = std::make_shared<VolumeOptions>();
+    CLI::App* cmd = app.add_subcommand("volume", "Voxelize one glyph: sizes of its representations, middle slice as PNG; "
+                                                 "with --templates, template memory for a data set");
+    addMappingOptions(*cmd, o->mapping);
+    addSourceOptions(*cmd, o->source);
+    cmd->add_option("--shape", o->shape, "Shape morph value in [0,1]")->capture_default_str()->check(CLI::Range(0.0f, 1.0f));
+    cmd->add_option("--sand", o->sand, "Sand height in [0,1] (hourglass)")->capture_default_str()->check(CLI::Range(0.0f, 1.0f));
+    cmd->add_option("-d,--resolution", o->d, "Volume resolution d (d^3 voxels), 8..256")->capture_default_str()->check(CLI::Range(8, 256));
+    cmd->add_option("--levels", o->levels, "Template levels K per shape parameter")->capture_default_str()->check(CLI::Range(2, 1024));
+    cmd->add_flag("--stats", o->stats, "Print the bytes of each representation and its ratio against 32-bit RGBA d^3");
+    cmd->add_flag("--templates", o->templates, "Build the templates of every record of the source (-n for 2sphere) and print their memory");
+    cmd->add_option("--out", o->out, "Write the middle slice (c = 0, coloured by material, b up) to this PNG");
+    cmd->add_option("--scale", o->scale, "Pixels per voxel in the PNG")->capture_default_str()->check(CLI::Range(1, 16));
+    cmd->callback([o] {
+        const GlyphType* type = findGlyphType(o->mapping.glyph);
+        if (!type) throw InputError(fmt::format("--glyph {}: unknown glyph type; glyph types: {}", o->mapping.glyph, glyphTypeNames()));
+        if (!o->stats && !o->templates && o->out.empty()) o->stats = true;
+        const ShapeParams p{.shape = o->shape, .sand = type->accepts(Feature::SandHeight) ? o->sand : 0.0f};
+        if (o->stats) printStats(*type, p, o->d);
+        if (!o->out.empty()) {
+            writePng(o->out, middleSlice(type->voxelize(p, o->d), o->scale));
+            fmt::print(stderr, "wrote the middle slice to {}\n", o->out);
+        }
+        if (o->templates) printTemplateStats(*o);
+    });
+}
+
+}  // namespace vol::cli

@@ -1,0 +1,28 @@
+# One static library per layer; a layer links only the layers below it (see docs/architecture.md).
+# No library here may include OpenGL, EGL, GLFW or ImGui.
+set(VOL_SRC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+
+add_library(vol_base STATIC base/error.cpp base/atomic_file.cpp)
+target_include_directories(vol_base PUBLIC ${VOL_SRC})
+target_link_libraries(vol_base PUBLIC fmt::fmt PRIVATE vol_warnings)
+
+add_library(vol_data STATIC data/table.cpp data/column_builder.cpp data/csv_reader.cpp data/sqlite_source.cpp
+                            data/normalize.cpp data/two_sphere.cpp data/source.cpp data/csv_writer.cpp)
+target_link_libraries(vol_data PUBLIC vol_base PRIVATE SQLite::SQLite3 vol_warnings)
+
+add_library(vol_volume STATIC volume/label_volume.cpp volume/reduced_form.cpp volume/codecs.cpp)
+target_link_libraries(vol_volume PUBLIC vol_base PRIVATE vol_warnings)
+
+add_library(vol_glyphs STATIC glyphs/feature.cpp glyphs/palette.cpp glyphs/glyph_type.cpp glyphs/cross.cpp
+                              glyphs/diamond.cpp glyphs/hourglass.cpp glyphs/registry.cpp glyphs/template_cache.cpp)
+target_link_libraries(vol_glyphs PUBLIC vol_volume TBB::tbb PRIVATE vol_warnings)
+
+add_library(vol_mapping STATIC mapping/mapping.cpp mapping/glyph_instance.cpp)
+target_link_libraries(vol_mapping PUBLIC vol_data vol_glyphs PRIVATE nlohmann_json::nlohmann_json vol_warnings)
+
+add_library(vol_io STATIC io/png.cpp)
+target_link_libraries(vol_io PUBLIC vol_base PRIVATE PNG::PNG vol_warnings)
+
+foreach(lib base data volume glyphs mapping io)
+  add_library(vol::${lib} ALIAS vol_${lib})
+endforeach()

@@ -1,0 +1,19 @@
+#pragma once
+// Writes a file atomically: the bytes go to a temporary name beside the target, which is renamed
+// over the target only when everything was written. A failed write leaves no partial file.
+#include <filesystem>
+#include <functional>
+#include <span>
+#include <string>
+
+namespace vol {
+
+/// Calls write(tmpPath) to produce the file under a temporary name, then renames it to path.
+/// @throws InputError when the directory is not writable or the rename fails; the temporary is removed.
+void writeFileAtomically(const std::filesystem::path& path,
+                         const std::function<void(const std::filesystem::path& tmpPath)>& write);
+
+/// Writes bytes to path atomically.
+void writeBytesAtomically(const std::filesystem::path& path, std::span<const char> bytes);
+
+}  // namespace vol

@@ -1,0 +1,55 @@
+#pragma once
+// Builds one Column value by value while a source streams its records, inferring the kind:
+// a column whose present values all parse as finite numbers is numeric (Ordinal when they are
+// integers with at most kOrdinalMaxLevels distinct values, else Quantitative); any other text
+// makes it Nominal. Shared by every source (CSV, SQLite, PostgreSQL).
+#include <cstdint>
+#include <set>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include "vol/data/table.h"
+
+namespace vol {
+
+inline constexpr std::size_t kOrdinalMaxLevels = 12;
+
+/// True for the texts that mean "no value": empty, NA, N/A, NaN, null (any case, surrounding blanks ignored).
+bool isMissingMarker(std::string_view text);
+
+class ColumnBuilder {
+public:
+    enum class Result { Ok, NonFinite };
+
+    explicit ColumnBuilder(std::string name) : name_(std::move(name)) {}
+
+    /// Adds a value given as text: a missing marker, a number, or a category.
+    /// Returns NonFinite (and adds nothing) for an infinite or out-of-range number.
+    Result addText(std::string_view text);
+    /// Adds a number known to be numeric (from a typed source). NonFinite for inf (NaN is missing).
+    Result addNumber(double value);
+    void addMissing();
+
+    std::size_t size() const { return values_.size(); }
+    /// Ends the column: sorts nominal categories and settles the kind.
+    Column finish() &&;
+
+private:
+    void becomeNominal();
+    void addCategory(std::string_view text);
+
+    std::string name_;
+    bool nominal_ = false;
+    std::vector<double> values_;
+    std::vector<std::uint8_t> missing_;
+    // numeric: the distinct integer values seen, while there are at most kOrdinalMaxLevels
+    std::set<double> levels_;
+    bool allIntegers_ = true;
+    // nominal: category text -> provisional code (order of first appearance)
+    std::unordered_map<std::string, std::uint32_t> codes_;
+    std::vector<std::string> categories_;
+};
+
+}  // namespace vol

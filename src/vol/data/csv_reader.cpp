@@ -1,0 +1,218 @@
+#include "vol/data/csv_reader.h"
+
+#include <fmt/format.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <vector>
+
+#include "vol/base/error.h"
+#include "vol/data/column_builder.h"
+
+namespace vol {
+
+namespace {
+
+// Returns the byte offset of the first invalid UTF-8 sequence, or npos when valid.
+std::size_t findInvalidUtf8(std::string_view s) {
+    const auto* p = reinterpret_cast<const unsigned char*>(s.data());
+    const std::size_t n = s.size();
+    std::size_t i = 0;
+    while (i < n) {
+        unsigned char c = p[i];
+        if (c < 0x80) { ++i; continue; }
+        std::size_t len = 0;
+        std::uint32_t cp = 0;
+        if ((c & 0xE0) == 0xC0) { len = 2; cp = c & 0x1F; }
+        else if ((c & 0xF0) == 0xE0) { len = 3; cp = c & 0x0F; }
+        else if ((c & 0xF8) == 0xF0) { len = 4; cp = c & 0x07; }
+        else return i;
+        if (i + len > n) return i;
+        for (std::size_t k = 1; k < len; ++k) {
+            if ((p[i + k] & 0xC0) != 0x80) return i;
+            cp = (cp << 6) | (p[i + k] & 0x3F);
+        }
+        // overlong forms, surrogates and values past U+10FFFF are invalid
+        if ((len == 2 && cp < 0x80) || (len == 3 && cp < 0x800) || (len == 4 && cp < 0x10000) || cp > 0x10FFFF ||
+            (cp >= 0xD800 && cp <= 0xDFFF))
+            return i;
+        i += len;
+    }
+    return std::string_view::npos;
+}
+
+// A push parser: feed() it chunks of any size, then finish(). Keeps its state between chunks.
+class CsvParser {
+public:
+    CsvParser(std::string name, const CsvOptions& options) : name_(std::move(name)), options_(options) {}
+
+    void feed(const char* data, std::size_t size) {
+        for (std::size_t i = 0; i < size; ++i) step(data[i]);
+    }
+
+    Table finish() {
+        if (state_ == State::Quoted)
+            fail(quoteLine_, column_ + 1, "unterminated quoted field (the quote opened here is never closed)");
+        if (state_ == State::AfterCR) state_ = State::FieldStart;
+        if (state_ != State::FieldStart || column_ > 0 || !field_.empty()) endRecord();
+        if (!headerDone_) throw ParseError(name_, 0, 0, "empty file: expected a header row naming the columns");
+        std::vector<Column> columns;
+        columns.reserve(builders_.size());
+        for (ColumnBuilder& b : builders_) columns.push_back(std::move(b).finish());
+        return Table(name_, std::move(columns));
+    }
+
+private:
+    enum class State { FieldStart, Unquoted, Quoted, QuoteInQuoted, AfterCR };
+
+    [[noreturn]] void fail(std::size_t line, std::size_t column, const std::string& message) const {
+        if (headerDone_ && column >= 1 && column <= names_.size())
+            throw ParseError(name_, line, column, fmt::format("(\"{}\") {}", names_[column - 1], message));
+        throw ParseError(name_, line, column, message);
+    }
+
+    void append(char c) {
+        if (field_.size() >= options_.maxFieldBytes)
+            fail(line_, column_ + 1, fmt::format("field longer than {} bytes", options_.maxFieldBytes));
+        if (c == '\0') fail(line_, column_ + 1, "NUL byte in the data (is this a binary file?)");
+        if (static_cast<unsigned char>(c) >= 0x80) highBit_ = true;
+        field_.push_back(c);
+    }
+
+    void step(char c) {
+        if (bomPos_ < 3) {
+            static constexpr unsigned char bom[3] = {0xEF, 0xBB, 0xBF};
+            if (static_cast<unsigned char>(c) == bom[bomPos_]) {
+                ++bomPos_;
+                return;
+            }
+            if (bomPos_ > 0) fail(1, 1, "invalid UTF-8 at the start of the file (broken byte order mark)");
+            bomPos_ = 3;
+        }
+        switch (state_) {
+            case State::AfterCR:
+                state_ = State::FieldStart;
+                if (c == '\n') return;  // CRLF: the record already ended at CR
+                [[fallthrough]];
+            case State::FieldStart:
+                if (c == '"') {
+                    state_ = State::Quoted;
+                    quoteLine_ = line_;
+                    return;
+                }
+                state_ = State::Unquoted;
+                [[fallthrough]];
+            case State::Unquoted:
+                if (c == options_.delimiter) endField();
+                else if (c == '\n') endRecord(), ++line_, state_ = State::FieldStart;
+                else if (c == '\r') endRecord(), ++line_, state_ = State::AfterCR;
+                else if (c == '"') fail(line_, column_ + 1, "quote inside an unquoted field (quote the whole field and double the quote)");
+                else append(c);
+                return;
+            case State::Quoted:
+                if (c == '"') state_ = State::QuoteInQuoted;
+                else {
+                    if (c == '\n') ++line_;
+                    append(c);
+                }
+                return;
+            case State::QuoteInQuoted:
+                if (c == '"') {
+                    append('"');
+                    state_ = State::Quoted;
+                } else if (c == options_.delimiter) {
+                    endField();
+                    state_ = State::FieldStart;
+                } else if (c == '\n') {
+                    endRecord(), ++line_, state_ = State::FieldStart;
+                } else if (c == '\r') {
+                    endRecord(), ++line_, state_ = State::AfterCR;
+                } else {
+                    fail(line_, column_ + 1, fmt::format("unexpected character '{}' after a closing quote (expected a delimiter or the end of the line)", c));
+                }
+                return;
+        }
+    }
+
+    void endField() {
+        if (highBit_) {
+            std::size_t bad = findInvalidUtf8(field_);
+            if (bad != std::string_view::npos)
+                fail(line_, column_ + 1, fmt::format("invalid UTF-8 (byte {} of the field is 0x{:02X})", bad + 1,
+                                                     static_cast<unsigned char>(field_[bad])));
+        }
+        if (!headerDone_) {
+            std::string_view n = field_;
+            while (!n.empty() && (n.front() == ' ' || n.front() == '\t')) n.remove_prefix(1);
+            while (!n.empty() && (n.back() == ' ' || n.back() == '\t')) n.remove_suffix(1);
+            std::string name = n.empty() ? fmt::format("column {}", column_ + 1) : std::string(n);
+            for (std::size_t k = 0; k < names_.size(); ++k)
+                if (names_[k] == name)
+                    fail(line_, column_ + 1, fmt::format("duplicate column name \"{}\" (also column {})", name, k + 1));
+            names_.push_back(name);
+        } else {
+            if (column_ >= builders_.size())
+                fail(line_, column_ + 1, fmt::format("row has more fields than the header's {}", builders_.size()));
+            if (builders_[column_].addText(field_) == ColumnBuilder::Result::NonFinite)
+                fail(line_, column_ + 1, fmt::format("expected a finite number or a missing value, got \"{}\"", field_));
+        }
+        field_.clear();
+        highBit_ = false;
+        ++column_;
+        state_ = State::FieldStart;
+    }
+
+    void endRecord() {
+        if (column_ == 0 && field_.empty() && state_ != State::QuoteInQuoted) {
+            state_ = State::FieldStart;  // blank line: skipped
+            return;
+        }
+        endField();
+        if (!headerDone_) {
+            headerDone_ = true;
+            builders_.reserve(names_.size());
+            for (const std::string& n : names_) builders_.emplace_back(n);
+        } else if (column_ != builders_.size()) {
+            fail(line_, column_, fmt::format("row has {} field{}, expected {} as in the header", column_,
+                                             column_ == 1 ? "" : "s", builders_.size()));
+        }
+        column_ = 0;
+    }
+
+    std::string name_;
+    CsvOptions options_;
+    State state_ = State::FieldStart;
+    std::string field_;
+    bool highBit_ = false;
+    int bomPos_ = 0;
+    std::size_t line_ = 1;       // physical line of the current character
+    std::size_t quoteLine_ = 0;  // line where the open quoted field began
+    std::size_t column_ = 0;     // 0-based field index in the current record
+    bool headerDone_ = false;
+    std::vector<std::string> names_;
+    std::vector<ColumnBuilder> builders_;
+};
+
+}  // namespace
+
+Table parseCsv(std::string_view text, const std::string& name, const CsvOptions& options) {
+    CsvParser parser(name, options);
+    parser.feed(text.data(), text.size());
+    return parser.finish();
+}
+
+Table readCsv(const std::filesystem::path& path, CsvOptions options) {
+    if (path.extension() == ".tsv") options.delimiter = '\t';
+    std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
+    if (!file) throw InputError(fmt::format("{}: cannot open: {}", path.string(), std::strerror(errno)));
+    CsvParser parser(path.string(), options);
+    std::vector<char> buffer(options.chunkBytes);
+    std::size_t n = 0;
+    while ((n = std::fread(buffer.data(), 1, buffer.size(), file.get())) > 0) parser.feed(buffer.data(), n);
+    if (std::ferror(file.get())) throw InputError(fmt::format("{}: read error", path.string()));
+    return parser.finish();
+}
+
+}  // namespace vol

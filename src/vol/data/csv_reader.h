@@ -1,0 +1,29 @@
+#pragma once
+// CSV reader: RFC 4180 quoting (delimiters, quotes and newlines inside quoted fields, "" for a quote),
+// LF or CRLF line ends, an optional UTF-8 byte order mark, a header row, per-column kind inference
+// and missing values (see column_builder.h). Streams the file in fixed-size chunks, so memory stays
+// close to the size of the parsed columns.
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include "vol/data/table.h"
+
+namespace vol {
+
+struct CsvOptions {
+    char delimiter = ',';                          // ',' ; readCsv picks '\t' for a .tsv file
+    std::size_t maxFieldBytes = 64u << 20;         // a longer field is an error, not an allocation
+    std::size_t chunkBytes = 1u << 20;             // read size while streaming
+};
+
+/// Reads a CSV file with a header row.
+/// @throws ParseError naming the file, line and column for malformed input (unterminated quote,
+///         ragged row, bad UTF-8, NUL byte, infinite number, duplicate header), InputError when unreadable.
+Table readCsv(const std::filesystem::path& path, CsvOptions options = {});
+
+/// Parses CSV text held in memory; `name` stands for the file in messages.
+Table parseCsv(std::string_view text, const std::string& name, const CsvOptions& options = {});
+
+}  // namespace vol

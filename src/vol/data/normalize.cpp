@@ -1,0 +1,30 @@
+#include "vol/data/normalize.h"
+
+#include <limits>
+
+namespace vol {
+
+std::vector<float> normalizeColumn(const Column& column) {
+    std::vector<float> out(column.size(), std::numeric_limits<float>::quiet_NaN());
+    double lo = 0.0, hi = 0.0;
+    if (column.kind == ColumnKind::Nominal) {
+        hi = column.categories.empty() ? 0.0 : static_cast<double>(column.categories.size() - 1);
+    } else if (auto r = column.range()) {
+        lo = r->first;
+        hi = r->second;
+    }
+    const double span = hi - lo;
+    for (std::size_t i = 0; i < column.size(); ++i) {
+        if (column.missing[i]) continue;
+        double v = span > 0.0 ? (column.values[i] - lo) / span : 0.5;
+        out[i] = static_cast<float>(v < 0.0 ? 0.0 : v > 1.0 ? 1.0 : v);
+    }
+    return out;
+}
+
+NormalizedTable::NormalizedTable(const Table& table) : rows_(table.rows()) {
+    columns_.reserve(table.columnCount());
+    for (const Column& c : table.columns()) columns_.push_back(normalizeColumn(c));
+}
+
+}  // namespace vol

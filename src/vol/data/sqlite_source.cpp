@@ -1,0 +1,123 @@
+#include "vol/data/sqlite_source.h"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <sqlite3.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <vector>
+
+#include "vol/base/error.h"
+#include "vol/data/column_builder.h"
+
+namespace vol {
+
+namespace {
+
+using Db = std::unique_ptr<sqlite3, int (*)(sqlite3*)>;
+using Stmt = std::unique_ptr<sqlite3_stmt, int (*)(sqlite3_stmt*)>;
+
+std::string quoteIdentifier(const std::string& name) {
+    std::string q = "\"";
+    for (char c : name) {
+        if (c == '"') q += '"';
+        q += c;
+    }
+    return q + "\"";
+}
+
+Stmt prepare(sqlite3* db, const std::string& sql, const std::string& where) {
+    sqlite3_stmt* raw = nullptr;
+    if (sqlite3_prepare_v2(db, sql.c_str(), static_cast<int>(sql.size()), &raw, nullptr) != SQLITE_OK)
+        throw InputError(fmt::format("{}: SQL error: {}", where, sqlite3_errmsg(db)));
+    if (!raw) throw InputError(fmt::format("{}: the query is empty", where));
+    return Stmt(raw, &sqlite3_finalize);
+}
+
+std::vector<std::string> listTables(sqlite3* db, const std::string& where) {
+    Stmt st = prepare(db, "SELECT name FROM sqlite_master WHERE type IN ('table','view') ORDER BY name", where);
+    std::vector<std::string> names;
+    while (sqlite3_step(st.get()) == SQLITE_ROW)
+        names.emplace_back(reinterpret_cast<const char*>(sqlite3_column_text(st.get(), 0)));
+    return names;
+}
+
+}  // namespace
+
+bool looksLikeSqlite(const std::filesystem::path& path) {
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    if (!f) return false;
+    char header[16] = {};
+    std::size_t n = std::fread(header, 1, sizeof header, f);
+    std::fclose(f);
+    return n == sizeof header && std::memcmp(header, "SQLite format 3", 16) == 0;
+}
+
+Table readSqlite(const std::filesystem::path& path, const SqliteRequest& request) {
+    const std::string where = path.string();
+    if (request.table.empty() == request.query.empty())
+        throw InputError(fmt::format("{}: give either a table name (--table) or a query (--query)", where));
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec))
+        throw InputError(fmt::format("{}: no such database file", where));
+    sqlite3* raw = nullptr;
+    int rc = sqlite3_open_v2(path.c_str(), &raw, SQLITE_OPEN_READONLY, nullptr);
+    Db db(raw, &sqlite3_close);
+    if (rc != SQLITE_OK)
+        throw InputError(fmt::format("{}: cannot open as SQLite: {}", where, raw ? sqlite3_errmsg(raw) : "out of memory"));
+
+    std::string sql = request.query;
+    std::string source = where;
+    if (!request.table.empty()) {
+        std::vector<std::string> tables = listTables(db.get(), where);
+        if (std::find(tables.begin(), tables.end(), request.table) == tables.end())
+            throw InputError(fmt::format("{}: no table named \"{}\"; tables present: {}", where, request.table,
+                                         tables.empty() ? std::string("(none)") : fmt::format("{}", fmt::join(tables, ", "))));
+        sql = "SELECT * FROM " + quoteIdentifier(request.table);
+        source += ":" + request.table;
+    }
+    Stmt st = prepare(db.get(), sql, where);
+    if (sqlite3_stmt_readonly(st.get()) == 0)
+        throw InputError(fmt::format("{}: only a read-only SELECT query is accepted", where));
+    const int n = sqlite3_column_count(st.get());
+    if (n == 0) throw InputError(fmt::format("{}: the query returns no columns", where));
+    std::vector<ColumnBuilder> builders;
+    std::vector<std::string> names;
+    for (int c = 0; c < n; ++c) {
+        const char* nm = sqlite3_column_name(st.get(), c);
+        names.emplace_back(nm ? nm : fmt::format("column {}", c + 1));
+        builders.emplace_back(names.back());
+    }
+    std::size_t row = 0;
+    while ((rc = sqlite3_step(st.get())) == SQLITE_ROW) {
+        ++row;
+        for (int c = 0; c < n; ++c) {
+            ColumnBuilder::Result r = ColumnBuilder::Result::Ok;
+            switch (sqlite3_column_type(st.get(), c)) {
+                case SQLITE_NULL: builders[c].addMissing(); break;
+                case SQLITE_INTEGER: r = builders[c].addNumber(static_cast<double>(sqlite3_column_int64(st.get(), c))); break;
+                case SQLITE_FLOAT: r = builders[c].addNumber(sqlite3_column_double(st.get(), c)); break;
+                case SQLITE_TEXT: {
+                    const auto* t = reinterpret_cast<const char*>(sqlite3_column_text(st.get(), c));
+                    r = builders[c].addText(std::string_view(t, static_cast<std::size_t>(sqlite3_column_bytes(st.get(), c))));
+                    break;
+                }
+                default:
+                    throw InputError(fmt::format("{}: row {}, column \"{}\": a BLOB value; expected a number, text or NULL",
+                                                 where, row, names[c]));
+            }
+            if (r == ColumnBuilder::Result::NonFinite)
+                throw InputError(fmt::format("{}: row {}, column \"{}\": expected a finite number or NULL, got infinity",
+                                             where, row, names[c]));
+        }
+    }
+    if (rc != SQLITE_DONE) throw InputError(fmt::format("{}: SQL error: {}", where, sqlite3_errmsg(db.get())));
+    std::vector<Column> columns;
+    for (ColumnBuilder& b : builders) columns.push_back(std::move(b).finish());
+    return Table(source, std::move(columns));
+}
+
+}  // namespace vol

@@ -1,0 +1,21 @@
+#pragma once
+// The seed's test data set (DESIGN 9): records in two sphere-shaped clusters, reproducible from a seed.
+#include <cstdint>
+#include <string>
+
+#include "vol/data/table.h"
+
+namespace vol {
+
+struct TwoSphereSettings {
+    std::size_t records = 1000;
+    std::uint64_t seed = 1;
+};
+
+/// Columns: X, Y, Z (position, uniform inside one of two spheres of radius 0.2 centred at
+/// (0.3,0.3,0.3) and (0.7,0.7,0.7)), W (cluster id 0 or 1), Trend (rises with X+Y, with noise),
+/// Radius (distance from the record's cluster centre) and Kind (nominal: "alpha", "beta", "gamma",
+/// by angle around the cluster's axis).
+Table generateTwoSphere(const TwoSphereSettings& settings);
+
+}  // namespace vol

@@ -1,0 +1,32 @@
+#include "vol/glyphs/diamond.h"
+
+#include <cmath>
+
+namespace vol {
+
+namespace {
+constexpr FeatureSpec kFeatures[] = {
+    {Feature::X, 0.5f},      {Feature::Y, 0.5f},       {Feature::Z, 0.5f},
+    {Feature::Size, 0.5f},   {Feature::Pose, 0.0f},    {Feature::Shape, 0.5f},
+    {Feature::Colour1, 0.5f}, {Feature::Colour2, 0.0f}, {Feature::Transparency, 0.0f},
+    {Feature::Texture, 0.0f}, {Feature::Specular, 0.3f}, {Feature::Sound, 0.0f}};
+constexpr std::string_view kMaterials[] = {"body"};
+}  // namespace
+
+std::span<const FeatureSpec> DiamondGlyph::features() const { return kFeatures; }
+std::span<const std::string_view> DiamondGlyph::materials() const { return kMaterials; }
+
+std::uint8_t DiamondGlyph::profile(double rho2, double b, const ShapeParams& params) const {
+    const double v = params.shape;
+    const double top = 1.0 - std::abs(b);  // >= 0 for every voxel centre
+    return rho2 <= 1.0 && v * v * rho2 <= top * top ? 1 : 0;
+}
+
+Palette DiamondGlyph::palette(const FeatureValues& values, const ColourSettings& settings) const {
+    const Rgb c = partColour(Feature::Colour1, Feature::Colour2, values, settings);
+    Palette p{};
+    p[1] = {c.r, c.g, c.b, opacityFromTransparency(values[index(Feature::Transparency)])};
+    return p;
+}
+
+}  // namespace vol

@@ -1,0 +1,44 @@
+#pragma once
+// The glyph features (DESIGN 2) that dimensions can drive. Every value is normalized to [0,1].
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace vol {
+
+enum class Feature : std::uint8_t {
+    X, Y, Z,            // position in the unit cube of the scatter plot
+    Size,               // scale: 0.5x .. 1.5x the preference "glyph size"
+    Pose,               // tilt 0..90 degrees about the glyph's a axis
+    Shape,              // morph: 0 basic shape, 1 full morph
+    SandHeight,         // hourglass sand level
+    Colour1, Colour2,   // cross, diamond: two hues mixed on the whole glyph
+    SandColour1, SandColour2, HeadColour1, HeadColour2, FootColour1, FootColour2,  // hourglass parts
+    Transparency,       // opacity = 1 - 0.85 v
+    Texture,            // granularity of a procedural brightness pattern, 0 = smooth
+    Specular,           // specular weight of the Lambert model
+    Sound,              // reserved for 3D sound
+    Count
+};
+
+inline constexpr std::size_t kFeatureCount = static_cast<std::size_t>(Feature::Count);
+
+constexpr std::size_t index(Feature f) { return static_cast<std::size_t>(f); }
+
+/// Canonical name, e.g. "sand_height", "head_colour1".
+std::string_view featureName(Feature f);
+/// Parses a name: canonical, or with "color" for "colour" and '-' for '_', any case.
+std::optional<Feature> parseFeature(std::string_view name);
+
+/// A feature a glyph type accepts, with the constant it takes when no dimension drives it.
+struct FeatureSpec {
+    Feature feature;
+    float defaultValue;  // in [0,1]
+};
+
+/// The feature values of one glyph, indexed by Feature. Features a type does not use are ignored.
+using FeatureValues = std::array<float, kFeatureCount>;
+
+}  // namespace vol

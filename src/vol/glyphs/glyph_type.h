@@ -1,0 +1,67 @@
+#pragma once
+// A glyph type: its features, its voxelizer, its reduced form and its palette (DESIGN 3).
+// Adding a type means writing one class derived from GlyphType (or from RevolutionGlyph /
+// ThreePlaneGlyph, which supply voxelize() and reduce() from a 2D label function) and adding
+// one line to registry.cpp.
+#include <span>
+#include <string_view>
+
+#include "vol/glyphs/feature.h"
+#include "vol/glyphs/palette.h"
+#include "vol/volume/label_volume.h"
+#include "vol/volume/reduced_form.h"
+
+namespace vol {
+
+/// The parameters that change a glyph's voxels; everything else is appearance.
+struct ShapeParams {
+    float shape = 0.0f;  // Feature::Shape
+    float sand = 0.0f;   // Feature::SandHeight (hourglass only)
+    bool operator==(const ShapeParams&) const = default;
+};
+
+class GlyphType {
+public:
+    virtual ~GlyphType() = default;
+
+    virtual std::string_view name() const = 0;
+    virtual std::string_view description() const = 0;
+    /// The features this type accepts, each with the constant it takes when unmapped.
+    virtual std::span<const FeatureSpec> features() const = 0;
+    /// Names of the materials, for labels 1..materials().size().
+    virtual std::span<const std::string_view> materials() const = 0;
+    virtual Symmetry symmetry() const = 0;
+
+    /// Direct voxelization at resolution d (8..256 in practice; any 1..1024 works).
+    virtual LabelVolume voxelize(const ShapeParams& params, int d) const = 0;
+    /// The basic slice from which decode() rebuilds voxelize(params, d) exactly.
+    virtual ReducedForm reduce(const ShapeParams& params, int d) const = 0;
+    /// Material -> RGBA from the glyph's feature values.
+    virtual Palette palette(const FeatureValues& values, const ColourSettings& settings) const = 0;
+
+    bool accepts(Feature f) const;
+    /// The default constant of a feature this type accepts (0 for others).
+    float defaultValue(Feature f) const;
+    /// The shape parameters of a glyph; parameters this type ignores are 0 so that templates are shared.
+    ShapeParams shapeOf(const FeatureValues& values) const;
+    int maxLabel() const { return static_cast<int>(materials().size()); }
+};
+
+/// A solid of revolution about b: the label is a function of the squared radius a^2 + c^2 and of b.
+class RevolutionGlyph : public GlyphType {
+public:
+    Symmetry symmetry() const final { return Symmetry::Revolution; }
+    LabelVolume voxelize(const ShapeParams& params, int d) const final;
+    ReducedForm reduce(const ShapeParams& params, int d) const final;
+    /// Label at squared radius rho2 = a^2 + c^2 and height b, both in glyph units.
+    virtual std::uint8_t profile(double rho2, double b, const ShapeParams& params) const = 0;
+};
+
+/// The registered glyph types, in a stable order.
+std::span<const GlyphType* const> glyphTypes();
+/// The type of this name, or nullptr.
+const GlyphType* findGlyphType(std::string_view name);
+/// The names of all types joined by ", " (for messages).
+std::string glyphTypeNames();
+
+}  // namespace vol

@@ -1,0 +1,49 @@
+#include "vol/glyphs/hourglass.h"
+
+#include <cmath>
+
+namespace vol {
+
+namespace {
+constexpr FeatureSpec kFeatures[] = {
+    {Feature::X, 0.5f},           {Feature::Y, 0.5f},           {Feature::Z, 0.5f},
+    {Feature::Size, 0.5f},        {Feature::Pose, 0.0f},        {Feature::Shape, 0.5f},
+    {Feature::SandHeight, 0.5f},  {Feature::SandColour1, 0.5f}, {Feature::SandColour2, 0.0f},
+    {Feature::HeadColour1, 0.5f}, {Feature::HeadColour2, 0.0f}, {Feature::FootColour1, 0.5f},
+    {Feature::FootColour2, 0.0f}, {Feature::Transparency, 0.0f}, {Feature::Texture, 0.0f},
+    {Feature::Specular, 0.3f},    {Feature::Sound, 0.0f}};
+constexpr std::string_view kMaterials[] = {"glass", "sand", "head", "foot"};
+}  // namespace
+
+std::span<const FeatureSpec> HourglassGlyph::features() const { return kFeatures; }
+std::span<const std::string_view> HourglassGlyph::materials() const { return kMaterials; }
+
+std::uint8_t HourglassGlyph::profile(double rho2, double b, const ShapeParams& params) const {
+    const double ab = std::abs(b);
+    if (ab >= 0.875 && ab <= 1.0) {  // seed C.12-C.13: head and foot with a rounded rim
+        const double e = ab - kR;
+        const double r = kR + std::sqrt(kWall * kWall - e * e);
+        if (rho2 <= r * r) return b > 0 ? Head : Foot;
+    }
+    if (ab > kR) return Empty;
+    const double outer = glassRadius(b, params.shape);  // seed C.9-C.10
+    if (rho2 > outer * outer) return Empty;
+    const double inner = outer - kWall;
+    if (inner <= 0.0 || rho2 > inner * inner) return Glass;
+    return b <= sandTop(params.sand) ? Sand : Empty;  // seed C.11, sand level corrected
+}
+
+Palette HourglassGlyph::palette(const FeatureValues& values, const ColourSettings& settings) const {
+    const float alpha = opacityFromTransparency(values[index(Feature::Transparency)]);
+    const Rgb sand = partColour(Feature::SandColour1, Feature::SandColour2, values, settings);
+    const Rgb head = partColour(Feature::HeadColour1, Feature::HeadColour2, values, settings);
+    const Rgb foot = partColour(Feature::FootColour1, Feature::FootColour2, values, settings);
+    Palette p{};
+    p[Glass] = {0.85f, 0.9f, 1.0f, settings.glassOpacity * alpha};
+    p[Sand] = {sand.r, sand.g, sand.b, alpha};
+    p[Head] = {head.r, head.g, head.b, alpha};
+    p[Foot] = {foot.r, foot.g, foot.b, alpha};
+    return p;
+}
+
+}  // namespace vol

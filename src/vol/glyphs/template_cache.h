@@ -1,0 +1,59 @@
+#pragma once
+// Glyph templates (seed 11.5, DESIGN 4): shape parameters quantized to K levels, so that every glyph
+// with the same quantized shape shares one label volume. Memory grows with the number of distinct
+// templates, never with the number of glyphs.
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <span>
+#include <vector>
+
+#include "vol/glyphs/glyph_type.h"
+
+namespace vol {
+
+struct TemplateKey {
+    const GlyphType* type = nullptr;
+    int d = 0;                     // volume resolution
+    std::uint16_t shape = 0;       // quantized level in [0, K-1]
+    std::uint16_t sand = 0;
+    auto operator<=>(const TemplateKey&) const = default;
+};
+
+struct GlyphTemplate {
+    TemplateKey key;
+    ShapeParams params;    // the dequantized parameters it was built from
+    LabelVolume volume;    // the voxelized shape
+};
+
+struct TemplateStats {
+    std::size_t templates = 0;
+    std::size_t volumeBytes = 0;   // sum of the label volumes held
+};
+
+class TemplateCache {
+public:
+    /// levels: K >= 2 quantization levels per shape parameter (the preference "template levels").
+    TemplateCache(int d, int levels);
+
+    int dim() const { return d_; }
+    int levels() const { return levels_; }
+    /// The key a glyph of this type and these parameters maps to.
+    TemplateKey keyFor(const GlyphType& type, const ShapeParams& params) const;
+    /// The shared template for a key, voxelized on first use. Thread-safe.
+    std::shared_ptr<const GlyphTemplate> get(const TemplateKey& key);
+    /// Builds all missing templates for these keys in parallel.
+    void prepare(std::span<const TemplateKey> keys);
+    TemplateStats stats() const;
+    void clear();
+
+private:
+    std::shared_ptr<const GlyphTemplate> build(const TemplateKey& key) const;
+
+    int d_, levels_;
+    mutable std::mutex mutex_;
+    std::map<TemplateKey, std::shared_ptr<const GlyphTemplate>> templates_;
+};
+
+}  // namespace vol

@@ -1,0 +1,209 @@
+#include "vol/mapping/mapping.h"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <charconv>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "vol/base/assert.h"
+#include "vol/base/error.h"
+
+namespace vol {
+
+void Mapping::bind(Feature f, Binding b) {
+    VOL_ASSERT(type_->accepts(f), "Mapping::bind(): the glyph type does not have this feature");
+    bindings_[index(f)] = b;
+}
+
+Mapping Mapping::withType(const GlyphType& type) const {
+    Mapping m(type);
+    for (const FeatureSpec& s : type.features()) m.bindings_[index(s.feature)] = bindings_[index(s.feature)];
+    return m;
+}
+
+std::string featureNames(const GlyphType& type) {
+    std::vector<std::string_view> names;
+    for (const FeatureSpec& s : type.features()) names.push_back(featureName(s.feature));
+    return fmt::format("{}", fmt::join(names, ", "));
+}
+
+namespace {
+
+std::string dimensionNames(const Table& table) {
+    return table.columnCount() == 0 ? std::string("(none)") : fmt::format("{}", fmt::join(table.columnNames(), ", "));
+}
+
+Feature requireFeature(const GlyphType& type, std::string_view name, const std::string& where) {
+    auto f = parseFeature(name);
+    if (!f || !type.accepts(*f))
+        throw InputError(fmt::format("{}unknown feature \"{}\" for the {} glyph; valid features: {}", where, name,
+                                     type.name(), featureNames(type)));
+    return *f;
+}
+
+std::size_t requireDimension(const Table& table, std::string_view name, const std::string& where) {
+    auto c = table.find(name);
+    if (!c) throw InputError(fmt::format("{}unknown dimension \"{}\"; dimensions: {}", where, name, dimensionNames(table)));
+    return *c;
+}
+
+Binding constantBinding(double v, std::string_view feature, const std::string& where) {
+    if (!(v >= 0.0 && v <= 1.0))
+        throw InputError(fmt::format("{}constant for \"{}\" must lie in [0,1], got {}", where, feature, v));
+    return {.kind = Binding::Kind::Constant, .column = 0, .constant = static_cast<float>(v)};
+}
+
+}  // namespace
+
+Mapping defaultMapping(const GlyphType& type, const Table& table) {
+    Mapping m(type);
+    auto bindIf = [&](Feature f, std::optional<std::size_t> column) {
+        if (column && type.accepts(f)) m.bind(f, {.kind = Binding::Kind::Dimension, .column = *column, .constant = 0});
+    };
+    auto x = table.find("X"), y = table.find("Y"), z = table.find("Z"), w = table.find("W");
+    if (x && y && z) {
+        bindIf(Feature::X, x);
+        bindIf(Feature::Y, y);
+        bindIf(Feature::Z, z);
+        bindIf(Feature::Shape, w);
+        bindIf(Feature::SandHeight, z);  // seed table H.1
+        bindIf(Feature::SandColour1, x);
+        bindIf(Feature::SandColour2, y);
+        bindIf(Feature::HeadColour1, x);
+        bindIf(Feature::FootColour1, y);
+        bindIf(Feature::Colour1, x);
+        bindIf(Feature::Colour2, y);
+        return m;
+    }
+    std::vector<std::size_t> numeric;
+    for (std::size_t c = 0; c < table.columnCount(); ++c)
+        if (table.column(c).kind != ColumnKind::Nominal) numeric.push_back(c);
+    const Feature order[] = {Feature::X, Feature::Y, Feature::Z, Feature::Shape};
+    for (std::size_t n = 0; n < numeric.size() && n < 4; ++n) bindIf(order[n], numeric[n]);
+    return m;
+}
+
+Mapping applyAssignments(Mapping m, const Table& table, std::span<const std::string> assignments) {
+    std::map<Feature, std::string> seen;
+    for (const std::string& a : assignments) {
+        const std::string where = fmt::format("--map {}: ", a);
+        const auto eq = a.find('=');
+        if (eq == std::string::npos || eq == 0 || eq + 1 == a.size())
+            throw InputError(fmt::format("{}expected FEATURE=DIMENSION, FEATURE=CONSTANT or FEATURE=none", where));
+        const std::string fname = a.substr(0, eq), target = a.substr(eq + 1);
+        const Feature f = requireFeature(m.type(), fname, where);
+        if (auto it = seen.find(f); it != seen.end())
+            throw InputError(fmt::format("{}feature \"{}\" is mapped twice (to \"{}\" and \"{}\"); a feature takes at most one dimension",
+                                         where, featureName(f), it->second, target));
+        seen.emplace(f, target);
+        if (target == "none") {
+            m.unbind(f);
+        } else if (auto c = table.find(target)) {
+            m.bind(f, {.kind = Binding::Kind::Dimension, .column = *c, .constant = 0});
+        } else {
+            double v = 0;
+            auto [p, ec] = std::from_chars(target.data(), target.data() + target.size(), v);
+            if (ec != std::errc() || p != target.data() + target.size())
+                throw InputError(fmt::format("{}unknown dimension \"{}\"; dimensions: {} (or a constant in [0,1], or none)",
+                                             where, target, dimensionNames(table)));
+            m.bind(f, constantBinding(v, featureName(f), where));
+        }
+    }
+    return m;
+}
+
+Mapping parseMappingJson(std::string_view text, const std::string& fileName, const Table& table) {
+    using nlohmann::json;
+    const std::string where = fileName + ": ";
+    // Duplicate keys are an error (nlohmann keeps the last silently): track keys per open object.
+    std::vector<std::set<std::string>> openKeys;
+    std::string duplicate;
+    json::parser_callback_t callback = [&](int, json::parse_event_t event, json& parsed) {
+        if (event == json::parse_event_t::object_start) openKeys.emplace_back();
+        else if (event == json::parse_event_t::object_end && !openKeys.empty()) openKeys.pop_back();
+        else if (event == json::parse_event_t::key && !openKeys.empty()) {
+            const std::string key = parsed.get<std::string>();
+            if (!openKeys.back().insert(key).second && duplicate.empty()) duplicate = key;
+        }
+        return true;
+    };
+    json doc;
+    try {
+        doc = json::parse(text.begin(), text.end(), callback);
+    } catch (const json::parse_error& e) {
+        throw InputError(fmt::format("{}not valid JSON: {}", where, e.what()));
+    }
+    if (!duplicate.empty()) throw InputError(fmt::format("{}key \"{}\" appears twice; a feature takes at most one dimension", where, duplicate));
+    if (!doc.is_object()) throw InputError(where + "expected a JSON object with \"glyph\" and \"features\"");
+    for (const auto& [key, value] : doc.items())
+        if (key != "glyph" && key != "features")
+            throw InputError(fmt::format("{}unknown key \"{}\"; expected \"glyph\" and \"features\"", where, key));
+    if (!doc.contains("glyph") || !doc["glyph"].is_string())
+        throw InputError(fmt::format("{}expected \"glyph\": one of {}", where, glyphTypeNames()));
+    const std::string glyph = doc["glyph"].get<std::string>();
+    const GlyphType* type = findGlyphType(glyph);
+    if (!type) throw InputError(fmt::format("{}unknown glyph \"{}\"; glyphs: {}", where, glyph, glyphTypeNames()));
+    Mapping m(*type);
+    if (!doc.contains("features")) return m;
+    const json& features = doc["features"];
+    if (!features.is_object()) throw InputError(where + "\"features\" must be an object of feature: dimension");
+    std::set<Feature> seen;
+    for (const auto& [key, value] : features.items()) {
+        const Feature f = requireFeature(*type, key, where);
+        if (!seen.insert(f).second)
+            throw InputError(fmt::format("{}feature \"{}\" is mapped twice", where, featureName(f)));
+        if (value.is_null()) continue;
+        if (value.is_string()) {
+            m.bind(f, {.kind = Binding::Kind::Dimension, .column = requireDimension(table, value.get<std::string>(), where), .constant = 0});
+        } else if (value.is_number()) {
+            m.bind(f, constantBinding(value.get<double>(), key, where));
+        } else {
+            throw InputError(fmt::format("{}feature \"{}\": expected a dimension name, a constant in [0,1] or null", where, key));
+        }
+    }
+    return m;
+}
+
+Mapping readMappingFile(const std::string& path, const Table& table) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(fmt::format("{}: cannot open the mapping file", path));
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    return parseMappingJson(ss.str(), path, table);
+}
+
+std::string mappingToJson(const Mapping& m, const Table& table) {
+    nlohmann::ordered_json features = nlohmann::ordered_json::object();
+    for (const FeatureSpec& s : m.type().features()) {
+        const Binding& b = m.binding(s.feature);
+        const std::string name(featureName(s.feature));
+        if (b.kind == Binding::Kind::Dimension) features[name] = table.column(b.column).name;
+        else if (b.kind == Binding::Kind::Constant) features[name] = b.constant;
+    }
+    nlohmann::ordered_json doc;
+    doc["glyph"] = std::string(m.type().name());
+    doc["features"] = features;
+    return doc.dump(2) + "\n";
+}
+
+std::vector<std::string> describeMapping(const Mapping& m, const Table& table) {
+    std::map<std::size_t, std::vector<std::string_view>> byColumn;
+    std::vector<std::string> lines;
+    for (const FeatureSpec& s : m.type().features()) {
+        const Binding& b = m.binding(s.feature);
+        if (b.kind == Binding::Kind::Dimension) byColumn[b.column].push_back(featureName(s.feature));
+    }
+    for (const auto& [c, fs] : byColumn) lines.push_back(fmt::format("{} -> {}", table.column(c).name, fmt::join(fs, ", ")));
+    for (const FeatureSpec& s : m.type().features()) {
+        const Binding& b = m.binding(s.feature);
+        if (b.kind == Binding::Kind::Constant) lines.push_back(fmt::format("{} = {}", featureName(s.feature), b.constant));
+    }
+    return lines;
+}
+
+}  // namespace vol

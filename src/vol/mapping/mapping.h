@@ -1,0 +1,66 @@
+#pragma once
+// A mapping: a glyph type and, per feature, a dimension of the table or a constant (DESIGN 1-2).
+// A dimension may drive several features; a feature takes at most one dimension.
+#include <array>
+#include <cstddef>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "vol/data/table.h"
+#include "vol/glyphs/glyph_type.h"
+
+namespace vol {
+
+struct Binding {
+    enum class Kind : std::uint8_t { Default, Dimension, Constant };
+    Kind kind = Kind::Default;  // Default: the glyph type's documented constant
+    std::size_t column = 0;     // Dimension: column index in the table
+    float constant = 0.0f;      // Constant: value in [0,1]
+    bool operator==(const Binding&) const = default;
+};
+
+class Mapping {
+public:
+    explicit Mapping(const GlyphType& type) : type_(&type) {}
+
+    const GlyphType& type() const { return *type_; }
+    const Binding& binding(Feature f) const { return bindings_[index(f)]; }
+    /// @pre type().accepts(f)
+    void bind(Feature f, Binding b);
+    void unbind(Feature f) { bindings_[index(f)] = {}; }
+    /// Keeps the bindings the new type accepts, drops the rest.
+    Mapping withType(const GlyphType& type) const;
+    bool operator==(const Mapping& o) const { return type_ == o.type_ && bindings_ == o.bindings_; }
+
+private:
+    const GlyphType* type_;
+    std::array<Binding, kFeatureCount> bindings_{};
+};
+
+/// The mapping of the seed's table H.1 where the table has X, Y, Z and W: x=X, y=Y, z=Z, shape=W,
+/// sand height=Z, sand colours X and Y, head colour X, foot colour Y (cross and diamond: colours X, Y).
+/// Other tables: the first three numeric columns drive x, y, z and the fourth shape.
+Mapping defaultMapping(const GlyphType& type, const Table& table);
+
+/// Applies "feature=target" assignments on top of base. target: a dimension name, a constant in
+/// [0,1], or "none" to unmap. @throws InputError for an unknown feature or dimension (listing the
+/// valid names), a feature this glyph lacks, a feature assigned twice, or a bad constant.
+Mapping applyAssignments(Mapping base, const Table& table, std::span<const std::string> assignments);
+
+/// Parses a mapping file: {"glyph": "hourglass", "features": {"x": "X", "shape": 0.7, "pose": null}}.
+/// Features absent from the file are unmapped (they take their defaults).
+/// @throws InputError naming the file and what was expected.
+Mapping parseMappingJson(std::string_view json, const std::string& fileName, const Table& table);
+Mapping readMappingFile(const std::string& path, const Table& table);
+/// The JSON form of a mapping (what parseMappingJson reads).
+std::string mappingToJson(const Mapping& mapping, const Table& table);
+
+/// "X -> x, sand_colour1; Y -> y, ..." per dimension, then constants.
+std::vector<std::string> describeMapping(const Mapping& mapping, const Table& table);
+
+/// Names of the features a glyph type accepts, joined by ", ".
+std::string featureNames(const GlyphType& type);
+
+}  // namespace vol
