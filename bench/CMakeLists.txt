@@ -1,1 +1,5 @@
-
+foreach(group core_bench render_bench gl_bench)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${group}.cmake)
+    include(${CMAKE_CURRENT_SOURCE_DIR}/${group}.cmake)
+  endif()
+endforeach()
