@@ -9,6 +9,16 @@ namespace vol::cli {
 
 namespace {
 
+// Long names and categories (a 10 MB field is valid CSV) are shown cut to a few dozen bytes, at a
+// UTF-8 character boundary, so that info prints a table and not megabytes.
+constexpr std::size_t kShownBytes = 40;
+std::string shorten(std::string_view s) {
+    if (s.size() <= kShownBytes) return std::string(s);
+    std::size_t n = kShownBytes;
+    while (n > 0 && (static_cast<unsigned char>(s[n]) & 0xC0) == 0x80) --n;  // not inside a character
+    return fmt::format("{}... ({} bytes)", s.substr(0, n), s.size());
+}
+
 std::string describeRange(const Column& c) {
     auto r = c.range();
     if (!r) return "(all missing)";
@@ -19,8 +29,8 @@ std::string describeRange(const Column& c) {
 std::string describeCategories(const Column& c) {
     if (c.kind != ColumnKind::Nominal) return {};
     constexpr std::size_t kShown = 5;
-    std::vector<std::string> first(c.categories.begin(),
-                                   c.categories.begin() + static_cast<long>(std::min(kShown, c.categories.size())));
+    std::vector<std::string> first;
+    for (std::size_t i = 0; i < std::min(kShown, c.categories.size()); ++i) first.push_back(shorten(c.categories[i]));
     std::string s = fmt::format("{}", fmt::join(first, ", "));
     if (c.categories.size() > kShown) s += fmt::format(", ... ({} more)", c.categories.size() - kShown);
     return s;
@@ -29,10 +39,10 @@ std::string describeCategories(const Column& c) {
 void printInfo(const Table& t) {
     fmt::print("source: {}\nrows: {}\ncolumns: {}\n", t.source(), t.rows(), t.columnCount());
     std::size_t w = 4;
-    for (const Column& c : t.columns()) w = std::max(w, c.name.size());
+    for (const Column& c : t.columns()) w = std::max(w, std::min(c.name.size(), kShownBytes));
     fmt::print("  {:<{}}  {:<12}  {:<26}  {:>8}  {}\n", "name", w, "kind", "range", "missing", "categories");
     for (const Column& c : t.columns())
-        fmt::print("  {:<{}}  {:<12}  {:<26}  {:>8}  {}\n", c.name, w, kindName(c.kind), describeRange(c),
+        fmt::print("  {:<{}}  {:<12}  {:<26}  {:>8}  {}\n", shorten(c.name), w, kindName(c.kind), describeRange(c),
                    c.missingCount(), describeCategories(c));
 }
 

@@ -115,11 +115,12 @@ void addVolumeCommand(CLI::App& app) {
         if (!o->stats && !o->templates && o->out.empty()) o->stats = true;
         const ShapeParams p{.shape = o->shape, .sand = type->accepts(Feature::SandHeight) ? o->sand : 0.0f};
         if (o->stats) printStats(*type, p, o->d);
+        // The data source first: a bad source must fail the command before any file is written.
+        if (o->templates) printTemplateStats(*o);
         if (!o->out.empty()) {
             writePng(o->out, middleSlice(type->voxelize(p, o->d), o->scale));
             fmt::print(stderr, "wrote the middle slice to {}\n", o->out);
         }
-        if (o->templates) printTemplateStats(*o);
     });
 }
 

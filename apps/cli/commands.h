@@ -27,5 +27,7 @@ Mapping resolveMapping(const MappingOptions& options, const Table& table);
 void addInfoCommand(CLI::App& app);
 void addGenerateCommand(CLI::App& app);
 void addVolumeCommand(CLI::App& app);
+void addRenderCommand(CLI::App& app);
+void addPickCommand(CLI::App& app);
 
 }  // namespace vol::cli

@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
     vol::cli::addInfoCommand(app);
     vol::cli::addGenerateCommand(app);
     vol::cli::addVolumeCommand(app);
+    vol::cli::addRenderCommand(app);
+    vol::cli::addPickCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

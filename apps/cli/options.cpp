@@ -6,9 +6,9 @@
 namespace vol::cli {
 
 void addSourceOptions(CLI::App& cmd, SourceSpec& spec) {
-    cmd.add_option("--data", spec.data, "Data source: a CSV file, an SQLite file, or 2sphere (the default)");
-    cmd.add_option("--table", spec.table, "SQLite: the table to read");
-    cmd.add_option("--query", spec.query, "SQLite: a SELECT query to read");
+    cmd.add_option("--data", spec.data, "Data source: a CSV file, an SQLite file, postgresql://USER@HOST:PORT/DB, or 2sphere (the default)");
+    cmd.add_option("--table", spec.table, "SQLite or PostgreSQL: the table to read");
+    cmd.add_option("--query", spec.query, "SQLite or PostgreSQL: a SELECT query to read (run read-only)");
     cmd.add_option("-n,--records", spec.records, "2sphere: number of records")->capture_default_str();
     cmd.add_option("--seed", spec.seed, "2sphere: random seed")->capture_default_str();
 }

@@ -8,7 +8,9 @@ target_link_libraries(vol_base PUBLIC fmt::fmt PRIVATE vol_warnings)
 
 add_library(vol_data STATIC data/table.cpp data/column_builder.cpp data/csv_reader.cpp data/sqlite_source.cpp
                             data/normalize.cpp data/two_sphere.cpp data/source.cpp data/csv_writer.cpp)
+target_sources(vol_data PRIVATE data/postgres_source.cpp)
 target_link_libraries(vol_data PUBLIC vol_base PRIVATE SQLite::SQLite3 vol_warnings)
+target_link_libraries(vol_data PRIVATE PostgreSQL::PostgreSQL)
 
 add_library(vol_volume STATIC volume/label_volume.cpp volume/reduced_form.cpp volume/codecs.cpp)
 target_link_libraries(vol_volume PUBLIC vol_base PRIVATE vol_warnings)
@@ -26,3 +28,16 @@ target_link_libraries(vol_io PUBLIC vol_base PRIVATE PNG::PNG vol_warnings)
 foreach(lib base data volume glyphs mapping io)
   add_library(vol::${lib} ALIAS vol_${lib})
 endforeach()
+
+find_package(glm REQUIRED)
+add_library(vol_slicing STATIC slicing/slice_plane.cpp slicing/shading_volume.cpp slicing/slicer.cpp)
+target_link_libraries(vol_slicing PUBLIC vol_volume glm::glm TBB::tbb PRIVATE vol_warnings)
+add_library(vol::slicing ALIAS vol_slicing)
+
+add_library(vol_scene STATIC scene/camera.cpp scene/scene.cpp scene/glyph_resources.cpp scene/overlay.cpp scene/picking.cpp)
+target_link_libraries(vol_scene PUBLIC vol_mapping vol_slicing PRIVATE vol_warnings)
+add_library(vol::scene ALIAS vol_scene)
+
+add_library(vol_render_cpu STATIC render_cpu/software_renderer.cpp render_cpu/overlay.cpp)
+target_link_libraries(vol_render_cpu PUBLIC vol_scene PRIVATE vol_warnings)
+add_library(vol::render_cpu ALIAS vol_render_cpu)

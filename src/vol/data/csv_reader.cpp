@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <unordered_map>
 #include <vector>
 
 #include "vol/base/error.h"
@@ -130,7 +131,9 @@ private:
                 } else if (c == '\r') {
                     endRecord(), ++line_, state_ = State::AfterCR;
                 } else {
-                    fail(line_, column_ + 1, fmt::format("unexpected character '{}' after a closing quote (expected a delimiter or the end of the line)", c));
+                    const auto u = static_cast<unsigned char>(c);
+                    const std::string shown = u >= 0x20 && u < 0x7F ? fmt::format("'{}'", c) : fmt::format("byte 0x{:02X}", u);
+                    fail(line_, column_ + 1, fmt::format("unexpected {} after a closing quote (expected a delimiter or the end of the line)", shown));
                 }
                 return;
         }
@@ -148,9 +151,12 @@ private:
             while (!n.empty() && (n.front() == ' ' || n.front() == '\t')) n.remove_prefix(1);
             while (!n.empty() && (n.back() == ' ' || n.back() == '\t')) n.remove_suffix(1);
             std::string name = n.empty() ? fmt::format("column {}", column_ + 1) : std::string(n);
-            for (std::size_t k = 0; k < names_.size(); ++k)
-                if (names_[k] == name)
-                    fail(line_, column_ + 1, fmt::format("duplicate column name \"{}\" (also column {})", name, k + 1));
+            if (names_.size() >= options_.maxColumns)
+                fail(line_, column_ + 1, fmt::format("more than {} columns in the header", options_.maxColumns));
+            // A hash lookup, not a scan: a header of a million fields must not take quadratic time.
+            auto [it, inserted] = nameIndex_.try_emplace(name, names_.size());
+            if (!inserted)
+                fail(line_, column_ + 1, fmt::format("duplicate column name \"{}\" (also column {})", name, it->second + 1));
             names_.push_back(name);
         } else {
             if (column_ >= builders_.size())
@@ -192,6 +198,7 @@ private:
     std::size_t column_ = 0;     // 0-based field index in the current record
     bool headerDone_ = false;
     std::vector<std::string> names_;
+    std::unordered_map<std::string, std::size_t> nameIndex_;  // header name -> 0-based column
     std::vector<ColumnBuilder> builders_;
 };
 

@@ -15,12 +15,14 @@ namespace vol {
 struct CsvOptions {
     char delimiter = ',';                          // ',' ; readCsv picks '\t' for a .tsv file
     std::size_t maxFieldBytes = 64u << 20;         // a longer field is an error, not an allocation
+    std::size_t maxColumns = 100000;               // a wider header is an error (each column costs memory)
     std::size_t chunkBytes = 1u << 20;             // read size while streaming
 };
 
 /// Reads a CSV file with a header row.
 /// @throws ParseError naming the file, line and column for malformed input (unterminated quote,
-///         ragged row, bad UTF-8, NUL byte, infinite number, duplicate header), InputError when unreadable.
+///         ragged row, bad UTF-8, NUL byte, infinite number, duplicate header, too many columns),
+///         InputError when unreadable.
 Table readCsv(const std::filesystem::path& path, CsvOptions options = {});
 
 /// Parses CSV text held in memory; `name` stands for the file in messages.

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "vol/base/error.h"
 #include "vol/data/column_builder.h"
 
 namespace vol {
@@ -24,6 +25,9 @@ struct SplitMix64 {
 }  // namespace
 
 Table generateTwoSphere(const TwoSphereSettings& settings) {
+    if (settings.records == 0 || settings.records > kMaxTwoSphereRecords)
+        throw InputError(fmt::format("2sphere: the number of records (-n) must lie in 1..{}, got {}", kMaxTwoSphereRecords,
+                                     settings.records));
     SplitMix64 rng{settings.seed * 0x2545F4914F6CDD1Dull + 1};
     constexpr double kRadius = 0.2;
     const char* kinds[] = {"alpha", "beta", "gamma"};

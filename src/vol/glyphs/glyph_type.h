@@ -39,6 +39,9 @@ public:
     /// Material -> RGBA from the glyph's feature values.
     virtual Palette palette(const FeatureValues& values, const ColourSettings& settings) const = 0;
 
+    /// Whether the texture feature's pattern modulates this material (default: every material).
+    virtual bool textured(std::uint8_t material) const { return material != 0; }
+
     bool accepts(Feature f) const;
     /// The default constant of a feature this type accepts (0 for others).
     float defaultValue(Feature f) const;

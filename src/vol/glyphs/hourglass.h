@@ -20,6 +20,7 @@ public:
     std::span<const std::string_view> materials() const override;
     std::uint8_t profile(double rho2, double b, const ShapeParams& params) const override;
     Palette palette(const FeatureValues& values, const ColourSettings& settings) const override;
+    bool textured(std::uint8_t material) const override { return material == Sand; }  // seed 9.2.3
 
     static double glassRadius(double b, double v) { return kR - 0.875 * v * (1.0 - (b / kR) * (b / kR)); }
     static double sandTop(double s) { return -45.0 / 64.0 + (90.0 / 64.0) * s; }

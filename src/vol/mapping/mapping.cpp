@@ -135,7 +135,7 @@ Mapping parseMappingJson(std::string_view text, const std::string& fileName, con
     json doc;
     try {
         doc = json::parse(text.begin(), text.end(), callback);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {  // parse_error, and out_of_range for a number such as 1e400
         throw InputError(fmt::format("{}not valid JSON: {}", where, e.what()));
     }
     if (!duplicate.empty()) throw InputError(fmt::format("{}key \"{}\" appears twice; a feature takes at most one dimension", where, duplicate));

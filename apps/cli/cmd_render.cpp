@@ -1,0 +1,115 @@
+// `volumetrics render` and `volumetrics pick`: the headless scene, to PNG or to a picked record.
+#include <fmt/format.h>
+
+#include <chrono>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "scene_options.h"
+#include "vol/io/png.h"
+#include "vol/render_cpu/software_renderer.h"
+#include "vol/scene/picking.h"
+
+namespace vol::cli {
+
+namespace {
+
+// Prints progress on stderr once a job has run for more than a second.
+struct ProgressPrinter {
+    std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+    std::string what;
+    bool shown = false;
+    void operator()(std::size_t done, std::size_t total) {
+        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (s < 1.0 && done < total) return;
+        if (!shown && done == total && s < 1.0) return;
+        shown = true;
+        fmt::print(stderr, "\r{}: {}/{} ({:.1f} s){}", what, done, total, s, done == total ? "\n" : "");
+    }
+};
+
+std::string framePath(const std::string& out, int frame, int frames) {
+    if (frames <= 1) return out;
+    const auto dot = out.rfind('.');
+    const std::string stem = dot == std::string::npos ? out : out.substr(0, dot);
+    return fmt::format("{}_{:03d}.png", stem, frame);
+}
+
+}  // namespace
+
+void addRenderCommand(CLI::App& app) {
+    struct Options {
+        SceneOptions scene;
+        std::string out = "volumetrics.png";
+        int orbit = 1;
+    };
+    auto o = std::make_shared<Options>();
+    CLI::App* cmd = app.add_subcommand("render", "Render the scene headless to PNG (CPU software renderer)");
+    addSceneOptions(*cmd, o->scene);
+    cmd->add_option("-o,--out", o->out, "Output PNG (with --orbit K: NAME_000.png ...)")->capture_default_str();
+    cmd->add_option("--orbit", o->orbit, "Write K frames orbiting the data")->capture_default_str()->check(CLI::Range(1, 3600));
+    cmd->callback([o] {
+        BuiltScene b = buildScene(o->scene);
+        GlyphResources resources(b.scene.prefs.resolution, b.scene.prefs.templateLevels);
+        for (int f = 0; f < o->orbit; ++f) {
+            Camera cam = b.camera;
+            cam.azimuth += 360.0f * static_cast<float>(f) / static_cast<float>(o->orbit);
+            ProgressPrinter progress{.what = "slicing"};
+            CpuRenderOptions ro{.mode = b.mode, .grid = b.scene.prefs.grid,
+                                .progress = [&progress](std::size_t d, std::size_t t) { progress(d, t); }};
+            const RgbaImage img = renderCpu(b.scene, cam, resources, o->scene.width, o->scene.height, ro);
+            const std::string path = framePath(o->out, f, o->orbit);
+            writePng(path, img);
+            fmt::print(stderr, "wrote {} ({} {} glyphs, {}x{}, {})\n", path, b.scene.glyphs.size(), b.scene.type->name(),
+                       img.width, img.height, b.mode == RenderMode::Navigation ? "navigation" : "HD");
+        }
+    });
+}
+
+void addPickCommand(CLI::App& app) {
+    struct Options {
+        SceneOptions scene;
+        std::vector<float> at;
+        bool json = false;
+    };
+    auto o = std::make_shared<Options>();
+    CLI::App* cmd = app.add_subcommand("pick", "Print the record drawn at an image pixel (same scene flags as render)");
+    addSceneOptions(*cmd, o->scene);
+    cmd->add_option("--at", o->at, "Pixel PX,PY (origin top left)")->delimiter(',')->expected(2)->required();
+    cmd->add_flag("--json", o->json, "Print JSON");
+    cmd->callback([o] {
+        BuiltScene b = buildScene(o->scene);
+        GlyphResources resources(b.scene.prefs.resolution, b.scene.prefs.templateLevels);
+        const float px = o->at[0] + 0.5f, py = o->at[1] + 0.5f;
+        const auto hit = pick(b.scene, b.camera, resources, px, py, o->scene.width, o->scene.height);
+        if (!hit) {
+            if (o->json) fmt::print("{{\"hit\": false}}\n");
+            else fmt::print("nothing at pixel {},{}\n", o->at[0], o->at[1]);
+            return;
+        }
+        const std::vector<std::string> mapping = describeMapping(b.mapping, b.table);
+        if (o->json) {
+            nlohmann::ordered_json j;
+            j["hit"] = true;
+            j["record"] = hit->record;
+            j["material"] = std::string(b.scene.type->materials()[hit->material - 1]);
+            nlohmann::ordered_json values = nlohmann::ordered_json::object();
+            for (const Column& c : b.table.columns()) {
+                if (c.isMissing(hit->record)) values[c.name] = nullptr;
+                else if (c.kind == ColumnKind::Nominal) values[c.name] = c.rawText(hit->record);
+                else values[c.name] = c.values[hit->record];
+            }
+            j["values"] = values;
+            j["mapping"] = mapping;
+            fmt::print("{}\n", j.dump(2));
+            return;
+        }
+        fmt::print("record {} ({} of the {} glyph)\n", hit->record, b.scene.type->materials()[hit->material - 1], b.scene.type->name());
+        for (const Column& c : b.table.columns())
+            fmt::print("  {} = {}\n", c.name, c.isMissing(hit->record) ? std::string("(missing)") : c.rawText(hit->record));
+        fmt::print("mapping:\n");
+        for (const std::string& line : mapping) fmt::print("  {}\n", line);
+    });
+}
+
+}  // namespace vol::cli

@@ -1,0 +1,65 @@
+#include "scene_options.h"
+
+#include <fmt/format.h>
+
+#include "vol/base/error.h"
+#include "vol/mapping/glyph_instance.h"
+
+namespace vol::cli {
+
+void addSceneOptions(CLI::App& cmd, SceneOptions& o) {
+    addSourceOptions(cmd, o.source);
+    addMappingOptions(cmd, o.mapping);
+    cmd.add_option("--limit", o.limit, "Use only the first N records of the source (0 = all)");
+    auto* g = "Preferences";
+    cmd.add_option("-d,--resolution", o.prefs.resolution, "Template volume resolution")->group(g)->capture_default_str()->check(CLI::Range(8, 256));
+    cmd.add_option("--planes", o.prefs.slicing.planes, "Slice planes per glyph (HD)")->group(g)->capture_default_str()->check(CLI::Range(1, 512));
+    cmd.add_option("--texture", o.prefs.slicing.textureSize, "Slice texture resolution (HD)")->group(g)->capture_default_str()->check(CLI::Range(4, 1024));
+    cmd.add_option("--nav-planes", o.prefs.navigation.planes, "Planes per navigation stack")->group(g)->capture_default_str()->check(CLI::Range(1, 512));
+    cmd.add_option("--nav-texture", o.prefs.navigation.textureSize, "Navigation texture resolution")->group(g)->capture_default_str()->check(CLI::Range(4, 1024));
+    cmd.add_option("--levels", o.prefs.templateLevels, "Template levels per shape parameter")->group(g)->capture_default_str()->check(CLI::Range(2, 1024));
+    cmd.add_option("--pose-levels", o.prefs.poseLevels, "Quantization levels of the pose tilt")->group(g)->capture_default_str()->check(CLI::Range(2, 1024));
+    cmd.add_option("--shading", o.shading, "lambert, depth (plane depth grading) or none")->group(g)->capture_default_str()
+        ->check(CLI::IsMember({"lambert", "depth", "none"}));
+    cmd.add_option("--slab", o.prefs.slicing.slabSamples, "Samples per texel across each slab (1 = off)")->group(g)->capture_default_str()->check(CLI::Range(1, 64));
+    cmd.add_option("--glyph-size", o.prefs.glyphSize, "Half-extent of a glyph of size 0.5, in units of the plot")->group(g)->capture_default_str()->check(CLI::Range(0.001f, 1.0f));
+    cmd.add_option("--colour-map,--color-map", o.colourMode, "hues (two hues per part) or viridis")->group(g)->capture_default_str()
+        ->check(CLI::IsMember({"hues", "viridis"}));
+    cmd.add_option("--quantize-colours,--quantize-colors", o.prefs.colours.quantizeSteps, "Snap colour values to N steps (2..6; 0 = off)")->group(g)
+        ->check(CLI::Range(0, 6));
+    cmd.add_option("--glass-opacity", o.prefs.colours.glassOpacity, "Hourglass glass opacity (0 hides it)")->group(g)->capture_default_str()->check(CLI::Range(0.0f, 1.0f));
+    cmd.add_flag("!--no-grid", o.prefs.grid, "Leave out the grid and axes")->group(g);
+    auto* c = "Camera";
+    cmd.add_option("--azimuth", o.camera.azimuth, "Degrees about the vertical axis")->group(c)->capture_default_str();
+    cmd.add_option("--elevation", o.camera.elevation, "Degrees above the xz plane")->group(c)->capture_default_str()->check(CLI::Range(-89.0f, 89.0f));
+    cmd.add_option("--zoom", o.camera.zoom, "Magnification")->group(c)->capture_default_str()->check(CLI::Range(0.01f, 1000.0f));
+    cmd.add_flag("--perspective", o.perspective, "Perspective projection (default orthographic)")->group(c);
+    cmd.add_option("--fov", o.camera.fovY, "Perspective vertical field of view, degrees")->group(c)->capture_default_str()->check(CLI::Range(5.0f, 150.0f));
+    cmd.add_option("--target", o.target, "Point looked at: X,Y,Z")->group(c)->delimiter(',')->expected(3);
+    cmd.add_option("--width", o.width, "Image width")->group(c)->capture_default_str()->check(CLI::Range(1, 16384));
+    cmd.add_option("--height", o.height, "Image height")->group(c)->capture_default_str()->check(CLI::Range(1, 16384));
+    cmd.add_option("--mode", o.mode, "hd (shaded view-aligned slices) or nav (axis stacks)")->capture_default_str()
+        ->check(CLI::IsMember({"hd", "nav"}));
+}
+
+BuiltScene buildScene(const SceneOptions& o) {
+    if (static_cast<long long>(o.width) * o.height > 64ll * 1024 * 1024)
+        throw InputError(fmt::format("--width {} --height {}: image larger than 64 megapixels", o.width, o.height));
+    Table table = openSource(o.source);
+    Mapping mapping = resolveMapping(o.mapping, table);
+    auto normalized = std::make_unique<NormalizedTable>(table);
+    Scene scene;
+    scene.type = &mapping.type();
+    scene.prefs = o.prefs;
+    scene.prefs.slicing.shading = o.shading == "depth" ? Shading::DepthGrading : o.shading == "none" ? Shading::None : Shading::Lambert;
+    scene.prefs.colours.mode = o.colourMode == "viridis" ? ColourMode::Viridis : ColourMode::Hues;
+    scene.glyphs = makeInstances(mapping, *normalized, o.limit);
+    if (scene.glyphs.empty()) throw InputError(fmt::format("{}: no records to draw", table.source()));
+    Camera camera = o.camera;
+    camera.projection = o.perspective ? Projection::Perspective : Projection::Orthographic;
+    if (!o.target.empty()) camera.target = glm::vec3(o.target[0], o.target[1], o.target[2]);
+    return {std::move(table), std::move(normalized), std::move(mapping), std::move(scene), camera,
+            o.mode == "nav" ? RenderMode::Navigation : RenderMode::HighDetail};
+}
+
+}  // namespace vol::cli

@@ -1,0 +1,55 @@
+#include "vol/scene/camera.h"
+
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <numbers>
+
+namespace vol {
+
+namespace {
+constexpr float kDeg = std::numbers::pi_v<float> / 180.0f;
+}
+
+glm::vec3 Camera::forward() const {
+    const float az = azimuth * kDeg, el = elevation * kDeg;
+    // The eye sits at azimuth az from +z towards +x, raised by el; forward points back at the target.
+    return -glm::vec3(std::sin(az) * std::cos(el), std::sin(el), std::cos(az) * std::cos(el));
+}
+
+glm::vec3 Camera::right() const {
+    const float az = azimuth * kDeg;
+    return glm::vec3(std::cos(az), 0.0f, -std::sin(az));
+}
+
+glm::vec3 Camera::up() const { return glm::cross(right(), forward()); }
+
+glm::vec3 Camera::eye() const { return target - forward() * distance; }
+
+float Camera::halfHeight() const { return 0.95f / zoom; }
+
+Ray Camera::ray(float px, float py, int width, int height) const {
+    const float sx = (px - 0.5f * width) / (0.5f * height);   // [-aspect, aspect]
+    const float sy = (0.5f * height - py) / (0.5f * height);  // [-1, 1], up
+    if (projection == Projection::Orthographic) {
+        const float h = halfHeight();
+        return {target + right() * (sx * h) + up() * (sy * h) - forward() * distance, forward()};
+    }
+    const float t = std::tan(0.5f * fovY * kDeg) / zoom;
+    return {eye(), glm::normalize(forward() + right() * (sx * t) + up() * (sy * t))};
+}
+
+glm::vec3 Camera::project(const glm::vec3& p, int width, int height) const {
+    const glm::vec3 rel = p - eye();
+    const float depth = glm::dot(rel, forward());
+    float x = glm::dot(rel, right()), y = glm::dot(rel, up());
+    if (projection == Projection::Orthographic) {
+        const float h = halfHeight();
+        x /= h, y /= h;
+    } else {
+        const float t = std::tan(0.5f * fovY * kDeg) / zoom;
+        x /= depth * t, y /= depth * t;
+    }
+    return {0.5f * width + x * 0.5f * height, 0.5f * height - y * 0.5f * height, depth};
+}
+
+}  // namespace vol

@@ -1,0 +1,36 @@
+#pragma once
+// The camera of the 3D scatter plot. World space: the data's unit cube [0,1]^3, y up.
+#include <glm/vec3.hpp>
+
+namespace vol {
+
+enum class Projection : unsigned char { Orthographic, Perspective };
+
+struct Ray {
+    glm::vec3 origin{0};
+    glm::vec3 direction{0, 0, -1};  // unit
+};
+
+struct Camera {
+    Projection projection = Projection::Orthographic;  // the seed's default (seed 7)
+    float azimuth = 35.0f;    // degrees about the world y axis, 0 = looking along -z
+    float elevation = 25.0f;  // degrees above the xz plane
+    float zoom = 1.0f;        // magnification; 1 fits the unit cube
+    float fovY = 40.0f;       // perspective: vertical field of view, degrees
+    float distance = 3.0f;    // eye distance from the target
+    glm::vec3 target{0.5f};   // the point looked at
+
+    glm::vec3 forward() const;  // unit, from the eye towards the target
+    glm::vec3 right() const;
+    glm::vec3 up() const;
+    glm::vec3 eye() const;
+    /// Orthographic: half the view's height in world units.
+    float halfHeight() const;
+
+    /// The ray through image point (px, py) (pixels, origin top left, pixel centres at +0.5).
+    Ray ray(float px, float py, int width, int height) const;
+    /// Image position (px, py) and depth along forward() of a world point.
+    glm::vec3 project(const glm::vec3& world, int width, int height) const;
+};
+
+}  // namespace vol

@@ -1,0 +1,162 @@
+#include "vol/scene/glyph_resources.h"
+
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+#include <glm/geometric.hpp>
+
+namespace vol {
+
+namespace {
+constexpr float kDirectionSteps = 64.0f;  // view directions are snapped to a 1/64 lattice before slicing
+
+std::tuple<int, int, int> directionKey(const glm::vec3& d) {
+    return {static_cast<int>(std::lround(d.x * kDirectionSteps)), static_cast<int>(std::lround(d.y * kDirectionSteps)),
+            static_cast<int>(std::lround(d.z * kDirectionSteps))};
+}
+
+glm::vec3 keyDirection(const std::tuple<int, int, int>& k) {
+    return glm::normalize(glm::vec3(std::get<0>(k), std::get<1>(k), std::get<2>(k)));
+}
+
+bool sameSettings(const SliceSettings& a, const SliceSettings& b) {
+    return a.planes == b.planes && a.textureSize == b.textureSize && a.shading == b.shading && a.slabSamples == b.slabSamples;
+}
+}  // namespace
+
+GlyphResources::GlyphResources(int resolution, int templateLevels) : templates_(resolution, templateLevels) {}
+
+const TemplateSlices& GlyphResources::templateOf(const GlyphType& type, const GlyphInstance& glyph) {
+    const TemplateKey key = templates_.keyFor(type, type.shapeOf(glyph.values));
+    {
+        std::lock_guard lock(mutex_);
+        if (auto it = slices_.find(key); it != slices_.end()) return it->second;
+    }
+    auto t = templates_.get(key);
+    auto shading = std::make_shared<const ShadingVolume>(std::shared_ptr<const LabelVolume>(t, &t->volume));
+    std::lock_guard lock(mutex_);
+    return slices_.try_emplace(key, TemplateSlices{t, shading, {}}).first->second;
+}
+
+glm::vec3 GlyphResources::viewInGlyph(const Camera& camera, const Placement& placement) {
+    const glm::vec3 world = camera.projection == Projection::Orthographic ? camera.forward()
+                                                                          : glm::normalize(placement.centre - camera.eye());
+    const glm::vec3 g = glm::normalize(glm::transpose(placement.rotation) * world);
+    return keyDirection(directionKey(g));
+}
+
+std::vector<GlyphResources::DrawStack> GlyphResources::prepare(const Scene& scene, const Camera& camera, RenderMode mode,
+                                                               bool share, const Progress& progress) {
+    const std::size_t n = scene.glyphs.size();
+    std::vector<DrawStack> out(n);
+    if (n == 0 || !scene.type) return out;
+    const GlyphType& type = *scene.type;
+    // 1. Templates, built in parallel, then their shading volumes.
+    std::vector<TemplateKey> keys(n);
+    for (std::size_t g = 0; g < n; ++g) keys[g] = templates_.keyFor(type, type.shapeOf(scene.glyphs[g].values));
+    templates_.prepare(keys);
+    std::vector<std::size_t> firstOfKey;
+    {
+        std::map<TemplateKey, std::size_t> seen;
+        for (std::size_t g = 0; g < n; ++g)
+            if (seen.try_emplace(keys[g], g).second) firstOfKey.push_back(g);
+    }
+    tbb::parallel_for(std::size_t{0}, firstOfKey.size(), [&](std::size_t i) { templateOf(type, scene.glyphs[firstOfKey[i]]); });
+    std::vector<const TemplateSlices*> glyphTemplate(n);
+    for (std::size_t g = 0; g < n; ++g) glyphTemplate[g] = &slices_.at(keys[g]);
+
+    // 2. Stacks: collect the distinct jobs, slice them in parallel (each slice is itself parallel).
+    const SliceSettings& st = mode == RenderMode::Navigation ? scene.prefs.navigation : scene.prefs.slicing;
+    if (mode == RenderMode::HighDetail && !sameSettings(st, hdSettings_)) {
+        hdStacks_.clear();
+        hdSettings_ = st;
+    }
+    if (mode == RenderMode::Navigation && !sameSettings(st, navSettings_)) {
+        for (auto& [k, t] : slices_) t.axisStacks = {};
+        navSettings_ = st;
+    }
+    struct Job {
+        TemplateSlices* t;
+        glm::vec3 dir;
+        int axis;  // navigation: 0..2; high detail: -1
+        HdKey key;
+        std::shared_ptr<const SliceStack> result;
+    };
+    std::vector<Job> jobs;
+    std::vector<std::size_t> jobOf(n, SIZE_MAX);
+    std::map<std::pair<const TemplateSlices*, int>, std::size_t> navJobs;
+    std::map<HdKey, std::size_t> hdJobs;
+    for (std::size_t g = 0; g < n; ++g) {
+        TemplateSlices* t = const_cast<TemplateSlices*>(glyphTemplate[g]);
+        const Placement pl = placeGlyph(scene.glyphs[g], scene.prefs);
+        const glm::vec3 dir = viewInGlyph(camera, pl);
+        out[g].glyph = t;
+        if (mode == RenderMode::Navigation) {
+            const glm::vec3 a = glm::abs(dir);
+            const int axis = a.x >= a.y && a.x >= a.z ? 0 : a.y >= a.z ? 1 : 2;
+            out[g].reversed = dir[axis] < 0.0f;
+            if (t->axisStacks[axis]) {
+                out[g].stack = t->axisStacks[axis].get();
+                continue;
+            }
+            auto [it, added] = navJobs.try_emplace({t, axis}, jobs.size());
+            if (added) jobs.push_back({t, dir, axis, {}, nullptr});
+            jobOf[g] = it->second;
+            continue;
+        }
+        const auto dk = directionKey(dir);
+        HdKey key{keys[g], std::get<0>(dk), std::get<1>(dk), std::get<2>(dk)};
+        if (share) {
+            if (auto it = hdStacks_.find(key); it != hdStacks_.end()) {
+                out[g].stack = it->second.get();
+                continue;
+            }
+            auto [it, added] = hdJobs.try_emplace(key, jobs.size());
+            if (added) jobs.push_back({t, dir, -1, key, nullptr});
+            jobOf[g] = it->second;
+        } else {
+            jobOf[g] = jobs.size();
+            jobs.push_back({t, dir, -1, key, nullptr});
+        }
+    }
+    std::atomic<std::size_t> done{0};
+    tbb::parallel_for(std::size_t{0}, jobs.size(), [&](std::size_t j) {
+        Job& job = jobs[j];
+        job.result = std::make_shared<const SliceStack>(job.axis >= 0 ? axisStack(*job.t->shading, job.axis, st)
+                                                                      : sliceVolume(*job.t->shading, job.dir, st));
+        const std::size_t d = ++done;
+        if (progress) progress(d, jobs.size());
+    });
+    if (!share && mode == RenderMode::HighDetail) unsharedStacks_.clear();
+    for (Job& job : jobs) {
+        if (job.axis >= 0) job.t->axisStacks[job.axis] = job.result;
+        else if (share) hdStacks_[job.key] = job.result;
+        else unsharedStacks_.push_back(job.result);
+    }
+    for (std::size_t g = 0; g < n; ++g)
+        if (jobOf[g] != SIZE_MAX) out[g].stack = jobs[jobOf[g]].result.get();
+    return out;
+}
+
+std::size_t GlyphResources::sliceBytes() const {
+    std::size_t b = 0;
+    for (const auto& [k, s] : hdStacks_) b += s->bytes();
+    for (const auto& s : unsharedStacks_) b += s->bytes();
+    for (const auto& [k, t] : slices_)
+        for (const auto& s : t.axisStacks)
+            if (s) b += s->bytes();
+    return b;
+}
+
+void GlyphResources::clearSlices() {
+    hdStacks_.clear();
+    unsharedStacks_.clear();
+}
+
+void GlyphResources::clear() {
+    clearSlices();
+    slices_.clear();
+    templates_.clear();
+}
+
+}  // namespace vol

@@ -1,0 +1,56 @@
+#pragma once
+// The scene description shared by the CPU and OpenGL renderers: the glyph instances of one mapping,
+// the preferences that shape and place them, and where each glyph sits in the world.
+#include <glm/mat3x3.hpp>
+#include <glm/vec3.hpp>
+#include <vector>
+
+#include "vol/glyphs/palette.h"
+#include "vol/mapping/glyph_instance.h"
+#include "vol/slicing/slicer.h"
+
+namespace vol {
+
+enum class RenderMode : unsigned char {
+    HighDetail,  // view-aligned slices per (template, pose, view), shaded
+    Navigation,  // the three pre-made axis stacks per template, unshaded (seed 10.2.3, 12.1)
+};
+
+struct ScenePreferences {
+    float glyphSize = 0.04f;     // half-extent of a glyph of size feature 0.5, in world units (unit cube)
+    int resolution = 64;         // d: template volume resolution
+    int templateLevels = 32;     // K: quantization levels per shape parameter (seed 11.5)
+    int poseLevels = 16;         // quantization levels of the pose tilt, so poses share slices
+    SliceSettings slicing;       // planes, texture size, shading, slab samples
+    SliceSettings navigation{.planes = 16, .textureSize = 64, .shading = Shading::None, .slabSamples = 1};
+    ColourSettings colours;
+    float ambient = 0.3f;        // Lambert ambient term
+    float specularExponent = 16; // m in (n.V)^m
+    bool grid = true;            // white grid on the xy, xz, yz planes and labelled axes
+};
+
+struct Scene {
+    const GlyphType* type = nullptr;
+    std::vector<GlyphInstance> glyphs;
+    ScenePreferences prefs;
+};
+
+/// Where one glyph sits: world = centre + halfSize * rotation * g for glyph point g in [-1,1]^3.
+struct Placement {
+    glm::vec3 centre{0.5f};
+    float halfSize = 0.035f;
+    int poseLevel = 0;           // quantized tilt
+    glm::mat3 rotation{1.0f};    // tilt about the glyph's a axis
+
+    glm::vec3 toWorld(const glm::vec3& g) const { return centre + halfSize * (rotation * g); }
+    glm::vec3 toGlyph(const glm::vec3& w) const { return glm::transpose(rotation) * ((w - centre) / halfSize); }
+    glm::vec3 directionToGlyph(const glm::vec3& w) const { return glm::transpose(rotation) * w / halfSize; }
+};
+
+/// The pose level of a pose value in [0,1], and its tilt in radians (0..90 degrees).
+int poseLevel(float pose, int levels);
+float poseAngle(int level, int levels);
+
+Placement placeGlyph(const GlyphInstance& glyph, const ScenePreferences& prefs);
+
+}  // namespace vol

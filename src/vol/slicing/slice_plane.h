@@ -1,0 +1,38 @@
+#pragma once
+// Slice planes through the glyph cube [-1,1]^3 (seed 10.1, DESIGN 5). All coordinates here are in
+// the glyph's own frame (a, b, c), b up; `n` is the unit view direction in that frame, pointing from
+// the viewer into the scene.
+#include <array>
+#include <glm/vec3.hpp>
+#include <vector>
+
+namespace vol {
+
+/// Support half-extent of [-1,1]^3 along unit n: |n_a| + |n_b| + |n_c| (replaces the seed's eq 10.6).
+float supportExtent(const glm::vec3& n);
+
+/// Offsets t_i of I planes n.p = t_i, evenly spaced across [-L, L]: t_i = -L + (2i + 1) L / I,
+/// ordered back to front (t descending: the plane farthest along n, i.e. farthest from the viewer, first).
+std::vector<float> planeOffsets(const glm::vec3& n, int planes);
+
+/// The exact polygon where the plane n.p = t cuts [-1,1]^3, with the rectangle its texture spans.
+struct SlicePolygon {
+    int count = 0;                     // 3..6 vertices; 0 when the plane misses the cube
+    std::array<glm::vec3, 6> vertices; // glyph frame, sorted by angle around their centroid (seed 10.1.4)
+    float offset = 0;                  // t: signed distance of the plane along n
+    // Texture rectangle (seed eq 10.9): texel (x, y), 0-based, has its centre at
+    // origin + (x + 0.5) / s * axisX + (y + 0.5) / s * axisY; the rectangle bounds the polygon.
+    glm::vec3 origin{0}, axisX{0}, axisY{0};
+};
+
+/// Intersects the plane n.p = t with the cube and fits the texture rectangle.
+SlicePolygon cutCube(const glm::vec3& n, float t);
+
+/// Centre of texel (x, y) of an s x s texture on the polygon: the seed's eq 10.9 with v_x = axisX / (2s),
+/// v_y = axisY / (2s) and 1-based pixel numbers x + 1, y + 1.
+glm::vec3 texelCentre(const SlicePolygon& p, int x, int y, int s);
+
+/// Area of the polygon (glyph units^2).
+float polygonArea(const SlicePolygon& p);
+
+}  // namespace vol

@@ -1,0 +1,56 @@
+#pragma once
+// The CPU slicer (seed 10.2.1, DESIGN 5): slice textures by coordinate transformation, holding
+// material, shading intensity and coverage, not final colour, so one stack serves every glyph that
+// shares its template and view; the glyph's palette is applied when drawing.
+#include <cstdint>
+#include <glm/vec3.hpp>
+#include <vector>
+
+#include "vol/slicing/shading_volume.h"
+#include "vol/slicing/slice_plane.h"
+
+namespace vol {
+
+enum class Shading : std::uint8_t {
+    None,          // intensity 1 (navigation stacks, seed 13.3.2)
+    DepthGrading,  // plane depth grading s = n / N (seed 10.3.1): nearer planes brighter
+    Lambert,       // light at the viewer: intensity = max(0, normal . toViewer) (seed 10.3.2)
+};
+
+struct SliceSettings {
+    int planes = 16;          // I: planes per glyph
+    int textureSize = 128;    // s: texels per side of each slice texture
+    Shading shading = Shading::Lambert;
+    int slabSamples = 1;      // k: samples per texel across the slab up to the next plane (eq 10.10); 1 = off
+};
+
+/// One texel: what the volume holds there, not a colour.
+struct SliceTexel {
+    std::uint8_t material = 0;   // label, 0 = empty
+    std::uint8_t intensity = 0;  // shading term in [0,1] as 0..255 (Lambert: n.V; depth grading: (i+1)/I)
+    std::uint8_t coverage = 0;   // fraction of the slab's samples that are occupied, 0..255
+};
+
+/// The slices of one volume for one view direction, back to front.
+struct SliceStack {
+    glm::vec3 direction{0, 0, 1};        // unit view direction in the glyph frame
+    Shading shading = Shading::Lambert;  // what the texels' intensity means
+    int textureSize = 0;
+    float spacing = 0;                   // distance between neighbouring planes (glyph units)
+    std::vector<SlicePolygon> polygons;  // back to front
+    std::vector<SliceTexel> texels;      // polygons.size() * s * s, polygon-major, then y, then x
+
+    const SliceTexel& texel(std::size_t polygon, int x, int y) const {
+        return texels[(polygon * textureSize + static_cast<std::size_t>(y)) * textureSize + x];
+    }
+    std::size_t bytes() const { return texels.size() * sizeof(SliceTexel) + polygons.size() * sizeof(SlicePolygon); }
+};
+
+/// Slices a volume for view direction `n` (unit, glyph frame). Parallel over planes (oneTBB).
+SliceStack sliceVolume(const ShadingVolume& volume, const glm::vec3& n, const SliceSettings& settings);
+
+/// The navigation stack along axis 0 (a), 1 (b) or 2 (c), looking along +axis, unshaded (seed 10.2.3).
+/// Seen along -axis, the same stack is drawn in reverse order.
+SliceStack axisStack(const ShadingVolume& volume, int axis, const SliceSettings& settings);
+
+}  // namespace vol
