@@ -1,0 +1,140 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "render/render_helpers.h"
+#include "vol/io/png.h"
+#include "vol/scene/picking.h"
+
+namespace vol {
+namespace {
+
+constexpr int kW = 400, kH = 400;
+
+// One glyph at the centre of the plot with every feature at its default unless overridden.
+Scene singleGlyph(const char* typeName, float shape, float halfSize) {
+    Scene s;
+    s.type = findGlyphType(typeName);
+    GlyphInstance g;
+    for (std::size_t f = 0; f < kFeatureCount; ++f) g.values[f] = s.type->defaultValue(static_cast<Feature>(f));
+    g.values[index(Feature::X)] = g.values[index(Feature::Y)] = g.values[index(Feature::Z)] = 0.5f;
+    g.values[index(Feature::Shape)] = shape;
+    g.values[index(Feature::Size)] = 0.5f;
+    s.glyphs.push_back(g);
+    s.prefs.glyphSize = halfSize;
+    s.prefs.grid = false;
+    s.prefs.resolution = 96;
+    s.prefs.slicing = {.planes = 64, .textureSize = 128, .shading = Shading::Lambert, .slabSamples = 1};
+    return s;
+}
+
+std::size_t coveredPixels(const RgbaImage& img) {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < img.pixels.size(); i += 4) n += img.pixels[i] + img.pixels[i + 1] + img.pixels[i + 2] > 12;
+    return n;
+}
+
+double pixelsPerUnit(const Camera& cam) { return 0.5 * kH / cam.halfHeight(); }
+
+TEST(CpuRenderer, CylinderSeenAlongBHasADiscSilhouette) {
+    Scene s = singleGlyph("diamond", 0.0f, 0.3f);  // v = 0: cylinder of radius 1
+    Camera cam;
+    cam.elevation = 90.0f;  // looking straight down the b axis
+    GlyphResources res(s.prefs.resolution, s.prefs.templateLevels);
+    const RgbaImage img = renderCpu(s, cam, res, kW, kH, {.grid = false});
+    const double r = 0.3 * pixelsPerUnit(cam);
+    const double expected = std::numbers::pi * r * r;
+    // Tolerance 3%: the silhouette's edge pixels (about 2 pi r of them) may go either way.
+    EXPECT_NEAR(static_cast<double>(coveredPixels(img)), expected, 0.03 * expected);
+}
+
+TEST(CpuRenderer, DiamondSeenFromTheSideHasARhombusSilhouette) {
+    Scene s = singleGlyph("diamond", 1.0f, 0.3f);  // v = 1: rho + |b| <= 1
+    Camera cam;
+    cam.azimuth = 0.0f;
+    cam.elevation = 0.0f;
+    GlyphResources res(s.prefs.resolution, s.prefs.templateLevels);
+    const RgbaImage img = renderCpu(s, cam, res, kW, kH, {.grid = false});
+    const double r = 0.3 * pixelsPerUnit(cam);
+    const double expected = 2.0 * r * r;  // |x| + |y| <= 1 has area 2
+    EXPECT_NEAR(static_cast<double>(coveredPixels(img)), expected, 0.04 * expected);
+    // and the corners of its bounding square are empty
+    const int cx = kW / 2, cy = kH / 2, off = static_cast<int>(0.8 * r);
+    EXPECT_EQ(img.at(cx + off, cy + off)[1], 0);
+    EXPECT_EQ(img.at(cx - off, cy - off)[1], 0);
+}
+
+TEST(CpuRenderer, NearerOfTwoOverlappingGlyphsDominates) {
+    for (int swap = 0; swap < 2; ++swap) {
+        Scene s = singleGlyph("diamond", 0.0f, 0.15f);
+        s.glyphs.push_back(s.glyphs[0]);
+        // glyph 0: orange (colour1), glyph 1: blue (colour2)
+        s.glyphs[0].values[index(Feature::Colour1)] = 1.0f, s.glyphs[0].values[index(Feature::Colour2)] = 0.0f;
+        s.glyphs[1].values[index(Feature::Colour1)] = 0.0f, s.glyphs[1].values[index(Feature::Colour2)] = 1.0f;
+        s.glyphs[0].values[index(Feature::Z)] = swap ? 0.3f : 0.7f;
+        s.glyphs[1].values[index(Feature::Z)] = swap ? 0.7f : 0.3f;
+        Camera cam;
+        cam.azimuth = 0.0f, cam.elevation = 0.0f;  // eye on +z: larger z is nearer
+        GlyphResources res(s.prefs.resolution, s.prefs.templateLevels);
+        const RgbaImage img = renderCpu(s, cam, res, kW, kH, {.grid = false});
+        const std::uint8_t* p = img.at(kW / 2, kH / 2);
+        if (!swap) EXPECT_GT(p[0], p[2] + 60) << "orange glyph in front";
+        else EXPECT_GT(p[2], p[0] + 60) << "blue glyph in front";
+    }
+}
+
+TEST(CpuRenderer, NavigationModeDrawsTheSameGlyphs) {
+    Scene s = singleGlyph("hourglass", 0.5f, 0.3f);
+    Camera cam;
+    GlyphResources res(s.prefs.resolution, s.prefs.templateLevels);
+    const RgbaImage hd = renderCpu(s, cam, res, kW, kH, {.mode = RenderMode::HighDetail, .grid = false});
+    const RgbaImage nav = renderCpu(s, cam, res, kW, kH, {.mode = RenderMode::Navigation, .grid = false});
+    const double a = static_cast<double>(coveredPixels(hd)), b = static_cast<double>(coveredPixels(nav));
+    EXPECT_GT(a, 1000);
+    EXPECT_NEAR(b, a, 0.1 * a);  // same silhouette within 10% (axis stacks are not view-aligned)
+}
+
+TEST(CpuRenderer, SharedAndUnsharedSlicesGiveTheSameImage) {
+    Scene s;
+    s.type = findGlyphType("hourglass");
+    const Table t = generateTwoSphere({.records = 40, .seed = 3});
+    const NormalizedTable nt(t);
+    s.glyphs = makeInstances(defaultMapping(*s.type, t), nt);
+    s.prefs.slicing = {.planes = 8, .textureSize = 32, .shading = Shading::Lambert, .slabSamples = 1};
+    Camera cam;
+    GlyphResources a(s.prefs.resolution, s.prefs.templateLevels), b(s.prefs.resolution, s.prefs.templateLevels);
+    const RgbaImage shared = renderCpu(s, cam, a, 320, 240, {.shareSlices = true});
+    const RgbaImage unshared = renderCpu(s, cam, b, 320, 240, {.shareSlices = false});
+    EXPECT_EQ(shared.pixels, unshared.pixels);
+    EXPECT_LT(a.sliceStackCount(), 40u);
+    EXPECT_EQ(b.sliceStackCount(), 40u);
+}
+
+TEST(Picking, ReturnsTheRecordAtItsPixelAndNothingOnTheBackground) {
+    Scene s;
+    s.type = findGlyphType("hourglass");
+    const Table t = generateTwoSphere({.records = 50, .seed = 1});
+    const NormalizedTable nt(t);
+    s.glyphs = makeInstances(defaultMapping(*s.type, t), nt);
+    s.prefs.glyphSize = 0.025f;
+    Camera cam;
+    GlyphResources res(s.prefs.resolution, s.prefs.templateLevels);
+    const int w = 640, h = 480;
+    const auto alone = test::isolatedGlyphs(s, cam, w, h);
+    ASSERT_GE(alone.size(), 5u);
+    for (std::size_t g : alone) {
+        // A point inside the head disc near its top, which every hourglass has at any shape;
+        // the camera looks down on it, so nothing of the same glyph is in front.
+        const glm::vec3 sp = cam.project(placeGlyph(s.glyphs[g], s.prefs).toWorld({0.0f, 0.97f, 0.0f}), w, h);
+        const auto hit = pick(s, cam, res, sp.x, sp.y, w, h);
+        ASSERT_TRUE(hit.has_value()) << "glyph " << g;
+        EXPECT_EQ(hit->record, s.glyphs[g].record);
+        EXPECT_EQ(hit->material, 3) << "head";
+    }
+    EXPECT_FALSE(pick(s, cam, res, 2.5f, 2.5f, w, h).has_value());
+    EXPECT_FALSE(pick(s, cam, res, w - 3.5f, h - 3.5f, w, h).has_value());
+}
+
+}  // namespace
+}  // namespace vol

@@ -1,0 +1,116 @@
+#include "vol/slicing/slicer.h"
+
+#include <gtest/gtest.h>
+
+#include <glm/geometric.hpp>
+
+#include "vol/glyphs/glyph_type.h"
+#include "vol/glyphs/hourglass.h"
+
+namespace vol {
+namespace {
+
+std::shared_ptr<const LabelVolume> hourglassVolume(int d) {
+    return std::make_shared<const LabelVolume>(findGlyphType("hourglass")->voxelize({.shape = 0.6f, .sand = 0.4f}, d));
+}
+
+TEST(Slicer, TexelsHoldTheVolumeLabelAtTheirCentre) {
+    auto labels = hourglassVolume(48);
+    const ShadingVolume vol(labels);
+    const glm::vec3 n = glm::normalize(glm::vec3(0.3f, -0.5f, 0.8f));
+    const SliceStack st = sliceVolume(vol, n, {.planes = 12, .textureSize = 40, .shading = Shading::Lambert, .slabSamples = 1});
+    ASSERT_EQ(st.polygons.size(), 12u);
+    ASSERT_EQ(st.texels.size(), 12u * 40 * 40);
+    std::size_t occupied = 0;
+    for (std::size_t p = 0; p < st.polygons.size(); ++p)
+        for (int y = 0; y < 40; ++y)
+            for (int x = 0; x < 40; ++x) {
+                const glm::vec3 c = texelCentre(st.polygons[p], x, y, 40);
+                const std::uint8_t expected = labels->sampleNearest(c.x, c.y, c.z);
+                ASSERT_EQ(st.texel(p, x, y).material, expected) << p << " " << x << " " << y;
+                if (expected) {
+                    ++occupied;
+                    EXPECT_EQ(st.texel(p, x, y).coverage, 255);
+                }
+            }
+    EXPECT_GT(occupied, 1000u);
+}
+
+TEST(Slicer, LambertIntensityFacesTheViewer) {
+    // Seen from above (n = -b), the top face of the head faces the viewer: bright; seen from the
+    // side, the same top face is edge-on.
+    auto labels = hourglassVolume(64);
+    const ShadingVolume vol(labels);
+    const SliceStack top = sliceVolume(vol, {0, -1, 0}, {.planes = 64, .textureSize = 64, .shading = Shading::Lambert});
+    // Per texel column, the front-most (last) plane that holds head material: the top face.
+    int bright = 0, total = 0;
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x)
+            for (std::size_t p = top.polygons.size(); p-- > 0;) {
+                const SliceTexel& t = top.texel(p, x, y);
+                if (t.material == 0) continue;
+                if (t.material == HourglassGlyph::Head) ++total, bright += t.intensity > 200;
+                break;
+            }
+    ASSERT_GT(total, 1000);
+    EXPECT_GT(bright, total * 8 / 10);
+    // From the side (n = +c) the head's front is its rim, whose normal turns from the viewer
+    // towards the sides: far fewer texels face the viewer fully.
+    const SliceStack side = sliceVolume(vol, {0, 0, 1}, {.planes = 64, .textureSize = 64, .shading = Shading::Lambert});
+    int sideBright = 0, sideTotal = 0;
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x)
+            for (std::size_t p = side.polygons.size(); p-- > 0;) {
+                const SliceTexel& t = side.texel(p, x, y);
+                if (t.material == 0) continue;
+                if (t.material == HourglassGlyph::Head) ++sideTotal, sideBright += t.intensity > 250;
+                break;
+            }
+    ASSERT_GT(sideTotal, 0);
+    EXPECT_LT(sideBright, sideTotal / 2);
+}
+
+TEST(Slicer, DepthGradingBrightensTowardsTheViewer) {
+    auto labels = hourglassVolume(32);
+    const ShadingVolume vol(labels);
+    const SliceStack st = sliceVolume(vol, {0, 0, 1}, {.planes = 8, .textureSize = 16, .shading = Shading::DepthGrading});
+    auto someIntensity = [&](std::size_t p) {
+        for (const SliceTexel* t = &st.texel(p, 0, 0); t != &st.texel(p, 0, 0) + 256; ++t)
+            if (t->material) return static_cast<int>(t->intensity);
+        return -1;
+    };
+    EXPECT_LT(someIntensity(1), someIntensity(6));  // plane 0 is the back
+    EXPECT_EQ(someIntensity(7), 255);               // s = n / N at the front
+}
+
+TEST(Slicer, SlabIntegrationCatchesThinWallsBetweenPlanes) {
+    // A single voxel layer between two planes is missed by plain slicing and caught by the slab.
+    auto labels = std::make_shared<LabelVolume>(16);
+    for (int i = 0; i < 16; ++i)
+        for (int j = 0; j < 16; ++j) labels->set(i, j, 11, 1);  // layer at c in [0.375, 0.5)
+    const ShadingVolume vol(labels);
+    auto occupiedTexels = [&](int slab) {
+        const SliceStack st = sliceVolume(vol, {0, 0, 1}, {.planes = 4, .textureSize = 8, .shading = Shading::None, .slabSamples = slab});
+        int n = 0;
+        for (const SliceTexel& t : st.texels) n += t.material != 0;
+        return n;
+    };
+    EXPECT_EQ(occupiedTexels(1), 0);  // planes at c = +-0.75, +-0.25 miss the layer
+    EXPECT_EQ(occupiedTexels(8), 64);
+}
+
+TEST(Slicer, AxisStacksAreAxisAlignedAndUnshaded) {
+    auto labels = hourglassVolume(32);
+    const ShadingVolume vol(labels);
+    for (int axis = 0; axis < 3; ++axis) {
+        const SliceStack st = axisStack(vol, axis, {.planes = 10, .textureSize = 16});
+        ASSERT_EQ(st.polygons.size(), 10u);
+        EXPECT_EQ(st.shading, Shading::None);
+        for (const SlicePolygon& p : st.polygons) EXPECT_EQ(p.count, 4);
+        for (const SliceTexel& t : st.texels)
+            if (t.material) EXPECT_EQ(t.intensity, 255);
+    }
+}
+
+}  // namespace
+}  // namespace vol
