@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The main job: builds Volumetrics and runs it on the bundled default data (2sphere).
+# The main job: builds Volumetrics and runs it on the bundled default data (2sphere, 50 records,
+# hourglass glyphs, the mapping of the seed's table H.1).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/bootstrap.sh
@@ -7,6 +8,6 @@ cmake --preset release >/dev/null
 cmake --build --preset release
 bin=build/release/apps/cli/volumetrics
 mkdir -p out
-"$bin" info
-"$bin" volume --glyph hourglass --shape 0.7 --sand 0.4 -d 128 --stats --out out/hourglass_slice.png --scale 2
-"$bin" volume --glyph hourglass --templates -n 100000 -d 64
+"$bin" info -n 50
+"$bin" render -n 50 --width 800 --height 600 -o out/volumetrics.png
+echo "run.sh: wrote out/volumetrics.png"

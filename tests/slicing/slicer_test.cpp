@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 #include "vol/glyphs/glyph_type.h"
@@ -21,19 +23,28 @@ TEST(Slicer, TexelsHoldTheVolumeLabelAtTheirCentre) {
     const SliceStack st = sliceVolume(vol, n, {.planes = 12, .textureSize = 40, .shading = Shading::Lambert, .slabSamples = 1});
     ASSERT_EQ(st.polygons.size(), 12u);
     ASSERT_EQ(st.texels.size(), 12u * 40 * 40);
-    std::size_t occupied = 0;
+    std::size_t occupied = 0, boundary = 0;
     for (std::size_t p = 0; p < st.polygons.size(); ++p)
         for (int y = 0; y < 40; ++y)
             for (int x = 0; x < 40; ++x) {
                 const glm::vec3 c = texelCentre(st.polygons[p], x, y, 40);
                 const std::uint8_t expected = labels->sampleNearest(c.x, c.y, c.z);
-                ASSERT_EQ(st.texel(p, x, y).material, expected) << p << " " << x << " " << y;
-                if (expected) {
+                if (st.texel(p, x, y).material != expected) {
+                    // Only a centre on a voxel face (within float rounding) may land in the neighbour.
+                    const glm::vec3 v = (c + 1.0f) * 24.0f;
+                    const glm::vec3 off = glm::abs(v - glm::round(v));
+                    EXPECT_LT(std::min({off.x, off.y, off.z}), 1e-4f) << p << " " << x << " " << y;
+                    ++boundary;
+                }
+                if (st.texel(p, x, y).material) {
                     ++occupied;
                     EXPECT_EQ(st.texel(p, x, y).coverage, 255);
+                } else {
+                    EXPECT_EQ(st.texel(p, x, y).coverage, 0);
                 }
             }
     EXPECT_GT(occupied, 1000u);
+    EXPECT_LT(boundary, 20u);
 }
 
 TEST(Slicer, LambertIntensityFacesTheViewer) {

@@ -104,21 +104,39 @@ void drawPolygon(Frame& f, const GlyphDraw& g, const SlicePolygon& poly, std::si
     const float invAy = static_cast<float>(s) / glm::dot(poly.axisY, poly.axisY);
     const bool lambert = st.shading == Shading::Lambert;
     const bool graded = st.shading == Shading::DepthGrading;
+    // The plane point seen through pixel (x, y): exact per pixel; affine in (x, y) when orthographic.
+    auto planePoint = [&](float x, float y) {
+        const glm::vec3 o = g.ray.o0 + g.ray.ox * x + g.ray.oy * y;
+        const glm::vec3 r = g.ray.r0 + g.ray.rx * x + g.ray.ry * y;
+        const float denom = glm::dot(n, r);
+        return o + r * ((poly.offset - glm::dot(n, o)) / denom);
+    };
+    if (std::abs(glm::dot(n, g.ray.r0)) < 1e-9f && cam.projection == Projection::Orthographic) return;  // edge-on
+    const bool affine = cam.projection == Projection::Orthographic;
+    glm::vec3 p00(0), pdx(0), pdy(0);
+    if (affine) {
+        p00 = planePoint(0, 0);
+        pdx = planePoint(1, 0) - p00;
+        pdy = planePoint(0, 1) - p00;
+    }
     for (int y = y0; y <= y1; ++y) {
         const float py = static_cast<float>(y) + 0.5f;
-        for (int x = x0; x <= x1; ++x) {
-            const float px = static_cast<float>(x) + 0.5f;
-            bool inside = true;
-            for (int m = 0; m < poly.count && inside; ++m) {
-                const glm::vec2 a = v[m], b = v[(m + 1) % poly.count];
-                inside = orient * ((b.x - a.x) * (py - a.y) - (b.y - a.y) * (px - a.x)) >= 0.0f;
-            }
-            if (!inside) continue;
-            const glm::vec3 o = g.ray.o0 + g.ray.ox * static_cast<float>(x) + g.ray.oy * static_cast<float>(y);
-            const glm::vec3 r = g.ray.r0 + g.ray.rx * static_cast<float>(x) + g.ray.ry * static_cast<float>(y);
-            const float denom = glm::dot(n, r);
-            if (std::abs(denom) < 1e-12f) continue;
-            const glm::vec3 p = o + r * ((poly.offset - glm::dot(n, o)) / denom);
+        // The span of pixel centres inside the convex polygon on this row.
+        float lo = static_cast<float>(x0), hi = static_cast<float>(x1) + 1.0f;
+        for (int m = 0; m < poly.count; ++m) {
+            const glm::vec2 a = v[m], b = v[(m + 1) % poly.count];
+            // orient * ((b.x - a.x) (py - a.y) - (b.y - a.y) (px - a.x)) >= 0, linear in px
+            const float k = -orient * (b.y - a.y), c = orient * ((b.x - a.x) * (py - a.y) + (b.y - a.y) * a.x);
+            if (k > 0) lo = std::max(lo, -c / k);
+            else if (k < 0) hi = std::min(hi, -c / k);
+            else if (c < 0) lo = hi;
+        }
+        const int xs = std::max(x0, static_cast<int>(std::ceil(lo - 0.5f)));
+        const int xe = std::min(x1, static_cast<int>(std::floor(hi - 0.5f)));
+        glm::vec4* dstRow = &f.pixels[static_cast<std::size_t>(y) * f.width];
+        for (int x = xs; x <= xe; ++x) {
+            const glm::vec3 p = affine ? p00 + pdx * static_cast<float>(x) + pdy * static_cast<float>(y)
+                                       : planePoint(static_cast<float>(x), static_cast<float>(y));
             const glm::vec3 rel = p - poly.origin;
             const int tx = std::clamp(static_cast<int>(glm::dot(rel, poly.axisX) * invAx), 0, s - 1);
             const int ty = std::clamp(static_cast<int>(glm::dot(rel, poly.axisY) * invAy), 0, s - 1);
@@ -137,7 +155,7 @@ void drawPolygon(Frame& f, const GlyphDraw& g, const SlicePolygon& poly, std::si
                                     hash01(static_cast<int>(std::floor(p.x * cells)), static_cast<int>(std::floor(p.y * cells)),
                                            static_cast<int>(std::floor(p.z * cells)));
             }
-            glm::vec4& dst = f.pixels[static_cast<std::size_t>(y) * f.width + x];
+            glm::vec4& dst = dstRow[x];
             const glm::vec3 rgb = glm::min(glm::vec3(c.r, c.g, c.b) * light, glm::vec3(1.0f));
             dst = glm::vec4(rgb * alpha, alpha) + dst * (1.0f - alpha);
         }

@@ -67,7 +67,7 @@ std::uint8_t encodeNormal(const glm::vec3& n) {
 ShadingVolume::ShadingVolume(std::shared_ptr<const LabelVolume> labels) : labels_(std::move(labels)) {
     const int d = labels_->dim();
     const std::size_t n = labels_->voxelCount();
-    normals_.assign(n, 0);
+    std::vector<std::uint8_t> normals_(n, 0);  // linear layout while building
     const std::uint8_t* lab = labels_->data().data();
     std::uint8_t maxLabel = 0;
     for (std::size_t v = 0; v < n; ++v) maxLabel = std::max(maxLabel, lab[v]);
@@ -138,6 +138,14 @@ ShadingVolume::ShadingVolume(std::shared_ptr<const LabelVolume> labels) : labels
         normals_ = next;
         if (!changed) break;
     }
+    bricks_ = static_cast<std::size_t>((d + 3) / 4);
+    voxels_.assign(bricks_ * bricks_ * bricks_ * 64, 0);
+    for (int k = 0; k < d; ++k)
+        for (int j = 0; j < d; ++j)
+            for (int i = 0; i < d; ++i) {
+                const std::size_t at = idx(i, j, k);
+                voxels_[brickIndex(i, j, k)] = static_cast<std::uint16_t>(lab[at] | (normals_[at] << 8));
+            }
 }
 
 }  // namespace vol

@@ -20,19 +20,31 @@ const std::array<glm::vec3, 256>& normalTable();
 /// The table index nearest to a direction (0 for a zero vector).
 std::uint8_t encodeNormal(const glm::vec3& n);
 
+/// Label and normal code of every voxel, interleaved (label | code << 8) and stored in 4x4x4 bricks
+/// of 128 bytes, so that a slice plane crossing the volume in any direction reads few cache lines
+/// (the linear layout of LabelVolume makes every step along c a 2 * d^2 byte jump).
 class ShadingVolume {
 public:
     explicit ShadingVolume(std::shared_ptr<const LabelVolume> labels);
 
     const LabelVolume& labels() const { return *labels_; }
     int dim() const { return labels_->dim(); }
-    std::uint8_t normalCode(std::size_t voxelIndex) const { return normals_[voxelIndex]; }
-    glm::vec3 normal(std::size_t voxelIndex) const { return normalTable()[normals_[voxelIndex]]; }
-    std::size_t bytes() const { return labels_->bytes() + normals_.size(); }
+    /// Position of voxel (i,j,k) in the bricked array.
+    std::size_t brickIndex(int i, int j, int k) const {
+        const std::size_t b = (static_cast<std::size_t>(k >> 2) * bricks_ + static_cast<std::size_t>(j >> 2)) * bricks_ +
+                              static_cast<std::size_t>(i >> 2);
+        return (b << 6) | static_cast<std::size_t>(((k & 3) << 4) | ((j & 3) << 2) | (i & 3));
+    }
+    /// label | normal code << 8 at a bricked position.
+    std::uint16_t voxel(std::size_t brickPosition) const { return voxels_[brickPosition]; }
+    std::uint8_t normalCode(int i, int j, int k) const { return static_cast<std::uint8_t>(voxels_[brickIndex(i, j, k)] >> 8); }
+    glm::vec3 normal(int i, int j, int k) const { return normalTable()[normalCode(i, j, k)]; }
+    std::size_t bytes() const { return labels_->bytes() + voxels_.size() * sizeof(std::uint16_t); }
 
 private:
     std::shared_ptr<const LabelVolume> labels_;
-    std::vector<std::uint8_t> normals_;  // one code per voxel, same layout as the labels
+    std::size_t bricks_ = 0;               // bricks per axis: ceil(d / 4)
+    std::vector<std::uint16_t> voxels_;    // bricks_^3 * 64 entries
 };
 
 }  // namespace vol
