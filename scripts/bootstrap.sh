@@ -6,6 +6,8 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libfmt-dev libtbb-dev libsqlite3-dev libpng-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libpq-dev postgresql
+  libglm-dev libepoxy-dev libegl-dev libegl1 libegl-mesa0 libgl1-mesa-dri libglfw3-dev libimgui-dev xvfb xauth
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -2,13 +2,19 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <mutex>
 #include <memory>
 #include <nlohmann/json.hpp>
 
 #include "scene_options.h"
+#include "vol/base/error.h"
 #include "vol/io/png.h"
 #include "vol/render_cpu/software_renderer.h"
 #include "vol/scene/picking.h"
+#ifdef VOL_HAVE_GL
+#include "vol/render_gl/egl_context.h"
+#include "vol/render_gl/gl_renderer.h"
+#endif
 
 namespace vol::cli {
 
@@ -19,11 +25,14 @@ struct ProgressPrinter {
     std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
     std::string what;
     bool shown = false;
+    double last = 0;
+    std::mutex mutex;  // called from slicing threads
     void operator()(std::size_t done, std::size_t total) {
+        std::lock_guard lock(mutex);
         const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        if (s < 1.0 && done < total) return;
-        if (!shown && done == total && s < 1.0) return;
+        if (s < 1.0 || (done < total && s - last < 0.25)) return;
         shown = true;
+        last = s;
         fmt::print(stderr, "\r{}: {}/{} ({:.1f} s){}", what, done, total, s, done == total ? "\n" : "");
     }
 };
@@ -42,26 +51,53 @@ void addRenderCommand(CLI::App& app) {
         SceneOptions scene;
         std::string out = "volumetrics.png";
         int orbit = 1;
+        std::string backend = "cpu";
     };
     auto o = std::make_shared<Options>();
-    CLI::App* cmd = app.add_subcommand("render", "Render the scene headless to PNG (CPU software renderer)");
+    CLI::App* cmd = app.add_subcommand("render", "Render the scene headless to PNG (CPU software renderer or OpenGL)");
     addSceneOptions(*cmd, o->scene);
     cmd->add_option("-o,--out", o->out, "Output PNG (with --orbit K: NAME_000.png ...)")->capture_default_str();
     cmd->add_option("--orbit", o->orbit, "Write K frames orbiting the data")->capture_default_str()->check(CLI::Range(1, 3600));
+    cmd->add_option("--backend", o->backend, "cpu (the software reference), gl (OpenGL through headless EGL) or auto (gl when an EGL context can be made)")
+        ->capture_default_str()->check(CLI::IsMember({"cpu", "gl", "auto"}));
     cmd->callback([o] {
-        BuiltScene b = buildScene(o->scene);
+        BuiltScene b = buildScene(o->scene);  // every input is checked before EGL starts
         GlyphResources resources(b.scene.prefs.resolution, b.scene.prefs.templateLevels);
+#ifdef VOL_HAVE_GL
+        std::unique_ptr<gl::EglContext> context;
+        std::unique_ptr<gl::Renderer> renderer;
+        if (o->backend != "cpu") {
+            std::string why;
+            context = gl::EglContext::create(&why);
+            if (!context && o->backend == "gl") throw InputError("--backend gl: no OpenGL 4.3 context: " + why);
+            if (!context) fmt::print(stderr, "render: no OpenGL context ({}); using the CPU renderer\n", why);
+            if (context) renderer = std::make_unique<gl::Renderer>();
+        }
+#else
+        if (o->backend == "gl") throw InputError("--backend gl: this volumetrics was built without OpenGL (VOL_BUILD_GL=OFF)");
+#endif
         for (int f = 0; f < o->orbit; ++f) {
             Camera cam = b.camera;
             cam.azimuth += 360.0f * static_cast<float>(f) / static_cast<float>(o->orbit);
             ProgressPrinter progress{.what = "slicing"};
-            CpuRenderOptions ro{.mode = b.mode, .grid = b.scene.prefs.grid,
-                                .progress = [&progress](std::size_t d, std::size_t t) { progress(d, t); }};
-            const RgbaImage img = renderCpu(b.scene, cam, resources, o->scene.width, o->scene.height, ro);
+            auto onProgress = [&progress](std::size_t d, std::size_t t) { progress(d, t); };
+            RgbaImage img;
+            std::string backend = "cpu";
+#ifdef VOL_HAVE_GL
+            if (renderer) {
+                gl::GlRenderOptions ro{.mode = b.mode, .grid = b.scene.prefs.grid, .progress = onProgress};
+                img = gl::renderGl(*renderer, b.scene, cam, resources, o->scene.width, o->scene.height, ro);
+                backend = "gl: " + context->info().renderer;
+            }
+#endif
+            if (img.pixels.empty()) {
+                CpuRenderOptions ro{.mode = b.mode, .grid = b.scene.prefs.grid, .progress = onProgress};
+                img = renderCpu(b.scene, cam, resources, o->scene.width, o->scene.height, ro);
+            }
             const std::string path = framePath(o->out, f, o->orbit);
             writePng(path, img);
-            fmt::print(stderr, "wrote {} ({} {} glyphs, {}x{}, {})\n", path, b.scene.glyphs.size(), b.scene.type->name(),
-                       img.width, img.height, b.mode == RenderMode::Navigation ? "navigation" : "HD");
+            fmt::print(stderr, "wrote {} ({} {} glyphs, {}x{}, {}, {})\n", path, b.scene.glyphs.size(), b.scene.type->name(),
+                       img.width, img.height, b.mode == RenderMode::Navigation ? "navigation" : "HD", backend);
         }
     });
 }

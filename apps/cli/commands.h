@@ -29,5 +29,7 @@ void addGenerateCommand(CLI::App& app);
 void addVolumeCommand(CLI::App& app);
 void addRenderCommand(CLI::App& app);
 void addPickCommand(CLI::App& app);
+void addViewCommand(CLI::App& app);  // only when built with the viewer (VOL_HAVE_VIEWER)
+void addBenchCommand(CLI::App& app);
 
 }  // namespace vol::cli

@@ -17,6 +17,10 @@ int main(int argc, char** argv) {
     vol::cli::addVolumeCommand(app);
     vol::cli::addRenderCommand(app);
     vol::cli::addPickCommand(app);
+#ifdef VOL_HAVE_VIEWER
+    vol::cli::addViewCommand(app);
+#endif
+    vol::cli::addBenchCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -41,3 +41,7 @@ add_library(vol::scene ALIAS vol_scene)
 add_library(vol_render_cpu STATIC render_cpu/software_renderer.cpp render_cpu/overlay.cpp)
 target_link_libraries(vol_render_cpu PUBLIC vol_scene PRIVATE vol_warnings)
 add_library(vol::render_cpu ALIAS vol_render_cpu)
+
+if(VOL_BUILD_GL)
+  add_subdirectory(render_gl)
+endif()

@@ -13,7 +13,7 @@ public:
     explicit InputError(const std::string& message) : std::runtime_error(message) {}
 };
 
-/// A data file that cannot be parsed; the message reads "FILE:LINE: column N ("NAME"): what was expected".
+/// A data file that cannot be parsed; the message reads FILE:LINE: column N: ("NAME") what was expected.
 class ParseError : public InputError {
 public:
     ParseError(std::string file, std::size_t line, std::size_t column, const std::string& message);

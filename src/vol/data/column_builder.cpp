@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
+#include <string>
 #include <limits>
 #include <numeric>
 
@@ -41,7 +43,9 @@ NumberParse parseNumber(std::string_view s, double& out) {
     auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
     if (ptr != s.data() + s.size()) return NumberParse::NotNumber;
     if (ec == std::errc::result_out_of_range) {
-        // from_chars reports underflow as out of range too; a tiny value is just zero.
+        // from_chars reports underflow as out of range too, and leaves `out` unset either way:
+        // ask strtod which it was. A tiny value is just zero; a huge one is not finite.
+        out = std::strtod(std::string(s).c_str(), nullptr);
         return std::abs(out) < 1.0 ? (out = 0.0, NumberParse::Finite) : NumberParse::NonFinite;
     }
     if (ec != std::errc()) return NumberParse::NotNumber;

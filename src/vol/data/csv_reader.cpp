@@ -54,6 +54,7 @@ public:
     }
 
     Table finish() {
+        if (bomPos_ > 0 && bomPos_ < 3) fail(1, 1, kBrokenBom);
         if (state_ == State::Quoted)
             fail(quoteLine_, column_ + 1, "unterminated quoted field (the quote opened here is never closed)");
         if (state_ == State::AfterCR) state_ = State::FieldStart;
@@ -74,6 +75,16 @@ private:
         throw ParseError(name_, line, column, message);
     }
 
+    // Not a byte order mark after all. When c continues the UTF-8 sequence the bytes matched so far
+    // began (EF also starts valid characters such as U+FF21), they are data and are parsed as such.
+    void endBomCheck(char c) {
+        const int matched = bomPos_;
+        bomPos_ = 3;
+        if (matched == 0) return;
+        if ((static_cast<unsigned char>(c) & 0xC0) != 0x80) fail(1, 1, kBrokenBom);
+        for (int k = 0; k < matched; ++k) step(static_cast<char>(kBom[k]));
+    }
+
     void append(char c) {
         if (field_.size() >= options_.maxFieldBytes)
             fail(line_, column_ + 1, fmt::format("field longer than {} bytes", options_.maxFieldBytes));
@@ -84,13 +95,11 @@ private:
 
     void step(char c) {
         if (bomPos_ < 3) {
-            static constexpr unsigned char bom[3] = {0xEF, 0xBB, 0xBF};
-            if (static_cast<unsigned char>(c) == bom[bomPos_]) {
+            if (static_cast<unsigned char>(c) == kBom[bomPos_]) {
                 ++bomPos_;
                 return;
             }
-            if (bomPos_ > 0) fail(1, 1, "invalid UTF-8 at the start of the file (broken byte order mark)");
-            bomPos_ = 3;
+            endBomCheck(c);
         }
         switch (state_) {
             case State::AfterCR:
@@ -192,7 +201,9 @@ private:
     State state_ = State::FieldStart;
     std::string field_;
     bool highBit_ = false;
-    int bomPos_ = 0;
+    static constexpr unsigned char kBom[3] = {0xEF, 0xBB, 0xBF};
+    static constexpr const char* kBrokenBom = "invalid UTF-8 at the start of the file (broken byte order mark)";
+    int bomPos_ = 0;  // bytes of the byte order mark matched so far; 3 once decided
     std::size_t line_ = 1;       // physical line of the current character
     std::size_t quoteLine_ = 0;  // line where the open quoted field began
     std::size_t column_ = 0;     // 0-based field index in the current record

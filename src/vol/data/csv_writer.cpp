@@ -9,9 +9,12 @@
 namespace vol {
 
 namespace {
-void appendField(std::string& out, const std::string& field) {
-    const bool quote = field.find_first_of(",\"\r\n") != std::string::npos ||
-                       (!field.empty() && (field.front() == ' ' || field.back() == ' '));
+void appendField(std::string& out, const std::string& field, bool onlyField) {
+    // Also quoted: a lone empty field (its line would be blank, and blank lines are skipped), and
+    // a field starting with a UTF-8 byte order mark (at the start of the file it would be taken for one).
+    const bool quote = field.find_first_of(",\"\r\n\t") != std::string::npos ||
+                       (!field.empty() && (field.front() == ' ' || field.back() == ' ')) ||
+                       (onlyField && field.empty()) || field.starts_with("\xEF\xBB\xBF");
     if (!quote) {
         out += field;
         return;
@@ -25,21 +28,24 @@ void appendField(std::string& out, const std::string& field) {
 }
 }  // namespace
 
-void writeCsv(const std::filesystem::path& path, const Table& table) {
+std::string formatCsv(const Table& table) {
     std::string out;
+    const bool one = table.columnCount() == 1;
     for (std::size_t c = 0; c < table.columnCount(); ++c) {
         if (c) out += ',';
-        appendField(out, table.column(c).name);
+        appendField(out, table.column(c).name, one);
     }
     out += '\n';
     for (std::size_t r = 0; r < table.rows(); ++r) {
         for (std::size_t c = 0; c < table.columnCount(); ++c) {
             if (c) out += ',';
-            appendField(out, table.column(c).rawText(r));
+            appendField(out, table.column(c).rawText(r), one);
         }
         out += '\n';
     }
-    writeBytesAtomically(path, out);
+    return out;
 }
+
+void writeCsv(const std::filesystem::path& path, const Table& table) { writeBytesAtomically(path, formatCsv(table)); }
 
 }  // namespace vol

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -146,16 +147,18 @@ Session connect(const std::string& url) {
 std::string tableQuery(const Session& s, const std::string& table) {
     Result schema = s.exec("SELECT current_schema()");
     const std::string current = PQgetisnull(schema.get(), 0, 0) ? std::string() : PQgetvalue(schema.get(), 0, 0);
-    Result list = s.exec("SELECT table_name::text FROM information_schema.tables WHERE table_schema = $1 ORDER BY 1",
-                         {current});
+    // tables, views, materialized views, foreign and partitioned tables
+    static const std::string kRelations =
+        "SELECT c.relname::text FROM pg_catalog.pg_class c JOIN pg_catalog.pg_namespace n ON n.oid = c.relnamespace "
+        "WHERE n.nspname = $1 AND c.relkind IN ('r', 'v', 'm', 'f', 'p')";
+    Result list = s.exec(kRelations + " ORDER BY 1", {current});
     std::vector<std::string> tables;
     for (int r = 0; r < PQntuples(list.get()); ++r) tables.emplace_back(PQgetvalue(list.get(), r, 0));
     if (std::find(tables.begin(), tables.end(), table) != tables.end())
         return "SELECT * FROM " + s.escapeIdentifier(current) + "." + s.escapeIdentifier(table);
     if (const auto dot = table.find('.'); dot != std::string::npos) {
         const std::string sch = table.substr(0, dot), name = table.substr(dot + 1);
-        Result found = s.exec("SELECT 1 FROM information_schema.tables WHERE table_schema = $1 AND table_name = $2",
-                              {sch, name});
+        Result found = s.exec(kRelations + " AND c.relname = $2", {sch, name});
         if (PQntuples(found.get()) > 0) return "SELECT * FROM " + s.escapeIdentifier(sch) + "." + s.escapeIdentifier(name);
     }
     throw InputError(fmt::format("{}: no table named \"{}\" in schema \"{}\"; tables present: {}", s.where(), table, current,
@@ -181,8 +184,10 @@ std::optional<double> parseServerNumber(std::string_view t) {
     double v = 0.0;
     auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
     if (ptr != t.data() + t.size()) return std::nullopt;
-    if (ec == std::errc::result_out_of_range)  // a numeric beyond double: infinite; a tiny one: zero
+    if (ec == std::errc::result_out_of_range) {  // a numeric beyond double: infinite; a tiny one: zero
+        v = std::strtod(std::string(t).c_str(), nullptr);  // from_chars leaves v unset: which was it?
         return std::abs(v) < 1.0 ? 0.0 : std::numeric_limits<double>::infinity();
+    }
     if (ec != std::errc()) return std::nullopt;
     return v;
 }

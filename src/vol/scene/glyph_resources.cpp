@@ -2,6 +2,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include <atomic>
 #include <cmath>
 #include <glm/geometric.hpp>
 
@@ -24,7 +25,12 @@ bool sameSettings(const SliceSettings& a, const SliceSettings& b) {
 }
 }  // namespace
 
-GlyphResources::GlyphResources(int resolution, int templateLevels) : templates_(resolution, templateLevels) {}
+GlyphResources::GlyphResources(int resolution, int templateLevels) : templates_(resolution, templateLevels) { newGeneration(); }
+
+void GlyphResources::newGeneration() {
+    static std::atomic<std::uint64_t> counter{0};
+    generation_ = ++counter;
+}
 
 const TemplateSlices& GlyphResources::templateOf(const GlyphType& type, const GlyphInstance& glyph) {
     const TemplateKey key = templates_.keyFor(type, type.shapeOf(glyph.values));
@@ -68,12 +74,14 @@ std::vector<GlyphResources::DrawStack> GlyphResources::prepare(const Scene& scen
     // 2. Stacks: collect the distinct jobs, slice them in parallel (each slice is itself parallel).
     const SliceSettings& st = mode == RenderMode::Navigation ? scene.prefs.navigation : scene.prefs.slicing;
     if (mode == RenderMode::HighDetail && !sameSettings(st, hdSettings_)) {
+        if (!hdStacks_.empty()) newGeneration();
         hdStacks_.clear();
         hdSettings_ = st;
     }
     if (mode == RenderMode::Navigation && !sameSettings(st, navSettings_)) {
         for (auto& [k, t] : slices_) t.axisStacks = {};
         navSettings_ = st;
+        newGeneration();
     }
     struct Job {
         TemplateSlices* t;
@@ -127,7 +135,10 @@ std::vector<GlyphResources::DrawStack> GlyphResources::prepare(const Scene& scen
         const std::size_t d = ++done;
         if (progress) progress(d, jobs.size());
     });
-    if (!share && mode == RenderMode::HighDetail) unsharedStacks_.clear();
+    if (!share && mode == RenderMode::HighDetail && !unsharedStacks_.empty()) {
+        unsharedStacks_.clear();
+        newGeneration();
+    }
     for (Job& job : jobs) {
         if (job.axis >= 0) job.t->axisStacks[job.axis] = job.result;
         else if (share) hdStacks_[job.key] = job.result;
@@ -149,12 +160,13 @@ std::size_t GlyphResources::sliceBytes() const {
 }
 
 void GlyphResources::clearSlices() {
+    newGeneration();
     hdStacks_.clear();
     unsharedStacks_.clear();
 }
 
 void GlyphResources::clear() {
-    clearSlices();
+    clearSlices();  // bumps the generation
     slices_.clear();
     templates_.clear();
 }

@@ -53,6 +53,9 @@ public:
     /// Drops the view-aligned stacks (after the view changed a lot, or the mapping changed).
     void clearSlices();
     void clear();
+    /// Changes whenever stacks are dropped, and is unique across all GlyphResources of the process, so a
+    /// renderer caching by stack address (GPU textures) knows when an address may have been reused.
+    std::uint64_t generation() const { return generation_; }
 
 private:
     using HdKey = std::tuple<TemplateKey, int, int, int>;  // template, quantized direction
@@ -62,6 +65,8 @@ private:
     std::map<HdKey, std::shared_ptr<const SliceStack>> hdStacks_;
     std::vector<std::shared_ptr<const SliceStack>> unsharedStacks_;
     SliceSettings hdSettings_{}, navSettings_{};  // what the cached stacks were made with
+    std::uint64_t generation_;
+    void newGeneration();
 };
 
 }  // namespace vol

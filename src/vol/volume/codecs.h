@@ -25,7 +25,7 @@ std::vector<std::uint8_t> unpackLabels(const PackedLabels& packed);
 
 /// Run-length encoding (seed 11.2.3): pairs (run length 1..255, label).
 std::vector<std::uint8_t> rleEncode(std::span<const std::uint8_t> labels);
-/// @returns nothing on malformed input (odd length or zero run).
+/// @returns false on malformed input (odd length or a zero run).
 bool rleDecode(std::span<const std::uint8_t> encoded, std::vector<std::uint8_t>& out);
 
 }  // namespace vol

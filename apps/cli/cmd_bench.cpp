@@ -1,0 +1,112 @@
+// `volumetrics bench`: the seed's performance protocol (appendix H.2, DESIGN 8) on the CPU path:
+// reslice time with and without slice sharing, and CPU frame times in HD and navigation mode.
+#include <fmt/format.h>
+#include <sys/resource.h>
+
+#include <chrono>
+#include <fstream>
+#include <memory>
+#include <thread>
+
+#include "commands.h"
+#include "vol/base/error.h"
+#include "vol/data/normalize.h"
+#include "vol/data/two_sphere.h"
+#include "vol/mapping/glyph_instance.h"
+#include "vol/render_cpu/software_renderer.h"
+
+namespace vol::cli {
+
+namespace {
+
+double seconds(std::chrono::steady_clock::time_point since) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+double peakRssMiB() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return static_cast<double>(u.ru_maxrss) / 1024.0;
+}
+
+std::string cpuName() {
+    std::ifstream in("/proc/cpuinfo");
+    std::string line;
+    while (std::getline(in, line))
+        if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+    return "unknown CPU";
+}
+
+struct SeedRow {
+    std::size_t n;
+    double hdFps, navFps, resliceS;
+};
+constexpr SeedRow kSeed[] = {{50, 9.05, 145.99, 3.9}, {250, 1.80, 30.33, 19.55}, {500, 0.89, 15.13, 39.3}, {1000, 0.405, 7.5, 78.44}};
+
+}  // namespace
+
+void addBenchCommand(CLI::App& app) {
+    struct Options {
+        std::vector<std::size_t> counts{50, 250, 500, 1000};
+        std::string glyph = "hourglass";
+        int frames = 3;
+    };
+    auto o = std::make_shared<Options>();
+    CLI::App* cmd = app.add_subcommand("bench", "The seed's performance test (640x480, 128^3 volumes, 16 planes, 128x128 textures, 2sphere) on the CPU renderer");
+    cmd->add_option("-n,--records", o->counts, "Glyph counts")->capture_default_str();
+    cmd->add_option("--glyph", o->glyph, "Glyph type")->capture_default_str();
+    cmd->add_option("--frames", o->frames, "Frames averaged per measurement")->capture_default_str()->check(CLI::Range(1, 100));
+    cmd->callback([o] {
+        const GlyphType* type = findGlyphType(o->glyph);
+        if (!type) throw InputError(fmt::format("--glyph {}: unknown glyph type; glyph types: {}", o->glyph, glyphTypeNames()));
+        fmt::print("Volumetrics bench: CPU software renderer; {} ({} hardware threads)\n", cpuName(), std::thread::hardware_concurrency());
+        fmt::print("window 640x480, volumes 128^3, 16 planes, 128x128 slice textures, 2sphere data, {} glyph, default mapping (seed table H.1)\n\n", type->name());
+        fmt::print("{:>6} | {:>10} {:>10} {:>9} | {:>11} {:>11} {:>10} {:>9} {:>9} {:>8} {:>9}\n", "N", "seed HD", "seed nav",
+                   "seed s", "reslice s", "unshared s", "ms/glyph", "HD fps", "nav fps", "stacks", "peak MiB");
+        for (std::size_t n : o->counts) {
+            const Table table = generateTwoSphere({.records = n, .seed = 1});
+            const NormalizedTable norm(table);
+            Scene scene;
+            scene.type = type;
+            scene.glyphs = makeInstances(defaultMapping(*type, table), norm);
+            scene.prefs.resolution = 128;
+            scene.prefs.slicing = {.planes = 16, .textureSize = 128, .shading = Shading::Lambert, .slabSamples = 1};
+            Camera cam;
+            GlyphResources res(scene.prefs.resolution, scene.prefs.templateLevels);
+            res.prepare(scene, cam, RenderMode::Navigation);  // templates, shading volumes, axis stacks: built once, not timed
+            auto t0 = std::chrono::steady_clock::now();
+            res.prepare(scene, cam, RenderMode::HighDetail, true);
+            const double shared = seconds(t0);
+            const std::size_t stacks = res.sliceStackCount();
+            res.clearSlices();
+            t0 = std::chrono::steady_clock::now();
+            res.prepare(scene, cam, RenderMode::HighDetail, false);
+            const double unshared = seconds(t0);
+            res.clearSlices();
+            double hd = 0, nav = 0;
+            for (int f = 0; f < o->frames; ++f) {  // orbiting camera: each HD frame reslices (shared)
+                Camera c = cam;
+                c.azimuth += 7.0f * static_cast<float>(f + 1);
+                t0 = std::chrono::steady_clock::now();
+                renderCpu(scene, c, res, 640, 480, {.mode = RenderMode::HighDetail});
+                hd += seconds(t0);
+                res.clearSlices();
+                t0 = std::chrono::steady_clock::now();
+                renderCpu(scene, c, res, 640, 480, {.mode = RenderMode::Navigation});
+                nav += seconds(t0);
+            }
+            const SeedRow* seed = nullptr;
+            for (const SeedRow& r : kSeed)
+                if (r.n == n) seed = &r;
+            auto seedCol = [&](double SeedRow::*m) { return seed ? fmt::format("{:.2f}", seed->*m) : std::string("-"); };
+            fmt::print("{:>6} | {:>10} {:>10} {:>9} | {:>11.4f} {:>11.4f} {:>10.3f} {:>9.2f} {:>9.2f} {:>8} {:>9.0f}\n", n,
+                       seedCol(&SeedRow::hdFps), seedCol(&SeedRow::navFps), seedCol(&SeedRow::resliceS), shared, unshared,
+                       1000.0 * unshared / static_cast<double>(n), o->frames / hd, o->frames / nav, stacks, peakRssMiB());
+            std::fflush(stdout);
+        }
+        fmt::print("\nreslice s: view-aligned slices shared per (template, pose, view); unshared s: every glyph sliced on its own\n"
+                   "(the seed's method: 78 ms per glyph). HD fps includes reslicing for the new view each frame.\n");
+    });
+}
+
+}  // namespace vol::cli

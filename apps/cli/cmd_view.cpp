@@ -1,0 +1,49 @@
+// `volumetrics view`: the interactive viewer (apps/viewer) on the scene the other commands build.
+#include <fmt/format.h>
+
+#include <memory>
+
+#include "scene_options.h"
+#include "viewer.h"
+#include "vol/base/error.h"
+
+namespace vol::cli {
+
+void addViewCommand(CLI::App& app) {
+    struct Options {
+        SceneOptions scene;
+        viewer::ViewerOptions view;
+    };
+    auto o = std::make_shared<Options>();
+    o->scene.source.records = 1000;
+    o->scene.width = 1280;
+    o->scene.height = 800;
+    CLI::App* cmd = app.add_subcommand("view", "Open the interactive viewer (GLFW window, Dear ImGui panels, OpenGL)");
+    addSceneOptions(*cmd, o->scene);
+    cmd->add_option("--script", o->view.script, "Run a script of synthesized input and checks (apps/viewer/script.h), then exit");
+    cmd->add_option("--screenshot-dir", o->view.screenshotDir, "Where the screenshot key (P) writes")->capture_default_str();
+    cmd->add_flag("--headless", o->view.headless, "No window: EGL and an offscreen framebuffer (with --script, or --frames)");
+    cmd->add_option("--frames", o->view.frames, "Headless without a script: frames to run");
+    cmd->callback([o] {
+        BuiltScene b = buildScene(o->scene);  // checks the data, mapping and flags before any window opens
+        viewer::ViewerOptions v = o->view;
+        v.source = o->scene.source;
+        v.limit = o->scene.limit;
+        v.mapping = b.mapping;
+        v.table = std::move(b.table);
+        v.prefs = b.scene.prefs;
+        v.camera = b.camera;
+        v.width = o->scene.width;
+        v.height = o->scene.height;
+        int rc = 0;
+        try {
+            rc = viewer::runViewer(v);
+        } catch (const std::runtime_error& e) {
+            if (dynamic_cast<const InputError*>(&e)) throw;
+            throw InputError(e.what());
+        }
+        if (rc != 0) throw CLI::RuntimeError(rc);
+    });
+}
+
+}  // namespace vol::cli

@@ -1,0 +1,19 @@
+# vol_viewer: the interactive viewer (DESIGN 7), a library linked into the volumetrics executable
+# (`volumetrics view`). GLFW and Dear ImGui 1.86 from Debian: libimgui-dev ships the core as a static
+# library (pkg-config imgui) and the backends as sources under its documentation.
+find_package(glfw3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+set(VOL_IMGUI_BACKENDS_DIR /usr/share/doc/libimgui-dev/examples/backends CACHE PATH "Dear ImGui backend sources")
+find_path(VOL_IMGUI_BACKENDS_INCLUDE imgui_impl_glfw.h PATHS /usr/include/imgui/backends REQUIRED)
+
+# The two backends, compiled here; the OpenGL 3 backend loads GL through libepoxy like the rest.
+add_library(vol_imgui_backends STATIC ${VOL_IMGUI_BACKENDS_DIR}/imgui_impl_glfw.cpp ${VOL_IMGUI_BACKENDS_DIR}/imgui_impl_opengl3.cpp)
+target_include_directories(vol_imgui_backends PUBLIC ${VOL_IMGUI_BACKENDS_INCLUDE})
+target_compile_definitions(vol_imgui_backends PRIVATE IMGUI_IMPL_OPENGL_LOADER_CUSTOM)
+target_compile_options(vol_imgui_backends PRIVATE -include epoxy/gl.h -w)
+target_link_libraries(vol_imgui_backends PUBLIC PkgConfig::IMGUI glfw vol_render_gl)  # vol_render_gl brings libepoxy
+
+add_library(vol_viewer STATIC app.cpp script.cpp headless.cpp run_glfw.cpp)
+target_include_directories(vol_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vol_viewer PUBLIC vol_render_gl vol_io vol_imgui_backends PRIVATE vol_warnings)

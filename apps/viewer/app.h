@@ -1,0 +1,143 @@
+#pragma once
+// The viewer's state and GUI, independent of the window system: it builds the ImGui panels of one
+// frame (between ImGui::NewFrame and ImGui::Render) and draws the 3D view into its own framebuffer,
+// shown as an ImGui image. The GLFW loop (run_glfw.cpp) and the headless loop (headless.cpp) drive it.
+#include <array>
+#include <chrono>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "viewer.h"
+#include "vol/data/normalize.h"
+#include "vol/data/table.h"
+#include "vol/mapping/mapping.h"
+#include "vol/render_gl/gl_renderer.h"
+#include "vol/render_gl/render_target.h"
+#include "vol/scene/glyph_resources.h"
+#include "vol/scene/picking.h"
+
+namespace vol::viewer {
+
+struct Rect {
+    float x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // window pixels, top left origin
+    float cx() const { return 0.5f * (x0 + x1); }
+    float cy() const { return 0.5f * (y0 + y1); }
+    bool contains(float x, float y) const { return x >= x0 && x < x1 && y >= y0 && y < y1; }
+};
+
+// Key codes: GLFW's (printable keys are their upper-case ASCII code), as the GLFW ImGui backend
+// fills io.KeysDown; the headless loop and scripts use the same numbers.
+namespace key {
+inline constexpr int Space = 32, A = 'A', D = 'D', E = 'E', H = 'H', N = 'N', P = 'P', Q = 'Q', R = 'R', S = 'S',
+                     V = 'V', W = 'W', Escape = 256, Right = 262, Left = 263, Down = 264, Up = 265, Home = 268,
+                     F12 = 301;
+}
+
+class App {
+public:
+    /// Loads the data and builds the scene; needs a current OpenGL 4.3 context and an ImGui context.
+    /// @throws InputError for a bad source or mapping file.
+    explicit App(const ViewerOptions& options);
+    ~App();
+
+    /// Builds this frame's panels and, when something changed, redraws the 3D view.
+    void frame();
+    bool quitRequested() const { return quit_; }
+    /// Whether frames should keep coming (motion, a pending HD reslice, orbiting); else the loop may wait for events.
+    bool busy() const;
+    /// A screenshot asked for this frame (key P / F12, the Run panel, a script): where to write the window.
+    std::optional<std::filesystem::path> takeScreenshotRequest();
+    void requestScreenshot(const std::filesystem::path& path) { screenshotRequest_ = path; }
+
+    // ---- queries (status bar, scripts, tests) ----
+    const Table& table() const { return table_; }
+    const Mapping& mapping() const { return mapping_; }
+    const Scene& scene() const { return scene_; }
+    Camera& camera() { return camera_; }
+    RenderMode viewMode() const { return shownMode_; }
+    std::optional<std::size_t> selectedGlyph() const { return selected_; }
+    /// The detail text of the selected glyph ("" when none): record, raw values, mapping.
+    const std::string& detailText() const { return detail_; }
+    /// Where a named widget was drawn in the last frame: "dim:NAME", "feature:NAME", "glyph:NAME",
+    /// "button:NAME", "view" (the 3D view).
+    std::optional<Rect> widget(const std::string& id) const;
+    /// The 3D view as last drawn, and how many times it has been drawn.
+    RgbaImage viewImage() const;
+    std::uint64_t viewDraws() const { return viewDraws_; }
+    double viewMilliseconds() const { return viewMs_; }
+    std::string mappingJson() const { return mappingToJson(mapping_, table_); }
+
+    // ---- actions (the GUI calls these; so can scripts and tests) ----
+    void chooseDimension(std::size_t column) { chosen_ = column; }
+    void mapFeature(Feature f);    // binds the chosen dimension
+    void unmapFeature(Feature f);
+    void setGlyphType(const GlyphType& type);
+    void setMapping(Mapping m);
+    void loadMapping(const std::string& path);  // @throws InputError
+    void saveMapping(const std::string& path) const;
+    void selectAt(float viewX, float viewY);    // pixels inside the 3D view, top left origin
+    void requestHighDetail() { hdRequested_ = true; }
+
+private:
+    void loadTable();
+    void rebuildInstances();
+    void markSceneChanged();
+    void handleKeys(float dt);
+    void handleViewMouse(const Rect& view);
+    void drawSidebar();
+    void drawMappingPanel();
+    void drawGlyphPanel();
+    void drawPreferencesPanel();
+    void drawRunPanel();
+    void drawSelectionPanel();
+    void drawLegendPanel();
+    void drawPreview();
+    void drawStatusBar();
+    void updateView(const Rect& view);
+    void renderView(RenderMode mode);
+    void updateDetail();
+    void remember(const std::string& id);
+
+    ViewerOptions options_;
+    Table table_;
+    std::unique_ptr<NormalizedTable> normalized_;
+    std::vector<std::array<float, 24>> histograms_;  // per column, normalized counts
+    Mapping mapping_;
+    Scene scene_;
+    std::unique_ptr<GlyphResources> resources_;
+    std::unique_ptr<gl::Renderer> renderer_;
+    std::unique_ptr<gl::RenderTarget> view_, preview_;
+    Camera camera_, renderedCamera_, hdCamera_;
+    bool hdCameraValid_ = false;
+
+    std::size_t chosen_ = 0;
+    std::optional<std::size_t> selected_;
+    std::string detail_;
+    std::map<std::string, Rect> widgets_, nextWidgets_;
+
+    // Modes (DESIGN 7): navigation while moving, HD when motion stops and on R.
+    bool navWhileMoving_ = true, hdWhenStopped_ = true, holdNavigation_ = false;
+    float stillSeconds_ = 0.35f;  // how long the camera must rest before the HD reslice
+    double time_ = 0, lastMotion_ = -1;
+    bool hdRequested_ = true;
+    RenderMode shownMode_ = RenderMode::Navigation;
+    bool sceneChanged_ = true, viewDirty_ = true;
+    bool orbiting_ = false;  // auto-orbit (Run panel)
+    bool quit_ = false;
+    std::optional<std::filesystem::path> screenshotRequest_;
+    int screenshotCount_ = 0;
+    std::uint64_t viewDraws_ = 0;
+    double viewMs_ = 0, sliceMs_ = 0, frameMs_ = 0;
+    std::chrono::steady_clock::time_point lastFrame_ = std::chrono::steady_clock::now();
+    std::string mappingPath_ = "mapping.json";
+    std::string message_;  // last action's result, shown in the Run panel
+    std::size_t recordsPref_ = 0;
+    int shadingPref_ = 0, projectionPref_ = 0;
+    std::string glRenderer_;
+};
+
+}  // namespace vol::viewer

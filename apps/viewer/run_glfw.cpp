@@ -1,0 +1,119 @@
+// The windowed viewer: GLFW, an OpenGL 4.3 core context, Dear ImGui's GLFW and OpenGL 3 backends.
+#define GLFW_INCLUDE_NONE
+#include <epoxy/gl.h>
+#include <GLFW/glfw3.h>
+#include <fmt/format.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "app.h"
+#include "script.h"
+#include "viewer.h"
+#include "vol/base/error.h"
+#include "vol/io/png.h"
+#include "vol/render_gl/render_target.h"
+
+namespace vol::viewer {
+
+namespace {
+
+std::string readScript(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(fmt::format("--script {}: cannot open the file", path));
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+int runHeadless(const ViewerOptions& options) {
+    HeadlessViewer viewer(options);
+    if (!options.script.empty()) {
+        const int failures = viewer.runScript(readScript(options.script), options.script);
+        if (failures > 0) std::fprintf(stderr, "volumetrics view: %d script check(s) failed\n", failures);
+        return failures > 0 ? 1 : 0;
+    }
+    for (int f = 0; f < std::max(1, options.frames); ++f) viewer.frame();
+    return 0;
+}
+
+}  // namespace
+
+int runViewer(const ViewerOptions& options) {
+    if (options.headless) return runHeadless(options);
+    std::unique_ptr<ScriptPlayer> player;
+    if (!options.script.empty()) player = std::make_unique<ScriptPlayer>(readScript(options.script), options.script);
+
+    glfwSetErrorCallback([](int code, const char* what) { std::fprintf(stderr, "volumetrics view: GLFW error %d: %s\n", code, what); });
+    if (!glfwInit())
+        throw std::runtime_error("volumetrics view: no window system (is DISPLAY set? try xvfb-run, or --headless with --script)");
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    GLFWwindow* window = glfwCreateWindow(options.width, options.height, "Volumetrics", nullptr, nullptr);
+    if (!window) {
+        glfwTerminate();
+        throw std::runtime_error("volumetrics view: cannot open an OpenGL 4.3 core window");
+    }
+    glfwMakeContextCurrent(window);
+    glfwSwapInterval(player ? 0 : 1);
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;
+    ImGui::StyleColorsDark();
+    ImGui_ImplGlfw_InitForOpenGL(window, true);
+    ImGui_ImplOpenGL3_Init("#version 430");
+    int exitCode = 0;
+    {
+        App app(options);
+        while (!glfwWindowShouldClose(window) && !app.quitRequested()) {
+            if (player || app.busy()) glfwPollEvents();
+            else glfwWaitEventsTimeout(0.1);  // idle: no need to redraw 30 times a second on a CPU renderer
+            ImGui_ImplOpenGL3_NewFrame();
+            ImGui_ImplGlfw_NewFrame();
+            if (player) player->beforeFrame(app, io);
+            ImGui::NewFrame();
+            app.frame();
+            ImGui::Render();
+            int w = 0, h = 0;
+            glfwGetFramebufferSize(window, &w, &h);
+            glBindFramebuffer(GL_FRAMEBUFFER, 0);
+            glViewport(0, 0, w, h);
+            glDisable(GL_SCISSOR_TEST);
+            glClearColor(0.08f, 0.08f, 0.09f, 1.0f);
+            glClear(GL_COLOR_BUFFER_BIT);
+            ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+            RgbaImage shot;
+            const auto request = app.takeScreenshotRequest();
+            if (request || (player && player->wantsWindow())) shot = gl::readFramebuffer(0, w, h, true);
+            if (request) {
+                writePng(*request, shot);
+                std::fprintf(stderr, "volumetrics view: wrote %s\n", request->string().c_str());
+            }
+            if (player) {
+                player->afterFrame(app, shot);
+                if (player->done()) break;
+            }
+            glfwSwapBuffers(window);
+        }
+        if (player && player->failures() > 0) {
+            std::fprintf(stderr, "volumetrics view: %d script check(s) failed\n", player->failures());
+            exitCode = 1;
+        }
+    }
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+    glfwDestroyWindow(window);
+    glfwTerminate();
+    return exitCode;
+}
+
+}  // namespace vol::viewer

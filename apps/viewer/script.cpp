@@ -1,0 +1,297 @@
+#include "script.h"
+
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "vol/base/error.h"
+#include "vol/io/png.h"
+
+namespace vol::viewer {
+
+namespace {
+
+const std::map<std::string, int>& keyNames() {
+    static const std::map<std::string, int> k = {
+        {"R", key::R},       {"N", key::N},         {"P", key::P},         {"V", key::V},       {"H", key::H},
+        {"W", key::W},       {"A", key::A},         {"S", key::S},         {"D", key::D},       {"Q", key::Q},
+        {"E", key::E},       {"Left", key::Left},   {"Right", key::Right}, {"Up", key::Up},     {"Down", key::Down},
+        {"Home", key::Home}, {"F12", key::F12},     {"Space", key::Space}, {"Escape", key::Escape}};
+    return k;
+}
+
+// Arguments each command takes (minimum, maximum; -1 = any).
+const std::map<std::string, std::pair<int, int>>& arity() {
+    static const std::map<std::string, std::pair<int, int>> a = {
+        {"wait", {1, 1}},          {"wait-hd", {0, 0}},       {"click", {1, 1}},           {"rightclick", {1, 1}},
+        {"click-view", {2, 2}},    {"click-glyph", {1, 1}},   {"drag-view", {4, 5}},       {"wheel", {1, 1}},
+        {"key", {1, 2}},           {"camera", {3, 3}},        {"screenshot", {1, 1}},      {"screenshot-view", {1, 1}},
+        {"mark", {0, 0}},          {"expect-view-changed", {0, 0}}, {"expect-view-same", {0, 0}},
+        {"expect-mapping", {2, 2}}, {"expect-selected", {1, 1}}, {"expect-detail", {1, -1}}, {"expect-mode", {1, 1}},
+        {"expect-glyphs", {1, 1}}, {"expect-not-blank", {0, 0}}, {"save-mapping", {1, 1}}, {"load-mapping", {1, 1}},
+        {"type", {1, -1}},         {"quit", {0, 0}}};
+    return a;
+}
+
+double changedPercent(const RgbaImage& a, const RgbaImage& b) {
+    if (a.width != b.width || a.height != b.height || a.pixels.empty()) return 100.0;
+    std::size_t changed = 0;
+    for (std::size_t i = 0; i < a.pixels.size(); i += 4)
+        for (int c = 0; c < 3; ++c)
+            if (std::abs(a.pixels[i + c] - b.pixels[i + c]) > 8) {
+                ++changed;
+                break;
+            }
+    return 100.0 * static_cast<double>(changed) / static_cast<double>(a.pixels.size() / 4);
+}
+
+}  // namespace
+
+ScriptPlayer::ScriptPlayer(const std::string& text, const std::string& name) : name_(name) {
+    std::istringstream in(text);
+    std::string line;
+    int number = 0;
+    while (std::getline(in, line)) {
+        ++number;
+        if (const auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
+        std::istringstream words(line);
+        Command c{number, {}};
+        for (std::string w; words >> w;) c.words.push_back(w);
+        if (c.words.empty()) continue;
+        const auto it = arity().find(c.words[0]);
+        if (it == arity().end()) throw InputError(fmt::format("{}:{}: unknown command \"{}\"", name, number, c.words[0]));
+        const int args = static_cast<int>(c.words.size()) - 1;
+        if (args < it->second.first || (it->second.second >= 0 && args > it->second.second))
+            throw InputError(fmt::format("{}:{}: {} takes {} argument(s), got {}", name, number, c.words[0],
+                                         it->second.first == it->second.second ? std::to_string(it->second.first)
+                                                                               : fmt::format("{} or more", it->second.first),
+                                         args));
+        if (c.words[0] == "key" && !keyNames().count(c.words[1]))
+            throw InputError(fmt::format("{}:{}: unknown key \"{}\"", name, number, c.words[1]));
+        commands_.push_back(std::move(c));
+    }
+}
+
+void ScriptPlayer::fail(const std::string& what) {
+    ++failures_;
+    const Command& c = commands_[current_];
+    std::fprintf(stderr, "%s:%d: %s: %s\n", name_.c_str(), c.line, c.words[0].c_str(), what.c_str());
+}
+
+void ScriptPlayer::next() {
+    ++current_;
+    step_ = 0;
+}
+
+float ScriptPlayer::number(std::size_t i) const {
+    const Command& c = commands_[current_];
+    try {
+        return std::stof(c.words.at(i));
+    } catch (const std::exception&) {
+        throw InputError(fmt::format("{}:{}: expected a number, got \"{}\"", name_, c.line, c.words.at(i)));
+    }
+}
+
+bool ScriptPlayer::wantsWindow() const {
+    if (done()) return false;
+    const std::string& w = commands_[current_].words[0];
+    return w == "screenshot" || w == "expect-not-blank";
+}
+
+std::string ScriptPlayer::windowPath() const {
+    if (done() || commands_[current_].words[0] != "screenshot") return "";
+    return commands_[current_].words[1];
+}
+
+void ScriptPlayer::beforeFrame(App& app, ImGuiIO& io) {
+    wheel_ = 0;
+    if (!done()) {
+        const Command& c = commands_[current_];
+        const std::string& cmd = c.words[0];
+        const bool clickLike = cmd == "click" || cmd == "rightclick" || cmd == "click-view" || cmd == "click-glyph";
+        if (clickLike) {
+            const int button = cmd == "rightclick" ? 1 : 0;
+            if (step_ == 0) {
+                const auto view = app.widget("view");
+                std::optional<ImVec2> at;
+                if (cmd == "click" || cmd == "rightclick") {
+                    if (const auto r = app.widget(c.words[1])) at = ImVec2(r->cx(), r->cy());
+                } else if (cmd == "click-view" && view) {
+                    at = ImVec2(view->x0 + number(1), view->y0 + number(2));
+                } else if (cmd == "click-glyph" && view) {
+                    const auto i = static_cast<std::size_t>(number(1));
+                    if (i < app.scene().glyphs.size()) {
+                        const GlyphInstance& g = app.scene().glyphs[i];
+                        const glm::vec3 p = app.camera().project(glm::vec3(g[Feature::X], g[Feature::Y], g[Feature::Z]),
+                                                                 static_cast<int>(view->x1 - view->x0),
+                                                                 static_cast<int>(view->y1 - view->y0));
+                        at = ImVec2(view->x0 + p.x, view->y0 + p.y);
+                    }
+                }
+                if (!at) {
+                    fail(fmt::format("no widget or glyph \"{}\" in the last frame", c.words[1]));
+                    next();
+                } else {
+                    mouse_ = *at;
+                }
+            } else if (step_ == 1) {
+                down_[button] = true;
+            } else if (step_ == 2) {
+                down_[button] = false;
+            }
+        } else if (cmd == "drag-view") {
+            const auto view = app.widget("view");
+            const int button = c.words.size() > 5 && c.words[5] == "right" ? 1 : 0;
+            if (step_ == 0) {
+                if (!view) {
+                    fail("no 3D view");
+                    next();
+                } else {
+                    from_ = ImVec2(view->x0 + number(1), view->y0 + number(2));
+                    to_ = ImVec2(view->x0 + number(3), view->y0 + number(4));
+                    mouse_ = from_;
+                }
+            } else if (step_ == 1) {
+                down_[button] = true;
+            } else if (step_ <= 11) {
+                const float t = static_cast<float>(step_ - 1) / 10.0f;
+                mouse_ = ImVec2(from_.x + (to_.x - from_.x) * t, from_.y + (to_.y - from_.y) * t);
+            } else {
+                down_[button] = false;
+            }
+        } else if (cmd == "wheel") {
+            if (step_ == 0) {
+                if (const auto view = app.widget("view")) mouse_ = ImVec2(view->cx(), view->cy());
+            } else if (step_ == 1) {
+                wheel_ = number(1);
+            }
+        } else if (cmd == "key") {
+            const int k = keyNames().at(c.words[1]);
+            const int frames = c.words.size() > 2 ? static_cast<int>(number(2)) : 1;
+            if (step_ == 0) keys_.push_back(k);
+            if (step_ == frames) std::erase(keys_, k);
+        } else if (cmd == "type" && step_ == 0) {
+            for (std::size_t w = 1; w < c.words.size(); ++w) {
+                if (w > 1) io.AddInputCharacter(' ');
+                for (char ch : c.words[w]) io.AddInputCharacter(static_cast<unsigned>(ch));
+            }
+        } else if (cmd == "camera" && step_ == 0) {
+            app.camera().azimuth = number(1);
+            app.camera().elevation = number(2);
+            app.camera().zoom = number(3);
+        }
+    }
+    io.MousePos = mouse_;
+    for (int b = 0; b < 3; ++b) io.MouseDown[b] = down_[b];
+    io.MouseWheel += wheel_;
+    for (int k : {key::R, key::N, key::P, key::V, key::H, key::W, key::A, key::S, key::D, key::Q, key::E, key::Left, key::Right,
+                  key::Up, key::Down, key::Home, key::F12, key::Space, key::Escape})
+        io.KeysDown[k] = std::find(keys_.begin(), keys_.end(), k) != keys_.end();
+}
+
+void ScriptPlayer::afterFrame(App& app, const RgbaImage& window) {
+    if (done()) return;
+    const Command& c = commands_[current_];
+    const std::string& cmd = c.words[0];
+    const int step = step_++;
+    auto rest = [&] {
+        std::string s;
+        for (std::size_t i = 1; i < c.words.size(); ++i) s += (i > 1 ? " " : "") + c.words[i];
+        return s;
+    };
+    if (cmd == "click" || cmd == "rightclick" || cmd == "click-view" || cmd == "click-glyph") {
+        if (step >= 2) next();
+    } else if (cmd == "drag-view") {
+        if (step >= 12) next();
+    } else if (cmd == "wheel") {
+        if (step >= 1) next();
+    } else if (cmd == "key") {
+        if (step >= (c.words.size() > 2 ? static_cast<int>(number(2)) : 1)) next();
+    } else if (cmd == "wait") {
+        if (step + 1 >= static_cast<int>(number(1))) next();
+    } else if (cmd == "wait-hd") {
+        if (app.viewMode() == RenderMode::HighDetail && step >= 1) next();
+        else if (step > 600) {
+            fail("the view did not reach HD in 600 frames");
+            next();
+        }
+    } else if (cmd == "screenshot") {
+        lastWindow_ = window;
+        if (window.pixels.empty()) fail("no window image");
+        else writePng(c.words[1], window);
+        next();
+    } else if (cmd == "screenshot-view") {
+        writePng(c.words[1], app.viewImage());
+        next();
+    } else if (cmd == "mark") {
+        marked_ = app.viewImage();
+        next();
+    } else if (cmd == "expect-view-changed" || cmd == "expect-view-same") {
+        const double changed = changedPercent(app.viewImage(), marked_);
+        const bool wantChange = cmd == "expect-view-changed";
+        if (wantChange && changed < 0.05) fail(fmt::format("the 3D view did not change ({:.3f}% of pixels)", changed));
+        if (!wantChange && changed >= 0.05) fail(fmt::format("the 3D view changed ({:.3f}% of pixels)", changed));
+        next();
+    } else if (cmd == "expect-mapping") {
+        const auto f = parseFeature(c.words[1]);
+        if (!f) {
+            fail("unknown feature " + c.words[1]);
+        } else {
+            const Binding& b = app.mapping().binding(*f);
+            const std::string got = b.kind == Binding::Kind::Dimension ? app.table().column(b.column).name
+                                    : b.kind == Binding::Kind::Constant ? fmt::format("{}", b.constant)
+                                                                        : "none";
+            if (got != c.words[2]) fail(fmt::format("{} is driven by {}, expected {}", c.words[1], got, c.words[2]));
+        }
+        next();
+    } else if (cmd == "expect-selected") {
+        const auto g = app.selectedGlyph();
+        const std::string got = g ? std::to_string(app.scene().glyphs[*g].record) : "none";
+        if (got != c.words[1]) fail(fmt::format("selected record {}, expected {}", got, c.words[1]));
+        next();
+    } else if (cmd == "expect-detail") {
+        if (app.detailText().find(rest()) == std::string::npos)
+            fail(fmt::format("the detail text lacks \"{}\"; it reads:\n{}", rest(), app.detailText()));
+        next();
+    } else if (cmd == "expect-mode") {
+        const std::string got = app.viewMode() == RenderMode::HighDetail ? "hd" : "nav";
+        if (got != c.words[1]) fail(fmt::format("the view is in {} mode, expected {}", got, c.words[1]));
+        next();
+    } else if (cmd == "expect-glyphs") {
+        if (app.scene().glyphs.size() != static_cast<std::size_t>(number(1)))
+            fail(fmt::format("{} glyphs, expected {}", app.scene().glyphs.size(), c.words[1]));
+        next();
+    } else if (cmd == "expect-not-blank") {
+        const RgbaImage& img = window.pixels.empty() ? lastWindow_ : window;
+        std::size_t lit = 0;
+        std::set<std::uint32_t> colours;
+        for (std::size_t i = 0; i < img.pixels.size(); i += 4) {
+            if (img.pixels[i] + img.pixels[i + 1] + img.pixels[i + 2] > 30) ++lit;
+            if (colours.size() < 1000)
+                colours.insert(img.pixels[i] | img.pixels[i + 1] << 8 | static_cast<std::uint32_t>(img.pixels[i + 2]) << 16);
+        }
+        const double litPercent = img.pixels.empty() ? 0.0 : 100.0 * static_cast<double>(lit) / static_cast<double>(img.pixels.size() / 4);
+        if (litPercent < 5.0 || colours.size() < 32)
+            fail(fmt::format("the window looks blank: {:.1f}% lit pixels, {} colours", litPercent, colours.size()));
+        next();
+    } else if (cmd == "save-mapping") {
+        app.saveMapping(c.words[1]);
+        next();
+    } else if (cmd == "load-mapping") {
+        try {
+            app.loadMapping(c.words[1]);
+        } catch (const std::exception& e) {
+            fail(e.what());
+        }
+        next();
+    } else if (cmd == "quit") {
+        current_ = commands_.size();
+    } else {
+        next();  // camera, type: one frame
+    }
+}
+
+}  // namespace vol::viewer

@@ -1,0 +1,70 @@
+#pragma once
+// Scripts drive the viewer through synthesized Dear ImGui input, one command per line, for tests and
+// for the screenshots in docs/ (`volumetrics view --script FILE`). Clicks land on the widgets where
+// they were drawn in the previous frame, so a script exercises the same code as a mouse.
+//
+//   # comment
+//   wait N                       run N frames
+//   wait-hd                      run frames until the view shows HD (at most 600)
+//   click ID | rightclick ID     a widget: dim:NAME, feature:NAME, glyph:NAME, button:NAME, view
+//   click-view X Y               a left click at pixel (X, Y) of the 3D view
+//   click-glyph I                a left click on the projected centre of glyph I (scene order)
+//   drag-view X0 Y0 X1 Y1 [right]  a drag in the view (left orbits, right pans), over 10 frames
+//   wheel N                      the mouse wheel over the view, N notches
+//   key NAME [FRAMES]            a key (R, N, P, V, H, W, A, S, D, Q, E, Left, Right, Up, Down, Home, F12) held
+//   camera AZ EL ZOOM            set the camera
+//   screenshot PATH              the whole window after this frame; screenshot-view PATH: the 3D view
+//   mark                         remember the 3D view image
+//   expect-view-changed | expect-view-same   against the marked image
+//   expect-mapping FEATURE DIMENSION|none    expect-selected RECORD|none    expect-detail TEXT...
+//   expect-mode hd|nav           expect-glyphs N     expect-not-blank (the last window screenshot)
+//   save-mapping PATH | load-mapping PATH    type TEXT into the focused text field
+//   quit
+#include <imgui.h>
+
+#include <string>
+#include <vector>
+
+#include "app.h"
+
+namespace vol::viewer {
+
+class ScriptPlayer {
+public:
+    /// Parses the script. @throws InputError naming the line of an unknown command or a bad argument.
+    ScriptPlayer(const std::string& text, const std::string& name);
+
+    bool done() const { return current_ >= commands_.size(); }
+    /// Sets this frame's input (before ImGui::NewFrame).
+    void beforeFrame(App& app, ImGuiIO& io);
+    /// Runs the checks of the current command (after the frame was drawn). `window` is the frame's
+    /// screenshot when one was asked for (the loops fill it in), else empty.
+    void afterFrame(App& app, const RgbaImage& window);
+    /// Whether the current command wants the window captured after this frame, and where ("" = in memory).
+    bool wantsWindow() const;
+    std::string windowPath() const;
+    int failures() const { return failures_; }
+
+private:
+    struct Command {
+        int line = 0;
+        std::vector<std::string> words;
+    };
+    void fail(const std::string& what);
+    void next();
+    float number(std::size_t i) const;
+
+    std::string name_;
+    std::vector<Command> commands_;
+    std::size_t current_ = 0;
+    int step_ = 0;
+    int failures_ = 0;
+    ImVec2 mouse_{-1, -1}, from_{0, 0}, to_{0, 0};
+    bool down_[3] = {false, false, false};
+    float wheel_ = 0;
+    std::vector<int> keys_;
+    RgbaImage marked_;
+    RgbaImage lastWindow_;
+};
+
+}  // namespace vol::viewer

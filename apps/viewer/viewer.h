@@ -1,0 +1,62 @@
+#pragma once
+// The interactive viewer (DESIGN 7): a GLFW window with Dear ImGui panels around the 3D view.
+// runViewer() opens the window; HeadlessViewer runs the same App on an EGL context with no window,
+// its input synthesized (tests, screenshots for the docs).
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "vol/base/image.h"
+#include "vol/data/source.h"
+#include "vol/mapping/mapping.h"
+#include "vol/scene/camera.h"
+#include "vol/scene/scene.h"
+
+namespace vol::viewer {
+
+struct ViewerOptions {
+    SourceSpec source{.records = 1000};  // what to load (the 2sphere generator by default)
+    std::optional<Table> table;          // already loaded from `source` (else the viewer loads it)
+    std::size_t limit = 0;               // first N records (0 = all)
+    std::optional<Mapping> mapping;      // default: the glyph's default mapping (seed table H.1)
+    std::string glyph = "hourglass";     // when no mapping is given
+    ScenePreferences prefs;
+    Camera camera;
+    int width = 1280, height = 800;      // window size
+    std::string script;                  // a script file of synthesized input and checks (script.h)
+    std::string screenshotDir = ".";     // where the screenshot key writes
+    bool headless = false;               // EGL, no window; with a script, runs it and exits
+    int frames = 0;                      // headless without a script: frames to run (0 = 1)
+};
+
+/// Opens the window and runs until it is closed (or the script ends). Returns the process exit code:
+/// 0, or 1 when a script check failed. @throws InputError for bad data or mapping; std::runtime_error
+/// when no window or OpenGL context can be made.
+int runViewer(const ViewerOptions& options);
+
+class App;
+
+/// The viewer without a window: an EGL context, an offscreen framebuffer as the window, and ImGui
+/// input set by the caller or a script. One per thread.
+class HeadlessViewer {
+public:
+    /// @throws std::runtime_error when no EGL context can be made.
+    explicit HeadlessViewer(const ViewerOptions& options);
+    ~HeadlessViewer();
+
+    /// Runs one frame (1/30 s of simulated time) with the input queued so far.
+    void frame();
+    /// Runs a script (script.h), one command per frame or more; returns the number of failed checks.
+    int runScript(const std::string& text, const std::string& name = "script");
+    /// The whole window as last drawn.
+    RgbaImage screenshot() const;
+    App& app();
+
+    struct Impl;
+
+private:
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace vol::viewer

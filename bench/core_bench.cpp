@@ -1,0 +1,183 @@
+// vol_bench_core: the core's hot paths.
+//  1. readCsv on a generated 1,000,000 x 10 numeric CSV: MB/s, rows/s, and peak RSS (VmHWM) after loading.
+//  2. Voxelization at d = 128 for cross, diamond, hourglass: direct voxelize(), and reduce() + decode().
+//  3. TemplateCache::prepare() for 100,000 2sphere hourglass instances at d = 64.
+#include <benchmark/benchmark.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+
+#include "vol/data/csv_reader.h"
+#include "vol/data/normalize.h"
+#include "vol/data/two_sphere.h"
+#include "vol/glyphs/glyph_type.h"
+#include "vol/glyphs/template_cache.h"
+#include "vol/mapping/glyph_instance.h"
+#include "vol/mapping/mapping.h"
+#include "vol/volume/reduced_form.h"
+
+namespace {
+
+constexpr std::size_t kCsvRows = 1'000'000;
+constexpr std::size_t kCsvColumns = 10;
+
+// kB of a "VmHWM:" / "VmRSS:" line in /proc/self/status, or -1.
+long procStatusKb(const char* key) {
+    std::ifstream in("/proc/self/status");
+    std::string line;
+    const std::size_t n = std::strlen(key);
+    while (std::getline(in, line))
+        if (line.compare(0, n, key) == 0) return std::stol(line.substr(n));
+    return -1;
+}
+
+// The CSV file, written once (streamed through a small buffer, so writing it does not raise the peak RSS)
+// and removed at exit.
+class CsvFixture {
+public:
+    static CsvFixture& get() {
+        static CsvFixture f;
+        return f;
+    }
+    const std::filesystem::path& path() const { return path_; }
+    std::size_t bytes() const { return bytes_; }
+    ~CsvFixture() {
+        std::error_code ignored;
+        std::filesystem::remove(path_, ignored);
+    }
+
+private:
+    CsvFixture() {
+        path_ = std::filesystem::temp_directory_path() / ("vol_bench_core-" + std::to_string(::getpid()) + ".csv");
+        std::FILE* f = std::fopen(path_.c_str(), "wb");
+        if (!f) throw std::runtime_error("cannot write " + path_.string());
+        std::mt19937_64 rng(1);
+        std::uniform_real_distribution<double> u(-1000.0, 1000.0);
+        std::uniform_int_distribution<int> level(0, 9);
+        for (std::size_t c = 0; c < kCsvColumns; ++c) std::fprintf(f, c ? ",c%zu" : "c%zu", c);
+        std::fputc('\n', f);
+        for (std::size_t r = 0; r < kCsvRows; ++r) {
+            // 8 real columns in mixed formats, one integer id, one ordinal with 10 levels
+            std::fprintf(f, "%zu,%d,%.6f,%.3f,%.9g,%.2f,%.6e,%.4f,%.1f,%.5f\n", r, level(rng), u(rng), u(rng), u(rng),
+                         u(rng), u(rng), u(rng), u(rng), u(rng));
+        }
+        std::fclose(f);
+        bytes_ = std::filesystem::file_size(path_);
+    }
+
+    std::filesystem::path path_;
+    std::size_t bytes_ = 0;
+};
+
+void BM_ReadCsv(benchmark::State& state) {
+    CsvFixture& csv = CsvFixture::get();
+    const long rssBefore = procStatusKb("VmRSS:");
+    std::size_t rows = 0;
+    for (auto _ : state) {
+        vol::Table t = vol::readCsv(csv.path());
+        rows = t.rows();
+        benchmark::DoNotOptimize(t);
+    }
+    const long hwm = procStatusKb("VmHWM:");
+    if (rows != kCsvRows) state.SkipWithError("wrong row count");
+    const double iterations = static_cast<double>(state.iterations());
+    state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * csv.bytes()));
+    state.counters["MB/s"] = benchmark::Counter(iterations * static_cast<double>(csv.bytes()) / 1e6, benchmark::Counter::kIsRate);
+    state.counters["rows/s"] = benchmark::Counter(iterations * static_cast<double>(kCsvRows), benchmark::Counter::kIsRate);
+    state.counters["file_MB"] = static_cast<double>(csv.bytes()) / 1e6;
+    state.counters["VmHWM_MiB"] = static_cast<double>(hwm) / 1024.0;
+    std::fprintf(stderr,
+                 "readCsv: %zu rows x %zu columns, %.1f MB file; peak RSS (VmHWM) after loading: %.1f MiB "
+                 "(RSS before loading %.1f MiB; the parsed columns hold %.1f MiB of values and flags)\n",
+                 kCsvRows, kCsvColumns, static_cast<double>(csv.bytes()) / 1e6, static_cast<double>(hwm) / 1024.0,
+                 static_cast<double>(rssBefore) / 1024.0,
+                 static_cast<double>(kCsvRows * kCsvColumns * (sizeof(double) + 1)) / (1024.0 * 1024.0));
+}
+BENCHMARK(BM_ReadCsv)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+const vol::GlyphType& glyphType(const char* name) { return *vol::findGlyphType(name); }
+
+constexpr vol::ShapeParams kParams{.shape = 0.7f, .sand = 0.4f};
+
+void BM_Voxelize(benchmark::State& state, const char* glyph) {
+    const vol::GlyphType& type = glyphType(glyph);
+    const int d = static_cast<int>(state.range(0));
+    for (auto _ : state) {
+        vol::LabelVolume v = type.voxelize(kParams, d);
+        benchmark::DoNotOptimize(v.data().data());
+    }
+    state.counters["Mvoxels/s"] = benchmark::Counter(static_cast<double>(state.iterations()) * d * d * d / 1e6,
+                                                      benchmark::Counter::kIsRate);
+}
+BENCHMARK_CAPTURE(BM_Voxelize, cross, "cross")->Arg(128)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Voxelize, diamond, "diamond")->Arg(128)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Voxelize, hourglass, "hourglass")->Arg(128)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_ReduceDecode(benchmark::State& state, const char* glyph) {
+    const vol::GlyphType& type = glyphType(glyph);
+    const int d = static_cast<int>(state.range(0));
+    (void)vol::RadiusTable::get(d);  // built once per resolution, shared; not part of the per-glyph cost
+    std::size_t sliceBytes = 0;
+    for (auto _ : state) {
+        const vol::ReducedForm form = type.reduce(kParams, d);
+        sliceBytes = form.bytes();
+        vol::LabelVolume v = vol::decode(form);
+        benchmark::DoNotOptimize(v.data().data());
+    }
+    state.counters["Mvoxels/s"] = benchmark::Counter(static_cast<double>(state.iterations()) * d * d * d / 1e6,
+                                                      benchmark::Counter::kIsRate);
+    state.counters["slice_bytes"] = static_cast<double>(sliceBytes);
+}
+BENCHMARK_CAPTURE(BM_ReduceDecode, cross, "cross")->Arg(128)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_ReduceDecode, diamond, "diamond")->Arg(128)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_ReduceDecode, hourglass, "hourglass")->Arg(128)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_ReduceOnly(benchmark::State& state, const char* glyph) {
+    const vol::GlyphType& type = glyphType(glyph);
+    const int d = static_cast<int>(state.range(0));
+    (void)vol::RadiusTable::get(d);
+    for (auto _ : state) {
+        vol::ReducedForm form = type.reduce(kParams, d);
+        benchmark::DoNotOptimize(form.slice.data());
+    }
+}
+BENCHMARK_CAPTURE(BM_ReduceOnly, cross, "cross")->Arg(128)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_ReduceOnly, diamond, "diamond")->Arg(128)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_ReduceOnly, hourglass, "hourglass")->Arg(128)->Unit(benchmark::kMicrosecond)->UseRealTime();
+
+void BM_TemplatePrepare(benchmark::State& state) {
+    const std::size_t n = static_cast<std::size_t>(state.range(0));
+    const int d = static_cast<int>(state.range(1));
+    const vol::Table table = vol::generateTwoSphere({.records = n, .seed = 1});
+    const vol::Mapping mapping = vol::defaultMapping(glyphType("hourglass"), table);
+    const vol::NormalizedTable norm(table);
+    const std::vector<vol::GlyphInstance> glyphs = vol::makeInstances(mapping, norm);
+    // Keys depend only on d and K, so they are computed once; each iteration prepares a fresh cache.
+    std::vector<vol::TemplateKey> keys;
+    keys.reserve(glyphs.size());
+    {
+        const vol::TemplateCache keyCache(d, 32);
+        for (const vol::GlyphInstance& g : glyphs) keys.push_back(keyCache.keyFor(mapping.type(), mapping.type().shapeOf(g.values)));
+    }
+    vol::TemplateStats stats;
+    for (auto _ : state) {
+        vol::TemplateCache cache(d, 32);
+        cache.prepare(keys);
+        stats = cache.stats();
+        benchmark::DoNotOptimize(stats);
+    }
+    state.counters["glyphs"] = static_cast<double>(n);
+    state.counters["templates"] = static_cast<double>(stats.templates);
+    state.counters["volume_MiB"] = static_cast<double>(stats.volumeBytes) / (1024.0 * 1024.0);
+    state.counters["bytes/glyph"] = static_cast<double>(stats.volumeBytes) / static_cast<double>(n);
+}
+BENCHMARK(BM_TemplatePrepare)->Args({100'000, 64})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();

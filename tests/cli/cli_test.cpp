@@ -1,0 +1,188 @@
+// The volumetrics command line, run as a separate process: exit codes and what it prints.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <map>
+#include <regex>
+#include <sstream>
+#include <string>
+
+#include "support/core_test_util.h"
+
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+namespace {
+
+const std::string kCli = VOL_BINARY_DIR "/apps/cli/volumetrics";
+const std::string kData = VOL_TEST_DATA_DIR;
+
+struct CliRun {
+    int status = -1;     // exit status, or -1 when it did not exit normally
+    std::string output;  // stdout and stderr together
+};
+
+std::string quote(const std::string& s) {
+    std::string q = "'";
+    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+
+CliRun run(const std::string& args) {
+    CliRun r;
+    const std::string cmd = quote(kCli) + " " + args + " 2>&1";
+    std::FILE* p = ::popen(cmd.c_str(), "r");
+    if (!p) return r;
+    char buf[4096];
+    std::size_t n = 0;
+    while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
+    const int st = ::pclose(p);
+    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+    return r;
+}
+
+struct InfoRow {
+    std::string kind, range, categories;
+    long missing = -1;
+};
+
+// Rows of `info` output: "  NAME  KIND  RANGE  MISSING  CATEGORIES"; the range may hold spaces, the
+// missing count is the first whole number after it that stands alone.
+std::map<std::string, InfoRow> parseInfo(const std::string& out) {
+    std::map<std::string, InfoRow> rows;
+    static const std::regex line(R"(^  (\S+)\s+(quantitative|ordinal|nominal)\s+(\S.*?)\s+(\d+)(?:\s+(.*?))?\s*$)");
+    std::istringstream in(out);
+    std::string l;
+    while (std::getline(in, l)) {
+        std::smatch m;
+        if (std::regex_match(l, m, line)) rows[m[1]] = {m[2], m[3], m[5], std::stol(m[4])};
+    }
+    return rows;
+}
+
+}  // namespace
+
+TEST(Cli, BinaryExists) {
+    ASSERT_TRUE(std::filesystem::exists(kCli)) << kCli;
+    const CliRun r = run("--version");
+    EXPECT_EQ(r.status, 0);
+    EXPECT_THAT(r.output, HasSubstr("volumetrics"));
+}
+
+TEST(Cli, InfoReportsKindsMissingCountsAndCategories) {
+    const CliRun r = run("info " + quote(kData + "/missing_and_nominal.csv"));
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_THAT(r.output, HasSubstr("rows: 5"));
+    EXPECT_THAT(r.output, HasSubstr("columns: 4"));
+    const auto rows = parseInfo(r.output);
+    ASSERT_EQ(rows.size(), 4u) << r.output;
+
+    EXPECT_EQ(rows.at("id").kind, "ordinal");  // integers 1..5
+    EXPECT_EQ(rows.at("id").missing, 0);
+    EXPECT_EQ(rows.at("id").range, "[1, 5]");
+
+    EXPECT_EQ(rows.at("score").kind, "quantitative");
+    EXPECT_EQ(rows.at("score").missing, 2);  // an empty field and NA
+    EXPECT_EQ(rows.at("score").range, "[0.5, 2.25]");
+
+    EXPECT_EQ(rows.at("colour").kind, "nominal");
+    EXPECT_EQ(rows.at("colour").missing, 1);
+    EXPECT_EQ(rows.at("colour").range, "3 categories");
+    EXPECT_EQ(rows.at("colour").categories, "blue, green, red");
+
+    EXPECT_EQ(rows.at("grade").kind, "ordinal");  // 3, 1, 2, 1
+    EXPECT_EQ(rows.at("grade").missing, 1);
+    EXPECT_EQ(rows.at("grade").range, "[1, 3]");
+}
+
+TEST(Cli, InfoOnTheGenerator) {
+    const CliRun r = run("info -n 40");
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_THAT(r.output, HasSubstr("rows: 40"));
+    const auto rows = parseInfo(r.output);
+    ASSERT_EQ(rows.count("Kind"), 1u) << r.output;
+    EXPECT_EQ(rows.at("Kind").categories, "alpha, beta, gamma");
+    EXPECT_EQ(rows.at("W").kind, "ordinal");
+}
+
+TEST(Cli, MalformedCsvNamesLineAndColumn) {
+    const std::string file = kData + "/unterminated_quote.csv";
+    const CliRun r = run("info " + quote(file));
+    EXPECT_NE(r.status, 0);
+    EXPECT_THAT(r.output, HasSubstr(file + ":3: column 2: (\"b\") unterminated quoted field"));
+    const std::string ragged = kData + "/ragged_row.csv";
+    const CliRun r2 = run("info " + quote(ragged));
+    EXPECT_NE(r2.status, 0);
+    EXPECT_THAT(r2.output, HasSubstr(ragged + ":3: column 2: (\"y\") row has 2 fields, expected 3"));
+}
+
+TEST(Cli, MissingFileIsAnError) {
+    const CliRun r = run("info /nonexistent/data.csv");
+    EXPECT_NE(r.status, 0);
+    EXPECT_THAT(r.output, HasSubstr("/nonexistent/data.csv"));
+}
+
+TEST(Cli, GenerateThenInfo) {
+    vol::test::TempDir dir;
+    const auto out = dir.file("g.csv");
+    const CliRun g = run("generate 2sphere -n 123 --seed 5 -o " + quote(out.string()));
+    ASSERT_EQ(g.status, 0) << g.output;
+    const CliRun i = run("info " + quote(out.string()));
+    ASSERT_EQ(i.status, 0) << i.output;
+    EXPECT_THAT(i.output, HasSubstr("rows: 123"));
+    EXPECT_THAT(i.output, HasSubstr("columns: 7"));
+}
+
+TEST(Cli, VolumeStatsIsBitExact) {
+    const CliRun r = run("volume --glyph hourglass --shape 0.7 --sand 0.4 -d 64 --stats");
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_THAT(r.output, HasSubstr("bit-exact"));
+    EXPECT_THAT(r.output, Not(HasSubstr("MISMATCH")));
+    EXPECT_THAT(r.output, HasSubstr("resolution 64^3"));
+    EXPECT_THAT(r.output, HasSubstr("1048576"));  // the 32-bit RGBA baseline, 4 * 64^3 bytes
+}
+
+TEST(Cli, VolumeStatsEveryGlyph) {
+    for (const char* g : {"cross", "diamond", "hourglass"}) {
+        const CliRun r = run(std::string("volume --glyph ") + g + " --shape 0.5 -d 33 --stats");
+        EXPECT_EQ(r.status, 0) << g << ": " << r.output;
+        EXPECT_THAT(r.output, HasSubstr("bit-exact")) << g;
+    }
+}
+
+TEST(Cli, VolumeWritesThePng) {
+    vol::test::TempDir dir;
+    const auto png = dir.file("slice.png");
+    const CliRun r = run("volume --glyph diamond -d 16 --out " + quote(png.string()));
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_TRUE(std::filesystem::exists(png));
+    const CliRun bad = run("volume --glyph diamond -d 16 --out " + quote((dir.path() / "no" / "x.png").string()));
+    EXPECT_NE(bad.status, 0);
+}
+
+TEST(Cli, TemplatesStayUnder64MiB) {
+    const CliRun r = run("volume --templates -n 100000 -d 64");
+    ASSERT_EQ(r.status, 0) << r.output;
+    std::smatch m;
+    static const std::regex figures(R"(for (\d+) hourglass glyphs .*: (\d+) templates, ([0-9.]+) MiB of volume data)");
+    ASSERT_TRUE(std::regex_search(r.output, m, figures)) << r.output;
+    EXPECT_EQ(std::stol(m[1]), 100000);
+    const long templates = std::stol(m[2]);
+    const double mib = std::stod(m[3]);
+    // default mapping on 2sphere: shape = W (two values), sand = Z (32 levels): at most 64 templates of
+    // 64^3 bytes = 1/4 MiB each, so at most 16 MiB whatever the record count
+    EXPECT_LE(templates, 64);
+    EXPECT_GE(templates, 2);
+    EXPECT_NEAR(mib, templates * 0.25, 0.01);
+    EXPECT_LT(mib, 64.0);
+}
+
+TEST(Cli, BadFlagsAreErrors) {
+    EXPECT_NE(run("volume --glyph teapot").status, 0);
+    EXPECT_THAT(run("volume --glyph teapot").output, HasSubstr("cross, diamond, hourglass"));
+    EXPECT_NE(run("volume -d 4").status, 0);  // below the resolution range
+    EXPECT_NE(run("volume --templates -n 10 --map bogus=X").status, 0);
+    EXPECT_NE(run("").status, 0);  // a subcommand is required
+}

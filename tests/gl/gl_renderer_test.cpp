@@ -1,0 +1,216 @@
+// The OpenGL renderer against the CPU reference renderer: the same scene, drawn both ways, must agree
+// within a stated per-pixel tolerance; a different scene must not. Skips when no EGL display exists.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "gl/image_compare.h"
+#include "vol/data/normalize.h"
+#include "vol/data/source.h"
+#include "vol/mapping/glyph_instance.h"
+#include "vol/mapping/mapping.h"
+#include "vol/render_cpu/software_renderer.h"
+#include "vol/render_gl/egl_context.h"
+#include "vol/render_gl/gl_renderer.h"
+
+namespace vol {
+namespace {
+
+// Tolerances, from measurements on Mesa llvmpipe (LLVM 15, Mesa 22.3.6) at 640x480 with 50 2sphere
+// hourglasses. GL and CPU differ where a pixel centre lies on a polygon edge (GL's top-left rule vs the
+// CPU's inclusive edges), where the interpolated texel coordinate and the CPU's ray-plane intersection
+// fall on different sides of a texel boundary (isolated pixels), and along the grid lines (GL's line
+// rasterization vs the CPU's DDA picks the neighbouring pixel on part of a shallow line).
+// Measured with the grid: 0.15-0.47% of pixels off by more than 24 levels, mean delta 0.10-0.36
+// (hourglass, cross, diamond; HD, navigation, perspective, depth grading).
+// Measured without the grid: 0.12% of pixels off by more than 2 levels, mean delta 0.04.
+constexpr test::ImageTolerance kTolerance{.pixelDelta = 24, .maxDifferingPercent = 1.0, .maxMeanDelta = 0.6};
+constexpr test::ImageTolerance kGlyphTolerance{.pixelDelta = 2, .maxDifferingPercent = 0.5, .maxMeanDelta = 0.15};
+
+std::filesystem::path outputDir() { return std::filesystem::path(VOL_BINARY_DIR) / "test-output" / "gl"; }
+
+struct TestScene {
+    Table table;
+    std::unique_ptr<NormalizedTable> normalized;
+    std::unique_ptr<Mapping> mapping;
+    Scene scene;
+};
+
+TestScene makeScene(std::size_t records, const std::string& glyph, std::vector<std::string> assignments = {}) {
+    TestScene t;
+    t.table = openSource(SourceSpec{.records = records});
+    const GlyphType* type = findGlyphType(glyph);
+    t.mapping = std::make_unique<Mapping>(applyAssignments(defaultMapping(*type, t.table), t.table, assignments));
+    t.normalized = std::make_unique<NormalizedTable>(t.table);
+    t.scene.type = type;
+    t.scene.glyphs = makeInstances(*t.mapping, *t.normalized);
+    return t;
+}
+
+class GlRenderer : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        context_ = gl::EglContext::create(&why_).release();
+        if (context_) renderer_ = new gl::Renderer();
+    }
+    static void TearDownTestSuite() {
+        delete renderer_;
+        delete context_;
+        renderer_ = nullptr;
+        context_ = nullptr;
+    }
+    void SetUp() override {
+        if (!context_) GTEST_SKIP() << "no EGL display / OpenGL 4.3 core context: " << why_;
+        context_->makeCurrent();
+    }
+
+    // Renders with both backends, compares, and writes the three PNGs when they disagree.
+    test::ImageDifference compare(const std::string& name, const Scene& scene, const Camera& camera, RenderMode mode,
+                                  bool expectMatch, bool grid = true, const test::ImageTolerance& tolerance = kTolerance) {
+        const int width = 640, height = 480;
+        GlyphResources cpuResources(scene.prefs.resolution, scene.prefs.templateLevels);
+        GlyphResources glResources(scene.prefs.resolution, scene.prefs.templateLevels);
+        const RgbaImage expected = renderCpu(scene, camera, cpuResources, width, height, {.mode = mode, .grid = grid});
+        const RgbaImage actual =
+            gl::renderGl(*renderer_, scene, camera, glResources, width, height, {.mode = mode, .grid = grid});
+        const test::ImageDifference d = test::compareImages(actual, expected, tolerance);
+        std::cout << "[ compare  ] " << name << ": " << d.differingPercent << "% of pixels differ by more than "
+                  << tolerance.pixelDelta << ", mean delta " << d.meanDelta << ", max " << d.maxDelta << ", "
+                  << d.nonBlackPercent << "% lit\n";
+        if (d.within(tolerance) != expectMatch || std::getenv("VOL_GL_TEST_IMAGES"))
+            std::cout << "[ images   ] " << test::writeComparison(outputDir(), name, actual, expected).string() << "\n";
+        return d;
+    }
+
+    static gl::EglContext* context_;
+    static gl::Renderer* renderer_;
+    static std::string why_;
+};
+
+gl::EglContext* GlRenderer::context_ = nullptr;
+gl::Renderer* GlRenderer::renderer_ = nullptr;
+std::string GlRenderer::why_;
+
+TEST_F(GlRenderer, ContextIsOpenGl43Core) {
+    const gl::ContextInfo& info = context_->info();
+    std::cout << "[ context  ] " << info.platform << ": " << info.renderer << ", " << info.version << "\n";
+    EXPECT_GE(info.major * 10 + info.minor, 43);
+    EXPECT_FALSE(info.renderer.empty());
+}
+
+TEST_F(GlRenderer, HourglassHighDetailMatchesCpu) {
+    TestScene t = makeScene(50, "hourglass");
+    const auto d = compare("hourglass_hd", t.scene, Camera{}, RenderMode::HighDetail, true);
+    EXPECT_TRUE(d.within(kTolerance));
+    EXPECT_GT(d.nonBlackPercent, 2.0);  // the scene is not empty
+}
+
+TEST_F(GlRenderer, HourglassGlyphsAloneMatchCpuClosely) {
+    TestScene t = makeScene(50, "hourglass");
+    for (RenderMode mode : {RenderMode::HighDetail, RenderMode::Navigation}) {
+        const auto d = compare(mode == RenderMode::HighDetail ? "hourglass_hd_nogrid" : "hourglass_nav_nogrid", t.scene,
+                               Camera{}, mode, true, false, kGlyphTolerance);
+        EXPECT_TRUE(d.within(kGlyphTolerance));
+    }
+}
+
+TEST_F(GlRenderer, HourglassNavigationMatchesCpu) {
+    TestScene t = makeScene(50, "hourglass");
+    const auto d = compare("hourglass_nav", t.scene, Camera{}, RenderMode::Navigation, true);
+    EXPECT_TRUE(d.within(kTolerance));
+}
+
+TEST_F(GlRenderer, PerspectiveZoomedMatchesCpu) {
+    TestScene t = makeScene(50, "hourglass");
+    Camera cam;
+    cam.projection = Projection::Perspective;
+    cam.azimuth = -50;
+    cam.elevation = 15;
+    cam.zoom = 2.5f;
+    const auto d = compare("hourglass_perspective", t.scene, cam, RenderMode::HighDetail, true);
+    EXPECT_TRUE(d.within(kTolerance));
+}
+
+// Pose, texture, specular, transparency and depth grading all driven, on the cross and the diamond.
+TEST_F(GlRenderer, AppearanceFeaturesMatchCpu) {
+    for (const char* glyph : {"cross", "diamond"}) {
+        TestScene t = makeScene(60, glyph, {"pose=Trend", "texture=Radius", "specular=X", "transparency=Y", "size=Z"});
+        Camera cam;
+        cam.zoom = 1.6f;
+        EXPECT_TRUE(compare(std::string(glyph) + "_features", t.scene, cam, RenderMode::HighDetail, true).within(kTolerance));
+        t.scene.prefs.slicing.shading = Shading::DepthGrading;
+        t.scene.prefs.slicing.planes = 24;
+        EXPECT_TRUE(compare(std::string(glyph) + "_depth", t.scene, cam, RenderMode::HighDetail, true).within(kTolerance));
+    }
+}
+
+// The comparison can fail: a slightly different view, another colour mapping, wrong shading or the
+// wrong mode must each be caught by both tolerances.
+TEST_F(GlRenderer, DifferentSceneDoesNotMatch) {
+    TestScene t = makeScene(50, "hourglass");
+    for (bool grid : {true, false}) {
+        const test::ImageTolerance& tolerance = grid ? kTolerance : kGlyphTolerance;
+        GlyphResources a(t.scene.prefs.resolution, t.scene.prefs.templateLevels);
+        const RgbaImage reference = renderCpu(t.scene, Camera{}, a, 640, 480, {.grid = grid});
+        auto rejects = [&](const char* what, const Scene& scene, const Camera& camera, RenderMode mode) {
+            GlyphResources r(scene.prefs.resolution, scene.prefs.templateLevels);
+            const RgbaImage image = gl::renderGl(*renderer_, scene, camera, r, 640, 480, {.mode = mode, .grid = grid});
+            const test::ImageDifference d = test::compareImages(image, reference, tolerance);
+            std::cout << "[ negative ] " << what << (grid ? "" : " (no grid)") << ": " << d.differingPercent
+                      << "% differ by more than " << tolerance.pixelDelta << ", mean " << d.meanDelta << "\n";
+            EXPECT_FALSE(d.within(tolerance)) << what << " passed as the reference";
+        };
+        Camera turned;
+        turned.azimuth += 4.0f;
+        rejects("a 4 degree turn", t.scene, turned, RenderMode::HighDetail);
+        TestScene recoloured = makeScene(50, "hourglass", {"head_colour1=Trend", "head_colour2=Radius"});
+        rejects("other head colours", recoloured.scene, Camera{}, RenderMode::HighDetail);
+        Scene flat = t.scene;
+        flat.prefs.slicing.shading = Shading::None;
+        rejects("unshaded", flat, Camera{}, RenderMode::HighDetail);
+        rejects("navigation for HD", t.scene, Camera{}, RenderMode::Navigation);
+    }
+}
+
+// Sort-last compositing (DESIGN 6): two disjoint halves, each premultiplied, composited in order.
+TEST_F(GlRenderer, SubsetsCompositeToTheWhole) {
+    TestScene t = makeScene(40, "hourglass");
+    const Camera cam;
+    GlyphResources r(t.scene.prefs.resolution, t.scene.prefs.templateLevels);
+    const std::vector<std::size_t> order = backToFront(t.scene, cam);
+    const std::vector<std::size_t> back(order.begin(), order.begin() + 20), front(order.begin() + 20, order.end());
+    const RgbaImage whole = gl::renderGl(*renderer_, t.scene, cam, r, 320, 240, {.grid = false}, false);
+    const RgbaImage b = gl::renderGl(*renderer_, t.scene, cam, r, 320, 240, {.grid = false, .subset = back}, false);
+    const RgbaImage f = gl::renderGl(*renderer_, t.scene, cam, r, 320, 240, {.grid = false, .subset = front}, false);
+    RgbaImage composite(320, 240);
+    for (std::size_t i = 0; i < composite.pixels.size(); i += 4)
+        for (int c = 0; c < 4; ++c)
+            composite.pixels[i + c] = static_cast<std::uint8_t>(
+                std::min(255.0f, f.pixels[i + c] + b.pixels[i + c] * (1.0f - f.pixels[i + 3] / 255.0f) + 0.5f));
+    const auto d = test::compareImages(composite, whole, {.pixelDelta = 3, .maxDifferingPercent = 0.1, .maxMeanDelta = 0.1});
+    EXPECT_TRUE(d.within({.pixelDelta = 3, .maxDifferingPercent = 0.1, .maxMeanDelta = 0.1}))
+        << d.differingPercent << "% differ, mean " << d.meanDelta;
+}
+
+// Stacks are uploaded once and reused; dropping the CPU slices drops the textures.
+TEST_F(GlRenderer, UploadsEachStackOnce) {
+    TestScene t = makeScene(50, "hourglass");
+    GlyphResources r(t.scene.prefs.resolution, t.scene.prefs.templateLevels);
+    gl::RenderTarget target(160, 120);
+    renderer_->draw(t.scene, Camera{}, r, target);
+    const gl::FrameStats first = renderer_->lastFrame();
+    EXPECT_EQ(first.glyphs, 50u);
+    EXPECT_GT(first.uploads, 0u);
+    EXPECT_EQ(first.uploads, r.sliceStackCount());
+    renderer_->draw(t.scene, Camera{}, r, target);
+    EXPECT_EQ(renderer_->lastFrame().uploads, 0u);
+    r.clearSlices();
+    renderer_->draw(t.scene, Camera{}, r, target);
+    EXPECT_EQ(renderer_->lastFrame().uploads, first.uploads);
+}
+
+}  // namespace
+}  // namespace vol

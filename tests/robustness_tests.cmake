@@ -1,0 +1,16 @@
+# Robustness: bad input through the core and the built CLI, fuzz regressions, and the PostgreSQL
+# source against a real server (scripts/test.sh starts one and exports VOL_TEST_PG_URL; without it
+# the postgres_tests fail).
+find_package(PostgreSQL REQUIRED)
+
+vol_add_test(robustness_tests
+  SOURCES robustness/bad_input_test.cpp robustness/fuzz_regressions_test.cpp
+  LIBS vol_mapping SQLite::SQLite3)
+target_compile_definitions(robustness_tests PRIVATE VOL_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz")
+target_include_directories(robustness_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
+add_dependencies(robustness_tests volumetrics)
+
+vol_add_test(postgres_tests
+  SOURCES robustness/postgres_test.cpp
+  LIBS vol_data)
+add_dependencies(postgres_tests volumetrics)
