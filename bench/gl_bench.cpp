@@ -5,6 +5,8 @@
 //   reslice s    GlyphResources::prepare for a new view direction (CPU slicing, shared stacks)
 //   HD fps       camera orbiting: every frame reslices, uploads the new stacks and draws
 //   HD draw fps  camera still, stacks resident: drawing only
+//   HD GPU fps   camera orbiting, hardware slicing: the template volumes sampled in the shader, no CPU slices
+//   GPU/CPU      HD fps with hardware slicing over HD fps with CPU slices (both orbiting)
 //   nav fps      camera orbiting in navigation mode (the axis stacks stay resident)
 //   nav8 fps     the same into an RGBA8 target (what a window holds) instead of RGBA32F
 //   CPU nav fps  the CPU reference renderer in navigation mode, for the GL/CPU ratio (N <= 1000)
@@ -20,6 +22,7 @@
 #include <thread>
 #include <vector>
 
+#include "vol/base/bench_support.h"
 #include "vol/data/normalize.h"
 #include "vol/data/two_sphere.h"
 #include "vol/mapping/glyph_instance.h"
@@ -32,26 +35,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
-
-double peakRssMiB() {
-    rusage u{};
-    getrusage(RUSAGE_SELF, &u);
-    return static_cast<double>(u.ru_maxrss) / 1024.0;
-}
-
-std::string cpuName() {
-    std::ifstream in("/proc/cpuinfo");
-    std::string line;
-    while (std::getline(in, line))
-        if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
-    return "unknown CPU";
-}
-
-struct SeedRow {
-    std::size_t n;
-    double hdFps, navFps, resliceS;
-};
-constexpr SeedRow kSeed[] = {{50, 9.05, 145.99, 3.9}, {250, 1.80, 30.33, 19.55}, {500, 0.89, 15.13, 39.3}, {1000, 0.405, 7.5, 78.44}};
 
 }  // namespace
 
@@ -92,9 +75,9 @@ int main(int argc, char** argv) {
     fmt::print("CPU {} ({} hardware threads)\n", cpuName(), std::thread::hardware_concurrency());
     fmt::print("window {}x{}, volumes 128^3, 16 planes, 128x128 slice textures, 2sphere data, {} glyph, default mapping "
                "(seed table H.1), {} frames per figure\n\n", W, H, type->name(), frames);
-    fmt::print("{:>6} | {:>7} {:>8} {:>7} | {:>9} {:>7} {:>8} {:>8} {:>8} {:>8} {:>7} | {:>6} {:>8} {:>8}\n", "N", "seed HD",
-               "seed nav", "seed s", "reslice s", "HD fps", "HD draw", "nav fps", "nav8 fps", "CPU nav", "GL/CPU", "stacks",
-               "GPU MiB", "peak MiB");
+    fmt::print("{:>6} | {:>7} {:>8} {:>7} | {:>9} {:>7} {:>8} {:>7} {:>7} {:>8} {:>8} {:>8} {:>7} | {:>6} {:>8} {:>8}\n", "N",
+               "seed HD", "seed nav", "seed s", "reslice s", "HD fps", "HD draw", "HD GPU", "GPU/CPU", "nav fps", "nav8 fps",
+               "CPU nav", "GL/CPU", "stacks", "GPU MiB", "peak MiB");
     gl::Renderer renderer;
     gl::RenderTarget target(W, H, gl::TargetFormat::Float32), target8(W, H, gl::TargetFormat::Unorm8);
     for (std::size_t n : counts) {
@@ -136,6 +119,18 @@ int main(int argc, char** argv) {
         const double hdOrbit = seconds(t0) / frames;
         res.clearSlices();
 
+        // HD, orbiting, hardware slicing (the first frame uploads the template volumes, not timed).
+        renderer.draw(scene, cam, res, target, {.mode = RenderMode::HighDetail, .hardwareSlicing = true});
+        glFinish();
+        t0 = Clock::now();
+        for (int f = 0; f < frames; ++f) {
+            Camera c = cam;
+            c.azimuth += 7.0f * static_cast<float>(f + 1);
+            renderer.draw(scene, c, res, target, {.mode = RenderMode::HighDetail, .hardwareSlicing = true});
+        }
+        glFinish();
+        const double hdGpu = seconds(t0) / frames;
+
         // Navigation, orbiting, RGBA32F and RGBA8.
         auto navFrames = [&](gl::RenderTarget& t) {
             renderer.draw(scene, cam, res, t, {.mode = RenderMode::Navigation});  // uploads the axis stacks
@@ -162,17 +157,16 @@ int main(int argc, char** argv) {
             }
             cpuNav = seconds(t0) / cpuFrames;
         }
-        const SeedRow* seed = nullptr;
-        for (const SeedRow& r : kSeed)
-            if (r.n == n) seed = &r;
-        auto seedCol = [&](double SeedRow::*m) { return seed ? fmt::format("{:.2f}", seed->*m) : std::string("-"); };
-        fmt::print("{:>6} | {:>7} {:>8} {:>7} | {:>9.3f} {:>7.2f} {:>8.2f} {:>8.2f} {:>8.2f} {:>8} {:>7} | {:>6} {:>8.1f} {:>8.0f}\n", n,
-                   seedCol(&SeedRow::hdFps), seedCol(&SeedRow::navFps), seedCol(&SeedRow::resliceS), reslice, 1.0 / hdOrbit,
-                   1.0 / hdDraw, 1.0 / nav, 1.0 / nav8, cpuNav > 0 ? fmt::format("{:.2f}", 1.0 / cpuNav) : std::string("-"),
+        const SeedPerformance* seed = seedPerformance(n);
+        auto seedCol = [&](double SeedPerformance::*m) { return seed ? fmt::format("{:.2f}", seed->*m) : std::string("-"); };
+        fmt::print("{:>6} | {:>7} {:>8} {:>7} | {:>9.3f} {:>7.2f} {:>8.2f} {:>7.2f} {:>6.2f}x {:>8.2f} {:>8.2f} {:>8} {:>7} | {:>6} {:>8.1f} {:>8.0f}\n", n,
+                   seedCol(&SeedPerformance::hdFps), seedCol(&SeedPerformance::navFps), seedCol(&SeedPerformance::resliceS), reslice, 1.0 / hdOrbit,
+                   1.0 / hdDraw, 1.0 / hdGpu, hdOrbit / hdGpu, 1.0 / nav, 1.0 / nav8, cpuNav > 0 ? fmt::format("{:.2f}", 1.0 / cpuNav) : std::string("-"),
                    cpuNav > 0 ? fmt::format("{:.1f}x", cpuNav / nav) : std::string("-"), stacks, gpuMiB, peakRssMiB());
         std::fflush(stdout);
     }
     fmt::print("\nHD fps: orbiting, each frame reslices (CPU), uploads and draws; HD draw: still camera, stacks resident.\n"
+               "HD GPU: orbiting with hardware slicing (template volumes sampled in the shader); GPU/CPU: its fps over HD fps.\n"
                "nav8: navigation into RGBA8 instead of RGBA32F. GL/CPU: navigation frame time of the CPU renderer over GL's.\n"
                "GPU MiB: slice textures and vertex buffers resident after the HD draw. Seed: 2 x P4 Xeon 2.4 GHz, GeForce 4, 2004.\n");
     return 0;

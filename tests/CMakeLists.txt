@@ -17,3 +17,7 @@ foreach(group core_tests robustness_tests render_tests gl_tests)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${group}.cmake)
   endif()
 endforeach()
+
+# STYLE 3.1: the core layers include no OpenGL, EGL, GLFW or ImGui (only render_gl and the viewer do).
+add_test(NAME CoreHasNoOpenGL
+         COMMAND sh -c "! grep -rlE '#include <(epoxy/|GL/|GLFW/|EGL/|imgui)' --include=*.h --include=*.cpp --exclude-dir=render_gl ${CMAKE_SOURCE_DIR}/src/vol")

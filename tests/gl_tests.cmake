@@ -25,6 +25,9 @@ if(VOL_BUILD_GL_TESTS AND TARGET vol_viewer)
              COMMAND ${VOL_XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:volumetrics> view -n 100
                      --script ${CMAKE_CURRENT_SOURCE_DIR}/gl/viewer_smoke.script
              WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-    set_tests_properties(viewer_glfw_under_xvfb PROPERTIES LABELS gl TIMEOUT 300)
+    # Mesa's GLX driver, loaded and unloaded by GLFW, leaves 112 bytes behind in a module LeakSanitizer can
+    # no longer name; leak checking is off for this test only (the headless viewer tests keep it on).
+    set_tests_properties(viewer_glfw_under_xvfb PROPERTIES LABELS gl TIMEOUT 300
+                         ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:halt_on_error=1:abort_on_error=1")
   endif()
 endif()

@@ -10,6 +10,7 @@
 
 #include "commands.h"
 #include "vol/base/error.h"
+#include "vol/base/bench_support.h"
 #include "vol/data/normalize.h"
 #include "vol/data/two_sphere.h"
 #include "vol/mapping/glyph_instance.h"
@@ -23,25 +24,6 @@ double seconds(std::chrono::steady_clock::time_point since) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
-double peakRssMiB() {
-    rusage u{};
-    getrusage(RUSAGE_SELF, &u);
-    return static_cast<double>(u.ru_maxrss) / 1024.0;
-}
-
-std::string cpuName() {
-    std::ifstream in("/proc/cpuinfo");
-    std::string line;
-    while (std::getline(in, line))
-        if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
-    return "unknown CPU";
-}
-
-struct SeedRow {
-    std::size_t n;
-    double hdFps, navFps, resliceS;
-};
-constexpr SeedRow kSeed[] = {{50, 9.05, 145.99, 3.9}, {250, 1.80, 30.33, 19.55}, {500, 0.89, 15.13, 39.3}, {1000, 0.405, 7.5, 78.44}};
 
 }  // namespace
 
@@ -95,12 +77,10 @@ void addBenchCommand(CLI::App& app) {
                 renderCpu(scene, c, res, 640, 480, {.mode = RenderMode::Navigation});
                 nav += seconds(t0);
             }
-            const SeedRow* seed = nullptr;
-            for (const SeedRow& r : kSeed)
-                if (r.n == n) seed = &r;
-            auto seedCol = [&](double SeedRow::*m) { return seed ? fmt::format("{:.2f}", seed->*m) : std::string("-"); };
+            const SeedPerformance* seed = seedPerformance(n);
+            auto seedCol = [&](double SeedPerformance::*m) { return seed ? fmt::format("{:.2f}", seed->*m) : std::string("-"); };
             fmt::print("{:>6} | {:>10} {:>10} {:>9} | {:>11.4f} {:>11.4f} {:>10.3f} {:>9.2f} {:>9.2f} {:>8} {:>9.0f}\n", n,
-                       seedCol(&SeedRow::hdFps), seedCol(&SeedRow::navFps), seedCol(&SeedRow::resliceS), shared, unshared,
+                       seedCol(&SeedPerformance::hdFps), seedCol(&SeedPerformance::navFps), seedCol(&SeedPerformance::resliceS), shared, unshared,
                        1000.0 * unshared / static_cast<double>(n), o->frames / hd, o->frames / nav, stacks, peakRssMiB());
             std::fflush(stdout);
         }

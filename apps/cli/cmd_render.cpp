@@ -52,6 +52,7 @@ void addRenderCommand(CLI::App& app) {
         std::string out = "volumetrics.png";
         int orbit = 1;
         std::string backend = "cpu";
+        bool gpuSlicing = false;
     };
     auto o = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("render", "Render the scene headless to PNG (CPU software renderer or OpenGL)");
@@ -60,6 +61,7 @@ void addRenderCommand(CLI::App& app) {
     cmd->add_option("--orbit", o->orbit, "Write K frames orbiting the data")->capture_default_str()->check(CLI::Range(1, 3600));
     cmd->add_option("--backend", o->backend, "cpu (the software reference), gl (OpenGL through headless EGL) or auto (gl when an EGL context can be made)")
         ->capture_default_str()->check(CLI::IsMember({"cpu", "gl", "auto"}));
+    cmd->add_flag("--gpu-slicing", o->gpuSlicing, "OpenGL HD: sample the template volumes in the shader (hardware slicing) instead of uploading CPU slices");
     cmd->callback([o] {
         BuiltScene b = buildScene(o->scene);  // every input is checked before EGL starts
         GlyphResources resources(b.scene.prefs.resolution, b.scene.prefs.templateLevels);
@@ -85,7 +87,7 @@ void addRenderCommand(CLI::App& app) {
             std::string backend = "cpu";
 #ifdef VOL_HAVE_GL
             if (renderer) {
-                gl::GlRenderOptions ro{.mode = b.mode, .grid = b.scene.prefs.grid, .progress = onProgress};
+                gl::GlRenderOptions ro{.mode = b.mode, .hardwareSlicing = o->gpuSlicing, .grid = b.scene.prefs.grid, .progress = onProgress};
                 img = gl::renderGl(*renderer, b.scene, cam, resources, o->scene.width, o->scene.height, ro);
                 backend = "gl: " + context->info().renderer;
             }

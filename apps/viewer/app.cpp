@@ -106,6 +106,7 @@ void App::loadTable() {
             for (float& x : h) x /= peak;
     }
     if (chosen_ >= table_.columnCount()) chosen_ = 0;
+    selected_.reset();  // rows are new
 }
 
 void App::rebuildInstances() {
@@ -161,9 +162,7 @@ void App::saveMapping(const std::string& path) const {
 }
 
 void App::selectAt(float x, float y) {
-    const auto view = widget("view");
     const int w = view_ ? view_->width() : 1, h = view_ ? view_->height() : 1;
-    (void)view;
     const auto hit = pick(scene_, camera_, *resources_, x, y, w, h);
     if (hit) selected_ = hit->glyph;
     else selected_.reset();
@@ -260,7 +259,6 @@ void App::frame() {
 }
 
 void App::handleKeys(float dt) {
-    ImGuiIO& io = ImGui::GetIO();
     const float speed = 0.6f * dt / camera_.zoom;
     auto down = [&](int k) { return ImGui::IsKeyDown(k); };
     if (down(key::W)) camera_.target += camera_.forward() * speed;
@@ -282,7 +280,7 @@ void App::handleKeys(float dt) {
     if (ImGui::IsKeyPressed(key::Home, false) || ImGui::IsKeyPressed(key::H, false)) camera_ = options_.camera;
     if (ImGui::IsKeyPressed(key::P, false) || ImGui::IsKeyPressed(key::F12, false))
         screenshotRequest_ = std::filesystem::path(options_.screenshotDir) / fmt::format("volumetrics-{:03d}.png", screenshotCount_++);
-    if (ImGui::IsKeyPressed(key::Escape, false) && io.KeyCtrl) quit_ = true;
+    if (ImGui::IsKeyPressed(key::Escape, false)) quit_ = true;
 }
 
 void App::handleViewMouse(const Rect& view) {
@@ -337,7 +335,7 @@ void App::renderView(RenderMode mode) {
     std::vector<gl::OverlayLine> overlay;
     if (selected_) overlay = boxLines(placeGlyph(scene_.glyphs[*selected_], scene_.prefs), glm::vec4(1.0f, 1.0f, 0.2f, 1.0f));
     const auto t0 = std::chrono::steady_clock::now();
-    gl::GlRenderOptions ro{.mode = mode, .grid = scene_.prefs.grid, .opaque = true, .overlay = overlay};
+    gl::GlRenderOptions ro{.mode = mode, .hardwareSlicing = gpuSlicing_, .grid = scene_.prefs.grid, .opaque = true, .overlay = overlay};
     renderer_->draw(scene_, camera_, *resources_, *view_, ro);
     glFinish();
     viewMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -364,7 +362,8 @@ void App::drawPreview() {
     cam.target = glm::vec3(0.5f);
     cam.zoom = 1.35f;
     cam.projection = Projection::Orthographic;
-    renderer_->draw(one, cam, *resources_, *preview_, {.mode = RenderMode::HighDetail, .grid = false, .opaque = true});
+    renderer_->draw(one, cam, *resources_, *preview_,
+                    {.mode = RenderMode::HighDetail, .hardwareSlicing = gpuSlicing_, .grid = false, .opaque = true});
 }
 
 // ---- panels ----
@@ -375,12 +374,17 @@ void App::drawSidebar() {
     ImGui::SetNextWindowSize(ImVec2(kSidebarWidth, io.DisplaySize.y - kStatusHeight));
     ImGui::Begin("Volumetrics", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                                              ImGuiWindowFlags_NoSavedSettings);
-    if (ImGui::CollapsingHeader("Data and features", ImGuiTreeNodeFlags_DefaultOpen)) drawMappingPanel();
-    if (ImGui::CollapsingHeader("Glyph types", ImGuiTreeNodeFlags_DefaultOpen)) drawGlyphPanel();
-    if (ImGui::CollapsingHeader("Selection and preview", ImGuiTreeNodeFlags_DefaultOpen)) drawSelectionPanel();
-    if (ImGui::CollapsingHeader("Legend")) drawLegendPanel();
-    if (ImGui::CollapsingHeader("Preferences")) drawPreferencesPanel();
-    if (ImGui::CollapsingHeader("Run", ImGuiTreeNodeFlags_DefaultOpen)) drawRunPanel();
+    auto header = [&](const char* name, const char* id, bool open) {
+        const bool shown = ImGui::CollapsingHeader(name, open ? ImGuiTreeNodeFlags_DefaultOpen : 0);
+        remember(std::string("header:") + id);
+        return shown;
+    };
+    if (header("Data and features", "data", true)) drawMappingPanel();
+    if (header("Glyph types", "glyphs", true)) drawGlyphPanel();
+    if (header("Selection and preview", "selection", true)) drawSelectionPanel();
+    if (header("Legend", "legend", false)) drawLegendPanel();
+    if (header("Preferences", "preferences", false)) drawPreferencesPanel();
+    if (header("Run", "run", true)) drawRunPanel();
     ImGui::End();
 }
 
@@ -510,9 +514,10 @@ void App::drawPreferencesPanel() {
     ScenePreferences& p = scene_.prefs;
     const bool generated = options_.source.data.empty() || options_.source.data == "2sphere";
     int records = static_cast<int>(recordsPref_);
-    if (ImGui::InputInt(generated ? "records (2sphere)" : "records (first N, 0 = all)", &records, 50, 1000))
+    // Applied on Enter or the +/- buttons, not on every keystroke (a 2sphere table is generated anew).
+    if (ImGui::InputInt(generated ? "records (2sphere)" : "records (first N, 0 = all)", &records, 50, 1000,
+                        ImGuiInputTextFlags_EnterReturnsTrue)) {
         recordsPref_ = static_cast<std::size_t>(std::clamp(records, generated ? 1 : 0, 1'000'000));
-    if (ImGui::IsItemDeactivatedAfterEdit() || ImGui::IsItemEdited()) {
         if (generated) loadTable();
         rebuildInstances();
     }
@@ -543,6 +548,8 @@ void App::drawPreferencesPanel() {
     placement |= ImGui::Checkbox("grid and axes", &p.grid);
     if (ImGui::Combo("projection", &projectionPref_, "orthographic\0perspective\0"))
         camera_.projection = projectionPref_ == 0 ? Projection::Orthographic : Projection::Perspective;
+    if (ImGui::Checkbox("HD by GPU slicing (template volumes in the shader)", &gpuSlicing_)) markSceneChanged();
+    remember("pref:gpu-slicing");
     ImGui::Checkbox("navigation mode while moving", &navWhileMoving_);
     ImGui::Checkbox("HD when motion stops", &hdWhenStopped_);
     ImGui::SliderFloat("rest before HD (s)", &stillSeconds_, 0.05f, 2.0f);
@@ -597,7 +604,7 @@ void App::drawRunPanel() {
     remember("button:load-mapping");
     if (!message_.empty()) ImGui::TextWrapped("%s", message_.c_str());
     ImGui::TextDisabled("mouse: left orbit, right/middle pan, wheel dolly, click picks;\nkeys: WASD QE fly, arrows orbit, "
-                        "R reslice, N navigation, V projection, P screenshot");
+                        "R reslice, N navigation, V projection, P screenshot, Esc quits");
 }
 
 void App::drawStatusBar() {

@@ -63,7 +63,7 @@ public:
     /// The detail text of the selected glyph ("" when none): record, raw values, mapping.
     const std::string& detailText() const { return detail_; }
     /// Where a named widget was drawn in the last frame: "dim:NAME", "feature:NAME", "glyph:NAME",
-    /// "button:NAME", "view" (the 3D view).
+    /// "button:NAME", "header:NAME" (data, glyphs, selection, legend, preferences, run), "view" (the 3D view).
     std::optional<Rect> widget(const std::string& id) const;
     /// The 3D view as last drawn, and how many times it has been drawn.
     RgbaImage viewImage() const;
@@ -121,6 +121,7 @@ private:
 
     // Modes (DESIGN 7): navigation while moving, HD when motion stops and on R.
     bool navWhileMoving_ = true, hdWhenStopped_ = true, holdNavigation_ = false;
+    bool gpuSlicing_ = false;  // HD by hardware slicing (template volumes sampled in the shader)
     float stillSeconds_ = 0.35f;  // how long the camera must rest before the HD reslice
     double time_ = 0, lastMotion_ = -1;
     bool hdRequested_ = true;

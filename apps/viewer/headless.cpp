@@ -23,7 +23,6 @@ struct HeadlessViewer::Impl {
     ImGuiContext* imgui = nullptr;
     std::unique_ptr<gl::RenderTarget> window;
     std::unique_ptr<App> app;
-    RgbaImage last;
     int width = 0, height = 0;
 
     ~Impl() {
@@ -54,10 +53,7 @@ struct HeadlessViewer::Impl {
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
         RgbaImage shot;
         const auto request = app->takeScreenshotRequest();
-        if (request || (player && player->wantsWindow())) {
-            shot = window->read(true);
-            last = shot;
-        }
+        if (request || (player && player->wantsWindow())) shot = window->read(true);
         if (request) writePng(*request, shot);
         if (player) player->afterFrame(*app, shot);
     }
@@ -88,10 +84,7 @@ int HeadlessViewer::runScript(const std::string& text, const std::string& name) 
     return player.failures();
 }
 
-RgbaImage HeadlessViewer::screenshot() const {
-    if (impl_->last.pixels.empty()) return impl_->window->read(true);
-    return impl_->window->read(true);
-}
+RgbaImage HeadlessViewer::screenshot() const { return impl_->window->read(true); }
 
 App& HeadlessViewer::app() { return *impl_->app; }
 

@@ -6,7 +6,7 @@
 //   # comment
 //   wait N                       run N frames
 //   wait-hd                      run frames until the view shows HD (at most 600)
-//   click ID | rightclick ID     a widget: dim:NAME, feature:NAME, glyph:NAME, button:NAME, view
+//   click ID | rightclick ID     a widget: dim:NAME, feature:NAME, glyph:NAME, button:NAME, header:NAME, view
 //   click-view X Y               a left click at pixel (X, Y) of the 3D view
 //   click-glyph I                a left click on the projected centre of glyph I (scene order)
 //   drag-view X0 Y0 X1 Y1 [right]  a drag in the view (left orbits, right pans), over 10 frames

@@ -61,6 +61,18 @@ TEST(CsvWriter, RoundTripTwoSphere) {
     vol::test::expectSameTable(original, vol::readCsv(path));
 }
 
+TEST(CsvWriter, TsvFileIsWrittenTabSeparatedAndReadsBack) {
+    const Table original = vol::parseCsv("a,b\n1,\"x\ty\"\n2,z\n", "in.csv");
+    vol::test::TempDir dir;
+    const auto path = dir.file("out.tsv");
+    vol::writeCsv(path, original);
+    std::ifstream in(path, std::ios::binary);
+    std::string header;
+    std::getline(in, header);
+    EXPECT_EQ(header, "a\tb");
+    vol::test::expectSameTable(original, vol::readCsv(path));
+}
+
 TEST(CsvWriter, MissingIsAnEmptyFieldAndQuotesOnlyWhenNeeded) {
     const Table t = vol::parseCsv("a,b\n1,x y\nNA,\"p,q\"\n", "in.csv");
     vol::test::TempDir dir;

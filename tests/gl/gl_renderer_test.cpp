@@ -28,6 +28,8 @@ namespace {
 // (hourglass, cross, diamond; HD, navigation, perspective, depth grading).
 // Measured without the grid: 0.12% of pixels off by more than 2 levels, mean delta 0.04.
 constexpr test::ImageTolerance kTolerance{.pixelDelta = 24, .maxDifferingPercent = 1.0, .maxMeanDelta = 0.6};
+// Hardware slicing against the CPU slices (no grid), measured: 0.13-0.26% of pixels off by more than 24, mean 0.13-0.18.
+constexpr test::ImageTolerance kHardwareTolerance{.pixelDelta = 24, .maxDifferingPercent = 0.8, .maxMeanDelta = 0.5};
 constexpr test::ImageTolerance kGlyphTolerance{.pixelDelta = 2, .maxDifferingPercent = 0.5, .maxMeanDelta = 0.15};
 
 std::filesystem::path outputDir() { return std::filesystem::path(VOL_BINARY_DIR) / "test-output" / "gl"; }
@@ -69,13 +71,14 @@ protected:
 
     // Renders with both backends, compares, and writes the three PNGs when they disagree.
     test::ImageDifference compare(const std::string& name, const Scene& scene, const Camera& camera, RenderMode mode,
-                                  bool expectMatch, bool grid = true, const test::ImageTolerance& tolerance = kTolerance) {
+                                  bool expectMatch, bool grid = true, const test::ImageTolerance& tolerance = kTolerance,
+                                  bool hardware = false) {
         const int width = 640, height = 480;
         GlyphResources cpuResources(scene.prefs.resolution, scene.prefs.templateLevels);
         GlyphResources glResources(scene.prefs.resolution, scene.prefs.templateLevels);
         const RgbaImage expected = renderCpu(scene, camera, cpuResources, width, height, {.mode = mode, .grid = grid});
         const RgbaImage actual =
-            gl::renderGl(*renderer_, scene, camera, glResources, width, height, {.mode = mode, .grid = grid});
+            gl::renderGl(*renderer_, scene, camera, glResources, width, height, {.mode = mode, .hardwareSlicing = hardware, .grid = grid});
         const test::ImageDifference d = test::compareImages(actual, expected, tolerance);
         std::cout << "[ compare  ] " << name << ": " << d.differingPercent << "% of pixels differ by more than "
                   << tolerance.pixelDelta << ", mean delta " << d.meanDelta << ", max " << d.maxDelta << ", "
@@ -144,6 +147,29 @@ TEST_F(GlRenderer, AppearanceFeaturesMatchCpu) {
         t.scene.prefs.slicing.shading = Shading::DepthGrading;
         t.scene.prefs.slicing.planes = 24;
         EXPECT_TRUE(compare(std::string(glyph) + "_depth", t.scene, cam, RenderMode::HighDetail, true).within(kTolerance));
+    }
+}
+
+// Hardware slicing samples the volume at each fragment instead of at the CPU slices' texel centres, so
+// it differs from the CPU reference where a texel centre and the fragment fall in different voxels.
+TEST_F(GlRenderer, HardwareSlicingMatchesCpu) {
+    TestScene t = makeScene(50, "hourglass");
+    {  // and it can fail: a slightly turned view does not pass
+        GlyphResources a(t.scene.prefs.resolution, t.scene.prefs.templateLevels), b(t.scene.prefs.resolution, t.scene.prefs.templateLevels);
+        const RgbaImage reference = renderCpu(t.scene, Camera{}, a, 640, 480, {.grid = false});
+        Camera turned;
+        turned.azimuth += 4.0f;
+        const RgbaImage moved = gl::renderGl(*renderer_, t.scene, turned, b, 640, 480, {.hardwareSlicing = true, .grid = false});
+        EXPECT_FALSE(test::compareImages(moved, reference, kHardwareTolerance).within(kHardwareTolerance));
+    }
+    EXPECT_TRUE(compare("hourglass_hardware", t.scene, Camera{}, RenderMode::HighDetail, true, false, kHardwareTolerance, true)
+                    .within(kHardwareTolerance));
+    for (Shading shading : {Shading::DepthGrading, Shading::None}) {
+        t.scene.prefs.slicing.shading = shading;
+        t.scene.prefs.slicing.slabSamples = 3;
+        EXPECT_TRUE(compare(shading == Shading::None ? "hourglass_hardware_none" : "hourglass_hardware_depth", t.scene, Camera{},
+                            RenderMode::HighDetail, true, false, kHardwareTolerance, true)
+                        .within(kHardwareTolerance));
     }
 }
 

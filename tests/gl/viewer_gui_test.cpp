@@ -127,6 +127,7 @@ TEST_F(ViewerGui, ScreenshotIsNotBlank) {
     const RgbaImage view = viewer_->app().viewImage();
     EXPECT_GT(litAndColours(view).second, 200u);
     // The screenshot key writes one too.
+    std::filesystem::remove(outputDir() / "volumetrics-000.png");
     EXPECT_EQ(run("key P\nwait 1\n"), 0);
     EXPECT_TRUE(std::filesystem::exists(outputDir() / "volumetrics-000.png"));
 }

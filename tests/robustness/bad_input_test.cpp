@@ -167,6 +167,12 @@ TEST(BadCsv, TenThousandCategoriesMappedToColour) {
         expectSuccess(r);
         EXPECT_NE(r.out.find("templates for 10000"), std::string::npos) << r.describe();
     }
+    // and drawn: 10,000 glyphs, each coloured by its category
+    const std::string png = dir / "cats.png";
+    r = runCli({"render", "--data", f, "--map", "sand_colour1=cat", "--map", "head_colour1=cat", "-d", "16", "--planes", "4",
+                "--texture", "8", "--width", "80", "--height", "60", "-o", png});
+    expectSuccess(r);
+    EXPECT_TRUE(std::filesystem::exists(png)) << r.describe();
 }
 
 TEST(BadCsv, NaNIsMissingInfinityIsAnError) {
@@ -213,6 +219,18 @@ TEST(BadArguments, HugeVolumeResolution) {
     }
     const CliResult r = runCli({"volume", "-d", "100000"});
     EXPECT_NE(r.err.find("not in range 8 to 256"), std::string::npos) << r.describe();
+}
+
+TEST(BadArguments, TemplatesBeyondTheMemoryBudget) {
+    // 1022 templates of 256^3 (16 GiB), or up to 87,739 with a continuous shape: refused up front.
+    for (const char* shape : {"shape=W", "shape=X"}) {
+        const CliResult r = runCli({"volume", "--templates", "-n", "100000", "-d", "256", "--levels", "1024", "--map", shape});
+        expectInputError(r, "lower the volume resolution (-d) or the template levels (--levels)");
+        EXPECT_LT(r.seconds, 30.0);
+    }
+    const CliResult r = runCli({"render", "-n", "100000", "-d", "256", "--levels", "1024", "--map", "shape=X", "--width", "64",
+                                "--height", "48", "-o", "/nonexistent-dir/never.png"});
+    expectInputError(r, "GiB, more than the 4 GiB allowed");
 }
 
 TEST(BadArguments, ZeroRecords) {

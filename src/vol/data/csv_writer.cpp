@@ -28,17 +28,17 @@ void appendField(std::string& out, const std::string& field, bool onlyField) {
 }
 }  // namespace
 
-std::string formatCsv(const Table& table) {
+std::string formatCsv(const Table& table, char delimiter) {
     std::string out;
     const bool one = table.columnCount() == 1;
     for (std::size_t c = 0; c < table.columnCount(); ++c) {
-        if (c) out += ',';
+        if (c) out += delimiter;
         appendField(out, table.column(c).name, one);
     }
     out += '\n';
     for (std::size_t r = 0; r < table.rows(); ++r) {
         for (std::size_t c = 0; c < table.columnCount(); ++c) {
-            if (c) out += ',';
+            if (c) out += delimiter;
             appendField(out, table.column(c).rawText(r), one);
         }
         out += '\n';
@@ -46,6 +46,9 @@ std::string formatCsv(const Table& table) {
     return out;
 }
 
-void writeCsv(const std::filesystem::path& path, const Table& table) { writeBytesAtomically(path, formatCsv(table)); }
+void writeCsv(const std::filesystem::path& path, const Table& table) {
+    // readCsv reads a .tsv file as tab-separated: write it the same way.
+    writeBytesAtomically(path, formatCsv(table, path.extension() == ".tsv" ? '\t' : ','));
+}
 
 }  // namespace vol

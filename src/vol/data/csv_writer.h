@@ -11,6 +11,6 @@ namespace vol {
 void writeCsv(const std::filesystem::path& path, const Table& table);
 
 /// The CSV text writeCsv writes; parseCsv reads it back to an equal table.
-std::string formatCsv(const Table& table);
+std::string formatCsv(const Table& table, char delimiter = ',');
 
 }  // namespace vol

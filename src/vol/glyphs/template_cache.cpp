@@ -1,11 +1,13 @@
 #include "vol/glyphs/template_cache.h"
 
+#include <fmt/format.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
 
 #include "vol/base/assert.h"
+#include "vol/base/error.h"
 
 namespace vol {
 
@@ -48,6 +50,13 @@ void TemplateCache::prepare(std::span<const TemplateKey> keys) {
     }
     std::sort(missing.begin(), missing.end());
     missing.erase(std::unique(missing.begin(), missing.end()), missing.end());
+    const std::size_t voxels = static_cast<std::size_t>(d_) * static_cast<std::size_t>(d_) * static_cast<std::size_t>(d_);
+    const std::size_t total = stats().templates + missing.size();
+    if (total > kTemplateBudgetBytes / voxels)
+        throw InputError(fmt::format("{} glyph templates of {}^3 voxels would need {:.1f} GiB, more than the {} GiB allowed; "
+                                     "lower the volume resolution (-d) or the template levels (--levels)",
+                                     total, d_, static_cast<double>(total) * static_cast<double>(voxels) / double(1u << 30),
+                                     kTemplateBudgetBytes >> 30));
     std::vector<std::shared_ptr<const GlyphTemplate>> built(missing.size());
     tbb::parallel_for(std::size_t{0}, missing.size(), [&](std::size_t n) { built[n] = build(missing[n]); });
     std::lock_guard lock(mutex_);

@@ -32,6 +32,11 @@ struct TemplateStats {
     std::size_t volumeBytes = 0;   // sum of the label volumes held
 };
 
+/// The most label-volume memory prepare() builds: beyond it, too many templates at too high a
+/// resolution (e.g. --levels 1024 -d 256: up to a million 16 MiB volumes) are an input error, not
+/// an out-of-memory kill.
+inline constexpr std::size_t kTemplateBudgetBytes = std::size_t{4} << 30;
+
 class TemplateCache {
 public:
     /// levels: K >= 2 quantization levels per shape parameter (the preference "template levels").
@@ -44,6 +49,7 @@ public:
     /// The shared template for a key, voxelized on first use. Thread-safe.
     std::shared_ptr<const GlyphTemplate> get(const TemplateKey& key);
     /// Builds all missing templates for these keys in parallel.
+    /// @throws InputError when they would hold more than kTemplateBudgetBytes of volumes.
     void prepare(std::span<const TemplateKey> keys);
     TemplateStats stats() const;
     void clear();

@@ -8,7 +8,9 @@
 #include <cmath>
 #include <cstring>
 #include <glm/geometric.hpp>
+#include <map>
 #include <stdexcept>
+#include <tuple>
 #include <unordered_map>
 #include <vector>
 
@@ -16,6 +18,8 @@
 #include "vol/render_cpu/software_renderer.h"
 #include "vol/render_gl/detail/shaders.h"
 #include "vol/scene/overlay.h"
+#include "vol/slicing/shading_volume.h"
+#include "vol/slicing/slice_plane.h"
 
 namespace vol::gl {
 
@@ -81,6 +85,8 @@ struct DrawInstance {
     std::int32_t layerBase;
     float alphaExponent;
     std::int32_t shading;
+    glm::vec3 direction;  // hardware slicing only
+    std::int32_t planes;  // hardware slicing only
 };
 
 struct DrawCommand {  // glMultiDrawArraysIndirect's layout
@@ -106,6 +112,20 @@ struct GpuStack {
     int shading = 0;
     float alphaExponent = 1;
     std::size_t bytes = 0;
+};
+
+// Hardware slicing: a template volume as d layers of a d x d pool (r label, g normal code).
+struct GpuVolume {
+    std::size_t pool = 0;
+    int layerBase = 0;
+};
+
+// Hardware slicing: the proxy polygons of one view direction (glyph frame), no textures.
+struct GpuProxy {
+    GLint first = 0;
+    GLsizei count = 0;
+    int planes = 0;           // polygons kept
+    float alphaExponent = 1;  // spacing / (2 / 16)
 };
 
 std::uint64_t hashBytes(std::uint64_t h, const void* data, std::size_t n) {
@@ -135,7 +155,10 @@ struct Renderer::Impl {
     std::uint64_t generation = 0;
     std::vector<TexturePool> pools;
     std::unordered_map<const SliceStack*, GpuStack> stacks;
+    std::unordered_map<const TemplateSlices*, GpuVolume> volumes;
+    std::map<std::tuple<float, float, float, int>, GpuProxy> proxies;
     std::size_t textureBytes = 0;
+    GLint uHardware = -1, uSlabSamples = -1, uNormals = -1;
     GLint maxLayers = 256;
 
     Impl() {
@@ -149,6 +172,12 @@ struct Renderer::Impl {
         uTexturedMask = glGetUniformLocation(glyphProgram, "uTexturedMask");
         uSlices = glGetUniformLocation(glyphProgram, "uSlices");
         uLineViewProj = glGetUniformLocation(lineProgram, "uViewProj");
+        uHardware = glGetUniformLocation(glyphProgram, "uHardware");
+        uSlabSamples = glGetUniformLocation(glyphProgram, "uSlabSamples");
+        uNormals = glGetUniformLocation(glyphProgram, "uNormals");
+        glUseProgram(glyphProgram);
+        glUniform3fv(uNormals, 256, &normalTable()[0].x);
+        glUseProgram(0);
         glGetIntegerv(GL_MAX_ARRAY_TEXTURE_LAYERS, &maxLayers);
         glGenBuffers(1, &glyphBuffer);
         glGenBuffers(1, &instanceBuffer);
@@ -178,6 +207,12 @@ struct Renderer::Impl {
         glEnableVertexAttribArray(6);
         glVertexAttribIFormat(6, 1, GL_INT, offsetof(DrawInstance, shading));
         glVertexAttribBinding(6, 1);
+        glEnableVertexAttribArray(7);
+        glVertexAttribFormat(7, 3, GL_FLOAT, GL_FALSE, offsetof(DrawInstance, direction));
+        glVertexAttribBinding(7, 1);
+        glEnableVertexAttribArray(8);
+        glVertexAttribIFormat(8, 1, GL_INT, offsetof(DrawInstance, planes));
+        glVertexAttribBinding(8, 1);
         glVertexBindingDivisor(1, 1);
         glBindVertexArray(0);
         glGenVertexArrays(1, &lineVao);
@@ -199,10 +234,18 @@ struct Renderer::Impl {
         glDeleteVertexArrays(1, &lineVao);
     }
 
-    void releaseStacks() {
-        for (TexturePool& p : pools) glDeleteTextures(1, &p.texture);
-        pools.clear();
+    // Forgets every upload. keepStorage: the texture arrays stay allocated for the next uploads (a new
+    // view reslices everything: reusing the storage saves reallocating and growing it every frame).
+    void releaseStacks(bool keepStorage = false) {
+        if (keepStorage) {
+            for (TexturePool& p : pools) p.used = 0;
+        } else {
+            for (TexturePool& p : pools) glDeleteTextures(1, &p.texture);
+            pools.clear();
+        }
         stacks.clear();
+        volumes.clear();
+        proxies.clear();
         textureBytes = 0;
         vertexUsed = 0;
     }
@@ -257,7 +300,7 @@ struct Renderer::Impl {
         }
         TexturePool p;
         p.size = s;
-        p.capacity = std::min<int>(maxLayers, std::max(layers, static_cast<int>((std::size_t{16} << 20) / (3u * s * s))));
+        p.capacity = std::min<int>(maxLayers, std::max(layers, 256));
         p.texture = newArray(s, p.capacity);
         p.used = layers;
         pools.push_back(p);
@@ -296,14 +339,69 @@ struct Renderer::Impl {
         for (std::size_t i = 0; i < st.polygons.size(); ++i) addPolygon(i);
         g.count = static_cast<GLsizei>(v.size());
         for (std::size_t i = st.polygons.size(); i-- > 0;) addPolygon(i);
+        const auto [first, bytes] = appendVertices(v);
+        g.first = first;
+        g.bytes = st.polygons.size() * static_cast<std::size_t>(s) * s * 3 + bytes;
+        textureBytes += g.bytes;
+        return g;
+    }
+
+    std::pair<GLint, std::size_t> appendVertices(const std::vector<StackVertex>& v) {
         const std::size_t bytes = v.size() * sizeof(StackVertex);
         reserve(vertexBuffer, vertexCapacity, vertexUsed + bytes, vertexUsed, GL_DYNAMIC_DRAW);
         glBindBuffer(GL_ARRAY_BUFFER, vertexBuffer);
         glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(vertexUsed), static_cast<GLsizeiptr>(bytes), v.data());
-        g.first = static_cast<GLint>(vertexUsed / sizeof(StackVertex));
+        const auto first = static_cast<GLint>(vertexUsed / sizeof(StackVertex));
         vertexUsed += bytes;
-        g.bytes = st.polygons.size() * static_cast<std::size_t>(s) * s * 3 + bytes;
-        textureBytes += g.bytes;
+        return {first, bytes};
+    }
+
+    // Hardware slicing: the template's labels and normal codes as d layers (STYLE 3.3's other seam).
+    GpuVolume upload(const ShadingVolume& volume) {
+        const int d = volume.dim();
+        VOL_ASSERT(d <= maxLayers, "gl::Renderer: volume resolution above GL_MAX_ARRAY_TEXTURE_LAYERS");
+        GpuVolume g;
+        std::tie(g.pool, g.layerBase) = allocateLayers(d, d);
+        std::vector<std::uint8_t> texels(static_cast<std::size_t>(d) * d * d * 3);
+        const auto labels = volume.labels().data();
+        std::size_t at = 0;
+        for (int k = 0; k < d; ++k)
+            for (int j = 0; j < d; ++j)
+                for (int i = 0; i < d; ++i, ++at) {
+                    texels[at * 3] = labels[at];
+                    texels[at * 3 + 1] = volume.normalCode(i, j, k);
+                    texels[at * 3 + 2] = 0;
+                }
+        glBindTexture(GL_TEXTURE_2D_ARRAY, pools[g.pool].texture);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, g.layerBase, d, d, d, GL_RGB_INTEGER, GL_UNSIGNED_BYTE, texels.data());
+        textureBytes += texels.size();
+        return g;
+    }
+
+    // Hardware slicing: view-aligned proxy polygons, cut by the core (GL never recomputes geometry).
+    GpuProxy proxy(const glm::vec3& n, int planes) {
+        const auto key = std::make_tuple(n.x, n.y, n.z, planes);
+        if (auto it = proxies.find(key); it != proxies.end()) return it->second;
+        std::vector<StackVertex> v;
+        int kept = 0;
+        for (float t : planeOffsets(n, planes)) {
+            const SlicePolygon p = cutCube(n, t);
+            if (p.count < 3) continue;
+            for (int k = 1; k + 1 < p.count; ++k)
+                for (int c : {0, k, k + 1}) v.push_back({p.vertices[c], glm::vec2(0.0f), kept});
+            ++kept;
+        }
+        GpuProxy g;
+        g.planes = kept;
+        g.alphaExponent = 2.0f * supportExtent(n) / static_cast<float>(planes) / kReferenceSpacing;
+        g.count = static_cast<GLsizei>(v.size());
+        if (!v.empty()) {
+            const auto [first, bytes] = appendVertices(v);
+            g.first = first;
+            textureBytes += bytes;
+        }
+        proxies.emplace(key, g);
         return g;
     }
 
@@ -402,25 +500,57 @@ void Renderer::draw(const Scene& scene, const Camera& camera, GlyphResources& re
 
     if (scene.type && !scene.glyphs.empty()) {
         auto t0 = Clock::now();
-        const auto stacks = resources.prepare(scene, camera, options.mode, options.shareSlices, options.progress);
+        // Hardware slicing needs only the templates (the navigation call builds them, with their
+        // shading volumes, in parallel); otherwise the CPU slices each glyph draws.
+        const bool hardware = options.hardwareSlicing && options.mode == RenderMode::HighDetail;
+        const auto stacks = resources.prepare(scene, camera, hardware ? RenderMode::Navigation : options.mode, options.shareSlices,
+                                              options.progress);
         stats_.prepareSeconds = since(t0);
         if (&resources != im.resources || resources.generation() != im.generation || im.textureBytes > budget_) {
-            im.releaseStacks();  // addresses may have been reused, or over budget: start afresh
+            // Addresses may have been reused, or over budget: start afresh (keeping the storage unless over budget).
+            im.releaseStacks(im.textureBytes <= budget_);
             im.resources = &resources;
             im.generation = resources.generation();
         }
         t0 = Clock::now();
         im.uploadGlyphs(scene);
         const std::vector<std::size_t> order = backToFront(scene, camera, options.subset);
-        // Instances in draw order, and one command per run of consecutive glyphs sharing a stack.
+        // Instances in draw order, and one command per run of consecutive glyphs drawing the same thing.
         std::vector<DrawInstance> instances;
         std::vector<DrawCommand> commands;
         std::vector<std::pair<std::size_t, std::size_t>> segments;  // (pool, commands) runs sharing a pool
         instances.reserve(order.size());
-        const SliceStack* last = nullptr;
-        bool lastReversed = false;
+        const void* last = nullptr;
+        GLuint lastFirst = 0;
+        auto add = [&](const void* what, const DrawInstance& instance, GLuint first, GLuint count, std::size_t pool) {
+            instances.push_back(instance);
+            if (what == last && first == lastFirst) {
+                ++commands.back().instanceCount;
+                return;
+            }
+            last = what;
+            lastFirst = first;
+            commands.push_back({count, 1, first, static_cast<GLuint>(instances.size() - 1)});
+            if (segments.empty() || segments.back().first != pool) segments.push_back({pool, 0});
+            ++segments.back().second;
+        };
+        const int shading = scene.prefs.slicing.shading == Shading::Lambert ? 2 : scene.prefs.slicing.shading == Shading::DepthGrading ? 1 : 0;
         for (std::size_t gi : order) {
             const auto& ds = stacks[gi];
+            if (hardware) {
+                if (!ds.glyph) continue;
+                auto it = im.volumes.find(ds.glyph);
+                if (it == im.volumes.end()) {
+                    it = im.volumes.emplace(ds.glyph, im.upload(*ds.glyph->shading)).first;
+                    ++stats_.uploads;
+                }
+                const glm::vec3 n = GlyphResources::viewInGlyph(camera, placeGlyph(scene.glyphs[gi], scene.prefs));
+                const GpuProxy p = im.proxy(n, scene.prefs.slicing.planes);
+                if (p.count == 0) continue;
+                add(ds.glyph, {static_cast<std::uint32_t>(gi), it->second.layerBase, p.alphaExponent, shading, n, p.planes},
+                    static_cast<GLuint>(p.first), static_cast<GLuint>(p.count), it->second.pool);
+                continue;
+            }
             if (!ds.stack || ds.stack->polygons.empty()) continue;
             auto it = im.stacks.find(ds.stack);
             if (it == im.stacks.end()) {
@@ -428,17 +558,8 @@ void Renderer::draw(const Scene& scene, const Camera& camera, GlyphResources& re
                 ++stats_.uploads;
             }
             const GpuStack& g = it->second;
-            instances.push_back({static_cast<std::uint32_t>(gi), g.layerBase, g.alphaExponent, g.shading});
-            if (ds.stack == last && ds.reversed == lastReversed) {
-                ++commands.back().instanceCount;
-                continue;
-            }
-            last = ds.stack;
-            lastReversed = ds.reversed;
-            commands.push_back({static_cast<GLuint>(g.count), 1, static_cast<GLuint>(g.first + (false && ds.reversed ? g.count : 0)),
-                                static_cast<GLuint>(instances.size() - 1)});
-            if (segments.empty() || segments.back().first != g.pool) segments.push_back({g.pool, 0});
-            ++segments.back().second;
+            add(ds.stack, {static_cast<std::uint32_t>(gi), g.layerBase, g.alphaExponent, g.shading, ds.stack->direction, 0},
+                static_cast<GLuint>(g.first + (ds.reversed ? g.count : 0)), static_cast<GLuint>(g.count), g.pool);
         }
         Impl::reserve(im.instanceBuffer, im.instanceCapacity, std::max<std::size_t>(1, instances.size()) * sizeof(DrawInstance), 0, GL_STREAM_DRAW);
         glBindBuffer(GL_ARRAY_BUFFER, im.instanceBuffer);
@@ -461,6 +582,8 @@ void Renderer::draw(const Scene& scene, const Camera& camera, GlyphResources& re
             if (scene.type->textured(static_cast<std::uint8_t>(m))) mask |= 1u << m;
         glUniform1ui(im.uTexturedMask, mask);
         glUniform1i(im.uSlices, 0);
+        glUniform1i(im.uHardware, hardware ? 1 : 0);
+        glUniform1i(im.uSlabSamples, scene.prefs.slicing.slabSamples);
         glActiveTexture(GL_TEXTURE0);
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, im.glyphBuffer);
         glBindVertexArray(im.glyphVao);
@@ -470,10 +593,8 @@ void Renderer::draw(const Scene& scene, const Camera& camera, GlyphResources& re
         for (const auto& [pool, count] : segments) {
             glBindTexture(GL_TEXTURE_2D_ARRAY, im.pools[pool].texture);
             glUniform1i(im.uTextureSize, im.pools[pool].size);
-            auto tq = Clock::now();
             glMultiDrawArraysIndirect(GL_TRIANGLES, reinterpret_cast<void*>(firstCommand * sizeof(DrawCommand)),
                                       static_cast<GLsizei>(count), 0);
-            fprintf(stderr, "multidraw %.1f ms (%zu commands, %zu instances) before %.1f ms\n", since(tq)*1e3, count, instances.size(), since(t0)*1e3 - since(tq)*1e3);
             firstCommand += count;
             ++stats_.drawCalls;
         }

@@ -8,7 +8,9 @@
 // - navigation: the same with the three axis stacks per template;
 // - per glyph, palette, opacity and shading are applied in the fragment shader with the CPU
 //   renderer's formulas; glyphs are drawn back to front (vol::backToFront), premultiplied "over",
-//   all of them with one glMultiDrawArraysIndirect per texture array (instances keep the order).
+//   all of them with one glMultiDrawArraysIndirect per texture array (instances keep the order);
+// - HD with hardware slicing: the template volumes are uploaded instead (d layers of a texture array,
+//   label and normal code) and sampled by the fragment shader on the core's view-aligned polygons.
 // A Renderer needs a current OpenGL 4.3 core context (gl::EglContext, or a window's) and must be
 // used and destroyed on that context's thread.
 #include <cstdint>
@@ -37,6 +39,8 @@ struct OverlayLine {
 struct GlRenderOptions {
     RenderMode mode = RenderMode::HighDetail;
     bool shareSlices = true;              // slices per (template, pose, view), not per glyph
+    bool hardwareSlicing = false;         // HD: sample the template volumes in the shader on view-aligned proxy
+                                          // polygons (DESIGN 5, seed 10.2.2) instead of uploading CPU slices
     bool grid = true;                     // grid, axes and labels, under the glyphs (as the CPU renderer)
     bool clear = true;                    // clear the viewport to black first
     bool opaque = false;                  // clear to alpha 1 (a window's view); false keeps premultiplied alpha

@@ -12,6 +12,8 @@ layout(location = 3) in uint iGlyph;       // index into glyphs[]
 layout(location = 4) in int iLayerBase;    // first layer of the glyph's stack in the texture pool
 layout(location = 5) in float iAlphaExponent;  // stack spacing / (2 / 16)
 layout(location = 6) in int iShading;      // 0 none, 1 depth grading, 2 Lambert
+layout(location = 7) in vec3 iDirection;   // hardware slicing: the view direction in the glyph frame
+layout(location = 8) in int iPlanes;       // hardware slicing: planes of the proxy stack
 
 struct GlyphData {
     vec4 centreHalf;   // xyz: centre (world), w: half size
@@ -29,6 +31,8 @@ flat out int vLayer;
 flat out uint vIndex;
 flat out float vAlphaExponent;
 flat out int vShading;
+flat out vec3 vDirection;
+flat out int vPlane, vPlanes, vLayerBase;
 
 void main() {
     uint g = iGlyph;
@@ -42,6 +46,10 @@ void main() {
     vIndex = g;
     vAlphaExponent = iAlphaExponent;
     vShading = iShading;
+    vDirection = iDirection;
+    vPlane = aLayer;
+    vPlanes = iPlanes;
+    vLayerBase = iLayerBase;
 }
 )";
 
@@ -54,8 +62,12 @@ struct GlyphData {
 };
 layout(std430, binding = 0) readonly buffer Glyphs { GlyphData glyphs[]; };
 
-uniform usampler2DArray uSlices;  // the texture pool: r material, g intensity, b coverage
-uniform int uTextureSize;
+uniform usampler2DArray uSlices;  // the texture pool: CPU slices (r material, g intensity, b coverage)
+                                  // or, hardware slicing, template volumes (r label, g normal code; layer = z)
+uniform int uTextureSize;         // s, or the volume resolution d
+uniform int uHardware;            // 1: sample the template volume at the fragment (DESIGN 5, seed 10.2.2)
+uniform int uSlabSamples;         // hardware slicing: samples across the slab (eq 10.10)
+uniform vec3 uNormals[256];       // hardware slicing: the normal table of slicing/shading_volume.h
 uniform float uAmbient;
 uniform float uSpecular[256];     // (i / 255)^m, as the CPU renderer's table
 uniform float uSpecularOn;        // 0 in navigation mode
@@ -67,7 +79,11 @@ flat in int vLayer;
 flat in uint vIndex;
 flat in float vAlphaExponent;
 flat in int vShading;
+flat in vec3 vDirection;
+flat in int vPlane, vPlanes, vLayerBase;
 out vec4 fragColour;
+
+float toByte(float v) { return floor(clamp(v, 0.0, 1.0) * 255.0 + 0.5); }  // as slicer.cpp, 0..255
 
 float hash01(ivec3 c) {
     uint h = uint(c.x) * 73856093u ^ uint(c.y) * 19349663u ^ uint(c.z) * 83492791u;
@@ -77,10 +93,40 @@ float hash01(ivec3 c) {
     return float(h & 0xFFFFu) / 65535.0;
 }
 
+// Hardware slicing: what slicer.cpp's fillPolygon() stores for a texel, computed at this fragment.
+uvec4 sliceVolume() {
+    int d = uTextureSize;
+    float scale = 0.5 * float(d);
+    int k = max(1, uSlabSamples);
+    vec3 step = -vDirection * (vAlphaExponent * (2.0 / 16.0) / float(k));  // towards the viewer, up to the next plane
+    vec3 q = vGlyph;
+    int occupied = 0;
+    uint label = 0u, code = 0u;
+    for (int m = 0; m < k; ++m, q += step) {
+        ivec3 v = ivec3(floor((q + 1.0) * scale));
+        if (any(lessThan(v, ivec3(0))) || any(greaterThanEqual(v, ivec3(d)))) continue;
+        uvec4 t = texelFetch(uSlices, ivec3(v.x, v.y, vLayerBase + v.z), 0);
+        if (t.r == 0u) continue;
+        ++occupied;
+        label = t.r;  // the front-most occupied sample wins
+        code = t.g;
+    }
+    if (occupied == 0) return uvec4(0u);
+    float intensity = 255.0;
+    if (vShading == 1) intensity = toByte(float(vPlane + 1) / float(vPlanes));
+    else if (vShading == 2 && code != 0u) intensity = toByte(dot(uNormals[code], -vDirection));
+    return uvec4(label, uint(intensity), uint(toByte(float(occupied) / float(k))), 0u);
+}
+
 void main() {
     int s = uTextureSize;
-    ivec3 at = ivec3(clamp(int(vTexel.x), 0, s - 1), clamp(int(vTexel.y), 0, s - 1), vLayer);
-    uvec4 t = texelFetch(uSlices, at, 0);
+    uvec4 t;
+    if (uHardware != 0) {
+        t = sliceVolume();
+    } else {
+        ivec3 at = ivec3(clamp(int(vTexel.x), 0, s - 1), clamp(int(vTexel.y), 0, s - 1), vLayer);
+        t = texelFetch(uSlices, at, 0);
+    }
     uint m = t.r;
     if (m == 0u) discard;
     vec4 c = glyphs[vIndex].palette[m];
