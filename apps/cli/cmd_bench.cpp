@@ -43,8 +43,8 @@ void addBenchCommand(CLI::App& app) {
         if (!type) throw InputError(fmt::format("--glyph {}: unknown glyph type; glyph types: {}", o->glyph, glyphTypeNames()));
         fmt::print("Volumetrics bench: CPU software renderer; {} ({} hardware threads)\n", cpuName(), std::thread::hardware_concurrency());
         fmt::print("window 640x480, volumes 128^3, 16 planes, 128x128 slice textures, 2sphere data, {} glyph, default mapping (seed table H.1)\n\n", type->name());
-        fmt::print("{:>6} | {:>10} {:>10} {:>9} | {:>11} {:>11} {:>10} {:>9} {:>9} {:>8} {:>9}\n", "N", "seed HD", "seed nav",
-                   "seed s", "reslice s", "unshared s", "ms/glyph", "HD fps", "nav fps", "stacks", "peak MiB");
+        fmt::print("{:>6} | {:>10} {:>10} {:>9} | {:>11} {:>12} {:>11} {:>10} {:>9} {:>9} {:>8} {:>9}\n", "N", "seed HD", "seed nav",
+                   "seed s", "reslice s", "unshared 1st", "unshared s", "ms/glyph", "HD fps", "nav fps", "stacks", "peak MiB");
         for (std::size_t n : o->counts) {
             const Table table = generateTwoSphere({.records = n, .seed = 1});
             const NormalizedTable norm(table);
@@ -61,8 +61,15 @@ void addBenchCommand(CLI::App& app) {
             const double shared = seconds(t0);
             const std::size_t stacks = res.sliceStackCount();
             res.clearSlices();
+            // Every glyph sliced on its own, twice: the first run also pays for fresh memory (about
+            // 0.8 MB of texels per glyph), the second reslices into memory the process already has.
             t0 = std::chrono::steady_clock::now();
             res.prepare(scene, cam, RenderMode::HighDetail, false);
+            const double unsharedFirst = seconds(t0);
+            Camera moved = cam;
+            moved.azimuth += 3.0f;
+            t0 = std::chrono::steady_clock::now();
+            res.prepare(scene, moved, RenderMode::HighDetail, false);
             const double unshared = seconds(t0);
             res.clearSlices();
             double hd = 0, nav = 0;
@@ -79,13 +86,14 @@ void addBenchCommand(CLI::App& app) {
             }
             const SeedPerformance* seed = seedPerformance(n);
             auto seedCol = [&](double SeedPerformance::*m) { return seed ? fmt::format("{:.2f}", seed->*m) : std::string("-"); };
-            fmt::print("{:>6} | {:>10} {:>10} {:>9} | {:>11.4f} {:>11.4f} {:>10.3f} {:>9.2f} {:>9.2f} {:>8} {:>9.0f}\n", n,
-                       seedCol(&SeedPerformance::hdFps), seedCol(&SeedPerformance::navFps), seedCol(&SeedPerformance::resliceS), shared, unshared,
+            fmt::print("{:>6} | {:>10} {:>10} {:>9} | {:>11.4f} {:>12.4f} {:>11.4f} {:>10.3f} {:>9.2f} {:>9.2f} {:>8} {:>9.0f}\n", n,
+                       seedCol(&SeedPerformance::hdFps), seedCol(&SeedPerformance::navFps), seedCol(&SeedPerformance::resliceS), shared,
+                       unsharedFirst, unshared,
                        1000.0 * unshared / static_cast<double>(n), o->frames / hd, o->frames / nav, stacks, peakRssMiB());
             std::fflush(stdout);
         }
         fmt::print("\nreslice s: view-aligned slices shared per (template, pose, view); unshared s: every glyph sliced on its own\n"
-                   "(the seed's method: 78 ms per glyph). HD fps includes reslicing for the new view each frame.\n");
+                   "(the seed's method: 78 ms per glyph); 'unshared 1st' includes fresh memory, 'unshared s' is a reslice for a moved view. HD fps includes reslicing for the new view each frame.\n");
     });
 }
 

@@ -3,7 +3,9 @@
 #include <tbb/parallel_for.h>
 
 #include <atomic>
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <glm/geometric.hpp>
 
 namespace vol {
@@ -128,17 +130,22 @@ std::vector<GlyphResources::DrawStack> GlyphResources::prepare(const Scene& scen
         }
     }
     std::atomic<std::size_t> done{0};
+    // Unshared stacks of the previous view are dropped first: their memory is reused for the new ones.
+    if (!share && mode == RenderMode::HighDetail && !unsharedStacks_.empty()) {
+        unsharedStacks_.clear();
+        newGeneration();
+    }
+    // Slice the jobs of one template together, so that its volume stays in the cache.
+    std::vector<std::size_t> jobOrder(jobs.size());
+    std::iota(jobOrder.begin(), jobOrder.end(), std::size_t{0});
+    std::stable_sort(jobOrder.begin(), jobOrder.end(), [&](std::size_t a, std::size_t b) { return jobs[a].t < jobs[b].t; });
     tbb::parallel_for(std::size_t{0}, jobs.size(), [&](std::size_t j) {
-        Job& job = jobs[j];
+        Job& job = jobs[jobOrder[j]];
         job.result = std::make_shared<const SliceStack>(job.axis >= 0 ? axisStack(*job.t->shading, job.axis, st)
                                                                       : sliceVolume(*job.t->shading, job.dir, st));
         const std::size_t d = ++done;
         if (progress) progress(d, jobs.size());
     });
-    if (!share && mode == RenderMode::HighDetail && !unsharedStacks_.empty()) {
-        unsharedStacks_.clear();
-        newGeneration();
-    }
     for (Job& job : jobs) {
         if (job.axis >= 0) job.t->axisStacks[job.axis] = job.result;
         else if (share) hdStacks_[job.key] = job.result;
