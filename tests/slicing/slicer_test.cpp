@@ -119,7 +119,9 @@ TEST(Slicer, AxisStacksAreAxisAlignedAndUnshaded) {
         EXPECT_EQ(st.shading, Shading::None);
         for (const SlicePolygon& p : st.polygons) EXPECT_EQ(p.count, 4);
         for (const SliceTexel& t : st.texels)
-            if (t.material) EXPECT_EQ(t.intensity, 255);
+            if (t.material) {
+                EXPECT_EQ(t.intensity, 255);
+            }
     }
 }
 

@@ -72,7 +72,8 @@ void fillPolygon(const ShadingVolume& vol, const SlicePolygon& poly, const glm::
     constexpr double kOne = 4294967296.0;  // 2^32
     for (int y = 0; y < s; ++y) {
         const glm::vec3 p = first + dy * static_cast<float>(y);
-        SliceTexel* row = out + static_cast<std::size_t>(y) * s;  // zero-initialized by the caller
+        SliceTexel* row = out + static_cast<std::size_t>(y) * s;  // uninitialized: every texel is written here
+        std::fill(row, row + s, SliceTexel{0, 0, 0});
         if (k == 1) {
             int x0 = 0, x1 = 0;
             insideRange(p, dx, s, x0, x1);

@@ -4,6 +4,8 @@
 // shares its template and view; the glyph's palette is applied when drawing.
 #include <cstdint>
 #include <glm/vec3.hpp>
+#include <memory>
+#include <utility>
 #include <vector>
 
 #include "vol/slicing/shading_volume.h"
@@ -24,11 +26,29 @@ struct SliceSettings {
     int slabSamples = 1;      // k: samples per texel across the slab up to the next plane (eq 10.10); 1 = off
 };
 
-/// One texel: what the volume holds there, not a colour.
+/// One texel: what the volume holds there, not a colour. Trivial, so that a stack's texel array is
+/// allocated without a separate zeroing pass (the slicer writes every texel); use SliceTexel{} for zero.
 struct SliceTexel {
-    std::uint8_t material = 0;   // label, 0 = empty
-    std::uint8_t intensity = 0;  // shading term in [0,1] as 0..255 (Lambert: n.V; depth grading: (i+1)/I)
-    std::uint8_t coverage = 0;   // fraction of the slab's samples that are occupied, 0..255
+    std::uint8_t material;   // label, 0 = empty
+    std::uint8_t intensity;  // shading term in [0,1] as 0..255 (Lambert: n.V; depth grading: (i+1)/I)
+    std::uint8_t coverage;   // fraction of the slab's samples that are occupied, 0..255
+};
+
+/// An allocator that default-initializes (leaves trivial values unset) instead of zeroing.
+template <class T>
+struct UninitializedAllocator : std::allocator<T> {
+    template <class U>
+    struct rebind {
+        using other = UninitializedAllocator<U>;
+    };
+    UninitializedAllocator() = default;
+    template <class U>
+    UninitializedAllocator(const UninitializedAllocator<U>&) noexcept {}
+    template <class U, class... Args>
+    void construct(U* p, Args&&... args) {
+        if constexpr (sizeof...(Args) == 0) ::new (static_cast<void*>(p)) U;
+        else ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+    }
 };
 
 /// The slices of one volume for one view direction, back to front.
@@ -38,7 +58,7 @@ struct SliceStack {
     int textureSize = 0;
     float spacing = 0;                   // distance between neighbouring planes (glyph units)
     std::vector<SlicePolygon> polygons;  // back to front
-    std::vector<SliceTexel> texels;      // polygons.size() * s * s, polygon-major, then y, then x
+    std::vector<SliceTexel, UninitializedAllocator<SliceTexel>> texels;  // polygons.size() * s * s, polygon-major, then y, then x
 
     const SliceTexel& texel(std::size_t polygon, int x, int y) const {
         return texels[(polygon * textureSize + static_cast<std::size_t>(y)) * textureSize + x];
