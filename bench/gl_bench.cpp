@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "vol/base/bench_support.h"
+#include "vol/scene/benchmark_scene.h"
 #include "vol/data/normalize.h"
 #include "vol/data/two_sphere.h"
 #include "vol/mapping/glyph_instance.h"
@@ -81,13 +82,7 @@ int main(int argc, char** argv) {
     gl::Renderer renderer;
     gl::RenderTarget target(W, H, gl::TargetFormat::Float32), target8(W, H, gl::TargetFormat::Unorm8);
     for (std::size_t n : counts) {
-        const Table table = generateTwoSphere({.records = n, .seed = 1});
-        const NormalizedTable norm(table);
-        Scene scene;
-        scene.type = type;
-        scene.glyphs = makeInstances(defaultMapping(*type, table), norm);
-        scene.prefs.resolution = 128;
-        scene.prefs.slicing = {.planes = 16, .textureSize = 128, .shading = Shading::Lambert, .slabSamples = 1};
+        Scene scene = makeSeedBenchmarkScene(*type, n);
         Camera cam;
         GlyphResources res(scene.prefs.resolution, scene.prefs.templateLevels);
         res.prepare(scene, cam, RenderMode::Navigation);  // templates, shading volumes, axis stacks: built once, not timed

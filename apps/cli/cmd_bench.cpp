@@ -11,6 +11,7 @@
 #include "commands.h"
 #include "vol/base/error.h"
 #include "vol/base/bench_support.h"
+#include "vol/scene/benchmark_scene.h"
 #include "vol/data/normalize.h"
 #include "vol/data/two_sphere.h"
 #include "vol/mapping/glyph_instance.h"
@@ -46,13 +47,7 @@ void addBenchCommand(CLI::App& app) {
         fmt::print("{:>6} | {:>10} {:>10} {:>9} | {:>11} {:>12} {:>11} {:>10} {:>9} {:>9} {:>8} {:>9}\n", "N", "seed HD", "seed nav",
                    "seed s", "reslice s", "unshared 1st", "unshared s", "ms/glyph", "HD fps", "nav fps", "stacks", "peak MiB");
         for (std::size_t n : o->counts) {
-            const Table table = generateTwoSphere({.records = n, .seed = 1});
-            const NormalizedTable norm(table);
-            Scene scene;
-            scene.type = type;
-            scene.glyphs = makeInstances(defaultMapping(*type, table), norm);
-            scene.prefs.resolution = 128;
-            scene.prefs.slicing = {.planes = 16, .textureSize = 128, .shading = Shading::Lambert, .slabSamples = 1};
+            Scene scene = makeSeedBenchmarkScene(*type, n);
             Camera cam;
             GlyphResources res(scene.prefs.resolution, scene.prefs.templateLevels);
             res.prepare(scene, cam, RenderMode::Navigation);  // templates, shading volumes, axis stacks: built once, not timed
