@@ -1,14 +1,19 @@
 include(GoogleTest)
 
-# vol_add_test(NAME SOURCES... LIBS lib...): one GoogleTest executable per module, each case listed in ctest.
+# vol_add_test(NAME SOURCES... LIBS lib... [LABELS label...]): one GoogleTest executable per module,
+# each case listed in ctest.
 function(vol_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main vol_warnings)
   target_compile_definitions(${name} PRIVATE VOL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/files"
                                              VOL_BINARY_DIR="${CMAKE_BINARY_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  if(T_LABELS)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS "${T_LABELS}")
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  endif()
 endfunction()
 
 # Each group of tests lives in its own file (so that groups can be worked on independently).

@@ -2,22 +2,12 @@
 # (Mesa llvmpipe through EGL_PLATFORM_SURFACELESS_MESA, no X server) and GTEST_SKIP without one.
 # Run only these: ctest -L gl; leave them out: ctest -LE gl.
 if(VOL_BUILD_GL_TESTS AND TARGET vol_render_gl)
-  function(vol_add_gl_test name)
-    cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
-    add_executable(${name} ${T_SOURCES})
-    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-    target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main vol_warnings)
-    target_compile_definitions(${name} PRIVATE VOL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/files"
-                                               VOL_BINARY_DIR="${CMAKE_BINARY_DIR}")
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS gl)
-  endfunction()
-
-  vol_add_gl_test(vol_gl_tests SOURCES gl/gl_renderer_test.cpp LIBS vol_render_gl vol_io)
+  vol_add_test(vol_gl_tests SOURCES gl/gl_renderer_test.cpp LIBS vol_render_gl vol_io LABELS gl)
 endif()
 
 # The viewer's GUI, headless: EGL plus synthesized Dear ImGui input (no X server needed).
 if(VOL_BUILD_GL_TESTS AND TARGET vol_viewer)
-  vol_add_gl_test(vol_viewer_tests SOURCES gl/viewer_gui_test.cpp LIBS vol_viewer)
+  vol_add_test(vol_viewer_tests SOURCES gl/viewer_gui_test.cpp LIBS vol_viewer LABELS gl)
   # The windowed path (GLFW + GLX) under a virtual X server, when xvfb-run is installed (Debian: xvfb).
   find_program(VOL_XVFB_RUN xvfb-run)
   if(VOL_XVFB_RUN)
