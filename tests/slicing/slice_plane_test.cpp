@@ -48,7 +48,9 @@ TEST(SlicePlane, OffsetsEvenlySpacedBackToFront) {
     const float L = supportExtent(n), step = 2 * L / 16;
     for (std::size_t i = 0; i < t.size(); ++i) {
         EXPECT_NEAR(t[i], L - (i + 0.5f) * step, 1e-5f);
-        if (i) EXPECT_LT(t[i], t[i - 1]);  // farthest along n (from the viewer) first
+        if (i) {
+            EXPECT_LT(t[i], t[i - 1]);  // farthest along n (from the viewer) first
+        }
     }
 }
 

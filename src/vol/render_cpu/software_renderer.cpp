@@ -78,14 +78,18 @@ struct Frame {
     std::vector<glm::vec4> pixels;  // premultiplied RGBA
 };
 
-void drawPolygon(Frame& f, const GlyphDraw& g, const SlicePolygon& poly, std::size_t polyIndex, const Camera& cam,
-                 int rowBegin, int rowEnd, const ScenePreferences& prefs, const std::array<float, 256>& specTable) {
+// Draws slice `polyIndex` of the glyph's stack: the pixels of its footprint (slice_plane.h), each
+// sampling the polygon's texture.
+void drawPolygon(Frame& f, const GlyphDraw& g, const SlicePolygon& poly, const SliceFootprint& shape, std::size_t polyIndex,
+                 const Camera& cam, int rowBegin, int rowEnd, const ScenePreferences& prefs,
+                 const std::array<float, 256>& specTable) {
     const SliceStack& st = *g.stack;
+    if (shape.count < 3) return;  // no occupied texel
     // Project the vertices.
-    std::array<glm::vec2, 6> v;
+    std::array<glm::vec2, SliceFootprint::kMaxVertices> v;
     float minX = 1e30f, maxX = -1e30f, minY = 1e30f, maxY = -1e30f;
-    for (int m = 0; m < poly.count; ++m) {
-        const glm::vec3 s = cam.project(g.placement.toWorld(poly.vertices[m]), f.width, f.height);
+    for (int m = 0; m < shape.count; ++m) {
+        const glm::vec3 s = cam.project(g.placement.toWorld(shape.vertices[m]), f.width, f.height);
         v[m] = {s.x, s.y};
         minX = std::min(minX, s.x), maxX = std::max(maxX, s.x), minY = std::min(minY, s.y), maxY = std::max(maxY, s.y);
     }
@@ -93,8 +97,8 @@ void drawPolygon(Frame& f, const GlyphDraw& g, const SlicePolygon& poly, std::si
     const int y0 = std::max(rowBegin, static_cast<int>(std::floor(minY))), y1 = std::min(rowEnd - 1, static_cast<int>(std::ceil(maxY)));
     if (x0 > x1 || y0 > y1) return;
     float area = 0;
-    for (int m = 0; m < poly.count; ++m) {
-        const glm::vec2 a = v[m], b = v[(m + 1) % poly.count];
+    for (int m = 0; m < shape.count; ++m) {
+        const glm::vec2 a = v[m], b = v[(m + 1) % shape.count];
         area += a.x * b.y - b.x * a.y;
     }
     const float orient = area >= 0 ? 1.0f : -1.0f;
@@ -123,8 +127,8 @@ void drawPolygon(Frame& f, const GlyphDraw& g, const SlicePolygon& poly, std::si
         const float py = static_cast<float>(y) + 0.5f;
         // The span of pixel centres inside the convex polygon on this row.
         float lo = static_cast<float>(x0), hi = static_cast<float>(x1) + 1.0f;
-        for (int m = 0; m < poly.count; ++m) {
-            const glm::vec2 a = v[m], b = v[(m + 1) % poly.count];
+        for (int m = 0; m < shape.count; ++m) {
+            const glm::vec2 a = v[m], b = v[(m + 1) % shape.count];
             // orient * ((b.x - a.x) (py - a.y) - (b.y - a.y) (px - a.x)) >= 0, linear in px
             const float k = -orient * (b.y - a.y), c = orient * ((b.x - a.x) * (py - a.y) + (b.y - a.y) * a.x);
             if (k > 0) lo = std::max(lo, -c / k);
@@ -227,7 +231,7 @@ RgbaImage renderCpu(const Scene& scene, const Camera& camera, GlyphResources& re
                 const std::size_t count = d.stack->polygons.size();
                 for (std::size_t k = 0; k < count; ++k) {
                     const std::size_t pi = d.reversed ? count - 1 - k : k;
-                    drawPolygon(frame, d, d.stack->polygons[pi], pi, camera, rowBegin, rowEnd, scene.prefs, specTable);
+                    drawPolygon(frame, d, d.stack->polygons[pi], d.stack->footprints[pi], pi, camera, rowBegin, rowEnd, scene.prefs, specTable);
                 }
             }
         });

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -11,6 +12,9 @@
 #include <map>
 #include <stdexcept>
 #include <tuple>
+#include <span>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 #include <unordered_map>
 #include <vector>
 
@@ -45,8 +49,8 @@ GLuint compile(GLenum kind, const char* source, const char* name) {
     return s;
 }
 
-GLuint link(const char* vertex, const char* fragment, const char* name) {
-    const GLuint vs = compile(GL_VERTEX_SHADER, vertex, name), fs = compile(GL_FRAGMENT_SHADER, fragment, name);
+GLuint link(const std::string& vertex, const std::string& fragment, const char* name) {
+    const GLuint vs = compile(GL_VERTEX_SHADER, vertex.c_str(), name), fs = compile(GL_FRAGMENT_SHADER, fragment.c_str(), name);
     GLuint p = glCreateProgram();
     glAttachShader(p, vs);
     glAttachShader(p, fs);
@@ -64,37 +68,56 @@ GLuint link(const char* vertex, const char* fragment, const char* name) {
     return p;
 }
 
-// std430 layout of GlyphData in the shaders.
-struct GlyphGpu {
-    glm::vec4 centreHalf;
-    glm::vec4 rotation[3];
-    glm::vec4 palette[kMaxMaterials + 1];
-    glm::vec4 params;
-};
-static_assert(sizeof(GlyphGpu) == 208);
+constexpr int kPaletteTexels = 8;  // per glyph in uPalettes (shaders.h)
+static_assert(kMaxMaterials + 1 <= kPaletteTexels);
 
+// A vertex of a frame: every glyph's triangles are written out in world space each frame, in draw
+// order, and drawn with one glDrawElements per texture pool. (llvmpipe pays tens of microseconds per
+// instance of an instanced draw, which at 1000 glyphs cost more than writing the vertices.)
+struct FrameVertex {
+    glm::vec3 world;
+    glm::vec3 local;      // glyph frame: the texture feature's cells, and hardware slicing's sample point
+    glm::vec3 direction;  // hardware slicing: the view direction in the glyph frame
+    glm::vec2 texel;      // texel coordinates in the slice texture
+    std::int32_t layer;   // layer in the texture pool, or (hardware slicing) the plane index
+    std::uint32_t glyph;  // index into the palettes
+    float alphaExponent;  // stack spacing / (2 / 16)
+    std::int32_t planes;  // hardware slicing: planes of the proxy stack
+    std::int32_t layerBase;  // hardware slicing: first layer of the template volume
+};
+
+// A vertex of a stack's footprints in the glyph frame, before placement.
 struct StackVertex {
-    glm::vec3 glyph;
+    glm::vec3 local;
     glm::vec2 texel;
-    std::int32_t layer;
+    std::int32_t polygon;  // index in the stack
 };
 
-// Per-instance data: one per glyph drawn, in draw order.
-struct DrawInstance {
-    std::uint32_t glyph;
-    std::int32_t layerBase;
-    float alphaExponent;
-    std::int32_t shading;
-    glm::vec3 direction;  // hardware slicing only
-    std::int32_t planes;  // hardware slicing only
-};
+// The triangles of one stack: a fan per footprint, in stack order and reversed.
+struct StackMesh {
+    std::vector<StackVertex> vertices;
+    std::vector<GLuint> forward, reversed;
 
-struct DrawCommand {  // glMultiDrawArraysIndirect's layout
-    GLuint count, instanceCount, first, baseInstance;
+    // Adds one convex polygon (a fan) as polygon `index`.
+    template <class Texel>
+    void addPolygon(std::span<const glm::vec3> points, std::int32_t index, Texel texel) {
+        const auto first = static_cast<GLuint>(vertices.size());
+        for (const glm::vec3& p : points) vertices.push_back({p, texel(p), index});
+        for (GLuint k = 1; k + 1 < points.size(); ++k) forward.insert(forward.end(), {first, first + k, first + k + 1});
+    }
+    // Fills `reversed` from `forward`, given each polygon's index count in order.
+    void finish(const std::vector<std::size_t>& counts) {
+        reversed.clear();
+        std::size_t end = forward.size();
+        for (auto c = counts.rbegin(); c != counts.rend(); ++c) {
+            reversed.insert(reversed.end(), forward.begin() + static_cast<std::ptrdiff_t>(end - *c), forward.begin() + static_cast<std::ptrdiff_t>(end));
+            end -= *c;
+        }
+    }
+    std::size_t bytes() const { return vertices.size() * sizeof(StackVertex) + 2 * forward.size() * sizeof(GLuint); }
 };
-
 // Slice textures of one texture size, as layers of one 2D texture array (so that a frame binds one
-// texture and issues one multi-draw, rather than a bind and a draw per glyph: llvmpipe pays for each).
+// texture and issues one draw, rather than a bind and a draw per glyph: llvmpipe pays for each).
 struct TexturePool {
     GLuint texture = 0;
     int size = 0;      // s
@@ -102,15 +125,12 @@ struct TexturePool {
     int used = 0;      // layers taken
 };
 
-// Where one uploaded SliceStack lives: its layers in a pool, its triangles in the shared vertex buffer,
-// in stack order (first `count` vertices from `first`) and reversed (the next `count`).
+// Where one uploaded SliceStack lives: its layers in a pool; and its footprints' triangles.
 struct GpuStack {
     std::size_t pool = 0;
     int layerBase = 0;
-    GLint first = 0;
-    GLsizei count = 0;
-    int shading = 0;
     float alphaExponent = 1;
+    StackMesh mesh;
     std::size_t bytes = 0;
 };
 
@@ -122,10 +142,23 @@ struct GpuVolume {
 
 // Hardware slicing: the proxy polygons of one view direction (glyph frame), no textures.
 struct GpuProxy {
-    GLint first = 0;
-    GLsizei count = 0;
+    StackMesh mesh;
     int planes = 0;           // polygons kept
     float alphaExponent = 1;  // spacing / (2 / 16)
+};
+
+// What one glyph draws this frame.
+struct GlyphDraw {
+    std::size_t glyph = 0;
+    const StackMesh* mesh = nullptr;
+    bool reversed = false;
+    std::size_t pool = 0;
+    int layerBase = 0;
+    float alphaExponent = 1;
+    glm::vec3 direction{0};
+    int planes = 0;
+    bool hardware = false;
+    std::size_t firstVertex = 0, firstIndex = 0;  // in the frame's buffers
 };
 
 std::uint64_t hashBytes(std::uint64_t h, const void* data, std::size_t n) {
@@ -143,14 +176,35 @@ std::uint64_t hashBytes(std::uint64_t h, const void* data, std::size_t n) {
 
 }  // namespace
 
+// One compiled variant of the glyph program (detail::GlyphVariant) and its uniforms.
+struct GlyphProgram {
+    GLuint id = 0;
+    GLint viewProj = -1, textureSize = -1, ambient = -1, specular = -1, texturedMask = -1, slabSamples = -1;
+};
+
+// Buffers written once per frame, in a ring: writing into a buffer that a frame still being drawn
+// reads makes llvmpipe wait for that frame, so each frame takes the next set.
+struct FrameBuffers {
+    GLuint vertices = 0, indices = 0;
+    std::size_t vertexCapacity = 0, indexCapacity = 0;
+};
+constexpr int kFrameRing = 3;
+
 struct Renderer::Impl {
-    GLuint glyphProgram = 0, lineProgram = 0;
-    GLint uGlyphViewProj = -1, uTextureSize = -1, uAmbient = -1, uSpecular = -1, uSpecularOn = -1, uTexturedMask = -1,
-          uSlices = -1, uLineViewProj = -1;
-    GLuint glyphBuffer = 0, instanceBuffer = 0, indirectBuffer = 0, vertexBuffer = 0, glyphVao = 0, lineBuffer = 0, lineVao = 0;
-    std::size_t glyphCapacity = 0, instanceCapacity = 0, indirectCapacity = 0, vertexCapacity = 0, vertexUsed = 0, lineCapacity = 0;
+    GLuint lineProgram = 0;
+    GLint uLineViewProj = -1;
+    std::map<int, GlyphProgram> programs;  // by GlyphVariant::key()
+    GLuint paletteBuffer = 0, paletteTexture = 0, glyphVao = 0, lineVao = 0;
+    std::array<FrameBuffers, kFrameRing> ring;
+    std::array<GLuint, kFrameRing> lineRing{};
+    int frameIndex = 0;
+    std::size_t paletteCapacity = 0;
+    std::vector<FrameVertex> frameVertices;  // staging, kept to reuse the allocation
+    std::vector<GLuint> frameIndices;
     std::uint64_t sceneHash = 0;
     std::size_t sceneGlyphs = SIZE_MAX;
+    std::vector<Placement> placements;             // of the uploaded glyphs
+    bool anySpecular = false, anyTexture = false;  // of the uploaded glyphs
     const GlyphResources* resources = nullptr;
     std::uint64_t generation = 0;
     std::vector<TexturePool> pools;
@@ -158,80 +212,78 @@ struct Renderer::Impl {
     std::unordered_map<const TemplateSlices*, GpuVolume> volumes;
     std::map<std::tuple<float, float, float, int>, GpuProxy> proxies;
     std::size_t textureBytes = 0;
-    GLint uHardware = -1, uSlabSamples = -1, uNormals = -1;
     GLint maxLayers = 256;
 
     Impl() {
-        glyphProgram = link(detail::kGlyphVertex, detail::kGlyphFragment, "glyph");
         lineProgram = link(detail::kLineVertex, detail::kLineFragment, "line");
-        uGlyphViewProj = glGetUniformLocation(glyphProgram, "uViewProj");
-        uTextureSize = glGetUniformLocation(glyphProgram, "uTextureSize");
-        uAmbient = glGetUniformLocation(glyphProgram, "uAmbient");
-        uSpecular = glGetUniformLocation(glyphProgram, "uSpecular");
-        uSpecularOn = glGetUniformLocation(glyphProgram, "uSpecularOn");
-        uTexturedMask = glGetUniformLocation(glyphProgram, "uTexturedMask");
-        uSlices = glGetUniformLocation(glyphProgram, "uSlices");
         uLineViewProj = glGetUniformLocation(lineProgram, "uViewProj");
-        uHardware = glGetUniformLocation(glyphProgram, "uHardware");
-        uSlabSamples = glGetUniformLocation(glyphProgram, "uSlabSamples");
-        uNormals = glGetUniformLocation(glyphProgram, "uNormals");
-        glUseProgram(glyphProgram);
-        glUniform3fv(uNormals, 256, &normalTable()[0].x);
-        glUseProgram(0);
         glGetIntegerv(GL_MAX_ARRAY_TEXTURE_LAYERS, &maxLayers);
-        glGenBuffers(1, &glyphBuffer);
-        glGenBuffers(1, &instanceBuffer);
-        glGenBuffers(1, &indirectBuffer);
-        glGenBuffers(1, &lineBuffer);
-        // The glyph vertex array: binding 0 per vertex (the stacks' triangles), binding 1 per instance.
+        glGenBuffers(1, &paletteBuffer);
+        glGenTextures(1, &paletteTexture);
+        for (FrameBuffers& f : ring) glGenBuffers(1, &f.vertices), glGenBuffers(1, &f.indices);
+        glGenBuffers(kFrameRing, lineRing.data());
+        // The glyph vertex array: one FrameVertex stream.
         glGenVertexArrays(1, &glyphVao);
         glBindVertexArray(glyphVao);
-        glEnableVertexAttribArray(0);
-        glVertexAttribFormat(0, 3, GL_FLOAT, GL_FALSE, offsetof(StackVertex, glyph));
-        glVertexAttribBinding(0, 0);
-        glEnableVertexAttribArray(1);
-        glVertexAttribFormat(1, 2, GL_FLOAT, GL_FALSE, offsetof(StackVertex, texel));
-        glVertexAttribBinding(1, 0);
-        glEnableVertexAttribArray(2);
-        glVertexAttribIFormat(2, 1, GL_INT, offsetof(StackVertex, layer));
-        glVertexAttribBinding(2, 0);
-        glEnableVertexAttribArray(3);
-        glVertexAttribIFormat(3, 1, GL_UNSIGNED_INT, offsetof(DrawInstance, glyph));
-        glVertexAttribBinding(3, 1);
-        glEnableVertexAttribArray(4);
-        glVertexAttribIFormat(4, 1, GL_INT, offsetof(DrawInstance, layerBase));
-        glVertexAttribBinding(4, 1);
-        glEnableVertexAttribArray(5);
-        glVertexAttribFormat(5, 1, GL_FLOAT, GL_FALSE, offsetof(DrawInstance, alphaExponent));
-        glVertexAttribBinding(5, 1);
-        glEnableVertexAttribArray(6);
-        glVertexAttribIFormat(6, 1, GL_INT, offsetof(DrawInstance, shading));
-        glVertexAttribBinding(6, 1);
-        glEnableVertexAttribArray(7);
-        glVertexAttribFormat(7, 3, GL_FLOAT, GL_FALSE, offsetof(DrawInstance, direction));
-        glVertexAttribBinding(7, 1);
-        glEnableVertexAttribArray(8);
-        glVertexAttribIFormat(8, 1, GL_INT, offsetof(DrawInstance, planes));
-        glVertexAttribBinding(8, 1);
-        glVertexBindingDivisor(1, 1);
+        auto attribute = [](GLuint index, GLint size, GLenum type, bool integer, GLuint offset) {
+            glEnableVertexAttribArray(index);
+            if (integer) glVertexAttribIFormat(index, size, type, offset);
+            else glVertexAttribFormat(index, size, type, GL_FALSE, offset);
+            glVertexAttribBinding(index, 0);
+        };
+        attribute(0, 3, GL_FLOAT, false, offsetof(FrameVertex, world));
+        attribute(1, 3, GL_FLOAT, false, offsetof(FrameVertex, local));
+        attribute(2, 3, GL_FLOAT, false, offsetof(FrameVertex, direction));
+        attribute(3, 2, GL_FLOAT, false, offsetof(FrameVertex, texel));
+        attribute(4, 1, GL_INT, true, offsetof(FrameVertex, layer));
+        attribute(5, 1, GL_UNSIGNED_INT, true, offsetof(FrameVertex, glyph));
+        attribute(6, 1, GL_FLOAT, false, offsetof(FrameVertex, alphaExponent));
+        attribute(7, 1, GL_INT, true, offsetof(FrameVertex, planes));
+        attribute(8, 1, GL_INT, true, offsetof(FrameVertex, layerBase));
         glBindVertexArray(0);
         glGenVertexArrays(1, &lineVao);
         glBindVertexArray(lineVao);
-        glBindBuffer(GL_ARRAY_BUFFER, lineBuffer);
         glEnableVertexAttribArray(0);
-        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 7 * sizeof(float), nullptr);
+        glVertexAttribFormat(0, 3, GL_FLOAT, GL_FALSE, 0);
+        glVertexAttribBinding(0, 0);
         glEnableVertexAttribArray(1);
-        glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 7 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+        glVertexAttribFormat(1, 4, GL_FLOAT, GL_FALSE, 3 * sizeof(float));
+        glVertexAttribBinding(1, 0);
         glBindVertexArray(0);
+        program({});  // the plain variant: a shader error shows at construction
     }
 
     ~Impl() {
         releaseStacks();
-        glDeleteProgram(glyphProgram);
+        for (auto& [key, p] : programs) glDeleteProgram(p.id);
         glDeleteProgram(lineProgram);
-        for (GLuint b : {glyphBuffer, instanceBuffer, indirectBuffer, vertexBuffer, lineBuffer}) glDeleteBuffers(1, &b);
+        glDeleteTextures(1, &paletteTexture);
+        glDeleteBuffers(1, &paletteBuffer);
+        for (FrameBuffers& f : ring) glDeleteBuffers(1, &f.vertices), glDeleteBuffers(1, &f.indices);
+        glDeleteBuffers(kFrameRing, lineRing.data());
         glDeleteVertexArrays(1, &glyphVao);
         glDeleteVertexArrays(1, &lineVao);
+    }
+
+    // The glyph program of a variant, compiled on first use.
+    const GlyphProgram& program(const detail::GlyphVariant& v) {
+        if (auto it = programs.find(v.key()); it != programs.end()) return it->second;
+        const std::string defines = detail::glyphDefines(v);
+        GlyphProgram p;
+        p.id = link(defines + detail::kGlyphVertex, defines + detail::kGlyphFragment, "glyph");
+        p.viewProj = glGetUniformLocation(p.id, "uViewProj");
+        p.textureSize = glGetUniformLocation(p.id, "uTextureSize");
+        p.ambient = glGetUniformLocation(p.id, "uAmbient");
+        p.specular = glGetUniformLocation(p.id, "uSpecular");
+        p.texturedMask = glGetUniformLocation(p.id, "uTexturedMask");
+        p.slabSamples = glGetUniformLocation(p.id, "uSlabSamples");
+        glUseProgram(p.id);
+        glUniform1i(glGetUniformLocation(p.id, "uSlices"), 0);
+        glUniform1i(glGetUniformLocation(p.id, "uPalettes"), 1);
+        if (const GLint normals = glGetUniformLocation(p.id, "uNormals"); normals >= 0)
+            glUniform3fv(normals, 256, &normalTable()[0].x);
+        glUseProgram(0);
+        return programs.emplace(v.key(), p).first->second;
     }
 
     // Forgets every upload. keepStorage: the texture arrays stay allocated for the next uploads (a new
@@ -247,7 +299,6 @@ struct Renderer::Impl {
         volumes.clear();
         proxies.clear();
         textureBytes = 0;
-        vertexUsed = 0;
     }
 
     // Grows a buffer to at least `bytes`, keeping its first `keep` bytes.
@@ -313,7 +364,6 @@ struct Renderer::Impl {
         const int s = st.textureSize;
         const int layers = std::max<int>(1, static_cast<int>(st.polygons.size()));
         VOL_ASSERT(layers <= maxLayers, "gl::Renderer::upload(): more planes than GL_MAX_ARRAY_TEXTURE_LAYERS");
-        g.shading = st.shading == Shading::Lambert ? 2 : st.shading == Shading::DepthGrading ? 1 : 0;
         g.alphaExponent = st.spacing / kReferenceSpacing;
         std::tie(g.pool, g.layerBase) = allocateLayers(s, layers);
         glBindTexture(GL_TEXTURE_2D_ARRAY, pools[g.pool].texture);
@@ -322,38 +372,25 @@ struct Renderer::Impl {
         if (!st.polygons.empty())
             glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, g.layerBase, s, s, static_cast<GLsizei>(st.polygons.size()), GL_RGB_INTEGER,
                             GL_UNSIGNED_BYTE, st.texels.data());
-        // Triangles: a fan per polygon, in stack order, then the same polygons reversed.
-        std::vector<StackVertex> v;
-        v.reserve(st.polygons.size() * 12 * 2);
-        auto addPolygon = [&](std::size_t i) {
+        // Each footprint (the polygon's occupied part) as a fan; its texel coordinates from the polygon's rectangle.
+        std::vector<std::size_t> counts;
+        for (std::size_t i = 0; i < st.polygons.size(); ++i) {
             const SlicePolygon& p = st.polygons[i];
+            const SliceFootprint& f = st.footprints[i];
             const float invX = static_cast<float>(s) / glm::dot(p.axisX, p.axisX);
             const float invY = static_cast<float>(s) / glm::dot(p.axisY, p.axisY);
-            auto vertex = [&](int k) {
-                const glm::vec3 rel = p.vertices[k] - p.origin;
-                v.push_back({p.vertices[k], {glm::dot(rel, p.axisX) * invX, glm::dot(rel, p.axisY) * invY},
-                             static_cast<std::int32_t>(i)});
-            };
-            for (int k = 1; k + 1 < p.count; ++k) vertex(0), vertex(k), vertex(k + 1);
-        };
-        for (std::size_t i = 0; i < st.polygons.size(); ++i) addPolygon(i);
-        g.count = static_cast<GLsizei>(v.size());
-        for (std::size_t i = st.polygons.size(); i-- > 0;) addPolygon(i);
-        const auto [first, bytes] = appendVertices(v);
-        g.first = first;
-        g.bytes = st.polygons.size() * static_cast<std::size_t>(s) * s * 3 + bytes;
+            const std::size_t before = g.mesh.forward.size();
+            g.mesh.addPolygon(std::span<const glm::vec3>(f.vertices.data(), static_cast<std::size_t>(f.count)), static_cast<std::int32_t>(i),
+                              [&](const glm::vec3& q) {
+                                  const glm::vec3 rel = q - p.origin;
+                                  return glm::vec2(glm::dot(rel, p.axisX) * invX, glm::dot(rel, p.axisY) * invY);
+                              });
+            counts.push_back(g.mesh.forward.size() - before);
+        }
+        g.mesh.finish(counts);
+        g.bytes = st.polygons.size() * static_cast<std::size_t>(s) * s * 3;
         textureBytes += g.bytes;
         return g;
-    }
-
-    std::pair<GLint, std::size_t> appendVertices(const std::vector<StackVertex>& v) {
-        const std::size_t bytes = v.size() * sizeof(StackVertex);
-        reserve(vertexBuffer, vertexCapacity, vertexUsed + bytes, vertexUsed, GL_DYNAMIC_DRAW);
-        glBindBuffer(GL_ARRAY_BUFFER, vertexBuffer);
-        glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(vertexUsed), static_cast<GLsizeiptr>(bytes), v.data());
-        const auto first = static_cast<GLint>(vertexUsed / sizeof(StackVertex));
-        vertexUsed += bytes;
-        return {first, bytes};
     }
 
     // Hardware slicing: the template's labels and normal codes as d layers (STYLE 3.3's other seam).
@@ -380,29 +417,25 @@ struct Renderer::Impl {
     }
 
     // Hardware slicing: view-aligned proxy polygons, cut by the core (GL never recomputes geometry).
-    GpuProxy proxy(const glm::vec3& n, int planes) {
+    const GpuProxy& proxy(const glm::vec3& n, int planes) {
         const auto key = std::make_tuple(n.x, n.y, n.z, planes);
         if (auto it = proxies.find(key); it != proxies.end()) return it->second;
-        std::vector<StackVertex> v;
+        GpuProxy g;
+        std::vector<std::size_t> counts;
         int kept = 0;
         for (float t : planeOffsets(n, planes)) {
             const SlicePolygon p = cutCube(n, t);
             if (p.count < 3) continue;
-            for (int k = 1; k + 1 < p.count; ++k)
-                for (int c : {0, k, k + 1}) v.push_back({p.vertices[c], glm::vec2(0.0f), kept});
+            const std::size_t before = g.mesh.forward.size();
+            g.mesh.addPolygon(std::span<const glm::vec3>(p.vertices.data(), static_cast<std::size_t>(p.count)), kept,
+                              [](const glm::vec3&) { return glm::vec2(0.0f); });
+            counts.push_back(g.mesh.forward.size() - before);
             ++kept;
         }
-        GpuProxy g;
+        g.mesh.finish(counts);
         g.planes = kept;
         g.alphaExponent = 2.0f * supportExtent(n) / static_cast<float>(planes) / kReferenceSpacing;
-        g.count = static_cast<GLsizei>(v.size());
-        if (!v.empty()) {
-            const auto [first, bytes] = appendVertices(v);
-            g.first = first;
-            textureBytes += bytes;
-        }
-        proxies.emplace(key, g);
-        return g;
+        return proxies.emplace(key, std::move(g)).first->second;
     }
 
     void uploadGlyphs(const Scene& scene) {
@@ -419,35 +452,79 @@ struct Renderer::Impl {
         if (h == sceneHash && sceneGlyphs == scene.glyphs.size()) return;
         sceneHash = h;
         sceneGlyphs = scene.glyphs.size();
-        std::vector<GlyphGpu> data(scene.glyphs.size());
-        for (std::size_t i = 0; i < data.size(); ++i) {
+        placements.resize(scene.glyphs.size());
+        std::vector<glm::vec4> palettes(scene.glyphs.size() * kPaletteTexels, glm::vec4(0.0f));
+        anySpecular = anyTexture = false;
+        for (std::size_t i = 0; i < placements.size(); ++i) {
             const GlyphInstance& g = scene.glyphs[i];
-            const Placement pl = placeGlyph(g, p);
-            GlyphGpu& d = data[i];
-            d.centreHalf = glm::vec4(pl.centre, pl.halfSize);
-            for (int c = 0; c < 3; ++c) d.rotation[c] = glm::vec4(pl.rotation[c], 0.0f);
+            placements[i] = placeGlyph(g, p);
             const Palette pal = scene.type->palette(g.values, p.colours);
-            for (int m = 0; m <= kMaxMaterials; ++m) d.palette[m] = glm::vec4(pal[m].r, pal[m].g, pal[m].b, pal[m].a);
-            d.params = glm::vec4(g[Feature::Specular], g[Feature::Texture], 0.0f, 0.0f);
+            glm::vec4* out = &palettes[i * kPaletteTexels];
+            // Opacity as log2(1 - a), so that the shader's 1 - (1 - a)^exponent is one exp2.
+            for (int m = 1; m <= kMaxMaterials; ++m)
+                out[m] = glm::vec4(pal[m].r, pal[m].g, pal[m].b, std::max(std::log2(std::max(1.0f - pal[m].a, 0.0f)), -126.0f));
+            out[0] = glm::vec4(g[Feature::Specular], g[Feature::Texture], 0.0f, 0.0f);
+            anySpecular = anySpecular || g[Feature::Specular] > 0.0f;
+            anyTexture = anyTexture || g[Feature::Texture] > 0.0f;
         }
-        const std::size_t bytes = std::max<std::size_t>(data.size(), 1) * sizeof(GlyphGpu);
-        reserve(glyphBuffer, glyphCapacity, bytes, 0, GL_DYNAMIC_DRAW);
-        glBindBuffer(GL_SHADER_STORAGE_BUFFER, glyphBuffer);
-        glBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, static_cast<GLsizeiptr>(data.size() * sizeof(GlyphGpu)), data.data());
+        const std::size_t paletteBytes = std::max<std::size_t>(palettes.size(), kPaletteTexels) * sizeof(glm::vec4);
+        if (paletteBytes > paletteCapacity) {  // a buffer texture keeps its buffer: respecify both
+            paletteCapacity = std::max(paletteBytes, paletteCapacity * 2);
+            glBindBuffer(GL_TEXTURE_BUFFER, paletteBuffer);
+            glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(paletteCapacity), nullptr, GL_DYNAMIC_DRAW);
+            glBindTexture(GL_TEXTURE_BUFFER, paletteTexture);
+            glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, paletteBuffer);
+            glBindTexture(GL_TEXTURE_BUFFER, 0);
+        }
+        glBindBuffer(GL_TEXTURE_BUFFER, paletteBuffer);
+        glBufferSubData(GL_TEXTURE_BUFFER, 0, static_cast<GLsizeiptr>(palettes.size() * sizeof(glm::vec4)), palettes.data());
+        glBindBuffer(GL_TEXTURE_BUFFER, 0);
+    }
+
+    // Writes every glyph's triangles for this frame into the next ring buffers (parallel over glyphs).
+    FrameBuffers& writeFrame(const std::vector<GlyphDraw>& draws, std::size_t vertexCount, std::size_t indexCount) {
+        frameVertices.resize(vertexCount);
+        frameIndices.resize(indexCount);
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, draws.size(), 64), [&](const tbb::blocked_range<std::size_t>& r) {
+            for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                const GlyphDraw& d = draws[i];
+                const Placement& pl = placements[d.glyph];
+                FrameVertex* out = frameVertices.data() + d.firstVertex;
+                for (const StackVertex& v : d.mesh->vertices) {
+                    *out++ = {pl.toWorld(v.local), v.local, d.direction, v.texel, d.hardware ? v.polygon : d.layerBase + v.polygon,
+                              static_cast<std::uint32_t>(d.glyph), d.alphaExponent, d.planes, d.layerBase};
+                }
+                const std::vector<GLuint>& src = d.reversed ? d.mesh->reversed : d.mesh->forward;
+                const auto base = static_cast<GLuint>(d.firstVertex);
+                GLuint* idx = frameIndices.data() + d.firstIndex;
+                for (GLuint k : src) *idx++ = k + base;
+            }
+        });
+        FrameBuffers& f = ring[static_cast<std::size_t>(frameIndex)];
+        frameIndex = (frameIndex + 1) % kFrameRing;
+        auto put = [](GLuint buffer, std::size_t& capacity, const void* data, std::size_t bytes) {
+            glBindBuffer(GL_COPY_WRITE_BUFFER, buffer);
+            if (bytes > capacity) {
+                capacity = std::max(bytes, capacity + capacity / 2);
+                glBufferData(GL_COPY_WRITE_BUFFER, static_cast<GLsizeiptr>(capacity), nullptr, GL_STREAM_DRAW);
+            }
+            if (bytes) glBufferSubData(GL_COPY_WRITE_BUFFER, 0, static_cast<GLsizeiptr>(bytes), data);
+        };
+        put(f.vertices, f.vertexCapacity, frameVertices.data(), frameVertices.size() * sizeof(FrameVertex));
+        put(f.indices, f.indexCapacity, frameIndices.data(), frameIndices.size() * sizeof(GLuint));
+        return f;
     }
 
     void drawLines(const std::vector<float>& vertices, const glm::mat4& vp) {
         if (vertices.empty()) return;
-        glBindBuffer(GL_ARRAY_BUFFER, lineBuffer);
-        const std::size_t bytes = vertices.size() * sizeof(float);
-        if (bytes > lineCapacity) {
-            glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(bytes), nullptr, GL_STREAM_DRAW);
-            lineCapacity = bytes;
-        }
-        glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(bytes), vertices.data());
+        // A fresh buffer each time (small): rewriting one an earlier frame reads would wait for it.
+        const GLuint buffer = lineRing[static_cast<std::size_t>(frameIndex)];
+        glBindBuffer(GL_ARRAY_BUFFER, buffer);
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)), vertices.data(), GL_STREAM_DRAW);
         glUseProgram(lineProgram);
         glUniformMatrix4fv(uLineViewProj, 1, GL_FALSE, &vp[0][0]);
         glBindVertexArray(lineVao);
+        glBindVertexBuffer(0, buffer, 0, 7 * sizeof(float));
         glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(vertices.size() / 7));
         glBindVertexArray(0);
     }
@@ -515,28 +592,19 @@ void Renderer::draw(const Scene& scene, const Camera& camera, GlyphResources& re
         t0 = Clock::now();
         im.uploadGlyphs(scene);
         const std::vector<std::size_t> order = backToFront(scene, camera, options.subset);
-        // Instances in draw order, and one command per run of consecutive glyphs drawing the same thing.
-        std::vector<DrawInstance> instances;
-        std::vector<DrawCommand> commands;
-        std::vector<std::pair<std::size_t, std::size_t>> segments;  // (pool, commands) runs sharing a pool
-        instances.reserve(order.size());
-        const void* last = nullptr;
-        GLuint lastFirst = 0;
-        auto add = [&](const void* what, const DrawInstance& instance, GLuint first, GLuint count, std::size_t pool) {
-            instances.push_back(instance);
-            if (what == last && first == lastFirst) {
-                ++commands.back().instanceCount;
-                return;
-            }
-            last = what;
-            lastFirst = first;
-            commands.push_back({count, 1, first, static_cast<GLuint>(instances.size() - 1)});
-            if (segments.empty() || segments.back().first != pool) segments.push_back({pool, 0});
-            ++segments.back().second;
+        // What each glyph draws, in draw order; where its triangles go in the frame's buffers; and the
+        // runs of glyphs sharing a texture pool (one draw each).
+        std::vector<GlyphDraw> draws;
+        draws.reserve(order.size());
+        struct Segment {
+            std::size_t pool, firstIndex, count;
         };
-        const int shading = scene.prefs.slicing.shading == Shading::Lambert ? 2 : scene.prefs.slicing.shading == Shading::DepthGrading ? 1 : 0;
+        std::vector<Segment> segments;
+        std::size_t vertexCount = 0, indexCount = 0;
         for (std::size_t gi : order) {
             const auto& ds = stacks[gi];
+            GlyphDraw d;
+            d.glyph = gi;
             if (hardware) {
                 if (!ds.glyph) continue;
                 auto it = im.volumes.find(ds.glyph);
@@ -544,64 +612,82 @@ void Renderer::draw(const Scene& scene, const Camera& camera, GlyphResources& re
                     it = im.volumes.emplace(ds.glyph, im.upload(*ds.glyph->shading)).first;
                     ++stats_.uploads;
                 }
-                const glm::vec3 n = GlyphResources::viewInGlyph(camera, placeGlyph(scene.glyphs[gi], scene.prefs));
-                const GpuProxy p = im.proxy(n, scene.prefs.slicing.planes);
-                if (p.count == 0) continue;
-                add(ds.glyph, {static_cast<std::uint32_t>(gi), it->second.layerBase, p.alphaExponent, shading, n, p.planes},
-                    static_cast<GLuint>(p.first), static_cast<GLuint>(p.count), it->second.pool);
-                continue;
+                const glm::vec3 n = GlyphResources::viewInGlyph(camera, im.placements[gi]);
+                const GpuProxy& p = im.proxy(n, scene.prefs.slicing.planes);
+                d.mesh = &p.mesh;
+                d.pool = it->second.pool;
+                d.layerBase = it->second.layerBase;
+                d.alphaExponent = p.alphaExponent;
+                d.direction = n;
+                d.planes = p.planes;
+                d.hardware = true;
+            } else {
+                if (!ds.stack || ds.stack->polygons.empty()) continue;
+                auto it = im.stacks.find(ds.stack);
+                if (it == im.stacks.end()) {
+                    it = im.stacks.emplace(ds.stack, im.upload(*ds.stack)).first;
+                    ++stats_.uploads;
+                }
+                const GpuStack& g = it->second;
+                d.mesh = &g.mesh;
+                d.reversed = ds.reversed;
+                d.pool = g.pool;
+                d.layerBase = g.layerBase;
+                d.alphaExponent = g.alphaExponent;
+                d.direction = ds.stack->direction;
             }
-            if (!ds.stack || ds.stack->polygons.empty()) continue;
-            auto it = im.stacks.find(ds.stack);
-            if (it == im.stacks.end()) {
-                it = im.stacks.emplace(ds.stack, im.upload(*ds.stack)).first;
-                ++stats_.uploads;
-            }
-            const GpuStack& g = it->second;
-            add(ds.stack, {static_cast<std::uint32_t>(gi), g.layerBase, g.alphaExponent, g.shading, ds.stack->direction, 0},
-                static_cast<GLuint>(g.first + (ds.reversed ? g.count : 0)), static_cast<GLuint>(g.count), g.pool);
+            if (d.mesh->forward.empty()) continue;  // no occupied texel
+            d.firstVertex = vertexCount;
+            d.firstIndex = indexCount;
+            vertexCount += d.mesh->vertices.size();
+            indexCount += d.mesh->forward.size();
+            if (segments.empty() || segments.back().pool != d.pool) segments.push_back({d.pool, d.firstIndex, 0});
+            segments.back().count += d.mesh->forward.size();
+            draws.push_back(d);
         }
-        Impl::reserve(im.instanceBuffer, im.instanceCapacity, std::max<std::size_t>(1, instances.size()) * sizeof(DrawInstance), 0, GL_STREAM_DRAW);
-        glBindBuffer(GL_ARRAY_BUFFER, im.instanceBuffer);
-        glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(instances.size() * sizeof(DrawInstance)), instances.data());
-        Impl::reserve(im.indirectBuffer, im.indirectCapacity, std::max<std::size_t>(1, commands.size()) * sizeof(DrawCommand), 0, GL_STREAM_DRAW);
-        glBindBuffer(GL_DRAW_INDIRECT_BUFFER, im.indirectBuffer);
-        glBufferSubData(GL_DRAW_INDIRECT_BUFFER, 0, static_cast<GLsizeiptr>(commands.size() * sizeof(DrawCommand)), commands.data());
+        const FrameBuffers& frame = im.writeFrame(draws, vertexCount, indexCount);
         stats_.uploadSeconds = since(t0);
 
         t0 = Clock::now();
-        glUseProgram(im.glyphProgram);
-        glUniformMatrix4fv(im.uGlyphViewProj, 1, GL_FALSE, &vp[0][0]);
-        glUniform1f(im.uAmbient, scene.prefs.ambient);
-        float specular[256];
-        for (int i = 0; i < 256; ++i) specular[i] = std::pow(static_cast<float>(i) / 255.0f, scene.prefs.specularExponent);
-        glUniform1fv(im.uSpecular, 256, specular);
-        glUniform1f(im.uSpecularOn, options.mode == RenderMode::HighDetail ? 1.0f : 0.0f);
+        // The program variant this frame needs (shaders.h).
+        const bool hd = options.mode == RenderMode::HighDetail;
+        const Shading shading = hd ? scene.prefs.slicing.shading : Shading::None;  // as the stacks GlyphResources made
         GLuint mask = 0;
         for (int m = 0; m <= kMaxMaterials; ++m)
             if (scene.type->textured(static_cast<std::uint8_t>(m))) mask |= 1u << m;
-        glUniform1ui(im.uTexturedMask, mask);
-        glUniform1i(im.uSlices, 0);
-        glUniform1i(im.uHardware, hardware ? 1 : 0);
-        glUniform1i(im.uSlabSamples, scene.prefs.slicing.slabSamples);
+        detail::GlyphVariant variant;
+        variant.hardware = hardware;
+        variant.shading = shading == Shading::Lambert ? 2 : shading == Shading::DepthGrading ? 1 : 0;
+        variant.specular = hd && shading == Shading::Lambert && im.anySpecular;
+        variant.textured = mask != 0 && im.anyTexture;
+        variant.coverage = hd && scene.prefs.slicing.slabSamples > 1;
+        const GlyphProgram& prog = im.program(variant);
+        glUseProgram(prog.id);
+        glUniformMatrix4fv(prog.viewProj, 1, GL_FALSE, &vp[0][0]);
+        glUniform1f(prog.ambient, scene.prefs.ambient);
+        if (variant.specular) {
+            float specular[256];
+            for (int i = 0; i < 256; ++i) specular[i] = std::pow(static_cast<float>(i) / 255.0f, scene.prefs.specularExponent);
+            glUniform1fv(prog.specular, 256, specular);
+        }
+        glUniform1ui(prog.texturedMask, mask);
+        glUniform1i(prog.slabSamples, scene.prefs.slicing.slabSamples);
+        glActiveTexture(GL_TEXTURE1);
+        glBindTexture(GL_TEXTURE_BUFFER, im.paletteTexture);
         glActiveTexture(GL_TEXTURE0);
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, im.glyphBuffer);
         glBindVertexArray(im.glyphVao);
-        glBindVertexBuffer(0, im.vertexBuffer, 0, sizeof(StackVertex));
-        glBindVertexBuffer(1, im.instanceBuffer, 0, sizeof(DrawInstance));
-        std::size_t firstCommand = 0;
-        for (const auto& [pool, count] : segments) {
-            glBindTexture(GL_TEXTURE_2D_ARRAY, im.pools[pool].texture);
-            glUniform1i(im.uTextureSize, im.pools[pool].size);
-            glMultiDrawArraysIndirect(GL_TRIANGLES, reinterpret_cast<void*>(firstCommand * sizeof(DrawCommand)),
-                                      static_cast<GLsizei>(count), 0);
-            firstCommand += count;
+        glBindVertexBuffer(0, frame.vertices, 0, sizeof(FrameVertex));
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, frame.indices);
+        for (const Segment& seg : segments) {
+            glBindTexture(GL_TEXTURE_2D_ARRAY, im.pools[seg.pool].texture);
+            glUniform1i(prog.textureSize, im.pools[seg.pool].size);
+            glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(seg.count), GL_UNSIGNED_INT,
+                           reinterpret_cast<void*>(seg.firstIndex * sizeof(GLuint)));
             ++stats_.drawCalls;
         }
         glBindVertexArray(0);
-        glBindBuffer(GL_DRAW_INDIRECT_BUFFER, 0);
         stats_.drawSeconds = since(t0);
-        stats_.glyphs = instances.size();
+        stats_.glyphs = draws.size();
     }
 
     if (!options.overlay.empty()) {
@@ -648,3 +734,4 @@ std::string currentRenderer() {
 }
 
 }  // namespace vol::gl
+

@@ -35,4 +35,34 @@ glm::vec3 texelCentre(const SlicePolygon& p, int x, int y, int s);
 /// Area of the polygon (glyph units^2).
 float polygonArea(const SlicePolygon& p);
 
+/// Where a slice texture's occupied texels lie: their bounding rectangle in texel units, 0-based,
+/// inclusive. Empty until a texel is added.
+struct TexelBounds {
+    int minX = 1 << 30, maxX = -(1 << 30), minY = 1 << 30, maxY = -(1 << 30);
+
+    bool empty() const { return minX > maxX; }
+    /// Adds the occupied texels first..last (inclusive) of row y.
+    void addRun(int y, int first, int last) {
+        minX = first < minX ? first : minX, maxX = last > maxX ? last : maxX;
+        minY = y < minY ? y : minY, maxY = y > maxY ? y : maxY;
+    }
+};
+
+/// The part of a slice polygon that holds its occupied texels: the polygon clipped to the texels'
+/// bounding rectangle, with a quarter-texel margin. A renderer that draws the footprint instead of
+/// the polygon draws the same picture with fewer fragments: every point of the polygon outside it
+/// samples an empty texel. (A tighter octagon, clipping the rectangle's corners too, was measured:
+/// on llvmpipe its extra triangles cost more than the fragments it saves.)
+struct SliceFootprint {
+    static constexpr int kMaxVertices = 10;  // 6 polygon vertices, at most one more per clipping line
+    int count = 0;                           // 0 when no texel is occupied
+    std::array<glm::vec3, kMaxVertices> vertices;  // glyph frame, convex, in the polygon's order
+};
+
+/// Clips `p` to the occupied texels `bounds` of its s x s texture.
+SliceFootprint footprint(const SlicePolygon& p, const TexelBounds& bounds, int s);
+
+/// Area of the footprint (glyph units^2).
+float footprintArea(const SliceFootprint& f);
+
 }  // namespace vol

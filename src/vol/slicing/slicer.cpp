@@ -51,8 +51,9 @@ struct BrickTables {
     std::size_t at(std::int64_t i, std::int64_t j, std::int64_t k) const { return a[i + 1] + b[j + 1] + c[k + 1]; }
 };
 
-// Fills the s x s texels of one polygon. No allocation: everything lives on the stack.
-void fillPolygon(const ShadingVolume& vol, const SlicePolygon& poly, const glm::vec3& n, std::size_t planeIndex,
+// Fills the s x s texels of one polygon and returns where the occupied ones are. No allocation:
+// everything lives on the stack.
+TexelBounds fillPolygon(const ShadingVolume& vol, const SlicePolygon& poly, const glm::vec3& n, std::size_t planeIndex,
                  int planeCount, float spacing, const SliceSettings& st, const std::array<std::uint8_t, 256>& lambert,
                  const BrickTables& tables, SliceTexel* out) {
     const int s = st.textureSize;
@@ -70,6 +71,7 @@ void fillPolygon(const ShadingVolume& vol, const SlicePolygon& poly, const glm::
     // fixed point, each index read through per-axis tables of brick offsets (no bounds checks: the
     // row is clipped to the cube first; the tables clamp the one-voxel rounding margin).
     constexpr double kOne = 4294967296.0;  // 2^32
+    TexelBounds bounds;
     for (int y = 0; y < s; ++y) {
         const glm::vec3 p = first + dy * static_cast<float>(y);
         SliceTexel* row = out + static_cast<std::size_t>(y) * s;  // uninitialized: every texel is written here
@@ -84,10 +86,13 @@ void fillPolygon(const ShadingVolume& vol, const SlicePolygon& poly, const glm::
             const std::int64_t sx = static_cast<std::int64_t>(static_cast<double>(vdx.x) * kOne),
                                sy = static_cast<std::int64_t>(static_cast<double>(vdx.y) * kOne),
                                sz = static_cast<std::int64_t>(static_cast<double>(vdx.z) * kOne);
+            int firstOccupied = -1, lastOccupied = -1;
             for (int x = x0; x < x1; ++x, fx += sx, fy += sy, fz += sz) {
                 const std::uint16_t voxel = vol.voxel(tables.at(fx >> 32, fy >> 32, fz >> 32));
                 const std::uint8_t label = static_cast<std::uint8_t>(voxel & 0xFF);
                 if (label == 0) continue;
+                if (firstOccupied < 0) firstOccupied = x;
+                lastOccupied = x;
                 SliceTexel& texel = row[x];
                 texel.material = label;
                 texel.coverage = 255;
@@ -95,10 +100,12 @@ void fillPolygon(const ShadingVolume& vol, const SlicePolygon& poly, const glm::
                                   : st.shading == Shading::DepthGrading ? grade
                                                                         : std::uint8_t{255};
             }
+            if (firstOccupied >= 0) bounds.addRun(y, firstOccupied, lastOccupied);
             continue;
         }
         // Slab samples leave the plane: check every sample.
         const glm::vec3 v0 = (p + 1.0f) * scale;
+        int firstOccupied = -1, lastOccupied = -1;
         for (int x = 0; x < s; ++x) {
             const glm::vec3 v = v0 + vdx * static_cast<float>(x);  // not accumulated: no drift along the row
             SliceTexel& texel = row[x];
@@ -117,12 +124,16 @@ void fillPolygon(const ShadingVolume& vol, const SlicePolygon& poly, const glm::
                 frontNormal = static_cast<std::uint8_t>(voxel >> 8);
             }
             if (occupied == 0) continue;
+            if (firstOccupied < 0) firstOccupied = x;
+            lastOccupied = x;
             texel.coverage = occupied == k ? 255 : toByte(static_cast<float>(occupied) / static_cast<float>(k));
             texel.intensity = st.shading == Shading::Lambert ? lambert[frontNormal]
                               : st.shading == Shading::DepthGrading ? grade
                                                                     : std::uint8_t{255};
         }
+        if (firstOccupied >= 0) bounds.addRun(y, firstOccupied, lastOccupied);
     }
+    return bounds;
 }
 
 }  // namespace
@@ -150,9 +161,11 @@ SliceStack sliceVolume(const ShadingVolume& vol, const glm::vec3& dir, const Sli
     lambert[0] = 255;
     for (int c = 1; c < 256; ++c) lambert[c] = toByte(glm::dot(normalTable()[c], -n));
     const BrickTables tables(vol);
+    stack.footprints.resize(stack.polygons.size());
     tbb::parallel_for(std::size_t{0}, stack.polygons.size(), [&](std::size_t i) {
-        fillPolygon(vol, stack.polygons[i], n, i, static_cast<int>(stack.polygons.size()), stack.spacing, st, lambert,
-                    tables, stack.texels.data() + i * perPolygon);
+        const TexelBounds bounds = fillPolygon(vol, stack.polygons[i], n, i, static_cast<int>(stack.polygons.size()),
+                                               stack.spacing, st, lambert, tables, stack.texels.data() + i * perPolygon);
+        stack.footprints[i] = footprint(stack.polygons[i], bounds, st.textureSize);
     });
     return stack;
 }

@@ -58,12 +58,15 @@ struct SliceStack {
     int textureSize = 0;
     float spacing = 0;                   // distance between neighbouring planes (glyph units)
     std::vector<SlicePolygon> polygons;  // back to front
+    std::vector<SliceFootprint> footprints;  // per polygon: the part holding occupied texels (what renderers draw)
     std::vector<SliceTexel, UninitializedAllocator<SliceTexel>> texels;  // polygons.size() * s * s, polygon-major, then y, then x
 
     const SliceTexel& texel(std::size_t polygon, int x, int y) const {
         return texels[(polygon * textureSize + static_cast<std::size_t>(y)) * textureSize + x];
     }
-    std::size_t bytes() const { return texels.size() * sizeof(SliceTexel) + polygons.size() * sizeof(SlicePolygon); }
+    std::size_t bytes() const {
+        return texels.size() * sizeof(SliceTexel) + polygons.size() * (sizeof(SlicePolygon) + sizeof(SliceFootprint));
+    }
 };
 
 /// Slices a volume for view direction `n` (unit, glyph frame). Parallel over planes (oneTBB).

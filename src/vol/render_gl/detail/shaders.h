@@ -1,86 +1,108 @@
 #pragma once
 // GLSL 4.30 sources of the renderer. The fragment shader repeats render_cpu/software_renderer.cpp's
 // drawPolygon() line by line; keep the two in step.
+//
+// The glyph program is compiled in variants (glyphDefines()): what a frame needs is chosen by #if
+// rather than by branching on uniforms, because llvmpipe runs both sides of a branch for every
+// fragment block, and per-fragment work is what bounds its frame rate.
+#include <string>
+
 namespace vol::gl::detail {
 
-inline constexpr const char* kGlyphVertex = R"(#version 430 core
-layout(location = 0) in vec3 aGlyph;  // vertex in the glyph frame (a, b, c)
-layout(location = 1) in vec2 aTexel;  // texel coordinates: dot(p - origin, axis) * s / |axis|^2
-layout(location = 2) in int aLayer;   // polygon index in the stack
-// Per instance (one per glyph, in draw order):
-layout(location = 3) in uint iGlyph;       // index into glyphs[]
-layout(location = 4) in int iLayerBase;    // first layer of the glyph's stack in the texture pool
-layout(location = 5) in float iAlphaExponent;  // stack spacing / (2 / 16)
-layout(location = 6) in int iShading;      // 0 none, 1 depth grading, 2 Lambert
-layout(location = 7) in vec3 iDirection;   // hardware slicing: the view direction in the glyph frame
-layout(location = 8) in int iPlanes;       // hardware slicing: planes of the proxy stack
+/// What a glyph program variant does (the preprocessor symbols of its sources).
+struct GlyphVariant {
+    bool hardware = false;  // HD by sampling the template volumes (seed 10.2.2), not uploaded slices
+    int shading = 0;        // 0 none, 1 depth grading, 2 Lambert
+    bool specular = false;  // Lambert with a specular term (HD, some glyph with specular > 0)
+    bool textured = false;  // the texture feature modulates some material of some glyph
+    bool coverage = false;  // texels carry partial slab coverage (slab samples > 1)
 
-struct GlyphData {
-    vec4 centreHalf;   // xyz: centre (world), w: half size
-    vec4 rotation[3];  // columns of the pose rotation
-    vec4 palette[8];   // material -> straight RGBA
-    vec4 params;       // x: specular weight, y: texture granularity
+    int key() const { return (hardware ? 1 : 0) | shading << 1 | (specular ? 8 : 0) | (textured ? 16 : 0) | (coverage ? 32 : 0); }
 };
-layout(std430, binding = 0) readonly buffer Glyphs { GlyphData glyphs[]; };
+
+inline std::string glyphDefines(const GlyphVariant& v) {
+    return "#version 430 core\n#define HARDWARE " + std::to_string(v.hardware ? 1 : 0) + "\n#define SHADING " +
+           std::to_string(v.shading) + "\n#define SPECULAR " + std::to_string(v.specular ? 1 : 0) + "\n#define TEXTURED " +
+           std::to_string(v.textured ? 1 : 0) + "\n#define COVERAGE " + std::to_string(v.coverage ? 1 : 0) + "\n";
+}
+
+// After glyphDefines().
+inline constexpr const char* kGlyphVertex = R"(
+// One vertex of a frame (gl_renderer.cpp's FrameVertex): the glyph's placement is already applied.
+layout(location = 0) in vec3 aWorld;
+layout(location = 1) in vec3 aLocal;       // the same point in the glyph frame (a, b, c)
+layout(location = 2) in vec3 aDirection;   // hardware slicing: the view direction in the glyph frame
+layout(location = 3) in vec2 aTexel;       // texel coordinates: dot(p - origin, axis) * s / |axis|^2
+layout(location = 4) in int aLayer;        // layer in the texture pool, or (hardware slicing) the plane index
+layout(location = 5) in uint aGlyph;       // index into the palettes
+layout(location = 6) in float aAlphaExponent;  // stack spacing / (2 / 16)
+layout(location = 7) in int aPlanes;       // hardware slicing: planes of the proxy stack
+layout(location = 8) in int aLayerBase;    // hardware slicing: first layer of the template volume
 
 uniform mat4 uViewProj;
 
-out vec3 vGlyph;
-out vec2 vTexel;
-flat out int vLayer;
 flat out uint vIndex;
 flat out float vAlphaExponent;
-flat out int vShading;
+#if HARDWARE
+out vec3 vGlyph;
 flat out vec3 vDirection;
 flat out int vPlane, vPlanes, vLayerBase;
+#else
+out vec2 vTexel;
+flat out int vLayer;
+#endif
+#if TEXTURED && !HARDWARE
+out vec3 vGlyph;
+#endif
 
 void main() {
-    uint g = iGlyph;
-    GlyphData d = glyphs[g];
-    mat3 r = mat3(d.rotation[0].xyz, d.rotation[1].xyz, d.rotation[2].xyz);
-    vec3 world = d.centreHalf.xyz + d.centreHalf.w * (r * aGlyph);
-    gl_Position = uViewProj * vec4(world, 1.0);
-    vGlyph = aGlyph;
-    vTexel = aTexel;
-    vLayer = iLayerBase + aLayer;
-    vIndex = g;
-    vAlphaExponent = iAlphaExponent;
-    vShading = iShading;
-    vDirection = iDirection;
+    gl_Position = uViewProj * vec4(aWorld, 1.0);
+    vIndex = aGlyph;
+    vAlphaExponent = aAlphaExponent;
+#if HARDWARE
+    vGlyph = aLocal;
+    vDirection = aDirection;
     vPlane = aLayer;
-    vPlanes = iPlanes;
-    vLayerBase = iLayerBase;
+    vPlanes = aPlanes;
+    vLayerBase = aLayerBase;
+#else
+    vTexel = aTexel;
+    vLayer = aLayer;
+#endif
+#if TEXTURED && !HARDWARE
+    vGlyph = aLocal;
+#endif
 }
 )";
 
-inline constexpr const char* kGlyphFragment = R"(#version 430 core
-struct GlyphData {
-    vec4 centreHalf;
-    vec4 rotation[3];
-    vec4 palette[8];
-    vec4 params;
-};
-layout(std430, binding = 0) readonly buffer Glyphs { GlyphData glyphs[]; };
-
+// After glyphDefines().
+inline constexpr const char* kGlyphFragment = R"(
 uniform usampler2DArray uSlices;  // the texture pool: CPU slices (r material, g intensity, b coverage)
                                   // or, hardware slicing, template volumes (r label, g normal code; layer = z)
+uniform samplerBuffer uPalettes;  // 8 texels per glyph: texel m > 0 is material m as (r, g, b, log2(1 - opacity));
+                                  // texel 0 (the empty material, never drawn) holds (specular weight, texture, 0, 0)
 uniform int uTextureSize;         // s, or the volume resolution d
-uniform int uHardware;            // 1: sample the template volume at the fragment (DESIGN 5, seed 10.2.2)
-uniform int uSlabSamples;         // hardware slicing: samples across the slab (eq 10.10)
-uniform vec3 uNormals[256];       // hardware slicing: the normal table of slicing/shading_volume.h
 uniform float uAmbient;
 uniform float uSpecular[256];     // (i / 255)^m, as the CPU renderer's table
-uniform float uSpecularOn;        // 0 in navigation mode
 uniform uint uTexturedMask;       // bit m: the texture feature modulates material m
+#if HARDWARE
+uniform int uSlabSamples;         // samples across the slab (eq 10.10)
+uniform vec3 uNormals[256];       // the normal table of slicing/shading_volume.h
+#endif
 
-in vec3 vGlyph;
-in vec2 vTexel;
-flat in int vLayer;
 flat in uint vIndex;
 flat in float vAlphaExponent;
-flat in int vShading;
+#if HARDWARE
+in vec3 vGlyph;
 flat in vec3 vDirection;
 flat in int vPlane, vPlanes, vLayerBase;
+#else
+in vec2 vTexel;
+flat in int vLayer;
+#endif
+#if TEXTURED && !HARDWARE
+in vec3 vGlyph;
+#endif
 out vec4 fragColour;
 
 float toByte(float v) { return floor(clamp(v, 0.0, 1.0) * 255.0 + 0.5); }  // as slicer.cpp, 0..255
@@ -93,7 +115,8 @@ float hash01(ivec3 c) {
     return float(h & 0xFFFFu) / 65535.0;
 }
 
-// Hardware slicing: what slicer.cpp's fillPolygon() stores for a texel, computed at this fragment.
+#if HARDWARE
+// What slicer.cpp's fillPolygon() stores for a texel, computed at this fragment.
 uvec4 sliceVolume() {
     int d = uTextureSize;
     float scale = 0.5 * float(d);
@@ -113,39 +136,52 @@ uvec4 sliceVolume() {
     }
     if (occupied == 0) return uvec4(0u);
     float intensity = 255.0;
-    if (vShading == 1) intensity = toByte(float(vPlane + 1) / float(vPlanes));
-    else if (vShading == 2 && code != 0u) intensity = toByte(dot(uNormals[code], -vDirection));
+#if SHADING == 1
+    intensity = toByte(float(vPlane + 1) / float(vPlanes));
+#elif SHADING == 2
+    if (code != 0u) intensity = toByte(dot(uNormals[code], -vDirection));
+#endif
     return uvec4(label, uint(intensity), uint(toByte(float(occupied) / float(k))), 0u);
 }
+#endif
 
 void main() {
+#if HARDWARE
+    uvec4 t = sliceVolume();
+#else
     int s = uTextureSize;
-    uvec4 t;
-    if (uHardware != 0) {
-        t = sliceVolume();
-    } else {
-        ivec3 at = ivec3(clamp(int(vTexel.x), 0, s - 1), clamp(int(vTexel.y), 0, s - 1), vLayer);
-        t = texelFetch(uSlices, at, 0);
-    }
+    uvec4 t = texelFetch(uSlices, ivec3(clamp(ivec2(vTexel), ivec2(0), ivec2(s - 1)), vLayer), 0);
+#endif
     uint m = t.r;
     if (m == 0u) discard;
-    vec4 c = glyphs[vIndex].palette[m];
-    vec4 params = glyphs[vIndex].params;
+    int base = int(vIndex) * 8;
+    vec4 c = texelFetch(uPalettes, base + int(m));
+#if COVERAGE || HARDWARE
     float coverage = t.b == 255u ? 1.0 : float(t.b) / 255.0;
-    float alpha = 1.0 - pow(max(1.0 - c.a * coverage, 0.0), vAlphaExponent);
-    if (alpha <= 0.0) discard;
-    float intensity = float(t.g) / 255.0;
+    float opacity = 1.0 - exp2(c.a);
+    float alpha = 1.0 - pow(max(1.0 - opacity * coverage, 0.0), vAlphaExponent);
+#else
+    float alpha = 1.0 - exp2(vAlphaExponent * c.a);  // 1 - (1 - opacity)^exponent
+#endif
     float light = 1.0;
-    if (vShading == 2) {
-        light = uAmbient + (1.0 - uAmbient) * intensity + uSpecularOn * params.x * uSpecular[t.g];
-    } else if (vShading == 1) {
-        light = 0.35 + 0.65 * intensity;
-    }
+#if SPECULAR || TEXTURED
+    vec4 params = texelFetch(uPalettes, base);
+#endif
+#if SHADING == 2
+    light = uAmbient + (1.0 - uAmbient) * (float(t.g) / 255.0);
+#if SPECULAR
+    light += params.x * uSpecular[t.g];
+#endif
+#elif SHADING == 1
+    light = 0.35 + 0.65 * (float(t.g) / 255.0);
+#endif
+#if TEXTURED
     float texture = params.y;
     if (texture > 0.0 && ((uTexturedMask >> m) & 1u) != 0u) {
         float cells = 4.0 + 28.0 * texture;
         light *= 1.0 - 0.6 * texture * hash01(ivec3(floor(vGlyph * cells)));
     }
+#endif
     vec3 rgb = min(c.rgb * light, vec3(1.0));
     fragColour = vec4(rgb * alpha, alpha);
 }
