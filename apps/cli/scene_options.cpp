@@ -17,6 +17,12 @@ void addSceneOptions(CLI::App& cmd, SceneOptions& o) {
     cmd.add_option("--texture", o.prefs.slicing.textureSize, "Slice texture resolution (HD)")->group(g)->capture_default_str()->check(CLI::Range(4, 1024));
     cmd.add_option("--nav-planes", o.prefs.navigation.planes, "Planes per navigation stack")->group(g)->capture_default_str()->check(CLI::Range(1, 512));
     cmd.add_option("--nav-texture", o.prefs.navigation.textureSize, "Navigation texture resolution")->group(g)->capture_default_str()->check(CLI::Range(4, 1024));
+    cmd.add_option("--nav-lod", o.prefs.navigationLod.pixelsPerPlane,
+                   "Navigation level of detail: at most this many pixels between planes across a glyph on screen, down to "
+                   "--nav-min-planes (0 = off: every stack has --nav-planes)")
+        ->group(g)->capture_default_str()->check(CLI::Range(0.0f, 1000.0f));
+    cmd.add_option("--nav-min-planes", o.prefs.navigationLod.minPlanes, "Fewest planes the navigation level of detail leaves")
+        ->group(g)->capture_default_str()->check(CLI::Range(1, 512));
     cmd.add_option("--levels", o.prefs.templateLevels, "Template levels per shape parameter")->group(g)->capture_default_str()->check(CLI::Range(2, 1024));
     cmd.add_option("--pose-levels", o.prefs.poseLevels, "Quantization levels of the pose tilt")->group(g)->capture_default_str()->check(CLI::Range(2, 1024));
     cmd.add_option("--shading", o.shading, "lambert, depth (plane depth grading) or none")->group(g)->capture_default_str()

@@ -553,7 +553,10 @@ void App::drawPreferencesPanel() {
     ImGui::Checkbox("navigation mode while moving", &navWhileMoving_);
     ImGui::Checkbox("HD when motion stops", &hdWhenStopped_);
     ImGui::SliderFloat("rest before HD (s)", &stillSeconds_, 0.05f, 2.0f);
-    ImGui::TextDisabled("LOD: not yet (DESIGN 5, distance-based planes)");
+    // Navigation level of detail (DESIGN 5): fewer planes for glyphs small on screen.
+    placement |= ImGui::Checkbox("navigation LOD", &p.navigationLod.enabled);
+    placement |= ImGui::SliderFloat("LOD pixels per plane", &p.navigationLod.pixelsPerPlane, 1.0f, 8.0f, "%.1f");
+    placement |= ImGui::SliderInt("LOD min planes", &p.navigationLod.minPlanes, 1, 64);
     if (templates) {
         resources_ = std::make_unique<GlyphResources>(p.resolution, p.templateLevels);
         markSceneChanged();

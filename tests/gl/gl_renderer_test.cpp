@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <set>
 #include <string>
 
 #include "gl/image_compare.h"
@@ -124,6 +125,21 @@ TEST_F(GlRenderer, HourglassNavigationMatchesCpu) {
     TestScene t = makeScene(50, "hourglass");
     const auto d = compare("hourglass_nav", t.scene, Camera{}, RenderMode::Navigation, true);
     EXPECT_TRUE(d.within(kTolerance));
+}
+
+// Glyph sizes spread over three navigation levels of detail (16, 8 and 4 planes), each drawn with its
+// own baked palettes; and the same with the level of detail off.
+TEST_F(GlRenderer, NavigationLevelsOfDetailMatchCpu) {
+    TestScene t = makeScene(80, "hourglass", {"size=Z", "transparency=X"});
+    t.scene.prefs.navigationLod = {.enabled = true, .pixelsPerPlane = 3.0f, .minPlanes = 4};
+    const Camera cam;
+    GlyphResources res(t.scene.prefs.resolution, t.scene.prefs.templateLevels);
+    std::set<std::size_t> planes;
+    for (const auto& d : res.prepare(t.scene, cam, RenderMode::Navigation, true, {}, 480)) planes.insert(d.stack->polygons.size());
+    EXPECT_EQ(planes, (std::set<std::size_t>{4, 8, 16}));
+    EXPECT_TRUE(compare("hourglass_nav_lod", t.scene, cam, RenderMode::Navigation, true, false, kGlyphTolerance).within(kGlyphTolerance));
+    t.scene.prefs.navigationLod.enabled = false;
+    EXPECT_TRUE(compare("hourglass_nav_nolod", t.scene, cam, RenderMode::Navigation, true, false, kGlyphTolerance).within(kGlyphTolerance));
 }
 
 TEST_F(GlRenderer, PerspectiveZoomedMatchesCpu) {

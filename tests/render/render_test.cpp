@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <numbers>
+#include <set>
+#include <string>
+#include <vector>
 
 #include "render/render_helpers.h"
 #include "vol/io/png.h"
@@ -109,6 +112,71 @@ TEST(CpuRenderer, SharedAndUnsharedSlicesGiveTheSameImage) {
     EXPECT_EQ(shared.pixels, unshared.pixels);
     EXPECT_LT(a.sliceStackCount(), 40u);
     EXPECT_EQ(b.sliceStackCount(), 40u);
+}
+
+// Navigation level of detail (DESIGN 5): the planes of a glyph's navigation stack follow its size on
+// screen, one plane per pixelsPerPlane pixels of its side, rounded up the ladder 16, 8, 4, 2.
+TEST(NavigationLod, PlanesFollowTheGlyphsSizeOnScreen) {
+    Scene s = singleGlyph("hourglass", 0.5f, 0.04f);
+    s.prefs.navigation.planes = 16;
+    s.prefs.navigationLod = {.enabled = true, .pixelsPerPlane = 3.0f, .minPlanes = 2};
+    const Placement pl = placeGlyph(s.glyphs[0], s.prefs);
+    Camera cam;
+    const auto side = [&](const Camera& c, int h) { return pl.halfSize / c.halfHeight() * static_cast<float>(h); };
+    auto planesAt = [&](const Camera& c, int h) {
+        return GlyphResources::navigationPlanes(s.prefs, GlyphResources::navigationLevel(c, pl, s.prefs, h));
+    };
+    // 480 px high: the glyph's side is about 20 px, so 16 planes would be 1.3 px apart and 8 are 2.5 px.
+    EXPECT_NEAR(side(cam, 480), 20.2f, 0.1f);
+    EXPECT_EQ(planesAt(cam, 480), 8);
+    EXPECT_EQ(planesAt(cam, 240), 4);   // 10 px
+    EXPECT_EQ(planesAt(cam, 120), 2);   // 5 px
+    EXPECT_EQ(planesAt(cam, 1080), 16); // 45 px: the most there are
+    cam.zoom = 8.0f;
+    EXPECT_EQ(planesAt(cam, 480), 16);
+    cam.zoom = 1.0f;
+    EXPECT_EQ(planesAt(cam, 0), 16);  // no image size: full detail
+    s.prefs.navigationLod.minPlanes = 8;
+    EXPECT_EQ(planesAt(cam, 120), 8);  // never below minPlanes
+    s.prefs.navigationLod.enabled = false;
+    EXPECT_EQ(planesAt(cam, 120), 16);
+    // Perspective: the nearer of two equal glyphs gets at least as many planes.
+    s.prefs.navigationLod = {.enabled = true, .pixelsPerPlane = 3.0f, .minPlanes = 2};
+    Camera p;
+    p.projection = Projection::Perspective;
+    Placement nearer = pl, farther = pl;
+    nearer.centre = p.eye() + p.forward() * 0.5f;
+    farther.centre = p.eye() + p.forward() * 4.0f;
+    const int nearPlanes = GlyphResources::navigationPlanes(s.prefs, GlyphResources::navigationLevel(p, nearer, s.prefs, 480));
+    const int farPlanes = GlyphResources::navigationPlanes(s.prefs, GlyphResources::navigationLevel(p, farther, s.prefs, 480));
+    EXPECT_GT(nearPlanes, farPlanes);
+}
+
+TEST(NavigationLod, PrepareGivesEachGlyphTheStackOfItsLevel) {
+    Scene s;
+    s.type = findGlyphType("hourglass");
+    const Table t = generateTwoSphere({.records = 60, .seed = 2});
+    const NormalizedTable nt(t);
+    Mapping m = defaultMapping(*s.type, t);
+    s.glyphs = makeInstances(applyAssignments(m, t, std::vector<std::string>{"size=Z"}), nt);  // sides of about 10 to 30 px
+    s.prefs.navigation.planes = 16;
+    s.prefs.navigationLod = {.enabled = true, .pixelsPerPlane = 3.0f, .minPlanes = 4};
+    Camera cam;
+    GlyphResources res(s.prefs.resolution, s.prefs.templateLevels);
+    const auto stacks = res.prepare(s, cam, RenderMode::Navigation, true, {}, 480);
+    std::set<std::size_t> planes;
+    for (std::size_t g = 0; g < s.glyphs.size(); ++g) {
+        const int level = GlyphResources::navigationLevel(cam, placeGlyph(s.glyphs[g], s.prefs), s.prefs, 480);
+        ASSERT_NE(stacks[g].stack, nullptr);
+        EXPECT_EQ(stacks[g].stack->polygons.size(), static_cast<std::size_t>(GlyphResources::navigationPlanes(s.prefs, level)));
+        planes.insert(stacks[g].stack->polygons.size());
+    }
+    EXPECT_GE(planes.size(), 2u);  // the sizes spread over more than one level
+    // The stacks stay: a second frame of the same view reuses every one.
+    const auto again = res.prepare(s, cam, RenderMode::Navigation, true, {}, 480);
+    for (std::size_t g = 0; g < s.glyphs.size(); ++g) EXPECT_EQ(again[g].stack, stacks[g].stack);
+    // Without an image size every glyph has the full planes.
+    for (const auto& d : res.prepare(s, cam, RenderMode::Navigation)) EXPECT_EQ(d.stack->polygons.size(), 16u);
 }
 
 TEST(Picking, ReturnsTheRecordAtItsPixelAndNothingOnTheBackground) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include <string>
 
 #include "vol/glyphs/glyph_type.h"
 #include "vol/glyphs/hourglass.h"
@@ -123,6 +124,79 @@ TEST(Slicer, AxisStacksAreAxisAlignedAndUnshaded) {
                 EXPECT_EQ(t.intensity, 255);
             }
     }
+}
+
+// Checks one stack's occupied rectangles against its texels, and its footprints against both.
+void expectFootprintsCoverTheOccupiedTexels(const SliceStack& st, const std::string& what) {
+    const int s = st.textureSize;
+    ASSERT_EQ(st.occupied.size(), st.polygons.size()) << what;
+    ASSERT_EQ(st.footprints.size(), st.polygons.size()) << what;
+    for (std::size_t i = 0; i < st.polygons.size(); ++i) {
+        const SlicePolygon& p = st.polygons[i];
+        TexelBounds expected;
+        for (int y = 0; y < s; ++y)
+            for (int x = 0; x < s; ++x)
+                if (st.texel(i, x, y).material) expected.addRun(y, x, x);
+        const TexelBounds& b = st.occupied[i];
+        EXPECT_EQ(b.minX, expected.minX) << what << " slice " << i;
+        EXPECT_EQ(b.maxX, expected.maxX) << what << " slice " << i;
+        EXPECT_EQ(b.minY, expected.minY) << what << " slice " << i;
+        EXPECT_EQ(b.maxY, expected.maxY) << what << " slice " << i;
+        const SliceFootprint& f = st.footprints[i];
+        if (expected.empty()) {
+            EXPECT_EQ(f.count, 0) << what << " slice " << i;
+            continue;
+        }
+        ASSERT_EQ(f.count, 4) << what << " slice " << i;
+        // In texel units of the slice texture: the rectangle holds every occupied texel's square, lies
+        // inside the texture, and reaches at most the quarter-texel margin beyond the occupied texels.
+        float u0 = 1e30f, u1 = -1e30f, v0 = 1e30f, v1 = -1e30f;
+        for (const glm::vec3& q : f.vertices) {
+            EXPECT_NEAR(glm::dot(q, st.direction), p.offset, 1e-5f) << what << ": footprint off the plane";
+            const glm::vec3 rel = q - p.origin;
+            const float u = glm::dot(rel, p.axisX) / glm::dot(p.axisX, p.axisX) * s, v = glm::dot(rel, p.axisY) / glm::dot(p.axisY, p.axisY) * s;
+            u0 = std::min(u0, u), u1 = std::max(u1, u), v0 = std::min(v0, v), v1 = std::max(v1, v);
+        }
+        constexpr float eps = 1e-3f;
+        EXPECT_LE(u0, b.minX + eps) << what << " slice " << i;
+        EXPECT_GE(u1, b.maxX + 1 - eps) << what << " slice " << i;
+        EXPECT_LE(v0, b.minY + eps) << what << " slice " << i;
+        EXPECT_GE(v1, b.maxY + 1 - eps) << what << " slice " << i;
+        EXPECT_GE(u0, std::max(0.0f, b.minX - 0.25f) - eps) << what << " slice " << i;
+        EXPECT_LE(u1, std::min<float>(s, b.maxX + 1.25f) + eps) << what << " slice " << i;
+        EXPECT_GE(v0, std::max(0.0f, b.minY - 0.25f) - eps) << what << " slice " << i;
+        EXPECT_LE(v1, std::min<float>(s, b.maxY + 1.25f) + eps) << what << " slice " << i;
+    }
+}
+
+TEST(Slicer, FootprintsHoldEveryOccupiedTexelAndLittleMore) {
+    auto labels = hourglassVolume(48);
+    const ShadingVolume vol(labels);
+    for (const glm::vec3& dir : {glm::vec3(0.3f, -0.5f, 0.8f), glm::vec3(1, 0, 0), glm::vec3(-0.2f, 0.9f, 0.1f)})
+        for (int slab : {1, 3}) {
+            const SliceStack st = sliceVolume(vol, glm::normalize(dir), {.planes = 12, .textureSize = 40, .shading = Shading::Lambert, .slabSamples = slab});
+            expectFootprintsCoverTheOccupiedTexels(st, "slab " + std::to_string(slab));
+        }
+    for (int axis = 0; axis < 3; ++axis) expectFootprintsCoverTheOccupiedTexels(axisStack(vol, axis, {.planes = 10, .textureSize = 16}), "axis");
+}
+
+TEST(Slicer, FootprintShrinksToTheOccupiedPartAndVanishesWithoutIt) {
+    // One occupied voxel block near a corner: the slices through it have a footprint far smaller than
+    // their polygon, and the slices missing it have none.
+    auto labels = std::make_shared<LabelVolume>(16);
+    for (int i = 2; i < 5; ++i)
+        for (int j = 10; j < 13; ++j)
+            for (int k = 0; k < 16; k += 4) labels->set(i, j, k, 1);
+    const ShadingVolume vol(labels);
+    const SliceStack st = sliceVolume(vol, {0, 0, 1}, {.planes = 16, .textureSize = 32, .shading = Shading::None, .slabSamples = 1});
+    expectFootprintsCoverTheOccupiedTexels(st, "block");
+    int drawn = 0;
+    for (std::size_t i = 0; i < st.polygons.size(); ++i) {
+        if (st.footprints[i].count == 0) continue;
+        ++drawn;
+        EXPECT_LT(footprintArea(st.footprints[i]), 0.06f * polygonArea(st.polygons[i]));  // 3 x 3 of 16 x 16 voxels, and the margin
+    }
+    EXPECT_EQ(drawn, 4);  // the layers k = 0, 4, 8, 12
 }
 
 }  // namespace

@@ -192,7 +192,7 @@ RgbaImage renderCpu(const Scene& scene, const Camera& camera, GlyphResources& re
     if (options.grid) drawGridAndAxes(frame.pixels, width, height, camera);
 
     if (scene.type && !scene.glyphs.empty()) {
-        const auto stacks = resources.prepare(scene, camera, options.mode, options.shareSlices, options.progress);
+        const auto stacks = resources.prepare(scene, camera, options.mode, options.shareSlices, options.progress, height);
         const std::vector<std::size_t> order = backToFront(scene, camera, options.subset);
         const AffineRay worldRay = cameraRays(camera, width, height);
         std::vector<GlyphDraw> draws(order.size());

@@ -80,7 +80,7 @@ struct FrameVertex {
     glm::vec3 direction;  // hardware slicing: the view direction in the glyph frame
     glm::vec2 texel;      // texel coordinates in the slice texture
     std::int32_t layer;   // layer in the texture pool, or (hardware slicing) the plane index
-    std::uint32_t glyph;  // index into the palettes
+    std::uint32_t palette;  // the glyph's first texel in the palettes (straight or baked)
     float alphaExponent;  // stack spacing / (2 / 16)
     std::int32_t planes;  // hardware slicing: planes of the proxy stack
     std::int32_t layerBase;  // hardware slicing: first layer of the template volume
@@ -120,6 +120,7 @@ struct StackMesh {
 // texture and issues one draw, rather than a bind and a draw per glyph: llvmpipe pays for each).
 struct TexturePool {
     GLuint texture = 0;
+    int channels = 3;  // 1: material (unshaded, full coverage); 2: + intensity; 3: + coverage (slab samples)
     int size = 0;      // s
     int capacity = 0;  // layers allocated
     int used = 0;      // layers taken
@@ -159,6 +160,8 @@ struct GlyphDraw {
     int planes = 0;
     bool hardware = false;
     std::size_t firstVertex = 0, firstIndex = 0;  // in the frame's buffers
+    std::uint32_t palette = 0;                    // first palette texel
+    int bakedLevel = -1;                          // the baked palettes matching alphaExponent, if any
 };
 
 std::uint64_t hashBytes(std::uint64_t h, const void* data, std::size_t n) {
@@ -205,9 +208,15 @@ struct Renderer::Impl {
     std::size_t sceneGlyphs = SIZE_MAX;
     std::vector<Placement> placements;             // of the uploaded glyphs
     bool anySpecular = false, anyTexture = false;  // of the uploaded glyphs
+    std::size_t bakedBase = 0;                     // first texel of the baked palettes (level 0; level l follows)
+    std::array<float, NavigationLod::kLevels> bakedExponents{};  // the opacity exponent of each level
     const GlyphResources* resources = nullptr;
     std::uint64_t generation = 0;
-    std::vector<TexturePool> pools;
+    // Texture pools in sets, a ring of them: when a new view drops every stack, the next set is
+    // filled, so that uploading does not wait for frames still drawing from the last one.
+    std::array<std::vector<TexturePool>, kFrameRing> poolSets;
+    int poolSet = 0;
+    std::vector<TexturePool>* pools = &poolSets[0];
     std::unordered_map<const SliceStack*, GpuStack> stacks;
     std::unordered_map<const TemplateSlices*, GpuVolume> volumes;
     std::map<std::tuple<float, float, float, int>, GpuProxy> proxies;
@@ -236,7 +245,7 @@ struct Renderer::Impl {
         attribute(2, 3, GL_FLOAT, false, offsetof(FrameVertex, direction));
         attribute(3, 2, GL_FLOAT, false, offsetof(FrameVertex, texel));
         attribute(4, 1, GL_INT, true, offsetof(FrameVertex, layer));
-        attribute(5, 1, GL_UNSIGNED_INT, true, offsetof(FrameVertex, glyph));
+        attribute(5, 1, GL_UNSIGNED_INT, true, offsetof(FrameVertex, palette));
         attribute(6, 1, GL_FLOAT, false, offsetof(FrameVertex, alphaExponent));
         attribute(7, 1, GL_INT, true, offsetof(FrameVertex, planes));
         attribute(8, 1, GL_INT, true, offsetof(FrameVertex, layerBase));
@@ -288,12 +297,26 @@ struct Renderer::Impl {
 
     // Forgets every upload. keepStorage: the texture arrays stay allocated for the next uploads (a new
     // view reslices everything: reusing the storage saves reallocating and growing it every frame).
-    void releaseStacks(bool keepStorage = false) {
-        if (keepStorage) {
-            for (TexturePool& p : pools) p.used = 0;
+    void releaseStacks(bool keepStorage = false, std::size_t budget = SIZE_MAX) {
+        std::size_t held = 0;  // bytes of every set
+        for (const auto& set : poolSets)
+            for (const TexturePool& p : set) held += static_cast<std::size_t>(p.capacity) * p.size * p.size * p.channels;
+        if (keepStorage && held > budget) {  // keep only the current set
+            for (std::size_t k = 0; k < poolSets.size(); ++k) {
+                if (static_cast<int>(k) == poolSet) continue;
+                for (TexturePool& p : poolSets[k]) glDeleteTextures(1, &p.texture);
+                poolSets[k].clear();
+            }
+            for (TexturePool& p : *pools) p.used = 0;
+        } else if (keepStorage) {
+            poolSet = (poolSet + 1) % kFrameRing;
+            pools = &poolSets[static_cast<std::size_t>(poolSet)];
+            for (TexturePool& p : *pools) p.used = 0;
         } else {
-            for (TexturePool& p : pools) glDeleteTextures(1, &p.texture);
-            pools.clear();
+            for (auto& set : poolSets) {
+                for (TexturePool& p : set) glDeleteTextures(1, &p.texture);
+                set.clear();
+            }
         }
         stacks.clear();
         volumes.clear();
@@ -320,27 +343,27 @@ struct Renderer::Impl {
 
     // A run of `layers` free layers of size s: the pool index and first layer.
     // An integer texture is incomplete (and reads 0) with a filtering minification filter.
-    static GLuint newArray(int s, int layers) {
+    static GLuint newArray(int s, int layers, int channels) {
         GLuint t = 0;
         glGenTextures(1, &t);
         glBindTexture(GL_TEXTURE_2D_ARRAY, t);
         glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
         glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-        glTexStorage3D(GL_TEXTURE_2D_ARRAY, 1, GL_RGB8UI, s, s, layers);
+        glTexStorage3D(GL_TEXTURE_2D_ARRAY, 1, channels == 1 ? GL_R8UI : channels == 2 ? GL_RG8UI : GL_RGB8UI, s, s, layers);
         return t;
     }
 
-    std::pair<std::size_t, int> allocateLayers(int s, int layers) {
-        for (std::size_t i = 0; i < pools.size(); ++i) {
-            TexturePool& p = pools[i];
-            if (p.size != s) continue;
+    std::pair<std::size_t, int> allocateLayers(int s, int layers, int channels) {
+        for (std::size_t i = 0; i < pools->size(); ++i) {
+            TexturePool& p = (*pools)[i];
+            if (p.size != s || p.channels != channels) continue;
             if (p.used + layers <= p.capacity) {
                 p.used += layers;
                 return {i, p.used - layers};
             }
             if (p.used + layers <= maxLayers) {  // grow this pool, copying what it holds
                 const int capacity = std::min<int>(maxLayers, std::max(p.capacity * 2, p.used + layers));
-                const GLuint fresh = newArray(s, capacity);
+                const GLuint fresh = newArray(s, capacity, channels);
                 if (p.used > 0) glCopyImageSubData(p.texture, GL_TEXTURE_2D_ARRAY, 0, 0, 0, 0, fresh, GL_TEXTURE_2D_ARRAY, 0, 0, 0, 0, s, s, p.used);
                 glDeleteTextures(1, &p.texture);
                 p.texture = fresh;
@@ -351,11 +374,12 @@ struct Renderer::Impl {
         }
         TexturePool p;
         p.size = s;
+        p.channels = channels;
         p.capacity = std::min<int>(maxLayers, std::max(layers, 256));
-        p.texture = newArray(s, p.capacity);
+        p.texture = newArray(s, p.capacity, channels);
         p.used = layers;
-        pools.push_back(p);
-        return {pools.size() - 1, 0};
+        pools->push_back(p);
+        return {pools->size() - 1, 0};
     }
 
     // The seam where CPU slices become GPU data (STYLE 3.3).
@@ -365,13 +389,33 @@ struct Renderer::Impl {
         const int layers = std::max<int>(1, static_cast<int>(st.polygons.size()));
         VOL_ASSERT(layers <= maxLayers, "gl::Renderer::upload(): more planes than GL_MAX_ARRAY_TEXTURE_LAYERS");
         g.alphaExponent = st.spacing / kReferenceSpacing;
-        std::tie(g.pool, g.layerBase) = allocateLayers(s, layers);
-        glBindTexture(GL_TEXTURE_2D_ARRAY, pools[g.pool].texture);
+        // The channels the shader reads: unshaded stacks hold intensity 1, and coverage is partial only with slab samples.
+        const int channels = st.slabSamples > 1 ? 3 : st.shading != Shading::None ? 2 : 1;
+        std::tie(g.pool, g.layerBase) = allocateLayers(s, layers, channels);
+        glBindTexture(GL_TEXTURE_2D_ARRAY, (*pools)[g.pool].texture);
         glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
         static_assert(sizeof(SliceTexel) == 3);
-        if (!st.polygons.empty())
-            glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, g.layerBase, s, s, static_cast<GLsizei>(st.polygons.size()), GL_RGB_INTEGER,
-                            GL_UNSIGNED_BYTE, st.texels.data());
+        // Only the occupied rectangle of each layer, and one texel around it (empty: what the footprint's
+        // margin samples); the rest of the layer is never sampled.
+        std::vector<std::uint8_t> packed;
+        const GLenum format = channels == 1 ? GL_RED_INTEGER : channels == 2 ? GL_RG_INTEGER : GL_RGB_INTEGER;
+        for (std::size_t i = 0; i < st.polygons.size(); ++i) {
+            const TexelBounds& b = st.occupied[i];
+            if (b.empty()) continue;
+            const int x0 = std::max(0, b.minX - 1), x1 = std::min(s - 1, b.maxX + 1);
+            const int y0 = std::max(0, b.minY - 1), y1 = std::min(s - 1, b.maxY + 1);
+            packed.resize(static_cast<std::size_t>(x1 - x0 + 1) * (y1 - y0 + 1) * channels);
+            std::uint8_t* out = packed.data();
+            for (int y = y0; y <= y1; ++y)
+                for (int x = x0; x <= x1; ++x) {
+                    const SliceTexel& t = st.texel(i, x, y);
+                    *out++ = t.material;
+                    if (channels >= 2) *out++ = t.intensity;
+                    if (channels == 3) *out++ = t.coverage;
+                }
+            glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, x0, y0, g.layerBase + static_cast<GLint>(i), x1 - x0 + 1, y1 - y0 + 1, 1, format,
+                            GL_UNSIGNED_BYTE, packed.data());
+        }
         // Each footprint (the polygon's occupied part) as a fan; its texel coordinates from the polygon's rectangle.
         std::vector<std::size_t> counts;
         for (std::size_t i = 0; i < st.polygons.size(); ++i) {
@@ -388,7 +432,7 @@ struct Renderer::Impl {
             counts.push_back(g.mesh.forward.size() - before);
         }
         g.mesh.finish(counts);
-        g.bytes = st.polygons.size() * static_cast<std::size_t>(s) * s * 3;
+        g.bytes = st.polygons.size() * static_cast<std::size_t>(s) * s * static_cast<std::size_t>(channels);
         textureBytes += g.bytes;
         return g;
     }
@@ -398,20 +442,19 @@ struct Renderer::Impl {
         const int d = volume.dim();
         VOL_ASSERT(d <= maxLayers, "gl::Renderer: volume resolution above GL_MAX_ARRAY_TEXTURE_LAYERS");
         GpuVolume g;
-        std::tie(g.pool, g.layerBase) = allocateLayers(d, d);
-        std::vector<std::uint8_t> texels(static_cast<std::size_t>(d) * d * d * 3);
+        std::tie(g.pool, g.layerBase) = allocateLayers(d, d, 2);
+        std::vector<std::uint8_t> texels(static_cast<std::size_t>(d) * d * d * 2);
         const auto labels = volume.labels().data();
         std::size_t at = 0;
         for (int k = 0; k < d; ++k)
             for (int j = 0; j < d; ++j)
                 for (int i = 0; i < d; ++i, ++at) {
-                    texels[at * 3] = labels[at];
-                    texels[at * 3 + 1] = volume.normalCode(i, j, k);
-                    texels[at * 3 + 2] = 0;
+                    texels[at * 2] = labels[at];
+                    texels[at * 2 + 1] = volume.normalCode(i, j, k);
                 }
-        glBindTexture(GL_TEXTURE_2D_ARRAY, pools[g.pool].texture);
+        glBindTexture(GL_TEXTURE_2D_ARRAY, (*pools)[g.pool].texture);
         glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-        glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, g.layerBase, d, d, d, GL_RGB_INTEGER, GL_UNSIGNED_BYTE, texels.data());
+        glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, g.layerBase, d, d, d, GL_RG_INTEGER, GL_UNSIGNED_BYTE, texels.data());
         textureBytes += texels.size();
         return g;
     }
@@ -449,11 +492,18 @@ struct Renderer::Impl {
         h = hashBytes(h, &p.colours.quantizeSteps, sizeof p.colours.quantizeSteps);
         h = hashBytes(h, &p.colours.glassOpacity, sizeof p.colours.glassOpacity);
         h = hashBytes(h, p.colours.hues.data(), sizeof p.colours.hues);
+        h = hashBytes(h, &p.navigation.planes, sizeof p.navigation.planes);
         if (h == sceneHash && sceneGlyphs == scene.glyphs.size()) return;
         sceneHash = h;
         sceneGlyphs = scene.glyphs.size();
         placements.resize(scene.glyphs.size());
-        std::vector<glm::vec4> palettes(scene.glyphs.size() * kPaletteTexels, glm::vec4(0.0f));
+        // Straight palettes for every glyph, then the baked ones (shaders.h) for each navigation level of
+        // detail, whose axis stacks' spacing 2 / planes gives the opacity exponent (2 / planes) / (2 / 16).
+        bakedBase = scene.glyphs.size() * kPaletteTexels;
+        for (int l = 0; l < NavigationLod::kLevels; ++l)
+            bakedExponents[static_cast<std::size_t>(l)] =
+                2.0f / static_cast<float>(GlyphResources::navigationPlanes(p, l)) / kReferenceSpacing;
+        std::vector<glm::vec4> palettes((1 + NavigationLod::kLevels) * bakedBase, glm::vec4(0.0f));
         anySpecular = anyTexture = false;
         for (std::size_t i = 0; i < placements.size(); ++i) {
             const GlyphInstance& g = scene.glyphs[i];
@@ -464,6 +514,14 @@ struct Renderer::Impl {
             for (int m = 1; m <= kMaxMaterials; ++m)
                 out[m] = glm::vec4(pal[m].r, pal[m].g, pal[m].b, std::max(std::log2(std::max(1.0f - pal[m].a, 0.0f)), -126.0f));
             out[0] = glm::vec4(g[Feature::Specular], g[Feature::Texture], 0.0f, 0.0f);
+            for (std::size_t l = 0; l < bakedExponents.size(); ++l) {
+                glm::vec4* baked = out + bakedBase * (l + 1);
+                for (int m = 1; m <= kMaxMaterials; ++m) {
+                    const float alpha = 1.0f - std::pow(std::max(1.0f - pal[m].a, 0.0f), bakedExponents[l]);
+                    baked[m] = glm::vec4(pal[m].r * alpha, pal[m].g * alpha, pal[m].b * alpha, alpha);
+                }
+                baked[0] = out[0];
+            }
             anySpecular = anySpecular || g[Feature::Specular] > 0.0f;
             anyTexture = anyTexture || g[Feature::Texture] > 0.0f;
         }
@@ -492,7 +550,7 @@ struct Renderer::Impl {
                 FrameVertex* out = frameVertices.data() + d.firstVertex;
                 for (const StackVertex& v : d.mesh->vertices) {
                     *out++ = {pl.toWorld(v.local), v.local, d.direction, v.texel, d.hardware ? v.polygon : d.layerBase + v.polygon,
-                              static_cast<std::uint32_t>(d.glyph), d.alphaExponent, d.planes, d.layerBase};
+                              d.palette, d.alphaExponent, d.planes, d.layerBase};
                 }
                 const std::vector<GLuint>& src = d.reversed ? d.mesh->reversed : d.mesh->forward;
                 const auto base = static_cast<GLuint>(d.firstVertex);
@@ -581,11 +639,11 @@ void Renderer::draw(const Scene& scene, const Camera& camera, GlyphResources& re
         // shading volumes, in parallel); otherwise the CPU slices each glyph draws.
         const bool hardware = options.hardwareSlicing && options.mode == RenderMode::HighDetail;
         const auto stacks = resources.prepare(scene, camera, hardware ? RenderMode::Navigation : options.mode, options.shareSlices,
-                                              options.progress);
+                                              options.progress, target.height);
         stats_.prepareSeconds = since(t0);
         if (&resources != im.resources || resources.generation() != im.generation || im.textureBytes > budget_) {
             // Addresses may have been reused, or over budget: start afresh (keeping the storage unless over budget).
-            im.releaseStacks(im.textureBytes <= budget_);
+            im.releaseStacks(im.textureBytes <= budget_, budget_);
             im.resources = &resources;
             im.generation = resources.generation();
         }
@@ -601,6 +659,7 @@ void Renderer::draw(const Scene& scene, const Camera& camera, GlyphResources& re
         };
         std::vector<Segment> segments;
         std::size_t vertexCount = 0, indexCount = 0;
+        bool allBaked = true;  // every stack drawn has the opacity exponent of some baked palettes
         for (std::size_t gi : order) {
             const auto& ds = stacks[gi];
             GlyphDraw d;
@@ -637,6 +696,9 @@ void Renderer::draw(const Scene& scene, const Camera& camera, GlyphResources& re
                 d.direction = ds.stack->direction;
             }
             if (d.mesh->forward.empty()) continue;  // no occupied texel
+            for (std::size_t l = 0; l < im.bakedExponents.size() && d.bakedLevel < 0; ++l)
+                if (std::abs(d.alphaExponent - im.bakedExponents[l]) <= 1e-5f * im.bakedExponents[l]) d.bakedLevel = static_cast<int>(l);
+            allBaked = allBaked && d.bakedLevel >= 0;
             d.firstVertex = vertexCount;
             d.firstIndex = indexCount;
             vertexCount += d.mesh->vertices.size();
@@ -645,6 +707,12 @@ void Renderer::draw(const Scene& scene, const Camera& camera, GlyphResources& re
             segments.back().count += d.mesh->forward.size();
             draws.push_back(d);
         }
+        // Unshaded stacks with one of the baked exponents read the baked palettes (shaders.h, BAKED).
+        const bool baked = !hardware && !(options.mode == RenderMode::HighDetail && scene.prefs.slicing.shading != Shading::None) &&
+                           !(options.mode == RenderMode::HighDetail && scene.prefs.slicing.slabSamples > 1) && allBaked;
+        for (GlyphDraw& d : draws)
+            d.palette = static_cast<std::uint32_t>((baked ? im.bakedBase * static_cast<std::size_t>(d.bakedLevel + 1) : 0) +
+                                                   d.glyph * kPaletteTexels);
         const FrameBuffers& frame = im.writeFrame(draws, vertexCount, indexCount);
         stats_.uploadSeconds = since(t0);
 
@@ -661,6 +729,7 @@ void Renderer::draw(const Scene& scene, const Camera& camera, GlyphResources& re
         variant.specular = hd && shading == Shading::Lambert && im.anySpecular;
         variant.textured = mask != 0 && im.anyTexture;
         variant.coverage = hd && scene.prefs.slicing.slabSamples > 1;
+        variant.baked = baked;
         const GlyphProgram& prog = im.program(variant);
         glUseProgram(prog.id);
         glUniformMatrix4fv(prog.viewProj, 1, GL_FALSE, &vp[0][0]);
@@ -679,8 +748,8 @@ void Renderer::draw(const Scene& scene, const Camera& camera, GlyphResources& re
         glBindVertexBuffer(0, frame.vertices, 0, sizeof(FrameVertex));
         glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, frame.indices);
         for (const Segment& seg : segments) {
-            glBindTexture(GL_TEXTURE_2D_ARRAY, im.pools[seg.pool].texture);
-            glUniform1i(prog.textureSize, im.pools[seg.pool].size);
+            glBindTexture(GL_TEXTURE_2D_ARRAY, (*im.pools)[seg.pool].texture);
+            glUniform1i(prog.textureSize, (*im.pools)[seg.pool].size);
             glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(seg.count), GL_UNSIGNED_INT,
                            reinterpret_cast<void*>(seg.firstIndex * sizeof(GLuint)));
             ++stats_.drawCalls;

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <numeric>
 #include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+#include <tuple>
 
 namespace vol {
 
@@ -53,8 +55,26 @@ glm::vec3 GlyphResources::viewInGlyph(const Camera& camera, const Placement& pla
     return keyDirection(directionKey(g));
 }
 
+int GlyphResources::navigationLevel(const Camera& camera, const Placement& placement, const ScenePreferences& prefs,
+                                    int viewHeight) {
+    const NavigationLod& lod = prefs.navigationLod;
+    if (!lod.enabled || viewHeight <= 0 || lod.pixelsPerPlane <= 0.0f) return 0;
+    // Half the image height in world units at the glyph's depth.
+    float halfView = camera.halfHeight();
+    if (camera.projection == Projection::Perspective) {
+        const float depth = glm::dot(placement.centre - camera.eye(), camera.forward());
+        if (depth <= 0.0f) return 0;
+        halfView = depth * std::tan(0.5f * glm::radians(camera.fovY)) / camera.zoom;
+    }
+    const float pixels = placement.halfSize / halfView * static_cast<float>(viewHeight);  // the glyph's side on screen
+    const float needed = std::max(pixels / lod.pixelsPerPlane, static_cast<float>(lod.minPlanes));
+    int level = 0;
+    while (level + 1 < NavigationLod::kLevels && static_cast<float>(navigationPlanes(prefs, level + 1)) >= needed) ++level;
+    return level;
+}
+
 std::vector<GlyphResources::DrawStack> GlyphResources::prepare(const Scene& scene, const Camera& camera, RenderMode mode,
-                                                               bool share, const Progress& progress) {
+                                                               bool share, const Progress& progress, int viewHeight) {
     const std::size_t n = scene.glyphs.size();
     std::vector<DrawStack> out(n);
     if (n == 0 || !scene.type) return out;
@@ -88,13 +108,14 @@ std::vector<GlyphResources::DrawStack> GlyphResources::prepare(const Scene& scen
     struct Job {
         TemplateSlices* t;
         glm::vec3 dir;
-        int axis;  // navigation: 0..2; high detail: -1
+        int axis;   // navigation: 0..2; high detail: -1
+        int level;  // navigation: level of detail
         HdKey key;
         std::shared_ptr<const SliceStack> result;
     };
     std::vector<Job> jobs;
     std::vector<std::size_t> jobOf(n, SIZE_MAX);
-    std::map<std::pair<const TemplateSlices*, int>, std::size_t> navJobs;
+    std::map<std::tuple<const TemplateSlices*, int, int>, std::size_t> navJobs;
     std::map<HdKey, std::size_t> hdJobs;
     for (std::size_t g = 0; g < n; ++g) {
         TemplateSlices* t = const_cast<TemplateSlices*>(glyphTemplate[g]);
@@ -105,12 +126,13 @@ std::vector<GlyphResources::DrawStack> GlyphResources::prepare(const Scene& scen
             const glm::vec3 a = glm::abs(dir);
             const int axis = a.x >= a.y && a.x >= a.z ? 0 : a.y >= a.z ? 1 : 2;
             out[g].reversed = dir[axis] < 0.0f;
-            if (t->axisStacks[axis]) {
-                out[g].stack = t->axisStacks[axis].get();
+            const int level = navigationLevel(camera, pl, scene.prefs, viewHeight);
+            if (const auto& stack = t->axisStacks[static_cast<std::size_t>(level)][static_cast<std::size_t>(axis)]) {
+                out[g].stack = stack.get();
                 continue;
             }
-            auto [it, added] = navJobs.try_emplace({t, axis}, jobs.size());
-            if (added) jobs.push_back({t, dir, axis, {}, nullptr});
+            auto [it, added] = navJobs.try_emplace({t, axis, level}, jobs.size());
+            if (added) jobs.push_back({t, dir, axis, level, {}, nullptr});
             jobOf[g] = it->second;
             continue;
         }
@@ -122,11 +144,11 @@ std::vector<GlyphResources::DrawStack> GlyphResources::prepare(const Scene& scen
                 continue;
             }
             auto [it, added] = hdJobs.try_emplace(key, jobs.size());
-            if (added) jobs.push_back({t, dir, -1, key, nullptr});
+            if (added) jobs.push_back({t, dir, -1, 0, key, nullptr});
             jobOf[g] = it->second;
         } else {
             jobOf[g] = jobs.size();
-            jobs.push_back({t, dir, -1, key, nullptr});
+            jobs.push_back({t, dir, -1, 0, key, nullptr});
         }
     }
     std::atomic<std::size_t> done{0};
@@ -141,13 +163,15 @@ std::vector<GlyphResources::DrawStack> GlyphResources::prepare(const Scene& scen
     std::stable_sort(jobOrder.begin(), jobOrder.end(), [&](std::size_t a, std::size_t b) { return jobs[a].t < jobs[b].t; });
     tbb::parallel_for(std::size_t{0}, jobs.size(), [&](std::size_t j) {
         Job& job = jobs[jobOrder[j]];
-        job.result = std::make_shared<const SliceStack>(job.axis >= 0 ? axisStack(*job.t->shading, job.axis, st)
+        SliceSettings levelSettings = st;
+        levelSettings.planes = navigationPlanes(scene.prefs, job.level);
+        job.result = std::make_shared<const SliceStack>(job.axis >= 0 ? axisStack(*job.t->shading, job.axis, levelSettings)
                                                                       : sliceVolume(*job.t->shading, job.dir, st));
         const std::size_t d = ++done;
         if (progress) progress(d, jobs.size());
     });
     for (Job& job : jobs) {
-        if (job.axis >= 0) job.t->axisStacks[job.axis] = job.result;
+        if (job.axis >= 0) job.t->axisStacks[static_cast<std::size_t>(job.level)][static_cast<std::size_t>(job.axis)] = job.result;
         else if (share) hdStacks_[job.key] = job.result;
         else unsharedStacks_.push_back(job.result);
     }
@@ -161,8 +185,9 @@ std::size_t GlyphResources::sliceBytes() const {
     for (const auto& [k, s] : hdStacks_) b += s->bytes();
     for (const auto& s : unsharedStacks_) b += s->bytes();
     for (const auto& [k, t] : slices_)
-        for (const auto& s : t.axisStacks)
-            if (s) b += s->bytes();
+        for (const auto& level : t.axisStacks)
+            for (const auto& s : level)
+                if (s) b += s->bytes();
     return b;
 }
 

@@ -20,7 +20,8 @@ namespace vol {
 struct TemplateSlices {
     std::shared_ptr<const GlyphTemplate> glyph;
     std::shared_ptr<const ShadingVolume> shading;
-    std::array<std::shared_ptr<const SliceStack>, 3> axisStacks;  // navigation, built on demand
+    // Navigation stacks, built on demand: [LOD level][axis]; level l has navigation.planes >> l planes.
+    std::array<std::array<std::shared_ptr<const SliceStack>, 3>, NavigationLod::kLevels> axisStacks;
 };
 
 /// Progress callback: (done, total) units of work.
@@ -39,14 +40,21 @@ public:
 
     /// Makes sure the slices each glyph needs exist; returns, per glyph, the stack to draw.
     /// HighDetail: view-aligned stacks, shared per (template, pose, direction) unless share is false.
-    /// Navigation: the axis stack nearest the view direction (drawn reversed when `reversed`).
+    /// Navigation: the axis stack nearest the view direction (drawn reversed when `reversed`), with the
+    /// planes of the glyph's level of detail for an image `viewHeight` pixels high (0: full detail).
     struct DrawStack {
         const SliceStack* stack = nullptr;
         bool reversed = false;
         const TemplateSlices* glyph = nullptr;
     };
     std::vector<DrawStack> prepare(const Scene& scene, const Camera& camera, RenderMode mode, bool share = true,
-                                   const Progress& progress = {});
+                                   const Progress& progress = {}, int viewHeight = 0);
+
+    /// The navigation level of detail of a glyph (0 = navigation.planes planes, l = planes >> l) for an
+    /// image `viewHeight` pixels high.
+    static int navigationLevel(const Camera& camera, const Placement& placement, const ScenePreferences& prefs, int viewHeight);
+    /// Planes of a navigation level.
+    static int navigationPlanes(const ScenePreferences& prefs, int level) { return std::max(1, prefs.navigation.planes >> level); }
 
     std::size_t sliceStackCount() const { return hdStacks_.size() + unsharedStacks_.size(); }
     std::size_t sliceBytes() const;

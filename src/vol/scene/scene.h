@@ -16,6 +16,16 @@ enum class RenderMode : unsigned char {
     Navigation,  // the three pre-made axis stacks per template, unshaded (seed 10.2.3, 12.1)
 };
 
+/// Navigation level of detail (DESIGN 5, seed 11.4): a glyph's navigation stack has fewer planes the
+/// smaller it appears, down the ladder navigation.planes, /2, /4, /8 (not below minPlanes): the fewest
+/// that keep planes at most pixelsPerPlane apart across the glyph on screen.
+struct NavigationLod {
+    bool enabled = true;
+    float pixelsPerPlane = 3.0f;
+    int minPlanes = 8;
+    static constexpr int kLevels = 4;
+};
+
 struct ScenePreferences {
     float glyphSize = 0.04f;     // half-extent of a glyph of size feature 0.5, in world units (unit cube)
     int resolution = 64;         // d: template volume resolution
@@ -23,6 +33,7 @@ struct ScenePreferences {
     int poseLevels = 16;         // quantization levels of the pose tilt, so poses share slices
     SliceSettings slicing;       // planes, texture size, shading, slab samples
     SliceSettings navigation{.planes = 16, .textureSize = 64, .shading = Shading::None, .slabSamples = 1};
+    NavigationLod navigationLod;
     ColourSettings colours;
     float ambient = 0.3f;        // Lambert ambient term
     float specularExponent = 16; // m in (n.V)^m

@@ -89,40 +89,14 @@ float polygonArea(const SlicePolygon& p) {
 SliceFootprint footprint(const SlicePolygon& p, const TexelBounds& b, int s) {
     SliceFootprint out;
     if (p.count < 3 || b.empty()) return out;
-    // Work in texel units (u, v) of the texture rectangle; its axes are orthogonal.
-    const float sx = static_cast<float>(s) / glm::dot(p.axisX, p.axisX), sy = static_cast<float>(s) / glm::dot(p.axisY, p.axisY);
-    std::array<glm::vec2, SliceFootprint::kMaxVertices> poly, next;
-    int count = p.count;
-    for (int m = 0; m < count; ++m) {
-        const glm::vec3 rel = p.vertices[m] - p.origin;
-        poly[m] = {glm::dot(rel, p.axisX) * sx, glm::dot(rel, p.axisY) * sy};
-    }
-    // Texel (x, y) covers [x, x+1] x [y, y+1].
+    // Texel (x, y) covers [x, x+1] x [y, y+1] of the texture rectangle [0, s]^2, whose axes are orthogonal.
     constexpr float m = 0.25f;
-    struct Line {
-        glm::vec2 normal;  // keeps dot(normal, q) <= limit
-        float limit;
-    };
-    const auto f = [](int v) { return static_cast<float>(v); };
-    const Line lines[4] = {
-        {{-1, 0}, -(f(b.minX) - m)}, {{1, 0}, f(b.maxX) + 1 + m}, {{0, -1}, -(f(b.minY) - m)}, {{0, 1}, f(b.maxY) + 1 + m}};
-    for (const Line& l : lines) {  // Sutherland-Hodgman: each line adds at most one vertex
-        int n = 0;
-        for (int k = 0; k < count; ++k) {
-            const glm::vec2 a = poly[k], c = poly[(k + 1) % count];
-            const float da = glm::dot(l.normal, a) - l.limit, dc = glm::dot(l.normal, c) - l.limit;
-            // (n stays within the array for a convex input; the checks keep rounding from overrunning it)
-            if (da <= 0 && n < SliceFootprint::kMaxVertices) next[n++] = a;
-            if (((da < 0 && dc > 0) || (da > 0 && dc < 0)) && n < SliceFootprint::kMaxVertices)
-                next[n++] = a + (c - a) * (da / (da - dc));
-        }
-        count = n;
-        poly = next;
-        if (count < 3) return out;
-    }
-    out.count = count;
-    for (int k = 0; k < count; ++k)
-        out.vertices[k] = p.origin + p.axisX * (poly[k].x / static_cast<float>(s)) + p.axisY * (poly[k].y / static_cast<float>(s));
+    const float fs = static_cast<float>(s);
+    const float u0 = std::max(0.0f, static_cast<float>(b.minX) - m) / fs, u1 = std::min(fs, static_cast<float>(b.maxX) + 1 + m) / fs;
+    const float v0 = std::max(0.0f, static_cast<float>(b.minY) - m) / fs, v1 = std::min(fs, static_cast<float>(b.maxY) + 1 + m) / fs;
+    out.count = 4;
+    out.vertices = {p.origin + p.axisX * u0 + p.axisY * v0, p.origin + p.axisX * u1 + p.axisY * v0,
+                    p.origin + p.axisX * u1 + p.axisY * v1, p.origin + p.axisX * u0 + p.axisY * v1};
     return out;
 }
 

@@ -48,18 +48,19 @@ struct TexelBounds {
     }
 };
 
-/// The part of a slice polygon that holds its occupied texels: the polygon clipped to the texels'
-/// bounding rectangle, with a quarter-texel margin. A renderer that draws the footprint instead of
-/// the polygon draws the same picture with fewer fragments: every point of the polygon outside it
-/// samples an empty texel. (A tighter octagon, clipping the rectangle's corners too, was measured:
-/// on llvmpipe its extra triangles cost more than the fragments it saves.)
+/// Where a renderer draws a slice: the rectangle of its occupied texels, with a quarter-texel margin,
+/// in the plane. It draws the same picture as the polygon with fewer fragments: every point of the
+/// polygon outside it samples an empty texel, and so does every point of it outside the polygon (the
+/// slicer leaves texels outside the cube empty). Measured on llvmpipe, a rectangle (two triangles)
+/// beats the polygon clipped to it (up to eight triangles, fewer fragments), which beats an octagon
+/// clipping the corners too: there, a triangle costs more than the fragments it saves.
 struct SliceFootprint {
-    static constexpr int kMaxVertices = 10;  // 6 polygon vertices, at most one more per clipping line
-    int count = 0;                           // 0 when no texel is occupied
-    std::array<glm::vec3, kMaxVertices> vertices;  // glyph frame, convex, in the polygon's order
+    static constexpr int kMaxVertices = 4;
+    int count = 0;                                 // 4, or 0 when no texel is occupied
+    std::array<glm::vec3, kMaxVertices> vertices;  // glyph frame, a rectangle in the polygon's plane
 };
 
-/// Clips `p` to the occupied texels `bounds` of its s x s texture.
+/// The footprint of polygon `p` whose s x s texture has its occupied texels in `bounds`.
 SliceFootprint footprint(const SlicePolygon& p, const TexelBounds& bounds, int s);
 
 /// Area of the footprint (glyph units^2).

@@ -146,6 +146,7 @@ SliceStack sliceVolume(const ShadingVolume& vol, const glm::vec3& dir, const Sli
     stack.direction = n;
     stack.textureSize = st.textureSize;
     stack.shading = st.shading;
+    stack.slabSamples = std::max(1, st.slabSamples);
     const std::vector<float> offsets = planeOffsets(n, st.planes);
     stack.spacing = 2.0f * supportExtent(n) / static_cast<float>(st.planes);
     stack.polygons.reserve(offsets.size());
@@ -161,9 +162,10 @@ SliceStack sliceVolume(const ShadingVolume& vol, const glm::vec3& dir, const Sli
     lambert[0] = 255;
     for (int c = 1; c < 256; ++c) lambert[c] = toByte(glm::dot(normalTable()[c], -n));
     const BrickTables tables(vol);
+    stack.occupied.resize(stack.polygons.size());
     stack.footprints.resize(stack.polygons.size());
     tbb::parallel_for(std::size_t{0}, stack.polygons.size(), [&](std::size_t i) {
-        const TexelBounds bounds = fillPolygon(vol, stack.polygons[i], n, i, static_cast<int>(stack.polygons.size()),
+        const TexelBounds& bounds = stack.occupied[i] = fillPolygon(vol, stack.polygons[i], n, i, static_cast<int>(stack.polygons.size()),
                                                stack.spacing, st, lambert, tables, stack.texels.data() + i * perPolygon);
         stack.footprints[i] = footprint(stack.polygons[i], bounds, st.textureSize);
     });

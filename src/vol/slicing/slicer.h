@@ -58,6 +58,8 @@ struct SliceStack {
     int textureSize = 0;
     float spacing = 0;                   // distance between neighbouring planes (glyph units)
     std::vector<SlicePolygon> polygons;  // back to front
+    int slabSamples = 1;                 // k it was made with: above 1, coverage may be partial
+    std::vector<TexelBounds> occupied;   // per polygon: the rectangle of its occupied texels
     std::vector<SliceFootprint> footprints;  // per polygon: the part holding occupied texels (what renderers draw)
     std::vector<SliceTexel, UninitializedAllocator<SliceTexel>> texels;  // polygons.size() * s * s, polygon-major, then y, then x
 
@@ -65,7 +67,7 @@ struct SliceStack {
         return texels[(polygon * textureSize + static_cast<std::size_t>(y)) * textureSize + x];
     }
     std::size_t bytes() const {
-        return texels.size() * sizeof(SliceTexel) + polygons.size() * (sizeof(SlicePolygon) + sizeof(SliceFootprint));
+        return texels.size() * sizeof(SliceTexel) + polygons.size() * (sizeof(SlicePolygon) + sizeof(TexelBounds) + sizeof(SliceFootprint));
     }
 };
 

@@ -16,14 +16,19 @@ struct GlyphVariant {
     bool specular = false;  // Lambert with a specular term (HD, some glyph with specular > 0)
     bool textured = false;  // the texture feature modulates some material of some glyph
     bool coverage = false;  // texels carry partial slab coverage (slab samples > 1)
+    bool baked = false;     // unshaded, every stack with the same plane spacing: premultiplied colours with the
+                            // opacity already corrected for the spacing (the second half of the palettes)
 
-    int key() const { return (hardware ? 1 : 0) | shading << 1 | (specular ? 8 : 0) | (textured ? 16 : 0) | (coverage ? 32 : 0); }
+    int key() const {
+        return (hardware ? 1 : 0) | shading << 1 | (specular ? 8 : 0) | (textured ? 16 : 0) | (coverage ? 32 : 0) | (baked ? 64 : 0);
+    }
 };
 
 inline std::string glyphDefines(const GlyphVariant& v) {
     return "#version 430 core\n#define HARDWARE " + std::to_string(v.hardware ? 1 : 0) + "\n#define SHADING " +
            std::to_string(v.shading) + "\n#define SPECULAR " + std::to_string(v.specular ? 1 : 0) + "\n#define TEXTURED " +
-           std::to_string(v.textured ? 1 : 0) + "\n#define COVERAGE " + std::to_string(v.coverage ? 1 : 0) + "\n";
+           std::to_string(v.textured ? 1 : 0) + "\n#define COVERAGE " + std::to_string(v.coverage ? 1 : 0) + "\n#define BAKED " +
+           std::to_string(v.baked ? 1 : 0) + "\n";
 }
 
 // After glyphDefines().
@@ -34,14 +39,14 @@ layout(location = 1) in vec3 aLocal;       // the same point in the glyph frame 
 layout(location = 2) in vec3 aDirection;   // hardware slicing: the view direction in the glyph frame
 layout(location = 3) in vec2 aTexel;       // texel coordinates: dot(p - origin, axis) * s / |axis|^2
 layout(location = 4) in int aLayer;        // layer in the texture pool, or (hardware slicing) the plane index
-layout(location = 5) in uint aGlyph;       // index into the palettes
+layout(location = 5) in uint aPalette;     // the glyph's first texel in uPalettes
 layout(location = 6) in float aAlphaExponent;  // stack spacing / (2 / 16)
 layout(location = 7) in int aPlanes;       // hardware slicing: planes of the proxy stack
 layout(location = 8) in int aLayerBase;    // hardware slicing: first layer of the template volume
 
 uniform mat4 uViewProj;
 
-flat out uint vIndex;
+flat out uint vPalette;
 flat out float vAlphaExponent;
 #if HARDWARE
 out vec3 vGlyph;
@@ -57,7 +62,7 @@ out vec3 vGlyph;
 
 void main() {
     gl_Position = uViewProj * vec4(aWorld, 1.0);
-    vIndex = aGlyph;
+    vPalette = aPalette;
     vAlphaExponent = aAlphaExponent;
 #if HARDWARE
     vGlyph = aLocal;
@@ -79,8 +84,10 @@ void main() {
 inline constexpr const char* kGlyphFragment = R"(
 uniform usampler2DArray uSlices;  // the texture pool: CPU slices (r material, g intensity, b coverage)
                                   // or, hardware slicing, template volumes (r label, g normal code; layer = z)
-uniform samplerBuffer uPalettes;  // 8 texels per glyph: texel m > 0 is material m as (r, g, b, log2(1 - opacity));
-                                  // texel 0 (the empty material, never drawn) holds (specular weight, texture, 0, 0)
+uniform samplerBuffer uPalettes;  // 8 texels per glyph from vPalette: texel m > 0 is material m as (r, g, b, log2(1 - opacity));
+                                  // texel 0 (the empty material, never drawn) holds (specular weight, texture, 0, 0).
+                                  // Baked palettes (BAKED): material m premultiplied, its opacity corrected for the
+                                  // plane spacing of the glyph's navigation level of detail; texel 0 as above.
 uniform int uTextureSize;         // s, or the volume resolution d
 uniform float uAmbient;
 uniform float uSpecular[256];     // (i / 255)^m, as the CPU renderer's table
@@ -90,7 +97,7 @@ uniform int uSlabSamples;         // samples across the slab (eq 10.10)
 uniform vec3 uNormals[256];       // the normal table of slicing/shading_volume.h
 #endif
 
-flat in uint vIndex;
+flat in uint vPalette;
 flat in float vAlphaExponent;
 #if HARDWARE
 in vec3 vGlyph;
@@ -154,9 +161,11 @@ void main() {
 #endif
     uint m = t.r;
     if (m == 0u) discard;
-    int base = int(vIndex) * 8;
+    int base = int(vPalette);
     vec4 c = texelFetch(uPalettes, base + int(m));
-#if COVERAGE || HARDWARE
+#if BAKED
+    float alpha = c.a;
+#elif COVERAGE || HARDWARE
     float coverage = t.b == 255u ? 1.0 : float(t.b) / 255.0;
     float opacity = 1.0 - exp2(c.a);
     float alpha = 1.0 - pow(max(1.0 - opacity * coverage, 0.0), vAlphaExponent);
@@ -182,8 +191,12 @@ void main() {
         light *= 1.0 - 0.6 * texture * hash01(ivec3(floor(vGlyph * cells)));
     }
 #endif
+#if BAKED
+    fragColour = vec4(c.rgb * light, alpha);  // unshaded: light <= 1, so no clamp
+#else
     vec3 rgb = min(c.rgb * light, vec3(1.0));
     fragColour = vec4(rgb * alpha, alpha);
+#endif
 }
 )";
 
