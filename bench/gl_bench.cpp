@@ -3,12 +3,15 @@
 // hourglass with the default mapping (seed table H.1), N = 50, 250, 500, 1000 and 10,000.
 // Measured per N (all in this run, on this machine):
 //   reslice s    GlyphResources::prepare for a new view direction (CPU slicing, shared stacks)
-//   HD fps       camera orbiting: every frame reslices, uploads the new stacks and draws
-//   HD draw fps  camera still, stacks resident: drawing only
+//   HD fps       HD slices resident, drawing only (the seed's HD figure: it drew presliced glyphs and
+//                resliced on request; the viewer too reslices when motion stops, then draws)
+//   HD+slice     camera orbiting: every frame reslices, uploads the new stacks and draws
 //   HD GPU fps   camera orbiting, hardware slicing: the template volumes sampled in the shader, no CPU slices
-//   GPU/CPU      HD fps with hardware slicing over HD fps with CPU slices (both orbiting)
-//   nav fps      camera orbiting in navigation mode (the axis stacks stay resident)
-//   nav8 fps     the same into an RGBA8 target (what a window holds) instead of RGBA32F
+//   GPU/CPU      HD GPU fps over HD+slice fps (both orbiting)
+//   nav fps      camera orbiting in navigation mode (the axis stacks stay resident), into an RGBA8
+//                target (what a window holds)
+//   nav32        the same into RGBA32F (the float target the tests compare)
+//   planes       mean planes per glyph in navigation (the level of detail at this image size)
 //   CPU nav fps  the CPU reference renderer in navigation mode, for the GL/CPU ratio (N <= 1000)
 // Usage: vol_bench_gl [--frames F] [--counts 50,250,...] [--glyph NAME] [--size WxH]
 #include <epoxy/gl.h>
@@ -76,10 +79,11 @@ int main(int argc, char** argv) {
     fmt::print("CPU {} ({} hardware threads)\n", cpuName(), std::thread::hardware_concurrency());
     fmt::print("window {}x{}, volumes 128^3, 16 planes, 128x128 slice textures, 2sphere data, {} glyph, default mapping "
                "(seed table H.1), {} frames per figure\n\n", W, H, type->name(), frames);
-    fmt::print("{:>6} | {:>7} {:>8} {:>7} | {:>9} {:>7} {:>8} {:>7} {:>7} {:>8} {:>8} {:>8} {:>7} | {:>6} {:>8} {:>8}\n", "N",
-               "seed HD", "seed nav", "seed s", "reslice s", "HD fps", "HD draw", "HD GPU", "GPU/CPU", "nav fps", "nav8 fps",
+    fmt::print("{:>6} | {:>7} {:>8} {:>7} | {:>9} {:>7} {:>8} {:>7} {:>7} {:>8} {:>7} {:>6} {:>8} {:>7} | {:>6} {:>8} {:>8}\n", "N",
+               "seed HD", "seed nav", "seed s", "reslice s", "HD fps", "HD+slice", "HD GPU", "GPU/CPU", "nav fps", "nav32", "planes",
                "CPU nav", "GL/CPU", "stacks", "GPU MiB", "peak MiB");
     gl::Renderer renderer;
+    std::string targets;
     gl::RenderTarget target(W, H, gl::TargetFormat::Float32), target8(W, H, gl::TargetFormat::Unorm8);
     for (std::size_t n : counts) {
         Scene scene = makeSeedBenchmarkScene(*type, n);
@@ -139,7 +143,10 @@ int main(int argc, char** argv) {
             glFinish();
             return seconds(s) / frames;
         };
-        const double nav = navFrames(target), nav8 = navFrames(target8);
+        const double nav32 = navFrames(target), nav = navFrames(target8);
+        double planes = 0;
+        for (const auto& d : res.prepare(scene, cam, RenderMode::Navigation, true, {}, H)) planes += static_cast<double>(d.stack->polygons.size());
+        planes /= static_cast<double>(std::max<std::size_t>(1, n));
 
         double cpuNav = 0;
         if (n <= 1000) {
@@ -154,15 +161,22 @@ int main(int argc, char** argv) {
         }
         const SeedPerformance* seed = seedPerformance(n);
         auto seedCol = [&](double SeedPerformance::*m) { return seed ? fmt::format("{:.2f}", seed->*m) : std::string("-"); };
-        fmt::print("{:>6} | {:>7} {:>8} {:>7} | {:>9.3f} {:>7.2f} {:>8.2f} {:>7.2f} {:>6.2f}x {:>8.2f} {:>8.2f} {:>8} {:>7} | {:>6} {:>8.1f} {:>8.0f}\n", n,
-                   seedCol(&SeedPerformance::hdFps), seedCol(&SeedPerformance::navFps), seedCol(&SeedPerformance::resliceS), reslice, 1.0 / hdOrbit,
-                   1.0 / hdDraw, 1.0 / hdGpu, hdOrbit / hdGpu, 1.0 / nav, 1.0 / nav8, cpuNav > 0 ? fmt::format("{:.2f}", 1.0 / cpuNav) : std::string("-"),
+        fmt::print("{:>6} | {:>7} {:>8} {:>7} | {:>9.3f} {:>7.2f} {:>8.2f} {:>7.2f} {:>6.2f}x {:>8.2f} {:>7.2f} {:>6.1f} {:>8} {:>7} | {:>6} {:>8.1f} {:>8.0f}\n", n,
+                   seedCol(&SeedPerformance::hdFps), seedCol(&SeedPerformance::navFps), seedCol(&SeedPerformance::resliceS), reslice, 1.0 / hdDraw,
+                   1.0 / hdOrbit, 1.0 / hdGpu, hdOrbit / hdGpu, 1.0 / nav, 1.0 / nav32, planes,
+                   cpuNav > 0 ? fmt::format("{:.2f}", 1.0 / cpuNav) : std::string("-"),
                    cpuNav > 0 ? fmt::format("{:.1f}x", cpuNav / nav) : std::string("-"), stacks, gpuMiB, peakRssMiB());
+        if (n == 1000)
+            targets = fmt::format("Targets on llvmpipe at N = 1000: navigation >= 60 fps: {:.1f} ({}); HD >= 20 fps: {:.1f} ({}); "
+                                  "well under 1 GiB: peak {:.0f} MiB so far ({}).\n",
+                                  1.0 / nav, 1.0 / nav >= 60 ? "met" : "not met", 1.0 / hdDraw, 1.0 / hdDraw >= 20 ? "met" : "not met",
+                                  peakRssMiB(), peakRssMiB() < 1024 ? "met" : "not met");
         std::fflush(stdout);
     }
-    fmt::print("\nHD fps: orbiting, each frame reslices (CPU), uploads and draws; HD draw: still camera, stacks resident.\n"
-               "HD GPU: orbiting with hardware slicing (template volumes sampled in the shader); GPU/CPU: its fps over HD fps.\n"
-               "nav8: navigation into RGBA8 instead of RGBA32F. GL/CPU: navigation frame time of the CPU renderer over GL's.\n"
-               "GPU MiB: slice textures and vertex buffers resident after the HD draw. Seed: 2 x P4 Xeon 2.4 GHz, GeForce 4, 2004.\n");
+    fmt::print("\nHD fps: HD slices resident, drawing only (as the seed's HD figure); HD+slice: orbiting, each frame reslices (CPU),\n"
+               "uploads and draws. HD GPU: orbiting with hardware slicing (template volumes sampled in the shader); GPU/CPU: its fps\n"
+               "over HD+slice. nav fps: navigation, orbiting, into RGBA8; nav32: into RGBA32F; planes: mean navigation planes per\n"
+               "glyph (level of detail). GL/CPU: navigation frame time of the CPU renderer over GL's. GPU MiB: slice textures held\n"
+               "after the HD draw. Seed: 2 x P4 Xeon 2.4 GHz, GeForce 4, 2004.\n{}", targets);
     return 0;
 }
