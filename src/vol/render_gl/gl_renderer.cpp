@@ -73,7 +73,8 @@ static_assert(kMaxMaterials + 1 <= kPaletteTexels);
 
 // A vertex of a frame: every glyph's triangles are written out in world space each frame, in draw
 // order, and drawn with one glDrawElements per texture pool. (llvmpipe pays tens of microseconds per
-// instance of an instanced draw, which at 1000 glyphs cost more than writing the vertices.)
+// instance of an instanced draw, which at 1000 glyphs cost more than writing the vertices.) Two
+// layouts: the full one for hardware slicing and the texture feature, the compact one otherwise.
 struct FrameVertex {
     glm::vec3 world;
     glm::vec3 local;      // glyph frame: the texture feature's cells, and hardware slicing's sample point
@@ -85,6 +86,15 @@ struct FrameVertex {
     std::int32_t planes;  // hardware slicing: planes of the proxy stack
     std::int32_t layerBase;  // hardware slicing: first layer of the template volume
 };
+
+struct CompactVertex {
+    glm::vec3 world;
+    glm::vec2 texel;
+    std::int32_t layer;
+    std::uint32_t palette;
+    float alphaExponent;
+};
+static_assert(sizeof(CompactVertex) == 32 && sizeof(FrameVertex) == 64);
 
 // A vertex of a stack's footprints in the glyph frame, before placement.
 struct StackVertex {
@@ -186,10 +196,12 @@ struct GlyphProgram {
 };
 
 // Buffers written once per frame, in a ring: writing into a buffer that a frame still being drawn
-// reads makes llvmpipe wait for that frame, so each frame takes the next set.
+// reads makes llvmpipe wait for that frame, so each frame takes the next set; mapped without the
+// driver's synchronization, after waiting for the fence of the frame that last used it.
 struct FrameBuffers {
     GLuint vertices = 0, indices = 0;
     std::size_t vertexCapacity = 0, indexCapacity = 0;
+    GLsync fence = nullptr;
 };
 constexpr int kFrameRing = 3;
 
@@ -202,8 +214,6 @@ struct Renderer::Impl {
     std::array<GLuint, kFrameRing> lineRing{};
     int frameIndex = 0;
     std::size_t paletteCapacity = 0;
-    std::vector<FrameVertex> frameVertices;  // staging, kept to reuse the allocation
-    std::vector<GLuint> frameIndices;
     std::uint64_t sceneHash = 0;
     std::size_t sceneGlyphs = SIZE_MAX;
     std::vector<Placement> placements;             // of the uploaded glyphs
@@ -231,25 +241,7 @@ struct Renderer::Impl {
         glGenTextures(1, &paletteTexture);
         for (FrameBuffers& f : ring) glGenBuffers(1, &f.vertices), glGenBuffers(1, &f.indices);
         glGenBuffers(kFrameRing, lineRing.data());
-        // The glyph vertex array: one FrameVertex stream.
-        glGenVertexArrays(1, &glyphVao);
-        glBindVertexArray(glyphVao);
-        auto attribute = [](GLuint index, GLint size, GLenum type, bool integer, GLuint offset) {
-            glEnableVertexAttribArray(index);
-            if (integer) glVertexAttribIFormat(index, size, type, offset);
-            else glVertexAttribFormat(index, size, type, GL_FALSE, offset);
-            glVertexAttribBinding(index, 0);
-        };
-        attribute(0, 3, GL_FLOAT, false, offsetof(FrameVertex, world));
-        attribute(1, 3, GL_FLOAT, false, offsetof(FrameVertex, local));
-        attribute(2, 3, GL_FLOAT, false, offsetof(FrameVertex, direction));
-        attribute(3, 2, GL_FLOAT, false, offsetof(FrameVertex, texel));
-        attribute(4, 1, GL_INT, true, offsetof(FrameVertex, layer));
-        attribute(5, 1, GL_UNSIGNED_INT, true, offsetof(FrameVertex, palette));
-        attribute(6, 1, GL_FLOAT, false, offsetof(FrameVertex, alphaExponent));
-        attribute(7, 1, GL_INT, true, offsetof(FrameVertex, planes));
-        attribute(8, 1, GL_INT, true, offsetof(FrameVertex, layerBase));
-        glBindVertexArray(0);
+        glGenVertexArrays(1, &glyphVao);  // attributes per frame: bindLayout()
         glGenVertexArrays(1, &lineVao);
         glBindVertexArray(lineVao);
         glEnableVertexAttribArray(0);
@@ -268,7 +260,10 @@ struct Renderer::Impl {
         glDeleteProgram(lineProgram);
         glDeleteTextures(1, &paletteTexture);
         glDeleteBuffers(1, &paletteBuffer);
-        for (FrameBuffers& f : ring) glDeleteBuffers(1, &f.vertices), glDeleteBuffers(1, &f.indices);
+        for (FrameBuffers& f : ring) {
+            glDeleteBuffers(1, &f.vertices), glDeleteBuffers(1, &f.indices);
+            if (f.fence) glDeleteSync(f.fence);
+        }
         glDeleteBuffers(kFrameRing, lineRing.data());
         glDeleteVertexArrays(1, &glyphVao);
         glDeleteVertexArrays(1, &lineVao);
@@ -539,38 +534,90 @@ struct Renderer::Impl {
         glBindBuffer(GL_TEXTURE_BUFFER, 0);
     }
 
-    // Writes every glyph's triangles for this frame into the next ring buffers (parallel over glyphs).
-    FrameBuffers& writeFrame(const std::vector<GlyphDraw>& draws, std::size_t vertexCount, std::size_t indexCount) {
-        frameVertices.resize(vertexCount);
-        frameIndices.resize(indexCount);
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, draws.size(), 64), [&](const tbb::blocked_range<std::size_t>& r) {
-            for (std::size_t i = r.begin(); i != r.end(); ++i) {
-                const GlyphDraw& d = draws[i];
-                const Placement& pl = placements[d.glyph];
-                FrameVertex* out = frameVertices.data() + d.firstVertex;
-                for (const StackVertex& v : d.mesh->vertices) {
-                    *out++ = {pl.toWorld(v.local), v.local, d.direction, v.texel, d.hardware ? v.polygon : d.layerBase + v.polygon,
-                              d.palette, d.alphaExponent, d.planes, d.layerBase};
-                }
-                const std::vector<GLuint>& src = d.reversed ? d.mesh->reversed : d.mesh->forward;
-                const auto base = static_cast<GLuint>(d.firstVertex);
-                GLuint* idx = frameIndices.data() + d.firstIndex;
-                for (GLuint k : src) *idx++ = k + base;
-            }
-        });
+    // Writes every glyph's triangles for this frame into the next ring buffers (parallel over glyphs),
+    // in the compact layout unless `full`.
+    FrameBuffers& writeFrame(const std::vector<GlyphDraw>& draws, std::size_t vertexCount, std::size_t indexCount, bool full) {
         FrameBuffers& f = ring[static_cast<std::size_t>(frameIndex)];
         frameIndex = (frameIndex + 1) % kFrameRing;
-        auto put = [](GLuint buffer, std::size_t& capacity, const void* data, std::size_t bytes) {
-            glBindBuffer(GL_COPY_WRITE_BUFFER, buffer);
+        if (f.fence) {  // the frame that last used these buffers must be done with them
+            while (glClientWaitSync(f.fence, GL_SYNC_FLUSH_COMMANDS_BIT, 1'000'000'000) == GL_TIMEOUT_EXPIRED) {
+            }
+            glDeleteSync(f.fence);
+            f.fence = nullptr;
+        }
+        // Through GL_COPY_WRITE_BUFFER: binding the element array buffer would change the bound vertex array.
+        auto map = [](GLuint buffer, std::size_t& capacity, std::size_t bytes) -> void* {
+            constexpr GLenum target = GL_COPY_WRITE_BUFFER;
+            glBindBuffer(target, buffer);
             if (bytes > capacity) {
                 capacity = std::max(bytes, capacity + capacity / 2);
-                glBufferData(GL_COPY_WRITE_BUFFER, static_cast<GLsizeiptr>(capacity), nullptr, GL_STREAM_DRAW);
+                glBufferData(target, static_cast<GLsizeiptr>(capacity), nullptr, GL_STREAM_DRAW);
             }
-            if (bytes) glBufferSubData(GL_COPY_WRITE_BUFFER, 0, static_cast<GLsizeiptr>(bytes), data);
+            if (bytes == 0) return nullptr;
+            return glMapBufferRange(target, 0, static_cast<GLsizeiptr>(bytes),
+                                    GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_RANGE_BIT | GL_MAP_UNSYNCHRONIZED_BIT);
         };
-        put(f.vertices, f.vertexCapacity, frameVertices.data(), frameVertices.size() * sizeof(FrameVertex));
-        put(f.indices, f.indexCapacity, frameIndices.data(), frameIndices.size() * sizeof(GLuint));
+        const std::size_t stride = full ? sizeof(FrameVertex) : sizeof(CompactVertex);
+        auto* vertices = static_cast<unsigned char*>(map(f.vertices, f.vertexCapacity, vertexCount * stride));
+        auto* indices = static_cast<GLuint*>(map(f.indices, f.indexCapacity, indexCount * sizeof(GLuint)));
+        if (vertices && indices) {
+            tbb::parallel_for(tbb::blocked_range<std::size_t>(0, draws.size(), 64), [&](const tbb::blocked_range<std::size_t>& r) {
+                for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                    const GlyphDraw& d = draws[i];
+                    const Placement& pl = placements[d.glyph];
+                    if (full) {
+                        auto* out = reinterpret_cast<FrameVertex*>(vertices) + d.firstVertex;
+                        for (const StackVertex& v : d.mesh->vertices)
+                            *out++ = {pl.toWorld(v.local), v.local, d.direction, v.texel, d.hardware ? v.polygon : d.layerBase + v.polygon,
+                                      d.palette, d.alphaExponent, d.planes, d.layerBase};
+                    } else {
+                        auto* out = reinterpret_cast<CompactVertex*>(vertices) + d.firstVertex;
+                        for (const StackVertex& v : d.mesh->vertices)
+                            *out++ = {pl.toWorld(v.local), v.texel, d.layerBase + v.polygon, d.palette, d.alphaExponent};
+                    }
+                    const std::vector<GLuint>& src = d.reversed ? d.mesh->reversed : d.mesh->forward;
+                    const auto base = static_cast<GLuint>(d.firstVertex);
+                    GLuint* idx = indices + d.firstIndex;
+                    for (GLuint k : src) *idx++ = k + base;
+                }
+            });
+        }
+        for (auto [buffer, mapped] : {std::pair{f.vertices, vertices != nullptr}, std::pair{f.indices, indices != nullptr}}) {
+            if (!mapped) continue;
+            glBindBuffer(GL_COPY_WRITE_BUFFER, buffer);
+            glUnmapBuffer(GL_COPY_WRITE_BUFFER);
+        }
         return f;
+    }
+
+    // The glyph vertex array's attributes for one layout (shaders.h reads the ones it declares).
+    void bindLayout(GLuint buffer, bool full) {
+        glBindVertexArray(glyphVao);
+        auto attribute = [](GLuint index, GLint size, GLenum type, bool integer, std::size_t offset) {
+            glEnableVertexAttribArray(index);
+            if (integer) glVertexAttribIFormat(index, size, type, static_cast<GLuint>(offset));
+            else glVertexAttribFormat(index, size, type, GL_FALSE, static_cast<GLuint>(offset));
+            glVertexAttribBinding(index, 0);
+        };
+        if (full) {
+            attribute(0, 3, GL_FLOAT, false, offsetof(FrameVertex, world));
+            attribute(1, 3, GL_FLOAT, false, offsetof(FrameVertex, local));
+            attribute(2, 3, GL_FLOAT, false, offsetof(FrameVertex, direction));
+            attribute(3, 2, GL_FLOAT, false, offsetof(FrameVertex, texel));
+            attribute(4, 1, GL_INT, true, offsetof(FrameVertex, layer));
+            attribute(5, 1, GL_UNSIGNED_INT, true, offsetof(FrameVertex, palette));
+            attribute(6, 1, GL_FLOAT, false, offsetof(FrameVertex, alphaExponent));
+            attribute(7, 1, GL_INT, true, offsetof(FrameVertex, planes));
+            attribute(8, 1, GL_INT, true, offsetof(FrameVertex, layerBase));
+        } else {
+            attribute(0, 3, GL_FLOAT, false, offsetof(CompactVertex, world));
+            attribute(3, 2, GL_FLOAT, false, offsetof(CompactVertex, texel));
+            attribute(4, 1, GL_INT, true, offsetof(CompactVertex, layer));
+            attribute(5, 1, GL_UNSIGNED_INT, true, offsetof(CompactVertex, palette));
+            attribute(6, 1, GL_FLOAT, false, offsetof(CompactVertex, alphaExponent));
+            for (GLuint unused : {1u, 2u, 7u, 8u}) glDisableVertexAttribArray(unused);
+        }
+        glBindVertexBuffer(0, buffer, 0, static_cast<GLsizei>(full ? sizeof(FrameVertex) : sizeof(CompactVertex)));
     }
 
     void drawLines(const std::vector<float>& vertices, const glm::mat4& vp) {
@@ -713,21 +760,23 @@ void Renderer::draw(const Scene& scene, const Camera& camera, GlyphResources& re
         for (GlyphDraw& d : draws)
             d.palette = static_cast<std::uint32_t>((baked ? im.bakedBase * static_cast<std::size_t>(d.bakedLevel + 1) : 0) +
                                                    d.glyph * kPaletteTexels);
-        const FrameBuffers& frame = im.writeFrame(draws, vertexCount, indexCount);
+        GLuint mask = 0;
+        for (int m = 0; m <= kMaxMaterials; ++m)
+            if (scene.type->textured(static_cast<std::uint8_t>(m))) mask |= 1u << m;
+        const bool textured = mask != 0 && im.anyTexture;
+        const bool fullLayout = hardware || textured;
+        FrameBuffers& frame = im.writeFrame(draws, vertexCount, indexCount, fullLayout);
         stats_.uploadSeconds = since(t0);
 
         t0 = Clock::now();
         // The program variant this frame needs (shaders.h).
         const bool hd = options.mode == RenderMode::HighDetail;
         const Shading shading = hd ? scene.prefs.slicing.shading : Shading::None;  // as the stacks GlyphResources made
-        GLuint mask = 0;
-        for (int m = 0; m <= kMaxMaterials; ++m)
-            if (scene.type->textured(static_cast<std::uint8_t>(m))) mask |= 1u << m;
         detail::GlyphVariant variant;
         variant.hardware = hardware;
         variant.shading = shading == Shading::Lambert ? 2 : shading == Shading::DepthGrading ? 1 : 0;
         variant.specular = hd && shading == Shading::Lambert && im.anySpecular;
-        variant.textured = mask != 0 && im.anyTexture;
+        variant.textured = textured;
         variant.coverage = hd && scene.prefs.slicing.slabSamples > 1;
         variant.baked = baked;
         const GlyphProgram& prog = im.program(variant);
@@ -744,8 +793,7 @@ void Renderer::draw(const Scene& scene, const Camera& camera, GlyphResources& re
         glActiveTexture(GL_TEXTURE1);
         glBindTexture(GL_TEXTURE_BUFFER, im.paletteTexture);
         glActiveTexture(GL_TEXTURE0);
-        glBindVertexArray(im.glyphVao);
-        glBindVertexBuffer(0, frame.vertices, 0, sizeof(FrameVertex));
+        im.bindLayout(frame.vertices, fullLayout);
         glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, frame.indices);
         for (const Segment& seg : segments) {
             glBindTexture(GL_TEXTURE_2D_ARRAY, (*im.pools)[seg.pool].texture);
@@ -755,6 +803,7 @@ void Renderer::draw(const Scene& scene, const Camera& camera, GlyphResources& re
             ++stats_.drawCalls;
         }
         glBindVertexArray(0);
+        frame.fence = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
         stats_.drawSeconds = since(t0);
         stats_.glyphs = draws.size();
     }
