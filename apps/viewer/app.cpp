@@ -310,7 +310,7 @@ void App::handleViewMouse(const Rect& view) {
 void App::updateView(const Rect& view) {
     const int w = std::max(16, static_cast<int>(view.x1 - view.x0)), h = std::max(16, static_cast<int>(view.y1 - view.y0));
     if (!view_ || view_->width() != w || view_->height() != h) {
-        view_ = std::make_unique<gl::RenderTarget>(w, h, gl::TargetFormat::Float32);
+        view_ = std::make_unique<gl::RenderTarget>(w, h, gl::TargetFormat::Unorm8);  // what a window holds; faster to blend on llvmpipe
         viewDirty_ = true;
     }
     const bool moving = time_ - lastMotion_ < stillSeconds_;
