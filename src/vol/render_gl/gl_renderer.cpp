@@ -204,6 +204,7 @@ struct FrameBuffers {
     GLsync fence = nullptr;
 };
 constexpr int kFrameRing = 3;
+constexpr std::size_t kLargeFrameBytes = std::size_t{64} << 20;
 
 struct Renderer::Impl {
     GLuint lineProgram = 0;
@@ -537,8 +538,16 @@ struct Renderer::Impl {
     // Writes every glyph's triangles for this frame into the next ring buffers (parallel over glyphs),
     // in the compact layout unless `full`.
     FrameBuffers& writeFrame(const std::vector<GlyphDraw>& draws, std::size_t vertexCount, std::size_t indexCount, bool full) {
+        const std::size_t stride = full ? sizeof(FrameVertex) : sizeof(CompactVertex);
+        // A large frame (a hundred thousand glyphs) takes one set of buffers, frees the others and waits for
+        // the frame before it: memory stays one frame's worth where the ring would hold three.
+        const bool large = vertexCount * stride > kLargeFrameBytes;
+        if (large) {
+            for (std::size_t k = 1; k < ring.size(); ++k) releaseFrameBuffers(ring[k]);
+            frameIndex = 0;
+        }
         FrameBuffers& f = ring[static_cast<std::size_t>(frameIndex)];
-        frameIndex = (frameIndex + 1) % kFrameRing;
+        frameIndex = large ? 0 : (frameIndex + 1) % kFrameRing;
         if (f.fence) {  // the frame that last used these buffers must be done with them
             while (glClientWaitSync(f.fence, GL_SYNC_FLUSH_COMMANDS_BIT, 1'000'000'000) == GL_TIMEOUT_EXPIRED) {
             }
@@ -557,7 +566,6 @@ struct Renderer::Impl {
             return glMapBufferRange(target, 0, static_cast<GLsizeiptr>(bytes),
                                     GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_RANGE_BIT | GL_MAP_UNSYNCHRONIZED_BIT);
         };
-        const std::size_t stride = full ? sizeof(FrameVertex) : sizeof(CompactVertex);
         auto* vertices = static_cast<unsigned char*>(map(f.vertices, f.vertexCapacity, vertexCount * stride));
         auto* indices = static_cast<GLuint*>(map(f.indices, f.indexCapacity, indexCount * sizeof(GLuint)));
         if (vertices && indices) {
@@ -588,6 +596,21 @@ struct Renderer::Impl {
             glUnmapBuffer(GL_COPY_WRITE_BUFFER);
         }
         return f;
+    }
+
+    // Waits for the frame that last used a set of buffers, then frees their storage.
+    static void releaseFrameBuffers(FrameBuffers& f) {
+        if (f.fence) {
+            while (glClientWaitSync(f.fence, GL_SYNC_FLUSH_COMMANDS_BIT, 1'000'000'000) == GL_TIMEOUT_EXPIRED) {
+            }
+            glDeleteSync(f.fence);
+            f.fence = nullptr;
+        }
+        for (GLuint b : {f.vertices, f.indices}) {
+            glBindBuffer(GL_COPY_WRITE_BUFFER, b);
+            glBufferData(GL_COPY_WRITE_BUFFER, 0, nullptr, GL_STREAM_DRAW);
+        }
+        f.vertexCapacity = f.indexCapacity = 0;
     }
 
     // The glyph vertex array's attributes for one layout (shaders.h reads the ones it declares).
