@@ -142,6 +142,21 @@ TEST_F(GlRenderer, NavigationLevelsOfDetailMatchCpu) {
     EXPECT_TRUE(compare("hourglass_nav_nolod", t.scene, cam, RenderMode::Navigation, true, false, kGlyphTolerance).within(kGlyphTolerance));
 }
 
+// Every frame "large": one set of vertex buffers, each frame waiting for the one before; frames in a row
+// of both modes still match the CPU renderer.
+TEST_F(GlRenderer, OneBufferForLargeFramesMatchesCpu) {
+    TestScene t = makeScene(50, "hourglass");
+    renderer_->setLargeFrameBytes(0);
+    bool ok = true;
+    for (int frame = 0; frame < 2; ++frame)
+        for (RenderMode mode : {RenderMode::HighDetail, RenderMode::Navigation})
+            ok = compare(mode == RenderMode::HighDetail ? "hourglass_hd_one_buffer" : "hourglass_nav_one_buffer", t.scene, Camera{}, mode,
+                         true, false, kGlyphTolerance)
+                     .within(kGlyphTolerance) && ok;
+    renderer_->setLargeFrameBytes(std::size_t{64} << 20);
+    EXPECT_TRUE(ok);
+}
+
 TEST_F(GlRenderer, PerspectiveZoomedMatchesCpu) {
     TestScene t = makeScene(50, "hourglass");
     Camera cam;

@@ -204,7 +204,7 @@ struct FrameBuffers {
     GLsync fence = nullptr;
 };
 constexpr int kFrameRing = 3;
-constexpr std::size_t kLargeFrameBytes = std::size_t{64} << 20;
+constexpr std::size_t kLargeFrameBytes = std::size_t{64} << 20;  // default of Renderer::setLargeFrameBytes
 
 struct Renderer::Impl {
     GLuint lineProgram = 0;
@@ -214,6 +214,7 @@ struct Renderer::Impl {
     std::array<FrameBuffers, kFrameRing> ring;
     std::array<GLuint, kFrameRing> lineRing{};
     int frameIndex = 0;
+    std::size_t largeFrameBytes = kLargeFrameBytes;
     std::size_t paletteCapacity = 0;
     std::uint64_t sceneHash = 0;
     std::size_t sceneGlyphs = SIZE_MAX;
@@ -541,7 +542,7 @@ struct Renderer::Impl {
         const std::size_t stride = full ? sizeof(FrameVertex) : sizeof(CompactVertex);
         // A large frame (a hundred thousand glyphs) takes one set of buffers, frees the others and waits for
         // the frame before it: memory stays one frame's worth where the ring would hold three.
-        const bool large = vertexCount * stride > kLargeFrameBytes;
+        const bool large = vertexCount * stride > largeFrameBytes;
         if (large) {
             for (std::size_t k = 1; k < ring.size(); ++k) releaseFrameBuffers(ring[k]);
             frameIndex = 0;
@@ -671,6 +672,8 @@ Renderer::Renderer() : impl_(std::make_unique<Impl>()) {}
 Renderer::~Renderer() = default;
 
 void Renderer::releaseTextures() { impl_->releaseStacks(); }
+
+void Renderer::setLargeFrameBytes(std::size_t bytes) { impl_->largeFrameBytes = bytes; }
 
 void Renderer::draw(const Scene& scene, const Camera& camera, GlyphResources& resources, const Viewport& target,
                     const GlRenderOptions& options) {

@@ -86,6 +86,10 @@ public:
     void setTextureBudget(std::size_t bytes) { budget_ = bytes; }
     /// Frees every slice texture (they are uploaded again when next drawn).
     void releaseTextures();
+    /// Frames are written into a ring of three vertex buffers, so that writing one does not wait for the
+    /// frames still drawing from the others; a frame with more vertex bytes than this uses one buffer
+    /// instead (and frees the others), waiting for the frame before it. Default 64 MiB.
+    void setLargeFrameBytes(std::size_t bytes);
 
     struct Impl;
 
