@@ -89,7 +89,8 @@ int main(int argc, char** argv) {
         Scene scene = makeSeedBenchmarkScene(*type, n);
         Camera cam;
         GlyphResources res(scene.prefs.resolution, scene.prefs.templateLevels);
-        res.prepare(scene, cam, RenderMode::Navigation);  // templates, shading volumes, axis stacks: built once, not timed
+        // Templates, shading volumes and the axis stacks of this image size's level of detail: built once, not timed.
+        res.prepare(scene, cam, RenderMode::Navigation, true, {}, H);
 
         // Reslice time for one new view.
         auto t0 = Clock::now();

@@ -50,7 +50,8 @@ void addBenchCommand(CLI::App& app) {
             Scene scene = makeSeedBenchmarkScene(*type, n);
             Camera cam;
             GlyphResources res(scene.prefs.resolution, scene.prefs.templateLevels);
-            res.prepare(scene, cam, RenderMode::Navigation);  // templates, shading volumes, axis stacks: built once, not timed
+            // Templates, shading volumes and the axis stacks of this image size's level of detail: built once, not timed.
+            res.prepare(scene, cam, RenderMode::Navigation, true, {}, 480);
             auto t0 = std::chrono::steady_clock::now();
             res.prepare(scene, cam, RenderMode::HighDetail, true);
             const double shared = seconds(t0);

@@ -507,9 +507,10 @@ struct Renderer::Impl {
             placements[i] = placeGlyph(g, p);
             const Palette pal = scene.type->palette(g.values, p.colours);
             glm::vec4* out = &palettes[i * kPaletteTexels];
-            // Opacity as log2(1 - a), so that the shader's 1 - (1 - a)^exponent is one exp2.
+            // Opacity as log2(1 - a), so that the shader's 1 - (1 - a)^exponent is one exp2. An opaque
+            // material (log2 0 = -inf) gets -1e30: exp2 of any positive multiple is 0, as pow(0, e) is.
             for (int m = 1; m <= kMaxMaterials; ++m)
-                out[m] = glm::vec4(pal[m].r, pal[m].g, pal[m].b, std::max(std::log2(std::max(1.0f - pal[m].a, 0.0f)), -126.0f));
+                out[m] = glm::vec4(pal[m].r, pal[m].g, pal[m].b, std::max(std::log2(std::max(1.0f - pal[m].a, 0.0f)), -1e30f));
             out[0] = glm::vec4(g[Feature::Specular], g[Feature::Texture], 0.0f, 0.0f);
             for (std::size_t l = 0; l < bakedExponents.size(); ++l) {
                 glm::vec4* baked = out + bakedBase * (l + 1);
@@ -711,8 +712,9 @@ void Renderer::draw(const Scene& scene, const Camera& camera, GlyphResources& re
         // Hardware slicing needs only the templates (the navigation call builds them, with their
         // shading volumes, in parallel); otherwise the CPU slices each glyph draws.
         const bool hardware = options.hardwareSlicing && options.mode == RenderMode::HighDetail;
+        // (Hardware slicing: no image size, so that only the full-detail axis stacks are made, as before.)
         const auto stacks = resources.prepare(scene, camera, hardware ? RenderMode::Navigation : options.mode, options.shareSlices,
-                                              options.progress, target.height);
+                                              options.progress, hardware ? 0 : target.height);
         stats_.prepareSeconds = since(t0);
         if (&resources != im.resources || resources.generation() != im.generation || im.textureBytes > budget_) {
             // Addresses may have been reused, or over budget: start afresh (keeping the storage unless over budget).

@@ -49,9 +49,11 @@ struct TexelBounds {
 };
 
 /// Where a renderer draws a slice: the rectangle of its occupied texels, with a quarter-texel margin,
-/// in the plane. It draws the same picture as the polygon with fewer fragments: every point of the
-/// polygon outside it samples an empty texel, and so does every point of it outside the polygon (the
-/// slicer leaves texels outside the cube empty). Measured on llvmpipe, a rectangle (two triangles)
+/// in the plane. It draws the polygon's picture with fewer fragments: every point of the polygon
+/// outside it samples an empty texel. Points of it outside the polygon sample empty texels too, but for
+/// the texels the polygon's edge cuts through, and (with slab samples) texels just outside the cube
+/// whose slab reaches into it: there the rectangle draws up to a texel beyond the polygon, the same in
+/// both renderers. Measured on llvmpipe, a rectangle (two triangles)
 /// beats the polygon clipped to it (up to eight triangles, fewer fragments), which beats an octagon
 /// clipping the corners too: there, a triangle costs more than the fragments it saves.
 struct SliceFootprint {
