@@ -586,24 +586,19 @@ void App::drawRunPanel() {
     ImGui::InputText("##mappingpath", &mappingPath_);
     remember("input:mapping-path");
     ImGui::SameLine();
-    if (ImGui::Button("Save")) {
+    // Runs a mapping file action, leaving its outcome (or its error) in the message line.
+    auto mappingFile = [&](const char* done, const auto& action) {
         try {
-            saveMapping(mappingPath_);
-            message_ = "saved " + mappingPath_;
+            action();
+            message_ = done + mappingPath_;
         } catch (const std::exception& e) {
             message_ = e.what();
         }
-    }
+    };
+    if (ImGui::Button("Save")) mappingFile("saved ", [&] { saveMapping(mappingPath_); });
     remember("button:save-mapping");
     ImGui::SameLine();
-    if (ImGui::Button("Load")) {
-        try {
-            loadMapping(mappingPath_);
-            message_ = "loaded " + mappingPath_;
-        } catch (const std::exception& e) {
-            message_ = e.what();
-        }
-    }
+    if (ImGui::Button("Load")) mappingFile("loaded ", [&] { loadMapping(mappingPath_); });
     remember("button:load-mapping");
     if (!message_.empty()) ImGui::TextWrapped("%s", message_.c_str());
     ImGui::TextDisabled("mouse: left orbit, right/middle pan, wheel dolly, click picks;\nkeys: WASD QE fly, arrows orbit, "

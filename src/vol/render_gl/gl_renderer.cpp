@@ -34,18 +34,23 @@ constexpr float kReferenceSpacing = 2.0f / 16.0f;  // as render_cpu: opacity cal
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
+// Throws with the info log when a shader or program object failed (status false), deleting it first.
+void throwUnless(GLint status, GLuint object, void (*getLog)(GLuint, GLsizei, GLsizei*, GLchar*), void (*destroy)(GLuint),
+                 const std::string& what) {
+    if (status) return;
+    char log[4096] = {};
+    getLog(object, sizeof log, nullptr, log);
+    destroy(object);
+    throw std::runtime_error(fmt::format("gl::Renderer: {}: {}", what, log));
+}
+
 GLuint compile(GLenum kind, const char* source, const char* name) {
     GLuint s = glCreateShader(kind);
     glShaderSource(s, 1, &source, nullptr);
     glCompileShader(s);
     GLint ok = 0;
     glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-        char log[4096] = {};
-        glGetShaderInfoLog(s, sizeof log, nullptr, log);
-        glDeleteShader(s);
-        throw std::runtime_error(fmt::format("gl::Renderer: shader {} failed to compile: {}", name, log));
-    }
+    throwUnless(ok, s, glGetShaderInfoLog, glDeleteShader, fmt::format("shader {} failed to compile", name));
     return s;
 }
 
@@ -59,12 +64,7 @@ GLuint link(const std::string& vertex, const std::string& fragment, const char* 
     glDeleteShader(fs);
     GLint ok = 0;
     glGetProgramiv(p, GL_LINK_STATUS, &ok);
-    if (!ok) {
-        char log[4096] = {};
-        glGetProgramInfoLog(p, sizeof log, nullptr, log);
-        glDeleteProgram(p);
-        throw std::runtime_error(fmt::format("gl::Renderer: program {} failed to link: {}", name, log));
-    }
+    throwUnless(ok, p, glGetProgramInfoLog, glDeleteProgram, fmt::format("program {} failed to link", name));
     return p;
 }
 
@@ -107,21 +107,23 @@ struct StackVertex {
 struct StackMesh {
     std::vector<StackVertex> vertices;
     std::vector<GLuint> forward, reversed;
+    std::vector<std::size_t> polygonStarts;  // where each polygon's indices start in `forward`
 
     // Adds one convex polygon (a fan) as polygon `index`.
     template <class Texel>
     void addPolygon(std::span<const glm::vec3> points, std::int32_t index, Texel texel) {
+        polygonStarts.push_back(forward.size());
         const auto first = static_cast<GLuint>(vertices.size());
         for (const glm::vec3& p : points) vertices.push_back({p, texel(p), index});
         for (GLuint k = 1; k + 1 < points.size(); ++k) forward.insert(forward.end(), {first, first + k, first + k + 1});
     }
-    // Fills `reversed` from `forward`, given each polygon's index count in order.
-    void finish(const std::vector<std::size_t>& counts) {
+    // Fills `reversed`: the polygons of `forward` in the opposite order.
+    void finish() {
         reversed.clear();
         std::size_t end = forward.size();
-        for (auto c = counts.rbegin(); c != counts.rend(); ++c) {
-            reversed.insert(reversed.end(), forward.begin() + static_cast<std::ptrdiff_t>(end - *c), forward.begin() + static_cast<std::ptrdiff_t>(end));
-            end -= *c;
+        for (auto start = polygonStarts.rbegin(); start != polygonStarts.rend(); ++start) {
+            reversed.insert(reversed.end(), forward.begin() + static_cast<std::ptrdiff_t>(*start), forward.begin() + static_cast<std::ptrdiff_t>(end));
+            end = *start;
         }
     }
     std::size_t bytes() const { return vertices.size() * sizeof(StackVertex) + 2 * forward.size() * sizeof(GLuint); }
@@ -414,21 +416,18 @@ struct Renderer::Impl {
                             GL_UNSIGNED_BYTE, packed.data());
         }
         // Each footprint (the polygon's occupied part) as a fan; its texel coordinates from the polygon's rectangle.
-        std::vector<std::size_t> counts;
         for (std::size_t i = 0; i < st.polygons.size(); ++i) {
             const SlicePolygon& p = st.polygons[i];
             const SliceFootprint& f = st.footprints[i];
             const float invX = static_cast<float>(s) / glm::dot(p.axisX, p.axisX);
             const float invY = static_cast<float>(s) / glm::dot(p.axisY, p.axisY);
-            const std::size_t before = g.mesh.forward.size();
             g.mesh.addPolygon(std::span<const glm::vec3>(f.vertices.data(), static_cast<std::size_t>(f.count)), static_cast<std::int32_t>(i),
                               [&](const glm::vec3& q) {
                                   const glm::vec3 rel = q - p.origin;
                                   return glm::vec2(glm::dot(rel, p.axisX) * invX, glm::dot(rel, p.axisY) * invY);
                               });
-            counts.push_back(g.mesh.forward.size() - before);
         }
-        g.mesh.finish(counts);
+        g.mesh.finish();
         g.bytes = st.polygons.size() * static_cast<std::size_t>(s) * s * static_cast<std::size_t>(channels);
         textureBytes += g.bytes;
         return g;
@@ -461,18 +460,15 @@ struct Renderer::Impl {
         const auto key = std::make_tuple(n.x, n.y, n.z, planes);
         if (auto it = proxies.find(key); it != proxies.end()) return it->second;
         GpuProxy g;
-        std::vector<std::size_t> counts;
         int kept = 0;
         for (float t : planeOffsets(n, planes)) {
             const SlicePolygon p = cutCube(n, t);
             if (p.count < 3) continue;
-            const std::size_t before = g.mesh.forward.size();
             g.mesh.addPolygon(std::span<const glm::vec3>(p.vertices.data(), static_cast<std::size_t>(p.count)), kept,
                               [](const glm::vec3&) { return glm::vec2(0.0f); });
-            counts.push_back(g.mesh.forward.size() - before);
             ++kept;
         }
-        g.mesh.finish(counts);
+        g.mesh.finish();
         g.planes = kept;
         g.alphaExponent = 2.0f * supportExtent(n) / static_cast<float>(planes) / kReferenceSpacing;
         return proxies.emplace(key, std::move(g)).first->second;
@@ -550,12 +546,7 @@ struct Renderer::Impl {
         }
         FrameBuffers& f = ring[static_cast<std::size_t>(frameIndex)];
         frameIndex = large ? 0 : (frameIndex + 1) % kFrameRing;
-        if (f.fence) {  // the frame that last used these buffers must be done with them
-            while (glClientWaitSync(f.fence, GL_SYNC_FLUSH_COMMANDS_BIT, 1'000'000'000) == GL_TIMEOUT_EXPIRED) {
-            }
-            glDeleteSync(f.fence);
-            f.fence = nullptr;
-        }
+        waitUntilUnused(f);
         // Through GL_COPY_WRITE_BUFFER: binding the element array buffer would change the bound vertex array.
         auto map = [](GLuint buffer, std::size_t& capacity, std::size_t bytes) -> void* {
             constexpr GLenum target = GL_COPY_WRITE_BUFFER;
@@ -600,14 +591,18 @@ struct Renderer::Impl {
         return f;
     }
 
+    // Waits until the frame that last used a set of buffers is done with them.
+    static void waitUntilUnused(FrameBuffers& f) {
+        if (!f.fence) return;
+        while (glClientWaitSync(f.fence, GL_SYNC_FLUSH_COMMANDS_BIT, 1'000'000'000) == GL_TIMEOUT_EXPIRED) {
+        }
+        glDeleteSync(f.fence);
+        f.fence = nullptr;
+    }
+
     // Waits for the frame that last used a set of buffers, then frees their storage.
     static void releaseFrameBuffers(FrameBuffers& f) {
-        if (f.fence) {
-            while (glClientWaitSync(f.fence, GL_SYNC_FLUSH_COMMANDS_BIT, 1'000'000'000) == GL_TIMEOUT_EXPIRED) {
-            }
-            glDeleteSync(f.fence);
-            f.fence = nullptr;
-        }
+        waitUntilUnused(f);
         for (GLuint b : {f.vertices, f.indices}) {
             glBindBuffer(GL_COPY_WRITE_BUFFER, b);
             glBufferData(GL_COPY_WRITE_BUFFER, 0, nullptr, GL_STREAM_DRAW);
@@ -782,31 +777,28 @@ void Renderer::draw(const Scene& scene, const Camera& camera, GlyphResources& re
             segments.back().count += d.mesh->forward.size();
             draws.push_back(d);
         }
-        // Unshaded stacks with one of the baked exponents read the baked palettes (shaders.h, BAKED).
-        const bool baked = !hardware && !(options.mode == RenderMode::HighDetail && scene.prefs.slicing.shading != Shading::None) &&
-                           !(options.mode == RenderMode::HighDetail && scene.prefs.slicing.slabSamples > 1) && allBaked;
-        for (GlyphDraw& d : draws)
-            d.palette = static_cast<std::uint32_t>((baked ? im.bakedBase * static_cast<std::size_t>(d.bakedLevel + 1) : 0) +
-                                                   d.glyph * kPaletteTexels);
+        // The program variant this frame needs (shaders.h); the full vertex layout only where it reads it.
+        const bool hd = options.mode == RenderMode::HighDetail;
+        const Shading shading = hd ? scene.prefs.slicing.shading : Shading::None;  // as the stacks GlyphResources made
         GLuint mask = 0;
         for (int m = 0; m <= kMaxMaterials; ++m)
             if (scene.type->textured(static_cast<std::uint8_t>(m))) mask |= 1u << m;
-        const bool textured = mask != 0 && im.anyTexture;
-        const bool fullLayout = hardware || textured;
-        FrameBuffers& frame = im.writeFrame(draws, vertexCount, indexCount, fullLayout);
-        stats_.uploadSeconds = since(t0);
-
-        t0 = Clock::now();
-        // The program variant this frame needs (shaders.h).
-        const bool hd = options.mode == RenderMode::HighDetail;
-        const Shading shading = hd ? scene.prefs.slicing.shading : Shading::None;  // as the stacks GlyphResources made
         detail::GlyphVariant variant;
         variant.hardware = hardware;
         variant.shading = shading == Shading::Lambert ? 2 : shading == Shading::DepthGrading ? 1 : 0;
         variant.specular = hd && shading == Shading::Lambert && im.anySpecular;
-        variant.textured = textured;
+        variant.textured = mask != 0 && im.anyTexture;
         variant.coverage = hd && scene.prefs.slicing.slabSamples > 1;
-        variant.baked = baked;
+        // Unshaded stacks with one of the baked exponents read the baked palettes (BAKED).
+        variant.baked = !hardware && variant.shading == 0 && !variant.coverage && allBaked;
+        for (GlyphDraw& d : draws)
+            d.palette = static_cast<std::uint32_t>((variant.baked ? im.bakedBase * static_cast<std::size_t>(d.bakedLevel + 1) : 0) +
+                                                   d.glyph * kPaletteTexels);
+        const bool fullLayout = variant.hardware || variant.textured;
+        FrameBuffers& frame = im.writeFrame(draws, vertexCount, indexCount, fullLayout);
+        stats_.uploadSeconds = since(t0);
+
+        t0 = Clock::now();
         const GlyphProgram& prog = im.program(variant);
         glUseProgram(prog.id);
         glUniformMatrix4fv(prog.viewProj, 1, GL_FALSE, &vp[0][0]);

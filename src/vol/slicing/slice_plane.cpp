@@ -80,11 +80,16 @@ glm::vec3 texelCentre(const SlicePolygon& p, int x, int y, int s) {
     return (2.0f * (x + 1) - 1.0f) * vx + (2.0f * (y + 1) - 1.0f) * vy + p.origin;  // eq 10.9
 }
 
-float polygonArea(const SlicePolygon& p) {
+namespace {
+// Area of a planar convex polygon (glyph units^2).
+float convexArea(const glm::vec3* v, int count) {
     glm::vec3 sum(0);
-    for (int m = 0; m < p.count; ++m) sum += glm::cross(p.vertices[m], p.vertices[(m + 1) % p.count]);
+    for (int m = 0; m < count; ++m) sum += glm::cross(v[m], v[(m + 1) % count]);
     return 0.5f * glm::length(sum);
 }
+}  // namespace
+
+float polygonArea(const SlicePolygon& p) { return convexArea(p.vertices.data(), p.count); }
 
 SliceFootprint footprint(const SlicePolygon& p, const TexelBounds& b, int s) {
     SliceFootprint out;
@@ -100,10 +105,6 @@ SliceFootprint footprint(const SlicePolygon& p, const TexelBounds& b, int s) {
     return out;
 }
 
-float footprintArea(const SliceFootprint& f) {
-    glm::vec3 sum(0);
-    for (int m = 0; m < f.count; ++m) sum += glm::cross(f.vertices[m], f.vertices[(m + 1) % f.count]);
-    return 0.5f * glm::length(sum);
-}
+float footprintArea(const SliceFootprint& f) { return convexArea(f.vertices.data(), f.count); }
 
 }  // namespace vol
