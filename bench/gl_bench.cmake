@@ -2,5 +2,5 @@
 # Included by bench/CMakeLists.txt. Run: build/.../bench/vol_bench_gl [--frames F] [--counts 50,250]
 if(TARGET vol_render_gl)
   add_executable(vol_bench_gl ${CMAKE_CURRENT_SOURCE_DIR}/gl_bench.cpp)
-  target_link_libraries(vol_bench_gl PRIVATE vol_render_gl vol_warnings)
+  target_link_libraries(vol_bench_gl PRIVATE vol_render_gl vol_render_cpu vol_warnings)
 endif()

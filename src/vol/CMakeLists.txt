@@ -34,11 +34,13 @@ add_library(vol_slicing STATIC slicing/slice_plane.cpp slicing/shading_volume.cp
 target_link_libraries(vol_slicing PUBLIC vol_volume glm::glm TBB::tbb PRIVATE vol_warnings)
 add_library(vol::slicing ALIAS vol_slicing)
 
-add_library(vol_scene STATIC scene/camera.cpp scene/scene.cpp scene/glyph_resources.cpp scene/overlay.cpp scene/picking.cpp)
+add_library(vol_scene STATIC scene/camera.cpp scene/scene.cpp scene/glyph_resources.cpp scene/overlay.cpp scene/picking.cpp
+                              scene/impostor.cpp scene/depth_sort.cpp scene/frame_list.cpp)
 target_link_libraries(vol_scene PUBLIC vol_mapping vol_slicing PRIVATE vol_warnings)
 add_library(vol::scene ALIAS vol_scene)
 
-add_library(vol_render_cpu STATIC render_cpu/software_renderer.cpp render_cpu/overlay.cpp)
+add_library(vol_render_cpu STATIC render_cpu/software_renderer.cpp render_cpu/cpu_renderer.cpp render_cpu/cpu_slices.cpp
+                                  render_cpu/cpu_impostors.cpp)
 target_link_libraries(vol_render_cpu PUBLIC vol_scene PRIVATE vol_warnings)
 add_library(vol::render_cpu ALIAS vol_render_cpu)
 

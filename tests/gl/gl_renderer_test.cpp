@@ -255,6 +255,7 @@ TEST_F(GlRenderer, SubsetsCompositeToTheWhole) {
 // Stacks are uploaded once and reused; dropping the CPU slices drops the textures.
 TEST_F(GlRenderer, UploadsEachStackOnce) {
     TestScene t = makeScene(50, "hourglass");
+    t.scene.prefs.lod.impostorPixels = 0;  // slice stacks at this small size, not impostors
     GlyphResources r(t.scene.prefs.resolution, t.scene.prefs.templateLevels);
     gl::RenderTarget target(160, 120);
     renderer_->draw(t.scene, Camera{}, r, target);

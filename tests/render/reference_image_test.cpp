@@ -43,6 +43,7 @@ Scene seedScene(const char* glyph) {
     s.type = findGlyphType(glyph);
     s.glyphs = makeInstances(defaultMapping(*s.type, t), nt);
     s.prefs.slicing = {.planes = 16, .textureSize = 64, .shading = Shading::Lambert, .slabSamples = 1};
+    s.prefs.lod.impostorPixels = 0;  // these pin the slice stacks (the levels of detail have their own tests)
     return s;
 }
 

@@ -105,6 +105,7 @@ TEST(CpuRenderer, SharedAndUnsharedSlicesGiveTheSameImage) {
     const NormalizedTable nt(t);
     s.glyphs = makeInstances(defaultMapping(*s.type, t), nt);
     s.prefs.slicing = {.planes = 8, .textureSize = 32, .shading = Shading::Lambert, .slabSamples = 1};
+    s.prefs.lod.impostorPixels = 0;  // slices, not impostors
     Camera cam;
     GlyphResources a(s.prefs.resolution, s.prefs.templateLevels), b(s.prefs.resolution, s.prefs.templateLevels);
     const RgbaImage shared = renderCpu(s, cam, a, 320, 240, {.shareSlices = true});

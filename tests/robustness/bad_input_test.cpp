@@ -228,8 +228,9 @@ TEST(BadArguments, TemplatesBeyondTheMemoryBudget) {
         expectInputError(r, "lower the volume resolution (-d) or the template levels (--levels)");
         EXPECT_LT(r.seconds, 30.0);
     }
-    const CliResult r = runCli({"render", "-n", "100000", "-d", "256", "--levels", "1024", "--map", "shape=X", "--width", "64",
-                                "--height", "48", "-o", "/nonexistent-dir/never.png"});
+    // At this size the glyphs are drawn from their full templates (a far glyph's impostor needs only a coarse one).
+    const CliResult r = runCli({"render", "-n", "100000", "-d", "256", "--levels", "1024", "--map", "shape=X", "--width", "1600",
+                                "--height", "1200", "-o", "/nonexistent-dir/never.png"});
     expectInputError(r, "GiB, more than the 4 GiB allowed");
 }
 

@@ -22,11 +22,24 @@ TemplateKey TemplateCache::keyFor(const GlyphType& type, const ShapeParams& para
         v = std::min(v, 1.0f);
         return static_cast<std::uint16_t>(std::lround(v * static_cast<float>(levels_ - 1)));
     };
-    return {.type = &type, .d = d_, .shape = q(params.shape), .sand = q(params.sand)};
+    return {.type = &type, .d = d_, .shape = q(params.shape), .sand = q(params.sand), .levels = static_cast<std::uint16_t>(levels_)};
+}
+
+TemplateKey TemplateCache::coarser(const TemplateKey& key, int levels, int d) {
+    TemplateKey k = key;
+    k.d = d;
+    if (key.levels > levels) {
+        auto q = [&](std::uint16_t v) {
+            return static_cast<std::uint16_t>(std::lround(static_cast<double>(v) * (levels - 1) / (key.levels - 1)));
+        };
+        k.shape = q(key.shape), k.sand = q(key.sand);
+        k.levels = static_cast<std::uint16_t>(levels);
+    }
+    return k;
 }
 
 std::shared_ptr<const GlyphTemplate> TemplateCache::build(const TemplateKey& key) const {
-    const float scale = 1.0f / static_cast<float>(levels_ - 1);
+    const float scale = 1.0f / static_cast<float>((key.levels >= 2 ? key.levels : levels_) - 1);
     ShapeParams p{.shape = key.shape * scale, .sand = key.sand * scale};
     return std::make_shared<const GlyphTemplate>(GlyphTemplate{key, p, key.type->voxelize(p, key.d)});
 }
@@ -50,12 +63,16 @@ void TemplateCache::prepare(std::span<const TemplateKey> keys) {
     }
     std::sort(missing.begin(), missing.end());
     missing.erase(std::unique(missing.begin(), missing.end()), missing.end());
-    const std::size_t voxels = static_cast<std::size_t>(d_) * static_cast<std::size_t>(d_) * static_cast<std::size_t>(d_);
-    const std::size_t total = stats().templates + missing.size();
-    if (total > kTemplateBudgetBytes / voxels)
-        throw InputError(fmt::format("{} glyph templates of {}^3 voxels would need {:.1f} GiB, more than the {} GiB allowed; "
+    std::size_t bytes = stats().volumeBytes;
+    int largest = 0;
+    for (const TemplateKey& k : missing) {
+        bytes += static_cast<std::size_t>(k.d) * static_cast<std::size_t>(k.d) * static_cast<std::size_t>(k.d);
+        largest = std::max(largest, k.d);
+    }
+    if (bytes > kTemplateBudgetBytes)
+        throw InputError(fmt::format("{} glyph templates of up to {}^3 voxels would need {:.1f} GiB, more than the {} GiB allowed; "
                                      "lower the volume resolution (-d) or the template levels (--levels)",
-                                     total, d_, static_cast<double>(total) * static_cast<double>(voxels) / double(1u << 30),
+                                     stats().templates + missing.size(), largest, static_cast<double>(bytes) / double(1u << 30),
                                      kTemplateBudgetBytes >> 30));
     std::vector<std::shared_ptr<const GlyphTemplate>> built(missing.size());
     tbb::parallel_for(std::size_t{0}, missing.size(), [&](std::size_t n) { built[n] = build(missing[n]); });

@@ -16,8 +16,9 @@ namespace vol {
 struct TemplateKey {
     const GlyphType* type = nullptr;
     int d = 0;                     // volume resolution
-    std::uint16_t shape = 0;       // quantized level in [0, K-1]
+    std::uint16_t shape = 0;       // quantized level in [0, levels-1]
     std::uint16_t sand = 0;
+    std::uint16_t levels = 0;      // K the levels count in (the cache's, or coarser: TemplateCache::coarser)
     auto operator<=>(const TemplateKey&) const = default;
 };
 
@@ -46,6 +47,9 @@ public:
     int levels() const { return levels_; }
     /// The key a glyph of this type and these parameters maps to.
     TemplateKey keyFor(const GlyphType& type, const ShapeParams& params) const;
+    /// The same shape with its levels requantized to at most `levels` (far glyphs need no finer shapes),
+    /// at resolution d.
+    static TemplateKey coarser(const TemplateKey& key, int levels, int d);
     /// The shared template for a key, voxelized on first use. Thread-safe.
     std::shared_ptr<const GlyphTemplate> get(const TemplateKey& key);
     /// Builds all missing templates for these keys in parallel.

@@ -1,12 +1,15 @@
 #pragma once
-// The CPU reference renderer (DESIGN 6): glyphs sorted back to front, each slice polygon rasterized
-// with its texture and the glyph's palette, composited with premultiplied "over"; a white grid on the
-// xy, xz and yz planes and labelled axes on black. Deterministic, headless, parallel over image bands.
+// The CPU reference renderer in one call (DESIGN 6): builds the frame list of a scene
+// (scene/frame_list.h) and draws it with the CPU backend (render_cpu/cpu_renderer.h) into an 8-bit
+// image: a white grid on the xy, xz and yz planes and labelled axes on black, glyphs composited back
+// to front with premultiplied "over".
 #include <cstdint>
 #include <span>
 
 #include "vol/base/image.h"
+#include "vol/render_cpu/cpu_renderer.h"
 #include "vol/scene/camera.h"
+#include "vol/scene/frame_list.h"
 #include "vol/scene/glyph_resources.h"
 #include "vol/scene/scene.h"
 
@@ -19,13 +22,11 @@ struct CpuRenderOptions {
     bool opaqueBackground = true;           // black behind everything; false keeps premultiplied alpha for compositing
     std::span<const std::size_t> subset;    // glyph indices to draw; empty = all
     Progress progress;                      // slicing progress
+    bool volumeSlicing = false;             // HD: sample template volumes at draw time (as GL's hardware slicing)
 };
 
 /// Renders the scene into a width x height RGBA image (8 bits; premultiplied when not opaque).
 RgbaImage renderCpu(const Scene& scene, const Camera& camera, GlyphResources& resources, int width, int height,
                     const CpuRenderOptions& options = {});
-
-/// Draw order: glyph indices sorted back to front along the camera (farthest first).
-std::vector<std::size_t> backToFront(const Scene& scene, const Camera& camera, std::span<const std::size_t> subset = {});
 
 }  // namespace vol

@@ -1,18 +1,20 @@
 #pragma once
-// The OpenGL 4.3 core renderer (DESIGN 6): draws the same vol::Scene as the CPU reference renderer
-// (render_cpu/software_renderer.h), the same way. The core makes the slices; this layer only uploads
-// and draws them:
-// - HD: each distinct view-aligned SliceStack (GlyphResources::prepare) is uploaded once as layers of
-//   a 2D texture array of (material, intensity, coverage) texels (one array per texture size, shared
-//   by the stacks), its polygons as triangles in a shared vertex buffer;
-// - navigation: the same with the three axis stacks per template;
-// - per glyph, palette, opacity and shading are applied in the fragment shader with the CPU
-//   renderer's formulas; glyphs are drawn back to front (vol::backToFront), premultiplied "over",
-//   all of them with one glMultiDrawArraysIndirect per texture array (instances keep the order);
-// - HD with hardware slicing: the template volumes are uploaded instead (d layers of a texture array,
-//   label and normal code) and sampled by the fragment shader on the core's view-aligned polygons.
-// A Renderer needs a current OpenGL 4.3 core context (gl::EglContext, or a window's) and must be
-// used and destroyed on that context's thread.
+// The OpenGL 4.3 core backend of the frame list (DESIGN 6, 10): draws a FrameList the way the CPU
+// backend does (render_cpu/cpu_renderer.h), with the same formulas (scene/shading_formulas.inc,
+// compiled as GLSL). The core makes every slice, impostor and proxy plane; this layer uploads and
+// draws them:
+// - stack items: each distinct SliceStack is uploaded once as layers of a 2D texture array of
+//   (material, intensity, coverage) texels (one array per texture size), its footprints as
+//   triangles; every frame, each item's triangles are written in world space into one vertex stream
+//   and drawn with one glDrawElements per run of items sharing an array;
+// - volume items: the template volume is uploaded as d layers (label, normal code) and sampled by the
+//   fragment shader on the core's view-aligned proxy polygons (hardware slicing, seed 10.2.2);
+// - impostor items: one record each (no vertices: the vertex shader makes the square), their texels
+//   in one RGBA16UI array;
+// items are drawn in the frame's order, premultiplied "over"; the glyph's palette, opacity and
+// shading are applied in the fragment shader.
+// A Renderer needs a current OpenGL 4.3 core context (gl::EglContext, or a window's) and must be used
+// and destroyed on that context's thread.
 #include <cstdint>
 #include <glm/mat4x4.hpp>
 #include <glm/vec4.hpp>
@@ -23,6 +25,7 @@
 #include "vol/base/image.h"
 #include "vol/render_gl/render_target.h"
 #include "vol/scene/camera.h"
+#include "vol/scene/frame_list.h"
 #include "vol/scene/glyph_resources.h"
 #include "vol/scene/scene.h"
 
@@ -36,29 +39,36 @@ struct OverlayLine {
     glm::vec4 colour{1};    // straight alpha
 };
 
+struct GlDrawOptions {
+    bool clear = true;                    // clear the viewport to black first
+    bool opaque = false;                  // clear to alpha 1 (a window's view); false keeps premultiplied alpha
+    std::span<const OverlayLine> overlay; // drawn last, over everything
+};
+
+/// Building the frame list and drawing it, in one call.
 struct GlRenderOptions {
     RenderMode mode = RenderMode::HighDetail;
     bool shareSlices = true;              // slices per (template, pose, view), not per glyph
-    bool hardwareSlicing = false;         // HD: sample the template volumes in the shader on view-aligned proxy
-                                          // polygons (DESIGN 5, seed 10.2.2) instead of uploading CPU slices
+    bool hardwareSlicing = false;         // HD: every sliced glyph sampled from its template volume in the shader
+                                          // (DESIGN 5, seed 10.2.2) instead of uploaded CPU slices
     bool grid = true;                     // grid, axes and labels, under the glyphs (as the CPU renderer)
-    bool clear = true;                    // clear the viewport to black first
-    bool opaque = false;                  // clear to alpha 1 (a window's view); false keeps premultiplied alpha
+    bool clear = true;
+    bool opaque = false;
     std::span<const std::size_t> subset;  // glyph indices to draw; empty = all
-    std::span<const OverlayLine> overlay; // drawn last, over everything
+    std::span<const OverlayLine> overlay;
     Progress progress;                    // slicing progress
 };
 
 // ---- statistics ----
 
 struct FrameStats {
-    std::size_t glyphs = 0;         // glyphs drawn
-    std::size_t drawCalls = 0;      // multi-draws issued (one per texture pool used)
-    std::size_t uploads = 0;        // stacks uploaded this frame
+    std::size_t glyphs = 0;         // items drawn
+    std::size_t drawCalls = 0;      // draws issued (one per run of items sharing a program and array)
+    std::size_t uploads = 0;        // stacks, volumes and impostors uploaded this frame
     std::size_t residentStacks = 0; // stacks held as textures
-    std::size_t textureBytes = 0;   // bytes of those textures
-    double prepareSeconds = 0;      // GlyphResources::prepare (slicing on the CPU)
-    double uploadSeconds = 0;       // glyph data and new stacks to the GPU
+    std::size_t textureBytes = 0;   // bytes of textures held
+    double prepareSeconds = 0;      // building the frame list (slicing on the CPU included)
+    double uploadSeconds = 0;       // palettes, new textures and the frame's buffers
     double drawSeconds = 0;         // issuing the draws (the GPU may still be working)
 };
 
@@ -72,7 +82,9 @@ public:
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
 
-    /// Draws the scene into the viewport. Blending is premultiplied "over" on what is there.
+    /// Draws a frame list into the viewport (the backend contract). Blending is premultiplied "over".
+    void draw(const FrameList& frame, const Viewport& target, const GlDrawOptions& options = {});
+    /// Builds the scene's frame list for the viewport's size and draws it.
     void draw(const Scene& scene, const Camera& camera, GlyphResources& resources, const Viewport& target,
               const GlRenderOptions& options = {});
     void draw(const Scene& scene, const Camera& camera, GlyphResources& resources, RenderTarget& target,
@@ -81,14 +93,15 @@ public:
     }
 
     const FrameStats& lastFrame() const { return stats_; }
-    /// Most bytes of slice textures kept resident between frames; above it, all are dropped and the next
+    /// The frame list the last scene draw built.
+    const FrameList& lastFrameList() const { return frame_; }
+    /// Most bytes of textures kept resident between frames; above it, all are dropped and the next
     /// frame uploads what it draws (a single frame may exceed it).
     void setTextureBudget(std::size_t bytes) { budget_ = bytes; }
-    /// Frees every slice texture (they are uploaded again when next drawn).
+    /// Frees every texture (they are uploaded again when next drawn).
     void releaseTextures();
-    /// Frames are written into a ring of three vertex buffers, so that writing one does not wait for the
-    /// frames still drawing from the others; a frame with more vertex bytes than this uses one buffer
-    /// instead (and frees the others), waiting for the frame before it. Default 64 MiB.
+    /// A frame with more bytes of vertices and records than this uses one set of buffers instead of a
+    /// ring of three (and frees the others), waiting for the frame before it. Default 64 MiB.
     void setLargeFrameBytes(std::size_t bytes);
 
     struct Impl;
@@ -96,6 +109,7 @@ public:
 private:
     std::unique_ptr<Impl> impl_;
     FrameStats stats_;
+    FrameList frame_;
     std::size_t budget_ = std::size_t{1} << 30;
 };
 
@@ -103,9 +117,11 @@ private:
 /// (opaque over black unless `opaque` is false). Needs a current context.
 RgbaImage renderGl(Renderer& renderer, const Scene& scene, const Camera& camera, GlyphResources& resources, int width,
                    int height, const GlRenderOptions& options = {}, bool opaque = true);
+/// A frame list into an offscreen RGBA32F target of its size, read back.
+RgbaImage renderGl(Renderer& renderer, const FrameList& frame, bool opaque = true);
 
 /// The world -> clip matrix of a camera for an image of this size: the same mapping as Camera::project,
-/// with clip z = 0 (no depth buffer: glyphs are sorted).
+/// with clip z = 0 (no depth buffer: items are sorted).
 glm::mat4 viewProjection(const Camera& camera, int width, int height);
 
 /// GL_RENDERER of the current context.

@@ -27,6 +27,12 @@ glm::vec3 Camera::eye() const { return target - forward() * distance; }
 
 float Camera::halfHeight() const { return 0.95f / zoom; }
 
+float Camera::perspectiveScale() const { return std::tan(0.5f * fovY * kDeg) / zoom; }
+
+float Camera::halfViewAt(float depth) const {
+    return projection == Projection::Orthographic ? halfHeight() : depth * perspectiveScale();
+}
+
 Ray Camera::ray(float px, float py, int width, int height) const {
     const float sx = (px - 0.5f * width) / (0.5f * height);   // [-aspect, aspect]
     const float sy = (0.5f * height - py) / (0.5f * height);  // [-1, 1], up
@@ -34,7 +40,7 @@ Ray Camera::ray(float px, float py, int width, int height) const {
         const float h = halfHeight();
         return {target + right() * (sx * h) + up() * (sy * h) - forward() * distance, forward()};
     }
-    const float t = std::tan(0.5f * fovY * kDeg) / zoom;
+    const float t = perspectiveScale();
     return {eye(), glm::normalize(forward() + right() * (sx * t) + up() * (sy * t))};
 }
 
@@ -46,8 +52,8 @@ glm::vec3 Camera::project(const glm::vec3& p, int width, int height) const {
         const float h = halfHeight();
         x /= h, y /= h;
     } else {
-        const float t = std::tan(0.5f * fovY * kDeg) / zoom;
-        x /= depth * t, y /= depth * t;
+        const float t = depth * perspectiveScale();
+        x /= t, y /= t;
     }
     return {0.5f * width + x * 0.5f * height, 0.5f * height - y * 0.5f * height, depth};
 }

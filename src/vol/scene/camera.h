@@ -26,6 +26,13 @@ struct Camera {
     glm::vec3 eye() const;
     /// Orthographic: half the view's height in world units.
     float halfHeight() const;
+    /// Perspective: tan(fovY / 2) / zoom, half the view's height per unit of depth. The one place the
+    /// perspective factor is computed.
+    float perspectiveScale() const;
+    /// Half the view's height in world units at this depth along forward() (orthographic: any depth).
+    float halfViewAt(float depth) const;
+    /// Pixels per world unit at this depth for an image `height` pixels high.
+    float pixelsPerUnit(float depth, int height) const { return 0.5f * static_cast<float>(height) / halfViewAt(depth); }
 
     /// The ray through image point (px, py) (pixels, origin top left, pixel centres at +0.5).
     Ray ray(float px, float py, int width, int height) const;

@@ -3,31 +3,86 @@
 #include <tbb/parallel_for.h>
 
 #include <atomic>
+#include <cstring>
+#include <tbb/blocked_range.h>
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 #include <tuple>
+#include <unordered_map>
 
 namespace vol {
 
 namespace {
 constexpr float kDirectionSteps = 64.0f;  // view directions are snapped to a 1/64 lattice before slicing
 
-std::tuple<int, int, int> directionKey(const glm::vec3& d) {
+std::tuple<int, int, int> hdDirectionKey(const glm::vec3& d) {
     return {static_cast<int>(std::lround(d.x * kDirectionSteps)), static_cast<int>(std::lround(d.y * kDirectionSteps)),
             static_cast<int>(std::lround(d.z * kDirectionSteps))};
 }
 
-glm::vec3 keyDirection(const std::tuple<int, int, int>& k) {
+glm::vec3 hdKeyDirection(const std::tuple<int, int, int>& k) {
     return glm::normalize(glm::vec3(std::get<0>(k), std::get<1>(k), std::get<2>(k)));
 }
 
 bool sameSettings(const SliceSettings& a, const SliceSettings& b) {
     return a.planes == b.planes && a.textureSize == b.textureSize && a.shading == b.shading && a.slabSamples == b.slabSamples;
 }
+
+// A 64-bit hash of bytes: four interleaved FNV-1a lanes over 8-byte words (fast enough to run on every
+// frame of a million glyphs), then the tail.
+std::uint64_t hashBytes(std::uint64_t h, const void* data, std::size_t n) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    constexpr std::uint64_t kPrime = 1099511628211ull;
+    std::uint64_t lane[4] = {h, h ^ 0x9e3779b97f4a7c15ull, h ^ 0xc2b2ae3d27d4eb4full, h ^ 0x165667b19e3779f9ull};
+    std::size_t i = 0;
+    for (; i + 32 <= n; i += 32)
+        for (int k = 0; k < 4; ++k) {
+            std::uint64_t w;
+            std::memcpy(&w, p + i + 8 * k, 8);
+            lane[k] = (lane[k] ^ w) * kPrime;
+        }
+    h = lane[0] ^ (lane[1] * 3) ^ (lane[2] * 5) ^ (lane[3] * 7);
+    for (; i < n; ++i) h = (h ^ p[i]) * kPrime;
+    return h;
+}
+
+template <class T>
+std::uint64_t hashValue(std::uint64_t h, const T& v) {
+    return hashBytes(h, &v, sizeof v);
+}
+
+struct MatBits {
+    std::array<std::uint32_t, 9> bits;
+    bool operator==(const MatBits&) const = default;
+};
+struct MatBitsHash {
+    std::size_t operator()(const MatBits& m) const { return static_cast<std::size_t>(hashBytes(0, m.bits.data(), sizeof m.bits)); }
+};
 }  // namespace
+
+PackedPalette packPalette(const Palette& p, float specular, float texture) {
+    PackedPalette out{};
+    out[0] = packRgba(specular, texture, 0.0f, 0.0f);
+    for (int m = 1; m <= kMaxMaterials; ++m) out[m] = packRgba(p[m].r, p[m].g, p[m].b, p[m].a);
+    return out;
+}
+
+Palette unpackPalette(const PackedPalette& packed) {
+    Palette p{};
+    for (int m = 1; m <= kMaxMaterials; ++m)
+        p[m] = {channel(packed[m], 0), channel(packed[m], 1), channel(packed[m], 2), channel(packed[m], 3)};
+    return p;
+}
+
+std::array<std::int16_t, 3> GlyphResources::directionKey(const glm::vec3& d, float steps) {
+    return {static_cast<std::int16_t>(std::lround(d.x * steps)), static_cast<std::int16_t>(std::lround(d.y * steps)),
+            static_cast<std::int16_t>(std::lround(d.z * steps))};
+}
+
+glm::vec3 GlyphResources::keyDirection(const std::array<std::int16_t, 3>& k) { return glm::normalize(glm::vec3(k[0], k[1], k[2])); }
 
 GlyphResources::GlyphResources(int resolution, int templateLevels) : templates_(resolution, templateLevels) { newGeneration(); }
 
@@ -48,11 +103,213 @@ const TemplateSlices& GlyphResources::templateOf(const GlyphType& type, const Gl
     return slices_.try_emplace(key, TemplateSlices{t, shading, {}}).first->second;
 }
 
+const TemplateSlices& GlyphResources::templateAt(const TemplateKey& key) {
+    {
+        std::lock_guard lock(mutex_);
+        if (auto it = slices_.find(key); it != slices_.end()) return it->second;
+    }
+    auto t = templates_.get(key);
+    auto shading = std::make_shared<const ShadingVolume>(std::shared_ptr<const LabelVolume>(t, &t->volume));
+    std::lock_guard lock(mutex_);
+    return slices_.try_emplace(key, TemplateSlices{t, shading, {}}).first->second;
+}
+
+void GlyphResources::prepareTemplates(std::span<const TemplateKey> keys) {
+    std::vector<TemplateKey> missing;
+    {
+        std::lock_guard lock(mutex_);
+        for (const TemplateKey& k : keys)
+            if (!slices_.contains(k)) missing.push_back(k);
+    }
+    std::sort(missing.begin(), missing.end());
+    missing.erase(std::unique(missing.begin(), missing.end()), missing.end());
+    if (missing.empty()) return;
+    // The scene resolution's templates count against the template budget (TemplateCache::prepare).
+    std::vector<TemplateKey> atScene;
+    for (const TemplateKey& k : missing)
+        if (k.d == templates_.dim()) atScene.push_back(k);
+    templates_.prepare(atScene);
+    tbb::parallel_for(std::size_t{0}, missing.size(), [&](std::size_t i) { templateAt(missing[i]); });
+}
+
+const GlyphTable& GlyphResources::table(const Scene& scene) {
+    const ScenePreferences& p = scene.prefs;
+    std::uint64_t h = 1469598103934665603ull;
+    h = hashValue(h, scene.type);
+    h = hashBytes(h, scene.glyphs.data(), scene.glyphs.size() * sizeof(GlyphInstance));
+    h = hashValue(h, scene.glyphs.size());
+    h = hashValue(h, p.glyphSize);
+    h = hashValue(h, p.poseLevels);
+    h = hashValue(h, p.templateLevels);
+    h = hashValue(h, p.resolution);
+    h = hashValue(h, p.colours.mode);
+    h = hashValue(h, p.colours.quantizeSteps);
+    h = hashValue(h, p.colours.glassOpacity);
+    h = hashBytes(h, p.colours.hues.data(), sizeof p.colours.hues);
+    if (h == table_.hash && table_.places.size() == scene.glyphs.size()) return table_;
+    GlyphTable t;
+    t.hash = h;
+    const std::size_t n = scene.glyphs.size();
+    t.places.resize(n);
+    t.palettes.resize(n);
+    if (!scene.type) {
+        table_ = std::move(t);
+        return table_;
+    }
+    const GlyphType& type = *scene.type;
+    std::vector<glm::mat3> rotation(n);
+    std::vector<TemplateKey> shape(n);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t g = r.begin(); g != r.end(); ++g) {
+            const GlyphInstance& gi = scene.glyphs[g];
+            const Placement pl = placeGlyph(gi, p);
+            t.places[g].centre = pl.centre;
+            t.places[g].halfSize = pl.halfSize;
+            rotation[g] = pl.rotation;
+            shape[g] = templates_.keyFor(type, type.shapeOf(gi.values));
+            t.palettes[g] = packPalette(type.palette(gi.values, p.colours), gi[Feature::Specular], gi[Feature::Texture]);
+        }
+    });
+    // The distinct poses and shapes (most glyphs share a few: try the last one first).
+    std::unordered_map<MatBits, std::uint32_t, MatBitsHash> rotations;
+    std::map<TemplateKey, std::uint32_t> shapes;
+    MatBits lastRotation{};
+    std::uint32_t lastRotationIndex = UINT32_MAX, lastShapeIndex = UINT32_MAX;
+    TemplateKey lastShape{};
+    for (std::size_t g = 0; g < n; ++g) {
+        MatBits bits;
+        std::memcpy(bits.bits.data(), &rotation[g][0][0], sizeof bits.bits);
+        if (lastRotationIndex == UINT32_MAX || !(bits == lastRotation)) {
+            auto [it, added] = rotations.try_emplace(bits, static_cast<std::uint32_t>(t.rotations.size()));
+            if (added) t.rotations.push_back(rotation[g]);
+            lastRotation = bits;
+            lastRotationIndex = it->second;
+        }
+        t.places[g].rotation = lastRotationIndex;
+        if (lastShapeIndex == UINT32_MAX || !(shape[g] == lastShape)) {
+            auto [it, added] = shapes.try_emplace(shape[g], static_cast<std::uint32_t>(t.shapes.size()));
+            if (added) t.shapes.push_back(shape[g]);
+            lastShape = shape[g];
+            lastShapeIndex = it->second;
+        }
+        t.places[g].shape = lastShapeIndex;
+        const GlyphInstance& gi = scene.glyphs[g];
+        t.anySpecular = t.anySpecular || gi[Feature::Specular] > 0.0f;
+        t.anyTexture = t.anyTexture || gi[Feature::Texture] > 0.0f;
+    }
+    for (int m = 0; m <= kMaxMaterials; ++m)
+        if (type.textured(static_cast<std::uint8_t>(m))) t.texturedMask |= 1u << m;
+    table_ = std::move(t);
+    return table_;
+}
+
+const SliceStack* GlyphResources::findHdStack(const TemplateKey& key, const glm::vec3& direction, const SliceSettings& settings) {
+    if (!sameSettings(settings, hdSettings_)) {
+        if (!hdStacks_.empty()) newGeneration();
+        hdStacks_.clear();
+        hdSettings_ = settings;
+    }
+    const auto dk = hdDirectionKey(direction);
+    auto it = hdStacks_.find(HdKey{key, std::get<0>(dk), std::get<1>(dk), std::get<2>(dk)});
+    return it == hdStacks_.end() ? nullptr : it->second.get();
+}
+
+const SliceStack* GlyphResources::findAxisStack(const TemplateSlices& t, int axis, int level, const SliceSettings& settings) {
+    if (!sameSettings(settings, navSettings_)) {
+        for (auto& [k, s] : slices_) s.axisStacks = {};
+        navSettings_ = settings;
+        newGeneration();
+    }
+    return t.axisStacks[static_cast<std::size_t>(level)][static_cast<std::size_t>(axis)].get();
+}
+
+void GlyphResources::makeStacks(std::span<StackJob> jobs, const SliceSettings& settings, const ScenePreferences& prefs,
+                                const Progress& progress, bool shared) {
+    if (!shared && !unsharedStacks_.empty()) {  // their memory is reused for the new ones
+        unsharedStacks_.clear();
+        newGeneration();
+    }
+    std::vector<std::shared_ptr<const SliceStack>> made(jobs.size());
+    std::atomic<std::size_t> done{0};
+    // The jobs of one template together, so that its volume stays in the cache.
+    std::vector<std::size_t> order(jobs.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return jobs[a].glyph < jobs[b].glyph; });
+    tbb::parallel_for(std::size_t{0}, jobs.size(), [&](std::size_t j) {
+        const StackJob& job = jobs[order[j]];
+        SliceSettings levelSettings = settings;
+        levelSettings.planes = navigationPlanes(prefs, job.level);
+        made[order[j]] = std::make_shared<const SliceStack>(job.axis >= 0 ? axisStack(*job.glyph->shading, job.axis, levelSettings)
+                                                                          : sliceVolume(*job.glyph->shading, job.direction, settings));
+        const std::size_t d = ++done;
+        if (progress) progress(d, jobs.size());
+    });
+    std::lock_guard lock(mutex_);
+    for (std::size_t j = 0; j < jobs.size(); ++j) {
+        StackJob& job = jobs[j];
+        job.result = made[j].get();
+        if (!shared) {
+            unsharedStacks_.push_back(made[j]);
+        } else if (job.axis >= 0) {
+            const_cast<TemplateSlices*>(job.glyph)->axisStacks[static_cast<std::size_t>(job.level)][static_cast<std::size_t>(job.axis)] =
+                made[j];
+        } else {
+            const auto dk = hdDirectionKey(job.direction);
+            hdStacks_[HdKey{job.glyph->glyph->key, std::get<0>(dk), std::get<1>(dk), std::get<2>(dk)}] = made[j];
+        }
+    }
+}
+
+const Impostor* GlyphResources::findImpostor(const ImpostorKey& key) {
+    std::lock_guard lock(mutex_);
+    auto it = impostors_.find(key);
+    return it == impostors_.end() ? nullptr : it->second.get();
+}
+
+namespace {
+constexpr std::size_t kImpostorBudget = std::size_t{256} << 20;  // beyond it, the cache starts afresh
+}
+
+void GlyphResources::beginFrame() {
+    std::lock_guard lock(mutex_);
+    if (impostorBytes_ <= kImpostorBudget) return;
+    impostors_.clear();
+    impostorBytes_ = 0;
+    newGeneration();
+}
+
+void GlyphResources::makeImpostors(std::span<ImpostorJob> jobs) {
+    std::vector<TemplateKey> keys;
+    keys.reserve(jobs.size());
+    for (const ImpostorJob& j : jobs) keys.push_back(j.key.shape);
+    prepareTemplates(keys);
+    std::vector<std::shared_ptr<const Impostor>> made(jobs.size());
+    tbb::parallel_for(std::size_t{0}, jobs.size(), [&](std::size_t i) {
+        const ImpostorJob& j = jobs[i];
+        made[i] = std::make_shared<const Impostor>(
+            makeImpostor(*templateAt(j.key.shape).shading, j.direction, j.up, kImpostorSizes[j.key.size], j.key.shading));
+    });
+    std::lock_guard lock(mutex_);
+    for (std::size_t i = 0; i < jobs.size(); ++i) {
+        auto [it, added] = impostors_.try_emplace(jobs[i].key, made[i]);
+        if (added) impostorBytes_ += made[i]->bytes();
+        jobs[i].result = it->second.get();
+    }
+}
+
+std::size_t GlyphResources::impostorBytes() const { return impostorBytes_; }
+
+std::size_t GlyphResources::templateBytes() const {
+    std::size_t b = 0;
+    for (const auto& [k, t] : slices_) b += t.shading->bytes();
+    return b;
+}
+
 glm::vec3 GlyphResources::viewInGlyph(const Camera& camera, const Placement& placement) {
     const glm::vec3 world = camera.projection == Projection::Orthographic ? camera.forward()
                                                                           : glm::normalize(placement.centre - camera.eye());
     const glm::vec3 g = glm::normalize(glm::transpose(placement.rotation) * world);
-    return keyDirection(directionKey(g));
+    return hdKeyDirection(hdDirectionKey(g));
 }
 
 int GlyphResources::navigationLevel(const Camera& camera, const Placement& placement, const ScenePreferences& prefs,
@@ -136,7 +393,7 @@ std::vector<GlyphResources::DrawStack> GlyphResources::prepare(const Scene& scen
             jobOf[g] = it->second;
             continue;
         }
-        const auto dk = directionKey(dir);
+        const auto dk = hdDirectionKey(dir);
         HdKey key{keys[g], std::get<0>(dk), std::get<1>(dk), std::get<2>(dk)};
         if (share) {
             if (auto it = hdStacks_.find(key); it != hdStacks_.end()) {
@@ -199,6 +456,9 @@ void GlyphResources::clearSlices() {
 
 void GlyphResources::clear() {
     clearSlices();  // bumps the generation
+    impostors_.clear();
+    impostorBytes_ = 0;
+    table_ = {};
     slices_.clear();
     templates_.clear();
 }

@@ -26,6 +26,18 @@ struct NavigationLod {
     static constexpr int kLevels = 4;
 };
 
+/// Level of detail in both directions (DESIGN 10), from the size of a glyph's cube on screen:
+/// - far: below impostorPixels, an impostor (the glyph composited once per template, pose and view);
+/// - near (HD): when the HD stack's planes would lie more than nearSpacing pixels apart, the glyph is
+///   sliced from its template volume with planes planePixels apart on screen, up to maxPlanes;
+/// - in between: the HD stack (slicing.planes) or, navigating, the navigation ladder (NavigationLod).
+struct LevelOfDetail {
+    float impostorPixels = 12.0f;  // 0: never draw impostors
+    float nearSpacing = 2.5f;      // 0: never add planes
+    float planePixels = 1.0f;
+    int maxPlanes = 512;
+};
+
 struct ScenePreferences {
     float glyphSize = 0.04f;     // half-extent of a glyph of size feature 0.5, in world units (unit cube)
     int resolution = 64;         // d: template volume resolution
@@ -34,6 +46,7 @@ struct ScenePreferences {
     SliceSettings slicing;       // planes, texture size, shading, slab samples
     SliceSettings navigation{.planes = 16, .textureSize = 64, .shading = Shading::None, .slabSamples = 1};
     NavigationLod navigationLod;
+    LevelOfDetail lod;
     ColourSettings colours;
     float ambient = 0.3f;        // Lambert ambient term
     float specularExponent = 16; // m in (n.V)^m

@@ -1,37 +1,54 @@
 #pragma once
-// GLSL 4.30 sources of the renderer. The fragment shader repeats render_cpu/software_renderer.cpp's
-// drawPolygon() line by line; keep the two in step.
+// GLSL 4.30 sources of the OpenGL backend. The shading and compositing formulas are not written
+// here: every glyph shader is compiled with scene/shading_formulas.inc (the same text the CPU
+// renderer compiles as C++) in front of it, so the two backends apply one set of formulas.
 //
-// The glyph program is compiled in variants (glyphDefines()): what a frame needs is chosen by #if
-// rather than by branching on uniforms, because llvmpipe runs both sides of a branch for every
+// Programs are compiled in variants (glyphDefines(), impostorDefines()): what a frame needs is chosen
+// by #if rather than by branching on uniforms, because llvmpipe runs both sides of a branch for every
 // fragment block, and per-fragment work is what bounds its frame rate.
 #include <string>
+
+#include "vol/scene/impostor.h"
+#include "vol/scene/shading_source.h"
 
 namespace vol::gl::detail {
 
 /// What a glyph program variant does (the preprocessor symbols of its sources).
 struct GlyphVariant {
-    bool hardware = false;  // HD by sampling the template volumes (seed 10.2.2), not uploaded slices
+    bool hardware = false;  // volume draws: sample the template volumes (seed 10.2.2), not uploaded slices
     int shading = 0;        // 0 none, 1 depth grading, 2 Lambert
     bool specular = false;  // Lambert with a specular term (HD, some glyph with specular > 0)
     bool textured = false;  // the texture feature modulates some material of some glyph
     bool coverage = false;  // texels carry partial slab coverage (slab samples > 1)
-    bool baked = false;     // unshaded, every stack with the same plane spacing: premultiplied colours with the
-                            // opacity already corrected for the spacing (the second half of the palettes)
 
-    int key() const {
-        return (hardware ? 1 : 0) | shading << 1 | (specular ? 8 : 0) | (textured ? 16 : 0) | (coverage ? 32 : 0) | (baked ? 64 : 0);
-    }
+    int key() const { return (hardware ? 1 : 0) | shading << 1 | (specular ? 8 : 0) | (textured ? 16 : 0) | (coverage ? 32 : 0); }
 };
 
-inline std::string glyphDefines(const GlyphVariant& v) {
-    return "#version 430 core\n#define HARDWARE " + std::to_string(v.hardware ? 1 : 0) + "\n#define SHADING " +
-           std::to_string(v.shading) + "\n#define SPECULAR " + std::to_string(v.specular ? 1 : 0) + "\n#define TEXTURED " +
-           std::to_string(v.textured ? 1 : 0) + "\n#define COVERAGE " + std::to_string(v.coverage ? 1 : 0) + "\n#define BAKED " +
-           std::to_string(v.baked ? 1 : 0) + "\n";
+/// What an impostor program variant does.
+struct ImpostorVariant {
+    int shading = 0;
+    bool specular = false;
+    bool textured = false;
+    int key() const { return shading | (specular ? 4 : 0) | (textured ? 8 : 0); }
+};
+
+inline std::string define(const char* name, int value) { return std::string("#define ") + name + " " + std::to_string(value) + "\n"; }
+
+/// The header of a fragment shader: version, variant symbols, then the shared formulas.
+inline std::string fragmentHeader(const std::string& defines) {
+    return "#version 430 core\n" + defines + shading::kGlslPrelude + shading::kGlslFormulas + "\n";
 }
 
-// After glyphDefines().
+inline std::string glyphDefines(const GlyphVariant& v) {
+    return define("HARDWARE", v.hardware) + define("SHADING", v.shading) + define("SPECULAR", v.specular) +
+           define("TEXTURED", v.textured) + define("COVERAGE", v.coverage);
+}
+
+inline std::string impostorDefines(const ImpostorVariant& v) {
+    return "#define THICKNESS_SCALE " + std::to_string(ImpostorTexel::kThicknessScale) + "\n" + define("SHADING", v.shading) + define("SPECULAR", v.specular) + define("TEXTURED", v.textured);
+}
+
+// After "#version 430 core" and glyphDefines().
 inline constexpr const char* kGlyphVertex = R"(
 // One vertex of a frame (gl_renderer.cpp's FrameVertex): the glyph's placement is already applied.
 layout(location = 0) in vec3 aWorld;
@@ -40,7 +57,7 @@ layout(location = 2) in vec3 aDirection;   // hardware slicing: the view directi
 layout(location = 3) in vec2 aTexel;       // texel coordinates: dot(p - origin, axis) * s / |axis|^2
 layout(location = 4) in int aLayer;        // layer in the texture pool, or (hardware slicing) the plane index
 layout(location = 5) in uint aPalette;     // the glyph's first texel in uPalettes
-layout(location = 6) in float aAlphaExponent;  // stack spacing / (2 / 16)
+layout(location = 6) in float aAlphaExponent;  // stack spacing / reference spacing
 layout(location = 7) in int aPlanes;       // hardware slicing: planes of the proxy stack
 layout(location = 8) in int aLayerBase;    // hardware slicing: first layer of the template volume
 
@@ -80,14 +97,12 @@ void main() {
 }
 )";
 
-// After glyphDefines().
+// After fragmentHeader(glyphDefines()).
 inline constexpr const char* kGlyphFragment = R"(
 uniform usampler2DArray uSlices;  // the texture pool: CPU slices (r material, g intensity, b coverage)
                                   // or, hardware slicing, template volumes (r label, g normal code; layer = z)
-uniform samplerBuffer uPalettes;  // 8 texels per glyph from vPalette: texel m > 0 is material m as (r, g, b, log2(1 - opacity));
-                                  // texel 0 (the empty material, never drawn) holds (specular weight, texture, 0, 0).
-                                  // Baked palettes (BAKED): material m premultiplied, its opacity corrected for the
-                                  // plane spacing of the glyph's navigation level of detail; texel 0 as above.
+uniform samplerBuffer uPalettes;  // 8 RGBA8 texels per glyph from vPalette: texel m > 0 is material m (straight alpha);
+                                  // texel 0 (the empty material, never drawn) holds (specular weight, texture, 0, 0)
 uniform int uTextureSize;         // s, or the volume resolution d
 uniform float uAmbient;
 uniform float uSpecular[256];     // (i / 255)^m, as the CPU renderer's table
@@ -112,23 +127,14 @@ in vec3 vGlyph;
 #endif
 out vec4 fragColour;
 
-float toByte(float v) { return floor(clamp(v, 0.0, 1.0) * 255.0 + 0.5); }  // as slicer.cpp, 0..255
-
-float hash01(ivec3 c) {
-    uint h = uint(c.x) * 73856093u ^ uint(c.y) * 19349663u ^ uint(c.z) * 83492791u;
-    h ^= h >> 13;
-    h *= 0x5bd1e995u;
-    h ^= h >> 15;
-    return float(h & 0xFFFFu) / 65535.0;
-}
-
 #if HARDWARE
-// What slicer.cpp's fillPolygon() stores for a texel, computed at this fragment.
+// What slicer.cpp's fillPolygon() stores for a texel, computed at this fragment (the CPU backend's
+// drawVolume() computes the same).
 uvec4 sliceVolume() {
     int d = uTextureSize;
     float scale = 0.5 * float(d);
     int k = max(1, uSlabSamples);
-    vec3 step = -vDirection * (vAlphaExponent * (2.0 / 16.0) / float(k));  // towards the viewer, up to the next plane
+    vec3 step = -vDirection * (vAlphaExponent * referenceSpacing() / float(k));  // towards the viewer, up to the next plane
     vec3 q = vGlyph;
     int occupied = 0;
     uint label = 0u, code = 0u;
@@ -144,9 +150,9 @@ uvec4 sliceVolume() {
     if (occupied == 0) return uvec4(0u);
     float intensity = 255.0;
 #if SHADING == 1
-    intensity = toByte(float(vPlane + 1) / float(vPlanes));
+    intensity = toByte(depthGrade(float(vPlane), float(vPlanes)));
 #elif SHADING == 2
-    if (code != 0u) intensity = toByte(dot(uNormals[code], -vDirection));
+    if (code != 0u) intensity = toByte(lambertIntensity(uNormals[code], vDirection));
 #endif
     return uvec4(label, uint(intensity), uint(toByte(float(occupied) / float(k))), 0u);
 }
@@ -163,40 +169,115 @@ void main() {
     if (m == 0u) discard;
     int base = int(vPalette);
     vec4 c = texelFetch(uPalettes, base + int(m));
-#if BAKED
-    float alpha = c.a;
-#elif COVERAGE || HARDWARE
+#if COVERAGE || HARDWARE
     float coverage = t.b == 255u ? 1.0 : float(t.b) / 255.0;
-    float opacity = 1.0 - exp2(c.a);
-    float alpha = 1.0 - pow(max(1.0 - opacity * coverage, 0.0), vAlphaExponent);
+    float alpha = coveredSlabAlpha(c.a, coverage, vAlphaExponent);
 #else
-    float alpha = 1.0 - exp2(vAlphaExponent * c.a);  // 1 - (1 - opacity)^exponent
+    float alpha = slabAlpha(log2Transmittance(c.a), vAlphaExponent);
 #endif
     float light = 1.0;
 #if SPECULAR || TEXTURED
     vec4 params = texelFetch(uPalettes, base);
 #endif
 #if SHADING == 2
-    light = uAmbient + (1.0 - uAmbient) * (float(t.g) / 255.0);
 #if SPECULAR
-    light += params.x * uSpecular[t.g];
+    light = lambertLight(uAmbient, float(t.g), params.x, uSpecular[t.g]);
+#else
+    light = lambertLight(uAmbient, float(t.g), 0.0, 0.0);
 #endif
 #elif SHADING == 1
-    light = 0.35 + 0.65 * (float(t.g) / 255.0);
+    light = depthGradeLight(float(t.g));
 #endif
 #if TEXTURED
-    float texture = params.y;
-    if (texture > 0.0 && ((uTexturedMask >> m) & 1u) != 0u) {
-        float cells = 4.0 + 28.0 * texture;
-        light *= 1.0 - 0.6 * texture * hash01(ivec3(floor(vGlyph * cells)));
-    }
+    if (params.y > 0.0 && ((uTexturedMask >> m) & 1u) != 0u) light *= textureFactor(params.y, vGlyph);
 #endif
-#if BAKED
-    fragColour = vec4(c.rgb * light, alpha);  // unshaded: light <= 1, so no clamp
+    fragColour = vec4(litColour(c.rgb, light) * alpha, alpha);
+}
+)";
+
+// After "#version 430 core". Vertex pulling: six vertices (two triangles) per impostor record.
+inline constexpr const char* kImpostorVertex = R"(
+struct ImpostorRecord {
+    vec2 centre;           // pixels, origin top left
+    float halfSide;        // half the square's side, pixels
+    float texelsPerPixel;
+    int layer;             // in the impostor pool
+    uint palette;          // the glyph's first texel in uPalettes
+    int size;              // texels per side
+    int origin;            // the tile's first texel in the layer: x | y << 16
+};
+layout(std430, binding = 0) readonly buffer Records { ImpostorRecord records[]; };
+uniform vec2 uViewport;    // width, height in pixels
+
+out vec2 vTexel;
+flat out int vLayer, vSize;
+flat out ivec2 vOrigin;
+flat out uint vPalette;
+
+void main() {
+    ImpostorRecord r = records[gl_VertexID / 6];
+    int corner = gl_VertexID % 6;
+    vec2 k = vec2(corner == 1 || corner == 4 || corner == 5 ? 1.0 : 0.0, corner == 2 || corner == 3 || corner == 5 ? 1.0 : 0.0);
+    vec2 p = r.centre - vec2(r.halfSide) + k * (2.0 * r.halfSide);
+    gl_Position = vec4(p.x / uViewport.x * 2.0 - 1.0, 1.0 - p.y / uViewport.y * 2.0, 0.0, 1.0);
+    vTexel = k * (2.0 * r.halfSide * r.texelsPerPixel);
+    vLayer = r.layer;
+    vSize = r.size;
+    vOrigin = ivec2(r.origin & 0xFFFF, r.origin >> 16);
+    vPalette = r.palette;
+}
+)";
+
+// After fragmentHeader(impostorDefines()).
+inline constexpr const char* kImpostorFragment = R"(
+uniform usampler2DArray uImpostors;  // RGBA16UI: r segments | material << (2 + 3 i); g, b, a: thickness 0..2, intensity 0..2 bytes
+uniform samplerBuffer uPalettes;
+uniform float uAmbient;
+uniform float uSpecular[256];
+uniform uint uTexturedMask;
+
+in vec2 vTexel;
+flat in int vLayer, vSize;
+flat in ivec2 vOrigin;
+flat in uint vPalette;
+out vec4 fragColour;
+
+void main() {
+    ivec2 tc = ivec2(floor(vTexel));
+    if (any(lessThan(tc, ivec2(0))) || any(greaterThanEqual(tc, ivec2(vSize)))) discard;
+    uvec4 t = texelFetch(uImpostors, ivec3(vOrigin + tc, vLayer), 0);
+    int segments = int(t.r & 3u);
+    if (segments == 0) discard;
+    uint bytes[6] = uint[6](t.g & 255u, t.g >> 8, t.b & 255u, t.b >> 8, t.a & 255u, t.a >> 8);
+    int base = int(vPalette);
+#if SPECULAR || TEXTURED
+    vec4 params = texelFetch(uPalettes, base);
+#endif
+    vec3 sum = vec3(0.0);
+    float covered = 0.0;
+    for (int s = segments - 1; s >= 0; --s) {
+        uint m = (t.r >> uint(2 + 3 * s)) & 7u;
+        vec4 c = texelFetch(uPalettes, base + int(m));
+        float alpha = slabAlpha(log2Transmittance(c.a), float(bytes[s]) / THICKNESS_SCALE);
+        if (alpha <= 0.0) continue;
+        float i = float(bytes[3 + s]);
+        float light = 1.0;
+#if SHADING == 2
+#if SPECULAR
+        light = lambertLight(uAmbient, i, params.x, uSpecular[int(i)]);
 #else
-    vec3 rgb = min(c.rgb * light, vec3(1.0));
-    fragColour = vec4(rgb * alpha, alpha);
+        light = lambertLight(uAmbient, i, 0.0, 0.0);
 #endif
+#elif SHADING == 1
+        light = depthGradeLight(i);
+#endif
+#if TEXTURED
+        if (params.y > 0.0 && ((uTexturedMask >> m) & 1u) != 0u) light *= meanTextureFactor(params.y);
+#endif
+        sum = litColour(c.rgb, light) * alpha + sum * (1.0 - alpha);
+        covered = alpha + covered * (1.0 - alpha);
+    }
+    fragColour = vec4(sum, covered);
 }
 )";
 

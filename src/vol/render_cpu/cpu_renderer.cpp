@@ -1,0 +1,97 @@
+#include "vol/render_cpu/cpu_renderer.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "vol/render_cpu/detail/cpu_draw.h"
+
+namespace vol {
+
+void CpuTarget::image(RgbaImage& out, bool opaque) const {
+    if (out.width != width || out.height != height) out = RgbaImage(width, height);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pixels.size(), 16384), [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t i = r.begin(); i != r.end(); ++i) {
+            glm::vec4 p = glm::clamp(pixels[i], glm::vec4(0.0f), glm::vec4(1.0f));
+            if (opaque) p.a = 1.0f;  // over black: the premultiplied colour is the colour
+            for (int c = 0; c < 4; ++c) out.pixels[i * 4 + c] = static_cast<std::uint8_t>(p[c] * 255.0f + 0.5f);
+        }
+    });
+}
+
+RgbaImage CpuTarget::image(bool opaque) const {
+    RgbaImage out(width, height);
+    image(out, opaque);
+    return out;
+}
+
+namespace {
+constexpr int kBand = 8;  // rows per band: the unit of parallel work
+}
+
+void draw(const FrameList& frame, CpuTarget& target) {
+    using namespace cpu;
+    if (target.width != frame.width || target.height != frame.height) target.resize(frame.width, frame.height);
+    FrameContext c;
+    c.frame = &frame;
+    c.target = &target;
+    c.worldRay = cameraRays(frame.camera, frame.width, frame.height);
+    for (int i = 0; i < 256; ++i) c.specular[i] = std::pow(static_cast<float>(i) / 255.0f, frame.specularExponent);
+    drawLines(c);
+    const std::size_t n = frame.items.size();
+    if (n == 0) return;
+
+    // Glyphs drawn from slices get their palettes and rays once (impostors need neither).
+    std::vector<std::uint32_t> slicedOf(n, UINT32_MAX);
+    std::uint32_t sliced = 0;
+    for (std::size_t i = 0; i < n; ++i)
+        if (frame.items[i].kind != DrawKind::Impostor) slicedOf[i] = sliced++;
+    std::vector<SlicedGlyph> glyphs(sliced);
+    tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
+        if (slicedOf[i] != UINT32_MAX) glyphs[slicedOf[i]] = prepareSliced(c, frame.items[i]);
+    });
+
+    // Items into bands of rows, in compositing order.
+    const int bands = (frame.height + kBand - 1) / kBand;
+    auto bandRange = [&](std::size_t i, int& b0, int& b1) {
+        const FrameItem& it = frame.items[i];
+        float top = it.y - it.radius, bottom = it.y + it.radius;
+        if (slicedOf[i] != UINT32_MAX) {
+            const SlicedGlyph& g = glyphs[slicedOf[i]];
+            top = static_cast<float>(g.y0), bottom = static_cast<float>(g.y1);
+        }
+        b0 = std::clamp(static_cast<int>(std::floor(top)) / kBand, 0, bands - 1);
+        b1 = std::clamp(static_cast<int>(std::floor(bottom)) / kBand, 0, bands - 1);
+        if (!(bottom >= 0.0f) || top >= static_cast<float>(frame.height)) b0 = 1, b1 = 0;
+    };
+    std::vector<std::uint32_t> start(static_cast<std::size_t>(bands) + 1, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+        int b0, b1;
+        bandRange(i, b0, b1);
+        for (int b = b0; b <= b1; ++b) ++start[static_cast<std::size_t>(b) + 1];
+    }
+    for (int b = 0; b < bands; ++b) start[static_cast<std::size_t>(b) + 1] += start[static_cast<std::size_t>(b)];
+    std::vector<std::uint32_t> binned(start.back()), fill(start.begin(), start.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) {
+        int b0, b1;
+        bandRange(i, b0, b1);
+        for (int b = b0; b <= b1; ++b) binned[fill[static_cast<std::size_t>(b)]++] = static_cast<std::uint32_t>(i);
+    }
+
+    tbb::parallel_for(0, bands, [&](int band) {
+        const int rowBegin = band * kBand, rowEnd = std::min(frame.height, rowBegin + kBand);
+        for (std::uint32_t k = start[static_cast<std::size_t>(band)]; k < start[static_cast<std::size_t>(band) + 1]; ++k) {
+            const std::uint32_t i = binned[k];
+            const FrameItem& it = frame.items[i];
+            switch (it.kind) {
+                case DrawKind::Impostor: drawImpostor(c, it, rowBegin, rowEnd); break;
+                case DrawKind::Stack: drawStack(c, it, glyphs[slicedOf[i]], rowBegin, rowEnd); break;
+                case DrawKind::Volume: drawVolume(c, it, glyphs[slicedOf[i]], rowBegin, rowEnd); break;
+            }
+        }
+    });
+}
+
+}  // namespace vol

@@ -1,0 +1,38 @@
+#pragma once
+// The CPU backend of the frame list (DESIGN 6, 10): the reference renderer. It composites a
+// FrameList's items back to front into a premultiplied RGBA float target: slice stacks polygon by
+// polygon, volume draws sampled plane by plane per pixel (front to back, the same sum), impostors
+// splatted texel by texel; the lines first. Deterministic and headless; parallel over bands of rows
+// (oneTBB), each band drawing its items in order.
+#include <glm/vec4.hpp>
+#include <vector>
+
+#include "vol/base/image.h"
+#include "vol/scene/frame_list.h"
+
+namespace vol {
+
+/// Where the CPU renderer draws: premultiplied RGBA in float, row 0 at the top.
+struct CpuTarget {
+    int width = 0, height = 0;
+    std::vector<glm::vec4> pixels;
+
+    CpuTarget() = default;
+    CpuTarget(int w, int h) { resize(w, h); }
+    void resize(int w, int h) {
+        width = w, height = h;
+        pixels.assign(static_cast<std::size_t>(w) * h, glm::vec4(0.0f));
+    }
+    void clear() { std::fill(pixels.begin(), pixels.end(), glm::vec4(0.0f)); }
+    /// 8 bits per channel, clamped and rounded (v * 255 + 0.5). opaque: alpha 1 (the colour over black);
+    /// otherwise premultiplied alpha, for compositing.
+    RgbaImage image(bool opaque = true) const;
+    /// The same into an existing image (resized), without allocating when its size matches.
+    void image(RgbaImage& out, bool opaque = true) const;
+};
+
+/// Draws the frame over what the target holds (premultiplied "over"). The target must have the
+/// frame's size.
+void draw(const FrameList& frame, CpuTarget& target);
+
+}  // namespace vol

@@ -1,0 +1,280 @@
+// The CPU backend's sliced items: stacks (polygon by polygon, each pixel sampling the slice texture)
+// and volume draws (each pixel sampling the template volume on every plane, front to back: the same
+// sum as back to front), and the lines under them.
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
+
+#include "vol/render_cpu/detail/cpu_draw.h"
+#include "vol/scene/shading.h"
+#include "vol/slicing/slice_plane.h"
+
+namespace vol::cpu {
+
+namespace sh = vol::shading;
+
+AffineRay cameraRays(const Camera& cam, int width, int height) {
+    const float inv = 1.0f / (0.5f * static_cast<float>(height));
+    const glm::vec3 right = cam.right(), up = cam.up(), fwd = cam.forward();
+    const float sx0 = (0.5f - 0.5f * width) * inv, sy0 = (0.5f * height - 0.5f) * inv;
+    AffineRay a{};
+    if (cam.projection == Projection::Orthographic) {
+        const float h = cam.halfHeight();
+        a.o0 = cam.target + right * (sx0 * h) + up * (sy0 * h) - fwd * cam.distance;
+        a.ox = right * (inv * h);
+        a.oy = -up * (inv * h);
+        a.r0 = fwd;
+    } else {
+        const float t = cam.perspectiveScale();
+        a.o0 = cam.eye();
+        a.r0 = fwd + right * (sx0 * t) + up * (sy0 * t);
+        a.rx = right * (inv * t);
+        a.ry = -up * (inv * t);
+    }
+    return a;
+}
+
+namespace {
+
+AffineRay toGlyph(const AffineRay& w, const Placement& p) {
+    return {p.toGlyph(w.o0), p.directionToGlyph(w.ox), p.directionToGlyph(w.oy),
+            p.directionToGlyph(w.r0), p.directionToGlyph(w.rx), p.directionToGlyph(w.ry)};
+}
+
+// The light of a texel with stored intensity byte i.
+inline float texelLight(Shading shading, float ambient, float specular, const std::array<float, 256>& specTable, int i) {
+    if (shading == Shading::Lambert) return sh::lambertLight(ambient, static_cast<float>(i), specular, specTable[static_cast<std::size_t>(i)]);
+    if (shading == Shading::DepthGrading) return sh::depthGradeLight(static_cast<float>(i));
+    return 1.0f;
+}
+
+// Draws polygon `pi` of the glyph's stack: the pixels of its footprint (slice_plane.h), each sampling
+// the polygon's texture.
+void drawPolygon(const FrameContext& c, const SlicedGlyph& g, const SliceStack& st, std::size_t pi, int rowBegin, int rowEnd) {
+    const SlicePolygon& poly = st.polygons[pi];
+    const SliceFootprint& shape = st.footprints[pi];
+    if (shape.count < 3) return;  // no occupied texel
+    const Camera& cam = c.frame->camera;
+    CpuTarget& f = *c.target;
+    std::array<glm::vec2, SliceFootprint::kMaxVertices> v;
+    float minX = 1e30f, maxX = -1e30f, minY = 1e30f, maxY = -1e30f;
+    for (int m = 0; m < shape.count; ++m) {
+        const glm::vec3 s = cam.project(g.placement.toWorld(shape.vertices[m]), f.width, f.height);
+        v[m] = {s.x, s.y};
+        minX = std::min(minX, s.x), maxX = std::max(maxX, s.x), minY = std::min(minY, s.y), maxY = std::max(maxY, s.y);
+    }
+    const int x0 = std::max(0, static_cast<int>(std::floor(minX))), x1 = std::min(f.width - 1, static_cast<int>(std::ceil(maxX)));
+    const int y0 = std::max(rowBegin, static_cast<int>(std::floor(minY))), y1 = std::min(rowEnd - 1, static_cast<int>(std::ceil(maxY)));
+    if (x0 > x1 || y0 > y1) return;
+    float area = 0;
+    for (int m = 0; m < shape.count; ++m) {
+        const glm::vec2 a = v[m], b = v[(m + 1) % shape.count];
+        area += a.x * b.y - b.x * a.y;
+    }
+    const float orient = area >= 0 ? 1.0f : -1.0f;
+    const glm::vec3 n = st.direction;
+    const int s = st.textureSize;
+    const float invAx = static_cast<float>(s) / glm::dot(poly.axisX, poly.axisX);
+    const float invAy = static_cast<float>(s) / glm::dot(poly.axisY, poly.axisY);
+    const Shading shading = st.shading;
+    const float ambient = c.frame->ambient;
+    const bool affine = cam.projection == Projection::Orthographic;
+    if (affine && std::abs(glm::dot(n, g.ray.r0)) < 1e-9f) return;  // edge-on
+    // The plane point seen through pixel (x, y): exact per pixel; affine in (x, y) when orthographic.
+    auto planePoint = [&](float x, float y) {
+        const glm::vec3 o = g.ray.origin(x, y), r = g.ray.direction(x, y);
+        return o + r * ((poly.offset - glm::dot(n, o)) / glm::dot(n, r));
+    };
+    glm::vec3 p00(0), pdx(0), pdy(0);
+    if (affine) {
+        p00 = planePoint(0, 0);
+        pdx = planePoint(1, 0) - p00;
+        pdy = planePoint(0, 1) - p00;
+    }
+    const bool textured = g.texture > 0.0f && g.texturedMask != 0;
+    for (int y = y0; y <= y1; ++y) {
+        const float py = static_cast<float>(y) + 0.5f;
+        // The span of pixel centres inside the convex footprint on this row.
+        float lo = static_cast<float>(x0), hi = static_cast<float>(x1) + 1.0f;
+        for (int m = 0; m < shape.count; ++m) {
+            const glm::vec2 a = v[m], b = v[(m + 1) % shape.count];
+            // orient * ((b.x - a.x) (py - a.y) - (b.y - a.y) (px - a.x)) >= 0, linear in px
+            const float k = -orient * (b.y - a.y), cc = orient * ((b.x - a.x) * (py - a.y) + (b.y - a.y) * a.x);
+            if (k > 0) lo = std::max(lo, -cc / k);
+            else if (k < 0) hi = std::min(hi, -cc / k);
+            else if (cc < 0) lo = hi;
+        }
+        const int xs = std::max(x0, static_cast<int>(std::ceil(lo - 0.5f)));
+        const int xe = std::min(x1, static_cast<int>(std::floor(hi - 0.5f)));
+        glm::vec4* row = &f.pixels[static_cast<std::size_t>(y) * f.width];
+        for (int x = xs; x <= xe; ++x) {
+            const glm::vec3 p = affine ? p00 + pdx * static_cast<float>(x) + pdy * static_cast<float>(y)
+                                       : planePoint(static_cast<float>(x), static_cast<float>(y));
+            const glm::vec3 rel = p - poly.origin;
+            const int tx = std::clamp(static_cast<int>(glm::dot(rel, poly.axisX) * invAx), 0, s - 1);
+            const int ty = std::clamp(static_cast<int>(glm::dot(rel, poly.axisY) * invAy), 0, s - 1);
+            const SliceTexel& t = st.texel(pi, tx, ty);
+            if (t.material == 0) continue;
+            const int m = t.material;
+            const float alpha = t.coverage == 255 ? g.sliceAlpha[m] : sh::coveredSlabAlpha(g.opacity[m], t.coverage / 255.0f, g.alphaExponent);
+            if (alpha <= 0.0f) continue;
+            float light = texelLight(shading, ambient, g.specular, c.specular, t.intensity);
+            if (textured && ((g.texturedMask >> m) & 1u)) light *= sh::textureFactor(g.texture, p);
+            const glm::vec3 rgb = sh::litColour(g.colour[m], light);
+            glm::vec4& dst = row[x];
+            dst = glm::vec4(rgb * alpha, alpha) + dst * (1.0f - alpha);
+        }
+    }
+}
+
+}  // namespace
+
+SlicedGlyph prepareSliced(const FrameContext& c, const FrameItem& item) {
+    const FrameList& f = *c.frame;
+    SlicedGlyph g;
+    g.placement = f.table->placement(item.glyph);
+    g.ray = toGlyph(c.worldRay, g.placement);
+    const PackedPalette& packed = f.table->palettes[item.glyph];
+    if (item.kind == DrawKind::Stack) {
+        g.alphaExponent = f.stacks[item.resource]->spacing / sh::referenceSpacing();
+    } else {
+        const VolumeDraw& v = f.volumes[item.resource];
+        g.alphaExponent = volumeAlphaExponent(v.direction, v.planes);
+        g.planes = volumePlaneOffsets(v.direction, v.planes);
+        g.lambert[0] = 255;
+        for (int code = 1; code < 256; ++code)
+            g.lambert[static_cast<std::size_t>(code)] =
+                static_cast<std::uint8_t>(sh::toByte(sh::lambertIntensity(normalTable()[static_cast<std::size_t>(code)], v.direction)));
+    }
+    for (int m = 1; m <= kMaxMaterials; ++m) {
+        g.colour[m] = {channel(packed[m], 0), channel(packed[m], 1), channel(packed[m], 2)};
+        g.opacity[m] = channel(packed[m], 3);
+        g.log2Transmit[m] = sh::log2Transmittance(g.opacity[m]);
+        g.sliceAlpha[m] = g.opacity[m] > 0.0f ? sh::slabAlpha(g.log2Transmit[m], g.alphaExponent) : 0.0f;
+    }
+    g.specular = f.mode == RenderMode::HighDetail ? channel(packed[0], 0) : 0.0f;
+    g.texture = channel(packed[0], 1);
+    g.texturedMask = f.table->texturedMask;
+    float minX = 1e30f, maxX = -1e30f, minY = 1e30f, maxY = -1e30f;
+    for (int corner = 0; corner < 8; ++corner) {
+        const glm::vec3 q((corner & 1) ? 1 : -1, (corner & 2) ? 1 : -1, (corner & 4) ? 1 : -1);
+        const glm::vec3 s = f.camera.project(g.placement.toWorld(q), f.width, f.height);
+        minX = std::min(minX, s.x), maxX = std::max(maxX, s.x), minY = std::min(minY, s.y), maxY = std::max(maxY, s.y);
+    }
+    g.x0 = static_cast<int>(std::floor(minX)), g.x1 = static_cast<int>(std::ceil(maxX));
+    g.y0 = static_cast<int>(std::floor(minY)), g.y1 = static_cast<int>(std::ceil(maxY));
+    return g;
+}
+
+void drawStack(const FrameContext& c, const FrameItem& item, const SlicedGlyph& g, int rowBegin, int rowEnd) {
+    if (g.y1 < rowBegin || g.y0 >= rowEnd || g.x1 < 0 || g.x0 >= c.target->width) return;
+    const SliceStack& st = *c.frame->stacks[item.resource];
+    const std::size_t count = st.polygons.size();
+    if (item.slice != FrameItem::kWhole) {
+        if (item.slice < count) drawPolygon(c, g, st, item.slice, rowBegin, rowEnd);
+        return;
+    }
+    for (std::size_t k = 0; k < count; ++k) drawPolygon(c, g, st, item.reversed ? count - 1 - k : k, rowBegin, rowEnd);
+}
+
+void drawVolume(const FrameContext& c, const FrameItem& item, const SlicedGlyph& g, int rowBegin, int rowEnd) {
+    CpuTarget& f = *c.target;
+    const int x0 = std::max(0, g.x0), x1 = std::min(f.width - 1, g.x1);
+    const int y0 = std::max(rowBegin, g.y0), y1 = std::min(rowEnd - 1, g.y1);
+    if (x0 > x1 || y0 > y1 || g.planes.empty()) return;
+    const VolumeDraw& vd = c.frame->volumes[item.resource];
+    const ShadingVolume& vol = *vd.volume;
+    const glm::vec3 n = vd.direction;
+    const int d = vol.dim();
+    const float scale = 0.5f * static_cast<float>(d);
+    const int k = std::max(1, vd.slabSamples);
+    const glm::vec3 slabStep = -n * (g.alphaExponent * sh::referenceSpacing() / static_cast<float>(k));
+    const int planes = static_cast<int>(g.planes.size());
+    const float ambient = c.frame->ambient;
+    const bool textured = g.texture > 0.0f && g.texturedMask != 0;
+    for (int y = y0; y <= y1; ++y) {
+        glm::vec4* row = &f.pixels[static_cast<std::size_t>(y) * f.width];
+        for (int x = x0; x <= x1; ++x) {
+            const glm::vec3 o = g.ray.origin(static_cast<float>(x), static_cast<float>(y));
+            const glm::vec3 r = g.ray.direction(static_cast<float>(x), static_cast<float>(y));
+            const float nr = glm::dot(n, r);
+            if (std::abs(nr) < 1e-12f) continue;
+            // The ray inside the cube, as a range of plane offsets.
+            float s0 = -1e30f, s1 = 1e30f;
+            for (int a = 0; a < 3; ++a) {
+                if (std::abs(r[a]) < 1e-12f) {
+                    if (o[a] < -1.0f || o[a] > 1.0f) s0 = 1e30f;
+                    continue;
+                }
+                float ta = (-1.0f - o[a]) / r[a], tb = (1.0f - o[a]) / r[a];
+                if (ta > tb) std::swap(ta, tb);
+                s0 = std::max(s0, ta), s1 = std::min(s1, tb);
+            }
+            if (s0 > s1) continue;
+            const float no = glm::dot(n, o);
+            float tNear = no + nr * s0, tFar = no + nr * s1;
+            if (tNear > tFar) std::swap(tNear, tFar);
+            // Planes are back to front, offsets descending; walk from the front (the smallest offset).
+            glm::vec3 sum(0.0f);
+            float covered = 0.0f;
+            for (int i = planes - 1; i >= 0; --i) {
+                const float t = g.planes[static_cast<std::size_t>(i)];
+                if (t < tNear - 1e-4f) continue;
+                if (t > tFar + 1e-4f) break;
+                glm::vec3 q = o + r * ((t - no) / nr);
+                int occupied = 0;
+                std::uint16_t voxel = 0;
+                for (int m = 0; m < k; ++m, q += slabStep) {
+                    const glm::vec3 v = glm::floor((q + 1.0f) * scale);
+                    if (v.x < 0.0f || v.y < 0.0f || v.z < 0.0f || v.x >= static_cast<float>(d) || v.y >= static_cast<float>(d) ||
+                        v.z >= static_cast<float>(d))
+                        continue;
+                    const std::uint16_t w = vol.voxel(vol.brickIndex(static_cast<int>(v.x), static_cast<int>(v.y), static_cast<int>(v.z)));
+                    if ((w & 0xFF) == 0) continue;
+                    ++occupied;
+                    voxel = w;  // the front-most occupied sample wins
+                }
+                if (occupied == 0) continue;
+                const int m = voxel & 0xFF;
+                const float coverage = occupied == k ? 1.0f : sh::toByte(static_cast<float>(occupied) / static_cast<float>(k)) / 255.0f;
+                const float alpha = sh::coveredSlabAlpha(g.opacity[m], coverage, g.alphaExponent);
+                if (alpha <= 0.0f) continue;
+                int intensity = 255;
+                if (vd.shading == Shading::Lambert) intensity = g.lambert[voxel >> 8];
+                else if (vd.shading == Shading::DepthGrading)
+                    intensity = static_cast<int>(sh::toByte(sh::depthGrade(static_cast<float>(i), static_cast<float>(planes))));
+                float light = texelLight(vd.shading, ambient, g.specular, c.specular, intensity);
+                if (textured && ((g.texturedMask >> m) & 1u)) light *= sh::textureFactor(g.texture, o + r * ((t - no) / nr));
+                sum += (1.0f - covered) * alpha * sh::litColour(g.colour[m], light);
+                covered += (1.0f - covered) * alpha;
+                if (covered >= 0.999f) break;
+            }
+            if (covered <= 0.0f) continue;
+            glm::vec4& dst = row[x];
+            dst = glm::vec4(sum, covered) + dst * (1.0f - covered);
+        }
+    }
+}
+
+void drawLines(const FrameContext& c) {
+    CpuTarget& f = *c.target;
+    const Camera& cam = c.frame->camera;
+    for (const LineSegment& l : c.frame->lines) {
+        const glm::vec3 a = cam.project(l.a, f.width, f.height), b = cam.project(l.b, f.width, f.height);
+        const float len = std::max(std::abs(b.x - a.x), std::abs(b.y - a.y));
+        if (!(len < 1e6f)) continue;  // behind a perspective eye, or not finite
+        const int steps = std::max(1, static_cast<int>(std::ceil(len)));
+        for (int i = 0; i <= steps; ++i) {  // DDA, one sample per pixel step
+            const float t = static_cast<float>(i) / steps;
+            const int x = static_cast<int>(std::floor(a.x + (b.x - a.x) * t));
+            const int y = static_cast<int>(std::floor(a.y + (b.y - a.y) * t));
+            if (x < 0 || y < 0 || x >= f.width || y >= f.height) continue;
+            glm::vec4& d = f.pixels[static_cast<std::size_t>(y) * f.width + x];
+            const glm::vec4 src(l.intensity * l.alpha, l.intensity * l.alpha, l.intensity * l.alpha, l.alpha);
+            d = src + d * (1.0f - l.alpha);
+        }
+    }
+}
+
+}  // namespace vol::cpu

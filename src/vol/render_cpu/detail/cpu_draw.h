@@ -1,0 +1,55 @@
+#pragma once
+// Internals of the CPU backend: what each kind of frame item needs to be drawn into a band of rows.
+#include <array>
+#include <vector>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "vol/render_cpu/cpu_renderer.h"
+
+namespace vol::cpu {
+
+// A ray whose origin and (unnormalized) direction are affine in the pixel position.
+struct AffineRay {
+    glm::vec3 o0, ox, oy;  // origin at pixel (0,0) centre, per +1 x, per +1 y
+    glm::vec3 r0, rx, ry;
+    glm::vec3 origin(float x, float y) const { return o0 + ox * x + oy * y; }
+    glm::vec3 direction(float x, float y) const { return r0 + rx * x + ry * y; }
+};
+
+AffineRay cameraRays(const Camera& camera, int width, int height);
+
+// Per frame: what every item shares.
+struct FrameContext {
+    const FrameList* frame = nullptr;
+    CpuTarget* target = nullptr;
+    AffineRay worldRay;
+    std::array<float, 256> specular{};  // (i / 255)^m
+};
+
+// Per glyph drawn from slices (stack or volume items): its palette and its rays, in its own frame.
+struct SlicedGlyph {
+    Placement placement;
+    AffineRay ray;                                     // in the glyph frame
+    std::array<glm::vec3, kMaxMaterials + 1> colour{};
+    std::array<float, kMaxMaterials + 1> opacity{};    // straight
+    std::array<float, kMaxMaterials + 1> log2Transmit{};
+    std::array<float, kMaxMaterials + 1> sliceAlpha{}; // at the stack's spacing (stack items)
+    float alphaExponent = 1;
+    float specular = 0, texture = 0;
+    std::uint32_t texturedMask = 0;
+    int x0 = 0, y0 = 0, x1 = -1, y1 = -1;              // screen bounding box of the cube (inclusive)
+    // Volume items: the kept plane offsets (back to front) and the Lambert intensity per normal code.
+    std::vector<float> planes;
+    std::array<std::uint8_t, 256> lambert{};
+};
+
+SlicedGlyph prepareSliced(const FrameContext& c, const FrameItem& item);
+
+// Draws one item into rows [rowBegin, rowEnd).
+void drawStack(const FrameContext& c, const FrameItem& item, const SlicedGlyph& g, int rowBegin, int rowEnd);
+void drawVolume(const FrameContext& c, const FrameItem& item, const SlicedGlyph& g, int rowBegin, int rowEnd);
+void drawImpostor(const FrameContext& c, const FrameItem& item, int rowBegin, int rowEnd);
+void drawLines(const FrameContext& c);
+
+}  // namespace vol::cpu

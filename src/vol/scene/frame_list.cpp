@@ -1,0 +1,361 @@
+#include "vol/scene/frame_list.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <glm/geometric.hpp>
+#include <numeric>
+#include <unordered_map>
+
+#include "vol/scene/depth_sort.h"
+#include "vol/scene/shading.h"
+#include "vol/slicing/slice_plane.h"
+
+namespace vol {
+
+namespace {
+
+constexpr float kSqrt3 = 1.7320508f;
+constexpr float kHdSteps = 64.0f;                  // as GlyphResources::viewInGlyph: HD stacks per 1/64 of direction
+constexpr float kImpostorStepsOrthographic = 32.0f;  // impostors per 1/32 of direction and up
+constexpr float kImpostorStepsPerspective = 16.0f;   // coarser: every glyph sees its own direction
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// What one glyph becomes, before sorting.
+struct Candidate {
+    std::uint32_t glyph = 0;
+    std::uint16_t level = 0;  // Impostor: size index; Stack: navigation level; Volume: planes
+    DrawKind kind = DrawKind::Stack;
+    std::uint8_t axis = 0;    // navigation: the stack's axis (bit 7: reversed)
+    float x = 0, y = 0, radius = 0, scale = 0;
+};
+
+struct ImpostorId {
+    std::uint32_t shape;
+    std::array<std::int16_t, 3> dir, up;
+    std::uint8_t size;
+    bool operator==(const ImpostorId&) const = default;
+};
+struct StackId {
+    std::uint32_t shape;
+    std::array<std::int16_t, 3> dir;  // HD: quantized direction; navigation: (axis, level, 0)
+    bool operator==(const StackId&) const = default;
+};
+template <class T>
+struct BytesHash {
+    std::size_t operator()(const T& v) const {
+        std::uint64_t h = 1469598103934665603ull;
+        const auto* p = reinterpret_cast<const unsigned char*>(&v);
+        for (std::size_t i = 0; i < sizeof v; ++i) h = (h ^ p[i]) * 1099511628211ull;
+        return static_cast<std::size_t>(h ^ (h >> 29));
+    }
+};
+static_assert(sizeof(ImpostorId) == 20 && sizeof(StackId) == 12, "no padding bytes in the hashed keys");
+
+// The level of the navigation ladder for a glyph `side` pixels wide (GlyphResources::navigationLevel).
+int navigationLevelFor(float side, const ScenePreferences& prefs) {
+    const NavigationLod& lod = prefs.navigationLod;
+    if (!lod.enabled || lod.pixelsPerPlane <= 0.0f) return 0;
+    const float needed = std::max(side / lod.pixelsPerPlane, static_cast<float>(lod.minPlanes));
+    int level = 0;
+    while (level + 1 < NavigationLod::kLevels && static_cast<float>(GlyphResources::navigationPlanes(prefs, level + 1)) >= needed) ++level;
+    return level;
+}
+
+std::uint8_t sizeIndex(int size) {
+    for (std::size_t i = 0; i < kImpostorSizes.size(); ++i)
+        if (kImpostorSizes[i] == size) return static_cast<std::uint8_t>(i);
+    return static_cast<std::uint8_t>(kImpostorSizes.size() - 1);
+}
+
+glm::vec3 quantizedDirection(const glm::vec3& d) {
+    return GlyphResources::keyDirection(GlyphResources::directionKey(d, kHdSteps));
+}
+
+}  // namespace
+
+std::vector<float> volumePlaneOffsets(const glm::vec3& n, int planes) {
+    std::vector<float> kept;
+    for (float t : planeOffsets(n, planes))
+        if (cutCube(n, t).count >= 3) kept.push_back(t);
+    return kept;
+}
+
+float volumeAlphaExponent(const glm::vec3& n, int planes) {
+    return 2.0f * supportExtent(n) / static_cast<float>(planes) / shading::referenceSpacing();
+}
+
+std::vector<std::size_t> backToFront(const Scene& scene, const Camera& camera, std::span<const std::size_t> subset) {
+    std::vector<std::size_t> order;
+    if (subset.empty()) {
+        order.resize(scene.glyphs.size());
+        std::iota(order.begin(), order.end(), std::size_t{0});
+    } else {
+        order.assign(subset.begin(), subset.end());
+    }
+    const glm::vec3 eye = camera.eye(), fwd = camera.forward();
+    std::vector<std::uint32_t> keys(order.size()), index(order.size());
+    for (std::size_t i = 0; i < order.size(); ++i) {
+        const GlyphInstance& g = scene.glyphs[order[i]];
+        const glm::vec3 c(g[Feature::X], g[Feature::Y], g[Feature::Z]);
+        keys[i] = orderedBits(-(camera.projection == Projection::Orthographic ? glm::dot(c - eye, fwd) : glm::length(c - eye)));
+        index[i] = static_cast<std::uint32_t>(i);
+    }
+    std::vector<std::uint32_t> scratch;
+    radixSort(keys, index, scratch);
+    std::vector<std::size_t> sorted(order.size());
+    for (std::size_t i = 0; i < order.size(); ++i) sorted[i] = order[index[i]];
+    return sorted;
+}
+
+void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphResources& res, int width, int height,
+                    const FrameOptions& o) {
+    const auto start = Clock::now();
+    f.camera = cam;
+    f.width = width;
+    f.height = height;
+    f.mode = o.mode;
+    f.type = scene.type;
+    f.resources = &res;
+    f.ambient = scene.prefs.ambient;
+    f.specularExponent = scene.prefs.specularExponent;
+    f.items.clear();
+    f.stacks.clear();
+    f.volumes.clear();
+    f.impostors.clear();
+    f.lines.clear();
+    f.counts = {};
+    f.sliceSeconds = 0;
+    if (o.grid) {
+        f.lines = gridAndAxes();
+        const std::vector<LineSegment> labels = axisLabels(cam, width, height);
+        f.lines.insert(f.lines.end(), labels.begin(), labels.end());
+    }
+    f.table = nullptr;
+    if (!scene.type || scene.glyphs.empty() || width <= 0 || height <= 0) {
+        f.generation = res.generation();
+        f.buildSeconds = since(start);
+        return;
+    }
+    res.beginFrame();
+    const GlyphTable& t = res.table(scene);
+    f.table = &t;
+    const ScenePreferences& prefs = scene.prefs;
+    const LevelOfDetail& lod = prefs.lod;
+    const bool hd = o.mode == RenderMode::HighDetail;
+    const bool ortho = cam.projection == Projection::Orthographic;
+    const glm::vec3 eye = cam.eye(), fwd = cam.forward(), right = cam.right(), up = cam.up();
+    const float W = static_cast<float>(width), H = static_cast<float>(height);
+    const std::size_t n = o.subset.empty() ? scene.glyphs.size() : o.subset.size();
+    f.counts.glyphs = n;
+
+    // Per pose: the view direction in the glyph frame and its support (orthographic: one per pose).
+    std::vector<glm::vec3> poseDir(t.rotations.size()), poseUp(t.rotations.size());
+    std::vector<float> poseSupport(t.rotations.size());
+    for (std::size_t r = 0; r < t.rotations.size(); ++r) {
+        const glm::mat3 inv = glm::transpose(t.rotations[r]);
+        poseDir[r] = glm::normalize(inv * fwd);
+        poseUp[r] = glm::normalize(inv * up);
+        poseSupport[r] = supportExtent(poseDir[r]);
+    }
+    auto glyphDirection = [&](const GlyphPlace& g) {
+        return ortho ? poseDir[g.rotation] : glm::normalize(glm::transpose(t.rotations[g.rotation]) * (g.centre - eye));
+    };
+
+    // 1. Cull and choose each glyph's level of detail (parallel).
+    std::vector<Candidate> cand(n);
+    std::vector<std::uint32_t> keys(n);
+    std::vector<std::uint8_t> visible(n);
+    const float orthoPixels = 0.5f * H / cam.halfHeight();
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 8192), [&](const tbb::blocked_range<std::size_t>& range) {
+        for (std::size_t i = range.begin(); i != range.end(); ++i) {
+            const auto gi = static_cast<std::uint32_t>(o.subset.empty() ? i : o.subset[i]);
+            const GlyphPlace& g = t.places[gi];
+            const glm::vec3 rel = g.centre - eye;
+            const float depth = glm::dot(rel, fwd);
+            const float sphere = g.halfSize * kSqrt3;
+            float ppu = orthoPixels, grow = 1.0f;
+            if (!ortho) {
+                // Wholly in front of the eye, or not drawn (a glyph reaching behind it has no projection).
+                if (!(depth > sphere * 1.001f + 1e-5f)) {
+                    visible[i] = 0;
+                    continue;
+                }
+                ppu = 0.5f * H / (depth * cam.perspectiveScale());
+                grow = 1.0f / std::sqrt(1.0f - (sphere / depth) * (sphere / depth));
+            }
+            Candidate& c = cand[i];
+            c.glyph = gi;
+            c.x = 0.5f * W + glm::dot(rel, right) * ppu;
+            c.y = 0.5f * H - glm::dot(rel, up) * ppu;
+            c.radius = sphere * ppu * grow;
+            c.scale = g.halfSize * ppu;
+            if (!(c.x + c.radius >= 0.0f && c.x - c.radius <= W && c.y + c.radius >= 0.0f && c.y - c.radius <= H)) {
+                visible[i] = 0;  // NaN positions too
+                continue;
+            }
+            visible[i] = 1;
+            const float side = 2.0f * g.halfSize * ppu;  // the glyph's cube, pixels
+            if (lod.impostorPixels > 0.0f && side < lod.impostorPixels) {
+                c.kind = DrawKind::Impostor;
+                c.level = sizeIndex(impostorSizeFor(side));
+            } else if (hd) {
+                const glm::vec3 dir = glyphDirection(g);
+                const float extent = side * supportExtent(dir);  // the glyph's depth extent, pixels
+                const int planes = prefs.slicing.planes;
+                if (lod.nearSpacing > 0.0f && lod.maxPlanes > planes && extent / static_cast<float>(planes) > lod.nearSpacing) {
+                    c.kind = DrawKind::Volume;
+                    const float wanted = std::ceil(extent / std::max(lod.planePixels, 0.01f));
+                    c.level = static_cast<std::uint16_t>(std::clamp(static_cast<int>(std::min(wanted, 65535.0f)), planes + 1, std::min(lod.maxPlanes, 4096)));
+                } else if (o.volumeSlicing) {
+                    c.kind = DrawKind::Volume;
+                    c.level = static_cast<std::uint16_t>(planes);
+                } else {
+                    c.kind = DrawKind::Stack;
+                }
+            } else {
+                c.kind = DrawKind::Stack;
+                c.level = static_cast<std::uint16_t>(navigationLevelFor(side, prefs));
+                const glm::vec3 dir = glyphDirection(g);
+                const glm::vec3 a = glm::abs(dir);
+                const int axis = a.x >= a.y && a.x >= a.z ? 0 : a.y >= a.z ? 1 : 2;
+                c.axis = static_cast<std::uint8_t>(axis | (dir[axis] < 0.0f ? 0x80 : 0));
+            }
+            keys[i] = orderedBits(-(ortho ? depth : glm::length(rel)));
+        }
+    });
+
+    // 2. The visible ones, back to front (stable: equal depths keep the glyph order).
+    std::vector<std::uint32_t> order, sortKeys, scratch;
+    order.reserve(n);
+    for (std::size_t i = 0; i < n; ++i)
+        if (visible[i]) order.push_back(static_cast<std::uint32_t>(i));
+    f.counts.culled = n - order.size();
+    sortKeys.resize(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) sortKeys[k] = keys[order[k]];
+    radixSort(sortKeys, order, scratch);
+
+    // 3. What each draws from: shared stacks, impostors and volumes, made where missing.
+    const auto sliceStart = Clock::now();
+    {
+        std::vector<TemplateKey> needed;
+        std::vector<std::uint8_t> seen(t.shapes.size(), 0);
+        for (std::uint32_t k : order) {
+            const Candidate& c = cand[k];
+            const std::uint32_t s = t.places[c.glyph].shape;
+            if (c.kind != DrawKind::Impostor && !seen[s]) seen[s] = 1, needed.push_back(t.shapes[s]);
+        }
+        res.prepareTemplates(needed);
+    }
+    const Shading hdShading = prefs.slicing.shading;
+    const SliceSettings& stackSettings = hd ? prefs.slicing : prefs.navigation;
+    std::unordered_map<ImpostorId, std::uint32_t, BytesHash<ImpostorId>> impostorIndex;
+    std::unordered_map<StackId, std::uint32_t, BytesHash<StackId>> stackIndex;
+    std::vector<GlyphResources::ImpostorJob> impostorJobs;
+    std::vector<std::uint32_t> impostorJobSlot;  // f.impostors index of each job
+    std::vector<GlyphResources::StackJob> stackJobs;
+    std::vector<std::uint32_t> stackJobSlot;
+    const float impostorSteps = ortho ? kImpostorStepsOrthographic : kImpostorStepsPerspective;
+    f.items.reserve(order.size());
+    ImpostorId lastImpostor{};
+    std::uint32_t lastImpostorSlot = UINT32_MAX;
+    for (std::uint32_t k : order) {
+        const Candidate& c = cand[k];
+        const GlyphPlace& g = t.places[c.glyph];
+        FrameItem item;
+        item.glyph = c.glyph;
+        item.kind = c.kind;
+        item.x = c.x, item.y = c.y, item.radius = c.radius, item.scale = c.scale;
+        if (c.kind == DrawKind::Impostor) {
+            const glm::vec3 dir = glyphDirection(g);
+            const glm::vec3 upG = ortho ? poseUp[g.rotation] : glm::normalize(glm::transpose(t.rotations[g.rotation]) * up);
+            const ImpostorId id{g.shape, GlyphResources::directionKey(dir, impostorSteps), GlyphResources::directionKey(upG, impostorSteps),
+                                static_cast<std::uint8_t>(c.level)};
+            if (lastImpostorSlot == UINT32_MAX || !(id == lastImpostor)) {
+                auto [it, added] = impostorIndex.try_emplace(id, static_cast<std::uint32_t>(f.impostors.size()));
+                if (added) {
+                    ImpostorKey key;
+                    key.shape = TemplateCache::coarser(t.shapes[g.shape], kImpostorShapeLevels,
+                                                       impostorResolution(kImpostorSizes[c.level], prefs.resolution));
+                    key.dx = id.dir[0], key.dy = id.dir[1], key.dz = id.dir[2];
+                    key.ux = id.up[0], key.uy = id.up[1], key.uz = id.up[2];
+                    key.size = id.size;
+                    key.shading = hd ? hdShading : Shading::None;
+                    const Impostor* found = res.findImpostor(key);
+                    f.impostors.push_back(found);
+                    if (!found) {
+                        impostorJobs.push_back({key, GlyphResources::keyDirection(id.dir), GlyphResources::keyDirection(id.up), nullptr});
+                        impostorJobSlot.push_back(it->second);
+                    }
+                }
+                lastImpostor = id;
+                lastImpostorSlot = it->second;
+            }
+            item.resource = lastImpostorSlot;
+            ++f.counts.impostors;
+        } else if (c.kind == DrawKind::Volume) {
+            const glm::vec3 dir = quantizedDirection(glyphDirection(g));
+            item.resource = static_cast<std::uint32_t>(f.volumes.size());
+            f.volumes.push_back({res.templateAt(t.shapes[g.shape]).shading.get(), dir, c.level, std::max(1, prefs.slicing.slabSamples), hdShading});
+            ++f.counts.volumes;
+        } else {
+            const TemplateSlices& ts = res.templateAt(t.shapes[g.shape]);
+            StackId id{g.shape, {0, 0, 0}};
+            glm::vec3 dir(0.0f);
+            if (hd) {
+                dir = quantizedDirection(glyphDirection(g));
+                id.dir = GlyphResources::directionKey(dir, kHdSteps);
+            } else {
+                id.dir = {static_cast<std::int16_t>(c.axis & 3), static_cast<std::int16_t>(c.level), 0};
+                item.reversed = (c.axis & 0x80) != 0;
+            }
+            std::uint32_t slot;
+            if (hd && !o.shareSlices) {
+                slot = static_cast<std::uint32_t>(f.stacks.size());
+                f.stacks.push_back(nullptr);
+                stackJobs.push_back({&ts, dir, -1, 0, nullptr});
+                stackJobSlot.push_back(slot);
+            } else {
+                auto [it, added] = stackIndex.try_emplace(id, static_cast<std::uint32_t>(f.stacks.size()));
+                if (added) {
+                    const SliceStack* found = hd ? res.findHdStack(ts.glyph->key, dir, stackSettings)
+                                                 : res.findAxisStack(ts, c.axis & 3, c.level, stackSettings);
+                    f.stacks.push_back(found);
+                    if (!found) {
+                        stackJobs.push_back({&ts, dir, hd ? -1 : (c.axis & 3), hd ? 0 : c.level, nullptr});
+                        stackJobSlot.push_back(it->second);
+                    }
+                }
+                slot = it->second;
+            }
+            item.resource = slot;
+            ++f.counts.stacks;
+        }
+        f.items.push_back(item);
+    }
+    if (!impostorJobs.empty()) {
+        res.makeImpostors(impostorJobs);
+        for (std::size_t j = 0; j < impostorJobs.size(); ++j) f.impostors[impostorJobSlot[j]] = impostorJobs[j].result;
+    }
+    if (!stackJobs.empty()) {
+        res.makeStacks(stackJobs, stackSettings, prefs, o.progress, !hd || o.shareSlices);
+        for (std::size_t j = 0; j < stackJobs.size(); ++j) f.stacks[stackJobSlot[j]] = stackJobs[j].result;
+    }
+    f.sliceSeconds = since(sliceStart);
+    // Stacks with no polygon draw nothing.
+    std::erase_if(f.items, [&](const FrameItem& it) { return it.kind == DrawKind::Stack && f.stacks[it.resource]->polygons.empty(); });
+    for (const FrameItem& it : f.items) {
+        if (it.kind == DrawKind::Stack) f.counts.planes += f.stacks[it.resource]->polygons.size();
+        else if (it.kind == DrawKind::Volume) f.counts.planes += static_cast<std::size_t>(f.volumes[it.resource].planes);
+    }
+    f.generation = res.generation();
+    f.buildSeconds = since(start);
+}
+
+}  // namespace vol

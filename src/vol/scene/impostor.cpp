@@ -1,0 +1,100 @@
+#include "vol/scene/impostor.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+
+#include "vol/scene/shading.h"
+#include "vol/slicing/slice_plane.h"
+
+namespace vol {
+
+int impostorSizeFor(float side) {
+    const float needed = 1.7320508f * side;
+    for (int s : kImpostorSizes)
+        if (static_cast<float>(s) >= needed) return s;
+    return kImpostorSizes.back();
+}
+
+int impostorResolution(int size, int sceneResolution) { return std::min(sceneResolution, std::max(32, size)); }
+
+Impostor makeImpostor(const ShadingVolume& volume, const glm::vec3& direction, const glm::vec3& upHint, int size, Shading shading) {
+    Impostor im;
+    im.size = size;
+    im.shading = shading;
+    im.direction = glm::normalize(direction);
+    im.right = glm::normalize(glm::cross(im.direction, upHint));
+    im.up = glm::cross(im.right, im.direction);
+    // The cube's support along right and up: the image holds the whole glyph.
+    im.extent = std::max(supportExtent(im.right), supportExtent(im.up));
+    im.texels.resize(static_cast<std::size_t>(size) * size);
+    const int d = volume.dim();
+    const float scale = 0.5f * static_cast<float>(d);  // voxels per glyph unit
+    const float step = 1.0f / static_cast<float>(d);   // half a voxel, glyph units
+    const float L = supportExtent(im.direction);
+    const float unit = step / shading::referenceSpacing() * ImpostorTexel::kThicknessScale;  // thickness per sample
+    std::array<std::uint8_t, 256> lambert{};
+    lambert[0] = 255;
+    for (int c = 1; c < 256; ++c) lambert[c] = static_cast<std::uint8_t>(shading::toByte(shading::lambertIntensity(normalTable()[c], im.direction)));
+    const glm::vec3 n = im.direction;
+    tbb::parallel_for(0, size, [&](int y) {
+        for (int x = 0; x < size; ++x) {
+            const float u = -im.extent + (static_cast<float>(x) + 0.5f) * 2.0f * im.extent / static_cast<float>(size);
+            const float v = im.extent - (static_cast<float>(y) + 0.5f) * 2.0f * im.extent / static_cast<float>(size);
+            const glm::vec3 o = im.right * u + im.up * v;  // on the plane through the centre, n . o = 0
+            // The ray o + t n inside [-1,1]^3.
+            float t0 = -L, t1 = L;
+            for (int a = 0; a < 3; ++a) {
+                if (std::abs(n[a]) < 1e-12f) {
+                    if (o[a] <= -1.0f || o[a] >= 1.0f) t0 = t1 + 1.0f;
+                    continue;
+                }
+                float ta = (-1.0f - o[a]) / n[a], tb = (1.0f - o[a]) / n[a];
+                if (ta > tb) std::swap(ta, tb);
+                t0 = std::max(t0, ta), t1 = std::min(t1, tb);
+            }
+            ImpostorTexel& out = im.texels[static_cast<std::size_t>(y) * size + x];
+            if (t0 >= t1) continue;
+            // March front to back; a run of one material is a segment.
+            std::uint8_t current = 0;
+            float length = 0;
+            auto close = [&] {
+                if (current == 0) return;
+                const int k = out.segments - 1;
+                out.thickness[k] = static_cast<std::uint8_t>(std::min(255.0f, std::round(static_cast<float>(out.thickness[k]) + length * unit)));
+                length = 0;
+            };
+            for (float t = t0 + 0.5f * step; t < t1; t += step) {
+                const glm::vec3 p = (o + n * t + 1.0f) * scale;
+                const int i = std::clamp(static_cast<int>(p.x), 0, d - 1), j = std::clamp(static_cast<int>(p.y), 0, d - 1),
+                          k = std::clamp(static_cast<int>(p.z), 0, d - 1);
+                const std::uint16_t voxel = volume.voxel(volume.brickIndex(i, j, k));
+                const std::uint8_t m = static_cast<std::uint8_t>(voxel & 0xFF);
+                if (m != current) {
+                    close();
+                    current = m;
+                    if (m != 0) {
+                        if (out.segments < ImpostorTexel::kMaxSegments) {
+                            // A new segment; its front sample decides its intensity.
+                            const int s = out.segments++;
+                            out.material[s] = m;
+                            out.intensity[s] = shading == Shading::Lambert ? lambert[voxel >> 8]
+                                               : shading == Shading::DepthGrading
+                                                   ? static_cast<std::uint8_t>(shading::toByte((L - t) / (2.0f * L)))
+                                                   : std::uint8_t{255};
+                        } else if (out.material[ImpostorTexel::kMaxSegments - 1] != m) {
+                            current = out.material[ImpostorTexel::kMaxSegments - 1];  // beyond three: the last segment takes the rest
+                        }
+                    }
+                }
+                if (current != 0) length += 1.0f;
+            }
+            close();
+        }
+    });
+    return im;
+}
+
+}  // namespace vol

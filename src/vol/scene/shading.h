@@ -1,0 +1,22 @@
+#pragma once
+// The shading and compositing formulas (scene/shading_formulas.inc) as C++: the same text the OpenGL
+// renderer compiles as GLSL (scene/shading_source.h), so that the CPU and GPU paths cannot drift.
+#include <cmath>
+#include <cstdint>
+#include <glm/common.hpp>
+#include <glm/exponential.hpp>
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
+
+namespace vol::shading {
+
+using namespace glm;
+using uint = std::uint32_t;
+
+#define VOL_SHADER_FN inline
+#define VOL_SHADER_SOURCE(...) __VA_ARGS__
+#include "vol/scene/shading_formulas.inc"
+#undef VOL_SHADER_SOURCE
+#undef VOL_SHADER_FN
+
+}  // namespace vol::shading

@@ -1,0 +1,71 @@
+// The shading and compositing formulas of every renderer, in one place (DESIGN 10). This file is
+// both C++ and GLSL 4.30: scene/shading.h compiles it as C++ (glm types, `inline` functions) for the
+// CPU renderer, the slicer and the impostor builder; scene/shading_source.h turns the same text into
+// a string that the OpenGL renderer prepends to its fragment shaders. So it may use only what both
+// languages share: float/int/uint scalars, vec3/ivec3 without swizzles, the functions exp2, pow,
+// min, max, clamp, floor and dot, and float literals with an f suffix. Comments must be // lines and
+// there may be no preprocessor lines inside the macro call.
+VOL_SHADER_SOURCE(
+
+// Opacity is calibrated for 16 planes across the cube: a slab of this thickness (glyph units) has
+// the palette's opacity.
+VOL_SHADER_FN float referenceSpacing() { return 2.0f / 16.0f; }
+
+// log2(1 - opacity): what palettes hold for the opacity correction below. An opaque material
+// (log2 0 = -inf) gets -1e30, so that exp2 of any positive multiple is exactly 0.
+VOL_SHADER_FN float log2Transmittance(float opacity) { return opacity >= 1.0f ? -1e30f : max(log2(1.0f - opacity), -1e30f); }
+
+// Opacity of a slab `exponent` reference spacings thick of a material with this log2 transmittance:
+// 1 - (1 - opacity)^exponent (seed 10.2: the opacity correction for the plane spacing). Slices use
+// exponent = spacing / referenceSpacing(); impostor layers their thickness in reference spacings.
+VOL_SHADER_FN float slabAlpha(float log2Transmit, float exponent) { return 1.0f - exp2(exponent * log2Transmit); }
+
+// The same for a texel only partly covered by its slab's samples (slab integration, eq 10.10).
+VOL_SHADER_FN float coveredSlabAlpha(float opacity, float coverage, float exponent) {
+    return 1.0f - pow(max(1.0f - opacity * coverage, 0.0f), exponent);
+}
+
+// A value in [0,1] as the byte the slicer stores, 0..255 (as a float).
+VOL_SHADER_FN float toByte(float v) { return floor(clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f); }
+
+// Lambert intensity with the light at the viewer (seed 10.3.2): n . V, V = -viewDirection.
+VOL_SHADER_FN float lambertIntensity(vec3 normal, vec3 viewDirection) { return dot(normal, -viewDirection); }
+
+// Plane depth grading (seed 10.3.1): plane i of I, back to front, has intensity (i + 1) / I.
+VOL_SHADER_FN float depthGrade(float plane, float planes) { return (plane + 1.0f) / planes; }
+
+// Light of a texel from its stored intensity byte (0..255): Lambert (seed eq 10.20) with ambient
+// term and specular weight; specularTerm is (intensity / 255)^m, looked up by the caller.
+VOL_SHADER_FN float lambertLight(float ambient, float intensityByte, float specularWeight, float specularTerm) {
+    return ambient + (1.0f - ambient) * (intensityByte / 255.0f) + specularWeight * specularTerm;
+}
+
+// Light of a depth-graded texel.
+VOL_SHADER_FN float depthGradeLight(float intensityByte) { return 0.35f + 0.65f * (intensityByte / 255.0f); }
+
+// The texture feature's procedural pattern: a hash of the cell a glyph point falls in, in [0,1].
+VOL_SHADER_FN float cellHash(ivec3 c) {
+    uint h = uint(c.x) * 73856093u ^ uint(c.y) * 19349663u ^ uint(c.z) * 83492791u;
+    h ^= h >> 13u;
+    h *= 0x5bd1e995u;
+    h ^= h >> 15u;
+    return float(h & 0xFFFFu) / 65535.0f;
+}
+
+// Cells per glyph unit of the pattern for a texture value in (0,1] (granularity).
+VOL_SHADER_FN float textureCells(float texture) { return 4.0f + 28.0f * texture; }
+
+// Brightness factor of the pattern at glyph point p (glyph units) for a texture value in [0,1].
+VOL_SHADER_FN float textureFactor(float texture, vec3 p) {
+    float cells = textureCells(texture);
+    return 1.0f - 0.6f * texture * cellHash(ivec3(floor(p * cells)));
+}
+
+// The pattern's mean brightness factor (cellHash averages 1/2): what a glyph too small to show its
+// cells (an impostor) is drawn with.
+VOL_SHADER_FN float meanTextureFactor(float texture) { return 1.0f - 0.3f * texture; }
+
+// Colour of a lit texel: the palette colour times the light, clipped.
+VOL_SHADER_FN vec3 litColour(vec3 colour, float light) { return min(colour * light, vec3(1.0f)); }
+
+)
