@@ -35,6 +35,7 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
 add_subdirectory(src/vol)
+add_subdirectory(bench/protocol)
 if(VOL_BUILD_VIEWER AND VOL_BUILD_GL)
   add_subdirectory(apps/viewer)
 endif()

@@ -1,95 +1,179 @@
-// `volumetrics bench`: the seed's performance protocol (appendix H.2, DESIGN 8) on the CPU path:
-// reslice time with and without slice sharing, and CPU frame times in HD and navigation mode.
+// `volumetrics bench`: the seed's performance protocol (appendix H.2, DESIGN 8) on the CPU and OpenGL
+// backends, one code path and one definition of each figure (bench/protocol/protocol.h). Each
+// measurement runs in a child process of its own, so that its peak memory is its own.
 #include <fmt/format.h>
-#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
-#include <chrono>
-#include <fstream>
+#include <cerrno>
+#include <cstdio>
+#include <map>
 #include <memory>
 #include <thread>
 
 #include "commands.h"
+#include "protocol.h"
 #include "vol/base/error.h"
-#include "vol/base/bench_support.h"
-#include "vol/scene/benchmark_scene.h"
-#include "vol/data/normalize.h"
-#include "vol/data/two_sphere.h"
-#include "vol/mapping/glyph_instance.h"
-#include "vol/render_cpu/software_renderer.h"
 
 namespace vol::cli {
 
 namespace {
 
-double seconds(std::chrono::steady_clock::time_point since) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+// Runs one measurement in a child process; its figures come back as a JSON line through a pipe.
+std::optional<bench::Figures> measureInChild(bench::Backend backend, std::size_t n, const bench::Options& options, std::string& error) {
+    int fds[2];
+    if (pipe(fds) != 0) {
+        error = "pipe failed";
+        return std::nullopt;
+    }
+    std::fflush(stdout);
+    std::fflush(stderr);
+    const pid_t pid = fork();
+    if (pid < 0) {
+        close(fds[0]), close(fds[1]);
+        error = "fork failed";
+        return std::nullopt;
+    }
+    if (pid == 0) {
+        close(fds[0]);
+        int code = 0;
+        std::string out;
+        try {
+            out = bench::measure(backend, n, options).json() + "\n";
+        } catch (const std::exception& e) {
+            out = std::string("error: ") + e.what() + "\n";
+            code = 1;
+        }
+        const char* p = out.data();
+        std::size_t left = out.size();
+        while (left > 0) {
+            const ssize_t w = write(fds[1], p, left);
+            if (w <= 0) break;
+            p += w, left -= static_cast<std::size_t>(w);
+        }
+        close(fds[1]);
+        _exit(code);
+    }
+    close(fds[1]);
+    std::string text;
+    char buffer[4096];
+    for (;;) {
+        const ssize_t r = read(fds[0], buffer, sizeof buffer);
+        if (r > 0) text.append(buffer, static_cast<std::size_t>(r));
+        else if (r == 0 || errno != EINTR) break;
+    }
+    close(fds[0]);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    if (WIFSIGNALED(status)) {
+        error = fmt::format("the measurement died of signal {}", WTERMSIG(status));
+        return std::nullopt;
+    }
+    while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+    if (text.rfind("error: ", 0) == 0) {
+        error = text.substr(7);
+        return std::nullopt;
+    }
+    auto f = bench::Figures::fromJson(text);
+    if (!f) error = "no figures came back";
+    return f;
 }
 
+std::string fps(double v) { return v >= 100 ? fmt::format("{:.0f}", v) : v >= 10 ? fmt::format("{:.1f}", v) : fmt::format("{:.2f}", v); }
 
 }  // namespace
 
 void addBenchCommand(CLI::App& app) {
     struct Options {
-        std::vector<std::size_t> counts{50, 250, 500, 1000};
+        std::vector<std::size_t> counts{50, 250, 500, 1000, 10000, 100000, 1000000};
+        std::string backend = "all";
         std::string glyph = "hourglass";
-        int frames = 3;
+        int frames = 5;
+        int width = 640, height = 480;
+        bool json = false, unshared = false, noLod = false;
     };
     auto o = std::make_shared<Options>();
-    CLI::App* cmd = app.add_subcommand("bench", "The seed's performance test (640x480, 128^3 volumes, 16 planes, 128x128 textures, 2sphere) on the CPU renderer");
-    cmd->add_option("-n,--records", o->counts, "Glyph counts")->capture_default_str();
+    CLI::App* cmd = app.add_subcommand("bench", "The seed's performance test (appendix H.2: 640x480, 128^3 volumes, 16 planes, 128x128 "
+                                                "slice textures, 2sphere) on the CPU and OpenGL backends");
+    cmd->add_option("-n,--records", o->counts, "Glyph counts (above 1000 the glyph size shrinks as 0.04 (1000/N)^(1/3))")->capture_default_str()
+        ->check(CLI::Range(std::size_t{1}, std::size_t{10'000'000}));
+    cmd->add_option("--backend", o->backend, "cpu, gl or all")->capture_default_str()->check(CLI::IsMember({"cpu", "gl", "all"}));
     cmd->add_option("--glyph", o->glyph, "Glyph type")->capture_default_str();
-    cmd->add_option("--frames", o->frames, "Frames averaged per measurement")->capture_default_str()->check(CLI::Range(1, 100));
+    cmd->add_option("--frames", o->frames, "Frames averaged per figure")->capture_default_str()->check(CLI::Range(1, 1000));
+    cmd->add_option("--width", o->width, "Image width")->capture_default_str()->check(CLI::Range(16, 8192));
+    cmd->add_option("--height", o->height, "Image height")->capture_default_str()->check(CLI::Range(16, 8192));
+    cmd->add_flag("--json", o->json, "Print one JSON object per (N, backend) instead of the table");
+    cmd->add_flag("--unshared", o->unshared, "Also time slicing every glyph on its own (the seed's method; N <= 1000)");
+    cmd->add_flag("--no-lod", o->noLod, "Every glyph from its slice stack: no impostors, no added planes");
     cmd->callback([o] {
         const GlyphType* type = findGlyphType(o->glyph);
         if (!type) throw InputError(fmt::format("--glyph {}: unknown glyph type; glyph types: {}", o->glyph, glyphTypeNames()));
-        fmt::print("Volumetrics bench: CPU software renderer; {} ({} hardware threads)\n", cpuName(), std::thread::hardware_concurrency());
-        fmt::print("window 640x480, volumes 128^3, 16 planes, 128x128 slice textures, 2sphere data, {} glyph, default mapping (seed table H.1)\n\n", type->name());
-        fmt::print("{:>6} | {:>10} {:>10} {:>9} | {:>11} {:>12} {:>11} {:>10} {:>9} {:>9} {:>8} {:>9}\n", "N", "seed HD", "seed nav",
-                   "seed s", "reslice s", "unshared 1st", "unshared s", "ms/glyph", "HD fps", "nav fps", "stacks", "peak MiB");
-        for (std::size_t n : o->counts) {
-            Scene scene = makeSeedBenchmarkScene(*type, n);
-            Camera cam;
-            GlyphResources res(scene.prefs.resolution, scene.prefs.templateLevels);
-            // Templates, shading volumes and the axis stacks of this image size's level of detail: built once, not timed.
-            res.prepare(scene, cam, RenderMode::Navigation, true, {}, 480);
-            auto t0 = std::chrono::steady_clock::now();
-            res.prepare(scene, cam, RenderMode::HighDetail, true);
-            const double shared = seconds(t0);
-            const std::size_t stacks = res.sliceStackCount();
-            res.clearSlices();
-            // Every glyph sliced on its own, twice: the first run also pays for fresh memory (about
-            // 0.8 MB of texels per glyph), the second reslices into memory the process already has.
-            t0 = std::chrono::steady_clock::now();
-            res.prepare(scene, cam, RenderMode::HighDetail, false);
-            const double unsharedFirst = seconds(t0);
-            Camera moved = cam;
-            moved.azimuth += 3.0f;
-            t0 = std::chrono::steady_clock::now();
-            res.prepare(scene, moved, RenderMode::HighDetail, false);
-            const double unshared = seconds(t0);
-            res.clearSlices();
-            double hd = 0, nav = 0;
-            for (int f = 0; f < o->frames; ++f) {  // orbiting camera: each HD frame reslices (shared)
-                Camera c = cam;
-                c.azimuth += 7.0f * static_cast<float>(f + 1);
-                t0 = std::chrono::steady_clock::now();
-                renderCpu(scene, c, res, 640, 480, {.mode = RenderMode::HighDetail});
-                hd += seconds(t0);
-                res.clearSlices();
-                t0 = std::chrono::steady_clock::now();
-                renderCpu(scene, c, res, 640, 480, {.mode = RenderMode::Navigation});
-                nav += seconds(t0);
-            }
-            const SeedPerformance* seed = seedPerformance(n);
-            auto seedCol = [&](double SeedPerformance::*m) { return seed ? fmt::format("{:.2f}", seed->*m) : std::string("-"); };
-            fmt::print("{:>6} | {:>10} {:>10} {:>9} | {:>11.4f} {:>12.4f} {:>11.4f} {:>10.3f} {:>9.2f} {:>9.2f} {:>8} {:>9.0f}\n", n,
-                       seedCol(&SeedPerformance::hdFps), seedCol(&SeedPerformance::navFps), seedCol(&SeedPerformance::resliceS), shared,
-                       unsharedFirst, unshared,
-                       1000.0 * unshared / static_cast<double>(n), o->frames / hd, o->frames / nav, stacks, peakRssMiB());
-            std::fflush(stdout);
+        std::vector<bench::Backend> backends;
+        if (o->backend != "gl") backends.push_back(bench::Backend::Cpu);
+        if (o->backend != "cpu") backends.push_back(bench::Backend::Gl);
+        const bench::Options opts{.type = type, .width = o->width, .height = o->height, .frames = o->frames, .unshared = o->unshared, .lod = !o->noLod};
+        if (!o->json) {
+            fmt::print("Volumetrics bench: {} ({} hardware threads)\n", bench::cpuName(), std::thread::hardware_concurrency());
+            fmt::print("window {}x{}, volumes 128^3, 16 planes, 128x128 slice textures, 2sphere data, {} glyph, default mapping "
+                       "(seed table H.1), {} frames per figure, levels of detail {}\n",
+                       o->width, o->height, type->name(), o->frames, o->noLod ? "off" : "on");
         }
-        fmt::print("\nreslice s: view-aligned slices shared per (template, pose, view); unshared s: every glyph sliced on its own\n"
-                   "(the seed's method: 78 ms per glyph); 'unshared 1st' includes fresh memory, 'unshared s' is a reslice for a moved view. HD fps includes reslicing for the new view each frame.\n");
+        std::map<std::pair<std::size_t, int>, bench::Figures> results;
+        for (bench::Backend b : backends) {
+            bool header = false;
+            for (std::size_t n : o->counts) {
+                std::string error;
+                const auto f = measureInChild(b, n, opts, error);
+                if (!f) {
+                    fmt::print(stderr, "bench: {} N = {}: {}\n", bench::backendName(b), n, error);
+                    continue;
+                }
+                results[{n, static_cast<int>(b)}] = *f;
+                if (o->json) {
+                    fmt::print("{}\n", f->json());
+                    std::fflush(stdout);
+                    continue;
+                }
+                if (!header) {
+                    header = true;
+                    fmt::print("\n{}\n", f->renderer);
+                    fmt::print("{:>8} | {:>7} {:>8} {:>7} | {:>7} {:>8} {:>8} {:>8} {:>9} {:>8} | {:>8} {:>8} | {:>9} {:>7} {:>7} {:>8} | {:>8} {:>7}\n", "N",
+                               "seed HD", "seed nav", "seed s", "size", "HD fps", "HD orbit", "nav fps", "reslice s", "first s", "HD cpu", "nav cpu",
+                               "impostors", "stacks", "volumes", "nav pl.", "peak MiB", "B/glyph");
+                }
+                const bench::SeedPerformance* seed = bench::seedPerformance(n);
+                auto seedCol = [&](double bench::SeedPerformance::*m) { return seed ? fmt::format("{:.2f}", seed->*m) : std::string("-"); };
+                fmt::print("{:>8} | {:>7} {:>8} {:>7} | {:>7.4f} {:>8} {:>8} {:>8} {:>9.4f} {:>8.2f} | {:>8.1f} {:>8.1f} | {:>9} {:>7} {:>7} {:>8.1f} | {:>8.0f} {:>7.0f}\n", n,
+                           seedCol(&bench::SeedPerformance::hdFps), seedCol(&bench::SeedPerformance::navFps),
+                           seedCol(&bench::SeedPerformance::resliceS), f->glyphSize, fps(f->hdFps), fps(f->hdOrbitFps), fps(f->navFps),
+                           f->resliceS, f->firstFrameS, f->hdCpuMs, f->navCpuMs, f->impostors, f->stacks, f->volumes, f->navPlanes, f->peakMib, f->bytesPerGlyph);
+                if (f->unsharedS >= 0)
+                    fmt::print("{:>8}   every glyph sliced on its own (the seed's method): {:.3f} s the first time, {:.3f} s again "
+                               "({:.2f} ms a glyph)\n", "", f->unsharedFirstS, f->unsharedS, 1000.0 * f->unsharedS / static_cast<double>(n));
+                std::fflush(stdout);
+            }
+        }
+        if (o->json) return;
+        // Ratios measured in this run.
+        fmt::print("\n");
+        for (std::size_t n : o->counts) {
+            const auto cpu = results.find({n, static_cast<int>(bench::Backend::Cpu)});
+            const auto gl = results.find({n, static_cast<int>(bench::Backend::Gl)});
+            if (cpu != results.end() && gl != results.end())
+                fmt::print("N = {}: CPU / OpenGL frame rate, HD {:.2f}x, navigation {:.2f}x\n", n, cpu->second.hdFps / gl->second.hdFps,
+                           cpu->second.navFps / gl->second.navFps);
+            for (const bench::VtkReference& v : bench::kVtkReference)
+                if (v.n == n)
+                    for (const auto& [key, f] : results)
+                        if (key.first == n)
+                            fmt::print("N = {}: {} HD {:.1f}x VTK 9.1's ray-cast mapper ({} fps for {} small volumes, measured once on a "
+                                       "2-core machine)\n", n, bench::backendName(f.backend), f.hdFps / v.fps, v.fps, v.n);
+        }
+        fmt::print("\nHD fps: still camera, everything resident (the seed's HD figure); HD orbit: 2 degrees a frame, each frame reslices;\n"
+                   "nav fps: navigation, orbiting; reslice s: what a new view needs; first s: from nothing to the first image;\n"
+                   "HD cpu, nav cpu: processor ms (all threads) per frame, steadier than frame rates on a shared machine;\n"
+                   "impostors/stacks/volumes: glyphs at each level of detail in HD; nav pl.: mean planes of the navigation stacks;\n"
+                   "B/glyph: the glyph instance and its drawing table. Seed: 2 x P4 Xeon 2.4 GHz, GeForce 4, 2004.\n");
     });
 }
 

@@ -23,6 +23,19 @@ void addSceneOptions(CLI::App& cmd, SceneOptions& o) {
         ->group(g)->capture_default_str()->check(CLI::Range(0.0f, 1000.0f));
     cmd.add_option("--nav-min-planes", o.prefs.navigationLod.minPlanes, "Fewest planes the navigation level of detail leaves")
         ->group(g)->capture_default_str()->check(CLI::Range(1, 512));
+    auto* lod = "Level of detail";
+    cmd.add_option("--impostor-pixels", o.prefs.lod.impostorPixels,
+                   "Far: a glyph whose cube is narrower than this on screen is drawn as an impostor (0 = never)")
+        ->group(lod)->capture_default_str()->check(CLI::Range(0.0f, 4096.0f));
+    cmd.add_option("--near-spacing", o.prefs.lod.nearSpacing,
+                   "Near (HD): when the planes of a glyph's stack would lie more than this many pixels apart, it is sliced from its "
+                   "volume with planes --plane-pixels apart (0 = never)")
+        ->group(lod)->capture_default_str()->check(CLI::Range(0.0f, 4096.0f));
+    cmd.add_option("--plane-pixels", o.prefs.lod.planePixels, "Near: pixels between planes")->group(lod)->capture_default_str()
+        ->check(CLI::Range(0.25f, 64.0f));
+    cmd.add_option("--max-planes", o.prefs.lod.maxPlanes, "Near: most planes per glyph")->group(lod)->capture_default_str()
+        ->check(CLI::Range(1, 4096));
+    cmd.add_flag("--no-lod", o.noLod, "Every glyph from its slice stack (the same as --impostor-pixels 0 --near-spacing 0)")->group(lod);
     cmd.add_option("--levels", o.prefs.templateLevels, "Template levels per shape parameter")->group(g)->capture_default_str()->check(CLI::Range(2, 1024));
     cmd.add_option("--pose-levels", o.prefs.poseLevels, "Quantization levels of the pose tilt")->group(g)->capture_default_str()->check(CLI::Range(2, 1024));
     cmd.add_option("--shading", o.shading, "lambert, depth (plane depth grading) or none")->group(g)->capture_default_str()
@@ -57,6 +70,7 @@ BuiltScene buildScene(const SceneOptions& o) {
     Scene scene;
     scene.type = &mapping.type();
     scene.prefs = o.prefs;
+    if (o.noLod) scene.prefs.lod.impostorPixels = 0, scene.prefs.lod.nearSpacing = 0;
     scene.prefs.slicing.shading = o.shading == "depth" ? Shading::DepthGrading : o.shading == "none" ? Shading::None : Shading::Lambert;
     scene.prefs.colours.mode = o.colourMode == "viridis" ? ColourMode::Viridis : ColourMode::Hues;
     scene.glyphs = makeInstances(mapping, *normalized, o.limit);

@@ -23,6 +23,7 @@ struct SceneOptions {
     std::vector<float> target;
     int width = 640, height = 480;
     std::string mode = "hd";
+    bool noLod = false;
 };
 
 void addSceneOptions(CLI::App& cmd, SceneOptions& o);

@@ -2,6 +2,7 @@
 // texel per pixel centre, its segments composited back to front with the glyph's palette.
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "vol/render_cpu/detail/cpu_draw.h"
 #include "vol/scene/shading.h"
@@ -10,53 +11,81 @@ namespace vol::cpu {
 
 namespace sh = vol::shading;
 
-void drawImpostor(const FrameContext& c, const FrameItem& item, int rowBegin, int rowEnd) {
+namespace {
+
+// slabAlpha(log2Transmittance(a / 255), t / kThicknessScale) for every 8-bit opacity a and thickness
+// byte t: the impostor texel's opacity without an exp2 per pixel (the same formula, evaluated once).
+const std::array<std::array<float, 256>, 256>& alphaTable() {
+    static const auto table = [] {
+        auto t = std::make_unique<std::array<std::array<float, 256>, 256>>();
+        for (int a = 0; a < 256; ++a)
+            for (int k = 0; k < 256; ++k)
+                (*t)[static_cast<std::size_t>(a)][static_cast<std::size_t>(k)] =
+                    a == 0 ? 0.0f : sh::slabAlpha(sh::log2Transmittance(static_cast<float>(a) / 255.0f), static_cast<float>(k) / ImpostorTexel::kThicknessScale);
+        return t;
+    }();
+    return *table;
+}
+
+}  // namespace
+
+void drawImpostor(const FrameContext& c, const FrameItem& item, const Band& band) {
     const FrameList& f = *c.frame;
     const Impostor& im = *f.impostors[item.resource];
-    CpuTarget& t = *c.target;
+    if (im.occupied.empty()) return;
     const float half = im.extent * item.scale;  // the image's half side, pixels
+    if (!(half > 0.0f)) return;
     const float left = item.x - half, top = item.y - half;
-    const int x0 = std::max(0, static_cast<int>(std::floor(left))), x1 = std::min(t.width - 1, static_cast<int>(std::ceil(item.x + half)));
-    const int y0 = std::max(rowBegin, static_cast<int>(std::floor(top))), y1 = std::min(rowEnd - 1, static_cast<int>(std::ceil(item.y + half)));
-    if (x0 > x1 || y0 > y1 || !(half > 0.0f)) return;
-    const float texelsPerPixel = static_cast<float>(im.size) / (2.0f * half);
+    const float pixelsPerTexel = 2.0f * half / static_cast<float>(im.size), texelsPerPixel = 1.0f / pixelsPerTexel;
+    // Only the pixels whose centre falls on an occupied texel.
+    const int x0 = std::max(0, static_cast<int>(std::floor(left + static_cast<float>(im.occupied.minX) * pixelsPerTexel)));
+    const int x1 = std::min(band.width - 1, static_cast<int>(std::ceil(left + static_cast<float>(im.occupied.maxX + 1) * pixelsPerTexel)));
+    const int y0 = std::max(band.rowBegin, static_cast<int>(std::floor(top + static_cast<float>(im.occupied.minY) * pixelsPerTexel)));
+    const int y1 = std::min(band.rowEnd - 1, static_cast<int>(std::ceil(top + static_cast<float>(im.occupied.maxY + 1) * pixelsPerTexel)));
+    if (x0 > x1 || y0 > y1) return;
+    const auto& alphas = alphaTable();
     const PackedPalette& packed = f.table->palettes[item.glyph];
-    const float specular = f.mode == RenderMode::HighDetail ? channel(packed[0], 0) : 0.0f;
+    const bool lambert = im.shading == Shading::Lambert;
+    const float specular = lambert && f.mode == RenderMode::HighDetail ? channel(packed[0], 0) : 0.0f;
     const float texture = channel(packed[0], 1);
-    const float textureFactor = sh::meanTextureFactor(texture);
     const std::uint32_t texturedMask = texture > 0.0f ? f.table->texturedMask : 0u;
-    // Palette entries as the segments need them, decoded once per item.
-    std::array<glm::vec3, kMaxMaterials + 1> colour;
-    std::array<float, kMaxMaterials + 1> log2Transmit;
-    std::uint32_t decoded = 0;
-    auto material = [&](int m) {
-        if (!((decoded >> m) & 1u)) {
-            decoded |= 1u << m;
-            colour[m] = {channel(packed[m], 0), channel(packed[m], 1), channel(packed[m], 2)};
-            log2Transmit[m] = sh::log2Transmittance(channel(packed[m], 3));
-        }
+    const std::array<float, 256>& lightBase = im.shading == Shading::Lambert ? c.lambertLight
+                                              : im.shading == Shading::DepthGrading ? c.gradeLight
+                                                                                    : c.unlit;
+    // The glyph's materials, decoded when first met (most impostors of a dense frame are hidden):
+    // colour (times the texture's mean brightness) and the row of the opacity table for its opacity.
+    struct Material {
+        glm::vec3 colour;
+        const float* alpha;
     };
+    std::array<Material, kMaxMaterials + 1> material;
+    std::uint32_t decoded = 0;
+    const float textureFactor = sh::meanTextureFactor(texture);
     for (int y = y0; y <= y1; ++y) {
         const int ty = static_cast<int>(std::floor((static_cast<float>(y) + 0.5f - top) * texelsPerPixel));
         if (ty < 0 || ty >= im.size) continue;
-        glm::vec4* row = &t.pixels[static_cast<std::size_t>(y) * t.width];
+        glm::vec4* row = band.row(y);
+        const ImpostorTexel* texels = &im.texel(0, ty);
         for (int x = x0; x <= x1; ++x) {
-            const int tx = static_cast<int>(std::floor((static_cast<float>(x) + 0.5f - left) * texelsPerPixel));
-            if (tx < 0 || tx >= im.size) continue;
-            const ImpostorTexel& tex = im.texel(tx, ty);
             glm::vec4& dst = row[x];
-            for (int s = tex.segments - 1; s >= 0; --s) {
-                const int m = tex.material[static_cast<std::size_t>(s)];
-                material(m);
-                const float alpha = sh::slabAlpha(log2Transmit[m], tex.thickness[static_cast<std::size_t>(s)] / ImpostorTexel::kThicknessScale);
-                if (alpha <= 0.0f) continue;
-                const float i = tex.intensity[static_cast<std::size_t>(s)];
-                float light = im.shading == Shading::Lambert ? sh::lambertLight(f.ambient, i, specular, c.specular[static_cast<std::size_t>(i)])
-                              : im.shading == Shading::DepthGrading ? sh::depthGradeLight(i)
-                                                                    : 1.0f;
-                if ((texturedMask >> m) & 1u) light *= textureFactor;
-                const glm::vec3 rgb = sh::litColour(colour[m], light);
-                dst = glm::vec4(rgb * alpha, alpha) + dst * (1.0f - alpha);
+            if (dst.a >= kOpaque) continue;
+            const float fx = (static_cast<float>(x) + 0.5f - left) * texelsPerPixel;
+            const int tx = static_cast<int>(fx);
+            if (fx < 0.0f || tx >= im.size) continue;
+            const ImpostorTexel& tex = texels[tx];
+            for (int s = 0; s < tex.segments; ++s) {  // front to back
+                const unsigned m = tex.material[static_cast<std::size_t>(s)];
+                if (!((decoded >> m) & 1u)) {
+                    decoded |= 1u << m;
+                    const std::uint32_t rgba = packed[m];
+                    const float k = ((texturedMask >> m) & 1u) ? textureFactor : 1.0f;
+                    material[m] = {glm::vec3(channel(rgba, 0), channel(rgba, 1), channel(rgba, 2)) * k, alphas[rgba >> 24].data()};
+                }
+                const Material& mat = material[m];
+                const float alpha = mat.alpha[tex.thickness[static_cast<std::size_t>(s)]];
+                const std::size_t intensity = tex.intensity[static_cast<std::size_t>(s)];
+                const float light = lightBase[intensity] + specular * c.specular[intensity];
+                under(dst, sh::litColour(mat.colour, light) * alpha, alpha);
             }
         }
     }

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "vol/render_cpu/detail/cpu_draw.h"
+#include "vol/scene/shading.h"
 
 namespace vol {
 
@@ -38,7 +39,13 @@ void draw(const FrameList& frame, CpuTarget& target) {
     c.frame = &frame;
     c.target = &target;
     c.worldRay = cameraRays(frame.camera, frame.width, frame.height);
-    for (int i = 0; i < 256; ++i) c.specular[i] = std::pow(static_cast<float>(i) / 255.0f, frame.specularExponent);
+    for (int i = 0; i < 256; ++i) {
+        const auto k = static_cast<std::size_t>(i);
+        c.specular[k] = std::pow(static_cast<float>(i) / 255.0f, frame.specularExponent);
+        c.lambertLight[k] = shading::lambertLight(frame.ambient, static_cast<float>(i), 0.0f, 0.0f);
+        c.gradeLight[k] = shading::depthGradeLight(static_cast<float>(i));
+        c.unlit[k] = 1.0f;
+    }
     drawLines(c);
     const std::size_t n = frame.items.size();
     if (n == 0) return;
@@ -53,44 +60,51 @@ void draw(const FrameList& frame, CpuTarget& target) {
         if (slicedOf[i] != UINT32_MAX) glyphs[slicedOf[i]] = prepareSliced(c, frame.items[i]);
     });
 
-    // Items into bands of rows, in compositing order.
+    // Items into bands of rows, in compositing order: each item's bands (in parallel), then the lists.
     const int bands = (frame.height + kBand - 1) / kBand;
-    auto bandRange = [&](std::size_t i, int& b0, int& b1) {
-        const FrameItem& it = frame.items[i];
-        float top = it.y - it.radius, bottom = it.y + it.radius;
-        if (slicedOf[i] != UINT32_MAX) {
-            const SlicedGlyph& g = glyphs[slicedOf[i]];
-            top = static_cast<float>(g.y0), bottom = static_cast<float>(g.y1);
+    std::vector<std::uint16_t> firstBand(n), lastBand(n);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 8192), [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t i = r.begin(); i != r.end(); ++i) {
+            const FrameItem& it = frame.items[i];
+            float top = it.y - it.radius, bottom = it.y + it.radius;
+            if (slicedOf[i] != UINT32_MAX) {
+                const SlicedGlyph& g = glyphs[slicedOf[i]];
+                top = static_cast<float>(g.y0), bottom = static_cast<float>(g.y1);
+            }
+            if (!(bottom >= 0.0f) || !(top < static_cast<float>(frame.height))) {
+                firstBand[i] = 1, lastBand[i] = 0;  // none
+                continue;
+            }
+            firstBand[i] = static_cast<std::uint16_t>(std::clamp(static_cast<int>(std::floor(top)) / kBand, 0, bands - 1));
+            lastBand[i] = static_cast<std::uint16_t>(std::clamp(static_cast<int>(std::floor(bottom)) / kBand, 0, bands - 1));
         }
-        b0 = std::clamp(static_cast<int>(std::floor(top)) / kBand, 0, bands - 1);
-        b1 = std::clamp(static_cast<int>(std::floor(bottom)) / kBand, 0, bands - 1);
-        if (!(bottom >= 0.0f) || top >= static_cast<float>(frame.height)) b0 = 1, b1 = 0;
-    };
+    });
     std::vector<std::uint32_t> start(static_cast<std::size_t>(bands) + 1, 0);
-    for (std::size_t i = 0; i < n; ++i) {
-        int b0, b1;
-        bandRange(i, b0, b1);
-        for (int b = b0; b <= b1; ++b) ++start[static_cast<std::size_t>(b) + 1];
-    }
+    for (std::size_t i = 0; i < n; ++i)
+        for (int b = firstBand[i]; b <= lastBand[i]; ++b) ++start[static_cast<std::size_t>(b) + 1];
     for (int b = 0; b < bands; ++b) start[static_cast<std::size_t>(b) + 1] += start[static_cast<std::size_t>(b)];
     std::vector<std::uint32_t> binned(start.back()), fill(start.begin(), start.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) {
-        int b0, b1;
-        bandRange(i, b0, b1);
-        for (int b = b0; b <= b1; ++b) binned[fill[static_cast<std::size_t>(b)]++] = static_cast<std::uint32_t>(i);
-    }
+    for (std::size_t i = 0; i < n; ++i)
+        for (int b = firstBand[i]; b <= lastBand[i]; ++b) binned[fill[static_cast<std::size_t>(b)]++] = static_cast<std::uint32_t>(i);
 
-    tbb::parallel_for(0, bands, [&](int band) {
-        const int rowBegin = band * kBand, rowEnd = std::min(frame.height, rowBegin + kBand);
-        for (std::uint32_t k = start[static_cast<std::size_t>(band)]; k < start[static_cast<std::size_t>(band) + 1]; ++k) {
+    // Each band front to back into a buffer of its own, then over what the target holds.
+    tbb::parallel_for(0, bands, [&](int b) {
+        thread_local std::vector<glm::vec4> buffer;
+        Band band;
+        band.rowBegin = b * kBand, band.rowEnd = std::min(frame.height, band.rowBegin + kBand), band.width = frame.width;
+        buffer.assign(static_cast<std::size_t>(band.rowEnd - band.rowBegin) * band.width, glm::vec4(0.0f));
+        band.pixels = buffer.data();
+        for (std::uint32_t k = start[static_cast<std::size_t>(b) + 1]; k-- > start[static_cast<std::size_t>(b)];) {
             const std::uint32_t i = binned[k];
             const FrameItem& it = frame.items[i];
             switch (it.kind) {
-                case DrawKind::Impostor: drawImpostor(c, it, rowBegin, rowEnd); break;
-                case DrawKind::Stack: drawStack(c, it, glyphs[slicedOf[i]], rowBegin, rowEnd); break;
-                case DrawKind::Volume: drawVolume(c, it, glyphs[slicedOf[i]], rowBegin, rowEnd); break;
+                case DrawKind::Impostor: drawImpostor(c, it, band); break;
+                case DrawKind::Stack: drawStack(c, it, glyphs[slicedOf[i]], band); break;
+                case DrawKind::Volume: drawVolume(c, it, glyphs[slicedOf[i]], band); break;
             }
         }
+        glm::vec4* dst = &target.pixels[static_cast<std::size_t>(band.rowBegin) * frame.width];
+        for (std::size_t p = 0; p < buffer.size(); ++p) dst[p] = buffer[p] + dst[p] * (1.0f - buffer[p].a);
     });
 }
 

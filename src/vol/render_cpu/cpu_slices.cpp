@@ -51,7 +51,8 @@ inline float texelLight(Shading shading, float ambient, float specular, const st
 
 // Draws polygon `pi` of the glyph's stack: the pixels of its footprint (slice_plane.h), each sampling
 // the polygon's texture.
-void drawPolygon(const FrameContext& c, const SlicedGlyph& g, const SliceStack& st, std::size_t pi, int rowBegin, int rowEnd) {
+void drawPolygon(const FrameContext& c, const SlicedGlyph& g, const SliceStack& st, std::size_t pi, const Band& band) {
+    const int rowBegin = band.rowBegin, rowEnd = band.rowEnd;
     const SlicePolygon& poly = st.polygons[pi];
     const SliceFootprint& shape = st.footprints[pi];
     if (shape.count < 3) return;  // no occupied texel
@@ -107,8 +108,10 @@ void drawPolygon(const FrameContext& c, const SlicedGlyph& g, const SliceStack& 
         }
         const int xs = std::max(x0, static_cast<int>(std::ceil(lo - 0.5f)));
         const int xe = std::min(x1, static_cast<int>(std::floor(hi - 0.5f)));
-        glm::vec4* row = &f.pixels[static_cast<std::size_t>(y) * f.width];
+        glm::vec4* row = band.row(y);
         for (int x = xs; x <= xe; ++x) {
+            glm::vec4& dst = row[x];
+            if (dst.a >= kOpaque) continue;
             const glm::vec3 p = affine ? p00 + pdx * static_cast<float>(x) + pdy * static_cast<float>(y)
                                        : planePoint(static_cast<float>(x), static_cast<float>(y));
             const glm::vec3 rel = p - poly.origin;
@@ -121,9 +124,7 @@ void drawPolygon(const FrameContext& c, const SlicedGlyph& g, const SliceStack& 
             if (alpha <= 0.0f) continue;
             float light = texelLight(shading, ambient, g.specular, c.specular, t.intensity);
             if (textured && ((g.texturedMask >> m) & 1u)) light *= sh::textureFactor(g.texture, p);
-            const glm::vec3 rgb = sh::litColour(g.colour[m], light);
-            glm::vec4& dst = row[x];
-            dst = glm::vec4(rgb * alpha, alpha) + dst * (1.0f - alpha);
+            under(dst, sh::litColour(g.colour[m], light) * alpha, alpha);
         }
     }
 }
@@ -167,21 +168,21 @@ SlicedGlyph prepareSliced(const FrameContext& c, const FrameItem& item) {
     return g;
 }
 
-void drawStack(const FrameContext& c, const FrameItem& item, const SlicedGlyph& g, int rowBegin, int rowEnd) {
-    if (g.y1 < rowBegin || g.y0 >= rowEnd || g.x1 < 0 || g.x0 >= c.target->width) return;
+void drawStack(const FrameContext& c, const FrameItem& item, const SlicedGlyph& g, const Band& band) {
+    if (g.y1 < band.rowBegin || g.y0 >= band.rowEnd || g.x1 < 0 || g.x0 >= band.width) return;
     const SliceStack& st = *c.frame->stacks[item.resource];
     const std::size_t count = st.polygons.size();
     if (item.slice != FrameItem::kWhole) {
-        if (item.slice < count) drawPolygon(c, g, st, item.slice, rowBegin, rowEnd);
+        if (item.slice < count) drawPolygon(c, g, st, item.slice, band);
         return;
     }
-    for (std::size_t k = 0; k < count; ++k) drawPolygon(c, g, st, item.reversed ? count - 1 - k : k, rowBegin, rowEnd);
+    // Front to back: the compositing order (polygon k, or count - 1 - k reversed) from its end.
+    for (std::size_t k = count; k-- > 0;) drawPolygon(c, g, st, item.reversed ? count - 1 - k : k, band);
 }
 
-void drawVolume(const FrameContext& c, const FrameItem& item, const SlicedGlyph& g, int rowBegin, int rowEnd) {
-    CpuTarget& f = *c.target;
-    const int x0 = std::max(0, g.x0), x1 = std::min(f.width - 1, g.x1);
-    const int y0 = std::max(rowBegin, g.y0), y1 = std::min(rowEnd - 1, g.y1);
+void drawVolume(const FrameContext& c, const FrameItem& item, const SlicedGlyph& g, const Band& band) {
+    const int x0 = std::max(0, g.x0), x1 = std::min(band.width - 1, g.x1);
+    const int y0 = std::max(band.rowBegin, g.y0), y1 = std::min(band.rowEnd - 1, g.y1);
     if (x0 > x1 || y0 > y1 || g.planes.empty()) return;
     const VolumeDraw& vd = c.frame->volumes[item.resource];
     const ShadingVolume& vol = *vd.volume;
@@ -194,8 +195,10 @@ void drawVolume(const FrameContext& c, const FrameItem& item, const SlicedGlyph&
     const float ambient = c.frame->ambient;
     const bool textured = g.texture > 0.0f && g.texturedMask != 0;
     for (int y = y0; y <= y1; ++y) {
-        glm::vec4* row = &f.pixels[static_cast<std::size_t>(y) * f.width];
+        glm::vec4* row = band.row(y);
         for (int x = x0; x <= x1; ++x) {
+            glm::vec4& dst = row[x];
+            if (dst.a >= kOpaque) continue;
             const glm::vec3 o = g.ray.origin(static_cast<float>(x), static_cast<float>(y));
             const glm::vec3 r = g.ray.direction(static_cast<float>(x), static_cast<float>(y));
             const float nr = glm::dot(n, r);
@@ -215,9 +218,9 @@ void drawVolume(const FrameContext& c, const FrameItem& item, const SlicedGlyph&
             const float no = glm::dot(n, o);
             float tNear = no + nr * s0, tFar = no + nr * s1;
             if (tNear > tFar) std::swap(tNear, tFar);
-            // Planes are back to front, offsets descending; walk from the front (the smallest offset).
-            glm::vec3 sum(0.0f);
-            float covered = 0.0f;
+            // Planes are back to front, offsets descending; walk from the front (the smallest offset),
+            // under what the band holds, until the pixel is opaque.
+            const glm::vec4 before = dst;
             for (int i = planes - 1; i >= 0; --i) {
                 const float t = g.planes[static_cast<std::size_t>(i)];
                 if (t < tNear - 1e-4f) continue;
@@ -246,13 +249,10 @@ void drawVolume(const FrameContext& c, const FrameItem& item, const SlicedGlyph&
                     intensity = static_cast<int>(sh::toByte(sh::depthGrade(static_cast<float>(i), static_cast<float>(planes))));
                 float light = texelLight(vd.shading, ambient, g.specular, c.specular, intensity);
                 if (textured && ((g.texturedMask >> m) & 1u)) light *= sh::textureFactor(g.texture, o + r * ((t - no) / nr));
-                sum += (1.0f - covered) * alpha * sh::litColour(g.colour[m], light);
-                covered += (1.0f - covered) * alpha;
-                if (covered >= 0.999f) break;
+                under(dst, sh::litColour(g.colour[m], light) * alpha, alpha);
+                if (dst.a >= kOpaque) break;
             }
-            if (covered <= 0.0f) continue;
-            glm::vec4& dst = row[x];
-            dst = glm::vec4(sum, covered) + dst * (1.0f - covered);
+            (void)before;
         }
     }
 }

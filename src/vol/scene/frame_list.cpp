@@ -263,8 +263,39 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
     std::vector<std::uint32_t> stackJobSlot;
     const float impostorSteps = ortho ? kImpostorStepsOrthographic : kImpostorStepsPerspective;
     f.items.reserve(order.size());
-    ImpostorId lastImpostor{};
-    std::uint32_t lastImpostorSlot = UINT32_MAX;
+    // The impostor of a glyph: orthographic, every glyph of a pose sees the same view, so the slot is
+    // looked up by (shape, pose, size) in a table; perspective, by the glyph's own quantized view.
+    std::vector<std::array<std::int16_t, 3>> poseDirKey(t.rotations.size()), poseUpKey(t.rotations.size());
+    for (std::size_t r = 0; r < t.rotations.size(); ++r)
+        poseDirKey[r] = GlyphResources::directionKey(poseDir[r], impostorSteps), poseUpKey[r] = GlyphResources::directionKey(poseUp[r], impostorSteps);
+    const std::size_t denseSize = t.shapes.size() * t.rotations.size() * kImpostorSizes.size();
+    std::vector<std::uint32_t> dense(ortho && denseSize <= (std::size_t{1} << 16) ? denseSize : 0, UINT32_MAX);
+    auto impostorSlot = [&](const GlyphPlace& g, int level) {
+        ImpostorId id{g.shape, {}, {}, static_cast<std::uint8_t>(level)};
+        if (ortho) {
+            id.dir = poseDirKey[g.rotation], id.up = poseUpKey[g.rotation];
+        } else {
+            const glm::mat3 inv = glm::transpose(t.rotations[g.rotation]);
+            id.dir = GlyphResources::directionKey(glm::normalize(inv * (g.centre - eye)), impostorSteps);
+            id.up = GlyphResources::directionKey(glm::normalize(inv * up), impostorSteps);
+        }
+        auto [it, added] = impostorIndex.try_emplace(id, static_cast<std::uint32_t>(f.impostors.size()));
+        if (added) {
+            ImpostorKey key;
+            key.shape = TemplateCache::coarser(t.shapes[g.shape], kImpostorShapeLevels, impostorResolution(kImpostorSizes[level], prefs.resolution));
+            key.dx = id.dir[0], key.dy = id.dir[1], key.dz = id.dir[2];
+            key.ux = id.up[0], key.uy = id.up[1], key.uz = id.up[2];
+            key.size = id.size;
+            key.shading = hd ? hdShading : Shading::None;
+            const Impostor* found = res.findImpostor(key);
+            f.impostors.push_back(found);
+            if (!found) {
+                impostorJobs.push_back({key, GlyphResources::keyDirection(id.dir), GlyphResources::keyDirection(id.up), nullptr});
+                impostorJobSlot.push_back(it->second);
+            }
+        }
+        return it->second;
+    };
     for (std::uint32_t k : order) {
         const Candidate& c = cand[k];
         const GlyphPlace& g = t.places[c.glyph];
@@ -273,31 +304,13 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
         item.kind = c.kind;
         item.x = c.x, item.y = c.y, item.radius = c.radius, item.scale = c.scale;
         if (c.kind == DrawKind::Impostor) {
-            const glm::vec3 dir = glyphDirection(g);
-            const glm::vec3 upG = ortho ? poseUp[g.rotation] : glm::normalize(glm::transpose(t.rotations[g.rotation]) * up);
-            const ImpostorId id{g.shape, GlyphResources::directionKey(dir, impostorSteps), GlyphResources::directionKey(upG, impostorSteps),
-                                static_cast<std::uint8_t>(c.level)};
-            if (lastImpostorSlot == UINT32_MAX || !(id == lastImpostor)) {
-                auto [it, added] = impostorIndex.try_emplace(id, static_cast<std::uint32_t>(f.impostors.size()));
-                if (added) {
-                    ImpostorKey key;
-                    key.shape = TemplateCache::coarser(t.shapes[g.shape], kImpostorShapeLevels,
-                                                       impostorResolution(kImpostorSizes[c.level], prefs.resolution));
-                    key.dx = id.dir[0], key.dy = id.dir[1], key.dz = id.dir[2];
-                    key.ux = id.up[0], key.uy = id.up[1], key.uz = id.up[2];
-                    key.size = id.size;
-                    key.shading = hd ? hdShading : Shading::None;
-                    const Impostor* found = res.findImpostor(key);
-                    f.impostors.push_back(found);
-                    if (!found) {
-                        impostorJobs.push_back({key, GlyphResources::keyDirection(id.dir), GlyphResources::keyDirection(id.up), nullptr});
-                        impostorJobSlot.push_back(it->second);
-                    }
-                }
-                lastImpostor = id;
-                lastImpostorSlot = it->second;
+            if (!dense.empty()) {
+                std::uint32_t& slot = dense[(static_cast<std::size_t>(g.shape) * t.rotations.size() + g.rotation) * kImpostorSizes.size() + c.level];
+                if (slot == UINT32_MAX) slot = impostorSlot(g, c.level);
+                item.resource = slot;
+            } else {
+                item.resource = impostorSlot(g, c.level);
             }
-            item.resource = lastImpostorSlot;
             ++f.counts.impostors;
         } else if (c.kind == DrawKind::Volume) {
             const glm::vec3 dir = quantizedDirection(glyphDirection(g));

@@ -94,6 +94,12 @@ Impostor makeImpostor(const ShadingVolume& volume, const glm::vec3& direction, c
             close();
         }
     });
+    for (int y = 0; y < size; ++y) {
+        int first = -1, last = -1;
+        for (int x = 0; x < size; ++x)
+            if (im.texel(x, y).segments) last = x, first = first < 0 ? x : first;
+        if (first >= 0) im.occupied.addRun(y, first, last);
+    }
     return im;
 }
 

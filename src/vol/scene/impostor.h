@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "vol/slicing/shading_volume.h"
+#include "vol/slicing/slice_plane.h"
 #include "vol/slicing/slicer.h"
 
 namespace vol {
@@ -32,6 +33,7 @@ struct Impostor {
     glm::vec3 direction{0, 0, 1}, right{1, 0, 0}, up{0, 1, 0};  // glyph frame; right x up = -direction
     Shading shading = Shading::Lambert;
     std::vector<ImpostorTexel> texels;  // s * s, row 0 at the top (+up), x along +right
+    TexelBounds occupied;               // the rectangle of texels with a segment (drawing skips the rest)
 
     const ImpostorTexel& texel(int x, int y) const { return texels[static_cast<std::size_t>(y) * size + x]; }
     std::size_t bytes() const { return texels.size() * sizeof(ImpostorTexel) + sizeof(Impostor); }

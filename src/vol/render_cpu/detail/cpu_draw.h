@@ -19,12 +19,28 @@ struct AffineRay {
 
 AffineRay cameraRays(const Camera& camera, int width, int height);
 
+// A band of rows being drawn, front to back: items are composited under what the band holds ("under"
+// is "over" with the operands swapped, so front to back gives the same sum as back to front), and a
+// pixel already (nearly) opaque is skipped.
+struct Band {
+    glm::vec4* pixels = nullptr;  // rows rowBegin..rowEnd-1 of the image, `width` pixels each
+    int rowBegin = 0, rowEnd = 0, width = 0;
+    glm::vec4* row(int y) const { return pixels + static_cast<std::size_t>(y - rowBegin) * width; }
+};
+inline constexpr float kOpaque = 0.999f;  // beyond it, what lies behind changes a pixel by under 0.26 of 255
+inline void under(glm::vec4& dst, const glm::vec3& premultiplied, float alpha) {
+    const float k = 1.0f - dst.a;
+    dst += glm::vec4(premultiplied * k, alpha * k);
+}
+
 // Per frame: what every item shares.
 struct FrameContext {
     const FrameList* frame = nullptr;
     CpuTarget* target = nullptr;
     AffineRay worldRay;
     std::array<float, 256> specular{};  // (i / 255)^m
+    // The light of an intensity byte without the specular term, per shading.
+    std::array<float, 256> lambertLight{}, gradeLight{}, unlit{};
 };
 
 // Per glyph drawn from slices (stack or volume items): its palette and its rays, in its own frame.
@@ -46,10 +62,10 @@ struct SlicedGlyph {
 
 SlicedGlyph prepareSliced(const FrameContext& c, const FrameItem& item);
 
-// Draws one item into rows [rowBegin, rowEnd).
-void drawStack(const FrameContext& c, const FrameItem& item, const SlicedGlyph& g, int rowBegin, int rowEnd);
-void drawVolume(const FrameContext& c, const FrameItem& item, const SlicedGlyph& g, int rowBegin, int rowEnd);
-void drawImpostor(const FrameContext& c, const FrameItem& item, int rowBegin, int rowEnd);
+// Draws one item under what a band holds.
+void drawStack(const FrameContext& c, const FrameItem& item, const SlicedGlyph& g, const Band& band);
+void drawVolume(const FrameContext& c, const FrameItem& item, const SlicedGlyph& g, const Band& band);
+void drawImpostor(const FrameContext& c, const FrameItem& item, const Band& band);
 void drawLines(const FrameContext& c);
 
 }  // namespace vol::cpu
