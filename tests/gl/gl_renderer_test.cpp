@@ -8,7 +8,7 @@
 #include <set>
 #include <string>
 
-#include "gl/image_compare.h"
+#include "support/image_compare.h"
 #include "vol/data/normalize.h"
 #include "vol/data/source.h"
 #include "vol/mapping/glyph_instance.h"
@@ -133,9 +133,11 @@ TEST_F(GlRenderer, NavigationLevelsOfDetailMatchCpu) {
     TestScene t = makeScene(80, "hourglass", {"size=Z", "transparency=X"});
     t.scene.prefs.navigationLod = {.enabled = true, .pixelsPerPlane = 3.0f, .minPlanes = 4};
     const Camera cam;
+    t.scene.prefs.lod.impostorPixels = 0;  // the small ones too from their stacks
     GlyphResources res(t.scene.prefs.resolution, t.scene.prefs.templateLevels);
     std::set<std::size_t> planes;
-    for (const auto& d : res.prepare(t.scene, cam, RenderMode::Navigation, true, {}, 480)) planes.insert(d.stack->polygons.size());
+    const FrameList f = buildFrameList(t.scene, cam, res, 640, 480, {.mode = RenderMode::Navigation});
+    for (const FrameItem& it : f.items) planes.insert(f.stacks[it.resource]->polygons.size());
     EXPECT_EQ(planes, (std::set<std::size_t>{4, 8, 16}));
     EXPECT_TRUE(compare("hourglass_nav_lod", t.scene, cam, RenderMode::Navigation, true, false, kGlyphTolerance).within(kGlyphTolerance));
     t.scene.prefs.navigationLod.enabled = false;

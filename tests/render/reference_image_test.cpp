@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "gl/image_compare.h"
+#include "support/image_compare.h"
 #include "vol/data/normalize.h"
 #include "vol/data/two_sphere.h"
 #include "vol/io/png.h"

@@ -20,7 +20,6 @@ namespace vol {
 namespace {
 
 constexpr float kSqrt3 = 1.7320508f;
-constexpr float kHdSteps = 64.0f;                  // as GlyphResources::viewInGlyph: HD stacks per 1/64 of direction
 constexpr float kImpostorStepsOrthographic = 32.0f;  // impostors per 1/32 of direction and up
 constexpr float kImpostorStepsPerspective = 16.0f;   // coarser: every glyph sees its own direction
 
@@ -58,25 +57,12 @@ struct BytesHash {
 };
 static_assert(sizeof(ImpostorId) == 20 && sizeof(StackId) == 12, "no padding bytes in the hashed keys");
 
-// The level of the navigation ladder for a glyph `side` pixels wide (GlyphResources::navigationLevel).
-int navigationLevelFor(float side, const ScenePreferences& prefs) {
-    const NavigationLod& lod = prefs.navigationLod;
-    if (!lod.enabled || lod.pixelsPerPlane <= 0.0f) return 0;
-    const float needed = std::max(side / lod.pixelsPerPlane, static_cast<float>(lod.minPlanes));
-    int level = 0;
-    while (level + 1 < NavigationLod::kLevels && static_cast<float>(GlyphResources::navigationPlanes(prefs, level + 1)) >= needed) ++level;
-    return level;
-}
-
 std::uint8_t sizeIndex(int size) {
     for (std::size_t i = 0; i < kImpostorSizes.size(); ++i)
         if (kImpostorSizes[i] == size) return static_cast<std::uint8_t>(i);
     return static_cast<std::uint8_t>(kImpostorSizes.size() - 1);
 }
 
-glm::vec3 quantizedDirection(const glm::vec3& d) {
-    return GlyphResources::keyDirection(GlyphResources::directionKey(d, kHdSteps));
-}
 
 }  // namespace
 
@@ -221,7 +207,7 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
                 }
             } else {
                 c.kind = DrawKind::Stack;
-                c.level = static_cast<std::uint16_t>(navigationLevelFor(side, prefs));
+                c.level = static_cast<std::uint16_t>(GlyphResources::navigationLevel(side, prefs));
                 const glm::vec3 dir = glyphDirection(g);
                 const glm::vec3 a = glm::abs(dir);
                 const int axis = a.x >= a.y && a.x >= a.z ? 0 : a.y >= a.z ? 1 : 2;
@@ -313,7 +299,7 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
             }
             ++f.counts.impostors;
         } else if (c.kind == DrawKind::Volume) {
-            const glm::vec3 dir = quantizedDirection(glyphDirection(g));
+            const glm::vec3 dir = GlyphResources::hdDirection(glyphDirection(g));
             item.resource = static_cast<std::uint32_t>(f.volumes.size());
             f.volumes.push_back({res.templateAt(t.shapes[g.shape]).shading.get(), dir, c.level, std::max(1, prefs.slicing.slabSamples), hdShading});
             ++f.counts.volumes;
@@ -322,8 +308,8 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
             StackId id{g.shape, {0, 0, 0}};
             glm::vec3 dir(0.0f);
             if (hd) {
-                dir = quantizedDirection(glyphDirection(g));
-                id.dir = GlyphResources::directionKey(dir, kHdSteps);
+                dir = GlyphResources::hdDirection(glyphDirection(g));
+                id.dir = GlyphResources::directionKey(dir, GlyphResources::kHdDirectionSteps);
             } else {
                 id.dir = {static_cast<std::int16_t>(c.axis & 3), static_cast<std::int16_t>(c.level), 0};
                 item.reversed = (c.axis & 0x80) != 0;

@@ -16,17 +16,6 @@
 namespace vol {
 
 namespace {
-constexpr float kDirectionSteps = 64.0f;  // view directions are snapped to a 1/64 lattice before slicing
-
-std::tuple<int, int, int> hdDirectionKey(const glm::vec3& d) {
-    return {static_cast<int>(std::lround(d.x * kDirectionSteps)), static_cast<int>(std::lround(d.y * kDirectionSteps)),
-            static_cast<int>(std::lround(d.z * kDirectionSteps))};
-}
-
-glm::vec3 hdKeyDirection(const std::tuple<int, int, int>& k) {
-    return glm::normalize(glm::vec3(std::get<0>(k), std::get<1>(k), std::get<2>(k)));
-}
-
 bool sameSettings(const SliceSettings& a, const SliceSettings& b) {
     return a.planes == b.planes && a.textureSize == b.textureSize && a.shading == b.shading && a.slabSamples == b.slabSamples;
 }
@@ -209,8 +198,8 @@ const SliceStack* GlyphResources::findHdStack(const TemplateKey& key, const glm:
         hdStacks_.clear();
         hdSettings_ = settings;
     }
-    const auto dk = hdDirectionKey(direction);
-    auto it = hdStacks_.find(HdKey{key, std::get<0>(dk), std::get<1>(dk), std::get<2>(dk)});
+    const auto dk = directionKey(direction, kHdDirectionSteps);
+    auto it = hdStacks_.find(HdKey{key, dk[0], dk[1], dk[2]});
     return it == hdStacks_.end() ? nullptr : it->second.get();
 }
 
@@ -254,8 +243,8 @@ void GlyphResources::makeStacks(std::span<StackJob> jobs, const SliceSettings& s
             const_cast<TemplateSlices*>(job.glyph)->axisStacks[static_cast<std::size_t>(job.level)][static_cast<std::size_t>(job.axis)] =
                 made[j];
         } else {
-            const auto dk = hdDirectionKey(job.direction);
-            hdStacks_[HdKey{job.glyph->glyph->key, std::get<0>(dk), std::get<1>(dk), std::get<2>(dk)}] = made[j];
+            const auto dk = directionKey(job.direction, kHdDirectionSteps);
+            hdStacks_[HdKey{job.glyph->glyph->key, dk[0], dk[1], dk[2]}] = made[j];
         }
     }
 }
@@ -309,7 +298,7 @@ glm::vec3 GlyphResources::viewInGlyph(const Camera& camera, const Placement& pla
     const glm::vec3 world = camera.projection == Projection::Orthographic ? camera.forward()
                                                                           : glm::normalize(placement.centre - camera.eye());
     const glm::vec3 g = glm::normalize(glm::transpose(placement.rotation) * world);
-    return hdKeyDirection(hdDirectionKey(g));
+    return hdDirection(g);
 }
 
 int GlyphResources::navigationLevel(const Camera& camera, const Placement& placement, const ScenePreferences& prefs,
@@ -323,118 +312,16 @@ int GlyphResources::navigationLevel(const Camera& camera, const Placement& place
         if (depth <= 0.0f) return 0;
         halfView = depth * std::tan(0.5f * glm::radians(camera.fovY)) / camera.zoom;
     }
-    const float pixels = placement.halfSize / halfView * static_cast<float>(viewHeight);  // the glyph's side on screen
-    const float needed = std::max(pixels / lod.pixelsPerPlane, static_cast<float>(lod.minPlanes));
+    return navigationLevel(placement.halfSize / halfView * static_cast<float>(viewHeight), prefs);  // the glyph's side on screen
+}
+
+int GlyphResources::navigationLevel(float side, const ScenePreferences& prefs) {
+    const NavigationLod& lod = prefs.navigationLod;
+    if (!lod.enabled || lod.pixelsPerPlane <= 0.0f) return 0;
+    const float needed = std::max(side / lod.pixelsPerPlane, static_cast<float>(lod.minPlanes));
     int level = 0;
     while (level + 1 < NavigationLod::kLevels && static_cast<float>(navigationPlanes(prefs, level + 1)) >= needed) ++level;
     return level;
-}
-
-std::vector<GlyphResources::DrawStack> GlyphResources::prepare(const Scene& scene, const Camera& camera, RenderMode mode,
-                                                               bool share, const Progress& progress, int viewHeight) {
-    const std::size_t n = scene.glyphs.size();
-    std::vector<DrawStack> out(n);
-    if (n == 0 || !scene.type) return out;
-    const GlyphType& type = *scene.type;
-    // 1. Templates, built in parallel, then their shading volumes.
-    std::vector<TemplateKey> keys(n);
-    for (std::size_t g = 0; g < n; ++g) keys[g] = templates_.keyFor(type, type.shapeOf(scene.glyphs[g].values));
-    templates_.prepare(keys);
-    std::vector<std::size_t> firstOfKey;
-    {
-        std::map<TemplateKey, std::size_t> seen;
-        for (std::size_t g = 0; g < n; ++g)
-            if (seen.try_emplace(keys[g], g).second) firstOfKey.push_back(g);
-    }
-    tbb::parallel_for(std::size_t{0}, firstOfKey.size(), [&](std::size_t i) { templateOf(type, scene.glyphs[firstOfKey[i]]); });
-    std::vector<const TemplateSlices*> glyphTemplate(n);
-    for (std::size_t g = 0; g < n; ++g) glyphTemplate[g] = &slices_.at(keys[g]);
-
-    // 2. Stacks: collect the distinct jobs, slice them in parallel (each slice is itself parallel).
-    const SliceSettings& st = mode == RenderMode::Navigation ? scene.prefs.navigation : scene.prefs.slicing;
-    if (mode == RenderMode::HighDetail && !sameSettings(st, hdSettings_)) {
-        if (!hdStacks_.empty()) newGeneration();
-        hdStacks_.clear();
-        hdSettings_ = st;
-    }
-    if (mode == RenderMode::Navigation && !sameSettings(st, navSettings_)) {
-        for (auto& [k, t] : slices_) t.axisStacks = {};
-        navSettings_ = st;
-        newGeneration();
-    }
-    struct Job {
-        TemplateSlices* t;
-        glm::vec3 dir;
-        int axis;   // navigation: 0..2; high detail: -1
-        int level;  // navigation: level of detail
-        HdKey key;
-        std::shared_ptr<const SliceStack> result;
-    };
-    std::vector<Job> jobs;
-    std::vector<std::size_t> jobOf(n, SIZE_MAX);
-    std::map<std::tuple<const TemplateSlices*, int, int>, std::size_t> navJobs;
-    std::map<HdKey, std::size_t> hdJobs;
-    for (std::size_t g = 0; g < n; ++g) {
-        TemplateSlices* t = const_cast<TemplateSlices*>(glyphTemplate[g]);
-        const Placement pl = placeGlyph(scene.glyphs[g], scene.prefs);
-        const glm::vec3 dir = viewInGlyph(camera, pl);
-        out[g].glyph = t;
-        if (mode == RenderMode::Navigation) {
-            const glm::vec3 a = glm::abs(dir);
-            const int axis = a.x >= a.y && a.x >= a.z ? 0 : a.y >= a.z ? 1 : 2;
-            out[g].reversed = dir[axis] < 0.0f;
-            const int level = navigationLevel(camera, pl, scene.prefs, viewHeight);
-            if (const auto& stack = t->axisStacks[static_cast<std::size_t>(level)][static_cast<std::size_t>(axis)]) {
-                out[g].stack = stack.get();
-                continue;
-            }
-            auto [it, added] = navJobs.try_emplace({t, axis, level}, jobs.size());
-            if (added) jobs.push_back({t, dir, axis, level, {}, nullptr});
-            jobOf[g] = it->second;
-            continue;
-        }
-        const auto dk = hdDirectionKey(dir);
-        HdKey key{keys[g], std::get<0>(dk), std::get<1>(dk), std::get<2>(dk)};
-        if (share) {
-            if (auto it = hdStacks_.find(key); it != hdStacks_.end()) {
-                out[g].stack = it->second.get();
-                continue;
-            }
-            auto [it, added] = hdJobs.try_emplace(key, jobs.size());
-            if (added) jobs.push_back({t, dir, -1, 0, key, nullptr});
-            jobOf[g] = it->second;
-        } else {
-            jobOf[g] = jobs.size();
-            jobs.push_back({t, dir, -1, 0, key, nullptr});
-        }
-    }
-    std::atomic<std::size_t> done{0};
-    // Unshared stacks of the previous view are dropped first: their memory is reused for the new ones.
-    if (!share && mode == RenderMode::HighDetail && !unsharedStacks_.empty()) {
-        unsharedStacks_.clear();
-        newGeneration();
-    }
-    // Slice the jobs of one template together, so that its volume stays in the cache.
-    std::vector<std::size_t> jobOrder(jobs.size());
-    std::iota(jobOrder.begin(), jobOrder.end(), std::size_t{0});
-    std::stable_sort(jobOrder.begin(), jobOrder.end(), [&](std::size_t a, std::size_t b) { return jobs[a].t < jobs[b].t; });
-    tbb::parallel_for(std::size_t{0}, jobs.size(), [&](std::size_t j) {
-        Job& job = jobs[jobOrder[j]];
-        SliceSettings levelSettings = st;
-        levelSettings.planes = navigationPlanes(scene.prefs, job.level);
-        job.result = std::make_shared<const SliceStack>(job.axis >= 0 ? axisStack(*job.t->shading, job.axis, levelSettings)
-                                                                      : sliceVolume(*job.t->shading, job.dir, st));
-        const std::size_t d = ++done;
-        if (progress) progress(d, jobs.size());
-    });
-    for (Job& job : jobs) {
-        if (job.axis >= 0) job.t->axisStacks[static_cast<std::size_t>(job.level)][static_cast<std::size_t>(job.axis)] = job.result;
-        else if (share) hdStacks_[job.key] = job.result;
-        else unsharedStacks_.push_back(job.result);
-    }
-    for (std::size_t g = 0; g < n; ++g)
-        if (jobOf[g] != SIZE_MAX) out[g].stack = jobs[jobOf[g]].result.get();
-    return out;
 }
 
 std::size_t GlyphResources::sliceBytes() const {

@@ -126,25 +126,19 @@ public:
 
     /// The view direction a glyph sees, in its own frame, quantized so that glyphs share slices.
     static glm::vec3 viewInGlyph(const Camera& camera, const Placement& placement);
+    /// HD stacks are shared per 1/kHdDirectionSteps of view direction: the direction a glyph-frame view
+    /// direction is sliced for.
+    static constexpr float kHdDirectionSteps = 64.0f;
+    static glm::vec3 hdDirection(const glm::vec3& view) { return keyDirection(directionKey(view, kHdDirectionSteps)); }
     /// A direction snapped to a lattice of `steps` per unit (the key of shared slices and impostors).
     static std::array<std::int16_t, 3> directionKey(const glm::vec3& d, float steps);
     static glm::vec3 keyDirection(const std::array<std::int16_t, 3>& key);
 
-    /// Makes sure the slices each glyph needs exist; returns, per glyph, the stack to draw.
-    /// HighDetail: view-aligned stacks, shared per (template, pose, direction) unless share is false.
-    /// Navigation: the axis stack nearest the view direction (drawn reversed when `reversed`), with the
-    /// planes of the glyph's level of detail for an image `viewHeight` pixels high (0: full detail).
-    struct DrawStack {
-        const SliceStack* stack = nullptr;
-        bool reversed = false;
-        const TemplateSlices* glyph = nullptr;
-    };
-    std::vector<DrawStack> prepare(const Scene& scene, const Camera& camera, RenderMode mode, bool share = true,
-                                   const Progress& progress = {}, int viewHeight = 0);
-
     /// The navigation level of detail of a glyph (0 = navigation.planes planes, l = planes >> l) for an
     /// image `viewHeight` pixels high.
     static int navigationLevel(const Camera& camera, const Placement& placement, const ScenePreferences& prefs, int viewHeight);
+    /// The same for a glyph whose cube is `side` pixels wide on screen.
+    static int navigationLevel(float side, const ScenePreferences& prefs);
     /// Planes of a navigation level.
     static int navigationPlanes(const ScenePreferences& prefs, int level) { return std::max(1, prefs.navigation.planes >> level); }
 
@@ -160,7 +154,7 @@ public:
     std::uint64_t generation() const { return generation_; }
 
 private:
-    using HdKey = std::tuple<TemplateKey, int, int, int>;  // template, quantized direction
+    using HdKey = std::tuple<TemplateKey, std::int16_t, std::int16_t, std::int16_t>;  // template, quantized direction
     TemplateCache templates_;
     std::mutex mutex_;
     std::map<TemplateKey, TemplateSlices> slices_;

@@ -35,6 +35,8 @@ Impostor makeImpostor(const ShadingVolume& volume, const glm::vec3& direction, c
     const float step = 1.0f / static_cast<float>(d);   // half a voxel, glyph units
     const float L = supportExtent(im.direction);
     const float unit = step / shading::referenceSpacing() * ImpostorTexel::kThicknessScale;  // thickness per sample
+    // Samples in half a reference spacing: the front of a segment whose shading it takes.
+    const int frontSamples = std::max(1, static_cast<int>(std::lround(0.5f * shading::referenceSpacing() / step)));
     std::array<std::uint8_t, 256> lambert{};
     lambert[0] = 255;
     for (int c = 1; c < 256; ++c) lambert[c] = static_cast<std::uint8_t>(shading::toByte(shading::lambertIntensity(normalTable()[c], im.direction)));
@@ -57,41 +59,50 @@ Impostor makeImpostor(const ShadingVolume& volume, const glm::vec3& direction, c
             }
             ImpostorTexel& out = im.texels[static_cast<std::size_t>(y) * size + x];
             if (t0 >= t1) continue;
-            // March front to back; a run of one material is a segment.
-            std::uint8_t current = 0;
-            float length = 0;
-            auto close = [&] {
-                if (current == 0) return;
-                const int k = out.segments - 1;
-                out.thickness[k] = static_cast<std::uint8_t>(std::min(255.0f, std::round(static_cast<float>(out.thickness[k]) + length * unit)));
-                length = 0;
-            };
+            // March front to back; a run of one material is a segment. Beyond three runs a sample goes
+            // to the last segment of its own material (or the last segment): a thin wall crossed at a
+            // grazing angle alternates materials, and must not recolour what lies behind it.
+            std::array<float, ImpostorTexel::kMaxSegments> samples{}, intensitySum{};
+            std::array<int, ImpostorTexel::kMaxSegments> intensitySamples{};
+            std::uint8_t runMaterial = 0;
+            int slot = -1;
             for (float t = t0 + 0.5f * step; t < t1; t += step) {
                 const glm::vec3 p = (o + n * t + 1.0f) * scale;
                 const int i = std::clamp(static_cast<int>(p.x), 0, d - 1), j = std::clamp(static_cast<int>(p.y), 0, d - 1),
                           k = std::clamp(static_cast<int>(p.z), 0, d - 1);
                 const std::uint16_t voxel = volume.voxel(volume.brickIndex(i, j, k));
                 const std::uint8_t m = static_cast<std::uint8_t>(voxel & 0xFF);
-                if (m != current) {
-                    close();
-                    current = m;
-                    if (m != 0) {
-                        if (out.segments < ImpostorTexel::kMaxSegments) {
-                            // A new segment; its front sample decides its intensity.
-                            const int s = out.segments++;
-                            out.material[s] = m;
-                            out.intensity[s] = shading == Shading::Lambert ? lambert[voxel >> 8]
-                                               : shading == Shading::DepthGrading
-                                                   ? static_cast<std::uint8_t>(shading::toByte((L - t) / (2.0f * L)))
-                                                   : std::uint8_t{255};
-                        } else if (out.material[ImpostorTexel::kMaxSegments - 1] != m) {
-                            current = out.material[ImpostorTexel::kMaxSegments - 1];  // beyond three: the last segment takes the rest
-                        }
+                if (m != runMaterial) {
+                    runMaterial = m;
+                    if (m == 0) continue;
+                    if (out.segments < ImpostorTexel::kMaxSegments) {
+                        slot = out.segments++;
+                        out.material[static_cast<std::size_t>(slot)] = m;
+                    } else {
+                        slot = ImpostorTexel::kMaxSegments - 1;
+                        for (int q = ImpostorTexel::kMaxSegments - 1; q >= 0; --q)
+                            if (out.material[static_cast<std::size_t>(q)] == m) {
+                                slot = q;
+                                break;
+                            }
                     }
                 }
-                if (current != 0) length += 1.0f;
+                if (m == 0) continue;
+                const auto q = static_cast<std::size_t>(slot);
+                samples[q] += 1.0f;
+                // The segment's shading: the mean over its front (what a stack's planes would sample there).
+                if (intensitySamples[q] < frontSamples) {
+                    intensitySum[q] += shading == Shading::Lambert        ? static_cast<float>(lambert[voxel >> 8])
+                                       : shading == Shading::DepthGrading ? shading::toByte((L - t) / (2.0f * L))
+                                                                          : 255.0f;
+                    ++intensitySamples[q];
+                }
             }
-            close();
+            for (int q = 0; q < out.segments; ++q) {
+                const auto u = static_cast<std::size_t>(q);
+                out.thickness[u] = static_cast<std::uint8_t>(std::min(255.0f, std::round(samples[u] * unit)));
+                out.intensity[u] = static_cast<std::uint8_t>(std::round(intensitySum[u] / static_cast<float>(std::max(1, intensitySamples[u]))));
+            }
         }
     });
     for (int y = 0; y < size; ++y) {

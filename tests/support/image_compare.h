@@ -52,6 +52,30 @@ inline ImageDifference compareImages(const RgbaImage& actual, const RgbaImage& e
     return d;
 }
 
+/// The difference over the pixels lit (not black) in either image: the mean of the per-pixel largest
+/// channel difference, and the share of them that differ by more than `pixelDelta`.
+struct LitDifference {
+    std::size_t lit = 0;
+    double mean = 0, overPercent = 0;
+};
+inline LitDifference compareLit(const RgbaImage& a, const RgbaImage& b, int pixelDelta = 24) {
+    LitDifference d;
+    if (a.width != b.width || a.height != b.height) return {0, 1e9, 100};
+    std::size_t over = 0;
+    double sum = 0;
+    for (std::size_t i = 0; i < a.pixels.size(); i += 4) {
+        const bool lit = a.pixels[i] + a.pixels[i + 1] + a.pixels[i + 2] > 0 || b.pixels[i] + b.pixels[i + 1] + b.pixels[i + 2] > 0;
+        if (!lit) continue;
+        int delta = 0;
+        for (int c = 0; c < 3; ++c) delta = std::max(delta, std::abs(a.pixels[i + c] - b.pixels[i + c]));
+        ++d.lit;
+        sum += delta;
+        over += delta > pixelDelta;
+    }
+    if (d.lit) d.mean = sum / static_cast<double>(d.lit), d.overPercent = 100.0 * static_cast<double>(over) / static_cast<double>(d.lit);
+    return d;
+}
+
 /// |actual - expected| per channel, amplified 4x, opaque; the size of `expected`.
 inline RgbaImage diffImage(const RgbaImage& actual, const RgbaImage& expected) {
     RgbaImage out(expected.width, expected.height);

@@ -1,0 +1,221 @@
+// The frame list (DESIGN 10): culled to the view, back to front, each glyph at the level of detail its
+// size on screen asks for, sharing stacks and impostors; and the depth sort it is built with.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <glm/geometric.hpp>
+#include <random>
+#include <map>
+#include <numeric>
+#include <set>
+
+#include "scene/scene_test_util.h"
+#include "vol/scene/depth_sort.h"
+#include "vol/scene/frame_list.h"
+
+namespace vol {
+namespace {
+
+constexpr int kW = 640, kH = 480;
+
+float depthOf(const Scene& s, const Camera& cam, std::size_t g) {
+    const glm::vec3 c(s.glyphs[g][Feature::X], s.glyphs[g][Feature::Y], s.glyphs[g][Feature::Z]);
+    return glm::dot(c - cam.eye(), cam.forward());
+}
+
+TEST(FrameList, ItemsAreBackToFrontAndGlyphsOutsideTheViewAreCulled) {
+    Scene s = test::twoSphereScene("hourglass", 300);
+    // Ten glyphs far outside the plot: never in the list.
+    for (std::size_t g = 0; g < 10; ++g) s.glyphs[g].values[index(Feature::X)] = 6.0f;
+    Camera cam;
+    GlyphResources res(s.prefs.resolution, s.prefs.templateLevels);
+    const FrameList f = buildFrameList(s, cam, res, kW, kH);
+    EXPECT_EQ(f.counts.glyphs, 300u);
+    EXPECT_EQ(f.counts.culled, 10u);
+    ASSERT_EQ(f.items.size(), 290u);
+    std::set<std::uint32_t> drawn;
+    for (std::size_t i = 0; i < f.items.size(); ++i) {
+        drawn.insert(f.items[i].glyph);
+        EXPECT_GE(f.items[i].glyph, 10u);
+        if (i > 0) {
+            EXPECT_GE(depthOf(s, cam, f.items[i - 1].glyph), depthOf(s, cam, f.items[i].glyph)) << "item " << i;
+        }
+    }
+    EXPECT_EQ(drawn.size(), 290u);
+    EXPECT_EQ(f.counts.impostors + f.counts.stacks + f.counts.volumes, 290u);
+    // The lines of the grid, axes and labels come with the list, and go with the grid.
+    EXPECT_GT(f.lines.size(), 20u);
+    EXPECT_TRUE(buildFrameList(s, cam, res, kW, kH, {.grid = false}).lines.empty());
+    // A perspective eye inside the plot: glyphs behind it are culled, the rest far to near.
+    Camera p;
+    p.projection = Projection::Perspective;
+    p.distance = 0.3f;
+    const FrameList fp = buildFrameList(s, p, res, kW, kH);
+    EXPECT_GT(fp.counts.culled, 10u);
+    for (std::size_t i = 1; i < fp.items.size(); ++i) {
+        const auto centre = [&](std::uint32_t g) { return glm::vec3(s.glyphs[g][Feature::X], s.glyphs[g][Feature::Y], s.glyphs[g][Feature::Z]); };
+        EXPECT_GE(glm::length(centre(fp.items[i - 1].glyph) - p.eye()) + 1e-6f, glm::length(centre(fp.items[i].glyph) - p.eye()));
+    }
+}
+
+TEST(FrameList, ASubsetDrawsOnlyItsGlyphs) {
+    Scene s = test::twoSphereScene("diamond", 100);
+    GlyphResources res(s.prefs.resolution, s.prefs.templateLevels);
+    const std::vector<std::size_t> subset{3, 50, 7, 99};
+    const FrameList f = buildFrameList(s, Camera{}, res, kW, kH, {.subset = subset});
+    std::set<std::uint32_t> drawn;
+    for (const FrameItem& it : f.items) drawn.insert(it.glyph);
+    EXPECT_EQ(drawn, (std::set<std::uint32_t>{3, 7, 50, 99}));
+}
+
+// The level of one glyph at the centre as it grows on screen.
+DrawKind levelAt(Scene s, float zoom, RenderMode mode, int* planes = nullptr) {
+    Camera cam;
+    cam.zoom = zoom;
+    GlyphResources res(s.prefs.resolution, s.prefs.templateLevels);
+    const FrameList f = buildFrameList(s, cam, res, kW, kH, {.mode = mode});
+    EXPECT_EQ(f.items.size(), 1u);
+    if (f.items.empty()) return DrawKind::Stack;
+    const FrameItem& it = f.items[0];
+    if (planes) {
+        if (it.kind == DrawKind::Volume) *planes = f.volumes[it.resource].planes;
+        else if (it.kind == DrawKind::Stack) *planes = static_cast<int>(f.stacks[it.resource]->polygons.size());
+        else *planes = 0;
+    }
+    return it.kind;
+}
+
+TEST(FrameList, LevelOfDetailFollowsTheGlyphsSizeOnScreen) {
+    Scene s = test::singleGlyphScene("hourglass", 0.04f);  // a cube side of 20 px at zoom 1 (640x480)
+    s.prefs.lod = {.impostorPixels = 12.0f, .nearSpacing = 2.5f, .planePixels = 1.0f, .maxPlanes = 512};
+    int planes = 0;
+    EXPECT_EQ(levelAt(s, 0.5f, RenderMode::HighDetail), DrawKind::Impostor);   // 10 px
+    EXPECT_EQ(levelAt(s, 0.5f, RenderMode::Navigation), DrawKind::Impostor);
+    EXPECT_EQ(levelAt(s, 1.0f, RenderMode::HighDetail, &planes), DrawKind::Stack);  // 20 px, 16 planes about 2 px apart
+    EXPECT_EQ(planes, 16);
+    EXPECT_EQ(levelAt(s, 4.0f, RenderMode::HighDetail, &planes), DrawKind::Volume);  // 80 px: more planes
+    EXPECT_GT(planes, 80);
+    int nearer = 0;
+    EXPECT_EQ(levelAt(s, 8.0f, RenderMode::HighDetail, &nearer), DrawKind::Volume);
+    EXPECT_GT(nearer, planes);
+    EXPECT_EQ(levelAt(s, 8.0f, RenderMode::Navigation), DrawKind::Stack);  // navigating: never more than the stack
+    s.prefs.lod.maxPlanes = 100;
+    EXPECT_EQ(levelAt(s, 40.0f, RenderMode::HighDetail, &planes), DrawKind::Volume);
+    EXPECT_EQ(planes, 100);
+    // Off both ways.
+    s.prefs.lod.impostorPixels = 0.0f;
+    s.prefs.lod.nearSpacing = 0.0f;
+    EXPECT_EQ(levelAt(s, 0.2f, RenderMode::HighDetail), DrawKind::Stack);
+    EXPECT_EQ(levelAt(s, 8.0f, RenderMode::HighDetail), DrawKind::Stack);
+}
+
+TEST(FrameList, GlyphsOfOneShapeAndPoseShareOneImpostorAndOneStack) {
+    Scene s = test::twoSphereScene("cross", 400, 4, {"shape=0.3", "size=0.5"});
+    s.prefs.glyphSize = 0.01f;  // 5 px: impostors
+    GlyphResources res(s.prefs.resolution, s.prefs.templateLevels);
+    FrameList f = buildFrameList(s, Camera{}, res, kW, kH);
+    ASSERT_EQ(f.counts.impostors, 400u);
+    std::set<const Impostor*> distinct(f.impostors.begin(), f.impostors.end());
+    EXPECT_EQ(distinct.size(), 1u);
+    EXPECT_EQ(res.impostorCount(), 1u);
+    s.prefs.glyphSize = 0.04f;  // 20 px: stacks
+    f = buildFrameList(s, Camera{}, res, kW, kH);
+    ASSERT_EQ(f.counts.stacks, 400u);
+    EXPECT_EQ(f.stacks.size(), 1u);
+    EXPECT_EQ(res.sliceStackCount(), 1u);
+    // Another frame of the same view makes nothing new.
+    const auto generation = res.generation();
+    f = buildFrameList(s, Camera{}, res, kW, kH);
+    EXPECT_EQ(res.sliceStackCount(), 1u);
+    EXPECT_EQ(res.generation(), generation);
+}
+
+// Navigation level of detail (DESIGN 5): the planes of a glyph's navigation stack follow its size on
+// screen, one plane per pixelsPerPlane pixels of its side, rounded up the ladder 16, 8, 4, 2.
+TEST(NavigationLod, PlanesFollowTheGlyphsSizeOnScreen) {
+    Scene s = test::singleGlyphScene("hourglass", 0.04f);
+    s.prefs.navigation.planes = 16;
+    s.prefs.navigationLod = {.enabled = true, .pixelsPerPlane = 3.0f, .minPlanes = 2};
+    const Placement pl = placeGlyph(s.glyphs[0], s.prefs);
+    Camera cam;
+    const auto side = [&](const Camera& c, int h) { return pl.halfSize / c.halfHeight() * static_cast<float>(h); };
+    auto planesAt = [&](const Camera& c, int h) {
+        return GlyphResources::navigationPlanes(s.prefs, GlyphResources::navigationLevel(c, pl, s.prefs, h));
+    };
+    // 480 px high: the glyph's side is about 20 px, so 16 planes would be 1.3 px apart and 8 are 2.5 px.
+    EXPECT_NEAR(side(cam, 480), 20.2f, 0.1f);
+    EXPECT_EQ(planesAt(cam, 480), 8);
+    EXPECT_EQ(planesAt(cam, 240), 4);   // 10 px
+    EXPECT_EQ(planesAt(cam, 120), 2);   // 5 px
+    EXPECT_EQ(planesAt(cam, 1080), 16); // 45 px: the most there are
+    cam.zoom = 8.0f;
+    EXPECT_EQ(planesAt(cam, 480), 16);
+    cam.zoom = 1.0f;
+    EXPECT_EQ(planesAt(cam, 0), 16);  // no image size: full detail
+    s.prefs.navigationLod.minPlanes = 8;
+    EXPECT_EQ(planesAt(cam, 120), 8);  // never below minPlanes
+    s.prefs.navigationLod.enabled = false;
+    EXPECT_EQ(planesAt(cam, 120), 16);
+    // Perspective: the nearer of two equal glyphs gets at least as many planes.
+    s.prefs.navigationLod = {.enabled = true, .pixelsPerPlane = 3.0f, .minPlanes = 2};
+    Camera p;
+    p.projection = Projection::Perspective;
+    Placement nearer = pl, farther = pl;
+    nearer.centre = p.eye() + p.forward() * 0.5f;
+    farther.centre = p.eye() + p.forward() * 4.0f;
+    EXPECT_GT(GlyphResources::navigationPlanes(s.prefs, GlyphResources::navigationLevel(p, nearer, s.prefs, 480)),
+              GlyphResources::navigationPlanes(s.prefs, GlyphResources::navigationLevel(p, farther, s.prefs, 480)));
+}
+
+TEST(NavigationLod, EachGlyphDrawsTheStackOfItsLevel) {
+    Scene s = test::twoSphereScene("hourglass", 60, 2, {"size=Z"});  // sides of about 10 to 30 px
+    s.prefs.navigation.planes = 16;
+    s.prefs.navigationLod = {.enabled = true, .pixelsPerPlane = 3.0f, .minPlanes = 4};
+    s.prefs.lod.impostorPixels = 0;  // stacks at every size
+    Camera cam;
+    GlyphResources res(s.prefs.resolution, s.prefs.templateLevels);
+    const FrameList f = buildFrameList(s, cam, res, 640, 480, {.mode = RenderMode::Navigation});
+    ASSERT_EQ(f.items.size(), 60u);
+    std::set<std::size_t> planes;
+    std::map<std::uint32_t, const SliceStack*> stackOf;
+    for (const FrameItem& it : f.items) {
+        ASSERT_EQ(it.kind, DrawKind::Stack);
+        const int level = GlyphResources::navigationLevel(cam, placeGlyph(s.glyphs[it.glyph], s.prefs), s.prefs, 480);
+        EXPECT_EQ(f.stacks[it.resource]->polygons.size(), static_cast<std::size_t>(GlyphResources::navigationPlanes(s.prefs, level)));
+        planes.insert(f.stacks[it.resource]->polygons.size());
+        stackOf[it.glyph] = f.stacks[it.resource];
+    }
+    EXPECT_GE(planes.size(), 2u);  // the sizes spread over more than one level
+    // The stacks stay: a second frame of the same view reuses every one.
+    const FrameList again = buildFrameList(s, cam, res, 640, 480, {.mode = RenderMode::Navigation});
+    for (const FrameItem& it : again.items) EXPECT_EQ(again.stacks[it.resource], stackOf[it.glyph]);
+}
+
+TEST(DepthSort, RadixSortIsAStableSortByKey) {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> u(-50.0f, 50.0f);
+    for (std::size_t n : {0u, 1u, 2u, 17u, 1000u, 70000u}) {
+        std::vector<float> depth(n);
+        for (float& d : depth) d = std::round(u(rng) * 4.0f) / 4.0f;  // many equal keys
+        if (n > 3) depth[1] = -0.0f, depth[2] = 0.0f;
+        std::vector<std::uint32_t> keys(n), values(n), scratch;
+        for (std::size_t i = 0; i < n; ++i) keys[i] = orderedBits(depth[i]), values[i] = static_cast<std::uint32_t>(i);
+        radixSort(keys, values, scratch);
+        std::vector<std::uint32_t> expected(n);
+        std::iota(expected.begin(), expected.end(), 0u);
+        std::stable_sort(expected.begin(), expected.end(), [&](std::uint32_t a, std::uint32_t b) {
+            return orderedBits(depth[a]) < orderedBits(depth[b]);
+        });
+        EXPECT_EQ(values, expected) << n;
+        for (std::size_t i = 1; i < n; ++i) EXPECT_LE(depth[values[i - 1]], depth[values[i]]);
+    }
+}
+
+TEST(DepthSort, OrderedBitsKeepTheOrderOfFloats) {
+    const float v[] = {-1e30f, -3.5f, -1.0f, -1e-30f, 0.0f, 1e-30f, 0.25f, 1.0f, 7.0f, 1e30f};
+    for (std::size_t i = 1; i < std::size(v); ++i) EXPECT_LT(orderedBits(v[i - 1]), orderedBits(v[i])) << v[i];
+    EXPECT_EQ(orderedBits(-0.0f), orderedBits(0.0f));
+}
+
+}  // namespace
+}  // namespace vol
