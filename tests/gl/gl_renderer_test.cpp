@@ -77,7 +77,8 @@ protected:
         const int width = 640, height = 480;
         GlyphResources cpuResources(scene.prefs.resolution, scene.prefs.templateLevels);
         GlyphResources glResources(scene.prefs.resolution, scene.prefs.templateLevels);
-        const RgbaImage expected = renderCpu(scene, camera, cpuResources, width, height, {.mode = mode, .grid = grid});
+        const RgbaImage expected =
+            renderCpu(scene, camera, cpuResources, width, height, {.mode = mode, .grid = grid, .volumeSlicing = hardware});
         const RgbaImage actual =
             gl::renderGl(*renderer_, scene, camera, glResources, width, height, {.mode = mode, .hardwareSlicing = hardware, .grid = grid});
         const test::ImageDifference d = test::compareImages(actual, expected, tolerance);
@@ -125,6 +126,37 @@ TEST_F(GlRenderer, HourglassNavigationMatchesCpu) {
     TestScene t = makeScene(50, "hourglass");
     const auto d = compare("hourglass_nav", t.scene, Camera{}, RenderMode::Navigation, true);
     EXPECT_TRUE(d.within(kTolerance));
+}
+
+// Far glyphs as impostors (HD and navigating; translucent, specular, textured): the same squares and texels.
+TEST_F(GlRenderer, ImpostorsMatchCpu) {
+    TestScene t = makeScene(300, "hourglass", {"transparency=X", "specular=Y", "texture=Trend"});
+    t.scene.prefs.glyphSize = 0.012f;  // 6 px
+    for (RenderMode mode : {RenderMode::HighDetail, RenderMode::Navigation}) {
+        GlyphResources res(t.scene.prefs.resolution, t.scene.prefs.templateLevels);
+        const FrameList f = buildFrameList(t.scene, Camera{}, res, 640, 480, {.mode = mode});
+        EXPECT_EQ(f.counts.impostors, 300u);
+        const auto d = compare(mode == RenderMode::HighDetail ? "impostors_hd" : "impostors_nav", t.scene, Camera{}, mode, true, false,
+                               kGlyphTolerance);
+        EXPECT_TRUE(d.within(kGlyphTolerance));
+    }
+}
+
+// Near glyphs sliced from their volumes with many planes, beside stacks and impostors: a perspective
+// eye inside the data.
+TEST_F(GlRenderer, EveryLevelOfDetailInOneFrameMatchesCpu) {
+    TestScene t = makeScene(300, "diamond", {"transparency=Y"});
+    t.scene.prefs.glyphSize = 0.015f;
+    Camera cam;
+    cam.projection = Projection::Perspective;
+    cam.distance = 1.3f;
+    GlyphResources res(t.scene.prefs.resolution, t.scene.prefs.templateLevels);
+    const FrameList f = buildFrameList(t.scene, cam, res, 640, 480);
+    EXPECT_GT(f.counts.impostors, 0u);
+    EXPECT_GT(f.counts.stacks, 0u);
+    EXPECT_GT(f.counts.volumes, 0u);
+    const auto d = compare("all_levels", t.scene, cam, RenderMode::HighDetail, true, false, kHardwareTolerance);
+    EXPECT_TRUE(d.within(kHardwareTolerance));
 }
 
 // Glyph sizes spread over three navigation levels of detail (16, 8 and 4 planes), each drawn with its

@@ -1,5 +1,10 @@
 // Levels of detail (DESIGN 10) against full slicing at the size where each is used: switching levels
 // must not pop, and a glyph seen close up must look solid (no bands of planes).
+//
+// Tolerances. At 10 to 20 px a glyph's single pixels depend on where planes and texels happen to
+// fall (two slicings with different plane counts differ by 20 levels a pixel on average), so the
+// levels are compared through a 5x5 box filter (a pop changes the colour of a region): the mean over
+// lit pixels of the largest channel difference. The close-up is compared pixel by pixel.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -11,7 +16,7 @@
 namespace vol {
 namespace {
 
-// Renders with level-of-detail preferences changed by `adjust`.
+// Renders with preferences changed by `adjust`.
 template <class Adjust>
 RgbaImage renderWith(Scene s, const Camera& cam, int w, int h, Adjust adjust, RenderMode mode = RenderMode::HighDetail) {
     adjust(s.prefs);
@@ -20,37 +25,55 @@ RgbaImage renderWith(Scene s, const Camera& cam, int w, int h, Adjust adjust, Re
 }
 
 void stacksOnly(ScenePreferences& p) { p.lod.impostorPixels = 0, p.lod.nearSpacing = 0; }
-
-test::LitDifference compareAndKeep(const std::string& name, const RgbaImage& a, const RgbaImage& b) {
-    const test::LitDifference d = test::compareLit(a, b);
-    std::printf("[ lod ] %s: %zu lit pixels, mean %.2f, %.1f%% off by more than 24\n", name.c_str(), d.lit, d.mean, d.overPercent);
-    if (std::getenv("VOL_LOD_TEST_IMAGES")) test::writeComparison(std::filesystem::path(VOL_BINARY_DIR) / "image-diffs", name, a, b);
-    return d;
+void denseSlicing(ScenePreferences& p) {
+    stacksOnly(p);
+    p.slicing.planes = 64, p.slicing.textureSize = 64;
 }
 
-// Impostors are used below 12 px; at 10 px an impostor frame matches slicing with many planes (the
-// glyph composited densely) and the seed's 16-plane stacks, the level it replaces.
+// The blurred difference (and, with VOL_LOD_TEST_IMAGES set, the images in build/.../image-diffs).
+double blurredDifference(const std::string& name, const RgbaImage& a, const RgbaImage& b) {
+    const test::LitDifference d = test::compareLit(test::boxBlurred(a, 2), test::boxBlurred(b, 2));
+    std::printf("[ lod ] %s: %zu lit pixels, blurred mean difference %.2f\n", name.c_str(), d.lit, d.mean);
+    if (std::getenv("VOL_LOD_TEST_IMAGES")) test::writeComparison(std::filesystem::path(VOL_BINARY_DIR) / "image-diffs", name, a, b);
+    EXPECT_GT(d.lit, 2000u) << name;
+    return d.mean;
+}
+
+// Impostors are used below 12 px; at 10 px an impostor frame (translucent glyphs included) matches
+// dense slicing (64 planes) more closely than the seed's 16-plane stacks do, the level it replaces.
 TEST(LevelOfDetail, ImpostorsMatchSlicingAtTheSizeTheyAreUsed) {
     Scene s = test::twoSphereScene("hourglass", 120, 5, {"transparency=X", "size=0.5"});
     s.prefs.glyphSize = 0.02f;  // a cube side of 10 px at 640x480
     const Camera cam;
     const RgbaImage impostors = renderWith(s, cam, 640, 480, [](ScenePreferences& p) { p.lod.impostorPixels = 1000; });
     const RgbaImage stacks = renderWith(s, cam, 640, 480, stacksOnly);
-    const RgbaImage dense = renderWith(s, cam, 640, 480, [](ScenePreferences& p) {
-        stacksOnly(p);
-        p.slicing.planes = 64, p.slicing.textureSize = 64;
+    const RgbaImage dense = renderWith(s, cam, 640, 480, denseSlicing);
+    const double impostorError = blurredDifference("impostor_vs_dense", impostors, dense);
+    const double stackError = blurredDifference("stacks_vs_dense", stacks, dense);
+    EXPECT_LE(impostorError, 5.0);  // measured 3.3
+    EXPECT_LE(impostorError, stackError);
+    EXPECT_LE(blurredDifference("impostor_vs_stacks", impostors, stacks), 10.0);  // the switch itself; measured 7.9
+    // Navigating (unshaded) against dense view-aligned slicing, unshaded; the navigation stacks it
+    // replaces (axis-aligned, whose opacity is calibrated along the axis, not the view) do worse.
+    const RgbaImage navImpostors = renderWith(s, cam, 640, 480, [](ScenePreferences& p) { p.lod.impostorPixels = 1000; }, RenderMode::Navigation);
+    const RgbaImage navStacks = renderWith(s, cam, 640, 480, stacksOnly, RenderMode::Navigation);
+    const RgbaImage unshadedDense = renderWith(s, cam, 640, 480, [](ScenePreferences& p) {
+        denseSlicing(p);
+        p.slicing.shading = Shading::None;
     });
-    const auto toDense = compareAndKeep("impostor_vs_dense", impostors, dense);
-    const auto stacksToDense = compareAndKeep("stacks_vs_dense", stacks, dense);
-    const auto toStacks = compareAndKeep("impostor_vs_stacks", impostors, stacks);
-    EXPECT_GT(toDense.lit, 3000u);
-    EXPECT_LE(toDense.mean, 100.0);
-    EXPECT_LE(toStacks.mean, 100.0);
-    (void)stacksToDense;
+    const double navError = blurredDifference("impostor_vs_dense_nav", navImpostors, unshadedDense);
+    EXPECT_LE(navError, 6.0);  // measured 4.9
+    EXPECT_LE(navError, blurredDifference("navstacks_vs_dense_nav", navStacks, unshadedDense));
+    // A wrong impostor fails the same test: the scene seen from elsewhere.
+    Camera turned = cam;
+    turned.azimuth += 4.0f;
+    EXPECT_GT(blurredDifference("turned_vs_dense", renderWith(s, turned, 640, 480, [](ScenePreferences& p) { p.lod.impostorPixels = 1000; }), dense),
+              2.0 * impostorError);
 }
 
 // The near level: one hourglass filling a 500x500 image with the default preferences against 256
-// planes of 256x256 texels, and the seed's 16 planes, which show their bands.
+// planes of 256x256 texels (the close-up): at most 8 levels apart on average over lit pixels,
+// at most 10% of them more than 24 apart; the seed's 16 planes show their bands and fail the same test.
 TEST(LevelOfDetail, ACloseUpLooksSolid) {
     Scene s = test::singleGlyphScene("hourglass", 0.4f);
     Camera cam;
@@ -61,25 +84,30 @@ TEST(LevelOfDetail, ACloseUpLooksSolid) {
         p.slicing.planes = 256, p.slicing.textureSize = 256;
     });
     const RgbaImage banded = renderWith(s, cam, 500, 500, stacksOnly);
-    const auto d = compareAndKeep("closeup_vs_256", near, reference);
-    const auto b = compareAndKeep("closeup16_vs_256", banded, reference);
+    const test::LitDifference d = test::compareLit(near, reference), b = test::compareLit(banded, reference);
+    std::printf("[ lod ] close-up: mean %.2f, %.1f%% > 24; 16 planes: mean %.2f, %.1f%% > 24\n", d.mean, d.overPercent, b.mean, b.overPercent);
+    if (std::getenv("VOL_LOD_TEST_IMAGES")) test::writeComparison(std::filesystem::path(VOL_BINARY_DIR) / "image-diffs", "closeup", near, reference);
     EXPECT_GT(d.lit, 100000u);
     EXPECT_LE(d.mean, 8.0);
     EXPECT_LE(d.overPercent, 10.0);
-    EXPECT_GT(b.mean, 8.0) << "the 16-plane stack should fail the same test";
+    EXPECT_GT(b.mean, 8.0);
+    EXPECT_GT(b.overPercent, 10.0);
 }
 
-// Where stacks give way to more planes (the HD stack's planes 2.5 px apart), both look alike.
-TEST(LevelOfDetail, StacksAndAddedPlanesMatchWhereTheySwitch) {
-    Scene s = test::twoSphereScene("diamond", 30, 6, {"size=0.5"});
+// Where stacks give way to more planes (the HD stack's planes 2.5 px apart), the glyph drawn with
+// added planes matches dense slicing at least as well as the stack it replaces.
+TEST(LevelOfDetail, AddedPlanesMatchSlicingWhereTheyStart) {
+    Scene s = test::twoSphereScene("diamond", 30, 6, {"size=0.5", "transparency=Y"});
     s.prefs.glyphSize = 0.05f;
     Camera cam;
-    cam.zoom = 0.9f;  // cube sides of about 22 px: 16 planes about 2.3 px apart
+    cam.zoom = 0.9f;  // cube sides of about 24 px: 16 planes about 2.5 px apart
     const RgbaImage stacks = renderWith(s, cam, 640, 480, stacksOnly);
     const RgbaImage planes = renderWith(s, cam, 640, 480, [](ScenePreferences& p) { p.lod.impostorPixels = 0, p.lod.nearSpacing = 0.01f; });
-    const auto d = compareAndKeep("stacks_vs_near", stacks, planes);
-    EXPECT_GT(d.lit, 3000u);
-    EXPECT_LE(d.mean, 100.0);
+    const RgbaImage dense = renderWith(s, cam, 640, 480, denseSlicing);
+    const double planesError = blurredDifference("near_vs_dense", planes, dense);
+    EXPECT_LE(planesError, blurredDifference("stacks_vs_dense_mid", stacks, dense) + 0.5);
+    EXPECT_LE(planesError, 5.0);
+    EXPECT_LE(blurredDifference("stacks_vs_near", stacks, planes), 10.0);
 }
 
 }  // namespace

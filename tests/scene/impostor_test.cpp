@@ -48,7 +48,7 @@ TEST(Impostor, ACubeSeenFaceOnIsOneSegmentAsThickAsTheCube) {
             ASSERT_EQ(t.segments, 1) << x << "," << y;
             EXPECT_EQ(t.material[0], 1);
             EXPECT_NEAR(thickness(t, 0), 1.0f * unit, 0.5f);  // one glyph unit deep
-            EXPECT_GT(t.intensity[0], 240);                   // the front face looks at the viewer
+            EXPECT_GT(t.intensity[0][2], 240);                // the front face looks at the viewer
         }
     EXPECT_EQ(inside, 36);
     EXPECT_EQ(im.occupied.minX, 4);
@@ -60,7 +60,7 @@ TEST(Impostor, ACubeSeenFaceOnIsOneSegmentAsThickAsTheCube) {
     ASSERT_EQ(mid.segments, 1);
     EXPECT_GT(thickness(mid, 0), 0.85f * 1.732f * unit);
     EXPECT_LE(thickness(mid, 0), 1.732f * unit + 0.5f);
-    EXPECT_EQ(mid.intensity[0], 255);  // unshaded
+    EXPECT_EQ(mid.intensity[0][0], 255);  // unshaded
 }
 
 TEST(Impostor, AnHourglassSeenFromTheSideHasGlassSandGlass) {

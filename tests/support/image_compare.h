@@ -76,6 +76,28 @@ inline LitDifference compareLit(const RgbaImage& a, const RgbaImage& b, int pixe
     return d;
 }
 
+/// The image seen through a (2r+1) x (2r+1) box filter: what a pop between levels of detail changes (the
+/// colour of a region), not where single texels fall.
+inline RgbaImage boxBlurred(const RgbaImage& in, int r) {
+    RgbaImage tmp(in.width, in.height), out(in.width, in.height);
+    auto pass = [r](const RgbaImage& src, RgbaImage& dst, bool horizontal) {
+        for (int y = 0; y < src.height; ++y)
+            for (int x = 0; x < src.width; ++x)
+                for (int c = 0; c < 4; ++c) {
+                    int sum = 0, n = 0;
+                    for (int k = -r; k <= r; ++k) {
+                        const int xx = horizontal ? x + k : x, yy = horizontal ? y : y + k;
+                        if (xx < 0 || yy < 0 || xx >= src.width || yy >= src.height) continue;
+                        sum += src.at(xx, yy)[c], ++n;
+                    }
+                    dst.at(x, y)[c] = static_cast<std::uint8_t>((sum + n / 2) / n);
+                }
+    };
+    pass(in, tmp, true);
+    pass(tmp, out, false);
+    return out;
+}
+
 /// |actual - expected| per channel, amplified 4x, opaque; the size of `expected`.
 inline RgbaImage diffImage(const RgbaImage& actual, const RgbaImage& expected) {
     RgbaImage out(expected.width, expected.height);

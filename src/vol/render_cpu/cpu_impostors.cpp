@@ -57,6 +57,8 @@ void drawImpostor(const FrameContext& c, const FrameItem& item, const Band& band
     struct Material {
         glm::vec3 colour;
         const float* alpha;
+        std::size_t shading0, shading1;  // the two stored shading opacities nearest the material's
+        float blend;                     // and the weight of the second
     };
     std::array<Material, kMaxMaterials + 1> material;
     std::uint32_t decoded = 0;
@@ -79,12 +81,17 @@ void drawImpostor(const FrameContext& c, const FrameItem& item, const Band& band
                     decoded |= 1u << m;
                     const std::uint32_t rgba = packed[m];
                     const float k = ((texturedMask >> m) & 1u) ? textureFactor : 1.0f;
-                    material[m] = {glm::vec3(channel(rgba, 0), channel(rgba, 1), channel(rgba, 2)) * k, alphas[rgba >> 24].data()};
+                    const float at = sh::impostorShadingPosition(channel(rgba, 3));
+                    const auto k0 = static_cast<std::size_t>(std::min(1.0f, std::floor(at)));
+                    material[m] = {glm::vec3(channel(rgba, 0), channel(rgba, 1), channel(rgba, 2)) * k, alphas[rgba >> 24].data(), k0, k0 + 1,
+                                   at - static_cast<float>(k0)};
                 }
                 const Material& mat = material[m];
                 const float alpha = mat.alpha[tex.thickness[static_cast<std::size_t>(s)]];
-                const std::size_t intensity = tex.intensity[static_cast<std::size_t>(s)];
-                const float light = lightBase[intensity] + specular * c.specular[intensity];
+                const auto& intensities = tex.intensity[static_cast<std::size_t>(s)];
+                const std::size_t i0 = intensities[mat.shading0], i1 = intensities[mat.shading1];
+                const float light = (lightBase[i0] + specular * c.specular[i0]) * (1.0f - mat.blend) +
+                                    (lightBase[i1] + specular * c.specular[i1]) * mat.blend;
                 under(dst, sh::litColour(mat.colour, light) * alpha, alpha);
             }
         }

@@ -35,8 +35,10 @@ Impostor makeImpostor(const ShadingVolume& volume, const glm::vec3& direction, c
     const float step = 1.0f / static_cast<float>(d);   // half a voxel, glyph units
     const float L = supportExtent(im.direction);
     const float unit = step / shading::referenceSpacing() * ImpostorTexel::kThicknessScale;  // thickness per sample
-    // Samples in half a reference spacing: the front of a segment whose shading it takes.
-    const int frontSamples = std::max(1, static_cast<int>(std::lround(0.5f * shading::referenceSpacing() / step)));
+    // The opacity of one sample (half a voxel) at each shading opacity.
+    std::array<float, 3> stepAlpha{};
+    for (int k = 0; k < 3; ++k)
+        stepAlpha[static_cast<std::size_t>(k)] = shading::slabAlpha(shading::log2Transmittance(shading::impostorShadingOpacity(k)), step / shading::referenceSpacing());
     std::array<std::uint8_t, 256> lambert{};
     lambert[0] = 255;
     for (int c = 1; c < 256; ++c) lambert[c] = static_cast<std::uint8_t>(shading::toByte(shading::lambertIntensity(normalTable()[c], im.direction)));
@@ -62,8 +64,10 @@ Impostor makeImpostor(const ShadingVolume& volume, const glm::vec3& direction, c
             // March front to back; a run of one material is a segment. Beyond three runs a sample goes
             // to the last segment of its own material (or the last segment): a thin wall crossed at a
             // grazing angle alternates materials, and must not recolour what lies behind it.
-            std::array<float, ImpostorTexel::kMaxSegments> samples{}, intensitySum{};
-            std::array<int, ImpostorTexel::kMaxSegments> intensitySamples{};
+            // Per segment and shading opacity: the composite's transmittance so far, and the weighted sums.
+            std::array<float, ImpostorTexel::kMaxSegments> samples{};
+            std::array<std::array<float, 3>, ImpostorTexel::kMaxSegments> transmit{}, weighted{}, weight{};
+            for (auto& t : transmit) t = {1.0f, 1.0f, 1.0f};
             std::uint8_t runMaterial = 0;
             int slot = -1;
             for (float t = t0 + 0.5f * step; t < t1; t += step) {
@@ -90,18 +94,21 @@ Impostor makeImpostor(const ShadingVolume& volume, const glm::vec3& direction, c
                 if (m == 0) continue;
                 const auto q = static_cast<std::size_t>(slot);
                 samples[q] += 1.0f;
-                // The segment's shading: the mean over its front (what a stack's planes would sample there).
-                if (intensitySamples[q] < frontSamples) {
-                    intensitySum[q] += shading == Shading::Lambert        ? static_cast<float>(lambert[voxel >> 8])
-                                       : shading == Shading::DepthGrading ? shading::toByte((L - t) / (2.0f * L))
-                                                                          : 255.0f;
-                    ++intensitySamples[q];
+                const float intensity = shading == Shading::Lambert        ? static_cast<float>(lambert[voxel >> 8])
+                                        : shading == Shading::DepthGrading ? shading::toByte((L - t) / (2.0f * L))
+                                                                           : 255.0f;
+                for (std::size_t k = 0; k < 3; ++k) {
+                    const float w = transmit[q][k] * stepAlpha[k];
+                    weighted[q][k] += w * intensity;
+                    weight[q][k] += w;
+                    transmit[q][k] -= w;
                 }
             }
             for (int q = 0; q < out.segments; ++q) {
                 const auto u = static_cast<std::size_t>(q);
                 out.thickness[u] = static_cast<std::uint8_t>(std::min(255.0f, std::round(samples[u] * unit)));
-                out.intensity[u] = static_cast<std::uint8_t>(std::round(intensitySum[u] / static_cast<float>(std::max(1, intensitySamples[u]))));
+                for (std::size_t k = 0; k < 3; ++k)
+                    out.intensity[u][k] = static_cast<std::uint8_t>(std::round(weight[u][k] > 0.0f ? weighted[u][k] / weight[u][k] : 255.0f));
             }
         }
     });

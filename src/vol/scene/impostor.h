@@ -1,9 +1,11 @@
 #pragma once
 // Impostors (DESIGN 10, far level of detail): a glyph seen from one direction, composited once into a
 // small square image. A texel holds what the ray through it meets, not a colour: up to three
-// segments of one material each, front to back, with the segment's thickness and shading intensity,
-// so that the glyph's own palette, opacity and specular weight still apply when it is drawn. One
-// impostor serves every glyph of its template, pose and (quantized) view direction.
+// segments of one material each, front to back, with the segment's thickness and its shading (for
+// three opacities: how deep into a segment the composite reaches depends on the glyph's opacity, and
+// the shading of a part varies with depth), so that the glyph's own palette, opacity and specular
+// weight still apply when it is drawn. One impostor serves every glyph of its template, pose and
+// (quantized) view direction.
 #include <array>
 #include <cstdint>
 #include <glm/vec3.hpp>
@@ -24,7 +26,8 @@ struct ImpostorTexel {
     std::uint8_t segments = 0;                             // 0 (empty) .. kMaxSegments
     std::array<std::uint8_t, kMaxSegments> material{};     // label of each segment
     std::array<std::uint8_t, kMaxSegments> thickness{};    // reference spacings * kThicknessScale, at most 255
-    std::array<std::uint8_t, kMaxSegments> intensity{};    // shading term of the segment's front sample, 0..255
+    /// Shading intensity 0..255 of each segment at the opacities impostorShadingOpacity(0..2) (scene/shading.h).
+    std::array<std::array<std::uint8_t, 3>, kMaxSegments> intensity{};
 };
 
 struct Impostor {

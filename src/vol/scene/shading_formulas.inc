@@ -65,6 +65,15 @@ VOL_SHADER_FN float textureFactor(float texture, vec3 p) {
 // cells (an impostor) is drawn with.
 VOL_SHADER_FN float meanTextureFactor(float texture) { return 1.0f - 0.3f * texture; }
 
+// An impostor segment holds its shading for three opacities (per reference spacing): 0.15, 0.5 and 1,
+// each the mean of its samples' intensities weighted by what each contributes to the composite at
+// that opacity (at 1, the front sample alone). A material of opacity a reads them at this position in
+// [0, 2] (linear between the nearest two).
+VOL_SHADER_FN float impostorShadingOpacity(int k) { return k == 0 ? 0.15f : k == 1 ? 0.5f : 1.0f; }
+VOL_SHADER_FN float impostorShadingPosition(float opacity) {
+    return opacity <= 0.15f ? 0.0f : opacity <= 0.5f ? (opacity - 0.15f) / 0.35f : 1.0f + (min(opacity, 1.0f) - 0.5f) / 0.5f;
+}
+
 // Colour of a lit texel: the palette colour times the light, clipped.
 VOL_SHADER_FN vec3 litColour(vec3 colour, float light) { return min(colour * light, vec3(1.0f)); }
 

@@ -210,36 +210,42 @@ Residency::ImpostorSlot Residency::impostor(const Impostor& im, std::size_t& upl
     ++uploaded;
     TexturePool& p = impostorPool_;
     const int side = kImpostorSizes.back();
-    if (p.size == 0) p.size = side, p.channels = 8;
+    if (p.size == 0) p.size = side, p.channels = 16;
     std::size_t cls = 0;
     while (cls + 1 < kImpostorSizes.size() && kImpostorSizes[cls] < im.size) ++cls;
     const int tile = kImpostorSizes[cls], perRow = side / tile;
     if (tilesLeft_[cls] == 0) {  // a fresh layer for this size
         if (p.used + 1 > p.capacity) {
             if (p.used + 1 > maxLayers_) throw std::runtime_error("gl::Renderer: more impostors in one frame than the impostor array holds");
-            grow(p, std::min<int>(maxLayers_, std::max(16, p.capacity * 2)), GL_RGBA16UI);
+            grow(p, std::min<int>(maxLayers_, std::max(16, p.capacity * 2)), GL_RGBA32UI);
         }
         nextTile_[cls] = {p.used++, 0, 0};
         tilesLeft_[cls] = perRow * perRow;
     }
     const int index = perRow * perRow - tilesLeft_[cls]--;
     const ImpostorSlot slot{nextTile_[cls].layer, (index % perRow) * tile, (index / perRow) * tile};
-    // r: segments | material i << (2 + 3 i); g, b, a: the thickness and intensity bytes, two per channel.
-    std::vector<std::uint16_t> texels(static_cast<std::size_t>(im.size) * im.size * 4);
+    // r: segments | material i << (2 + 3 i) | thickness 0 << 11 | thickness 1 << 19; g: thickness 2 | the
+    // shading bytes of segment 0 << 8; b, a: those of segments 1 and 2 (shaders.h).
+    std::vector<std::uint32_t> texels(static_cast<std::size_t>(im.size) * im.size * 4);
     for (std::size_t i = 0; i < im.texels.size(); ++i) {
         const ImpostorTexel& t = im.texels[i];
-        std::uint16_t r = t.segments;
-        for (int s = 0; s < t.segments; ++s) r = static_cast<std::uint16_t>(r | t.material[static_cast<std::size_t>(s)] << (2 + 3 * s));
+        std::uint32_t r = t.segments;
+        for (int s = 0; s < t.segments; ++s) r |= static_cast<std::uint32_t>(t.material[static_cast<std::size_t>(s)]) << (2 + 3 * s);
+        r |= static_cast<std::uint32_t>(t.thickness[0]) << 11 | static_cast<std::uint32_t>(t.thickness[1]) << 19;
+        auto shading = [&](int s) {
+            const auto& v = t.intensity[static_cast<std::size_t>(s)];
+            return static_cast<std::uint32_t>(v[0]) | static_cast<std::uint32_t>(v[1]) << 8 | static_cast<std::uint32_t>(v[2]) << 16;
+        };
         texels[i * 4] = r;
-        texels[i * 4 + 1] = static_cast<std::uint16_t>(t.thickness[0] | t.thickness[1] << 8);
-        texels[i * 4 + 2] = static_cast<std::uint16_t>(t.thickness[2] | t.intensity[0] << 8);
-        texels[i * 4 + 3] = static_cast<std::uint16_t>(t.intensity[1] | t.intensity[2] << 8);
+        texels[i * 4 + 1] = t.thickness[2] | shading(0) << 8;
+        texels[i * 4 + 2] = shading(1);
+        texels[i * 4 + 3] = shading(2);
     }
     glBindTexture(GL_TEXTURE_2D_ARRAY, p.texture);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, slot.x, slot.y, slot.layer, im.size, im.size, 1, GL_RGBA_INTEGER, GL_UNSIGNED_SHORT,
+    glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, slot.x, slot.y, slot.layer, im.size, im.size, 1, GL_RGBA_INTEGER, GL_UNSIGNED_INT,
                     texels.data());
-    textureBytes_ += texels.size() * sizeof(std::uint16_t);
+    textureBytes_ += texels.size() * sizeof(std::uint32_t);
     return impostors_.emplace(&im, slot).first->second;
 }
 

@@ -109,7 +109,7 @@ private:
     std::array<std::vector<TexturePool>, kSets> poolSets_;
     int poolSet_ = 0;
     std::vector<TexturePool>* pools_ = &poolSets_[0];
-    TexturePool impostorPool_;  // RGBA16UI layers of kImpostorSizes.back() texels
+    TexturePool impostorPool_;  // RGBA32UI layers of kImpostorSizes.back() texels
     std::unordered_map<const SliceStack*, GpuStack> stacks_;
     std::unordered_map<const ShadingVolume*, GpuVolume> volumes_;
     std::unordered_map<const Impostor*, ImpostorSlot> impostors_;

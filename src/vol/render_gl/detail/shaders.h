@@ -230,7 +230,7 @@ void main() {
 
 // After fragmentHeader(impostorDefines()).
 inline constexpr const char* kImpostorFragment = R"(
-uniform usampler2DArray uImpostors;  // RGBA16UI: r segments | material << (2 + 3 i); g, b, a: thickness 0..2, intensity 0..2 bytes
+uniform usampler2DArray uImpostors;  // RGBA32UI, packed as residency.cpp's Residency::impostor() writes it
 uniform samplerBuffer uPalettes;
 uniform float uAmbient;
 uniform float uSpecular[256];
@@ -242,35 +242,44 @@ flat in ivec2 vOrigin;
 flat in uint vPalette;
 out vec4 fragColour;
 
+// The light of one stored shading byte.
+float lightOf(uint i, float specular) {
+#if SHADING == 2
+#if SPECULAR
+    return lambertLight(uAmbient, float(i), specular, uSpecular[i]);
+#else
+    return lambertLight(uAmbient, float(i), 0.0, 0.0);
+#endif
+#elif SHADING == 1
+    return depthGradeLight(float(i));
+#else
+    return 1.0;
+#endif
+}
+
 void main() {
     ivec2 tc = ivec2(floor(vTexel));
     if (any(lessThan(tc, ivec2(0))) || any(greaterThanEqual(tc, ivec2(vSize)))) discard;
     uvec4 t = texelFetch(uImpostors, ivec3(vOrigin + tc, vLayer), 0);
     int segments = int(t.r & 3u);
     if (segments == 0) discard;
-    uint bytes[6] = uint[6](t.g & 255u, t.g >> 8, t.b & 255u, t.b >> 8, t.a & 255u, t.a >> 8);
+    uint thickness[3] = uint[3]((t.r >> 11) & 255u, (t.r >> 19) & 255u, t.g & 255u);
+    uint shadings[3] = uint[3](t.g >> 8, t.b, t.a);
     int base = int(vPalette);
-#if SPECULAR || TEXTURED
     vec4 params = texelFetch(uPalettes, base);
-#endif
+    float specular = params.x;
     vec3 sum = vec3(0.0);
     float covered = 0.0;
     for (int s = segments - 1; s >= 0; --s) {
         uint m = (t.r >> uint(2 + 3 * s)) & 7u;
         vec4 c = texelFetch(uPalettes, base + int(m));
-        float alpha = slabAlpha(log2Transmittance(c.a), float(bytes[s]) / THICKNESS_SCALE);
+        float alpha = slabAlpha(log2Transmittance(c.a), float(thickness[s]) / THICKNESS_SCALE);
         if (alpha <= 0.0) continue;
-        float i = float(bytes[3 + s]);
-        float light = 1.0;
-#if SHADING == 2
-#if SPECULAR
-        light = lambertLight(uAmbient, i, params.x, uSpecular[int(i)]);
-#else
-        light = lambertLight(uAmbient, i, 0.0, 0.0);
-#endif
-#elif SHADING == 1
-        light = depthGradeLight(i);
-#endif
+        float at = impostorShadingPosition(c.a);
+        uint k0 = uint(min(1.0, floor(at)));
+        float blend = at - float(k0);
+        float light = lightOf((shadings[s] >> (8u * k0)) & 255u, specular) * (1.0 - blend) +
+                      lightOf((shadings[s] >> (8u * (k0 + 1u))) & 255u, specular) * blend;
 #if TEXTURED
         if (params.y > 0.0 && ((uTexturedMask >> m) & 1u) != 0u) light *= meanTextureFactor(params.y);
 #endif
