@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_map>
 
 #include "vol/render_cpu/detail/cpu_draw.h"
 #include "vol/scene/shading.h"
@@ -50,15 +51,25 @@ void draw(const FrameList& frame, CpuTarget& target) {
     const std::size_t n = frame.items.size();
     if (n == 0) return;
 
-    // Glyphs drawn from slices get their palettes and rays once (impostors need neither).
-    std::vector<std::uint32_t> slicedOf(n, UINT32_MAX);
-    std::uint32_t sliced = 0;
-    for (std::size_t i = 0; i < n; ++i)
-        if (frame.items[i].kind != DrawKind::Impostor) slicedOf[i] = sliced++;
-    std::vector<SlicedGlyph> glyphs(sliced);
-    tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
-        if (slicedOf[i] != UINT32_MAX) glyphs[slicedOf[i]] = prepareSliced(c, frame.items[i]);
-    });
+    // Glyphs drawn from slices get their palettes and rays once (impostors need neither); the items of
+    // one interleaved glyph (one per slice) share them.
+    std::vector<std::uint32_t> slicedOf(n, UINT32_MAX), firstItem;
+    std::unordered_map<std::uint64_t, std::uint32_t> interleaved;
+    for (std::size_t i = 0; i < n; ++i) {
+        const FrameItem& it = frame.items[i];
+        if (it.kind == DrawKind::Impostor) continue;
+        if (it.slice != FrameItem::kWhole) {
+            const std::uint64_t key = static_cast<std::uint64_t>(it.glyph) << 32 | it.resource << 1 | (it.kind == DrawKind::Volume ? 1u : 0u);
+            auto [at, added] = interleaved.try_emplace(key, static_cast<std::uint32_t>(firstItem.size()));
+            if (added) firstItem.push_back(static_cast<std::uint32_t>(i));
+            slicedOf[i] = at->second;
+            continue;
+        }
+        slicedOf[i] = static_cast<std::uint32_t>(firstItem.size());
+        firstItem.push_back(static_cast<std::uint32_t>(i));
+    }
+    std::vector<SlicedGlyph> glyphs(firstItem.size());
+    tbb::parallel_for(std::size_t{0}, firstItem.size(), [&](std::size_t k) { glyphs[k] = prepareSliced(c, frame.items[firstItem[k]]); });
 
     // Items into bands of rows, in compositing order: each item's bands (in parallel), then the lists.
     const int bands = (frame.height + kBand - 1) / kBand;

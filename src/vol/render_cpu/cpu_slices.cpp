@@ -219,9 +219,10 @@ void drawVolume(const FrameContext& c, const FrameItem& item, const SlicedGlyph&
             float tNear = no + nr * s0, tFar = no + nr * s1;
             if (tNear > tFar) std::swap(tNear, tFar);
             // Planes are back to front, offsets descending; walk from the front (the smallest offset),
-            // under what the band holds, until the pixel is opaque.
-            const glm::vec4 before = dst;
-            for (int i = planes - 1; i >= 0; --i) {
+            // under what the band holds, until the pixel is opaque. An interleaved item draws one plane.
+            const int first = item.slice == FrameItem::kWhole ? planes - 1 : std::min<int>(item.slice, planes - 1);
+            const int last = item.slice == FrameItem::kWhole ? 0 : first;
+            for (int i = first; i >= last; --i) {
                 const float t = g.planes[static_cast<std::size_t>(i)];
                 if (t < tNear - 1e-4f) continue;
                 if (t > tFar + 1e-4f) break;
@@ -252,7 +253,6 @@ void drawVolume(const FrameContext& c, const FrameItem& item, const SlicedGlyph&
                 under(dst, sh::litColour(g.colour[m], light) * alpha, alpha);
                 if (dst.a >= kOpaque) break;
             }
-            (void)before;
         }
     }
 }

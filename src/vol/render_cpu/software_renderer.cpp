@@ -11,6 +11,7 @@ RgbaImage renderCpu(const Scene& scene, const Camera& camera, GlyphResources& re
     fo.grid = options.grid;
     fo.subset = options.subset;
     fo.progress = options.progress;
+    fo.interleaveOverlaps = options.interleaveOverlaps;
     const FrameList frame = buildFrameList(scene, camera, resources, width, height, fo);
     CpuTarget target(width, height);
     draw(frame, target);

@@ -23,6 +23,7 @@ struct CpuRenderOptions {
     std::span<const std::size_t> subset;    // glyph indices to draw; empty = all
     Progress progress;                      // slicing progress
     bool volumeSlicing = false;             // HD: sample template volumes at draw time (as GL's hardware slicing)
+    bool interleaveOverlaps = true;         // glyphs whose cubes overlap composited slice by slice
 };
 
 /// Renders the scene into a width x height RGBA image (8 bits; premultiplied when not opaque).

@@ -319,12 +319,19 @@ void Renderer::draw(const FrameList& f, const Viewport& target, const GlDrawOpti
                 d.alphaExponent = p.alphaExponent;
                 d.direction = vd.direction;
                 d.planes = p.planes;
-                d.indices = p.mesh.forward.data();
-                d.indexCount = p.mesh.forward.size();
-                d.vertexBegin = 0, d.vertexEnd = p.mesh.vertices.size();
+                if (it.slice == FrameItem::kWhole) {
+                    d.indices = p.mesh.forward.data();
+                    d.indexCount = p.mesh.forward.size();
+                    d.vertexBegin = 0, d.vertexEnd = p.mesh.vertices.size();
+                } else if (it.slice < p.mesh.polygonCount()) {
+                    d.indices = p.mesh.forward.data() + p.mesh.polygonStarts[it.slice];
+                    d.indexCount = p.mesh.polygonStarts[it.slice + 1u] - p.mesh.polygonStarts[it.slice];
+                    d.vertexBegin = p.mesh.vertexStarts[it.slice], d.vertexEnd = p.mesh.vertexStarts[it.slice + 1u];
+                }
+                if (d.indexCount == 0) continue;
                 d.firstVertex = volumeVertices;
                 d.firstIndex = volumeIndices;
-                volumeVertices += p.mesh.vertices.size();
+                volumeVertices += d.vertexEnd - d.vertexBegin;
                 volumeIndices += d.indexCount;
                 extend(DrawKind::Volume, pool, d.firstIndex, d.indexCount);
                 volumeDraws.push_back(d);
@@ -450,7 +457,7 @@ void Renderer::draw(const FrameList& f, const Viewport& target, const GlDrawOpti
         glBindVertexArray(0);
         detail::Streams::end(set);
         stats_.drawSeconds = since(t0);
-        stats_.glyphs = f.items.size();
+        stats_.glyphs = f.counts.glyphs - f.counts.culled;
     }
 
     if (!options.overlay.empty()) {

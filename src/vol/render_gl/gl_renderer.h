@@ -62,7 +62,7 @@ struct GlRenderOptions {
 // ---- statistics ----
 
 struct FrameStats {
-    std::size_t glyphs = 0;         // items drawn
+    std::size_t glyphs = 0;         // glyphs drawn (an interleaved one is several items)
     std::size_t drawCalls = 0;      // draws issued (one per run of items sharing a program and array)
     std::size_t uploads = 0;        // stacks, volumes and impostors uploaded this frame
     std::size_t residentStacks = 0; // stacks held as textures

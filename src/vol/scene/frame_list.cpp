@@ -64,6 +64,122 @@ std::uint8_t sizeIndex(int size) {
 }
 
 
+// Union-find over item indices.
+struct Groups {
+    std::vector<std::uint32_t> parent;
+    explicit Groups(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
+    std::uint32_t find(std::uint32_t a) {
+        while (parent[a] != a) a = parent[a] = parent[parent[a]];
+        return a;
+    }
+    void join(std::uint32_t a, std::uint32_t b) {
+        a = find(a), b = find(b);
+        if (a != b) parent[std::max(a, b)] = std::min(a, b);
+    }
+};
+
+// Overlap done right (DESIGN 10): glyphs drawn from slices whose bounding spheres overlap on screen
+// and whose depth ranges overlap are composited slice by slice, all their slices in depth order, so
+// that intersecting translucent glyphs look as one volume would. Each such glyph's item becomes one
+// item per slice, keyed by where the slice's plane crosses a ray shared by its group (orthographic:
+// the view direction through the group's first glyph, so that parallel planes order exactly; with
+// perspective, each glyph's own ray); then every item is sorted again.
+void interleaveOverlaps(FrameList& f, const GlyphTable& t, const Camera& cam) {
+    const bool ortho = cam.projection == Projection::Orthographic;
+    const glm::vec3 eye = cam.eye(), fwd = cam.forward();
+    auto keyOf = [&](std::uint32_t glyph) {
+        const glm::vec3 rel = t.places[glyph].centre - eye;
+        return ortho ? glm::dot(rel, fwd) : glm::length(rel);
+    };
+    // The sliced items, binned into a screen grid of cells as wide as the largest bounding circle.
+    std::vector<std::uint32_t> sliced;
+    float largest = 0.0f;
+    for (std::uint32_t i = 0; i < f.items.size(); ++i)
+        if (f.items[i].kind != DrawKind::Impostor) sliced.push_back(i), largest = std::max(largest, f.items[i].radius);
+    if (sliced.size() < 2 || !(largest > 0.0f)) return;
+    const float cell = std::max(2.0f * largest, 8.0f);
+    const int columns = std::clamp(static_cast<int>(static_cast<float>(f.width) / cell) + 3, 1, 4096);
+    const int rows = std::clamp(static_cast<int>(static_cast<float>(f.height) / cell) + 3, 1, 4096);
+    auto cellOf = [&](float v, int count) { return std::clamp(static_cast<int>(std::floor(v / cell)) + 1, 0, count - 1); };
+    std::vector<std::vector<std::uint32_t>> grid(static_cast<std::size_t>(columns) * rows);
+    for (std::uint32_t k = 0; k < sliced.size(); ++k) {
+        const FrameItem& it = f.items[sliced[k]];
+        grid[static_cast<std::size_t>(cellOf(it.y, rows)) * columns + cellOf(it.x, columns)].push_back(k);
+    }
+    Groups groups(sliced.size());
+    bool any = false;
+    for (std::uint32_t k = 0; k < sliced.size(); ++k) {
+        const FrameItem& a = f.items[sliced[k]];
+        const float depthA = keyOf(a.glyph), sphereA = t.places[a.glyph].halfSize * kSqrt3;
+        const int cx = cellOf(a.x, columns), cy = cellOf(a.y, rows);
+        for (int y = std::max(0, cy - 1); y <= std::min(rows - 1, cy + 1); ++y)
+            for (int x = std::max(0, cx - 1); x <= std::min(columns - 1, cx + 1); ++x)
+                for (std::uint32_t other : grid[static_cast<std::size_t>(y) * columns + x]) {
+                    if (other <= k) continue;
+                    const FrameItem& b = f.items[sliced[other]];
+                    const float dx = a.x - b.x, dy = a.y - b.y, r = a.radius + b.radius;
+                    if (dx * dx + dy * dy >= r * r) continue;  // apart on screen
+                    if (std::abs(depthA - keyOf(b.glyph)) >= sphereA + t.places[b.glyph].halfSize * kSqrt3) continue;  // apart in depth
+                    groups.join(k, other);
+                    any = true;
+                }
+    }
+    if (!any) return;
+    std::vector<std::uint32_t> size(sliced.size(), 0);
+    for (std::uint32_t k = 0; k < sliced.size(); ++k) ++size[groups.find(k)];
+    // Every item with its key; grouped ones one per slice.
+    std::vector<FrameItem> items;
+    std::vector<std::uint32_t> keys;
+    items.reserve(f.items.size());
+    std::vector<std::uint8_t> split(f.items.size(), 0);
+    std::vector<std::uint32_t> groupOf(f.items.size(), 0);
+    for (std::uint32_t k = 0; k < sliced.size(); ++k)
+        if (size[groups.find(k)] > 1) split[sliced[k]] = 1, groupOf[sliced[k]] = sliced[groups.find(k)];
+    for (std::uint32_t i = 0; i < f.items.size(); ++i) {
+        const FrameItem& it = f.items[i];
+        if (!split[i]) {
+            items.push_back(it);
+            keys.push_back(orderedBits(-keyOf(it.glyph)));
+            continue;
+        }
+        ++f.counts.interleaved;
+        const GlyphPlace& g = t.places[it.glyph];
+        const glm::mat3& rotation = t.rotations[g.rotation];
+        glm::vec3 normal(0.0f);  // the planes' normal, glyph frame
+        std::vector<float> offsets;
+        if (it.kind == DrawKind::Stack) {
+            const SliceStack& st = *f.stacks[it.resource];
+            normal = st.direction;
+            for (const SlicePolygon& p : st.polygons) offsets.push_back(p.offset);
+        } else {
+            const VolumeDraw& v = f.volumes[it.resource];
+            normal = v.direction;
+            offsets = volumePlaneOffsets(v.direction, v.planes);
+        }
+        const glm::vec3 m = rotation * normal;  // world
+        const glm::vec3 reference = t.places[f.items[groupOf[i]].glyph].centre;
+        const float mf = glm::dot(m, fwd);
+        for (std::size_t s = 0; s < offsets.size(); ++s) {
+            FrameItem slice = it;
+            slice.slice = static_cast<std::uint16_t>(s);
+            float key;
+            if (ortho && std::abs(mf) > 1e-3f) {
+                const float h = glm::dot(m, g.centre) + g.halfSize * offsets[s];  // the plane m . x = h
+                key = glm::dot(reference - eye, fwd) + (h - glm::dot(m, reference)) / mf;
+            } else {
+                key = keyOf(it.glyph) + g.halfSize * offsets[s];
+            }
+            items.push_back(slice);
+            keys.push_back(orderedBits(-key));
+        }
+    }
+    std::vector<std::uint32_t> order(items.size()), scratch;
+    std::iota(order.begin(), order.end(), 0u);
+    radixSort(keys, order, scratch);
+    f.items.resize(items.size());
+    for (std::size_t k = 0; k < order.size(); ++k) f.items[k] = items[order[k]];
+}
+
 }  // namespace
 
 std::vector<float> volumePlaneOffsets(const glm::vec3& n, int planes) {
@@ -349,8 +465,10 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
     f.sliceSeconds = since(sliceStart);
     // Stacks with no polygon draw nothing.
     std::erase_if(f.items, [&](const FrameItem& it) { return it.kind == DrawKind::Stack && f.stacks[it.resource]->polygons.empty(); });
+    if (o.interleaveOverlaps) interleaveOverlaps(f, t, cam);
     for (const FrameItem& it : f.items) {
-        if (it.kind == DrawKind::Stack) f.counts.planes += f.stacks[it.resource]->polygons.size();
+        if (it.slice != FrameItem::kWhole) ++f.counts.planes;
+        else if (it.kind == DrawKind::Stack) f.counts.planes += f.stacks[it.resource]->polygons.size();
         else if (it.kind == DrawKind::Volume) f.counts.planes += static_cast<std::size_t>(f.volumes[it.resource].planes);
     }
     f.generation = res.generation();
