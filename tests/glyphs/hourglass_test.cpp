@@ -1,7 +1,9 @@
-// Hourglass (DESIGN 3), R = 15/16: glass radius r(b) = R - (7/8) v (1 - (b/R)^2), wall 1/16, sand up to
-// h = -45/64 + (90/64) s, head (b > 0) and foot (b < 0) for 7/8 <= |b| <= 1 with the rim
-// r(b) = R + sqrt((1/16)^2 - (|b| - R)^2). d = 128: centres u/128 with u odd; R = 120/128, 7/8 = 112/128.
+// Hourglass (DESIGN 3), R = 15/16: glass radius r(b) = R - (13/16) v (1 - (b/R)^2), wall 1/16 (so the waist
+// keeps an opening of radius 1/16 = d/32 voxels at v = 1, seed C.9), sand up to h = -45/64 + (90/64) s,
+// head (b > 0) and foot (b < 0) for 7/8 <= |b| <= 1 with the rim r(b) = R + sqrt((1/16)^2 - (|b| - R)^2).
+// d = 128: centres u/128 with u odd; R = 120/128, 7/8 = 112/128.
 #include <gmock/gmock.h>
+#include <cstdlib>
 #include <gtest/gtest.h>
 
 #include "glyphs/voxel_at.h"
@@ -27,16 +29,38 @@ TEST(HourglassGlyph, Registered) {
     EXPECT_FALSE(hourglass().accepts(vol::Feature::Colour1));
 }
 
-TEST(HourglassGlyph, WaistRadiusIsOneSixteenthAtFullMorph) {
-    // v = 1, b = 1/128: r = 1/16 + (7/8)(1/120)^2 = 8.008/128; the wall (1/16) fills it, so all glass.
+TEST(HourglassGlyph, WaistKeepsAnOpeningAtFullMorph) {
+    // v = 1, b = 1/128: outer r = 1/8 + (13/16)(1/120)^2 = 16.007/128, inner 8.007/128: the sand runs
+    // through an opening of radius 8/128 = 1/16 (s = 0.5: sand below b = 0, empty above).
     const LabelVolume vol = voxelize(1.0f, 0.5f);
     for (int ub : {-1, 1}) {
-        EXPECT_EQ(labelAt(vol, 7, ub, 1), kGlass) << ub;    // rho = 7.07/128
-        EXPECT_EQ(labelAt(vol, -5, ub, 5), kGlass) << ub;   // rho = 7.07/128
-        EXPECT_EQ(labelAt(vol, 1, ub, 1), kGlass) << ub;
-        EXPECT_EQ(labelAt(vol, 9, ub, 1), kEmpty) << ub;    // rho = 9.06/128
-        EXPECT_EQ(labelAt(vol, 1, ub, -9), kEmpty) << ub;
+        const std::uint8_t inside = ub < 0 ? kSand : kEmpty;
+        EXPECT_EQ(labelAt(vol, 1, ub, 1), inside) << ub;     // rho = 1.41/128
+        EXPECT_EQ(labelAt(vol, 7, ub, 1), inside) << ub;     // rho = 7.07/128
+        EXPECT_EQ(labelAt(vol, -5, ub, 5), inside) << ub;    // rho = 7.07/128
+        EXPECT_EQ(labelAt(vol, 9, ub, 1), kGlass) << ub;     // rho = 9.06/128: the wall
+        EXPECT_EQ(labelAt(vol, 1, ub, -15), kGlass) << ub;   // rho = 15.03/128
+        EXPECT_EQ(labelAt(vol, 17, ub, 1), kEmpty) << ub;    // rho = 17.03/128: outside
         EXPECT_EQ(labelAt(vol, 63, ub, 1), kEmpty) << ub;
+    }
+}
+
+TEST(HourglassGlyph, WaistOpeningIsDOver32VoxelsAtEveryResolution) {
+    // Along a diameter through the waist (the voxel rows next to b = 0 and c = 0), d/16 voxels are open
+    // (radius d/32) and the wall around them is glass, at every resolution.
+    for (int d : {32, 64, 128, 256}) {
+        SCOPED_TRACE("d = " + std::to_string(d));
+        const LabelVolume vol = voxelize(1.0f, 0.5f, d);
+        for (int ub : {-1, 1}) {
+            int open = 0, glass = 0;
+            for (int ua = 1 - d; ua <= d - 1; ua += 2) {
+                const std::uint8_t m = labelAt(vol, ua, ub, 1);
+                if (m == kGlass) ++glass;
+                else if (m == (ub < 0 ? kSand : kEmpty) && std::abs(ua) < d / 8) ++open;
+            }
+            EXPECT_EQ(open, d / 16) << "b = " << ub << "/" << d;
+            EXPECT_GE(glass, 2 * (d / 32)) << "b = " << ub << "/" << d;  // a wall of 1/16 on each side
+        }
     }
 }
 
@@ -55,13 +79,13 @@ TEST(HourglassGlyph, CylinderRadiusFifteenSixteenthsAtNoMorph) {
 }
 
 TEST(HourglassGlyph, HalfMorphWaist) {
-    // v = 0.5, b = 1/128: r = 1/2 + (7/16)(1/120)^2 = 64.004/128, inner 56.004/128.
+    // v = 0.5, b = 1/128: r = 15/16 - (13/32)(1 - (1/120)^2) = 68.003/128, inner 60.003/128.
     const LabelVolume vol = voxelize(0.5f, 0.5f);
-    EXPECT_EQ(labelAt(vol, 63, 1, 1), kGlass);
-    EXPECT_EQ(labelAt(vol, 57, 1, 1), kGlass);
-    EXPECT_EQ(labelAt(vol, 65, 1, 1), kEmpty);
-    EXPECT_EQ(labelAt(vol, 55, -1, 1), kSand);   // s = 0.5: h = 0, b = -1/128 is below
-    EXPECT_EQ(labelAt(vol, 55, 1, 1), kEmpty);
+    EXPECT_EQ(labelAt(vol, 67, 1, 1), kGlass);
+    EXPECT_EQ(labelAt(vol, 61, 1, 1), kGlass);
+    EXPECT_EQ(labelAt(vol, 69, 1, 1), kEmpty);
+    EXPECT_EQ(labelAt(vol, 59, -1, 1), kSand);   // s = 0.5: h = 0, b = -1/128 is below
+    EXPECT_EQ(labelAt(vol, 59, 1, 1), kEmpty);
 }
 
 TEST(HourglassGlyph, HeadAndFoot) {
@@ -137,9 +161,13 @@ TEST(HourglassGlyph, SolidOfRevolution) {
             }
 }
 
-TEST(HourglassGlyph, WallThinsTheGlassAtTheWaistOnly) {
-    // v = 1 at b = 1/128 everything inside r is glass (r < 1/16); at b = 101/128 the inner part is empty or sand
-    const LabelVolume vol = voxelize(1.0f, 0.0f);
-    EXPECT_EQ(labelAt(vol, 1, 101, 1), kEmpty);
-    EXPECT_EQ(labelAt(vol, 1, -101, 1), kSand);
+TEST(HourglassGlyph, SandRunsThroughTheWaist) {
+    // v = 1, s = 0.5: the sand top is at b = 0, so the sand reaches up into the waist's opening; with
+    // s = 0 it stays in the lower bulb and the waist is open and empty.
+    const LabelVolume half = voxelize(1.0f, 0.5f), none = voxelize(1.0f, 0.0f);
+    EXPECT_EQ(labelAt(half, 1, -1, 1), kSand);
+    EXPECT_EQ(labelAt(half, 1, 1, 1), kEmpty);
+    EXPECT_EQ(labelAt(none, 1, -1, 1), kEmpty);
+    EXPECT_EQ(labelAt(none, 1, 101, 1), kEmpty);
+    EXPECT_EQ(labelAt(none, 1, -101, 1), kSand);
 }

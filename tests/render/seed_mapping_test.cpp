@@ -95,7 +95,7 @@ TEST(SeedMapping, TableH1SandHeightFollowsZAndShapeFollowsCluster) {
     EXPECT_GT(test::correlation(measured, expected), 0.95);
 
     // Shape: at the glyph centre the ray meets the glass wall at the waist radius, r = 15/16 for the
-    // cylinder (cluster W = 0) and 1/16 for the full hourglass (W = 1).
+    // cylinder (cluster W = 0) and 1/8 for the full hourglass (W = 1: its wall around an opening of 1/16).
     const Scene glass = d.scene(d.h1, Shading::Lambert, 0.15f);
     GlyphResources res2(glass.prefs.resolution, glass.prefs.templateLevels);
     int seen[2] = {0, 0};
@@ -108,7 +108,7 @@ TEST(SeedMapping, TableH1SandHeightFollowsZAndShapeFollowsCluster) {
         const int cluster = static_cast<int>(d.table.column(*d.table.find("W")).values[g]);
         ++seen[cluster];
         if (cluster == 0) EXPECT_NEAR(radius, 15.0 / 16, 0.08) << g;
-        else EXPECT_NEAR(radius, 1.0 / 16, 0.08) << g;
+        else EXPECT_NEAR(radius, 2.0 / 16, 0.04) << g;
     }
     EXPECT_GT(seen[0], 0);
     EXPECT_GT(seen[1], 0);

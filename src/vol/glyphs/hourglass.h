@@ -4,14 +4,17 @@
 namespace vol {
 
 /// Hourglass (seed C.9-C.13, DESIGN 3): solid of revolution about b, R = 15/16.
-/// Glass outer radius r(b) = R - (7/8) v (1 - (b/R)^2) for |b| <= R, wall thickness 1/16;
-/// sand fills the inside from b = -R up to h = -45/64 + (90/64) s; head (b > 0) and foot (b < 0)
+/// Glass outer radius r(b) = R - (13/16) v (1 - (b/R)^2) for |b| <= R, wall thickness 1/16, so that
+/// at v = 1 the waist keeps an opening of radius 1/16 inside the wall (d/32 voxels, as seed C.9 asks:
+/// the sand can run); sand fills the inside from b = -R up to h = -45/64 + (90/64) s; head (b > 0) and foot (b < 0)
 /// are discs for 7/8 <= |b| <= 1 with the rounded rim r(b) = R + sqrt((1/16)^2 - (|b| - R)^2).
 /// Materials: 1 glass, 2 sand, 3 head, 4 foot.
 class HourglassGlyph final : public RevolutionGlyph {
 public:
     static constexpr double kR = 15.0 / 16.0;
     static constexpr double kWall = 1.0 / 16.0;
+    static constexpr double kOpening = 1.0 / 16.0;             // inner radius of the waist at v = 1
+    static constexpr double kDepth = kR - kWall - kOpening;    // how far the waist moves in at v = 1: 13/16
     enum Material : std::uint8_t { Empty = 0, Glass = 1, Sand = 2, Head = 3, Foot = 4 };
 
     std::string_view name() const override { return "hourglass"; }
@@ -22,7 +25,7 @@ public:
     Palette palette(const FeatureValues& values, const ColourSettings& settings) const override;
     bool textured(std::uint8_t material) const override { return material == Sand; }  // seed 9.2.3
 
-    static double glassRadius(double b, double v) { return kR - 0.875 * v * (1.0 - (b / kR) * (b / kR)); }
+    static double glassRadius(double b, double v) { return kR - kDepth * v * (1.0 - (b / kR) * (b / kR)); }
     static double sandTop(double s) { return -45.0 / 64.0 + (90.0 / 64.0) * s; }
 };
 
