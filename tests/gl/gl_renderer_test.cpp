@@ -181,6 +181,17 @@ TEST_F(GlRenderer, AppearanceFeaturesMatchCpu) {
     }
 }
 
+// The full pose (tilt, heading, spin) places glyphs the same way in both renderers, in HD and in navigation.
+TEST_F(GlRenderer, FullPoseMatchesCpu) {
+    for (const char* glyph : {"cross", "hourglass"}) {
+        TestScene t = makeScene(60, glyph, {"pose=Trend", "heading=Radius", "spin=X", "texture=Z"});
+        Camera cam;
+        cam.zoom = 1.6f;
+        EXPECT_TRUE(compare(std::string(glyph) + "_pose", t.scene, cam, RenderMode::HighDetail, true).within(kTolerance));
+        EXPECT_TRUE(compare(std::string(glyph) + "_pose_nav", t.scene, cam, RenderMode::Navigation, true).within(kTolerance));
+    }
+}
+
 // Hardware slicing samples the volume at each fragment instead of at the CPU slices' texel centres, so
 // it differs from the CPU reference where a texel centre and the fragment fall in different voxels.
 TEST_F(GlRenderer, HardwareSlicingMatchesCpu) {

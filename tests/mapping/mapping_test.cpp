@@ -153,7 +153,7 @@ TEST(ApplyAssignments, UnknownFeatureListsValidFeatures) {
     const std::string m = errorOf(Mapping(glyph("hourglass")), {"bogus=X"});
     EXPECT_THAT(m, HasSubstr("unknown feature \"bogus\""));
     // DESIGN 2: the hourglass has every feature except colour1/colour2
-    for (const char* f : {"x", "y", "z", "size", "pose", "shape", "sand_height", "sand_colour1", "sand_colour2",
+    for (const char* f : {"x", "y", "z", "size", "pose", "heading", "spin", "shape", "sand_height", "sand_colour1", "sand_colour2",
                           "head_colour1", "head_colour2", "foot_colour1", "foot_colour2", "transparency", "texture",
                           "specular", "sound"})
         EXPECT_THAT(m, HasSubstr(f));

@@ -11,7 +11,9 @@ namespace vol {
 enum class Feature : std::uint8_t {
     X, Y, Z,            // position in the unit cube of the scatter plot
     Size,               // scale: 0.5x .. 1.5x the preference "glyph size"
-    Pose,               // tilt 0..90 degrees about the glyph's a axis
+    Pose,               // tilt 0..90 degrees of the glyph's up axis (seed 2.2.1: pan, tilt, rotation)
+    Heading,            // direction of the tilt: 0..360 degrees about the vertical
+    Spin,               // turn about the glyph's own up axis, 0..90 degrees (the cross's symmetry; the texture turns with it)
     Shape,              // morph: 0 basic shape, 1 full morph
     SandHeight,         // hourglass sand level
     Colour1, Colour2,   // cross, diamond: two hues mixed on the whole glyph
@@ -19,7 +21,7 @@ enum class Feature : std::uint8_t {
     Transparency,       // opacity = 1 - 0.85 v
     Texture,            // granularity of a procedural brightness pattern, 0 = smooth
     Specular,           // specular weight of the Lambert model
-    Sound,              // reserved for 3D sound
+    Sound,              // pitch of the glyph's tone (vol/audio), spatialized at its position
     Count
 };
 

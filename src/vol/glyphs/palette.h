@@ -9,6 +9,7 @@ namespace vol {
 
 struct Rgb {
     float r = 0, g = 0, b = 0;
+    bool operator==(const Rgb&) const = default;
 };
 
 struct Rgba {
@@ -30,6 +31,7 @@ struct ColourSettings {
     int quantizeSteps = 0;       // 0: off; 2..6: colour values snap to this many levels (seed 2.2.1)
     float glassOpacity = 0.15f;  // hourglass glass wall, times the glyph opacity; 0 hides it
     std::array<Rgb, kFeatureCount> hues = defaultHues();
+    bool operator==(const ColourSettings&) const = default;
 
     static std::array<Rgb, kFeatureCount> defaultHues();
 };

@@ -15,15 +15,35 @@ float poseAngle(int level, int levels) {
     return 0.5f * std::numbers::pi_v<float> * static_cast<float>(level) / static_cast<float>(std::max(levels, 2) - 1);
 }
 
+float headingAngle(int level, int levels) {
+    return 2.0f * std::numbers::pi_v<float> * static_cast<float>(level) / static_cast<float>(std::max(levels, 2));
+}
+
+float spinAngle(int level, int levels) {
+    return 0.5f * std::numbers::pi_v<float> * static_cast<float>(level) / static_cast<float>(std::max(levels, 2));
+}
+
+glm::mat3 poseRotation(int tilt, int heading, int spin, int levels) {
+    // glm is column-major: each glm::vec3 below is a column.
+    auto aboutY = [](float a) {
+        const float c = std::cos(a), s = std::sin(a);
+        return glm::mat3(glm::vec3(c, 0, -s), glm::vec3(0, 1, 0), glm::vec3(s, 0, c));
+    };
+    const float t = poseAngle(tilt, levels);
+    const float c = std::cos(t), s = std::sin(t);
+    const glm::mat3 tiltAboutA(glm::vec3(1, 0, 0), glm::vec3(0, c, s), glm::vec3(0, -s, c));  // b leans towards +z
+    if (heading == 0 && spin == 0) return tiltAboutA;  // exactly the plain tilt
+    return aboutY(headingAngle(heading, levels)) * tiltAboutA * aboutY(spinAngle(spin, levels));
+}
+
 Placement placeGlyph(const GlyphInstance& g, const ScenePreferences& prefs) {
     Placement p;
     p.centre = glm::vec3(g[Feature::X], g[Feature::Y], g[Feature::Z]);
     p.halfSize = prefs.glyphSize * (0.5f + g[Feature::Size]);  // 0.5x .. 1.5x (DESIGN 2)
     p.poseLevel = poseLevel(g[Feature::Pose], prefs.poseLevels);
-    const float a = poseAngle(p.poseLevel, prefs.poseLevels);
-    const float c = std::cos(a), s = std::sin(a);
-    // Tilt about the glyph's a (x) axis; glm is column-major.
-    p.rotation = glm::mat3(glm::vec3(1, 0, 0), glm::vec3(0, c, s), glm::vec3(0, -s, c));
+    p.headingLevel = poseLevel(g[Feature::Heading], prefs.poseLevels);
+    p.spinLevel = poseLevel(g[Feature::Spin], prefs.poseLevels);
+    p.rotation = poseRotation(p.poseLevel, p.headingLevel, p.spinLevel, prefs.poseLevels);
     return p;
 }
 

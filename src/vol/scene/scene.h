@@ -24,13 +24,14 @@ struct NavigationLod {
     float pixelsPerPlane = 3.0f;
     int minPlanes = 8;
     static constexpr int kLevels = 4;
+    bool operator==(const NavigationLod&) const = default;
 };
 
 struct ScenePreferences {
     float glyphSize = 0.04f;     // half-extent of a glyph of size feature 0.5, in world units (unit cube)
     int resolution = 64;         // d: template volume resolution
     int templateLevels = 32;     // K: quantization levels per shape parameter (seed 11.5)
-    int poseLevels = 16;         // quantization levels of the pose tilt, so poses share slices
+    int poseLevels = 16;         // quantization levels of each pose angle (tilt, heading, spin), so poses share slices
     SliceSettings slicing;       // planes, texture size, shading, slab samples
     SliceSettings navigation{.planes = 16, .textureSize = 64, .shading = Shading::None, .slabSamples = 1};
     NavigationLod navigationLod;
@@ -38,6 +39,7 @@ struct ScenePreferences {
     float ambient = 0.3f;        // Lambert ambient term
     float specularExponent = 16; // m in (n.V)^m
     bool grid = true;            // white grid on the xy, xz, yz planes and labelled axes
+    bool operator==(const ScenePreferences&) const = default;
 };
 
 struct Scene {
@@ -51,16 +53,28 @@ struct Placement {
     glm::vec3 centre{0.5f};
     float halfSize = 0.035f;
     int poseLevel = 0;           // quantized tilt
-    glm::mat3 rotation{1.0f};    // tilt about the glyph's a axis
+    int headingLevel = 0;        // quantized direction of the tilt about the vertical
+    int spinLevel = 0;           // quantized turn about the glyph's own axis
+    glm::mat3 rotation{1.0f};    // heading(y) * tilt(a axis) * spin(b axis), from the glyph frame to the world
 
     glm::vec3 toWorld(const glm::vec3& g) const { return centre + halfSize * (rotation * g); }
     glm::vec3 toGlyph(const glm::vec3& w) const { return glm::transpose(rotation) * ((w - centre) / halfSize); }
     glm::vec3 directionToGlyph(const glm::vec3& w) const { return glm::transpose(rotation) * w / halfSize; }
 };
 
-/// The pose level of a pose value in [0,1], and its tilt in radians (0..90 degrees).
+/// The level of a pose value in [0,1] (tilt, heading or spin; levels per angle), and the tilt of a
+/// level in radians (0..90 degrees, both ends reached).
 int poseLevel(float pose, int levels);
 float poseAngle(int level, int levels);
+/// Heading of a level in radians: 0..360 degrees in `levels` equal steps (level levels - 1 is one step short
+/// of a full turn, so the ends of the range stay apart).
+float headingAngle(int level, int levels);
+/// Spin of a level in radians: 0..90 degrees in `levels` equal steps (a quarter turn is the cross's
+/// symmetry about its axis, and maps the texture's lattice onto itself).
+float spinAngle(int level, int levels);
+/// The rotation of quantized tilt, heading and spin levels: spin about the glyph's b axis, then the tilt
+/// of b towards +z about the a axis, then the heading about the world's vertical.
+glm::mat3 poseRotation(int tilt, int heading, int spin, int levels);
 
 Placement placeGlyph(const GlyphInstance& glyph, const ScenePreferences& prefs);
 

@@ -24,6 +24,7 @@ struct SliceSettings {
     int textureSize = 128;    // s: texels per side of each slice texture
     Shading shading = Shading::Lambert;
     int slabSamples = 1;      // k: samples per texel across the slab up to the next plane (eq 10.10); 1 = off
+    bool operator==(const SliceSettings&) const = default;
 };
 
 /// One texel: what the volume holds there, not a colour. Trivial, so that a stack's texel array is
