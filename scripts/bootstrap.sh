@@ -7,6 +7,7 @@ packages=(
   libfmt-dev libtbb-dev libsqlite3-dev libpng-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libpq-dev postgresql
+  libopenal-dev
   libglm-dev libepoxy-dev libegl-dev libegl1 libegl-mesa0 libgl1-mesa-dri libglfw3-dev libimgui-dev xvfb xauth
 )
 missing=()

@@ -1,12 +1,18 @@
 // `volumetrics render` and `volumetrics pick`: the headless scene, to PNG or to a picked record.
 #include <fmt/format.h>
 
+#include <cctype>
 #include <chrono>
+#include <filesystem>
+#include <optional>
+#include <span>
 #include <mutex>
 #include <memory>
 #include <nlohmann/json.hpp>
 
 #include "scene_options.h"
+#include "vol/audio/openal_output.h"
+#include "vol/audio/wav.h"
 #include "vol/base/error.h"
 #include "vol/io/png.h"
 #include "vol/render_cpu/software_renderer.h"
@@ -109,13 +115,26 @@ void addPickCommand(CLI::App& app) {
         SceneOptions scene;
         std::vector<float> at;
         bool json = false;
+        std::string sound;
+        std::string timbre = "organ";
     };
     auto o = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("pick", "Print the record drawn at an image pixel (same scene flags as render)");
     addSceneOptions(*cmd, o->scene);
     cmd->add_option("--at", o->at, "Pixel PX,PY (origin top left)")->delimiter(',')->expected(2)->required();
     cmd->add_flag("--json", o->json, "Print JSON");
+    cmd->add_option("--sound", o->sound,
+                    "Write the picked glyph's tone (its sound feature's pitch, heard from where it is drawn) to FILE.wav: "
+                    "stereo, 16-bit, 44100 Hz, mixed by OpenAL Soft's loopback device");
+    cmd->add_option("--timbre", o->timbre, "Timbre of the tone: " + audio::timbreNames())->capture_default_str();
     cmd->callback([o] {
+        const auto timbre = audio::parseTimbre(o->timbre);
+        if (!timbre) throw InputError(fmt::format("--timbre {}: unknown timbre; timbres: {}", o->timbre, audio::timbreNames()));
+        if (!o->sound.empty()) {
+            std::string ext = std::filesystem::path(o->sound).extension().string();
+            for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+            if (ext != ".wav") throw InputError(fmt::format("--sound {}: expected a file name ending in .wav", o->sound));
+        }
         BuiltScene b = buildScene(o->scene);
         GlyphResources resources(b.scene.prefs.resolution, b.scene.prefs.templateLevels);
         const float px = o->at[0] + 0.5f, py = o->at[1] + 0.5f;
@@ -123,7 +142,22 @@ void addPickCommand(CLI::App& app) {
         if (!hit) {
             if (o->json) fmt::print("{{\"hit\": false}}\n");
             else fmt::print("nothing at pixel {},{}\n", o->at[0], o->at[1]);
+            if (!o->sound.empty()) fmt::print(stderr, "pick: nothing at pixel {},{}; no sound written to {}\n", o->at[0], o->at[1], o->sound);
             return;
+        }
+        std::optional<audio::Voice> voice;
+        if (!o->sound.empty()) {
+            const audio::SoundSettings settings{.timbre = *timbre};
+            voice = audio::glyphVoice(b.scene, hit->glyph, b.camera, o->scene.width, o->scene.height, settings);
+            std::vector<std::int16_t> samples;
+            try {
+                samples = audio::renderVoices(std::span(&*voice, 1), settings, 44100);
+            } catch (const std::runtime_error& e) {
+                throw InputError(fmt::format("--sound {}: {}", o->sound, e.what()));
+            }
+            audio::writeWav(o->sound, {.channels = 2, .sampleRate = 44100, .samples = std::move(samples)});
+            fmt::print(stderr, "wrote {} (record {}: {:.1f} Hz, {}, heard from ({:.2f}, {:.2f}, {:.2f}))\n", o->sound, hit->record,
+                       voice->hz, o->timbre, voice->direction.x, voice->direction.y, voice->direction.z);
         }
         const std::vector<std::string> mapping = describeMapping(b.mapping, b.table);
         if (o->json) {
@@ -131,6 +165,9 @@ void addPickCommand(CLI::App& app) {
             j["hit"] = true;
             j["record"] = hit->record;
             j["material"] = std::string(b.scene.type->materials()[hit->material - 1]);
+            if (voice)
+                j["sound"] = {{"file", o->sound}, {"hz", voice->hz}, {"timbre", o->timbre},
+                              {"direction", {voice->direction.x, voice->direction.y, voice->direction.z}}};
             nlohmann::ordered_json values = nlohmann::ordered_json::object();
             for (const Column& c : b.table.columns()) {
                 if (c.isMissing(hit->record)) values[c.name] = nullptr;

@@ -45,3 +45,9 @@ add_library(vol::render_cpu ALIAS vol_render_cpu)
 if(VOL_BUILD_GL)
   add_subdirectory(render_gl)
 endif()
+
+# 3D sound (DESIGN 2, the sound feature): tones through OpenAL Soft (Debian libopenal-dev).
+find_package(OpenAL REQUIRED)
+add_library(vol_audio STATIC audio/tone.cpp audio/spatial.cpp audio/openal_output.cpp audio/wav.cpp)
+target_link_libraries(vol_audio PUBLIC vol_scene PRIVATE OpenAL::OpenAL vol_warnings)
+add_library(vol::audio ALIAS vol_audio)

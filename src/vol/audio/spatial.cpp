@@ -1,0 +1,66 @@
+#include "vol/audio/spatial.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+
+namespace vol::audio {
+
+namespace {
+glm::vec3 centreOf(const GlyphInstance& g) { return {g[Feature::X], g[Feature::Y], g[Feature::Z]}; }
+
+glm::vec3 listeningPoint(const Camera& camera) {
+    return camera.projection == Projection::Perspective ? camera.eye() : camera.target;
+}
+}  // namespace
+
+glm::vec3 listenerDirection(const Camera& camera, const glm::vec3& world, int width, int height) {
+    const glm::vec3 rel = world - camera.eye();
+    const float depth = glm::dot(rel, camera.forward());
+    if (camera.projection == Projection::Perspective && depth <= 1e-4f) {
+        const glm::vec3 d(glm::dot(rel, camera.right()), glm::dot(rel, camera.up()), -depth);
+        const float len = glm::length(d);
+        return len > 0.0f ? d / len : glm::vec3(0, 0, -1);
+    }
+    // The image position in units of half the image height, from the centre (x right, y up).
+    const glm::vec3 p = camera.project(world, width, height);
+    const float half = 0.5f * static_cast<float>(std::max(1, height));
+    const float sx = (p.x - 0.5f * static_cast<float>(width)) / half, sy = (0.5f * static_cast<float>(height) - p.y) / half;
+    return glm::normalize(glm::vec3(sx, sy, -1.0f));  // half the image height: 45 degrees
+}
+
+Voice glyphVoice(const Scene& scene, std::size_t glyph, const Camera& camera, int width, int height,
+                 const SoundSettings& settings) {
+    const GlyphInstance& g = scene.glyphs.at(glyph);
+    return {toneFrequency(g[Feature::Sound], settings), listenerDirection(camera, centreOf(g), width, height), 1.0f, 0.0f};
+}
+
+std::vector<std::size_t> nearestGlyphs(const Scene& scene, const Camera& camera, std::size_t count, float radius) {
+    const glm::vec3 at = listeningPoint(camera);
+    std::vector<std::pair<float, std::size_t>> near;
+    for (std::size_t i = 0; i < scene.glyphs.size(); ++i) {
+        const float d = glm::distance(centreOf(scene.glyphs[i]), at);
+        if (d <= radius) near.emplace_back(d, i);
+    }
+    const std::size_t keep = std::min(count, near.size());
+    std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(keep), near.end());
+    std::vector<std::size_t> out;
+    for (std::size_t i = 0; i < keep; ++i) out.push_back(near[i].second);
+    return out;
+}
+
+std::vector<Voice> sonarVoices(const Scene& scene, const Camera& camera, int width, int height, const SoundSettings& settings,
+                               std::size_t count, float radius, float spacingSeconds) {
+    std::vector<Voice> out;
+    const glm::vec3 at = listeningPoint(camera);
+    for (std::size_t i : nearestGlyphs(scene, camera, count, radius)) {
+        Voice v = glyphVoice(scene, i, camera, width, height, settings);
+        const float d = glm::distance(centreOf(scene.glyphs[i]), at);
+        v.gain = std::min(1.0f, 0.25f * radius / std::max(d, 1e-6f));
+        v.delaySeconds = spacingSeconds * static_cast<float>(out.size());
+        out.push_back(v);
+    }
+    return out;
+}
+
+}  // namespace vol::audio

@@ -1,0 +1,42 @@
+#pragma once
+// Where a glyph's tone is heard: its position relative to the camera, as a direction in the
+// listener's frame (OpenAL's: x right, y up, -z ahead), and how loud.
+#include <cstddef>
+#include <glm/vec3.hpp>
+#include <vector>
+
+#include "vol/audio/tone.h"
+#include "vol/scene/camera.h"
+#include "vol/scene/scene.h"
+
+namespace vol::audio {
+
+/// One tone to play: its pitch, where it comes from and how loud it is.
+struct Voice {
+    float hz = 440.0f;
+    glm::vec3 direction{0, 0, -1};  // unit, listener frame: x right, y up, -z ahead
+    float gain = 1.0f;              // times SoundSettings::volume
+    float delaySeconds = 0.0f;      // start after this long (sonar plays its glyphs one after another)
+};
+
+/// The direction a world point is heard from by a camera drawing a width x height image. In front of the
+/// camera it follows the point's place in the image, as if the image were a window 90 degrees high
+/// (half its height is 45 degrees; wider than the eye's field, so that stereo separates what is seen
+/// apart), whatever the projection: a point on the left of the image is heard on the left, one at the
+/// centre straight ahead. A point behind a perspective camera is heard from its true direction, behind.
+glm::vec3 listenerDirection(const Camera& camera, const glm::vec3& world, int width, int height);
+
+/// The voice of glyph `glyph`: its sound feature's pitch, heard from its centre at full gain (the glyph
+/// the pointer is on, or the picked one).
+Voice glyphVoice(const Scene& scene, std::size_t glyph, const Camera& camera, int width, int height,
+                 const SoundSettings& settings);
+
+/// Sonar (heard while flying): the `count` glyphs nearest to the listening point (the eye of a
+/// perspective camera, the target of an orthographic one) within `radius`, nearest first.
+std::vector<std::size_t> nearestGlyphs(const Scene& scene, const Camera& camera, std::size_t count, float radius);
+/// Their voices, one after another `spacingSeconds` apart, each with gain falling with its distance d
+/// from the listening point: min(1, (radius / 4) / d).
+std::vector<Voice> sonarVoices(const Scene& scene, const Camera& camera, int width, int height, const SoundSettings& settings,
+                               std::size_t count, float radius, float spacingSeconds);
+
+}  // namespace vol::audio
