@@ -16,4 +16,4 @@ target_link_libraries(vol_imgui_backends PUBLIC PkgConfig::IMGUI glfw vol_render
 
 add_library(vol_viewer STATIC app.cpp script.cpp headless.cpp run_glfw.cpp)
 target_include_directories(vol_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(vol_viewer PUBLIC vol_render_gl vol_io vol_imgui_backends PRIVATE vol_warnings)
+target_link_libraries(vol_viewer PUBLIC vol_render_gl vol_audio vol_io vol_imgui_backends PRIVATE vol_warnings)

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <glm/geometric.hpp>
 
+#include "vol/audio/spatial.h"
 #include "vol/base/atomic_file.h"
 #include "vol/base/error.h"
 #include "vol/mapping/glyph_instance.h"
@@ -60,8 +61,29 @@ std::vector<gl::OverlayLine> boxLines(const Placement& p, const glm::vec4& colou
 
 }  // namespace
 
+std::vector<std::string> helpLines() {
+    return {"left drag: orbit the view",
+            "right or middle drag: pan",
+            "wheel: dolly (zoom)",
+            "click a glyph: pick it (its record, its tone)",
+            "pointer over a glyph: its tone (sound feature mapped)",
+            "drag the preview: turn the preview glyph; right-click it: face the main view again",
+            "W A S D Q E: fly (forward, left, back, right, down, up; sonar plays the nearest glyphs)",
+            "arrows: orbit",
+            "R: reslice HD",
+            "N: hold navigation mode",
+            "V: orthographic / perspective",
+            "H or Home: reset the camera",
+            "P or F12: screenshot",
+            "Ctrl+Z: undo a mapping or preference change",
+            "Ctrl+Y or Ctrl+Shift+Z: redo",
+            "F1: this help",
+            "Esc: quit",
+            "a dimension, then a feature: map it; right-click a feature: unmap it"};
+}
+
 App::App(const ViewerOptions& options)
-    : options_(options), mapping_(*glyphTypes().front()) {
+    : options_(options), mapping_(*glyphTypes().front()), edit_{.mapping = mapping_}, committed_(edit_) {
     camera_ = options.camera;
     scene_.prefs = options.prefs;
     recordsPref_ = options.source.data.empty() || options.source.data == "2sphere" ? options.source.records : options.limit;
@@ -77,10 +99,20 @@ App::App(const ViewerOptions& options)
     resources_ = std::make_unique<GlyphResources>(scene_.prefs.resolution, scene_.prefs.templateLevels);
     renderer_ = std::make_unique<gl::Renderer>();
     preview_ = std::make_unique<gl::RenderTarget>(kPreviewSize, kPreviewSize, gl::TargetFormat::Float32);
-    shadingPref_ = scene_.prefs.slicing.shading == Shading::Lambert ? 0 : scene_.prefs.slicing.shading == Shading::DepthGrading ? 1 : 2;
     projectionPref_ = camera_.projection == Projection::Orthographic ? 0 : 1;
     glRenderer_ = gl::currentRenderer();
+    edit_ = committed_ = appliedSettings();
     rebuildInstances();
+    // Sound: the default output device; none headless (tests, CI), and none on a machine without audio:
+    // then the viewer says so once and stays silent (tones are still chosen, and counted).
+    if (options.headless) {
+        audioStatus_ = "sound: headless, silent";
+    } else {
+        std::string why;
+        audio_ = audio::AudioDevice::openDefault(&why);
+        audioStatus_ = audio_ ? "sound: " + audio_->name() : "sound: no audio device (" + why + "); the viewer stays silent";
+        if (!audio_) std::fprintf(stderr, "volumetrics view: %s\n", audioStatus_.c_str());
+    }
 }
 
 App::~App() = default;
@@ -126,36 +158,118 @@ void App::markSceneChanged() {
 }
 
 void App::mapFeature(Feature f) {
-    if (!mapping_.type().accepts(f) || chosen_ >= table_.columnCount()) return;
-    mapping_.bind(f, {.kind = Binding::Kind::Dimension, .column = chosen_});
-    rebuildInstances();
+    if (!edit_.mapping.type().accepts(f) || chosen_ >= table_.columnCount()) return;
+    edit_.mapping.bind(f, {.kind = Binding::Kind::Dimension, .column = chosen_});
+    editChanged();
 }
 
 void App::unmapFeature(Feature f) {
-    if (!mapping_.type().accepts(f)) return;
-    mapping_.unbind(f);
-    rebuildInstances();
+    if (!edit_.mapping.type().accepts(f)) return;
+    edit_.mapping.unbind(f);
+    editChanged();
 }
 
 void App::setGlyphType(const GlyphType& type) {
-    if (&type == &mapping_.type()) return;
-    Mapping m = defaultMapping(type, table_);
-    for (const FeatureSpec& s : type.features())
-        if (mapping_.type().accepts(s.feature) && mapping_.binding(s.feature).kind != Binding::Kind::Default)
-            m.bind(s.feature, mapping_.binding(s.feature));
+    const Mapping& current = edit_.mapping;
+    if (&type == &current.type()) return;
+    typeMappings_.insert_or_assign(&current.type(), current);
+    const auto remembered = typeMappings_.find(&type);
+    Mapping m = remembered != typeMappings_.end() ? remembered->second : defaultMapping(type, table_);
+    for (const FeatureSpec& s : type.features()) {
+        if (!current.type().accepts(s.feature)) continue;  // this type's own feature: as remembered
+        const Binding& b = current.binding(s.feature);
+        if (b.kind == Binding::Kind::Default) m.unbind(s.feature);
+        else m.bind(s.feature, b);
+    }
     setMapping(std::move(m));
 }
 
 void App::setMapping(Mapping m) {
-    mapping_ = std::move(m);
-    resources_->clear();  // other shapes: drop the templates and slices of the old mapping
+    edit_.mapping = std::move(m);
+    editChanged();
+}
+
+void App::setSettings(const Settings& s) {
+    edit_ = s;
+    editChanged();
+}
+
+void App::editChanged() {
+    if (liveRemap_ && pending()) apply(edit_);
+}
+
+void App::commitHistory() {
+    if (edit_ == committed_) return;
+    undo_.push_back(committed_);
+    if (undo_.size() > 200) undo_.erase(undo_.begin());
+    redo_.clear();
+    committed_ = edit_;
+}
+
+void App::undo() {
+    commitHistory();  // an edit still in progress counts as done
+    if (undo_.empty()) return;
+    redo_.push_back(edit_);
+    edit_ = committed_ = undo_.back();
+    undo_.pop_back();
+    editChanged();
+}
+
+void App::redo() {
+    commitHistory();
+    if (redo_.empty()) return;
+    undo_.push_back(edit_);
+    edit_ = committed_ = redo_.back();
+    redo_.pop_back();
+    editChanged();
+}
+
+void App::run() {
+    commitHistory();
+    apply(edit_);
+}
+
+void App::setLiveRemap(bool on) {
+    liveRemap_ = on;
+    editChanged();
+}
+
+Settings App::appliedSettings() const {
+    return {.mapping = mapping_, .prefs = scene_.prefs, .records = recordsPref_, .gpuSlicing = gpuSlicing_,
+            .navWhileMoving = navWhileMoving_, .hdWhenStopped = hdWhenStopped_, .stillSeconds = stillSeconds_,
+            .sound = soundOn_, .sonar = sonarOn_, .tone = tone_};
+}
+
+void App::apply(const Settings& next) {
+    const Settings before = appliedSettings();
+    const ScenePreferences &p = next.prefs, &q = before.prefs;
+    const bool newType = &next.mapping.type() != &before.mapping.type();
+    mapping_ = next.mapping;
+    scene_.prefs = next.prefs;
+    gpuSlicing_ = next.gpuSlicing;
+    navWhileMoving_ = next.navWhileMoving;
+    hdWhenStopped_ = next.hdWhenStopped;
+    stillSeconds_ = next.stillSeconds;
+    soundOn_ = next.sound;
+    sonarOn_ = next.sonar;
+    tone_ = next.tone;
+    if (next.records != before.records) {
+        recordsPref_ = next.records;
+        if (options_.source.data.empty() || options_.source.data == "2sphere") loadTable();  // a new 2sphere table
+    }
+    if (p.resolution != q.resolution || p.templateLevels != q.templateLevels)
+        resources_ = std::make_unique<GlyphResources>(p.resolution, p.templateLevels);
+    else if (newType)
+        resources_->clear();  // other shapes: drop the templates and slices of the old type
+    else if (!(p.slicing == q.slicing) || !(p.navigation == q.navigation))
+        resources_->clearSlices();
     rebuildInstances();
 }
 
 void App::loadMapping(const std::string& path) { setMapping(readMappingFile(path, table_)); }
 
 void App::saveMapping(const std::string& path) const {
-    const std::string json = mappingToJson(mapping_, table_) + "\n";
+    const std::string json = mappingToJson(edit_.mapping, table_) + "\n";
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
     out << json;
     if (!out) throw InputError(fmt::format("{}: cannot write the mapping", path));
@@ -168,6 +282,37 @@ void App::selectAt(float x, float y) {
     else selected_.reset();
     updateDetail();
     viewDirty_ = true;
+    if (selected_ && soundMapped()) playVoices({audio::glyphVoice(scene_, *selected_, camera_, w, h, tone_)});
+}
+
+void App::hoverAt(float x, float y) {
+    const int w = view_ ? view_->width() : 1, h = view_ ? view_->height() : 1;
+    const auto hit = pick(scene_, camera_, *resources_, x, y, w, h);
+    const std::optional<std::size_t> glyph = hit ? std::optional(hit->glyph) : std::nullopt;
+    if (glyph == hovered_) return;
+    hovered_ = glyph;
+    if (hovered_ && soundMapped()) playVoices({audio::glyphVoice(scene_, *hovered_, camera_, w, h, tone_)});
+}
+
+bool App::soundMapped() const { return soundOn_ && mapping_.binding(Feature::Sound).kind != Binding::Kind::Default; }
+
+void App::playVoices(std::vector<audio::Voice> voices) {
+    if (voices.empty()) return;
+    voicesPlayed_ += voices.size();
+    float end = 0;
+    for (const audio::Voice& v : voices) end = std::max(end, v.delaySeconds + tone_.seconds);
+    voicesUntil_ = std::max(voicesUntil_, time_ + end);
+    if (audio_) audio_->play(voices, tone_);
+    lastVoices_ = std::move(voices);
+}
+
+void App::sonar(const Camera& before) {
+    // Flying (the eye moved, not just turned): every 0.6 s the three glyphs nearest the listening point,
+    // one after another, each heard from where it is and quieter the farther it is.
+    if (!sonarOn_ || !soundMapped() || !view_ || camera_.target == before.target) return;
+    if (time_ - lastSonar_ < 0.6) return;
+    lastSonar_ = time_;
+    playVoices(audio::sonarVoices(scene_, camera_, view_->width(), view_->height(), tone_, 3, 0.3f, 0.15f));
 }
 
 void App::updateDetail() {
@@ -194,6 +339,7 @@ void App::remember(const std::string& id) {
 
 bool App::busy() const {
     return orbiting_ || hdRequested_ || viewDirty_ || screenshotRequest_ || time_ - lastMotion_ < stillSeconds_ + 0.2 ||
+           time_ < voicesUntil_ ||  // delayed sonar tones start from frame()
            ImGui::IsAnyMouseDown() || (shownMode_ == RenderMode::Navigation && hdWhenStopped_ && !holdNavigation_);
 }
 
@@ -204,6 +350,7 @@ std::optional<std::filesystem::path> App::takeScreenshotRequest() {
 }
 
 RgbaImage App::viewImage() const { return view_ ? view_->read(true) : RgbaImage{}; }
+RgbaImage App::previewImage() const { return preview_ ? preview_->read(true) : RgbaImage{}; }
 
 // ---- the frame ----
 
@@ -222,6 +369,10 @@ void App::frame() {
     if (orbiting_) camera_.azimuth += 30.0f * dt;
 
     drawSidebar();
+    // Edits in the panels apply at once while live remap is on; a finished one (no slider held) goes
+    // into the undo history.
+    editChanged();
+    if (!ImGui::IsAnyItemActive()) commitHistory();
 
     // The 3D view: an image of the view framebuffer, with an invisible button taking the mouse.
     ImGui::SetNextWindowPos(ImVec2(view.x0, view.y0));
@@ -240,6 +391,7 @@ void App::frame() {
         viewDirty_ = true;
     }
     updateView(view);
+    if (previewDirty_) drawPreview();  // turned by the mouse
     if (view_) {
         ImGui::GetWindowDrawList()->AddImage(textureId(view_->texture()), ImVec2(view.x0, view.y0),
                                              ImVec2(view.x0 + view_->width(), view.y0 + view_->height()), ImVec2(0, 1),
@@ -254,11 +406,20 @@ void App::frame() {
     ImGui::End();
     ImGui::PopStyleVar(2);
 
+    sonar(before);
+    if (audio_) audio_->update();
     drawStatusBar();
+    if (help_) drawHelp();
     widgets_ = nextWidgets_;
 }
 
 void App::handleKeys(float dt) {
+    const ImGuiIO& io = ImGui::GetIO();
+    if (io.KeyCtrl) {  // shortcuts: Ctrl+Z undo, Ctrl+Y (or Ctrl+Shift+Z) redo
+        if (ImGui::IsKeyPressed(key::Z, false)) io.KeyShift ? redo() : undo();
+        if (ImGui::IsKeyPressed(key::Y, false)) redo();
+        return;
+    }
     const float speed = 0.6f * dt / camera_.zoom;
     auto down = [&](int k) { return ImGui::IsKeyDown(k); };
     if (down(key::W)) camera_.target += camera_.forward() * speed;
@@ -280,6 +441,7 @@ void App::handleKeys(float dt) {
     if (ImGui::IsKeyPressed(key::Home, false) || ImGui::IsKeyPressed(key::H, false)) camera_ = options_.camera;
     if (ImGui::IsKeyPressed(key::P, false) || ImGui::IsKeyPressed(key::F12, false))
         screenshotRequest_ = std::filesystem::path(options_.screenshotDir) / fmt::format("volumetrics-{:03d}.png", screenshotCount_++);
+    if (ImGui::IsKeyPressed(key::F1, false)) help_ = !help_;
     if (ImGui::IsKeyPressed(key::Escape, false)) quit_ = true;
 }
 
@@ -305,6 +467,11 @@ void App::handleViewMouse(const Rect& view) {
     // A click without a drag picks the glyph under the mouse (seed 13.3.1).
     if (hovered && ImGui::IsMouseReleased(ImGuiMouseButton_Left) && io.MouseDragMaxDistanceSqr[0] < 16.0f)
         selectAt(io.MousePos.x - view.x0 + 0.5f, io.MousePos.y - view.y0 + 0.5f);
+    // The pointer resting on a glyph (not dragging): its tone, once per glyph entered.
+    if (hovered && !active && (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f))
+        hoverAt(io.MousePos.x - view.x0 + 0.5f, io.MousePos.y - view.y0 + 0.5f);
+    else if (!hovered)
+        hovered_.reset();
 }
 
 void App::updateView(const Rect& view) {
@@ -349,6 +516,7 @@ void App::renderView(RenderMode mode) {
 }
 
 void App::drawPreview() {
+    previewDirty_ = false;
     if (scene_.glyphs.empty()) return;
     // One glyph with the current mapping, filling the preview, seen like the main view.
     Scene one;
@@ -362,6 +530,11 @@ void App::drawPreview() {
     cam.target = glm::vec3(0.5f);
     cam.zoom = 1.35f;
     cam.projection = Projection::Orthographic;
+    cam.azimuth += previewAzimuth_;  // turned by dragging the preview
+    cam.elevation = std::clamp(cam.elevation + previewElevation_, -89.0f, 89.0f);
+    // The last frame's GUI sampled this texture; on Mesa llvmpipe, drawing into it again before that work
+    // has finished can leave the previous picture in place (seen while the preview turns), so finish first.
+    glFinish();
     renderer_->draw(one, cam, *resources_, *preview_,
                     {.mode = RenderMode::HighDetail, .hardwareSlicing = gpuSlicing_, .grid = false, .opaque = true});
 }
@@ -379,6 +552,38 @@ void App::drawSidebar() {
         remember(std::string("header:") + id);
         return shown;
     };
+    // The run bar (seed 12.6.1: the Run button, strong and larger than the others), always in sight.
+    const bool pendingNow = pending();
+    ImGui::PushStyleColor(ImGuiCol_Button, pendingNow ? ImVec4(0.85f, 0.25f, 0.10f, 1.0f) : ImVec4(0.55f, 0.20f, 0.10f, 1.0f));
+    ImGui::PushStyleColor(ImGuiCol_ButtonHovered, ImVec4(0.95f, 0.35f, 0.15f, 1.0f));
+    if (ImGui::Button("Run", ImVec2(90, 2 * ImGui::GetFrameHeight()))) run();
+    ImGui::PopStyleColor(2);
+    remember("button:run");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("map the features and preferences set in the panels onto the glyphs");
+    ImGui::SameLine();
+    ImGui::BeginGroup();
+    bool live = liveRemap_;
+    if (ImGui::Checkbox("live remap", &live)) setLiveRemap(live);
+    remember("button:live-remap");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("on: every change shows at once; off: changes wait for Run (slow machines, large data)");
+    ImGui::SameLine();
+    ImGui::BeginDisabled(undo_.empty() && edit_ == committed_);
+    if (ImGui::Button("Undo")) undo();
+    ImGui::EndDisabled();
+    remember("button:undo");
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("Ctrl+Z: undo the last mapping or preference change");
+    ImGui::SameLine();
+    ImGui::BeginDisabled(redo_.empty());
+    if (ImGui::Button("Redo")) redo();
+    ImGui::EndDisabled();
+    remember("button:redo");
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("Ctrl+Y: redo");
+    ImGui::SameLine();
+    if (ImGui::Button("Help (F1)")) help_ = !help_;
+    remember("button:help");
+    if (pendingNow) ImGui::TextColored(ImVec4(1.0f, 0.6f, 0.3f, 1.0f), "changes wait for Run");
+    else ImGui::TextDisabled(liveRemap_ ? "changes show at once" : "nothing to run");
+    ImGui::EndGroup();
     if (header("Data and features", "data", true)) drawMappingPanel();
     if (header("Glyph types", "glyphs", true)) drawGlyphPanel();
     if (header("Selection and preview", "selection", true)) drawSelectionPanel();
@@ -390,7 +595,7 @@ void App::drawSidebar() {
 
 void App::drawMappingPanel() {
     ImGui::TextDisabled("click a dimension, then a feature; right-click a feature unmaps it");
-    const GlyphType& type = mapping_.type();
+    const GlyphType& type = edit_.mapping.type();
     const auto features = type.features();
     const std::size_t rows = std::max(table_.columnCount(), features.size());
     std::map<std::size_t, Rect> dimRects;
@@ -427,7 +632,7 @@ void App::drawMappingPanel() {
             ImGui::TableSetColumnIndex(2);
             if (r < features.size()) {
                 const Feature f = features[r].feature;
-                const Binding& bnd = mapping_.binding(f);
+                const Binding& bnd = edit_.mapping.binding(f);
                 const std::string name(featureName(f));
                 ImGui::PushID(static_cast<int>(100 + r));
                 const bool mapped = bnd.kind == Binding::Kind::Dimension;
@@ -451,7 +656,7 @@ void App::drawMappingPanel() {
     // A line from each dimension to the features it drives (DESIGN 7).
     ImDrawList* dl = ImGui::GetWindowDrawList();
     for (const auto& [f, fr] : featureRects) {
-        const Binding& b = mapping_.binding(f);
+        const Binding& b = edit_.mapping.binding(f);
         if (b.kind != Binding::Kind::Dimension || !dimRects.count(b.column)) continue;
         const Rect& dr = dimRects[b.column];
         const ImVec2 p0(dr.x0 + 262, dr.cy()), p1(fr.x0, fr.cy());
@@ -462,19 +667,35 @@ void App::drawMappingPanel() {
 void App::drawGlyphPanel() {
     for (const GlyphType* t : glyphTypes()) {
         const std::string name(t->name());
-        if (ImGui::RadioButton(name.c_str(), &mapping_.type() == t)) setGlyphType(*t);
+        if (ImGui::RadioButton(name.c_str(), &edit_.mapping.type() == t)) setGlyphType(*t);
         remember("glyph:" + name);
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", std::string(t->description()).c_str());
         ImGui::SameLine();
     }
     ImGui::NewLine();
-    if (ImGui::Button("Default mapping")) setMapping(defaultMapping(mapping_.type(), table_));
+    if (ImGui::Button("Default mapping")) setMapping(defaultMapping(edit_.mapping.type(), table_));
     remember("button:default-mapping");
 }
 
 void App::drawSelectionPanel() {
     ImGui::Image(textureId(preview_->texture()), ImVec2(kPreviewSize, kPreviewSize), ImVec2(0, 1), ImVec2(1, 0));
     remember("preview");
+    // Dragging on the preview turns its glyph (seed 12.6: the chosen glyph can be rotated); a right-click
+    // faces it like the main view again.
+    const ImVec2 pmin = ImGui::GetItemRectMin(), pmax = ImGui::GetItemRectMax();
+    ImGui::SetCursorScreenPos(pmin);
+    ImGui::InvisibleButton("preview-drag", ImVec2(pmax.x - pmin.x, pmax.y - pmin.y),
+                           ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("drag: turn the glyph; right-click: face the main view");
+    const ImGuiIO& io = ImGui::GetIO();
+    bool turned = false;
+    if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left) && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0)) {
+        previewAzimuth_ = std::fmod(previewAzimuth_ - 0.6f * io.MouseDelta.x, 360.0f);
+        previewElevation_ = std::clamp(previewElevation_ + 0.6f * io.MouseDelta.y, -89.0f - camera_.elevation, 89.0f - camera_.elevation);
+        turned = true;
+    }
+    if (ImGui::IsItemClicked(ImGuiMouseButton_Right)) previewAzimuth_ = previewElevation_ = 0, turned = true;
+    if (turned) previewDirty_ = true;
     ImGui::SameLine();
     ImGui::BeginGroup();
     if (detail_.empty()) ImGui::TextWrapped("Click a glyph in the 3D view to see its record. The preview shows %s.",
@@ -507,65 +728,79 @@ void App::drawLegendPanel() {
             ImGui::Text("%s = %.3g", std::string(featureName(s.feature)).c_str(), b.constant);
         }
     }
-    ImGui::TextDisabled("transparency: opacity 1 - 0.85 v; size 0.5x..1.5x; pose 0..90 deg");
+    ImGui::TextDisabled("transparency: opacity 1 - 0.85 v; size 0.5x..1.5x; pose (tilt) 0..90 deg, heading 0..360 deg,\n"
+                        "spin 0..90 deg; sound: pitch %.0f..%.0f Hz", tone_.lowHz, audio::toneFrequency(1.0f, tone_));
 }
 
 void App::drawPreferencesPanel() {
-    ScenePreferences& p = scene_.prefs;
+    // Every control edits edit_ (the panels' settings); they reach the 3D view at once while live remap
+    // is on, else on Run (apply() decides what has to be rebuilt).
+    ScenePreferences& p = edit_.prefs;
     const bool generated = options_.source.data.empty() || options_.source.data == "2sphere";
-    int records = static_cast<int>(recordsPref_);
+    int records = static_cast<int>(edit_.records);
     // Applied on Enter or the +/- buttons, not on every keystroke (a 2sphere table is generated anew).
     if (ImGui::InputInt(generated ? "records (2sphere)" : "records (first N, 0 = all)", &records, 50, 1000,
-                        ImGuiInputTextFlags_EnterReturnsTrue)) {
-        recordsPref_ = static_cast<std::size_t>(std::clamp(records, generated ? 1 : 0, 1'000'000));
-        if (generated) loadTable();
-        rebuildInstances();
-    }
+                        ImGuiInputTextFlags_EnterReturnsTrue))
+        edit_.records = static_cast<std::size_t>(std::clamp(records, generated ? 1 : 0, 1'000'000));
     remember("pref:records");
-    bool placement = false, slices = false, templates = false;
-    placement |= ImGui::SliderFloat("glyph size", &p.glyphSize, 0.005f, 0.2f, "%.3f");
-    templates |= ImGui::SliderInt("volume resolution", &p.resolution, 16, 128);
-    slices |= ImGui::SliderInt("HD planes", &p.slicing.planes, 4, 128);
-    slices |= ImGui::SliderInt("HD texture", &p.slicing.textureSize, 16, 256);
-    slices |= ImGui::SliderInt("slab samples", &p.slicing.slabSamples, 1, 8);
-    slices |= ImGui::SliderInt("nav planes", &p.navigation.planes, 4, 64);
-    slices |= ImGui::SliderInt("nav texture", &p.navigation.textureSize, 16, 128);
-    templates |= ImGui::SliderInt("template levels", &p.templateLevels, 2, 128);
-    placement |= ImGui::SliderInt("pose levels", &p.poseLevels, 2, 64);
-    if (ImGui::Combo("shading", &shadingPref_, "Lambert\0depth grading\0none\0")) {
-        p.slicing.shading = shadingPref_ == 0 ? Shading::Lambert : shadingPref_ == 1 ? Shading::DepthGrading : Shading::None;
-        slices = true;
-    }
-    placement |= ImGui::SliderFloat("ambient", &p.ambient, 0.0f, 1.0f);
-    placement |= ImGui::SliderFloat("specular exponent", &p.specularExponent, 1.0f, 128.0f);
+    ImGui::SliderFloat("glyph size", &p.glyphSize, 0.005f, 0.2f, "%.3f");
+    ImGui::SliderInt("volume resolution", &p.resolution, 16, 128);
+    ImGui::SliderInt("HD planes", &p.slicing.planes, 4, 128);
+    ImGui::SliderInt("HD texture", &p.slicing.textureSize, 16, 256);
+    ImGui::SliderInt("slab samples", &p.slicing.slabSamples, 1, 8);
+    ImGui::SliderInt("nav planes", &p.navigation.planes, 4, 64);
+    ImGui::SliderInt("nav texture", &p.navigation.textureSize, 16, 128);
+    ImGui::SliderInt("template levels", &p.templateLevels, 2, 128);
+    ImGui::SliderInt("pose levels", &p.poseLevels, 2, 64);
+    remember("pref:pose-levels");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("steps of each pose angle (tilt, heading, spin): glyphs on one step share slices");
+    int shading = p.slicing.shading == Shading::Lambert ? 0 : p.slicing.shading == Shading::DepthGrading ? 1 : 2;
+    if (ImGui::Combo("shading", &shading, "Lambert\0depth grading\0none\0"))
+        p.slicing.shading = shading == 0 ? Shading::Lambert : shading == 1 ? Shading::DepthGrading : Shading::None;
+    ImGui::SliderFloat("ambient", &p.ambient, 0.0f, 1.0f);
+    ImGui::SliderFloat("specular exponent", &p.specularExponent, 1.0f, 128.0f);
     int colourMode = p.colours.mode == ColourMode::Viridis ? 1 : 0;
-    if (ImGui::Combo("colours", &colourMode, "two hues per part\0viridis\0")) {
+    if (ImGui::Combo("colours", &colourMode, "two hues per part\0viridis\0"))
         p.colours.mode = colourMode == 1 ? ColourMode::Viridis : ColourMode::Hues;
-        placement = true;
-    }
-    placement |= ImGui::SliderInt("quantize colours", &p.colours.quantizeSteps, 0, 6);
-    placement |= ImGui::SliderFloat("glass opacity", &p.colours.glassOpacity, 0.0f, 1.0f);
-    placement |= ImGui::Checkbox("grid and axes", &p.grid);
+    ImGui::SliderInt("quantize colours", &p.colours.quantizeSteps, 0, 6);
+    ImGui::SliderFloat("glass opacity", &p.colours.glassOpacity, 0.0f, 1.0f);
+    remember("pref:glass-opacity");
+    ImGui::Checkbox("grid and axes", &p.grid);
+    remember("pref:grid");
     if (ImGui::Combo("projection", &projectionPref_, "orthographic\0perspective\0"))
         camera_.projection = projectionPref_ == 0 ? Projection::Orthographic : Projection::Perspective;
-    if (ImGui::Checkbox("HD by GPU slicing (template volumes in the shader)", &gpuSlicing_)) markSceneChanged();
+    ImGui::Checkbox("HD by GPU slicing (template volumes in the shader)", &edit_.gpuSlicing);
     remember("pref:gpu-slicing");
-    ImGui::Checkbox("navigation mode while moving", &navWhileMoving_);
-    ImGui::Checkbox("HD when motion stops", &hdWhenStopped_);
-    ImGui::SliderFloat("rest before HD (s)", &stillSeconds_, 0.05f, 2.0f);
+    ImGui::Checkbox("navigation mode while moving", &edit_.navWhileMoving);
+    ImGui::Checkbox("HD when motion stops", &edit_.hdWhenStopped);
+    ImGui::SliderFloat("rest before HD (s)", &edit_.stillSeconds, 0.05f, 2.0f);
     // Navigation level of detail (DESIGN 5): fewer planes for glyphs small on screen.
-    placement |= ImGui::Checkbox("navigation LOD", &p.navigationLod.enabled);
-    placement |= ImGui::SliderFloat("LOD pixels per plane", &p.navigationLod.pixelsPerPlane, 1.0f, 8.0f, "%.1f");
-    placement |= ImGui::SliderInt("LOD min planes", &p.navigationLod.minPlanes, 1, 64);
-    if (templates) {
-        resources_ = std::make_unique<GlyphResources>(p.resolution, p.templateLevels);
-        markSceneChanged();
-    } else if (slices) {
-        resources_->clearSlices();
-        markSceneChanged();
-    } else if (placement) {
-        markSceneChanged();
-    }
+    ImGui::Checkbox("navigation LOD", &p.navigationLod.enabled);
+    ImGui::SliderFloat("LOD pixels per plane", &p.navigationLod.pixelsPerPlane, 1.0f, 8.0f, "%.1f");
+    ImGui::SliderInt("LOD min planes", &p.navigationLod.minPlanes, 1, 64);
+    drawSoundPreferences();
+}
+
+void App::drawSoundPreferences() {
+    ImGui::Separator();
+    ImGui::TextUnformatted("Sound");
+    ImGui::Checkbox("tones on hover and pick", &edit_.sound);
+    remember("pref:sound");
+    ImGui::SameLine();
+    ImGui::Checkbox("sonar while flying", &edit_.sonar);
+    remember("pref:sonar");
+    int timbre = static_cast<int>(edit_.tone.timbre);
+    std::string items;
+    for (audio::Timbre t : audio::kTimbres) items += std::string(audio::timbreName(t)) + '\0';
+    if (ImGui::Combo("timbre", &timbre, items.c_str())) edit_.tone.timbre = static_cast<audio::Timbre>(timbre);
+    remember("pref:timbre");
+    float low = edit_.tone.lowHz;
+    if (ImGui::SliderFloat("lowest note (Hz)", &low, 55.0f, 880.0f, "%.0f", ImGuiSliderFlags_Logarithmic)) edit_.tone.lowHz = low;
+    ImGui::SliderFloat("octaves", &edit_.tone.octaves, 0.5f, 4.0f, "%.1f");
+    ImGui::Checkbox("semitones", &edit_.tone.semitones);
+    ImGui::TextDisabled("the sound feature sets the pitch; tones come from where the glyph is");
+    ImGui::TextWrapped("%s", audioStatus_.c_str());
+    if (mapping_.binding(Feature::Sound).kind == Binding::Kind::Default) ImGui::TextDisabled("map the sound feature to hear tones");
 }
 
 void App::drawRunPanel() {
@@ -602,7 +837,30 @@ void App::drawRunPanel() {
     remember("button:load-mapping");
     if (!message_.empty()) ImGui::TextWrapped("%s", message_.c_str());
     ImGui::TextDisabled("mouse: left orbit, right/middle pan, wheel dolly, click picks;\nkeys: WASD QE fly, arrows orbit, "
-                        "R reslice, N navigation, V projection, P screenshot, Esc quits");
+                        "R reslice, N navigation, V projection, P screenshot,\nCtrl+Z undo, Ctrl+Y redo, F1 help, Esc quits");
+}
+
+void App::drawHelp() {
+    // Over the 3D view, until F1, its button or the window's close box.
+    const ImGuiIO& io = ImGui::GetIO();
+    ImGui::SetNextWindowPos(ImVec2(kSidebarWidth + 0.5f * (io.DisplaySize.x - kSidebarWidth), 0.45f * io.DisplaySize.y),
+                            ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+    ImGui::SetNextWindowBgAlpha(0.92f);
+    bool open = true;
+    if (ImGui::Begin("Help: keys and mouse", &open, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
+                                                        ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoMove)) {
+        remember("help");
+        for (const std::string& line : helpLines()) {
+            const auto colon = line.find(": ");
+            ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.4f, 1.0f), "%s", line.substr(0, colon).c_str());
+            ImGui::SameLine(300);
+            ImGui::TextUnformatted(line.substr(colon + 2).c_str());
+        }
+        ImGui::Separator();
+        ImGui::TextDisabled("navigation mode while the view moves, HD when it rests; changes show at once unless live remap is off (Run)");
+    }
+    ImGui::End();
+    if (!open) help_ = false;
 }
 
 void App::drawStatusBar() {
@@ -612,11 +870,14 @@ void App::drawStatusBar() {
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(8, 4));
     ImGui::Begin("status", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
     const double viewFps = viewMs_ > 0 ? 1000.0 / viewMs_ : 0.0;
-    ImGui::Text("%s | %zu %s glyphs | 3D frame %.1f ms (%.1f fps, slicing %.0f ms) | UI %.0f fps | %zu stacks, %.1f MB | %s",
+    const std::string tone = time_ < voicesUntil_ && !lastVoices_.empty()
+                                 ? fmt::format(" | tone {:.0f} Hz{}", lastVoices_.back().hz, audio_ ? "" : " (silent)")
+                                 : std::string();
+    ImGui::Text("%s | %zu %s glyphs | 3D frame %.1f ms (%.1f fps, slicing %.0f ms) | UI %.0f fps | %zu stacks, %.1f MB | %s%s",
                 shownMode_ == RenderMode::HighDetail ? "HD" : "navigation", scene_.glyphs.size(),
                 std::string(scene_.type->name()).c_str(), viewMs_, viewFps, sliceMs_, frameMs_ > 0 ? 1000.0 / frameMs_ : 0.0,
                 renderer_->lastFrame().residentStacks, static_cast<double>(renderer_->lastFrame().textureBytes) / 1e6,
-                glRenderer_.c_str());
+                glRenderer_.c_str(), tone.c_str());
     ImGui::End();
     ImGui::PopStyleVar();
 }

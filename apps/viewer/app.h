@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "viewer.h"
+#include "vol/audio/openal_output.h"
 #include "vol/data/normalize.h"
 #include "vol/data/table.h"
 #include "vol/mapping/mapping.h"
@@ -33,9 +34,28 @@ struct Rect {
 // fills io.KeysDown; the headless loop and scripts use the same numbers.
 namespace key {
 inline constexpr int Space = 32, A = 'A', D = 'D', E = 'E', H = 'H', N = 'N', P = 'P', Q = 'Q', R = 'R', S = 'S',
-                     V = 'V', W = 'W', Escape = 256, Right = 262, Left = 263, Down = 264, Up = 265, Home = 268,
-                     F12 = 301;
+                     V = 'V', W = 'W', Y = 'Y', Z = 'Z', Escape = 256, Right = 262, Left = 263, Down = 264, Up = 265,
+                     Home = 268, F1 = 290, F12 = 301;
 }
+
+/// What undo/redo and the Run button cover: the mapping and every preference of the panels (not the
+/// camera). The panels edit one Settings; the 3D view draws another, the same one while "live remap"
+/// is on, else the one the last Run applied.
+struct Settings {
+    Mapping mapping;
+    ScenePreferences prefs;
+    std::size_t records = 0;  // 2sphere: records generated; a file: the first N (0 = all)
+    bool gpuSlicing = false;  // HD by hardware slicing (template volumes sampled in the shader)
+    bool navWhileMoving = true, hdWhenStopped = true;
+    float stillSeconds = 0.35f;  // how long the camera must rest before the HD reslice
+    bool sound = true;           // tones on hover and pick, when the sound feature is mapped
+    bool sonar = true;           // while flying, the nearest glyphs' tones
+    audio::SoundSettings tone;
+    bool operator==(const Settings&) const = default;
+};
+
+/// The keys and mouse actions the help overlay lists (F1), one "keys: action" line each.
+std::vector<std::string> helpLines();
 
 class App {
 public:
@@ -55,7 +75,27 @@ public:
 
     // ---- queries (status bar, scripts, tests) ----
     const Table& table() const { return table_; }
-    const Mapping& mapping() const { return mapping_; }
+    /// The mapping the panels show and edit; appliedMapping(): the one the 3D view draws (the same while
+    /// live remap is on).
+    const Mapping& mapping() const { return edit_.mapping; }
+    const Mapping& appliedMapping() const { return mapping_; }
+    const Settings& settings() const { return edit_; }
+    /// Whether edits wait for Run (live remap off and something changed).
+    bool pending() const { return !(edit_ == appliedSettings()); }
+    bool liveRemap() const { return liveRemap_; }
+    std::size_t undoDepth() const { return undo_.size(); }
+    std::size_t redoDepth() const { return redo_.size(); }
+    bool helpShown() const { return help_; }
+    /// The preview of one glyph as last drawn, and its turn (degrees) against the main camera.
+    RgbaImage previewImage() const;
+    float previewAzimuth() const { return previewAzimuth_; }
+    float previewElevation() const { return previewElevation_; }
+    /// Tones: how many were played (or, with no audio device, would have been), the last of them, and
+    /// the audio device's state ("" while none was needed yet).
+    std::size_t voicesPlayed() const { return voicesPlayed_; }
+    const std::vector<audio::Voice>& lastVoices() const { return lastVoices_; }
+    std::optional<std::size_t> hoveredGlyph() const { return hovered_; }
+    const std::string& audioStatus() const { return audioStatus_; }
     const Scene& scene() const { return scene_; }
     Camera& camera() { return camera_; }
     RenderMode viewMode() const { return shownMode_; }
@@ -75,11 +115,23 @@ public:
     void chooseDimension(std::size_t column) { chosen_ = column; }
     void mapFeature(Feature f);    // binds the chosen dimension
     void unmapFeature(Feature f);
+    /// Switches the glyph type: features both types have keep their bindings; the others come back as the
+    /// user last left them on this type (its default mapping the first time).
     void setGlyphType(const GlyphType& type);
     void setMapping(Mapping m);
+    /// Edits the panel settings (applied at once while live remap is on).
+    void setSettings(const Settings& s);
+    void undo();
+    void redo();
+    /// Applies the edited settings to the 3D view (the Run button).
+    void run();
+    void setLiveRemap(bool on);
+    void showHelp(bool on) { help_ = on; }
     void loadMapping(const std::string& path);  // @throws InputError
     void saveMapping(const std::string& path) const;
     void selectAt(float viewX, float viewY);    // pixels inside the 3D view, top left origin
+    /// The pointer over the view at (viewX, viewY): the glyph there, whose tone plays when it changes.
+    void hoverAt(float viewX, float viewY);
     void requestHighDetail() { hdRequested_ = true; }
 
 private:
@@ -101,6 +153,15 @@ private:
     void renderView(RenderMode mode);
     void updateDetail();
     void remember(const std::string& id);
+    Settings appliedSettings() const;
+    void apply(const Settings& next);
+    void editChanged();     // after edit_ changed outside the panels: applied at once when live
+    void commitHistory();   // records a finished edit for undo
+    void drawHelp();
+    void drawSoundPreferences();
+    bool soundMapped() const;
+    void playVoices(std::vector<audio::Voice> voices);
+    void sonar(const Camera& before);
 
     ViewerOptions options_;
     Table table_;
@@ -123,12 +184,33 @@ private:
     bool navWhileMoving_ = true, hdWhenStopped_ = true, holdNavigation_ = false;
     bool gpuSlicing_ = false;  // HD by hardware slicing (template volumes sampled in the shader)
     float stillSeconds_ = 0.35f;  // how long the camera must rest before the HD reslice
+    bool soundOn_ = true, sonarOn_ = true;
+    audio::SoundSettings tone_;
     double time_ = 0, lastMotion_ = -1;
     bool hdRequested_ = true;
     RenderMode shownMode_ = RenderMode::Navigation;
     bool sceneChanged_ = true, viewDirty_ = true;
     bool orbiting_ = false;  // auto-orbit (Run panel)
     bool quit_ = false;
+
+    // The edited settings, the history of finished edits, live remap (DESIGN 7, seed 12.6: Run).
+    Settings edit_, committed_;
+    std::vector<Settings> undo_, redo_;
+    bool liveRemap_ = true;
+    std::map<const GlyphType*, Mapping> typeMappings_;  // per glyph type, its mapping when the user left it
+    bool help_ = false;
+
+    // The preview's own turn against the main camera (dragged with the mouse).
+    float previewAzimuth_ = 0, previewElevation_ = 0;
+    bool previewDirty_ = false;
+
+    // Sound: the device (none headless or without audio hardware), what was played, the hovered glyph.
+    std::unique_ptr<audio::AudioDevice> audio_;
+    std::string audioStatus_;
+    std::size_t voicesPlayed_ = 0;
+    std::vector<audio::Voice> lastVoices_;
+    std::optional<std::size_t> hovered_;
+    double lastSonar_ = -10, voicesUntil_ = -1;
     std::optional<std::filesystem::path> screenshotRequest_;
     int screenshotCount_ = 0;
     std::uint64_t viewDraws_ = 0;
@@ -137,7 +219,7 @@ private:
     std::string mappingPath_ = "mapping.json";
     std::string message_;  // last action's result, shown in the Run panel
     std::size_t recordsPref_ = 0;
-    int shadingPref_ = 0, projectionPref_ = 0;
+    int projectionPref_ = 0;
     std::string glRenderer_;
 };
 

@@ -19,7 +19,8 @@ const std::map<std::string, int>& keyNames() {
         {"R", key::R},       {"N", key::N},         {"P", key::P},         {"V", key::V},       {"H", key::H},
         {"W", key::W},       {"A", key::A},         {"S", key::S},         {"D", key::D},       {"Q", key::Q},
         {"E", key::E},       {"Left", key::Left},   {"Right", key::Right}, {"Up", key::Up},     {"Down", key::Down},
-        {"Home", key::Home}, {"F12", key::F12},     {"Space", key::Space}, {"Escape", key::Escape}};
+        {"Home", key::Home}, {"F12", key::F12},     {"Space", key::Space}, {"Escape", key::Escape}, {"Y", key::Y},
+        {"Z", key::Z},       {"F1", key::F1}};
     return k;
 }
 
@@ -28,6 +29,7 @@ const std::map<std::string, std::pair<int, int>>& arity() {
     static const std::map<std::string, std::pair<int, int>> a = {
         {"wait", {1, 1}},          {"wait-hd", {0, 0}},       {"click", {1, 1}},           {"rightclick", {1, 1}},
         {"click-view", {2, 2}},    {"click-glyph", {1, 1}},   {"drag-view", {4, 5}},       {"wheel", {1, 1}},
+        {"drag", {3, 3}},          {"hover-glyph", {1, 1}},   {"expect-applied", {2, 2}},  {"expect-pending", {1, 1}},
         {"key", {1, 2}},           {"camera", {3, 3}},        {"screenshot", {1, 1}},      {"screenshot-view", {1, 1}},
         {"mark", {0, 0}},          {"expect-view-changed", {0, 0}}, {"expect-view-same", {0, 0}},
         {"expect-mapping", {2, 2}}, {"expect-selected", {1, 1}}, {"expect-detail", {1, -1}}, {"expect-mode", {1, 1}},
@@ -69,7 +71,7 @@ ScriptPlayer::ScriptPlayer(const std::string& text, const std::string& name) : n
                                          it->second.first == it->second.second ? std::to_string(it->second.first)
                                                                                : fmt::format("{} or more", it->second.first),
                                          args));
-        if (c.words[0] == "key" && !keyNames().count(c.words[1]))
+        if (c.words[0] == "key" && !keyNames().count(c.words[1].starts_with("Ctrl+") ? c.words[1].substr(5) : c.words[1]))
             throw InputError(fmt::format("{}:{}: unknown key \"{}\"", name, number, c.words[1]));
         commands_.push_back(std::move(c));
     }
@@ -112,6 +114,14 @@ void ScriptPlayer::beforeFrame(App& app, ImGuiIO& io) {
         const Command& c = commands_[current_];
         const std::string& cmd = c.words[0];
         const bool clickLike = cmd == "click" || cmd == "rightclick" || cmd == "click-view" || cmd == "click-glyph";
+        auto glyphCentre = [&](std::size_t i) -> std::optional<ImVec2> {
+            const auto view = app.widget("view");
+            if (!view || i >= app.scene().glyphs.size()) return std::nullopt;
+            const GlyphInstance& g = app.scene().glyphs[i];
+            const glm::vec3 p = app.camera().project(glm::vec3(g[Feature::X], g[Feature::Y], g[Feature::Z]),
+                                                     static_cast<int>(view->x1 - view->x0), static_cast<int>(view->y1 - view->y0));
+            return ImVec2(view->x0 + p.x, view->y0 + p.y);
+        };
         if (clickLike) {
             const int button = cmd == "rightclick" ? 1 : 0;
             if (step_ == 0) {
@@ -122,14 +132,7 @@ void ScriptPlayer::beforeFrame(App& app, ImGuiIO& io) {
                 } else if (cmd == "click-view" && view) {
                     at = ImVec2(view->x0 + number(1), view->y0 + number(2));
                 } else if (cmd == "click-glyph" && view) {
-                    const auto i = static_cast<std::size_t>(number(1));
-                    if (i < app.scene().glyphs.size()) {
-                        const GlyphInstance& g = app.scene().glyphs[i];
-                        const glm::vec3 p = app.camera().project(glm::vec3(g[Feature::X], g[Feature::Y], g[Feature::Z]),
-                                                                 static_cast<int>(view->x1 - view->x0),
-                                                                 static_cast<int>(view->y1 - view->y0));
-                        at = ImVec2(view->x0 + p.x, view->y0 + p.y);
-                    }
+                    at = glyphCentre(static_cast<std::size_t>(number(1)));
                 }
                 if (!at) {
                     fail(fmt::format("no widget or glyph \"{}\" in the last frame", c.words[1]));
@@ -162,6 +165,36 @@ void ScriptPlayer::beforeFrame(App& app, ImGuiIO& io) {
             } else {
                 down_[button] = false;
             }
+        } else if (cmd == "drag") {
+            if (step_ == 0) {
+                const auto r = app.widget(c.words[1]);
+                if (!r) {
+                    fail(fmt::format("no widget \"{}\" in the last frame", c.words[1]));
+                    next();
+                } else {
+                    from_ = ImVec2(r->cx(), r->cy());
+                    to_ = ImVec2(from_.x + number(2), from_.y + number(3));
+                    mouse_ = from_;
+                }
+            } else if (step_ == 1) {
+                down_[0] = true;
+            } else if (step_ <= 11) {
+                const float t = static_cast<float>(step_ - 1) / 10.0f;
+                mouse_ = ImVec2(from_.x + (to_.x - from_.x) * t, from_.y + (to_.y - from_.y) * t);
+            } else {
+                down_[0] = false;
+            }
+        } else if (cmd == "hover-glyph") {
+            if (step_ == 0) {
+                if (const auto at = glyphCentre(static_cast<std::size_t>(number(1)))) {
+                    mouse_ = ImVec2(at->x + 1.0f, at->y);  // from beside it, so the pointer moves onto it
+                } else {
+                    fail(fmt::format("no glyph \"{}\"", c.words[1]));
+                    next();
+                }
+            } else if (step_ == 1) {
+                mouse_.x -= 1.0f;
+            }
         } else if (cmd == "wheel") {
             if (step_ == 0) {
                 if (const auto view = app.widget("view")) mouse_ = ImVec2(view->cx(), view->cy());
@@ -169,10 +202,11 @@ void ScriptPlayer::beforeFrame(App& app, ImGuiIO& io) {
                 wheel_ = number(1);
             }
         } else if (cmd == "key") {
-            const int k = keyNames().at(c.words[1]);
+            const bool ctrl = c.words[1].starts_with("Ctrl+");
+            const int k = keyNames().at(ctrl ? c.words[1].substr(5) : c.words[1]);
             const int frames = c.words.size() > 2 ? static_cast<int>(number(2)) : 1;
-            if (step_ == 0) keys_.push_back(k);
-            if (step_ == frames) std::erase(keys_, k);
+            if (step_ == 0) keys_.push_back(k), ctrl_ = ctrl;
+            if (step_ == frames) std::erase(keys_, k), ctrl_ = false;
         } else if (cmd == "type" && step_ == 0) {
             for (std::size_t w = 1; w < c.words.size(); ++w) {
                 if (w > 1) io.AddInputCharacter(' ');
@@ -187,9 +221,8 @@ void ScriptPlayer::beforeFrame(App& app, ImGuiIO& io) {
     io.MousePos = mouse_;
     for (int b = 0; b < 3; ++b) io.MouseDown[b] = down_[b];
     io.MouseWheel += wheel_;
-    for (int k : {key::R, key::N, key::P, key::V, key::H, key::W, key::A, key::S, key::D, key::Q, key::E, key::Left, key::Right,
-                  key::Up, key::Down, key::Home, key::F12, key::Space, key::Escape})
-        io.KeysDown[k] = std::find(keys_.begin(), keys_.end(), k) != keys_.end();
+    for (const auto& [name, k] : keyNames()) io.KeysDown[k] = std::find(keys_.begin(), keys_.end(), k) != keys_.end();
+    io.KeyCtrl = ctrl_;
 }
 
 void ScriptPlayer::afterFrame(App& app, const RgbaImage& window) {
@@ -204,8 +237,10 @@ void ScriptPlayer::afterFrame(App& app, const RgbaImage& window) {
     };
     if (cmd == "click" || cmd == "rightclick" || cmd == "click-view" || cmd == "click-glyph") {
         if (step >= 2) next();
-    } else if (cmd == "drag-view") {
+    } else if (cmd == "drag-view" || cmd == "drag") {
         if (step >= 12) next();
+    } else if (cmd == "hover-glyph") {
+        if (step >= 2) next();
     } else if (cmd == "wheel") {
         if (step >= 1) next();
     } else if (cmd == "key") {
@@ -235,12 +270,16 @@ void ScriptPlayer::afterFrame(App& app, const RgbaImage& window) {
         if (wantChange && changed < 0.05) fail(fmt::format("the 3D view did not change ({:.3f}% of pixels)", changed));
         if (!wantChange && changed >= 0.05) fail(fmt::format("the 3D view changed ({:.3f}% of pixels)", changed));
         next();
-    } else if (cmd == "expect-mapping") {
+    } else if (cmd == "expect-pending") {
+        const std::string got = app.pending() ? "yes" : "no";
+        if (got != c.words[1]) fail(fmt::format("pending is {}, expected {}", got, c.words[1]));
+        next();
+    } else if (cmd == "expect-mapping" || cmd == "expect-applied") {
         const auto f = parseFeature(c.words[1]);
         if (!f) {
             fail("unknown feature " + c.words[1]);
         } else {
-            const Binding& b = app.mapping().binding(*f);
+            const Binding& b = (cmd == "expect-mapping" ? app.mapping() : app.appliedMapping()).binding(*f);
             const std::string got = b.kind == Binding::Kind::Dimension ? app.table().column(b.column).name
                                     : b.kind == Binding::Kind::Constant ? fmt::format("{}", b.constant)
                                                                         : "none";

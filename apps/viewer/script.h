@@ -10,13 +10,18 @@
 //   click-view X Y               a left click at pixel (X, Y) of the 3D view
 //   click-glyph I                a left click on the projected centre of glyph I (scene order)
 //   drag-view X0 Y0 X1 Y1 [right]  a drag in the view (left orbits, right pans), over 10 frames
+//   drag ID DX DY                a left drag from the centre of a widget (e.g. preview) by (DX, DY), over 10 frames
+//   hover-glyph I                the pointer onto the projected centre of glyph I (no click)
 //   wheel N                      the mouse wheel over the view, N notches
-//   key NAME [FRAMES]            a key (R, N, P, V, H, W, A, S, D, Q, E, Left, Right, Up, Down, Home, F12) held
+//   key NAME [FRAMES]            a key (R, N, P, V, H, W, A, S, D, Q, E, Y, Z, F1, Left, Right, Up, Down, Home, F12)
+//                                held; Ctrl+NAME with Ctrl held (Ctrl+Z undo, Ctrl+Y redo)
 //   camera AZ EL ZOOM            set the camera
 //   screenshot PATH              the whole window after this frame; screenshot-view PATH: the 3D view
 //   mark                         remember the 3D view image
 //   expect-view-changed | expect-view-same   against the marked image
-//   expect-mapping FEATURE DIMENSION|none    expect-selected RECORD|none    expect-detail TEXT...
+//   expect-mapping FEATURE DIMENSION|none    the mapping the panels show; expect-applied: the one drawn
+//   expect-pending yes|no        whether edits wait for Run
+//   expect-selected RECORD|none    expect-detail TEXT...
 //   expect-mode hd|nav           expect-glyphs N     expect-not-blank (the last window screenshot)
 //   save-mapping PATH | load-mapping PATH    type TEXT into the focused text field
 //   quit
@@ -63,6 +68,7 @@ private:
     bool down_[3] = {false, false, false};
     float wheel_ = 0;
     std::vector<int> keys_;
+    bool ctrl_ = false;
     RgbaImage marked_;
     RgbaImage lastWindow_;
 };

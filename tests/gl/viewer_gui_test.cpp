@@ -1,6 +1,8 @@
 // The viewer's GUI, driven headless (EGL) through synthesized Dear ImGui input: clicks on the
 // dimension and feature buttons remap live, a click on a glyph shows its record, a drag switches to
-// navigation mode and HD comes back when it stops, and a screenshot is not blank.
+// navigation mode and HD comes back when it stops, and a screenshot is not blank; undo and redo, the
+// glyph type round trip, live remap off with Run, the turning preview, the help overlay and the tones
+// chosen on hover, pick and while flying (headless, so silent: counted, not heard).
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
@@ -11,6 +13,7 @@
 #include "app.h"
 #include "script.h"
 #include "viewer.h"
+#include "vol/audio/spatial.h"
 #include "vol/base/error.h"
 #include "vol/io/png.h"
 #include "vol/render_gl/egl_context.h"
@@ -34,6 +37,35 @@ std::pair<double, std::size_t> litAndColours(const RgbaImage& img) {
         if (colours.size() < 5000) colours.insert(img.pixels[i] | img.pixels[i + 1] << 8 | img.pixels[i + 2] << 16);
     }
     return {img.pixels.empty() ? 0.0 : 100.0 * static_cast<double>(lit) / static_cast<double>(img.pixels.size() / 4), colours.size()};
+}
+
+// Share of pixels (of the larger image) whose colour differs by more than 8 levels in a channel.
+double changedPercent(const RgbaImage& a, const RgbaImage& b) {
+    if (a.width != b.width || a.height != b.height || a.pixels.empty()) return 100.0;
+    std::size_t changed = 0;
+    for (std::size_t i = 0; i < a.pixels.size(); i += 4)
+        for (int c = 0; c < 3; ++c)
+            if (std::abs(a.pixels[i + c] - b.pixels[i + c]) > 8) {
+                ++changed;
+                break;
+            }
+    return 100.0 * static_cast<double>(changed) / static_cast<double>(a.pixels.size() / 4);
+}
+
+// A glyph whose own centre is not hidden behind another one (so a click or the pointer there finds it).
+std::optional<std::size_t> visibleGlyph(App& app, std::size_t skip = SIZE_MAX) {
+    const auto view = app.widget("view");
+    if (!view) return std::nullopt;
+    const int w = static_cast<int>(view->x1 - view->x0), h = static_cast<int>(view->y1 - view->y0);
+    GlyphResources resources(app.scene().prefs.resolution, app.scene().prefs.templateLevels);
+    for (std::size_t i = 0; i < app.scene().glyphs.size(); ++i) {
+        if (i == skip) continue;
+        const GlyphInstance& g = app.scene().glyphs[i];
+        const glm::vec3 p = app.camera().project(glm::vec3(g[Feature::X], g[Feature::Y], g[Feature::Z]), w, h);
+        const auto hit = pick(app.scene(), app.camera(), resources, std::floor(p.x) + 0.5f, std::floor(p.y) + 0.5f, w, h);
+        if (hit && hit->glyph == i) return i;
+    }
+    return std::nullopt;
 }
 
 class ViewerGui : public ::testing::Test {
@@ -87,18 +119,7 @@ TEST_F(ViewerGui, ClickingDimensionThenFeatureRemapsLive) {
 
 TEST_F(ViewerGui, ClickingAGlyphShowsItsRecord) {
     App& app = viewer_->app();
-    const auto view = app.widget("view");
-    ASSERT_TRUE(view);
-    const int w = static_cast<int>(view->x1 - view->x0), h = static_cast<int>(view->y1 - view->y0);
-    // A glyph whose own centre is not hidden behind another one.
-    GlyphResources resources(app.scene().prefs.resolution, app.scene().prefs.templateLevels);
-    std::optional<std::size_t> target;
-    for (std::size_t i = 0; i < app.scene().glyphs.size() && !target; ++i) {
-        const GlyphInstance& g = app.scene().glyphs[i];
-        const glm::vec3 p = app.camera().project(glm::vec3(g[Feature::X], g[Feature::Y], g[Feature::Z]), w, h);
-        const auto hit = pick(app.scene(), app.camera(), resources, std::floor(p.x) + 0.5f, std::floor(p.y) + 0.5f, w, h);
-        if (hit && hit->glyph == i) target = i;
-    }
+    const std::optional<std::size_t> target = visibleGlyph(app);
     ASSERT_TRUE(target);
     const std::uint32_t record = app.scene().glyphs[*target].record;
     EXPECT_EQ(run(fmt::format("click-glyph {}\nexpect-selected {}\nexpect-detail record {} (hourglass glyph)\nwait-hd\n", *target,
@@ -148,6 +169,173 @@ TEST_F(ViewerGui, GlyphTypesAndMappingFiles) {
     EXPECT_EQ(run("expect-mapping x X\nexpect-mapping shape W\nexpect-glyphs 200\n"), 0);
     EXPECT_EQ(run("load-mapping " + file.string() + "\nwait-hd\nexpect-mapping head_colour1 X\n"), 0);
     EXPECT_EQ(app.scene().type->name(), "hourglass");
+}
+
+TEST_F(ViewerGui, UndoRestoresAMappingAfterTwoChanges) {
+    App& app = viewer_->app();
+    const Column& radius = app.table().column(*app.table().find("Radius"));
+    const auto range = radius.range();
+    const float before = app.scene().glyphs[0][Feature::HeadColour2];
+    EXPECT_EQ(run("click dim:Radius\nclick feature:head_colour2\nexpect-mapping head_colour2 Radius\nwait 2\n"
+                  "click dim:Trend\nclick feature:head_colour2\nexpect-mapping head_colour2 Trend\nwait 2\n"),
+              0);
+    EXPECT_EQ(app.undoDepth(), 2u);
+    // Ctrl+Z: back to the first change, in the panels and in the 3D view's glyphs.
+    EXPECT_EQ(run("key Ctrl+Z\nwait 1\nexpect-mapping head_colour2 Radius\nexpect-applied head_colour2 Radius\n"), 0);
+    const GlyphInstance& g = app.scene().glyphs[0];
+    EXPECT_NEAR(g[Feature::HeadColour2], (radius.values[g.record] - range->first) / (range->second - range->first), 1e-4);
+    // Again: the default mapping; Redo and Ctrl+Y go forward, the Undo button back.
+    EXPECT_EQ(run("key Ctrl+Z\nwait 1\nexpect-mapping head_colour2 none\n"), 0);
+    EXPECT_EQ(app.scene().glyphs[0][Feature::HeadColour2], before);
+    EXPECT_EQ(app.undoDepth(), 0u);
+    EXPECT_EQ(run("key Ctrl+Z\nwait 1\nexpect-mapping head_colour2 none\n"), 0);  // nothing more to undo
+    EXPECT_EQ(run("click button:redo\nexpect-mapping head_colour2 Radius\nkey Ctrl+Y\nwait 1\nexpect-mapping head_colour2 Trend\n"
+                  "click button:undo\nexpect-mapping head_colour2 Radius\nexpect-applied head_colour2 Radius\n"),
+              0);
+    // A new change after an undo drops the redo history.
+    EXPECT_EQ(run("click dim:X\nclick feature:foot_colour2\nwait 1\n"), 0);
+    EXPECT_EQ(app.redoDepth(), 0u);
+    // Preferences are undone too (a finished edit: one step), and reach the 3D view.
+    Settings s = app.settings();
+    s.prefs.glyphSize = 0.08f;
+    app.setSettings(s);
+    EXPECT_EQ(run("wait 2\n"), 0);
+    EXPECT_FLOAT_EQ(app.scene().prefs.glyphSize, 0.08f);
+    EXPECT_EQ(run("mark\nkey Ctrl+Z\nwait-hd\nexpect-view-changed\n"), 0);
+    EXPECT_FLOAT_EQ(app.scene().prefs.glyphSize, 0.04f);
+    EXPECT_EQ(run("expect-mapping foot_colour2 X\n"), 0);  // only the preference went back
+}
+
+TEST_F(ViewerGui, GlyphTypeRoundTripKeepsTheUsersMapping) {
+    App& app = viewer_->app();
+    // On the hourglass: map two features the cross lacks, unmap a third; change a shared one.
+    EXPECT_EQ(run("click dim:Radius\nclick feature:head_colour2\nclick dim:Trend\nclick feature:sand_colour2\n"
+                  "rightclick feature:foot_colour1\nclick dim:Kind\nclick feature:size\nwait 1\n"),
+              0);
+    // The cross: shared features as they were, its own from its default mapping; change its own colour2.
+    EXPECT_EQ(run("click glyph:cross\nwait-hd\nexpect-mapping x X\nexpect-mapping shape W\nexpect-mapping size Kind\n"
+                  "expect-mapping colour2 Y\nclick dim:Radius\nclick feature:colour2\nclick dim:Z\nclick feature:x\nwait 1\n"),
+              0);
+    EXPECT_EQ(app.scene().type->name(), "cross");
+    // Back to the hourglass: its own features as the user left them, the shared ones as changed on the cross.
+    EXPECT_EQ(run("click glyph:hourglass\nwait-hd\nexpect-mapping head_colour2 Radius\nexpect-mapping sand_colour2 Trend\n"
+                  "expect-mapping foot_colour1 none\nexpect-mapping size Kind\nexpect-mapping x Z\nexpect-mapping head_colour1 X\n"),
+              0);
+    EXPECT_EQ(app.scene().type->name(), "hourglass");
+    // And the cross again keeps its colour2; the diamond (never visited, the same features as the cross)
+    // starts from its default mapping with every feature it shares taken over.
+    EXPECT_EQ(run("click glyph:cross\nwait 1\nexpect-mapping colour2 Radius\nexpect-mapping x Z\n"
+                  "click glyph:diamond\nwait 1\nexpect-mapping colour2 Radius\nexpect-mapping x Z\nexpect-mapping colour1 X\n"),
+              0);
+    // Each switch is one undo step.
+    EXPECT_EQ(run("key Ctrl+Z\nwait 1\n"), 0);
+    EXPECT_EQ(app.mapping().type().name(), "cross");
+}
+
+TEST_F(ViewerGui, WithLiveRemapOffNothingChangesUntilRun) {
+    App& app = viewer_->app();
+    EXPECT_EQ(run("click button:live-remap\nwait-hd\n"), 0);
+    ASSERT_FALSE(app.liveRemap());
+    const std::vector<GlyphInstance> glyphs = app.scene().glyphs;
+    const std::uint64_t draws = app.viewDraws();
+    const RgbaImage view = app.viewImage();
+    // A remap and a preference: the panels show them, the 3D view does not.
+    EXPECT_EQ(run("click dim:Radius\nclick feature:head_colour2\nexpect-mapping head_colour2 Radius\n"
+                  "expect-applied head_colour2 none\nexpect-pending yes\nwait 10\n"),
+              0);
+    Settings s = app.settings();
+    s.prefs.glyphSize = 0.07f;
+    app.setSettings(s);
+    EXPECT_EQ(run("wait 10\nexpect-pending yes\n"), 0);
+    EXPECT_EQ(changedPercent(view, app.viewImage()), 0.0);
+    EXPECT_EQ(app.viewDraws(), draws);
+    EXPECT_FLOAT_EQ(app.scene().prefs.glyphSize, 0.04f);
+    ASSERT_EQ(app.scene().glyphs.size(), glyphs.size());
+    for (std::size_t i = 0; i < glyphs.size(); ++i) ASSERT_EQ(app.scene().glyphs[i].values, glyphs[i].values) << i;
+    // Run: everything at once.
+    EXPECT_EQ(run("click button:run\nwait-hd\nexpect-pending no\nexpect-applied head_colour2 Radius\nexpect-view-changed\n"), 0);
+    EXPECT_FLOAT_EQ(app.scene().prefs.glyphSize, 0.07f);
+    EXPECT_NE(app.scene().glyphs[0][Feature::HeadColour2], glyphs[0][Feature::HeadColour2]);
+    // A glyph type switch waits too; turning live remap back on applies what is pending.
+    EXPECT_EQ(run("click glyph:cross\nwait 3\nexpect-pending yes\n"), 0);
+    EXPECT_EQ(app.scene().type->name(), "hourglass");
+    EXPECT_EQ(run("click button:live-remap\nwait-hd\nexpect-pending no\n"), 0);
+    EXPECT_EQ(app.scene().type->name(), "cross");
+}
+
+TEST_F(ViewerGui, PreviewTurnsWithTheMouse) {
+    App& app = viewer_->app();
+    const RgbaImage before = app.previewImage();
+    const float azimuth = app.camera().azimuth;
+    EXPECT_EQ(run("mark\ndrag preview 60 -60\nwait 1\nexpect-view-same\n"), 0);
+    EXPECT_NE(app.previewAzimuth(), 0.0f);
+    EXPECT_NE(app.previewElevation(), 0.0f);
+    EXPECT_EQ(app.camera().azimuth, azimuth);  // the main view did not turn
+    const RgbaImage turned = app.previewImage();
+    EXPECT_GT(changedPercent(before, turned), 2.0);
+    // A right-click faces the main view again.
+    EXPECT_EQ(run("rightclick preview\nwait 1\n"), 0);
+    EXPECT_EQ(app.previewAzimuth(), 0.0f);
+    EXPECT_LT(changedPercent(before, app.previewImage()), 0.5);
+}
+
+TEST_F(ViewerGui, HelpOverlayListsKeysAndMouse) {
+    App& app = viewer_->app();
+    EXPECT_FALSE(app.widget("help"));
+    EXPECT_EQ(run("key F1\nwait 2\n"), 0);
+    EXPECT_TRUE(app.helpShown());
+    EXPECT_TRUE(app.widget("help"));
+    std::string all;
+    for (const std::string& line : helpLines()) all += line + "\n";
+    for (const char* k : {"left drag", "right or middle drag", "wheel", "click a glyph", "drag the preview", "W A S D Q E", "arrows",
+                          "R:", "N:", "V:", "H or Home", "P or F12", "Ctrl+Z", "Ctrl+Y", "F1", "Esc"})
+        EXPECT_NE(all.find(k), std::string::npos) << k;
+    EXPECT_EQ(run("click button:help\nwait 2\n"), 0);
+    EXPECT_FALSE(app.helpShown());
+    EXPECT_FALSE(app.widget("help"));
+}
+
+TEST_F(ViewerGui, TonesOnHoverPickAndWhileFlying) {
+    App& app = viewer_->app();
+    EXPECT_NE(app.audioStatus().find("silent"), std::string::npos) << app.audioStatus();  // headless: no device
+    const std::optional<std::size_t> a = visibleGlyph(app), b = a ? visibleGlyph(app, *a) : std::nullopt;
+    ASSERT_TRUE(a && b);
+    // Sound unmapped: the pointer on a glyph plays nothing.
+    EXPECT_EQ(run(fmt::format("hover-glyph {}\nwait 1\n", *a)), 0);
+    EXPECT_EQ(app.voicesPlayed(), 0u);
+    // Mapped to Trend: the glyph's tone at its pitch, once per glyph entered.
+    EXPECT_EQ(run(fmt::format("click-view 5 5\nclick dim:Trend\nclick feature:sound\nwait 2\nhover-glyph {}\nwait 1\n", *a)), 0);
+    EXPECT_EQ(app.hoveredGlyph(), a);
+    ASSERT_EQ(app.voicesPlayed(), 1u);
+    const audio::SoundSettings tone;
+    EXPECT_FLOAT_EQ(app.lastVoices().at(0).hz, audio::toneFrequency(app.scene().glyphs[*a][Feature::Sound], tone));
+    EXPECT_EQ(run(fmt::format("hover-glyph {}\nwait 1\n", *a)), 0);
+    EXPECT_EQ(app.voicesPlayed(), 1u);
+    // A click picks it and plays it again; another glyph has its own tone, heard from where it is.
+    EXPECT_EQ(run(fmt::format("click-glyph {}\nwait 1\nhover-glyph {}\nwait 1\n", *a, *b)), 0);
+    EXPECT_EQ(app.voicesPlayed(), 3u);
+    EXPECT_FLOAT_EQ(app.lastVoices().at(0).hz, audio::toneFrequency(app.scene().glyphs[*b][Feature::Sound], tone));
+    const auto view = app.widget("view");
+    const float bx = app.camera().project(glm::vec3(app.scene().glyphs[*b][Feature::X], app.scene().glyphs[*b][Feature::Y],
+                                                    app.scene().glyphs[*b][Feature::Z]),
+                                          static_cast<int>(view->x1 - view->x0), static_cast<int>(view->y1 - view->y0))
+                         .x;
+    EXPECT_EQ(app.lastVoices().at(0).direction.x < 0, bx < 0.5f * (view->x1 - view->x0));
+    // Flying (W held): sonar, the nearest glyphs one after another.
+    const std::size_t played = app.voicesPlayed();
+    EXPECT_EQ(run("click-view 5 5\nkey W 20\nwait 1\n"), 0);
+    ASSERT_FALSE(audio::nearestGlyphs(app.scene(), app.camera(), 3, 0.3f).empty());
+    EXPECT_GT(app.voicesPlayed(), played);
+    ASSERT_FALSE(app.lastVoices().empty());
+    EXPECT_LE(app.lastVoices().size(), 3u);
+    for (std::size_t i = 0; i < app.lastVoices().size(); ++i) EXPECT_FLOAT_EQ(app.lastVoices()[i].delaySeconds, 0.15f * i);
+    // Turned off in the preferences: silent.
+    Settings s = app.settings();
+    s.sound = false;
+    app.setSettings(s);
+    const std::size_t now = app.voicesPlayed();
+    EXPECT_EQ(run(fmt::format("hover-glyph {}\nwait 1\nkey W 20\n", *a)), 0);
+    EXPECT_EQ(app.voicesPlayed(), now);
 }
 
 TEST_F(ViewerGui, FailedChecksAreReported) {
