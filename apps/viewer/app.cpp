@@ -67,8 +67,8 @@ std::vector<std::string> helpLines() {
             "wheel: dolly (zoom)",
             "click a glyph: pick it (its record, its tone)",
             "pointer over a glyph: its tone (sound feature mapped)",
-            "drag the preview: turn the preview glyph; right-click it: face the main view again",
-            "W A S D Q E: fly (forward, left, back, right, down, up; sonar plays the nearest glyphs)",
+            "drag the preview: turn its glyph (right-click: face the view again)",
+            "W A S D Q E: fly (sonar: the tones of the nearest glyphs)",
             "arrows: orbit",
             "R: reslice HD",
             "N: hold navigation mode",
@@ -600,6 +600,7 @@ void App::drawMappingPanel() {
     const std::size_t rows = std::max(table_.columnCount(), features.size());
     std::map<std::size_t, Rect> dimRects;
     std::map<Feature, Rect> featureRects;
+    ImGui::PushStyleVar(ImGuiStyleVar_CellPadding, ImVec2(4, 1));  // tight rows: the preview stays in sight at 800 px high
     if (ImGui::BeginTable("mapping", 3, ImGuiTableFlags_SizingFixedFit)) {
         ImGui::TableSetupColumn("dimensions", ImGuiTableColumnFlags_WidthFixed, 262.0f);
         ImGui::TableSetupColumn("gap", ImGuiTableColumnFlags_WidthFixed, 40.0f);
@@ -653,6 +654,7 @@ void App::drawMappingPanel() {
         }
         ImGui::EndTable();
     }
+    ImGui::PopStyleVar();
     // A line from each dimension to the features it drives (DESIGN 7).
     ImDrawList* dl = ImGui::GetWindowDrawList();
     for (const auto& [f, fr] : featureRects) {
@@ -728,8 +730,10 @@ void App::drawLegendPanel() {
             ImGui::Text("%s = %.3g", std::string(featureName(s.feature)).c_str(), b.constant);
         }
     }
-    ImGui::TextDisabled("transparency: opacity 1 - 0.85 v; size 0.5x..1.5x; pose (tilt) 0..90 deg, heading 0..360 deg,\n"
-                        "spin 0..90 deg; sound: pitch %.0f..%.0f Hz", tone_.lowHz, audio::toneFrequency(1.0f, tone_));
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("transparency: opacity 1 - 0.85 v; size 0.5x..1.5x; pose (tilt) 0..90 deg, heading 0..360 deg, "
+                       "spin 0..90 deg; sound: pitch %.0f..%.0f Hz", tone_.lowHz, audio::toneFrequency(1.0f, tone_));
+    ImGui::PopStyleColor();
 }
 
 void App::drawPreferencesPanel() {
@@ -853,11 +857,11 @@ void App::drawHelp() {
         for (const std::string& line : helpLines()) {
             const auto colon = line.find(": ");
             ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.4f, 1.0f), "%s", line.substr(0, colon).c_str());
-            ImGui::SameLine(300);
+            ImGui::SameLine(215);
             ImGui::TextUnformatted(line.substr(colon + 2).c_str());
         }
         ImGui::Separator();
-        ImGui::TextDisabled("navigation mode while the view moves, HD when it rests; changes show at once unless live remap is off (Run)");
+        ImGui::TextDisabled("navigation mode while the view moves, HD when it rests;\nchanges show at once unless live remap is off (then: Run)");
     }
     ImGui::End();
     if (!open) help_ = false;
