@@ -467,8 +467,9 @@ void App::handleViewMouse(const Rect& view) {
     // A click without a drag picks the glyph under the mouse (seed 13.3.1).
     if (hovered && ImGui::IsMouseReleased(ImGuiMouseButton_Left) && io.MouseDragMaxDistanceSqr[0] < 16.0f)
         selectAt(io.MousePos.x - view.x0 + 0.5f, io.MousePos.y - view.y0 + 0.5f);
-    // The pointer resting on a glyph (not dragging): its tone, once per glyph entered.
-    if (hovered && !active && (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f))
+    // The pointer resting on a glyph (not dragging): its tone, once per glyph entered (no picking while
+    // there is no tone to play).
+    if (hovered && !active && soundMapped() && (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f))
         hoverAt(io.MousePos.x - view.x0 + 0.5f, io.MousePos.y - view.y0 + 0.5f);
     else if (!hovered)
         hovered_.reset();
