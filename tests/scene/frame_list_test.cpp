@@ -29,7 +29,7 @@ TEST(FrameList, ItemsAreBackToFrontAndGlyphsOutsideTheViewAreCulled) {
     for (std::size_t g = 0; g < 10; ++g) s.glyphs[g].values[index(Feature::X)] = 6.0f;
     Camera cam;
     GlyphResources res(s.prefs.resolution, s.prefs.templateLevels);
-    const FrameList f = buildFrameList(s, cam, res, kW, kH);
+    const FrameList f = buildFrameList(s, cam, res, kW, kH, {.interleaveOverlaps = false});
     EXPECT_EQ(f.counts.glyphs, 300u);
     EXPECT_EQ(f.counts.culled, 10u);
     ASSERT_EQ(f.items.size(), 290u);
@@ -50,7 +50,7 @@ TEST(FrameList, ItemsAreBackToFrontAndGlyphsOutsideTheViewAreCulled) {
     Camera p;
     p.projection = Projection::Perspective;
     p.distance = 0.3f;
-    const FrameList fp = buildFrameList(s, p, res, kW, kH);
+    const FrameList fp = buildFrameList(s, p, res, kW, kH, {.interleaveOverlaps = false});
     EXPECT_GT(fp.counts.culled, 10u);
     for (std::size_t i = 1; i < fp.items.size(); ++i) {
         const auto centre = [&](std::uint32_t g) { return glm::vec3(s.glyphs[g][Feature::X], s.glyphs[g][Feature::Y], s.glyphs[g][Feature::Z]); };
@@ -66,6 +66,38 @@ TEST(FrameList, ASubsetDrawsOnlyItsGlyphs) {
     std::set<std::uint32_t> drawn;
     for (const FrameItem& it : f.items) drawn.insert(it.glyph);
     EXPECT_EQ(drawn, (std::set<std::uint32_t>{3, 7, 50, 99}));
+}
+
+// Two glyphs whose cubes intersect are drawn slice by slice, their slices merged by depth; a glyph
+// apart from them stays whole.
+TEST(FrameList, OverlappingGlyphsAreCompositedSliceBySlice) {
+    Scene s = test::singleGlyphScene("diamond", 0.04f, {0.5f, 0.5f, 0.5f});
+    s.glyphs.push_back(test::defaultGlyph(*s.type, {0.52f, 0.5f, 0.51f}));
+    s.glyphs.push_back(test::defaultGlyph(*s.type, {0.9f, 0.1f, 0.2f}));
+    s.prefs.lod.impostorPixels = 0, s.prefs.lod.nearSpacing = 0;
+    const Camera cam;
+    GlyphResources res(s.prefs.resolution, s.prefs.templateLevels);
+    const FrameList f = buildFrameList(s, cam, res, kW, kH);
+    EXPECT_EQ(f.counts.interleaved, 2u);
+    std::map<std::uint32_t, std::vector<std::uint16_t>> slices;
+    for (const FrameItem& it : f.items) slices[it.glyph].push_back(it.slice);
+    ASSERT_EQ(slices.size(), 3u);
+    EXPECT_EQ(slices[2], std::vector<std::uint16_t>{FrameItem::kWhole});
+    for (std::uint32_t g : {0u, 1u}) {
+        ASSERT_EQ(slices[g].size(), 16u);
+        // Each glyph's own slices stay back to front (0 is the farthest plane).
+        for (std::size_t k = 0; k < 16; ++k) EXPECT_EQ(slices[g][k], k);
+    }
+    // And the two glyphs' slices alternate where their depths do: the first item is glyph 0's or 1's
+    // farthest plane, and neither glyph's slices all come before the other's.
+    std::vector<std::uint32_t> sequence;
+    for (const FrameItem& it : f.items)
+        if (it.glyph < 2) sequence.push_back(it.glyph);
+    std::size_t switches = 0;
+    for (std::size_t k = 1; k < sequence.size(); ++k) switches += sequence[k] != sequence[k - 1];
+    EXPECT_GT(switches, 4u);
+    // Off: whole glyphs.
+    EXPECT_EQ(buildFrameList(s, cam, res, kW, kH, {.interleaveOverlaps = false}).items.size(), 3u);
 }
 
 // The level of one glyph at the centre as it grows on screen.
@@ -174,7 +206,7 @@ TEST(NavigationLod, EachGlyphDrawsTheStackOfItsLevel) {
     s.prefs.lod.impostorPixels = 0;  // stacks at every size
     Camera cam;
     GlyphResources res(s.prefs.resolution, s.prefs.templateLevels);
-    const FrameList f = buildFrameList(s, cam, res, 640, 480, {.mode = RenderMode::Navigation});
+    const FrameList f = buildFrameList(s, cam, res, 640, 480, {.mode = RenderMode::Navigation, .interleaveOverlaps = false});
     ASSERT_EQ(f.items.size(), 60u);
     std::set<std::size_t> planes;
     std::map<std::uint32_t, const SliceStack*> stackOf;
@@ -187,7 +219,7 @@ TEST(NavigationLod, EachGlyphDrawsTheStackOfItsLevel) {
     }
     EXPECT_GE(planes.size(), 2u);  // the sizes spread over more than one level
     // The stacks stay: a second frame of the same view reuses every one.
-    const FrameList again = buildFrameList(s, cam, res, 640, 480, {.mode = RenderMode::Navigation});
+    const FrameList again = buildFrameList(s, cam, res, 640, 480, {.mode = RenderMode::Navigation, .interleaveOverlaps = false});
     for (const FrameItem& it : again.items) EXPECT_EQ(again.stacks[it.resource], stackOf[it.glyph]);
 }
 

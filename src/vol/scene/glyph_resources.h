@@ -61,7 +61,9 @@ struct GlyphTable {
 
     Placement placement(std::size_t glyph) const {
         const GlyphPlace& g = places[glyph];
-        return {g.centre, g.halfSize, 0, rotations[g.rotation]};
+        Placement p;
+        p.centre = g.centre, p.halfSize = g.halfSize, p.rotation = rotations[g.rotation];
+        return p;
     }
     std::size_t bytesPerGlyph() const { return sizeof(GlyphPlace) + sizeof(PackedPalette); }
 };
