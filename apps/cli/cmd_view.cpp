@@ -24,6 +24,9 @@ void addViewCommand(CLI::App& app) {
     cmd->add_option("--screenshot-dir", o->view.screenshotDir, "Where the screenshot key (P) writes")->capture_default_str();
     cmd->add_flag("--headless", o->view.headless, "No window: EGL and an offscreen framebuffer (with --script, or --frames)");
     cmd->add_option("--frames", o->view.frames, "Headless without a script: frames to run");
+    cmd->add_option("--renderer", o->view.backend,
+                    "The 3D view's renderer: auto (the CPU renderer where OpenGL is a software rasterizer, else OpenGL), cpu or gl")
+        ->capture_default_str()->check(CLI::IsMember({"auto", "cpu", "gl"}));
     cmd->callback([o] {
         BuiltScene b = buildScene(o->scene);  // checks the data, mapping and flags before any window opens
         viewer::ViewerOptions v = o->view;

@@ -96,11 +96,15 @@ App::App(const ViewerOptions& options)
         mapping_ = defaultMapping(*type, table_);
     }
     if (mapping_.binding(Feature::Shape).kind == Binding::Kind::Dimension) chosen_ = mapping_.binding(Feature::Shape).column;
-    resources_ = std::make_unique<GlyphResources>(scene_.prefs.resolution, scene_.prefs.templateLevels);
     renderer_ = std::make_unique<gl::Renderer>();
     preview_ = std::make_unique<gl::RenderTarget>(kPreviewSize, kPreviewSize, gl::TargetFormat::Float32);
     projectionPref_ = camera_.projection == Projection::Orthographic ? 0 : 1;
     glRenderer_ = gl::currentRenderer();
+    const bool cpu = options.backend == "cpu" || (options.backend != "gl" && softwareRenderer(glRenderer_));
+    view3d_ = std::make_unique<ViewRenderer>(cpu, options.asyncView.value_or(!options.headless), scene_.prefs.resolution,
+                                             scene_.prefs.templateLevels);
+    pickResources_ = std::make_unique<GlyphResources>(scene_.prefs.resolution, scene_.prefs.templateLevels);
+    previewResources_ = std::make_unique<GlyphResources>(scene_.prefs.resolution, scene_.prefs.templateLevels);
     edit_ = committed_ = appliedSettings();
     rebuildInstances();
     // Sound: the default output device; none headless (tests, CI), and none on a machine without audio:
@@ -153,6 +157,7 @@ void App::rebuildInstances() {
 void App::markSceneChanged() {
     // The HD slices stay valid: they are per (template, pose, view), and new templates are sliced as needed.
     sceneChanged_ = true;
+    snapshotStale_ = true;
     viewDirty_ = true;
     if (shownMode_ == RenderMode::HighDetail) hdRequested_ = true;
 }
@@ -257,12 +262,18 @@ void App::apply(const Settings& next) {
         recordsPref_ = next.records;
         if (options_.source.data.empty() || options_.source.data == "2sphere") loadTable();  // a new 2sphere table
     }
-    if (p.resolution != q.resolution || p.templateLevels != q.templateLevels)
-        resources_ = std::make_unique<GlyphResources>(p.resolution, p.templateLevels);
-    else if (newType)
-        resources_->clear();  // other shapes: drop the templates and slices of the old type
-    else if (!(p.slicing == q.slicing) || !(p.navigation == q.navigation))
-        resources_->clearSlices();
+    if (p.resolution != q.resolution || p.templateLevels != q.templateLevels) {
+        view3d_->resetResources(p.resolution, p.templateLevels);
+        pickResources_ = std::make_unique<GlyphResources>(p.resolution, p.templateLevels);
+        previewResources_ = std::make_unique<GlyphResources>(p.resolution, p.templateLevels);
+    } else if (newType) {  // other shapes: drop the templates and slices of the old type
+        view3d_->clearResources(false);
+        pickResources_->clear();
+        previewResources_->clear();
+    } else if (!(p.slicing == q.slicing) || !(p.navigation == q.navigation)) {
+        view3d_->clearResources(true);
+        previewResources_->clearSlices();
+    }
     rebuildInstances();
 }
 
@@ -277,7 +288,7 @@ void App::saveMapping(const std::string& path) const {
 
 void App::selectAt(float x, float y) {
     const int w = view_ ? view_->width() : 1, h = view_ ? view_->height() : 1;
-    const auto hit = pick(scene_, camera_, *resources_, x, y, w, h);
+    const auto hit = pick(scene_, camera_, *pickResources_, x, y, w, h);
     if (hit) selected_ = hit->glyph;
     else selected_.reset();
     updateDetail();
@@ -287,7 +298,7 @@ void App::selectAt(float x, float y) {
 
 void App::hoverAt(float x, float y) {
     const int w = view_ ? view_->width() : 1, h = view_ ? view_->height() : 1;
-    const auto hit = pick(scene_, camera_, *resources_, x, y, w, h);
+    const auto hit = pick(scene_, camera_, *pickResources_, x, y, w, h);
     const std::optional<std::size_t> glyph = hit ? std::optional(hit->glyph) : std::nullopt;
     if (glyph == hovered_) return;
     hovered_ = glyph;
@@ -338,7 +349,7 @@ void App::remember(const std::string& id) {
 }
 
 bool App::busy() const {
-    return orbiting_ || hdRequested_ || viewDirty_ || screenshotRequest_ || time_ - lastMotion_ < stillSeconds_ + 0.2 ||
+    return orbiting_ || hdRequested_ || viewDirty_ || view3d_->busy() || screenshotRequest_ || time_ - lastMotion_ < stillSeconds_ + 0.2 ||
            time_ < voicesUntil_ ||  // delayed sonar tones start from frame()
            ImGui::IsAnyMouseDown() || (shownMode_ == RenderMode::Navigation && hdWhenStopped_ && !holdNavigation_);
 }
@@ -487,31 +498,44 @@ void App::updateView(const Rect& view) {
     else if (moving && navWhileMoving_) want = RenderMode::Navigation;
     else if (hdRequested_) want = RenderMode::HighDetail;
     else if (shownMode_ == RenderMode::Navigation && hdWhenStopped_) want = RenderMode::HighDetail;  // motion stopped
-    if (viewDirty_ || want != shownMode_ || (want == RenderMode::HighDetail && hdRequested_)) renderView(want);
+    if (viewDirty_ || want != requestedMode_ || (want == RenderMode::HighDetail && hdRequested_)) renderView(want);
+    else presentView();  // a frame the worker finished since
 }
 
 void App::renderView(RenderMode mode) {
+    ViewRequest r;
     if (mode == RenderMode::HighDetail) {
         // A new view direction: drop the old HD slices so that memory stays bounded.
         const bool sameView = hdCameraValid_ && hdCamera_.azimuth == camera_.azimuth && hdCamera_.elevation == camera_.elevation &&
                               hdCamera_.projection == camera_.projection && hdCamera_.target == camera_.target;
-        if (!sameView) resources_->clearSlices();
+        r.newView = !sameView;
         hdCamera_ = camera_;
         hdCameraValid_ = true;
         hdRequested_ = false;
     }
-    std::vector<gl::OverlayLine> overlay;
-    if (selected_) overlay = boxLines(placeGlyph(scene_.glyphs[*selected_], scene_.prefs), glm::vec4(1.0f, 1.0f, 0.2f, 1.0f));
-    const auto t0 = std::chrono::steady_clock::now();
-    gl::GlRenderOptions ro{.mode = mode, .hardwareSlicing = gpuSlicing_, .grid = scene_.prefs.grid, .opaque = true, .overlay = overlay};
-    renderer_->draw(scene_, camera_, *resources_, *view_, ro);
-    glFinish();
-    viewMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    sliceMs_ = renderer_->lastFrame().prepareSeconds * 1000.0;
-    renderedCamera_ = camera_;
-    shownMode_ = mode;
+    if (snapshotStale_ || !snapshot_) {
+        snapshot_ = std::make_shared<const Scene>(scene_);
+        snapshotStale_ = false;
+    }
+    r.scene = snapshot_;
+    r.camera = camera_;
+    r.width = view_->width(), r.height = view_->height();
+    r.options = {.mode = mode, .volumeSlicing = gpuSlicing_, .grid = scene_.prefs.grid};
+    if (selected_) r.overlay = boxLines(placeGlyph(scene_.glyphs[*selected_], scene_.prefs), glm::vec4(1.0f, 1.0f, 0.2f, 1.0f));
+    view3d_->submit(std::move(r));
     viewDirty_ = false;
     sceneChanged_ = false;
+    requestedMode_ = mode;
+    presentView();
+}
+
+void App::presentView() {
+    if (!view3d_->present(*renderer_, *view_)) return;
+    const ViewResult& shown = view3d_->shown();
+    viewMs_ = shown.buildMs + shown.drawMs;
+    sliceMs_ = shown.sliceMs;
+    renderedCamera_ = shown.camera;
+    shownMode_ = shown.mode;
     ++viewDraws_;
     drawPreview();
 }
@@ -536,7 +560,7 @@ void App::drawPreview() {
     // The last frame's GUI sampled this texture; on Mesa llvmpipe, drawing into it again before that work
     // has finished can leave the previous picture in place (seen while the preview turns), so finish first.
     glFinish();
-    renderer_->draw(one, cam, *resources_, *preview_,
+    renderer_->draw(one, cam, *previewResources_, *preview_,
                     {.mode = RenderMode::HighDetail, .hardwareSlicing = gpuSlicing_, .grid = false, .opaque = true});
 }
 
@@ -779,6 +803,14 @@ void App::drawPreferencesPanel() {
     ImGui::Checkbox("navigation mode while moving", &edit_.navWhileMoving);
     ImGui::Checkbox("HD when motion stops", &edit_.hdWhenStopped);
     ImGui::SliderFloat("rest before HD (s)", &edit_.stillSeconds, 0.05f, 2.0f);
+    // Levels of detail (DESIGN 10): impostors far, more planes near.
+    ImGui::SliderFloat("impostors below (px)", &p.lod.impostorPixels, 0.0f, 64.0f, "%.0f");
+    remember("pref:impostor-pixels");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("a glyph whose cube is narrower than this on screen is drawn as an impostor (0: never)");
+    ImGui::SliderFloat("add planes beyond (px apart)", &p.lod.nearSpacing, 0.0f, 16.0f, "%.1f");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("HD: a glyph whose planes would lie farther apart on screen is sliced with more (0: never)");
+    ImGui::SliderFloat("near plane spacing (px)", &p.lod.planePixels, 0.5f, 8.0f, "%.1f");
+    ImGui::SliderInt("near max planes", &p.lod.maxPlanes, 16, 1024);
     // Navigation level of detail (DESIGN 5): fewer planes for glyphs small on screen.
     ImGui::Checkbox("navigation LOD", &p.navigationLod.enabled);
     ImGui::SliderFloat("LOD pixels per plane", &p.navigationLod.pixelsPerPlane, 1.0f, 8.0f, "%.1f");
@@ -878,11 +910,15 @@ void App::drawStatusBar() {
     const std::string tone = time_ < voicesUntil_ && !lastVoices_.empty()
                                  ? fmt::format(" | tone {:.0f} Hz{}", lastVoices_.back().hz, audio_ ? "" : " (silent)")
                                  : std::string();
-    ImGui::Text("%s | %zu %s glyphs | 3D frame %.1f ms (%.1f fps, slicing %.0f ms) | UI %.0f fps | %zu stacks, %.1f MB | %s%s",
-                shownMode_ == RenderMode::HighDetail ? "HD" : "navigation", scene_.glyphs.size(),
-                std::string(scene_.type->name()).c_str(), viewMs_, viewFps, sliceMs_, frameMs_ > 0 ? 1000.0 / frameMs_ : 0.0,
-                renderer_->lastFrame().residentStacks, static_cast<double>(renderer_->lastFrame().textureBytes) / 1e6,
-                glRenderer_.c_str(), tone.c_str());
+    const auto [done, total] = view3d_->progress();
+    const std::string working = view3d_->busy() ? total > 0 ? fmt::format(" | slicing {}/{}", done, total) : std::string(" | building")
+                                                : std::string();
+    const FrameCounts& c = view3d_->shown().counts;
+    ImGui::Text("%s | %zu %s glyphs (%zu impostors, %zu stacks, %zu near) | 3D frame %.1f ms (%.1f fps, slicing %.0f ms)%s | UI %.0f fps | "
+                "%s | %s%s",
+                shownMode_ == RenderMode::HighDetail ? "HD" : "navigation", scene_.glyphs.size(), std::string(scene_.type->name()).c_str(),
+                c.impostors, c.stacks, c.volumes, viewMs_, viewFps, sliceMs_, working.c_str(), frameMs_ > 0 ? 1000.0 / frameMs_ : 0.0,
+                view3d_->cpu() ? "CPU renderer" : "OpenGL", glRenderer_.c_str(), tone.c_str());
     ImGui::End();
     ImGui::PopStyleVar();
 }

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "view_renderer.h"
 #include "viewer.h"
 #include "vol/audio/openal_output.h"
 #include "vol/data/normalize.h"
@@ -109,6 +110,10 @@ public:
     RgbaImage viewImage() const;
     std::uint64_t viewDraws() const { return viewDraws_; }
     double viewMilliseconds() const { return viewMs_; }
+    /// The backend drawing the 3D view ("CPU" or "OpenGL").
+    bool cpuView() const { return view3d_->cpu(); }
+    /// Whether the view's worker is building or drawing a frame.
+    bool viewBusy() const { return view3d_->busy(); }
     std::string mappingJson() const { return mappingToJson(mapping_, table_); }
 
     // ---- actions (the GUI calls these; so can scripts and tests) ----
@@ -151,6 +156,7 @@ private:
     void drawStatusBar();
     void updateView(const Rect& view);
     void renderView(RenderMode mode);
+    void presentView();
     void updateDetail();
     void remember(const std::string& id);
     Settings appliedSettings() const;
@@ -169,7 +175,10 @@ private:
     std::vector<std::array<float, 24>> histograms_;  // per column, normalized counts
     Mapping mapping_;
     Scene scene_;
-    std::unique_ptr<GlyphResources> resources_;
+    std::unique_ptr<ViewRenderer> view3d_;                        // the 3D view, built off this thread
+    std::unique_ptr<GlyphResources> pickResources_, previewResources_;
+    std::shared_ptr<const Scene> snapshot_;                       // what the view's requests draw
+    bool snapshotStale_ = true;
     std::unique_ptr<gl::Renderer> renderer_;
     std::unique_ptr<gl::RenderTarget> view_, preview_;
     Camera camera_, renderedCamera_, hdCamera_;
@@ -188,7 +197,7 @@ private:
     audio::SoundSettings tone_;
     double time_ = 0, lastMotion_ = -1;
     bool hdRequested_ = true;
-    RenderMode shownMode_ = RenderMode::Navigation;
+    RenderMode shownMode_ = RenderMode::Navigation, requestedMode_ = RenderMode::Navigation;
     bool sceneChanged_ = true, viewDirty_ = true;
     bool orbiting_ = false;  // auto-orbit (Run panel)
     bool quit_ = false;

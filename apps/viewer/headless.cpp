@@ -71,7 +71,9 @@ HeadlessViewer::HeadlessViewer(const ViewerOptions& options) : impl_(std::make_u
     ImGui::StyleColorsDark();
     ImGui_ImplOpenGL3_Init("#version 430");
     impl_->window = std::make_unique<gl::RenderTarget>(options.width, options.height, gl::TargetFormat::Unorm8);
-    impl_->app = std::make_unique<App>(options);
+    ViewerOptions o = options;
+    if (!o.asyncView) o.asyncView = false;  // frames drawn as they are asked for: scripts are deterministic
+    impl_->app = std::make_unique<App>(o);
 }
 
 HeadlessViewer::~HeadlessViewer() = default;

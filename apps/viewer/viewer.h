@@ -28,6 +28,8 @@ struct ViewerOptions {
     std::string screenshotDir = ".";     // where the screenshot key writes
     bool headless = false;               // EGL, no window; with a script, runs it and exits
     int frames = 0;                      // headless without a script: frames to run (0 = 1)
+    std::string backend = "auto";        // the 3D view's renderer: auto (the CPU renderer on a software OpenGL), cpu or gl
+    std::optional<bool> asyncView;       // build frames off the GUI thread (default: with a window, not headless)
 };
 
 /// Opens the window and runs until it is closed (or the script ends). Returns the process exit code:

@@ -338,6 +338,32 @@ TEST_F(ViewerGui, TonesOnHoverPickAndWhileFlying) {
     EXPECT_EQ(app.voicesPlayed(), now);
 }
 
+// With the view built off the GUI thread (the windowed viewer's way), frames keep coming while a
+// slow frame is sliced, and the new picture arrives when it is done.
+TEST(ViewerAsync, TheGuiRunsWhileAFrameIsBuilt) {
+    std::string why;
+    if (!gl::eglAvailable(&why)) GTEST_SKIP() << "no EGL display / OpenGL 4.3 core context: " << why;
+    ViewerOptions o;
+    o.source.records = 1000;
+    o.prefs.resolution = 96;  // templates that take a while to make: the first frame is slow
+    o.width = 800, o.height = 500;
+    o.asyncView = true;
+    HeadlessViewer viewer(o);
+    App& app = viewer.app();
+    EXPECT_TRUE(app.cpuView() || !gl::currentRenderer().empty());
+    int framesWhileBusy = 0, frames = 0;
+    for (; frames < 20000 && (app.viewDraws() == 0 || app.viewBusy()); ++frames) {
+        viewer.frame();
+        if (app.viewBusy()) ++framesWhileBusy;
+    }
+    EXPECT_GT(framesWhileBusy, 3) << "the GUI waited for the frame";
+    EXPECT_GE(app.viewDraws(), 1u);
+    // The picture is the scene's: HD once the camera rests.
+    for (int i = 0; i < 20000 && (app.viewMode() != RenderMode::HighDetail || app.viewBusy()); ++i) viewer.frame();
+    EXPECT_EQ(app.viewMode(), RenderMode::HighDetail);
+    EXPECT_EQ(viewer.runScript("expect-not-blank\n"), 0);
+}
+
 TEST_F(ViewerGui, FailedChecksAreReported) {
     EXPECT_EQ(run("expect-mapping x Radius\nexpect-mode nav\nclick feature:no_such_feature\n"), 3);
     EXPECT_THROW(ScriptPlayer("wait 1\nfrobnicate\n", "bad.script"), InputError);

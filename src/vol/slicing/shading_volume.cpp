@@ -3,6 +3,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <glm/geometric.hpp>
@@ -73,34 +74,78 @@ ShadingVolume::ShadingVolume(std::shared_ptr<const LabelVolume> labels) : labels
     for (std::size_t v = 0; v < n; ++v) maxLabel = std::max(maxLabel, lab[v]);
     const std::size_t sx = 1, sy = static_cast<std::size_t>(d), sz = static_cast<std::size_t>(d) * d;
     auto idx = [d](int i, int j, int k) { return static_cast<std::size_t>(i) + static_cast<std::size_t>(d) * (j + static_cast<std::size_t>(d) * k); };
-    // Smooths src along one axis with [1 2 1] (zero outside the volume) into dst.
-    auto smooth = [&](const std::vector<std::uint8_t>& src, std::vector<std::uint8_t>& dst, int axis) {
-        const std::size_t stride = axis == 0 ? sx : axis == 1 ? sy : sz;
+    // The box each part occupies, and two voxels around it: the gradient of a part's voxels reads the
+    // smoothed occupancy one voxel out, which reads the occupancy one voxel further.
+    struct Box {
+        int lo[3] = {1 << 30, 1 << 30, 1 << 30}, hi[3] = {-1, -1, -1};
+        bool empty() const { return hi[0] < lo[0]; }
+    };
+    std::array<Box, 256> boxes;
+    {
+        std::vector<std::array<Box, 256>> perSlice(static_cast<std::size_t>(d));
         tbb::parallel_for(0, d, [&](int k) {
+            auto& b = perSlice[static_cast<std::size_t>(k)];
             for (int j = 0; j < d; ++j)
                 for (int i = 0; i < d; ++i) {
-                    const int c = axis == 0 ? i : axis == 1 ? j : k;
-                    const std::size_t at = idx(i, j, k);
-                    int s = 2 * src[at];
-                    if (c > 0) s += src[at - stride];
-                    if (c < d - 1) s += src[at + stride];
-                    dst[at] = static_cast<std::uint8_t>(s);
+                    const std::uint8_t m = lab[idx(i, j, k)];
+                    if (m == 0) continue;
+                    Box& x = b[m];
+                    const int c[3] = {i, j, k};
+                    for (int q = 0; q < 3; ++q) x.lo[q] = std::min(x.lo[q], c[q]), x.hi[q] = std::max(x.hi[q], c[q]);
                 }
+        });
+        for (const auto& b : perSlice)
+            for (int m = 1; m <= maxLabel; ++m)
+                for (int q = 0; q < 3; ++q)
+                    boxes[static_cast<std::size_t>(m)].lo[q] = std::min(boxes[static_cast<std::size_t>(m)].lo[q], b[static_cast<std::size_t>(m)].lo[q]),
+                    boxes[static_cast<std::size_t>(m)].hi[q] = std::max(boxes[static_cast<std::size_t>(m)].hi[q], b[static_cast<std::size_t>(m)].hi[q]);
+    }
+    // Smooths src along one axis with [1 2 1] (zero outside the volume) into dst, inside a box: whole
+    // row segments at a time, so that the compiler vectorizes the sums. Outside the box dst is left as
+    // it was (never read for this part).
+    auto smooth = [&](const std::vector<std::uint8_t>& src, std::vector<std::uint8_t>& dst, int axis, const Box& r) {
+        const std::size_t stride = axis == 0 ? sx : axis == 1 ? sy : sz;
+        tbb::parallel_for(r.lo[2], r.hi[2] + 1, [&](int k) {
+            for (int j = r.lo[1]; j <= r.hi[1]; ++j) {
+                const std::size_t first = idx(r.lo[0], j, k), count = static_cast<std::size_t>(r.hi[0] - r.lo[0] + 1);
+                const std::uint8_t* in = src.data() + first;
+                std::uint8_t* out = dst.data() + first;
+                const int c = axis == 1 ? j : k;  // the coordinate along the axis (axes 1, 2: one for the whole segment)
+                if (axis == 0) {
+                    for (std::size_t e = 0; e < count; ++e) {
+                        const int i = r.lo[0] + static_cast<int>(e);
+                        out[e] = static_cast<std::uint8_t>(2 * in[e] + (i > 0 ? in[e - 1] : 0) + (i < d - 1 ? in[e + 1] : 0));
+                    }
+                } else if (c > 0 && c < d - 1) {
+                    const std::uint8_t *lo = in - stride, *hi = in + stride;
+                    for (std::size_t e = 0; e < count; ++e) out[e] = static_cast<std::uint8_t>(lo[e] + 2 * in[e] + hi[e]);
+                } else {
+                    const std::uint8_t* lo = c > 0 ? in - stride : nullptr;
+                    const std::uint8_t* hi = c < d - 1 ? in + stride : nullptr;
+                    for (std::size_t e = 0; e < count; ++e)
+                        out[e] = static_cast<std::uint8_t>(2 * in[e] + (lo ? lo[e] : 0) + (hi ? hi[e] : 0));
+                }
+            }
         });
     };
     std::vector<std::uint8_t> occ(n), a(n), syz(n), sxz(n), sx_(n), sxy(n);
     for (std::uint8_t m = 1; m <= maxLabel; ++m) {
-        bool any = false;
-        for (std::size_t v = 0; v < n; ++v) any |= (occ[v] = lab[v] == m ? 1 : 0) != 0;
-        if (!any) continue;
-        smooth(occ, a, 2);     // S_z
-        smooth(a, syz, 1);     // S_y S_z
-        smooth(a, sxz, 0);     // S_x S_z
-        smooth(occ, sx_, 0);   // S_x
-        smooth(sx_, sxy, 1);   // S_x S_y
+        const Box& part = boxes[m];
+        if (part.empty()) continue;
+        Box r;
+        for (int q = 0; q < 3; ++q) r.lo[q] = std::max(0, part.lo[q] - 2), r.hi[q] = std::min(d - 1, part.hi[q] + 2);
         tbb::parallel_for(0, d, [&](int k) {
-            for (int j = 0; j < d; ++j)
-                for (int i = 0; i < d; ++i) {
+            const std::size_t first = static_cast<std::size_t>(k) * sz;
+            for (std::size_t v = first; v < first + sz; ++v) occ[v] = lab[v] == m ? 1 : 0;
+        });
+        smooth(occ, a, 2, r);     // S_z
+        smooth(a, syz, 1, r);     // S_y S_z
+        smooth(a, sxz, 0, r);     // S_x S_z
+        smooth(occ, sx_, 0, r);   // S_x
+        smooth(sx_, sxy, 1, r);   // S_x S_y
+        tbb::parallel_for(part.lo[2], part.hi[2] + 1, [&](int k) {
+            for (int j = part.lo[1]; j <= part.hi[1]; ++j)
+                for (int i = part.lo[0]; i <= part.hi[0]; ++i) {
                     const std::size_t at = idx(i, j, k);
                     if (lab[at] != m) continue;
                     auto diff = [&](const std::vector<std::uint8_t>& s, int c, std::size_t stride) {
@@ -116,36 +161,53 @@ ShadingVolume::ShadingVolume(std::shared_ptr<const LabelVolume> labels) : labels
     // Voxels deep inside a part have no gradient. A slice that cuts the part shows them, so they
     // take the normal of the nearest surface of the same part (a few 6-neighbour propagation sweeps);
     // otherwise each cut face would show as a bright band between shaded ones.
-    const int sweeps = std::max(2, d / 8);
-    std::vector<std::uint8_t> next(normals_);
-    for (int sweep = 0; sweep < sweeps; ++sweep) {
-        std::atomic<bool> changed{false};
-        tbb::parallel_for(0, d, [&](int k) {
-            for (int j = 0; j < d; ++j)
-                for (int i = 0; i < d; ++i) {
-                    const std::size_t at = idx(i, j, k);
-                    if (normals_[at] != 0 || lab[at] == 0) continue;
-                    const std::size_t nb[6] = {i > 0 ? at - sx : at, i < d - 1 ? at + sx : at, j > 0 ? at - sy : at,
-                                               j < d - 1 ? at + sy : at, k > 0 ? at - sz : at, k < d - 1 ? at + sz : at};
-                    for (std::size_t q : nb)
-                        if (normals_[q] != 0 && lab[q] == lab[at]) {
-                            next[at] = normals_[q];
-                            changed = true;
-                            break;
-                        }
+    // Layer by layer from the surface voxels: layer L + 1 is every unset voxel of a part next to a set
+    // one of the same part, and takes the normal of its first such neighbour in the order -a, +a, -b,
+    // +b, -c, +c (what a sweep over the whole volume per layer would give, at the cost of the voxels
+    // reached only).
+    const int layers = std::max(2, d / 8);
+    std::vector<std::uint32_t> frontier, next;
+    std::vector<std::uint8_t> queued(n, 0);
+    for (std::size_t v = 0; v < n; ++v)
+        if (normals_[v] != 0) frontier.push_back(static_cast<std::uint32_t>(v));
+    auto neighbours = [&](std::size_t at, std::size_t out[6]) {
+        const int i = static_cast<int>(at % static_cast<std::size_t>(d)), j = static_cast<int>((at / static_cast<std::size_t>(d)) % static_cast<std::size_t>(d)),
+                  k = static_cast<int>(at / (static_cast<std::size_t>(d) * static_cast<std::size_t>(d)));
+        out[0] = i > 0 ? at - sx : at, out[1] = i < d - 1 ? at + sx : at, out[2] = j > 0 ? at - sy : at;
+        out[3] = j < d - 1 ? at + sy : at, out[4] = k > 0 ? at - sz : at, out[5] = k < d - 1 ? at + sz : at;
+    };
+    for (int layer = 0; layer < layers && !frontier.empty(); ++layer) {
+        next.clear();
+        for (std::uint32_t v : frontier) {
+            std::size_t nb[6];
+            neighbours(v, nb);
+            for (std::size_t q : nb)
+                if (normals_[q] == 0 && lab[q] != 0 && lab[q] == lab[v] && !queued[q]) queued[q] = 1, next.push_back(static_cast<std::uint32_t>(q));
+        }
+        // Every voxel of the new layer from the layers before it (none of the new layer is set yet).
+        std::vector<std::uint8_t> code(next.size());
+        tbb::parallel_for(std::size_t{0}, next.size(), [&](std::size_t e) {
+            const std::size_t at = next[e];
+            std::size_t nb[6];
+            neighbours(at, nb);
+            for (std::size_t q : nb)
+                if (normals_[q] != 0 && lab[q] == lab[at]) {
+                    code[e] = normals_[q];
+                    break;
                 }
         });
-        normals_ = next;
-        if (!changed) break;
+        for (std::size_t e = 0; e < next.size(); ++e) normals_[next[e]] = code[e];
+        frontier.swap(next);
     }
     bricks_ = static_cast<std::size_t>((d + 3) / 4);
     voxels_.assign(bricks_ * bricks_ * bricks_ * 64, 0);
-    for (int k = 0; k < d; ++k)
+    tbb::parallel_for(0, d, [&](int k) {
         for (int j = 0; j < d; ++j)
             for (int i = 0; i < d; ++i) {
                 const std::size_t at = idx(i, j, k);
                 voxels_[brickIndex(i, j, k)] = static_cast<std::uint16_t>(lab[at] | (normals_[at] << 8));
             }
+    });
 }
 
 }  // namespace vol

@@ -1,0 +1,156 @@
+#include "view_renderer.h"
+
+#include <epoxy/gl.h>
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+
+namespace vol::viewer {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double ms(Clock::time_point since) { return std::chrono::duration<double, std::milli>(Clock::now() - since).count(); }
+}  // namespace
+
+bool softwareRenderer(const std::string& glRenderer) {
+    std::string s = glRenderer;
+    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    for (const char* name : {"llvmpipe", "softpipe", "swrast", "software rasterizer", "swiftshader"})
+        if (s.find(name) != std::string::npos) return true;
+    return false;
+}
+
+ViewRenderer::ViewRenderer(bool cpu, bool async, int resolution, int templateLevels)
+    : cpu_(cpu), async_(async), resources_(std::make_unique<GlyphResources>(resolution, templateLevels)) {
+    if (async_) worker_ = std::thread([this] { run(); });
+}
+
+ViewRenderer::~ViewRenderer() {
+    {
+        std::lock_guard lock(mutex_);
+        quit_ = true;
+    }
+    wake_.notify_all();
+    if (worker_.joinable()) worker_.join();
+}
+
+void ViewRenderer::submit(ViewRequest request) {
+    if (!async_) {
+        std::unique_lock lock(mutex_);
+        waitIdle(lock);
+        state_ = State::Building;
+        lock.unlock();
+        build(request);
+        lock.lock();
+        state_ = State::Ready;
+        return;
+    }
+    {
+        std::lock_guard lock(mutex_);
+        if (pending_) request.newView = request.newView || pending_->newView;  // a replaced request's reslice still applies
+        pending_ = std::move(request);
+    }
+    wake_.notify_all();
+}
+
+void ViewRenderer::run() {
+    std::unique_lock lock(mutex_);
+    for (;;) {
+        wake_.wait(lock, [&] { return quit_ || (state_ == State::Idle && pending_); });
+        if (quit_) return;
+        ViewRequest request = std::move(*pending_);
+        pending_.reset();
+        state_ = State::Building;
+        lock.unlock();
+        build(request);
+        lock.lock();
+        state_ = State::Ready;  // until the GUI thread presents it
+        wake_.notify_all();
+    }
+}
+
+void ViewRenderer::build(ViewRequest& request) {
+    const auto t0 = Clock::now();
+    if (request.newView) resources_->clearSlices();
+    done_ = 0, total_ = 0;
+    request.options.progress = [this](std::size_t d, std::size_t t) { done_ = d, total_ = t; };
+    buildFrameList(frame_, *request.scene, request.camera, *resources_, request.width, request.height, request.options);
+    result_ = {};
+    result_.mode = request.options.mode;
+    result_.camera = request.camera;
+    result_.counts = frame_.counts;
+    result_.buildMs = ms(t0);
+    result_.sliceMs = frame_.sliceSeconds * 1000.0;
+    if (cpu_) {
+        const auto t1 = Clock::now();
+        target_.resize(request.width, request.height);
+        draw(frame_, target_);
+        target_.image(image_, true);
+        result_.drawMs = ms(t1);
+    }
+    done_ = 0, total_ = 0;
+    building_ = std::move(request);
+}
+
+bool ViewRenderer::present(gl::Renderer& renderer, gl::RenderTarget& view) {
+    std::unique_lock lock(mutex_);
+    if (state_ != State::Ready) return false;
+    bool shownNow = building_.width == view.width() && building_.height == view.height();
+    if (shownNow) {
+        const auto t0 = Clock::now();
+        if (cpu_) {
+            // Rows bottom to top, as the view's texture holds them (the GUI shows it flipped back).
+            const std::size_t row = static_cast<std::size_t>(image_.width) * 4;
+            upload_.resize(image_.pixels.size());
+            for (int y = 0; y < image_.height; ++y)
+                std::copy_n(&image_.pixels[static_cast<std::size_t>(image_.height - 1 - y) * row], row, &upload_[static_cast<std::size_t>(y) * row]);
+            glBindTexture(GL_TEXTURE_2D, view.texture());
+            glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+            glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, image_.width, image_.height, GL_RGBA, GL_UNSIGNED_BYTE, upload_.data());
+            glBindTexture(GL_TEXTURE_2D, 0);
+            if (!building_.overlay.empty()) {  // the selection box, over the picture
+                FrameList lines;
+                lines.camera = building_.camera, lines.width = view.width(), lines.height = view.height();
+                renderer.draw(lines, view.viewport(), {.clear = false, .overlay = building_.overlay});
+            }
+        } else {
+            renderer.draw(frame_, view.viewport(), {.clear = true, .opaque = true, .overlay = building_.overlay});
+        }
+        glFinish();
+        result_.drawMs += ms(t0);
+        shown_ = result_;
+    }
+    state_ = State::Idle;
+    lock.unlock();
+    wake_.notify_all();
+    return shownNow;
+}
+
+bool ViewRenderer::busy() const {
+    std::lock_guard lock(mutex_);
+    return state_ != State::Idle || pending_.has_value();
+}
+
+void ViewRenderer::waitIdle(std::unique_lock<std::mutex>& lock) {
+    // A finished frame that nobody presented is dropped; a frame being built is waited for.
+    wake_.wait(lock, [&] { return state_ != State::Building; });
+    state_ = State::Idle;
+}
+
+void ViewRenderer::resetResources(int resolution, int templateLevels) {
+    std::unique_lock lock(mutex_);
+    pending_.reset();
+    waitIdle(lock);
+    resources_ = std::make_unique<GlyphResources>(resolution, templateLevels);
+}
+
+void ViewRenderer::clearResources(bool slicesOnly) {
+    std::unique_lock lock(mutex_);
+    pending_.reset();
+    waitIdle(lock);
+    if (slicesOnly) resources_->clearSlices();
+    else resources_->clear();
+}
+
+}  // namespace vol::viewer

@@ -1,0 +1,95 @@
+#pragma once
+// The viewer's 3D view, drawn off the GUI's thread (DESIGN 7, 10): a request (a snapshot of the scene,
+// the camera, the view's size and mode) goes to a worker that builds its frame list (slicing, making
+// impostors) and, with the CPU backend, draws it; the GUI thread keeps drawing its panels and the last
+// picture, and takes the new one when it is ready (the OpenGL backend draws it then, on the GUI's
+// context). A request made while one is being built replaces any that waits: the newest view wins.
+// The worker owns the GlyphResources the frames are made from; picking and the preview have their own.
+//
+// Backends: the CPU renderer's frame is shown as a texture; OpenGL draws into the view's framebuffer.
+// Auto picks the CPU renderer when OpenGL is a software rasterizer (Mesa llvmpipe, softpipe, swrast),
+// where the CPU renderer is the faster of the two, and OpenGL otherwise.
+#include <atomic>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "vol/render_cpu/cpu_renderer.h"
+#include "vol/render_gl/gl_renderer.h"
+#include "vol/scene/frame_list.h"
+
+namespace vol::viewer {
+
+enum class ViewBackend { Auto, Cpu, Gl };
+
+/// Whether an OpenGL renderer string names a software rasterizer.
+bool softwareRenderer(const std::string& glRenderer);
+
+struct ViewRequest {
+    std::shared_ptr<const Scene> scene;
+    Camera camera;
+    int width = 0, height = 0;
+    FrameOptions options;                  // mode, volume slicing, grid (no subset, no progress)
+    std::vector<gl::OverlayLine> overlay;  // drawn over the glyphs (the selection box)
+    bool newView = false;                  // HD of a new view: the old view's HD stacks are dropped first
+};
+
+/// What the view shows, once presented.
+struct ViewResult {
+    RenderMode mode = RenderMode::Navigation;
+    Camera camera;
+    FrameCounts counts;
+    double buildMs = 0, drawMs = 0, sliceMs = 0;  // frame list (of which making slices and impostors), drawing
+};
+
+class ViewRenderer {
+public:
+    /// async false: submit() does the work on the calling thread (the headless viewer's scripts are
+    /// deterministic that way).
+    ViewRenderer(bool cpu, bool async, int resolution, int templateLevels);
+    ~ViewRenderer();
+    ViewRenderer(const ViewRenderer&) = delete;
+    ViewRenderer& operator=(const ViewRenderer&) = delete;
+
+    bool cpu() const { return cpu_; }
+    void submit(ViewRequest request);
+    /// Brings a finished frame into the view (drawing it, with OpenGL); true when the view changed.
+    bool present(gl::Renderer& renderer, gl::RenderTarget& view);
+    /// Building or drawing, or a request waiting.
+    bool busy() const;
+    /// Slicing progress of the frame being built: (done, total) units, (0, 0) when none.
+    std::pair<std::size_t, std::size_t> progress() const { return {done_.load(), total_.load()}; }
+    const ViewResult& shown() const { return shown_; }
+    /// New templates (resolution or levels changed), or every template and slice dropped (another glyph
+    /// type) or only the slices (slice settings changed). Waits for the worker.
+    void resetResources(int resolution, int templateLevels);
+    void clearResources(bool slicesOnly);
+
+private:
+    void run();
+    void build(ViewRequest& request);  // on the worker (or the caller when not async)
+    void waitIdle(std::unique_lock<std::mutex>& lock);
+
+    const bool cpu_, async_;
+    std::unique_ptr<GlyphResources> resources_;
+    FrameList frame_;
+    CpuTarget target_;
+    RgbaImage image_;             // the CPU frame, rows flipped for the GL texture
+    std::vector<std::uint8_t> upload_;
+    ViewRequest building_;        // the request frame_ was built for
+    ViewResult result_, shown_;
+
+    mutable std::mutex mutex_;
+    std::condition_variable wake_;
+    std::optional<ViewRequest> pending_;
+    enum class State { Idle, Building, Ready } state_ = State::Idle;
+    bool quit_ = false;
+    std::atomic<std::size_t> done_{0}, total_{0};
+    std::thread worker_;
+};
+
+}  // namespace vol::viewer
