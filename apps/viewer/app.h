@@ -114,6 +114,11 @@ public:
     bool cpuView() const { return view3d_->cpu(); }
     /// Whether the view's worker is building or drawing a frame.
     bool viewBusy() const { return view3d_->busy(); }
+    /// Nothing left to show: no change waits to be drawn, no frame is being built, and the view shows
+    /// the mode it asked for (scripts wait for this before comparing pictures).
+    bool viewSettled() const {
+        return !viewDirty_ && !hdRequested_ && !view3d_->busy() && shownMode_ == requestedMode_;
+    }
     std::string mappingJson() const { return mappingToJson(mapping_, table_); }
 
     // ---- actions (the GUI calls these; so can scripts and tests) ----

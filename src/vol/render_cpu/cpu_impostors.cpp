@@ -44,11 +44,12 @@ void drawImpostor(const FrameContext& c, const FrameItem& item, const Band& band
     const int y1 = std::min(band.rowEnd - 1, static_cast<int>(std::ceil(top + static_cast<float>(im.occupied.maxY + 1) * pixelsPerTexel)));
     if (x0 > x1 || y0 > y1) return;
     const auto& alphas = alphaTable();
-    const PackedPalette& packed = f.table->palettes[item.glyph];
+    // The palette is read when the first visible texel needs it: most impostors of a dense frame are
+    // hidden, and the palettes of a million glyphs are read in depth order, at random.
+    const PackedPalette* packed = nullptr;
     const bool lambert = im.shading == Shading::Lambert;
-    const float specular = lambert && f.mode == RenderMode::HighDetail ? channel(packed[0], 0) : 0.0f;
-    const float texture = channel(packed[0], 1);
-    const std::uint32_t texturedMask = texture > 0.0f ? f.table->texturedMask : 0u;
+    float specular = 0.0f, texture = 0.0f, textureFactor = 1.0f;
+    std::uint32_t texturedMask = 0;
     const std::array<float, 256>& lightBase = im.shading == Shading::Lambert ? c.lambertLight
                                               : im.shading == Shading::DepthGrading ? c.gradeLight
                                                                                     : c.unlit;
@@ -62,7 +63,6 @@ void drawImpostor(const FrameContext& c, const FrameItem& item, const Band& band
     };
     std::array<Material, kMaxMaterials + 1> material;
     std::uint32_t decoded = 0;
-    const float textureFactor = sh::meanTextureFactor(texture);
     for (int y = y0; y <= y1; ++y) {
         const int ty = static_cast<int>(std::floor((static_cast<float>(y) + 0.5f - top) * texelsPerPixel));
         if (ty < 0 || ty >= im.size) continue;
@@ -78,8 +78,15 @@ void drawImpostor(const FrameContext& c, const FrameItem& item, const Band& band
             for (int s = 0; s < tex.segments; ++s) {  // front to back
                 const unsigned m = tex.material[static_cast<std::size_t>(s)];
                 if (!((decoded >> m) & 1u)) {
+                    if (!packed) {
+                        packed = &f.table->palettes[item.glyph];
+                        specular = lambert && f.mode == RenderMode::HighDetail ? channel((*packed)[0], 0) : 0.0f;
+                        texture = channel((*packed)[0], 1);
+                        texturedMask = texture > 0.0f ? f.table->texturedMask : 0u;
+                        textureFactor = sh::meanTextureFactor(texture);
+                    }
                     decoded |= 1u << m;
-                    const std::uint32_t rgba = packed[m];
+                    const std::uint32_t rgba = (*packed)[m];
                     const float k = ((texturedMask >> m) & 1u) ? textureFactor : 1.0f;
                     const float at = sh::impostorShadingPosition(channel(rgba, 3));
                     const auto k0 = static_cast<std::size_t>(std::min(1.0f, std::floor(at)));
@@ -92,7 +99,7 @@ void drawImpostor(const FrameContext& c, const FrameItem& item, const Band& band
                 const std::size_t i0 = intensities[mat.shading0], i1 = intensities[mat.shading1];
                 const float light = (lightBase[i0] + specular * c.specular[i0]) * (1.0f - mat.blend) +
                                     (lightBase[i1] + specular * c.specular[i1]) * mat.blend;
-                under(dst, sh::litColour(mat.colour, light) * alpha, alpha);
+                band.under(x, dst, sh::litColour(mat.colour, light) * alpha, alpha);
             }
         }
     }

@@ -101,13 +101,17 @@ void draw(const FrameList& frame, CpuTarget& target) {
     // Each band front to back into a buffer of its own, then over what the target holds.
     tbb::parallel_for(0, bands, [&](int b) {
         thread_local std::vector<glm::vec4> buffer;
+        thread_local std::vector<std::uint16_t> opaque;
         Band band;
         band.rowBegin = b * kBand, band.rowEnd = std::min(frame.height, band.rowBegin + kBand), band.width = frame.width;
         buffer.assign(static_cast<std::size_t>(band.rowEnd - band.rowBegin) * band.width, glm::vec4(0.0f));
+        opaque.assign(static_cast<std::size_t>((band.width + kTile - 1) / kTile), 0);
         band.pixels = buffer.data();
+        band.opaque = opaque.data();
         for (std::uint32_t k = start[static_cast<std::size_t>(b) + 1]; k-- > start[static_cast<std::size_t>(b)];) {
             const std::uint32_t i = binned[k];
             const FrameItem& it = frame.items[i];
+            if (band.hidden(static_cast<int>(std::floor(it.x - it.radius)), static_cast<int>(std::ceil(it.x + it.radius)))) continue;
             switch (it.kind) {
                 case DrawKind::Impostor: drawImpostor(c, it, band); break;
                 case DrawKind::Stack: drawStack(c, it, glyphs[slicedOf[i]], band); break;

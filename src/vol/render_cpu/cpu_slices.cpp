@@ -124,7 +124,7 @@ void drawPolygon(const FrameContext& c, const SlicedGlyph& g, const SliceStack& 
             if (alpha <= 0.0f) continue;
             float light = texelLight(shading, ambient, g.specular, c.specular, t.intensity);
             if (textured && ((g.texturedMask >> m) & 1u)) light *= sh::textureFactor(g.texture, p);
-            under(dst, sh::litColour(g.colour[m], light) * alpha, alpha);
+            band.under(x, dst, sh::litColour(g.colour[m], light) * alpha, alpha);
         }
     }
 }
@@ -250,7 +250,7 @@ void drawVolume(const FrameContext& c, const FrameItem& item, const SlicedGlyph&
                     intensity = static_cast<int>(sh::toByte(sh::depthGrade(static_cast<float>(i), static_cast<float>(planes))));
                 float light = texelLight(vd.shading, ambient, g.specular, c.specular, intensity);
                 if (textured && ((g.texturedMask >> m) & 1u)) light *= sh::textureFactor(g.texture, o + r * ((t - no) / nr));
-                under(dst, sh::litColour(g.colour[m], light) * alpha, alpha);
+                band.under(x, dst, sh::litColour(g.colour[m], light) * alpha, alpha);
                 if (dst.a >= kOpaque) break;
             }
         }

@@ -19,19 +19,33 @@ struct AffineRay {
 
 AffineRay cameraRays(const Camera& camera, int width, int height);
 
+inline constexpr float kOpaque = 0.999f;  // beyond it, what lies behind changes a pixel by under 0.26 of 255
+inline constexpr int kTile = 8;           // columns of a band's tile
+
 // A band of rows being drawn, front to back: items are composited under what the band holds ("under"
 // is "over" with the operands swapped, so front to back gives the same sum as back to front), and a
-// pixel already (nearly) opaque is skipped.
+// pixel already (nearly) opaque is skipped. The band counts its opaque pixels per tile of kTile
+// columns, so that an item over opaque tiles only (a hidden glyph of a dense frame) is skipped whole.
 struct Band {
     glm::vec4* pixels = nullptr;  // rows rowBegin..rowEnd-1 of the image, `width` pixels each
     int rowBegin = 0, rowEnd = 0, width = 0;
+    std::uint16_t* opaque = nullptr;  // per tile: pixels at or beyond kOpaque
+
     glm::vec4* row(int y) const { return pixels + static_cast<std::size_t>(y - rowBegin) * width; }
+    int tilePixels(int tile) const { return (rowEnd - rowBegin) * (std::min(width, (tile + 1) * kTile) - tile * kTile); }
+    /// Composites a premultiplied colour under pixel x of a row (dst is row(y)[x]).
+    void under(int x, glm::vec4& dst, const glm::vec3& premultiplied, float alpha) const {
+        const float k = 1.0f - dst.a;
+        dst += glm::vec4(premultiplied * k, alpha * k);
+        if (dst.a >= kOpaque && k > 1.0f - kOpaque) ++opaque[x / kTile];
+    }
+    /// Whether every pixel of columns x0..x1 is opaque already.
+    bool hidden(int x0, int x1) const {
+        for (int t = std::max(0, x0) / kTile; t <= std::min(width - 1, x1) / kTile; ++t)
+            if (opaque[t] < tilePixels(t)) return false;
+        return true;
+    }
 };
-inline constexpr float kOpaque = 0.999f;  // beyond it, what lies behind changes a pixel by under 0.26 of 255
-inline void under(glm::vec4& dst, const glm::vec3& premultiplied, float alpha) {
-    const float k = 1.0f - dst.a;
-    dst += glm::vec4(premultiplied * k, alpha * k);
-}
 
 // Per frame: what every item shares.
 struct FrameContext {
