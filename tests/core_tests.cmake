@@ -28,3 +28,7 @@ vol_add_test(vol_cli_tests
   SOURCES cli/cli_test.cpp
   LIBS GTest::gmock)
 add_dependencies(vol_cli_tests volumetrics)
+
+vol_add_test(vol_base_tests
+  SOURCES base/base_test.cpp
+  LIBS vol_base GTest::gmock)

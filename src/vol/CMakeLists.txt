@@ -2,9 +2,10 @@
 # No library here may include OpenGL, EGL, GLFW or ImGui.
 set(VOL_SRC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 
-add_library(vol_base STATIC base/error.cpp base/atomic_file.cpp)
+add_library(vol_base STATIC base/error.cpp base/atomic_file.cpp base/text.cpp base/validate.cpp base/limits.cpp
+                            base/input_file.cpp base/output_path.cpp base/interrupt.cpp base/progress.cpp)
 target_include_directories(vol_base PUBLIC ${VOL_SRC})
-target_link_libraries(vol_base PUBLIC fmt::fmt PRIVATE vol_warnings)
+target_link_libraries(vol_base PUBLIC fmt::fmt Threads::Threads PRIVATE vol_warnings)
 
 add_library(vol_data STATIC data/table.cpp data/column_builder.cpp data/csv_reader.cpp data/sqlite_source.cpp
                             data/normalize.cpp data/two_sphere.cpp data/source.cpp data/csv_writer.cpp)

@@ -1,33 +1,60 @@
 #include "vol/base/atomic_file.h"
 
 #include <fmt/format.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <string>
 
 #include "vol/base/error.h"
+#include "vol/base/interrupt.h"
+#include "vol/base/output_path.h"
 
 namespace vol {
 
+namespace {
+// The permissions a newly created file gets (0666 less the umask), read once.
+mode_t newFileMode() {
+    static const mode_t mode = [] {
+        const mode_t mask = ::umask(0);
+        ::umask(mask);
+        return static_cast<mode_t>(0666 & ~mask);
+    }();
+    return mode;
+}
+}  // namespace
+
 void writeFileAtomically(const std::filesystem::path& path,
                          const std::function<void(const std::filesystem::path& tmpPath)>& write) {
-    std::filesystem::path tmp = path;
-    tmp += fmt::format(".tmp-{}", static_cast<long>(::getpid()));
+    checkOutputPath(path);
+    // A fresh name no one else holds (mkstemp: O_CREAT | O_EXCL, so never a link someone planted).
+    std::string name = path.string() + ".tmp-XXXXXX";
+    const int fd = ::mkstemp(name.data());
+    if (fd < 0) throw InputError(fmt::format("{}: cannot write: {}", path.string(), std::strerror(errno)));
+    ::fchmod(fd, newFileMode());
+    ::close(fd);
+    const std::filesystem::path tmp = name;
+    const int slot = rememberTemporaryFile(name);  // removed if a signal ends the process meanwhile
+    const auto discard = [&] {
+        ::unlink(name.c_str());
+        forgetTemporaryFile(slot);
+    };
     try {
         write(tmp);
+        checkOutputPath(path);  // again: the target may have changed while the output was made
     } catch (...) {
-        std::error_code ignored;
-        std::filesystem::remove(tmp, ignored);
+        discard();
         throw;
     }
     if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-        int err = errno;
-        std::error_code ignored;
-        std::filesystem::remove(tmp, ignored);
+        const int err = errno;
+        discard();
         throw InputError(fmt::format("{}: cannot write: {}", path.string(), std::strerror(err)));
     }
+    forgetTemporaryFile(slot);
 }
 
 void writeBytesAtomically(const std::filesystem::path& path, std::span<const char> bytes) {

@@ -1,6 +1,7 @@
 #pragma once
-// Writes a file atomically: the bytes go to a temporary name beside the target, which is renamed
-// over the target only when everything was written. A failed write leaves no partial file.
+// Writes a file atomically: the bytes go to a fresh temporary name beside the target, which is
+// renamed over the target only when everything was written. A failed or interrupted write leaves no
+// partial file, and the target must pass the output policy (output_path.h) before and after.
 #include <filesystem>
 #include <functional>
 #include <span>
@@ -9,7 +10,8 @@
 namespace vol {
 
 /// Calls write(tmpPath) to produce the file under a temporary name, then renames it to path.
-/// @throws InputError when the directory is not writable or the rename fails; the temporary is removed.
+/// @throws InputError when the output policy refuses the path, the directory is not writable or the
+///         rename fails; the temporary is removed.
 void writeFileAtomically(const std::filesystem::path& path,
                          const std::function<void(const std::filesystem::path& tmpPath)>& write);
 

@@ -1,0 +1,59 @@
+#include "vol/base/output_path.h"
+
+#include <fmt/format.h>
+#include <sys/stat.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include "vol/base/error.h"
+#include "vol/base/input_file.h"
+#include "vol/base/text.h"
+
+namespace vol {
+
+void checkOutputPath(const std::filesystem::path& path, std::string_view flag) {
+    const std::string shown = shownText(path.string(), 256);
+    const std::string where = flag.empty() ? shown : fmt::format("{} {}", flag, shown);
+    if (path.empty()) throw InputError(fmt::format("{}: an empty output path", flag.empty() ? "output" : flag));
+    const std::string text = path.string();
+    if (text.back() == '/' || path.filename() == "." || path.filename() == "..")
+        throw InputError(fmt::format("{}: names a directory, expected a file name", where));
+    struct stat st {};
+    if (::stat(text.c_str(), &st) == 0) {
+        if (S_ISDIR(st.st_mode)) throw InputError(fmt::format("{}: is a directory, expected a file name", where));
+        if (!S_ISREG(st.st_mode)) {
+            const std::string_view kind = S_ISFIFO(st.st_mode)  ? "a FIFO"
+                                          : S_ISCHR(st.st_mode) ? "a character device"
+                                          : S_ISBLK(st.st_mode) ? "a block device"
+                                          : S_ISSOCK(st.st_mode) ? "a socket"
+                                                                 : "not a regular file";
+            throw InputError(fmt::format("{}: is {}; an output must be a regular file, which this would replace", where, kind));
+        }
+        if (const std::string input = findInput(st.st_dev, st.st_ino); !input.empty())
+            throw InputError(fmt::format("{}: is {}, an input of this command; refusing to overwrite it", where, input));
+    } else if (errno != ENOENT) {
+        throw InputError(fmt::format("{}: cannot write: {}", where, std::strerror(errno)));
+    } else {
+        struct stat link {};
+        if (::lstat(text.c_str(), &link) == 0)  // a dangling symbolic link: rename would replace the link
+            throw InputError(fmt::format("{}: is a symbolic link to a file that does not exist", where));
+        const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+        struct stat d {};
+        if (::stat(dir.c_str(), &d) != 0 || !S_ISDIR(d.st_mode))
+            throw InputError(fmt::format("{}: cannot write: the directory {} does not exist", where, shownText(dir.string(), 256)));
+    }
+}
+
+std::filesystem::path framePath(const std::filesystem::path& out, int frame, int frames) {
+    if (frames <= 1) return out;
+    int digits = 3;
+    for (int last = frames - 1; last >= 1000; last /= 10) ++digits;
+    std::filesystem::path stem = out;
+    if (out.extension() == ".png" || out.extension() == ".PNG") stem.replace_extension();
+    std::filesystem::path p = stem;
+    p += fmt::format("_{:0{}d}.png", frame, digits);
+    return p;
+}
+
+}  // namespace vol

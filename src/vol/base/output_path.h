@@ -1,0 +1,28 @@
+#pragma once
+// The one policy for every file the tool writes (PNG images, CSV, mapping files, screenshots):
+//   - an output never replaces one of this process's inputs (the same file, found by device and
+//     inode, whatever path or link names it: the data file, the SQLite database, the mapping file,
+//     the viewer script);
+//   - an output never replaces something that is not a regular file (a directory, a FIFO, a device
+//     such as /dev/null, a socket): those are refused, not turned into regular files;
+//   - it is written under a fresh temporary name in the same directory and renamed over the target
+//     only when complete (atomic_file.h), so a failure leaves no partial file.
+// Commands check their outputs before the work starts (so a refusal costs nothing), and the atomic
+// writer checks again just before the rename.
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace vol {
+
+/// @throws InputError "FLAG PATH: ..." (FLAG may be empty) when `path` may not be written: empty, a
+/// directory name (ends in /), an existing non-regular file, one of this process's inputs, or in a
+/// directory that does not exist.
+void checkOutputPath(const std::filesystem::path& path, std::string_view flag = {});
+
+/// The path of frame `frame` of `frames` derived from an output name: "orbit.png" gives
+/// "orbit_000.png" ... with as many digits as the last frame needs (at least 3), so the names sort in
+/// frame order; a name without the .png extension gets it. One frame: the name itself.
+std::filesystem::path framePath(const std::filesystem::path& out, int frame, int frames);
+
+}  // namespace vol

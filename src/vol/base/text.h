@@ -1,0 +1,26 @@
+#pragma once
+// Text that comes from the user and goes into messages, and UTF-8 checks shared by every source.
+#include <cstddef>
+#include <string>
+#include <string_view>
+
+namespace vol {
+
+/// The most bytes of a user's text (a field, a flag value, a name) that a message repeats.
+inline constexpr std::size_t kShownTextBytes = 64;
+
+/// `text` for a message: cut to at most maxBytes at a UTF-8 character boundary (then "..." and its
+/// size in bytes), with control characters and invalid UTF-8 bytes written as \xNN. Not quoted.
+std::string shownText(std::string_view text, std::size_t maxBytes = kShownTextBytes);
+
+/// shownText in double quotes: "abc", "aaaa..." (30000000 bytes).
+std::string quotedText(std::string_view text, std::size_t maxBytes = kShownTextBytes);
+
+/// Byte offset of the first invalid UTF-8 sequence (overlong forms, surrogates and values past
+/// U+10FFFF included), or std::string_view::npos when the text is valid.
+std::size_t findInvalidUtf8(std::string_view text);
+
+/// "" when the text is valid UTF-8, else "invalid UTF-8 (byte N of the WHAT is 0xNN)".
+std::string describeInvalidUtf8(std::string_view text, std::string_view what = "value");
+
+}  // namespace vol

@@ -1,0 +1,195 @@
+// vol/base: the validation layer, text shown in messages, resource limits, the input and output
+// file policies.
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "vol/base/atomic_file.h"
+#include "vol/base/error.h"
+#include "vol/base/input_file.h"
+#include "vol/base/limits.h"
+#include "vol/base/output_path.h"
+#include "vol/base/text.h"
+#include "vol/base/validate.h"
+
+namespace vol {
+namespace {
+
+std::string messageOf(const std::function<void()>& f) {
+    try {
+        f();
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "(no InputError thrown)";
+}
+
+class TempDir {
+public:
+    TempDir() {
+        std::string t = (std::filesystem::temp_directory_path() / "vol-base-XXXXXX").string();
+        path_ = mkdtemp(t.data());
+    }
+    ~TempDir() { std::filesystem::remove_all(path_); }
+    std::string operator/(const std::string& n) const { return (path_ / n).string(); }
+    std::string file(const std::string& n, const std::string& content) const {
+        std::ofstream(path_ / n, std::ios::binary) << content;
+        return (path_ / n).string();
+    }
+
+private:
+    std::filesystem::path path_;
+};
+
+TEST(Validate, FiniteNumbersInRange) {
+    const NumberRule zoom = rules::kZoom;
+    EXPECT_EQ(parseNumber("1", zoom), 1.0);
+    EXPECT_EQ(parseNumber("+2.5e2", zoom), 250.0);
+    EXPECT_EQ(parseNumber("0.01", zoom), 0.01);
+    EXPECT_EQ(parseNumber("1000", zoom), 1000.0);
+    EXPECT_EQ(parseNumber("-0", rules::kAzimuth), 0.0);
+    EXPECT_EQ(parseNumber("1e-999", rules::kNavigationLod), 0.0);  // underflow is zero
+    for (const char* bad : {"nan", "NAN", "-nan", "nan(123)", "inf", "-inf", "infinity", "+inf", "1e39", "1e400", "-1e400", "0x10",
+                            "", " 1", "1 ", "1,5", "--1", "+-1", "1e", ".", "e5", "0.001", "1000.5", "٣"}) {
+        std::string why;
+        EXPECT_FALSE(parseNumber(bad, zoom, &why)) << bad;
+        EXPECT_NE(why.find("expected a finite number in [0.01, 1000], got \""), std::string::npos) << why;
+    }
+    std::string why;
+    EXPECT_FALSE(parseNumber("2.5", rules::kFrames, &why));
+    EXPECT_EQ(why, "expected a whole number in 1..100000, got \"2.5\" (not a whole number)");
+    EXPECT_EQ(messageOf([] { requireNumber("--zoom", "nan", rules::kZoom); }),
+              "--zoom: expected a finite number in [0.01, 1000], got \"nan\" (not a number)");
+    EXPECT_EQ(messageOf([] { requireInRange("zoom", std::nan(""), rules::kZoom); }), "zoom: expected a finite number in [0.01, 1000], got nan");
+}
+
+TEST(Validate, CountsRefuseSignsInsteadOfWrapping) {
+    EXPECT_EQ(parseCount("0", 10), 0ull);
+    EXPECT_EQ(parseCount("18446744073709551615", ~0ull), ~0ull);
+    std::string why;
+    EXPECT_FALSE(parseCount("-1", ~0ull, &why));
+    EXPECT_EQ(why, "expected a whole number 0 or more, got \"-1\" (negative)");
+    EXPECT_FALSE(parseCount("18446744073709551616", ~0ull, &why));
+    EXPECT_NE(why.find("too large"), std::string::npos);
+    for (const char* bad : {"", "+1", "1.0", "1e3", " 1", "0x1", "11"}) EXPECT_FALSE(parseCount(bad, 10)) << bad;
+}
+
+TEST(Text, ShownTextIsShortEscapedAndCutAtCharacters) {
+    EXPECT_EQ(shownText("abc"), "abc");
+    EXPECT_EQ(quotedText("abc"), "\"abc\"");
+    EXPECT_EQ(shownText(std::string(100, 'x'), 10), "xxxxxxxxxx... (100 bytes)");
+    EXPECT_EQ(quotedText(std::string(100, 'x'), 10), "\"xxxxxxxxxx...\" (100 bytes)");
+    EXPECT_EQ(shownText("a\x1b[2Jb\n"), "a\\x1B[2Jb\\x0A");
+    EXPECT_EQ(shownText("caf\xE9"), "caf\\xE9");
+    // never cut inside a character: "é" is two bytes
+    EXPECT_EQ(shownText("\xC3\xA9\xC3\xA9\xC3\xA9", 5), "\xC3\xA9\xC3\xA9... (6 bytes)");
+    EXPECT_EQ(findInvalidUtf8("ok \xC3\xA9"), std::string_view::npos);
+    EXPECT_EQ(findInvalidUtf8("ab\xC0\x80"), 2u);       // overlong
+    EXPECT_EQ(findInvalidUtf8("\xED\xA0\x80"), 0u);     // surrogate
+    EXPECT_EQ(findInvalidUtf8("x\xF4\x90\x80\x80"), 1u);  // past U+10FFFF
+    EXPECT_EQ(describeInvalidUtf8("caf\xE9"), "invalid UTF-8 (byte 4 of the value is 0xE9)");
+}
+
+TEST(Limits, ByteSizesAndTheBudget) {
+    EXPECT_EQ(parseByteSize("512"), 512u);
+    EXPECT_EQ(parseByteSize("8K"), 8192u);
+    EXPECT_EQ(parseByteSize("2M"), 2u << 20);
+    EXPECT_EQ(parseByteSize("2MiB"), 2u << 20);
+    EXPECT_EQ(parseByteSize("1.5G"), std::size_t{3} << 29);
+    EXPECT_EQ(parseByteSize("1T"), std::size_t{1} << 40);
+    EXPECT_EQ(parseByteSize("8gb"), std::size_t{8} << 30);
+    EXPECT_NEAR(static_cast<double>(*parseByteSize("50%")), 0.5 * static_cast<double>(availableMemoryBytes()), 2.0);
+    for (const char* bad : {"", "0", "-1", "G", "1X", "1GG", "nan", "inf", "101%", "0%", "1e30", " 1"}) EXPECT_FALSE(parseByteSize(bad)) << bad;
+    EXPECT_EQ(formatBytes(512), "512 B");
+    EXPECT_EQ(formatBytes(1.5 * (1u << 30)), "1.5 GiB");
+    EXPECT_GT(defaultMemoryBudget(), 0u);
+    EXPECT_LE(defaultMemoryBudget(), availableMemoryBytes());
+
+    const ResourceLimits saved = resourceLimits();
+    setResourceLimits({.memoryBudget = 1u << 20, .timeoutSeconds = 5, .maxRows = 10});
+    EXPECT_NO_THROW(requireWithinMemoryBudget(1u << 20, "x", ""));
+    EXPECT_EQ(messageOf([] { requireWithinMemoryBudget(3.0 * (1u << 30), "the stacks", "use fewer"); }),
+              "the stacks would need about 3.0 GiB, more than the memory budget of 1.0 MiB (--memory-budget); use fewer");
+    EXPECT_EQ(resourceLimits().maxRows, 10u);
+    setResourceLimits({});
+    EXPECT_EQ(resourceLimits().memoryBudget, defaultMemoryBudget());  // 0 means the default
+    setResourceLimits(saved);
+}
+
+TEST(OutputPath, FrameNamesSortAndStayInTheirDirectory) {
+    EXPECT_EQ(framePath("a.png", 0, 1), "a.png");
+    EXPECT_EQ(framePath("a.png", 2, 3), "a_002.png");
+    EXPECT_EQ(framePath("dir.d/frame", 7, 10), "dir.d/frame_007.png");
+    EXPECT_EQ(framePath("./out", 1, 2), "./out_001.png");
+    EXPECT_EQ(framePath("x", 999, 1000), "x_999.png");
+    EXPECT_EQ(framePath("x", 0, 1001), "x_0000.png");
+    EXPECT_EQ(framePath("x.png", 12345, 20000), "x_12345.png");
+}
+
+TEST(OutputPath, InputsFifosAndDirectoriesAreNotOutputs) {
+    TempDir dir;
+    clearRegisteredInputs();
+    const std::string in = dir.file("in.csv", "a\n1\n");
+    EXPECT_NO_THROW(checkOutputPath(in, "-o"));  // not an input yet
+    { InputFile f = InputFile::open(in, "a data file"); }
+    EXPECT_EQ(messageOf([&] { checkOutputPath(in, "-o"); }),
+              "-o " + in + ": is the data file " + in + ", an input of this command; refusing to overwrite it");
+    std::filesystem::create_hard_link(in, dir / "hard.csv");
+    EXPECT_NE(messageOf([&] { checkOutputPath(dir / "hard.csv"); }).find("an input of this command"), std::string::npos);
+    // and the atomic writer refuses it as well, leaving the file and no temporary
+    EXPECT_THROW(writeBytesAtomically(in, std::string_view("png")), InputError);
+    EXPECT_EQ(std::filesystem::file_size(in), 4u);
+    ASSERT_EQ(mkfifo((dir / "f").c_str(), 0600), 0);
+    EXPECT_NE(messageOf([&] { checkOutputPath(dir / "f"); }).find("is a FIFO"), std::string::npos);
+    EXPECT_NE(messageOf([&] { checkOutputPath(dir / "nodir/x.png"); }).find("does not exist"), std::string::npos);
+    EXPECT_NE(messageOf([&] { checkOutputPath(dir / ""); }).find("names a directory"), std::string::npos);
+    EXPECT_NE(messageOf([&] { checkOutputPath(""); }).find("an empty output path"), std::string::npos);
+    int entries = 0;
+    for (const auto& e : std::filesystem::directory_iterator(dir / "")) {
+        ++entries;
+        EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
+    }
+    EXPECT_EQ(entries, 3);
+    // a fresh file is written with the usual permissions, not the temporary's 0600
+    writeBytesAtomically(dir / "new.txt", std::string_view("x"));
+    struct stat st {};
+    ASSERT_EQ(stat((dir / "new.txt").c_str(), &st), 0);
+    const mode_t mask = umask(0);
+    umask(mask);
+    EXPECT_EQ(st.st_mode & 0777, 0666 & ~mask);
+    clearRegisteredInputs();
+}
+
+TEST(InputFile, KindsAndPipes) {
+    TempDir dir;
+    EXPECT_EQ(messageOf([&] { InputFile::open(dir / "", "a data file"); }), dir / "" + ": is a directory, expected a data file");
+    EXPECT_EQ(messageOf([] { InputFile::open("/dev/null", "a mapping file"); }), "/dev/null: is a character device, expected a mapping file");
+    EXPECT_EQ(messageOf([] { InputFile::open("", "a mapping file"); }), "an empty path, expected a mapping file");
+    // a FIFO without a writer: open does not block, reading waits at most the timeout
+    const std::string fifo = dir / "fifo";
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    const ResourceLimits saved = resourceLimits();
+    ResourceLimits quick = saved;
+    quick.timeoutSeconds = 0.3;
+    setResourceLimits(quick);
+    const auto t0 = std::chrono::steady_clock::now();
+    InputFile f = InputFile::open(fifo, "a data file");
+    EXPECT_FALSE(f.isRegular());
+    char buf[16];
+    EXPECT_NE(messageOf([&] { f.read(buf, sizeof buf); }).find("no data for 0.3 s (--timeout)"), std::string::npos);
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 2.0);
+    setResourceLimits(saved);
+    // a small file read whole, and one over its limit refused by its size
+    const std::string small = dir.file("m.json", "{}");
+    EXPECT_EQ(readSmallInputFile(small, "a mapping file", 10), "{}");
+    EXPECT_EQ(messageOf([&] { readSmallInputFile(small, "a mapping file", 1); }), small + ": larger than 1 B, the most a mapping file may be");
+}
+
+}  // namespace
+}  // namespace vol
