@@ -115,7 +115,7 @@ TEST(Cli, MalformedCsvNamesLineAndColumn) {
     const std::string ragged = kData + "/ragged_row.csv";
     const CliRun r2 = run("info " + quote(ragged));
     EXPECT_NE(r2.status, 0);
-    EXPECT_THAT(r2.output, HasSubstr(ragged + ":3: column 2: (\"y\") row has 2 fields, expected 3"));
+    EXPECT_THAT(r2.output, HasSubstr(ragged + ":3: column 3: (\"z\") row has 2 fields, expected 3"));
 }
 
 TEST(Cli, MissingFileIsAnError) {

@@ -56,16 +56,16 @@ TEST(CsvErrors, RaggedRowTooFewFields) {
     const auto e = errorOf("a,b,c\n1,2,3\n4,5\n");
     ASSERT_TRUE(e);
     EXPECT_EQ(e->line(), 3u);
-    EXPECT_EQ(e->column(), 2u);  // the row ends after its second field
-    EXPECT_STREQ(e->what(), "t.csv:3: column 2: (\"b\") row has 2 fields, expected 3 as in the header");
+    EXPECT_EQ(e->column(), 3u);  // the row ends after its second field: the third is the first missing
+    EXPECT_STREQ(e->what(), "t.csv:3: column 3: (\"c\") row has 2 fields, expected 3 as in the header");
 }
 
 TEST(CsvErrors, RaggedRowOneField) {
     const auto e = errorOf("a,b\n1,2\n\n7\n");
     ASSERT_TRUE(e);
     EXPECT_EQ(e->line(), 4u);  // the blank line 3 still counts as a line
-    EXPECT_EQ(e->column(), 1u);
-    EXPECT_THAT(e->what(), StartsWith(where(4, 1) + "(\"a\") row has 1 field, expected 2"));
+    EXPECT_EQ(e->column(), 2u);
+    EXPECT_THAT(e->what(), StartsWith(where(4, 2) + "(\"b\") row has 1 field, expected 2"));
 }
 
 TEST(CsvErrors, RaggedRowTooManyFieldsExactMessage) {
@@ -80,7 +80,7 @@ TEST(CsvErrors, LineCountsNewlinesInsideQuotes) {
     const auto e = errorOf("a,b\n\"x\ny\nz\",1\n2\n");
     ASSERT_TRUE(e);
     EXPECT_EQ(e->line(), 5u);  // lines 2-4 are one record; "2" sits on line 5
-    EXPECT_EQ(e->column(), 1u);
+    EXPECT_EQ(e->column(), 2u);  // and lacks its second field
 }
 
 TEST(CsvErrors, BadUtf8) {
@@ -230,8 +230,8 @@ TEST(CsvErrors, ReadCsvNamesTheFile) {
     } catch (const ParseError& e) {
         EXPECT_EQ(e.file(), path.string());
         EXPECT_EQ(e.line(), 3u);
-        EXPECT_EQ(e.column(), 1u);
-        EXPECT_THAT(e.what(), StartsWith(path.string() + ":3: column 1: "));
+        EXPECT_EQ(e.column(), 2u);
+        EXPECT_THAT(e.what(), StartsWith(path.string() + ":3: column 2: "));
     }
 }
 

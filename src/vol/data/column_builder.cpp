@@ -10,6 +10,9 @@
 #include <limits>
 #include <numeric>
 
+#include "vol/base/error.h"
+#include "vol/base/limits.h"
+
 namespace vol {
 
 namespace {
@@ -55,8 +58,21 @@ NumberParse parseNumber(std::string_view s, double& out) {
 
 }  // namespace
 
-bool isMissingMarker(std::string_view text) {
-    text = trim(text);
+RowLimiter::RowLimiter(std::string where, std::size_t columns)
+    : where_(std::move(where)), columns_(columns), maxRows_(resourceLimits().maxRows) {}
+
+void RowLimiter::check() const {
+    if (rows_ > maxRows_)
+        throw InputError(fmt::format("{}: more than {} rows (--max-rows {}); read fewer (LIMIT, --limit) or raise --max-rows",
+                                     where_, maxRows_, maxRows_));
+    // Each value costs a double and a missing flag while the columns are built.
+    requireWithinMemoryBudget(static_cast<double>(rows_) * static_cast<double>(columns_) * (sizeof(double) + 1),
+                              fmt::format("{}: {} rows of {} columns", where_, rows_, columns_),
+                              "read fewer rows (LIMIT, --max-rows) or columns");
+}
+
+bool isMissingMarker(std::string_view text, bool exact) {
+    if (!exact) text = trim(text);
     return text.empty() || equalsNoCase(text, "na") || equalsNoCase(text, "n/a") || equalsNoCase(text, "nan") ||
            equalsNoCase(text, "null");
 }
@@ -89,12 +105,12 @@ ColumnBuilder::Result ColumnBuilder::addNumber(double value) {
     return Result::Ok;
 }
 
-ColumnBuilder::Result ColumnBuilder::addText(std::string_view text) {
-    if (isMissingMarker(text)) {
+ColumnBuilder::Result ColumnBuilder::addText(std::string_view text, bool exact) {
+    if (isMissingMarker(text, exact)) {
         addMissing();
         return Result::Ok;
     }
-    std::string_view t = trim(text);
+    std::string_view t = exact ? text : trim(text);
     double v = 0.0;
     switch (parseNumber(t, v)) {
         case NumberParse::Finite: return addNumber(v);

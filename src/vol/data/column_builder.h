@@ -16,8 +16,28 @@ namespace vol {
 
 inline constexpr std::size_t kOrdinalMaxLevels = 12;
 
-/// True for the texts that mean "no value": empty, NA, N/A, NaN, null (any case, surrounding blanks ignored).
-bool isMissingMarker(std::string_view text);
+/// True for the texts that mean "no value": empty, NA, N/A, NaN, null (any case, surrounding blanks
+/// ignored unless `exact`: a quoted CSV field is taken as written).
+bool isMissingMarker(std::string_view text, bool exact = false);
+
+/// Counts the rows a source delivers and refuses, naming the source, more than
+/// resourceLimits().maxRows (--max-rows) or columns whose memory would pass the memory budget.
+class RowLimiter {
+public:
+    RowLimiter(std::string where, std::size_t columns);
+    /// Call once per row, before adding its values. @throws InputError past a limit.
+    void add() {
+        if (++rows_ > maxRows_ || (rows_ & 0xFFFF) == 0) check();
+    }
+    std::size_t rows() const { return rows_; }
+
+private:
+    void check() const;
+    std::string where_;
+    std::size_t columns_;
+    std::size_t rows_ = 0;
+    std::size_t maxRows_;
+};
 
 class ColumnBuilder {
 public:
@@ -25,9 +45,10 @@ public:
 
     explicit ColumnBuilder(std::string name) : name_(std::move(name)) {}
 
-    /// Adds a value given as text: a missing marker, a number, or a category.
+    /// Adds a value given as text: a missing marker, a number, or a category. Blanks around the
+    /// text are not part of the value, unless `exact` (a quoted CSV field: " a " is the category " a ").
     /// Returns NonFinite (and adds nothing) for an infinite or out-of-range number.
-    Result addText(std::string_view text);
+    Result addText(std::string_view text, bool exact = false);
     /// Adds a number known to be numeric (from a typed source). NonFinite for inf (NaN is missing).
     Result addNumber(double value);
     void addMissing();

@@ -3,46 +3,20 @@
 #include <fmt/format.h>
 
 #include <cerrno>
-#include <cstdio>
 #include <cstring>
 #include <memory>
+#include <optional>
 #include <unordered_map>
 #include <vector>
 
 #include "vol/base/error.h"
+#include "vol/base/input_file.h"
+#include "vol/base/text.h"
 #include "vol/data/column_builder.h"
 
 namespace vol {
 
 namespace {
-
-// Returns the byte offset of the first invalid UTF-8 sequence, or npos when valid.
-std::size_t findInvalidUtf8(std::string_view s) {
-    const auto* p = reinterpret_cast<const unsigned char*>(s.data());
-    const std::size_t n = s.size();
-    std::size_t i = 0;
-    while (i < n) {
-        unsigned char c = p[i];
-        if (c < 0x80) { ++i; continue; }
-        std::size_t len = 0;
-        std::uint32_t cp = 0;
-        if ((c & 0xE0) == 0xC0) { len = 2; cp = c & 0x1F; }
-        else if ((c & 0xF0) == 0xE0) { len = 3; cp = c & 0x0F; }
-        else if ((c & 0xF8) == 0xF0) { len = 4; cp = c & 0x07; }
-        else return i;
-        if (i + len > n) return i;
-        for (std::size_t k = 1; k < len; ++k) {
-            if ((p[i + k] & 0xC0) != 0x80) return i;
-            cp = (cp << 6) | (p[i + k] & 0x3F);
-        }
-        // overlong forms, surrogates and values past U+10FFFF are invalid
-        if ((len == 2 && cp < 0x80) || (len == 3 && cp < 0x800) || (len == 4 && cp < 0x10000) || cp > 0x10FFFF ||
-            (cp >= 0xD800 && cp <= 0xDFFF))
-            return i;
-        i += len;
-    }
-    return std::string_view::npos;
-}
 
 // A push parser: feed() it chunks of any size, then finish(). Keeps its state between chunks.
 class CsvParser {
@@ -71,7 +45,7 @@ private:
 
     [[noreturn]] void fail(std::size_t line, std::size_t column, const std::string& message) const {
         if (headerDone_ && column >= 1 && column <= names_.size())
-            throw ParseError(name_, line, column, fmt::format("(\"{}\") {}", names_[column - 1], message));
+            throw ParseError(name_, line, column, fmt::format("({}) {}", quotedText(names_[column - 1]), message));
         throw ParseError(name_, line, column, message);
     }
 
@@ -110,6 +84,7 @@ private:
                 if (c == '"') {
                     state_ = State::Quoted;
                     quoteLine_ = line_;
+                    quoted_ = true;
                     return;
                 }
                 state_ = State::Unquoted;
@@ -157,24 +132,28 @@ private:
         }
         if (!headerDone_) {
             std::string_view n = field_;
-            while (!n.empty() && (n.front() == ' ' || n.front() == '\t')) n.remove_prefix(1);
-            while (!n.empty() && (n.back() == ' ' || n.back() == '\t')) n.remove_suffix(1);
+            if (!quoted_) {  // a quoted name is taken as written
+                while (!n.empty() && (n.front() == ' ' || n.front() == '\t')) n.remove_prefix(1);
+                while (!n.empty() && (n.back() == ' ' || n.back() == '\t')) n.remove_suffix(1);
+            }
             std::string name = n.empty() ? fmt::format("column {}", column_ + 1) : std::string(n);
             if (names_.size() >= options_.maxColumns)
                 fail(line_, column_ + 1, fmt::format("more than {} columns in the header", options_.maxColumns));
             // A hash lookup, not a scan: a header of a million fields must not take quadratic time.
             auto [it, inserted] = nameIndex_.try_emplace(name, names_.size());
             if (!inserted)
-                fail(line_, column_ + 1, fmt::format("duplicate column name \"{}\" (also column {})", name, it->second + 1));
+                fail(line_, column_ + 1, fmt::format("duplicate column name {} (also column {})", quotedText(name), it->second + 1));
             names_.push_back(name);
         } else {
             if (column_ >= builders_.size())
                 fail(line_, column_ + 1, fmt::format("row has more fields than the header's {}", builders_.size()));
-            if (builders_[column_].addText(field_) == ColumnBuilder::Result::NonFinite)
-                fail(line_, column_ + 1, fmt::format("expected a finite number or a missing value, got \"{}\"", field_));
+            // A quoted field is taken as written: its blanks are part of the value.
+            if (builders_[column_].addText(field_, quoted_) == ColumnBuilder::Result::NonFinite)
+                fail(line_, column_ + 1, fmt::format("expected a finite number or a missing value, got {}", quotedText(field_)));
         }
         field_.clear();
         highBit_ = false;
+        quoted_ = false;
         ++column_;
         state_ = State::FieldStart;
     }
@@ -189,9 +168,13 @@ private:
             headerDone_ = true;
             builders_.reserve(names_.size());
             for (const std::string& n : names_) builders_.emplace_back(n);
+            rows_.emplace(name_, names_.size());
         } else if (column_ != builders_.size()) {
-            fail(line_, column_, fmt::format("row has {} field{}, expected {} as in the header", column_,
-                                             column_ == 1 ? "" : "s", builders_.size()));
+            // The column named is the first one the row lacks.
+            fail(line_, column_ + 1, fmt::format("row has {} field{}, expected {} as in the header", column_,
+                                                 column_ == 1 ? "" : "s", builders_.size()));
+        } else {
+            rows_->add();
         }
         column_ = 0;
     }
@@ -201,6 +184,7 @@ private:
     State state_ = State::FieldStart;
     std::string field_;
     bool highBit_ = false;
+    bool quoted_ = false;  // the current field was quoted
     static constexpr unsigned char kBom[3] = {0xEF, 0xBB, 0xBF};
     static constexpr const char* kBrokenBom = "invalid UTF-8 at the start of the file (broken byte order mark)";
     int bomPos_ = 0;  // bytes of the byte order mark matched so far; 3 once decided
@@ -211,6 +195,7 @@ private:
     std::vector<std::string> names_;
     std::unordered_map<std::string, std::size_t> nameIndex_;  // header name -> 0-based column
     std::vector<ColumnBuilder> builders_;
+    std::optional<RowLimiter> rows_;  // once the header is read
 };
 
 }  // namespace
@@ -221,16 +206,18 @@ Table parseCsv(std::string_view text, const std::string& name, const CsvOptions&
     return parser.finish();
 }
 
-Table readCsv(const std::filesystem::path& path, CsvOptions options) {
-    if (path.extension() == ".tsv") options.delimiter = '\t';
-    std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
-    if (!file) throw InputError(fmt::format("{}: cannot open: {}", path.string(), std::strerror(errno)));
-    CsvParser parser(path.string(), options);
+Table readCsv(InputFile& in, CsvOptions options, std::string_view alreadyRead) {
+    if (std::filesystem::path(in.path()).extension() == ".tsv") options.delimiter = '\t';
+    CsvParser parser(in.path(), options);
+    parser.feed(alreadyRead.data(), alreadyRead.size());
     std::vector<char> buffer(options.chunkBytes);
-    std::size_t n = 0;
-    while ((n = std::fread(buffer.data(), 1, buffer.size(), file.get())) > 0) parser.feed(buffer.data(), n);
-    if (std::ferror(file.get())) throw InputError(fmt::format("{}: read error", path.string()));
+    while (const std::size_t n = in.read(buffer.data(), buffer.size())) parser.feed(buffer.data(), n);
     return parser.finish();
+}
+
+Table readCsv(const std::filesystem::path& path, CsvOptions options) {
+    InputFile in = InputFile::open(path.string(), "a data file");
+    return readCsv(in, options, {});
 }
 
 }  // namespace vol

@@ -12,6 +12,8 @@
 
 namespace vol {
 
+class InputFile;
+
 struct CsvOptions {
     char delimiter = ',';                          // ',' ; readCsv picks '\t' for a .tsv file
     std::size_t maxFieldBytes = 64u << 20;         // a longer field is an error, not an allocation
@@ -19,11 +21,17 @@ struct CsvOptions {
     std::size_t chunkBytes = 1u << 20;             // read size while streaming
 };
 
-/// Reads a CSV file with a header row.
+/// Reads a CSV file with a header row (opened under the input policy, input_file.h: a regular file,
+/// or a pipe or FIFO read once). Unquoted fields lose their surrounding blanks; quoted fields are
+/// taken as written.
 /// @throws ParseError naming the file, line and column for malformed input (unterminated quote,
 ///         ragged row, bad UTF-8, NUL byte, infinite number, duplicate header, too many columns),
-///         InputError when unreadable.
+///         InputError when unreadable, not a file, or past --max-rows or the memory budget.
 Table readCsv(const std::filesystem::path& path, CsvOptions options = {});
+
+/// Reads CSV from an opened input whose first bytes, `alreadyRead`, were taken off it already (to
+/// tell a CSV file from an SQLite database without reading a pipe twice).
+Table readCsv(InputFile& in, CsvOptions options, std::string_view alreadyRead);
 
 /// Parses CSV text held in memory; `name` stands for the file in messages.
 Table parseCsv(std::string_view text, const std::string& name, const CsvOptions& options = {});

@@ -13,10 +13,12 @@ std::vector<float> normalizeColumn(const Column& column) {
         lo = r->first;
         hi = r->second;
     }
-    const double span = hi - lo;
+    // In halves: a column spanning -1e308..1e308 has a span past the largest double, and halving
+    // is exact (but in the subnormal range, far below any precision that matters here).
+    const double halfSpan = 0.5 * hi - 0.5 * lo;
     for (std::size_t i = 0; i < column.size(); ++i) {
         if (column.missing[i]) continue;
-        double v = span > 0.0 ? (column.values[i] - lo) / span : 0.5;
+        double v = halfSpan > 0.0 ? (0.5 * column.values[i] - 0.5 * lo) / halfSpan : 0.5;
         out[i] = static_cast<float>(v < 0.0 ? 0.0 : v > 1.0 ? 1.0 : v);
     }
     return out;

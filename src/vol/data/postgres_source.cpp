@@ -14,6 +14,9 @@
 #include <vector>
 
 #include "vol/base/error.h"
+#include "vol/base/interrupt.h"
+#include "vol/base/limits.h"
+#include "vol/base/text.h"
 #include "vol/data/column_builder.h"
 
 namespace vol {
@@ -76,6 +79,18 @@ class Session {
 public:
     Session(PGconn* conn, std::string where, std::string password)
         : conn_(conn, &PQfinish), where_(std::move(where)), password_(std::move(password)) {}
+    Session(Session&&) = default;
+    ~Session() {
+        // Left in the middle of a query (an error, a limit): cancel it, so that the server does not
+        // go on computing rows no one will read.
+        if (conn_ && PQtransactionStatus(conn_.get()) == PQTRANS_ACTIVE) {
+            if (PGcancel* cancel = PQgetCancel(conn_.get())) {
+                char message[256];
+                PQcancel(cancel, message, sizeof message);
+                PQfreeCancel(cancel);
+            }
+        }
+    }
 
     PGconn* get() const { return conn_.get(); }
     const std::string& where() const { return where_; }
@@ -102,6 +117,9 @@ public:
         if (const char* pos = PQresultErrorField(r, PG_DIAG_STATEMENT_POSITION))
             message += fmt::format(" at character {} of the query", pos);
         message = cleanMessage(message, password_);
+        // 42601 syntax_error, for the extended protocol's one statement: said in this tool's words
+        if (state && std::string_view(state) == "42601" && primary && std::string_view(primary).find("multiple commands") != std::string_view::npos)
+            throw InputError(fmt::format("{}: only one SQL statement is accepted; the query holds more ({})", where_, message));
         // 25006 read_only_sql_transaction: the statement tried to write.
         if (state && std::string_view(state) == "25006")
             throw InputError(fmt::format("{}: only a read-only SELECT query is accepted; the server refused: {}", where_, message));
@@ -163,6 +181,12 @@ std::string tableQuery(const Session& s, const std::string& table) {
     }
     throw InputError(fmt::format("{}: no table named \"{}\" in schema \"{}\"; tables present: {}", s.where(), table, current,
                                  tables.empty() ? std::string("(none)") : fmt::format("{}", fmt::join(tables, ", "))));
+}
+
+// Called from the SIGINT/SIGTERM handler (interrupt.h): PQcancel is async-signal-safe.
+void cancelQuery(void* arg) {
+    char message[256];
+    PQcancel(static_cast<PGcancel*>(arg), message, sizeof message);
 }
 
 enum class ValueKind { Number, Bool, Text };
@@ -227,7 +251,15 @@ Table readPostgres(const std::string& url, const PostgresRequest& request) {
         throw InputError(fmt::format("{}: give either a table name (--table) or a query (--query)", redactPostgresUrl(url)));
     Session s = connect(url);
     const std::string& where = s.where();
+    // SIGINT or SIGTERM while the server works: send it a cancel request (PQcancel is safe in a
+    // signal handler), so that the query stops on the server too, then throw Interrupted.
+    std::unique_ptr<PGcancel, decltype(&PQfreeCancel)> cancel(PQgetCancel(s.get()), &PQfreeCancel);
+    CancellableSection section(&cancelQuery, cancel.get());
     s.exec("BEGIN READ ONLY");
+    // The server ends a statement that runs past the timeout, even if this client is gone by then.
+    const double timeout = resourceLimits().timeoutSeconds;
+    if (timeout > 0)
+        s.exec(fmt::format("SET LOCAL statement_timeout = {}", static_cast<long long>(std::ceil(timeout * 1000.0))));
     const std::string sql = request.table.empty() ? request.query : tableQuery(s, request.table);
 
     // Stream the rows one at a time (single-row mode), so memory stays close to the built columns.
@@ -245,6 +277,8 @@ Table readPostgres(const std::string& url, const PostgresRequest& request) {
         for (int c = 0; c < n; ++c) {
             const char* nm = PQfname(r, c);
             names.emplace_back(nm && *nm ? nm : fmt::format("column {}", c + 1));
+            if (const std::string bad = describeInvalidUtf8(names.back(), "name"); !bad.empty())
+                throw InputError(fmt::format("{}: column {}: {}", where, c + 1, bad));
             builders.emplace_back(names.back());
             if (PQftype(r, c) == kByteaOid)
                 throw InputError(fmt::format("{}: column \"{}\" is bytea (binary); expected numbers, text or NULL", where,
@@ -254,13 +288,16 @@ Table readPostgres(const std::string& url, const PostgresRequest& request) {
         described = true;
     };
     std::size_t row = 0;
+    std::optional<RowLimiter> rows;
     for (;;) {
         Result r(PQgetResult(s.get()), &PQclear);
         if (!r) break;
         switch (PQresultStatus(r.get())) {
             case PGRES_SINGLE_TUPLE: {
                 if (!described) describe(r.get());
+                if (!rows) rows.emplace(request.table.empty() ? where : where + ":" + request.table, builders.size());
                 ++row;
+                rows->add();
                 for (int c = 0; c < static_cast<int>(builders.size()); ++c) {
                     ColumnBuilder& b = builders[static_cast<std::size_t>(c)];
                     if (PQgetisnull(r.get(), 0, c)) {
@@ -268,6 +305,9 @@ Table readPostgres(const std::string& url, const PostgresRequest& request) {
                         continue;
                     }
                     const std::string_view text(PQgetvalue(r.get(), 0, c), static_cast<std::size_t>(PQgetlength(r.get(), 0, c)));
+                    if (const std::string bad = describeInvalidUtf8(text); !bad.empty())
+                        throw InputError(fmt::format("{}: row {}, column {}: {}", where, row,
+                                                     quotedText(names[static_cast<std::size_t>(c)]), bad));
                     ColumnBuilder::Result added = ColumnBuilder::Result::Ok;
                     switch (kinds[static_cast<std::size_t>(c)]) {
                         case ValueKind::Bool: added = b.addNumber(text == "t" ? 1.0 : 0.0); break;
@@ -278,8 +318,8 @@ Table readPostgres(const std::string& url, const PostgresRequest& request) {
                         case ValueKind::Text: added = b.addText(text); break;
                     }
                     if (added == ColumnBuilder::Result::NonFinite)
-                        throw InputError(fmt::format("{}: row {}, column \"{}\": expected a finite number or NULL, got {}",
-                                                     where, row, names[static_cast<std::size_t>(c)], text));
+                        throw InputError(fmt::format("{}: row {}, column {}: expected a finite number or NULL, got {}",
+                                                     where, row, quotedText(names[static_cast<std::size_t>(c)]), quotedText(text)));
                 }
                 break;
             }
@@ -293,9 +333,17 @@ Table readPostgres(const std::string& url, const PostgresRequest& request) {
             case PGRES_COPY_IN:
             case PGRES_COPY_BOTH:
                 throw InputError(fmt::format("{}: COPY is not accepted; give a SELECT query", where));
-            default: s.fail(r.get());
+            default: {
+                section.throwIfInterrupted();  // the cancel request that a signal sent ended the query
+                const char* state = PQresultErrorField(r.get(), PG_DIAG_SQLSTATE);
+                if (state && std::string_view(state) == "57014")  // query_canceled: the statement timeout
+                    throw InputError(fmt::format("{}: the query ran longer than {} s (--timeout) and the server stopped it", where,
+                                                 timeout));
+                s.fail(r.get());
+            }
         }
     }
+    section.throwIfInterrupted();
     s.exec("ROLLBACK");  // nothing was written; end the read-only transaction without a commit
 
     std::vector<Column> columns;

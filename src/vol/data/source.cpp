@@ -2,9 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <cstring>
 #include <filesystem>
 
 #include "vol/base/error.h"
+#include "vol/base/input_file.h"
+#include "vol/base/text.h"
 #include "vol/data/csv_reader.h"
 #include "vol/data/postgres_source.h"
 #include "vol/data/sqlite_source.h"
@@ -20,14 +23,19 @@ Table load(const SourceSpec& spec) {
         return generateTwoSphere({.records = spec.records, .seed = spec.seed});
     }
     if (isPostgresUrl(spec.data)) return readPostgres(spec.data, {.table = spec.table, .query = spec.query});
-    const std::filesystem::path path(spec.data);
-    std::error_code ec;
-    if (!std::filesystem::exists(path, ec)) throw InputError(fmt::format("{}: no such file", spec.data));
-    if (std::filesystem::is_directory(path, ec)) throw InputError(fmt::format("{}: is a directory, expected a data file", spec.data));
-    if (looksLikeSqlite(path)) return readSqlite(path, {.table = spec.table, .query = spec.query});
+    // Opened once: a pipe's first bytes tell CSV from SQLite and then go on to the CSV parser.
+    InputFile in = InputFile::open(spec.data, "a data file");
+    char head[16] = {};
+    const std::size_t n = in.readFully(head, sizeof head);
+    if (n == sizeof head && std::memcmp(head, "SQLite format 3", sizeof head) == 0) {
+        if (!in.isRegular())
+            throw InputError(fmt::format("{}: an SQLite database must be a regular file, not {}", shownText(spec.data, 256),
+                                         describeFileKind(in.kind())));
+        return readSqlite(spec.data, {.table = spec.table, .query = spec.query});
+    }
     if (!spec.table.empty() || !spec.query.empty())
-        throw InputError(fmt::format("{}: --table and --query apply to databases; this is not an SQLite file", spec.data));
-    return readCsv(path);
+        throw InputError(fmt::format("{}: --table and --query apply to databases; this is not an SQLite file", shownText(spec.data, 256)));
+    return readCsv(in, {}, std::string_view(head, n));
 }
 }  // namespace
 

@@ -5,12 +5,17 @@
 #include <sqlite3.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <memory>
 #include <vector>
 
 #include "vol/base/error.h"
+#include "vol/base/input_file.h"
+#include "vol/base/interrupt.h"
+#include "vol/base/limits.h"
+#include "vol/base/text.h"
 #include "vol/data/column_builder.h"
 
 namespace vol {
@@ -31,11 +36,40 @@ std::string quoteIdentifier(const std::string& name) {
 
 Stmt prepare(sqlite3* db, const std::string& sql, const std::string& where) {
     sqlite3_stmt* raw = nullptr;
-    if (sqlite3_prepare_v2(db, sql.c_str(), static_cast<int>(sql.size()), &raw, nullptr) != SQLITE_OK)
-        throw InputError(fmt::format("{}: SQL error: {}", where, sqlite3_errmsg(db)));
+    const char* tail = nullptr;
+    if (sqlite3_prepare_v2(db, sql.c_str(), static_cast<int>(sql.size()), &raw, &tail) != SQLITE_OK)
+        throw InputError(fmt::format("{}: SQL error: {}", where, shownText(sqlite3_errmsg(db), 512)));
     if (!raw) throw InputError(fmt::format("{}: the query is empty", where));
-    return Stmt(raw, &sqlite3_finalize);
+    Stmt st(raw, &sqlite3_finalize);
+    // SQLite prepares the first statement and leaves the rest: anything but blanks, comments and
+    // semicolons after it is a second statement, refused rather than silently ignored.
+    const char* const end = sql.c_str() + sql.size();
+    for (const char* rest = tail; rest && rest < end;) {
+        sqlite3_stmt* next = nullptr;
+        const char* after = nullptr;
+        const int rc = sqlite3_prepare_v2(db, rest, static_cast<int>(end - rest), &next, &after);
+        if (next) sqlite3_finalize(next);
+        if (rc != SQLITE_OK || next)
+            throw InputError(fmt::format("{}: only one SQL statement is accepted; the query goes on after character {}: {}", where,
+                                         tail - sql.c_str(), quotedText(std::string_view(tail, static_cast<std::size_t>(end - tail)))));
+        if (!after || after <= rest) break;
+        rest = after;
+    }
+    return st;
 }
+
+// Ends a running statement when the timeout passes or SIGINT/SIGTERM arrives (a non-zero return
+// makes the step fail with SQLITE_INTERRUPT).
+struct QueryWatch {
+    std::chrono::steady_clock::time_point deadline;
+    bool limited = false;
+    bool expired() const { return limited && std::chrono::steady_clock::now() > deadline; }
+};
+extern "C" int onSqliteProgress(void* arg) {
+    const auto* w = static_cast<const QueryWatch*>(arg);
+    return interruptSignal() != 0 || w->expired() ? 1 : 0;
+}
+void noCancel(void*) {}  // the progress handler notices the signal
 
 std::vector<std::string> listTables(sqlite3* db, const std::string& where) {
     Stmt st = prepare(db, "SELECT name FROM sqlite_master WHERE type IN ('table','view') ORDER BY name", where);
@@ -60,9 +94,13 @@ Table readSqlite(const std::filesystem::path& path, const SqliteRequest& request
     const std::string where = path.string();
     if (request.table.empty() == request.query.empty())
         throw InputError(fmt::format("{}: give either a table name (--table) or a query (--query)", where));
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec))
-        throw InputError(fmt::format("{}: no such database file", where));
+    {
+        // The input policy's checks and messages (a missing file, a directory, a pipe...), and the
+        // file remembered as an input so that no output replaces it.
+        InputFile in = InputFile::open(path.string(), "an SQLite database file");
+        if (!in.isRegular())
+            throw InputError(fmt::format("{}: an SQLite database must be a regular file, not {}", where, describeFileKind(in.kind())));
+    }
     sqlite3* raw = nullptr;
     int rc = sqlite3_open_v2(path.c_str(), &raw, SQLITE_OPEN_READONLY, nullptr);
     Db db(raw, &sqlite3_close);
@@ -89,11 +127,21 @@ Table readSqlite(const std::filesystem::path& path, const SqliteRequest& request
     for (int c = 0; c < n; ++c) {
         const char* nm = sqlite3_column_name(st.get(), c);
         names.emplace_back(nm ? nm : fmt::format("column {}", c + 1));
+        if (const std::string bad = describeInvalidUtf8(names.back(), "name"); !bad.empty())
+            throw InputError(fmt::format("{}: column {}: {}", where, c + 1, bad));
         builders.emplace_back(names.back());
     }
+    const double timeout = resourceLimits().timeoutSeconds;
+    QueryWatch watch{std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                            std::chrono::duration<double>(timeout > 0 ? timeout : 0.0)),
+                     timeout > 0};
+    CancellableSection section(&noCancel, nullptr);
+    sqlite3_progress_handler(db.get(), 1000, &onSqliteProgress, &watch);
+    RowLimiter rows(source, static_cast<std::size_t>(n));
     std::size_t row = 0;
     while ((rc = sqlite3_step(st.get())) == SQLITE_ROW) {
         ++row;
+        rows.add();
         for (int c = 0; c < n; ++c) {
             ColumnBuilder::Result r = ColumnBuilder::Result::Ok;
             switch (sqlite3_column_type(st.get(), c)) {
@@ -102,19 +150,29 @@ Table readSqlite(const std::filesystem::path& path, const SqliteRequest& request
                 case SQLITE_FLOAT: r = builders[c].addNumber(sqlite3_column_double(st.get(), c)); break;
                 case SQLITE_TEXT: {
                     const auto* t = reinterpret_cast<const char*>(sqlite3_column_text(st.get(), c));
-                    r = builders[c].addText(std::string_view(t, static_cast<std::size_t>(sqlite3_column_bytes(st.get(), c))));
+                    const std::string_view text(t, static_cast<std::size_t>(sqlite3_column_bytes(st.get(), c)));
+                    // SQLite stores whatever bytes it was given; text that is not UTF-8 is refused as in CSV.
+                    if (const std::string bad = describeInvalidUtf8(text); !bad.empty())
+                        throw InputError(fmt::format("{}: row {}, column {}: {}", where, row, quotedText(names[c]), bad));
+                    r = builders[c].addText(text);
                     break;
                 }
                 default:
-                    throw InputError(fmt::format("{}: row {}, column \"{}\": a BLOB value; expected a number, text or NULL",
-                                                 where, row, names[c]));
+                    throw InputError(fmt::format("{}: row {}, column {}: a BLOB value; expected a number, text or NULL",
+                                                 where, row, quotedText(names[c])));
             }
             if (r == ColumnBuilder::Result::NonFinite)
-                throw InputError(fmt::format("{}: row {}, column \"{}\": expected a finite number or NULL, got infinity",
-                                             where, row, names[c]));
+                throw InputError(fmt::format("{}: row {}, column {}: expected a finite number or NULL, got infinity",
+                                             where, row, quotedText(names[c])));
         }
     }
-    if (rc != SQLITE_DONE) throw InputError(fmt::format("{}: SQL error: {}", where, sqlite3_errmsg(db.get())));
+    sqlite3_progress_handler(db.get(), 0, nullptr, nullptr);
+    if (rc == SQLITE_INTERRUPT) {
+        section.throwIfInterrupted();
+        if (watch.expired())
+            throw InputError(fmt::format("{}: the query ran longer than {} s (--timeout) and was stopped", where, timeout));
+    }
+    if (rc != SQLITE_DONE) throw InputError(fmt::format("{}: SQL error: {}", where, shownText(sqlite3_errmsg(db.get()), 512)));
     std::vector<Column> columns;
     for (ColumnBuilder& b : builders) columns.push_back(std::move(b).finish());
     return Table(source, std::move(columns));

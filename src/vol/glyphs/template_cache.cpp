@@ -8,6 +8,7 @@
 
 #include "vol/base/assert.h"
 #include "vol/base/error.h"
+#include "vol/base/limits.h"
 
 namespace vol {
 
@@ -57,6 +58,9 @@ void TemplateCache::prepare(std::span<const TemplateKey> keys) {
                                      "lower the volume resolution (-d) or the template levels (--levels)",
                                      total, d_, static_cast<double>(total) * static_cast<double>(voxels) / double(1u << 30),
                                      kTemplateBudgetBytes >> 30));
+    requireWithinMemoryBudget(static_cast<double>(total) * static_cast<double>(voxels),
+                              fmt::format("{} glyph templates of {}^3 voxels", total, d_),
+                              "lower the volume resolution (-d) or the template levels (--levels)");
     std::vector<std::shared_ptr<const GlyphTemplate>> built(missing.size());
     tbb::parallel_for(std::size_t{0}, missing.size(), [&](std::size_t n) { built[n] = build(missing[n]); });
     std::lock_guard lock(mutex_);

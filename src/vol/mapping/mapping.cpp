@@ -12,6 +12,9 @@
 
 #include "vol/base/assert.h"
 #include "vol/base/error.h"
+#include "vol/base/input_file.h"
+#include "vol/base/limits.h"
+#include "vol/base/text.h"
 
 namespace vol {
 
@@ -34,27 +37,34 @@ std::string featureNames(const GlyphType& type) {
 
 namespace {
 
+// The table's dimensions for a message: the first few, shortened, and how many more there are.
 std::string dimensionNames(const Table& table) {
-    return table.columnCount() == 0 ? std::string("(none)") : fmt::format("{}", fmt::join(table.columnNames(), ", "));
+    if (table.columnCount() == 0) return "(none)";
+    constexpr std::size_t kListed = 20;
+    std::vector<std::string> names;
+    for (std::size_t c = 0; c < table.columnCount() && c < kListed; ++c) names.push_back(shownText(table.column(c).name));
+    std::string s = fmt::format("{}", fmt::join(names, ", "));
+    if (table.columnCount() > kListed) s += fmt::format(", ... ({} more)", table.columnCount() - kListed);
+    return s;
 }
 
 Feature requireFeature(const GlyphType& type, std::string_view name, const std::string& where) {
     auto f = parseFeature(name);
     if (!f || !type.accepts(*f))
-        throw InputError(fmt::format("{}unknown feature \"{}\" for the {} glyph; valid features: {}", where, name,
+        throw InputError(fmt::format("{}unknown feature {} for the {} glyph; valid features: {}", where, quotedText(name),
                                      type.name(), featureNames(type)));
     return *f;
 }
 
 std::size_t requireDimension(const Table& table, std::string_view name, const std::string& where) {
     auto c = table.find(name);
-    if (!c) throw InputError(fmt::format("{}unknown dimension \"{}\"; dimensions: {}", where, name, dimensionNames(table)));
+    if (!c) throw InputError(fmt::format("{}unknown dimension {}; dimensions: {}", where, quotedText(name), dimensionNames(table)));
     return *c;
 }
 
 Binding constantBinding(double v, std::string_view feature, const std::string& where) {
     if (!(v >= 0.0 && v <= 1.0))
-        throw InputError(fmt::format("{}constant for \"{}\" must lie in [0,1], got {}", where, feature, v));
+        throw InputError(fmt::format("{}constant for {} must lie in [0,1], got {}", where, quotedText(feature), v));
     return {.kind = Binding::Kind::Constant, .column = 0, .constant = static_cast<float>(v)};
 }
 
@@ -91,15 +101,15 @@ Mapping defaultMapping(const GlyphType& type, const Table& table) {
 Mapping applyAssignments(Mapping m, const Table& table, std::span<const std::string> assignments) {
     std::map<Feature, std::string> seen;
     for (const std::string& a : assignments) {
-        const std::string where = fmt::format("--map {}: ", a);
+        const std::string where = fmt::format("--map {}: ", shownText(a));
         const auto eq = a.find('=');
         if (eq == std::string::npos || eq == 0 || eq + 1 == a.size())
             throw InputError(fmt::format("{}expected FEATURE=DIMENSION, FEATURE=CONSTANT or FEATURE=none", where));
         const std::string fname = a.substr(0, eq), target = a.substr(eq + 1);
         const Feature f = requireFeature(m.type(), fname, where);
         if (auto it = seen.find(f); it != seen.end())
-            throw InputError(fmt::format("{}feature \"{}\" is mapped twice (to \"{}\" and \"{}\"); a feature takes at most one dimension",
-                                         where, featureName(f), it->second, target));
+            throw InputError(fmt::format("{}feature \"{}\" is mapped twice (to {} and {}); a feature takes at most one dimension",
+                                         where, featureName(f), quotedText(it->second), quotedText(target)));
         seen.emplace(f, target);
         if (target == "none") {
             m.unbind(f);
@@ -109,8 +119,8 @@ Mapping applyAssignments(Mapping m, const Table& table, std::span<const std::str
             double v = 0;
             auto [p, ec] = std::from_chars(target.data(), target.data() + target.size(), v);
             if (ec != std::errc() || p != target.data() + target.size())
-                throw InputError(fmt::format("{}unknown dimension \"{}\"; dimensions: {} (or a constant in [0,1], or none)",
-                                             where, target, dimensionNames(table)));
+                throw InputError(fmt::format("{}unknown dimension {}; dimensions: {} (or a constant in [0,1], or none)",
+                                             where, quotedText(target), dimensionNames(table)));
             m.bind(f, constantBinding(v, featureName(f), where));
         }
     }
@@ -119,7 +129,7 @@ Mapping applyAssignments(Mapping m, const Table& table, std::span<const std::str
 
 Mapping parseMappingJson(std::string_view text, const std::string& fileName, const Table& table) {
     using nlohmann::json;
-    const std::string where = fileName + ": ";
+    const std::string where = shownText(fileName, 256) + ": ";
     // Duplicate keys are an error (nlohmann keeps the last silently): track keys per open object.
     std::vector<std::set<std::string>> openKeys;
     std::string duplicate;
@@ -136,18 +146,19 @@ Mapping parseMappingJson(std::string_view text, const std::string& fileName, con
     try {
         doc = json::parse(text.begin(), text.end(), callback);
     } catch (const json::exception& e) {  // parse_error, and out_of_range for a number such as 1e400
-        throw InputError(fmt::format("{}not valid JSON: {}", where, e.what()));
+        throw InputError(fmt::format("{}not valid JSON: {}", where, shownText(e.what(), 300)));
     }
-    if (!duplicate.empty()) throw InputError(fmt::format("{}key \"{}\" appears twice; a feature takes at most one dimension", where, duplicate));
+    if (!duplicate.empty())
+        throw InputError(fmt::format("{}key {} appears twice; a feature takes at most one dimension", where, quotedText(duplicate)));
     if (!doc.is_object()) throw InputError(where + "expected a JSON object with \"glyph\" and \"features\"");
     for (const auto& [key, value] : doc.items())
         if (key != "glyph" && key != "features")
-            throw InputError(fmt::format("{}unknown key \"{}\"; expected \"glyph\" and \"features\"", where, key));
+            throw InputError(fmt::format("{}unknown key {}; expected \"glyph\" and \"features\"", where, quotedText(key)));
     if (!doc.contains("glyph") || !doc["glyph"].is_string())
         throw InputError(fmt::format("{}expected \"glyph\": one of {}", where, glyphTypeNames()));
     const std::string glyph = doc["glyph"].get<std::string>();
     const GlyphType* type = findGlyphType(glyph);
-    if (!type) throw InputError(fmt::format("{}unknown glyph \"{}\"; glyphs: {}", where, glyph, glyphTypeNames()));
+    if (!type) throw InputError(fmt::format("{}unknown glyph {}; glyphs: {}", where, quotedText(glyph), glyphTypeNames()));
     Mapping m(*type);
     if (!doc.contains("features")) return m;
     const json& features = doc["features"];
@@ -163,18 +174,14 @@ Mapping parseMappingJson(std::string_view text, const std::string& fileName, con
         } else if (value.is_number()) {
             m.bind(f, constantBinding(value.get<double>(), key, where));
         } else {
-            throw InputError(fmt::format("{}feature \"{}\": expected a dimension name, a constant in [0,1] or null", where, key));
+            throw InputError(fmt::format("{}feature {}: expected a dimension name, a constant in [0,1] or null", where, quotedText(key)));
         }
     }
     return m;
 }
 
 Mapping readMappingFile(const std::string& path, const Table& table) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(fmt::format("{}: cannot open the mapping file", path));
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return parseMappingJson(ss.str(), path, table);
+    return parseMappingJson(readSmallInputFile(path, "a mapping file", kMaxMappingFileBytes), path, table);
 }
 
 std::string mappingToJson(const Mapping& m, const Table& table) {

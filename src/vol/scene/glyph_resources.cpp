@@ -10,6 +10,10 @@
 #include <glm/trigonometric.hpp>
 #include <tuple>
 
+#include <fmt/format.h>
+
+#include "vol/base/limits.h"
+
 namespace vol {
 
 namespace {
@@ -22,6 +26,26 @@ std::tuple<int, int, int> directionKey(const glm::vec3& d) {
 
 glm::vec3 keyDirection(const std::tuple<int, int, int>& k) {
     return glm::normalize(glm::vec3(std::get<0>(k), std::get<1>(k), std::get<2>(k)));
+}
+
+// The memory the new stacks will hold, with the stacks already held, checked against the memory
+// budget (--memory-budget) before any texel is allocated.
+template <class PlanesOf>
+void checkSliceMemory(std::size_t jobs, const PlanesOf& planesOf, const SliceSettings& st, RenderMode mode, std::size_t held) {
+    const double texels = static_cast<double>(st.textureSize) * static_cast<double>(st.textureSize);
+    const double perPlane = texels * sizeof(SliceTexel) + sizeof(SlicePolygon) + sizeof(TexelBounds) + sizeof(SliceFootprint);
+    double bytes = static_cast<double>(held);
+    int most = 0;
+    for (std::size_t j = 0; j < jobs; ++j) {
+        bytes += perPlane * planesOf(j);
+        most = std::max(most, planesOf(j));
+    }
+    const bool nav = mode == RenderMode::Navigation;
+    requireWithinMemoryBudget(bytes,
+                              fmt::format("{} {} slice stacks of up to {} planes of {}x{} texels", jobs, nav ? "navigation" : "HD",
+                                          most, st.textureSize, st.textureSize),
+                              nav ? "lower --nav-planes or --nav-texture, or draw fewer glyphs"
+                                  : "lower --planes or --texture, or draw fewer glyphs");
 }
 
 bool sameSettings(const SliceSettings& a, const SliceSettings& b) {
@@ -40,12 +64,14 @@ const TemplateSlices& GlyphResources::templateOf(const GlyphType& type, const Gl
     const TemplateKey key = templates_.keyFor(type, type.shapeOf(glyph.values));
     {
         std::lock_guard lock(mutex_);
-        if (auto it = slices_.find(key); it != slices_.end()) return it->second;
+        if (auto it = slices_.find(key); it != slices_.end() && it->second.shading) return it->second;
     }
     auto t = templates_.get(key);
     auto shading = std::make_shared<const ShadingVolume>(std::shared_ptr<const LabelVolume>(t, &t->volume));
     std::lock_guard lock(mutex_);
-    return slices_.try_emplace(key, TemplateSlices{t, shading, {}}).first->second;
+    TemplateSlices& entry = slices_.try_emplace(key, TemplateSlices{t, nullptr, {}}).first->second;
+    if (!entry.shading) entry.shading = std::move(shading);  // prepare() makes entries before their shading volumes
+    return entry;
 }
 
 glm::vec3 GlyphResources::viewInGlyph(const Camera& camera, const Placement& placement) {
@@ -89,7 +115,11 @@ std::vector<GlyphResources::DrawStack> GlyphResources::prepare(const Scene& scen
         for (std::size_t g = 0; g < n; ++g)
             if (seen.try_emplace(keys[g], g).second) firstOfKey.push_back(g);
     }
-    tbb::parallel_for(std::size_t{0}, firstOfKey.size(), [&](std::size_t i) { templateOf(type, scene.glyphs[firstOfKey[i]]); });
+    // Their entries now; their shading volumes (the costly part) once the memory check below has passed.
+    {
+        std::lock_guard lock(mutex_);
+        for (std::size_t g : firstOfKey) slices_.try_emplace(keys[g], TemplateSlices{templates_.get(keys[g]), nullptr, {}});
+    }
     std::vector<const TemplateSlices*> glyphTemplate(n);
     for (std::size_t g = 0; g < n; ++g) glyphTemplate[g] = &slices_.at(keys[g]);
 
@@ -151,6 +181,9 @@ std::vector<GlyphResources::DrawStack> GlyphResources::prepare(const Scene& scen
             jobs.push_back({t, dir, -1, 0, key, nullptr});
         }
     }
+    checkSliceMemory(jobs.size(), [&](std::size_t j) { return jobs[j].axis >= 0 ? navigationPlanes(scene.prefs, jobs[j].level) : st.planes; },
+                     st, mode, share || mode == RenderMode::Navigation ? sliceBytes() : 0);
+    tbb::parallel_for(std::size_t{0}, firstOfKey.size(), [&](std::size_t i) { templateOf(type, scene.glyphs[firstOfKey[i]]); });
     std::atomic<std::size_t> done{0};
     // Unshared stacks of the previous view are dropped first: their memory is reused for the new ones.
     if (!share && mode == RenderMode::HighDetail && !unsharedStacks_.empty()) {
