@@ -36,7 +36,7 @@ void addBenchCommand(CLI::App& app) {
     };
     auto o = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("bench", "The seed's performance test (640x480, 128^3 volumes, 16 planes, 128x128 textures, 2sphere) on the CPU renderer");
-    cmd->add_option("-n,--records", o->counts, "Glyph counts")->capture_default_str();
+    cmd->add_option("-n,--records", o->counts, "Glyph counts")->capture_default_str()->check(wholeNumber(kMaxTwoSphereRecords));
     cmd->add_option("--glyph", o->glyph, "Glyph type")->capture_default_str();
     cmd->add_option("--frames", o->frames, "Frames averaged per measurement")->capture_default_str()->check(CLI::Range(1, 100));
     cmd->callback([o] {

@@ -4,20 +4,16 @@
 #include <memory>
 
 #include "commands.h"
+#include "vol/base/text.h"
 
 namespace vol::cli {
 
 namespace {
 
 // Long names and categories (a 10 MB field is valid CSV) are shown cut to a few dozen bytes, at a
-// UTF-8 character boundary, so that info prints a table and not megabytes.
+// UTF-8 character boundary and with control characters escaped, so that info prints a table and not megabytes.
 constexpr std::size_t kShownBytes = 40;
-std::string shorten(std::string_view s) {
-    if (s.size() <= kShownBytes) return std::string(s);
-    std::size_t n = kShownBytes;
-    while (n > 0 && (static_cast<unsigned char>(s[n]) & 0xC0) == 0x80) --n;  // not inside a character
-    return fmt::format("{}... ({} bytes)", s.substr(0, n), s.size());
-}
+std::string shorten(std::string_view s) { return shownText(s, kShownBytes); }
 
 std::string describeRange(const Column& c) {
     auto r = c.range();
@@ -51,7 +47,8 @@ void printInfo(const Table& t) {
 void addInfoCommand(CLI::App& app) {
     auto spec = std::make_shared<SourceSpec>();
     CLI::App* cmd = app.add_subcommand("info", "Print the rows and, per column, kind, range, missing count and categories");
-    cmd->add_option("source", spec->data, "CSV or SQLite file, or 2sphere (default)");
+    cmd->add_option("source", spec->data, "CSV or SQLite file, or 2sphere (default)")
+        ->check(nonEmpty("a CSV or SQLite file, a postgresql:// URI or 2sphere"));
     addSourceOptions(*cmd, *spec);
     cmd->callback([spec] { printInfo(openSource(*spec)); });
 }

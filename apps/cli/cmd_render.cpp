@@ -8,6 +8,9 @@
 
 #include "scene_options.h"
 #include "vol/base/error.h"
+#include "vol/base/output_path.h"
+#include "vol/base/progress.h"
+#include "vol/base/text.h"
 #include "vol/io/png.h"
 #include "vol/render_cpu/software_renderer.h"
 #include "vol/scene/picking.h"
@@ -17,34 +20,6 @@
 #endif
 
 namespace vol::cli {
-
-namespace {
-
-// Prints progress on stderr once a job has run for more than a second.
-struct ProgressPrinter {
-    std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
-    std::string what;
-    bool shown = false;
-    double last = 0;
-    std::mutex mutex;  // called from slicing threads
-    void operator()(std::size_t done, std::size_t total) {
-        std::lock_guard lock(mutex);
-        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        if (s < 1.0 || (done < total && s - last < 0.25)) return;
-        shown = true;
-        last = s;
-        fmt::print(stderr, "\r{}: {}/{} ({:.1f} s){}", what, done, total, s, done == total ? "\n" : "");
-    }
-};
-
-std::string framePath(const std::string& out, int frame, int frames) {
-    if (frames <= 1) return out;
-    const auto dot = out.rfind('.');
-    const std::string stem = dot == std::string::npos ? out : out.substr(0, dot);
-    return fmt::format("{}_{:03d}.png", stem, frame);
-}
-
-}  // namespace
 
 void addRenderCommand(CLI::App& app) {
     struct Options {
@@ -57,13 +32,17 @@ void addRenderCommand(CLI::App& app) {
     auto o = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("render", "Render the scene headless to PNG (CPU software renderer or OpenGL)");
     addSceneOptions(*cmd, o->scene);
-    cmd->add_option("-o,--out", o->out, "Output PNG (with --orbit K: NAME_000.png ...)")->capture_default_str();
+    cmd->add_option("-o,--out", o->out, "Output PNG (with --orbit K: NAME_000.png ..., numbered to sort in frame order)")
+        ->capture_default_str()
+        ->check(nonEmpty("an output file name"));
     cmd->add_option("--orbit", o->orbit, "Write K frames orbiting the data")->capture_default_str()->check(CLI::Range(1, 3600));
     cmd->add_option("--backend", o->backend, "cpu (the software reference), gl (OpenGL through headless EGL) or auto (gl when an EGL context can be made)")
         ->capture_default_str()->check(CLI::IsMember({"cpu", "gl", "auto"}));
     cmd->add_flag("--gpu-slicing", o->gpuSlicing, "OpenGL HD: sample the template volumes in the shader (hardware slicing) instead of uploading CPU slices");
     cmd->callback([o] {
         BuiltScene b = buildScene(o->scene);  // every input is checked before EGL starts
+        // Every output is checked once the inputs are open: none may replace an input or a non-file.
+        for (int f = 0; f < o->orbit; ++f) checkOutputPath(framePath(o->out, f, o->orbit), "-o");
         GlyphResources resources(b.scene.prefs.resolution, b.scene.prefs.templateLevels);
 #ifdef VOL_HAVE_GL
         std::unique_ptr<gl::EglContext> context;
@@ -71,7 +50,8 @@ void addRenderCommand(CLI::App& app) {
         if (o->backend != "cpu") {
             std::string why;
             context = gl::EglContext::create(&why);
-            if (!context && o->backend == "gl") throw InputError("--backend gl: no OpenGL 4.3 context: " + why);
+            // the environment, not the input: exit status 4
+            if (!context && o->backend == "gl") throw std::runtime_error("--backend gl: no OpenGL 4.3 context: " + why);
             if (!context) fmt::print(stderr, "render: no OpenGL context ({}); using the CPU renderer\n", why);
             if (context) renderer = std::make_unique<gl::Renderer>();
         }
@@ -81,7 +61,10 @@ void addRenderCommand(CLI::App& app) {
         for (int f = 0; f < o->orbit; ++f) {
             Camera cam = b.camera;
             cam.azimuth += 360.0f * static_cast<float>(f) / static_cast<float>(o->orbit);
-            ProgressPrinter progress{.what = "slicing"};
+            PhaseProgress progress(o->orbit > 1 ? fmt::format("frame {} of {}: slicing and drawing {} glyphs", f + 1, o->orbit,
+                                                              b.scene.glyphs.size())
+                                                : fmt::format("slicing and drawing {} glyphs", b.scene.glyphs.size()),
+                                   "stacks");
             auto onProgress = [&progress](std::size_t d, std::size_t t) { progress(d, t); };
             RgbaImage img;
             std::string backend = "cpu";
@@ -96,8 +79,11 @@ void addRenderCommand(CLI::App& app) {
                 CpuRenderOptions ro{.mode = b.mode, .grid = b.scene.prefs.grid, .progress = onProgress};
                 img = renderCpu(b.scene, cam, resources, o->scene.width, o->scene.height, ro);
             }
-            const std::string path = framePath(o->out, f, o->orbit);
-            writePng(path, img);
+            const std::string path = framePath(o->out, f, o->orbit).string();
+            {
+                PhaseProgress writing(fmt::format("writing {}", path));
+                writePng(path, img);
+            }
             fmt::print(stderr, "wrote {} ({} {} glyphs, {}x{}, {}, {})\n", path, b.scene.glyphs.size(), b.scene.type->name(),
                        img.width, img.height, b.mode == RenderMode::Navigation ? "navigation" : "HD", backend);
         }
@@ -113,9 +99,12 @@ void addPickCommand(CLI::App& app) {
     auto o = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("pick", "Print the record drawn at an image pixel (same scene flags as render)");
     addSceneOptions(*cmd, o->scene);
-    cmd->add_option("--at", o->at, "Pixel PX,PY (origin top left)")->delimiter(',')->expected(2)->required();
+    cmd->add_option("--at", o->at, "Pixel PX,PY (origin top left)")->delimiter(',')->expected(2)->required()->check(numberIn(rules::kPixel));
     cmd->add_flag("--json", o->json, "Print JSON");
     cmd->callback([o] {
+        if (o->at[0] >= o->scene.width || o->at[1] >= o->scene.height)
+            throw InputError(fmt::format("--at {},{}: outside the {}x{} image (--width, --height)", o->at[0], o->at[1], o->scene.width,
+                                         o->scene.height));
         BuiltScene b = buildScene(o->scene);
         GlyphResources resources(b.scene.prefs.resolution, b.scene.prefs.templateLevels);
         const float px = o->at[0] + 0.5f, py = o->at[1] + 0.5f;
@@ -139,12 +128,14 @@ void addPickCommand(CLI::App& app) {
             }
             j["values"] = values;
             j["mapping"] = mapping;
-            fmt::print("{}\n", j.dump(2));
+            // Text that is not UTF-8 cannot reach here (the sources refuse it); should it ever, it is replaced, not fatal.
+            fmt::print("{}\n", j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace));
             return;
         }
         fmt::print("record {} ({} of the {} glyph)\n", hit->record, b.scene.type->materials()[hit->material - 1], b.scene.type->name());
         for (const Column& c : b.table.columns())
-            fmt::print("  {} = {}\n", c.name, c.isMissing(hit->record) ? std::string("(missing)") : c.rawText(hit->record));
+            fmt::print("  {} = {}\n", shownText(c.name, 200),
+                       c.isMissing(hit->record) ? std::string("(missing)") : shownText(c.rawText(hit->record), 200));
         fmt::print("mapping:\n");
         for (const std::string& line : mapping) fmt::print("  {}\n", line);
     });

@@ -20,10 +20,11 @@ void addViewCommand(CLI::App& app) {
     o->scene.height = 800;
     CLI::App* cmd = app.add_subcommand("view", "Open the interactive viewer (GLFW window, Dear ImGui panels, OpenGL)");
     addSceneOptions(*cmd, o->scene);
-    cmd->add_option("--script", o->view.script, "Run a script of synthesized input and checks (apps/viewer/script.h), then exit");
+    cmd->add_option("--script", o->view.script, "Run a script of synthesized input and checks (apps/viewer/script.h), then exit")
+        ->check(nonEmpty("a script file"));
     cmd->add_option("--screenshot-dir", o->view.screenshotDir, "Where the screenshot key (P) writes")->capture_default_str();
     cmd->add_flag("--headless", o->view.headless, "No window: EGL and an offscreen framebuffer (with --script, or --frames)");
-    cmd->add_option("--frames", o->view.frames, "Headless without a script: frames to run");
+    cmd->add_option("--frames", o->view.frames, "Headless without a script: frames to run")->check(CLI::Range(0, 100000));
     cmd->callback([o] {
         BuiltScene b = buildScene(o->scene);  // checks the data, mapping and flags before any window opens
         viewer::ViewerOptions v = o->view;
@@ -35,13 +36,9 @@ void addViewCommand(CLI::App& app) {
         v.camera = b.camera;
         v.width = o->scene.width;
         v.height = o->scene.height;
-        int rc = 0;
-        try {
-            rc = viewer::runViewer(v);
-        } catch (const std::runtime_error& e) {
-            if (dynamic_cast<const InputError*>(&e)) throw;
-            throw InputError(e.what());
-        }
+        // An InputError (a bad script, an unreadable mapping) exits 2; any other failure, such as no
+        // window system or OpenGL context, reaches main as what it is and exits 4.
+        const int rc = viewer::runViewer(v);
         if (rc != 0) throw CLI::RuntimeError(rc);
     });
 }

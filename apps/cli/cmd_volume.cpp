@@ -6,6 +6,7 @@
 
 #include "commands.h"
 #include "vol/base/error.h"
+#include "vol/base/text.h"
 #include "vol/data/normalize.h"
 #include "vol/glyphs/template_cache.h"
 #include "vol/io/png.h"
@@ -101,8 +102,8 @@ void addVolumeCommand(CLI::App& app) {
                                                  "with --templates, template memory for a data set");
     addMappingOptions(*cmd, o->mapping);
     addSourceOptions(*cmd, o->source);
-    cmd->add_option("--shape", o->shape, "Shape morph value in [0,1]")->capture_default_str()->check(CLI::Range(0.0f, 1.0f));
-    cmd->add_option("--sand", o->sand, "Sand height in [0,1] (hourglass)")->capture_default_str()->check(CLI::Range(0.0f, 1.0f));
+    cmd->add_option("--shape", o->shape, "Shape morph value in [0,1]")->capture_default_str()->check(numberIn(rules::kUnit));
+    cmd->add_option("--sand", o->sand, "Sand height in [0,1] (hourglass)")->capture_default_str()->check(numberIn(rules::kUnit));
     cmd->add_option("-d,--resolution", o->d, "Volume resolution d (d^3 voxels), 8..256")->capture_default_str()->check(CLI::Range(8, 256));
     cmd->add_option("--levels", o->levels, "Template levels K per shape parameter")->capture_default_str()->check(CLI::Range(2, 1024));
     cmd->add_flag("--stats", o->stats, "Print the bytes of each representation and its ratio against 32-bit RGBA d^3");
@@ -111,7 +112,7 @@ void addVolumeCommand(CLI::App& app) {
     cmd->add_option("--scale", o->scale, "Pixels per voxel in the PNG")->capture_default_str()->check(CLI::Range(1, 16));
     cmd->callback([o] {
         const GlyphType* type = findGlyphType(o->mapping.glyph);
-        if (!type) throw InputError(fmt::format("--glyph {}: unknown glyph type; glyph types: {}", o->mapping.glyph, glyphTypeNames()));
+        if (!type) throw InputError(fmt::format("--glyph {}: unknown glyph type; glyph types: {}", shownText(o->mapping.glyph), glyphTypeNames()));
         if (!o->stats && !o->templates && o->out.empty()) o->stats = true;
         const ShapeParams p{.shape = o->shape, .sand = type->accepts(Feature::SandHeight) ? o->sand : 0.0f};
         if (o->stats) printStats(*type, p, o->d);

@@ -5,12 +5,26 @@
 #include <string>
 #include <vector>
 
+#include "vol/base/validate.h"
 #include "vol/data/source.h"
 #include "vol/mapping/mapping.h"
 
 namespace vol::cli {
 
-/// --data, --table, --query, -n/--records, --seed
+/// CLI11 checks on the validation layer (vol/base/validate.h). CLI11 reports a failed check as
+/// "FLAG: what was expected, got VALUE"; main turns every such error into exit status 2.
+/// A finite number within the rule (CLI::Range alone lets NaN through).
+CLI::Validator numberIn(const NumberRule& rule);
+/// A whole number, no sign: "-1" is refused rather than wrapped around to 2^64 - 1.
+CLI::Validator wholeNumber(unsigned long long max = ~0ull);
+/// A path or a source name that is not the empty string.
+CLI::Validator nonEmpty(const std::string& expected);
+
+/// --memory-budget, --timeout, --max-rows: set the process's resource limits (vol/base/limits.h)
+/// as soon as they are parsed.
+void addLimitOptions(CLI::App& cmd);
+
+/// --data, --table, --query, -n/--records, --seed, and the limit options
 void addSourceOptions(CLI::App& cmd, SourceSpec& spec);
 
 /// --glyph, --map (repeatable), --mapping FILE

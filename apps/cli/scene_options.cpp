@@ -3,6 +3,9 @@
 #include <fmt/format.h>
 
 #include "vol/base/error.h"
+#include "vol/base/limits.h"
+#include "vol/base/progress.h"
+#include "vol/base/text.h"
 #include "vol/mapping/glyph_instance.h"
 
 namespace vol::cli {
@@ -10,7 +13,7 @@ namespace vol::cli {
 void addSceneOptions(CLI::App& cmd, SceneOptions& o) {
     addSourceOptions(cmd, o.source);
     addMappingOptions(cmd, o.mapping);
-    cmd.add_option("--limit", o.limit, "Use only the first N records of the source (0 = all)");
+    cmd.add_option("--limit", o.limit, "Use only the first N records of the source (0 = all)")->check(wholeNumber());
     auto* g = "Preferences";
     cmd.add_option("-d,--resolution", o.prefs.resolution, "Template volume resolution")->group(g)->capture_default_str()->check(CLI::Range(8, 256));
     cmd.add_option("--planes", o.prefs.slicing.planes, "Slice planes per glyph (HD)")->group(g)->capture_default_str()->check(CLI::Range(1, 512));
@@ -20,7 +23,7 @@ void addSceneOptions(CLI::App& cmd, SceneOptions& o) {
     cmd.add_option("--nav-lod", o.prefs.navigationLod.pixelsPerPlane,
                    "Navigation level of detail: at most this many pixels between planes across a glyph on screen, down to "
                    "--nav-min-planes (0 = off: every stack has --nav-planes)")
-        ->group(g)->capture_default_str()->check(CLI::Range(0.0f, 1000.0f));
+        ->group(g)->capture_default_str()->check(numberIn(rules::kNavigationLod));
     cmd.add_option("--nav-min-planes", o.prefs.navigationLod.minPlanes, "Fewest planes the navigation level of detail leaves")
         ->group(g)->capture_default_str()->check(CLI::Range(1, 512));
     cmd.add_option("--levels", o.prefs.templateLevels, "Template levels per shape parameter")->group(g)->capture_default_str()->check(CLI::Range(2, 1024));
@@ -28,20 +31,20 @@ void addSceneOptions(CLI::App& cmd, SceneOptions& o) {
     cmd.add_option("--shading", o.shading, "lambert, depth (plane depth grading) or none")->group(g)->capture_default_str()
         ->check(CLI::IsMember({"lambert", "depth", "none"}));
     cmd.add_option("--slab", o.prefs.slicing.slabSamples, "Samples per texel across each slab (1 = off)")->group(g)->capture_default_str()->check(CLI::Range(1, 64));
-    cmd.add_option("--glyph-size", o.prefs.glyphSize, "Half-extent of a glyph of size 0.5, in units of the plot")->group(g)->capture_default_str()->check(CLI::Range(0.001f, 1.0f));
+    cmd.add_option("--glyph-size", o.prefs.glyphSize, "Half-extent of a glyph of size 0.5, in units of the plot")->group(g)->capture_default_str()->check(numberIn(rules::kGlyphSize));
     cmd.add_option("--colour-map,--color-map", o.colourMode, "hues (two hues per part) or viridis")->group(g)->capture_default_str()
         ->check(CLI::IsMember({"hues", "viridis"}));
     cmd.add_option("--quantize-colours,--quantize-colors", o.prefs.colours.quantizeSteps, "Snap colour values to N steps (2..6; 0 = off)")->group(g)
         ->check(CLI::Range(0, 6));
-    cmd.add_option("--glass-opacity", o.prefs.colours.glassOpacity, "Hourglass glass opacity (0 hides it)")->group(g)->capture_default_str()->check(CLI::Range(0.0f, 1.0f));
+    cmd.add_option("--glass-opacity", o.prefs.colours.glassOpacity, "Hourglass glass opacity (0 hides it)")->group(g)->capture_default_str()->check(numberIn(rules::kOpacity));
     cmd.add_flag("!--no-grid", o.prefs.grid, "Leave out the grid and axes")->group(g);
     auto* c = "Camera";
-    cmd.add_option("--azimuth", o.camera.azimuth, "Degrees about the vertical axis")->group(c)->capture_default_str();
-    cmd.add_option("--elevation", o.camera.elevation, "Degrees above the xz plane")->group(c)->capture_default_str()->check(CLI::Range(-89.0f, 89.0f));
-    cmd.add_option("--zoom", o.camera.zoom, "Magnification")->group(c)->capture_default_str()->check(CLI::Range(0.01f, 1000.0f));
+    cmd.add_option("--azimuth", o.camera.azimuth, "Degrees about the vertical axis")->group(c)->capture_default_str()->check(numberIn(rules::kAzimuth));
+    cmd.add_option("--elevation", o.camera.elevation, "Degrees above the xz plane")->group(c)->capture_default_str()->check(numberIn(rules::kElevation));
+    cmd.add_option("--zoom", o.camera.zoom, "Magnification")->group(c)->capture_default_str()->check(numberIn(rules::kZoom));
     cmd.add_flag("--perspective", o.perspective, "Perspective projection (default orthographic)")->group(c);
-    cmd.add_option("--fov", o.camera.fovY, "Perspective vertical field of view, degrees")->group(c)->capture_default_str()->check(CLI::Range(5.0f, 150.0f));
-    cmd.add_option("--target", o.target, "Point looked at: X,Y,Z")->group(c)->delimiter(',')->expected(3);
+    cmd.add_option("--fov", o.camera.fovY, "Perspective vertical field of view, degrees")->group(c)->capture_default_str()->check(numberIn(rules::kFieldOfView));
+    cmd.add_option("--target", o.target, "Point looked at: X,Y,Z")->group(c)->delimiter(',')->expected(3)->check(numberIn(rules::kTarget));
     cmd.add_option("--width", o.width, "Image width")->group(c)->capture_default_str()->check(CLI::Range(1, 16384));
     cmd.add_option("--height", o.height, "Image height")->group(c)->capture_default_str()->check(CLI::Range(1, 16384));
     cmd.add_option("--mode", o.mode, "hd (shaded view-aligned slices) or nav (axis stacks)")->capture_default_str()
@@ -51,8 +54,17 @@ void addSceneOptions(CLI::App& cmd, SceneOptions& o) {
 BuiltScene buildScene(const SceneOptions& o) {
     if (static_cast<long long>(o.width) * o.height > 64ll * 1024 * 1024)
         throw InputError(fmt::format("--width {} --height {}: image larger than 64 megapixels", o.width, o.height));
-    Table table = openSource(o.source);
+    Table table = [&] {
+        PhaseProgress progress(fmt::format("reading {}", o.source.data.empty() ? std::string("2sphere") : shownText(o.source.data)));
+        return openSource(o.source);
+    }();
     Mapping mapping = resolveMapping(o.mapping, table);
+    const std::size_t drawn = o.limit > 0 ? std::min(o.limit, table.rows()) : table.rows();
+    requireWithinMemoryBudget(static_cast<double>(table.rows()) * static_cast<double>(table.columnCount()) * sizeof(float) +
+                                  static_cast<double>(drawn) * sizeof(GlyphInstance),
+                              fmt::format("{} glyphs from {} rows of {} columns", drawn, table.rows(), table.columnCount()),
+                              "draw fewer records (--limit)");
+    PhaseProgress progress(fmt::format("placing {} glyphs", drawn));
     auto normalized = std::make_unique<NormalizedTable>(table);
     Scene scene;
     scene.type = &mapping.type();

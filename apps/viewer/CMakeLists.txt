@@ -14,6 +14,11 @@ target_compile_definitions(vol_imgui_backends PRIVATE IMGUI_IMPL_OPENGL_LOADER_C
 target_compile_options(vol_imgui_backends PRIVATE -include epoxy/gl.h -w)
 target_link_libraries(vol_imgui_backends PUBLIC PkgConfig::IMGUI glfw vol_render_gl)  # vol_render_gl brings libepoxy
 
+# The script parser on its own (no OpenGL, no ImGui), so that it can be fuzzed (fuzz/fuzz_view_script.cpp).
+add_library(vol_viewer_script STATIC script_parse.cpp)
+target_include_directories(vol_viewer_script PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vol_viewer_script PUBLIC vol_base PRIVATE vol_warnings)
+
 add_library(vol_viewer STATIC app.cpp script.cpp headless.cpp run_glfw.cpp)
 target_include_directories(vol_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(vol_viewer PUBLIC vol_render_gl vol_io vol_imgui_backends PRIVATE vol_warnings)
+target_link_libraries(vol_viewer PUBLIC vol_render_gl vol_io vol_imgui_backends vol_viewer_script PRIVATE vol_warnings)

@@ -156,9 +156,7 @@ void App::loadMapping(const std::string& path) { setMapping(readMappingFile(path
 
 void App::saveMapping(const std::string& path) const {
     const std::string json = mappingToJson(mapping_, table_) + "\n";
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    out << json;
-    if (!out) throw InputError(fmt::format("{}: cannot write the mapping", path));
+    writeBytesAtomically(path, json);  // the output policy: never over an input, a device or a FIFO
 }
 
 void App::selectAt(float x, float y) {

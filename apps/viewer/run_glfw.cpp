@@ -8,14 +8,14 @@
 #include <imgui_impl_opengl3.h>
 
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include "app.h"
 #include "script.h"
 #include "viewer.h"
 #include "vol/base/error.h"
+#include "vol/base/input_file.h"
+#include "vol/base/limits.h"
 #include "vol/io/png.h"
 #include "vol/render_gl/render_target.h"
 
@@ -23,18 +23,17 @@ namespace vol::viewer {
 
 namespace {
 
-std::string readScript(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(fmt::format("--script {}: cannot open the file", path));
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+// Read once under the input policy (a regular file or a pipe, at most 1 MiB; remembered as an
+// input, so no screenshot or saved mapping replaces it).
+std::string readScript(const std::string& path) { return readSmallInputFile(path, "a viewer script", kMaxScriptFileBytes); }
 
 int runHeadless(const ViewerOptions& options) {
+    // The script is read and checked before the OpenGL context exists: a bad script is bad input.
+    const std::string script = options.script.empty() ? std::string() : readScript(options.script);
+    if (!options.script.empty()) (void)parseScript(script, options.script);
     HeadlessViewer viewer(options);
     if (!options.script.empty()) {
-        const int failures = viewer.runScript(readScript(options.script), options.script);
+        const int failures = viewer.runScript(script, options.script);
         if (failures > 0) std::fprintf(stderr, "volumetrics view: %d script check(s) failed\n", failures);
         return failures > 0 ? 1 : 0;
     }

@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <map>
 #include <set>
-#include <sstream>
 
 #include "vol/base/error.h"
 #include "vol/io/png.h"
@@ -23,19 +22,6 @@ const std::map<std::string, int>& keyNames() {
     return k;
 }
 
-// Arguments each command takes (minimum, maximum; -1 = any).
-const std::map<std::string, std::pair<int, int>>& arity() {
-    static const std::map<std::string, std::pair<int, int>> a = {
-        {"wait", {1, 1}},          {"wait-hd", {0, 0}},       {"click", {1, 1}},           {"rightclick", {1, 1}},
-        {"click-view", {2, 2}},    {"click-glyph", {1, 1}},   {"drag-view", {4, 5}},       {"wheel", {1, 1}},
-        {"key", {1, 2}},           {"camera", {3, 3}},        {"screenshot", {1, 1}},      {"screenshot-view", {1, 1}},
-        {"mark", {0, 0}},          {"expect-view-changed", {0, 0}}, {"expect-view-same", {0, 0}},
-        {"expect-mapping", {2, 2}}, {"expect-selected", {1, 1}}, {"expect-detail", {1, -1}}, {"expect-mode", {1, 1}},
-        {"expect-glyphs", {1, 1}}, {"expect-not-blank", {0, 0}}, {"save-mapping", {1, 1}}, {"load-mapping", {1, 1}},
-        {"type", {1, -1}},         {"quit", {0, 0}}};
-    return a;
-}
-
 double changedPercent(const RgbaImage& a, const RgbaImage& b) {
     if (a.width != b.width || a.height != b.height || a.pixels.empty()) return 100.0;
     std::size_t changed = 0;
@@ -50,30 +36,7 @@ double changedPercent(const RgbaImage& a, const RgbaImage& b) {
 
 }  // namespace
 
-ScriptPlayer::ScriptPlayer(const std::string& text, const std::string& name) : name_(name) {
-    std::istringstream in(text);
-    std::string line;
-    int number = 0;
-    while (std::getline(in, line)) {
-        ++number;
-        if (const auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
-        std::istringstream words(line);
-        Command c{number, {}};
-        for (std::string w; words >> w;) c.words.push_back(w);
-        if (c.words.empty()) continue;
-        const auto it = arity().find(c.words[0]);
-        if (it == arity().end()) throw InputError(fmt::format("{}:{}: unknown command \"{}\"", name, number, c.words[0]));
-        const int args = static_cast<int>(c.words.size()) - 1;
-        if (args < it->second.first || (it->second.second >= 0 && args > it->second.second))
-            throw InputError(fmt::format("{}:{}: {} takes {} argument(s), got {}", name, number, c.words[0],
-                                         it->second.first == it->second.second ? std::to_string(it->second.first)
-                                                                               : fmt::format("{} or more", it->second.first),
-                                         args));
-        if (c.words[0] == "key" && !keyNames().count(c.words[1]))
-            throw InputError(fmt::format("{}:{}: unknown key \"{}\"", name, number, c.words[1]));
-        commands_.push_back(std::move(c));
-    }
-}
+ScriptPlayer::ScriptPlayer(const std::string& text, const std::string& name) : name_(name), commands_(parseScript(text, name)) {}
 
 void ScriptPlayer::fail(const std::string& what) {
     ++failures_;
@@ -87,12 +50,7 @@ void ScriptPlayer::next() {
 }
 
 float ScriptPlayer::number(std::size_t i) const {
-    const Command& c = commands_[current_];
-    try {
-        return std::stof(c.words.at(i));
-    } catch (const std::exception&) {
-        throw InputError(fmt::format("{}:{}: expected a number, got \"{}\"", name_, c.line, c.words.at(i)));
-    }
+    return static_cast<float>(commands_[current_].numbers.at(i));  // checked by parseScript: finite and in range
 }
 
 bool ScriptPlayer::wantsWindow() const {

@@ -9,7 +9,7 @@
 //   click ID | rightclick ID     a widget: dim:NAME, feature:NAME, glyph:NAME, button:NAME, header:NAME, view
 //   click-view X Y               a left click at pixel (X, Y) of the 3D view
 //   click-glyph I                a left click on the projected centre of glyph I (scene order)
-//   drag-view X0 Y0 X1 Y1 [right]  a drag in the view (left orbits, right pans), over 10 frames
+//   drag-view X0 Y0 X1 Y1 [left|right]  a drag in the view (left orbits, right pans), over 10 frames
 //   wheel N                      the mouse wheel over the view, N notches
 //   key NAME [FRAMES]            a key (R, N, P, V, H, W, A, S, D, Q, E, Left, Right, Up, Down, Home, F12) held
 //   camera AZ EL ZOOM            set the camera
@@ -26,12 +26,14 @@
 #include <vector>
 
 #include "app.h"
+#include "script_parse.h"
 
 namespace vol::viewer {
 
 class ScriptPlayer {
 public:
-    /// Parses the script. @throws InputError naming the line of an unknown command or a bad argument.
+    /// Parses and checks the script (script_parse.h). @throws InputError naming the line of an unknown
+    /// command or a bad argument (a number that is not finite or out of range included).
     ScriptPlayer(const std::string& text, const std::string& name);
 
     bool done() const { return current_ >= commands_.size(); }
@@ -46,10 +48,7 @@ public:
     int failures() const { return failures_; }
 
 private:
-    struct Command {
-        int line = 0;
-        std::vector<std::string> words;
-    };
+    using Command = ScriptCommand;
     void fail(const std::string& what);
     void next();
     float number(std::size_t i) const;

@@ -60,7 +60,7 @@ TEST(BadCsv, UnterminatedQuote) {
 TEST(BadCsv, RaggedRows) {
     TempDir dir("csv");
     expectInputError(info(dir.file("short.csv", "a,b,c\n1,2,3\n4,5\n")),
-                     "short.csv:3: column 2: (\"b\") row has 2 fields, expected 3 as in the header");
+                     "short.csv:3: column 3: (\"c\") row has 2 fields, expected 3 as in the header");
     expectInputError(info(dir.file("long.csv", "a,b\n1,2\n3,4,5\n")), "long.csv:3: column 3: row has more fields than the header's 2");
 }
 
@@ -206,7 +206,7 @@ TEST(BadMapping, FileThatIsNotJson) {
     expectInputError(runCli({"volume", "--templates", "-n", "10", "--mapping",
                              dir.file("o.json", R"({"glyph": "hourglass", "features": {"shape": 1e400}})")}),
                      "number overflow");
-    expectInputError(runCli({"volume", "--templates", "-n", "10", "--mapping", dir / "absent.json"}), "cannot open the mapping file");
+    expectInputError(runCli({"volume", "--templates", "-n", "10", "--mapping", dir / "absent.json"}), "absent.json: no such file");
 }
 
 TEST(BadArguments, HugeVolumeResolution) {
@@ -228,9 +228,11 @@ TEST(BadArguments, TemplatesBeyondTheMemoryBudget) {
         expectInputError(r, "lower the volume resolution (-d) or the template levels (--levels)");
         EXPECT_LT(r.seconds, 30.0);
     }
+    TempDir dir("templates");
     const CliResult r = runCli({"render", "-n", "100000", "-d", "256", "--levels", "1024", "--map", "shape=X", "--width", "64",
-                                "--height", "48", "-o", "/nonexistent-dir/never.png"});
+                                "--height", "48", "-o", dir / "never.png"});
     expectInputError(r, "GiB, more than the 4 GiB allowed");
+    EXPECT_TRUE(test::filesIn(dir.path()).empty());
 }
 
 TEST(BadArguments, ZeroRecords) {

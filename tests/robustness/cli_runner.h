@@ -1,14 +1,18 @@
 #pragma once
 // Runs the built volumetrics executable as a child process for CLI-level robustness tests:
 // captures stdout and stderr, enforces a wall-clock limit (a hang is a failure, not a stuck test)
-// and reports the child's peak memory.
+// and reports the child's peak memory. It can also feed the child's stdin, add to its environment,
+// run it as an unprivileged user, give it a terminal for stderr, and signal it after a delay.
 #include <fcntl.h>
+#include <grp.h>
+#include <pty.h>
 #include <poll.h>
 #include <signal.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -34,21 +38,49 @@ struct CliResult {
     }
 };
 
-inline std::string volumetricsBinary() { return std::string(VOL_BINARY_DIR) + "/apps/cli/volumetrics"; }
+/// The executable under test: the build's, or VOL_TEST_CLI (to run these tests against another build).
+inline std::string volumetricsBinary() {
+    if (const char* other = std::getenv("VOL_TEST_CLI"); other && *other) return other;
+    return std::string(VOL_BINARY_DIR) + "/apps/cli/volumetrics";
+}
 
-inline CliResult runCli(const std::vector<std::string>& args, double timeoutSeconds = 60.0) {
+struct CliOptions {
+    double timeoutSeconds = 60.0;
+    bool feedStdin = false;          // the child's stdin is a pipe fed with stdinData, then closed
+    std::string stdinData;
+    std::vector<std::string> env;    // NAME=VALUE, added to the environment
+    bool asNobody = false;           // run as the unprivileged user nobody (65534)
+    bool stderrOnTerminal = false;   // stderr is a pseudo terminal (stdout stays a pipe)
+    double signalAfterSeconds = 0;   // with `signal`: sent once the child has run this long
+    int signal = 0;
+};
+
+inline CliResult runCli(const std::vector<std::string>& args, const CliOptions& o) {
+    ::signal(SIGPIPE, SIG_IGN);  // a child that exits without reading its stdin must not kill the test
     CliResult res;
-    int outPipe[2], errPipe[2];
-    if (pipe(outPipe) != 0 || pipe(errPipe) != 0) {
+    int outPipe[2], errPipe[2], inPipe[2] = {-1, -1};
+    int ptyMaster = -1, ptySlave = -1;
+    if (pipe(outPipe) != 0 || pipe(errPipe) != 0 || (o.feedStdin && pipe(inPipe) != 0)) {
         res.err = "pipe() failed";
+        return res;
+    }
+    if (o.stderrOnTerminal && openpty(&ptyMaster, &ptySlave, nullptr, nullptr, nullptr) != 0) {
+        res.err = "openpty() failed";
         return res;
     }
     const auto start = std::chrono::steady_clock::now();
     const pid_t pid = fork();
     if (pid == 0) {
+        if (o.feedStdin) dup2(inPipe[0], 0);
         dup2(outPipe[1], 1);
-        dup2(errPipe[1], 2);
-        close(outPipe[0]), close(outPipe[1]), close(errPipe[0]), close(errPipe[1]);
+        dup2(o.stderrOnTerminal ? ptySlave : errPipe[1], 2);
+        for (int fd : {outPipe[0], outPipe[1], errPipe[0], errPipe[1], inPipe[0], inPipe[1], ptyMaster, ptySlave})
+            if (fd > 2) close(fd);
+        for (const std::string& e : o.env) putenv(const_cast<char*>(e.c_str()));
+        if (o.asNobody && (setgroups(0, nullptr) != 0 || setgid(65534) != 0 || setuid(65534) != 0)) {
+            std::perror("setuid nobody");
+            _exit(126);
+        }
         const std::string bin = volumetricsBinary();
         std::vector<char*> argv;
         argv.push_back(const_cast<char*>(bin.c_str()));
@@ -60,26 +92,45 @@ inline CliResult runCli(const std::vector<std::string>& args, double timeoutSeco
     }
     close(outPipe[1]);
     close(errPipe[1]);
-    pollfd fds[2] = {{outPipe[0], POLLIN, 0}, {errPipe[0], POLLIN, 0}};
+    if (o.stderrOnTerminal) close(ptySlave), close(errPipe[0]), errPipe[0] = ptyMaster;
+    std::size_t fed = 0;
+    if (o.feedStdin) {
+        close(inPipe[0]);
+        fcntl(inPipe[1], F_SETFL, O_NONBLOCK);
+        if (o.stdinData.empty()) close(inPipe[1]), inPipe[1] = -1;
+    }
+    pollfd fds[3] = {{outPipe[0], POLLIN, 0}, {errPipe[0], POLLIN, 0}, {o.feedStdin ? inPipe[1] : -1, POLLOUT, 0}};
     int open = 2;
+    bool signalled = false;
     char buf[65536];
     while (open > 0) {
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        if (elapsed > timeoutSeconds) {
+        if (elapsed > o.timeoutSeconds) {
             res.timedOut = true;
             kill(pid, SIGKILL);
             break;
         }
-        if (poll(fds, 2, 100) < 0) break;
-        for (pollfd& p : fds) {
+        if (o.signal && !signalled && elapsed >= o.signalAfterSeconds) {
+            kill(pid, o.signal);
+            signalled = true;
+        }
+        if (poll(fds, 3, 50) < 0 && errno != EINTR) break;
+        if (fds[2].fd >= 0 && (fds[2].revents & (POLLOUT | POLLERR | POLLHUP))) {
+            const ssize_t n = write(fds[2].fd, o.stdinData.data() + fed, o.stdinData.size() - fed);
+            if (n > 0) fed += static_cast<std::size_t>(n);
+            if (n < 0 && errno != EAGAIN) fed = o.stdinData.size();  // the child closed its stdin
+            if (fed >= o.stdinData.size()) close(fds[2].fd), fds[2].fd = -1;
+        }
+        for (int k = 0; k < 2; ++k) {
+            pollfd& p = fds[k];
             if (p.fd < 0 || !(p.revents & (POLLIN | POLLHUP | POLLERR))) continue;
             const ssize_t n = read(p.fd, buf, sizeof buf);
-            if (n <= 0) {
+            if (n <= 0) {  // a pseudo terminal reads EIO once the child has gone
                 close(p.fd);
                 p.fd = -1;
                 --open;
             } else {
-                std::string& dst = (&p == &fds[0]) ? res.out : res.err;
+                std::string& dst = k == 0 ? res.out : res.err;
                 if (dst.size() < (64u << 20)) dst.append(buf, static_cast<std::size_t>(n));
             }
         }
@@ -94,6 +145,12 @@ inline CliResult runCli(const std::vector<std::string>& args, double timeoutSeco
     if (WIFEXITED(status)) res.exitCode = WEXITSTATUS(status);
     if (WIFSIGNALED(status)) res.signal = WTERMSIG(status);
     return res;
+}
+
+inline CliResult runCli(const std::vector<std::string>& args, double timeoutSeconds = 60.0) {
+    CliOptions o;
+    o.timeoutSeconds = timeoutSeconds;
+    return runCli(args, o);
 }
 
 /// A fresh, empty directory for one test's files (removed by the destructor).

@@ -6,10 +6,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <csignal>
 #include <string>
+#include <thread>
 
 #include "robustness/cli_runner.h"
 #include "vol/base/error.h"
+#include "vol/base/limits.h"
 #include "vol/data/csv_reader.h"
 #include "vol/data/postgres_source.h"
 #include "vol/data/source.h"
@@ -313,6 +316,106 @@ TEST_F(Postgres, UnreachableServerFailsFastAndClearly) {
     EXPECT_FALSE(r.timedOut);
     EXPECT_NE(r.err.find("cannot connect"), std::string::npos) << r.describe();
     expectNoPassword(r.out + r.err);
+}
+
+// Active statements on the server that contain `marker` (other than this very query).
+double activeWith(const std::string& url, const std::string& marker) {
+    return readPostgres(url, {.table = {},
+                              .query = "SELECT count(*) AS n FROM pg_stat_activity WHERE state = 'active' AND pid <> pg_backend_pid() "
+                                       "AND position('" + marker + "' in query) > 0"})
+        .column(0)
+        .values.at(0);
+}
+
+// Polls until no statement with the marker runs on the server; returns the seconds that took (or -1).
+double secondsUntilGone(const std::string& url, const std::string& marker, double limit) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (;;) {
+        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        if (activeWith(url, marker) == 0.0) return s;
+        if (s > limit) return -1.0;
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+}
+
+TEST_F(Postgres, OnlyOneStatementIsAccepted) {
+    for (const char* sql : {"SELECT 1; SELECT garbage", "SELECT 1 AS a; SELECT 2 AS b", "SELECT x FROM points; DELETE FROM points"}) {
+        SCOPED_TRACE(sql);
+        const std::string m = messageOf([&] { query(sql); });
+        EXPECT_NE(m.find("only one SQL statement is accepted"), std::string::npos) << m;
+        expectNoPassword(m);
+        const auto r = runCli({"info", "--data", url_, "--query", sql});
+        EXPECT_EQ(r.exitCode, 2) << r.describe();
+        EXPECT_NE(r.err.find("only one SQL statement is accepted"), std::string::npos) << r.describe();
+    }
+    EXPECT_EQ(query("SELECT 1 AS a;").rows(), 1u);  // one statement and its semicolon
+    EXPECT_EQ(count("points"), 5.0);
+}
+
+TEST_F(Postgres, StatementTimeoutStopsALongQueryOnTheServer) {
+    const auto r = runCli({"info", "--data", url_, "--query", "SELECT pg_sleep(30) AS s, 'vol-timeout-1' AS m", "--timeout", "1"}, 30.0);
+    EXPECT_EQ(r.exitCode, 2) << r.describe();
+    EXPECT_NE(r.err.find("the query ran longer than 1 s (--timeout) and the server stopped it"), std::string::npos) << r.describe();
+    EXPECT_LT(r.seconds, 5.0) << r.describe();
+    expectNoPassword(r.out + r.err);
+    EXPECT_EQ(activeWith(url_, "vol-timeout-1"), 0.0);
+}
+
+TEST_F(Postgres, AKilledClientsQueryEndsAtTheTimeout) {
+    // SIGKILL leaves no chance to cancel; statement_timeout ends the statement on the server anyway
+    // (it used to run pg_sleep(3600) to the end).
+    test::CliOptions o;
+    o.timeoutSeconds = 30.0;
+    o.signal = SIGKILL;
+    o.signalAfterSeconds = 1.0;
+    const auto r = runCli({"info", "--data", url_, "--query", "SELECT pg_sleep(3600) AS s, 'vol-killed-2' AS m", "--timeout", "3"}, o);
+    EXPECT_EQ(r.signal, SIGKILL) << r.describe();
+    const double gone = secondsUntilGone(url_, "vol-killed-2", 10.0);
+    EXPECT_GE(gone, 0.0) << "the server still runs the killed client's query";
+}
+
+TEST_F(Postgres, SigintAndSigtermCancelTheQueryOnTheServer) {
+    for (int sig : {SIGINT, SIGTERM}) {
+        const std::string marker = "vol-cancel-" + std::to_string(sig);
+        test::CliOptions o;
+        o.timeoutSeconds = 60.0;
+        o.signal = sig;
+        o.signalAfterSeconds = 1.0;
+        const auto r = runCli({"info", "--data", url_, "--query", "SELECT pg_sleep(600) AS s, '" + marker + "' AS m", "--timeout", "0"}, o);
+        EXPECT_EQ(r.exitCode, 128 + sig) << r.describe();
+        EXPECT_NE(r.err.find("interrupted by"), std::string::npos) << r.describe();
+        EXPECT_LT(r.seconds, 4.0) << r.describe();
+        // cancelled on the server, not left running after the client is gone
+        const double gone = secondsUntilGone(url_, marker, 3.0);
+        EXPECT_GE(gone, 0.0) << "the server still runs the interrupted query";
+        EXPECT_LT(gone, 1.0);
+    }
+}
+
+TEST_F(Postgres, MaxRowsCutsAnEndlessQuery) {
+    // a recursive query streams its rows (generate_series would first materialize them all)
+    const auto r = runCli({"info", "--data", url_, "--query",
+                           "WITH RECURSIVE c(x) AS (SELECT 1 UNION ALL SELECT x + 1 FROM c) SELECT x, 'vol-rows-3' AS m FROM c",
+                           "--max-rows", "1000"},
+                          60.0);
+    EXPECT_EQ(r.exitCode, 2) << r.describe();
+    EXPECT_NE(r.err.find("more than 1000 rows (--max-rows 1000)"), std::string::npos) << r.describe();
+    EXPECT_LT(r.seconds, 10.0) << r.describe();
+    EXPECT_GE(secondsUntilGone(url_, "vol-rows-3", 10.0), 0.0);
+    const std::string m = messageOf([&] {
+        const ResourceLimits saved = resourceLimits();
+        ResourceLimits l = saved;
+        l.maxRows = 3;
+        setResourceLimits(l);
+        try {
+            table("points");
+        } catch (...) {
+            setResourceLimits(saved);
+            throw;
+        }
+        setResourceLimits(saved);
+    });
+    EXPECT_NE(m.find("points: more than 3 rows"), std::string::npos) << m;
 }
 
 // These need no server, but live here with the rest of the PostgreSQL source.

@@ -1,0 +1,129 @@
+#include "script_parse.h"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <optional>
+
+#include "vol/base/error.h"
+#include "vol/base/text.h"
+#include "vol/base/validate.h"
+
+namespace vol::viewer {
+
+namespace {
+
+// One argument of a command: a number under a rule, or a word (optionally one of a fixed set).
+struct Argument {
+    const char* name;
+    std::optional<NumberRule> rule;    // a number
+    std::vector<std::string> choices;  // a word from this set (empty: any word)
+};
+
+struct Syntax {
+    std::vector<Argument> args;
+    std::size_t required = 0;  // the first `required` arguments must be there
+    bool rest = false;         // further words are allowed (text)
+};
+
+Argument number(const char* name, const NumberRule& rule) { return {name, rule, {}}; }
+Argument word(const char* name, std::vector<std::string> choices = {}) { return {name, std::nullopt, std::move(choices)}; }
+
+const std::map<std::string, Syntax, std::less<>>& syntax() {
+    using namespace vol::rules;
+    static const std::map<std::string, Syntax, std::less<>> s = {
+        {"wait", {{number("N", kFrames)}, 1}},
+        {"wait-hd", {{}, 0}},
+        {"click", {{word("ID")}, 1}},
+        {"rightclick", {{word("ID")}, 1}},
+        {"click-view", {{number("X", kPixel), number("Y", kPixel)}, 2}},
+        {"click-glyph", {{number("I", kIndex)}, 1}},
+        {"drag-view", {{number("X0", kPixel), number("Y0", kPixel), number("X1", kPixel), number("Y1", kPixel), word("BUTTON", {"left", "right"})}, 4}},
+        {"wheel", {{number("N", kWheel)}, 1}},
+        {"key", {{word("NAME", scriptKeyNames()), number("FRAMES", kFrames)}, 1}},
+        {"camera", {{number("AZ", kAzimuth), number("EL", kElevation), number("ZOOM", kZoom)}, 3}},
+        {"screenshot", {{word("PATH")}, 1}},
+        {"screenshot-view", {{word("PATH")}, 1}},
+        {"mark", {{}, 0}},
+        {"expect-view-changed", {{}, 0}},
+        {"expect-view-same", {{}, 0}},
+        {"expect-mapping", {{word("FEATURE"), word("DIMENSION")}, 2}},
+        {"expect-selected", {{word("RECORD")}, 1}},
+        {"expect-detail", {{word("TEXT")}, 1, true}},
+        {"expect-mode", {{word("MODE", {"hd", "nav"})}, 1}},
+        {"expect-glyphs", {{number("N", kIndex)}, 1}},
+        {"expect-not-blank", {{}, 0}},
+        {"save-mapping", {{word("PATH")}, 1}},
+        {"load-mapping", {{word("PATH")}, 1}},
+        {"type", {{word("TEXT")}, 1, true}},
+        {"quit", {{}, 0}},
+    };
+    return s;
+}
+
+bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+
+}  // namespace
+
+const std::vector<std::string>& scriptKeyNames() {
+    static const std::vector<std::string> k = {"R", "N", "P", "V", "H", "W", "A", "S", "D", "Q", "E", "Left", "Right", "Up", "Down",
+                                               "Home", "F12", "Space", "Escape"};
+    return k;
+}
+
+std::vector<ScriptCommand> parseScript(std::string_view text, const std::string& name) {
+    const std::string where = shownText(name, 256);
+    std::vector<ScriptCommand> commands;
+    int lineNumber = 0;
+    std::size_t pos = 0;
+    while (pos < text.size()) {
+        const std::size_t end = std::min(text.find('\n', pos), text.size());
+        std::string_view line = text.substr(pos, end - pos);
+        pos = end + 1;
+        ++lineNumber;
+        if (const auto hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
+        ScriptCommand c{lineNumber, {}, {}};
+        for (std::size_t i = 0; i < line.size();) {
+            while (i < line.size() && isBlank(line[i])) ++i;
+            const std::size_t start = i;
+            while (i < line.size() && !isBlank(line[i])) ++i;
+            if (i > start) c.words.emplace_back(line.substr(start, i - start));
+        }
+        if (c.words.empty()) continue;
+        const auto at = [&](std::string_view what) { return fmt::format("{}:{}: {}", where, lineNumber, what); };
+        if (const std::string bad = describeInvalidUtf8(line, "line"); !bad.empty()) throw InputError(at(bad));
+        const auto it = syntax().find(c.words[0]);
+        if (it == syntax().end()) throw InputError(at(fmt::format("unknown command {}", quotedText(c.words[0]))));
+        const std::string& command = it->first;
+        const Syntax& sx = it->second;
+        const std::size_t args = c.words.size() - 1;
+        if (args < sx.required || (!sx.rest && args > sx.args.size())) {
+            const std::string expected = sx.rest                          ? fmt::format("{} or more", sx.required)
+                                         : sx.required == sx.args.size() ? fmt::format("{}", sx.required)
+                                                                          : fmt::format("{} to {}", sx.required, sx.args.size());
+            throw InputError(at(fmt::format("{} takes {} argument(s), got {}", command, expected, args)));
+        }
+        c.numbers.assign(c.words.size(), std::numeric_limits<double>::quiet_NaN());
+        for (std::size_t a = 0; a < args && a < sx.args.size(); ++a) {
+            const Argument& arg = sx.args[a];
+            const std::string& w = c.words[a + 1];
+            if (arg.rule) {
+                std::string why;
+                const auto v = parseNumber(w, *arg.rule, &why);
+                if (!v) throw InputError(at(fmt::format("{}: {}: {}", command, arg.name, why)));
+                c.numbers[a + 1] = *v;
+            } else if (!arg.choices.empty() && std::find(arg.choices.begin(), arg.choices.end(), w) == arg.choices.end()) {
+                throw InputError(at(fmt::format("{}: {}: unknown {} {}; expected one of {}", command, arg.name,
+                                                command == "key" ? "key" : "value", quotedText(w), fmt::join(arg.choices, ", "))));
+            }
+        }
+        commands.push_back(std::move(c));
+    }
+    return commands;
+}
+
+}  // namespace vol::viewer

@@ -1,0 +1,25 @@
+#pragma once
+// The viewer script language (script.h lists its commands), parsed and checked before any frame
+// runs: an unknown command, a wrong argument count, an unknown key or mode, and every number that
+// is not finite or not in its range (the same rules as the command-line flags, vol/base/validate.h)
+// are refused with the script's name, the line, the command and the argument. No OpenGL or ImGui
+// here, so the parser is fuzzed on its own (fuzz/fuzz_view_script.cpp).
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace vol::viewer {
+
+struct ScriptCommand {
+    int line = 0;                     // 1-based line in the script
+    std::vector<std::string> words;   // words[0] is the command
+    std::vector<double> numbers;      // numbers[i]: words[i] as a checked number (NaN for words that are not numeric arguments)
+};
+
+/// @throws InputError "NAME:LINE: COMMAND: ARGUMENT: what was expected, got ..." for the first bad line.
+std::vector<ScriptCommand> parseScript(std::string_view text, const std::string& name);
+
+/// The key names `key` accepts.
+const std::vector<std::string>& scriptKeyNames();
+
+}  // namespace vol::viewer

@@ -1,0 +1,197 @@
+// Budgets, through the built executable: work whose memory estimate passes --memory-budget is
+// refused before it allocates, quickly, with the estimate in the message, and accepted work stays
+// within the budget; sources are cut at --max-rows; a query that runs past --timeout, or is
+// interrupted, stops; long phases show progress on a terminal and stay silent otherwise.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sqlite3.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <string>
+#include <thread>
+
+#include "robustness/cli_runner.h"
+
+namespace vol {
+namespace {
+
+using test::CliResult;
+using test::runCli;
+using test::TempDir;
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kSanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+#else
+constexpr bool kSanitized = false;
+#endif
+// ASan's shadow memory and slower start: generous factors for time and memory there
+constexpr double kSlow = kSanitized ? 4.0 : 1.0;
+
+void expectInputError(const CliResult& r, const std::string& expected) {
+    EXPECT_EQ(r.signal, 0) << "crashed\n" << r.describe();
+    EXPECT_FALSE(r.timedOut) << r.describe();
+    EXPECT_EQ(r.exitCode, 2) << r.describe();
+    EXPECT_NE(r.err.find("volumetrics: error:"), std::string::npos) << r.describe();
+    EXPECT_NE(r.err.find(expected), std::string::npos) << "expected \"" << expected << "\" in\n" << r.describe();
+}
+
+// The seed's 50 hourglasses (seed table H.1) with HD slices of `planes` planes of `texture`^2 texels.
+std::vector<std::string> heavyRender(const std::string& out, const std::string& planes, const std::string& texture,
+                                     const std::string& budget) {
+    return {"render", "-n", "50", "--planes", planes, "--texture", texture, "--width", "64", "--height", "48", "-o", out,
+            "--memory-budget", budget};
+}
+
+TEST(MemoryBudget, SliceStacksPastTheBudgetAreRefusedQuicklyWithTheEstimate) {
+    TempDir dir("budget");
+    // 512 planes of 1024^2 texels: 1.5 GiB per stack, some 40 GB for the 50 records; it used to
+    // allocate until the out-of-memory killer came, half a minute later
+    const CliResult r = runCli(heavyRender(dir / "big.png", "512", "1024", "2G"), 60.0);
+    expectInputError(r, "more than the memory budget of 2.0 GiB (--memory-budget)");
+    EXPECT_LT(r.seconds, 1.0 * kSlow) << r.describe();
+    EXPECT_LT(r.maxRssKb, (kSanitized ? 1200L : 400L) << 10) << r.describe();
+    // the estimate: N stacks of 512 planes of 1024x1024 3-byte texels
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(r.err, m, std::regex(R"((\d+) HD slice stacks of up to 512 planes of 1024x1024 texels would need about ([0-9.]+) GiB)")))
+        << r.describe();
+    const double stacks = std::stod(m[1]), gib = std::stod(m[2]);
+    EXPECT_GE(stacks, 2.0);
+    EXPECT_NEAR(gib, stacks * 512 * 1024.0 * 1024.0 * 3 / (1u << 30), 0.06 * gib) << r.describe();
+    EXPECT_TRUE(test::filesIn(dir.path()).empty());
+    // navigation stacks are estimated too
+    const CliResult nav = runCli({"render", "-n", "50", "--mode", "nav", "--nav-planes", "512", "--nav-texture", "1024", "--nav-lod", "0",
+                                  "--width", "64", "--height", "48", "-o", dir / "nav.png", "--memory-budget", "1G"},
+                                 60.0);
+    expectInputError(nav, "navigation slice stacks of up to 512 planes of 1024x1024 texels would need about");
+    EXPECT_NE(nav.err.find("lower --nav-planes or --nav-texture"), std::string::npos) << nav.describe();
+}
+
+TEST(MemoryBudget, AcceptedWorkStaysWithinTheBudget) {
+    // The same scene under the same budget with fewer texels: accepted, and its peak memory is
+    // below the budget (the estimate is an upper bound of what the stacks hold).
+    TempDir dir("budget");
+    const CliResult r = runCli(heavyRender(dir / "ok.png", "128", "256", "1G"), 120.0 * kSlow);
+    ASSERT_EQ(r.exitCode, 0) << r.describe();
+    EXPECT_TRUE(std::filesystem::exists(dir / "ok.png"));
+    if (!kSanitized) {
+        EXPECT_LT(r.maxRssKb, 1L << 20) << r.describe();
+    }
+    // and the same render under a budget below its estimate is refused
+    expectInputError(runCli(heavyRender(dir / "no.png", "128", "256", "64M"), 60.0), "more than the memory budget of 64.0 MiB");
+}
+
+TEST(MemoryBudget, GlyphsAndTemplatesAreEstimatedToo) {
+    TempDir dir("budget");
+    // 2 million glyphs' tables and instances, against a 64 MiB budget: refused before they are made
+    CliResult r = runCli({"render", "-n", "2000000", "--memory-budget", "64M", "-o", dir / "x.png"}, 120.0);
+    expectInputError(r, "more than the memory budget of 64.0 MiB");
+    // templates: 1024 levels of continuous shape at d = 128, 2 MiB each
+    // templates: 1024 levels of continuous shape at d = 64, 256 KiB each, some 1.2 GiB (under the
+    // templates' own 4 GiB limit, over the budget)
+    r = runCli({"volume", "--templates", "-n", "5000", "-d", "64", "--levels", "1024", "--map", "shape=X", "--memory-budget", "256M"}, 120.0);
+    expectInputError(r, "glyph templates of 64^3 voxels would need about");
+    // the flag's own checks
+    for (const char* bad : {"0", "-1G", "12Q", "lots", "150%", "0%", "nan"}) {
+        const CliResult b = runCli({"info", "-n", "5", "--memory-budget", bad});
+        EXPECT_EQ(b.exitCode, 2) << bad << "\n" << b.describe();
+        EXPECT_NE(b.err.find("--memory-budget"), std::string::npos) << b.describe();
+    }
+    for (const char* good : {"512M", "2GiB", "1073741824", "25%", "1.5G", "8gb"})
+        EXPECT_EQ(runCli({"info", "-n", "5", "--memory-budget", good}).exitCode, 0) << good;
+}
+
+std::string makeDb(const TempDir& dir) {
+    const std::string db = dir / "d.sqlite";
+    sqlite3* h = nullptr;
+    EXPECT_EQ(sqlite3_open(db.c_str(), &h), SQLITE_OK);
+    EXPECT_EQ(sqlite3_exec(h, "CREATE TABLE t (X REAL, Y REAL, Z REAL); INSERT INTO t VALUES (0.1, 0.2, 0.3), (0.7, 0.8, 0.9);",
+                           nullptr, nullptr, nullptr),
+              SQLITE_OK);
+    sqlite3_close(h);
+    return db;
+}
+
+constexpr const char* kEndless = "WITH RECURSIVE c(x) AS (SELECT 1 UNION ALL SELECT x + 1 FROM c) SELECT x, x * 0.5 AS y FROM c";
+constexpr const char* kSlowCount =
+    "WITH RECURSIVE c(x) AS (SELECT 1 UNION ALL SELECT x + 1 FROM c WHERE x < 1000000000000) SELECT count(*) AS n FROM c";
+
+TEST(MaxRows, AnEndlessQueryIsCutAtTheLimit) {
+    TempDir dir("rows");
+    const std::string db = makeDb(dir);
+    CliResult r = runCli({"info", "--data", db, "--query", kEndless, "--max-rows", "100000"}, 30.0);
+    expectInputError(r, "more than 100000 rows (--max-rows 100000)");
+    EXPECT_LT(r.seconds, 5.0 * kSlow);
+    // with the stated default, 10,000,000 rows: bounded time and memory, not growing for ever
+    r = runCli({"info", "--data", db, "--query", kEndless}, 120.0 * kSlow);
+    expectInputError(r, "more than 10000000 rows (--max-rows 10000000)");
+    if (!kSanitized) {
+        EXPECT_LT(r.maxRssKb, 600L << 10) << r.describe();
+    }
+    // a CSV file and a table, too
+    std::string csv = "a,b\n";
+    for (int i = 0; i < 1000; ++i) csv += std::to_string(i) + ",1\n";
+    expectInputError(runCli({"info", "--data", dir.file("rows.csv", csv), "--max-rows", "999"}), "rows.csv: more than 999 rows");
+    EXPECT_EQ(runCli({"info", "--data", dir / "rows.csv", "--max-rows", "1000"}).exitCode, 0);
+    expectInputError(runCli({"info", "--data", db, "--table", "t", "--max-rows", "1"}), "more than 1 rows");
+}
+
+TEST(Timeout, ASlowSqliteQueryStopsAtTheTimeout) {
+    TempDir dir("timeout");
+    const std::string db = makeDb(dir);
+    const CliResult r = runCli({"info", "--data", db, "--query", kSlowCount, "--timeout", "1"}, 60.0);
+    expectInputError(r, "the query ran longer than 1 s (--timeout) and was stopped");
+    EXPECT_LT(r.seconds, 3.0 * kSlow) << r.describe();
+}
+
+TEST(Timeout, SigintAndSigtermStopASqliteQuery) {
+    TempDir dir("signal");
+    const std::string db = makeDb(dir);
+    for (int sig : {SIGINT, SIGTERM}) {
+        test::CliOptions o;
+        o.timeoutSeconds = 60.0;
+        o.signal = sig;
+        o.signalAfterSeconds = 0.5 * kSlow;
+        const CliResult r = runCli({"info", "--data", db, "--query", kSlowCount, "--timeout", "0"}, o);
+        EXPECT_EQ(r.exitCode, 128 + sig) << r.describe();
+        EXPECT_NE(r.err.find("interrupted by"), std::string::npos) << r.describe();
+        EXPECT_LT(r.seconds, 0.5 * kSlow + 2.0) << r.describe();
+    }
+}
+
+TEST(Progress, LongPhasesShowProgressOnATerminalOnly) {
+    TempDir dir("progress");
+    const std::string fifo = dir / "slow.csv";
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    // A source that takes about two seconds to arrive: the reading phase passes the one-second mark.
+    auto slowWriter = [&] {
+        std::ofstream f(fifo);
+        std::this_thread::sleep_for(std::chrono::milliseconds(2000));
+        f << "X,Y,Z\n0.1,0.2,0.3\n0.4,0.5,0.6\n";
+    };
+    for (bool terminal : {true, false}) {
+        SCOPED_TRACE(terminal ? "terminal" : "pipe");
+        std::thread writer(slowWriter);
+        test::CliOptions o;
+        o.timeoutSeconds = 60.0;
+        o.stderrOnTerminal = terminal;
+        o.env = {"VOL_PROGRESS="};  // not forced either way
+        const CliResult r = runCli({"render", "--data", fifo, "-o", dir / "p.png", "--width", "40", "--height", "30", "-d", "8"}, o);
+        writer.join();
+        EXPECT_EQ(r.exitCode, 0) << r.describe();
+        const bool shown = r.err.find("reading " + fifo + ": 1.") != std::string::npos;
+        EXPECT_EQ(shown, terminal) << r.describe();
+        EXPECT_EQ(r.err.find("done in") != std::string::npos, terminal) << r.describe();
+        EXPECT_NE(r.err.find("wrote "), std::string::npos) << r.describe();
+    }
+}
+
+}  // namespace
+}  // namespace vol
