@@ -50,7 +50,7 @@ void addInfoCommand(CLI::App& app) {
     cmd->add_option("source", spec->data, "CSV or SQLite file, or 2sphere (default)")
         ->check(nonEmpty("a CSV or SQLite file, a postgresql:// URI or 2sphere"));
     addSourceOptions(*cmd, *spec);
-    cmd->callback([spec] { printInfo(openSource(*spec)); });
+    cmd->callback([spec] { printInfo(loadSource(*spec)); });
 }
 
 }  // namespace vol::cli

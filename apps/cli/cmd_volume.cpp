@@ -6,6 +6,8 @@
 
 #include "commands.h"
 #include "vol/base/error.h"
+#include "vol/base/output_path.h"
+#include "vol/base/progress.h"
 #include "vol/base/text.h"
 #include "vol/data/normalize.h"
 #include "vol/glyphs/template_cache.h"
@@ -76,7 +78,8 @@ void printStats(const GlyphType& type, const ShapeParams& p, int d) {
 }
 
 void printTemplateStats(const VolumeOptions& o) {
-    const Table table = openSource(o.source);
+    const Table table = loadSource(o.source);
+    if (!o.out.empty()) checkOutputPath(o.out, "--out");  // not over the source it read
     const Mapping mapping = resolveMapping(o.mapping, table);
     const NormalizedTable norm(table);
     const std::vector<GlyphInstance> glyphs = makeInstances(mapping, norm);
@@ -84,7 +87,10 @@ void printTemplateStats(const VolumeOptions& o) {
     std::vector<TemplateKey> keys;
     keys.reserve(glyphs.size());
     for (const GlyphInstance& g : glyphs) keys.push_back(cache.keyFor(mapping.type(), mapping.type().shapeOf(g.values)));
-    cache.prepare(keys);
+    {
+        PhaseProgress progress(fmt::format("building the templates of {} glyphs", glyphs.size()));
+        cache.prepare(keys);
+    }
     const TemplateStats s = cache.stats();
     const double mb = static_cast<double>(s.volumeBytes) / (1024.0 * 1024.0);
     fmt::print("templates for {} {} glyphs from {} at d = {}, {} levels: {} templates, {:.2f} MiB of volume data "
@@ -108,12 +114,14 @@ void addVolumeCommand(CLI::App& app) {
     cmd->add_option("--levels", o->levels, "Template levels K per shape parameter")->capture_default_str()->check(CLI::Range(2, 1024));
     cmd->add_flag("--stats", o->stats, "Print the bytes of each representation and its ratio against 32-bit RGBA d^3");
     cmd->add_flag("--templates", o->templates, "Build the templates of every record of the source (-n for 2sphere) and print their memory");
-    cmd->add_option("--out", o->out, "Write the middle slice (c = 0, coloured by material, b up) to this PNG");
+    cmd->add_option("--out", o->out, "Write the middle slice (c = 0, coloured by material, b up) to this PNG")
+        ->check(nonEmpty("an output file name"));
     cmd->add_option("--scale", o->scale, "Pixels per voxel in the PNG")->capture_default_str()->check(CLI::Range(1, 16));
     cmd->callback([o] {
         const GlyphType* type = findGlyphType(o->mapping.glyph);
         if (!type) throw InputError(fmt::format("--glyph {}: unknown glyph type; glyph types: {}", shownText(o->mapping.glyph), glyphTypeNames()));
         if (!o->stats && !o->templates && o->out.empty()) o->stats = true;
+        if (!o->out.empty() && !o->templates) checkOutputPath(o->out, "--out");  // with --templates: once the source is open
         const ShapeParams p{.shape = o->shape, .sand = type->accepts(Feature::SandHeight) ? o->sand : 0.0f};
         if (o->stats) printStats(*type, p, o->d);
         // The data source first: a bad source must fail the command before any file is written.

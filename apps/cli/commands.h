@@ -27,6 +27,9 @@ void addLimitOptions(CLI::App& cmd);
 /// --data, --table, --query, -n/--records, --seed, and the limit options
 void addSourceOptions(CLI::App& cmd, SourceSpec& spec);
 
+/// openSource, with a progress line on a terminal while it runs (vol/base/progress.h).
+Table loadSource(const SourceSpec& spec);
+
 /// --glyph, --map (repeatable), --mapping FILE
 struct MappingOptions {
     std::string glyph = "hourglass";

@@ -3,6 +3,7 @@
 #include "commands.h"
 #include "vol/base/error.h"
 #include "vol/base/limits.h"
+#include "vol/base/progress.h"
 #include "vol/base/text.h"
 
 namespace vol::cli {
@@ -92,6 +93,11 @@ void addMappingOptions(CLI::App& cmd, MappingOptions& options) {
                    "default mapping (seed table H.1) or of --mapping");
     cmd.add_option("--mapping", options.file, "A mapping JSON file, {\"glyph\": ..., \"features\": {...}}")
         ->check(nonEmpty("a mapping file"));
+}
+
+Table loadSource(const SourceSpec& spec) {
+    PhaseProgress progress(fmt::format("reading {}", spec.data.empty() ? std::string("2sphere") : shownText(spec.data)));
+    return openSource(spec);
 }
 
 Mapping resolveMapping(const MappingOptions& options, const Table& table) {

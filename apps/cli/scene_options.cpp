@@ -54,10 +54,7 @@ void addSceneOptions(CLI::App& cmd, SceneOptions& o) {
 BuiltScene buildScene(const SceneOptions& o) {
     if (static_cast<long long>(o.width) * o.height > 64ll * 1024 * 1024)
         throw InputError(fmt::format("--width {} --height {}: image larger than 64 megapixels", o.width, o.height));
-    Table table = [&] {
-        PhaseProgress progress(fmt::format("reading {}", o.source.data.empty() ? std::string("2sphere") : shownText(o.source.data)));
-        return openSource(o.source);
-    }();
+    Table table = loadSource(o.source);
     Mapping mapping = resolveMapping(o.mapping, table);
     const std::size_t drawn = o.limit > 0 ? std::min(o.limit, table.rows()) : table.rows();
     requireWithinMemoryBudget(static_cast<double>(table.rows()) * static_cast<double>(table.columnCount()) * sizeof(float) +

@@ -112,10 +112,17 @@ TEST(Limits, ByteSizesAndTheBudget) {
     EXPECT_LE(defaultMemoryBudget(), availableMemoryBytes());
 
     const ResourceLimits saved = resourceLimits();
-    setResourceLimits({.memoryBudget = 1u << 20, .timeoutSeconds = 5, .maxRows = 10});
+    setResourceLimits({.memoryBudget = std::size_t{1} << 30, .timeoutSeconds = 5, .maxRows = 10});
     EXPECT_NO_THROW(requireWithinMemoryBudget(1u << 20, "x", ""));
     EXPECT_EQ(messageOf([] { requireWithinMemoryBudget(3.0 * (1u << 30), "the stacks", "use fewer"); }),
-              "the stacks would need about 3.0 GiB, more than the memory budget of 1.0 MiB (--memory-budget); use fewer");
+              "the stacks would need about 3.0 GiB, more than the memory budget of 1.0 GiB (--memory-budget); use fewer");
+    // what the process holds counts: an estimate that fits alone, but not with the memory in use
+    const double held = static_cast<double>(residentBytes());
+    ASSERT_GT(held, 1e6);
+    const double justFits = static_cast<double>(std::size_t{1} << 30) - held / 2;
+    const std::string m = messageOf([&] { requireWithinMemoryBudget(justFits, "the stacks", ""); });
+    EXPECT_NE(m.find("in use, more than the memory budget of 1.0 GiB"), std::string::npos) << m;
+    setResourceLimits({.memoryBudget = 1u << 20, .timeoutSeconds = 5, .maxRows = 10});
     EXPECT_EQ(resourceLimits().maxRows, 10u);
     setResourceLimits({});
     EXPECT_EQ(resourceLimits().memoryBudget, defaultMemoryBudget());  // 0 means the default

@@ -101,11 +101,26 @@ std::string formatBytes(double bytes) {
     return fmt::format("{:.1f} {}", bytes, units[u]);
 }
 
+std::size_t residentBytes() {
+    std::ifstream in("/proc/self/statm");
+    std::size_t pages = 0, resident = 0;
+    if (!(in >> pages >> resident)) return 0;
+    return resident * static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
+}
+
 void requireWithinMemoryBudget(double bytes, std::string_view what, std::string_view hint) {
     const std::size_t budget = resourceLimits().memoryBudget;
-    if (!(bytes > static_cast<double>(budget))) return;
-    throw InputError(fmt::format("{} would need about {}, more than the memory budget of {} (--memory-budget){}{}", what,
-                                 formatBytes(bytes), formatBytes(static_cast<double>(budget)), hint.empty() ? "" : "; ", hint));
+    // What the process holds already counts too: the budget bounds the whole process.
+    const double held = static_cast<double>(residentBytes());
+    if (!(bytes + held > static_cast<double>(budget))) return;
+    std::string need = formatBytes(bytes), have = formatBytes(static_cast<double>(budget));
+    if (need == have)  // just over: the rounded figures alone would read as equal
+        need += fmt::format(" ({:.0f} bytes)", bytes), have += fmt::format(" ({} bytes)", budget);
+    const std::string inUse = held >= 0.05 * static_cast<double>(budget) || bytes <= static_cast<double>(budget)
+                                  ? fmt::format(" with the {} in use", formatBytes(held))
+                                  : std::string();
+    throw InputError(fmt::format("{} would need about {}{}, more than the memory budget of {} (--memory-budget){}{}", what, need, inUse,
+                                 have, hint.empty() ? "" : "; ", hint));
 }
 
 }  // namespace vol

@@ -42,8 +42,12 @@ std::optional<std::size_t> parseByteSize(std::string_view text, std::string* why
 /// "512 B", "3.2 MiB", "41.7 GiB".
 std::string formatBytes(double bytes);
 
+/// Resident memory of this process, bytes (0 when unknown).
+std::size_t residentBytes();
+
 /// @throws InputError "WHAT would need about 41.7 GiB, more than the memory budget of 12.0 GiB
-///         (--memory-budget); HINT" when bytes exceed the budget. Call it before allocating.
+///         (--memory-budget); HINT" when bytes, with the memory the process holds already, exceed
+///         the budget. Call it before allocating.
 void requireWithinMemoryBudget(double bytes, std::string_view what, std::string_view hint);
 
 }  // namespace vol

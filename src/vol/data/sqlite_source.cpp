@@ -82,6 +82,7 @@ std::vector<std::string> listTables(sqlite3* db, const std::string& where) {
 }  // namespace
 
 bool looksLikeSqlite(const std::filesystem::path& path) {
+    if (fileKindOf(path.string()) != FileKind::Regular) return false;  // an SQLite database is a regular file; a FIFO would block
     std::FILE* f = std::fopen(path.c_str(), "rb");
     if (!f) return false;
     char header[16] = {};

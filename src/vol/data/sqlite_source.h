@@ -18,7 +18,7 @@ struct SqliteRequest {
 ///         or a BLOB value (naming the row and column).
 Table readSqlite(const std::filesystem::path& path, const SqliteRequest& request);
 
-/// True when the file starts with the SQLite header.
+/// True when the file is a regular file that starts with the SQLite header.
 bool looksLikeSqlite(const std::filesystem::path& path);
 
 }  // namespace vol

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "vol/base/error.h"
+#include "vol/base/limits.h"
 #include "vol/data/column_builder.h"
 
 namespace vol {
@@ -28,6 +29,9 @@ Table generateTwoSphere(const TwoSphereSettings& settings) {
     if (settings.records == 0 || settings.records > kMaxTwoSphereRecords)
         throw InputError(fmt::format("2sphere: the number of records (-n) must lie in 1..{}, got {}", kMaxTwoSphereRecords,
                                      settings.records));
+    // seven columns of a double and a missing flag each
+    requireWithinMemoryBudget(static_cast<double>(settings.records) * 7 * (sizeof(double) + 1),
+                              fmt::format("2sphere with {} records", settings.records), "generate fewer records (-n)");
     SplitMix64 rng{settings.seed * 0x2545F4914F6CDD1Dull + 1};
     constexpr double kRadius = 0.2;
     const char* kinds[] = {"alpha", "beta", "gamma"};

@@ -28,13 +28,13 @@ glm::vec3 keyDirection(const std::tuple<int, int, int>& k) {
     return glm::normalize(glm::vec3(std::get<0>(k), std::get<1>(k), std::get<2>(k)));
 }
 
-// The memory the new stacks will hold, with the stacks already held, checked against the memory
-// budget (--memory-budget) before any texel is allocated.
+// The memory the new stacks will hold, checked against the memory budget (--memory-budget, which
+// counts what the process holds already) before any texel is allocated.
 template <class PlanesOf>
-void checkSliceMemory(std::size_t jobs, const PlanesOf& planesOf, const SliceSettings& st, RenderMode mode, std::size_t held) {
+void checkSliceMemory(std::size_t jobs, const PlanesOf& planesOf, const SliceSettings& st, RenderMode mode) {
     const double texels = static_cast<double>(st.textureSize) * static_cast<double>(st.textureSize);
     const double perPlane = texels * sizeof(SliceTexel) + sizeof(SlicePolygon) + sizeof(TexelBounds) + sizeof(SliceFootprint);
-    double bytes = static_cast<double>(held);
+    double bytes = 0;
     int most = 0;
     for (std::size_t j = 0; j < jobs; ++j) {
         bytes += perPlane * planesOf(j);
@@ -182,7 +182,7 @@ std::vector<GlyphResources::DrawStack> GlyphResources::prepare(const Scene& scen
         }
     }
     checkSliceMemory(jobs.size(), [&](std::size_t j) { return jobs[j].axis >= 0 ? navigationPlanes(scene.prefs, jobs[j].level) : st.planes; },
-                     st, mode, share || mode == RenderMode::Navigation ? sliceBytes() : 0);
+                     st, mode);
     tbb::parallel_for(std::size_t{0}, firstOfKey.size(), [&](std::size_t i) { templateOf(type, scene.glyphs[firstOfKey[i]]); });
     std::atomic<std::size_t> done{0};
     // Unshared stacks of the previous view are dropped first: their memory is reused for the new ones.
