@@ -1,8 +1,6 @@
 // `volumetrics render` and `volumetrics pick`: the headless scene, to PNG or to a picked record.
 #include <fmt/format.h>
 
-#include <chrono>
-#include <mutex>
 #include <memory>
 #include <nlohmann/json.hpp>
 
@@ -61,23 +59,24 @@ void addRenderCommand(CLI::App& app) {
         for (int f = 0; f < o->orbit; ++f) {
             Camera cam = b.camera;
             cam.azimuth += 360.0f * static_cast<float>(f) / static_cast<float>(o->orbit);
-            PhaseProgress progress(o->orbit > 1 ? fmt::format("frame {} of {}: slicing and drawing {} glyphs", f + 1, o->orbit,
-                                                              b.scene.glyphs.size())
-                                                : fmt::format("slicing and drawing {} glyphs", b.scene.glyphs.size()),
-                                   "stacks");
-            auto onProgress = [&progress](std::size_t d, std::size_t t) { progress(d, t); };
             RgbaImage img;
             std::string backend = "cpu";
+            {  // the phase ends before anything else is printed
+                PhaseProgress progress(o->orbit > 1 ? fmt::format("frame {} of {}: drawing {} glyphs", f + 1, o->orbit, b.scene.glyphs.size())
+                                                    : fmt::format("drawing {} glyphs", b.scene.glyphs.size()),
+                                       "stacks sliced");
+                auto onProgress = [&progress](std::size_t d, std::size_t t) { progress(d, t); };
 #ifdef VOL_HAVE_GL
-            if (renderer) {
-                gl::GlRenderOptions ro{.mode = b.mode, .hardwareSlicing = o->gpuSlicing, .grid = b.scene.prefs.grid, .progress = onProgress};
-                img = gl::renderGl(*renderer, b.scene, cam, resources, o->scene.width, o->scene.height, ro);
-                backend = "gl: " + context->info().renderer;
-            }
+                if (renderer) {
+                    gl::GlRenderOptions ro{.mode = b.mode, .hardwareSlicing = o->gpuSlicing, .grid = b.scene.prefs.grid, .progress = onProgress};
+                    img = gl::renderGl(*renderer, b.scene, cam, resources, o->scene.width, o->scene.height, ro);
+                    backend = "gl: " + context->info().renderer;
+                }
 #endif
-            if (img.pixels.empty()) {
-                CpuRenderOptions ro{.mode = b.mode, .grid = b.scene.prefs.grid, .progress = onProgress};
-                img = renderCpu(b.scene, cam, resources, o->scene.width, o->scene.height, ro);
+                if (img.pixels.empty()) {
+                    CpuRenderOptions ro{.mode = b.mode, .grid = b.scene.prefs.grid, .progress = onProgress};
+                    img = renderCpu(b.scene, cam, resources, o->scene.width, o->scene.height, ro);
+                }
             }
             const std::string path = framePath(o->out, f, o->orbit).string();
             {

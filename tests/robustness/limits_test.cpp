@@ -108,6 +108,18 @@ TEST(MemoryBudget, GlyphsAndTemplatesAreEstimatedToo) {
         EXPECT_EQ(runCli({"info", "-n", "5", "--memory-budget", good}).exitCode, 0) << good;
 }
 
+TEST(MemoryBudget, AWideTableIsCheckedAsItGrows) {
+    // 2000 columns: the columns' memory is checked every million values, not every 65536 rows
+    TempDir dir("wide");
+    std::string header, row;
+    for (int c = 0; c < 2000; ++c) header += (c ? ",c" : "c") + std::to_string(c), row += c ? ",1.5" : "1.5";
+    std::string csv = header + "\n";
+    for (int r = 0; r < 8000; ++r) csv += row + "\n";
+    const CliResult r = runCli({"info", "--data", dir.file("wide.csv", csv), "--memory-budget", kSanitized ? "200M" : "96M"}, 120.0);
+    expectInputError(r, "rows of 2000 columns would need about");
+    EXPECT_LT(r.maxRssKb, (kSanitized ? 900L : 200L) << 10) << r.describe();
+}
+
 std::string makeDb(const TempDir& dir) {
     const std::string db = dir / "d.sqlite";
     sqlite3* h = nullptr;

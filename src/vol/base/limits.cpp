@@ -119,8 +119,9 @@ void requireWithinMemoryBudget(double bytes, std::string_view what, std::string_
     const std::string inUse = held >= 0.05 * static_cast<double>(budget) || bytes <= static_cast<double>(budget)
                                   ? fmt::format(" with the {} in use", formatBytes(held))
                                   : std::string();
-    throw InputError(fmt::format("{} would need about {}{}, more than the memory budget of {} (--memory-budget){}{}", what, need, inUse,
-                                 have, hint.empty() ? "" : "; ", hint));
+    const std::string tail = fmt::format("more than the memory budget of {} (--memory-budget){}{}", have, hint.empty() ? "" : "; ", hint);
+    if (bytes <= 0) throw InputError(fmt::format("{}: {} in use, {}", what, formatBytes(held), tail));  // a check of what is held
+    throw InputError(fmt::format("{} would need about {}{}, {}", what, need, inUse, tail));
 }
 
 }  // namespace vol

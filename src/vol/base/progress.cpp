@@ -33,7 +33,8 @@ PhaseProgress::~PhaseProgress() {
     ticker_.join();
     if (shown_) {
         const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-        fmt::print(stderr, "\r\033[K{}: done in {:.1f} s\n", name_, s);
+        if (std::uncaught_exceptions() > uncaught_) fmt::print(stderr, "\r\033[K");
+        else fmt::print(stderr, "\r\033[K{}: done in {:.1f} s\n", name_, s);
         std::fflush(stderr);
     }
 }

@@ -1,12 +1,14 @@
 #pragma once
 // Progress of a long phase on stderr, when stderr is a terminal: after a phase has run for about a
 // second, one line "NAME: DONE/TOTAL UNIT, 3.2 s" (or "NAME: 3.2 s" when the phase has no count),
-// redrawn a few times a second by a thread of its own, and a last "NAME: done in 4.0 s". Short phases,
+// redrawn a few times a second by a thread of its own, and a last "NAME: done in 4.0 s" (or the line
+// cleared, when the phase ends in an exception, so the error message stands alone). Short phases,
 // and runs whose stderr is a file or a pipe, print nothing.
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <cstddef>
+#include <exception>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -44,6 +46,7 @@ private:
     std::condition_variable wake_;
     bool finished_ = false;
     bool shown_ = false;
+    int uncaught_ = std::uncaught_exceptions();  // more at the end: the phase failed
     std::thread ticker_;
 };
 

@@ -59,13 +59,16 @@ NumberParse parseNumber(std::string_view s, double& out) {
 }  // namespace
 
 RowLimiter::RowLimiter(std::string where, std::size_t columns)
-    : where_(std::move(where)), columns_(columns), maxRows_(resourceLimits().maxRows) {}
+    : where_(std::move(where)), columns_(columns), maxRows_(resourceLimits().maxRows),
+      checkEvery_(std::max<std::size_t>(1, (std::size_t{1} << 20) / std::max<std::size_t>(1, columns))), untilCheck_(checkEvery_) {}
 
-void RowLimiter::check() const {
+void RowLimiter::check() {
+    untilCheck_ = checkEvery_;
     if (rows_ > maxRows_)
         throw InputError(fmt::format("{}: more than {} rows (--max-rows {}); read fewer (LIMIT, --limit) or raise --max-rows",
                                      where_, maxRows_, maxRows_));
-    // Each value costs a double and a missing flag while the columns are built.
+    // Each value costs a double and a missing flag; as a column grows its buffer may be copied into
+    // one twice the size, so the next step can need as much again as the columns hold now.
     requireWithinMemoryBudget(static_cast<double>(rows_) * static_cast<double>(columns_) * (sizeof(double) + 1),
                               fmt::format("{}: {} rows of {} columns", where_, rows_, columns_),
                               "read fewer rows (LIMIT, --max-rows) or columns");

@@ -27,16 +27,18 @@ public:
     RowLimiter(std::string where, std::size_t columns);
     /// Call once per row, before adding its values. @throws InputError past a limit.
     void add() {
-        if (++rows_ > maxRows_ || (rows_ & 0xFFFF) == 0) check();
+        if (++rows_ > maxRows_ || --untilCheck_ == 0) check();
     }
     std::size_t rows() const { return rows_; }
 
 private:
-    void check() const;
+    void check();
     std::string where_;
     std::size_t columns_;
     std::size_t rows_ = 0;
     std::size_t maxRows_;
+    std::size_t checkEvery_;  // rows between memory checks: about a million values
+    std::size_t untilCheck_;
 };
 
 class ColumnBuilder {

@@ -11,6 +11,7 @@
 
 #include "vol/base/error.h"
 #include "vol/base/input_file.h"
+#include "vol/base/limits.h"
 #include "vol/base/text.h"
 #include "vol/data/column_builder.h"
 
@@ -211,7 +212,11 @@ Table readCsv(InputFile& in, CsvOptions options, std::string_view alreadyRead) {
     CsvParser parser(in.path(), options);
     parser.feed(alreadyRead.data(), alreadyRead.size());
     std::vector<char> buffer(options.chunkBytes);
-    while (const std::size_t n = in.read(buffer.data(), buffer.size())) parser.feed(buffer.data(), n);
+    while (const std::size_t n = in.read(buffer.data(), buffer.size())) {
+        parser.feed(buffer.data(), n);
+        // what the columns hold so far (long fields and categories included) is in the process's memory
+        requireWithinMemoryBudget(0, fmt::format("reading {}", shownText(in.path(), 256)), "read a smaller file, or fewer rows (--max-rows)");
+    }
     return parser.finish();
 }
 
