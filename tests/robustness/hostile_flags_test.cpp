@@ -6,6 +6,10 @@
 // failures that are not the input's fault exit 4 with a message instead of aborting.
 #include <gtest/gtest.h>
 
+#include <regex>
+#include <set>
+#include <ostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -29,6 +33,9 @@ struct FloatFlag {
     std::string above;     // a value just above the range
 };
 
+// How a table row reads in test names and messages.
+void PrintTo(const FloatFlag& f, std::ostream* os) { *os << f.command << ' ' << f.flag; }
+
 const std::vector<FloatFlag>& floatFlags() {
     static const std::vector<FloatFlag> f = {
         {"render", "--azimuth", 1, "30", "-360.5", "360.5"},
@@ -39,6 +46,7 @@ const std::vector<FloatFlag>& floatFlags() {
         {"render", "--glass-opacity", 1, "0.2", "-0.1", "1.1"},
         {"render", "--nav-lod", 1, "3", "-3", "1000.5"},
         {"render", "--target", 3, "0.5", "-100.5", "100.5"},
+        {"render", "--timeout", 1, "5", "-1", "1e8"},
         {"pick", "--azimuth", 1, "30", "-360.5", "360.5"},
         {"pick", "--elevation", 1, "20", "-89.5", "89.5"},
         {"pick", "--zoom", 1, "1", "-0.5", "1e4"},
@@ -48,6 +56,7 @@ const std::vector<FloatFlag>& floatFlags() {
         {"pick", "--nav-lod", 1, "3", "-1", "1e6"},
         {"pick", "--target", 3, "0.5", "-1e3", "1e3"},
         {"pick", "--at", 2, "10", "-1", "16385"},
+        {"pick", "--timeout", 1, "5", "-0.5", "2e7"},
     };
     return f;
 }
@@ -85,25 +94,53 @@ void expectRefused(const CliResult& r, const std::string& flag, const std::strin
     EXPECT_LT(r.err.size(), 1024u) << r.describe();
 }
 
-TEST(HostileFloatFlags, NaNInfinityHugeAndNegativeAreRefusedNamingTheFlag) {
+// One test per flag (each its own ctest case, so the table runs in parallel and within the time limit).
+class HostileFloatFlag : public ::testing::TestWithParam<FloatFlag> {};
+
+TEST_P(HostileFloatFlag, NaNInfinityHugeAndNegativeAreRefusedNamingTheFlag) {
+    const FloatFlag& f = GetParam();
     TempDir dir("flags");
     const std::string out = dir / "out.png";
     int cases = 0;
-    for (const FloatFlag& f : floatFlags()) {
-        std::vector<std::string> values = hostileValues();
-        values.push_back(f.below);
-        values.push_back(f.above);
-        for (int k = 0; k < f.components; ++k)
-            for (const std::string& v : values) {
-                if (v.empty() && f.components > 1) continue;  // "10," is one value short: CLI11's own count error
-                std::vector<std::string> args = baseArgs(f, out);
-                args.insert(args.end(), {f.flag, compose(f, k, v)});
-                expectRefused(runCli(args, 20.0), f.flag, f.command + " " + f.flag + " " + compose(f, k, v));
-                ++cases;
-            }
-    }
-    EXPECT_GT(cases, 400);
+    std::vector<std::string> values = hostileValues();
+    values.push_back(f.below);
+    values.push_back(f.above);
+    for (int k = 0; k < f.components; ++k)
+        for (const std::string& v : values) {
+            if (v.empty() && f.components > 1) continue;  // "10," is one value short: CLI11's own count error
+            std::vector<std::string> args = baseArgs(f, out);
+            args.insert(args.end(), {f.flag, compose(f, k, v)});
+            expectRefused(runCli(args, 20.0), f.flag, f.command + " " + f.flag + " " + compose(f, k, v));
+            ++cases;
+        }
+    EXPECT_GE(cases, 25 * f.components - (f.components > 1 ? f.components : 0));
     EXPECT_TRUE(test::filesIn(dir.path()).empty()) << "a refused render wrote a file";
+}
+
+INSTANTIATE_TEST_SUITE_P(RenderAndPick, HostileFloatFlag, ::testing::ValuesIn(floatFlags()),
+                         [](const ::testing::TestParamInfo<FloatFlag>& info) {
+                             std::string name = info.param.command + "_";
+                             for (char c : info.param.flag)
+                                 if (c != '-') name += c;
+                             return name;
+                         });
+
+TEST(HostileFloatFlags, EveryFloatFlagIsInTheTable) {
+    // --help lists each flag with its type: every FLOAT flag of render and pick must be in the table above
+    for (const std::string command : {"render", "pick"}) {
+        const CliResult help = runCli({command, "--help"}, 20.0);
+        ASSERT_EQ(help.exitCode, 0) << help.describe();
+        std::set<std::string> listed, tabled;
+        const std::regex line(R"(^\s+(?:-\w,)?(--[a-z-]+)(?:,--[a-z-]+)* FLOAT)");
+        std::istringstream in(help.out);
+        for (std::string l; std::getline(in, l);) {
+            std::smatch m;
+            if (std::regex_search(l, m, line)) listed.insert(m[1]);
+        }
+        for (const FloatFlag& f : floatFlags())
+            if (f.command == command) tabled.insert(f.flag);
+        EXPECT_EQ(listed, tabled) << help.out;
+    }
 }
 
 TEST(HostileFloatFlags, ValuesAtTheEdgesOfEachRangeAreAccepted) {

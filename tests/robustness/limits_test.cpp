@@ -116,7 +116,12 @@ TEST(MemoryBudget, AWideTableIsCheckedAsItGrows) {
     std::string csv = header + "\n";
     for (int r = 0; r < 8000; ++r) csv += row + "\n";
     const CliResult r = runCli({"info", "--data", dir.file("wide.csv", csv), "--memory-budget", kSanitized ? "200M" : "96M"}, 120.0);
-    expectInputError(r, "rows of 2000 columns would need about");
+    // refused by the row check ("N rows of 2000 columns would need about ...") or, where the
+    // process's own memory is larger (sanitizers), by the check after each chunk read
+    expectInputError(r, "more than the memory budget of");
+    EXPECT_TRUE(r.err.find("rows of 2000 columns would need about") != std::string::npos ||
+                r.err.find("reading " + dir / "wide.csv" + ": ") != std::string::npos)
+        << r.describe();
     EXPECT_LT(r.maxRssKb, (kSanitized ? 900L : 200L) << 10) << r.describe();
 }
 
@@ -141,9 +146,15 @@ TEST(MaxRows, AnEndlessQueryIsCutAtTheLimit) {
     CliResult r = runCli({"info", "--data", db, "--query", kEndless, "--max-rows", "100000"}, 30.0);
     expectInputError(r, "more than 100000 rows (--max-rows 100000)");
     EXPECT_LT(r.seconds, 5.0 * kSlow);
-    // with the stated default, 10,000,000 rows: bounded time and memory, not growing for ever
-    r = runCli({"info", "--data", db, "--query", kEndless}, 120.0 * kSlow);
-    expectInputError(r, "more than 10000000 rows (--max-rows 10000000)");
+    // with the stated default, 10,000,000 rows: bounded time and memory, not growing for ever (the
+    // sanitizer build, some ten times slower, would first meet the 60 s timeout: it counts to 1,000,000)
+    if (!kSanitized) {
+        r = runCli({"info", "--data", db, "--query", kEndless}, 120.0);
+        expectInputError(r, "more than 10000000 rows (--max-rows 10000000)");
+    } else {
+        r = runCli({"info", "--data", db, "--query", kEndless, "--max-rows", "1000000"}, 300.0);
+        expectInputError(r, "more than 1000000 rows (--max-rows 1000000)");
+    }
     if (!kSanitized) {
         EXPECT_LT(r.maxRssKb, 600L << 10) << r.describe();
     }
