@@ -20,6 +20,7 @@
 #include <iterator>
 #include <filesystem>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace vol::test {
@@ -151,6 +152,28 @@ inline CliResult runCli(const std::vector<std::string>& args, double timeoutSeco
     CliOptions o;
     o.timeoutSeconds = timeoutSeconds;
     return runCli(args, o);
+}
+
+/// Writes `data` to a FIFO from another thread once a reader has opened it, after `delay` seconds;
+/// gives up (writes nothing) when no reader comes within `patience` seconds, so a test whose reader
+/// never opens the FIFO fails instead of hanging. Join the thread.
+inline std::thread writeFifoWhenRead(const std::string& fifo, std::string data, double delay = 0.0, double patience = 30.0) {
+    return std::thread([fifo, data = std::move(data), delay, patience] {
+        const auto start = std::chrono::steady_clock::now();
+        int fd = -1;
+        while ((fd = ::open(fifo.c_str(), O_WRONLY | O_NONBLOCK)) < 0) {  // ENXIO until a reader has it open
+            if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > patience) return;
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        }
+        fcntl(fd, F_SETFL, 0);
+        std::this_thread::sleep_for(std::chrono::duration<double>(delay));
+        for (std::size_t done = 0; done < data.size();) {
+            const ssize_t n = ::write(fd, data.data() + done, data.size() - done);
+            if (n <= 0) break;
+            done += static_cast<std::size_t>(n);
+        }
+        ::close(fd);
+    });
 }
 
 /// A fresh, empty directory for one test's files (removed by the destructor).

@@ -213,9 +213,7 @@ TEST(InputPolicy, AFifoWithNoWriterDoesNotHang) {
     r = runCli({"render", "-n", "5", "--mapping", fifo, "--timeout", "1", "-o", dir / "x.png"}, 20.0);
     expectInputError(r, "no data for 1 s");
     // with a writer, a FIFO is read once, like a pipe
-    std::thread writer([&] {
-        std::ofstream(fifo) << "X,Y,Z\n0.1,0.2,0.3\n0.4,0.5,0.6\n";
-    });
+    std::thread writer = test::writeFifoWhenRead(fifo, "X,Y,Z\n0.1,0.2,0.3\n0.4,0.5,0.6\n");
     r = runCli({"info", "--data", fifo, "--timeout", "20"}, 30.0);
     writer.join();
     EXPECT_EQ(r.exitCode, 0) << r.describe();

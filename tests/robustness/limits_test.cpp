@@ -194,14 +194,9 @@ TEST(Progress, LongPhasesShowProgressOnATerminalOnly) {
     const std::string fifo = dir / "slow.csv";
     ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
     // A source that takes about two seconds to arrive: the reading phase passes the one-second mark.
-    auto slowWriter = [&] {
-        std::ofstream f(fifo);
-        std::this_thread::sleep_for(std::chrono::milliseconds(2000));
-        f << "X,Y,Z\n0.1,0.2,0.3\n0.4,0.5,0.6\n";
-    };
     for (bool terminal : {true, false}) {
         SCOPED_TRACE(terminal ? "terminal" : "pipe");
-        std::thread writer(slowWriter);
+        std::thread writer = test::writeFifoWhenRead(fifo, "X,Y,Z\n0.1,0.2,0.3\n0.4,0.5,0.6\n", 2.0);
         test::CliOptions o;
         o.timeoutSeconds = 60.0;
         o.stderrOnTerminal = terminal;
