@@ -14,6 +14,7 @@
 #include "commands.h"
 #include "protocol.h"
 #include "vol/base/error.h"
+#include "vol/data/two_sphere.h"
 
 namespace vol::cli {
 
@@ -96,7 +97,7 @@ void addBenchCommand(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand("bench", "The seed's performance test (appendix H.2: 640x480, 128^3 volumes, 16 planes, 128x128 "
                                                 "slice textures, 2sphere) on the CPU and OpenGL backends");
     cmd->add_option("-n,--records", o->counts, "Glyph counts (above 1000 the glyph size shrinks as 0.04 (1000/N)^(1/3))")->capture_default_str()
-        ->check(CLI::Range(std::size_t{1}, std::size_t{10'000'000}));
+        ->check(wholeNumber(kMaxTwoSphereRecords));
     cmd->add_option("--backend", o->backend, "cpu, gl or all")->capture_default_str()->check(CLI::IsMember({"cpu", "gl", "all"}));
     cmd->add_option("--glyph", o->glyph, "Glyph type")->capture_default_str();
     cmd->add_option("--frames", o->frames, "Frames averaged per figure")->capture_default_str()->check(CLI::Range(1, 1000));

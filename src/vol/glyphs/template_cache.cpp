@@ -8,6 +8,7 @@
 
 #include "vol/base/assert.h"
 #include "vol/base/error.h"
+#include "vol/base/limits.h"
 
 namespace vol {
 
@@ -74,6 +75,9 @@ void TemplateCache::prepare(std::span<const TemplateKey> keys) {
                                      "lower the volume resolution (-d) or the template levels (--levels)",
                                      stats().templates + missing.size(), largest, static_cast<double>(bytes) / double(1u << 30),
                                      kTemplateBudgetBytes >> 30));
+    requireWithinMemoryBudget(static_cast<double>(bytes),
+                              fmt::format("{} glyph templates of up to {}^3 voxels", stats().templates + missing.size(), largest),
+                              "lower the volume resolution (-d) or the template levels (--levels)");
     std::vector<std::shared_ptr<const GlyphTemplate>> built(missing.size());
     tbb::parallel_for(std::size_t{0}, missing.size(), [&](std::size_t n) { built[n] = build(missing[n]); });
     std::lock_guard lock(mutex_);

@@ -13,9 +13,34 @@
 #include <tuple>
 #include <unordered_map>
 
+#include <fmt/format.h>
+
+#include "vol/base/limits.h"
+
 namespace vol {
 
 namespace {
+// The memory the new stacks will hold, checked against the memory budget (--memory-budget, which
+// counts what the process holds already) before any texel is allocated.
+void checkSliceMemory(std::span<const GlyphResources::StackJob> jobs, const SliceSettings& st, const ScenePreferences& prefs) {
+    const double texels = static_cast<double>(st.textureSize) * static_cast<double>(st.textureSize);
+    const double perPlane = texels * sizeof(SliceTexel) + sizeof(SlicePolygon) + sizeof(TexelBounds) + sizeof(SliceFootprint);
+    double bytes = 0;
+    int most = 0;
+    bool nav = false;
+    for (const GlyphResources::StackJob& job : jobs) {
+        const int planes = job.axis >= 0 ? GlyphResources::navigationPlanes(prefs, job.level) : st.planes;
+        bytes += perPlane * planes;
+        most = std::max(most, planes);
+        nav = nav || job.axis >= 0;
+    }
+    requireWithinMemoryBudget(bytes,
+                              fmt::format("{} {} slice stacks of up to {} planes of {}x{} texels", jobs.size(), nav ? "navigation" : "HD",
+                                          most, st.textureSize, st.textureSize),
+                              nav ? "lower --nav-planes or --nav-texture, or draw fewer glyphs"
+                                  : "lower --planes or --texture, or draw fewer glyphs");
+}
+
 bool sameSettings(const SliceSettings& a, const SliceSettings& b) {
     return a.planes == b.planes && a.textureSize == b.textureSize && a.shading == b.shading && a.slabSamples == b.slabSamples;
 }
@@ -81,15 +106,7 @@ void GlyphResources::newGeneration() {
 }
 
 const TemplateSlices& GlyphResources::templateOf(const GlyphType& type, const GlyphInstance& glyph) {
-    const TemplateKey key = templates_.keyFor(type, type.shapeOf(glyph.values));
-    {
-        std::lock_guard lock(mutex_);
-        if (auto it = slices_.find(key); it != slices_.end()) return it->second;
-    }
-    auto t = templates_.get(key);
-    auto shading = std::make_shared<const ShadingVolume>(std::shared_ptr<const LabelVolume>(t, &t->volume));
-    std::lock_guard lock(mutex_);
-    return slices_.try_emplace(key, TemplateSlices{t, shading, {}}).first->second;
+    return templateAt(templates_.keyFor(type, type.shapeOf(glyph.values)));
 }
 
 const TemplateSlices& GlyphResources::templateAt(const TemplateKey& key) {
@@ -218,6 +235,7 @@ void GlyphResources::makeStacks(std::span<StackJob> jobs, const SliceSettings& s
         unsharedStacks_.clear();
         newGeneration();
     }
+    checkSliceMemory(jobs, settings, prefs);
     std::vector<std::shared_ptr<const SliceStack>> made(jobs.size());
     std::atomic<std::size_t> done{0};
     // The jobs of one template together, so that its volume stays in the cache.
