@@ -8,6 +8,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libpq-dev postgresql
   libopenal-dev
+  libfreetype-dev fonts-dejavu-core
   libglm-dev libepoxy-dev libegl-dev libegl1 libegl-mesa0 libgl1-mesa-dri libglfw3-dev libimgui-dev xvfb xauth
 )
 missing=()

@@ -10,11 +10,14 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "describe.h"
 #include "scene_options.h"
+#include "vol/base/atomic_file.h"
 #include "vol/audio/openal_output.h"
 #include "vol/audio/wav.h"
 #include "vol/base/error.h"
 #include "vol/io/png.h"
+#include "vol/render_cpu/cpu_renderer.h"
 #include "vol/render_cpu/software_renderer.h"
 #include "vol/scene/picking.h"
 #ifdef VOL_HAVE_GL
@@ -43,11 +46,11 @@ struct ProgressPrinter {
     }
 };
 
-std::string framePath(const std::string& out, int frame, int frames) {
+std::string framePath(const std::string& out, int frame, int frames, const char* ext = ".png") {
     if (frames <= 1) return out;
     const auto dot = out.rfind('.');
     const std::string stem = dot == std::string::npos ? out : out.substr(0, dot);
-    return fmt::format("{}_{:03d}.png", stem, frame);
+    return fmt::format("{}_{:03d}{}", stem, frame, ext);
 }
 
 }  // namespace
@@ -59,6 +62,7 @@ void addRenderCommand(CLI::App& app) {
         int orbit = 1;
         std::string backend = "cpu";
         bool gpuSlicing = false;
+        std::string describe;
     };
     auto o = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("render", "Render the scene headless to PNG (CPU software renderer or OpenGL)");
@@ -68,8 +72,19 @@ void addRenderCommand(CLI::App& app) {
     cmd->add_option("--backend", o->backend, "cpu (the software reference), gl (OpenGL through headless EGL) or auto (gl when an EGL context can be made)")
         ->capture_default_str()->check(CLI::IsMember({"cpu", "gl", "auto"}));
     cmd->add_flag("--gpu-slicing", o->gpuSlicing, "OpenGL HD: sample the template volumes in the shader (hardware slicing) instead of uploading CPU slices");
+    cmd->add_option("--describe", o->describe,
+                    "Write FILE.json: what the picture shows (axes with their ticks' values, labels and pixels, legend entries, records "
+                    "drawn and not drawn by reason, the camera); with --orbit, one per frame (NAME_000.json ...)");
     cmd->callback([o] {
+        if (!o->describe.empty()) {
+            std::string ext = std::filesystem::path(o->describe).extension().string();
+            for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+            if (ext != ".json") throw InputError(fmt::format("--describe {}: expected a file name ending in .json", o->describe));
+            if (std::filesystem::path(o->describe) == std::filesystem::path(o->out))
+                throw InputError(fmt::format("--describe {}: the same file as --out", o->describe));
+        }
         BuiltScene b = buildScene(o->scene);  // every input is checked before EGL starts
+        reportRecords(b, "render");
         GlyphResources resources(b.scene.prefs.resolution, b.scene.prefs.templateLevels);
 #ifdef VOL_HAVE_GL
         std::unique_ptr<gl::EglContext> context;
@@ -85,25 +100,36 @@ void addRenderCommand(CLI::App& app) {
         if (o->backend == "gl") throw InputError("--backend gl: this volumetrics was built without OpenGL (VOL_BUILD_GL=OFF)");
 #endif
         for (int f = 0; f < o->orbit; ++f) {
-            Camera cam = b.camera;
-            cam.azimuth += 360.0f * static_cast<float>(f) / static_cast<float>(o->orbit);
+            const Camera cam = b.cameraAt(360.0f * static_cast<float>(f) / static_cast<float>(o->orbit), o->scene.width, o->scene.height);
             ProgressPrinter progress{.what = "slicing"};
             auto onProgress = [&progress](std::size_t d, std::size_t t) { progress(d, t); };
             RgbaImage img;
             std::string backend = "cpu";
+            const FrameList* drawn = nullptr;
+            FrameList cpuFrame;
 #ifdef VOL_HAVE_GL
             if (renderer) {
-                gl::GlRenderOptions ro{.mode = b.mode, .hardwareSlicing = o->gpuSlicing, .grid = b.scene.prefs.grid, .progress = onProgress};
+                gl::GlRenderOptions ro{.mode = b.mode, .hardwareSlicing = o->gpuSlicing, .grid = true, .progress = onProgress};
                 img = gl::renderGl(*renderer, b.scene, cam, resources, o->scene.width, o->scene.height, ro);
                 backend = "gl: " + context->info().renderer;
+                drawn = &renderer->lastFrameList();
             }
 #endif
             if (img.pixels.empty()) {
-                CpuRenderOptions ro{.mode = b.mode, .grid = b.scene.prefs.grid, .progress = onProgress};
-                img = renderCpu(b.scene, cam, resources, o->scene.width, o->scene.height, ro);
+                FrameOptions fo{.mode = b.mode, .grid = true, .progress = onProgress};
+                buildFrameList(cpuFrame, b.scene, cam, resources, o->scene.width, o->scene.height, fo);
+                CpuTarget target(o->scene.width, o->scene.height);
+                draw(cpuFrame, target);
+                img = target.image();
+                drawn = &cpuFrame;
             }
             const std::string path = framePath(o->out, f, o->orbit);
             writePng(path, img);
+            if (!o->describe.empty()) {
+                const std::string json = framePath(o->describe, f, o->orbit, ".json");
+                const std::string text = describeFrame(*drawn, b, path).dump(2) + "\n";
+                writeBytesAtomically(json, std::span<const char>(text.data(), text.size()));
+            }
             fmt::print(stderr, "wrote {} ({} {} glyphs, {}x{}, {}, {})\n", path, b.scene.glyphs.size(), b.scene.type->name(),
                        img.width, img.height, b.mode == RenderMode::Navigation ? "navigation" : "HD", backend);
         }

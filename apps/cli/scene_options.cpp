@@ -4,6 +4,9 @@
 
 #include "vol/base/error.h"
 #include "vol/mapping/glyph_instance.h"
+#include "vol/scene/plot_overlay.h"
+
+#include <algorithm>
 
 namespace vol::cli {
 
@@ -42,44 +45,123 @@ void addSceneOptions(CLI::App& cmd, SceneOptions& o) {
         ->check(CLI::IsMember({"lambert", "depth", "none"}));
     cmd.add_option("--slab", o.prefs.slicing.slabSamples, "Samples per texel across each slab (1 = off)")->group(g)->capture_default_str()->check(CLI::Range(1, 64));
     cmd.add_option("--glyph-size", o.prefs.glyphSize, "Half-extent of a glyph of size 0.5, in units of the plot")->group(g)->capture_default_str()->check(CLI::Range(0.001f, 1.0f));
-    cmd.add_option("--colour-map,--color-map", o.colourMode, "hues (two hues per part) or viridis")->group(g)->capture_default_str()
-        ->check(CLI::IsMember({"hues", "viridis"}));
+    cmd.add_option("--colour-map,--color-map", o.colourMode,
+                   "auto (two hues per part on the seed's 2sphere columns X, Y, Z, W; viridis otherwise), hues or viridis (its low end "
+                   "lifted to stay visible on black); a nominal dimension always picks categorical colours")
+        ->group(g)->capture_default_str()->check(CLI::IsMember({"auto", "hues", "viridis"}));
     cmd.add_option("--quantize-colours,--quantize-colors", o.prefs.colours.quantizeSteps, "Snap colour values to N steps (2..6; 0 = off)")->group(g)
         ->check(CLI::Range(0, 6));
     cmd.add_option("--glass-opacity", o.prefs.colours.glassOpacity, "Hourglass glass opacity (0 hides it)")->group(g)->capture_default_str()->check(CLI::Range(0.0f, 1.0f));
-    cmd.add_flag("!--no-grid", o.prefs.grid, "Leave out the grid and axes")->group(g);
+    cmd.add_flag("!--no-grid", o.prefs.grid, "Leave out the grid lines")->group(g);
+    auto* r = "Reading the picture";
+    cmd.add_flag("!--no-axes", o.prefs.axes, "Leave out the axis titles, ticks and tick labels")->group(r);
+    cmd.add_flag("!--no-legend", o.prefs.legend, "Leave out the legend, the count of records and the rings around marked glyphs")->group(r);
+    cmd.add_option("--missing", o.missing,
+                   "A record missing a mapped value: skip (not drawn, counted), default (drawn at the feature's default, ringed) or "
+                   "shelf (a missing position on a shelf just outside its axis)")
+        ->group(r)->capture_default_str()->check(CLI::IsMember({"skip", "default", "shelf"}));
+    cmd.add_option("--scale", o.scales, "COLUMN=linear|log|sqrt|rank: the scale of a dimension (repeatable; names may hold spaces)")->group(r);
+    cmd.add_option("--invert", o.inverted, "COLUMN: high values low (repeatable)")->group(r);
+    cmd.add_option("--range", o.ranges, "COLUMN=LO,HI: the values mapped to the ends (dates on a time column); values outside are not drawn")
+        ->group(r);
     auto* c = "Camera";
     cmd.add_option("--azimuth", o.camera.azimuth, "Degrees about the vertical axis")->group(c)->capture_default_str();
     cmd.add_option("--elevation", o.camera.elevation, "Degrees above the xz plane")->group(c)->capture_default_str()->check(CLI::Range(-89.0f, 89.0f));
-    cmd.add_option("--zoom", o.camera.zoom, "Magnification")->group(c)->capture_default_str()->check(CLI::Range(0.01f, 1000.0f));
+    cmd.add_option("--zoom", o.camera.zoom, "Magnification (1: the plot, its axes and legend fill the image)")->group(c)->capture_default_str()->check(CLI::Range(0.01f, 1000.0f));
     cmd.add_flag("--perspective", o.perspective, "Perspective projection (default orthographic)")->group(c);
     cmd.add_option("--fov", o.camera.fovY, "Perspective vertical field of view, degrees")->group(c)->capture_default_str()->check(CLI::Range(5.0f, 150.0f));
-    cmd.add_option("--target", o.target, "Point looked at: X,Y,Z")->group(c)->delimiter(',')->expected(3);
+    cmd.add_option("--target", o.target, "Point looked at: X,Y,Z (default: framed so the plot fills the image)")->group(c)->delimiter(',')->expected(3);
     cmd.add_option("--width", o.width, "Image width")->group(c)->capture_default_str()->check(CLI::Range(1, 16384));
     cmd.add_option("--height", o.height, "Image height")->group(c)->capture_default_str()->check(CLI::Range(1, 16384));
     cmd.add_option("--mode", o.mode, "hd (shaded view-aligned slices) or nav (axis stacks)")->capture_default_str()
         ->check(CLI::IsMember({"hd", "nav"}));
 }
 
+namespace {
+
+// The seed's 2sphere columns: the two-hue colours of its table H.1 belong to them.
+bool seedColumns(const Table& t) { return t.find("X") && t.find("Y") && t.find("Z") && t.find("W"); }
+
+}  // namespace
+
 BuiltScene buildScene(const SceneOptions& o) {
     if (static_cast<long long>(o.width) * o.height > 64ll * 1024 * 1024)
         throw InputError(fmt::format("--width {} --height {}: image larger than 64 megapixels", o.width, o.height));
+    const auto missing = parseMissingMode(o.missing);
+    if (!missing) throw InputError(fmt::format("--missing {}: expected skip, default or shelf", o.missing));
     Table table = openSource(o.source);
     Mapping mapping = resolveMapping(o.mapping, table);
-    auto normalized = std::make_unique<NormalizedTable>(table);
+    const std::vector<ColumnScale> scales = resolveScales(table, o.scales, o.inverted, o.ranges);
+    std::vector<ColumnTransform> transforms;
+    transforms.reserve(table.columnCount());
+    for (std::size_t c = 0; c < table.columnCount(); ++c) transforms.emplace_back(table.column(c), scales[c]);
+    auto normalized = std::make_unique<NormalizedTable>(table, transforms);
     Scene scene;
     scene.type = &mapping.type();
     scene.prefs = o.prefs;
     if (o.noLod) scene.prefs.lod.impostorPixels = 0, scene.prefs.lod.nearSpacing = 0;
     scene.prefs.slicing.shading = o.shading == "depth" ? Shading::DepthGrading : o.shading == "none" ? Shading::None : Shading::Lambert;
-    scene.prefs.colours.mode = o.colourMode == "viridis" ? ColourMode::Viridis : ColourMode::Hues;
-    scene.glyphs = makeInstances(mapping, *normalized, o.limit);
-    if (scene.glyphs.empty()) throw InputError(fmt::format("{}: no records to draw", table.source()));
-    Camera camera = o.camera;
-    camera.projection = o.perspective ? Projection::Perspective : Projection::Orthographic;
-    if (!o.target.empty()) camera.target = glm::vec3(o.target[0], o.target[1], o.target[2]);
-    return {std::move(table), std::move(normalized), std::move(mapping), std::move(scene), camera,
-            o.mode == "nav" ? RenderMode::Navigation : RenderMode::HighDetail};
+    const bool hues = o.colourMode == "hues" || (o.colourMode == "auto" && seedColumns(table));
+    scene.prefs.colours.mode = hues ? ColourMode::Hues : ColourMode::Viridis;
+    for (const FeatureSpec& f : scene.type->features()) {
+        const Binding& b = mapping.binding(f.feature);
+        if (isColourFeature(f.feature) && b.kind == Binding::Kind::Dimension && table.column(b.column).kind == ColumnKind::Nominal)
+            scene.prefs.colours.categories[index(f.feature)] =
+                static_cast<std::uint16_t>(std::min<std::size_t>(std::max<std::size_t>(table.column(b.column).categories.size(), 1), 65535));
+    }
+    Instances inst = makeInstances(mapping, table, *normalized, {.missing = *missing, .limit = o.limit});
+    if (inst.glyphs.empty() && inst.report.total == 0) throw InputError(fmt::format("{}: no records to draw", table.source()));
+    scene.glyphs = std::move(inst.glyphs);
+    if (!inst.report.marked.empty()) {
+        scene.marks.assign(scene.glyphs.size(), 0);
+        for (std::uint32_t g : inst.report.marked) scene.marks[g] |= kMarkDefaulted;
+    }
+    auto guides = std::make_shared<PlotGuides>(makeGuides(mapping, table, transforms));
+    guides->records = accountRecords(inst.report, table, mapping, *missing);
+    if (*missing == MissingMode::Shelf)
+        for (auto& a : guides->axes)
+            if (a && inst.report.missing[a->column] > 0) a->shelf = true;
+    scene.guides = guides;
+    BuiltScene b{std::move(table), std::move(normalized), std::move(mapping), std::move(scene), o.camera,
+                 o.mode == "nav" ? RenderMode::Navigation : RenderMode::HighDetail};
+    b.transforms = std::move(transforms);
+    b.report = std::move(inst.report);
+    b.records.reserve(b.scene.glyphs.size());
+    for (const GlyphInstance& g : b.scene.glyphs) b.records.push_back(g.record);
+    b.userCamera = o.camera;
+    b.userCamera.projection = o.perspective ? Projection::Perspective : Projection::Orthographic;
+    b.framed = o.target.empty();
+    if (!b.framed) b.userCamera.target = glm::vec3(o.target[0], o.target[1], o.target[2]);
+    b.camera = b.cameraAt(0.0f, o.width, o.height);
+    return b;
+}
+
+Camera BuiltScene::cameraAt(float azimuth, int width, int height) const {
+    Camera c = userCamera;
+    c.azimuth += azimuth;
+    return framed ? frameCamera(c, scene, width, height) : c;
+}
+
+std::optional<std::size_t> BuiltScene::glyphOf(std::size_t record) const {
+    const auto it = std::lower_bound(records.begin(), records.end(), static_cast<std::uint32_t>(record));
+    if (it == records.end() || *it != record) return std::nullopt;
+    return static_cast<std::size_t>(it - records.begin());
+}
+
+void reportRecords(const BuiltScene& b, const char* command) {
+    if (!b.scene.guides) return;
+    const RecordAccount& r = b.scene.guides->records;
+    if (r.drawn < r.total) {
+        std::string why;
+        for (const auto& [reason, n] : r.notDrawn) why += fmt::format("{}{} ({})", why.empty() ? "" : ", ", reason, n);
+        fmt::print(stderr, "{}: {} of {} {} not drawn: {}\n", command, r.total - r.drawn, r.total, r.total == 1 ? "record" : "records", why);
+    }
+    if (!r.drawnMissing.empty()) {
+        std::string what;
+        for (const auto& [name, n] : r.drawnMissing) what += fmt::format("{}{} ({})", what.empty() ? "" : ", ", name, n);
+        fmt::print(stderr, "{}: drawn {} although missing: {}\n", command, r.missing == MissingMode::Shelf ? "on a shelf or at a default" : "at a default, ringed",
+                   what);
+    }
 }
 
 }  // namespace vol::cli

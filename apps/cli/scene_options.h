@@ -2,11 +2,15 @@
 // Flags shared by the commands that build a scene: render, pick, bench.
 #include <CLI/CLI.hpp>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "commands.h"
 #include "vol/data/normalize.h"
+#include "vol/data/scale.h"
+#include "vol/mapping/instances.h"
 #include "vol/scene/camera.h"
+#include "vol/scene/guides.h"
 #include "vol/scene/scene.h"
 
 namespace vol::cli {
@@ -24,6 +28,11 @@ struct SceneOptions {
     int width = 640, height = 480;
     std::string mode = "hd";
     bool noLod = false;
+    // Reading the picture (DESIGN 11)
+    std::string missing = "skip";           // --missing skip|default|shelf
+    std::vector<std::string> scales;        // --scale COLUMN=linear|log|sqrt|rank
+    std::vector<std::string> inverted;      // --invert COLUMN
+    std::vector<std::string> ranges;        // --range COLUMN=LO,HI
 };
 
 void addSceneOptions(CLI::App& cmd, SceneOptions& o);
@@ -34,11 +43,25 @@ struct BuiltScene {
     std::unique_ptr<NormalizedTable> normalized;
     Mapping mapping;
     Scene scene;
-    Camera camera;
+    Camera camera;          // framed for the image (frameCamera) unless --target was given
     RenderMode mode;
+    std::vector<ColumnTransform> transforms;  // per column
+    InstanceReport report;  // what became of the records
+    bool framed = true;     // the camera is framed (each --orbit frame is framed again)
+    Camera userCamera;      // the camera the flags give (its zoom multiplies the framed one)
+    std::vector<std::uint32_t> records;  // per glyph, its record (glyphs are the drawn records only)
+
+    /// The camera of a frame turned `azimuth` degrees from the first.
+    Camera cameraAt(float azimuth, int width, int height) const;
+    /// The glyph index of a record, or nullopt when the record is not drawn.
+    std::optional<std::size_t> glyphOf(std::size_t record) const;
 };
 
-/// Loads the source, resolves the mapping, makes the instances. @throws InputError.
+/// Loads the source, resolves the mapping, makes the instances and the guides. @throws InputError.
 BuiltScene buildScene(const SceneOptions& o);
+
+/// "6 of 398 records not drawn: Horsepower missing (6)" on stderr when records were left out or
+/// drawn at a default, prefixed with the command's name.
+void reportRecords(const BuiltScene& b, const char* command);
 
 }  // namespace vol::cli

@@ -35,10 +35,6 @@ ImU32 dimensionColour(std::size_t column) {
     return ImGui::GetColorU32(kColours[column % std::size(kColours)]);
 }
 
-bool isColourFeature(Feature f) {
-    return f >= Feature::Colour1 && f <= Feature::FootColour2;
-}
-
 std::string formatValue(double v) {
     if (std::abs(v) >= 1e5 || (v != 0 && std::abs(v) < 1e-3)) return fmt::format("{:.3g}", v);
     return fmt::format("{:.3f}", v);

@@ -7,7 +7,8 @@ target_include_directories(vol_base PUBLIC ${VOL_SRC})
 target_link_libraries(vol_base PUBLIC fmt::fmt PRIVATE vol_warnings)
 
 add_library(vol_data STATIC data/table.cpp data/column_builder.cpp data/csv_reader.cpp data/sqlite_source.cpp
-                            data/normalize.cpp data/two_sphere.cpp data/source.cpp data/csv_writer.cpp)
+                            data/normalize.cpp data/two_sphere.cpp data/source.cpp data/csv_writer.cpp
+                            data/time.cpp data/scale.cpp)
 target_sources(vol_data PRIVATE data/postgres_source.cpp)
 target_link_libraries(vol_data PUBLIC vol_base PRIVATE SQLite::SQLite3 vol_warnings)
 target_link_libraries(vol_data PRIVATE PostgreSQL::PostgreSQL)
@@ -19,7 +20,7 @@ add_library(vol_glyphs STATIC glyphs/feature.cpp glyphs/palette.cpp glyphs/glyph
                               glyphs/diamond.cpp glyphs/hourglass.cpp glyphs/registry.cpp glyphs/template_cache.cpp)
 target_link_libraries(vol_glyphs PUBLIC vol_volume TBB::tbb PRIVATE vol_warnings)
 
-add_library(vol_mapping STATIC mapping/mapping.cpp mapping/glyph_instance.cpp)
+add_library(vol_mapping STATIC mapping/mapping.cpp mapping/glyph_instance.cpp mapping/instances.cpp)
 target_link_libraries(vol_mapping PUBLIC vol_data vol_glyphs PRIVATE nlohmann_json::nlohmann_json vol_warnings)
 
 add_library(vol_io STATIC io/png.cpp)
@@ -35,12 +36,15 @@ target_link_libraries(vol_slicing PUBLIC vol_volume glm::glm TBB::tbb PRIVATE vo
 add_library(vol::slicing ALIAS vol_slicing)
 
 add_library(vol_scene STATIC scene/camera.cpp scene/scene.cpp scene/glyph_resources.cpp scene/overlay.cpp scene/picking.cpp
-                              scene/impostor.cpp scene/depth_sort.cpp scene/frame_list.cpp)
-target_link_libraries(vol_scene PUBLIC vol_mapping vol_slicing PRIVATE vol_warnings)
+                              scene/impostor.cpp scene/depth_sort.cpp scene/frame_list.cpp scene/text.cpp scene/ticks.cpp
+                              scene/sprites.cpp scene/guides.cpp scene/plot_overlay.cpp)
+# Text for axes and legends: FreeType (Debian libfreetype-dev) and DejaVu Sans (fonts-dejavu-core).
+find_package(Freetype REQUIRED)
+target_link_libraries(vol_scene PUBLIC vol_mapping vol_slicing PRIVATE Freetype::Freetype vol_warnings)
 add_library(vol::scene ALIAS vol_scene)
 
 add_library(vol_render_cpu STATIC render_cpu/software_renderer.cpp render_cpu/cpu_renderer.cpp render_cpu/cpu_slices.cpp
-                                  render_cpu/cpu_impostors.cpp)
+                                  render_cpu/cpu_impostors.cpp render_cpu/cpu_overlay.cpp)
 target_link_libraries(vol_render_cpu PUBLIC vol_scene PRIVATE vol_warnings)
 add_library(vol::render_cpu ALIAS vol_render_cpu)
 

@@ -1,5 +1,7 @@
 #include "vol/data/normalize.h"
 
+#include "vol/data/scale.h"
+
 #include <limits>
 
 namespace vol {
@@ -25,6 +27,11 @@ std::vector<float> normalizeColumn(const Column& column) {
 NormalizedTable::NormalizedTable(const Table& table) : rows_(table.rows()) {
     columns_.reserve(table.columnCount());
     for (const Column& c : table.columns()) columns_.push_back(normalizeColumn(c));
+}
+
+NormalizedTable::NormalizedTable(const Table& table, std::span<const ColumnTransform> transforms) : rows_(table.rows()) {
+    columns_.reserve(table.columnCount());
+    for (std::size_t c = 0; c < table.columnCount(); ++c) columns_.push_back(normalizeColumn(table.column(c), transforms[c]));
 }
 
 }  // namespace vol

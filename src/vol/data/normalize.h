@@ -1,6 +1,7 @@
 #pragma once
 // Normalization of every column to [0,1], the values that drive glyph features.
 #include <cstddef>
+#include <span>
 #include <vector>
 
 #include "vol/data/table.h"
@@ -13,6 +14,8 @@ namespace vol {
 class NormalizedTable {
 public:
     explicit NormalizedTable(const Table& table);
+    /// Through one transform per column (data/scale.h: scales, inversion, ranges).
+    NormalizedTable(const Table& table, std::span<const class ColumnTransform> transforms);
 
     std::size_t rows() const { return rows_; }
     std::size_t columnCount() const { return columns_.size(); }

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "vol/base/assert.h"
+#include "vol/data/time.h"
 
 namespace vol {
 
@@ -14,6 +15,7 @@ std::string_view kindName(ColumnKind kind) {
         case ColumnKind::Quantitative: return "quantitative";
         case ColumnKind::Ordinal: return "ordinal";
         case ColumnKind::Nominal: return "nominal";
+        case ColumnKind::Time: return "time";
     }
     return "?";
 }
@@ -25,6 +27,7 @@ std::size_t Column::missingCount() const {
 std::string Column::rawText(std::size_t row) const {
     if (missing[row]) return {};
     if (kind == ColumnKind::Nominal) return categories[static_cast<std::size_t>(values[row])];
+    if (kind == ColumnKind::Time) return formatDateTime(values[row], timeUnitOf(values[row]));
     return fmt::format("{}", values[row]);
 }
 

@@ -14,6 +14,7 @@ enum class ColumnKind : std::uint8_t {
     Quantitative,  // real numbers
     Ordinal,       // integers with few distinct values (at most kOrdinalMaxLevels), ordered
     Nominal,       // text categories, no order
+    Time,          // dates and times: seconds since 1970-01-01 UTC (data/time.h), ordered
 };
 
 std::string_view kindName(ColumnKind kind);
@@ -22,7 +23,7 @@ std::string_view kindName(ColumnKind kind);
 struct Column {
     std::string name;
     ColumnKind kind = ColumnKind::Quantitative;
-    std::vector<double> values;           // the number; for Nominal the category code; NaN where missing
+    std::vector<double> values;           // the number; Nominal: the category code; Time: seconds since 1970 (UTC); NaN where missing
     std::vector<std::uint8_t> missing;    // 1 where the value is missing
     std::vector<std::string> categories;  // Nominal only: category texts, sorted, code = index
 

@@ -39,14 +39,40 @@ Rgb viridis(float t) {
     return {a.r + f * (b.r - a.r), a.g + f * (b.g - a.g), a.b + f * (b.b - a.b)};
 }
 
+Palette dimmed(const Palette& p) {
+    Palette out = p;
+    for (Rgba& c : out) {
+        const float grey = 0.3f * (c.r + c.g + c.b) / 3.0f + 0.1f;
+        c.r = 0.3f * c.r + 0.7f * grey, c.g = 0.3f * c.g + 0.7f * grey, c.b = 0.3f * c.b + 0.7f * grey;
+        c.a *= 0.25f;
+    }
+    return out;
+}
+
+Rgb liftedViridis(float t) { return viridis(kViridisFloor + (1.0f - kViridisFloor) * std::clamp(t, 0.0f, 1.0f)); }
+
+Rgb categoricalColour(int code) {
+    static constexpr Rgb kTableau[kCategoricalColours] = {{0.122f, 0.467f, 0.706f}, {1.000f, 0.498f, 0.055f}, {0.173f, 0.627f, 0.173f},
+                                                          {0.839f, 0.153f, 0.157f}, {0.580f, 0.404f, 0.741f}, {0.549f, 0.337f, 0.294f},
+                                                          {0.890f, 0.467f, 0.761f}, {0.498f, 0.498f, 0.498f}, {0.737f, 0.741f, 0.133f},
+                                                          {0.090f, 0.745f, 0.812f}};
+    code = std::max(code, 0);
+    const Rgb& c = kTableau[code % kCategoricalColours];
+    const float w = std::min(0.75f, 0.35f * static_cast<float>(code / kCategoricalColours));  // lighter each round
+    return {c.r + w * (1 - c.r), c.g + w * (1 - c.g), c.b + w * (1 - c.b)};
+}
+
 Rgb partColour(Feature first, Feature second, const FeatureValues& values, const ColourSettings& s) {
+    auto category = [&](Feature f) {
+        const int n = s.categories[index(f)];
+        return static_cast<int>(std::lround(std::clamp(values[index(f)], 0.0f, 1.0f) * static_cast<float>(std::max(n - 1, 0))));
+    };
+    auto lighten = [](Rgb c, float w) { return Rgb{c.r + w * (1 - c.r), c.g + w * (1 - c.g), c.b + w * (1 - c.b)}; };
+    if (s.categories[index(first)] > 0) return lighten(categoricalColour(category(first)), 0.5f * quantize(values[index(second)], s.quantizeSteps));
+    if (s.categories[index(second)] > 0) return lighten(categoricalColour(category(second)), 0.5f * quantize(values[index(first)], s.quantizeSteps));
     const float v1 = quantize(values[index(first)], s.quantizeSteps);
     const float v2 = quantize(values[index(second)], s.quantizeSteps);
-    if (s.mode == ColourMode::Viridis) {
-        Rgb c = viridis(v1);
-        const float w = 0.5f * v2;
-        return {c.r + w * (1 - c.r), c.g + w * (1 - c.g), c.b + w * (1 - c.b)};
-    }
+    if (s.mode == ColourMode::Viridis) return lighten(liftedViridis(v1), 0.5f * v2);
     const Rgb& h1 = s.hues[index(first)];
     const Rgb& h2 = s.hues[index(second)];
     auto mix = [&](float a, float b) { return std::min(1.0f, kBaseGrey + v1 * a + v2 * b); };

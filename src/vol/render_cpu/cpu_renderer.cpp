@@ -49,7 +49,7 @@ void draw(const FrameList& frame, CpuTarget& target) {
     }
     drawLines(c);
     const std::size_t n = frame.items.size();
-    if (n == 0) return;
+    if (n == 0) return drawSprites(c);
 
     // Glyphs drawn from slices get their palettes and rays once (impostors need neither); the items of
     // one interleaved glyph (one per slice) share them.
@@ -117,6 +117,7 @@ void draw(const FrameList& frame, CpuTarget& target) {
         glm::vec4* dst = &target.pixels[static_cast<std::size_t>(band.rowBegin) * frame.width];
         for (std::size_t p = 0; p < buffer.size(); ++p) dst[p] = buffer[p] + dst[p] * (1.0f - buffer[p].a);
     });
+    drawSprites(c);  // labels, legend and marks, over the glyphs
 }
 
 }  // namespace vol

@@ -14,6 +14,7 @@
 
 #include "vol/render_gl/detail/programs.h"
 #include "vol/render_gl/detail/residency.h"
+#include "vol/render_gl/detail/sprites.h"
 #include "vol/render_gl/detail/streams.h"
 
 namespace vol::gl {
@@ -96,6 +97,7 @@ struct Renderer::Impl {
     detail::Programs programs;
     detail::Residency residency;
     detail::Streams streams;
+    detail::SpriteDrawer sprites;  // labels, legend and marks over the glyphs
     GLuint paletteBuffer = 0, paletteTexture = 0, glyphVao = 0, lineVao = 0, emptyVao = 0;
     std::array<GLuint, 3> lineRing{};
     int lineIndex = 0;
@@ -460,6 +462,7 @@ void Renderer::draw(const FrameList& f, const Viewport& target, const GlDrawOpti
         stats_.glyphs = f.counts.glyphs - f.counts.culled;
     }
 
+    im.sprites.draw(f.sprites, target.width, target.height);
     if (!options.overlay.empty()) {
         std::vector<float> v;
         for (const OverlayLine& l : options.overlay) addLine(v, l.a, l.b, glm::vec4(glm::vec3(l.colour) * l.colour.a, l.colour.a));

@@ -12,6 +12,7 @@
 #include <unordered_map>
 
 #include "vol/scene/depth_sort.h"
+#include "vol/scene/plot_overlay.h"
 #include "vol/scene/shading.h"
 #include "vol/slicing/slice_plane.h"
 
@@ -232,13 +233,11 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
     f.volumes.clear();
     f.impostors.clear();
     f.lines.clear();
+    f.sprites.clear();
+    f.layout.clear();
     f.counts = {};
     f.sliceSeconds = 0;
-    if (o.grid) {
-        f.lines = gridAndAxes();
-        const std::vector<LineSegment> labels = axisLabels(cam, width, height);
-        f.lines.insert(f.lines.end(), labels.begin(), labels.end());
-    }
+    if (o.grid) buildOverlay(f, scene, res);  // scene/plot_overlay.h
     f.table = nullptr;
     if (!scene.type || scene.glyphs.empty() || width <= 0 || height <= 0) {
         f.generation = res.generation();

@@ -12,6 +12,7 @@
 //   view; navigation: the axis stack nearest the view, at the navigation ladder's planes).
 // - Volume: near (HD), or every sliced glyph with volume slicing: view-aligned planes sampled from
 //   the template volume at draw time (hardware slicing on the GPU), as many as the glyph's size needs.
+// Over the glyphs, screen-space sprites (premultiplied RGBA at whole pixels): text, legend and marks.
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -19,6 +20,8 @@
 #include "vol/scene/camera.h"
 #include "vol/scene/glyph_resources.h"
 #include "vol/scene/overlay.h"
+#include "vol/scene/plot_layout.h"
+#include "vol/scene/sprites.h"
 #include "vol/scene/scene.h"
 
 namespace vol {
@@ -27,7 +30,7 @@ struct FrameOptions {
     RenderMode mode = RenderMode::HighDetail;
     bool shareSlices = true;             // HD stacks per (template, pose, view); false: each glyph sliced alone (benchmarks)
     bool volumeSlicing = false;          // HD: sliced glyphs are sampled from their template volumes at draw time
-    bool grid = true;                    // grid, axes and labels
+    bool grid = true;                    // grid, axes, labels and legend (the overlay; false for a sort-last rank)
     bool interleaveOverlaps = true;      // glyphs whose cubes intersect are composited slice by slice (DESIGN 10)
     std::span<const std::size_t> subset; // glyph indices to draw; empty = all
     Progress progress;                   // slicing progress
@@ -85,6 +88,8 @@ struct FrameList {
     std::vector<VolumeDraw> volumes;
     std::vector<const Impostor*> impostors;
     std::vector<LineSegment> lines;      // drawn first, under the glyphs
+    SpriteLayer sprites;                 // drawn last, over the glyphs: labels, legend, marks (scene/plot_overlay.h)
+    PlotLayout layout;                   // where the axes, ticks and legend were drawn
     FrameCounts counts;
     double buildSeconds = 0, sliceSeconds = 0;  // building the list; of which making stacks and impostors
 

@@ -135,6 +135,8 @@ const GlyphTable& GlyphResources::table(const Scene& scene) {
     h = hashValue(h, p.colours.quantizeSteps);
     h = hashValue(h, p.colours.glassOpacity);
     h = hashBytes(h, p.colours.hues.data(), sizeof p.colours.hues);
+    h = hashBytes(h, p.colours.categories.data(), sizeof p.colours.categories);
+    h = hashBytes(h, scene.marks.data(), scene.marks.size());
     if (h == table_.hash && table_.places.size() == scene.glyphs.size()) return table_;
     GlyphTable t;
     t.hash = h;
@@ -156,7 +158,9 @@ const GlyphTable& GlyphResources::table(const Scene& scene) {
             t.places[g].halfSize = pl.halfSize;
             rotation[g] = pl.rotation;
             shape[g] = templates_.keyFor(type, type.shapeOf(gi.values));
-            t.palettes[g] = packPalette(type.palette(gi.values, p.colours), gi[Feature::Specular], gi[Feature::Texture]);
+            Palette palette = type.palette(gi.values, p.colours);
+            if (g < scene.marks.size() && (scene.marks[g] & kMarkDimmed)) palette = dimmed(palette);
+            t.palettes[g] = packPalette(palette, gi[Feature::Specular], gi[Feature::Texture]);
         }
     });
     // The distinct poses and shapes (most glyphs share a few: try the last one first).

@@ -2,7 +2,9 @@
 // The scene description shared by the CPU and OpenGL renderers: the glyph instances of one mapping,
 // the preferences that shape and place them, and where each glyph sits in the world.
 #include <glm/mat3x3.hpp>
+#include <cstdint>
 #include <glm/vec3.hpp>
+#include <memory>
 #include <vector>
 
 #include "vol/glyphs/palette.h"
@@ -53,13 +55,26 @@ struct ScenePreferences {
     float ambient = 0.3f;        // Lambert ambient term
     float specularExponent = 16; // m in (n.V)^m
     bool grid = true;            // white grid on the xy, xz, yz planes and labelled axes
+    bool axes = true;            // with guides: axis titles, ticks and their labels (DESIGN 11)
+    bool legend = true;          // with guides: the legend, the account of records, marks around glyphs
     bool operator==(const ScenePreferences&) const = default;
+};
+
+struct PlotGuides;
+
+/// Per-glyph marks (Scene::marks), bits.
+enum GlyphMark : std::uint8_t {
+    kMarkDefaulted = 1,    // drawn at a feature's default for a missing value: ringed
+    kMarkHighlighted = 2,  // matches the highlight: ringed
+    kMarkDimmed = 4,       // does not match the highlight: drawn faint
 };
 
 struct Scene {
     const GlyphType* type = nullptr;
     std::vector<GlyphInstance> glyphs;
     ScenePreferences prefs;
+    std::shared_ptr<const PlotGuides> guides;  // axis titles, ticks and the legend (scene/guides.h); null: plain X, Y, Z axes
+    std::vector<std::uint8_t> marks;           // GlyphMark bits per glyph; empty: none
 };
 
 /// Where one glyph sits: world = centre + halfSize * rotation * g for glyph point g in [-1,1]^3.

@@ -67,5 +67,6 @@ void drawStack(const FrameContext& c, const FrameItem& item, const SlicedGlyph& 
 void drawVolume(const FrameContext& c, const FrameItem& item, const SlicedGlyph& g, const Band& band);
 void drawImpostor(const FrameContext& c, const FrameItem& item, const Band& band);
 void drawLines(const FrameContext& c);
+void drawSprites(const FrameContext& c);  // cpu_overlay.cpp
 
 }  // namespace vol::cpu

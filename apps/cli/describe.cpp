@@ -1,0 +1,85 @@
+#include "describe.h"
+
+#include <cmath>
+
+namespace vol::cli {
+
+namespace {
+
+nlohmann::ordered_json point(const glm::vec2& p) {
+    // a tenth of a pixel is all a reader needs
+    return {std::round(static_cast<double>(p.x) * 10.0) / 10.0, std::round(static_cast<double>(p.y) * 10.0) / 10.0};
+}
+
+nlohmann::ordered_json value(double v) { return std::isnan(v) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(v); }
+
+nlohmann::ordered_json ticks(const std::vector<PlacedTick>& ticks) {
+    nlohmann::ordered_json out = nlohmann::ordered_json::array();
+    for (const PlacedTick& t : ticks) out.push_back({{"value", value(t.value)}, {"label", t.label}, {"px", point(t.px)}, {"label_px", point(t.labelPx)}});
+    return out;
+}
+
+}  // namespace
+
+nlohmann::ordered_json describeFrame(const FrameList& f, const BuiltScene& b, const std::string& image) {
+    nlohmann::ordered_json j;
+    j["image"] = {{"file", image}, {"width", f.width}, {"height", f.height}};
+    j["source"] = b.table.source();
+    j["glyph"] = std::string(b.scene.type->name());
+    nlohmann::ordered_json axes = nlohmann::ordered_json::array();
+    for (const PlacedAxis& a : f.layout.axesPlaced) {
+        axes.push_back({{"axis", std::string(featureName(a.feature))},
+                        {"dimension", a.dimension},
+                        {"kind", a.kind},
+                        {"scale", a.scale},
+                        {"inverted", a.inverted},
+                        {"from", point(a.from)},
+                        {"to", point(a.to)},
+                        {"title_px", point(a.titlePx)},
+                        {"ticks", ticks(a.ticks)}});
+    }
+    j["axes"] = axes;
+    nlohmann::ordered_json legend = nlohmann::ordered_json::array();
+    for (const PlacedLegend& e : f.layout.entries) {
+        nlohmann::ordered_json entry;
+        if (e.kind == "highlight" || e.kind == "missing") {
+            entry = {{"mark", e.kind}, {"text", e.dimension}, {"box", {e.x, e.y, e.width, e.height}}};
+        } else {
+            entry = {{"feature", std::string(featureName(e.feature))}, {"dimension", e.dimension}, {"kind", e.kind},
+                     {"box", {e.x, e.y, e.width, e.height}}, {"entries", ticks(e.ticks)}};
+            if (e.hiddenCategories) entry["more_categories"] = e.hiddenCategories;
+        }
+        legend.push_back(entry);
+    }
+    j["legend"] = legend;
+    const InstanceReport& r = b.report;
+    nlohmann::ordered_json notDrawn = nlohmann::ordered_json::object(), outside = nlohmann::ordered_json::object(),
+                           drawnMissing = nlohmann::ordered_json::object();
+    const bool skip = b.scene.guides && b.scene.guides->records.missing == MissingMode::Skip;
+    for (std::size_t c = 0; c < b.table.columnCount(); ++c) {
+        if (c < r.missing.size() && r.missing[c]) (skip ? notDrawn : drawnMissing)[b.table.column(c).name] = r.missing[c];
+        if (c < r.outside.size() && r.outside[c]) outside[b.table.column(c).name] = r.outside[c];
+    }
+    nlohmann::ordered_json records = {{"total", r.total}, {"drawn", r.drawn()}, {"not_drawn", notDrawn}};
+    if (!outside.empty()) records["outside_range"] = outside;
+    if (r.filtered) records["filtered"] = r.filtered;
+    if (b.scene.guides) records["missing_mode"] = std::string(missingModeName(b.scene.guides->records.missing));
+    if (!drawnMissing.empty()) records["drawn_missing"] = drawnMissing;
+    if (!r.marked.empty()) records["marked"] = r.marked.size();
+    if (r.shelved) records["on_shelf"] = r.shelved;
+    if (b.scene.guides && !b.scene.guides->records.highlight.empty())
+        records["highlighted"] = {{"expression", b.scene.guides->records.highlight}, {"count", b.scene.guides->records.highlighted}};
+    j["records"] = records;
+    j["notes"] = f.layout.notes;
+    const Camera& c = f.camera;
+    j["camera"] = {{"projection", c.projection == Projection::Orthographic ? "orthographic" : "perspective"},
+                   {"azimuth", c.azimuth},
+                   {"elevation", c.elevation},
+                   {"zoom", c.zoom},
+                   {"target", {c.target.x, c.target.y, c.target.z}},
+                   {"fov", c.fovY},
+                   {"distance", c.distance}};
+    return j;
+}
+
+}  // namespace vol::cli
