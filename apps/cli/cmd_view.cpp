@@ -32,7 +32,10 @@ void addViewCommand(CLI::App& app) {
         v.mapping = b.mapping;
         v.table = std::move(b.table);
         v.prefs = b.scene.prefs;
-        v.camera = b.camera;
+        v.missing = b.missing;
+        v.scales = b.scales;
+        v.camera = b.userCamera;
+        v.frameCamera = b.framed;
         v.width = o->scene.width;
         v.height = o->scene.height;
         int rc = 0;

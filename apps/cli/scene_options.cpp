@@ -5,6 +5,7 @@
 #include "vol/base/error.h"
 #include "vol/mapping/glyph_instance.h"
 #include "vol/scene/plot_overlay.h"
+#include "vol/scene/plot_scene.h"
 
 #include <algorithm>
 
@@ -92,42 +93,21 @@ BuiltScene buildScene(const SceneOptions& o) {
     Table table = openSource(o.source);
     Mapping mapping = resolveMapping(o.mapping, table);
     const std::vector<ColumnScale> scales = resolveScales(table, o.scales, o.inverted, o.ranges);
-    std::vector<ColumnTransform> transforms;
-    transforms.reserve(table.columnCount());
-    for (std::size_t c = 0; c < table.columnCount(); ++c) transforms.emplace_back(table.column(c), scales[c]);
-    auto normalized = std::make_unique<NormalizedTable>(table, transforms);
     Scene scene;
-    scene.type = &mapping.type();
     scene.prefs = o.prefs;
     if (o.noLod) scene.prefs.lod.impostorPixels = 0, scene.prefs.lod.nearSpacing = 0;
     scene.prefs.slicing.shading = o.shading == "depth" ? Shading::DepthGrading : o.shading == "none" ? Shading::None : Shading::Lambert;
     const bool hues = o.colourMode == "hues" || (o.colourMode == "auto" && seedColumns(table));
     scene.prefs.colours.mode = hues ? ColourMode::Hues : ColourMode::Viridis;
-    for (const FeatureSpec& f : scene.type->features()) {
-        const Binding& b = mapping.binding(f.feature);
-        if (isColourFeature(f.feature) && b.kind == Binding::Kind::Dimension && table.column(b.column).kind == ColumnKind::Nominal)
-            scene.prefs.colours.categories[index(f.feature)] =
-                static_cast<std::uint16_t>(std::min<std::size_t>(std::max<std::size_t>(table.column(b.column).categories.size(), 1), 65535));
-    }
-    Instances inst = makeInstances(mapping, table, *normalized, {.missing = *missing, .limit = o.limit});
-    if (inst.glyphs.empty() && inst.report.total == 0) throw InputError(fmt::format("{}: no records to draw", table.source()));
-    scene.glyphs = std::move(inst.glyphs);
-    if (!inst.report.marked.empty()) {
-        scene.marks.assign(scene.glyphs.size(), 0);
-        for (std::uint32_t g : inst.report.marked) scene.marks[g] |= kMarkDefaulted;
-    }
-    auto guides = std::make_shared<PlotGuides>(makeGuides(mapping, table, transforms));
-    guides->records = accountRecords(inst.report, table, mapping, *missing);
-    if (*missing == MissingMode::Shelf)
-        for (auto& a : guides->axes)
-            if (a && inst.report.missing[a->column] > 0) a->shelf = true;
-    scene.guides = guides;
-    BuiltScene b{std::move(table), std::move(normalized), std::move(mapping), std::move(scene), o.camera,
+    PlotData plot = makePlotScene(scene, mapping, table, {.missing = *missing, .limit = o.limit, .scales = scales});
+    if (plot.report.total == 0) throw InputError(fmt::format("{}: no records to draw", table.source()));
+    BuiltScene b{std::move(table), std::move(plot.normalized), std::move(mapping), std::move(scene), o.camera,
                  o.mode == "nav" ? RenderMode::Navigation : RenderMode::HighDetail};
-    b.transforms = std::move(transforms);
-    b.report = std::move(inst.report);
-    b.records.reserve(b.scene.glyphs.size());
-    for (const GlyphInstance& g : b.scene.glyphs) b.records.push_back(g.record);
+    b.transforms = std::move(plot.transforms);
+    b.scales = scales;
+    b.missing = *missing;
+    b.report = std::move(plot.report);
+    b.records = std::move(plot.records);
     b.userCamera = o.camera;
     b.userCamera.projection = o.perspective ? Projection::Perspective : Projection::Orthographic;
     b.framed = o.target.empty();

@@ -21,7 +21,7 @@ struct SceneOptions {
     MappingOptions mapping;
     ScenePreferences prefs;
     std::string shading = "lambert";
-    std::string colourMode = "hues";
+    std::string colourMode = "auto";
     Camera camera;
     bool perspective = false;
     std::vector<float> target;
@@ -46,6 +46,8 @@ struct BuiltScene {
     Camera camera;          // framed for the image (frameCamera) unless --target was given
     RenderMode mode;
     std::vector<ColumnTransform> transforms;  // per column
+    std::vector<ColumnScale> scales;          // per column, as the flags set them
+    MissingMode missing = MissingMode::Skip;
     InstanceReport report;  // what became of the records
     bool framed = true;     // the camera is framed (each --orbit frame is framed again)
     Camera userCamera;      // the camera the flags give (its zoom multiplies the framed one)

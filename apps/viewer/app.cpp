@@ -14,6 +14,8 @@
 #include "vol/base/atomic_file.h"
 #include "vol/base/error.h"
 #include "vol/mapping/glyph_instance.h"
+#include "vol/scene/plot_overlay.h"
+#include "vol/scene/plot_scene.h"
 
 namespace vol::viewer {
 
@@ -138,9 +140,10 @@ void App::loadTable() {
 }
 
 void App::rebuildInstances() {
-    scene_.type = &mapping_.type();
     const bool generated = options_.source.data.empty() || options_.source.data == "2sphere";
-    scene_.glyphs = makeInstances(mapping_, *normalized_, generated ? 0 : recordsPref_);
+    const std::span<const ColumnScale> scales =
+        options_.scales.size() == table_.columnCount() ? std::span<const ColumnScale>(options_.scales) : std::span<const ColumnScale>();
+    makePlotScene(scene_, mapping_, table_, {.missing = options_.missing, .limit = generated ? 0 : recordsPref_, .scales = scales});
     if (selected_ && *selected_ >= scene_.glyphs.size()) selected_.reset();
     markSceneChanged();
     updateDetail();
@@ -434,7 +437,7 @@ void App::handleKeys(float dt) {
         camera_.projection = camera_.projection == Projection::Orthographic ? Projection::Perspective : Projection::Orthographic;
         projectionPref_ = camera_.projection == Projection::Orthographic ? 0 : 1;
     }
-    if (ImGui::IsKeyPressed(key::Home, false) || ImGui::IsKeyPressed(key::H, false)) camera_ = options_.camera;
+    if (ImGui::IsKeyPressed(key::Home, false) || ImGui::IsKeyPressed(key::H, false)) camera_ = homeCamera();
     if (ImGui::IsKeyPressed(key::P, false) || ImGui::IsKeyPressed(key::F12, false))
         screenshotRequest_ = std::filesystem::path(options_.screenshotDir) / fmt::format("volumetrics-{:03d}.png", screenshotCount_++);
     if (ImGui::IsKeyPressed(key::F1, false)) help_ = !help_;
@@ -471,11 +474,18 @@ void App::handleViewMouse(const Rect& view) {
         hovered_.reset();
 }
 
+Camera App::homeCamera() const {
+    if (!options_.frameCamera || !view_) return options_.camera;
+    return frameCamera(options_.camera, scene_, view_->width(), view_->height());
+}
+
 void App::updateView(const Rect& view) {
     const int w = std::max(16, static_cast<int>(view.x1 - view.x0)), h = std::max(16, static_cast<int>(view.y1 - view.y0));
     if (!view_ || view_->width() != w || view_->height() != h) {
+        const bool first = !view_;
         view_ = std::make_unique<gl::RenderTarget>(w, h, gl::TargetFormat::Unorm8);  // what a window holds; faster to blend on llvmpipe
         viewDirty_ = true;
+        if (first) camera_ = homeCamera();
     }
     const bool moving = time_ - lastMotion_ < stillSeconds_;
     RenderMode want = shownMode_;
@@ -499,7 +509,7 @@ void App::renderView(RenderMode mode) {
     std::vector<gl::OverlayLine> overlay;
     if (selected_) overlay = boxLines(placeGlyph(scene_.glyphs[*selected_], scene_.prefs), glm::vec4(1.0f, 1.0f, 0.2f, 1.0f));
     const auto t0 = std::chrono::steady_clock::now();
-    gl::GlRenderOptions ro{.mode = mode, .hardwareSlicing = gpuSlicing_, .grid = scene_.prefs.grid, .opaque = true, .overlay = overlay};
+    gl::GlRenderOptions ro{.mode = mode, .hardwareSlicing = gpuSlicing_, .grid = true, .opaque = true, .overlay = overlay};
     renderer_->draw(scene_, camera_, *resources_, *view_, ro);
     glFinish();
     viewMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -813,7 +823,7 @@ void App::drawRunPanel() {
     ImGui::SameLine();
     ImGui::Checkbox("orbit", &orbiting_);
     remember("button:orbit");
-    if (ImGui::Button("Reset camera (H)")) camera_ = options_.camera;
+    if (ImGui::Button("Reset camera (H)")) camera_ = homeCamera();
     ImGui::SameLine();
     if (ImGui::Button("Screenshot (P)"))
         screenshotRequest_ = std::filesystem::path(options_.screenshotDir) / fmt::format("volumetrics-{:03d}.png", screenshotCount_++);

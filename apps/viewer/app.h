@@ -150,6 +150,7 @@ private:
     void drawPreview();
     void drawStatusBar();
     void updateView(const Rect& view);
+    Camera homeCamera() const;  // the options' camera, framed to the view when asked
     void renderView(RenderMode mode);
     void updateDetail();
     void remember(const std::string& id);

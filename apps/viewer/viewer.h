@@ -6,9 +6,12 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "vol/base/image.h"
+#include "vol/data/scale.h"
 #include "vol/data/source.h"
+#include "vol/mapping/instances.h"
 #include "vol/mapping/mapping.h"
 #include "vol/scene/camera.h"
 #include "vol/scene/scene.h"
@@ -22,7 +25,10 @@ struct ViewerOptions {
     std::optional<Mapping> mapping;      // default: the glyph's default mapping (seed table H.1)
     std::string glyph = "hourglass";     // when no mapping is given
     ScenePreferences prefs;
+    MissingMode missing = MissingMode::Skip;  // records missing a mapped value (mapping/instances.h)
+    std::vector<ColumnScale> scales;          // per column of `table` (data/scale.h); empty: linear
     Camera camera;
+    bool frameCamera = true;             // the home camera is `camera` framed to the 3D view (its zoom multiplies; scene/plot_overlay.h)
     int width = 1280, height = 800;      // window size
     std::string script;                  // a script file of synthesized input and checks (script.h)
     std::string screenshotDir = ".";     // where the screenshot key writes

@@ -37,7 +37,7 @@ add_library(vol::slicing ALIAS vol_slicing)
 
 add_library(vol_scene STATIC scene/camera.cpp scene/scene.cpp scene/glyph_resources.cpp scene/overlay.cpp scene/picking.cpp
                               scene/impostor.cpp scene/depth_sort.cpp scene/frame_list.cpp scene/text.cpp scene/ticks.cpp
-                              scene/sprites.cpp scene/guides.cpp scene/plot_overlay.cpp)
+                              scene/sprites.cpp scene/guides.cpp scene/plot_overlay.cpp scene/plot_scene.cpp)
 # Text for axes and legends: FreeType (Debian libfreetype-dev) and DejaVu Sans (fonts-dejavu-core).
 find_package(Freetype REQUIRED)
 target_link_libraries(vol_scene PUBLIC vol_mapping vol_slicing PRIVATE Freetype::Freetype vol_warnings)

@@ -308,7 +308,10 @@ std::vector<std::uint32_t> sampleGlyph(const Scene& scene, GlyphResources& res, 
     for (const FeatureSpec& s : type.features()) gi.values[index(s.feature)] = s.defaultValue;
     gi.values[index(f)] = t;
     const Placement pl = placeGlyph(gi, p);
-    const TemplateSlices& ts = res.templateOf(type, gi);
+    // About a voxel per pixel, as impostors are made (a sample is small: no need for the scene's resolution).
+    const TemplateKey key = TemplateCache::coarser(res.templates().keyFor(type, type.shapeOf(gi.values)), p.templateLevels,
+                                                   impostorResolution(box, p.resolution));
+    const TemplateSlices& ts = res.templateAt(key);
     const Camera view;  // the default direction: azimuth 35, elevation 25
     const glm::mat3 inv = glm::transpose(pl.rotation);
     const glm::vec3 dir = glm::normalize(inv * view.forward()), upHint = inv * view.up();
@@ -319,7 +322,9 @@ std::vector<std::uint32_t> sampleGlyph(const Scene& scene, GlyphResources& res, 
     const int size = std::clamp(static_cast<int>(std::lround(2.0f * extent * perUnit)), 4, box);
     const Shading shading = p.slicing.shading;
     const Impostor im = makeImpostor(*ts.shading, dir, upHint, size, shading);
-    const Palette palette = type.palette(gi.values, p.colours);
+    ColourSettings colours = p.colours;
+    colours.categories = {};  // a sample shows its feature, not a category's colour
+    const Palette palette = type.palette(gi.values, colours);
     const float specular = shading == Shading::Lambert ? gi[Feature::Specular] : 0.0f;
     const float texture = gi[Feature::Texture];
     std::vector<std::uint32_t> out(static_cast<std::size_t>(box) * box, 0u);
@@ -384,9 +389,9 @@ std::vector<std::uint32_t> ring(float r, const Rgba& colour, int& side) {
 int legendWidth(const PlotGuides& g, const Font& font, const Metrics& m, int W) {
     const bool any = !g.legend.empty() || !g.records.highlight.empty() || g.records.marked > 0;
     if (!any) return 0;
-    int w = 9 * m.text;
+    int w = 11 * m.text;
     for (const LegendEntry& e : g.legend) w = std::max(w, font.width(featureLabel(e.feature) + ": " + e.dimension, m.text));
-    return std::clamp(w, 9 * m.text, std::max(9 * m.text, W * 30 / 100));
+    return std::clamp(w, 11 * m.text, std::max(11 * m.text, W * 30 / 100));
 }
 
 std::string plural(std::size_t n, const char* one, const char* many) { return fmt::format("{} {}", n, n == 1 ? one : many); }
@@ -606,7 +611,7 @@ void plainOverlay(FrameList& f) {
 
 }  // namespace
 
-int overlayTextPixels(int height) { return std::clamp(height / 38, 9, 28); }
+int overlayTextPixels(int height) { return std::clamp(6 + height / 80, 9, 24); }
 
 OverlayMargins overlayMargins(const Scene& scene, int width, int height) {
     OverlayMargins o;

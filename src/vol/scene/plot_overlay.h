@@ -17,7 +17,7 @@ struct OverlayMargins {
     int left = 0, right = 0, top = 0, bottom = 0;
 };
 
-/// The text size of an image's overlay, pixels (about 1/38 of its height, 9..28).
+/// The text size of an image's overlay, pixels: 6 + height / 80 (12 at 480 rows), 9..24.
 int overlayTextPixels(int height);
 
 /// The margins the overlay of this scene needs in a width x height image.

@@ -1,0 +1,44 @@
+#pragma once
+// A scene that reads truthfully (DESIGN 11), from a table and a mapping: the glyphs of the records
+// that can be drawn (missing values by the chosen mode, values outside a range never), the marks of
+// records drawn at a default or highlighted, categorical colours for nominal dimensions, and the
+// guides (axes, legend, the account of records) the overlay draws. The CLI and the viewer build
+// their scenes with it.
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "vol/data/normalize.h"
+#include "vol/data/scale.h"
+#include "vol/mapping/instances.h"
+#include "vol/scene/guides.h"
+#include "vol/scene/scene.h"
+
+namespace vol {
+
+struct PlotOptions {
+    MissingMode missing = MissingMode::Skip;
+    std::size_t limit = 0;                    // first N records (0 = all)
+    std::span<const ColumnScale> scales;      // per column; empty = linear everywhere
+    std::span<const std::uint8_t> keep;       // per record, 0 = filtered out; empty = keep all
+    std::span<const std::uint8_t> highlight;  // per record, 1 = highlighted (the others dimmed); empty = none
+    std::string highlightText;                // what the legend says the highlight is
+    std::string filterText;                   // what the notes say the filter is
+};
+
+/// What a plot scene was made from: the transforms and normalized values of the columns, and what
+/// became of the records.
+struct PlotData {
+    std::vector<ColumnTransform> transforms;  // per column
+    std::unique_ptr<NormalizedTable> normalized;
+    InstanceReport report;
+    std::vector<std::uint32_t> records;       // per glyph, its record (increasing)
+};
+
+/// Fills scene.type, glyphs, marks, guides and the colour categories of `scene.prefs`; keeps the other
+/// preferences. @throws InputError when a scale cannot apply (data/scale.h).
+PlotData makePlotScene(Scene& scene, const Mapping& mapping, const Table& table, const PlotOptions& options = {});
+
+}  // namespace vol
