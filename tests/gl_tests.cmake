@@ -3,6 +3,7 @@
 # Run only these: ctest -L gl; leave them out: ctest -LE gl.
 if(VOL_BUILD_GL_TESTS AND TARGET vol_render_gl)
   vol_add_test(vol_gl_tests SOURCES gl/gl_renderer_test.cpp LIBS vol_render_gl vol_render_cpu vol_io LABELS gl)
+  vol_add_test(vol_gl_overlay_tests SOURCES gl/overlay_gl_test.cpp LIBS vol_render_gl vol_render_cpu vol_io LABELS gl)
 endif()
 
 # The viewer's GUI, headless: EGL plus synthesized Dear ImGui input (no X server needed).

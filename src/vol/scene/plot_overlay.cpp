@@ -182,22 +182,24 @@ AxisPlan planAxis(const AxisGuide& g, const Camera& cam, int W, int H, const Fon
         centres.push_back(c);
         boxes.push_back(boxAt(c, label));
     }
-    // Thin: the smallest stride at which no two kept labels overlap (the shelf's stays).
+    // Thin: the smallest stride at which no two kept labels overlap. The shelf's label stays, and a tick
+    // label that would overlap it is left out on its own.
     const std::size_t first = g.shelf ? 1 : 0;
+    const float padding = 0.3f * static_cast<float>(m.text);
+    auto clearOfShelf = [&](std::size_t i) { return first == 0 || i == 0 || !boxes[i].overlaps(boxes[0], padding); };
     std::size_t stride = 1;
     for (; stride < std::max<std::size_t>(all.size(), 1); ++stride) {
         bool clear = true;
         std::size_t last = SIZE_MAX;
-        for (std::size_t i = 0; i < all.size() && clear; ++i) {
-            const bool keep = i < first || (i - first) % stride == 0;
-            if (!keep) continue;
-            if (last != SIZE_MAX && boxes[i].overlaps(boxes[last], 0.3f * static_cast<float>(m.text))) clear = false;
+        for (std::size_t i = first; i < all.size() && clear; ++i) {
+            if ((i - first) % stride != 0 || !clearOfShelf(i)) continue;
+            if (last != SIZE_MAX && boxes[i].overlaps(boxes[last], padding)) clear = false;
             last = i;
         }
         if (clear) break;
     }
     for (std::size_t i = 0; i < all.size(); ++i) {
-        if (!(i < first || (i - first) % stride == 0)) continue;
+        if (!(i < first || ((i - first) % stride == 0 && clearOfShelf(i)))) continue;
         a.ticks.push_back(all[i]);
         a.labels.push_back(labels[i]);
         a.anchor.push_back(anchors[i]);
@@ -226,6 +228,24 @@ std::vector<AxisPlan> planAxes(const PlotGuides& g, const Camera& cam, int W, in
     std::vector<AxisPlan> out;
     for (const auto& a : g.axes)
         if (a) out.push_back(planAxis(*a, cam, W, H, font, m));
+    // Axes meet at corners: a label over one an earlier axis keeps is left out (with its tick).
+    std::vector<Box> kept;
+    for (AxisPlan& a : out) {
+        std::vector<Box> mine;
+        for (std::size_t i = 0; i < a.ticks.size();) {
+            const Box b = boxAt(a.centre[i], a.labels[i]);
+            if (std::any_of(kept.begin(), kept.end(), [&](const Box& k) { return k.overlaps(b, 2.0f); })) {
+                a.ticks.erase(a.ticks.begin() + static_cast<std::ptrdiff_t>(i));
+                a.labels.erase(a.labels.begin() + static_cast<std::ptrdiff_t>(i));
+                a.anchor.erase(a.anchor.begin() + static_cast<std::ptrdiff_t>(i));
+                a.centre.erase(a.centre.begin() + static_cast<std::ptrdiff_t>(i));
+                continue;
+            }
+            mine.push_back(b);
+            ++i;
+        }
+        kept.insert(kept.end(), mine.begin(), mine.end());
+    }
     return out;
 }
 
@@ -394,6 +414,14 @@ int legendWidth(const PlotGuides& g, const Font& font, const Metrics& m, int W) 
     return std::clamp(w, 11 * m.text, std::max(11 * m.text, W * 30 / 100));
 }
 
+std::string compactNumber(double v) {
+    const double a = std::abs(v);
+    if (a >= 1e9) return fmt::format("{:.3g}G", v / 1e9);
+    if (a >= 1e6) return fmt::format("{:.3g}M", v / 1e6);
+    if (a >= 1e3) return fmt::format("{:.3g}k", v / 1e3);
+    return fmt::format("{:.3g}", v);
+}
+
 std::string plural(std::size_t n, const char* one, const char* many) { return fmt::format("{} {}", n, n == 1 ? one : many); }
 
 // The lines under the plot: the records, drawn and not, and why.
@@ -533,7 +561,11 @@ void drawLegend(FrameList& f, const Scene& scene, GlyphResources& res, const Plo
                     const Tick& t = e.ticks[static_cast<std::size_t>(i)];
                     const int bx = n > 1 ? x0 + i * stride : x0 + (legendW - box) / 2;
                     L.addImage(bx, y, box, box, cachedSample(g, scene, res, e.feature, t.position, box));
-                    const std::string label = fitText(font, t.label, m.text, std::max(box, stride - 4));
+                    // beside its neighbours: a long number in three digits and k or M (47,150 as 47.2k)
+                    std::string text = t.label;
+                    if (font.width(text, m.text) > std::max(box, stride - 4) && e.kind != ColumnKind::Nominal && e.kind != ColumnKind::Time)
+                        text = compactNumber(t.value);
+                    const std::string label = fitText(font, text, m.text, std::max(box, stride - 4));
                     const int lw = font.width(label, m.text);
                     const int lx = std::clamp(bx + box / 2 - lw / 2, x0, x0 + legendW - lw);
                     drawText(L, font, label, m.text, lx, y + box + 1, kDimText);
@@ -580,7 +612,7 @@ void drawLegend(FrameList& f, const Scene& scene, GlyphResources& res, const Plo
     };
     if (!g.records.highlight.empty())
         markEntry(kHighlightRing, fmt::format("{}: {}", g.records.highlight, plural(g.records.highlighted, "record", "records")), "highlight");
-    if (g.records.marked > 0) markEntry(kDefaultedRing, fmt::format("missing, at default: {}", g.records.marked), "missing");
+    if (g.records.marked > 0) markEntry(kDefaultedRing, fmt::format("at a default: {} (missing)", g.records.marked), "missing");
 }
 
 void drawMarks(FrameList& f, const Scene& scene) {

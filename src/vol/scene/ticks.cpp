@@ -17,17 +17,21 @@ double niceStep(double span, int target) {
     const double raw = span / std::max(1, target);
     const double p = std::pow(10.0, std::floor(std::log10(raw)));
     const double m = raw / p;
-    return (m < 1.5 ? 1.0 : m < 3.5 ? 2.0 : m < 7.5 ? 5.0 : 10.0) * p;
+    return (m < 1.4 ? 1.0 : m < 2.8 ? 2.0 : m < 6.0 ? 5.0 : 10.0) * p;
 }
 
-std::string withCommas(std::string digits) {
+std::string withCommas(const std::string& digits) {
     // digits: an optional '-' then the integer part, then an optional fraction
-    const bool negative = !digits.empty() && digits.front() == '-';
-    const std::size_t start = negative ? 1 : 0;
+    const std::size_t start = !digits.empty() && digits.front() == '-' ? 1 : 0;
     std::size_t end = digits.find('.');
     if (end == std::string::npos) end = digits.size();
-    for (std::size_t i = end; i > start + 3; i -= 3) digits.insert(i - 3, ",");
-    return digits;
+    std::string out = digits.substr(0, start);
+    for (std::size_t i = start; i < end; ++i) {
+        out += digits[i];
+        const std::size_t left = end - i - 1;
+        if (left > 0 && left % 3 == 0) out += ',';
+    }
+    return out + digits.substr(end);
 }
 
 // Superscript digits for powers of ten on log axes.
@@ -175,13 +179,14 @@ std::vector<Tick> niceTicks(const Column& column, const ColumnTransform& t, int 
     } else if (t.kind() == ScaleKind::Log) {
         out = logTicks(lo, hi, target);
     } else if (t.kind() == ScaleKind::Rank) {
-        // quantiles, labelled with the values there
-        const double span = hi - lo;
+        // quantiles, labelled with the values there (to three significant digits)
         for (double q : {0.0, 0.25, 0.5, 0.75, 1.0}) {
             double v = t.fromUnit(t.inverted() ? 1.0 - q : q);
-            const double step = std::pow(10.0, std::floor(std::log10(std::max(std::abs(v), span * 1e-3) + 1e-300)) - 2);
-            v = std::round(v / step) * step;
-            out.push_back({v, formatTickNumber(v, step), 0});
+            if (v != 0) {
+                const double step = std::pow(10.0, std::floor(std::log10(std::abs(v))) - 2);
+                v = std::round(v / step) * step;
+            }
+            out.push_back({v, formatValue(column, v), 0});
         }
     } else {
         out = linearTicks(lo, hi, target, column.kind == ColumnKind::Ordinal);

@@ -1,0 +1,185 @@
+// The picture reads alone (DESIGN 11): axis titles and ticks, a legend entry for every mapped feature,
+// the account of records, text drawn with FreeType, and a camera that frames the plot clear of the legend.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "reading_test_util.h"
+#include "vol/render_cpu/cpu_renderer.h"
+#include "vol/scene/plot_overlay.h"
+#include "vol/scene/plot_scene.h"
+#include "vol/scene/text.h"
+
+namespace vol {
+namespace {
+
+constexpr int kW = 640, kH = 480;
+
+struct Plot {
+    Table table = test::carTable();
+    Scene scene;
+    PlotData data;
+    Plot(std::vector<std::string> map, const char* glyph = "diamond") {
+        const Mapping m = applyAssignments(Mapping(*findGlyphType(glyph)), table, map);
+        data = makePlotScene(scene, m, table);
+    }
+};
+
+const std::vector<std::string> kMap{"x=Power (kW)", "y=Consumption", "z=Weight", "colour1=Make", "size=Price", "shape=Doors"};
+
+FrameList frameOf(const Scene& s, GlyphResources& res, const Camera& cam) { return buildFrameList(s, cam, res, kW, kH); }
+
+TEST(PlotOverlay, AxesCarryTitlesAndTicksInDataUnits) {
+    Plot p(kMap);
+    GlyphResources res(p.scene.prefs.resolution, p.scene.prefs.templateLevels);
+    const FrameList f = frameOf(p.scene, res, frameCamera(Camera{}, p.scene, kW, kH));
+    ASSERT_EQ(f.layout.axesPlaced.size(), 3u);
+    EXPECT_EQ(f.layout.axesPlaced[0].dimension, "Power (kW)");
+    EXPECT_EQ(f.layout.axesPlaced[1].dimension, "Consumption");
+    EXPECT_EQ(f.layout.axesPlaced[2].dimension, "Weight");
+    std::vector<std::string> labels;
+    for (const PlacedTick& t : f.layout.axesPlaced[0].ticks) labels.push_back(t.label);
+    EXPECT_THAT(labels, ::testing::ElementsAre("50", "100", "150", "200"));
+    // each tick sits on its axis where its value is: t = (value - 46) / (230 - 46) along from..to
+    const PlacedAxis& x = f.layout.axesPlaced[0];
+    for (const PlacedTick& t : x.ticks) {
+        const float u = static_cast<float>((t.value - 46) / (230 - 46));
+        EXPECT_NEAR(t.px.x, x.from.x + u * (x.to.x - x.from.x), 0.05f);
+        EXPECT_NEAR(t.px.y, x.from.y + u * (x.to.y - x.from.y), 0.05f);
+    }
+    EXPECT_FALSE(f.sprites.empty());
+}
+
+TEST(PlotOverlay, NoAxesLeavesOutTitlesTicksAndLabels) {
+    Plot p(kMap);
+    p.scene.prefs.axes = false;
+    GlyphResources res(p.scene.prefs.resolution, p.scene.prefs.templateLevels);
+    const FrameList f = frameOf(p.scene, res, Camera{});
+    EXPECT_TRUE(f.layout.axesPlaced.empty());
+    EXPECT_FALSE(f.layout.entries.empty());  // the legend stays
+}
+
+TEST(PlotOverlay, LegendHasAnEntryForEveryMappedFeatureKind) {
+    Plot p({"x=Power (kW)", "y=Consumption", "z=Weight", "colour1=Make", "colour2=Price", "size=Price", "shape=Doors", "pose=Weight",
+            "transparency=Consumption", "sound=Power (kW)"});
+    GlyphResources res(p.scene.prefs.resolution, p.scene.prefs.templateLevels);
+    const FrameList f = buildFrameList(p.scene, Camera{}, res, 800, 900);
+    std::map<std::string, std::string> kinds;
+    for (const PlacedLegend& e : f.layout.entries) kinds[std::string(featureName(e.feature))] = e.kind;
+    EXPECT_EQ(kinds["colour1"], "swatches");
+    EXPECT_EQ(kinds["colour2"], "ramp");
+    EXPECT_EQ(kinds["size"], "samples");
+    EXPECT_EQ(kinds["shape"], "samples");
+    EXPECT_EQ(kinds["pose"], "samples");
+    EXPECT_EQ(kinds["transparency"], "samples");
+    EXPECT_EQ(kinds["sound"], "tones");
+    for (const PlacedLegend& e : f.layout.entries) {
+        if (e.kind == "swatches") {
+            EXPECT_EQ(e.ticks.size(), 4u);  // the four makes
+        }
+        if (e.kind == "samples" && std::string(featureName(e.feature)) == "shape") {
+            std::vector<std::string> v;
+            for (const PlacedTick& k : e.ticks) v.push_back(k.label);
+            EXPECT_THAT(v, ::testing::ElementsAre("3", "4", "5"));  // the three door counts
+        }
+        if (e.kind == "ramp") {
+            EXPECT_EQ(e.ticks.front().label, "3550");
+            EXPECT_EQ(e.ticks.back().label, "90,750");
+        }
+        // inside the legend's column, which lies right of the plot
+        EXPECT_GE(e.x, f.layout.legendX);
+        EXPECT_LE(e.x + e.width, 800);
+    }
+}
+
+TEST(PlotOverlay, NotesCountTheRecordsNotDrawn) {
+    Plot p(kMap);
+    GlyphResources res(p.scene.prefs.resolution, p.scene.prefs.templateLevels);
+    const FrameList f = frameOf(p.scene, res, Camera{});
+    ASSERT_GE(f.layout.notes.size(), 2u);
+    EXPECT_EQ(f.layout.notes[0], "8 of 10 records drawn");
+    EXPECT_EQ(f.layout.notes[1], "2 records not drawn: Power (kW) missing (1), Consumption missing (1)");
+}
+
+// Pixels of a CPU render that are not black inside a box.
+int litPixels(const RgbaImage& img, int x0, int y0, int x1, int y1) {
+    int n = 0;
+    for (int y = std::max(0, y0); y < std::min(img.height, y1); ++y)
+        for (int x = std::max(0, x0); x < std::min(img.width, x1); ++x)
+            n += img.at(x, y)[0] + img.at(x, y)[1] + img.at(x, y)[2] > 150;
+    return n;
+}
+
+RgbaImage render(const Scene& s, GlyphResources& res, const Camera& cam, FrameList* out = nullptr) {
+    FrameList f = buildFrameList(s, cam, res, kW, kH);
+    CpuTarget t(kW, kH);
+    draw(f, t);
+    if (out) *out = std::move(f);
+    return t.image();
+}
+
+TEST(PlotOverlay, TickLabelsAreVisibleInThePicture) {
+    Plot p(kMap);
+    p.scene.prefs.legend = false;
+    GlyphResources res(p.scene.prefs.resolution, p.scene.prefs.templateLevels);
+    const Camera cam = frameCamera(Camera{}, p.scene, kW, kH);
+    FrameList f;
+    const RgbaImage with = render(p.scene, res, cam, &f);
+    p.scene.prefs.axes = false;
+    const RgbaImage without = render(p.scene, res, cam);
+    const int h = overlayTextPixels(kH);
+    int shown = 0, hidden = 0, labels = 0;
+    for (const PlacedAxis& a : f.layout.axesPlaced)
+        for (const PlacedTick& t : a.ticks) {
+            const int w = static_cast<int>(Font::standard().width(t.label, h));
+            const int x0 = static_cast<int>(t.labelPx.x) - w / 2, y0 = static_cast<int>(t.labelPx.y) - h / 2;
+            ++labels;
+            shown += litPixels(with, x0, y0, x0 + w, y0 + h) >= 3;
+            hidden += litPixels(without, x0, y0, x0 + w, y0 + h) >= 3;
+        }
+    EXPECT_GE(labels, 10);
+    EXPECT_EQ(shown, labels);  // every label has text pixels where the layout says it is
+    EXPECT_LE(hidden, labels / 5);  // without axes they are gone (a glyph or grid line may cross a few)
+}
+
+TEST(PlotOverlay, FramedPlotFillsTheImageAndTheLegendCoversNoData) {
+    Plot p(kMap);
+    GlyphResources res(p.scene.prefs.resolution, p.scene.prefs.templateLevels);
+    const Camera cam = frameCamera(Camera{}, p.scene, kW, kH);
+    FrameList f;
+    render(p.scene, res, cam, &f);
+    ASSERT_GT(f.layout.legendWidth, 0);
+    // the cube's corners lie left of the legend's column and fill most of the height
+    float minY = 1e9f, maxY = -1e9f, maxX = -1e9f;
+    for (int i = 0; i < 8; ++i) {
+        const glm::vec3 s = cam.project(glm::vec3(i & 1, (i >> 1) & 1, (i >> 2) & 1), kW, kH);
+        minY = std::min(minY, s.y), maxY = std::max(maxY, s.y), maxX = std::max(maxX, s.x);
+        EXPECT_GE(s.x, 0.0f);
+        EXPECT_GE(s.y, 0.0f);
+        EXPECT_LE(s.y, static_cast<float>(kH));
+    }
+    EXPECT_LT(maxX, static_cast<float>(f.layout.legendX));
+    EXPECT_GT(maxY - minY, 0.6f * kH);
+    // with the legend off, nothing is drawn in its column: no glyph lies under it
+    p.scene.prefs.legend = false;
+    const RgbaImage bare = render(p.scene, res, cam);
+    EXPECT_EQ(litPixels(bare, f.layout.legendX, 0, kW, kH), 0);
+}
+
+TEST(Text, FreeTypeRastersTextAndCutsItShort) {
+    const Font& font = Font::standard();
+    const AlphaBitmap a = font.render("Power (kW)", 12);
+    EXPECT_GT(a.width, 40);
+    EXPECT_EQ(a.height, font.ascent(12) + font.descent(12));
+    EXPECT_GT(*std::max_element(a.alpha.begin(), a.alpha.end()), 200);
+    EXPECT_EQ(a.width, font.width("Power (kW)", 12));
+    EXPECT_LT(font.width("Engine_di", 12), font.width("Engine_displacement", 12));
+    const std::string cut = fitText(font, "Engine_displacement", 12, 60);
+    EXPECT_LE(font.width(cut, 12), 60);
+    EXPECT_EQ(cut.substr(cut.size() - 3), "\u2026");
+    EXPECT_EQ(decodeUtf8("a\u00e9\u2026\xff"), (std::vector<char32_t>{U'a', U'\u00e9', U'\u2026', U'\uFFFD'}));
+}
+
+}  // namespace
+}  // namespace vol

@@ -1,0 +1,89 @@
+// Scales per dimension (DESIGN 11): linear, log, sqrt, rank, inverted, a user's range; and their flags.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "reading_test_util.h"
+#include "vol/base/error.h"
+#include "vol/data/scale.h"
+
+namespace vol {
+namespace {
+
+using ::testing::HasSubstr;
+
+TEST(ColumnTransform, EachScaleAndItsInverse) {
+    const Column c = test::numberColumn("v", {1, 10, 100, 1000});
+    const ColumnTransform lin(c, {}), log(c, {.kind = ScaleKind::Log}), sq(c, {.kind = ScaleKind::Sqrt}), rank(c, {.kind = ScaleKind::Rank});
+    EXPECT_DOUBLE_EQ(lin.toUnit(100), 99.0 / 999.0);
+    EXPECT_DOUBLE_EQ(log.toUnit(100), 2.0 / 3.0);
+    EXPECT_NEAR(sq.toUnit(100), (10 - 1) / (std::sqrt(1000.0) - 1), 1e-12);
+    EXPECT_DOUBLE_EQ(rank.toUnit(100), 2.0 / 3.0);
+    for (const ColumnTransform* t : {&lin, &log, &sq, &rank})
+        for (double v : {1.0, 10.0, 100.0, 1000.0}) EXPECT_NEAR(t->fromUnit(t->toUnit(v)), v, 1e-9 * v);
+}
+
+TEST(ColumnTransform, RankTiesShareTheirMeanRank) {
+    const Column c = test::numberColumn("v", {1, 5, 5, 9});
+    const ColumnTransform t(c, {.kind = ScaleKind::Rank});
+    EXPECT_DOUBLE_EQ(t.toUnit(5), 0.5);  // ranks 1 and 2 of 0..3
+    EXPECT_DOUBLE_EQ(t.toUnit(9), 1.0);
+}
+
+TEST(ColumnTransform, InvertedAndRanged) {
+    const Column c = test::numberColumn("v", {0, 5, 10, 20});
+    const ColumnTransform t(c, {.invert = true, .lo = 0.0, .hi = 10.0});
+    EXPECT_DOUBLE_EQ(t.toUnit(0), 1.0);
+    EXPECT_DOUBLE_EQ(t.toUnit(10), 0.0);
+    EXPECT_TRUE(std::isnan(t.toUnit(20)));  // outside the range: not a position
+    const std::vector<float> n = normalizeColumn(c, t);
+    EXPECT_TRUE(std::isnan(n[3]));
+    EXPECT_FLOAT_EQ(n[1], 0.5f);
+}
+
+TEST(ColumnTransform, ScalesThatCannotApplySayWhy) {
+    const Column withZero = test::numberColumn("Amount", {0, 1, 2});
+    try {
+        ColumnTransform(withZero, {.kind = ScaleKind::Log});
+        FAIL();
+    } catch (const InputError& e) {
+        EXPECT_THAT(e.what(), HasSubstr("--scale Amount=log"));
+        EXPECT_THAT(e.what(), HasSubstr("1 value <= 0"));
+    }
+    EXPECT_THROW(ColumnTransform(test::numberColumn("v", {-1, 1}), {.kind = ScaleKind::Sqrt}), InputError);
+    EXPECT_THROW(ColumnTransform(test::textColumn("Make", {"a", "b"}), {.kind = ScaleKind::Log}), InputError);
+}
+
+TEST(ResolveScales, ColumnNamesWithSpacesAndEquals) {
+    const Table t("t.csv", {test::numberColumn("Price (USD)", {1, 2}), test::numberColumn("a=b", {1, 2})});
+    const std::vector<std::string> scales{"Price (USD)=log", "a=b=sqrt"}, inv{"Price (USD)"}, ranges{"a=b=0,5"};
+    const std::vector<ColumnScale> s = resolveScales(t, scales, inv, ranges);
+    EXPECT_EQ(s[0].kind, ScaleKind::Log);
+    EXPECT_TRUE(s[0].invert);
+    EXPECT_EQ(s[1].kind, ScaleKind::Sqrt);
+    EXPECT_EQ(s[1].lo, 0.0);
+    EXPECT_EQ(s[1].hi, 5.0);
+}
+
+TEST(ResolveScales, BadFlagsNameTheFlag) {
+    const Table t("t.csv", {test::numberColumn("Price", {1, 2})});
+    auto message = [&](std::vector<std::string> sc, std::vector<std::string> inv, std::vector<std::string> rg) {
+        try {
+            resolveScales(t, sc, inv, rg);
+        } catch (const InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    EXPECT_THAT(message({"Price=cubic"}, {}, {}), HasSubstr("--scale Price=cubic: unknown scale \"cubic\""));
+    EXPECT_THAT(message({"Cost=log"}, {}, {}), HasSubstr("no column \"Cost\" in t.csv; columns: Price"));
+    EXPECT_THAT(message({"Price"}, {}, {}), HasSubstr("--scale Price: expected COLUMN=linear|log|sqrt|rank"));
+    EXPECT_THAT(message({}, {"Nope"}, {}), HasSubstr("--invert Nope: no column"));
+    EXPECT_THAT(message({}, {}, {"Price=5,1"}), HasSubstr("--range Price=5,1: LO must be below HI"));
+    EXPECT_THAT(message({}, {}, {"Price=a,b"}), HasSubstr("--range Price=a,b: expected two numbers"));
+    EXPECT_THAT(message({"Price=log", "Price=sqrt"}, {}, {}), HasSubstr("given a scale twice"));
+}
+
+}  // namespace
+}  // namespace vol
