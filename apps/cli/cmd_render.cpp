@@ -10,7 +10,9 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "describe.h"
 #include "scene_options.h"
+#include "vol/base/atomic_file.h"
 #include "vol/audio/openal_output.h"
 #include "vol/audio/wav.h"
 #include "vol/base/error.h"
@@ -18,6 +20,7 @@
 #include "vol/base/progress.h"
 #include "vol/base/text.h"
 #include "vol/io/png.h"
+#include "vol/render_cpu/cpu_renderer.h"
 #include "vol/render_cpu/software_renderer.h"
 #include "vol/scene/picking.h"
 #ifdef VOL_HAVE_GL
@@ -34,6 +37,7 @@ void addRenderCommand(CLI::App& app) {
         int orbit = 1;
         std::string backend = "cpu";
         bool gpuSlicing = false;
+        std::string describe;
     };
     auto o = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("render", "Render the scene headless to PNG (CPU software renderer or OpenGL)");
@@ -45,10 +49,22 @@ void addRenderCommand(CLI::App& app) {
     cmd->add_option("--backend", o->backend, "cpu (the software reference), gl (OpenGL through headless EGL) or auto (gl when an EGL context can be made)")
         ->capture_default_str()->check(CLI::IsMember({"cpu", "gl", "auto"}));
     cmd->add_flag("--gpu-slicing", o->gpuSlicing, "OpenGL HD: sample the template volumes in the shader (hardware slicing) instead of uploading CPU slices");
+    cmd->add_option("--describe", o->describe,
+                    "Write FILE.json: what the picture shows (axes with their ticks' values, labels and pixels, legend entries, records "
+                    "drawn and not drawn by reason, the camera); with --orbit, one per frame (NAME_000.json ...)");
     cmd->callback([o] {
+        if (!o->describe.empty()) {
+            std::string ext = std::filesystem::path(o->describe).extension().string();
+            for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+            if (ext != ".json") throw InputError(fmt::format("--describe {}: expected a file name ending in .json", o->describe));
+            if (std::filesystem::path(o->describe) == std::filesystem::path(o->out))
+                throw InputError(fmt::format("--describe {}: the same file as --out", o->describe));
+        }
         BuiltScene b = buildScene(o->scene);  // every input is checked before EGL starts
         // Every output is checked once the inputs are open: none may replace an input or a non-file.
         for (int f = 0; f < o->orbit; ++f) checkOutputPath(framePath(o->out, f, o->orbit), "-o");
+        for (int f = 0; f < o->orbit && !o->describe.empty(); ++f) checkOutputPath(framePath(o->describe, f, o->orbit, ".json"), "--describe");
+        reportRecords(b, "render");
         GlyphResources resources(b.scene.prefs.resolution, b.scene.prefs.templateLevels);
 #ifdef VOL_HAVE_GL
         std::unique_ptr<gl::EglContext> context;
@@ -65,10 +81,11 @@ void addRenderCommand(CLI::App& app) {
         if (o->backend == "gl") throw InputError("--backend gl: this volumetrics was built without OpenGL (VOL_BUILD_GL=OFF)");
 #endif
         for (int f = 0; f < o->orbit; ++f) {
-            Camera cam = b.camera;
-            cam.azimuth += 360.0f * static_cast<float>(f) / static_cast<float>(o->orbit);
+            const Camera cam = b.cameraAt(360.0f * static_cast<float>(f) / static_cast<float>(o->orbit), o->scene.width, o->scene.height);
             RgbaImage img;
             std::string backend = "cpu";
+            const FrameList* drawn = nullptr;
+            FrameList cpuFrame;
             {  // the phase ends before anything else is printed
                 PhaseProgress progress(o->orbit > 1 ? fmt::format("frame {} of {}: drawing {} glyphs", f + 1, o->orbit, b.scene.glyphs.size())
                                                     : fmt::format("drawing {} glyphs", b.scene.glyphs.size()),
@@ -76,20 +93,30 @@ void addRenderCommand(CLI::App& app) {
                 auto onProgress = [&progress](std::size_t d, std::size_t t) { progress(d, t); };
 #ifdef VOL_HAVE_GL
                 if (renderer) {
-                    gl::GlRenderOptions ro{.mode = b.mode, .hardwareSlicing = o->gpuSlicing, .grid = b.scene.prefs.grid, .progress = onProgress};
+                    gl::GlRenderOptions ro{.mode = b.mode, .hardwareSlicing = o->gpuSlicing, .grid = true, .progress = onProgress};
                     img = gl::renderGl(*renderer, b.scene, cam, resources, o->scene.width, o->scene.height, ro);
                     backend = "gl: " + context->info().renderer;
+                    drawn = &renderer->lastFrameList();
                 }
 #endif
                 if (img.pixels.empty()) {
-                    CpuRenderOptions ro{.mode = b.mode, .grid = b.scene.prefs.grid, .progress = onProgress};
-                    img = renderCpu(b.scene, cam, resources, o->scene.width, o->scene.height, ro);
+                    FrameOptions fo{.mode = b.mode, .grid = true, .progress = onProgress};
+                    buildFrameList(cpuFrame, b.scene, cam, resources, o->scene.width, o->scene.height, fo);
+                    CpuTarget target(o->scene.width, o->scene.height);
+                    draw(cpuFrame, target);
+                    img = target.image();
+                    drawn = &cpuFrame;
                 }
             }
             const std::string path = framePath(o->out, f, o->orbit).string();
             {
                 PhaseProgress writing(fmt::format("writing {}", path));
                 writePng(path, img);
+            }
+            if (!o->describe.empty()) {
+                const std::string json = framePath(o->describe, f, o->orbit, ".json").string();
+                const std::string text = describeFrame(*drawn, b, path).dump(2) + "\n";
+                writeBytesAtomically(json, std::span<const char>(text.data(), text.size()));
             }
             fmt::print(stderr, "wrote {} ({} {} glyphs, {}x{}, {}, {})\n", path, b.scene.glyphs.size(), b.scene.type->name(),
                        img.width, img.height, b.mode == RenderMode::Navigation ? "navigation" : "HD", backend);

@@ -160,6 +160,7 @@ private:
     void drawPreview();
     void drawStatusBar();
     void updateView(const Rect& view);
+    Camera homeCamera() const;  // the options' camera, framed to the view when asked
     void renderView(RenderMode mode);
     void presentView();
     void updateDetail();

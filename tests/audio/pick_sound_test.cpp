@@ -41,12 +41,12 @@ protected:
         std::ofstream f(data_);
         f << "X,Y,Z,S\n";
         for (const Glyph& g : kGlyphs) f << g.at.x << "," << g.at.y << "," << g.at.z << "," << g.sound << "\n";
-        camera_.azimuth = 0, camera_.elevation = 0;  // looking along -z: x to the right
+        camera_.azimuth = 0, camera_.elevation = 0;  // looking along -z: x to the right (and --target: not framed)
     }
     std::vector<std::string> args(const Glyph& g, const std::filesystem::path& wav, const std::string& timbre = "organ") const {
         const glm::vec3 p = camera_.project(g.at, 640, 480);
         return {"pick", "--data", data_.string(), "--glyph", "diamond", "--map", "shape=0", "--map", "sound=S", "--azimuth", "0",
-                "--elevation", "0", "--at", fmt::format("{},{}", static_cast<int>(p.x), static_cast<int>(p.y)), "--sound",
+                "--elevation", "0", "--target", "0.5,0.5,0.5", "--at", fmt::format("{},{}", static_cast<int>(p.x), static_cast<int>(p.y)), "--sound",
                 wav.string(), "--timbre", timbre};
     }
     std::filesystem::path data_;

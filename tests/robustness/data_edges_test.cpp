@@ -171,7 +171,8 @@ TEST(SqliteEdges, TextThatIsNotUtf8IsRefusedNotFatal) {
     // valid text beyond ASCII is fine, and pick --json prints it
     const std::string good = makeDb(dir, "CREATE TABLE t (X REAL, Y REAL, Z REAL, name TEXT);"
                                          "INSERT INTO t VALUES (0.5, 0.5, 0.5, 'caf\xC3\xA9');");
-    r = runCli({"pick", "--data", good, "--table", "t", "--width", "64", "--height", "48", "--glyph-size", "1", "--at", "32,24", "--json"});
+    r = runCli({"pick", "--data", good, "--table", "t", "--width", "64", "--height", "48", "--glyph-size", "1", "--target", "0.5,0.5,0.5", "--at", "32,24",
+                "--json"});
     EXPECT_EQ(r.exitCode, 0) << r.describe();
     EXPECT_NE(r.out.find("caf\xC3\xA9"), std::string::npos) << r.describe();
 }

@@ -1,6 +1,8 @@
 #include "vol/base/output_path.h"
 
 #include <fmt/format.h>
+
+#include <cctype>
 #include <sys/stat.h>
 
 #include <cerrno>
@@ -45,14 +47,16 @@ void checkOutputPath(const std::filesystem::path& path, std::string_view flag) {
     }
 }
 
-std::filesystem::path framePath(const std::filesystem::path& out, int frame, int frames) {
+std::filesystem::path framePath(const std::filesystem::path& out, int frame, int frames, std::string_view ext) {
     if (frames <= 1) return out;
     int digits = 3;
     for (int last = frames - 1; last >= 1000; last /= 10) ++digits;
     std::filesystem::path stem = out;
-    if (out.extension() == ".png" || out.extension() == ".PNG") stem.replace_extension();
+    std::string have = out.extension().string();
+    for (char& c : have) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (have == ext) stem.replace_extension();
     std::filesystem::path p = stem;
-    p += fmt::format("_{:0{}d}.png", frame, digits);
+    p += fmt::format("_{:0{}d}{}", frame, digits, ext);
     return p;
 }
 

@@ -22,7 +22,8 @@ void checkOutputPath(const std::filesystem::path& path, std::string_view flag = 
 
 /// The path of frame `frame` of `frames` derived from an output name: "orbit.png" gives
 /// "orbit_000.png" ... with as many digits as the last frame needs (at least 3), so the names sort in
-/// frame order; a name without the .png extension gets it. One frame: the name itself.
-std::filesystem::path framePath(const std::filesystem::path& out, int frame, int frames);
+/// frame order; a name without the extension `ext` (lower case, with its dot) gets it. One frame: the
+/// name itself.
+std::filesystem::path framePath(const std::filesystem::path& out, int frame, int frames, std::string_view ext = ".png");
 
 }  // namespace vol
