@@ -39,6 +39,51 @@ TEST(SlicePlane, SupportExtentIsSumOfAbsoluteComponents) {
     EXPECT_FLOAT_EQ(supportExtent({1, 0, 0}), 1.0f);
     EXPECT_NEAR(supportExtent(glm::normalize(glm::vec3(1, 1, 1))), std::sqrt(3.0f), 1e-6f);
     EXPECT_NEAR(supportExtent(glm::normalize(glm::vec3(-1, 1, 0))), std::sqrt(2.0f), 1e-6f);
+    // negative components count by their size (the cube's farthest corner along n)
+    EXPECT_NEAR(supportExtent(glm::normalize(glm::vec3(1, -2, -2))), 5.0f / 3.0f, 1e-6f);
+    EXPECT_FLOAT_EQ(supportExtent({0, 0, -1}), 1.0f);
+}
+
+TEST(SlicePlane, OffsetsWithNegativeComponentsSpanTheCubeBackToFront) {
+    for (const glm::vec3 n : {glm::vec3(0, 0, -1), glm::normalize(glm::vec3(0.3f, -0.4f, -0.8f)), glm::normalize(glm::vec3(-1, -1, -1))}) {
+        const auto t = planeOffsets(n, 8);
+        const float L = supportExtent(n);
+        ASSERT_EQ(t.size(), 8u);
+        EXPECT_NEAR(t.front(), L - L / 8, 1e-5f);  // half a spacing inside the farthest corner
+        EXPECT_NEAR(t.back(), -L + L / 8, 1e-5f);
+        // every plane cuts the cube: the corner farthest along n lies beyond it, the nearest before it
+        for (float o : t) {
+            float far = -1e9f, nearest = 1e9f;
+            for (int c = 0; c < 8; ++c) {
+                const glm::vec3 p((c & 1) ? 1 : -1, (c & 2) ? 1 : -1, (c & 4) ? 1 : -1);
+                far = std::max(far, glm::dot(n, p)), nearest = std::min(nearest, glm::dot(n, p));
+            }
+            EXPECT_GT(far, o);
+            EXPECT_LT(nearest, o);
+            EXPECT_GE(cutCube(n, o).count, 3);
+        }
+    }
+}
+
+TEST(SlicePlane, RaysAreClippedToTheCube) {
+    float t0 = -10.0f, t1 = 10.0f;
+    ASSERT_TRUE(clipRayToCube({-3, 0.5f, 0}, {2, 0, 0}, t0, t1));  // r of length 2: t in cube units / 2
+    EXPECT_FLOAT_EQ(t0, 1.0f);
+    EXPECT_FLOAT_EQ(t1, 2.0f);
+    t0 = -10.0f, t1 = 10.0f;
+    ASSERT_TRUE(clipRayToCube({0.9f, 0.9f, 5}, glm::normalize(glm::vec3(0, 0, -1)), t0, t1));  // negative direction
+    EXPECT_FLOAT_EQ(t0, 4.0f);
+    EXPECT_FLOAT_EQ(t1, 6.0f);
+    t0 = 0.0f, t1 = 1e30f;
+    EXPECT_FALSE(clipRayToCube({0, 1.5f, 0}, {1, 0, 0}, t0, t1));  // parallel, outside
+    t0 = 0.0f, t1 = 1e30f;
+    EXPECT_FALSE(clipRayToCube({0, 0, -3}, glm::normalize(glm::vec3(1, 1, 0.1f)), t0, t1));  // passes beside it
+    t0 = 0.0f, t1 = 0.5f;
+    ASSERT_TRUE(clipRayToCube({-3, 0, 0}, {1, 0, 0}, t0, t1) == false);  // the range ends before the cube
+    t0 = 0.0f, t1 = 1e30f;
+    ASSERT_TRUE(clipRayToCube({0.2f, -0.3f, 0.1f}, glm::normalize(glm::vec3(1, -2, 3)), t0, t1));  // from inside
+    EXPECT_FLOAT_EQ(t0, 0.0f);
+    EXPECT_GT(t1, 0.0f);
 }
 
 TEST(SlicePlane, OffsetsEvenlySpacedBackToFront) {

@@ -111,6 +111,37 @@ TEST(Slicer, SlabIntegrationCatchesThinWallsBetweenPlanes) {
     EXPECT_EQ(occupiedTexels(8), 64);
 }
 
+TEST(Slicer, ASlabReachesTowardsTheViewerAndItsFrontMostMaterialWins) {
+    // Looking along +c (planes farthest along +c first, the viewer on the -c side): 4 planes at
+    // c = +0.75, +0.25, -0.25, -0.75, each slab reaching 0.5 towards the viewer.
+    auto labels = std::make_shared<LabelVolume>(16);
+    auto layer = [&](int k, std::uint8_t label) {
+        for (int i = 0; i < 16; ++i)
+            for (int j = 0; j < 16; ++j) labels->set(i, j, k, label);
+    };
+    layer(9, 1);  // c in [0.125, 0.25): just in front of the plane at +0.25
+    const auto materials = [&](const LabelVolume& v) {
+        const ShadingVolume vol(std::make_shared<const LabelVolume>(v));
+        const SliceStack st = sliceVolume(vol, {0, 0, 1}, {.planes = 4, .textureSize = 8, .shading = Shading::None, .slabSamples = 8});
+        std::vector<int> m;
+        for (std::size_t p = 0; p < st.polygons.size(); ++p) m.push_back(st.texel(p, 4, 4).material);
+        return m;
+    };
+    // The layer shows in the plane it lies in front of (index 1), not in the one behind it (index 0),
+    // nor in the one in front (index 2), whose slab starts at -0.25.
+    EXPECT_EQ(materials(*labels), (std::vector<int>{0, 1, 0, 0}));
+    // A second material nearer the viewer in the same slab (c in [0, 0.125)) wins that plane.
+    layer(8, 2);
+    EXPECT_EQ(materials(*labels), (std::vector<int>{0, 2, 0, 0}));
+    // Looking the other way (-c; planes at c = -0.75, -0.25, +0.25, +0.75, slabs reaching towards +c):
+    // both layers fall in the slab of the plane at c = -0.25, where material 1 is now the front-most.
+    const ShadingVolume vol(std::make_shared<const LabelVolume>(*labels));
+    const SliceStack back = sliceVolume(vol, {0, 0, -1}, {.planes = 4, .textureSize = 8, .shading = Shading::None, .slabSamples = 8});
+    std::vector<int> m;
+    for (std::size_t p = 0; p < back.polygons.size(); ++p) m.push_back(back.texel(p, 4, 4).material);
+    EXPECT_EQ(m, (std::vector<int>{0, 1, 0, 0}));
+}
+
 TEST(Slicer, AxisStacksAreAxisAlignedAndUnshaded) {
     auto labels = hourglassVolume(32);
     const ShadingVolume vol(labels);

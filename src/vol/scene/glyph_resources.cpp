@@ -328,12 +328,9 @@ int GlyphResources::navigationLevel(const Camera& camera, const Placement& place
     const NavigationLod& lod = prefs.navigationLod;
     if (!lod.enabled || viewHeight <= 0 || lod.pixelsPerPlane <= 0.0f) return 0;
     // Half the image height in world units at the glyph's depth.
-    float halfView = camera.halfHeight();
-    if (camera.projection == Projection::Perspective) {
-        const float depth = glm::dot(placement.centre - camera.eye(), camera.forward());
-        if (depth <= 0.0f) return 0;
-        halfView = depth * std::tan(0.5f * glm::radians(camera.fovY)) / camera.zoom;
-    }
+    const float depth = glm::dot(placement.centre - camera.eye(), camera.forward());
+    if (camera.projection == Projection::Perspective && depth <= 0.0f) return 0;
+    const float halfView = camera.halfViewAt(depth);
     return navigationLevel(placement.halfSize / halfView * static_cast<float>(viewHeight), prefs);  // the glyph's side on screen
 }
 

@@ -50,17 +50,8 @@ Impostor makeImpostor(const ShadingVolume& volume, const glm::vec3& direction, c
             const glm::vec3 o = im.right * u + im.up * v;  // on the plane through the centre, n . o = 0
             // The ray o + t n inside [-1,1]^3.
             float t0 = -L, t1 = L;
-            for (int a = 0; a < 3; ++a) {
-                if (std::abs(n[a]) < 1e-12f) {
-                    if (o[a] <= -1.0f || o[a] >= 1.0f) t0 = t1 + 1.0f;
-                    continue;
-                }
-                float ta = (-1.0f - o[a]) / n[a], tb = (1.0f - o[a]) / n[a];
-                if (ta > tb) std::swap(ta, tb);
-                t0 = std::max(t0, ta), t1 = std::min(t1, tb);
-            }
             ImpostorTexel& out = im.texels[static_cast<std::size_t>(y) * size + x];
-            if (t0 >= t1) continue;
+            if (!clipRayToCube(o, n, t0, t1)) continue;
             // March front to back; a run of one material is a segment. Beyond three runs a sample goes
             // to the last segment of its own material (or the last segment): a thin wall crossed at a
             // grazing angle alternates materials, and must not recolour what lies behind it.

@@ -27,9 +27,7 @@ std::vector<LineSegment> gridAndAxes() {
 std::vector<LineSegment> axisLabels(const Camera& camera, int width, int height, float pixels) {
     (void)width;
     // World size of one pixel at the target (orthographic: exact; perspective: at the target's depth).
-    const float worldPerPixel =
-        camera.projection == Projection::Orthographic ? 2.0f * camera.halfHeight() / static_cast<float>(height)
-                                                      : 2.0f * camera.distance * 0.364f / camera.zoom / static_cast<float>(height);
+    const float worldPerPixel = 1.0f / camera.pixelsPerUnit(camera.distance, height);
     const float h = pixels * worldPerPixel, w = 0.7f * h;
     const glm::vec3 r = camera.right() * w, u = camera.up() * h;
     std::vector<LineSegment> s;

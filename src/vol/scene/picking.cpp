@@ -1,5 +1,7 @@
 #include "vol/scene/picking.h"
 
+#include "vol/slicing/slice_plane.h"
+
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
@@ -17,16 +19,7 @@ std::optional<PickHit> pick(const Scene& scene, const Camera& camera, GlyphResou
         // The ray in the glyph frame; its parameter t stays the world distance.
         const glm::vec3 o = pl.toGlyph(ray.origin), r = pl.directionToGlyph(ray.direction);
         float t0 = 0.0f, t1 = 1e30f;
-        for (int a = 0; a < 3; ++a) {  // slab test against [-1,1]^3
-            if (std::abs(r[a]) < 1e-12f) {
-                if (o[a] < -1.0f || o[a] > 1.0f) t0 = 1e30f;
-                continue;
-            }
-            float ta = (-1.0f - o[a]) / r[a], tb = (1.0f - o[a]) / r[a];
-            if (ta > tb) std::swap(ta, tb);
-            t0 = std::max(t0, ta), t1 = std::min(t1, tb);
-        }
-        if (t0 >= t1 || (best && t0 >= best->distance)) continue;
+        if (!clipRayToCube(o, r, t0, t1) || (best && t0 >= best->distance)) continue;
         const LabelVolume& vol = resources.templateOf(*scene.type, g).glyph->volume;
         const Palette pal = scene.type->palette(g.values, scene.prefs.colours);
         const float step = 0.5f * (2.0f / static_cast<float>(vol.dim())) / glm::length(r);  // half a voxel

@@ -739,7 +739,7 @@ Camera frameCamera(const Camera& camera, const Scene& scene, int W, int H) {
         const float sx = bx - (cx - 0.5f * static_cast<float>(W)) * 2.0f * h / static_cast<float>(H);
         const float sy = by + (cy - 0.5f * static_cast<float>(H)) * 2.0f * h / static_cast<float>(H);
         cam.target = centre + right * sx + up * sy;
-        cam.zoom = cam.projection == Projection::Orthographic ? 0.95f / h : cam.distance * std::tan(0.5f * cam.fovY * 3.14159265f / 180.0f) / (1.1f * h);
+        cam.zoom = cam.projection == Projection::Orthographic ? 0.95f / h : cam.distance * (cam.perspectiveScale() * cam.zoom) / (1.1f * h);
     };
     float l = static_cast<float>(margins.left), t = static_cast<float>(margins.top);
     float r = static_cast<float>(W - margins.right), b = static_cast<float>(H - margins.bottom);
