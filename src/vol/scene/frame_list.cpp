@@ -344,6 +344,33 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
 
     // 3. What each draws from: shared stacks, impostors and volumes, made where missing.
     const auto sliceStart = Clock::now();
+    const SliceSettings& stackSettings = hd ? prefs.slicing : prefs.navigation;
+    {
+        // The stacks this frame will make, checked against the memory budget before any template or
+        // shading volume is made for them (a refused frame costs next to nothing).
+        std::vector<GlyphResources::StackJob> estimate;
+        std::unordered_map<StackId, std::uint8_t, BytesHash<StackId>> counted;
+        for (std::uint32_t k : order) {
+            const Candidate& c = cand[k];
+            if (c.kind != DrawKind::Stack) continue;
+            const GlyphPlace& g = t.places[c.glyph];
+            if (hd) {
+                const glm::vec3 dir = GlyphResources::hdDirection(glyphDirection(g));
+                if (o.shareSlices) {
+                    const StackId id{g.shape, GlyphResources::directionKey(dir, GlyphResources::kHdDirectionSteps)};
+                    if (!counted.try_emplace(id, 0).second || res.findHdStack(t.shapes[g.shape], dir, stackSettings)) continue;
+                }
+                estimate.push_back({nullptr, dir, -1, 0, nullptr});
+            } else {
+                const StackId id{g.shape, {static_cast<std::int16_t>(c.axis & 3), static_cast<std::int16_t>(c.level), 0}};
+                if (!counted.try_emplace(id, 0).second) continue;
+                const TemplateSlices* ts = res.findTemplate(t.shapes[g.shape]);
+                if (ts && res.findAxisStack(*ts, c.axis & 3, c.level, stackSettings)) continue;
+                estimate.push_back({nullptr, {}, c.axis & 3, c.level, nullptr});
+            }
+        }
+        GlyphResources::checkStackMemory(estimate, stackSettings, prefs);
+    }
     {
         std::vector<TemplateKey> needed;
         std::vector<std::uint8_t> seen(t.shapes.size(), 0);
@@ -355,7 +382,6 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
         res.prepareTemplates(needed);
     }
     const Shading hdShading = prefs.slicing.shading;
-    const SliceSettings& stackSettings = hd ? prefs.slicing : prefs.navigation;
     std::unordered_map<ImpostorId, std::uint32_t, BytesHash<ImpostorId>> impostorIndex;
     std::unordered_map<StackId, std::uint32_t, BytesHash<StackId>> stackIndex;
     std::vector<GlyphResources::ImpostorJob> impostorJobs;

@@ -19,17 +19,16 @@
 
 namespace vol {
 
-namespace {
 // The memory the new stacks will hold, checked against the memory budget (--memory-budget, which
 // counts what the process holds already) before any texel is allocated.
-void checkSliceMemory(std::span<const GlyphResources::StackJob> jobs, const SliceSettings& st, const ScenePreferences& prefs) {
+void GlyphResources::checkStackMemory(std::span<const StackJob> jobs, const SliceSettings& st, const ScenePreferences& prefs) {
     const double texels = static_cast<double>(st.textureSize) * static_cast<double>(st.textureSize);
     const double perPlane = texels * sizeof(SliceTexel) + sizeof(SlicePolygon) + sizeof(TexelBounds) + sizeof(SliceFootprint);
     double bytes = 0;
     int most = 0;
     bool nav = false;
-    for (const GlyphResources::StackJob& job : jobs) {
-        const int planes = job.axis >= 0 ? GlyphResources::navigationPlanes(prefs, job.level) : st.planes;
+    for (const StackJob& job : jobs) {
+        const int planes = job.axis >= 0 ? navigationPlanes(prefs, job.level) : st.planes;
         bytes += perPlane * planes;
         most = std::max(most, planes);
         nav = nav || job.axis >= 0;
@@ -40,6 +39,8 @@ void checkSliceMemory(std::span<const GlyphResources::StackJob> jobs, const Slic
                               nav ? "lower --nav-planes or --nav-texture, or draw fewer glyphs"
                                   : "lower --planes or --texture, or draw fewer glyphs");
 }
+
+namespace {
 
 bool sameSettings(const SliceSettings& a, const SliceSettings& b) {
     return a.planes == b.planes && a.textureSize == b.textureSize && a.shading == b.shading && a.slabSamples == b.slabSamples;
@@ -107,6 +108,12 @@ void GlyphResources::newGeneration() {
 
 const TemplateSlices& GlyphResources::templateOf(const GlyphType& type, const GlyphInstance& glyph) {
     return templateAt(templates_.keyFor(type, type.shapeOf(glyph.values)));
+}
+
+const TemplateSlices* GlyphResources::findTemplate(const TemplateKey& key) const {
+    std::lock_guard lock(mutex_);
+    const auto it = slices_.find(key);
+    return it == slices_.end() ? nullptr : &it->second;
 }
 
 const TemplateSlices& GlyphResources::templateAt(const TemplateKey& key) {
@@ -239,7 +246,7 @@ void GlyphResources::makeStacks(std::span<StackJob> jobs, const SliceSettings& s
         unsharedStacks_.clear();
         newGeneration();
     }
-    checkSliceMemory(jobs, settings, prefs);
+    checkStackMemory(jobs, settings, prefs);
     std::vector<std::shared_ptr<const SliceStack>> made(jobs.size());
     std::atomic<std::size_t> done{0};
     // The jobs of one template together, so that its volume stays in the cache.

@@ -111,6 +111,12 @@ public:
     /// shared false (HD only): the stacks are the glyphs' own; the previous frame's are dropped first.
     void makeStacks(std::span<StackJob> jobs, const SliceSettings& settings, const ScenePreferences& prefs,
                     const Progress& progress = {}, bool shared = true);
+    /// Checks what these stack jobs would hold (only their axis and level are read) against the memory
+    /// budget (base/limits.h), before any template or shading volume is made for them.
+    /// @throws InputError naming the estimate and the flags that lower it
+    static void checkStackMemory(std::span<const StackJob> jobs, const SliceSettings& settings, const ScenePreferences& prefs);
+    /// The template entry of a key when it exists already (no template is made), else nullptr.
+    const TemplateSlices* findTemplate(const TemplateKey& key) const;
     /// Called at the start of every frame: drops the impostors when they have grown beyond their budget
     /// (never during a frame, whose list points at them).
     void beginFrame();
@@ -158,7 +164,7 @@ public:
 private:
     using HdKey = std::tuple<TemplateKey, std::int16_t, std::int16_t, std::int16_t>;  // template, quantized direction
     TemplateCache templates_;
-    std::mutex mutex_;
+    mutable std::mutex mutex_;
     std::map<TemplateKey, TemplateSlices> slices_;
     std::map<HdKey, std::shared_ptr<const SliceStack>> hdStacks_;
     std::vector<std::shared_ptr<const SliceStack>> unsharedStacks_;
