@@ -21,7 +21,10 @@ artifacts=build/fuzz/artifacts/$target
 mkdir -p "$work" "$artifacts"
 dict=()
 [ -f "fuzz/$target.dict" ] && dict=(-dict="fuzz/$target.dict")
-# The first corpus directory receives new inputs; the checked-in seeds are only read.
-exec build/fuzz/fuzz/fuzz_"$target" "$work" "tests/fuzz/corpus/$target" "tests/fuzz/regressions/$target" \
+# The first corpus directory receives new inputs; the checked-in seeds (and regressions, where a
+# target has any) are only read.
+seeds=()
+for d in "tests/fuzz/corpus/$target" "tests/fuzz/regressions/$target"; do [ -d "$d" ] && seeds+=("$d"); done
+exec build/fuzz/fuzz/fuzz_"$target" "$work" "${seeds[@]}" \
   -max_total_time="$seconds" -rss_limit_mb=2048 -max_len=65536 -timeout=10 -print_final_stats=1 \
   -artifact_prefix="$artifacts/" "${dict[@]}" "$@"

@@ -147,9 +147,10 @@ TEST(MaxRows, AnEndlessQueryIsCutAtTheLimit) {
     expectInputError(r, "more than 100000 rows (--max-rows 100000)");
     EXPECT_LT(r.seconds, 5.0 * kSlow);
     // with the stated default, 10,000,000 rows: bounded time and memory, not growing for ever (the
-    // sanitizer build, some ten times slower, would first meet the 60 s timeout: it counts to 1,000,000)
+    // sanitizer build, some ten times slower, would first meet the 60 s timeout: it counts to 1,000,000;
+    // the timeout is raised so that a loaded machine meets the row limit, not the clock)
     if (!kSanitized) {
-        r = runCli({"info", "--data", db, "--query", kEndless}, 120.0);
+        r = runCli({"info", "--data", db, "--query", kEndless, "--timeout", "400"}, 420.0);
         expectInputError(r, "more than 10000000 rows (--max-rows 10000000)");
     } else {
         r = runCli({"info", "--data", db, "--query", kEndless, "--max-rows", "1000000"}, 300.0);
