@@ -3,7 +3,7 @@
 
 vol_add_test(vol_data_tests
   SOURCES data/csv_reader_test.cpp data/csv_errors_test.cpp data/csv_writer_test.cpp data/sqlite_source_test.cpp
-          data/normalize_test.cpp data/two_sphere_test.cpp
+          data/normalize_test.cpp data/two_sphere_test.cpp data/types_test.cpp
   LIBS vol_data SQLite::SQLite3 GTest::gmock)
 
 vol_add_test(vol_volume_tests
@@ -25,8 +25,8 @@ vol_add_test(vol_io_tests
 
 # Runs the volumetrics executable as a child process, so it must be built first.
 vol_add_test(vol_cli_tests
-  SOURCES cli/cli_test.cpp
-  LIBS GTest::gmock)
+  SOURCES cli/cli_test.cpp cli/types_cli_test.cpp
+  LIBS GTest::gmock nlohmann_json::nlohmann_json)
 add_dependencies(vol_cli_tests volumetrics)
 
 vol_add_test(vol_base_tests

@@ -83,6 +83,10 @@ void addSourceOptions(CLI::App& cmd, SourceSpec& spec) {
     cmd.add_option("--query", spec.query, "SQLite or PostgreSQL: one SELECT query to read (run read-only)")->check(nonEmpty("a SELECT query"));
     cmd.add_option("-n,--records", spec.records, "2sphere: number of records")->capture_default_str()->check(wholeNumber());
     cmd.add_option("--seed", spec.seed, "2sphere: random seed")->capture_default_str()->check(wholeNumber());
+    cmd.add_option("--kind", spec.kinds,
+                   "COLUMN=KIND: read a column as quantitative, ordinal, nominal or time instead of the kind inferred "
+                   "(repeatable; names may hold spaces; a value the kind cannot take is an error)")
+        ->type_name("COLUMN=KIND");  // checked by openSource, before any data is read
     addLimitOptions(cmd);
 }
 

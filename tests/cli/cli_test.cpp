@@ -52,7 +52,7 @@ struct InfoRow {
 // missing count is the first whole number after it that stands alone.
 std::map<std::string, InfoRow> parseInfo(const std::string& out) {
     std::map<std::string, InfoRow> rows;
-    static const std::regex line(R"(^  (\S+)\s+(quantitative|ordinal|nominal)\s+(\S.*?)\s+(\d+)(?:\s+(.*?))?\s*$)");
+    static const std::regex line(R"(^  (\S+)\s+(quantitative|ordinal|nominal|time)\s+(\S.*?)\s+(\d+)(?:\s+(.*?))?\s*$)");
     std::istringstream in(out);
     std::string l;
     while (std::getline(in, l)) {
@@ -79,7 +79,7 @@ TEST(Cli, InfoReportsKindsMissingCountsAndCategories) {
     const auto rows = parseInfo(r.output);
     ASSERT_EQ(rows.size(), 4u) << r.output;
 
-    EXPECT_EQ(rows.at("id").kind, "ordinal");  // integers 1..5
+    EXPECT_EQ(rows.at("id").kind, "quantitative");  // integers 1..5, one row each: not ordinal
     EXPECT_EQ(rows.at("id").missing, 0);
     EXPECT_EQ(rows.at("id").range, "[1, 5]");
 
@@ -90,9 +90,9 @@ TEST(Cli, InfoReportsKindsMissingCountsAndCategories) {
     EXPECT_EQ(rows.at("colour").kind, "nominal");
     EXPECT_EQ(rows.at("colour").missing, 1);
     EXPECT_EQ(rows.at("colour").range, "3 categories");
-    EXPECT_EQ(rows.at("colour").categories, "blue, green, red");
+    EXPECT_EQ(rows.at("colour").categories, "red (2 records), blue (1 record), green (1 record)");  // most records first
 
-    EXPECT_EQ(rows.at("grade").kind, "ordinal");  // 3, 1, 2, 1
+    EXPECT_EQ(rows.at("grade").kind, "quantitative");  // 3, 1, 2, 1: three levels in four rows
     EXPECT_EQ(rows.at("grade").missing, 1);
     EXPECT_EQ(rows.at("grade").range, "[1, 3]");
 }
@@ -103,8 +103,8 @@ TEST(Cli, InfoOnTheGenerator) {
     EXPECT_THAT(r.output, HasSubstr("rows: 40"));
     const auto rows = parseInfo(r.output);
     ASSERT_EQ(rows.count("Kind"), 1u) << r.output;
-    EXPECT_EQ(rows.at("Kind").categories, "alpha, beta, gamma");
-    EXPECT_EQ(rows.at("W").kind, "ordinal");
+    EXPECT_THAT(rows.at("Kind").categories, testing::MatchesRegex(R"((alpha|beta|gamma) \([0-9]+ records?\), (alpha|beta|gamma) \([0-9]+ records?\), (alpha|beta|gamma) \([0-9]+ records?\))"));
+    EXPECT_EQ(rows.at("W").kind, "quantitative");  // the cluster id, a 0/1 code
 }
 
 TEST(Cli, MalformedCsvNamesLineAndColumn) {

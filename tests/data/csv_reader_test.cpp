@@ -150,19 +150,24 @@ TEST(CsvReader, TsvExtensionSelectsTab) {
 }
 
 TEST(CsvReader, IntegerColumnWithFewLevelsIsOrdinal) {
-    const Table t = parse("g\n3\n1\n2\n1\n3\n");
+    // three levels, five rows each (the ordinal rule, column_builder.h)
+    const Table t = parse("g\n3\n1\n2\n1\n3\n2\n3\n1\n2\n1\n3\n2\n3\n2\n1\n");
     EXPECT_EQ(col(t, "g").kind, ColumnKind::Ordinal);
+    // the same three levels in five rows are too few rows per level
+    EXPECT_EQ(col(parse("g\n3\n1\n2\n1\n3\n"), "g").kind, ColumnKind::Quantitative);
 }
 
 TEST(CsvReader, IntegerColumnAtTheLevelLimitIsOrdinal) {
     std::string text = "g\n";
-    for (std::size_t i = 0; i < vol::kOrdinalMaxLevels; ++i) text += std::to_string(i * 10) + "\n";
+    for (std::size_t k = 0; k < vol::kOrdinalRowsPerLevel; ++k)
+        for (std::size_t i = 0; i < vol::kOrdinalMaxLevels; ++i) text += std::to_string(i * 10) + "\n";
     EXPECT_EQ(col(parse(text), "g").kind, ColumnKind::Ordinal);
 }
 
 TEST(CsvReader, IntegerColumnWithManyLevelsIsQuantitative) {
     std::string text = "g\n";
-    for (std::size_t i = 0; i < vol::kOrdinalMaxLevels + 1; ++i) text += std::to_string(i) + "\n";
+    for (std::size_t k = 0; k < 2 * vol::kOrdinalRowsPerLevel; ++k)
+        for (std::size_t i = 0; i < vol::kOrdinalMaxLevels + 1; ++i) text += std::to_string(i) + "\n";
     EXPECT_EQ(col(parse(text), "g").kind, ColumnKind::Quantitative);
 }
 
@@ -213,7 +218,7 @@ TEST(CsvReader, MissingMarkersCountedAndFlagged) {
         EXPECT_EQ(a.rawText(r), "");
     }
     // missing values do not decide the kind, and never become categories
-    EXPECT_EQ(a.kind, ColumnKind::Ordinal);  // {1, 2}
+    EXPECT_EQ(a.kind, ColumnKind::Quantitative);  // {1, 2}: two levels are not ordinal
     EXPECT_THAT(b.categories, ElementsAre("w", "x", "y", "z"));
     auto r = a.range();
     ASSERT_TRUE(r);

@@ -23,7 +23,7 @@ TEST(Normalize, MinMax) {
 }
 
 TEST(Normalize, OrdinalIsMinMaxToo) {
-    const Table t = parse("g\n1\n3\n2\n5\n");
+    const Table t = parse("g\n1\n3\n2\n5\n1\n3\n2\n5\n1\n3\n2\n5\n1\n3\n2\n5\n1\n3\n2\n5\n");  // 4 levels, 5 rows each
     ASSERT_EQ(t.column(0).kind, vol::ColumnKind::Ordinal);
     const auto v = vol::normalizeColumn(t.column(0));
     EXPECT_FLOAT_EQ(v[0], 0.0f);

@@ -76,7 +76,7 @@ TEST_F(SqliteSource, ReadsATable) {
     EXPECT_EQ(t.source(), path() + ":t");
 
     const vol::Column& i = t.column(0);
-    EXPECT_EQ(i.kind, ColumnKind::Ordinal);  // integers 1, 2, 3
+    EXPECT_EQ(i.kind, ColumnKind::Quantitative);  // integers 1, 2, 3: three rows are too few for ordinal
     EXPECT_EQ(i.missing, (std::vector<std::uint8_t>{0, 0, 1, 0}));
     EXPECT_EQ(i.values[0], 1.0);
     EXPECT_EQ(i.values[3], 3.0);

@@ -15,7 +15,7 @@ TEST(TwoSphere, Columns) {
     EXPECT_EQ(t.rows(), 300u);
     EXPECT_THAT(t.columnNames(), ElementsAre("X", "Y", "Z", "W", "Trend", "Radius", "Kind"));
     EXPECT_EQ(t.column(0).kind, vol::ColumnKind::Quantitative);
-    EXPECT_EQ(t.column(3).kind, vol::ColumnKind::Ordinal);  // cluster id 0 / 1
+    EXPECT_EQ(t.column(3).kind, vol::ColumnKind::Quantitative);  // cluster id 0 / 1: a 0/1 code is not ordinal
     EXPECT_EQ(t.column(6).kind, vol::ColumnKind::Nominal);
     EXPECT_THAT(t.column(6).categories, ElementsAre("alpha", "beta", "gamma"));
     for (const vol::Column& c : t.columns()) EXPECT_EQ(c.missingCount(), 0u) << c.name;

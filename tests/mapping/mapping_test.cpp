@@ -101,6 +101,42 @@ TEST(DefaultMapping, OtherTablesUseTheFirstFourNumericColumns) {
     expectDefault(m, Feature::Colour1);
 }
 
+namespace {
+// A CSV table of 20 rows whose columns miss the given numbers of values (the first rows of each).
+Table withMissing(const std::vector<std::pair<std::string, int>>& columns) {
+    std::string csv = "name";
+    for (const auto& [n, missing] : columns) csv += "," + n;
+    csv += "\n";
+    for (int r = 0; r < 20; ++r) {
+        csv += "r" + std::to_string(r);
+        for (const auto& [n, missing] : columns) csv += "," + (r < missing ? std::string("NA") : std::to_string(r) + ".5");
+        csv += "\n";
+    }
+    return vol::parseCsv(csv, "missing.csv");
+}
+}  // namespace
+
+TEST(DefaultMapping, PrefersColumnsWithFewMissingValues) {
+    // a misses 17 of 20 (85%); b one (5%, few): b keeps its place among the complete columns
+    const Table t = withMissing({{"a", 17}, {"b", 1}, {"c", 0}, {"d", 0}, {"e", 0}});
+    const Mapping m = vol::defaultMapping(glyph("diamond"), t);
+    expectDimension(m, Feature::X, t, "b");
+    expectDimension(m, Feature::Y, t, "c");
+    expectDimension(m, Feature::Z, t, "d");
+    expectDimension(m, Feature::Shape, t, "e");
+}
+
+TEST(DefaultMapping, ColumnsMissingManyComeLastByHowManyTheyMiss) {
+    const Table t = withMissing({{"a", 10}, {"b", 4}, {"c", 0}, {"d", 16}, {"e", 20}});
+    const Mapping m = vol::defaultMapping(glyph("diamond"), t);
+    expectDimension(m, Feature::X, t, "c");
+    expectDimension(m, Feature::Y, t, "b");  // 4 missing
+    expectDimension(m, Feature::Z, t, "a");  // 10
+    expectDimension(m, Feature::Shape, t, "d");  // 16; e has no value at all and is never chosen
+    const Mapping only = vol::defaultMapping(glyph("diamond"), withMissing({{"a", 0}, {"e", 20}}));
+    expectDefault(only, Feature::Y);
+}
+
 TEST(ApplyAssignments, DimensionConstantAndNone) {
     const Table& t = sphere();
     const Mapping base = vol::defaultMapping(glyph("hourglass"), t);

@@ -68,7 +68,7 @@ TEST_F(Postgres, ReadsATableByName) {
     ASSERT_EQ(t.columnCount(), 9u);
     EXPECT_EQ(t.columnNames(), (std::vector<std::string>{"id", "x", "y", "z", "big", "small", "label", "flag", "numtext"}));
     const Column& id = t.column(*t.find("id"));
-    EXPECT_EQ(id.kind, ColumnKind::Ordinal);  // 5 distinct integers
+    EXPECT_EQ(id.kind, ColumnKind::Quantitative);  // 5 distinct integers in 5 rows: not ordinal
     const Column& x = t.column(*t.find("x"));
     EXPECT_EQ(x.kind, ColumnKind::Quantitative);
     EXPECT_DOUBLE_EQ(x.values[0], 0.5);
@@ -78,16 +78,39 @@ TEST_F(Postgres, ReadsATableByName) {
     const Column& big = t.column(*t.find("big"));  // int8
     EXPECT_DOUBLE_EQ(big.values[0], 9000000000.0);
     const Column& small = t.column(*t.find("small"));  // int2, 3 levels
-    EXPECT_EQ(small.kind, ColumnKind::Ordinal);
+    EXPECT_EQ(small.kind, ColumnKind::Quantitative);  // 3 levels, too few rows per level for ordinal
     const Column& label = t.column(*t.find("label"));
     EXPECT_EQ(label.kind, ColumnKind::Nominal);
     EXPECT_EQ(label.categories, (std::vector<std::string>{"alpha", "beta", "gamma"}));
     const Column& flag = t.column(*t.find("flag"));  // bool: 0/1
-    EXPECT_EQ(flag.kind, ColumnKind::Ordinal);
+    EXPECT_EQ(flag.kind, ColumnKind::Quantitative);  // a 0/1 code
     EXPECT_EQ(flag.values[0], 1.0);
     EXPECT_EQ(flag.values[1], 0.0);
     EXPECT_NE(t.source().find("points"), std::string::npos);
     expectNoPassword(t.source());
+}
+
+TEST_F(Postgres, KindOverridesTakeTheServersTexts) {
+    const Table t = readPostgres(url_, {.table = "points", .query = {}, .kinds = parseKindOverrides(std::vector<std::string>{
+                                                                          "z=nominal", "flag=nominal", "small=ordinal", "label=nominal"})});
+    const Column& z = t.column(*t.find("z"));  // numeric(10, 3): as the server writes it
+    EXPECT_EQ(z.kind, ColumnKind::Nominal);
+    EXPECT_EQ(z.rawText(0), "10.125");
+    EXPECT_EQ(z.rawText(4), "50.000");
+    const Column& flag = t.column(*t.find("flag"));
+    EXPECT_EQ(flag.kind, ColumnKind::Nominal);
+    EXPECT_EQ(flag.categories, (std::vector<std::string>{"false", "true"}));
+    EXPECT_EQ(t.column(*t.find("small")).kind, ColumnKind::Ordinal);
+    const std::string m = messageOf([&] {
+        (void)readPostgres(url_, {.table = "points", .query = {}, .kinds = parseKindOverrides(std::vector<std::string>{"label=time"})});
+    });
+    EXPECT_NE(m.find("row 1, column \"label\": expected a date"), std::string::npos) << m;
+    EXPECT_NE(m.find("--kind label=time"), std::string::npos) << m;
+    const std::string u = messageOf([&] {
+        (void)readPostgres(url_, {.table = "points", .query = {}, .kinds = parseKindOverrides(std::vector<std::string>{"nope=time"})});
+    });
+    EXPECT_NE(u.find("--kind nope=time: no column \"nope\""), std::string::npos) << u;
+    expectNoPassword(u);
 }
 
 TEST_F(Postgres, ReadsAQuery) {

@@ -6,12 +6,15 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
-#include <string>
 #include <limits>
+#include <map>
 #include <numeric>
+#include <string>
 
 #include "vol/base/error.h"
 #include "vol/base/limits.h"
+#include "vol/base/text.h"
+#include "vol/data/time.h"
 
 namespace vol {
 
@@ -23,15 +26,20 @@ std::string_view trim(std::string_view s) {
     return s;
 }
 
+char lower(char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; }
+
 bool equalsNoCase(std::string_view a, std::string_view b) {
     if (a.size() != b.size()) return false;
-    for (std::size_t i = 0; i < a.size(); ++i) {
-        char x = a[i], y = b[i];
-        if (x >= 'A' && x <= 'Z') x = static_cast<char>(x - 'A' + 'a');
-        if (y >= 'A' && y <= 'Z') y = static_cast<char>(y - 'A' + 'a');
-        if (x != y) return false;
-    }
+    for (std::size_t i = 0; i < a.size(); ++i)
+        if (lower(a[i]) != lower(b[i])) return false;
     return true;
+}
+
+bool containsNoCase(std::string_view text, std::string_view part) {
+    if (part.size() > text.size()) return false;
+    for (std::size_t i = 0; i + part.size() <= text.size(); ++i)
+        if (equalsNoCase(text.substr(i, part.size()), part)) return true;
+    return false;
 }
 
 enum class NumberParse { NotNumber, Finite, NonFinite };
@@ -56,7 +64,70 @@ NumberParse parseNumber(std::string_view s, double& out) {
     return startsLikeNumber ? NumberParse::Finite : NumberParse::NotNumber;
 }
 
+// The text a number is written back as (Column::rawText): shortest round-trip form.
+std::string numberText(double v) { return fmt::format("{}", v); }
+std::string dateText(double seconds) { return formatDateTime(seconds, timeUnitOf(seconds)); }
+
+constexpr const char* kKindNames = "quantitative, ordinal, nominal, time";
+
 }  // namespace
+
+std::optional<ColumnKind> parseKindName(std::string_view name) {
+    for (ColumnKind k : {ColumnKind::Quantitative, ColumnKind::Ordinal, ColumnKind::Nominal, ColumnKind::Time})
+        if (kindName(k) == name) return k;
+    return std::nullopt;
+}
+
+std::vector<KindOverride> parseKindOverrides(std::span<const std::string> texts) {
+    std::vector<KindOverride> out;
+    std::map<std::string, std::string> seen;  // column -> the flag that named it
+    for (const std::string& s : texts) {
+        const std::string flag = fmt::format("--kind {}", shownText(s));
+        const auto eq = s.rfind('=');
+        if (eq == std::string::npos || eq == 0 || eq + 1 == s.size())
+            throw InputError(fmt::format("{}: expected COLUMN=KIND, KIND one of {}", flag, kKindNames));
+        const std::string column = s.substr(0, eq), kind = s.substr(eq + 1);
+        const auto k = parseKindName(kind);
+        if (!k) throw InputError(fmt::format("{}: unknown kind {}; kinds: {}", flag, quotedText(kind), kKindNames));
+        if (auto [it, inserted] = seen.emplace(column, flag); !inserted)
+            throw InputError(fmt::format("{}: column {} is given a kind twice (also {})", flag, quotedText(column), it->second));
+        out.push_back({column, *k, flag});
+    }
+    return out;
+}
+
+std::vector<const KindOverride*> matchKindOverrides(std::span<const KindOverride> overrides, std::span<const std::string> names,
+                                                    std::string_view source) {
+    std::vector<const KindOverride*> out(names.size(), nullptr);
+    for (const KindOverride& o : overrides) {
+        const auto it = std::find(names.begin(), names.end(), o.column);
+        if (it == names.end()) {
+            constexpr std::size_t kListed = 20;
+            std::string list;
+            for (std::size_t i = 0; i < std::min(kListed, names.size()); ++i) list += (i ? ", " : "") + shownText(names[i]);
+            if (names.size() > kListed) list += fmt::format(", ... ({} more)", names.size() - kListed);
+            throw InputError(fmt::format("{}: no column {} in {}; columns: {}", o.flag, quotedText(o.column), shownText(source, 256),
+                                         list.empty() ? std::string("(none)") : list));
+        }
+        out[static_cast<std::size_t>(it - names.begin())] = &o;
+    }
+    return out;
+}
+
+DeclaredType sqliteDeclaredType(const char* declared) {
+    if (!declared) return DeclaredType::None;
+    const std::string_view t(declared);
+    if (containsNoCase(t, "INT")) return DeclaredType::Integer;
+    if (containsNoCase(t, "CHAR") || containsNoCase(t, "CLOB") || containsNoCase(t, "TEXT")) return DeclaredType::Text;
+    if (containsNoCase(t, "BLOB") || t.empty()) return DeclaredType::None;
+    if (containsNoCase(t, "REAL") || containsNoCase(t, "FLOA") || containsNoCase(t, "DOUB")) return DeclaredType::Real;
+    return DeclaredType::None;  // NUMERIC affinity (NUMERIC, DECIMAL, BOOLEAN, DATE, ...): what the values say
+}
+
+double timeFromNumber(double value) {
+    if (value == std::floor(value) && value >= 1 && value <= 9999) return fromCivil({.year = static_cast<int>(value)});
+    return value;
+}
 
 RowLimiter::RowLimiter(std::string where, std::size_t columns)
     : where_(std::move(where)), columns_(columns), maxRows_(resourceLimits().maxRows),
@@ -80,20 +151,42 @@ bool isMissingMarker(std::string_view text, bool exact) {
            equalsNoCase(text, "null");
 }
 
+ColumnBuilder::ColumnBuilder(std::string name, ColumnOptions options) : name_(std::move(name)), options_(options) {
+    if (options_.forced && options_.forced->kind == ColumnKind::Nominal) mode_ = Mode::Text;
+}
+
+bool ColumnBuilder::wantsText() const {
+    return options_.forced ? options_.forced->kind == ColumnKind::Nominal : options_.declared == DeclaredType::Text;
+}
+
 void ColumnBuilder::addMissing() {
     values_.push_back(std::numeric_limits<double>::quiet_NaN());
     missing_.push_back(1);
 }
 
-ColumnBuilder::Result ColumnBuilder::addNumber(double value) {
-    if (std::isnan(value)) {
-        addMissing();
-        return Result::Ok;
-    }
-    if (!std::isfinite(value)) return Result::NonFinite;
-    if (nominal_) {
-        addCategory(fmt::format("{}", value));
-        return Result::Ok;
+ColumnBuilder::Result ColumnBuilder::mismatch(std::string_view expected, std::string_view got) {
+    error_ = fmt::format("expected {} for {}, got {}", expected, options_.forced->flag, quotedText(got));
+    return Result::Mismatch;
+}
+
+void ColumnBuilder::pushValue(double value) {
+    values_.push_back(value);
+    missing_.push_back(0);
+    ++present_;
+}
+
+void ColumnBuilder::keepOriginal(std::string_view text, std::string_view canonical) {
+    if (options_.forced || text.empty() || text == canonical) return;
+    originalText_.append(text);
+    originalRows_.push_back(values_.size());
+    originalEnds_.push_back(originalText_.size());
+}
+
+void ColumnBuilder::pushNumber(double value, std::string_view text) {
+    if (!text.empty() && !options_.forced) {
+        char buffer[64];  // the shortest round-trip form of a double fits in 24 characters
+        const auto end = fmt::format_to_n(buffer, sizeof buffer, "{}", value);
+        keepOriginal(text, std::string_view(buffer, std::min(end.size, sizeof buffer)));
     }
     if (allIntegers_) {
         if (value != std::floor(value)) {
@@ -103,8 +196,65 @@ ColumnBuilder::Result ColumnBuilder::addNumber(double value) {
             levels_.insert(value);
         }
     }
-    values_.push_back(value);
-    missing_.push_back(0);
+    mode_ = Mode::Number;
+    pushValue(value);
+}
+
+void ColumnBuilder::pushDate(double seconds, std::string_view text) {
+    keepOriginal(text, dateText(seconds));
+    mode_ = Mode::Date;
+    pushValue(seconds);
+}
+
+ColumnBuilder::Result ColumnBuilder::addForcedNumber(double value, std::string_view text) {
+    switch (options_.forced->kind) {
+        case ColumnKind::Nominal: addCategory(text.empty() ? numberText(value) : std::string(text)); return Result::Ok;
+        case ColumnKind::Ordinal:
+            if (value != std::floor(value)) return mismatch("a whole number", text.empty() ? numberText(value) : std::string(text));
+            pushValue(value);
+            return Result::Ok;
+        case ColumnKind::Time: pushValue(timeFromNumber(value)); return Result::Ok;
+        case ColumnKind::Quantitative: pushValue(value); return Result::Ok;
+    }
+    return Result::Ok;
+}
+
+ColumnBuilder::Result ColumnBuilder::addForced(std::string_view t) {
+    const ColumnKind kind = options_.forced->kind;
+    if (kind == ColumnKind::Nominal) {
+        addCategory(t);
+        return Result::Ok;
+    }
+    if (kind == ColumnKind::Time)
+        if (auto seconds = parseDateTime(t)) {
+            pushValue(*seconds);
+            return Result::Ok;
+        }
+    double v = 0.0;
+    switch (parseNumber(t, v)) {
+        case NumberParse::Finite: return addForcedNumber(v, t);
+        case NumberParse::NonFinite: return Result::NonFinite;
+        case NumberParse::NotNumber: break;
+    }
+    return mismatch(kind == ColumnKind::Time      ? "a date, a year or seconds since 1970"
+                    : kind == ColumnKind::Ordinal ? "a whole number"
+                                                  : "a number",
+                    t);
+}
+
+ColumnBuilder::Result ColumnBuilder::addNumber(double value) {
+    if (std::isnan(value)) {
+        addMissing();
+        return Result::Ok;
+    }
+    if (!std::isfinite(value)) return Result::NonFinite;
+    if (options_.forced) return addForcedNumber(value, {});
+    if (options_.declared == DeclaredType::Text || mode_ == Mode::Date) becomeText();
+    if (mode_ == Mode::Text) {
+        addCategory(numberText(value));
+        return Result::Ok;
+    }
+    pushNumber(value, {});
     return Result::Ok;
 }
 
@@ -113,29 +263,53 @@ ColumnBuilder::Result ColumnBuilder::addText(std::string_view text, bool exact) 
         addMissing();
         return Result::Ok;
     }
-    std::string_view t = exact ? text : trim(text);
-    double v = 0.0;
-    switch (parseNumber(t, v)) {
-        case NumberParse::Finite: return addNumber(v);
-        case NumberParse::NonFinite: return Result::NonFinite;
-        case NumberParse::NotNumber: break;
+    const std::string_view t = exact ? text : trim(text);
+    if (options_.forced) return addForced(t);
+    if (options_.declared != DeclaredType::Text) {
+        double v = 0.0;
+        switch (parseNumber(t, v)) {
+            case NumberParse::Finite:
+                if (mode_ == Mode::Empty || mode_ == Mode::Number) {
+                    pushNumber(v, t);
+                    return Result::Ok;
+                }
+                break;  // a number among dates or text: text
+            case NumberParse::NonFinite: return Result::NonFinite;
+            case NumberParse::NotNumber: break;
+        }
     }
-    if (!nominal_) becomeNominal();
+    if (mode_ == Mode::Empty || mode_ == Mode::Date)
+        if (auto seconds = parseDateTime(t)) {
+            pushDate(*seconds, t);
+            return Result::Ok;
+        }
+    becomeText();
     addCategory(t);
     return Result::Ok;
 }
 
-void ColumnBuilder::becomeNominal() {
-    // Numbers seen so far become categories, written in shortest round-trip form.
-    nominal_ = true;
+void ColumnBuilder::becomeText() {
+    if (mode_ == Mode::Text) return;
+    // The values so far become categories, each written as it was read.
+    const bool dates = mode_ == Mode::Date;
+    mode_ = Mode::Text;
+    std::size_t next = 0;  // the next kept original
     for (std::size_t i = 0; i < values_.size(); ++i) {
         if (missing_[i]) continue;
-        std::string text = fmt::format("{}", values_[i]);
+        std::string text;
+        if (next < originalRows_.size() && originalRows_[next] == i) {
+            const std::size_t begin = next == 0 ? 0 : originalEnds_[next - 1];
+            text = originalText_.substr(begin, originalEnds_[next] - begin);
+            ++next;
+        } else {
+            text = dates ? dateText(values_[i]) : numberText(values_[i]);
+        }
         auto [it, inserted] = codes_.try_emplace(text, static_cast<std::uint32_t>(categories_.size()));
         if (inserted) categories_.push_back(text);
         values_[i] = it->second;
     }
     levels_.clear();
+    originalRows_ = {}, originalEnds_ = {}, originalText_ = {};
 }
 
 void ColumnBuilder::addCategory(std::string_view text) {
@@ -146,12 +320,13 @@ void ColumnBuilder::addCategory(std::string_view text) {
     }
     values_.push_back(it->second);
     missing_.push_back(0);
+    ++present_;
 }
 
 Column ColumnBuilder::finish() && {
     Column c;
     c.name = std::move(name_);
-    if (nominal_) {
+    if (mode_ == Mode::Text || (mode_ == Mode::Empty && options_.declared == DeclaredType::Text && !options_.forced)) {
         c.kind = ColumnKind::Nominal;
         // Sort categories so codes do not depend on record order.
         std::vector<std::uint32_t> order(categories_.size());
@@ -166,7 +341,11 @@ Column ColumnBuilder::finish() && {
         }
         for (std::size_t i = 0; i < values_.size(); ++i)
             if (!missing_[i]) values_[i] = newCode[static_cast<std::size_t>(values_[i])];
-    } else if (allIntegers_ && levels_.size() >= 2 && levels_.size() <= kOrdinalMaxLevels) {
+    } else if (options_.forced) {
+        c.kind = options_.forced->kind;
+    } else if (mode_ == Mode::Date) {
+        c.kind = ColumnKind::Time;
+    } else if (options_.declared != DeclaredType::Real && allIntegers_ && isOrdinalLevels(levels_.size(), present_)) {
         c.kind = ColumnKind::Ordinal;
     } else {
         c.kind = ColumnKind::Quantitative;

@@ -1,10 +1,24 @@
 #pragma once
-// Builds one Column value by value while a source streams its records, inferring the kind:
-// a column whose present values all parse as finite numbers is numeric (Ordinal when they are
-// integers with at most kOrdinalMaxLevels distinct values, else Quantitative); any other text
-// makes it Nominal. Shared by every source (CSV, SQLite, PostgreSQL).
+// Builds one Column value by value while a source streams its records, and settles its kind
+// (DESIGN 11, "types"). Shared by every source (CSV, SQLite, PostgreSQL, the generator).
+//
+// Inference, when neither the source nor the user says otherwise:
+//   - every present value a finite number: numeric. Ordinal when the numbers are integers with few
+//     distinct levels AND enough rows per level (isOrdinalLevels below): at least kOrdinalMinLevels
+//     and at most kOrdinalMaxLevels levels, and at least kOrdinalRowsPerLevel present values per
+//     level on average. A 0/1 code (two levels) or a small result with a handful of distinct
+//     integers (ids 1..5) is Quantitative. Otherwise Quantitative.
+//   - every present value a date or date-time (data/time.h): Time (seconds since 1970 UTC).
+//   - anything else, or numbers mixed with dates: Nominal. A nominal column keeps its texts as
+//     written: "007" stays "007", "1.50" stays "1.50", "Jun 12 1998" stays "Jun 12 1998", even when
+//     the values that came before the first plain text had been read as numbers or dates.
+// A declared type (SQLite's column affinity) is honoured: a TEXT column never reads its values as
+// numbers (its dates are still dates); a REAL column is never ordinal. A forced kind (--kind) is
+// taken as it is, and a value that does not fit it is an error (Result::Mismatch, error()).
 #include <cstdint>
+#include <optional>
 #include <set>
+#include <span>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -14,11 +28,60 @@
 
 namespace vol {
 
+inline constexpr std::size_t kOrdinalMinLevels = 3;
 inline constexpr std::size_t kOrdinalMaxLevels = 12;
+inline constexpr std::size_t kOrdinalRowsPerLevel = 5;
+
+/// The ordinal rule: `levels` distinct integer values among `present` present values.
+constexpr bool isOrdinalLevels(std::size_t levels, std::size_t present) {
+    return levels >= kOrdinalMinLevels && levels <= kOrdinalMaxLevels && present >= kOrdinalRowsPerLevel * levels;
+}
 
 /// True for the texts that mean "no value": empty, NA, N/A, NaN, null (any case, surrounding blanks
 /// ignored unless `exact`: a quoted CSV field is taken as written).
 bool isMissingMarker(std::string_view text, bool exact = false);
+
+/// The kind named "quantitative", "ordinal", "nominal" or "time"; nullopt for any other text.
+std::optional<ColumnKind> parseKindName(std::string_view name);
+
+/// A kind the user gives a column: --kind COLUMN=KIND.
+struct KindOverride {
+    std::string column;
+    ColumnKind kind = ColumnKind::Quantitative;
+    std::string flag;  // "--kind COLUMN=KIND" as given, for messages
+};
+
+/// Parses "COLUMN=KIND" texts (the column name may hold spaces and '='; the kind follows the last '=').
+/// @throws InputError naming the flag for a missing column or kind, an unknown kind (listing the
+///         kinds), or a column given a kind twice.
+std::vector<KindOverride> parseKindOverrides(std::span<const std::string> texts);
+
+/// Per column name, the override that names it (nullptr for none).
+/// @throws InputError naming the flag for an override whose column is not among `names` (listing them).
+std::vector<const KindOverride*> matchKindOverrides(std::span<const KindOverride> overrides, std::span<const std::string> names,
+                                                    std::string_view source);
+
+/// What a typed source declares about a column's values.
+enum class DeclaredType : std::uint8_t {
+    None,     // no declaration (CSV, an SQLite expression, NUMERIC affinity): inferred
+    Text,     // SQLite TEXT affinity (TEXT, VARCHAR, CHAR, CLOB): the values are text, never numbers
+    Integer,  // SQLite INTEGER affinity: numbers (ordinal by the rule above)
+    Real,     // SQLite REAL affinity: numbers, never ordinal
+};
+
+/// SQLite's affinity rules (https://sqlite.org/datatype3.html, 3.1) on a declared type name, as
+/// sqlite3_column_decltype gives it (nullptr for an expression): INT -> Integer; CHAR, CLOB, TEXT ->
+/// Text; REAL, FLOA, DOUB -> Real; BLOB, no type and NUMERIC -> None.
+DeclaredType sqliteDeclaredType(const char* declared);
+
+struct ColumnOptions {
+    DeclaredType declared = DeclaredType::None;
+    const KindOverride* forced = nullptr;  // --kind; must outlive the builder
+};
+
+/// How a forced time column reads a number: a whole number 1..9999 is that year (January 1st, UTC);
+/// any other number is seconds since 1970-01-01 00:00:00 UTC (Unix time).
+double timeFromNumber(double value);
 
 /// Counts the rows a source delivers and refuses, naming the source, more than
 /// resourceLimits().maxRows (--max-rows) or columns whose memory would pass the memory budget.
@@ -43,36 +106,58 @@ private:
 
 class ColumnBuilder {
 public:
-    enum class Result { Ok, NonFinite };
+    /// NonFinite: an infinite or out-of-range number. Mismatch: a value the forced kind cannot take
+    /// (error() says which and why). Either way nothing was added.
+    enum class Result { Ok, NonFinite, Mismatch };
 
-    explicit ColumnBuilder(std::string name) : name_(std::move(name)) {}
+    explicit ColumnBuilder(std::string name, ColumnOptions options = {});
 
-    /// Adds a value given as text: a missing marker, a number, or a category. Blanks around the
+    /// Adds a value given as text: a missing marker, a number, a date, or a category. Blanks around the
     /// text are not part of the value, unless `exact` (a quoted CSV field: " a " is the category " a ").
-    /// Returns NonFinite (and adds nothing) for an infinite or out-of-range number.
     Result addText(std::string_view text, bool exact = false);
-    /// Adds a number known to be numeric (from a typed source). NonFinite for inf (NaN is missing).
+    /// Adds a number known to be numeric (from a typed source). NaN is missing.
     Result addNumber(double value);
     void addMissing();
+    /// True when a typed source should give its numbers as their text (a TEXT column, --kind nominal),
+    /// so that the categories are the source's own texts.
+    bool wantsText() const;
+    /// What the last Mismatch was: "expected a number for --kind Price=quantitative, got \"abc\"".
+    const std::string& error() const { return error_; }
 
     std::size_t size() const { return values_.size(); }
     /// Ends the column: sorts nominal categories and settles the kind.
     Column finish() &&;
 
 private:
-    void becomeNominal();
+    enum class Mode : std::uint8_t { Empty, Number, Date, Text };
+
+    Result addForced(std::string_view text);
+    Result addForcedNumber(double value, std::string_view text);  // text: as written, or ""
+    void pushNumber(double value, std::string_view text);
+    void pushDate(double seconds, std::string_view text);
+    void pushValue(double value);
+    void keepOriginal(std::string_view text, std::string_view canonical);
+    void becomeText();
     void addCategory(std::string_view text);
+    Result mismatch(std::string_view expected, std::string_view got);
 
     std::string name_;
-    bool nominal_ = false;
+    ColumnOptions options_;
+    Mode mode_ = Mode::Empty;
     std::vector<double> values_;
     std::vector<std::uint8_t> missing_;
-    // numeric: the distinct integer values seen, while there are at most kOrdinalMaxLevels
+    std::size_t present_ = 0;
+    // numbers: the distinct integer values seen, while there are at most kOrdinalMaxLevels
     std::set<double> levels_;
     bool allIntegers_ = true;
-    // nominal: category text -> provisional code (order of first appearance)
+    // numbers and dates: the texts their values do not give back as written ("007", "1.50",
+    // "Jun 12 1998"), by row, so that a column that turns out to be text keeps them
+    std::vector<std::size_t> originalRows_, originalEnds_;
+    std::string originalText_;
+    // text: category text -> provisional code (order of first appearance)
     std::unordered_map<std::string, std::uint32_t> codes_;
     std::vector<std::string> categories_;
+    std::string error_;
 };
 
 }  // namespace vol

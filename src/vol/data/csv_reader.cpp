@@ -149,8 +149,12 @@ private:
             if (column_ >= builders_.size())
                 fail(line_, column_ + 1, fmt::format("row has more fields than the header's {}", builders_.size()));
             // A quoted field is taken as written: its blanks are part of the value.
-            if (builders_[column_].addText(field_, quoted_) == ColumnBuilder::Result::NonFinite)
-                fail(line_, column_ + 1, fmt::format("expected a finite number or a missing value, got {}", quotedText(field_)));
+            switch (builders_[column_].addText(field_, quoted_)) {
+                case ColumnBuilder::Result::Ok: break;
+                case ColumnBuilder::Result::NonFinite:
+                    fail(line_, column_ + 1, fmt::format("expected a finite number or a missing value, got {}", quotedText(field_)));
+                case ColumnBuilder::Result::Mismatch: fail(line_, column_ + 1, builders_[column_].error());
+            }
         }
         field_.clear();
         highBit_ = false;
@@ -167,8 +171,10 @@ private:
         endField();
         if (!headerDone_) {
             headerDone_ = true;
+            // --kind: every column it names must be in the header (said before any row is read)
+            const std::vector<const KindOverride*> forced = matchKindOverrides(options_.kinds, names_, name_);
             builders_.reserve(names_.size());
-            for (const std::string& n : names_) builders_.emplace_back(n);
+            for (std::size_t c = 0; c < names_.size(); ++c) builders_.emplace_back(names_[c], ColumnOptions{.forced = forced[c]});
             rows_.emplace(name_, names_.size());
         } else if (column_ != builders_.size()) {
             // The column named is the first one the row lacks.

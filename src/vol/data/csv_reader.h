@@ -7,7 +7,9 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <vector>
 
+#include "vol/data/column_builder.h"
 #include "vol/data/table.h"
 
 namespace vol {
@@ -19,6 +21,7 @@ struct CsvOptions {
     std::size_t maxFieldBytes = 64u << 20;         // a longer field is an error, not an allocation
     std::size_t maxColumns = 100000;               // a wider header is an error (each column costs memory)
     std::size_t chunkBytes = 1u << 20;             // read size while streaming
+    std::vector<KindOverride> kinds;               // --kind COLUMN=KIND: a column's kind, not inferred
 };
 
 /// Reads a CSV file with a header row (opened under the input policy, input_file.h: a regular file,

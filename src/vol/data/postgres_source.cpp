@@ -279,12 +279,15 @@ Table readPostgres(const std::string& url, const PostgresRequest& request) {
             names.emplace_back(nm && *nm ? nm : fmt::format("column {}", c + 1));
             if (const std::string bad = describeInvalidUtf8(names.back(), "name"); !bad.empty())
                 throw InputError(fmt::format("{}: column {}: {}", where, c + 1, bad));
-            builders.emplace_back(names.back());
             if (PQftype(r, c) == kByteaOid)
                 throw InputError(fmt::format("{}: column \"{}\" is bytea (binary); expected numbers, text or NULL", where,
                                              names.back()));
             kinds.push_back(valueKind(PQftype(r, c)));
         }
+        // --kind: every column it names must be in the result
+        const std::vector<const KindOverride*> forced =
+            matchKindOverrides(request.kinds, names, request.table.empty() ? where : where + ":" + request.table);
+        for (std::size_t c = 0; c < names.size(); ++c) builders.emplace_back(names[c], ColumnOptions{.forced = forced[c]});
         described = true;
     };
     std::size_t row = 0;
@@ -309,14 +312,22 @@ Table readPostgres(const std::string& url, const PostgresRequest& request) {
                         throw InputError(fmt::format("{}: row {}, column {}: {}", where, row,
                                                      quotedText(names[static_cast<std::size_t>(c)]), bad));
                     ColumnBuilder::Result added = ColumnBuilder::Result::Ok;
-                    switch (kinds[static_cast<std::size_t>(c)]) {
+                    // --kind nominal takes the server's own text of a number, and true/false for a bool
+                    const ValueKind kind = b.wantsText() ? ValueKind::Text : kinds[static_cast<std::size_t>(c)];
+                    switch (kind) {
                         case ValueKind::Bool: added = b.addNumber(text == "t" ? 1.0 : 0.0); break;
                         case ValueKind::Number:
                             if (auto v = parseServerNumber(text)) added = b.addNumber(*v);
                             else added = b.addText(text);
                             break;
-                        case ValueKind::Text: added = b.addText(text); break;
+                        case ValueKind::Text:
+                            added = kinds[static_cast<std::size_t>(c)] == ValueKind::Bool ? b.addText(text == "t" ? "true" : "false")
+                                                                                          : b.addText(text);
+                            break;
                     }
+                    if (added == ColumnBuilder::Result::Mismatch)
+                        throw InputError(fmt::format("{}: row {}, column {}: {}", where, row,
+                                                     quotedText(names[static_cast<std::size_t>(c)]), b.error()));
                     if (added == ColumnBuilder::Result::NonFinite)
                         throw InputError(fmt::format("{}: row {}, column {}: expected a finite number or NULL, got {}",
                                                      where, row, quotedText(names[static_cast<std::size_t>(c)]), quotedText(text)));

@@ -12,6 +12,9 @@
 #include <string>
 #include <string_view>
 
+#include <vector>
+
+#include "vol/data/column_builder.h"
 #include "vol/data/table.h"
 
 namespace vol {
@@ -19,6 +22,7 @@ namespace vol {
 struct PostgresRequest {
     std::string table;  // a table or view in the current schema, or "schema.table"; or
     std::string query;  // a SELECT statement; exactly one of the two is set
+    std::vector<KindOverride> kinds;  // --kind COLUMN=KIND: a column's kind, not inferred
 };
 
 /// True when the data string names a PostgreSQL database (starts with postgresql:// or postgres://).

@@ -130,8 +130,12 @@ Table readSqlite(const std::filesystem::path& path, const SqliteRequest& request
         names.emplace_back(nm ? nm : fmt::format("column {}", c + 1));
         if (const std::string bad = describeInvalidUtf8(names.back(), "name"); !bad.empty())
             throw InputError(fmt::format("{}: column {}: {}", where, c + 1, bad));
-        builders.emplace_back(names.back());
     }
+    // --kind: every column it names must be in the result (said before any row is read)
+    const std::vector<const KindOverride*> forced = matchKindOverrides(request.kinds, names, source);
+    for (int c = 0; c < n; ++c)
+        builders.emplace_back(names[c], ColumnOptions{.declared = sqliteDeclaredType(sqlite3_column_decltype(st.get(), c)),
+                                                      .forced = forced[static_cast<std::size_t>(c)]});
     const double timeout = resourceLimits().timeoutSeconds;
     QueryWatch watch{std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                                             std::chrono::duration<double>(timeout > 0 ? timeout : 0.0)),
@@ -145,7 +149,10 @@ Table readSqlite(const std::filesystem::path& path, const SqliteRequest& request
         rows.add();
         for (int c = 0; c < n; ++c) {
             ColumnBuilder::Result r = ColumnBuilder::Result::Ok;
-            switch (sqlite3_column_type(st.get(), c)) {
+            int type = sqlite3_column_type(st.get(), c);
+            // A TEXT column (or --kind nominal) takes its numbers as SQLite writes them: an INTEGER exactly.
+            if ((type == SQLITE_INTEGER || type == SQLITE_FLOAT) && builders[c].wantsText()) type = SQLITE_TEXT;
+            switch (type) {
                 case SQLITE_NULL: builders[c].addMissing(); break;
                 case SQLITE_INTEGER: r = builders[c].addNumber(static_cast<double>(sqlite3_column_int64(st.get(), c))); break;
                 case SQLITE_FLOAT: r = builders[c].addNumber(sqlite3_column_double(st.get(), c)); break;
@@ -165,6 +172,8 @@ Table readSqlite(const std::filesystem::path& path, const SqliteRequest& request
             if (r == ColumnBuilder::Result::NonFinite)
                 throw InputError(fmt::format("{}: row {}, column {}: expected a finite number or NULL, got infinity",
                                              where, row, quotedText(names[c])));
+            if (r == ColumnBuilder::Result::Mismatch)
+                throw InputError(fmt::format("{}: row {}, column {}: {}", where, row, quotedText(names[c]), builders[c].error()));
         }
     }
     sqlite3_progress_handler(db.get(), 0, nullptr, nullptr);

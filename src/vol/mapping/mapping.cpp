@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
 #include <charconv>
 #include <fstream>
 #include <map>
@@ -90,9 +91,21 @@ Mapping defaultMapping(const GlyphType& type, const Table& table) {
         bindIf(Feature::Colour2, y);
         return m;
     }
+    // Columns with few missing values first: a column missing more than kFewMissing of its values
+    // comes after every column that is not, those in order of how many they miss; a column with no
+    // value at all is never chosen. Ties keep the table's order.
     std::vector<std::size_t> numeric;
-    for (std::size_t c = 0; c < table.columnCount(); ++c)
-        if (table.column(c).kind != ColumnKind::Nominal) numeric.push_back(c);
+    std::vector<std::size_t> missing(table.columnCount(), 0);
+    for (std::size_t c = 0; c < table.columnCount(); ++c) {
+        const Column& col = table.column(c);
+        missing[c] = col.missingCount();
+        if (col.kind != ColumnKind::Nominal && missing[c] < col.size()) numeric.push_back(c);
+    }
+    const auto rank = [&](std::size_t c) {
+        const bool few = static_cast<double>(missing[c]) <= kFewMissing * static_cast<double>(table.rows());
+        return few ? std::size_t{0} : missing[c];
+    };
+    std::stable_sort(numeric.begin(), numeric.end(), [&](std::size_t a, std::size_t b) { return rank(a) < rank(b); });
     const Feature order[] = {Feature::X, Feature::Y, Feature::Z, Feature::Shape};
     for (std::size_t n = 0; n < numeric.size() && n < 4; ++n) bindIf(order[n], numeric[n]);
     return m;

@@ -41,7 +41,10 @@ private:
 
 /// The mapping of the seed's table H.1 where the table has X, Y, Z and W: x=X, y=Y, z=Z, shape=W,
 /// sand height=Z, sand colours X and Y, head colour X, foot colour Y (cross and diamond: colours X, Y).
-/// Other tables: the first three numeric columns drive x, y, z and the fourth shape.
+/// Other tables: the first three numeric (not nominal) columns drive x, y, z and the fourth shape,
+/// preferring columns with few missing values: those missing at most kFewMissing of their values
+/// in table order, then the others by how many they miss; a column with no values is left out.
+inline constexpr double kFewMissing = 0.05;
 Mapping defaultMapping(const GlyphType& type, const Table& table);
 
 /// Applies "feature=target" assignments on top of base. target: a dimension name, a constant in
