@@ -17,6 +17,14 @@ inline Column textColumn(const std::string& name, std::initializer_list<const ch
     return std::move(b).finish();
 }
 
+/// A column from texts read as `kind`, as `--kind NAME=KIND` reads it.
+inline Column textColumnOf(ColumnKind kind, const std::string& name, std::initializer_list<const char*> texts) {
+    const KindOverride forced{name, kind, "--kind " + name + "=" + std::string(kindName(kind))};
+    ColumnBuilder b(name, {.forced = &forced});
+    for (const char* t : texts) b.addText(t);
+    return std::move(b).finish();
+}
+
 inline Column numberColumn(const std::string& name, const std::vector<double>& values) {
     ColumnBuilder b(name);
     for (double v : values) b.addNumber(v);
@@ -30,7 +38,8 @@ inline Table carTable() {
                               textColumn("Weight", {"919", "1210", "2550", "1500", "1190", "1700", "1010", "1300", "1100", "1900"}),
                               textColumn("Make", {"Alder", "Elkin", "Castell", "Alder", "Dunmore", "Elkin", "Alder", "Castell", "Elkin", "Dunmore"}),
                               textColumn("Price", {"3550", "9000", "90750", "18000", "8000", "30000", "5200", "11000", "6100", "45000"}),
-                              textColumn("Doors", {"3", "5", "5", "4", "5", "3", "5", "5", "4", "5"})});
+                              // ten rows are too few for three levels to be inferred ordinal (column_builder.h): declared
+                              textColumnOf(ColumnKind::Ordinal, "Doors", {"3", "5", "5", "4", "5", "3", "5", "5", "4", "5"})});
 }
 
 }  // namespace vol::test
