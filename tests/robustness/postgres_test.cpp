@@ -177,12 +177,13 @@ TEST_F(Postgres, ByteaIsRefused) {
     EXPECT_NE(m.find("bytea"), std::string::npos) << m;
 }
 
-TEST_F(Postgres, ManyCategoriesAndDatesAsText) {
+TEST_F(Postgres, ManyCategoriesAndDates) {
     const Table t = table("categories");
     ASSERT_EQ(t.rows(), 2000u);
     EXPECT_EQ(t.column(0).kind, ColumnKind::Nominal);
     EXPECT_EQ(t.column(0).categories.size(), 2000u);
-    EXPECT_EQ(t.column(1).kind, ColumnKind::Nominal);  // dates are text, as in CSV
+    EXPECT_EQ(t.column(1).kind, ColumnKind::Time);  // the server's ISO dates, recognised as in CSV
+    EXPECT_EQ(t.column(1).rawText(0), "2020-01-02");
 }
 
 TEST_F(Postgres, QuotesIdentifiers) {
