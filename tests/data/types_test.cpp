@@ -194,6 +194,13 @@ TEST(TextColumn, NumberLikeTextIsKeptAsWritten) {
     EXPECT_THAT(c.categories, ElementsAre("+3", "-0", ".5", "0042", "007", "1.50", "1e3", "2.50", "abc"));
 }
 
+TEST(TextColumn, EveryNumberFormIsKeptAsWritten) {
+    const std::vector<std::string> forms = {"0", "-0", "0.5", "-0.5", "100", "100.0", "0.0001", "0.00001", "1e-05", "123456789012345",
+                                            "1234567890123456", "12345678901234567890", "0.1234567890123456", "3.14159265358979",
+                                            "5.", "1E5", "0.30000000000000004", "9007199254740993", "-12.250", "x"};
+    EXPECT_EQ(texts(col(parse(csvColumn("v", forms)), "v")), forms);
+}
+
 TEST(TextColumn, QuotedFieldsKeepTheirBlanks) {
     const Table t = parse("code\n\" 007\"\n12\nx\n");
     EXPECT_EQ(texts(col(t, "code")), (std::vector<std::string>{" 007", "12", "x"}));

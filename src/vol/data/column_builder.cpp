@@ -66,6 +66,48 @@ NumberParse parseNumber(std::string_view s, double& out) {
 
 // The text a number is written back as (Column::rawText): shortest round-trip form.
 std::string numberText(double v) { return fmt::format("{}", v); }
+
+// Whether `t` is how numberText writes the number it spells, seen from its characters where they
+// settle it: Yes for an optional '-', an integer part without leading zeros, an optional fraction
+// that does not end in 0, no exponent, at most 15 significant digits (so no shorter text names the
+// same double) and a magnitude from 1e-4 up (written without an exponent); No for what numberText
+// never writes (a '+', 'E', leading zeros, a fraction or mantissa ending in 0, "5.", an exponent
+// in -4..15, where it writes the digits out); Unsure otherwise, to be formatted and compared.
+enum class Canonical { Yes, No, Unsure };
+
+Canonical canonicalForm(std::string_view t) {
+    std::size_t i = 0;
+    if (i < t.size() && t[i] == '+') return Canonical::No;
+    if (i < t.size() && t[i] == '-') ++i;
+    const std::size_t intStart = i;
+    while (i < t.size() && t[i] >= '0' && t[i] <= '9') ++i;
+    const std::size_t intDigits = i - intStart;
+    if (intDigits > 1 && t[intStart] == '0') return Canonical::No;
+    if (intDigits == 0) return t.substr(intStart).starts_with('.') ? Canonical::No : Canonical::Unsure;  // ".5"
+    const bool zeroInt = t[intStart] == '0';
+    std::size_t significant = zeroInt ? 0 : intDigits, leadingZeros = 0;
+    if (i < t.size() && t[i] == '.') {
+        const std::size_t fracStart = ++i;
+        while (i < t.size() && t[i] >= '0' && t[i] <= '9') ++i;
+        if (i == fracStart || t[i - 1] == '0') return Canonical::No;  // "5." or "1.50", "1.50e3"
+        if (zeroInt)
+            while (t[fracStart + leadingZeros] == '0') ++leadingZeros;
+        significant += (i - fracStart) - leadingZeros;
+    }
+    if (i < t.size()) {
+        if (t[i] == 'E') return Canonical::No;
+        if (t[i] != 'e') return Canonical::Unsure;
+        int exponent = 0;
+        std::string_view e = t.substr(i + 1);
+        if (!e.empty() && e.front() == '+') e.remove_prefix(1);
+        const auto [p, ec] = std::from_chars(e.data(), e.data() + e.size(), exponent);
+        if (ec == std::errc() && p == e.data() + e.size() && exponent >= -4 && exponent < 16) return Canonical::No;
+        return Canonical::Unsure;
+    }
+    if (intStart == 1 && zeroInt && significant == 0) return Canonical::Unsure;  // "-0", "-0.0..."
+    return significant <= 15 && leadingZeros <= 3 ? Canonical::Yes : Canonical::Unsure;
+}
+
 std::string dateText(double seconds) { return formatDateTime(seconds, timeUnitOf(seconds)); }
 
 constexpr const char* kKindNames = "quantitative, ordinal, nominal, time";
@@ -184,9 +226,16 @@ void ColumnBuilder::keepOriginal(std::string_view text, std::string_view canonic
 
 void ColumnBuilder::pushNumber(double value, std::string_view text) {
     if (!text.empty() && !options_.forced) {
-        char buffer[64];  // the shortest round-trip form of a double fits in 24 characters
-        const auto end = fmt::format_to_n(buffer, sizeof buffer, "{}", value);
-        keepOriginal(text, std::string_view(buffer, std::min(end.size, sizeof buffer)));
+        switch (canonicalForm(text)) {
+            case Canonical::Yes: break;
+            case Canonical::No: keepOriginal(text, {}); break;
+            case Canonical::Unsure: {
+                char buffer[64];  // the shortest round-trip form of a double fits in 24 characters
+                const auto end = fmt::format_to_n(buffer, sizeof buffer, "{}", value);
+                keepOriginal(text, std::string_view(buffer, std::min(end.size, sizeof buffer)));
+                break;
+            }
+        }
     }
     if (allIntegers_) {
         if (value != std::floor(value)) {

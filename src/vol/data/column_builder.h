@@ -151,7 +151,9 @@ private:
     std::set<double> levels_;
     bool allIntegers_ = true;
     // numbers and dates: the texts their values do not give back as written ("007", "1.50",
-    // "Jun 12 1998"), by row, so that a column that turns out to be text keeps them
+    // "Jun 12 1998"), by row, so that a column that turns out to be text keeps them. They cost
+    // about their length plus 16 bytes each while the column is read (a column of 1.234560e-01
+    // texts holds them all); numbers written in shortest form cost nothing.
     std::vector<std::size_t> originalRows_, originalEnds_;
     std::string originalText_;
     // text: category text -> provisional code (order of first appearance)
