@@ -3,6 +3,7 @@
 
 #include <cctype>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <optional>
 #include <span>
@@ -124,10 +125,59 @@ void addRenderCommand(CLI::App& app) {
     });
 }
 
+namespace {
+
+// `pick --record N`: where record N is seen.
+void pickRecord(const SceneOptions& options, std::size_t record, bool json, const std::string& sound) {
+    if (!sound.empty()) throw InputError("--sound: goes with --at (the tone of the glyph at a pixel), not with --record");
+    BuiltScene b = buildScene(options);
+    if (record >= b.table.rows())
+        throw InputError(fmt::format("--record {}: no such record; {} has {} (0 to {})", record, b.table.source(), b.table.rows(),
+                                     b.table.rows() - 1));
+    const auto glyph = b.glyphOf(record);
+    std::optional<GlyphLocation> loc;
+    if (glyph) {
+        GlyphResources resources(b.scene.prefs.resolution, b.scene.prefs.templateLevels);
+        loc = locateGlyph(b.scene, b.camera, resources, *glyph, options.width, options.height);
+    }
+    // Why it cannot be seen, "" when it can (or is hidden behind another glyph).
+    std::string reason;
+    if (!glyph) reason = "not drawn: " + b.whyNotDrawn(record);
+    else if (!loc->onScreen) reason = "off-screen: outside the image";
+    else if (!loc->visible && !loc->covers) reason = "too small: its voxels cover no pixel centre";
+    const bool hidden = loc && !loc->visible && loc->covers;
+    const std::optional<std::uint32_t> hiddenBy = hidden && loc->front ? std::optional(loc->front->record) : std::nullopt;
+    if (json) {
+        nlohmann::ordered_json j;
+        j["record"] = record;
+        if (loc) j["px"] = {static_cast<long>(loc->px.x), static_cast<long>(loc->px.y)};
+        else j["px"] = nullptr;
+        if (loc) j["depth"] = std::round(static_cast<double>(loc->depth) * 1e4) / 1e4;
+        else j["depth"] = nullptr;
+        j["visible"] = loc && loc->visible;
+        if (hiddenBy) j["hidden_by"] = *hiddenBy;
+        else j["hidden_by"] = nullptr;
+        if (!reason.empty()) j["reason"] = reason;
+        fmt::print("{}\n", j.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace));
+        return;
+    }
+    if (!glyph) {
+        fmt::print("record {}: {}\n", record, reason);
+        return;
+    }
+    const std::string where = fmt::format("pixel {},{} (depth {:.4f})", static_cast<long>(loc->px.x), static_cast<long>(loc->px.y), loc->depth);
+    if (loc->visible) fmt::print("record {}: visible at {}\n", record, where);
+    else if (hidden && hiddenBy) fmt::print("record {}: hidden at {} behind record {}\n", record, where, *hiddenBy);
+    else fmt::print("record {}: not visible at {}: {}\n", record, where, reason);
+}
+
+}  // namespace
+
 void addPickCommand(CLI::App& app) {
     struct Options {
         SceneOptions scene;
         std::vector<float> at;
+        std::size_t record = 0;
         bool json = false;
         std::string sound;
         std::string timbre = "organ";
@@ -135,13 +185,22 @@ void addPickCommand(CLI::App& app) {
     auto o = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("pick", "Print the record drawn at an image pixel (same scene flags as render)");
     addSceneOptions(*cmd, o->scene);
-    cmd->add_option("--at", o->at, "Pixel PX,PY (origin top left)")->delimiter(',')->expected(2)->required()->check(numberIn(rules::kPixel));
+    CLI::Option* at =
+        cmd->add_option("--at", o->at, "Pixel PX,PY (origin top left)")->delimiter(',')->expected(2)->check(numberIn(rules::kPixel));
+    CLI::Option* record = cmd->add_option("--record", o->record,
+                                          "Find record N (0-based row of the source) in the picture: its pixel, depth, and whether it "
+                                          "is visible or hidden (then by which record); a record not drawn is said so, with why")
+                              ->check(wholeNumber())
+                              ->excludes(at);
+    at->excludes(record);
     cmd->add_flag("--json", o->json, "Print JSON");
     cmd->add_option("--sound", o->sound,
                     "Write the picked glyph's tone (its sound feature's pitch, heard from where it is drawn) to FILE.wav: "
                     "stereo, 16-bit, 44100 Hz, mixed by OpenAL Soft's loopback device");
     cmd->add_option("--timbre", o->timbre, "Timbre of the tone: " + audio::timbreNames())->capture_default_str();
-    cmd->callback([o] {
+    cmd->callback([o, record] {
+        if (record->count() > 0) return pickRecord(o->scene, o->record, o->json, o->sound);
+        if (o->at.empty()) throw InputError("pick: give --at PX,PY (a pixel) or --record N (a record)");
         if (o->at[0] >= o->scene.width || o->at[1] >= o->scene.height)
             throw InputError(fmt::format("--at {},{}: outside the {}x{} image (--width, --height)", o->at[0], o->at[1], o->scene.width,
                                          o->scene.height));

@@ -6,6 +6,7 @@
 #include "scene_options.h"
 #include "viewer.h"
 #include "vol/base/error.h"
+#include "vol/base/text.h"
 
 namespace vol::cli {
 
@@ -38,6 +39,10 @@ void addViewCommand(CLI::App& app) {
         v.prefs = b.scene.prefs;
         v.missing = b.missing;
         v.scales = b.scales;
+        v.keep = std::move(b.keep);
+        v.highlight = std::move(b.highlighted);
+        v.whereText = shownText(b.where, 48);
+        v.highlightText = shownText(b.highlight, 48);
         v.camera = b.userCamera;
         v.frameCamera = b.framed;
         v.width = o->scene.width;

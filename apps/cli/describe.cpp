@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "vol/base/text.h"
+
 namespace vol::cli {
 
 namespace {
@@ -60,9 +62,10 @@ nlohmann::ordered_json describeFrame(const FrameList& f, const BuiltScene& b, co
         if (c < r.missing.size() && r.missing[c]) (skip ? notDrawn : drawnMissing)[b.table.column(c).name] = r.missing[c];
         if (c < r.outside.size() && r.outside[c]) outside[b.table.column(c).name] = r.outside[c];
     }
+    if (r.filtered) notDrawn["filtered"] = r.filtered;  // by --where
     nlohmann::ordered_json records = {{"total", r.total}, {"drawn", r.drawn()}, {"not_drawn", notDrawn}};
     if (!outside.empty()) records["outside_range"] = outside;
-    if (r.filtered) records["filtered"] = r.filtered;
+    if (r.filtered) records["filtered"] = {{"expression", shownText(b.where, kMaxFilterBytes)}, {"count", r.filtered}};
     if (b.scene.guides) records["missing_mode"] = std::string(missingModeName(b.scene.guides->records.missing));
     if (!drawnMissing.empty()) records["drawn_missing"] = drawnMissing;
     if (!r.marked.empty()) records["marked"] = r.marked.size();

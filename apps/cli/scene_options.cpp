@@ -11,6 +11,7 @@
 #include "vol/scene/plot_scene.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace vol::cli {
 
@@ -68,6 +69,15 @@ void addSceneOptions(CLI::App& cmd, SceneOptions& o) {
     cmd.add_option("--invert", o.inverted, "COLUMN: high values low (repeatable)")->group(r);
     cmd.add_option("--range", o.ranges, "COLUMN=LO,HI: the values mapped to the ends (dates on a time column); values outside are not drawn")
         ->group(r);
+    auto* find = "Finding records";
+    cmd.add_option("--where", o.where,
+                   "EXPR: draw only the records where EXPR holds; the others are counted as not drawn. Comparisons "
+                   "(< <= > >= == !=) of columns with numbers and 'strings', COLUMN in LO..HI, and, or, not, parentheses; "
+                   "names with spaces in double quotes or backquotes: \"Price (USD)\" > 1000 and Make == 'Alder'")
+        ->group(find)->check(nonEmpty("an expression"));
+    cmd.add_option("--highlight", o.highlight,
+                   "EXPR (as --where): draw the matching records highlighted (ringed, full colour) and the others dimmed")
+        ->group(find)->check(nonEmpty("an expression"));
     auto* c = "Camera";
     cmd.add_option("--azimuth", o.camera.azimuth, "Degrees about the vertical axis")->group(c)->capture_default_str()->check(numberIn(rules::kAzimuth));
     cmd.add_option("--elevation", o.camera.elevation, "Degrees above the xz plane")->group(c)->capture_default_str()->check(numberIn(rules::kElevation));
@@ -108,7 +118,12 @@ BuiltScene buildScene(const SceneOptions& o) {
     scene.prefs.slicing.shading = o.shading == "depth" ? Shading::DepthGrading : o.shading == "none" ? Shading::None : Shading::Lambert;
     const bool hues = o.colourMode == "hues" || (o.colourMode == "auto" && seedColumns(table));
     scene.prefs.colours.mode = hues ? ColourMode::Hues : ColourMode::Viridis;
-    PlotData plot = makePlotScene(scene, mapping, table, {.missing = *missing, .limit = o.limit, .scales = scales});
+    std::vector<std::uint8_t> keep, highlighted;
+    if (!o.where.empty()) keep = RecordFilter::parse(o.where, table, "--where").evaluate(table);
+    if (!o.highlight.empty()) highlighted = RecordFilter::parse(o.highlight, table, "--highlight").evaluate(table);
+    PlotData plot = makePlotScene(scene, mapping, table,
+                                  {.missing = *missing, .limit = o.limit, .scales = scales, .keep = keep, .highlight = highlighted,
+                                   .highlightText = shownText(o.highlight, 48), .filterText = shownText(o.where, 48)});
     if (plot.report.total == 0) throw InputError(fmt::format("{}: no records to draw", table.source()));
     BuiltScene b{std::move(table), std::move(plot.normalized), std::move(mapping), std::move(scene), o.camera,
                  o.mode == "nav" ? RenderMode::Navigation : RenderMode::HighDetail};
@@ -117,6 +132,11 @@ BuiltScene buildScene(const SceneOptions& o) {
     b.missing = *missing;
     b.report = std::move(plot.report);
     b.records = std::move(plot.records);
+    b.limit = o.limit;
+    b.where = o.where;
+    b.highlight = o.highlight;
+    b.keep = std::move(keep);
+    b.highlighted = std::move(highlighted);
     b.userCamera = o.camera;
     b.userCamera.projection = o.perspective ? Projection::Perspective : Projection::Orthographic;
     b.framed = o.target.empty();
@@ -135,6 +155,27 @@ std::optional<std::size_t> BuiltScene::glyphOf(std::size_t record) const {
     const auto it = std::lower_bound(records.begin(), records.end(), static_cast<std::uint32_t>(record));
     if (it == records.end() || *it != record) return std::nullopt;
     return static_cast<std::size_t>(it - records.begin());
+}
+
+std::string BuiltScene::whyNotDrawn(std::size_t record) const {
+    if (glyphOf(record)) return "";
+    if (record >= table.rows()) return fmt::format("no such record (the table has {})", table.rows());
+    if (limit > 0 && record >= limit) return fmt::format("beyond --limit {}", limit);
+    if (!keep.empty() && !keep[record]) return "filtered out by --where " + shownText(where);
+    std::string missingText, outsideText;
+    std::vector<std::size_t> seen;
+    for (std::size_t f = 0; f < kFeatureCount; ++f) {
+        const Binding& bd = mapping.binding(static_cast<Feature>(f));
+        if (bd.kind != Binding::Kind::Dimension || std::find(seen.begin(), seen.end(), bd.column) != seen.end()) continue;
+        seen.push_back(bd.column);
+        const Column& c = table.column(bd.column);
+        if (c.isMissing(record)) missingText += fmt::format("{}{} missing", missingText.empty() ? "" : ", ", shownText(c.name));
+        else if (normalized && std::isnan(normalized->value(bd.column, record)))
+            outsideText += fmt::format("{}{} outside --range", outsideText.empty() ? "" : ", ", shownText(c.name));
+    }
+    if (!missingText.empty() || !outsideText.empty())
+        return missingText + (missingText.empty() || outsideText.empty() ? "" : ", ") + outsideText;
+    return "not drawn";
 }
 
 void reportRecords(const BuiltScene& b, const char* command) {

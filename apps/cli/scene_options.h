@@ -6,6 +6,7 @@
 #include <string>
 
 #include "commands.h"
+#include "vol/data/filter.h"
 #include "vol/data/normalize.h"
 #include "vol/data/scale.h"
 #include "vol/mapping/instances.h"
@@ -33,6 +34,9 @@ struct SceneOptions {
     std::vector<std::string> scales;        // --scale COLUMN=linear|log|sqrt|rank
     std::vector<std::string> inverted;      // --invert COLUMN
     std::vector<std::string> ranges;        // --range COLUMN=LO,HI
+    // Finding records (DESIGN 11)
+    std::string where;                      // --where EXPR (data/filter.h): records not matching are not drawn; "" = all
+    std::string highlight;                  // --highlight EXPR: matching records highlighted, the rest dimmed; "" = none
 };
 
 void addSceneOptions(CLI::App& cmd, SceneOptions& o);
@@ -52,11 +56,18 @@ struct BuiltScene {
     bool framed = true;     // the camera is framed (each --orbit frame is framed again)
     Camera userCamera;      // the camera the flags give (its zoom multiplies the framed one)
     std::vector<std::uint32_t> records;  // per glyph, its record (glyphs are the drawn records only)
+    std::size_t limit = 0;               // --limit (0 = all records)
+    std::string where, highlight;        // the expressions, empty when not given
+    std::vector<std::uint8_t> keep;      // --where: per record, 1 where it matches; empty without --where
+    std::vector<std::uint8_t> highlighted;  // --highlight: per record, 1 where it matches; empty without it
 
     /// The camera of a frame turned `azimuth` degrees from the first.
     Camera cameraAt(float azimuth, int width, int height) const;
     /// The glyph index of a record, or nullopt when the record is not drawn.
     std::optional<std::size_t> glyphOf(std::size_t record) const;
+    /// Why a record has no glyph ("filtered out by --where ...", "Power missing", "beyond --limit 10"),
+    /// "" when it has one.
+    std::string whyNotDrawn(std::size_t record) const;
 };
 
 /// Loads the source, resolves the mapping, makes the instances and the guides. @throws InputError.

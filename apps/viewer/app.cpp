@@ -147,7 +147,14 @@ void App::rebuildInstances() {
     const bool generated = options_.source.data.empty() || options_.source.data == "2sphere";
     const std::span<const ColumnScale> scales =
         options_.scales.size() == table_.columnCount() ? std::span<const ColumnScale>(options_.scales) : std::span<const ColumnScale>();
-    makePlotScene(scene_, mapping_, table_, {.missing = options_.missing, .limit = generated ? 0 : recordsPref_, .scales = scales});
+    // --where and --highlight hold per record of the table they were evaluated on; not for another table
+    auto perRecord = [this](const std::vector<std::uint8_t>& v) {
+        return v.size() == table_.rows() ? std::span<const std::uint8_t>(v) : std::span<const std::uint8_t>();
+    };
+    const std::span<const std::uint8_t> keep = perRecord(options_.keep), highlight = perRecord(options_.highlight);
+    makePlotScene(scene_, mapping_, table_,
+                  {.missing = options_.missing, .limit = generated ? 0 : recordsPref_, .scales = scales, .keep = keep,
+                   .highlight = highlight, .highlightText = options_.highlightText, .filterText = options_.whereText});
     if (selected_ && *selected_ >= scene_.glyphs.size()) selected_.reset();
     markSceneChanged();
     updateDetail();

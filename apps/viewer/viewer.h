@@ -27,6 +27,9 @@ struct ViewerOptions {
     ScenePreferences prefs;
     MissingMode missing = MissingMode::Skip;  // records missing a mapped value (mapping/instances.h)
     std::vector<ColumnScale> scales;          // per column of `table` (data/scale.h); empty: linear
+    std::vector<std::uint8_t> keep;           // --where: per record of `table`, 0 = not drawn (counted); empty: all
+    std::vector<std::uint8_t> highlight;      // --highlight: per record of `table`, 1 = highlighted, the rest dimmed; empty: none
+    std::string whereText, highlightText;     // the expressions, for the account of records and the legend
     Camera camera;
     bool frameCamera = true;             // the home camera is `camera` framed to the 3D view (its zoom multiplies; scene/plot_overlay.h)
     int width = 1280, height = 800;      // window size

@@ -9,7 +9,7 @@ target_link_libraries(vol_base PUBLIC fmt::fmt Threads::Threads PRIVATE vol_warn
 
 add_library(vol_data STATIC data/table.cpp data/column_builder.cpp data/csv_reader.cpp data/sqlite_source.cpp
                             data/normalize.cpp data/two_sphere.cpp data/source.cpp data/csv_writer.cpp
-                            data/time.cpp data/scale.cpp)
+                            data/time.cpp data/scale.cpp data/filter.cpp)
 target_sources(vol_data PRIVATE data/postgres_source.cpp)
 target_link_libraries(vol_data PUBLIC vol_base PRIVATE SQLite::SQLite3 vol_warnings)
 target_link_libraries(vol_data PRIVATE PostgreSQL::PostgreSQL)
