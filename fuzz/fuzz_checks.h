@@ -11,6 +11,7 @@
 #include "vol/base/error.h"
 #include "vol/data/csv_reader.h"
 #include "vol/data/csv_writer.h"
+#include "vol/data/filter.h"
 #include "vol/data/normalize.h"
 #include "vol/data/two_sphere.h"
 #include "vol/mapping/mapping.h"
@@ -110,6 +111,49 @@ inline void mappingOne(std::string_view text) {
         throw FuzzInvariantError(std::string("mappingToJson wrote JSON that parseMappingJson refuses: ") + e.what());
     }
     (void)describeMapping(m, table);
+}
+
+/// The table the filter target parses against: a number column with a missing value, an ordinal, a
+/// nominal column with a space in its name, a time column.
+inline const Table& filterTable() {
+    static const Table table = parseCsv(
+        "price,doors,Make (brand),day\n"
+        "3550,3,Alder,1998-06-12\n"
+        "NA,5,Elkin,2001-01-30\n"
+        "-1e300,4,,1970-01-01\n"
+        "90750,5,Castell,NA\n"
+        "0.5,3,Alder,2024-02-29\n",
+        "filter.csv");
+    return table;
+}
+
+/// RecordFilter::parse over arbitrary bytes: only InputError escapes, with a message that names the
+/// flag and stays short; an expression that parses evaluates on every record as matches() says, and
+/// `not (EXPR)` matches exactly the records where EXPR is false (three-valued logic: never both).
+inline void filterOne(std::string_view text) {
+    const Table& table = filterTable();
+    RecordFilter f;
+    try {
+        f = RecordFilter::parse(text, table, "--where");
+    } catch (const InputError& e) {
+        const std::string_view m = e.what();
+        require(m.substr(0, 8) == "--where ", "a filter error that does not start with the flag");
+        require(m.size() < 1024, "a filter error longer than 1 KiB");
+        return;
+    }
+    require(f.comparisons() >= 1 && f.comparisons() <= kMaxFilterComparisons, "a filter with no comparison or too many");
+    const std::vector<std::uint8_t> keep = f.evaluate(table);
+    require(keep.size() == table.rows(), "evaluate() returned the wrong number of records");
+    for (std::size_t r = 0; r < table.rows(); ++r) require((keep[r] != 0) == f.matches(table, r), "evaluate() and matches() disagree");
+    const std::string negated = "not (" + std::string(text) + ")";
+    RecordFilter n;
+    try {
+        n = RecordFilter::parse(negated, table, "--where");
+    } catch (const InputError&) {
+        return;  // one level deeper or longer than the limits allow
+    }
+    const std::vector<std::uint8_t> other = n.evaluate(table);
+    for (std::size_t r = 0; r < table.rows(); ++r) require(!(keep[r] && other[r]), "a record matches both EXPR and not (EXPR)");
 }
 
 }  // namespace vol::fuzz

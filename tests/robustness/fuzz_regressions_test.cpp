@@ -52,6 +52,15 @@ TEST(FuzzRegressions, MappingInputsParseOrFailCleanly) {
     }
 }
 
+TEST(FuzzRegressions, FilterInputsParseOrFailCleanly) {
+    const auto files = inputs("filter");
+    ASSERT_FALSE(files.empty()) << "no inputs under " << VOL_FUZZ_DIR;
+    for (const auto& f : files) {
+        SCOPED_TRACE(f.string());
+        EXPECT_NO_THROW(fuzz::filterOne(test::readFile(f)));
+    }
+}
+
 TEST(FuzzRegressions, MappingNumberOutOfDoubleRangeIsAnInputError) {
     // The first crasher: nlohmann::json throws out_of_range (not parse_error) for 1e400.
     const Table table = generateTwoSphere({.records = 4, .seed = 1});

@@ -1,0 +1,264 @@
+// Finding records through the built executable (DESIGN 11): --where counted in `render --describe`,
+// --highlight visible in the PNG, `pick --record` agreeing with `pick --at`, and a record hidden
+// behind another reported with the one in front. On tables the tests write themselves.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "robustness/cli_runner.h"
+#include "vol/base/image.h"
+#include "vol/io/png.h"
+
+namespace vol {
+namespace {
+
+using test::CliResult;
+using test::runCli;
+using test::TempDir;
+
+// Ten car listings; record 7 misses its power.
+const char* kCars =
+    "Power (kW),Consumption,Weight,Make,Price\n"
+    "46,5.6,919,Alder,3550\n"
+    "95,7.1,1210,Elkin,9000\n"
+    "230,14.2,2550,Castell,90750\n"
+    "120,8.8,1500,Alder,18000\n"
+    "88,6.9,1190,Dunmore,8000\n"
+    "150,10.4,1700,Elkin,30000\n"
+    "71,6.1,1010,Alder,5200\n"
+    ",7.7,1300,Castell,11000\n"
+    "64,,1100,Elkin,6100\n"
+    "180,12.9,1900,Dunmore,45000\n";
+
+std::vector<std::string> carScene(const std::string& data) {
+    return {"--data", data, "--glyph", "diamond", "--map", "x=Power (kW)", "--map", "y=Price", "--map", "z=Weight",
+            "--map", "colour1=Weight", "--width", "320", "--height", "240"};
+}
+
+std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+}
+
+nlohmann::json jsonOf(const CliResult& r) {
+    try {
+        return nlohmann::json::parse(r.out);
+    } catch (const std::exception& e) {
+        ADD_FAILURE() << "not JSON: " << e.what() << "\n" << r.describe();
+        return {};
+    }
+}
+
+void expectInputError(const CliResult& r, const std::string& expected) {
+    EXPECT_EQ(r.signal, 0) << r.describe();
+    EXPECT_EQ(r.exitCode, 2) << r.describe();
+    EXPECT_NE(r.err.find("volumetrics: error: "), std::string::npos) << r.describe();
+    EXPECT_NE(r.err.find(expected), std::string::npos) << "expected \"" << expected << "\" in\n" << r.describe();
+}
+
+TEST(FindRecords, WhereIsCountedInTheDescription) {
+    TempDir dir("find-where");
+    const std::string data = dir.file("cars.csv", kCars);
+    const CliResult r = runCli(with(with({"render"}, carScene(data)),
+                                    {"--where", "Make == 'Alder' or \"Power (kW)\" > 140", "-o", dir / "w.png", "--describe", dir / "w.json"}));
+    ASSERT_EQ(r.exitCode, 0) << r.describe();
+    const nlohmann::json d = nlohmann::json::parse(test::readFile(dir / "w.json"));
+    const nlohmann::json& rec = d["records"];
+    // matching: Alder (0, 3, 6) and power above 140 (2, 5, 9); record 7 (no power, Castell) is unknown, not matching
+    EXPECT_EQ(rec["total"], 10);
+    EXPECT_EQ(rec["drawn"], 6);
+    EXPECT_EQ(rec["not_drawn"]["filtered"], 4) << d.dump(2);
+    EXPECT_EQ(rec["filtered"]["count"], 4);
+    EXPECT_EQ(rec["filtered"]["expression"], "Make == 'Alder' or \"Power (kW)\" > 140");
+    EXPECT_FALSE(rec["not_drawn"].contains("Power (kW)")) << "record 7 is filtered out before its missing value counts";
+    EXPECT_NE(r.err.find("4 of 10 records not drawn: not matching Make == 'Alder'"), std::string::npos) << r.err;
+    // and without --where the missing values count instead
+    const CliResult all = runCli(with(with({"render"}, carScene(data)), {"-o", dir / "a.png", "--describe", dir / "a.json"}));
+    ASSERT_EQ(all.exitCode, 0) << all.describe();
+    const nlohmann::json a = nlohmann::json::parse(test::readFile(dir / "a.json"));
+    EXPECT_EQ(a["records"]["drawn"], 9);
+    EXPECT_EQ(a["records"]["not_drawn"]["Power (kW)"], 1);
+    EXPECT_FALSE(a["records"]["not_drawn"].contains("filtered"));
+}
+
+TEST(FindRecords, WhereErrorsNameTheFlagAndPosition) {
+    TempDir dir("find-where-errors");
+    const std::string data = dir.file("cars.csv", kCars);
+    const auto render = [&](const std::string& flag, const std::string& expr) {
+        return runCli(with(with({"render"}, carScene(data)), {flag, expr, "-o", dir / "e.png"}));
+    };
+    expectInputError(render("--where", "Price >"), "--where \"Price >\": at position 8: expected a column, a number or a 'string'");
+    expectInputError(render("--where", "Prise > 3"), "unknown column \"Prise\"");
+    expectInputError(render("--highlight", "(Make == 'Alder'"), "--highlight \"(Make == 'Alder'\": at position 17: expected ')'");
+    expectInputError(render("--where", ""), "--where");
+    expectInputError(render("--where", std::string(5000, '(')), "longer than 4096 bytes");
+    expectInputError(render("--where", std::string(40, '(') + "Price > 1" + std::string(40, ')')), "nested more than 32 levels deep");
+    expectInputError(render("--where", "Price > 1e999"), "out of range");
+    expectInputError(render("--where", "Make == '\xff' or \xfe > 1"), "unknown column \"\\xFE\"");
+    EXPECT_FALSE(std::filesystem::exists(dir / "e.png"));
+    // filtering everything out is said, not drawn as an empty picture silently
+    const CliResult none = render("--where", "Price < 0");
+    EXPECT_EQ(none.exitCode, 0) << none.describe();
+    EXPECT_NE(none.err.find("10 of 10 records not drawn: not matching Price < 0 (10)"), std::string::npos) << none.describe();
+}
+
+// Sums of the colour channels in a square around a pixel.
+double brightness(const RgbaImage& img, int cx, int cy, int half = 3) {
+    double s = 0;
+    for (int y = cy - half; y <= cy + half; ++y)
+        for (int x = cx - half; x <= cx + half; ++x)
+            if (x >= 0 && y >= 0 && x < img.width && y < img.height) s += img.at(x, y)[0] + img.at(x, y)[1] + img.at(x, y)[2];
+    return s;
+}
+
+TEST(FindRecords, HighlightBrightensTheMatchesAndDimsTheRest) {
+    TempDir dir("find-highlight");
+    // four records apart, all the same colour
+    const std::string data = dir.file("p.csv", "id,x,y,z\n0,0.2,0.2,0.5\n1,0.8,0.8,0.5\n2,0.2,0.8,0.5\n3,0.8,0.2,0.5\n");
+    const std::vector<std::string> scene = {"--data", data, "--glyph", "diamond", "--map", "x=x", "--map", "y=y", "--map", "z=z",
+                                            "--map", "colour1=0.9", "--map", "colour2=0.5", "--map", "size=0.8", 
+                                            "--map", "pose=0", "--map", "heading=0", "--map", "spin=0", "--map", "shape=0.5", "--map", "transparency=0",
+                                            "--map", "texture=0", "--map", "specular=0.3", "--map", "sound=0", "--azimuth", "0",
+                                            "--elevation", "0", "--width", "320", "--height", "240", "--no-legend"};
+    const CliResult plain = runCli(with(with({"render"}, scene), {"-o", dir / "plain.png"}));
+    ASSERT_EQ(plain.exitCode, 0) << plain.describe();
+    const CliResult lit =
+        runCli(with(with({"render"}, scene), {"--highlight", "id == 0", "-o", dir / "lit.png", "--describe", dir / "lit.json"}));
+    ASSERT_EQ(lit.exitCode, 0) << lit.describe();
+    const RgbaImage a = readPng(dir / "plain.png"), b = readPng(dir / "lit.png");
+    // where the glyphs of records 0 and 1 are
+    std::vector<std::pair<int, int>> at;
+    for (int rec : {0, 1}) {
+        const CliResult p = runCli(with(with({"pick"}, scene), {"--record", std::to_string(rec), "--json"}));
+        ASSERT_EQ(p.exitCode, 0) << p.describe();
+        const nlohmann::json j = jsonOf(p);
+        ASSERT_TRUE(j["visible"].get<bool>()) << j.dump();
+        at.emplace_back(j["px"][0].get<int>(), j["px"][1].get<int>());
+    }
+    const double plain0 = brightness(a, at[0].first, at[0].second), plain1 = brightness(a, at[1].first, at[1].second);
+    const double lit0 = brightness(b, at[0].first, at[0].second), lit1 = brightness(b, at[1].first, at[1].second);
+    EXPECT_NEAR(plain0, plain1, 0.1 * plain0) << "the same glyph in two places";
+    EXPECT_GT(lit0, 2.0 * lit1) << "the highlighted glyph is brighter than a dimmed one";
+    EXPECT_LT(lit1, 0.6 * plain1) << "a dimmed glyph is fainter than unhighlighted";
+    EXPECT_GT(lit0, 0.8 * plain0) << "the highlighted glyph keeps its colour";
+    // the description says what is highlighted
+    const nlohmann::json d = nlohmann::json::parse(test::readFile(dir / "lit.json"));
+    EXPECT_EQ(d["records"]["highlighted"]["expression"], "id == 0");
+    EXPECT_EQ(d["records"]["highlighted"]["count"], 1);
+    // and with the legend on, it has an entry
+    const std::vector<std::string> withLegend(scene.begin(), scene.end() - 1);
+    const CliResult legend = runCli(with(with({"render"}, withLegend), {"--highlight", "id == 0", "-o", dir / "l.png", "--describe", dir / "l.json"}));
+    ASSERT_EQ(legend.exitCode, 0) << legend.describe();
+    const nlohmann::json l = nlohmann::json::parse(test::readFile(dir / "l.json"));
+    bool entry = false;
+    for (const auto& e : l["legend"])
+        if (e.contains("mark") && e["mark"] == "highlight") entry = e["text"].get<std::string>().find("id == 0") != std::string::npos;
+    EXPECT_TRUE(entry) << l["legend"].dump(2);
+}
+
+TEST(FindRecords, PickRecordAgreesWithPickAt) {
+    TempDir dir("find-pick");
+    const std::string data = dir.file("cars.csv", kCars);
+    const std::vector<std::string> scene = carScene(data);
+    int visible = 0;
+    for (int rec = 0; rec < 10; ++rec) {
+        SCOPED_TRACE("record " + std::to_string(rec));
+        const CliResult p = runCli(with(with({"pick"}, scene), {"--record", std::to_string(rec), "--json"}));
+        ASSERT_EQ(p.exitCode, 0) << p.describe();
+        const nlohmann::json j = jsonOf(p);
+        EXPECT_EQ(j["record"], rec);
+        for (const char* key : {"px", "depth", "visible", "hidden_by"}) EXPECT_TRUE(j.contains(key)) << key << ": " << j.dump();
+        if (rec == 7) {  // no power: not drawn
+            EXPECT_FALSE(j["visible"].get<bool>());
+            EXPECT_TRUE(j["px"].is_null());
+            EXPECT_TRUE(j["hidden_by"].is_null());
+            EXPECT_EQ(j["reason"], "not drawn: Power (kW) missing");
+            continue;
+        }
+        ASSERT_TRUE(j["px"].is_array()) << j.dump();
+        EXPECT_GT(j["depth"].get<double>(), 0.0);
+        if (!j["visible"].get<bool>()) {
+            EXPECT_TRUE(j["hidden_by"].is_number()) << j.dump();
+            continue;
+        }
+        ++visible;
+        EXPECT_TRUE(j["hidden_by"].is_null());
+        const std::string px = std::to_string(j["px"][0].get<int>()) + "," + std::to_string(j["px"][1].get<int>());
+        const CliResult at = runCli(with(with({"pick"}, scene), {"--at", px, "--json"}));
+        ASSERT_EQ(at.exitCode, 0) << at.describe();
+        const nlohmann::json h = jsonOf(at);
+        EXPECT_TRUE(h["hit"].get<bool>()) << h.dump();
+        EXPECT_EQ(h["record"], rec) << "pick --at " << px;
+    }
+    EXPECT_GE(visible, 7);
+    // the text form says the same
+    const CliResult t = runCli(with(with({"pick"}, scene), {"--record", "0"}));
+    ASSERT_EQ(t.exitCode, 0) << t.describe();
+    EXPECT_NE(t.out.find("record 0: visible at pixel "), std::string::npos) << t.out;
+    const CliResult m = runCli(with(with({"pick"}, scene), {"--record", "7"}));
+    EXPECT_NE(m.out.find("record 7: not drawn: Power (kW) missing"), std::string::npos) << m.out;
+}
+
+TEST(FindRecords, PickRecordReportsTheRecordInFront) {
+    TempDir dir("find-hidden");
+    // looking along -z: record 1 sits right behind record 0; records 2 and 3 span the axes
+    const std::string data = dir.file("h.csv", "id,x,y,z\n0,0.5,0.5,0.9\n1,0.5,0.5,0.1\n2,0,0,0\n3,1,1,1\n");
+    const std::vector<std::string> scene = {"--data", data, "--glyph", "diamond", "--map", "x=x", "--map", "y=y", "--map", "z=z",
+                                            "--map", "colour1=0.9", "--map", "colour2=0.5", "--map", "size=0.5", 
+                                            "--map", "pose=0", "--map", "heading=0", "--map", "spin=0", "--map", "shape=0.5", "--map", "transparency=0",
+                                            "--map", "texture=0", "--map", "specular=0.3", "--map", "sound=0", "--azimuth", "0",
+                                            "--elevation", "0", "--width", "320", "--height", "240"};
+    const CliResult back = runCli(with(with({"pick"}, scene), {"--record", "1", "--json"}));
+    ASSERT_EQ(back.exitCode, 0) << back.describe();
+    const nlohmann::json b = jsonOf(back);
+    EXPECT_FALSE(b["visible"].get<bool>()) << b.dump();
+    EXPECT_EQ(b["hidden_by"], 0) << b.dump();
+    EXPECT_FALSE(b.contains("reason")) << b.dump();
+    const CliResult front = runCli(with(with({"pick"}, scene), {"--record", "0", "--json"}));
+    const nlohmann::json f = jsonOf(front);
+    EXPECT_TRUE(f["visible"].get<bool>()) << f.dump();
+    EXPECT_LT(f["depth"].get<double>(), b["depth"].get<double>()) << "the front glyph is nearer";
+    // at the hidden record's pixel, pick --at sees the one in front
+    const std::string px = std::to_string(b["px"][0].get<int>()) + "," + std::to_string(b["px"][1].get<int>());
+    const nlohmann::json h = jsonOf(runCli(with(with({"pick"}, scene), {"--at", px, "--json"})));
+    EXPECT_EQ(h["record"], 0);
+    const CliResult text = runCli(with(with({"pick"}, scene), {"--record", "1"}));
+    EXPECT_NE(text.out.find("record 1: hidden at pixel " + px), std::string::npos) << text.out;
+    EXPECT_NE(text.out.find("behind record 0"), std::string::npos) << text.out;
+    // turned half way round, record 1 is in front
+    const nlohmann::json turned = jsonOf(runCli(with(with({"pick"}, scene), {"--record", "1", "--json", "--azimuth", "180"})));
+    EXPECT_TRUE(turned["visible"].get<bool>()) << turned.dump();
+}
+
+TEST(FindRecords, PickRecordNotDrawnOffScreenAndErrors) {
+    TempDir dir("find-pick-edges");
+    const std::string data = dir.file("cars.csv", kCars);
+    const std::vector<std::string> scene = carScene(data);
+    // filtered out
+    const nlohmann::json f = jsonOf(runCli(with(with({"pick"}, scene), {"--record", "2", "--json", "--where", "Price < 50000"})));
+    EXPECT_FALSE(f["visible"].get<bool>());
+    EXPECT_TRUE(f["px"].is_null());
+    EXPECT_EQ(f["reason"], "not drawn: filtered out by --where Price < 50000");
+    // beyond --limit
+    const nlohmann::json l = jsonOf(runCli(with(with({"pick"}, scene), {"--record", "9", "--json", "--limit", "5"})));
+    EXPECT_EQ(l["reason"], "not drawn: beyond --limit 5");
+    // outside --range
+    const nlohmann::json o = jsonOf(runCli(with(with({"pick"}, scene), {"--record", "2", "--json", "--range", "Price=0,50000"})));
+    EXPECT_EQ(o["reason"], "not drawn: Price outside --range");
+    // off-screen: zoomed in on a corner far from record 2
+    const nlohmann::json off = jsonOf(runCli(with(with({"pick"}, scene), {"--record", "2", "--json", "--zoom", "20", "--target", "0,0,0"})));
+    EXPECT_FALSE(off["visible"].get<bool>()) << off.dump();
+    EXPECT_EQ(off["reason"], "off-screen: outside the image") << off.dump();
+    EXPECT_TRUE(off["px"].is_array());
+    // no such record, not a number, both --at and --record, neither
+    expectInputError(runCli(with(with({"pick"}, scene), {"--record", "10"})), "--record 10: no such record; ");
+    expectInputError(runCli(with(with({"pick"}, scene), {"--record", "-1"})), "--record");
+    expectInputError(runCli(with(with({"pick"}, scene), {"--record", "99999999999999999999999"})), "--record");
+    expectInputError(runCli(with(with({"pick"}, scene), {"--record", "1", "--at", "3,4"})), "excludes");
+    expectInputError(runCli(with({"pick"}, scene)), "give --at PX,PY (a pixel) or --record N");
+}
+
+}  // namespace
+}  // namespace vol
