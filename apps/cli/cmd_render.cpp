@@ -146,19 +146,15 @@ void pickRecord(const SceneOptions& options, std::size_t record, bool json, cons
     else if (!loc->onScreen) reason = "off-screen: outside the image";
     else if (!loc->visible && !loc->covers) reason = "too small: its voxels cover no pixel centre";
     const bool hidden = loc && !loc->visible && loc->covers;
-    const std::optional<std::uint32_t> hiddenBy = hidden && loc->front ? std::optional(loc->front->record) : std::nullopt;
+    const long hiddenBy = hidden && loc->front ? static_cast<long>(loc->front->record) : -1;  // -1: none
     if (json) {
-        nlohmann::ordered_json j;
-        j["record"] = record;
-        if (loc) j["px"] = {static_cast<long>(loc->px.x), static_cast<long>(loc->px.y)};
-        else j["px"] = nullptr;
-        if (loc) j["depth"] = std::round(static_cast<double>(loc->depth) * 1e4) / 1e4;
-        else j["depth"] = nullptr;
-        j["visible"] = loc && loc->visible;
-        if (hiddenBy) j["hidden_by"] = *hiddenBy;
-        else j["hidden_by"] = nullptr;
-        if (!reason.empty()) j["reason"] = reason;
-        fmt::print("{}\n", j.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace));
+        // one line, in the order and spacing the README shows
+        const std::string px = loc ? fmt::format("[{}, {}]", static_cast<long>(loc->px.x), static_cast<long>(loc->px.y)) : "null";
+        const std::string depth = loc ? nlohmann::json(std::round(static_cast<double>(loc->depth) * 1e4) / 1e4).dump() : "null";
+        const std::string why =
+            reason.empty() ? "" : ", \"reason\": " + nlohmann::json(reason).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+        fmt::print("{{\"record\": {}, \"px\": {}, \"depth\": {}, \"visible\": {}, \"hidden_by\": {}{}}}\n", record, px, depth,
+                   loc && loc->visible, hiddenBy >= 0 ? std::to_string(hiddenBy) : "null", why);
         return;
     }
     if (!glyph) {
@@ -167,7 +163,7 @@ void pickRecord(const SceneOptions& options, std::size_t record, bool json, cons
     }
     const std::string where = fmt::format("pixel {},{} (depth {:.4f})", static_cast<long>(loc->px.x), static_cast<long>(loc->px.y), loc->depth);
     if (loc->visible) fmt::print("record {}: visible at {}\n", record, where);
-    else if (hidden && hiddenBy) fmt::print("record {}: hidden at {} behind record {}\n", record, where, *hiddenBy);
+    else if (hiddenBy >= 0) fmt::print("record {}: hidden at {} behind record {}\n", record, where, hiddenBy);
     else fmt::print("record {}: not visible at {}: {}\n", record, where, reason);
 }
 

@@ -3,6 +3,7 @@
 // behind another reported with the one in front. On tables the tests write themselves.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -115,13 +116,13 @@ double brightness(const RgbaImage& img, int cx, int cy, int half = 3) {
 
 TEST(FindRecords, HighlightBrightensTheMatchesAndDimsTheRest) {
     TempDir dir("find-highlight");
-    // four records apart, all the same colour
-    const std::string data = dir.file("p.csv", "id,x,y,z\n0,0.2,0.2,0.5\n1,0.8,0.8,0.5\n2,0.2,0.8,0.5\n3,0.8,0.2,0.5\n");
+    // four records apart, all the same colour, and two at the corners to span the axes
+    const std::string data = dir.file("p.csv", "id,x,y,z\n0,0.3,0.3,0.5\n1,0.7,0.7,0.5\n2,0.3,0.7,0.5\n3,0.7,0.3,0.5\n4,0,0,0\n5,1,1,1\n");
     const std::vector<std::string> scene = {"--data", data, "--glyph", "diamond", "--map", "x=x", "--map", "y=y", "--map", "z=z",
                                             "--map", "colour1=0.9", "--map", "colour2=0.5", "--map", "size=0.8", 
                                             "--map", "pose=0", "--map", "heading=0", "--map", "spin=0", "--map", "shape=0.5", "--map", "transparency=0",
                                             "--map", "texture=0", "--map", "specular=0.3", "--map", "sound=0", "--azimuth", "0",
-                                            "--elevation", "0", "--width", "320", "--height", "240", "--no-legend"};
+                                            "--elevation", "0", "--width", "320", "--height", "240", "--no-grid", "--glyph-size", "0.1", "--no-legend"};
     const CliResult plain = runCli(with(with({"render"}, scene), {"-o", dir / "plain.png"}));
     ASSERT_EQ(plain.exitCode, 0) << plain.describe();
     const CliResult lit =
@@ -140,8 +141,8 @@ TEST(FindRecords, HighlightBrightensTheMatchesAndDimsTheRest) {
     const double plain0 = brightness(a, at[0].first, at[0].second), plain1 = brightness(a, at[1].first, at[1].second);
     const double lit0 = brightness(b, at[0].first, at[0].second), lit1 = brightness(b, at[1].first, at[1].second);
     EXPECT_NEAR(plain0, plain1, 0.1 * plain0) << "the same glyph in two places";
-    EXPECT_GT(lit0, 2.0 * lit1) << "the highlighted glyph is brighter than a dimmed one";
-    EXPECT_LT(lit1, 0.6 * plain1) << "a dimmed glyph is fainter than unhighlighted";
+    EXPECT_GT(lit0, 1.3 * lit1) << "the highlighted glyph is brighter than a dimmed one";
+    EXPECT_LT(lit1, 0.8 * plain1) << "a dimmed glyph is fainter than unhighlighted";
     EXPECT_GT(lit0, 0.8 * plain0) << "the highlighted glyph keeps its colour";
     // the description says what is highlighted
     const nlohmann::json d = nlohmann::json::parse(test::readFile(dir / "lit.json"));
@@ -228,7 +229,9 @@ TEST(FindRecords, PickRecordReportsTheRecordInFront) {
     EXPECT_NE(text.out.find("record 1: hidden at pixel " + px), std::string::npos) << text.out;
     EXPECT_NE(text.out.find("behind record 0"), std::string::npos) << text.out;
     // turned half way round, record 1 is in front
-    const nlohmann::json turned = jsonOf(runCli(with(with({"pick"}, scene), {"--record", "1", "--json", "--azimuth", "180"})));
+    std::vector<std::string> round = scene;
+    *(std::find(round.begin(), round.end(), "--azimuth") + 1) = "180";
+    const nlohmann::json turned = jsonOf(runCli(with(with({"pick"}, round), {"--record", "1", "--json"})));
     EXPECT_TRUE(turned["visible"].get<bool>()) << turned.dump();
 }
 

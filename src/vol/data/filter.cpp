@@ -94,7 +94,7 @@ private:
 
     std::string found(const Token& t) const {
         if (t.kind == Tok::End) return "the end";
-        return "'" + shownText(text_.substr(t.pos, t.length), 32) + "'";
+        return fmt::format("'{}'", shownText(text_.substr(t.pos, t.length), 32));
     }
 
     [[noreturn]] void fail(const Token& t, std::string_view expected) const {
