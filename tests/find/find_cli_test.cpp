@@ -263,5 +263,22 @@ TEST(FindRecords, PickRecordNotDrawnOffScreenAndErrors) {
     expectInputError(runCli(with({"pick"}, scene)), "give --at PX,PY (a pixel) or --record N");
 }
 
+TEST(FindRecords, TheViewerTakesWhereAndHighlight) {
+    if (runCli({"view", "--help"}, 20.0).exitCode != 0) GTEST_SKIP() << "built without the viewer";
+    TempDir dir("find-view");
+    const std::string data = dir.file("cars.csv", kCars);
+    const std::string script = dir.file("s.txt", "expect-glyphs 3\n");
+    const CliResult r = runCli({"view", "--headless", "--renderer", "cpu", "--data", data, "--where", "Make == 'Alder'", "--highlight",
+                                "Price > 4000", "--script", script, "--width", "640", "--height", "400"},
+                               120.0);
+    if (r.exitCode == 4) GTEST_SKIP() << "no EGL context here: " << r.err;
+    EXPECT_EQ(r.exitCode, 0) << r.describe();
+    const std::string wrong = dir.file("w.txt", "expect-glyphs 9\n");
+    const CliResult w = runCli({"view", "--headless", "--renderer", "cpu", "--data", data, "--where", "Make == 'Alder'", "--script", wrong,
+                                "--width", "640", "--height", "400"},
+                               120.0);
+    EXPECT_EQ(w.exitCode, 1) << "the check of 9 glyphs fails: only the 3 Alder records are drawn\n" << w.describe();
+}
+
 }  // namespace
 }  // namespace vol

@@ -283,7 +283,9 @@ private:
         for (const std::string& n : table_.columnNames()) names += (names.empty() ? "" : ", ") + n;
         std::string hint;
         if (t.quote == '"') hint = fmt::format(" (a string is written in single quotes: '{}')", shownText(t.text, 32));
-        else if (!t.quoted) hint = " (a name with spaces or other signs is written in double quotes or backquotes)";
+        else if (!t.quoted)
+            hint = fmt::format(" (a string is written in single quotes: '{}'; a name with spaces or other signs in double quotes or backquotes)",
+                               shownText(t.text, 32));
         throw InputError(fmt::format("{} {}: at position {}: unknown column {}{}; columns: {}", flag_, quotedText(text_), t.pos + 1,
                                      quotedText(t.text), hint, shownText(names, 300)));
     }
