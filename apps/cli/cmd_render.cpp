@@ -143,13 +143,15 @@ void pickRecord(const SceneOptions& options, std::size_t record, bool json, cons
     // Why it cannot be seen, "" when it can (or is hidden behind another glyph).
     std::string reason;
     if (!glyph) reason = "not drawn: " + b.whyNotDrawn(record);
+    else if (loc->behind) reason = "off-screen: behind the camera";
     else if (!loc->onScreen) reason = "off-screen: outside the image";
     else if (!loc->visible && !loc->covers) reason = "too small: its voxels cover no pixel centre";
     const bool hidden = loc && !loc->visible && loc->covers;
     const long hiddenBy = hidden && loc->front ? static_cast<long>(loc->front->record) : -1;  // -1: none
     if (json) {
         // one line, in the order and spacing the README shows
-        const std::string px = loc ? fmt::format("[{}, {}]", static_cast<long>(loc->px.x), static_cast<long>(loc->px.y)) : "null";
+        const std::string px =
+            loc && !loc->behind ? fmt::format("[{}, {}]", static_cast<long>(loc->px.x), static_cast<long>(loc->px.y)) : "null";
         const std::string depth = loc ? nlohmann::json(std::round(static_cast<double>(loc->depth) * 1e4) / 1e4).dump() : "null";
         const std::string why =
             reason.empty() ? "" : ", \"reason\": " + nlohmann::json(reason).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
@@ -158,6 +160,10 @@ void pickRecord(const SceneOptions& options, std::size_t record, bool json, cons
         return;
     }
     if (!glyph) {
+        fmt::print("record {}: {}\n", record, reason);
+        return;
+    }
+    if (loc->behind) {
         fmt::print("record {}: {}\n", record, reason);
         return;
     }

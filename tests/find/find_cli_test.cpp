@@ -255,6 +255,12 @@ TEST(FindRecords, PickRecordNotDrawnOffScreenAndErrors) {
     EXPECT_FALSE(off["visible"].get<bool>()) << off.dump();
     EXPECT_EQ(off["reason"], "off-screen: outside the image") << off.dump();
     EXPECT_TRUE(off["px"].is_array());
+    // behind a perspective camera placed inside the plot, looking away from record 2 (at z = 1)
+    const nlohmann::json behind = jsonOf(runCli(with(with({"pick"}, scene), {"--record", "2", "--json", "--perspective", "--azimuth", "0",
+                                                                               "--elevation", "0", "--target", "0.5,0.5,-2.6"})));
+    EXPECT_EQ(behind["reason"], "off-screen: behind the camera") << behind.dump();
+    EXPECT_TRUE(behind["px"].is_null());
+    EXPECT_FALSE(behind["visible"].get<bool>());
     // no such record, not a number, both --at and --record, neither
     expectInputError(runCli(with(with({"pick"}, scene), {"--record", "10"})), "--record 10: no such record; ");
     expectInputError(runCli(with(with({"pick"}, scene), {"--record", "-1"})), "--record");

@@ -76,8 +76,14 @@ GlyphLocation locateGlyph(const Scene& scene, const Camera& camera, GlyphResourc
     if (!scene.type || glyph >= scene.glyphs.size()) return loc;
     const Placement target = placeGlyph(scene.glyphs[glyph], scene.prefs);
     const glm::vec3 centre = camera.project(target.centre, width, height);
-    loc.px = {std::floor(centre.x), std::floor(centre.y)};
     loc.depth = centre.z;
+    if (camera.projection == Projection::Perspective && !(centre.z > 0.0f)) {
+        loc.behind = true;
+        return loc;
+    }
+    // far outside the image a pixel stays a number a caller can print
+    loc.px = {std::clamp(std::floor(centre.x), -1e9f, 1e9f), std::clamp(std::floor(centre.y), -1e9f, 1e9f)};
+    if (!std::isfinite(centre.x) || !std::isfinite(centre.y)) loc.px = {-1e9f, -1e9f};
     const ScreenBox box = screenBox(target, camera, width, height);
     // The pixels (their centres) the glyph's cube covers inside the image.
     const int x0 = std::max(0, static_cast<int>(std::ceil(box.x0 - 0.5f))), y0 = std::max(0, static_cast<int>(std::ceil(box.y0 - 0.5f)));

@@ -31,6 +31,7 @@ struct GlyphLocation {
                          // pixel of its centre (outside the image when off-screen)
     float depth = 0;     // along the camera's view direction to the glyph's nearest visible voxel at px (to its
                          // centre when none is hit), world units
+    bool behind = false;    // perspective: its centre is behind the eye (px is then meaningless)
     bool onScreen = false;  // its cube covers some pixel centre of the image
     bool visible = false;   // pick() returns it at px
     bool covers = false;    // hidden: its voxels cover px, behind `front`
