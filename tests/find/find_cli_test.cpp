@@ -53,12 +53,7 @@ nlohmann::json jsonOf(const CliResult& r) {
     }
 }
 
-void expectInputError(const CliResult& r, const std::string& expected) {
-    EXPECT_EQ(r.signal, 0) << r.describe();
-    EXPECT_EQ(r.exitCode, 2) << r.describe();
-    EXPECT_NE(r.err.find("volumetrics: error: "), std::string::npos) << r.describe();
-    EXPECT_NE(r.err.find(expected), std::string::npos) << "expected \"" << expected << "\" in\n" << r.describe();
-}
+void expectInputError(const CliResult& r, const std::string& expected) { test::expectInputRefused(r, expected); }
 
 TEST(FindRecords, WhereIsCountedInTheDescription) {
     TempDir dir("find-where");

@@ -33,12 +33,7 @@ constexpr long kRssLimitKb = 1L << 20;  // 1 GiB: far above what any of these in
 
 // A failure the user caused: exit status 2, "volumetrics: error: ..." naming the problem, no crash.
 void expectInputError(const CliResult& r, const std::string& expected) {
-    EXPECT_EQ(r.signal, 0) << "crashed\n" << r.describe();
-    EXPECT_FALSE(r.timedOut) << r.describe();
-    EXPECT_EQ(r.exitCode, 2) << r.describe();
-    EXPECT_NE(r.err.find("volumetrics: error:"), std::string::npos) << r.describe();
-    EXPECT_NE(r.err.find(expected), std::string::npos) << "expected \"" << expected << "\" in\n" << r.describe();
-    EXPECT_LT(r.err.size(), 4096u) << "an error message should be a line, not a dump";
+    test::expectInputRefused(r, expected);
     EXPECT_LT(r.maxRssKb, kRssLimitKb) << r.describe();
 }
 

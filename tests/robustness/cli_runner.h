@@ -23,6 +23,8 @@
 #include <thread>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 namespace vol::test {
 
 struct CliResult {
@@ -152,6 +154,17 @@ inline CliResult runCli(const std::vector<std::string>& args, double timeoutSeco
     CliOptions o;
     o.timeoutSeconds = timeoutSeconds;
     return runCli(args, o);
+}
+
+/// A refused input: exit status 2 with one "volumetrics: error:" message holding `expected`, short, no
+/// signal, within the time limit.
+inline void expectInputRefused(const CliResult& r, const std::string& expected, std::size_t longestMessage = 4096) {
+    EXPECT_EQ(r.signal, 0) << "crashed\n" << r.describe();
+    EXPECT_FALSE(r.timedOut) << r.describe();
+    EXPECT_EQ(r.exitCode, 2) << r.describe();
+    EXPECT_NE(r.err.find("volumetrics: error: "), std::string::npos) << r.describe();
+    EXPECT_NE(r.err.find(expected), std::string::npos) << "expected \"" << expected << "\" in\n" << r.describe();
+    EXPECT_LT(r.err.size(), longestMessage) << "an error message should be a line, not a dump";
 }
 
 /// Writes `data` to a FIFO from another thread once a reader has opened it, after `delay` seconds;

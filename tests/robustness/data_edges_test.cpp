@@ -21,14 +21,7 @@ using test::CliResult;
 using test::runCli;
 using test::TempDir;
 
-void expectInputError(const CliResult& r, const std::string& expected) {
-    EXPECT_EQ(r.signal, 0) << "crashed\n" << r.describe();
-    EXPECT_FALSE(r.timedOut) << r.describe();
-    EXPECT_EQ(r.exitCode, 2) << r.describe();
-    EXPECT_NE(r.err.find("volumetrics: error:"), std::string::npos) << r.describe();
-    EXPECT_NE(r.err.find(expected), std::string::npos) << "expected \"" << expected << "\" in\n" << r.describe();
-    EXPECT_LT(r.err.size(), 2048u) << "an error message should be a line, not a dump";
-}
+void expectInputError(const CliResult& r, const std::string& expected) { test::expectInputRefused(r, expected, 2048); }
 
 std::string messageOf(const std::function<void()>& f) {
     try {

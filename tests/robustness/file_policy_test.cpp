@@ -26,13 +26,7 @@ using test::CliResult;
 using test::runCli;
 using test::TempDir;
 
-void expectInputError(const CliResult& r, const std::string& expected) {
-    EXPECT_EQ(r.signal, 0) << "crashed\n" << r.describe();
-    EXPECT_FALSE(r.timedOut) << r.describe();
-    EXPECT_EQ(r.exitCode, 2) << r.describe();
-    EXPECT_NE(r.err.find("volumetrics: error:"), std::string::npos) << r.describe();
-    EXPECT_NE(r.err.find(expected), std::string::npos) << "expected \"" << expected << "\" in\n" << r.describe();
-}
+void expectInputError(const CliResult& r, const std::string& expected) { test::expectInputRefused(r, expected); }
 
 std::vector<std::string> smallRender(const std::string& data, const std::string& out) {
     return {"render", "--data", data, "-o", out, "--width", "40", "--height", "30", "-d", "8", "--planes", "2", "--texture", "4"};

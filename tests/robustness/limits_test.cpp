@@ -35,13 +35,7 @@ constexpr bool kSanitized = false;
 // ASan's shadow memory and slower start: generous factors for time and memory there
 constexpr double kSlow = kSanitized ? 4.0 : 1.0;
 
-void expectInputError(const CliResult& r, const std::string& expected) {
-    EXPECT_EQ(r.signal, 0) << "crashed\n" << r.describe();
-    EXPECT_FALSE(r.timedOut) << r.describe();
-    EXPECT_EQ(r.exitCode, 2) << r.describe();
-    EXPECT_NE(r.err.find("volumetrics: error:"), std::string::npos) << r.describe();
-    EXPECT_NE(r.err.find(expected), std::string::npos) << "expected \"" << expected << "\" in\n" << r.describe();
-}
+void expectInputError(const CliResult& r, const std::string& expected) { test::expectInputRefused(r, expected); }
 
 // The seed's 50 hourglasses (seed table H.1) with HD slices of `planes` planes of `texture`^2 texels
 // (no level of detail: at 64x48 pixels every glyph would be an impostor, with no stack to slice).
