@@ -45,6 +45,18 @@ TEST(Ticks, LogScaleAsPowersOfTen) {
     EXPECT_NEAR(ticks[0].position, (1 - std::log10(3.0)) / (std::log10(2e6) - std::log10(3.0)), 1e-6);
 }
 
+TEST(Ticks, LogScaleWithinADecadeAtOneTwoAndFive) {
+    // 3,550 to 90,750: steps of one size (20,000 ... 80,000) would crowd the top of a log axis and
+    // leave its lower half bare; 1, 2 and 5 times powers of ten spread along it.
+    const Column c = test::numberColumn("Price", {3550, 12000, 90750});
+    const std::vector<Tick> ticks = niceTicks(c, ColumnTransform(c, {.kind = ScaleKind::Log}), 6);
+    EXPECT_EQ(labels(ticks), (std::vector<std::string>{"5000", "10,000", "20,000", "50,000"}));
+    EXPECT_LT(ticks.front().position, 0.25f);  // the lower part of the axis has a tick
+    // a narrower range takes every digit
+    const Column n = test::numberColumn("v", {1.5, 4.5});
+    EXPECT_EQ(labels(niceTicks(n, ColumnTransform(n, {.kind = ScaleKind::Log}), 6)), (std::vector<std::string>{"2", "3", "4"}));
+}
+
 TEST(Ticks, NominalAxesNameTheirCategories) {
     const Column c = test::textColumn("Make", {"Elkin", "Alder", "Castell", "Alder"});
     const std::vector<Tick> ticks = niceTicks(c, ColumnTransform(c, {}), 6);

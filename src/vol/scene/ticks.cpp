@@ -69,7 +69,20 @@ std::vector<Tick> linearTicks(double lo, double hi, int target, bool integers) {
 std::vector<Tick> logTicks(double lo, double hi, int target) {
     const int e0 = static_cast<int>(std::ceil(std::log10(lo) - 1e-9)), e1 = static_cast<int>(std::floor(std::log10(hi) + 1e-9));
     std::vector<Tick> out;
-    if (e1 - e0 + 1 < 2) return linearTicks(lo, hi, target, false);  // within a decade: plain numbers read better
+    if (e1 - e0 + 1 < 2) {
+        // Within about a decade: plain numbers at 1, 2 and 5 (or every digit) times a power of ten,
+        // which spread evenly along a log axis where steps of one size would crowd at its top.
+        for (const std::vector<double>& ms : {std::vector<double>{1, 2, 5}, std::vector<double>{1, 2, 3, 4, 5, 6, 7, 8, 9}}) {
+            out.clear();
+            for (int e = static_cast<int>(std::floor(std::log10(lo))); e <= e1; ++e)
+                for (double m : ms) {
+                    const double v = m * std::pow(10.0, e);
+                    if (v >= lo * (1 - 1e-9) && v <= hi * (1 + 1e-9)) out.push_back({v, formatTickNumber(v, v), 0});
+                }
+            if (out.size() >= 3) return out;
+        }
+        return linearTicks(lo, hi, target, false);  // a narrow range: steps of one size
+    }
     const int stride = std::max(1, (e1 - e0 + target - 1) / target);
     for (int e = e0; e <= e1; e += stride) {
         const double v = std::pow(10.0, e);
