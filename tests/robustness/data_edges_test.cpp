@@ -8,6 +8,7 @@
 #include <string>
 
 #include "robustness/cli_runner.h"
+#include "robustness/sqlite_fixture.h"
 #include "vol/base/error.h"
 #include "vol/data/csv_reader.h"
 #include "vol/data/csv_writer.h"
@@ -120,15 +121,7 @@ TEST(ShortRows, TheErrorNamesTheFirstMissingColumn) {
               "q.csv:3: column 3: (\"c\") row has 2 fields, expected 3 as in the header");
 }
 
-std::string makeDb(const TempDir& dir, const char* sql) {
-    const std::string db = dir / "d.sqlite";
-    std::filesystem::remove(db);
-    sqlite3* h = nullptr;
-    EXPECT_EQ(sqlite3_open(db.c_str(), &h), SQLITE_OK);
-    EXPECT_EQ(sqlite3_exec(h, sql, nullptr, nullptr, nullptr), SQLITE_OK) << sqlite3_errmsg(h);
-    sqlite3_close(h);
-    return db;
-}
+std::string makeDb(const TempDir& dir, const char* sql) { return test::makeSqliteDb(dir, sql); }
 
 TEST(SqliteEdges, OnlyOneStatementIsAccepted) {
     TempDir dir("sqlite");

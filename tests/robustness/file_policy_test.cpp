@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "robustness/cli_runner.h"
+#include "robustness/sqlite_fixture.h"
 
 namespace vol {
 namespace {
@@ -38,16 +39,7 @@ std::string makeCsv(const TempDir& dir, const std::string& name = "d.csv") {
     return dir.file(name, csv);
 }
 
-std::string makeSqlite(const TempDir& dir) {
-    const std::string db = dir / "d.sqlite";
-    sqlite3* h = nullptr;
-    EXPECT_EQ(sqlite3_open(db.c_str(), &h), SQLITE_OK);
-    EXPECT_EQ(sqlite3_exec(h, "CREATE TABLE t (X REAL, Y REAL, Z REAL); INSERT INTO t VALUES (0.1, 0.2, 0.3), (0.7, 0.8, 0.9);",
-                           nullptr, nullptr, nullptr),
-              SQLITE_OK);
-    sqlite3_close(h);
-    return db;
-}
+std::string makeSqlite(const TempDir& dir) { return test::makeSqliteDb(dir); }
 
 TEST(OutputPolicy, AnOutputThatIsAnInputIsRefusedAndTheInputIsUntouched) {
     TempDir dir("same");

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "robustness/cli_runner.h"
+#include "robustness/sqlite_fixture.h"
 
 namespace vol {
 namespace {
@@ -119,16 +120,7 @@ TEST(MemoryBudget, AWideTableIsCheckedAsItGrows) {
     EXPECT_LT(r.maxRssKb, (kSanitized ? 900L : 200L) << 10) << r.describe();
 }
 
-std::string makeDb(const TempDir& dir) {
-    const std::string db = dir / "d.sqlite";
-    sqlite3* h = nullptr;
-    EXPECT_EQ(sqlite3_open(db.c_str(), &h), SQLITE_OK);
-    EXPECT_EQ(sqlite3_exec(h, "CREATE TABLE t (X REAL, Y REAL, Z REAL); INSERT INTO t VALUES (0.1, 0.2, 0.3), (0.7, 0.8, 0.9);",
-                           nullptr, nullptr, nullptr),
-              SQLITE_OK);
-    sqlite3_close(h);
-    return db;
-}
+std::string makeDb(const TempDir& dir) { return test::makeSqliteDb(dir); }
 
 constexpr const char* kEndless = "WITH RECURSIVE c(x) AS (SELECT 1 UNION ALL SELECT x + 1 FROM c) SELECT x, x * 0.5 AS y FROM c";
 constexpr const char* kSlowCount =
