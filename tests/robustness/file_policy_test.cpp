@@ -233,6 +233,8 @@ TEST(InputPolicy, PathsThatAreNotReadableFilesGetExactMessages) {
     test::CliOptions nobody;
     nobody.asNobody = getuid() == 0;
     if (!nobody.asNobody && access(secret.c_str(), R_OK) == 0) GTEST_SKIP() << "cannot make a file unreadable here";
+    if (nobody.asNobody && runCli({"--version"}, nobody).exitCode == 127)  // the build lies in a directory only its owner may enter
+        GTEST_SKIP() << "the user nobody cannot run the executable from this build directory";
     expectInputError(runCli({"info", "--data", secret}, nobody), "secret.csv: cannot open: Permission denied");
     const std::string mapping = dir.file("secret.json", "{}");
     std::filesystem::permissions(mapping, std::filesystem::perms::owner_read);
