@@ -10,6 +10,7 @@
 #include "render/render_helpers.h"
 #include "support/image_compare.h"
 #include "vol/scene/shading.h"
+#include "vol/slicing/slice_plane.h"
 
 namespace vol {
 namespace {
@@ -52,9 +53,19 @@ RgbaImage reference(const Scene& s, const Camera& cam, GlyphResources& res) {
     for (int y = 0; y < kH; ++y)
         for (int x = 0; x < kW; ++x) {
             const Ray ray = cam.ray(x + 0.5f, y + 0.5f, kW, kH);
+            // March only where the ray crosses a glyph's cube, on the same grid of steps from t = 1.5.
+            float first = 4.5f, last = 1.5f;
+            for (std::size_t g = 0; g < s.glyphs.size(); ++g) {
+                const Placement pl = table.placement(g);
+                float t0 = 1.5f, t1 = 4.5f;
+                if (!clipRayToCube(pl.toGlyph(ray.origin), pl.directionToGlyph(ray.direction), t0, t1)) continue;
+                first = std::min(first, t0), last = std::max(last, t1);
+            }
             glm::vec3 sum(0.0f);
             float covered = 0.0f;
-            for (float t = 1.5f; t < 4.5f && covered < 0.999f; t += step) {
+            const int k0 = std::max(0, static_cast<int>(std::floor((first - 1.5f) / step)));
+            for (int k = k0; 1.5f + k * step < last && covered < 0.999f; ++k) {
+                const float t = 1.5f + k * step;
                 const glm::vec3 p = ray.origin + ray.direction * t;
                 for (std::size_t g = 0; g < s.glyphs.size(); ++g) {
                     const Placement pl = table.placement(g);
