@@ -48,6 +48,8 @@ void addSceneOptions(CLI::App& cmd, SceneOptions& o) {
     cmd.add_option("--pose-levels", o.prefs.poseLevels, "Quantization levels of the pose tilt")->group(g)->capture_default_str()->check(CLI::Range(2, 1024));
     cmd.add_option("--shading", o.shading, "lambert, depth (plane depth grading) or none")->group(g)->capture_default_str()
         ->check(CLI::IsMember({"lambert", "depth", "none"}));
+    cmd.add_option("--texture-pattern", o.texturePattern, "The texture feature's pattern: noise, stripes or dots")->group(g)->capture_default_str()
+        ->check(CLI::IsMember({"noise", "stripes", "dots"}));
     cmd.add_option("--slab", o.prefs.slicing.slabSamples, "Samples per texel across each slab (1 = off)")->group(g)->capture_default_str()->check(CLI::Range(1, 64));
     cmd.add_option("--glyph-size", o.prefs.glyphSize, "Half-extent of a glyph of size 0.5, in units of the plot")->group(g)->capture_default_str()->check(numberIn(rules::kGlyphSize));
     cmd.add_option("--colour-map,--color-map", o.colourMode,
@@ -115,6 +117,7 @@ BuiltScene buildScene(const SceneOptions& o) {
     Scene scene;
     scene.prefs = o.prefs;
     if (o.noLod) scene.prefs.lod.impostorPixels = 0, scene.prefs.lod.nearSpacing = 0;
+    scene.prefs.texturePattern = parseTexturePattern(o.texturePattern).value_or(TexturePattern::Noise);
     scene.prefs.slicing.shading = o.shading == "depth" ? Shading::DepthGrading : o.shading == "none" ? Shading::None : Shading::Lambert;
     const bool hues = o.colourMode == "hues" || (o.colourMode == "auto" && seedColumns(table));
     scene.prefs.colours.mode = hues ? ColourMode::Hues : ColourMode::Viridis;

@@ -22,6 +22,7 @@ struct SceneOptions {
     MappingOptions mapping;
     ScenePreferences prefs;
     std::string shading = "lambert";
+    std::string texturePattern = "noise";
     std::string colourMode = "auto";
     Camera camera;
     bool perspective = false;

@@ -797,6 +797,10 @@ void App::drawPreferencesPanel() {
     int shading = p.slicing.shading == Shading::Lambert ? 0 : p.slicing.shading == Shading::DepthGrading ? 1 : 2;
     if (ImGui::Combo("shading", &shading, "Lambert\0depth grading\0none\0"))
         p.slicing.shading = shading == 0 ? Shading::Lambert : shading == 1 ? Shading::DepthGrading : Shading::None;
+    int pattern = static_cast<int>(p.texturePattern);
+    if (ImGui::Combo("texture pattern", &pattern, "noise\0stripes\0dots\0")) p.texturePattern = static_cast<TexturePattern>(pattern);
+    remember("pref:texture-pattern");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("what the texture feature draws: its value sets the pattern's granularity, texture_orientation its turn");
     ImGui::SliderFloat("ambient", &p.ambient, 0.0f, 1.0f);
     ImGui::SliderFloat("specular exponent", &p.specularExponent, 1.0f, 128.0f);
     int colourMode = p.colours.mode == ColourMode::Viridis ? 1 : 0;

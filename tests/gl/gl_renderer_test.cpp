@@ -226,6 +226,21 @@ TEST_F(GlRenderer, FullPoseMatchesCpu) {
     }
 }
 
+// The texture's orientation and each pattern (shading_formulas.inc, shared with the GLSL) look the same
+// in both renderers, near, in between and as impostors.
+TEST_F(GlRenderer, TexturePatternsMatchCpu) {
+    for (TexturePattern pattern : {TexturePattern::Noise, TexturePattern::Stripes, TexturePattern::Dots}) {
+        TestScene t = makeScene(60, "cross", {"texture=Z", "texture_orientation=Radius", "shape=0.2"});
+        t.scene.prefs.texturePattern = pattern;
+        Camera cam;
+        cam.zoom = 1.6f;
+        const std::string name = "cross_" + std::string(texturePatternName(pattern));
+        EXPECT_TRUE(compare(name, t.scene, cam, RenderMode::HighDetail, true).within(kTolerance)) << name;
+        t.scene.prefs.lod.impostorPixels = 200.0f;  // every glyph an impostor: the pattern's mean
+        EXPECT_TRUE(compare(name + "_impostors", t.scene, cam, RenderMode::HighDetail, true).within(kTolerance)) << name;
+    }
+}
+
 // Hardware slicing samples the volume at each fragment instead of at the CPU slices' texel centres, so
 // it differs from the CPU reference where a texel centre and the fragment fall in different voxels.
 TEST_F(GlRenderer, HardwareSlicingMatchesCpu) {

@@ -72,7 +72,7 @@ TEST(DefaultMapping, HourglassOnTwoSphereIsSeedTableH1) {
     expectDimension(m, Feature::HeadColour1, t, "X");
     expectDimension(m, Feature::FootColour1, t, "Y");
     for (Feature f : {Feature::Size, Feature::Pose, Feature::HeadColour2, Feature::FootColour2, Feature::Transparency,
-                      Feature::Texture, Feature::Specular, Feature::Sound})
+                      Feature::Texture, Feature::TextureOrientation, Feature::Specular, Feature::Sound})
         expectDefault(m, f);
 }
 
@@ -190,7 +190,7 @@ TEST(ApplyAssignments, UnknownFeatureListsValidFeatures) {
     EXPECT_THAT(m, HasSubstr("unknown feature \"bogus\""));
     // DESIGN 2: the hourglass has every feature except colour1/colour2
     for (const char* f : {"x", "y", "z", "size", "pose", "heading", "spin", "shape", "sand_height", "sand_colour1", "sand_colour2",
-                          "head_colour1", "head_colour2", "foot_colour1", "foot_colour2", "transparency", "texture",
+                          "head_colour1", "head_colour2", "foot_colour1", "foot_colour2", "transparency", "texture", "texture_orientation",
                           "specular", "sound"})
         EXPECT_THAT(m, HasSubstr(f));
     EXPECT_THAT(m, Not(HasSubstr(" colour1")));

@@ -167,6 +167,42 @@ TEST(PlotOverlay, FramedPlotFillsTheImageAndTheLegendCoversNoData) {
     EXPECT_EQ(litPixels(bare, f.layout.legendX, 0, kW, kH), 0);
 }
 
+// The texture features' legend shows the pattern itself: its samples at low, middle and high values
+// differ (granularity: finer; orientation: turned), and follow the pattern preference.
+TEST(PlotOverlay, TextureLegendShowsThePattern) {
+    for (const char* feature : {"texture", "texture_orientation"}) {
+        SCOPED_TRACE(feature);
+        Plot p({"x=Power (kW)", "y=Consumption", "z=Weight", std::string(feature) + "=Price"});
+        GlyphResources res(p.scene.prefs.resolution, p.scene.prefs.templateLevels);
+        auto patches = [&](TexturePattern pattern) {
+            p.scene.prefs.texturePattern = pattern;
+            FrameList f;
+            const RgbaImage img = render(p.scene, res, Camera{}, &f);
+            std::vector<std::vector<int>> out;
+            for (const PlacedLegend& e : f.layout.entries) {
+                if (std::string(featureName(e.feature)) != feature) continue;
+                EXPECT_EQ(e.kind, "samples");
+                for (const PlacedTick& t : e.ticks) {
+                    std::vector<int> patch;
+                    for (int y = -5; y <= 5; ++y)
+                        for (int x = -5; x <= 5; ++x)
+                            for (int c = 0; c < 3; ++c) patch.push_back(img.at(static_cast<int>(t.px.x) + x, static_cast<int>(t.px.y) + y)[c]);
+                    out.push_back(std::move(patch));
+                }
+            }
+            return out;
+        };
+        const auto stripes = patches(TexturePattern::Stripes), dots = patches(TexturePattern::Dots);
+        ASSERT_EQ(stripes.size(), 3u);
+        EXPECT_NE(stripes[0], stripes[1]);
+        EXPECT_NE(stripes[1], stripes[2]);
+        EXPECT_NE(stripes[2], dots[2]);
+        int lit = 0;
+        for (int v : stripes[2]) lit += v > 40;
+        EXPECT_GT(lit, 30);  // a patch of colour, not black
+    }
+}
+
 TEST(Text, FreeTypeRastersTextAndCutsItShort) {
     const Font& font = Font::standard();
     const AlphaBitmap a = font.render("Power (kW)", 12);

@@ -1,6 +1,8 @@
 // The full pose (DESIGN 2, seed 2.2.1: pan, tilt, rotation): `pose` tilts the glyph's up axis, `heading`
 // turns the tilt about the vertical, `spin` turns the glyph about its own axis. Each one changes the
 // picture, and because each is quantized (poseLevels per angle) glyphs still share slice stacks.
+// The full texture (seed 2.2.1: granularity, orientation, pattern): `texture`, `texture_orientation` and
+// the pattern preference each change the picture; being drawn, not sliced, they share every stack.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,6 +14,7 @@
 
 #include "support/image_compare.h"
 #include "render/render_helpers.h"
+#include "vol/scene/shading.h"
 
 namespace vol {
 namespace {
@@ -185,6 +188,123 @@ TEST(Pose, GlyphsStillShareSlicesPerQuantizedPose) {
     const FrameList f = buildFrameList(s, Camera{}, res, 640, 480, {.mode = RenderMode::Navigation});
     std::set<const SliceStack*> distinct(f.stacks.begin(), f.stacks.end());
     EXPECT_LE(distinct.size(), 3u);
+}
+
+
+// --- texture ---
+
+namespace sh = shading;
+
+constexpr int kNoise = static_cast<int>(TexturePattern::Noise), kStripes = static_cast<int>(TexturePattern::Stripes),
+              kDots = static_cast<int>(TexturePattern::Dots);
+
+TEST(Texture, EachPatternAveragesToTheFactorImpostorsUse) {
+    // Points spread over a glyph's cube (a fixed pseudo-random sequence): the mean brightness factor is
+    // what an impostor, too small to show cells, is drawn with.
+    std::uint32_t state = 12345u;
+    auto next = [&] {
+        state = state * 1664525u + 1013904223u;
+        return static_cast<float>(state >> 8) / static_cast<float>(1u << 24) * 2.0f - 1.0f;
+    };
+    for (int pattern : {kNoise, kStripes, kDots})
+        for (float texture : {0.25f, 1.0f})
+            for (float orientation : {0.0f, 0.6f}) {
+                double sum = 0;
+                const int n = 200000;
+                for (int i = 0; i < n; ++i) {
+                    const glm::vec3 p(next(), next(), next());
+                    sum += sh::textureFactor(texture, orientation, pattern, p);
+                }
+                EXPECT_NEAR(sum / n, sh::meanTextureFactor(texture, pattern), 0.01) << pattern << " " << texture << " " << orientation;
+            }
+    // no texture, no pattern
+    for (int pattern : {kNoise, kStripes, kDots}) EXPECT_EQ(sh::textureFactor(0.0f, 0.4f, pattern, glm::vec3(0.3f, -0.2f, 0.7f)), 1.0f);
+}
+
+TEST(Texture, OrientationTurnsThePatternAboutTheDepthAxis) {
+    // Stripes at orientation 0 are layers across the up axis b: the same along a and c, alternating
+    // along b; at 1 they run along b; at 0.5 along the diagonal a = b.
+    const float texture = 0.5f;
+    const float cell = 1.0f / sh::textureCells(texture);
+    auto along = [&](float orientation, glm::vec3 from, glm::vec3 step) {
+        std::set<float> seen;
+        for (int i = 0; i < 40; ++i) seen.insert(sh::textureFactor(texture, orientation, kStripes, from + step * (0.37f * cell * static_cast<float>(i))));
+        return seen.size();
+    };
+    const glm::vec3 o(0.013f, 0.021f, 0.017f), a(1, 0, 0), b(0, 1, 0), c(0, 0, 1), diagonal = glm::normalize(glm::vec3(1, 1, 0)),
+                    across = glm::normalize(glm::vec3(1, -1, 0));
+    EXPECT_EQ(along(0.0f, o, a), 1u);
+    EXPECT_EQ(along(0.0f, o, c), 1u);
+    EXPECT_EQ(along(0.0f, o, b), 2u);
+    EXPECT_EQ(along(1.0f, o, b), 1u);
+    EXPECT_EQ(along(1.0f, o, a), 2u);
+    EXPECT_EQ(along(0.5f, o, diagonal), 1u);
+    EXPECT_EQ(along(0.5f, o, across), 2u);
+    // Dots: dark at a cell's centre, not at its corners; noise: a new value in (most) new cells.
+    EXPECT_LT(sh::textureFactor(texture, 0.0f, kDots, glm::vec3(0.5f * cell)), 0.9f);
+    EXPECT_EQ(sh::textureFactor(texture, 0.0f, kDots, glm::vec3(0.02f * cell)), 1.0f);
+    std::set<float> noise;
+    for (int i = 0; i < 20; ++i) noise.insert(sh::textureFactor(texture, 0.0f, kNoise, o + a * (cell * static_cast<float>(i))));
+    EXPECT_GT(noise.size(), 10u);
+}
+
+TEST(Texture, OrientationAndPatternChangeThePicture) {
+    struct Case {
+        const char* type;
+        TexturePattern pattern;
+    };
+    const Case cases[] = {{"cross", TexturePattern::Noise},     {"cross", TexturePattern::Stripes},
+                          {"hourglass", TexturePattern::Stripes}, {"diamond", TexturePattern::Dots}};
+    for (const Case& c : cases) {
+        SCOPED_TRACE(std::string(c.type) + " " + std::string(texturePatternName(c.pattern)));
+        const auto base = {std::pair{Feature::Texture, 0.8f}, std::pair{Feature::SandHeight, 1.0f}};
+        Scene lo = row(c.type, base), hi = row(c.type, base);
+        lo.prefs.texturePattern = hi.prefs.texturePattern = c.pattern;
+        for (GlyphInstance& g : hi.glyphs) g.values[index(Feature::TextureOrientation)] = 0.5f;
+        const RgbaImage a = draw(lo), b = draw(hi);
+        const double turned = changedPercentOfGlyphPixels(a, b);
+        std::printf("[ texture  ] %s %s: orientation 0 -> 0.5 changes %.1f%% of glyph pixels\n", c.type,
+                    std::string(texturePatternName(c.pattern)).c_str(), turned);
+        EXPECT_GT(turned, kVisible);
+        if (c.pattern != TexturePattern::Noise) {
+            Scene noise = lo;
+            noise.prefs.texturePattern = TexturePattern::Noise;
+            const double other = changedPercentOfGlyphPixels(a, draw(noise));
+            std::printf("[ texture  ] %s %s against noise: %.1f%% of glyph pixels\n", c.type, std::string(texturePatternName(c.pattern)).c_str(), other);
+            EXPECT_GT(other, kVisible);
+        }
+        // without texture, neither the orientation nor the pattern has anything to change
+        Scene plain = row(c.type, {}), plainTurned = row(c.type, {{Feature::TextureOrientation, 0.5f}});
+        plainTurned.prefs.texturePattern = c.pattern;
+        EXPECT_EQ(changedPercentOfGlyphPixels(draw(plain), draw(plainTurned)), 0.0);
+    }
+}
+
+TEST(Texture, MappingOrientationAloneShowsATexture) {
+    const Table t = generateTwoSphere({.records = 20, .seed = 5});
+    const NormalizedTable nt(t);
+    Mapping m = defaultMapping(*findGlyphType("cross"), t);
+    EXPECT_EQ(makeInstances(m, nt)[0][Feature::Texture], 0.0f);
+    m.bind(Feature::TextureOrientation, {.kind = Binding::Kind::Dimension, .column = *t.find("Radius")});
+    EXPECT_EQ(makeInstances(m, nt)[0][Feature::Texture], kTextureForOrientation);
+    m.bind(Feature::Texture, {.kind = Binding::Kind::Constant, .constant = 0.7f});
+    EXPECT_EQ(makeInstances(m, nt)[0][Feature::Texture], 0.7f);
+}
+
+TEST(Texture, GlyphsShareStacksWhateverTheirTexture) {
+    // The same scene with texture, its orientation and the pattern driven or not: the same stacks.
+    Scene plain = sphereScene(4), textured = sphereScene(4);
+    for (std::size_t i = 0; i < textured.glyphs.size(); ++i) {
+        textured.glyphs[i].values[index(Feature::Texture)] = static_cast<float>(i % 7) / 6.0f;
+        textured.glyphs[i].values[index(Feature::TextureOrientation)] = static_cast<float>(i % 5) / 4.0f;
+    }
+    textured.prefs.texturePattern = TexturePattern::Stripes;
+    GlyphResources a(plain.prefs.resolution, plain.prefs.templateLevels), b(plain.prefs.resolution, plain.prefs.templateLevels);
+    buildFrameList(plain, Camera{}, a, 640, 480, {.mode = RenderMode::HighDetail});
+    buildFrameList(textured, Camera{}, b, 640, 480, {.mode = RenderMode::HighDetail});
+    EXPECT_EQ(a.sliceStackCount(), b.sliceStackCount());
+    EXPECT_EQ(a.templates().stats().templates, b.templates().stats().templates);
+    EXPECT_LT(b.sliceStackCount(), textured.glyphs.size() / 4);
 }
 
 }  // namespace

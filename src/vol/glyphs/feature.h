@@ -20,10 +20,15 @@ enum class Feature : std::uint8_t {
     SandColour1, SandColour2, HeadColour1, HeadColour2, FootColour1, FootColour2,  // hourglass parts
     Transparency,       // opacity = 1 - 0.85 v
     Texture,            // granularity of a procedural brightness pattern, 0 = smooth
+    TextureOrientation, // turn of the pattern about the glyph's depth axis: 0 across the up axis .. 1 along it (90 degrees)
     Specular,           // specular weight of the Lambert model
     Sound,              // pitch of the glyph's tone (vol/audio), spatialized at its position
     Count
 };
+
+/// The texture a glyph shows when texture_orientation is mapped and texture is not (the types' own
+/// default, 0, has no pattern to turn).
+inline constexpr float kTextureForOrientation = 0.25f;
 
 inline constexpr std::size_t kFeatureCount = static_cast<std::size_t>(Feature::Count);
 

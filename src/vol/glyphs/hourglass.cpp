@@ -12,7 +12,7 @@ constexpr FeatureSpec kFeatures[] = {
     {Feature::SandHeight, 0.5f},  {Feature::SandColour1, 0.5f}, {Feature::SandColour2, 0.0f},
     {Feature::HeadColour1, 0.5f}, {Feature::HeadColour2, 0.0f}, {Feature::FootColour1, 0.5f},
     {Feature::FootColour2, 0.0f}, {Feature::Transparency, 0.0f}, {Feature::Texture, 0.0f},
-    {Feature::Specular, 0.3f},    {Feature::Sound, 0.0f}};
+    {Feature::TextureOrientation, 0.0f}, {Feature::Specular, 0.3f},    {Feature::Sound, 0.0f}};
 constexpr std::string_view kMaterials[] = {"glass", "sand", "head", "foot"};
 }  // namespace
 

@@ -7,11 +7,10 @@ namespace vol {
 GlyphInstance makeInstance(const Mapping& mapping, const NormalizedTable& table, std::size_t record) {
     GlyphInstance g;
     g.record = static_cast<std::uint32_t>(record);
-    const GlyphType& type = mapping.type();
     for (std::size_t f = 0; f < kFeatureCount; ++f) {
         const Feature feature = static_cast<Feature>(f);
         const Binding& b = mapping.binding(feature);
-        float v = type.defaultValue(feature);
+        float v = mapping.defaultValue(feature);
         if (b.kind == Binding::Kind::Constant) v = b.constant;
         else if (b.kind == Binding::Kind::Dimension) {
             const float x = table.value(b.column, record);

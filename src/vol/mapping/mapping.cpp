@@ -19,6 +19,11 @@
 
 namespace vol {
 
+float Mapping::defaultValue(Feature f) const {
+    if (f == Feature::Texture && binding(Feature::TextureOrientation).kind != Binding::Kind::Default) return kTextureForOrientation;
+    return type_->defaultValue(f);
+}
+
 void Mapping::bind(Feature f, Binding b) {
     VOL_ASSERT(type_->accepts(f), "Mapping::bind(): the glyph type does not have this feature");
     bindings_[index(f)] = b;

@@ -30,6 +30,9 @@ public:
     /// @pre type().accepts(f)
     void bind(Feature f, Binding b);
     void unbind(Feature f) { bindings_[index(f)] = {}; }
+    /// The value of a feature no dimension or constant drives: the type's default, except texture
+    /// while texture_orientation is bound (kTextureForOrientation, so the turn shows).
+    float defaultValue(Feature f) const;
     /// Keeps the bindings the new type accepts, drops the rest.
     Mapping withType(const GlyphType& type) const;
     bool operator==(const Mapping& o) const { return type_ == o.type_ && bindings_ == o.bindings_; }

@@ -83,7 +83,7 @@ void drawImpostor(const FrameContext& c, const FrameItem& item, const Band& band
                         specular = lambert && f.mode == RenderMode::HighDetail ? channel((*packed)[0], 0) : 0.0f;
                         texture = channel((*packed)[0], 1);
                         texturedMask = texture > 0.0f ? f.table->texturedMask : 0u;
-                        textureFactor = sh::meanTextureFactor(texture);
+                        textureFactor = sh::meanTextureFactor(texture, static_cast<int>(f.table->texturePattern));
                     }
                     decoded |= 1u << m;
                     const std::uint32_t rgba = (*packed)[m];

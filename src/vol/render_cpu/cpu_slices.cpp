@@ -123,7 +123,7 @@ void drawPolygon(const FrameContext& c, const SlicedGlyph& g, const SliceStack& 
             const float alpha = t.coverage == 255 ? g.sliceAlpha[m] : sh::coveredSlabAlpha(g.opacity[m], t.coverage / 255.0f, g.alphaExponent);
             if (alpha <= 0.0f) continue;
             float light = texelLight(shading, ambient, g.specular, c.specular, t.intensity);
-            if (textured && ((g.texturedMask >> m) & 1u)) light *= sh::textureFactor(g.texture, p);
+            if (textured && ((g.texturedMask >> m) & 1u)) light *= sh::textureFactor(g.texture, g.textureOrientation, g.texturePattern, p);
             band.under(x, dst, sh::litColour(g.colour[m], light) * alpha, alpha);
         }
     }
@@ -156,6 +156,8 @@ SlicedGlyph prepareSliced(const FrameContext& c, const FrameItem& item) {
     }
     g.specular = f.mode == RenderMode::HighDetail ? channel(packed[0], 0) : 0.0f;
     g.texture = channel(packed[0], 1);
+    g.textureOrientation = channel(packed[0], 2);
+    g.texturePattern = static_cast<int>(f.table->texturePattern);
     g.texturedMask = f.table->texturedMask;
     float minX = 1e30f, maxX = -1e30f, minY = 1e30f, maxY = -1e30f;
     for (int corner = 0; corner < 8; ++corner) {
@@ -249,7 +251,7 @@ void drawVolume(const FrameContext& c, const FrameItem& item, const SlicedGlyph&
                 else if (vd.shading == Shading::DepthGrading)
                     intensity = static_cast<int>(sh::toByte(sh::depthGrade(static_cast<float>(i), static_cast<float>(planes))));
                 float light = texelLight(vd.shading, ambient, g.specular, c.specular, intensity);
-                if (textured && ((g.texturedMask >> m) & 1u)) light *= sh::textureFactor(g.texture, o + r * ((t - no) / nr));
+                if (textured && ((g.texturedMask >> m) & 1u)) light *= sh::textureFactor(g.texture, g.textureOrientation, g.texturePattern, o + r * ((t - no) / nr));
                 band.under(x, dst, sh::litColour(g.colour[m], light) * alpha, alpha);
                 if (dst.a >= kOpaque) break;
             }

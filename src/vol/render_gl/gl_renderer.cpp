@@ -429,6 +429,7 @@ void Renderer::draw(const FrameList& f, const Viewport& target, const GlDrawOpti
                     glUniform1f(p.ambient, f.ambient);
                     if (impostorVariant.specular) glUniform1fv(p.specular, 256, specular);
                     glUniform1ui(p.texturedMask, table.texturedMask);
+                    glUniform1i(p.texturePattern, static_cast<GLint>(table.texturePattern));
                     glBindVertexArray(im.emptyVao);
                     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, set.impostors.id);
                 } else {
@@ -439,6 +440,7 @@ void Renderer::draw(const FrameList& f, const Viewport& target, const GlDrawOpti
                     glUniform1f(p.ambient, f.ambient);
                     if ((volume ? volumeVariant : stackVariant).specular) glUniform1fv(p.specular, 256, specular);
                     glUniform1ui(p.texturedMask, table.texturedMask);
+                    glUniform1i(p.texturePattern, static_cast<GLint>(table.texturePattern));
                     glUniform1i(p.slabSamples, volumeSlab);
                     im.bindLayout(volume ? set.volumeVertices.id : set.stackVertices.id, volume || fullStackLayout);
                     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, volume ? set.volumeIndices.id : set.stackIndices.id);

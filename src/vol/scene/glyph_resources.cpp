@@ -78,9 +78,9 @@ struct MatBitsHash {
 };
 }  // namespace
 
-PackedPalette packPalette(const Palette& p, float specular, float texture) {
+PackedPalette packPalette(const Palette& p, float specular, float texture, float textureOrientation) {
     PackedPalette out{};
-    out[0] = packRgba(specular, texture, 0.0f, 0.0f);
+    out[0] = packRgba(specular, texture, textureOrientation, 0.0f);
     for (int m = 1; m <= kMaxMaterials; ++m) out[m] = packRgba(p[m].r, p[m].g, p[m].b, p[m].a);
     return out;
 }
@@ -158,12 +158,14 @@ const GlyphTable& GlyphResources::table(const Scene& scene) {
     h = hashValue(h, p.colours.mode);
     h = hashValue(h, p.colours.quantizeSteps);
     h = hashValue(h, p.colours.glassOpacity);
+    h = hashValue(h, p.texturePattern);
     h = hashBytes(h, p.colours.hues.data(), sizeof p.colours.hues);
     h = hashBytes(h, p.colours.categories.data(), sizeof p.colours.categories);
     h = hashBytes(h, scene.marks.data(), scene.marks.size());
     if (h == table_.hash && table_.places.size() == scene.glyphs.size()) return table_;
     GlyphTable t;
     t.hash = h;
+    t.texturePattern = p.texturePattern;
     const std::size_t n = scene.glyphs.size();
     t.places.resize(n);
     t.palettes.resize(n);
@@ -184,7 +186,7 @@ const GlyphTable& GlyphResources::table(const Scene& scene) {
             shape[g] = templates_.keyFor(type, type.shapeOf(gi.values));
             Palette palette = type.palette(gi.values, p.colours);
             if (g < scene.marks.size() && (scene.marks[g] & kMarkDimmed)) palette = dimmed(palette);
-            t.palettes[g] = packPalette(palette, gi[Feature::Specular], gi[Feature::Texture]);
+            t.palettes[g] = packPalette(palette, gi[Feature::Specular], gi[Feature::Texture], gi[Feature::TextureOrientation]);
         }
     });
     // The distinct poses and shapes (most glyphs share a few: try the last one first).

@@ -29,7 +29,7 @@ struct TemplateSlices {
 using Progress = std::function<void(std::size_t, std::size_t)>;
 
 /// A palette packed as RGBA8 (straight alpha), index = material. Entry 0 (the empty material, never
-/// drawn) holds the glyph's specular weight (byte 0) and texture value (byte 1).
+/// drawn) holds the glyph's specular weight (byte 0), texture value (byte 1) and texture orientation (byte 2).
 using PackedPalette = std::array<std::uint32_t, kMaxMaterials + 1>;
 
 constexpr std::uint32_t packRgba(float r, float g, float b, float a) {
@@ -37,7 +37,7 @@ constexpr std::uint32_t packRgba(float r, float g, float b, float a) {
     return q(r) | q(g) << 8 | q(b) << 16 | q(a) << 24;
 }
 constexpr float channel(std::uint32_t rgba, int c) { return static_cast<float>((rgba >> (8 * c)) & 0xFF) / 255.0f; }
-PackedPalette packPalette(const Palette& palette, float specular, float texture);
+PackedPalette packPalette(const Palette& palette, float specular, float texture, float textureOrientation);
 Palette unpackPalette(const PackedPalette& packed);
 
 /// Where one glyph sits and what it is drawn from, compactly (24 bytes): the per-glyph data of a
@@ -56,6 +56,7 @@ struct GlyphTable {
     std::vector<glm::mat3> rotations;      // the distinct poses
     std::vector<TemplateKey> shapes;       // the distinct quantized shapes, at the scene's resolution
     std::uint32_t texturedMask = 0;        // bit m: the texture feature modulates material m
+    TexturePattern texturePattern = TexturePattern::Noise;
     bool anySpecular = false, anyTexture = false;
     std::uint64_t hash = 0;                // of what it was made from
 

@@ -368,7 +368,7 @@ std::vector<std::uint32_t> sampleGlyph(const Scene& scene, GlyphResources& res, 
                     return 1.0f;
                 };
                 const float l = light(tex.intensity[u][k0]) * (1.0f - blend) + light(tex.intensity[u][k0 + 1]) * blend;
-                const float k = texture > 0.0f && type.textured(tex.material[u]) ? sh::meanTextureFactor(texture) : 1.0f;
+                const float k = texture > 0.0f && type.textured(tex.material[u]) ? sh::meanTextureFactor(texture, static_cast<int>(p.texturePattern)) : 1.0f;
                 const glm::vec3 lit = sh::litColour(glm::vec3(c.r, c.g, c.b) * k, l) * alpha;
                 const float w = 1.0f - dst.a;
                 dst += glm::vec4(lit * w, alpha * w);
@@ -379,16 +379,55 @@ std::vector<std::uint32_t> sampleGlyph(const Scene& scene, GlyphResources& res, 
     return out;
 }
 
+// A sample of the texture features: the pattern on a patch of the glyph's a-b plane (a quarter of the
+// glyph across, seen face on, 3x3 samples per pixel), in the colour of the type's first textured material.
+// A texture orientation sample shows the turn at kTextureForOrientation when the type's default has no
+// texture, as the glyphs do (Mapping::defaultValue).
+std::vector<std::uint32_t> patternSample(const Scene& scene, Feature f, float t, int box) {
+    const GlyphType& type = *scene.type;
+    GlyphInstance gi;
+    for (const FeatureSpec& s : type.features()) gi.values[index(s.feature)] = s.defaultValue;
+    gi.values[index(f)] = t;
+    if (f == Feature::TextureOrientation && gi[Feature::Texture] <= 0.0f) gi.values[index(Feature::Texture)] = kTextureForOrientation;
+    ColourSettings colours = scene.prefs.colours;
+    colours.categories = {};
+    const Palette palette = type.palette(gi.values, colours);
+    int material = 1;
+    while (material < kMaxMaterials && !type.textured(static_cast<std::uint8_t>(material))) ++material;
+    const Rgba& c = palette[material];
+    const float texture = gi[Feature::Texture], orientation = gi[Feature::TextureOrientation];
+    const int pattern = static_cast<int>(scene.prefs.texturePattern);
+    std::vector<std::uint32_t> out(static_cast<std::size_t>(box) * box, 0u);
+    auto q = [](float v) { return static_cast<std::uint32_t>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f); };
+    const float half = 0.25f, perPixel = 2.0f * half / static_cast<float>(box);
+    for (int y = 0; y < box; ++y)
+        for (int x = 0; x < box; ++x) {
+            float k = 0.0f;
+            for (int sy = 0; sy < 3; ++sy)
+                for (int sx = 0; sx < 3; ++sx) {
+                    const glm::vec3 p(-half + (static_cast<float>(x) + (static_cast<float>(sx) + 0.5f) / 3.0f) * perPixel,
+                                      half - (static_cast<float>(y) + (static_cast<float>(sy) + 0.5f) / 3.0f) * perPixel, 0.0f);
+                    k += texture > 0.0f ? sh::textureFactor(texture, orientation, pattern, p) : 1.0f;
+                }
+            k /= 9.0f;
+            out[static_cast<std::size_t>(y) * box + x] = q(c.r * k) | q(c.g * k) << 8 | q(c.b * k) << 16 | 255u << 24;
+        }
+    return out;
+}
+
 const std::vector<std::uint32_t>& cachedSample(const PlotGuides& g, const Scene& scene, GlyphResources& res, Feature f, float t, int box) {
     const ScenePreferences& p = scene.prefs;
     const ColourSettings& c = p.colours;
-    std::string key = fmt::format("{}|{}|{}|{}|{}|{}|{}|{}|{}|{}|{}|{}|{}", scene.type->name(), index(f), t, box, p.resolution, p.templateLevels,
+    std::string key = fmt::format("{}|{}|{}|{}|{}|{}|{}|{}|{}|{}|{}|{}|{}|{}", scene.type->name(), index(f), t, box, p.resolution, p.templateLevels,
                                   p.poseLevels, static_cast<int>(p.slicing.shading), p.ambient, p.specularExponent, static_cast<int>(c.mode),
-                                  c.glassOpacity, c.quantizeSteps);
+                                  c.glassOpacity, c.quantizeSteps, static_cast<int>(p.texturePattern));
     for (const Rgb& h : c.hues) key += fmt::format("|{},{},{}", h.r, h.g, h.b);
     std::lock_guard lock(g.samples->mutex);
     auto it = g.samples->images.find(key);
-    if (it == g.samples->images.end()) it = g.samples->images.emplace(key, sampleGlyph(scene, res, f, t, box)).first;
+    if (it == g.samples->images.end()) {
+        const bool pattern = f == Feature::Texture || f == Feature::TextureOrientation;
+        it = g.samples->images.emplace(key, pattern ? patternSample(scene, f, t, box) : sampleGlyph(scene, res, f, t, box)).first;
+    }
     return it->second;
 }
 

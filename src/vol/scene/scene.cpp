@@ -6,6 +6,21 @@
 
 namespace vol {
 
+std::string_view texturePatternName(TexturePattern p) {
+    switch (p) {
+        case TexturePattern::Noise: return "noise";
+        case TexturePattern::Stripes: return "stripes";
+        case TexturePattern::Dots: return "dots";
+    }
+    return "noise";
+}
+
+std::optional<TexturePattern> parseTexturePattern(std::string_view name) {
+    for (TexturePattern p : {TexturePattern::Noise, TexturePattern::Stripes, TexturePattern::Dots})
+        if (texturePatternName(p) == name) return p;
+    return std::nullopt;
+}
+
 int poseLevel(float pose, int levels) {
     if (!(pose >= 0.0f)) pose = 0.0f;
     return static_cast<int>(std::lround(std::min(pose, 1.0f) * static_cast<float>(std::max(levels, 2) - 1)));

@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <glm/vec3.hpp>
 #include <memory>
+#include <optional>
+#include <string_view>
 #include <vector>
 
 #include "vol/glyphs/palette.h"
@@ -42,6 +44,12 @@ struct LevelOfDetail {
     bool operator==(const LevelOfDetail&) const = default;
 };
 
+/// The texture feature's pattern (scene/shading_formulas.inc: patternDarkness).
+enum class TexturePattern : std::uint8_t { Noise, Stripes, Dots };
+std::string_view texturePatternName(TexturePattern p);
+/// "noise", "stripes" or "dots"; nullopt otherwise.
+std::optional<TexturePattern> parseTexturePattern(std::string_view name);
+
 struct ScenePreferences {
     float glyphSize = 0.04f;     // half-extent of a glyph of size feature 0.5, in world units (unit cube)
     int resolution = 64;         // d: template volume resolution
@@ -54,6 +62,7 @@ struct ScenePreferences {
     ColourSettings colours;
     float ambient = 0.3f;        // Lambert ambient term
     float specularExponent = 16; // m in (n.V)^m
+    TexturePattern texturePattern = TexturePattern::Noise;
     bool grid = true;            // white grid on the xy, xz, yz planes and labelled axes
     bool axes = true;            // with guides: axis titles, ticks and their labels (DESIGN 11)
     bool legend = true;          // with guides: the legend, the account of records, marks around glyphs

@@ -2,8 +2,8 @@
 // both C++ and GLSL 4.30: scene/shading.h compiles it as C++ (glm types, `inline` functions) for the
 // CPU renderer, the slicer and the impostor builder; scene/shading_source.h turns the same text into
 // a string that the OpenGL renderer prepends to its fragment shaders. So it may use only what both
-// languages share: float/int/uint scalars, vec3/ivec3 without swizzles, the functions exp2, pow,
-// min, max, clamp, floor and dot, and float literals with an f suffix. Comments must be // lines and
+// languages share: float/int/uint scalars, vec3/ivec3 without swizzles, the functions exp2, log2, pow,
+// min, max, clamp, floor, dot, cos and sin, and float literals with an f suffix. Comments must be // lines and
 // there may be no preprocessor lines inside the macro call.
 VOL_SHADER_SOURCE(
 
@@ -55,15 +55,44 @@ VOL_SHADER_FN float cellHash(ivec3 c) {
 // Cells per glyph unit of the pattern for a texture value in (0,1] (granularity).
 VOL_SHADER_FN float textureCells(float texture) { return 4.0f + 28.0f * texture; }
 
-// Brightness factor of the pattern at glyph point p (glyph units) for a texture value in [0,1].
-VOL_SHADER_FN float textureFactor(float texture, vec3 p) {
-    float cells = textureCells(texture);
-    return 1.0f - 0.6f * texture * cellHash(ivec3(floor(p * cells)));
+// The texture's patterns (ScenePreferences::texturePattern): 0 noise, a random brightness per cell;
+// 1 stripes, bands one cell wide; 2 dots, a ball in every cell.
+// The pattern's frame at glyph point p: p turned about the glyph's depth axis (c) by the orientation
+// value times 90 degrees (0: stripes across the glyph's up axis b, 1: along it).
+VOL_SHADER_FN vec3 texturePoint(float orientation, vec3 p) {
+    float a = orientation * 1.5707964f;
+    float c = cos(a);
+    float s = sin(a);
+    return vec3(c * p.x + s * p.y, c * p.y - s * p.x, p.z);
 }
 
-// The pattern's mean brightness factor (cellHash averages 1/2): what a glyph too small to show its
-// cells (an impostor) is drawn with.
-VOL_SHADER_FN float meanTextureFactor(float texture) { return 1.0f - 0.3f * texture; }
+// How dark the pattern is at point q of its frame, in cells: 0 (none) .. 1 (the pattern's full amplitude).
+VOL_SHADER_FN float patternDarkness(int pattern, vec3 q) {
+    if (pattern == 1) {
+        float band = floor(q.y);
+        return band - 2.0f * floor(0.5f * band);
+    }
+    if (pattern == 2) {
+        vec3 d = q - floor(q) - vec3(0.5f);
+        return dot(d, d) < 0.1764f ? 1.0f : 0.0f;
+    }
+    return cellHash(ivec3(floor(q)));
+}
+// The brightness a full-texture point loses at full darkness (dots, being sparse, darken more), and the
+// pattern's mean darkness over a cell: the hash and the bands average 1/2, a ball of radius 0.42 fills
+// 4/3 pi 0.42^3 of its cell.
+VOL_SHADER_FN float patternAmplitude(int pattern) { return pattern == 2 ? 0.8f : 0.6f; }
+VOL_SHADER_FN float patternMeanDarkness(int pattern) { return pattern == 2 ? 0.31034f : 0.5f; }
+
+// Brightness factor of the pattern at glyph point p (glyph units) for a texture value in [0,1].
+VOL_SHADER_FN float textureFactor(float texture, float orientation, int pattern, vec3 p) {
+    vec3 q = texturePoint(orientation, p) * textureCells(texture);
+    return 1.0f - patternAmplitude(pattern) * texture * patternDarkness(pattern, q);
+}
+
+// The pattern's mean brightness factor: what a glyph too small to show its cells (an impostor) is
+// drawn with.
+VOL_SHADER_FN float meanTextureFactor(float texture, int pattern) { return 1.0f - patternAmplitude(pattern) * texture * patternMeanDarkness(pattern); }
 
 // An impostor segment holds its shading for three opacities (per reference spacing): 0.15, 0.5 and 1,
 // each the mean of its samples' intensities weighted by what each contributes to the composite at

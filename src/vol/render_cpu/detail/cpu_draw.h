@@ -66,7 +66,8 @@ struct SlicedGlyph {
     std::array<float, kMaxMaterials + 1> log2Transmit{};
     std::array<float, kMaxMaterials + 1> sliceAlpha{}; // at the stack's spacing (stack items)
     float alphaExponent = 1;
-    float specular = 0, texture = 0;
+    float specular = 0, texture = 0, textureOrientation = 0;
+    int texturePattern = 0;                            // TexturePattern
     std::uint32_t texturedMask = 0;
     int x0 = 0, y0 = 0, x1 = -1, y1 = -1;              // screen bounding box of the cube (inclusive)
     // Volume items: the kept plane offsets (back to front) and the Lambert intensity per normal code.

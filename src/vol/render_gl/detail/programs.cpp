@@ -77,6 +77,7 @@ const GlyphProgram& Programs::glyph(const GlyphVariant& v) {
     p.ambient = glGetUniformLocation(p.id, "uAmbient");
     p.specular = glGetUniformLocation(p.id, "uSpecular");
     p.texturedMask = glGetUniformLocation(p.id, "uTexturedMask");
+    p.texturePattern = glGetUniformLocation(p.id, "uTexturePattern");
     p.slabSamples = glGetUniformLocation(p.id, "uSlabSamples");
     glUseProgram(p.id);
     glUniform1i(glGetUniformLocation(p.id, "uSlices"), 0);
@@ -95,6 +96,7 @@ const ImpostorProgram& Programs::impostor(const ImpostorVariant& v) {
     p.ambient = glGetUniformLocation(p.id, "uAmbient");
     p.specular = glGetUniformLocation(p.id, "uSpecular");
     p.texturedMask = glGetUniformLocation(p.id, "uTexturedMask");
+    p.texturePattern = glGetUniformLocation(p.id, "uTexturePattern");
     glUseProgram(p.id);
     glUniform1i(glGetUniformLocation(p.id, "uImpostors"), 2);
     glUniform1i(glGetUniformLocation(p.id, "uPalettes"), 1);

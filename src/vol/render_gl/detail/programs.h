@@ -15,12 +15,12 @@ GLuint linkProgram(const std::string& vertex, const std::string& fragment, const
 
 struct GlyphProgram {
     GLuint id = 0;
-    GLint viewProj = -1, textureSize = -1, ambient = -1, specular = -1, texturedMask = -1, slabSamples = -1;
+    GLint viewProj = -1, textureSize = -1, ambient = -1, specular = -1, texturedMask = -1, texturePattern = -1, slabSamples = -1;
 };
 
 struct ImpostorProgram {
     GLuint id = 0;
-    GLint viewport = -1, ambient = -1, specular = -1, texturedMask = -1;
+    GLint viewport = -1, ambient = -1, specular = -1, texturedMask = -1, texturePattern = -1;
 };
 
 struct LineProgram {

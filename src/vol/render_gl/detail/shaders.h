@@ -102,11 +102,12 @@ inline constexpr const char* kGlyphFragment = R"(
 uniform usampler2DArray uSlices;  // the texture pool: CPU slices (r material, g intensity, b coverage)
                                   // or, hardware slicing, template volumes (r label, g normal code; layer = z)
 uniform samplerBuffer uPalettes;  // 8 RGBA8 texels per glyph from vPalette: texel m > 0 is material m (straight alpha);
-                                  // texel 0 (the empty material, never drawn) holds (specular weight, texture, 0, 0)
+                                  // texel 0 (the empty material, never drawn) holds (specular weight, texture, texture orientation, 0)
 uniform int uTextureSize;         // s, or the volume resolution d
 uniform float uAmbient;
 uniform float uSpecular[256];     // (i / 255)^m, as the CPU renderer's table
 uniform uint uTexturedMask;       // bit m: the texture feature modulates material m
+uniform int uTexturePattern;      // TexturePattern
 #if HARDWARE
 uniform int uSlabSamples;         // samples across the slab (eq 10.10)
 uniform vec3 uNormals[256];       // the normal table of slicing/shading_volume.h
@@ -189,7 +190,7 @@ void main() {
     light = depthGradeLight(float(t.g));
 #endif
 #if TEXTURED
-    if (params.y > 0.0 && ((uTexturedMask >> m) & 1u) != 0u) light *= textureFactor(params.y, vGlyph);
+    if (params.y > 0.0 && ((uTexturedMask >> m) & 1u) != 0u) light *= textureFactor(params.y, params.z, uTexturePattern, vGlyph);
 #endif
     fragColour = vec4(litColour(c.rgb, light) * alpha, alpha);
 }
@@ -235,6 +236,7 @@ uniform samplerBuffer uPalettes;
 uniform float uAmbient;
 uniform float uSpecular[256];
 uniform uint uTexturedMask;
+uniform int uTexturePattern;
 
 in vec2 vTexel;
 flat in int vLayer, vSize;
@@ -281,7 +283,7 @@ void main() {
         float light = lightOf((shadings[s] >> (8u * k0)) & 255u, specular) * (1.0 - blend) +
                       lightOf((shadings[s] >> (8u * (k0 + 1u))) & 255u, specular) * blend;
 #if TEXTURED
-        if (params.y > 0.0 && ((uTexturedMask >> m) & 1u) != 0u) light *= meanTextureFactor(params.y);
+        if (params.y > 0.0 && ((uTexturedMask >> m) & 1u) != 0u) light *= meanTextureFactor(params.y, uTexturePattern);
 #endif
         sum = litColour(c.rgb, light) * alpha + sum * (1.0 - alpha);
         covered = alpha + covered * (1.0 - alpha);
