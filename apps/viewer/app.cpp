@@ -85,6 +85,7 @@ App::App(const ViewerOptions& options)
     camera_ = options.camera;
     scene_.prefs = options.prefs;
     recordsPref_ = options.source.data.empty() || options.source.data == "2sphere" ? options.source.records : options.limit;
+    whereKeep_ = options.keep, whereText_ = options.whereText;
     loadTable();
     if (options.mapping) {
         mapping_ = *options.mapping;
@@ -141,6 +142,7 @@ void App::loadTable() {
     }
     if (chosen_ >= table_.columnCount()) chosen_ = 0;
     selected_.reset();  // rows are new
+    initBrushes();
 }
 
 void App::rebuildInstances() {
@@ -623,6 +625,7 @@ void App::drawSidebar() {
     if (header("Data and features", "data", true)) drawMappingPanel();
     if (header("Glyph types", "glyphs", true)) drawGlyphPanel();
     if (header("Selection and preview", "selection", true)) drawSelectionPanel();
+    if (header("Find and filter", "find", false)) drawFindPanel();
     if (header("Legend", "legend", false)) drawLegendPanel();
     if (header("Preferences", "preferences", false)) drawPreferencesPanel();
     if (header("Run", "run", true)) drawRunPanel();
@@ -636,11 +639,15 @@ void App::drawMappingPanel() {
     const std::size_t rows = std::max(table_.columnCount(), features.size());
     std::map<std::size_t, Rect> dimRects;
     std::map<Feature, Rect> featureRects;
+    // Feature buttons wide enough for the longest name ("texture_orientation").
+    float featureWidth = 115.0f;
+    for (const FeatureSpec& s : features)
+        featureWidth = std::max(featureWidth, ImGui::CalcTextSize(std::string(featureName(s.feature)).c_str()).x + 2.0f * ImGui::GetStyle().FramePadding.x);
     ImGui::PushStyleVar(ImGuiStyleVar_CellPadding, ImVec2(4, 1));  // tight rows: the preview stays in sight at 800 px high
     if (ImGui::BeginTable("mapping", 3, ImGuiTableFlags_SizingFixedFit)) {
         ImGui::TableSetupColumn("dimensions", ImGuiTableColumnFlags_WidthFixed, 262.0f);
-        ImGui::TableSetupColumn("gap", ImGuiTableColumnFlags_WidthFixed, 40.0f);
-        ImGui::TableSetupColumn("features", ImGuiTableColumnFlags_WidthFixed, 120.0f);
+        ImGui::TableSetupColumn("gap", ImGuiTableColumnFlags_WidthFixed, 30.0f);
+        ImGui::TableSetupColumn("features", ImGuiTableColumnFlags_WidthFixed, featureWidth + 5.0f);
         for (std::size_t r = 0; r < rows; ++r) {
             ImGui::TableNextRow();
             ImGui::TableSetColumnIndex(0);
@@ -674,7 +681,7 @@ void App::drawMappingPanel() {
                 ImGui::PushID(static_cast<int>(100 + r));
                 const bool mapped = bnd.kind == Binding::Kind::Dimension;
                 if (mapped) ImGui::PushStyleColor(ImGuiCol_Button, ImVec4(0.20f, 0.45f, 0.30f, 1.0f));
-                if (ImGui::Button(name.c_str(), ImVec2(115, 0))) mapFeature(f);
+                if (ImGui::Button(name.c_str(), ImVec2(featureWidth, 0))) mapFeature(f);
                 if (mapped) ImGui::PopStyleColor();
                 if (ImGui::IsItemClicked(ImGuiMouseButton_Right)) unmapFeature(f);
                 remember("feature:" + name);

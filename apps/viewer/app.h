@@ -144,6 +144,29 @@ public:
     void hoverAt(float viewX, float viewY);
     void requestHighDetail() { hdRequested_ = true; }
 
+    // ---- find and filter (DESIGN 11; seed H.3 task 5): a search that highlights and flies, ranges that brush ----
+    /// Highlights the records where `expression` holds (the language of --highlight, data/filter.h), dims
+    /// the rest and flies the camera to the matches. A bad expression changes nothing and sets findError().
+    void find(const std::string& expression);
+    void clearFind();
+    std::size_t foundCount() const { return foundCount_; }
+    const std::string& findError() const { return findError_; }
+    /// A range of one column in data units: records outside any active range are not drawn (and counted,
+    /// as --where counts them). inRange: the records of the column inside it (missing ones are not).
+    struct Brush {
+        double lo = 0, hi = 0;       // the range; the column's whole range when inactive
+        double min = 0, max = 0;     // the column's range
+        bool usable = false;         // a quantitative, ordinal or time column with values
+        std::size_t inRange = 0;
+        bool active() const { return usable && (lo > min || hi < max); }
+    };
+    /// Sets a column's range (clamped to the column's; lo > hi swaps them). @pre column < table().columnCount()
+    void setBrush(std::size_t column, double lo, double hi);
+    void clearBrushes();
+    const Brush& brush(std::size_t column) const { return brushes_[column]; }
+    /// The records inside every active range and passing --where: those drawn (before missing values).
+    std::size_t keptCount() const { return kept_; }
+
 private:
     void loadTable();
     void rebuildInstances();
@@ -157,6 +180,10 @@ private:
     void drawRunPanel();
     void drawSelectionPanel();
     void drawLegendPanel();
+    void drawFindPanel();
+    void initBrushes();
+    void applyFilters();
+    void flyToHighlighted();
     void drawPreview();
     void drawStatusBar();
     void updateView(const Rect& view);
@@ -234,6 +261,14 @@ private:
     std::string mappingPath_ = "mapping.json";
     std::string message_;  // last action's result, shown in the Run panel
     std::size_t recordsPref_ = 0;
+    // Find and filter: --where as given, the ranges, the search.
+    std::vector<std::uint8_t> whereKeep_;
+    std::string whereText_;
+    std::vector<Brush> brushes_;
+    std::size_t kept_ = 0;
+    std::string findText_;  // the search field
+    std::string findError_;
+    std::size_t foundCount_ = 0;
     int projectionPref_ = 0;
     std::string glRenderer_;
 };

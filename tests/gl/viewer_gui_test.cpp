@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
 #include <set>
 #include <string>
 
@@ -362,6 +364,94 @@ TEST(ViewerAsync, TheGuiRunsWhileAFrameIsBuilt) {
     for (int i = 0; i < 20000 && (app.viewMode() != RenderMode::HighDetail || app.viewBusy()); ++i) viewer.frame();
     EXPECT_EQ(app.viewMode(), RenderMode::HighDetail);
     EXPECT_EQ(viewer.runScript("expect-not-blank\n"), 0);
+}
+
+// Find and filter (seed H.3 task 5): the search field highlights the records an expression matches and
+// flies to them; a range per dimension brushes the records outside it away, with counts.
+constexpr const char* kOpenFindPanel = "click header:data\nwait 2\nclick header:find\nwait 2\n";  // the mapping panel folded
+
+TEST_F(ViewerGui, FindHighlightsTheMatchesAndFliesToThem) {
+    App& app = viewer_->app();
+    const Camera before = app.camera();
+    const Column& radius = app.table().column(*app.table().find("Radius"));
+    const auto range = radius.range();
+    const double threshold = range->first + 0.85 * (range->second - range->first);
+    std::size_t expected = 0;
+    for (double v : radius.values) expected += v > threshold;
+    ASSERT_GT(expected, 0u);
+    ASSERT_LT(expected, 100u);
+    EXPECT_EQ(run(fmt::format("{}click field:find\ntype Radius > {}\nclick button:find\nwait-hd\n", kOpenFindPanel, threshold)), 0);
+    EXPECT_EQ(app.findError(), "");
+    EXPECT_EQ(app.foundCount(), expected);
+    std::size_t highlighted = 0, dimmed = 0;
+    glm::vec3 lo(1e30f), hi(-1e30f);
+    for (std::size_t g = 0; g < app.scene().glyphs.size(); ++g) {
+        const std::uint8_t m = app.scene().marks.at(g);
+        const bool match = radius.values[app.scene().glyphs[g].record] > threshold;
+        EXPECT_EQ((m & kMarkHighlighted) != 0, match) << g;
+        EXPECT_EQ((m & kMarkDimmed) != 0, !match) << g;
+        highlighted += match, dimmed += !match;
+        if (match) {
+            const glm::vec3 c = placeGlyph(app.scene().glyphs[g], app.scene().prefs).centre;
+            lo = glm::min(lo, c), hi = glm::max(hi, c);
+        }
+    }
+    EXPECT_EQ(highlighted, expected);
+    EXPECT_EQ(dimmed, 200u - expected);
+    // the camera looks at the matches' middle, as closely as lets them all be seen, and has not turned
+    EXPECT_LT(glm::length(app.camera().target - 0.5f * (lo + hi)), 1e-4f);
+    EXPECT_GE(app.camera().zoom, before.zoom);
+    EXPECT_EQ(app.camera().azimuth, before.azimuth);
+    const auto view = app.widget("view");
+    ASSERT_TRUE(view);
+    const int w = static_cast<int>(view->x1 - view->x0), h = static_cast<int>(view->y1 - view->y0);
+    for (const glm::vec3& corner : {lo, hi}) {
+        const glm::vec3 p = app.camera().project(corner, w, h);
+        EXPECT_GE(p.x, 0.0f);
+        EXPECT_LE(p.x, static_cast<float>(w));
+        EXPECT_GE(p.y, 0.0f);
+        EXPECT_LE(p.y, static_cast<float>(h));
+    }
+    // A bad expression says what is wrong and changes nothing; Clear takes the highlight away.
+    EXPECT_EQ(run("click field:find\ntype  and\nclick button:find\nwait 2\n"), 0);
+    EXPECT_NE(app.findError().find("find"), std::string::npos) << app.findError();
+    EXPECT_EQ(app.foundCount(), expected);
+    EXPECT_EQ(run("click button:clear-find\nwait 2\n"), 0);
+    for (std::uint8_t m : app.scene().marks) EXPECT_EQ(m & (kMarkHighlighted | kMarkDimmed), 0);
+}
+
+TEST_F(ViewerGui, RangesBrushTheRecordsAndCountThem) {
+    App& app = viewer_->app();
+    const std::size_t radius = *app.table().find("Radius"), x = *app.table().find("X");
+    auto inside = [&](std::size_t column, const App::Brush& b, std::size_t row) {
+        const double v = app.table().column(column).values[row];
+        return v >= b.lo && v <= b.hi;
+    };
+    // a click on the middle of Radius's lower end puts it about halfway up
+    EXPECT_EQ(run(std::string(kOpenFindPanel) + "click range-lo:Radius\nwait-hd\n"), 0);
+    const App::Brush r = app.brush(radius);
+    EXPECT_TRUE(r.active());
+    EXPECT_GT(r.lo, r.min + 0.3 * (r.max - r.min));
+    EXPECT_LT(r.lo, r.min + 0.7 * (r.max - r.min));
+    EXPECT_EQ(r.hi, r.max);
+    std::size_t expected = 0;
+    for (std::size_t row = 0; row < app.table().rows(); ++row) expected += inside(radius, r, row);
+    EXPECT_EQ(r.inRange, expected);
+    EXPECT_EQ(app.keptCount(), expected);
+    EXPECT_EQ(app.scene().glyphs.size(), expected);
+    // a second range: records inside both are drawn
+    EXPECT_EQ(run("drag range-hi:X -60 0\nwait-hd\n"), 0);
+    const App::Brush b = app.brush(x);
+    EXPECT_LT(b.hi, b.max);
+    std::size_t both = 0;
+    for (std::size_t row = 0; row < app.table().rows(); ++row) both += inside(radius, r, row) && inside(x, b, row);
+    EXPECT_LT(both, expected);
+    EXPECT_EQ(app.scene().glyphs.size(), both);
+    for (const GlyphInstance& g : app.scene().glyphs) EXPECT_TRUE(inside(radius, r, g.record) && inside(x, b, g.record)) << g.record;
+    // reset: all of them again
+    EXPECT_EQ(run("click button:reset-ranges\nwait-hd\n"), 0);
+    EXPECT_EQ(app.scene().glyphs.size(), 200u);
+    EXPECT_FALSE(app.brush(radius).active());
 }
 
 TEST_F(ViewerGui, FailedChecksAreReported) {
