@@ -622,6 +622,7 @@ void App::drawSidebar() {
     if (pendingNow) ImGui::TextColored(ImVec4(1.0f, 0.6f, 0.3f, 1.0f), "changes wait for Run");
     else ImGui::TextDisabled(liveRemap_ ? "changes show at once" : "nothing to run");
     ImGui::EndGroup();
+    if (header("Data source", "source", false)) drawDataPanel();
     if (header("Data and features", "data", true)) drawMappingPanel();
     if (header("Glyph types", "glyphs", true)) drawGlyphPanel();
     if (header("Selection and preview", "selection", true)) drawSelectionPanel();

@@ -144,6 +144,18 @@ public:
     void hoverAt(float viewX, float viewY);
     void requestHighDetail() { hdRequested_ = true; }
 
+    // ---- other data (DESIGN 11): the data panel ----
+    /// Opens another source (a CSV or SQLite file, a table or query, a PostgreSQL URI, or 2sphere). The
+    /// mapping keeps the dimensions the new table has by name (else the type's default mapping); --where,
+    /// --highlight and the ranges start again; undo history is dropped (it names the old table's columns).
+    /// On failure nothing changes and dataError() says why. Returns whether it opened.
+    bool openData(const SourceSpec& spec);
+    /// Opens the current source again (a file that changed on disk).
+    bool reloadData() { return openData(options_.source); }
+    const std::string& dataError() const { return dataError_; }
+    const std::string& dataMessage() const { return dataMessage_; }
+    const SourceSpec& source() const { return options_.source; }
+
     // ---- find and filter (DESIGN 11; seed H.3 task 5): a search that highlights and flies, ranges that brush ----
     /// Highlights the records where `expression` holds (the language of --highlight, data/filter.h), dims
     /// the rest and flies the camera to the matches. A bad expression changes nothing and sets findError().
@@ -181,6 +193,8 @@ private:
     void drawSelectionPanel();
     void drawLegendPanel();
     void drawFindPanel();
+    void drawDataPanel();
+    void listDirectory();
     void initBrushes();
     void applyFilters();
     void flyToHighlighted();
@@ -261,6 +275,12 @@ private:
     std::string mappingPath_ = "mapping.json";
     std::string message_;  // last action's result, shown in the Run panel
     std::size_t recordsPref_ = 0;
+    // The data panel: the fields, the listing of the typed path's directory, the SQLite/PostgreSQL tables.
+    std::string dataPath_, dataTable_, dataQuery_, dataError_, dataMessage_, listedFor_;
+    std::vector<std::string> dataEntries_;  // the directory's folders (with a trailing /) and data files
+    std::vector<std::string> dataTables_;   // the tables of the typed database
+    std::string probedFor_;                 // the path sqlitePath_ and dataTables_ were worked out for
+    bool sqlitePath_ = false;
     // Find and filter: --where as given, the ranges, the search.
     std::vector<std::uint8_t> whereKeep_;
     std::string whereText_;

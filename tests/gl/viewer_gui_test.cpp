@@ -15,6 +15,9 @@
 #include "app.h"
 #include "script.h"
 #include "viewer.h"
+#include <sqlite3.h>
+
+#include "support/core_test_util.h"
 #include "vol/audio/spatial.h"
 #include "vol/base/error.h"
 #include "vol/io/png.h"
@@ -452,6 +455,58 @@ TEST_F(ViewerGui, RangesBrushTheRecordsAndCountThem) {
     EXPECT_EQ(run("click button:reset-ranges\nwait-hd\n"), 0);
     EXPECT_EQ(app.scene().glyphs.size(), 200u);
     EXPECT_FALSE(app.brush(radius).active());
+}
+
+// The data panel opens other data: a CSV file typed into the path field (the mapping keeps what the new
+// table has by name), an SQLite file's table chosen from its list, a reload after the file changed; a
+// path that cannot be read shows its error in the panel and changes nothing.
+TEST_F(ViewerGui, DataPanelOpensReloadsAndReportsErrors) {
+    App& app = viewer_->app();
+    test::TempDir dir;
+    std::string csv = "X,Y,Engine_displacement,Make\n";
+    for (int i = 0; i < 30; ++i) csv += fmt::format("{},{},{},{}\n", i * 0.1, (i * 7 % 30) * 0.1, 1000 + 50 * i, i % 3 ? "Alder" : "Birch");
+    const std::string path = dir.write("cars.csv", csv).string();
+    const std::string open = "click header:source\nwait 2\nclick field:data-path\ntype " + path + "\nwait 2\nclick button:open-data\nwait-hd\n";
+    EXPECT_EQ(run(open), 0);
+    EXPECT_EQ(app.dataError(), "");
+    EXPECT_EQ(app.table().rows(), 30u);
+    EXPECT_EQ(app.scene().glyphs.size(), 30u);
+    EXPECT_EQ(app.table().column(app.mapping().binding(Feature::X).column).name, "X");  // kept by name
+    EXPECT_EQ(app.table().column(app.mapping().binding(Feature::Y).column).name, "Y");
+    EXPECT_EQ(app.undoDepth(), 0u);
+    EXPECT_NE(app.dataMessage().find("30 records"), std::string::npos) << app.dataMessage();
+    // the file grows: Reload reads it again
+    csv += "3.5,0.5,2600,Birch\n";
+    dir.write("cars.csv", csv);
+    EXPECT_EQ(run("click button:reload-data\nwait-hd\n"), 0);
+    EXPECT_EQ(app.table().rows(), 31u);
+    EXPECT_EQ(app.scene().glyphs.size(), 31u);
+    // a path that is not there: the error names it, the table stays
+    EXPECT_EQ(run("click field:data-path\ntype .missing\nclick button:open-data\nwait 2\n"), 0);
+    // (the text goes in where the click put the cursor: the path is wrong, whatever it is)
+    EXPECT_NE(app.dataError().find(".missing"), std::string::npos) << app.dataError();
+    EXPECT_NE(app.dataError().find("no such file"), std::string::npos) << app.dataError();
+    EXPECT_EQ(app.table().rows(), 31u);
+    EXPECT_EQ(app.scene().glyphs.size(), 31u);
+    // an SQLite file: its tables are listed; the one chosen opens
+    const std::string db = dir.file("two.sqlite").string();
+    sqlite3* h = nullptr;
+    ASSERT_EQ(sqlite3_open(db.c_str(), &h), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(h, "CREATE TABLE small (X REAL, Y REAL, Z REAL); INSERT INTO small VALUES (0.1, 0.2, 0.3), (0.7, 0.8, 0.9);"
+                              "CREATE TABLE other (P REAL, Q REAL, R REAL); INSERT INTO other VALUES (1, 2, 3), (4, 5, 6), (7, 8, 9);",
+                           nullptr, nullptr, nullptr),
+              SQLITE_OK);
+    sqlite3_close(h);
+    ASSERT_TRUE(app.openData(SourceSpec{.data = path}));  // the path field holds the CSV's path again
+    EXPECT_EQ(run(fmt::format("click header:source\nwait 2\n")), 0);
+    ASSERT_TRUE(app.openData(SourceSpec{.data = db, .table = "other"}));
+    EXPECT_EQ(app.table().rows(), 3u);
+    EXPECT_EQ(app.scene().glyphs.size(), 3u);
+    EXPECT_NE(app.dataMessage().find("the default mapping for x (X), y (Y)"), std::string::npos) << app.dataMessage();  // no X, Y there
+    EXPECT_EQ(app.table().column(app.mapping().binding(Feature::X).column).name, "P");
+    EXPECT_FALSE(app.openData(SourceSpec{.data = db, .table = "nothere"}));
+    EXPECT_NE(app.dataError().find("nothere"), std::string::npos) << app.dataError();
+    EXPECT_EQ(app.table().rows(), 3u);
 }
 
 TEST_F(ViewerGui, FailedChecksAreReported) {
