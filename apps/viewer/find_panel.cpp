@@ -13,22 +13,13 @@
 
 #include "app.h"
 #include "vol/base/error.h"
+#include "vol/base/text.h"
 #include "vol/data/filter.h"
 #include "vol/scene/ticks.h"
 
 namespace vol::viewer {
 
 namespace {
-
-// A column name as the expression language quotes it: "name", a quote inside doubled.
-std::string quotedColumn(const std::string& name) {
-    std::string out = "\"";
-    for (char c : name) {
-        if (c == '"') out += '"';
-        out += c;
-    }
-    return out + "\"";
-}
 
 // Two expressions that must both hold ("" is no condition).
 std::string bothOf(const std::string& a, const std::string& b) {
@@ -95,7 +86,7 @@ void App::applyFilters() {
     for (std::size_t c = 0; c < brushes_.size(); ++c) {
         const Brush& b = brushes_[c];
         if (!b.active()) continue;
-        const std::string name = quotedColumn(table_.column(c).name);
+        const std::string name = doubleQuotedName(table_.column(c).name);
         ranges = bothOf(ranges, b.hi >= b.max   ? fmt::format("{} >= {}", name, b.lo)
                                 : b.lo <= b.min ? fmt::format("{} <= {}", name, b.hi)
                                                 : fmt::format("{} in {}..{}", name, b.lo, b.hi));

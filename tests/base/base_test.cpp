@@ -96,6 +96,13 @@ TEST(Text, ShownTextIsShortEscapedAndCutAtCharacters) {
     EXPECT_EQ(describeInvalidUtf8("caf\xE9"), "invalid UTF-8 (byte 4 of the value is 0xE9)");
 }
 
+TEST(Text, DoubleQuotedNamesDoubleTheirQuotes) {
+    EXPECT_EQ(doubleQuotedName("Price"), "\"Price\"");
+    EXPECT_EQ(doubleQuotedName("say \"hi\""), "\"say \"\"hi\"\"\"\"");
+    EXPECT_EQ(doubleQuotedName(""), "\"\"");
+    EXPECT_EQ(doubleQuotedName(std::string(200, 'x')).size(), 202u);  // never cut
+}
+
 TEST(Limits, ByteSizesAndTheBudget) {
     EXPECT_EQ(parseByteSize("512"), 512u);
     EXPECT_EQ(parseByteSize("8K"), 8192u);

@@ -73,6 +73,15 @@ std::string shownText(std::string_view s, std::size_t maxBytes) {
     return cut ? fmt::format("{}... ({} bytes)", shown, s.size()) : shown;
 }
 
+std::string doubleQuotedName(std::string_view name) {
+    std::string q = "\"";
+    for (char c : name) {
+        if (c == '"') q += '"';
+        q += c;
+    }
+    return q + "\"";
+}
+
 std::string quotedText(std::string_view s, std::size_t maxBytes) {
     auto [shown, cut] = shownPart(s, maxBytes);
     return cut ? fmt::format("\"{}...\" ({} bytes)", shown, s.size()) : fmt::format("\"{}\"", shown);

@@ -16,6 +16,10 @@ std::string shownText(std::string_view text, std::size_t maxBytes = kShownTextBy
 /// shownText in double quotes: "abc", "aaaa..." (30000000 bytes).
 std::string quotedText(std::string_view text, std::size_t maxBytes = kShownTextBytes);
 
+/// A name in double quotes with each quote inside doubled: an SQL identifier, and a column name in
+/// the record filters' language (data/filter.h). Not cut: the text goes into a query, not a message.
+std::string doubleQuotedName(std::string_view name);
+
 /// Byte offset of the first invalid UTF-8 sequence (overlong forms, surrogates and values past
 /// U+10FFFF included), or std::string_view::npos when the text is valid.
 std::size_t findInvalidUtf8(std::string_view text);

@@ -25,14 +25,6 @@ namespace {
 using Db = std::unique_ptr<sqlite3, int (*)(sqlite3*)>;
 using Stmt = std::unique_ptr<sqlite3_stmt, int (*)(sqlite3_stmt*)>;
 
-std::string quoteIdentifier(const std::string& name) {
-    std::string q = "\"";
-    for (char c : name) {
-        if (c == '"') q += '"';
-        q += c;
-    }
-    return q + "\"";
-}
 
 Stmt prepare(sqlite3* db, const std::string& sql, const std::string& where) {
     sqlite3_stmt* raw = nullptr;
@@ -115,7 +107,7 @@ Table readSqlite(const std::filesystem::path& path, const SqliteRequest& request
         if (std::find(tables.begin(), tables.end(), request.table) == tables.end())
             throw InputError(fmt::format("{}: no table named \"{}\"; tables present: {}", where, request.table,
                                          tables.empty() ? std::string("(none)") : fmt::format("{}", fmt::join(tables, ", "))));
-        sql = "SELECT * FROM " + quoteIdentifier(request.table);
+        sql = "SELECT * FROM " + doubleQuotedName(request.table);
         source += ":" + request.table;
     }
     Stmt st = prepare(db.get(), sql, where);
