@@ -98,7 +98,7 @@ TEST(Text, ShownTextIsShortEscapedAndCutAtCharacters) {
 
 TEST(Text, DoubleQuotedNamesDoubleTheirQuotes) {
     EXPECT_EQ(doubleQuotedName("Price"), "\"Price\"");
-    EXPECT_EQ(doubleQuotedName("say \"hi\""), "\"say \"\"hi\"\"\"\"");
+    EXPECT_EQ(doubleQuotedName("say \"hi\""), "\"say \"\"hi\"\"\"");
     EXPECT_EQ(doubleQuotedName(""), "\"\"");
     EXPECT_EQ(doubleQuotedName(std::string(200, 'x')).size(), 202u);  // never cut
 }
