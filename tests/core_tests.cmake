@@ -26,7 +26,7 @@ vol_add_test(vol_io_tests
 # Runs the volumetrics executable as a child process, so it must be built first.
 vol_add_test(vol_cli_tests
   SOURCES cli/cli_test.cpp cli/types_cli_test.cpp
-  LIBS GTest::gmock nlohmann_json::nlohmann_json)
+  LIBS GTest::gmock nlohmann_json::nlohmann_json vol_io)
 add_dependencies(vol_cli_tests volumetrics)
 
 vol_add_test(vol_base_tests

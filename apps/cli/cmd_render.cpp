@@ -21,6 +21,7 @@
 #include "vol/base/progress.h"
 #include "vol/base/text.h"
 #include "vol/io/png.h"
+#include "vol/scene/stereo.h"
 #include "vol/render_cpu/cpu_renderer.h"
 #include "vol/render_cpu/software_renderer.h"
 #include "vol/scene/picking.h"
@@ -39,6 +40,8 @@ void addRenderCommand(CLI::App& app) {
         std::string backend = "cpu";
         bool gpuSlicing = false;
         std::string describe;
+        std::string stereo = "off";
+        StereoSettings stereoSettings;
     };
     auto o = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("render", "Render the scene headless to PNG (CPU software renderer or OpenGL)");
@@ -53,7 +56,22 @@ void addRenderCommand(CLI::App& app) {
     cmd->add_option("--describe", o->describe,
                     "Write FILE.json: what the picture shows (axes with their ticks' values, labels and pixels, legend entries, records "
                     "drawn and not drawn by reason, the camera); with --orbit, one per frame (NAME_000.json ...)");
+    cmd->add_option("--stereo", o->stereo,
+                    "A stereo pair in perspective (off-axis frusta): anaglyph (red-cyan), side-by-side (twice as wide) or top-bottom "
+                    "(twice as high)")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"off", "anaglyph", "side-by-side", "top-bottom"}));
+    cmd->add_option("--focal-distance", o->stereoSettings.focalDistance,
+                    "Stereo: world units from the eyes to the plane seen without parallax (0 = the distance to the target)")
+        ->check(numberIn(rules::kFocalDistance));
+    cmd->add_option("--eye-separation", o->stereoSettings.separation, "Stereo: world units between the eyes (0 = a thirtieth of the focal distance)")
+        ->check(numberIn(rules::kEyeSeparation));
     cmd->callback([o] {
+        o->stereoSettings.mode = parseStereoMode(o->stereo).value_or(StereoMode::Off);
+        const bool stereo = o->stereoSettings.mode != StereoMode::Off;
+        if (stereo && !o->describe.empty())
+            throw InputError("--describe describes one view and --stereo draws two: leave one of them out");
+        if (stereo) o->scene.perspective = true;  // an orthographic view has no parallax
         if (!o->describe.empty()) {
             std::string ext = std::filesystem::path(o->describe).extension().string();
             for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -83,11 +101,11 @@ void addRenderCommand(CLI::App& app) {
 #endif
         for (int f = 0; f < o->orbit; ++f) {
             const Camera cam = b.cameraAt(360.0f * static_cast<float>(f) / static_cast<float>(o->orbit), o->scene.width, o->scene.height);
-            RgbaImage img;
             std::string backend = "cpu";
             const FrameList* drawn = nullptr;
             FrameList cpuFrame;
-            {  // the phase ends before anything else is printed
+            auto renderView = [&](const Camera& view) {  // one picture; `drawn` is its frame list
+                RgbaImage img;
                 PhaseProgress progress(o->orbit > 1 ? fmt::format("frame {} of {}: drawing {} glyphs", f + 1, o->orbit, b.scene.glyphs.size())
                                                     : fmt::format("drawing {} glyphs", b.scene.glyphs.size()),
                                        "stacks sliced");
@@ -95,20 +113,25 @@ void addRenderCommand(CLI::App& app) {
 #ifdef VOL_HAVE_GL
                 if (renderer) {
                     gl::GlRenderOptions ro{.mode = b.mode, .hardwareSlicing = o->gpuSlicing, .grid = true, .progress = onProgress};
-                    img = gl::renderGl(*renderer, b.scene, cam, resources, o->scene.width, o->scene.height, ro);
+                    img = gl::renderGl(*renderer, b.scene, view, resources, o->scene.width, o->scene.height, ro);
                     backend = "gl: " + context->info().renderer;
                     drawn = &renderer->lastFrameList();
                 }
 #endif
                 if (img.pixels.empty()) {
                     FrameOptions fo{.mode = b.mode, .grid = true, .progress = onProgress};
-                    buildFrameList(cpuFrame, b.scene, cam, resources, o->scene.width, o->scene.height, fo);
+                    buildFrameList(cpuFrame, b.scene, view, resources, o->scene.width, o->scene.height, fo);
                     CpuTarget target(o->scene.width, o->scene.height);
                     draw(cpuFrame, target);
                     img = target.image();
                     drawn = &cpuFrame;
                 }
-            }
+                return img;
+            };
+            // the phase of each picture ends before anything else is printed
+            const RgbaImage img = stereo ? composeStereo(renderView(stereoEye(cam, -1, o->stereoSettings)),
+                                                         renderView(stereoEye(cam, +1, o->stereoSettings)), o->stereoSettings.mode)
+                                         : renderView(cam);
             const std::string path = framePath(o->out, f, o->orbit).string();
             {
                 PhaseProgress writing(fmt::format("writing {}", path));
@@ -119,8 +142,9 @@ void addRenderCommand(CLI::App& app) {
                 const std::string text = describeFrame(*drawn, b, path).dump(2) + "\n";
                 writeBytesAtomically(json, std::span<const char>(text.data(), text.size()));
             }
-            fmt::print(stderr, "wrote {} ({} {} glyphs, {}x{}, {}, {})\n", path, b.scene.glyphs.size(), b.scene.type->name(),
-                       img.width, img.height, b.mode == RenderMode::Navigation ? "navigation" : "HD", backend);
+            fmt::print(stderr, "wrote {} ({} {} glyphs, {}x{}, {}, {}{})\n", path, b.scene.glyphs.size(), b.scene.type->name(),
+                       img.width, img.height, b.mode == RenderMode::Navigation ? "navigation" : "HD", backend,
+                       stereo ? fmt::format(", stereo {}", o->stereo) : std::string());
         }
     });
 }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <array>
 #include <cstdio>
 #include <map>
 #include <regex>
@@ -10,6 +11,7 @@
 #include <string>
 
 #include "support/core_test_util.h"
+#include "vol/io/png.h"
 
 using ::testing::HasSubstr;
 using ::testing::Not;
@@ -150,6 +152,51 @@ TEST(Cli, VolumeStatsEveryGlyph) {
         EXPECT_EQ(r.status, 0) << g << ": " << r.output;
         EXPECT_THAT(r.output, HasSubstr("bit-exact")) << g;
     }
+}
+
+// A stereo pair from render: a glyph at the focal plane (the target, by default) sits at the same place in
+// both eyes' halves; one nearer the eyes is seen crossed (further right by the left eye), one farther
+// uncrossed; never higher or lower in one eye.
+TEST(Cli, StereoPairsShowDepthAsParallax) {
+    vol::test::TempDir dir;
+    const auto csv = dir.write("three.csv", "a,c\n0.2,1\n0.5,0.5\n0.8,0\n");
+    struct Centre {
+        double x = 0, y = 0;
+        long n = 0;
+    };
+    auto centres = [&](const std::string& where) {
+        const auto png = dir.file("pair.png");
+        const CliRun r = run("render --data " + quote(csv.string()) + " --map x=a --map y=0.5 --map z=c --where " + quote(where) +
+                             " --target 0.5,0.5,0.5 --azimuth 0 --elevation 0 --glyph-size 0.08 --no-grid --no-axes --no-legend"
+                             " --width 320 --height 240 --stereo side-by-side --eye-separation 0.2 -o " + quote(png.string()));
+        EXPECT_EQ(r.status, 0) << r.output;
+        const vol::RgbaImage img = vol::readPng(png);
+        EXPECT_EQ(img.width, 640);
+        EXPECT_EQ(img.height, 240);
+        std::array<Centre, 2> c{};
+        for (int y = 0; y < img.height; ++y)
+            for (int x = 0; x < img.width; ++x) {
+                const std::uint8_t* p = img.at(x, y);
+                if (p[0] + p[1] + p[2] < 60) continue;
+                Centre& e = c[x < 320 ? 0 : 1];
+                e.x += x < 320 ? x : x - 320, e.y += y, ++e.n;
+            }
+        for (Centre& e : c) {
+            EXPECT_GT(e.n, 20) << where;
+            e.x /= static_cast<double>(e.n), e.y /= static_cast<double>(e.n);
+        }
+        return c;
+    };
+    const auto focal = centres("a == 0.5"), nearer = centres("a == 0.2"), farther = centres("a == 0.8");
+    EXPECT_NEAR(focal[0].x, focal[1].x, 0.5);
+    EXPECT_GT(nearer[0].x, nearer[1].x + 2.0);
+    EXPECT_LT(farther[0].x, farther[1].x - 2.0);
+    for (const auto& c : {focal, nearer, farther}) EXPECT_NEAR(c[0].y, c[1].y, 0.5);
+    // --describe speaks of one view only
+    const CliRun both = run("render -n 10 --stereo anaglyph --describe " + quote(dir.file("d.json").string()) + " -o " +
+                            quote(dir.file("a.png").string()));
+    EXPECT_EQ(both.status, 2) << both.output;
+    EXPECT_THAT(both.output, HasSubstr("--stereo"));
 }
 
 TEST(Cli, VolumeWritesThePng) {

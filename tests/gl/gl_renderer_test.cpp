@@ -14,6 +14,7 @@
 #include "vol/mapping/glyph_instance.h"
 #include "vol/mapping/mapping.h"
 #include "vol/render_cpu/software_renderer.h"
+#include "vol/scene/stereo.h"
 #include "vol/render_gl/egl_context.h"
 #include "vol/render_gl/gl_renderer.h"
 
@@ -200,6 +201,24 @@ TEST_F(GlRenderer, PerspectiveZoomedMatchesCpu) {
     cam.zoom = 2.5f;
     const auto d = compare("hourglass_perspective", t.scene, cam, RenderMode::HighDetail, true);
     EXPECT_TRUE(d.within(kTolerance));
+}
+
+// Each eye of a stereo pair (an off-axis frustum: the eye moved along right, the image shifted) is drawn
+// alike by both renderers, glyphs, impostors and grid; and the two eyes differ.
+TEST_F(GlRenderer, StereoEyesMatchCpu) {
+    TestScene t = makeScene(200, "hourglass");
+    Camera cam;
+    cam.projection = Projection::Perspective;
+    cam.zoom = 1.4f;
+    const StereoSettings s{.mode = StereoMode::SideBySide, .separation = 0.3f};
+    for (int eye : {-1, 1}) {
+        const std::string name = eye < 0 ? "stereo_left" : "stereo_right";
+        EXPECT_TRUE(compare(name, t.scene, stereoEye(cam, eye, s), RenderMode::HighDetail, true).within(kTolerance)) << name;
+    }
+    EXPECT_TRUE(compare("stereo_left_nav", t.scene, stereoEye(cam, -1, s), RenderMode::Navigation, true).within(kTolerance));
+    GlyphResources a(t.scene.prefs.resolution, t.scene.prefs.templateLevels), b(t.scene.prefs.resolution, t.scene.prefs.templateLevels);
+    const RgbaImage left = renderCpu(t.scene, stereoEye(cam, -1, s), a, 640, 480, {}), right = renderCpu(t.scene, stereoEye(cam, 1, s), b, 640, 480, {});
+    EXPECT_FALSE(test::compareImages(left, right, kTolerance).within(kTolerance));
 }
 
 // Pose, texture, specular, transparency and depth grading all driven, on the cross and the diamond.

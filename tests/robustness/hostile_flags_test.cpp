@@ -50,6 +50,8 @@ const std::vector<FloatFlag>& floatFlags() {
         {"render", "--plane-pixels", 1, "1", "0.2", "64.5"},
         {"render", "--target", 3, "0.5", "-100.5", "100.5"},
         {"render", "--timeout", 1, "5", "-1", "1e8"},
+        {"render", "--focal-distance", 1, "3", "-1", "1000.5"},
+        {"render", "--eye-separation", 1, "0.1", "-0.1", "10.5"},
         {"pick", "--azimuth", 1, "30", "-360.5", "360.5"},
         {"pick", "--elevation", 1, "20", "-89.5", "89.5"},
         {"pick", "--zoom", 1, "1", "-0.5", "1e4"},

@@ -21,6 +21,8 @@ inline constexpr NumberRule kAzimuth{-360.0, 360.0};        // degrees
 inline constexpr NumberRule kElevation{-89.0, 89.0};        // degrees
 inline constexpr NumberRule kZoom{0.01, 1000.0};
 inline constexpr NumberRule kFieldOfView{5.0, 150.0};       // degrees
+inline constexpr NumberRule kFocalDistance{0.0, 1000.0};    // world units; 0: the default
+inline constexpr NumberRule kEyeSeparation{0.0, 10.0};      // world units; 0: the default
 inline constexpr NumberRule kTarget{-100.0, 100.0};         // world units (the data fill the unit cube)
 inline constexpr NumberRule kGlyphSize{0.001, 1.0};
 inline constexpr NumberRule kOpacity{0.0, 1.0};

@@ -504,6 +504,7 @@ glm::mat4 viewProjection(const Camera& camera, int width, int height) {
         ry = glm::vec4(up / t, -glm::dot(eye, up) / t);
         rw = glm::vec4(fwd, -glm::dot(eye, fwd));
     }
+    rx += rw * (camera.screenShift * aspect);  // a stereo eye's shifted frustum (Camera::project adds it to x)
     glm::mat4 m;  // glm is column-major: m[column][row]
     for (int c = 0; c < 4; ++c) m[c] = glm::vec4(rx[c], ry[c], rz[c], rw[c]);
     return m;

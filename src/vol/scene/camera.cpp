@@ -23,7 +23,7 @@ glm::vec3 Camera::right() const {
 
 glm::vec3 Camera::up() const { return glm::cross(right(), forward()); }
 
-glm::vec3 Camera::eye() const { return target - forward() * distance; }
+glm::vec3 Camera::eye() const { return target - forward() * distance + right() * eyeOffset; }
 
 float Camera::halfHeight() const { return 0.95f / zoom; }
 
@@ -34,11 +34,11 @@ float Camera::halfViewAt(float depth) const {
 }
 
 Ray Camera::ray(float px, float py, int width, int height) const {
-    const float sx = (px - 0.5f * width) / (0.5f * height);   // [-aspect, aspect]
-    const float sy = (0.5f * height - py) / (0.5f * height);  // [-1, 1], up
+    const float sx = (px - 0.5f * width) / (0.5f * height) - screenShift;  // [-aspect, aspect] without the shift
+    const float sy = (0.5f * height - py) / (0.5f * height);                // [-1, 1], up
     if (projection == Projection::Orthographic) {
         const float h = halfHeight();
-        return {target + right() * (sx * h) + up() * (sy * h) - forward() * distance, forward()};
+        return {eye() + right() * (sx * h) + up() * (sy * h), forward()};
     }
     const float t = perspectiveScale();
     return {eye(), glm::normalize(forward() + right() * (sx * t) + up() * (sy * t))};
@@ -55,7 +55,7 @@ glm::vec3 Camera::project(const glm::vec3& p, int width, int height) const {
         const float t = depth * perspectiveScale();
         x /= t, y /= t;
     }
-    return {0.5f * width + x * 0.5f * height, 0.5f * height - y * 0.5f * height, depth};
+    return {0.5f * width + (x + screenShift) * 0.5f * height, 0.5f * height - y * 0.5f * height, depth};
 }
 
 }  // namespace vol

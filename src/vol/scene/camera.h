@@ -19,6 +19,11 @@ struct Camera {
     float fovY = 40.0f;       // perspective: vertical field of view, degrees
     float distance = 3.0f;    // eye distance from the target
     glm::vec3 target{0.5f};   // the point looked at
+    // One eye of a stereo pair (scene/stereo.h): the eye sits eyeOffset world units along right() from
+    // where eye() would be, and the image is shifted right by screenShift (in half image heights), so that
+    // both eyes' frusta meet at the focal plane: off-axis (asymmetric) frusta, not toe-in. 0, 0: one view.
+    float eyeOffset = 0.0f;
+    float screenShift = 0.0f;
 
     glm::vec3 forward() const;  // unit, from the eye towards the target
     glm::vec3 right() const;

@@ -293,7 +293,7 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
             }
             Candidate& c = cand[i];
             c.glyph = gi;
-            c.x = 0.5f * W + glm::dot(rel, right) * ppu;
+            c.x = 0.5f * W + glm::dot(rel, right) * ppu + cam.screenShift * 0.5f * H;
             c.y = 0.5f * H - glm::dot(rel, up) * ppu;
             c.radius = sphere * ppu * grow;
             c.scale = g.halfSize * ppu;
