@@ -14,12 +14,17 @@ namespace vol {
 
 void CpuTarget::image(RgbaImage& out, bool opaque) const {
     if (out.width != width || out.height != height) out = RgbaImage(width, height);
+    // Channel by channel over the floats (a loop the compiler vectorizes); opaque: alpha 255, as over
+    // black the premultiplied colour is the colour.
+    const float* src = &pixels.data()->x;
+    std::uint8_t* dst = out.pixels.data();
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pixels.size(), 16384), [&](const tbb::blocked_range<std::size_t>& r) {
-        for (std::size_t i = r.begin(); i != r.end(); ++i) {
-            glm::vec4 p = glm::clamp(pixels[i], glm::vec4(0.0f), glm::vec4(1.0f));
-            if (opaque) p.a = 1.0f;  // over black: the premultiplied colour is the colour
-            for (int c = 0; c < 4; ++c) out.pixels[i * 4 + c] = static_cast<std::uint8_t>(p[c] * 255.0f + 0.5f);
+        for (std::size_t j = 4 * r.begin(); j != 4 * r.end(); ++j) {
+            const float x = src[j], v = x > 0.0f ? (x < 1.0f ? x : 1.0f) : 0.0f;  // NaN: 0
+            dst[j] = static_cast<std::uint8_t>(v * 255.0f + 0.5f);
         }
+        if (opaque)
+            for (std::size_t i = r.begin(); i != r.end(); ++i) dst[4 * i + 3] = 255;
     });
 }
 
@@ -53,7 +58,23 @@ void draw(const FrameList& frame, CpuTarget& target) {
 
     // Glyphs drawn from slices get their palettes and rays once (impostors need neither); the items of
     // one interleaved glyph (one per slice) share them.
-    std::vector<std::uint32_t> slicedOf(n, UINT32_MAX), firstItem;
+    // The per-item working arrays stay allocated from frame to frame: this thread's, through references,
+    // so that the parallel bodies below, run on any thread, use them.
+    struct Binned {
+        std::uint32_t item;
+        std::int16_t x0, x1;
+    };
+    struct Work {
+        std::vector<std::uint32_t> slicedOf, firstItem, start, fill;
+        std::vector<std::uint16_t> firstBand, lastBand;
+        std::vector<Binned> binned;
+    };
+    thread_local Work work;
+    std::vector<std::uint32_t>&slicedOf = work.slicedOf, &firstItem = work.firstItem, &start = work.start, &fill = work.fill;
+    std::vector<std::uint16_t>&firstBand = work.firstBand, &lastBand = work.lastBand;
+    std::vector<Binned>& binned = work.binned;
+    slicedOf.assign(n, UINT32_MAX);
+    firstItem.clear();
     std::unordered_map<std::uint64_t, std::uint32_t> interleaved;
     for (std::size_t i = 0; i < n; ++i) {
         const FrameItem& it = frame.items[i];
@@ -73,7 +94,7 @@ void draw(const FrameList& frame, CpuTarget& target) {
 
     // Items into bands of rows, in compositing order: each item's bands (in parallel), then the lists.
     const int bands = (frame.height + kBand - 1) / kBand;
-    std::vector<std::uint16_t> firstBand(n), lastBand(n);
+    firstBand.resize(n), lastBand.resize(n);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 8192), [&](const tbb::blocked_range<std::size_t>& r) {
         for (std::size_t i = r.begin(); i != r.end(); ++i) {
             const FrameItem& it = frame.items[i];
@@ -90,13 +111,21 @@ void draw(const FrameList& frame, CpuTarget& target) {
             lastBand[i] = static_cast<std::uint16_t>(std::clamp(static_cast<int>(std::floor(bottom)) / kBand, 0, bands - 1));
         }
     });
-    std::vector<std::uint32_t> start(static_cast<std::size_t>(bands) + 1, 0);
+    start.assign(static_cast<std::size_t>(bands) + 1, 0);
     for (std::size_t i = 0; i < n; ++i)
         for (int b = firstBand[i]; b <= lastBand[i]; ++b) ++start[static_cast<std::size_t>(b) + 1];
     for (int b = 0; b < bands; ++b) start[static_cast<std::size_t>(b) + 1] += start[static_cast<std::size_t>(b)];
-    std::vector<std::uint32_t> binned(start.back()), fill(start.begin(), start.end() - 1);
-    for (std::size_t i = 0; i < n; ++i)
-        for (int b = firstBand[i]; b <= lastBand[i]; ++b) binned[fill[static_cast<std::size_t>(b)]++] = static_cast<std::uint32_t>(i);
+    // With each binned item, the columns its bounding circle spans: the band's test of what is hidden
+    // already reads one compact list, and only the items it draws are read (they lie in depth order,
+    // scattered across the frame's memory as seen from one band).
+    auto column = [](float v) { return static_cast<std::int16_t>(std::clamp(v, -32768.0f, 32767.0f)); };
+    binned.resize(start.back());
+    fill.assign(start.begin(), start.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) {
+        const FrameItem& it = frame.items[i];
+        const Binned entry{static_cast<std::uint32_t>(i), column(std::floor(it.x - it.radius)), column(std::ceil(it.x + it.radius))};
+        for (int b = firstBand[i]; b <= lastBand[i]; ++b) binned[fill[static_cast<std::size_t>(b)]++] = entry;
+    }
 
     // Each band front to back into a buffer of its own, then over what the target holds.
     tbb::parallel_for(0, bands, [&](int b) {
@@ -109,9 +138,10 @@ void draw(const FrameList& frame, CpuTarget& target) {
         band.pixels = buffer.data();
         band.opaque = opaque.data();
         for (std::uint32_t k = start[static_cast<std::size_t>(b) + 1]; k-- > start[static_cast<std::size_t>(b)];) {
-            const std::uint32_t i = binned[k];
+            const Binned& e = binned[k];
+            if (band.hidden(e.x0, e.x1)) continue;
+            const std::uint32_t i = e.item;
             const FrameItem& it = frame.items[i];
-            if (band.hidden(static_cast<int>(std::floor(it.x - it.radius)), static_cast<int>(std::ceil(it.x + it.radius)))) continue;
             switch (it.kind) {
                 case DrawKind::Impostor: drawImpostor(c, it, band); break;
                 case DrawKind::Stack: drawStack(c, it, glyphs[slicedOf[i]], band); break;

@@ -34,6 +34,7 @@ struct Candidate {
     DrawKind kind = DrawKind::Stack;
     std::uint8_t axis = 0;    // navigation: the stack's axis (bit 7: reversed)
     float x = 0, y = 0, radius = 0, scale = 0;
+    std::uint32_t dense = 0;  // Impostor, orthographic: its (shape, pose, size) cell of the frame's slot table
 };
 
 struct ImpostorId {
@@ -269,10 +270,25 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
         return ortho ? poseDir[g.rotation] : glm::normalize(glm::transpose(t.rotations[g.rotation]) * (g.centre - eye));
     };
 
+    // Orthographic impostors: one slot per (shape, pose, size), looked up in a table (filled in phase 3).
+    const std::size_t denseSize = t.shapes.size() * t.rotations.size() * kImpostorSizes.size();
+    const bool useDense = ortho && denseSize <= (std::size_t{1} << 16);
+
     // 1. Cull and choose each glyph's level of detail (parallel).
-    std::vector<Candidate> cand(n);
-    std::vector<std::uint32_t> keys(n);
-    std::vector<std::uint8_t> visible(n);
+    // The per-glyph working arrays stay allocated from frame to frame (no page faults per frame): this
+    // thread's, through references, so that the parallel bodies below, run on any thread, use them.
+    struct Work {
+        std::vector<Candidate> cand, sorted;
+        std::vector<std::uint32_t> keys, order, sortKeys, scratch;
+        std::vector<std::uint8_t> visible;
+    };
+    thread_local Work work;
+    std::vector<Candidate>&cand = work.cand, &sorted = work.sorted;
+    std::vector<std::uint32_t>&keys = work.keys, &order = work.order, &sortKeys = work.sortKeys, &scratch = work.scratch;
+    std::vector<std::uint8_t>& visible = work.visible;
+    cand.assign(n, Candidate{});
+    keys.resize(n);
+    visible.resize(n);
     const float orthoPixels = 0.5f * H / cam.halfHeight();
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 8192), [&](const tbb::blocked_range<std::size_t>& range) {
         for (std::size_t i = range.begin(); i != range.end(); ++i) {
@@ -306,6 +322,7 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
             if (lod.impostorPixels > 0.0f && side < lod.impostorPixels) {
                 c.kind = DrawKind::Impostor;
                 c.level = sizeIndex(impostorSizeFor(side));
+                c.dense = static_cast<std::uint32_t>((static_cast<std::size_t>(g.shape) * t.rotations.size() + g.rotation) * kImpostorSizes.size() + c.level);
             } else if (hd) {
                 const glm::vec3 dir = glyphDirection(g);
                 const float extent = side * supportExtent(dir);  // the glyph's depth extent, pixels
@@ -333,25 +350,30 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
     });
 
     // 2. The visible ones, back to front (stable: equal depths keep the glyph order).
-    std::vector<std::uint32_t> order, sortKeys, scratch;
+    order.clear();
     order.reserve(n);
+    std::size_t sliced = 0;  // visible glyphs drawn from slices (stacks or volumes)
     for (std::size_t i = 0; i < n; ++i)
-        if (visible[i]) order.push_back(static_cast<std::uint32_t>(i));
+        if (visible[i]) order.push_back(static_cast<std::uint32_t>(i)), sliced += cand[i].kind != DrawKind::Impostor;
     f.counts.culled = n - order.size();
     sortKeys.resize(order.size());
     for (std::size_t k = 0; k < order.size(); ++k) sortKeys[k] = keys[order[k]];
     radixSort(sortKeys, order, scratch);
+    // The candidates in that order, so that what follows reads them one after another.
+    sorted.resize(order.size());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, order.size(), 16384), [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t k = r.begin(); k != r.end(); ++k) sorted[k] = cand[order[k]];
+    });
 
     // 3. What each draws from: shared stacks, impostors and volumes, made where missing.
     const auto sliceStart = Clock::now();
     const SliceSettings& stackSettings = hd ? prefs.slicing : prefs.navigation;
-    {
+    if (sliced > 0) {
         // The stacks this frame will make, checked against the memory budget before any template or
         // shading volume is made for them (a refused frame costs next to nothing).
         std::vector<GlyphResources::StackJob> estimate;
         std::unordered_map<StackId, std::uint8_t, BytesHash<StackId>> counted;
-        for (std::uint32_t k : order) {
-            const Candidate& c = cand[k];
+        for (const Candidate& c : sorted) {
             if (c.kind != DrawKind::Stack) continue;
             const GlyphPlace& g = t.places[c.glyph];
             if (hd) {
@@ -371,11 +393,10 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
         }
         GlyphResources::checkStackMemory(estimate, stackSettings, prefs);
     }
-    {
+    if (sliced > 0) {
         std::vector<TemplateKey> needed;
         std::vector<std::uint8_t> seen(t.shapes.size(), 0);
-        for (std::uint32_t k : order) {
-            const Candidate& c = cand[k];
+        for (const Candidate& c : sorted) {
             const std::uint32_t s = t.places[c.glyph].shape;
             if (c.kind != DrawKind::Impostor && !seen[s]) seen[s] = 1, needed.push_back(t.shapes[s]);
         }
@@ -389,14 +410,13 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
     std::vector<GlyphResources::StackJob> stackJobs;
     std::vector<std::uint32_t> stackJobSlot;
     const float impostorSteps = ortho ? kImpostorStepsOrthographic : kImpostorStepsPerspective;
-    f.items.reserve(order.size());
+    f.items.resize(sorted.size());
     // The impostor of a glyph: orthographic, every glyph of a pose sees the same view, so the slot is
     // looked up by (shape, pose, size) in a table; perspective, by the glyph's own quantized view.
     std::vector<std::array<std::int16_t, 3>> poseDirKey(t.rotations.size()), poseUpKey(t.rotations.size());
     for (std::size_t r = 0; r < t.rotations.size(); ++r)
         poseDirKey[r] = GlyphResources::directionKey(poseDir[r], impostorSteps), poseUpKey[r] = GlyphResources::directionKey(poseUp[r], impostorSteps);
-    const std::size_t denseSize = t.shapes.size() * t.rotations.size() * kImpostorSizes.size();
-    std::vector<std::uint32_t> dense(ortho && denseSize <= (std::size_t{1} << 16) ? denseSize : 0, UINT32_MAX);
+    std::vector<std::uint32_t> dense(useDense ? denseSize : 0, UINT32_MAX);
     auto impostorSlot = [&](const GlyphPlace& g, int level) {
         ImpostorId id{g.shape, {}, {}, static_cast<std::uint8_t>(level)};
         if (ortho) {
@@ -423,21 +443,36 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
         }
         return it->second;
     };
-    for (std::uint32_t k : order) {
-        const Candidate& c = cand[k];
+    // Orthographic impostors: their table's slots first (new ones in compositing order, as the loop
+    // below would make them), then their items, in parallel.
+    if (useDense) {
+        for (const Candidate& c : sorted)
+            if (c.kind == DrawKind::Impostor && dense[c.dense] == UINT32_MAX) dense[c.dense] = impostorSlot(t.places[c.glyph], c.level);
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, sorted.size(), 16384), [&](const tbb::blocked_range<std::size_t>& r) {
+            for (std::size_t k = r.begin(); k != r.end(); ++k) {
+                const Candidate& c = sorted[k];
+                if (c.kind != DrawKind::Impostor) continue;
+                FrameItem& item = f.items[k];
+                item = {};
+                item.glyph = c.glyph, item.kind = c.kind;
+                item.x = c.x, item.y = c.y, item.radius = c.radius, item.scale = c.scale;
+                item.resource = dense[c.dense];
+            }
+        });
+    }
+    for (std::size_t k = 0; k < sorted.size(); ++k) {
+        const Candidate& c = sorted[k];
+        if (useDense && c.kind == DrawKind::Impostor) {
+            ++f.counts.impostors;
+            continue;
+        }
         const GlyphPlace& g = t.places[c.glyph];
         FrameItem item;
         item.glyph = c.glyph;
         item.kind = c.kind;
         item.x = c.x, item.y = c.y, item.radius = c.radius, item.scale = c.scale;
         if (c.kind == DrawKind::Impostor) {
-            if (!dense.empty()) {
-                std::uint32_t& slot = dense[(static_cast<std::size_t>(g.shape) * t.rotations.size() + g.rotation) * kImpostorSizes.size() + c.level];
-                if (slot == UINT32_MAX) slot = impostorSlot(g, c.level);
-                item.resource = slot;
-            } else {
-                item.resource = impostorSlot(g, c.level);
-            }
+            item.resource = impostorSlot(g, c.level);
             ++f.counts.impostors;
         } else if (c.kind == DrawKind::Volume) {
             const glm::vec3 dir = GlyphResources::hdDirection(glyphDirection(g));
@@ -477,7 +512,7 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
             item.resource = slot;
             ++f.counts.stacks;
         }
-        f.items.push_back(item);
+        f.items[k] = item;
     }
     if (!impostorJobs.empty()) {
         res.makeImpostors(impostorJobs);
@@ -489,12 +524,14 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
     }
     f.sliceSeconds = since(sliceStart);
     // Stacks with no polygon draw nothing.
-    std::erase_if(f.items, [&](const FrameItem& it) { return it.kind == DrawKind::Stack && f.stacks[it.resource]->polygons.empty(); });
-    if (o.interleaveOverlaps) interleaveOverlaps(f, t, cam);
-    for (const FrameItem& it : f.items) {
-        if (it.slice != FrameItem::kWhole) ++f.counts.planes;
-        else if (it.kind == DrawKind::Stack) f.counts.planes += f.stacks[it.resource]->polygons.size();
-        else if (it.kind == DrawKind::Volume) f.counts.planes += static_cast<std::size_t>(f.volumes[it.resource].planes);
+    if (sliced > 0) {
+        std::erase_if(f.items, [&](const FrameItem& it) { return it.kind == DrawKind::Stack && f.stacks[it.resource]->polygons.empty(); });
+        if (o.interleaveOverlaps) interleaveOverlaps(f, t, cam);
+        for (const FrameItem& it : f.items) {
+            if (it.slice != FrameItem::kWhole) ++f.counts.planes;
+            else if (it.kind == DrawKind::Stack) f.counts.planes += f.stacks[it.resource]->polygons.size();
+            else if (it.kind == DrawKind::Volume) f.counts.planes += static_cast<std::size_t>(f.volumes[it.resource].planes);
+        }
     }
     f.generation = res.generation();
     f.buildSeconds = since(start);

@@ -149,7 +149,16 @@ const GlyphTable& GlyphResources::table(const Scene& scene) {
     const ScenePreferences& p = scene.prefs;
     std::uint64_t h = 1469598103934665603ull;
     h = hashValue(h, scene.type);
-    h = hashBytes(h, scene.glyphs.data(), scene.glyphs.size() * sizeof(GlyphInstance));
+    {
+        // The glyphs (tens of megabytes for 10^6) in 1 MiB parts hashed in parallel, then the parts' hashes.
+        const auto* bytes = reinterpret_cast<const unsigned char*>(scene.glyphs.data());
+        const std::size_t size = scene.glyphs.size() * sizeof(GlyphInstance), part = std::size_t{1} << 20;
+        std::vector<std::uint64_t> parts((size + part - 1) / part);
+        tbb::parallel_for(std::size_t{0}, parts.size(), [&](std::size_t i) {
+            parts[i] = hashBytes(i, bytes + i * part, std::min(part, size - i * part));
+        });
+        h = hashBytes(h, parts.data(), parts.size() * sizeof(std::uint64_t));
+    }
     h = hashValue(h, scene.glyphs.size());
     h = hashValue(h, p.glyphSize);
     h = hashValue(h, p.poseLevels);
