@@ -98,6 +98,14 @@ TEST(FrameList, OverlappingGlyphsAreCompositedSliceBySlice) {
     EXPECT_GT(switches, 4u);
     // Off: whole glyphs.
     EXPECT_EQ(buildFrameList(s, cam, res, kW, kH, {.interleaveOverlaps = false}).items.size(), 3u);
+    // A crowd beyond the bounds (here lowered to the three glyphs' pair tests) keeps whole glyphs, counted.
+    const FrameList crowded = buildFrameList(s, cam, res, kW, kH, {.maxOverlapPairs = 1});
+    EXPECT_EQ(crowded.items.size(), 3u);
+    EXPECT_EQ(crowded.counts.interleaved, 0u);
+    EXPECT_EQ(crowded.counts.interleaveSkipped, 3u);
+    const FrameList many = buildFrameList(s, cam, res, kW, kH, {.maxInterleavedGlyphs = 2});
+    EXPECT_EQ(many.counts.interleaveSkipped, 3u);
+    EXPECT_EQ(f.counts.interleaveSkipped, 0u);
 }
 
 // The level of one glyph at the centre as it grows on screen.

@@ -86,7 +86,7 @@ struct Groups {
 // item per slice, keyed by where the slice's plane crosses a ray shared by its group (orthographic:
 // the view direction through the group's first glyph, so that parallel planes order exactly; with
 // perspective, each glyph's own ray); then every item is sorted again.
-void interleaveOverlaps(FrameList& f, const GlyphTable& t, const Camera& cam) {
+void interleaveOverlaps(FrameList& f, const GlyphTable& t, const Camera& cam, std::size_t maxPairs, std::size_t maxGlyphs) {
     const bool ortho = cam.projection == Projection::Orthographic;
     const glm::vec3 eye = cam.eye(), fwd = cam.forward();
     auto keyOf = [&](std::uint32_t glyph) {
@@ -107,6 +107,20 @@ void interleaveOverlaps(FrameList& f, const GlyphTable& t, const Camera& cam) {
     for (std::uint32_t k = 0; k < sliced.size(); ++k) {
         const FrameItem& it = f.items[sliced[k]];
         grid[static_cast<std::size_t>(cellOf(it.y, rows)) * columns + cellOf(it.x, columns)].push_back(k);
+    }
+    // Dense crowds (a million glyphs drawn large) would make the pair tests quadratic, and their groups
+    // one item per slice per glyph: beyond a bound the frame keeps glyph-by-glyph order (counted).
+    std::size_t pairs = 0;
+    for (std::size_t c = 0; c < grid.size(); ++c) {
+        const int cx = static_cast<int>(c) % columns, cy = static_cast<int>(c) / columns;
+        std::size_t around = 0;
+        for (int y = std::max(0, cy - 1); y <= std::min(rows - 1, cy + 1); ++y)
+            for (int x = std::max(0, cx - 1); x <= std::min(columns - 1, cx + 1); ++x) around += grid[static_cast<std::size_t>(y) * columns + x].size();
+        pairs += grid[c].size() * around / 2;
+    }
+    if (pairs > maxPairs || sliced.size() > maxGlyphs) {
+        f.counts.interleaveSkipped = sliced.size();
+        return;
     }
     Groups groups(sliced.size());
     bool any = false;
@@ -526,7 +540,7 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
     // Stacks with no polygon draw nothing.
     if (sliced > 0) {
         std::erase_if(f.items, [&](const FrameItem& it) { return it.kind == DrawKind::Stack && f.stacks[it.resource]->polygons.empty(); });
-        if (o.interleaveOverlaps) interleaveOverlaps(f, t, cam);
+        if (o.interleaveOverlaps) interleaveOverlaps(f, t, cam, o.maxOverlapPairs, o.maxInterleavedGlyphs);
         for (const FrameItem& it : f.items) {
             if (it.slice != FrameItem::kWhole) ++f.counts.planes;
             else if (it.kind == DrawKind::Stack) f.counts.planes += f.stacks[it.resource]->polygons.size();

@@ -26,12 +26,20 @@
 
 namespace vol {
 
+/// Where interleaving overlaps (FrameOptions::interleaveOverlaps) gives way: a frame whose sliced glyphs
+/// would need more screen-neighbour pair tests than this, or has more sliced glyphs than that (their
+/// slices would become items one by one), keeps glyph-by-glyph order (FrameCounts::interleaveSkipped).
+/// Crowds that dense overlap everywhere; the bound keeps such a frame from taking minutes.
+inline constexpr std::size_t kMaxOverlapPairs = 20'000'000;
+inline constexpr std::size_t kMaxInterleavedGlyphs = 200'000;
+
 struct FrameOptions {
     RenderMode mode = RenderMode::HighDetail;
     bool shareSlices = true;             // HD stacks per (template, pose, view); false: each glyph sliced alone (benchmarks)
     bool volumeSlicing = false;          // HD: sliced glyphs are sampled from their template volumes at draw time
     bool grid = true;                    // grid, axes, labels and legend (the overlay; false for a sort-last rank)
     bool interleaveOverlaps = true;      // glyphs whose cubes intersect are composited slice by slice (DESIGN 10)
+    std::size_t maxOverlapPairs = kMaxOverlapPairs, maxInterleavedGlyphs = kMaxInterleavedGlyphs;
     std::span<const std::size_t> subset; // glyph indices to draw; empty = all
     Progress progress;                   // slicing progress
 };
@@ -71,6 +79,7 @@ struct FrameCounts {
     std::size_t culled = 0;       // outside the view
     std::size_t impostors = 0, stacks = 0, volumes = 0;  // glyphs at each level
     std::size_t interleaved = 0;  // glyphs composited slice by slice with others
+    std::size_t interleaveSkipped = 0;  // sliced glyphs left in glyph-by-glyph order: too dense a crowd (kMaxOverlapPairs)
     std::size_t planes = 0;       // slices drawn by stack and volume items
 };
 
