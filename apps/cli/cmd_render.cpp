@@ -40,7 +40,7 @@ void addRenderCommand(CLI::App& app) {
         std::string backend = "cpu";
         bool gpuSlicing = false;
         std::string describe;
-        std::string stereo = "off";
+        StereoFlags stereo;
         StereoSettings stereoSettings;
     };
     auto o = std::make_shared<Options>();
@@ -56,18 +56,9 @@ void addRenderCommand(CLI::App& app) {
     cmd->add_option("--describe", o->describe,
                     "Write FILE.json: what the picture shows (axes with their ticks' values, labels and pixels, legend entries, records "
                     "drawn and not drawn by reason, the camera); with --orbit, one per frame (NAME_000.json ...)");
-    cmd->add_option("--stereo", o->stereo,
-                    "A stereo pair in perspective (off-axis frusta): anaglyph (red-cyan), side-by-side (twice as wide) or top-bottom "
-                    "(twice as high)")
-        ->capture_default_str()
-        ->check(CLI::IsMember({"off", "anaglyph", "side-by-side", "top-bottom"}));
-    cmd->add_option("--focal-distance", o->stereoSettings.focalDistance,
-                    "Stereo: world units from the eyes to the plane seen without parallax (0 = the distance to the target)")
-        ->check(numberIn(rules::kFocalDistance));
-    cmd->add_option("--eye-separation", o->stereoSettings.separation, "Stereo: world units between the eyes (0 = a thirtieth of the focal distance)")
-        ->check(numberIn(rules::kEyeSeparation));
+    addStereoOptions(*cmd, o->stereo);
     cmd->callback([o] {
-        o->stereoSettings.mode = parseStereoMode(o->stereo).value_or(StereoMode::Off);
+        o->stereoSettings = o->stereo.resolved();
         const bool stereo = o->stereoSettings.mode != StereoMode::Off;
         if (stereo && !o->describe.empty())
             throw InputError("--describe describes one view and --stereo draws two: leave one of them out");
@@ -144,7 +135,7 @@ void addRenderCommand(CLI::App& app) {
             }
             fmt::print(stderr, "wrote {} ({} {} glyphs, {}x{}, {}, {}{})\n", path, b.scene.glyphs.size(), b.scene.type->name(),
                        img.width, img.height, b.mode == RenderMode::Navigation ? "navigation" : "HD", backend,
-                       stereo ? fmt::format(", stereo {}", o->stereo) : std::string());
+                       stereo ? fmt::format(", stereo {}", o->stereo.mode) : std::string());
         }
     });
 }

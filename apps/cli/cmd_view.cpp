@@ -14,6 +14,7 @@ void addViewCommand(CLI::App& app) {
     struct Options {
         SceneOptions scene;
         viewer::ViewerOptions view;
+        StereoFlags stereo;
     };
     auto o = std::make_shared<Options>();
     o->scene.source.records = 1000;
@@ -29,6 +30,7 @@ void addViewCommand(CLI::App& app) {
     cmd->add_option("--renderer", o->view.backend,
                     "The 3D view's renderer: auto (the CPU renderer where OpenGL is a software rasterizer, else OpenGL), cpu or gl")
         ->capture_default_str()->check(CLI::IsMember({"auto", "cpu", "gl"}));
+    addStereoOptions(*cmd, o->stereo);
     cmd->callback([o] {
         BuiltScene b = buildScene(o->scene);  // checks the data, mapping and flags before any window opens
         viewer::ViewerOptions v = o->view;
@@ -47,6 +49,7 @@ void addViewCommand(CLI::App& app) {
         v.frameCamera = b.framed;
         v.width = o->scene.width;
         v.height = o->scene.height;
+        v.stereo = o->stereo.resolved();
         // An InputError (a bad script, an unreadable mapping) exits 2; any other failure, such as no
         // window system or OpenGL context, reaches main as what it is and exits 4.
         const int rc = viewer::runViewer(v);

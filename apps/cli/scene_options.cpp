@@ -100,6 +100,29 @@ bool seedColumns(const Table& t) { return t.find("X") && t.find("Y") && t.find("
 
 }  // namespace
 
+void addStereoOptions(CLI::App& cmd, StereoFlags& s) {
+    const char* g = "Stereo";
+    cmd.add_option("--stereo", s.mode,
+                   "A stereo pair in perspective (off-axis frusta): anaglyph (red-cyan), side-by-side (render: twice as wide) or top-bottom "
+                   "(render: twice as high)")
+        ->group(g)
+        ->capture_default_str()
+        ->check(CLI::IsMember({"off", "anaglyph", "side-by-side", "top-bottom"}));
+    cmd.add_option("--focal-distance", s.settings.focalDistance,
+                   "Stereo: world units from the eyes to the plane seen without parallax (0 = the distance to the target)")
+        ->group(g)
+        ->check(numberIn(rules::kFocalDistance));
+    cmd.add_option("--eye-separation", s.settings.separation, "Stereo: world units between the eyes (0 = a thirtieth of the focal distance)")
+        ->group(g)
+        ->check(numberIn(rules::kEyeSeparation));
+}
+
+StereoSettings StereoFlags::resolved() const {
+    StereoSettings r = settings;
+    r.mode = parseStereoMode(mode).value_or(StereoMode::Off);
+    return r;
+}
+
 BuiltScene buildScene(const SceneOptions& o) {
     if (static_cast<long long>(o.width) * o.height > 64ll * 1024 * 1024)
         throw InputError(fmt::format("--width {} --height {}: image larger than 64 megapixels", o.width, o.height));

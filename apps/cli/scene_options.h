@@ -13,6 +13,7 @@
 #include "vol/scene/camera.h"
 #include "vol/scene/guides.h"
 #include "vol/scene/scene.h"
+#include "vol/scene/stereo.h"
 
 namespace vol::cli {
 
@@ -41,6 +42,14 @@ struct SceneOptions {
 };
 
 void addSceneOptions(CLI::App& cmd, SceneOptions& o);
+
+/// --stereo, --focal-distance and --eye-separation (render and view).
+struct StereoFlags {
+    std::string mode = "off";
+    StereoSettings settings;
+    StereoSettings resolved() const;  // the settings with the mode parsed
+};
+void addStereoOptions(CLI::App& cmd, StereoFlags& s);
 
 /// A built scene and what it was built from.
 struct BuiltScene {

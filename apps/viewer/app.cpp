@@ -83,6 +83,7 @@ std::vector<std::string> helpLines() {
 App::App(const ViewerOptions& options)
     : options_(options), mapping_(*glyphTypes().front()), edit_{.mapping = mapping_}, committed_(edit_) {
     camera_ = options.camera;
+    stereo_ = options.stereo;
     scene_.prefs = options.prefs;
     recordsPref_ = options.source.data.empty() || options.source.data == "2sphere" ? options.source.records : options.limit;
     whereKeep_ = options.keep, whereText_ = options.whereText;
@@ -250,7 +251,7 @@ void App::setLiveRemap(bool on) {
 Settings App::appliedSettings() const {
     return {.mapping = mapping_, .prefs = scene_.prefs, .records = recordsPref_, .gpuSlicing = gpuSlicing_,
             .navWhileMoving = navWhileMoving_, .hdWhenStopped = hdWhenStopped_, .stillSeconds = stillSeconds_,
-            .sound = soundOn_, .sonar = sonarOn_, .tone = tone_};
+            .sound = soundOn_, .sonar = sonarOn_, .tone = tone_, .stereo = stereo_};
 }
 
 void App::apply(const Settings& next) {
@@ -266,6 +267,15 @@ void App::apply(const Settings& next) {
     soundOn_ = next.sound;
     sonarOn_ = next.sonar;
     tone_ = next.tone;
+    if (!(next.stereo == stereo_)) {
+        const bool reframe = next.stereo.mode != stereo_.mode;
+        stereo_ = next.stereo;
+        if (reframe) {
+            camera_ = homeCamera();  // a pair frames each eye's picture, in perspective
+            projectionPref_ = camera_.projection == Projection::Orthographic ? 0 : 1;
+        }
+        viewDirty_ = true;
+    }
     if (next.records != before.records) {
         recordsPref_ = next.records;
         if (options_.source.data.empty() || options_.source.data == "2sphere") loadTable();  // a new 2sphere table
@@ -493,8 +503,12 @@ void App::handleViewMouse(const Rect& view) {
 }
 
 Camera App::homeCamera() const {
-    if (!options_.frameCamera || !view_) return options_.camera;
-    return frameCamera(options_.camera, scene_, view_->width(), view_->height());
+    Camera c = options_.camera;
+    if (stereo_.mode != StereoMode::Off) c.projection = Projection::Perspective;  // a pair is seen in perspective
+    if (!options_.frameCamera || !view_) return c;
+    int w = 0, h = 0;  // framed for one eye's picture
+    stereoEyeSize(stereo_.mode, view_->width(), view_->height(), w, h);
+    return frameCamera(c, scene_, w, h);
 }
 
 void App::updateView(const Rect& view) {
@@ -534,6 +548,7 @@ void App::renderView(RenderMode mode) {
     r.camera = camera_;
     r.width = view_->width(), r.height = view_->height();
     r.options = {.mode = mode, .volumeSlicing = gpuSlicing_, .grid = true};
+    r.stereo = stereo_;
     if (selected_) r.overlay = boxLines(placeGlyph(scene_.glyphs[*selected_], scene_.prefs), glm::vec4(1.0f, 1.0f, 0.2f, 1.0f));
     view3d_->submit(std::move(r));
     viewDirty_ = false;
@@ -809,6 +824,14 @@ void App::drawPreferencesPanel() {
     if (ImGui::Combo("texture pattern", &pattern, "noise\0stripes\0dots\0")) p.texturePattern = static_cast<TexturePattern>(pattern);
     remember("pref:texture-pattern");
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("what the texture feature draws: its value sets the pattern's granularity, texture_orientation its turn");
+    int stereo = static_cast<int>(edit_.stereo.mode);
+    if (ImGui::Combo("stereo", &stereo, "off\0anaglyph (red-cyan)\0side by side\0top and bottom\0")) edit_.stereo.mode = static_cast<StereoMode>(stereo);
+    remember("pref:stereo");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("the 3D view as a stereo pair, in perspective, with off-axis frusta (picking uses the middle eye)");
+    if (edit_.stereo.mode != StereoMode::Off) {
+        ImGui::SliderFloat("eye separation", &edit_.stereo.separation, 0.0f, 0.5f, edit_.stereo.separation > 0.0f ? "%.3f" : "default");
+        ImGui::SliderFloat("focal distance", &edit_.stereo.focalDistance, 0.0f, 10.0f, edit_.stereo.focalDistance > 0.0f ? "%.2f" : "default");
+    }
     ImGui::SliderFloat("ambient", &p.ambient, 0.0f, 1.0f);
     ImGui::SliderFloat("specular exponent", &p.specularExponent, 1.0f, 128.0f);
     int colourMode = p.colours.mode == ColourMode::Viridis ? 1 : 0;

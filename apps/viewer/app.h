@@ -52,6 +52,7 @@ struct Settings {
     bool sound = true;           // tones on hover and pick, when the sound feature is mapped
     bool sonar = true;           // while flying, the nearest glyphs' tones
     audio::SoundSettings tone;
+    StereoSettings stereo;       // the 3D view as a stereo pair (off: one view)
     bool operator==(const Settings&) const = default;
 };
 
@@ -242,6 +243,7 @@ private:
     float stillSeconds_ = 0.35f;  // how long the camera must rest before the HD reslice
     bool soundOn_ = true, sonarOn_ = true;
     audio::SoundSettings tone_;
+    StereoSettings stereo_;
     double time_ = 0, lastMotion_ = -1;
     bool hdRequested_ = true;
     RenderMode shownMode_ = RenderMode::Navigation, requestedMode_ = RenderMode::Navigation;

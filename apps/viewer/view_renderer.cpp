@@ -75,6 +75,35 @@ void ViewRenderer::build(ViewRequest& request) {
     if (request.newView) resources_->clearSlices();
     done_ = 0, total_ = 0;
     request.options.progress = [this](std::size_t d, std::size_t t) { done_ = d, total_ = t; };
+    if (request.stereo.mode != StereoMode::Off) {
+        // Each eye built and drawn in turn (a frame list lives until the next build), then the two in one
+        // picture of the view's size; the eyes see in perspective.
+        Camera centre = request.camera;
+        centre.projection = Projection::Perspective;
+        int w = 0, h = 0;
+        stereoEyeSize(request.stereo.mode, request.width, request.height, w, h);
+        RgbaImage eyes[2];
+        for (int e = 0; e < 2; ++e) {
+            buildFrameList(frame_, *request.scene, stereoEye(centre, e == 0 ? -1 : 1, request.stereo), *resources_, w, h, request.options);
+            target_.resize(w, h);
+            draw(frame_, target_);
+            target_.image(eyes[e], true);
+        }
+        const RgbaImage pair = composeStereo(eyes[0], eyes[1], request.stereo.mode);
+        image_ = RgbaImage(request.width, request.height);  // an odd size leaves a black last column or row
+        for (int y = 0; y < std::min(pair.height, image_.height); ++y)
+            std::copy_n(pair.at(0, y), static_cast<std::size_t>(std::min(pair.width, image_.width)) * 4, image_.at(0, y));
+        for (std::size_t i = 3; i < image_.pixels.size(); i += 4) image_.pixels[i] = 255;
+        result_ = {};
+        result_.mode = request.options.mode;
+        result_.camera = request.camera;
+        result_.counts = frame_.counts;
+        result_.buildMs = ms(t0);
+        result_.sliceMs = frame_.sliceSeconds * 1000.0;
+        done_ = 0, total_ = 0;
+        building_ = std::move(request);
+        return;
+    }
     buildFrameList(frame_, *request.scene, request.camera, *resources_, request.width, request.height, request.options);
     result_ = {};
     result_.mode = request.options.mode;
@@ -99,7 +128,7 @@ bool ViewRenderer::present(gl::Renderer& renderer, gl::RenderTarget& view) {
     bool shownNow = building_.width == view.width() && building_.height == view.height();
     if (shownNow) {
         const auto t0 = Clock::now();
-        if (cpu_) {
+        if (cpu_ || building_.stereo.mode != StereoMode::Off) {
             // Rows bottom to top, as the view's texture holds them (the GUI shows it flipped back).
             const std::size_t row = static_cast<std::size_t>(image_.width) * 4;
             upload_.resize(image_.pixels.size());
@@ -109,7 +138,7 @@ bool ViewRenderer::present(gl::Renderer& renderer, gl::RenderTarget& view) {
             glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
             glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, image_.width, image_.height, GL_RGBA, GL_UNSIGNED_BYTE, upload_.data());
             glBindTexture(GL_TEXTURE_2D, 0);
-            if (!building_.overlay.empty()) {  // the selection box, over the picture
+            if (!building_.overlay.empty() && building_.stereo.mode == StereoMode::Off) {  // the selection box, over the picture
                 FrameList lines;
                 lines.camera = building_.camera, lines.width = view.width(), lines.height = view.height();
                 renderer.draw(lines, view.viewport(), {.clear = false, .overlay = building_.overlay});

@@ -21,6 +21,7 @@
 #include "vol/render_cpu/cpu_renderer.h"
 #include "vol/render_gl/gl_renderer.h"
 #include "vol/scene/frame_list.h"
+#include "vol/scene/stereo.h"
 
 namespace vol::viewer {
 
@@ -36,6 +37,7 @@ struct ViewRequest {
     FrameOptions options;                  // mode, volume slicing, grid (no subset, no progress)
     std::vector<gl::OverlayLine> overlay;  // drawn over the glyphs (the selection box)
     bool newView = false;                  // HD of a new view: the old view's HD stacks are dropped first
+    StereoSettings stereo;                 // a pair (drawn by the CPU renderer whatever the backend; no overlay)
 };
 
 /// What the view shows, once presented.

@@ -15,6 +15,7 @@
 #include "vol/mapping/mapping.h"
 #include "vol/scene/camera.h"
 #include "vol/scene/scene.h"
+#include "vol/scene/stereo.h"
 
 namespace vol::viewer {
 
@@ -31,6 +32,7 @@ struct ViewerOptions {
     std::vector<std::uint8_t> highlight;      // --highlight: per record of `table`, 1 = highlighted, the rest dimmed; empty: none
     std::string whereText, highlightText;     // the expressions, for the account of records and the legend
     Camera camera;
+    StereoSettings stereo;               // the 3D view as a stereo pair (scene/stereo.h; the eyes in perspective)
     bool frameCamera = true;             // the home camera is `camera` framed to the 3D view (its zoom multiplies; scene/plot_overlay.h)
     int width = 1280, height = 800;      // window size
     std::string script;                  // a script file of synthesized input and checks (script.h)

@@ -22,7 +22,9 @@
 #include "vol/base/error.h"
 #include "vol/io/png.h"
 #include "vol/render_gl/egl_context.h"
+#include "vol/render_cpu/software_renderer.h"
 #include "vol/scene/picking.h"
+#include "vol/scene/stereo.h"
 
 namespace vol::viewer {
 namespace {
@@ -507,6 +509,41 @@ TEST_F(ViewerGui, DataPanelOpensReloadsAndReportsErrors) {
     EXPECT_FALSE(app.openData(SourceSpec{.data = db, .table = "nothere"}));
     EXPECT_NE(app.dataError().find("nothere"), std::string::npos) << app.dataError();
     EXPECT_EQ(app.table().rows(), 3u);
+}
+
+// The 3D view as a stereo pair (a preference, undoable like the others): each eye in perspective with its
+// off-axis frustum, the pair put together as render --stereo does, framed for one eye's picture.
+TEST_F(ViewerGui, StereoViewsShowBothEyes) {
+    App& app = viewer_->app();
+    const RgbaImage mono = app.viewImage();
+    for (StereoMode mode : {StereoMode::Anaglyph, StereoMode::SideBySide}) {
+        SCOPED_TRACE(std::string(stereoModeName(mode)));
+        Settings s = app.settings();
+        s.stereo = {.mode = mode, .separation = 0.2f};
+        app.setSettings(s);
+        EXPECT_EQ(run("wait-hd\n"), 0);
+        EXPECT_EQ(app.camera().projection, Projection::Perspective);
+        const RgbaImage view = app.viewImage();
+        int w = 0, h = 0;
+        stereoEyeSize(mode, view.width, view.height, w, h);
+        RgbaImage eyes[2];
+        for (int e = 0; e < 2; ++e) {
+            GlyphResources res(app.scene().prefs.resolution, app.scene().prefs.templateLevels);
+            eyes[e] = renderCpu(app.scene(), stereoEye(app.camera(), e == 0 ? -1 : 1, s.stereo), res, w, h, {.mode = RenderMode::HighDetail});
+        }
+        RgbaImage expected = composeStereo(eyes[0], eyes[1], mode);
+        if (expected.width != view.width) {  // side by side, an odd width: the last column stays black
+            RgbaImage padded(view.width, view.height);
+            for (int y = 0; y < view.height; ++y) std::copy_n(expected.at(0, y), static_cast<std::size_t>(expected.width) * 4, padded.at(0, y));
+            expected = padded;
+        }
+        EXPECT_LT(changedPercent(view, expected), 1.0);
+        EXPECT_GT(changedPercent(eyes[0], eyes[1]), 1.0);  // the eyes differ: parallax
+        EXPECT_GT(changedPercent(view, mono), 5.0);
+    }
+    // undo brings the single view back
+    EXPECT_EQ(run("key Ctrl+Z\nwait-hd\nkey Ctrl+Z\nwait-hd\n"), 0);
+    EXPECT_EQ(app.settings().stereo.mode, StereoMode::Off);
 }
 
 TEST_F(ViewerGui, FailedChecksAreReported) {

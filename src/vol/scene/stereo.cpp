@@ -38,6 +38,11 @@ Camera stereoEye(const Camera& centre, int eye, const StereoSettings& s) {
     return c;
 }
 
+void stereoEyeSize(StereoMode mode, int width, int height, int& eyeWidth, int& eyeHeight) {
+    eyeWidth = mode == StereoMode::SideBySide ? std::max(1, width / 2) : width;
+    eyeHeight = mode == StereoMode::TopBottom ? std::max(1, height / 2) : height;
+}
+
 RgbaImage composeStereo(const RgbaImage& left, const RgbaImage& right, StereoMode mode) {
     const int w = left.width, h = left.height;
     if (mode == StereoMode::SideBySide || mode == StereoMode::TopBottom) {

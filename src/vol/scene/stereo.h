@@ -24,7 +24,12 @@ struct StereoSettings {
     StereoMode mode = StereoMode::Off;
     float focalDistance = 0.0f;  // world units from the eyes to the plane seen without parallax; 0: the camera's distance to its target
     float separation = 0.0f;     // world units between the eyes; 0: a thirtieth of the focal distance
+    bool operator==(const StereoSettings&) const = default;
 };
+
+/// The size of each eye's picture in a view of this size: anaglyph the whole, side by side half as
+/// wide, top and bottom half as high (at least 1 pixel).
+void stereoEyeSize(StereoMode mode, int width, int height, int& eyeWidth, int& eyeHeight);
 
 /// The focal distance and eye separation the settings stand for with this camera (their defaults filled in).
 float stereoFocalDistance(const Camera& centre, const StereoSettings& s);
