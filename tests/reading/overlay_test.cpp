@@ -167,6 +167,28 @@ TEST(PlotOverlay, FramedPlotFillsTheImageAndTheLegendCoversNoData) {
     EXPECT_EQ(litPixels(bare, f.layout.legendX, 0, kW, kH), 0);
 }
 
+// A tall narrow image (one eye of a side-by-side pair in the viewer): the plot gets smaller, and still
+// lies left of the legend's column, wholly in the image.
+TEST(PlotOverlay, ANarrowImageKeepsThePlotClearOfTheLegend) {
+    Plot p(kMap);
+    for (Projection projection : {Projection::Orthographic, Projection::Perspective}) {
+        const int w = 405, h = 774;
+        Camera c;
+        c.projection = projection;
+        const Camera cam = frameCamera(c, p.scene, w, h);
+        GlyphResources res(p.scene.prefs.resolution, p.scene.prefs.templateLevels);
+        const FrameList f = buildFrameList(p.scene, cam, res, w, h);
+        ASSERT_GT(f.layout.legendWidth, 0);
+        for (int i = 0; i < 8; ++i) {
+            const glm::vec3 s = cam.project(glm::vec3(i & 1, (i >> 1) & 1, (i >> 2) & 1), w, h);
+            EXPECT_GE(s.x, 0.0f);
+            EXPECT_LT(s.x, static_cast<float>(f.layout.legendX)) << "corner " << i;
+            EXPECT_GE(s.y, 0.0f);
+            EXPECT_LE(s.y, static_cast<float>(h));
+        }
+    }
+}
+
 // The texture features' legend shows the pattern itself: its samples at low, middle and high values
 // differ (granularity: finer; orientation: turned), and follow the pattern preference.
 TEST(PlotOverlay, TextureLegendShowsThePattern) {

@@ -766,10 +766,12 @@ Camera frameCamera(const Camera& camera, const Scene& scene, int W, int H) {
         minX = std::min(minX, x), maxX = std::max(maxX, x), minY = std::min(minY, y), maxY = std::max(maxY, y);
     }
     // Fit that box into a rectangle of the image (pixels), then move it there.
-    // A rectangle too small for the plot (an image hardly larger than its legend and labels) gives way
-    // to the whole image: the guides then overlap the glyphs, which stay in view.
+    // A rectangle too small for the plot (an image hardly larger than its legend and labels: under 96
+    // pixels and 40% of the image) gives way to the whole image: the guides then overlap the glyphs,
+    // which stay in view. A narrow image keeps the legend clear of a smaller plot.
     auto fit = [&](float l, float t, float r, float b) {
-        if (r - l < 0.4f * static_cast<float>(W) || b - t < 0.4f * static_cast<float>(H))
+        const float fw = static_cast<float>(W), fh = static_cast<float>(H);
+        if (r - l < std::min(0.4f * fw, 96.0f) || b - t < std::min(0.4f * fh, 96.0f))
             l = 0.0f, t = 0.0f, r = static_cast<float>(W), b = static_cast<float>(H);
         const float aw = std::max(8.0f, r - l), ah = std::max(8.0f, b - t);
         const float h = std::max((maxX - minX) * static_cast<float>(H) / (2.0f * aw), (maxY - minY) * static_cast<float>(H) / (2.0f * ah));
