@@ -38,10 +38,13 @@ std::string definite(std::string_view what) {
     return std::string(what);
 }
 
+// An input, held open for the process's life: its inode cannot be freed and given to a new file (which
+// would then pass for the input), and a renamed input is still known.
 struct Registered {
     dev_t device;
     ino_t inode;
     std::string description;
+    int fd = -1;
 };
 std::mutex registryMutex;
 std::vector<Registered>& registry() {
@@ -182,7 +185,10 @@ void registerInput(dev_t device, ino_t inode, const std::string& path, std::stri
     std::lock_guard lock(registryMutex);
     for (const Registered& r : registry())
         if (r.device == device && r.inode == inode) return;
-    registry().push_back({device, inode, fmt::format("{} {}", definite(what), shownText(path, 256))});
+    int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK | O_NOCTTY);
+    struct stat st {};
+    if (fd >= 0 && (::fstat(fd, &st) != 0 || st.st_dev != device || st.st_ino != inode)) ::close(fd), fd = -1;  // replaced meanwhile
+    registry().push_back({device, inode, fmt::format("{} {}", definite(what), shownText(path, 256)), fd});
 }
 
 void registerInputPath(const std::string& path, std::string_view what) {
@@ -199,6 +205,8 @@ std::string findInput(dev_t device, ino_t inode) {
 
 void clearRegisteredInputs() {
     std::lock_guard lock(registryMutex);
+    for (const Registered& r : registry())
+        if (r.fd >= 0) ::close(r.fd);
     registry().clear();
 }
 

@@ -64,7 +64,8 @@ private:
 std::string readSmallInputFile(const std::string& path, std::string_view what, std::size_t maxBytes);
 
 /// Remembers a regular file as an input of this process (InputFile::open does this; sources that
-/// open files by other means, such as SQLite, call it). Thread safe.
+/// open files by other means, such as SQLite, call it), held open so that its inode stays its own.
+/// Thread safe.
 void registerInput(dev_t device, ino_t inode, const std::string& path, std::string_view what);
 void registerInputPath(const std::string& path, std::string_view what);
 /// The input with this device and inode, as "the data file d.csv", or "" when it is not one.

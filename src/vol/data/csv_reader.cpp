@@ -25,7 +25,27 @@ public:
     CsvParser(std::string name, const CsvOptions& options) : name_(std::move(name)), options_(options) {}
 
     void feed(const char* data, std::size_t size) {
-        for (std::size_t i = 0; i < size; ++i) step(data[i]);
+        const char delimiter = options_.delimiter;
+        for (std::size_t i = 0; i < size;) {
+            if (state_ == State::Unquoted && bomPos_ >= 3) {
+                // Inside an unquoted field: the run of ordinary bytes up to the next delimiter, quote, CR,
+                // LF or NUL at once (each of those goes through step(), as before).
+                std::size_t j = i;
+                unsigned char high = 0;
+                while (j < size) {
+                    const char c = data[j];
+                    if (c == delimiter || c == '\n' || c == '\r' || c == '"' || c == '\0') break;
+                    high |= static_cast<unsigned char>(c);
+                    ++j;
+                }
+                if (j > i) {
+                    appendRun(data + i, j - i, (high & 0x80) != 0);
+                    i = j;
+                    continue;
+                }
+            }
+            step(data[i++]);
+        }
     }
 
     Table finish() {
@@ -58,6 +78,14 @@ private:
         if (matched == 0) return;
         if ((static_cast<unsigned char>(c) & 0xC0) != 0x80) fail(1, 1, kBrokenBom);
         for (int k = 0; k < matched; ++k) step(static_cast<char>(kBom[k]));
+    }
+
+    // What append() does for each byte of a run with no NUL.
+    void appendRun(const char* p, std::size_t n, bool high) {
+        if (field_.size() + n > options_.maxFieldBytes)
+            fail(line_, column_ + 1, fmt::format("field longer than {} bytes", options_.maxFieldBytes));
+        highBit_ = highBit_ || high;
+        field_.append(p, n);
     }
 
     void append(char c) {
