@@ -118,7 +118,7 @@ void draw(const FrameList& frame, CpuTarget& target) {
     // With each binned item, the columns its bounding circle spans: the band's test of what is hidden
     // already reads one compact list, and only the items it draws are read (they lie in depth order,
     // scattered across the frame's memory as seen from one band).
-    auto column = [](float v) { return static_cast<std::int16_t>(std::clamp(v, -32768.0f, 32767.0f)); };
+    auto column = [](float v) { return static_cast<std::int16_t>(v > -32768.0f ? (v < 32767.0f ? v : 32767.0f) : -32768.0f); };  // NaN: far left
     binned.resize(start.back());
     fill.assign(start.begin(), start.end() - 1);
     for (std::size_t i = 0; i < n; ++i) {
