@@ -302,23 +302,45 @@ void App::saveMapping(const std::string& path) const {
     writeBytesAtomically(path, json);  // the output policy: never over an input, a device or a FIFO
 }
 
+// What a point of the view shows: the whole view's camera, or in a stereo pair the camera of the eye
+// whose picture holds the point (side by side, top and bottom: at that picture's size; anaglyph: the
+// middle eye, in perspective), with the point in that picture.
+App::ViewPoint App::viewPoint(float x, float y) const {
+    ViewPoint v{camera_, x, y, view_ ? view_->width() : 1, view_ ? view_->height() : 1};
+    if (stereo_.mode == StereoMode::Off) return v;
+    Camera centre = camera_;
+    centre.projection = Projection::Perspective;
+    int w = 0, h = 0;
+    stereoEyeSize(stereo_.mode, v.width, v.height, w, h);
+    int eye = 0;
+    if (stereo_.mode == StereoMode::SideBySide && x >= static_cast<float>(w)) eye = 1, v.x -= static_cast<float>(w);
+    else if (stereo_.mode == StereoMode::SideBySide) eye = -1;
+    if (stereo_.mode == StereoMode::TopBottom && y >= static_cast<float>(h)) eye = 1, v.y -= static_cast<float>(h);
+    else if (stereo_.mode == StereoMode::TopBottom) eye = -1;
+    v.camera = eye == 0 ? centre : stereoEye(centre, eye, stereo_);
+    v.width = w, v.height = h;
+    return v;
+}
+
 void App::selectAt(float x, float y) {
-    const int w = view_ ? view_->width() : 1, h = view_ ? view_->height() : 1;
-    const auto hit = pick(scene_, camera_, *pickResources_, x, y, w, h);
+    const ViewPoint v = viewPoint(x, y);
+    const int w = v.width, h = v.height;
+    const auto hit = pick(scene_, v.camera, *pickResources_, v.x, v.y, w, h);
     if (hit) selected_ = hit->glyph;
     else selected_.reset();
     updateDetail();
     viewDirty_ = true;
-    if (selected_ && soundMapped()) playVoices({audio::glyphVoice(scene_, *selected_, camera_, w, h, tone_)});
+    if (selected_ && soundMapped()) playVoices({audio::glyphVoice(scene_, *selected_, v.camera, w, h, tone_)});
 }
 
 void App::hoverAt(float x, float y) {
-    const int w = view_ ? view_->width() : 1, h = view_ ? view_->height() : 1;
-    const auto hit = pick(scene_, camera_, *pickResources_, x, y, w, h);
+    const ViewPoint v = viewPoint(x, y);
+    const int w = v.width, h = v.height;
+    const auto hit = pick(scene_, v.camera, *pickResources_, v.x, v.y, w, h);
     const std::optional<std::size_t> glyph = hit ? std::optional(hit->glyph) : std::nullopt;
     if (glyph == hovered_) return;
     hovered_ = glyph;
-    if (hovered_ && soundMapped()) playVoices({audio::glyphVoice(scene_, *hovered_, camera_, w, h, tone_)});
+    if (hovered_ && soundMapped()) playVoices({audio::glyphVoice(scene_, *hovered_, v.camera, w, h, tone_)});
 }
 
 bool App::soundMapped() const { return soundOn_ && mapping_.binding(Feature::Sound).kind != Binding::Kind::Default; }

@@ -147,9 +147,10 @@ public:
 
     // ---- other data (DESIGN 11): the data panel ----
     /// Opens another source (a CSV or SQLite file, a table or query, a PostgreSQL URI, or 2sphere). The
-    /// mapping keeps the dimensions the new table has by name (else the type's default mapping); --where,
-    /// --highlight and the ranges start again; undo history is dropped (it names the old table's columns).
-    /// On failure nothing changes and dataError() says why. Returns whether it opened.
+    /// mapping keeps the dimensions the new table has by name (else the type's default mapping); --where and
+    /// the highlight are evaluated again on the new table (dropped where they name columns it lacks); the
+    /// ranges start again; undo history is dropped (it names the old table's columns). A source that cannot
+    /// be read changes nothing; dataError() says why. Returns whether it opened and was drawn.
     bool openData(const SourceSpec& spec);
     /// Opens the current source again (a file that changed on disk).
     bool reloadData() { return openData(options_.source); }
@@ -193,6 +194,12 @@ private:
     void drawRunPanel();
     void drawSelectionPanel();
     void drawLegendPanel();
+    struct ViewPoint {
+        Camera camera;
+        float x, y;
+        int width, height;
+    };
+    ViewPoint viewPoint(float x, float y) const;
     void drawFindPanel();
     void drawDataPanel();
     void listDirectory();
@@ -282,6 +289,7 @@ private:
     std::vector<std::string> dataEntries_;  // the directory's folders (with a trailing /) and data files
     std::vector<std::string> dataTables_;   // the tables of the typed database
     std::string probedFor_;                 // the path sqlitePath_ and dataTables_ were worked out for
+    bool listed_ = false;                   // dataEntries_ holds the listing for listedFor_
     bool sqlitePath_ = false;
     // Find and filter: --where as given, the ranges, the search.
     std::vector<std::uint8_t> whereKeep_;

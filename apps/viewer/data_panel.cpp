@@ -12,6 +12,7 @@
 
 #include "app.h"
 #include "vol/base/error.h"
+#include "vol/base/text.h"
 #include "vol/data/filter.h"
 #include "vol/data/sqlite_source.h"
 
@@ -47,6 +48,16 @@ constexpr std::size_t kMaxListed = 400;
 }  // namespace
 
 bool App::openData(const SourceSpec& spec) {
+    // The GUI thread reads the source: what is not a regular file (a FIFO, a device) would block it.
+    if (!isGenerator(spec.data) && !isPostgres(spec.data)) {
+        std::error_code ec;
+        const fs::file_status st = fs::status(spec.data, ec);
+        if (!ec && fs::exists(st) && !fs::is_regular_file(st)) {
+            dataError_ = fmt::format("{}: {}; the viewer opens regular files (the command line reads pipes)", shownText(spec.data, 256),
+                                     fs::is_directory(st) ? "a directory" : "not a regular file");
+            return false;
+        }
+    }
     Table next;
     try {
         next = openSource(spec);
@@ -89,17 +100,20 @@ bool App::openData(const SourceSpec& spec) {
     options_.table = std::move(next);
     recordsPref_ = isGenerator(spec.data) ? spec.records : 0;
     options_.limit = 0;
-    loadTable();  // also resets the ranges and the search
-    options_.keep = whereKeep_;
-    options_.whereText = whereText_;
+    hovered_.reset();
+    loadTable();  // also resets the ranges, and --where and the search as evaluated above
     // The history names the old table's columns: it starts again here.
     undo_.clear(), redo_.clear(), typeMappings_.clear();
     Settings s = edit_;
     s.mapping = mapping;
     s.records = recordsPref_;
     edit_ = committed_ = s;
-    apply(edit_);
-    if (!options_.highlight.empty()) foundCount_ = static_cast<std::size_t>(std::count(options_.highlight.begin(), options_.highlight.end(), std::uint8_t{1}));
+    try {
+        apply(edit_);
+    } catch (const std::exception& e) {  // the table is read, but placing its glyphs failed (the memory budget)
+        dataError_ = fmt::format("{}: read, but not drawn: {}", table_.source(), e.what());
+        return false;
+    }
     dataMessage_ = fmt::format("{}: {} records, {} dimensions", table_.source(), table_.rows(), table_.columnCount());
     for (const std::string& n : notes) dataMessage_ += "; " + n;
     return true;
@@ -108,15 +122,17 @@ bool App::openData(const SourceSpec& spec) {
 // The typed path's directory (or the path itself when it is one): its folders and the files the
 // readers take, sorted, at most kMaxListed.
 void App::listDirectory() {
-    if (listedFor_ == dataPath_ && !dataEntries_.empty()) return;
+    if (listed_ && listedFor_ == dataPath_) return;
+    listed_ = true;
     listedFor_ = dataPath_;
     dataEntries_.clear();
     std::error_code ec;
     fs::path dir = dataPath_.empty() ? fs::path(".") : fs::path(dataPath_);
     if (!fs::is_directory(dir, ec)) dir = dir.parent_path().empty() ? fs::path(".") : dir.parent_path();
     std::vector<std::string> folders, files;
+    std::size_t seen = 0;
     for (fs::directory_iterator it(dir, fs::directory_options::skip_permission_denied, ec), end; !ec && it != end; it.increment(ec)) {
-        if (folders.size() + files.size() >= kMaxListed) break;
+        if (folders.size() + files.size() >= kMaxListed || ++seen > 20 * kMaxListed) break;  // a huge directory: its first entries
         const std::string name = it->path().filename().string();
         if (name.starts_with(".")) continue;
         std::error_code e2;

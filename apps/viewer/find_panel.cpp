@@ -50,9 +50,14 @@ void App::initBrushes() {
         if (range) b.min = b.lo = range->first, b.max = b.hi = range->second;
         b.inRange = col.size() - col.missingCount();
     }
-    kept_ = table_.rows();
+    // The ranges start again: what --where keeps (per record of this table), as given.
+    const bool where = whereKeep_.size() == table_.rows();
+    options_.keep = where ? whereKeep_ : std::vector<std::uint8_t>();
+    options_.whereText = where ? whereText_ : std::string();
+    kept_ = where ? static_cast<std::size_t>(std::count(whereKeep_.begin(), whereKeep_.end(), std::uint8_t{1})) : table_.rows();
     findError_.clear();
-    foundCount_ = 0;
+    const bool highlight = options_.highlight.size() == table_.rows();
+    foundCount_ = highlight ? static_cast<std::size_t>(std::count(options_.highlight.begin(), options_.highlight.end(), std::uint8_t{1})) : 0;
 }
 
 void App::setBrush(std::size_t column, double lo, double hi) {
@@ -80,21 +85,28 @@ void App::clearBrushes() {
     if (any) applyFilters();
 }
 
-// The ranges as one expression, ANDed with --where: what is drawn, and the words the account uses.
+// The ranges, each a comparison of the filter language, ANDed with --where: what is drawn, and the
+// words the account uses ("X" >= 0.2 and "Y" in 0.1..0.4). Each range is evaluated alone, so that any
+// number of them stays within the language's limits.
 void App::applyFilters() {
     std::string ranges;
+    std::vector<std::uint8_t> keep = whereKeep_.size() == table_.rows() ? whereKeep_ : std::vector<std::uint8_t>();
     for (std::size_t c = 0; c < brushes_.size(); ++c) {
         const Brush& b = brushes_[c];
         if (!b.active()) continue;
         const std::string name = doubleQuotedName(table_.column(c).name);
-        ranges = bothOf(ranges, b.hi >= b.max   ? fmt::format("{} >= {}", name, b.lo)
-                                : b.lo <= b.min ? fmt::format("{} <= {}", name, b.hi)
-                                                : fmt::format("{} in {}..{}", name, b.lo, b.hi));
-    }
-    std::vector<std::uint8_t> keep = whereKeep_.size() == table_.rows() ? whereKeep_ : std::vector<std::uint8_t>();
-    if (!ranges.empty()) {
-        const std::vector<std::uint8_t> inside = RecordFilter::parse(ranges, table_, "range").evaluate(table_);
-        if (keep.empty()) keep = inside;
+        const std::string term = b.hi >= b.max   ? fmt::format("{} >= {}", name, b.lo)
+                                 : b.lo <= b.min ? fmt::format("{} <= {}", name, b.hi)
+                                                 : fmt::format("{} in {}..{}", name, b.lo, b.hi);
+        ranges += (ranges.empty() ? "" : " and ") + term;
+        std::vector<std::uint8_t> inside;
+        try {
+            inside = RecordFilter::parse(term, table_, "range").evaluate(table_);
+        } catch (const InputError& e) {  // a column name beyond the language's limits: that range is not applied
+            findError_ = e.what();
+            continue;
+        }
+        if (keep.empty()) keep = std::move(inside);
         else
             for (std::size_t r = 0; r < keep.size(); ++r) keep[r] = keep[r] && inside[r];
     }

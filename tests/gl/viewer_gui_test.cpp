@@ -540,6 +540,23 @@ TEST_F(ViewerGui, StereoViewsShowBothEyes) {
         EXPECT_LT(changedPercent(view, expected), 1.0);
         EXPECT_GT(changedPercent(eyes[0], eyes[1]), 1.0);  // the eyes differ: parallax
         EXPECT_GT(changedPercent(view, mono), 5.0);
+        // A click picks what the eye's picture shows there (side by side: the right half is the right eye).
+        if (mode == StereoMode::SideBySide) {
+            GlyphResources res(app.scene().prefs.resolution, app.scene().prefs.templateLevels);
+            const Camera right = stereoEye(app.camera(), 1, s.stereo);
+            int picked = 0;
+            for (std::size_t g = 0; g < app.scene().glyphs.size() && picked < 3; g += 7) {
+                const glm::vec3 c = placeGlyph(app.scene().glyphs[g], app.scene().prefs).centre;
+                const glm::vec3 p = right.project(c, w, h);
+                const auto hit = pick(app.scene(), right, res, std::floor(p.x) + 0.5f, std::floor(p.y) + 0.5f, w, h);
+                if (!hit) continue;
+                app.selectAt(std::floor(p.x) + 0.5f + static_cast<float>(w), std::floor(p.y) + 0.5f);
+                ASSERT_TRUE(app.selectedGlyph());
+                EXPECT_EQ(*app.selectedGlyph(), hit->glyph);
+                ++picked;
+            }
+            EXPECT_GT(picked, 0);
+        }
     }
     // undo brings the single view back
     EXPECT_EQ(run("key Ctrl+Z\nwait-hd\nkey Ctrl+Z\nwait-hd\n"), 0);

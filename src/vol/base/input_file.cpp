@@ -102,7 +102,7 @@ InputFile InputFile::open(const std::string& path, std::string_view what) {
         ::close(fd);
         throw InputError(fmt::format("{}: changed while it was being opened", shown));
     }
-    if (kind == FileKind::Regular) registerInput(opened.st_dev, opened.st_ino, path, what);
+    if (kind == FileKind::Regular) registerOpenInput(fd, opened.st_dev, opened.st_ino, path, what);
     return InputFile(fd, path, kind, kind == FileKind::Regular ? static_cast<std::uint64_t>(opened.st_size) : 0);
 }
 
@@ -181,14 +181,25 @@ std::string readSmallInputFile(const std::string& path, std::string_view what, s
     return in.readAll(maxBytes, what);
 }
 
-void registerInput(dev_t device, ino_t inode, const std::string& path, std::string_view what) {
+namespace {
+constexpr std::size_t kMaxHeldInputs = 256;  // beyond, inputs are still known, not held open
+}
+
+void registerOpenInput(int fd, dev_t device, ino_t inode, const std::string& path, std::string_view what) {
     std::lock_guard lock(registryMutex);
     for (const Registered& r : registry())
         if (r.device == device && r.inode == inode) return;
+    const int held = fd >= 0 && registry().size() < kMaxHeldInputs ? ::fcntl(fd, F_DUPFD_CLOEXEC, 0) : -1;
+    registry().push_back({device, inode, fmt::format("{} {}", definite(what), shownText(path, 256)), held});
+}
+
+void registerInput(dev_t device, ino_t inode, const std::string& path, std::string_view what) {
+    // A file opened by other means (SQLite): held open again by name, if it is still that regular file.
     int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK | O_NOCTTY);
     struct stat st {};
-    if (fd >= 0 && (::fstat(fd, &st) != 0 || st.st_dev != device || st.st_ino != inode)) ::close(fd), fd = -1;  // replaced meanwhile
-    registry().push_back({device, inode, fmt::format("{} {}", definite(what), shownText(path, 256)), fd});
+    if (fd >= 0 && (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode) || st.st_dev != device || st.st_ino != inode)) ::close(fd), fd = -1;
+    registerOpenInput(fd, device, inode, path, what);
+    if (fd >= 0) ::close(fd);
 }
 
 void registerInputPath(const std::string& path, std::string_view what) {

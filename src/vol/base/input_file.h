@@ -67,6 +67,8 @@ std::string readSmallInputFile(const std::string& path, std::string_view what, s
 /// open files by other means, such as SQLite, call it), held open so that its inode stays its own.
 /// Thread safe.
 void registerInput(dev_t device, ino_t inode, const std::string& path, std::string_view what);
+/// The same for a file this process has open as `fd` (a duplicate of it is held; -1: none).
+void registerOpenInput(int fd, dev_t device, ino_t inode, const std::string& path, std::string_view what);
 void registerInputPath(const std::string& path, std::string_view what);
 /// The input with this device and inode, as "the data file d.csv", or "" when it is not one.
 std::string findInput(dev_t device, ino_t inode);

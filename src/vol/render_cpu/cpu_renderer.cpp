@@ -16,7 +16,8 @@ void CpuTarget::image(RgbaImage& out, bool opaque) const {
     if (out.width != width || out.height != height) out = RgbaImage(width, height);
     // Channel by channel over the floats (a loop the compiler vectorizes); opaque: alpha 255, as over
     // black the premultiplied colour is the colour.
-    const float* src = &pixels.data()->x;
+    if (pixels.empty()) return;
+    const float* src = reinterpret_cast<const float*>(pixels.data());
     std::uint8_t* dst = out.pixels.data();
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pixels.size(), 16384), [&](const tbb::blocked_range<std::size_t>& r) {
         for (std::size_t j = 4 * r.begin(); j != 4 * r.end(); ++j) {

@@ -13,8 +13,8 @@ namespace vol {
 enum class StereoMode : unsigned char {
     Off,
     Anaglyph,    // red-cyan: the left eye's luminance in red, the right eye's green and blue
-    SideBySide,  // left | right, each at the full size (the image twice as wide)
-    TopBottom,   // left over right, each at the full size (the image twice as high)
+    SideBySide,  // left | right (render: each eye at the full size, the image twice as wide; the viewer: half each)
+    TopBottom,   // left over right (render: the image twice as high; the viewer: half each)
 };
 std::string_view stereoModeName(StereoMode mode);
 /// "off", "anaglyph", "side-by-side" or "top-bottom"; nullopt otherwise.
