@@ -75,7 +75,8 @@ void ViewRenderer::build(ViewRequest& request) {
     if (request.newView) resources_->clearSlices();
     done_ = 0, total_ = 0;
     request.options.progress = [this](std::size_t d, std::size_t t) { done_ = d, total_ = t; };
-    if (request.stereo.mode != StereoMode::Off) {
+    const bool stereo = request.stereo.mode != StereoMode::Off;
+    if (stereo) {
         // Each eye built and drawn in turn (a frame list lives until the next build), then the two in one
         // picture of the view's size; the eyes see in perspective.
         Camera centre = request.camera;
@@ -94,24 +95,16 @@ void ViewRenderer::build(ViewRequest& request) {
         for (int y = 0; y < std::min(pair.height, image_.height); ++y)
             std::copy_n(pair.at(0, y), static_cast<std::size_t>(std::min(pair.width, image_.width)) * 4, image_.at(0, y));
         for (std::size_t i = 3; i < image_.pixels.size(); i += 4) image_.pixels[i] = 255;
-        result_ = {};
-        result_.mode = request.options.mode;
-        result_.camera = request.camera;
-        result_.counts = frame_.counts;
-        result_.buildMs = ms(t0);
-        result_.sliceMs = frame_.sliceSeconds * 1000.0;
-        done_ = 0, total_ = 0;
-        building_ = std::move(request);
-        return;
+    } else {
+        buildFrameList(frame_, *request.scene, request.camera, *resources_, request.width, request.height, request.options);
     }
-    buildFrameList(frame_, *request.scene, request.camera, *resources_, request.width, request.height, request.options);
     result_ = {};
     result_.mode = request.options.mode;
     result_.camera = request.camera;
-    result_.counts = frame_.counts;
-    result_.buildMs = ms(t0);
+    result_.counts = frame_.counts;  // stereo: the right eye's
+    result_.buildMs = ms(t0);        // stereo: building and drawing both eyes
     result_.sliceMs = frame_.sliceSeconds * 1000.0;
-    if (cpu_) {
+    if (cpu_ && !stereo) {
         const auto t1 = Clock::now();
         target_.resize(request.width, request.height);
         draw(frame_, target_);
