@@ -41,7 +41,6 @@ void addRenderCommand(CLI::App& app) {
         bool gpuSlicing = false;
         std::string describe;
         StereoFlags stereo;
-        StereoSettings stereoSettings;
     };
     auto o = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("render", "Render the scene headless to PNG (CPU software renderer or OpenGL)");
@@ -58,8 +57,8 @@ void addRenderCommand(CLI::App& app) {
                     "drawn and not drawn by reason, the camera); with --orbit, one per frame (NAME_000.json ...)");
     addStereoOptions(*cmd, o->stereo);
     cmd->callback([o] {
-        o->stereoSettings = o->stereo.resolved();
-        const bool stereo = o->stereoSettings.mode != StereoMode::Off;
+        const StereoSettings pair = o->stereo.resolved();
+        const bool stereo = pair.mode != StereoMode::Off;
         if (stereo && !o->describe.empty())
             throw InputError("--describe describes one view and --stereo draws two: leave one of them out");
         if (stereo) o->scene.perspective = true;  // an orthographic view has no parallax
@@ -120,8 +119,7 @@ void addRenderCommand(CLI::App& app) {
                 return img;
             };
             // the phase of each picture ends before anything else is printed
-            const RgbaImage img = stereo ? composeStereo(renderView(stereoEye(cam, -1, o->stereoSettings)),
-                                                         renderView(stereoEye(cam, +1, o->stereoSettings)), o->stereoSettings.mode)
+            const RgbaImage img = stereo ? composeStereo(renderView(stereoEye(cam, -1, pair)), renderView(stereoEye(cam, +1, pair)), pair.mode)
                                          : renderView(cam);
             const std::string path = framePath(o->out, f, o->orbit).string();
             {

@@ -382,13 +382,14 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
     // 3. What each draws from: shared stacks, impostors and volumes, made where missing.
     const auto sliceStart = Clock::now();
     const SliceSettings& stackSettings = hd ? prefs.slicing : prefs.navigation;
-    if (sliced == 0) GlyphResources::checkStackMemory({}, stackSettings, prefs);  // what the process holds already
-    if (sliced > 0) {
+    {
         // The stacks this frame will make, checked against the memory budget before any template or
-        // shading volume is made for them (a refused frame costs next to nothing).
+        // shading volume is made for them (a refused frame costs next to nothing; with none, the check
+        // still weighs what the process holds).
         std::vector<GlyphResources::StackJob> estimate;
         std::unordered_map<StackId, std::uint8_t, BytesHash<StackId>> counted;
         for (const Candidate& c : sorted) {
+            if (sliced == 0) break;
             if (c.kind != DrawKind::Stack) continue;
             const GlyphPlace& g = t.places[c.glyph];
             if (hd) {

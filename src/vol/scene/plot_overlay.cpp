@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 
+#include "vol/mapping/mapping.h"
 #include "vol/scene/guides.h"
 #include "vol/scene/impostor.h"
 #include "vol/scene/shading.h"
@@ -319,14 +320,29 @@ Rgb rampColour(const PlotGuides& g, const GlyphType& type, const ColourSettings&
     return isFirst(f) ? partColour(f, other, v, cs) : partColour(other, f, v, cs);
 }
 
+// What a legend sample stands for: the glyph with one feature at t and the others where a mapping of
+// that feature alone leaves them (Mapping::defaultValue: a texture orientation sample shows a texture).
+GlyphInstance sampleInstance(const GlyphType& type, Feature f, float t) {
+    Mapping m(type);
+    m.bind(f, {.kind = Binding::Kind::Constant, .constant = t});
+    GlyphInstance gi;
+    for (const FeatureSpec& s : type.features()) gi.values[index(s.feature)] = s.feature == f ? t : m.defaultValue(s.feature);
+    return gi;
+}
+
+// A sample's palette: its feature's colours, not a category's.
+Palette samplePalette(const GlyphType& type, const GlyphInstance& gi, const ColourSettings& settings) {
+    ColourSettings colours = settings;
+    colours.categories = {};
+    return type.palette(gi.values, colours);
+}
+
 // A sample glyph: the glyph at its type's defaults with one feature at t, seen from the default
 // camera's direction, composited from its impostor with its own palette; box x box premultiplied texels.
 std::vector<std::uint32_t> sampleGlyph(const Scene& scene, GlyphResources& res, Feature f, float t, int box) {
     const GlyphType& type = *scene.type;
     const ScenePreferences& p = scene.prefs;
-    GlyphInstance gi;
-    for (const FeatureSpec& s : type.features()) gi.values[index(s.feature)] = s.defaultValue;
-    gi.values[index(f)] = t;
+    const GlyphInstance gi = sampleInstance(type, f, t);
     const Placement pl = placeGlyph(gi, p);
     // About a voxel per pixel, as impostors are made (a sample is small: no need for the scene's resolution).
     const TemplateKey key = TemplateCache::coarser(res.templates().keyFor(type, type.shapeOf(gi.values)), p.templateLevels,
@@ -342,9 +358,7 @@ std::vector<std::uint32_t> sampleGlyph(const Scene& scene, GlyphResources& res, 
     const int size = std::clamp(static_cast<int>(std::lround(2.0f * extent * perUnit)), 4, box);
     const Shading shading = p.slicing.shading;
     const Impostor im = makeImpostor(*ts.shading, dir, upHint, size, shading);
-    ColourSettings colours = p.colours;
-    colours.categories = {};  // a sample shows its feature, not a category's colour
-    const Palette palette = type.palette(gi.values, colours);
+    const Palette palette = samplePalette(type, gi, p.colours);
     const float specular = shading == Shading::Lambert ? gi[Feature::Specular] : 0.0f;
     const float texture = gi[Feature::Texture];
     std::vector<std::uint32_t> out(static_cast<std::size_t>(box) * box, 0u);
@@ -381,17 +395,11 @@ std::vector<std::uint32_t> sampleGlyph(const Scene& scene, GlyphResources& res, 
 
 // A sample of the texture features: the pattern on a patch of the glyph's a-b plane (a quarter of the
 // glyph across, seen face on, 3x3 samples per pixel), in the colour of the type's first textured material.
-// A texture orientation sample shows the turn at kTextureForOrientation when the type's default has no
-// texture, as the glyphs do (Mapping::defaultValue).
+// (A texture orientation sample shows its turn at the texture sampleInstance gives it.)
 std::vector<std::uint32_t> patternSample(const Scene& scene, Feature f, float t, int box) {
     const GlyphType& type = *scene.type;
-    GlyphInstance gi;
-    for (const FeatureSpec& s : type.features()) gi.values[index(s.feature)] = s.defaultValue;
-    gi.values[index(f)] = t;
-    if (f == Feature::TextureOrientation && gi[Feature::Texture] <= 0.0f) gi.values[index(Feature::Texture)] = kTextureForOrientation;
-    ColourSettings colours = scene.prefs.colours;
-    colours.categories = {};
-    const Palette palette = type.palette(gi.values, colours);
+    const GlyphInstance gi = sampleInstance(type, f, t);
+    const Palette palette = samplePalette(type, gi, scene.prefs.colours);
     int material = 1;
     while (material < kMaxMaterials && !type.textured(static_cast<std::uint8_t>(material))) ++material;
     const Rgba& c = palette[material];
