@@ -62,6 +62,10 @@ void addRenderCommand(CLI::App& app) {
         if (stereo && !o->describe.empty())
             throw InputError("--describe describes one view and --stereo draws two: leave one of them out");
         if (stereo) o->scene.perspective = true;  // an orthographic view has no parallax
+        if ((pair.mode == StereoMode::SideBySide || pair.mode == StereoMode::TopBottom) &&
+            2ll * o->scene.width * o->scene.height > kMaxImagePixels)
+            throw InputError(fmt::format("--stereo {} --width {} --height {}: the pair would be larger than 64 megapixels", o->stereo.mode,
+                                         o->scene.width, o->scene.height));
         if (!o->describe.empty()) {
             std::string ext = std::filesystem::path(o->describe).extension().string();
             for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));

@@ -124,7 +124,7 @@ StereoSettings StereoFlags::resolved() const {
 }
 
 BuiltScene buildScene(const SceneOptions& o) {
-    if (static_cast<long long>(o.width) * o.height > 64ll * 1024 * 1024)
+    if (static_cast<long long>(o.width) * o.height > kMaxImagePixels)
         throw InputError(fmt::format("--width {} --height {}: image larger than 64 megapixels", o.width, o.height));
     const auto missing = parseMissingMode(o.missing);
     if (!missing) throw InputError(fmt::format("--missing {}: expected skip, default or shelf", o.missing));

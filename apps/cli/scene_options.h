@@ -17,6 +17,9 @@
 
 namespace vol::cli {
 
+/// The largest image a command draws (64 megapixels).
+inline constexpr long long kMaxImagePixels = 64ll * 1024 * 1024;
+
 struct SceneOptions {
     SourceSpec source{.records = 50};
     std::size_t limit = 0;  // first N records of a file; 0 = all

@@ -197,6 +197,11 @@ TEST(Cli, StereoPairsShowDepthAsParallax) {
                             quote(dir.file("a.png").string()));
     EXPECT_EQ(both.status, 2) << both.output;
     EXPECT_THAT(both.output, HasSubstr("--stereo"));
+    // a pair twice an image's size stays within the image limit
+    const CliRun big = run("render -n 5 --stereo top-bottom --width 8192 --height 8192 -o " + quote(dir.file("big.png").string()));
+    EXPECT_EQ(big.status, 2) << big.output;
+    EXPECT_THAT(big.output, HasSubstr("larger than 64 megapixels"));
+    EXPECT_FALSE(std::filesystem::exists(dir.file("big.png")));
 }
 
 TEST(Cli, VolumeWritesThePng) {
