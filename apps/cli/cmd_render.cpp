@@ -1,6 +1,7 @@
 // `volumetrics render` and `volumetrics pick`: the headless scene, to PNG or to a picked record.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cctype>
 #include <chrono>
 #include <cmath>
@@ -24,6 +25,7 @@
 #include "vol/scene/stereo.h"
 #include "vol/render_cpu/cpu_renderer.h"
 #include "vol/render_cpu/software_renderer.h"
+#include "vol/scene/clusters.h"
 #include "vol/scene/picking.h"
 #ifdef VOL_HAVE_GL
 #include "vol/render_gl/egl_context.h"
@@ -95,6 +97,7 @@ void addRenderCommand(CLI::App& app) {
 #endif
         for (int f = 0; f < o->orbit; ++f) {
             const Camera cam = b.cameraAt(360.0f * static_cast<float>(f) / static_cast<float>(o->orbit), o->scene.width, o->scene.height);
+            openClusters(b.scene, cam, o->scene.width, o->scene.height);  // cluster glyphs open as the camera nears them
             std::string backend = "cpu";
             const FrameList* drawn = nullptr;
             FrameList cpuFrame;
@@ -144,6 +147,34 @@ void addRenderCommand(CLI::App& app) {
 
 namespace {
 
+// `pick --at` on a cluster glyph: the group it stands for.
+void printCluster(const ClusterGroup& group, const BuiltScene& b, std::string_view material, bool json) {
+    const GroupSummary s = summarizeGroup(group, b.scene, b.table);
+    if (!json) {
+        fmt::print("{} ({} of the {} glyph; {})\n", describeGroup(s).front(), material, b.scene.type->name(), b.scene.clusters->method);
+        const std::vector<std::string> lines = describeGroup(s);
+        for (std::size_t i = 1; i < lines.size(); ++i) fmt::print("{}\n", lines[i]);
+        return;
+    }
+    nlohmann::ordered_json j;
+    j["hit"] = true;
+    j["cluster"] = s.label;
+    j["method"] = b.scene.clusters->method;
+    j["count"] = s.count;
+    j["material"] = std::string(material);
+    nlohmann::ordered_json columns = nlohmann::ordered_json::object();
+    for (const ColumnSummary& c : s.columns) {
+        nlohmann::ordered_json e;
+        if (c.values == 0) e["values"] = 0;
+        else if (c.kind == ColumnKind::Nominal) e = {{"mode", c.mode}, {"mode_count", c.modeCount}, {"categories", c.categories}};
+        else e = {{"mean", c.mean}, {"min", c.min}, {"max", c.max}};
+        e["missing"] = c.missing;
+        columns[c.name] = e;
+    }
+    j["columns"] = columns;
+    fmt::print("{}\n", j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace));
+}
+
 // `pick --record N`: where record N is seen.
 void pickRecord(const SceneOptions& options, std::size_t record, bool json, const std::string& sound) {
     if (!sound.empty()) throw InputError("--sound: goes with --at (the tone of the glyph at a pixel), not with --record");
@@ -153,18 +184,27 @@ void pickRecord(const SceneOptions& options, std::size_t record, bool json, cons
                                      b.table.rows() - 1));
     const auto glyph = b.glyphOf(record);
     std::optional<GlyphLocation> loc;
+    openClusters(b.scene, b.camera, options.width, options.height);
     if (glyph) {
         GlyphResources resources(b.scene.prefs.resolution, b.scene.prefs.templateLevels);
         loc = locateGlyph(b.scene, b.camera, resources, *glyph, options.width, options.height);
     }
+    // The cluster a record belongs to, when its glyph is one of a cluster's members.
+    const ClusterGroup* cluster = nullptr;
+    if (glyph && b.scene.clusters)
+        for (const ClusterGroup& g : b.scene.clusters->groups)
+            if (std::binary_search(g.members.begin(), g.members.end(), static_cast<std::uint32_t>(*glyph))) cluster = &g;
     // Why it cannot be seen, "" when it can (or is hidden behind another glyph).
     std::string reason;
     if (!glyph) reason = "not drawn: " + b.whyNotDrawn(record);
     else if (loc->behind) reason = "off-screen: behind the camera";
     else if (!loc->onScreen) reason = "off-screen: outside the image";
+    else if (cluster && !(b.scene.glyphs[*glyph].opacity > 0.0f))
+        reason = fmt::format("inside the glyph of {}, closed from this view (zoom into it)", cluster->label);
     else if (!loc->visible && !loc->covers) reason = "too small: its voxels cover no pixel centre";
     const bool hidden = loc && !loc->visible && loc->covers;
-    const long hiddenBy = hidden && loc->front ? static_cast<long>(loc->front->record) : -1;  // -1: none
+    const ClusterGroup* hiddenByCluster = hidden && loc->front && b.scene.clusters ? b.scene.clusters->groupOfShell(loc->front->glyph) : nullptr;
+    const long hiddenBy = hidden && loc->front && !hiddenByCluster ? static_cast<long>(loc->front->record) : -1;  // -1: none
     if (json) {
         // one line, in the order and spacing the README shows
         const std::string px =
@@ -172,8 +212,9 @@ void pickRecord(const SceneOptions& options, std::size_t record, bool json, cons
         const std::string depth = loc ? nlohmann::json(std::round(static_cast<double>(loc->depth) * 1e4) / 1e4).dump() : "null";
         const std::string why =
             reason.empty() ? "" : ", \"reason\": " + nlohmann::json(reason).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-        fmt::print("{{\"record\": {}, \"px\": {}, \"depth\": {}, \"visible\": {}, \"hidden_by\": {}{}}}\n", record, px, depth,
-                   loc && loc->visible, hiddenBy >= 0 ? std::to_string(hiddenBy) : "null", why);
+        const std::string byCluster = hiddenByCluster ? ", \"hidden_by_cluster\": " + nlohmann::json(hiddenByCluster->label).dump() : "";
+        fmt::print("{{\"record\": {}, \"px\": {}, \"depth\": {}, \"visible\": {}, \"hidden_by\": {}{}{}}}\n", record, px, depth,
+                   loc && loc->visible, hiddenBy >= 0 ? std::to_string(hiddenBy) : "null", byCluster, why);
         return;
     }
     if (!glyph) {
@@ -187,6 +228,7 @@ void pickRecord(const SceneOptions& options, std::size_t record, bool json, cons
     const std::string where = fmt::format("pixel {},{} (depth {:.4f})", static_cast<long>(loc->px.x), static_cast<long>(loc->px.y), loc->depth);
     if (loc->visible) fmt::print("record {}: visible at {}\n", record, where);
     else if (hiddenBy >= 0) fmt::print("record {}: hidden at {} behind record {}\n", record, where, hiddenBy);
+    else if (hiddenByCluster) fmt::print("record {}: hidden at {} behind the glyph of {}\n", record, where, hiddenByCluster->label);
     else fmt::print("record {}: not visible at {}: {}\n", record, where, reason);
 }
 
@@ -233,12 +275,19 @@ void addPickCommand(CLI::App& app) {
         }
         BuiltScene b = buildScene(o->scene);
         GlyphResources resources(b.scene.prefs.resolution, b.scene.prefs.templateLevels);
+        openClusters(b.scene, b.camera, o->scene.width, o->scene.height);
         const float px = o->at[0] + 0.5f, py = o->at[1] + 0.5f;
         const auto hit = pick(b.scene, b.camera, resources, px, py, o->scene.width, o->scene.height);
         if (!hit) {
             if (o->json) fmt::print("{{\"hit\": false}}\n");
             else fmt::print("nothing at pixel {},{}\n", o->at[0], o->at[1]);
             if (!o->sound.empty()) fmt::print(stderr, "pick: nothing at pixel {},{}; no sound written to {}\n", o->at[0], o->at[1], o->sound);
+            return;
+        }
+        if (const ClusterGroup* group = b.scene.clusters ? b.scene.clusters->groupOfShell(hit->glyph) : nullptr) {
+            if (!o->sound.empty()) throw InputError(fmt::format("--sound {}: the glyph at pixel {},{} is a cluster's, which has no tone of its own",
+                                                                o->sound, o->at[0], o->at[1]));
+            printCluster(*group, b, b.scene.type->materials()[hit->material - 1], o->json);
             return;
         }
         std::optional<audio::Voice> voice;

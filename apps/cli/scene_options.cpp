@@ -80,6 +80,13 @@ void addSceneOptions(CLI::App& cmd, SceneOptions& o) {
     cmd.add_option("--highlight", o.highlight,
                    "EXPR (as --where): draw the matching records highlighted (ringed, full colour) and the others dimmed")
         ->group(find)->check(nonEmpty("an expression"));
+    auto* cl = "Cluster glyphs";
+    cmd.add_option("--cluster", o.cluster,
+                   "k-means:K, k-means:K:DIM,DIM,... or COLUMN: group the records (k-means++ on the dimensions named, default those "
+                   "driving x, y, z; or by a column's values) and draw each group as one glyph of its records' means, as large as "
+                   "their extent; the records show inside it when it fills the view or the camera is inside it")
+        ->group(cl)->check(nonEmpty("k-means:K or a column name"));
+    cmd.add_option("--cluster-seed", o.clusterSeed, "Seed of the k-means++ initialization")->group(cl)->capture_default_str();
     auto* c = "Camera";
     cmd.add_option("--azimuth", o.camera.azimuth, "Degrees about the vertical axis")->group(c)->capture_default_str()->check(numberIn(rules::kAzimuth));
     cmd.add_option("--elevation", o.camera.elevation, "Degrees above the xz plane")->group(c)->capture_default_str()->check(numberIn(rules::kElevation));
@@ -144,12 +151,18 @@ BuiltScene buildScene(const SceneOptions& o) {
     scene.prefs.slicing.shading = o.shading == "depth" ? Shading::DepthGrading : o.shading == "none" ? Shading::None : Shading::Lambert;
     const bool hues = o.colourMode == "hues" || (o.colourMode == "auto" && seedColumns(table));
     scene.prefs.colours.mode = hues ? ColourMode::Hues : ColourMode::Viridis;
+    std::optional<ClusterSpec> cluster;
+    if (!o.cluster.empty()) {
+        cluster = parseClusterSpec(o.cluster);
+        cluster->seed = o.clusterSeed;
+    }
     std::vector<std::uint8_t> keep, highlighted;
     if (!o.where.empty()) keep = RecordFilter::parse(o.where, table, "--where").evaluate(table);
     if (!o.highlight.empty()) highlighted = RecordFilter::parse(o.highlight, table, "--highlight").evaluate(table);
     PlotData plot = makePlotScene(scene, mapping, table,
                                   {.missing = *missing, .limit = o.limit, .scales = scales, .keep = keep, .highlight = highlighted,
-                                   .highlightText = shownText(o.highlight, 48), .filterText = shownText(o.where, 48)});
+                                   .highlightText = shownText(o.highlight, 48), .filterText = shownText(o.where, 48),
+                                   .cluster = cluster ? &*cluster : nullptr});
     if (plot.report.total == 0) throw InputError(fmt::format("{}: no records to draw", table.source()));
     BuiltScene b{std::move(table), std::move(plot.normalized), std::move(mapping), std::move(scene), o.camera,
                  o.mode == "nav" ? RenderMode::Navigation : RenderMode::HighDetail};

@@ -42,6 +42,9 @@ struct SceneOptions {
     // Finding records (DESIGN 11)
     std::string where;                      // --where EXPR (data/filter.h): records not matching are not drawn; "" = all
     std::string highlight;                  // --highlight EXPR: matching records highlighted, the rest dimmed; "" = none
+    // Cluster glyphs (scene/clusters.h)
+    std::string cluster;                    // --cluster k-means:K[:DIMS] | COLUMN; "" = none
+    std::uint64_t clusterSeed = 1;          // --cluster-seed
 };
 
 void addSceneOptions(CLI::App& cmd, SceneOptions& o);

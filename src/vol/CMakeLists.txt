@@ -9,9 +9,9 @@ target_link_libraries(vol_base PUBLIC fmt::fmt Threads::Threads PRIVATE vol_warn
 
 add_library(vol_data STATIC data/table.cpp data/column_builder.cpp data/csv_reader.cpp data/sqlite_source.cpp
                             data/normalize.cpp data/two_sphere.cpp data/source.cpp data/csv_writer.cpp
-                            data/time.cpp data/scale.cpp data/filter.cpp)
+                            data/time.cpp data/scale.cpp data/filter.cpp data/kmeans.cpp)
 target_sources(vol_data PRIVATE data/postgres_source.cpp)
-target_link_libraries(vol_data PUBLIC vol_base PRIVATE SQLite::SQLite3 vol_warnings)
+target_link_libraries(vol_data PUBLIC vol_base PRIVATE SQLite::SQLite3 TBB::tbb vol_warnings)
 target_link_libraries(vol_data PRIVATE PostgreSQL::PostgreSQL)
 
 add_library(vol_volume STATIC volume/label_volume.cpp volume/reduced_form.cpp volume/codecs.cpp)
@@ -38,7 +38,8 @@ add_library(vol::slicing ALIAS vol_slicing)
 
 add_library(vol_scene STATIC scene/camera.cpp scene/stereo.cpp scene/scene.cpp scene/glyph_resources.cpp scene/overlay.cpp scene/picking.cpp
                               scene/impostor.cpp scene/depth_sort.cpp scene/frame_list.cpp scene/text.cpp scene/ticks.cpp
-                              scene/sprites.cpp scene/guides.cpp scene/plot_overlay.cpp scene/plot_scene.cpp)
+                              scene/sprites.cpp scene/guides.cpp scene/plot_overlay.cpp scene/plot_scene.cpp
+                              scene/clusters.cpp)
 # Text for axes and legends: FreeType (Debian libfreetype-dev) and DejaVu Sans (fonts-dejavu-core).
 find_package(Freetype REQUIRED)
 target_link_libraries(vol_scene PUBLIC vol_mapping vol_slicing PRIVATE Freetype::Freetype vol_warnings)

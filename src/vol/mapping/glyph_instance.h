@@ -8,9 +8,14 @@
 
 namespace vol {
 
+/// The record of a glyph that stands for no single record (a cluster glyph, scene/clusters.h).
+inline constexpr std::uint32_t kNoRecord = UINT32_MAX;
+
 struct GlyphInstance {
-    std::uint32_t record = 0;  // row in the table
+    std::uint32_t record = 0;  // row in the table; kNoRecord for a cluster glyph
     FeatureValues values{};    // every feature's value in [0,1] (mapped, constant, or the type's default)
+    float extent = 1.0f;       // multiplies the size the size feature gives (a cluster glyph encloses its members)
+    float opacity = 1.0f;      // multiplies the palette's opacity; 0: not drawn, not picked (a closed cluster's members)
 
     float operator[](Feature f) const { return values[index(f)]; }
 };

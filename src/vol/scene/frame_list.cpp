@@ -308,6 +308,10 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
         for (std::size_t i = range.begin(); i != range.end(); ++i) {
             const auto gi = static_cast<std::uint32_t>(o.subset.empty() ? i : o.subset[i]);
             const GlyphPlace& g = t.places[gi];
+            if (!(g.halfSize > 0.0f)) {  // not drawn (GlyphInstance::opacity 0)
+                visible[i] = 0;
+                continue;
+            }
             const glm::vec3 rel = g.centre - eye;
             const float depth = glm::dot(rel, fwd);
             const float sphere = g.halfSize * kSqrt3;

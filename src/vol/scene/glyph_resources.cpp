@@ -190,11 +190,14 @@ const GlyphTable& GlyphResources::table(const Scene& scene) {
             const GlyphInstance& gi = scene.glyphs[g];
             const Placement pl = placeGlyph(gi, p);
             t.places[g].centre = pl.centre;
-            t.places[g].halfSize = pl.halfSize;
+            // A glyph of opacity 0 (a closed cluster's member) has no size: the frame list culls it.
+            t.places[g].halfSize = gi.opacity > 0.0f ? pl.halfSize : 0.0f;
             rotation[g] = pl.rotation;
             shape[g] = templates_.keyFor(type, type.shapeOf(gi.values));
             Palette palette = type.palette(gi.values, p.colours);
             if (g < scene.marks.size() && (scene.marks[g] & kMarkDimmed)) palette = dimmed(palette);
+            if (gi.opacity < 1.0f)
+                for (Rgba& c : palette) c.a *= std::max(gi.opacity, 0.0f);
             t.palettes[g] = packPalette(palette, gi[Feature::Specular], gi[Feature::Texture], gi[Feature::TextureOrientation]);
         }
     });

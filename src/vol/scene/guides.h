@@ -65,6 +65,7 @@ struct RecordAccount {
     std::size_t shelved = 0;   // on a shelf
     std::size_t highlighted = 0;
     std::string highlight;     // the highlight expression, empty when none
+    std::string clusters;      // what the cluster glyphs are (scene/clusters.h), empty when none
 };
 
 struct PlotGuides {

@@ -14,6 +14,7 @@ namespace {
 std::optional<PickHit> marchGlyph(const Scene& scene, GlyphResources& resources, std::size_t gi, const Placement& pl, const Ray& ray,
                                   float limit) {
     const GlyphInstance& g = scene.glyphs[gi];
+    if (!(g.opacity > 0.0f)) return std::nullopt;  // not drawn
     // The ray in the glyph frame; its parameter t stays the world distance.
     const glm::vec3 o = pl.toGlyph(ray.origin), r = pl.directionToGlyph(ray.direction);
     float t0 = 0.0f, t1 = 1e30f;

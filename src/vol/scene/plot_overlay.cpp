@@ -481,6 +481,7 @@ std::vector<std::string> noteLines(const RecordAccount& r) {
         for (std::size_t i = 0; i < r.notDrawn.size(); ++i) s += fmt::format("{}{} ({})", i ? ", " : ": ", r.notDrawn[i].first, r.notDrawn[i].second);
         out.push_back(s);
     }
+    if (!r.clusters.empty()) out.push_back(r.clusters);
     if (!r.drawnMissing.empty()) {
         std::string s = r.missing == MissingMode::Shelf ? "missing, drawn on a shelf or at a default: " : "missing, drawn at a default (ringed): ";
         for (std::size_t i = 0; i < r.drawnMissing.size(); ++i)
@@ -668,7 +669,7 @@ void drawMarks(FrameList& f, const Scene& scene) {
     const std::size_t n = std::min(scene.marks.size(), scene.glyphs.size());
     for (std::size_t i = 0; i < n; ++i) {
         const std::uint8_t mark = scene.marks[i];
-        if (!(mark & (kMarkDefaulted | kMarkHighlighted))) continue;
+        if (!(mark & (kMarkDefaulted | kMarkHighlighted)) || !(scene.glyphs[i].opacity > 0.0f)) continue;
         const Placement p = placeGlyph(scene.glyphs[i], scene.prefs);
         const glm::vec3 s = cam.project(p.centre, f.width, f.height);
         if (!(s.z > 0.0f) && cam.projection == Projection::Perspective) continue;

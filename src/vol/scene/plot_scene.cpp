@@ -1,5 +1,7 @@
 #include "vol/scene/plot_scene.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 
 namespace vol {
@@ -49,6 +51,14 @@ PlotData makePlotScene(Scene& scene, const Mapping& mapping, const Table& table,
     if (o.missing == MissingMode::Shelf)
         for (auto& a : guides->axes)
             if (a && inst.report.missing[a->column] > 0) a->shelf = true;
+    scene.clusters.reset();
+    if (o.cluster) {
+        addClusterGlyphs(scene, *o.cluster, mapping, table, *d.normalized);
+        const ClusterSet& c = *scene.clusters;
+        guides->records.clusters = fmt::format("{} glyphs of clusters ({}) show their records' means; near or inside one, its records show",
+                                               c.groups.size(), c.method);
+        if (c.unclustered) guides->records.clusters += fmt::format("; {} not in a cluster (a clustered value missing)", c.unclustered);
+    }
     scene.guides = std::move(guides);
     d.report = std::move(inst.report);
     return d;

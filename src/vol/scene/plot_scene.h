@@ -13,6 +13,7 @@
 #include "vol/data/normalize.h"
 #include "vol/data/scale.h"
 #include "vol/mapping/instances.h"
+#include "vol/scene/clusters.h"
 #include "vol/scene/guides.h"
 #include "vol/scene/scene.h"
 
@@ -26,6 +27,7 @@ struct PlotOptions {
     std::span<const std::uint8_t> highlight;  // per record, 1 = highlighted (the others dimmed); empty = none
     std::string highlightText;                // what the legend says the highlight is
     std::string filterText;                   // what the notes say the filter is
+    const ClusterSpec* cluster = nullptr;     // group the records into cluster glyphs (scene/clusters.h); null: none
 };
 
 /// What a plot scene was made from: the transforms and normalized values of the columns, and what
@@ -34,7 +36,7 @@ struct PlotData {
     std::vector<ColumnTransform> transforms;  // per column
     std::unique_ptr<NormalizedTable> normalized;
     InstanceReport report;
-    std::vector<std::uint32_t> records;       // per glyph, its record (increasing)
+    std::vector<std::uint32_t> records;       // per record glyph, its record (increasing); cluster glyphs follow them
 };
 
 /// Fills scene.type, glyphs, marks, guides and the colour categories of `scene.prefs`; keeps the other

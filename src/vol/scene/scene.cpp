@@ -54,7 +54,7 @@ glm::mat3 poseRotation(int tilt, int heading, int spin, int levels) {
 Placement placeGlyph(const GlyphInstance& g, const ScenePreferences& prefs) {
     Placement p;
     p.centre = glm::vec3(g[Feature::X], g[Feature::Y], g[Feature::Z]);
-    p.halfSize = prefs.glyphSize * (0.5f + g[Feature::Size]);  // 0.5x .. 1.5x (DESIGN 2)
+    p.halfSize = prefs.glyphSize * (0.5f + g[Feature::Size]) * g.extent;  // 0.5x .. 1.5x (DESIGN 2)
     p.poseLevel = poseLevel(g[Feature::Pose], prefs.poseLevels);
     p.headingLevel = poseLevel(g[Feature::Heading], prefs.poseLevels);
     p.spinLevel = poseLevel(g[Feature::Spin], prefs.poseLevels);

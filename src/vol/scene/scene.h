@@ -70,6 +70,7 @@ struct ScenePreferences {
 };
 
 struct PlotGuides;
+struct ClusterSet;
 
 /// Per-glyph marks (Scene::marks), bits.
 enum GlyphMark : std::uint8_t {
@@ -84,6 +85,7 @@ struct Scene {
     ScenePreferences prefs;
     std::shared_ptr<const PlotGuides> guides;  // axis titles, ticks and the legend (scene/guides.h); null: plain X, Y, Z axes
     std::vector<std::uint8_t> marks;           // GlyphMark bits per glyph; empty: none
+    std::shared_ptr<const ClusterSet> clusters;  // the groups of the cluster glyphs (scene/clusters.h); null: none
 };
 
 /// Where one glyph sits: world = centre + halfSize * rotation * g for glyph point g in [-1,1]^3.

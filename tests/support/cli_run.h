@@ -1,0 +1,38 @@
+#pragma once
+// Runs the volumetrics command line as a separate process: its exit status and what it printed.
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <string>
+
+namespace vol::test {
+
+inline const std::string kCli = VOL_BINARY_DIR "/apps/cli/volumetrics";
+
+struct CliRun {
+    int status = -1;     // exit status, or -1 when it did not exit normally
+    std::string output;  // stdout and stderr together
+};
+
+/// One argument in single quotes for sh.
+inline std::string shellQuote(const std::string& s) {
+    std::string q = "'";
+    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+
+/// `volumetrics ARGS` (ARGS as sh reads them), stderr with stdout.
+inline CliRun runCli(const std::string& args) {
+    CliRun r;
+    const std::string cmd = shellQuote(kCli) + " " + args + " 2>&1";
+    std::FILE* p = ::popen(cmd.c_str(), "r");
+    if (!p) return r;
+    char buf[4096];
+    std::size_t n = 0;
+    while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
+    const int st = ::pclose(p);
+    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+    return r;
+}
+
+}  // namespace vol::test
