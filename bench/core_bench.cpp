@@ -2,6 +2,7 @@
 //  1. readCsv on a generated 1,000,000 x 10 numeric CSV: MB/s, rows/s, and peak RSS (VmHWM) after loading.
 //  2. Voxelization at d = 128 for cross, diamond, hourglass: direct voxelize(), and reduce() + decode().
 //  3. TemplateCache::prepare() for 100,000 2sphere hourglass instances at d = 64.
+//  4. k-means++ and Lloyd's iterations (cluster glyphs) on 1,000,000 points x 3 dims, K = 16.
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
@@ -13,6 +14,7 @@
 #include <string>
 
 #include "vol/data/csv_reader.h"
+#include "vol/data/kmeans.h"
 #include "vol/data/normalize.h"
 #include "vol/data/two_sphere.h"
 #include "vol/glyphs/glyph_type.h"
@@ -177,6 +179,31 @@ void BM_TemplatePrepare(benchmark::State& state) {
     state.counters["bytes/glyph"] = static_cast<double>(stats.volumeBytes) / static_cast<double>(n);
 }
 BENCHMARK(BM_TemplatePrepare)->Args({100'000, 64})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// 10^6 points about 16 centres (normal, sd 0.05) in the unit cube, as the 2sphere X, Y, Z would be.
+void BM_KMeans(benchmark::State& state) {
+    const std::size_t n = static_cast<std::size_t>(state.range(0));
+    const int k = static_cast<int>(state.range(1));
+    std::mt19937_64 rng(1);
+    std::uniform_real_distribution<float> u(0.1f, 0.9f);
+    std::normal_distribution<float> noise(0.0f, 0.05f);
+    std::vector<float> centres(static_cast<std::size_t>(k) * 3), points(n * 3);
+    for (float& c : centres) c = u(rng);
+    for (std::size_t i = 0; i < n; ++i)
+        for (int d = 0; d < 3; ++d) points[i * 3 + d] = centres[(i % k) * 3 + d] + noise(rng);
+    vol::KMeansResult r;
+    for (auto _ : state) {
+        r = vol::kmeans(points, 3, {.k = k, .seed = 1});
+        benchmark::DoNotOptimize(r.inertia);
+    }
+    state.counters["points"] = static_cast<double>(n);
+    state.counters["k"] = k;
+    state.counters["iterations"] = r.iterations;
+    // seconds per Lloyd iteration (the seeding included in the time)
+    state.counters["s/lloyd"] = benchmark::Counter(static_cast<double>(r.iterations),
+                                                   benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_KMeans)->Args({1'000'000, 16})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
 }  // namespace
 

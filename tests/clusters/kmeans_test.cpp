@@ -70,7 +70,13 @@ TEST(KMeans, RecoversSeparatedClusters) {
 
 TEST(KMeans, CentroidsAreTheMeansOfTheirPoints) {
     const Blobs b = makeBlobs(4, 300, 0.05f, 11);
-    const vol::KMeansResult r = vol::kmeans(b.points, 3, {.k = 4, .seed = 5});
+    // Tolerance 0: iterate to the fixed point, where no point moves.
+    const vol::KMeansResult r = vol::kmeans(b.points, 3, {.k = 4, .seed = 5, .tolerance = 0});
+    // The default tolerance stops earlier, near the same result.
+    const vol::KMeansResult early = vol::kmeans(b.points, 3, {.k = 4, .seed = 5});
+    EXPECT_LE(early.iterations, r.iterations);
+    EXPECT_LE(early.inertia, r.inertia * 1.001);
+    EXPECT_GE(early.inertia, r.inertia * 0.999);
     std::vector<double> sum(12, 0.0);
     std::vector<std::size_t> n(4, 0);
     for (std::size_t i = 0; i < r.assignment.size(); ++i) {

@@ -30,13 +30,31 @@ struct Nearest {
     double distance;
 };
 
-Nearest nearest(const float* p, const std::vector<double>& centroids, int k, int dims) {
-    Nearest best{0, std::numeric_limits<double>::infinity()};
+// The nearest centre, distances in float (the points are floats; the centres are rounded to float
+// for the search, then the distance to the one found is taken in double). D > 0: dims known at
+// compile time (the common 1 to 4), so that the loop over dimensions unrolls.
+template <int D>
+Nearest nearestOf(const float* p, const float* centres, const double* exact, int k, int dims) {
+    const int nd = D > 0 ? D : dims;
+    std::uint32_t best = 0;
+    float bestDistance = std::numeric_limits<float>::infinity();
     for (int c = 0; c < k; ++c) {
-        const double d = squaredDistance(p, centroids.data() + static_cast<std::size_t>(c) * dims, dims);
-        if (d < best.distance) best = {static_cast<std::uint32_t>(c), d};
+        const float* q = centres + static_cast<std::size_t>(c) * nd;
+        float s = 0;
+        for (int d = 0; d < nd; ++d) s += (p[d] - q[d]) * (p[d] - q[d]);
+        if (s < bestDistance) bestDistance = s, best = static_cast<std::uint32_t>(c);
     }
-    return best;
+    return {best, squaredDistance(p, exact + static_cast<std::size_t>(best) * nd, nd)};
+}
+
+Nearest nearest(const float* p, const std::vector<float>& centres, const std::vector<double>& exact, int k, int dims) {
+    switch (dims) {
+        case 1: return nearestOf<1>(p, centres.data(), exact.data(), k, dims);
+        case 2: return nearestOf<2>(p, centres.data(), exact.data(), k, dims);
+        case 3: return nearestOf<3>(p, centres.data(), exact.data(), k, dims);
+        case 4: return nearestOf<4>(p, centres.data(), exact.data(), k, dims);
+        default: return nearestOf<0>(p, centres.data(), exact.data(), k, dims);
+    }
 }
 
 // Index of the point where the running sum of `weight` passes `target`, using per-block sums.
@@ -96,7 +114,22 @@ KMeansResult kmeans(std::span<const float> points, int dims, const KMeansOptions
     const std::size_t cells = static_cast<std::size_t>(k) * dims;
     std::vector<double> sums(blocks * cells);
     std::vector<std::size_t> counts(blocks * static_cast<std::size_t>(k)), changed(blocks);
+    std::vector<float> centres(cells);
+    const auto settled = static_cast<std::size_t>(o.tolerance * static_cast<double>(n));
+    // The points' variance (summed over dimensions): the centres have settled when they move by less
+    // than a tolerance of it (as scikit-learn's tol).
+    double variance = 0;
+    {
+        std::vector<double> mean(static_cast<std::size_t>(dims), 0.0);
+        for (std::size_t i = 0; i < n; ++i)
+            for (int d = 0; d < dims; ++d) mean[d] += point(i)[d];
+        for (double& m : mean) m /= static_cast<double>(n);
+        for (std::size_t i = 0; i < n; ++i) variance += squaredDistance(point(i), mean.data(), dims);
+        variance /= static_cast<double>(n);
+    }
+    std::vector<double> previous;
     for (int it = 0; it < std::max(1, o.maxIterations); ++it) {
+        std::copy(centroids.begin(), centroids.end(), centres.begin());
         forBlocks([&](std::size_t b, std::size_t lo, std::size_t hi) {
             double* s = sums.data() + b * cells;
             std::size_t* cnt = counts.data() + b * static_cast<std::size_t>(k);
@@ -104,7 +137,7 @@ KMeansResult kmeans(std::span<const float> points, int dims, const KMeansOptions
             std::fill(cnt, cnt + k, std::size_t{0});
             std::size_t moved = 0;
             for (std::size_t i = lo; i < hi; ++i) {
-                const Nearest m = nearest(point(i), centroids, k, dims);
+                const Nearest m = nearest(point(i), centres, centroids, k, dims);
                 moved += r.assignment[i] != m.cluster;
                 r.assignment[i] = m.cluster;
                 dist[i] = m.distance;
@@ -122,6 +155,7 @@ KMeansResult kmeans(std::span<const float> points, int dims, const KMeansOptions
             for (int c = 0; c < k; ++c) members[c] += counts[b * k + c];
         }
         bool emptied = false;
+        previous = centroids;
         for (int c = 0; c < k; ++c) {
             if (members[c] > 0) {
                 for (int d = 0; d < dims; ++d) centroids[static_cast<std::size_t>(c) * dims + d] = total[static_cast<std::size_t>(c) * dims + d] / members[c];
@@ -134,15 +168,18 @@ KMeansResult kmeans(std::span<const float> points, int dims, const KMeansOptions
             emptied = true;
         }
         r.counts = std::move(members);
-        if (moved == 0 && !emptied) break;
+        double shift = 0;
+        for (std::size_t j = 0; j < cells; ++j) shift += (centroids[j] - previous[j]) * (centroids[j] - previous[j]);
+        if (!emptied && (moved <= settled || shift <= o.tolerance * variance)) break;
     }
     // A last assignment pass when the loop ran out with a centre just moved or re-seeded.
     std::vector<double> inertia(blocks);
     std::fill(r.counts.begin(), r.counts.end(), std::size_t{0});
+    std::copy(centroids.begin(), centroids.end(), centres.begin());
     forBlocks([&](std::size_t b, std::size_t lo, std::size_t hi) {
         double s = 0;
         for (std::size_t i = lo; i < hi; ++i) {
-            const Nearest m = nearest(point(i), centroids, k, dims);
+            const Nearest m = nearest(point(i), centres, centroids, k, dims);
             r.assignment[i] = m.cluster;
             s += m.distance;
         }

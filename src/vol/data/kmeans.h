@@ -13,7 +13,9 @@ namespace vol {
 struct KMeansOptions {
     int k = 8;
     std::uint64_t seed = 1;
-    int maxIterations = 100;   // Lloyd iterations at most; stops earlier when no point changes cluster
+    int maxIterations = 100;   // Lloyd iterations at most
+    double tolerance = 1e-4;   // stops once at most this fraction of the points changed cluster in an iteration, or
+                               // the centres moved (squared, summed) by at most this fraction of the points' variance
 };
 
 struct KMeansResult {
@@ -26,7 +28,9 @@ struct KMeansResult {
 };
 
 /// Clusters `points` (n x dims, row-major, finite) into k groups, numbered by decreasing size (ties by
-/// centroid, lexicographically), none empty. @pre dims >= 1, 1 <= k <= n.
+/// centroid, lexicographically); a group is empty only when the points hold fewer than k distinct
+/// values. Each point is assigned to its nearest centroid; a centroid is its points' mean when the
+/// iterations ended with none moving (else off by the few that moved last). @pre dims >= 1, 1 <= k <= n.
 KMeansResult kmeans(std::span<const float> points, int dims, const KMeansOptions& options);
 
 }  // namespace vol
