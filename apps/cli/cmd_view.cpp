@@ -45,6 +45,10 @@ void addViewCommand(CLI::App& app) {
         v.highlight = std::move(b.highlighted);
         v.whereText = shownText(b.where, 48);
         v.highlightText = shownText(b.highlight, 48);
+        if (!o->scene.cluster.empty()) {
+            v.cluster = parseClusterSpec(o->scene.cluster);
+            v.cluster->seed = o->scene.clusterSeed;
+        }
         v.camera = b.userCamera;
         v.frameCamera = b.framed;
         v.width = o->scene.width;

@@ -155,9 +155,19 @@ void App::rebuildInstances() {
         return v.size() == table_.rows() ? std::span<const std::uint8_t>(v) : std::span<const std::uint8_t>();
     };
     const std::span<const std::uint8_t> keep = perRecord(options_.keep), highlight = perRecord(options_.highlight);
-    makePlotScene(scene_, mapping_, table_,
-                  {.missing = options_.missing, .limit = generated ? 0 : recordsPref_, .scales = scales, .keep = keep,
-                   .highlight = highlight, .highlightText = options_.highlightText, .filterText = options_.whereText});
+    PlotOptions plot{.missing = options_.missing, .limit = generated ? 0 : recordsPref_, .scales = scales, .keep = keep,
+                     .highlight = highlight, .highlightText = options_.highlightText, .filterText = options_.whereText,
+                     .cluster = options_.cluster ? &*options_.cluster : nullptr};
+    try {
+        makePlotScene(scene_, mapping_, table_, plot);
+    } catch (const InputError& e) {
+        if (!plot.cluster) throw;
+        // A grouping the new mapping or table cannot make (a nominal dimension on x, a column gone):
+        // the records are drawn without it, and the panel says why.
+        message_ = fmt::format("no cluster glyphs: {}", e.what());
+        plot.cluster = nullptr;
+        makePlotScene(scene_, mapping_, table_, plot);
+    }
     if (selected_ && *selected_ >= scene_.glyphs.size()) selected_.reset();
     markSceneChanged();
     updateDetail();
@@ -368,6 +378,11 @@ void App::updateDetail() {
     detail_.clear();
     if (!selected_) return;
     const GlyphInstance& g = scene_.glyphs[*selected_];
+    if (const ClusterGroup* group = scene_.clusters ? scene_.clusters->groupOfShell(*selected_) : nullptr) {
+        detail_ = fmt::format("cluster glyph ({}; {})\n", scene_.type->name(), scene_.clusters->method);
+        for (const std::string& line : describeGroup(summarizeGroup(*group, scene_, table_))) detail_ += line + "\n";
+        return;
+    }
     detail_ = fmt::format("record {} ({} glyph)\n", g.record, scene_.type->name());
     for (const Column& c : table_.columns())
         detail_ += fmt::format("  {} = {}\n", c.name, c.isMissing(g.record) ? std::string("(missing)") : c.rawText(g.record));
@@ -562,6 +577,8 @@ void App::renderView(RenderMode mode) {
         hdCameraValid_ = true;
         hdRequested_ = false;
     }
+    // Cluster glyphs open as the camera nears them (their members show, their shells fade).
+    if (openClusters(scene_, camera_, view_->width(), view_->height())) snapshotStale_ = true;
     if (snapshotStale_ || !snapshot_) {
         snapshot_ = std::make_shared<const Scene>(scene_);
         snapshotStale_ = false;

@@ -245,7 +245,8 @@ void ScriptPlayer::afterFrame(App& app, const RgbaImage& window) {
         next();
     } else if (cmd == "expect-selected") {
         const auto g = app.selectedGlyph();
-        const std::string got = g ? std::to_string(app.scene().glyphs[*g].record) : "none";
+        const std::uint32_t record = g ? app.scene().glyphs[*g].record : 0;
+        const std::string got = !g ? "none" : record == kNoRecord ? "cluster" : std::to_string(record);
         if (got != c.words[1]) fail(fmt::format("selected record {}, expected {}", got, c.words[1]));
         next();
     } else if (cmd == "expect-detail") {

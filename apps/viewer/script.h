@@ -21,7 +21,7 @@
 //   expect-view-changed | expect-view-same   against the marked image
 //   expect-mapping FEATURE DIMENSION|none    the mapping the panels show; expect-applied: the one drawn
 //   expect-pending yes|no        whether edits wait for Run
-//   expect-selected RECORD|none    expect-detail TEXT...
+//   expect-selected RECORD|cluster|none    expect-detail TEXT...
 //   expect-mode hd|nav           expect-glyphs N     expect-not-blank (the last window screenshot)
 //   save-mapping PATH | load-mapping PATH    type TEXT into the focused text field
 //   quit

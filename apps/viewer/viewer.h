@@ -14,6 +14,7 @@
 #include "vol/mapping/instances.h"
 #include "vol/mapping/mapping.h"
 #include "vol/scene/camera.h"
+#include "vol/scene/clusters.h"
 #include "vol/scene/scene.h"
 #include "vol/scene/stereo.h"
 
@@ -31,6 +32,7 @@ struct ViewerOptions {
     std::vector<std::uint8_t> keep;           // --where: per record of `table`, 0 = not drawn (counted); empty: all
     std::vector<std::uint8_t> highlight;      // --highlight: per record of `table`, 1 = highlighted, the rest dimmed; empty: none
     std::string whereText, highlightText;     // the expressions, for the account of records and the legend
+    std::optional<ClusterSpec> cluster;       // --cluster: records grouped into cluster glyphs (scene/clusters.h)
     Camera camera;
     StereoSettings stereo;               // the 3D view as a stereo pair (scene/stereo.h; the eyes in perspective)
     bool frameCamera = true;             // the home camera is `camera` framed to the 3D view (its zoom multiplies; scene/plot_overlay.h)

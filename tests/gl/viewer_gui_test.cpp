@@ -563,6 +563,48 @@ TEST_F(ViewerGui, StereoViewsShowBothEyes) {
     EXPECT_EQ(app.settings().stereo.mode, StereoMode::Off);
 }
 
+TEST(ViewerClusters, ClusterGlyphsOpenAsTheCameraFliesIntoThem) {
+    std::string why;
+    if (!gl::eglAvailable(&why)) GTEST_SKIP() << "no EGL display / OpenGL 4.3 core context: " << why;
+    ViewerOptions o;
+    o.source.records = 300;
+    o.width = 960;
+    o.height = 640;
+    o.glyph = "cross";
+    o.cluster = parseClusterSpec("k-means:2");
+    HeadlessViewer viewer(o);
+    App& app = viewer.app();
+    ASSERT_EQ(viewer.runScript("wait-hd\n"), 0);
+    ASSERT_TRUE(app.scene().clusters);
+    const ClusterSet& set = *app.scene().clusters;
+    ASSERT_EQ(set.groups.size(), 2u);
+    EXPECT_EQ(app.scene().glyphs.size(), 302u);
+    // From the home view both are closed: their members are not drawn.
+    for (const ClusterGroup& g : set.groups) {
+        EXPECT_EQ(app.scene().glyphs[g.shell].opacity, 1.0f);
+        for (std::uint32_t m : g.members) ASSERT_EQ(app.scene().glyphs[m].opacity, 0.0f);
+    }
+    // A click on a cluster glyph shows its group.
+    const ClusterGroup& g0 = set.groups[0];
+    EXPECT_EQ(viewer.runScript(fmt::format("click-glyph {}\nexpect-selected cluster\nexpect-detail {}: {} records\n", g0.shell, g0.label,
+                                           g0.members.size())),
+              0);
+    EXPECT_NE(app.detailText().find("k-means++ (K = 2"), std::string::npos) << app.detailText();
+    // Flying into it: its members show, its shell fades out; the other stays closed.
+    const RgbaImage before = app.viewImage();
+    app.camera().target = placeGlyph(app.scene().glyphs[g0.shell], app.scene().prefs).centre;
+    app.camera().zoom *= 6.0f;
+    ASSERT_EQ(viewer.runScript("click-view 5 5\nwait 2\nwait-hd\n"), 0);
+    EXPECT_EQ(app.scene().glyphs[g0.shell].opacity, 0.0f);
+    for (std::uint32_t m : g0.members) EXPECT_EQ(app.scene().glyphs[m].opacity, 1.0f);
+    EXPECT_GT(changedPercent(app.viewImage(), before), 5.0);
+    // Out again: closed.
+    app.camera().zoom /= 6.0f;
+    ASSERT_EQ(viewer.runScript("click-view 5 5\nwait 2\nwait-hd\n"), 0);
+    EXPECT_EQ(app.scene().glyphs[g0.shell].opacity, 1.0f);
+    EXPECT_EQ(app.scene().glyphs[g0.members[0]].opacity, 0.0f);
+}
+
 TEST_F(ViewerGui, FailedChecksAreReported) {
     EXPECT_EQ(run("expect-mapping x Radius\nexpect-mode nav\nclick feature:no_such_feature\n"), 3);
     EXPECT_THROW(ScriptPlayer("wait 1\nfrobnicate\n", "bad.script"), InputError);

@@ -55,7 +55,7 @@ PlotData makePlotScene(Scene& scene, const Mapping& mapping, const Table& table,
     if (o.cluster) {
         addClusterGlyphs(scene, *o.cluster, mapping, table, *d.normalized);
         const ClusterSet& c = *scene.clusters;
-        guides->records.clusters = fmt::format("{} glyphs of clusters ({}) show their records' means; near or inside one, its records show",
+        guides->records.clusters = fmt::format("{} cluster glyphs ({}) show their records' means; zoom into one to see them",
                                                c.groups.size(), c.method);
         if (c.unclustered) guides->records.clusters += fmt::format("; {} not in a cluster (a clustered value missing)", c.unclustered);
     }

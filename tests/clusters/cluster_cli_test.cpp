@@ -1,0 +1,78 @@
+// --cluster on the command line: render draws the cluster glyphs, pick reports a group, pick --record
+// says a record sits inside a closed cluster, bad groupings exit 2 naming the flag.
+#include <fmt/format.h>
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+
+#include "support/cli_run.h"
+#include "vol/io/png.h"
+
+using ::testing::HasSubstr;
+using vol::test::runCli;
+
+namespace {
+
+std::filesystem::path outDir() {
+    const auto d = std::filesystem::path(VOL_BINARY_DIR) / "test-output" / "clusters";
+    std::filesystem::create_directories(d);
+    return d;
+}
+
+TEST(ClusterCli, RenderDrawsClusterGlyphsAndPickReportsTheGroup) {
+    const std::string png = (outDir() / "two.png").string();
+    const auto r = runCli("render -n 500 --cluster k-means:2 -o " + png);
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_THAT(r.output, HasSubstr("502 hourglass glyphs"));
+    const vol::RgbaImage img = vol::readPng(png);
+    EXPECT_EQ(img.width, 640);
+
+    // The middle of the framed view is on a cluster glyph (2sphere's two spheres make two large ones).
+    const auto p = runCli("pick --at 320,240 -n 500 --cluster k-means:2 --json");
+    ASSERT_EQ(p.status, 0) << p.output;
+    const auto j = nlohmann::json::parse(p.output);
+    EXPECT_TRUE(j["hit"].get<bool>());
+    ASSERT_TRUE(j.contains("cluster")) << p.output;
+    const std::size_t count = j["count"].get<std::size_t>();
+    EXPECT_GT(count, 150u);
+    EXPECT_LT(count, 350u);
+    EXPECT_EQ(j["method"], "k-means++ (K = 2, seed 1) on X, Y, Z");
+    const double lo = j["columns"]["X"]["min"], mean = j["columns"]["X"]["mean"], hi = j["columns"]["X"]["max"];
+    EXPECT_LE(lo, mean);
+    EXPECT_LE(mean, hi);
+    EXPECT_EQ(j["columns"]["Kind"]["missing"], 0);
+    EXPECT_TRUE(j["columns"]["Kind"].contains("mode"));
+    const auto text = runCli("pick --at 320,240 -n 500 --cluster k-means:2");
+    EXPECT_THAT(text.output, HasSubstr(fmt::format("{}: {} records (", j["cluster"].get<std::string>(), count)));
+    EXPECT_THAT(text.output, HasSubstr("  Kind = mostly "));
+
+    // A record inside a closed cluster glyph is not visible, and pick --record says why.
+    const auto rec = runCli("pick --record 0 -n 500 --cluster k-means:2");
+    ASSERT_EQ(rec.status, 0) << rec.output;
+    EXPECT_THAT(rec.output, HasSubstr("inside the glyph of cluster"));
+    // The same record without clusters is found.
+    EXPECT_THAT(runCli("pick --record 0 -n 500").output, ::testing::Not(HasSubstr("cluster")));
+}
+
+TEST(ClusterCli, GroupingByAColumn) {
+    const std::string png = (outDir() / "by_kind.png").string();
+    const auto r = runCli("render -n 200 --width 320 --height 240 --cluster Kind -o " + png);
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_THAT(r.output, HasSubstr("203 hourglass glyphs"));  // 3 categories of Kind
+}
+
+TEST(ClusterCli, BadGroupingsExitTwoNamingTheFlag) {
+    const std::string png = (outDir() / "bad.png").string();
+    for (const char* bad : {"k-means:0", "k-means:x", "k-means:5000", "k-means:2:Nope", "Nope", "k-means:2:Kind", "k-means:51"}) {
+        const auto r = runCli(fmt::format("render -n 50 --cluster '{}' -o {}", bad, png));
+        EXPECT_EQ(r.status, 2) << bad << ": " << r.output;
+        EXPECT_THAT(r.output, HasSubstr("--cluster")) << bad;
+    }
+    EXPECT_THAT(runCli("render -n 50 --cluster Nope -o " + png).output, HasSubstr("the dimensions: X, Y, Z, W"));
+    EXPECT_THAT(runCli("render -n 50 --cluster k-means:2:Kind -o " + png).output, HasSubstr("nominal"));
+    EXPECT_THAT(runCli("render -n 50 --cluster k-means:51 -o " + png).output, HasSubstr("more clusters than the 50 records"));
+}
+
+}  // namespace
