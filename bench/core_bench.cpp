@@ -3,6 +3,9 @@
 //  2. Voxelization at d = 128 for cross, diamond, hourglass: direct voxelize(), and reduce() + decode().
 //  3. TemplateCache::prepare() for 100,000 2sphere hourglass instances at d = 64.
 //  4. k-means++ and Lloyd's iterations (cluster glyphs) on 1,000,000 points x 3 dims, K = 16.
+//  5. Template memory: a template held as its reduced form against its label volume; its shading
+//     volume with repeated bricks shared against every brick stored; slicing each (HD, 16 planes,
+//     128^2 texels, Lambert) at d = 128.
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
@@ -21,6 +24,9 @@
 #include "vol/glyphs/template_cache.h"
 #include "vol/mapping/glyph_instance.h"
 #include "vol/mapping/mapping.h"
+#include "vol/slicing/slicer.h"
+
+#include <glm/geometric.hpp>
 #include "vol/volume/reduced_form.h"
 
 namespace {
@@ -203,6 +209,32 @@ void BM_KMeans(benchmark::State& state) {
     state.counters["s/lloyd"] = benchmark::Counter(static_cast<double>(r.iterations),
                                                    benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
+void BM_SliceTemplate(benchmark::State& state, const char* glyph, bool share) {
+    const int d = static_cast<int>(state.range(0));
+    const vol::GlyphType& type = glyphType(glyph);
+    vol::TemplateCache cache(d, 32);
+    const auto t = cache.get(cache.keyFor(type, kParams));
+    const vol::ShadingVolume volume(t->volume(), share);
+    const vol::SliceSettings settings{.planes = 16, .textureSize = 128, .shading = vol::Shading::Lambert};
+    const glm::vec3 n = glm::normalize(glm::vec3(0.4f, 0.5f, 0.77f));
+    for (auto _ : state) {
+        vol::SliceStack stack = vol::sliceVolume(volume, n, settings);
+        benchmark::DoNotOptimize(stack.texels.data());
+    }
+    const double full = static_cast<double>(d) * d * d;  // the label volume a template held before
+    state.counters["template_bytes"] = static_cast<double>(t->form.bytes());
+    state.counters["label_volume_bytes"] = full;
+    state.counters["shading_bytes"] = static_cast<double>(volume.bytes());
+    state.counters["shading_dense_bytes"] = static_cast<double>(volume.denseBytes());
+    state.counters["bricks_stored_%"] = 100.0 * static_cast<double>(volume.storedBricks()) / static_cast<double>(volume.bricks());
+}
+BENCHMARK_CAPTURE(BM_SliceTemplate, hourglass_shared, "hourglass", true)->Arg(128)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_SliceTemplate, hourglass_dense, "hourglass", false)->Arg(128)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_SliceTemplate, cross_shared, "cross", true)->Arg(128)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_SliceTemplate, cross_dense, "cross", false)->Arg(128)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_SliceTemplate, diamond_shared, "diamond", true)->Arg(128)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_SliceTemplate, diamond_dense, "diamond", false)->Arg(128)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 BENCHMARK(BM_KMeans)->Args({1'000'000, 16})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
 }  // namespace

@@ -2,6 +2,9 @@
 // middle slice as a PNG, and reports template memory for a whole data set.
 #include <fmt/format.h>
 
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
 #include <memory>
 
 #include "commands.h"
@@ -13,6 +16,7 @@
 #include "vol/glyphs/template_cache.h"
 #include "vol/io/png.h"
 #include "vol/mapping/glyph_instance.h"
+#include "vol/slicing/shading_volume.h"
 #include "vol/volume/codecs.h"
 
 namespace vol::cli {
@@ -92,12 +96,34 @@ void printTemplateStats(const VolumeOptions& o) {
         cache.prepare(keys);
     }
     const TemplateStats s = cache.stats();
-    const double mb = static_cast<double>(s.volumeBytes) / (1024.0 * 1024.0);
-    fmt::print("templates for {} {} glyphs from {} at d = {}, {} levels: {} templates, {:.2f} MiB of volume data "
+    const double mib = 1.0 / (1024.0 * 1024.0);
+    fmt::print("templates for {} {} glyphs from {} at d = {}, {} levels: {} templates, {:.2f} MiB as label volumes "
                "({:.1f} bytes per glyph; without templates {:.1f} MiB)\n",
-               glyphs.size(), mapping.type().name(), table.source(), o.d, o.levels, s.templates, mb,
+               glyphs.size(), mapping.type().name(), table.source(), o.d, o.levels, s.templates, static_cast<double>(s.volumeBytes) * mib,
                glyphs.empty() ? 0.0 : static_cast<double>(s.volumeBytes) / static_cast<double>(glyphs.size()),
-               static_cast<double>(glyphs.size()) * o.d * o.d * o.d / (1024.0 * 1024.0));
+               static_cast<double>(glyphs.size()) * o.d * o.d * o.d * mib);
+    // What is held: the reduced forms; and what the renderers slice, the shading volumes (label and
+    // normal per voxel, in bricks), with repeated bricks stored once.
+    std::size_t shared = 0, dense = 0;
+    {
+        PhaseProgress progress(fmt::format("building the shading volumes of {} templates", s.templates));
+        std::vector<TemplateKey> unique = keys;
+        std::sort(unique.begin(), unique.end());
+        unique.erase(std::unique(unique.begin(), unique.end()), unique.end());
+        std::vector<std::size_t> sharedBytes(unique.size()), denseBytes(unique.size());
+        tbb::parallel_for(std::size_t{0}, unique.size(), [&](std::size_t i) {
+            const ShadingVolume v(cache.get(unique[i])->volume());
+            sharedBytes[i] = v.bytes(), denseBytes[i] = v.denseBytes();
+        });
+        for (std::size_t i = 0; i < unique.size(); ++i) shared += sharedBytes[i], dense += denseBytes[i];
+    }
+    fmt::print("  held as reduced forms: {:.3f} MiB ({:.1f}% of the label volumes)\n", static_cast<double>(s.reducedBytes) * mib,
+               s.volumeBytes ? 100.0 * static_cast<double>(s.reducedBytes) / static_cast<double>(s.volumeBytes) : 0.0);
+    fmt::print("  shading volumes: {:.2f} MiB with repeated bricks stored once, {:.2f} MiB with every brick ({:.1f}%)\n",
+               static_cast<double>(shared) * mib, static_cast<double>(dense) * mib,
+               dense ? 100.0 * static_cast<double>(shared) / static_cast<double>(dense) : 0.0);
+    fmt::print("  templates in all: {:.2f} MiB, against {:.2f} MiB as label volumes with every shading brick\n",
+               static_cast<double>(s.reducedBytes + shared) * mib, static_cast<double>(s.volumeBytes + dense) * mib);
 }
 
 }  // namespace

@@ -999,10 +999,12 @@ void App::drawStatusBar() {
     const std::string working = view3d_->busy() ? total > 0 ? fmt::format(" | slicing {}/{}", done, total) : std::string(" | building")
                                                 : std::string();
     const FrameCounts& c = view3d_->shown().counts;
+    const double mib = 1.0 / (1024.0 * 1024.0);
     ImGui::Text("%s | %zu %s glyphs (%zu impostors, %zu stacks, %zu near) | 3D frame %.1f ms (%.1f fps, slicing %.0f ms)%s | UI %.0f fps | "
-                "%s | %s%s",
+                "templates %.1f MiB (unreduced %.1f) | %s | %s%s",
                 shownMode_ == RenderMode::HighDetail ? "HD" : "navigation", scene_.glyphs.size(), std::string(scene_.type->name()).c_str(),
                 c.impostors, c.stacks, c.volumes, viewMs_, viewFps, sliceMs_, working.c_str(), frameMs_ > 0 ? 1000.0 / frameMs_ : 0.0,
+                static_cast<double>(view3d_->shown().templateBytes) * mib, static_cast<double>(view3d_->shown().unsharedTemplateBytes) * mib,
                 view3d_->cpu() ? "CPU renderer" : "OpenGL", glRenderer_.c_str(), tone.c_str());
     ImGui::End();
     ImGui::PopStyleVar();

@@ -104,6 +104,8 @@ void ViewRenderer::build(ViewRequest& request) {
     result_.counts = frame_.counts;  // stereo: the right eye's
     result_.buildMs = ms(t0);        // stereo: building and drawing both eyes
     result_.sliceMs = frame_.sliceSeconds * 1000.0;
+    result_.templateBytes = resources_->templateBytes();
+    result_.unsharedTemplateBytes = resources_->unsharedTemplateBytes();
     if (cpu_ && !stereo) {
         const auto t1 = Clock::now();
         target_.resize(request.width, request.height);

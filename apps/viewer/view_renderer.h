@@ -46,6 +46,7 @@ struct ViewResult {
     Camera camera;
     FrameCounts counts;
     double buildMs = 0, drawMs = 0, sliceMs = 0;  // frame list (of which making slices and impostors), drawing
+    std::size_t templateBytes = 0, unsharedTemplateBytes = 0;  // GlyphResources: held, and without reduced forms and shared bricks
 };
 
 class ViewRenderer {

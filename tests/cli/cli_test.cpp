@@ -218,7 +218,7 @@ TEST(Cli, TemplatesStayUnder64MiB) {
     const CliRun r = run("volume --templates -n 100000 -d 64");
     ASSERT_EQ(r.status, 0) << r.output;
     std::smatch m;
-    static const std::regex figures(R"(for (\d+) hourglass glyphs .*: (\d+) templates, ([0-9.]+) MiB of volume data)");
+    static const std::regex figures(R"(for (\d+) hourglass glyphs .*: (\d+) templates, ([0-9.]+) MiB as label volumes)");
     ASSERT_TRUE(std::regex_search(r.output, m, figures)) << r.output;
     EXPECT_EQ(std::stol(m[1]), 100000);
     const long templates = std::stol(m[2]);
@@ -229,6 +229,15 @@ TEST(Cli, TemplatesStayUnder64MiB) {
     EXPECT_GE(templates, 2);
     EXPECT_NEAR(mib, templates * 0.25, 0.01);
     EXPECT_LT(mib, 64.0);
+    // held reduced, and the shading volumes with shared bricks: far less than the volumes would take
+    static const std::regex reduced(R"(held as reduced forms: ([0-9.]+) MiB)");
+    static const std::regex all(R"(templates in all: ([0-9.]+) MiB, against ([0-9.]+) MiB)");
+    ASSERT_TRUE(std::regex_search(r.output, m, reduced)) << r.output;
+    EXPECT_LT(std::stod(m[1]), mib / 4);
+    EXPECT_GT(std::stod(m[1]), 0.0);
+    ASSERT_TRUE(std::regex_search(r.output, m, all)) << r.output;
+    EXPECT_LT(std::stod(m[1]), std::stod(m[2]) / 3);
+    EXPECT_GT(std::stod(m[2]), 3 * mib);  // a label volume and two bytes per voxel of shading
 }
 
 TEST(Cli, BadFlagsAreErrors) {

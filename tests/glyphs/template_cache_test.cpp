@@ -41,6 +41,30 @@ TEST(TemplateCache, EqualQuantizedParametersShareOneTemplate) {
     EXPECT_NE(a.get(), c.get());
     EXPECT_EQ(cache.stats().templates, 2u);
     EXPECT_EQ(cache.stats().volumeBytes, 2u * 16 * 16 * 16);
+    // held reduced: two basic slices and the one radius lookup of d = 16
+    EXPECT_EQ(cache.stats().reducedBytes, a->form.bytes() + c->form.bytes() + vol::RadiusTable::get(16)->bytes());
+    EXPECT_LT(cache.stats().reducedBytes, cache.stats().volumeBytes / 4);
+}
+
+TEST(TemplateCache, TemplatesReadTheirVoxelsThroughTheReducedForm) {
+    // Every type, odd and even d: each voxel and sampled point equals the voxelized volume's.
+    for (const char* type : {"cross", "diamond", "hourglass"})
+        for (int d : {15, 32}) {
+            vol::TemplateCache cache(d, 8);
+            const auto t = cache.get(cache.keyFor(glyph(type), {.shape = 0.6f, .sand = 0.3f}));
+            const vol::LabelVolume full = glyph(type).voxelize(t->params, d);
+            ASSERT_TRUE(t->volume() == full) << type << " d=" << d;
+            for (int k = 0; k < d; ++k)
+                for (int j = 0; j < d; ++j)
+                    for (int i = 0; i < d; ++i) ASSERT_EQ(t->at(i, j, k), full.at(i, j, k));
+            std::mt19937 rng(static_cast<unsigned>(d));
+            std::uniform_real_distribution<float> u(-1.2f, 1.2f);
+            for (int n = 0; n < 20000; ++n) {
+                const float a = u(rng), b = u(rng), c = u(rng);
+                ASSERT_EQ(t->sampleNearest(a, b, c), full.sampleNearest(a, b, c)) << a << " " << b << " " << c;
+            }
+            EXPECT_EQ(t->sampleNearest(std::nanf(""), 0, 0), 0);
+        }
 }
 
 TEST(TemplateCache, TemplateIsTheVoxelizedDequantizedShape) {
@@ -51,8 +75,8 @@ TEST(TemplateCache, TemplateIsTheVoxelizedDequantizedShape) {
     EXPECT_EQ(t->key.sand, 2);
     EXPECT_FLOAT_EQ(t->params.shape, 0.7f);
     EXPECT_FLOAT_EQ(t->params.sand, 0.2f);
-    EXPECT_EQ(t->volume.dim(), 24);
-    EXPECT_TRUE(t->volume == h.voxelize(t->params, 24));
+    EXPECT_EQ(t->dim(), 24);
+    EXPECT_TRUE(t->volume() == h.voxelize(t->params, 24));
 }
 
 TEST(TemplateCache, TypesDoNotShare) {

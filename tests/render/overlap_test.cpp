@@ -70,7 +70,7 @@ RgbaImage reference(const Scene& s, const Camera& cam, GlyphResources& res) {
                 for (std::size_t g = 0; g < s.glyphs.size(); ++g) {
                     const Placement pl = table.placement(g);
                     const glm::vec3 q = pl.toGlyph(p);
-                    const LabelVolume& v = res.templateOf(*s.type, s.glyphs[g]).glyph->volume;
+                    const GlyphTemplate& v = *res.templateOf(*s.type, s.glyphs[g]).glyph;
                     const std::uint8_t m = v.sampleNearest(q.x, q.y, q.z);
                     if (m == 0) continue;
                     const std::uint32_t rgba = table.palettes[g][m];

@@ -230,5 +230,40 @@ TEST(Slicer, FootprintShrinksToTheOccupiedPartAndVanishesWithoutIt) {
     EXPECT_EQ(drawn, 4);  // the layers k = 0, 4, 8, 12
 }
 
+// Shared bricks (a brick stored once however often it repeats) change nothing a voxel reads, nor any
+// slice made from the volume, bit for bit; they only take less memory.
+TEST(ShadingVolume, SharedBricksReadAndSliceAsEveryBrickStored) {
+    for (const char* type : {"cross", "diamond", "hourglass"})
+        for (int d : {37, 64}) {
+            SCOPED_TRACE(std::string(type) + " d=" + std::to_string(d));
+            const LabelVolume labels = findGlyphType(type)->voxelize({.shape = 0.6f, .sand = 0.4f}, d);
+            const ShadingVolume shared(labels), dense(labels, false);
+            EXPECT_EQ(dense.storedBricks(), dense.bricks());
+            EXPECT_LT(shared.storedBricks(), shared.bricks());
+            EXPECT_LT(shared.bytes(), dense.denseBytes());
+            for (int k = 0; k < d; ++k)
+                for (int j = 0; j < d; ++j)
+                    for (int i = 0; i < d; ++i) {
+                        ASSERT_EQ(shared.voxel(shared.brickIndex(i, j, k)), dense.voxel(dense.brickIndex(i, j, k)));
+                        ASSERT_EQ(shared.label(i, j, k), labels.at(i, j, k));
+                    }
+            for (const glm::vec3& dir : {glm::vec3(0.3f, -0.5f, 0.8f), glm::vec3(0, 0, 1), glm::vec3(-0.7f, 0.1f, 0.2f)}) {
+                const SliceSettings st{.planes = 9, .textureSize = 48, .shading = Shading::Lambert, .slabSamples = 2};
+                const SliceStack a = sliceVolume(shared, glm::normalize(dir), st), b = sliceVolume(dense, glm::normalize(dir), st);
+                ASSERT_EQ(a.texels.size(), b.texels.size());
+                EXPECT_TRUE(std::equal(a.texels.begin(), a.texels.end(), b.texels.begin(), [](const SliceTexel& x, const SliceTexel& y) {
+                    return x.material == y.material && x.intensity == y.intensity && x.coverage == y.coverage;
+                }));
+            }
+            for (int axis = 0; axis < 3; ++axis) {
+                const SliceSettings st{.planes = 8, .textureSize = 32, .shading = Shading::None};
+                const SliceStack a = axisStack(shared, axis, st), b = axisStack(dense, axis, st);
+                EXPECT_TRUE(std::equal(a.texels.begin(), a.texels.end(), b.texels.begin(), [](const SliceTexel& x, const SliceTexel& y) {
+                    return x.material == y.material && x.intensity == y.intensity && x.coverage == y.coverage;
+                }));
+            }
+        }
+}
+
 }  // namespace
 }  // namespace vol

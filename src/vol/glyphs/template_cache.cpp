@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "vol/base/assert.h"
 #include "vol/base/error.h"
@@ -39,10 +40,21 @@ TemplateKey TemplateCache::coarser(const TemplateKey& key, int levels, int d) {
     return k;
 }
 
+std::uint8_t GlyphTemplate::sampleNearest(float a, float b, float c) const {
+    const int d = form.d;
+    const float s = 0.5f * static_cast<float>(d);
+    const float fi = std::floor((a + 1.0f) * s), fj = std::floor((b + 1.0f) * s), fk = std::floor((c + 1.0f) * s);
+    if (!(fi >= 0.0f && fj >= 0.0f && fk >= 0.0f && fi < static_cast<float>(d) && fj < static_cast<float>(d) && fk < static_cast<float>(d)))
+        return 0;  // NaN too
+    return at(static_cast<int>(fi), static_cast<int>(fj), static_cast<int>(fk));
+}
+
 std::shared_ptr<const GlyphTemplate> TemplateCache::build(const TemplateKey& key) const {
     const float scale = 1.0f / static_cast<float>((key.levels >= 2 ? key.levels : levels_) - 1);
     ShapeParams p{.shape = key.shape * scale, .sand = key.sand * scale};
-    return std::make_shared<const GlyphTemplate>(GlyphTemplate{key, p, key.type->voxelize(p, key.d)});
+    ReducedForm form = key.type->reduce(p, key.d);
+    std::shared_ptr<const RadiusTable> radii = form.symmetry == Symmetry::Revolution ? RadiusTable::get(key.d) : nullptr;
+    return std::make_shared<const GlyphTemplate>(GlyphTemplate{key, p, std::move(form), std::move(radii)});
 }
 
 std::shared_ptr<const GlyphTemplate> TemplateCache::get(const TemplateKey& key) {
@@ -88,7 +100,12 @@ TemplateStats TemplateCache::stats() const {
     std::lock_guard lock(mutex_);
     TemplateStats s;
     s.templates = templates_.size();
-    for (const auto& [k, t] : templates_) s.volumeBytes += t->volume.bytes();
+    std::set<const RadiusTable*> lookups;
+    for (const auto& [k, t] : templates_) {
+        s.reducedBytes += t->form.bytes();
+        if (t->radii && lookups.insert(t->radii.get()).second) s.reducedBytes += t->radii->bytes();
+        s.volumeBytes += static_cast<std::size_t>(t->dim()) * static_cast<std::size_t>(t->dim()) * static_cast<std::size_t>(t->dim());
+    }
     return s;
 }
 

@@ -22,15 +22,28 @@ struct TemplateKey {
     auto operator<=>(const TemplateKey&) const = default;
 };
 
+/// A template is held in its type's reduced form (seed 11.2.1: the basic slice and, for solids of
+/// revolution, the radius lookup shared by every template of its resolution), never as a d^3 label
+/// volume: its voxels are read through the form (bit-exact with voxelize(), reduced_form_exact_test),
+/// and the full volume is decoded only where one is built from it (the shading volume, the GPU upload).
 struct GlyphTemplate {
     TemplateKey key;
     ShapeParams params;    // the dequantized parameters it was built from
-    LabelVolume volume;    // the voxelized shape
+    ReducedForm form;      // the shape, reduced
+    std::shared_ptr<const RadiusTable> radii;  // Revolution: the lookup of resolution d
+
+    int dim() const { return form.d; }
+    std::uint8_t at(int i, int j, int k) const { return decodeVoxel(form, radii.get(), i, j, k); }
+    /// Label of the voxel holding glyph point (a,b,c); 0 outside [-1,1]^3 (as LabelVolume::sampleNearest).
+    std::uint8_t sampleNearest(float a, float b, float c) const;
+    /// The whole label volume, decoded.
+    LabelVolume volume() const { return decode(form); }
 };
 
 struct TemplateStats {
     std::size_t templates = 0;
-    std::size_t volumeBytes = 0;   // sum of the label volumes held
+    std::size_t reducedBytes = 0;  // the reduced forms held (their shared radius lookups counted once per resolution)
+    std::size_t volumeBytes = 0;   // what the same templates would hold as d^3 label volumes
 };
 
 /// The most label-volume memory prepare() builds: beyond it, too many templates at too high a

@@ -122,7 +122,7 @@ const TemplateSlices& GlyphResources::templateAt(const TemplateKey& key) {
         if (auto it = slices_.find(key); it != slices_.end()) return it->second;
     }
     auto t = templates_.get(key);
-    auto shading = std::make_shared<const ShadingVolume>(std::shared_ptr<const LabelVolume>(t, &t->volume));
+    auto shading = std::make_shared<const ShadingVolume>(t->volume());
     std::lock_guard lock(mutex_);
     return slices_.try_emplace(key, TemplateSlices{t, shading, {}}).first->second;
 }
@@ -332,8 +332,19 @@ void GlyphResources::makeImpostors(std::span<ImpostorJob> jobs) {
 std::size_t GlyphResources::impostorBytes() const { return impostorBytes_; }
 
 std::size_t GlyphResources::templateBytes() const {
+    std::lock_guard lock(mutex_);
     std::size_t b = 0;
-    for (const auto& [k, t] : slices_) b += t.shading->bytes();
+    for (const auto& [k, t] : slices_) b += t.glyph->form.bytes() + t.shading->bytes();
+    return b;
+}
+
+std::size_t GlyphResources::unsharedTemplateBytes() const {
+    std::lock_guard lock(mutex_);
+    std::size_t b = 0;
+    for (const auto& [k, t] : slices_) {
+        const auto d = static_cast<std::size_t>(t.glyph->dim());
+        b += d * d * d + t.shading->denseBytes();
+    }
     return b;
 }
 

@@ -152,8 +152,10 @@ public:
     static int navigationPlanes(const ScenePreferences& prefs, int level) { return std::max(1, prefs.navigation.planes >> level); }
 
     std::size_t sliceStackCount() const { return hdStacks_.size() + unsharedStacks_.size(); }
-    /// Bytes of template volumes and their shading volumes held.
+    /// Bytes of the templates (their reduced forms) and their shading volumes held.
     std::size_t templateBytes() const;
+    /// What the same templates would hold as d^3 label volumes with every shading brick stored.
+    std::size_t unsharedTemplateBytes() const;
     std::size_t sliceBytes() const;
     /// Drops the view-aligned stacks (after the view changed a lot, or the mapping changed).
     void clearSlices();

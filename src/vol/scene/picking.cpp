@@ -19,7 +19,7 @@ std::optional<PickHit> marchGlyph(const Scene& scene, GlyphResources& resources,
     const glm::vec3 o = pl.toGlyph(ray.origin), r = pl.directionToGlyph(ray.direction);
     float t0 = 0.0f, t1 = 1e30f;
     if (!clipRayToCube(o, r, t0, t1) || t0 >= limit) return std::nullopt;
-    const LabelVolume& vol = resources.templateOf(*scene.type, g).glyph->volume;
+    const GlyphTemplate& vol = *resources.templateOf(*scene.type, g).glyph;
     const Palette pal = scene.type->palette(g.values, scene.prefs.colours);
     const float step = 0.5f * (2.0f / static_cast<float>(vol.dim())) / glm::length(r);  // half a voxel
     for (float t = t0 + 0.5f * step; t < t1; t += step) {

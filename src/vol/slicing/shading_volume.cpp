@@ -8,6 +8,7 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <numbers>
+#include <unordered_map>
 
 namespace vol {
 
@@ -65,11 +66,11 @@ std::uint8_t encodeNormal(const glm::vec3& n) {
     return codec().grid[(cell(p.z) * kGrid + cell(p.y)) * kGrid + cell(p.x)];
 }
 
-ShadingVolume::ShadingVolume(std::shared_ptr<const LabelVolume> labels) : labels_(std::move(labels)) {
-    const int d = labels_->dim();
-    const std::size_t n = labels_->voxelCount();
+ShadingVolume::ShadingVolume(const LabelVolume& labels, bool share) : d_(labels.dim()) {
+    const int d = labels.dim();
+    const std::size_t n = labels.voxelCount();
     std::vector<std::uint8_t> normals_(n, 0);  // linear layout while building
-    const std::uint8_t* lab = labels_->data().data();
+    const std::uint8_t* lab = labels.data().data();
     std::uint8_t maxLabel = 0;
     for (std::size_t v = 0; v < n; ++v) maxLabel = std::max(maxLabel, lab[v]);
     const std::size_t sx = 1, sy = static_cast<std::size_t>(d), sz = static_cast<std::size_t>(d) * d;
@@ -200,14 +201,43 @@ ShadingVolume::ShadingVolume(std::shared_ptr<const LabelVolume> labels) : labels
         frontier.swap(next);
     }
     bricks_ = static_cast<std::size_t>((d + 3) / 4);
-    voxels_.assign(bricks_ * bricks_ * bricks_ * 64, 0);
+    const std::size_t count = bricks_ * bricks_ * bricks_;
+    std::vector<std::uint16_t> dense(count * 64, 0);
+    offsets_.resize(count);
+    for (std::size_t b = 0; b < count; ++b) offsets_[b] = static_cast<std::uint32_t>(b * 64);  // brickIndex() reads through them
     tbb::parallel_for(0, d, [&](int k) {
         for (int j = 0; j < d; ++j)
             for (int i = 0; i < d; ++i) {
                 const std::size_t at = idx(i, j, k);
-                voxels_[brickIndex(i, j, k)] = static_cast<std::uint16_t>(lab[at] | (normals_[at] << 8));
+                dense[brickIndex(i, j, k)] = static_cast<std::uint16_t>(lab[at] | (normals_[at] << 8));
             }
     });
+    // Bricks holding the same 64 voxels are kept once: empty space, the uniform inside of a part, the
+    // voxels outside a d that is not a multiple of 4. A table of brick offsets leads to them.
+    if (!share) {
+        voxels_ = std::move(dense);
+        return;
+    }
+    std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> seen;
+    voxels_.reserve(dense.size() / 4);
+    for (std::size_t b = 0; b < count; ++b) {
+        const std::uint16_t* brick = dense.data() + b * 64;
+        std::uint64_t h = 1469598103934665603ull;
+        for (int v = 0; v < 64; ++v) h = (h ^ brick[v]) * 1099511628211ull;
+        std::vector<std::uint32_t>& same = seen[h];
+        std::uint32_t at = UINT32_MAX;
+        for (std::uint32_t s : same)
+            if (std::equal(brick, brick + 64, voxels_.data() + s)) at = s;
+        if (at == UINT32_MAX) {
+            at = static_cast<std::uint32_t>(voxels_.size());
+            voxels_.insert(voxels_.end(), brick, brick + 64);
+            same.push_back(at);
+        }
+        offsets_[b] = at;
+    }
+    voxels_.shrink_to_fit();
 }
+
+ShadingVolume::ShadingVolume(const std::shared_ptr<const LabelVolume>& labels) : ShadingVolume(*labels) {}
 
 }  // namespace vol

@@ -22,29 +22,44 @@ std::uint8_t encodeNormal(const glm::vec3& n);
 
 /// Label and normal code of every voxel, interleaved (label | code << 8) and stored in 4x4x4 bricks
 /// of 128 bytes, so that a slice plane crossing the volume in any direction reads few cache lines
-/// (the linear layout of LabelVolume makes every step along c a 2 * d^2 byte jump).
+/// (the linear layout of LabelVolume makes every step along c a 2 * d^2 byte jump). Bricks with the
+/// same voxels (empty space above all) are stored once and reached through a table of offsets: the
+/// palette coding of seed 11.2 applied to whole bricks. What a voxel reads is unchanged, bit for bit.
 class ShadingVolume {
 public:
-    explicit ShadingVolume(std::shared_ptr<const LabelVolume> labels);
+    /// share false: every brick stored, even repeated ones (the layout to measure sharing against).
+    explicit ShadingVolume(const LabelVolume& labels, bool share = true);
+    explicit ShadingVolume(const std::shared_ptr<const LabelVolume>& labels);
 
-    const LabelVolume& labels() const { return *labels_; }
-    int dim() const { return labels_->dim(); }
-    /// Position of voxel (i,j,k) in the bricked array.
-    std::size_t brickIndex(int i, int j, int k) const {
+    int dim() const { return d_; }
+    /// Voxel (i,j,k) in the order of every brick stored: brick number * 64 + place in the brick. Linear
+    /// in each axis's part, so that the slicer splits it into per-axis tables.
+    std::size_t denseIndex(int i, int j, int k) const {
         const std::size_t b = (static_cast<std::size_t>(k >> 2) * bricks_ + static_cast<std::size_t>(j >> 2)) * bricks_ +
                               static_cast<std::size_t>(i >> 2);
         return (b << 6) | static_cast<std::size_t>(((k & 3) << 4) | ((j & 3) << 2) | (i & 3));
     }
-    /// label | normal code << 8 at a bricked position.
+    /// Position of voxel (i,j,k) in the stored bricks: its brick's offset, then its place in it.
+    std::size_t brickIndex(int i, int j, int k) const { return storedIndex(denseIndex(i, j, k)); }
+    std::size_t storedIndex(std::size_t dense) const { return offsets_[dense >> 6] | (dense & 63); }
+    /// label | normal code << 8 at a stored position (brickIndex), or at a dense one.
     std::uint16_t voxel(std::size_t brickPosition) const { return voxels_[brickPosition]; }
+    std::uint16_t voxelAtDense(std::size_t dense) const { return voxels_[storedIndex(dense)]; }
+    std::uint8_t label(int i, int j, int k) const { return static_cast<std::uint8_t>(voxels_[brickIndex(i, j, k)] & 0xFF); }
     std::uint8_t normalCode(int i, int j, int k) const { return static_cast<std::uint8_t>(voxels_[brickIndex(i, j, k)] >> 8); }
     glm::vec3 normal(int i, int j, int k) const { return normalTable()[normalCode(i, j, k)]; }
-    std::size_t bytes() const { return labels_->bytes() + voxels_.size() * sizeof(std::uint16_t); }
+    std::size_t bytes() const { return voxels_.size() * sizeof(std::uint16_t) + offsets_.size() * sizeof(std::uint32_t); }
+    /// What the same voxels would hold without sharing bricks (every brick stored).
+    std::size_t denseBytes() const { return offsets_.size() * 64 * sizeof(std::uint16_t); }
+    /// Bricks stored (distinct), of all bricks.
+    std::size_t storedBricks() const { return voxels_.size() / 64; }
+    std::size_t bricks() const { return offsets_.size(); }
 
 private:
-    std::shared_ptr<const LabelVolume> labels_;
+    int d_ = 0;
     std::size_t bricks_ = 0;               // bricks per axis: ceil(d / 4)
-    std::vector<std::uint16_t> voxels_;    // bricks_^3 * 64 entries
+    std::vector<std::uint32_t> offsets_;   // per brick: where its 64 voxels start in voxels_
+    std::vector<std::uint16_t> voxels_;    // the distinct bricks, 64 entries each
 };
 
 }  // namespace vol

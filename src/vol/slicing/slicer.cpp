@@ -33,7 +33,7 @@ void insideRange(const glm::vec3& p, const glm::vec3& dx, int s, int& x0, int& x
     x1 = std::clamp(static_cast<int>(std::ceil(hi)), x0, s);
 }
 
-// Per-axis offsets into the bricked voxel array (ShadingVolume::brickIndex split by axis), indexed by
+// Per-axis parts of a voxel's dense index (ShadingVolume::denseIndex split by axis), indexed by
 // voxel coordinate + 1 so that the coordinates -1 and d, reachable by rounding at the cube's faces,
 // clamp to the edge voxels.
 struct BrickTables {
@@ -43,9 +43,9 @@ struct BrickTables {
         a.resize(d + 2), b.resize(d + 2), c.resize(d + 2);
         for (int t = -1; t <= d; ++t) {
             const int e = std::clamp(t, 0, d - 1);
-            a[t + 1] = vol.brickIndex(e, 0, 0);
-            b[t + 1] = vol.brickIndex(0, e, 0);
-            c[t + 1] = vol.brickIndex(0, 0, e);
+            a[t + 1] = vol.denseIndex(e, 0, 0);
+            b[t + 1] = vol.denseIndex(0, e, 0);
+            c[t + 1] = vol.denseIndex(0, 0, e);
         }
     }
     std::size_t at(std::int64_t i, std::int64_t j, std::int64_t k) const { return a[i + 1] + b[j + 1] + c[k + 1]; }
@@ -88,7 +88,7 @@ TexelBounds fillPolygon(const ShadingVolume& vol, const SlicePolygon& poly, cons
                                sz = static_cast<std::int64_t>(static_cast<double>(vdx.z) * kOne);
             int firstOccupied = -1, lastOccupied = -1;
             for (int x = x0; x < x1; ++x, fx += sx, fy += sy, fz += sz) {
-                const std::uint16_t voxel = vol.voxel(tables.at(fx >> 32, fy >> 32, fz >> 32));
+                const std::uint16_t voxel = vol.voxelAtDense(tables.at(fx >> 32, fy >> 32, fz >> 32));
                 const std::uint8_t label = static_cast<std::uint8_t>(voxel & 0xFF);
                 if (label == 0) continue;
                 if (firstOccupied < 0) firstOccupied = x;

@@ -171,13 +171,13 @@ const GpuVolume& Residency::volume(const ShadingVolume& volume, std::size_t& upl
     GpuVolume g;
     std::tie(g.pool, g.layerBase) = allocateLayers(d, d, 2);
     std::vector<std::uint8_t> texels(static_cast<std::size_t>(d) * d * d * 2);
-    const auto labels = volume.labels().data();
     std::size_t at = 0;
     for (int k = 0; k < d; ++k)
         for (int j = 0; j < d; ++j)
             for (int i = 0; i < d; ++i, ++at) {
-                texels[at * 2] = labels[at];
-                texels[at * 2 + 1] = volume.normalCode(i, j, k);
+                const std::uint16_t v = volume.voxel(volume.brickIndex(i, j, k));
+                texels[at * 2] = static_cast<std::uint8_t>(v & 0xFF);
+                texels[at * 2 + 1] = static_cast<std::uint8_t>(v >> 8);
             }
     glBindTexture(GL_TEXTURE_2D_ARRAY, (*pools_)[g.pool].texture);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
