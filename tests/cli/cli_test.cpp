@@ -237,7 +237,7 @@ TEST(Cli, TemplatesStayUnder64MiB) {
     EXPECT_GT(std::stod(m[1]), 0.0);
     ASSERT_TRUE(std::regex_search(r.output, m, all)) << r.output;
     EXPECT_LT(std::stod(m[1]), std::stod(m[2]) / 3);
-    EXPECT_GT(std::stod(m[2]), 3 * mib);  // a label volume and two bytes per voxel of shading
+    EXPECT_NEAR(std::stod(m[2]), 3 * mib, 0.02);  // a label volume and two bytes per voxel of shading
 }
 
 TEST(Cli, BadFlagsAreErrors) {
