@@ -48,5 +48,6 @@ void addRenderCommand(CLI::App& app);
 void addPickCommand(CLI::App& app);
 void addViewCommand(CLI::App& app);  // only when built with the viewer (VOL_HAVE_VIEWER)
 void addBenchCommand(CLI::App& app);
+void addWallCommand(CLI::App& app);
 
 }  // namespace vol::cli

@@ -50,6 +50,7 @@ int main(int argc, char** argv) {
     vol::cli::addViewCommand(app);
 #endif
     vol::cli::addBenchCommand(app);
+    vol::cli::addWallCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::RuntimeError& e) {

@@ -15,6 +15,7 @@
 #include "vol/mapping/mapping.h"
 #include "vol/render_cpu/software_renderer.h"
 #include "vol/scene/stereo.h"
+#include "vol/scene/walls.h"
 #include "vol/render_gl/egl_context.h"
 #include "vol/render_gl/gl_renderer.h"
 
@@ -219,6 +220,19 @@ TEST_F(GlRenderer, StereoEyesMatchCpu) {
     GlyphResources a(t.scene.prefs.resolution, t.scene.prefs.templateLevels), b(t.scene.prefs.resolution, t.scene.prefs.templateLevels);
     const RgbaImage left = renderCpu(t.scene, stereoEye(cam, -1, s), a, 640, 480, {}), right = renderCpu(t.scene, stereoEye(cam, 1, s), b, 640, 480, {});
     EXPECT_FALSE(test::compareImages(left, right, kTolerance).within(kTolerance));
+}
+
+// A wall's off-axis frustum (both image shifts, scene/walls.h) draws the same in both renderers.
+TEST_F(GlRenderer, WallFrustaMatchCpu) {
+    TestScene t = makeScene(200, "hourglass");
+    const DisplayConfig c = parseDisplayConfig(R"({"walls": [
+        {"name": "front", "lower_left": [-1, -1, -1], "lower_right": [1.66667, -1, -1], "upper_left": [-1, 1, -1], "pixels": [640, 480]}],
+        "head": [0.5, 0.35, 0.8], "room_to_world": {"scale": 0.5, "offset": [0.5, 0.5, 0.6]}})", "gl_wall.json");
+    const Camera cam = wallCamera(c, c.walls[0]);
+    ASSERT_NE(cam.screenShift, 0.0f);
+    ASSERT_NE(cam.screenShiftY, 0.0f);
+    EXPECT_TRUE(compare("wall_front", t.scene, cam, RenderMode::HighDetail, true).within(kTolerance));
+    EXPECT_TRUE(compare("wall_front_nav", t.scene, cam, RenderMode::Navigation, true).within(kTolerance));
 }
 
 // Pose, texture, specular, transparency and depth grading all driven, on the cross and the diamond.

@@ -17,7 +17,7 @@ namespace sh = vol::shading;
 AffineRay cameraRays(const Camera& cam, int width, int height) {
     const float inv = 1.0f / (0.5f * static_cast<float>(height));
     const glm::vec3 right = cam.right(), up = cam.up(), fwd = cam.forward();
-    const float sx0 = (0.5f - 0.5f * width) * inv - cam.screenShift, sy0 = (0.5f * height - 0.5f) * inv;
+    const float sx0 = (0.5f - 0.5f * width) * inv - cam.screenShift, sy0 = (0.5f * height - 0.5f) * inv - cam.screenShiftY;
     AffineRay a{};
     if (cam.projection == Projection::Orthographic) {
         const float h = cam.halfHeight();

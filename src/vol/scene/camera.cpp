@@ -35,7 +35,7 @@ float Camera::halfViewAt(float depth) const {
 
 Ray Camera::ray(float px, float py, int width, int height) const {
     const float sx = (px - 0.5f * width) / (0.5f * height) - screenShift;  // [-aspect, aspect] without the shift
-    const float sy = (0.5f * height - py) / (0.5f * height);                // [-1, 1], up
+    const float sy = (0.5f * height - py) / (0.5f * height) - screenShiftY;  // [-1, 1], up, without the shift
     if (projection == Projection::Orthographic) {
         const float h = halfHeight();
         return {eye() + right() * (sx * h) + up() * (sy * h), forward()};
@@ -55,7 +55,7 @@ glm::vec3 Camera::project(const glm::vec3& p, int width, int height) const {
         const float t = depth * perspectiveScale();
         x /= t, y /= t;
     }
-    return {0.5f * width + (x + screenShift) * 0.5f * height, 0.5f * height - y * 0.5f * height, depth};
+    return {0.5f * width + (x + screenShift) * 0.5f * height, 0.5f * height - (y + screenShiftY) * 0.5f * height, depth};
 }
 
 }  // namespace vol

@@ -24,6 +24,9 @@ struct Camera {
     // both eyes' frusta meet at the focal plane: off-axis (asymmetric) frusta, not toe-in. 0, 0: one view.
     float eyeOffset = 0.0f;
     float screenShift = 0.0f;
+    // The image shifted up by screenShiftY half image heights: with screenShift, any off-axis frustum
+    // whose image plane is perpendicular to forward() (a wall of a CAVE seen from the head, scene/walls.h).
+    float screenShiftY = 0.0f;
 
     glm::vec3 forward() const;  // unit, from the eye towards the target
     glm::vec3 right() const;

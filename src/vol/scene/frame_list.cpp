@@ -328,7 +328,7 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
             Candidate& c = cand[i];
             c.glyph = gi;
             c.x = 0.5f * W + glm::dot(rel, right) * ppu + cam.screenShift * 0.5f * H;
-            c.y = 0.5f * H - glm::dot(rel, up) * ppu;
+            c.y = 0.5f * H - glm::dot(rel, up) * ppu - cam.screenShiftY * 0.5f * H;
             c.radius = sphere * ppu * grow;
             c.scale = g.halfSize * ppu;
             if (!(c.x + c.radius >= 0.0f && c.x - c.radius <= W && c.y + c.radius >= 0.0f && c.y - c.radius <= H)) {
