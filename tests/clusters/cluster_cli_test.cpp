@@ -15,11 +15,7 @@ using vol::test::runCli;
 
 namespace {
 
-std::filesystem::path outDir() {
-    const auto d = std::filesystem::path(VOL_BINARY_DIR) / "test-output" / "clusters";
-    std::filesystem::create_directories(d);
-    return d;
-}
+std::filesystem::path outDir() { return vol::test::testOutputDir("clusters"); }
 
 TEST(ClusterCli, RenderDrawsClusterGlyphsAndPickReportsTheGroup) {
     const std::string png = (outDir() / "two.png").string();

@@ -15,11 +15,7 @@ using vol::test::shellQuote;
 
 namespace {
 
-std::filesystem::path outDir() {
-    const auto d = std::filesystem::path(VOL_BINARY_DIR) / "test-output" / "walls";
-    std::filesystem::create_directories(d);
-    return d;
-}
+std::filesystem::path outDir() { return vol::test::testOutputDir("walls"); }
 
 const std::string kCave = std::string(VOL_SOURCE_DIR) + "/docs/displays/cave3.json";
 

@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 namespace vol::test {
@@ -13,6 +14,13 @@ struct CliRun {
     int status = -1;     // exit status, or -1 when it did not exit normally
     std::string output;  // stdout and stderr together
 };
+
+/// build/<preset>/test-output/NAME, made if missing: where a test's pictures stay to be looked at.
+inline std::filesystem::path testOutputDir(const std::string& name) {
+    const auto d = std::filesystem::path(VOL_BINARY_DIR) / "test-output" / name;
+    std::filesystem::create_directories(d);
+    return d;
+}
 
 /// One argument in single quotes for sh.
 inline std::string shellQuote(const std::string& s) {
