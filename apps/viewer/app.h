@@ -163,6 +163,10 @@ public:
     /// the rest and flies the camera to the matches. A bad expression changes nothing and sets findError().
     void find(const std::string& expression);
     void clearFind();
+    /// Groups the records into cluster glyphs by a --cluster text (k-means:K[:DIMS] or a column); "" ungroups.
+    /// A bad text or a grouping the data cannot make changes nothing and is said in the panel (clusterError()).
+    void setClusters(const std::string& text);
+    const std::string& clusterError() const { return clusterError_; }
     std::size_t foundCount() const { return foundCount_; }
     const std::string& findError() const { return findError_; }
     /// A range of one column in data units: records outside any active range are not drawn (and counted,
@@ -298,6 +302,7 @@ private:
     std::size_t kept_ = 0;
     std::string findText_;  // the search field
     std::string findError_;
+    std::string clusterText_, clusterError_;  // the cluster field and why its grouping could not be made
     std::size_t foundCount_ = 0;
     int projectionPref_ = 0;
     std::string glRenderer_;

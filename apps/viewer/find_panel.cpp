@@ -167,6 +167,30 @@ void App::flyToHighlighted() {
     lastMotion_ = time_;
 }
 
+void App::setClusters(const std::string& text) {
+    clusterError_.clear();
+    const std::optional<ClusterSpec> before = options_.cluster;
+    try {
+        if (text.empty()) options_.cluster.reset();
+        else {
+            ClusterSpec spec = parseClusterSpec(text);
+            spec.seed = before ? before->seed : 1;
+            options_.cluster = spec;
+        }
+    } catch (const InputError& e) {
+        clusterError_ = e.what();
+        return;
+    }
+    const std::string said = message_;
+    rebuildInstances();
+    if (options_.cluster && !scene_.clusters) {  // rebuildInstances drew the records without it, and says why
+        clusterError_ = message_;
+        message_ = said;
+        options_.cluster = before;
+        rebuildInstances();
+    }
+}
+
 void App::drawFindPanel() {
     // The search.
     ImGui::TextDisabled("find: an expression, e.g. Price > 4000 and Make == 'Alder'");
@@ -191,6 +215,32 @@ void App::drawFindPanel() {
         ImGui::SameLine();
         if (ImGui::SmallButton("fly to them")) flyToHighlighted();
         remember("button:fly-to-found");
+    }
+    // Cluster glyphs.
+    ImGui::Separator();
+    ImGui::TextDisabled("clusters: k-means:K[:DIMS] or a column; each group one glyph");
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - 140.0f);
+    const bool group = ImGui::InputText("##cluster", &clusterText_, ImGuiInputTextFlags_EnterReturnsTrue);
+    remember("field:cluster");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("k-means:K groups by k-means++ on the dimensions driving x, y, z (k-means:K:A,B on A and B);\n"
+                          "a column name groups by its values. Zoom into a cluster glyph to see its records.");
+    ImGui::SameLine();
+    if (ImGui::Button("Group") || group) setClusters(clusterText_);
+    remember("button:cluster");
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!options_.cluster);
+    if (ImGui::Button("Ungroup")) setClusters("");
+    ImGui::EndDisabled();
+    remember("button:uncluster");
+    if (!clusterError_.empty()) {
+        ImGui::PushTextWrapPos(0.0f);
+        ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.35f, 1.0f), "%s", clusterError_.c_str());
+        ImGui::PopTextWrapPos();
+    } else if (scene_.clusters) {
+        ImGui::PushTextWrapPos(0.0f);
+        ImGui::Text("%zu cluster glyphs, %s", scene_.clusters->groups.size(), scene_.clusters->method.c_str());
+        ImGui::PopTextWrapPos();
     }
     // The ranges.
     ImGui::Separator();

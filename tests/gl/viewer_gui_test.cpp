@@ -605,6 +605,25 @@ TEST(ViewerClusters, ClusterGlyphsOpenAsTheCameraFliesIntoThem) {
     EXPECT_EQ(app.scene().glyphs[g0.members[0]].opacity, 0.0f);
 }
 
+TEST_F(ViewerGui, TheFindPanelGroupsRecordsIntoClusterGlyphs) {
+    App& app = viewer_->app();
+    EXPECT_EQ(run(std::string(kOpenFindPanel) + "click field:cluster\ntype k-means:0\nclick button:cluster\nwait 2\n"), 0);
+    EXPECT_NE(app.clusterError().find("--cluster"), std::string::npos) << app.clusterError();
+    EXPECT_FALSE(app.scene().clusters);
+    EXPECT_EQ(app.scene().glyphs.size(), 200u);
+    // A nominal dimension cannot be clustered by k-means: said, nothing changes.
+    app.setClusters("k-means:2:Kind");
+    EXPECT_NE(app.clusterError().find("nominal"), std::string::npos) << app.clusterError();
+    EXPECT_EQ(app.scene().glyphs.size(), 200u);
+    app.setClusters("k-means:3");
+    EXPECT_TRUE(app.clusterError().empty()) << app.clusterError();
+    ASSERT_TRUE(app.scene().clusters);
+    EXPECT_EQ(app.scene().glyphs.size(), 203u);
+    EXPECT_EQ(run("wait-hd\nclick button:uncluster\nwait 2\nwait-hd\n"), 0);
+    EXPECT_FALSE(app.scene().clusters);
+    EXPECT_EQ(app.scene().glyphs.size(), 200u);
+}
+
 TEST_F(ViewerGui, FailedChecksAreReported) {
     EXPECT_EQ(run("expect-mapping x Radius\nexpect-mode nav\nclick feature:no_such_feature\n"), 3);
     EXPECT_THROW(ScriptPlayer("wait 1\nfrobnicate\n", "bad.script"), InputError);
