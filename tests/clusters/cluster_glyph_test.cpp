@@ -296,6 +296,18 @@ TEST(ClusterGlyphs, BadGroupingsAreInputErrors) {
     fails("k-means:2:Nope", "no dimension \"Nope\"");
     fails("Nope", "no dimension \"Nope\"");
     fails("V", "more than 1024 distinct values");
+    // 1200 records x 1 dimension x 4096 clusters is little work, but more clusters than records; the
+    // work bound needs more records: 400,000 x 3 x 1000 > 2^30.
+    Table big = blobTable(1, 400'000, 2);
+    const Mapping bm = applyAssignments(Mapping(*findGlyphType("cross")), big, std::vector<std::string>{"x=X", "y=Y", "z=Z"});
+    Scene s;
+    const ClusterSpec heavy = parseClusterSpec("k-means:1000");
+    try {
+        makePlotScene(s, bm, big, {.cluster = &heavy});
+        ADD_FAILURE() << "k-means:1000 on 400,000 records was accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("too much work"), std::string::npos) << e.what();
+    }
 }
 
 }  // namespace

@@ -149,6 +149,11 @@ void addClusterGlyphs(Scene& scene, const ClusterSpec& spec, const Mapping& mapp
         if (static_cast<std::size_t>(spec.k) > clustered.size())
             throw InputError(fmt::format("--cluster k-means:{}: more clusters than the {} drawn with {} present", spec.k,
                                          plural(clustered.size(), "record", "records"), fmt::join(names, ", ")));
+        const double work = static_cast<double>(spec.k) * static_cast<double>(clustered.size()) * dims;
+        if (work > kMaxKMeansWork)
+            throw InputError(fmt::format("--cluster k-means:{}: {} records x {} dimensions x {} clusters is too much work (more than 2^30 "
+                                         "distance terms an iteration); use fewer clusters, fewer records (--limit) or group by a column",
+                                         spec.k, clustered.size(), dims, spec.k));
         set->method = fmt::format("k-means++ (K = {}, seed {}) on {}", spec.k, spec.seed, fmt::join(names, ", "));
         if (!clustered.empty()) {
             const KMeansResult km = kmeans(points, dims, {.k = spec.k, .seed = spec.seed});

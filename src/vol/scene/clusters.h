@@ -25,6 +25,9 @@ namespace vol {
 inline constexpr std::size_t kMaxColumnGroups = 1024;
 /// The most clusters k-means makes.
 inline constexpr int kMaxClusters = 4096;
+/// The most K x records x dimensions k-means takes on (one Lloyd iteration's distance terms; 2^30 is
+/// about a second here, and there are at most 100 iterations): beyond it, an input error, not a hang.
+inline constexpr double kMaxKMeansWork = 1073741824.0;
 
 struct ClusterSpec {
     enum class Method : std::uint8_t { KMeans, Column };
