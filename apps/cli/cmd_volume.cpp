@@ -71,7 +71,10 @@ void printStats(const GlyphType& type, const ShapeParams& p, int d) {
     printRow("32-bit RGBA volume (seed baseline)", base, base);
     printRow("label volume, 8 bits per voxel", vol.bytes(), base);
     printRow(fmt::format("palette-packed volume, {} bits per voxel", bits), packLabels(vol.data(), bits).bytes.size(), base);
-    printRow(fmt::format("reduced form: basic slice {}x{}", reduced.width, reduced.height), reduced.bytes(), base);
+    if (reduced.symmetry == Symmetry::None)  // a glyph file's type: no symmetry, the slice is the whole volume
+        printRow(fmt::format("reduced form: none (no symmetry), {}x{}", reduced.width, reduced.height), reduced.bytes(), base);
+    else
+        printRow(fmt::format("reduced form: basic slice {}x{}", reduced.width, reduced.height), reduced.bytes(), base);
     printRow(fmt::format("reduced form, palette-packed ({} bits)", bits), packLabels(reduced.slice, bits).bytes.size(), base);
     printRow("reduced form, run-length encoded", rleEncode(reduced.slice).size(), base);
     if (reduced.symmetry == Symmetry::Revolution)

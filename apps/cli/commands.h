@@ -35,7 +35,10 @@ struct MappingOptions {
     std::string glyph = "hourglass";
     std::vector<std::string> assignments;
     std::string file;
+    std::vector<std::string> glyphFiles;  // --glyph-file: glyph types loaded once the command line is parsed
 };
+/// --glyph, --map, --mapping and --glyph-file. The glyph files are loaded (and registered) when the
+/// command's flags are parsed, before its callback, so --glyph and a mapping file can name their types.
 void addMappingOptions(CLI::App& cmd, MappingOptions& options);
 /// The mapping the options describe, over this table: the file or the glyph's default mapping,
 /// then the --map assignments on top.

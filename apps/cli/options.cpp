@@ -5,6 +5,7 @@
 #include "vol/base/limits.h"
 #include "vol/base/progress.h"
 #include "vol/base/text.h"
+#include "vol/glyphs/glyph_file.h"
 
 namespace vol::cli {
 
@@ -97,6 +98,12 @@ void addMappingOptions(CLI::App& cmd, MappingOptions& options) {
                    "default mapping (seed table H.1) or of --mapping");
     cmd.add_option("--mapping", options.file, "A mapping JSON file, {\"glyph\": ..., \"features\": {...}}")
         ->check(nonEmpty("a mapping file"));
+    cmd.add_option("--glyph-file", options.glyphFiles,
+                   "A glyph type described in a JSON file (README, \"Glyphs of your own\"); repeatable; --glyph and --mapping may name it")
+        ->check(nonEmpty("a glyph file"))->type_name("FILE.json");
+    cmd.parse_complete_callback([&options] {
+        for (const std::string& path : options.glyphFiles) loadGlyphFile(path);
+    });
 }
 
 Table loadSource(const SourceSpec& spec) {

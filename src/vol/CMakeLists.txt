@@ -18,8 +18,9 @@ add_library(vol_volume STATIC volume/label_volume.cpp volume/reduced_form.cpp vo
 target_link_libraries(vol_volume PUBLIC vol_base PRIVATE vol_warnings)
 
 add_library(vol_glyphs STATIC glyphs/feature.cpp glyphs/palette.cpp glyphs/glyph_type.cpp glyphs/cross.cpp
-                              glyphs/diamond.cpp glyphs/hourglass.cpp glyphs/registry.cpp glyphs/template_cache.cpp)
-target_link_libraries(vol_glyphs PUBLIC vol_volume TBB::tbb PRIVATE vol_warnings)
+                              glyphs/diamond.cpp glyphs/hourglass.cpp glyphs/registry.cpp glyphs/template_cache.cpp
+                              glyphs/implicit_shape.cpp glyphs/file_glyph.cpp glyphs/json_positions.cpp glyphs/glyph_file.cpp)
+target_link_libraries(vol_glyphs PUBLIC vol_volume TBB::tbb PRIVATE nlohmann_json::nlohmann_json vol_warnings)
 
 add_library(vol_mapping STATIC mapping/mapping.cpp mapping/glyph_instance.cpp mapping/instances.cpp)
 target_link_libraries(vol_mapping PUBLIC vol_data vol_glyphs PRIVATE nlohmann_json::nlohmann_json vol_warnings)

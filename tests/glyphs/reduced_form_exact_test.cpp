@@ -5,6 +5,7 @@
 #include <random>
 #include <string>
 
+#include "vol/glyphs/glyph_file.h"
 #include "vol/glyphs/glyph_type.h"
 #include "vol/volume/reduced_form.h"
 
@@ -54,9 +55,14 @@ void runGrid(const GlyphType& type, const Grid& g) {
             }
 }
 
+// Built-in types by name; the example glyph files (glyphs/NAME.json at the repository root) are loaded
+// on first use.
 class ReducedFormExact : public ::testing::TestWithParam<std::string> {
 protected:
-    const GlyphType& type() const { return *vol::findGlyphType(GetParam()); }
+    const GlyphType& type() const {
+        if (const GlyphType* t = vol::findGlyphType(GetParam())) return *t;
+        return vol::loadGlyphFile(std::string(VOL_TEST_DATA_DIR) + "/../../../glyphs/" + GetParam() + ".json");
+    }
 };
 
 }  // namespace
@@ -112,12 +118,16 @@ TEST_P(ReducedFormExact, SliceSizeAndCompression) {
         if (type().symmetry() == vol::Symmetry::Revolution) {
             EXPECT_EQ(form.width, static_cast<int>(vol::RadiusTable::get(d)->radii().size()));
             EXPECT_EQ(form.height, d);
+        } else if (type().symmetry() == vol::Symmetry::None) {  // the whole volume
+            EXPECT_EQ(form.width, d);
+            EXPECT_EQ(form.height, d * d);
         } else {
             EXPECT_EQ(form.width, (d + 1) / 2);
             EXPECT_EQ(form.height, (d + 1) / 2);
         }
         EXPECT_EQ(form.bytes(), static_cast<std::size_t>(form.width) * form.height);
     }
+    if (type().symmetry() == vol::Symmetry::None) return;  // nothing to save without a symmetry
     // at d = 128 the basic slice is a small fraction of the d^3 label volume
     const ReducedForm big = type().reduce({.shape = 0.5f, .sand = 0.5f}, 128);
     EXPECT_LT(big.bytes() * 10, 128u * 128u * 128u);
@@ -136,13 +146,18 @@ TEST_P(ReducedFormExact, LabelsStayWithinTheMaterials) {
 
 INSTANTIATE_TEST_SUITE_P(AllGlyphTypes, ReducedFormExact, ::testing::Values("cross", "diamond", "hourglass"),
                          [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
+INSTANTIATE_TEST_SUITE_P(GlyphFiles, ReducedFormExact, ::testing::Values("superquadric", "arrow"),
+                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
 
+// The built-in types come first, in a stable order (glyph files loaded by other tests of this
+// process follow them).
 TEST(GlyphRegistry, ThreeTypesInStableOrder) {
     const auto types = vol::glyphTypes();
-    ASSERT_EQ(types.size(), 3u);
+    ASSERT_GE(types.size(), 3u);
     EXPECT_EQ(types[0]->name(), "cross");
     EXPECT_EQ(types[1]->name(), "diamond");
     EXPECT_EQ(types[2]->name(), "hourglass");
     EXPECT_EQ(vol::findGlyphType("teapot"), nullptr);
-    EXPECT_EQ(vol::glyphTypeNames(), "cross, diamond, hourglass");
+    EXPECT_EQ(vol::glyphTypeNames().substr(0, 25), "cross, diamond, hourglass");
+    for (std::size_t n = 3; n < types.size(); ++n) EXPECT_EQ(types[n]->symmetry(), vol::Symmetry::None);
 }

@@ -3,7 +3,9 @@
 // Adding a type means writing one class derived from GlyphType (or from RevolutionGlyph /
 // ThreePlaneGlyph, which supply voxelize() and reduce() from a 2D label function) and adding
 // one line to registry.cpp.
+#include <memory>
 #include <span>
+#include <string>
 #include <string_view>
 
 #include "vol/glyphs/feature.h"
@@ -60,11 +62,16 @@ public:
     virtual std::uint8_t profile(double rho2, double b, const ShapeParams& params) const = 0;
 };
 
-/// The registered glyph types, in a stable order.
+/// The registered glyph types, in a stable order: the built-in ones, then those registered at run time.
+/// The span is valid until the next registerGlyphType().
 std::span<const GlyphType* const> glyphTypes();
 /// The type of this name, or nullptr.
 const GlyphType* findGlyphType(std::string_view name);
 /// The names of all types joined by ", " (for messages).
 std::string glyphTypeNames();
+/// Adds a type to the registry, which owns it until the process ends. Call it at start-up, before any
+/// thread renders or reads glyphTypes() (lookups by name are locked; the span is not).
+/// @throws InputError when a type of the same name is registered already.
+const GlyphType& registerGlyphType(std::unique_ptr<const GlyphType> type);
 
 }  // namespace vol

@@ -38,10 +38,17 @@ std::uint8_t decodeVoxel(const ReducedForm& form, const RadiusTable* radii, int 
     const int d = form.d;
     if (form.symmetry == Symmetry::Revolution)
         return form.at(radii->column(halfIndex(i, d), halfIndex(k, d)), j);
+    if (form.symmetry == Symmetry::None) return form.at(i, j + d * k);
     const int hi = halfIndex(i, d), hj = halfIndex(j, d), hk = halfIndex(k, d);
     const std::uint8_t l1 = form.at(hi, hj), l2 = form.at(hi, hk), l3 = form.at(hj, hk);
     if (l1 == 0 || l2 == 0 || l3 == 0) return 0;
     return std::max({l1, l2, l3});
+}
+
+ReducedForm wholeVolumeForm(const LabelVolume& volume) {
+    const int d = volume.dim();
+    return {.symmetry = Symmetry::None, .d = d, .width = d, .height = d * d,
+            .slice = std::vector<std::uint8_t>(volume.data().begin(), volume.data().end())};
 }
 
 LabelVolume decode(const ReducedForm& form) {
@@ -52,6 +59,11 @@ LabelVolume decode(const ReducedForm& form) {
         radii = RadiusTable::get(d);
         VOL_ASSERT(form.width == static_cast<int>(radii->radii().size()) && form.height == d,
                    "decode(): revolution slice does not match its resolution");
+    } else if (form.symmetry == Symmetry::None) {
+        VOL_ASSERT(form.width == d && form.height == d * d && form.slice.size() == vol.voxelCount(),
+                   "decode(): whole-volume slice does not match its resolution");
+        std::copy(form.slice.begin(), form.slice.end(), vol.data().begin());  // same layout: i fastest, then j, then k
+        return vol;
     } else {
         VOL_ASSERT(form.width == (d + 1) / 2 && form.height == (d + 1) / 2,
                    "decode(): three-plane slice does not match its resolution");

@@ -10,6 +10,9 @@
 //  - ThreePlaneAnd (cross): a 2D mask over one quadrant of the (p,q) plane, symmetric under sign
 //    flips and under p <-> q. A voxel's label is 0 if the mask is 0 on any of its (a,b), (a,c),
 //    (b,c) projections, else the largest of the three mask values.
+//  - None (glyphs described in a file, glyph_file.h): no symmetry to exploit; the "basic slice" is
+//    the whole volume, d wide and d*d high (row j + d k holds voxels (0..d-1, j, k)), so decoding it
+//    is a copy and still exact.
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -18,7 +21,7 @@
 
 namespace vol {
 
-enum class Symmetry : std::uint8_t { Revolution, ThreePlaneAnd };
+enum class Symmetry : std::uint8_t { Revolution, ThreePlaneAnd, None };
 
 /// The distinct squared radii of voxel centres at resolution d and the voxel -> column lookup.
 class RadiusTable {
@@ -50,13 +53,16 @@ constexpr int halfIndex(int i, int d) {
 struct ReducedForm {
     Symmetry symmetry = Symmetry::Revolution;
     int d = 0;                       // resolution of the volume it stands for
-    int width = 0, height = 0;       // basic slice size: Revolution: radii x d; ThreePlaneAnd: half x half
+    int width = 0, height = 0;       // basic slice size: Revolution: radii x d; ThreePlaneAnd: half x half; None: d x d^2
     std::vector<std::uint8_t> slice; // row-major, width fastest
 
     std::uint8_t at(int x, int y) const { return slice[static_cast<std::size_t>(y) * width + x]; }
     std::size_t bytes() const { return slice.size(); }
     bool operator==(const ReducedForm&) const = default;
 };
+
+/// The reduced form of a volume with no symmetry: the whole volume as a d x d^2 slice.
+ReducedForm wholeVolumeForm(const LabelVolume& volume);
 
 /// Rebuilds the full label volume from a reduced form.
 LabelVolume decode(const ReducedForm& form);
