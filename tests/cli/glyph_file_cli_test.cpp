@@ -74,7 +74,7 @@ TEST_F(GlyphFileCli, BadFileExitsWithItsLine) {
     const std::string out = dir_ / "never.png";
     const CliResult r = runCli({"render", "--glyph-file", bad, "--glyph", "b", "-o", out});
     EXPECT_EQ(r.exitCode, 2) << r.describe();
-    EXPECT_THAT(r.err, HasSubstr("bad.json:3: column 22: materials[0].solid.type: unknown solid type \"cone\""));
+    EXPECT_THAT(r.err, HasSubstr("bad.json:3: column 21: materials[0].solid.type: unknown solid type \"cone\""));
     EXPECT_FALSE(std::filesystem::exists(out));
     // a directory and a missing file are refused as every other input
     EXPECT_THAT(runCli({"render", "--glyph-file", dir_.path().string(), "-o", out}).err, HasSubstr("is a directory, expected a glyph file"));
@@ -89,4 +89,17 @@ TEST_F(GlyphFileCli, BadFileExitsWithItsLine) {
     const CliResult unknown = runCli({"render", "--glyph", "arrow", "-o", out});
     EXPECT_EQ(unknown.exitCode, 2) << unknown.describe();
     EXPECT_THAT(unknown.err, HasSubstr("unknown glyph type"));
+}
+
+// The viewer's glyph type selector lists the loaded types: a click on "arrow" switches to it.
+TEST_F(GlyphFileCli, ViewerSelectorListsTheLoadedTypes) {
+    const std::string script = dir_.file("s.script", "mark\nclick glyph:arrow\nexpect-mapping colour1 X\nexpect-mapping head_colour1 X\n"
+                                                     "wait-hd\nexpect-view-changed\nexpect-not-blank\n");
+    const CliResult r = runCli({"view", "--headless", "-n", "50", "--glyph-file", examplePath("arrow.json"), "--script", script});
+    if (r.exitCode == 4) GTEST_SKIP() << "no EGL display: " << r.err;
+    EXPECT_EQ(r.exitCode, 0) << r.describe();
+    // without the file there is no such button
+    const CliResult without = runCli({"view", "--headless", "-n", "50", "--script", script});
+    EXPECT_EQ(without.exitCode, 1) << without.describe();
+    EXPECT_THAT(without.err, HasSubstr("no widget or glyph \"glyph:arrow\""));
 }

@@ -11,6 +11,7 @@
 #include "support/image_compare.h"
 #include "vol/data/normalize.h"
 #include "vol/data/source.h"
+#include "vol/glyphs/glyph_file.h"
 #include "vol/mapping/glyph_instance.h"
 #include "vol/mapping/mapping.h"
 #include "vol/render_cpu/software_renderer.h"
@@ -232,6 +233,29 @@ TEST_F(GlRenderer, AppearanceFeaturesMatchCpu) {
         t.scene.prefs.slicing.planes = 24;
         EXPECT_TRUE(compare(std::string(glyph) + "_depth", t.scene, cam, RenderMode::HighDetail, true).within(kTolerance));
     }
+}
+
+// Glyph types from files (glyphs/*.json, no symmetry: their templates are whole volumes) draw the same in
+// both renderers, with the built-in types' tolerance: the superquadric with shape driven (cube to star)
+// and the arrow posed, so that its head points in every direction.
+TEST_F(GlRenderer, GlyphFileTypesMatchCpu) {
+    for (const char* glyph : {"superquadric", "arrow"}) {
+        if (!findGlyphType(glyph)) loadGlyphFile(std::string(VOL_TEST_DATA_DIR) + "/../../../glyphs/" + glyph + ".json");
+        TestScene t = makeScene(60, glyph, {"shape=Trend", "pose=Radius", "heading=X", "colour1=Y", "specular=Z"});
+        Camera cam;
+        cam.zoom = 1.6f;
+        EXPECT_TRUE(compare(std::string(glyph) + "_file_hd", t.scene, cam, RenderMode::HighDetail, true).within(kTolerance));
+        EXPECT_TRUE(compare(std::string(glyph) + "_file_nav", t.scene, cam, RenderMode::Navigation, true).within(kTolerance));
+        EXPECT_TRUE(compare(std::string(glyph) + "_file_nogrid", t.scene, cam, RenderMode::HighDetail, true, false, kGlyphTolerance)
+                        .within(kGlyphTolerance));
+    }
+    // and the comparison tells them apart: GL's arrows against the CPU's superquadrics at the same places
+    TestScene arrows = makeScene(60, "arrow"), quadrics = makeScene(60, "superquadric");
+    GlyphResources cpuResources(quadrics.scene.prefs.resolution, quadrics.scene.prefs.templateLevels);
+    GlyphResources glResources(arrows.scene.prefs.resolution, arrows.scene.prefs.templateLevels);
+    const RgbaImage cpu = renderCpu(quadrics.scene, Camera{}, cpuResources, 640, 480, {.mode = RenderMode::HighDetail, .grid = false});
+    const RgbaImage gl = gl::renderGl(*renderer_, arrows.scene, Camera{}, glResources, 640, 480, {.mode = RenderMode::HighDetail, .grid = false});
+    EXPECT_FALSE(test::compareImages(gl, cpu, kGlyphTolerance).within(kGlyphTolerance));
 }
 
 // The full pose (tilt, heading, spin) places glyphs the same way in both renderers, in HD and in navigation.

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "fuzz_checks.h"  // fuzz/: the same calls and invariants as the fuzz targets
+#include "fuzz_glyph_file_checks.h"
 #include "robustness/cli_runner.h"
 #include "vol/base/error.h"
 #include "vol/data/csv_reader.h"
@@ -49,6 +50,15 @@ TEST(FuzzRegressions, MappingInputsParseOrFailCleanly) {
     for (const auto& f : files) {
         SCOPED_TRACE(f.string());
         EXPECT_NO_THROW(fuzz::mappingOne(test::readFile(f)));
+    }
+}
+
+TEST(FuzzRegressions, GlyphFileInputsParseOrFailCleanly) {
+    const auto files = inputs("glyph_file");
+    ASSERT_FALSE(files.empty()) << "no inputs under " << VOL_FUZZ_DIR;
+    for (const auto& f : files) {
+        SCOPED_TRACE(f.string());
+        EXPECT_NO_THROW(fuzz::glyphFileOne(test::readFile(f)));
     }
 }
 
