@@ -54,22 +54,17 @@ FileGlyph::FileGlyph(FileGlyphSpec spec) : spec_(std::move(spec)) {
 
 LabelVolume FileGlyph::voxelize(const ShapeParams& params, int d) const {
     std::vector<ResolvedShape> solids;
-    for (const FileMaterial& m : spec_.materials) solids.emplace_back(m.solid, params);
+    for (const FileMaterial& m : spec_.materials) solids.emplace_back(m.solid, params, d);
     LabelVolume vol(d);
     const auto n = static_cast<int>(solids.size());
     tbb::parallel_for(0, d, [&](int k) {
-        const double c = voxelCentre(k, d);
-        for (int j = 0; j < d; ++j) {
-            const double b = voxelCentre(j, d);
-            for (int i = 0; i < d; ++i) {
-                const double a = voxelCentre(i, d);
+        for (int j = 0; j < d; ++j)
+            for (int i = 0; i < d; ++i)
                 for (int m = n - 1; m >= 0; --m)  // the later material wins
-                    if (solids[m].contains(a, b, c)) {
+                    if (solids[m].contains(i, j, k)) {
                         vol.set(i, j, k, static_cast<std::uint8_t>(m + 1));
                         break;
                     }
-            }
-        }
     });
     return vol;
 }

@@ -5,6 +5,7 @@
 // constant, or a linear function of one shape feature, so the shape and sand_height features morph it.
 #include <array>
 #include <cstdint>
+#include <cstddef>
 #include <vector>
 
 #include "vol/glyphs/glyph_type.h"
@@ -36,27 +37,33 @@ struct ShapeNode {
     std::vector<ShapeNode> children;           // union, intersection: all; difference: first minus the rest
 };
 
-/// A solid with every Param evaluated, ready to test points against (one per voxelization).
+/// A solid with every Param evaluated at one resolution, ready to test voxels against (one per
+/// voxelization). Each primitive's inside test is separable per axis, so it keeps per-axis tables over
+/// the d voxel centres and a voxel test costs a few lookups: voxelizing costs O(nodes * d^3) cheap steps
+/// plus O(nodes * d) calls of pow().
 class ResolvedShape {
 public:
-    ResolvedShape(const ShapeNode& root, const ShapeParams& params);
-    /// Whether glyph point (a, b, c) lies inside.
-    bool contains(double a, double b, double c) const { return contains(0, a, b, c); }
+    ResolvedShape(const ShapeNode& root, const ShapeParams& params, int d);
+    /// Whether the centre of voxel (i, j, k) lies inside (LabelVolume's voxel centres).
+    bool contains(int i, int j, int k) const { return contains(0, i, j, k); }
 
 private:
     struct Node {
         ShapeNode::Kind kind;
-        double lo[3], hi[3];          // bounding box of a primitive (a point outside it is outside)
-        double centre[3], inv[3];     // centre and 1 / radius per axis
-        double p2b, p2ac, ratio;      // superquadric: 2 / e_b, 2 / e_ac, e_ac / e_b
-        std::uint32_t first = 0, count = 0;  // revolution: points in points_; combinators: children in kids_
+        double ratio = 1.0;                  // superquadric: e_ac / e_b
+        std::uint32_t table = 0;             // primitives: first of their 3 d entries in tables_ (a, b, c)
+        std::uint32_t first = 0, count = 0;  // combinators: children in kids_
     };
     std::uint32_t add(const ShapeNode& n, const ShapeParams& params);
-    bool contains(std::uint32_t node, double a, double b, double c) const;
+    bool contains(std::uint32_t node, int i, int j, int k) const;
 
+    int d_;
     std::vector<Node> nodes_;
     std::vector<std::uint32_t> kids_;
-    std::vector<std::array<double, 2>> points_;  // (b, radius)
+    // Per primitive and axis, over the voxel centres. Box: 1 inside the slab, else 0. Superquadric:
+    // |t|^(2/e) of the centred, scaled coordinate t (HUGE_VAL outside the bounding slab). Revolution:
+    // a: a^2, b: r(b)^2 (-1 outside [b_first, b_last]), c: c^2.
+    std::vector<double> tables_;
 };
 
 /// Number of nodes in the tree (for the cost bound of glyph files).
