@@ -240,9 +240,10 @@ TEST(GlyphFile, ErrorsNameLineColumnAndField) {
          "bad.json:5: column 22: materials[0].solid.exponents[1]: expected an exponent in [0.05, 10] (> 0; 1 is an ellipsoid), got 0"},
         {head + "{\"type\": \"superquadric\", \"radii\": [1, 1, 1],\n    \"exponents\": [{\"from\": 1, \"to\": -2, \"by\": \"shape\"}, 1]}" + tail,
          "bad.json:5: column 37: materials[0].solid.exponents[0].to: expected an exponent"},
-        {head + "{\"type\": \"box\", \"radii\": [1, 1e300, 1]}" + tail, "bad.json:4: column 42: materials[0].solid.radii[1]: expected a positive number, at most 10, got 1e+300"},
+        {head + "{\"type\": \"box\", \"radii\": [1, 1e300, 1]}" + tail, "bad.json:4: column 42: materials[0].solid.radii[1]: expected a positive number (1e-6 to 10), got 1e+300"},
         {head + "{\"type\": \"box\", \"radii\": [1, 1, 1e400]}" + tail, "bad.json:4: column 45: not valid JSON: number overflow parsing '1e400'"},
-        {head + "{\"type\": \"box\", \"radii\": [1, -0.5, 1]}" + tail, "bad.json:4: column 42: materials[0].solid.radii[1]: expected a positive number, at most 10, got -0.5"},
+        {head + "{\"type\": \"box\", \"radii\": [1, -0.5, 1]}" + tail, "bad.json:4: column 42: materials[0].solid.radii[1]: expected a positive number (1e-6 to 10), got -0.5"},
+        {head + "{\"type\": \"box\", \"radii\": [1, 1e-320, 1]}" + tail, "materials[0].solid.radii[1]: expected a positive number (1e-6 to 10), got 1e-320"},
         {head + "{\"type\": \"box\", \"radii\": [1, 1]}" + tail, "bad.json:4: column 38: materials[0].solid.radii: expected an array of 3 numbers"},
         {head + "{\"type\": \"box\", \"radii\": [1, 1, 1], \"size\": 2}" + tail, "bad.json:4: column 49: materials[0].solid: unknown key \"size\""},
         {head + "{\"type\": \"box\", \"radii\": [1, 1, 1], \"type\": \"box\"}" + tail, "bad.json:4: column 49: this key appears twice"},
@@ -323,4 +324,19 @@ TEST(GlyphFile, LoadRegistersOnceAndRefusesClashes) {
         EXPECT_THAT(e.what(), HasSubstr("is a directory, expected a glyph file"));
     }
     std::filesystem::remove_all(dir);
+}
+
+// The README's example ("Glyphs of your own", the first json block) is a valid glyph file.
+TEST(GlyphFile, ReadmeExampleParses) {
+    const std::string readme = readText(std::string(VOL_TEST_DATA_DIR) + "/../../../README.md");
+    const std::size_t section = readme.find("### Glyphs of your own");
+    ASSERT_NE(section, std::string::npos);
+    const std::size_t begin = readme.find("```json\n", section);
+    ASSERT_NE(begin, std::string::npos);
+    const std::size_t end = readme.find("```", begin + 8);
+    ASSERT_NE(end, std::string::npos);
+    const FileGlyph g = parse(readme.substr(begin + 8, end - begin - 8));
+    EXPECT_EQ(g.name(), "arrow");
+    EXPECT_EQ(g.maxLabel(), 2);
+    EXPECT_EQ(g.voxelize({.shape = 0.3f}, 24), example("arrow.json").voxelize({.shape = 0.3f}, 24));
 }

@@ -24,16 +24,15 @@ using nlohmann::json;
 // part outside is cut off), far beyond is a mistake.
 struct Range {
     double lo, hi;
-    bool openLo;  // lo itself is excluded
     std::string_view what;
 };
-constexpr Range kCoordinate{-10.0, 10.0, false, "a number in [-10, 10]"};
-constexpr Range kRadius{0.0, 10.0, true, "a positive number, at most 10"};
-constexpr Range kProfileRadius{0.0, 10.0, false, "a number in [0, 10]"};
-constexpr Range kExponent{0.05, 10.0, false, "an exponent in [0.05, 10] (> 0; 1 is an ellipsoid)"};
-constexpr Range kUnit{0.0, 1.0, false, "a number in [0, 1]"};
+constexpr Range kCoordinate{-10.0, 10.0, "a number in [-10, 10]"};
+constexpr Range kRadius{1e-6, 10.0, "a positive number (1e-6 to 10)"};  // 1 / radius stays finite
+constexpr Range kProfileRadius{0.0, 10.0, "a number in [0, 10]"};
+constexpr Range kExponent{0.05, 10.0, "an exponent in [0.05, 10] (> 0; 1 is an ellipsoid)"};
+constexpr Range kUnit{0.0, 1.0, "a number in [0, 1]"};
 
-bool inRange(double v, const Range& r) { return std::isfinite(v) && (r.openLo ? v > r.lo : v >= r.lo) && v <= r.hi; }
+bool inRange(double v, const Range& r) { return std::isfinite(v) && v >= r.lo && v <= r.hi; }
 
 std::string describe(const json& j) {
     switch (j.type()) {

@@ -2,7 +2,7 @@
 // A glyph type: its features, its voxelizer, its reduced form and its palette (DESIGN 3).
 // Adding a type means writing one class derived from GlyphType (or from RevolutionGlyph /
 // ThreePlaneGlyph, which supply voxelize() and reduce() from a 2D label function) and adding
-// one line to registry.cpp.
+// one line to registry.cpp. Types described in JSON files (glyph_file.h) are registered at run time.
 #include <memory>
 #include <span>
 #include <string>
