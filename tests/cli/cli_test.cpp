@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 
+#include "support/cli_run.h"
 #include "support/core_test_util.h"
 #include "vol/io/png.h"
 
@@ -18,32 +19,12 @@ using ::testing::Not;
 
 namespace {
 
-const std::string kCli = VOL_BINARY_DIR "/apps/cli/volumetrics";
+using vol::test::CliRun;
+using vol::test::kCli;
 const std::string kData = VOL_TEST_DATA_DIR;
 
-struct CliRun {
-    int status = -1;     // exit status, or -1 when it did not exit normally
-    std::string output;  // stdout and stderr together
-};
-
-std::string quote(const std::string& s) {
-    std::string q = "'";
-    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
-}
-
-CliRun run(const std::string& args) {
-    CliRun r;
-    const std::string cmd = quote(kCli) + " " + args + " 2>&1";
-    std::FILE* p = ::popen(cmd.c_str(), "r");
-    if (!p) return r;
-    char buf[4096];
-    std::size_t n = 0;
-    while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
-    const int st = ::pclose(p);
-    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-    return r;
-}
+std::string quote(const std::string& s) { return vol::test::shellQuote(s); }
+CliRun run(const std::string& args) { return vol::test::runCli(args); }
 
 struct InfoRow {
     std::string kind, range, categories;
