@@ -225,6 +225,37 @@ TEST(PlotOverlay, TextureLegendShowsThePattern) {
     }
 }
 
+// The heading legend's samples lean (a heading turns a tilt; upright glyphs would all look alike), so
+// its low, middle and high samples differ.
+TEST(PlotOverlay, HeadingLegendSamplesLean) {
+    Plot p({"x=Power (kW)", "y=Consumption", "z=Weight", "heading=Price"});
+    GlyphResources res(p.scene.prefs.resolution, p.scene.prefs.templateLevels);
+    FrameList f;
+    const RgbaImage img = render(p.scene, res, Camera{}, &f);
+    std::vector<std::vector<int>> samples;
+    for (const PlacedLegend& e : f.layout.entries) {
+        if (e.feature != Feature::Heading) continue;
+        for (const PlacedTick& t : e.ticks) {
+            std::vector<int> patch;
+            for (int y = -9; y <= 9; ++y)
+                for (int x = -9; x <= 9; ++x)
+                    for (int c = 0; c < 3; ++c) patch.push_back(img.at(static_cast<int>(t.px.x) + x, static_cast<int>(t.px.y) + y)[c]);
+            samples.push_back(std::move(patch));
+        }
+    }
+    ASSERT_EQ(samples.size(), 3u);
+    // values off by more than 24 levels, of the patch's
+    auto differs = [](const std::vector<int>& a, const std::vector<int>& b) {
+        std::size_t n = 0;
+        for (std::size_t i = 0; i < a.size(); ++i) n += std::abs(a[i] - b[i]) > 24;
+        return 100.0 * static_cast<double>(n) / static_cast<double>(a.size());
+    };
+    std::printf("heading samples: low/middle %.1f%%, middle/high %.1f%% of values differ\n", differs(samples[0], samples[1]),
+                differs(samples[1], samples[2]));
+    EXPECT_GT(differs(samples[0], samples[1]), 20.0);
+    EXPECT_GT(differs(samples[1], samples[2]), 20.0);
+}
+
 TEST(Text, FreeTypeRastersTextAndCutsItShort) {
     const Font& font = Font::standard();
     const AlphaBitmap a = font.render("Power (kW)", 12);

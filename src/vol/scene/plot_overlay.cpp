@@ -327,6 +327,9 @@ GlyphInstance sampleInstance(const GlyphType& type, Feature f, float t) {
     m.bind(f, {.kind = Binding::Kind::Constant, .constant = t});
     GlyphInstance gi;
     for (const FeatureSpec& s : type.features()) gi.values[index(s.feature)] = s.feature == f ? t : m.defaultValue(s.feature);
+    // A heading turns the direction of the tilt: upright (the default pose), every heading looks the
+    // same, so heading samples lean 45 degrees.
+    if (f == Feature::Heading && type.accepts(Feature::Pose) && !(gi[Feature::Pose] > 0.0f)) gi.values[index(Feature::Pose)] = 0.5f;
     return gi;
 }
 
