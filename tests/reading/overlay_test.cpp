@@ -189,6 +189,22 @@ TEST(PlotOverlay, ANarrowImageKeepsThePlotClearOfTheLegend) {
     }
 }
 
+// The RGB values around each legend sample of a feature, (2 half + 1)^2 pixels each.
+std::vector<std::vector<int>> samplePatches(const RgbaImage& img, const FrameList& f, Feature feature, int half) {
+    std::vector<std::vector<int>> out;
+    for (const PlacedLegend& e : f.layout.entries) {
+        if (e.feature != feature) continue;
+        for (const PlacedTick& t : e.ticks) {
+            std::vector<int> patch;
+            for (int y = -half; y <= half; ++y)
+                for (int x = -half; x <= half; ++x)
+                    for (int c = 0; c < 3; ++c) patch.push_back(img.at(static_cast<int>(t.px.x) + x, static_cast<int>(t.px.y) + y)[c]);
+            out.push_back(std::move(patch));
+        }
+    }
+    return out;
+}
+
 // The texture features' legend shows the pattern itself: its samples at low, middle and high values
 // differ (granularity: finer; orientation: turned), and follow the pattern preference.
 TEST(PlotOverlay, TextureLegendShowsThePattern) {
@@ -200,19 +216,9 @@ TEST(PlotOverlay, TextureLegendShowsThePattern) {
             p.scene.prefs.texturePattern = pattern;
             FrameList f;
             const RgbaImage img = render(p.scene, res, Camera{}, &f);
-            std::vector<std::vector<int>> out;
-            for (const PlacedLegend& e : f.layout.entries) {
-                if (std::string(featureName(e.feature)) != feature) continue;
-                EXPECT_EQ(e.kind, "samples");
-                for (const PlacedTick& t : e.ticks) {
-                    std::vector<int> patch;
-                    for (int y = -5; y <= 5; ++y)
-                        for (int x = -5; x <= 5; ++x)
-                            for (int c = 0; c < 3; ++c) patch.push_back(img.at(static_cast<int>(t.px.x) + x, static_cast<int>(t.px.y) + y)[c]);
-                    out.push_back(std::move(patch));
-                }
-            }
-            return out;
+            for (const PlacedLegend& e : f.layout.entries)
+                if (std::string(featureName(e.feature)) == feature) EXPECT_EQ(e.kind, "samples");
+            return samplePatches(img, f, *parseFeature(feature), 5);
         };
         const auto stripes = patches(TexturePattern::Stripes), dots = patches(TexturePattern::Dots);
         ASSERT_EQ(stripes.size(), 3u);
@@ -232,17 +238,7 @@ TEST(PlotOverlay, HeadingLegendSamplesLean) {
     GlyphResources res(p.scene.prefs.resolution, p.scene.prefs.templateLevels);
     FrameList f;
     const RgbaImage img = render(p.scene, res, Camera{}, &f);
-    std::vector<std::vector<int>> samples;
-    for (const PlacedLegend& e : f.layout.entries) {
-        if (e.feature != Feature::Heading) continue;
-        for (const PlacedTick& t : e.ticks) {
-            std::vector<int> patch;
-            for (int y = -9; y <= 9; ++y)
-                for (int x = -9; x <= 9; ++x)
-                    for (int c = 0; c < 3; ++c) patch.push_back(img.at(static_cast<int>(t.px.x) + x, static_cast<int>(t.px.y) + y)[c]);
-            samples.push_back(std::move(patch));
-        }
-    }
+    const std::vector<std::vector<int>> samples = samplePatches(img, f, Feature::Heading, 9);
     ASSERT_EQ(samples.size(), 3u);
     // values off by more than 24 levels, of the patch's
     auto differs = [](const std::vector<int>& a, const std::vector<int>& b) {
