@@ -86,7 +86,7 @@ void addSceneOptions(CLI::App& cmd, SceneOptions& o) {
                    "driving x, y, z; or by a column's values) and draw each group as one glyph of its records' means, as large as "
                    "their extent; the records show inside it when it fills the view or the camera is inside it")
         ->group(cl)->check(nonEmpty("k-means:K or a column name"));
-    cmd.add_option("--cluster-seed", o.clusterSeed, "Seed of the k-means++ initialization")->group(cl)->capture_default_str();
+    cmd.add_option("--cluster-seed", o.clusterSeed, "Seed of the k-means++ initialization")->group(cl)->capture_default_str()->check(wholeNumber());
     auto* c = "Camera";
     cmd.add_option("--azimuth", o.camera.azimuth, "Degrees about the vertical axis")->group(c)->capture_default_str()->check(numberIn(rules::kAzimuth));
     cmd.add_option("--elevation", o.camera.elevation, "Degrees above the xz plane")->group(c)->capture_default_str()->check(numberIn(rules::kElevation));

@@ -66,6 +66,11 @@ TEST(ClusterCli, BadGroupingsExitTwoNamingTheFlag) {
         EXPECT_EQ(r.status, 2) << bad << ": " << r.output;
         EXPECT_THAT(r.output, HasSubstr("--cluster")) << bad;
     }
+    for (const char* seed : {"-1", "1.5", "nan", "99999999999999999999999"}) {
+        const auto r = runCli(fmt::format("render -n 50 --cluster k-means:2 --cluster-seed {} -o {}", seed, png));
+        EXPECT_EQ(r.status, 2) << seed << ": " << r.output;
+        EXPECT_THAT(r.output, HasSubstr("--cluster-seed")) << seed;
+    }
     EXPECT_THAT(runCli("render -n 50 --cluster Nope -o " + png).output, HasSubstr("the dimensions: X, Y, Z, W"));
     EXPECT_THAT(runCli("render -n 50 --cluster k-means:2:Kind -o " + png).output, HasSubstr("nominal"));
     EXPECT_THAT(runCli("render -n 50 --cluster k-means:51 -o " + png).output, HasSubstr("more clusters than the 50 records"));
