@@ -40,14 +40,14 @@ add_library(vol::slicing ALIAS vol_slicing)
 add_library(vol_scene STATIC scene/camera.cpp scene/stereo.cpp scene/scene.cpp scene/glyph_resources.cpp scene/overlay.cpp scene/picking.cpp
                               scene/impostor.cpp scene/depth_sort.cpp scene/frame_list.cpp scene/text.cpp scene/ticks.cpp
                               scene/sprites.cpp scene/guides.cpp scene/plot_overlay.cpp scene/plot_scene.cpp
-                              scene/clusters.cpp scene/walls.cpp)
+                              scene/clusters.cpp scene/walls.cpp scene/kd_split.cpp)
 # Text for axes and legends: FreeType (Debian libfreetype-dev) and DejaVu Sans (fonts-dejavu-core).
 find_package(Freetype REQUIRED)
 target_link_libraries(vol_scene PUBLIC vol_mapping vol_slicing PRIVATE Freetype::Freetype nlohmann_json::nlohmann_json vol_warnings)
 add_library(vol::scene ALIAS vol_scene)
 
 add_library(vol_render_cpu STATIC render_cpu/software_renderer.cpp render_cpu/cpu_renderer.cpp render_cpu/cpu_slices.cpp
-                                  render_cpu/cpu_impostors.cpp render_cpu/cpu_overlay.cpp)
+                                  render_cpu/cpu_impostors.cpp render_cpu/cpu_overlay.cpp render_cpu/sort_last.cpp)
 target_link_libraries(vol_render_cpu PUBLIC vol_scene PRIVATE vol_warnings)
 add_library(vol::render_cpu ALIAS vol_render_cpu)
 

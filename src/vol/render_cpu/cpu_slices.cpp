@@ -114,6 +114,7 @@ void drawPolygon(const FrameContext& c, const SlicedGlyph& g, const SliceStack& 
             if (dst.a >= kOpaque) continue;
             const glm::vec3 p = affine ? p00 + pdx * static_cast<float>(x) + pdy * static_cast<float>(y)
                                        : planePoint(static_cast<float>(x), static_cast<float>(y));
+            if (!g.keeps(p)) continue;
             const glm::vec3 rel = p - poly.origin;
             const int tx = std::clamp(static_cast<int>(glm::dot(rel, poly.axisX) * invAx), 0, s - 1);
             const int ty = std::clamp(static_cast<int>(glm::dot(rel, poly.axisY) * invAy), 0, s - 1);
@@ -164,6 +165,10 @@ SlicedGlyph prepareSliced(const FrameContext& c, const FrameItem& item) {
         const glm::vec3 q((corner & 1) ? 1 : -1, (corner & 2) ? 1 : -1, (corner & 4) ? 1 : -1);
         const glm::vec3 s = f.camera.project(g.placement.toWorld(q), f.width, f.height);
         minX = std::min(minX, s.x), maxX = std::max(maxX, s.x), minY = std::min(minY, s.y), maxY = std::max(maxY, s.y);
+    }
+    if (f.clip && !f.clip->containsSphere(g.placement.centre, g.placement.halfSize * 1.7320508f)) {
+        g.clipped = true;
+        g.clip = *f.clip;
     }
     g.x0 = static_cast<int>(std::floor(minX)), g.x1 = static_cast<int>(std::ceil(maxX));
     g.y0 = static_cast<int>(std::floor(minY)), g.y1 = static_cast<int>(std::ceil(maxY));
@@ -229,6 +234,7 @@ void drawVolume(const FrameContext& c, const FrameItem& item, const SlicedGlyph&
                 if (t < tNear - 1e-4f) continue;
                 if (t > tFar + 1e-4f) break;
                 glm::vec3 q = o + r * ((t - no) / nr);
+                if (!g.keeps(q)) continue;
                 int occupied = 0;
                 std::uint16_t voxel = 0;
                 for (int m = 0; m < k; ++m, q += slabStep) {

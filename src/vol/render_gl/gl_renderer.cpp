@@ -5,6 +5,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <stdexcept>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -220,6 +221,8 @@ void Renderer::draw(const Scene& scene, const Camera& camera, GlyphResources& re
 }
 
 void Renderer::draw(const FrameList& f, const Viewport& target, const GlDrawOptions& options) {
+    // Clipping to a sort-last box is the CPU backend's (render_cpu/detail/cpu_draw.h); drawing such a list here would double what straddles.
+    if (f.clip) throw std::logic_error("gl::Renderer::draw: a frame list clipped to a box (FrameOptions::clip) is drawn by the CPU backend only");
     Impl& im = *impl_;
     stats_ = {};
     stats_.prepareSeconds = f.buildSeconds;

@@ -247,6 +247,7 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
     f.stacks.clear();
     f.volumes.clear();
     f.impostors.clear();
+    f.clip = o.clip;
     f.lines.clear();
     f.sprites.clear();
     f.layout.clear();
@@ -362,6 +363,10 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
                 const glm::vec3 a = glm::abs(dir);
                 const int axis = a.x >= a.y && a.x >= a.z ? 0 : a.y >= a.z ? 1 : 2;
                 c.axis = static_cast<std::uint8_t>(axis | (dir[axis] < 0.0f ? 0x80 : 0));
+            }
+            if (o.clip && c.kind == DrawKind::Impostor && !o.clip->contains(g.centre)) {
+                visible[i] = 0;  // another box's to draw
+                continue;
             }
             keys[i] = orderedBits(-(ortho ? depth : glm::length(rel)));
         }

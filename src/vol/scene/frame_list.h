@@ -14,11 +14,13 @@
 //   the template volume at draw time (hardware slicing on the GPU), as many as the glyph's size needs.
 // Over the glyphs, screen-space sprites (premultiplied RGBA at whole pixels): text, legend and marks.
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
 #include "vol/scene/camera.h"
 #include "vol/scene/glyph_resources.h"
+#include "vol/scene/kd_split.h"
 #include "vol/scene/overlay.h"
 #include "vol/scene/plot_layout.h"
 #include "vol/scene/sprites.h"
@@ -41,6 +43,9 @@ struct FrameOptions {
     bool interleaveOverlaps = true;      // glyphs whose cubes intersect are composited slice by slice (DESIGN 10)
     std::size_t maxOverlapPairs = kMaxOverlapPairs, maxInterleavedGlyphs = kMaxInterleavedGlyphs;
     std::span<const std::size_t> subset; // glyph indices to draw; empty = all
+    // Sort-last (scene/kd_split.h): draw only what lies inside this box; sliced glyphs crossing it are cut
+    // at its faces, impostors (far glyphs, a few pixels) are drawn by the box that holds their centre.
+    std::optional<ClipBox> clip;
     Progress progress;                   // slicing progress
 };
 
@@ -96,6 +101,7 @@ struct FrameList {
     std::vector<const SliceStack*> stacks;
     std::vector<VolumeDraw> volumes;
     std::vector<const Impostor*> impostors;
+    std::optional<ClipBox> clip;         // FrameOptions::clip: what is drawn of the sliced items (CPU backend only)
     std::vector<LineSegment> lines;      // drawn first, under the glyphs
     SpriteLayer sprites;                 // drawn last, over the glyphs: labels, legend, marks (scene/plot_overlay.h)
     PlotLayout layout;                   // where the axes, ticks and legend were drawn

@@ -70,6 +70,10 @@ struct SlicedGlyph {
     int texturePattern = 0;                            // TexturePattern
     std::uint32_t texturedMask = 0;
     int x0 = 0, y0 = 0, x1 = -1, y1 = -1;              // screen bounding box of the cube (inclusive)
+    bool clipped = false;                              // crosses FrameList::clip: only points inside it are drawn
+    ClipBox clip;
+    /// Whether a point (glyph frame) is drawn.
+    bool keeps(const glm::vec3& p) const { return !clipped || clip.contains(placement.toWorld(p)); }
     // Volume items: the kept plane offsets (back to front) and the Lambert intensity per normal code.
     std::vector<float> planes;
     std::array<std::uint8_t, 256> lambert{};
