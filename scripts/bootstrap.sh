@@ -11,6 +11,7 @@ packages=(
   libopenal-dev
   libfreetype-dev fonts-dejavu-core
   libglm-dev libepoxy-dev libegl-dev libegl1 libegl-mesa0 libgl1-mesa-dri libglfw3-dev libimgui-dev xvfb xauth
+  libopenmpi-dev openmpi-bin paraview-dev
 )
 if [ "${1:-}" = fuzz ]; then packages+=(clang-14 libclang-rt-14-dev); fi
 missing=()

@@ -13,6 +13,8 @@
 #include <nlohmann/json.hpp>
 
 #include "describe.h"
+#include "distributed.h"
+#include "protocol.h"
 #include "scene_options.h"
 #include "vol/base/atomic_file.h"
 #include "vol/audio/openal_output.h"
@@ -27,12 +29,71 @@
 #include "vol/render_cpu/software_renderer.h"
 #include "vol/scene/clusters.h"
 #include "vol/scene/picking.h"
+#ifdef VOL_HAVE_MPI
+#include "vol/dist/icet_compositor.h"
+#include "vol/dist/session.h"
+#endif
 #ifdef VOL_HAVE_GL
 #include "vol/render_gl/egl_context.h"
 #include "vol/render_gl/gl_renderer.h"
 #endif
 
 namespace vol::cli {
+
+#ifdef VOL_HAVE_MPI
+namespace {
+
+// `mpirun -np K volumetrics render`: sort-last across the ranks, rank 0 writes (DESIGN 12).
+void renderSortLast(dist::Session& session, const SceneOptions& options, const std::string& out, int orbit, const StereoSettings& pair,
+                    const std::string& stereoName, const std::string& backend, bool gpuSlicing, const std::string& describe) {
+    if (backend == "gl")
+        throw InputError("--backend gl: under mpirun every rank draws its part of the glyphs with the CPU renderer (sort-last); leave --backend out");
+    if (gpuSlicing) throw InputError("--gpu-slicing: an OpenGL option; under mpirun the ranks draw with the CPU renderer");
+    if (!describe.empty())
+        throw InputError("--describe: under mpirun the glyphs are split among the ranks and no rank holds the whole frame; run without mpirun to describe it");
+    std::optional<BuiltScene> built;
+    together([&] {  // an input error on any rank stops them all
+        built.emplace(buildScene(options));
+        if (session.root())
+            for (int f = 0; f < orbit; ++f) checkOutputPath(framePath(out, f, orbit), "-o");
+    });
+    BuiltScene& b = *built;
+    if (session.root()) reportRecords(b, "render");
+    GlyphResources resources(b.scene.prefs.resolution, b.scene.prefs.templateLevels);
+    SortLastRenderer renderer(session);
+    const bool stereo = pair.mode != StereoMode::Off;
+    for (int f = 0; f < orbit; ++f) {
+        const Camera cam = b.cameraAt(360.0f * static_cast<float>(f) / static_cast<float>(orbit), options.width, options.height);
+        openClusters(b.scene, cam, options.width, options.height);
+        double drawMax = 0, composite = 0, frame = 0;
+        auto view = [&](const Camera& c) {
+            RgbaImage img = renderer.render(b.scene, c, resources, options.width, options.height, {.mode = b.mode});
+            drawMax += session.max(renderer.last().drawS);
+            composite += renderer.last().compositeS;
+            frame += renderer.last().frameS;
+            return img;
+        };
+        RgbaImage img;
+        if (stereo) {
+            RgbaImage left = view(stereoEye(cam, -1, pair)), right = view(stereoEye(cam, +1, pair));
+            if (session.root()) img = composeStereo(left, right, pair.mode);
+        } else {
+            img = view(cam);
+        }
+        const double peak = session.max(bench::peakRssMiB());
+        if (!session.root()) continue;
+        const std::string path = framePath(out, f, orbit).string();
+        writePng(path, img);
+        fmt::print(stderr, "wrote {} ({} {} glyphs, {}x{}, {}, sort-last on {} ranks: frame {:.3f} s, slowest part {:.3f} s, IceT {} composite "
+                           "{:.3f} s, peak memory {:.0f} MiB per rank at most{})\n",
+                   path, b.scene.glyphs.size(), b.scene.type->name(), img.width, img.height, b.mode == RenderMode::Navigation ? "navigation" : "HD",
+                   session.size(), frame, drawMax, dist::IceTCompositor::version(), composite, peak,
+                   stereo ? fmt::format(", stereo {}", stereoName) : std::string());
+    }
+}
+
+}  // namespace
+#endif
 
 void addRenderCommand(CLI::App& app) {
     struct Options {
@@ -75,6 +136,10 @@ void addRenderCommand(CLI::App& app) {
             if (std::filesystem::path(o->describe) == std::filesystem::path(o->out))
                 throw InputError(fmt::format("--describe {}: the same file as --out", o->describe));
         }
+#ifdef VOL_HAVE_MPI
+        if (dist::Session* session = mpiSession()) return renderSortLast(*session, o->scene, o->out, o->orbit, pair, o->stereo.mode,
+                                                                         o->backend, o->gpuSlicing, o->describe);
+#endif
         BuiltScene b = buildScene(o->scene);  // every input is checked before EGL starts
         // Every output is checked once the inputs are open: none may replace an input or a non-file.
         for (int f = 0; f < o->orbit; ++f) checkOutputPath(framePath(o->out, f, o->orbit), "-o");

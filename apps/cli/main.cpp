@@ -16,23 +16,76 @@
 #include <exception>
 #include <new>
 
+#include <tbb/global_control.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <memory>
+#include <thread>
+
 #include "commands.h"
+#include "distributed.h"
 #include "vol/base/error.h"
 #include "vol/base/interrupt.h"
 #include "vol/base/text.h"
+#ifdef VOL_HAVE_MPI
+#include "vol/dist/session.h"
+#endif
 
 namespace {
 
 constexpr int kExitInput = 2, kExitMemory = 3, kExitFailure = 4;
 
 // One line, whatever the message holds: control characters escaped, at most a few KiB.
+// Under mpirun, ranks other than 0 say which they are.
 void printError(std::string_view message) {
-    std::fprintf(stderr, "volumetrics: error: %s\n", vol::shownText(message, 2000).c_str());
+    const int rank = vol::cli::mpiRank();
+    const std::string who = rank > 0 ? fmt::format(" (rank {})", rank) : std::string();
+    std::fprintf(stderr, "volumetrics%s: error: %s\n", who.c_str(), vol::shownText(message, 2000).c_str());
 }
 
 }  // namespace
 
+// The commands, their errors mapped to exit statuses.
+int run(int argc, char** argv);
+
+#ifdef VOL_HAVE_MPI
+// Under mpirun: one MPI session for the process; ranks sharing a machine share its cores.
+int runDistributed(int argc, char** argv) {
+    std::unique_ptr<vol::dist::Session> session;
+    try {
+        session = std::make_unique<vol::dist::Session>(&argc, &argv);
+    } catch (const std::exception& e) {
+        printError(e.what());
+        return kExitFailure;
+    }
+    std::unique_ptr<tbb::global_control> threads;
+    if (const char* local = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE")) {
+        const int ranks = std::max(1, std::atoi(local));
+        const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+        threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(std::max(1, cores / ranks)));
+    }
+    const int code = run(argc, argv);
+    // A rank that failed alone must not leave the others waiting in a collective: with several ranks,
+    // a failure ends them all (those that failed because another did, PeerFailed, end quietly).
+    if (code != 0 && session->size() > 1) {
+        std::fflush(stderr);
+        session->abort(code);
+    }
+    threads.reset();
+    session.reset();
+    return code;
+}
+#endif
+
 int main(int argc, char** argv) {
+#ifdef VOL_HAVE_MPI
+    if (vol::dist::launchedByMpi()) return runDistributed(argc, argv);
+#endif
+    return run(argc, argv);
+}
+
+int run(int argc, char** argv) {
     vol::installInterruptHandlers();
     CLI::App app{"Volumetrics: maps the dimensions of a table to volume-rendered glyphs in a 3D scatter plot"};
     // Set before the subcommands are added: they copy it.
@@ -56,14 +109,19 @@ int main(int argc, char** argv) {
     } catch (const CLI::RuntimeError& e) {
         return e.get_exit_code();  // a command's own status (view: failed script checks)
     } catch (const CLI::ParseError& e) {
-        // --help and --version exit 0; every flag error (unknown flag, bad value, out of range) is bad input
+        // --help and --version exit 0; every flag error (unknown flag, bad value, out of range) is bad input.
+        // Every rank has the same command line: rank 0 says what is wrong.
+        if (vol::cli::mpiRank() != 0) return e.get_exit_code() == 0 ? 0 : kExitInput;
         const int code = app.exit(e);
         return code == 0 ? 0 : kExitInput;
     } catch (const vol::Interrupted& e) {
         std::fprintf(stderr, "volumetrics: %s\n", e.what());
         return 128 + e.signal();
+    } catch (const vol::cli::PeerFailed& e) {
+        return e.code;  // the rank that failed said why
     } catch (const vol::InputError& e) {
-        printError(e.what());
+        // Under mpirun every rank meets the same input errors (those of one rank alone: vol::cli::together)
+        if (vol::cli::mpiRank() == 0) printError(e.what());
         return kExitInput;
     } catch (const std::bad_alloc&) {
         std::fprintf(stderr, "volumetrics: error: out of memory\n");

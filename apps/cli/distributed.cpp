@@ -1,0 +1,116 @@
+#include "distributed.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cstdio>
+#include <new>
+
+#include "vol/base/error.h"
+#include "vol/base/text.h"
+#ifdef VOL_HAVE_MPI
+#include "vol/dist/icet_compositor.h"
+#include "vol/dist/session.h"
+#endif
+
+namespace vol::cli {
+
+#ifdef VOL_HAVE_MPI
+dist::Session* mpiSession() { return dist::Session::current(); }
+int mpiRank() { return mpiSession() ? mpiSession()->rank() : 0; }
+int mpiSize() { return mpiSession() ? mpiSession()->size() : 1; }
+#else
+dist::Session* mpiSession() { return nullptr; }
+int mpiRank() { return 0; }
+int mpiSize() { return 1; }
+#endif
+
+int exitCodeOf(const std::exception_ptr& e) {
+    try {
+        std::rethrow_exception(e);
+    } catch (const PeerFailed& p) {
+        return p.code;
+    } catch (const InputError&) {
+        return 2;
+    } catch (const std::bad_alloc&) {
+        return 3;
+    } catch (...) {
+        return 4;
+    }
+}
+
+void together(const std::function<void()>& f) {
+    std::exception_ptr error;
+    try {
+        f();
+    } catch (...) {
+        error = std::current_exception();
+    }
+#ifdef VOL_HAVE_MPI
+    if (dist::Session* s = mpiSession()) {
+        const std::vector<double> failed = s->gather(error ? static_cast<double>(exitCodeOf(error)) : 0.0);
+        int first = -1;
+        for (std::size_t r = 0; r < failed.size() && first < 0; ++r)
+            if (failed[r] != 0.0) first = static_cast<int>(r);
+        if (first < 0) return;
+        const int code = static_cast<int>(failed[static_cast<std::size_t>(first)]);
+        if (first == s->rank()) {
+            if (first == 0) std::rethrow_exception(error);  // main prints it
+            // main prints only rank 0's input errors (every rank meets the same ones); this one is this rank's own
+            try {
+                std::rethrow_exception(error);
+            } catch (const std::exception& e) {
+                std::fprintf(stderr, "volumetrics (rank %d): error: %s\n", first, shownText(e.what(), 2000).c_str());
+            } catch (...) {
+                std::fprintf(stderr, "volumetrics (rank %d): error: an unexpected failure\n", first);
+            }
+        }
+        throw PeerFailed(code);
+    }
+#endif
+    if (error) std::rethrow_exception(error);
+}
+
+void requireOneProcess(const std::string& command) {
+    if (mpiSize() > 1)
+        throw InputError(fmt::format("{}: runs in one process, not on {} MPI ranks (run it without mpirun; under mpirun, render, bench and "
+                                     "wall draw across the ranks)",
+                                     command, mpiSize()));
+}
+
+#ifdef VOL_HAVE_MPI
+
+SortLastRenderer::SortLastRenderer(dist::Session& session)
+    : session_(session), compositor_(std::make_unique<dist::IceTCompositor>(session)) {}
+
+SortLastRenderer::~SortLastRenderer() = default;
+
+RgbaImage SortLastRenderer::render(const Scene& scene, const Camera& camera, GlyphResources& resources, int width, int height,
+                                   const PartOptions& options) {
+    using Clock = std::chrono::steady_clock;
+    auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
+    const auto start = Clock::now();
+    timing_ = {};
+    const KdSplit split = splitScene(scene, resources, session_.size());
+    timing_.splitS = since(start);
+    const auto drawStart = Clock::now();
+    drawPart(scene, camera, resources, width, height, split, session_.rank(), options, part_);
+    timing_.drawS = since(drawStart);
+    timing_.glyphs = split.members[static_cast<std::size_t>(session_.rank())].size();
+    const std::vector<int> order = split.frontToBack(camera);  // part k is rank k's
+    compositor_->composite(part_, order, composite_);
+    timing_.compositeS = compositor_->lastSeconds();
+    RgbaImage image;
+    if (session_.root()) {
+        const auto overlayStart = Clock::now();
+        if (options.grid) drawOverlay(scene, camera, resources, composite_);
+        image = composite_.image();
+        timing_.overlayS = since(overlayStart);
+    }
+    timing_.frameS = since(start);
+    return image;
+}
+
+#endif
+
+}  // namespace vol::cli

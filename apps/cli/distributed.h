@@ -1,0 +1,66 @@
+#pragma once
+// The CLI under mpirun (DESIGN 12): render and bench draw sort-last across the ranks (each rank its
+// k-d part of the glyphs, IceT compositing to rank 0, which writes); wall gives each rank its walls.
+// Without an MPI launcher (or built without MPI) every command runs as one process.
+#include <exception>
+#include <functional>
+#include <string>
+
+#include "vol/base/image.h"
+#include "vol/render_cpu/sort_last.h"
+
+namespace vol::dist {
+class Session;
+class IceTCompositor;
+}  // namespace vol::dist
+
+namespace vol::cli {
+
+/// The MPI session of this process (started in main when launched by mpirun), or nullptr.
+dist::Session* mpiSession();
+/// This rank and the number of ranks (0 and 1 without MPI).
+int mpiRank();
+int mpiSize();
+
+/// A rank that stops because another rank failed (that one printed why): main exits with `code`, silently.
+struct PeerFailed : std::exception {
+    int code = 2;
+    explicit PeerFailed(int c) : code(c) {}
+    const char* what() const noexcept override { return "another rank failed"; }
+};
+
+/// The exit status main gives an exception (2 input, 3 memory, 4 other).
+int exitCodeOf(const std::exception_ptr& e);
+
+/// Runs `f` on every rank; when it throws on any, the lowest such rank rethrows its exception (and
+/// prints it), the others throw PeerFailed. Without MPI, just runs `f`. A collective under MPI.
+void together(const std::function<void()>& f);
+
+/// Refuses to run a command with more than one rank: `command` runs in one process.
+void requireOneProcess(const std::string& command);
+
+#ifdef VOL_HAVE_MPI
+/// Sort-last rendering across the ranks: each frame splits the glyphs (scene/kd_split.h), draws this
+/// rank's part, composites with IceT front to back to rank 0, which draws the overlay.
+class SortLastRenderer {
+public:
+    explicit SortLastRenderer(dist::Session& session);
+    ~SortLastRenderer();
+
+    struct Timing {
+        double splitS = 0, drawS = 0, compositeS = 0, overlayS = 0, frameS = 0;  // this rank's
+        std::size_t glyphs = 0;  // this rank's part (straddling glyphs in two parts count in both)
+    };
+    /// The picture on rank 0 (opaque, over black); an empty image on the others. A collective.
+    RgbaImage render(const Scene& scene, const Camera& camera, GlyphResources& resources, int width, int height, const PartOptions& options);
+    const Timing& last() const { return timing_; }
+
+private:
+    dist::Session& session_;
+    std::unique_ptr<dist::IceTCompositor> compositor_;
+    CpuTarget part_, composite_;
+    Timing timing_;
+};
+#endif
+
+}  // namespace vol::cli
