@@ -12,9 +12,14 @@
 #include <thread>
 
 #include "commands.h"
+#include "distributed.h"
 #include "protocol.h"
 #include "vol/base/error.h"
 #include "vol/data/two_sphere.h"
+#ifdef VOL_HAVE_MPI
+#include "vol/dist/icet_compositor.h"
+#include "vol/dist/session.h"
+#endif
 
 namespace vol::cli {
 
@@ -80,6 +85,66 @@ std::optional<bench::Figures> measureInChild(bench::Backend backend, std::size_t
     return f;
 }
 
+#ifdef VOL_HAVE_MPI
+// `mpirun -np K volumetrics bench`: sort-last frames across the ranks (DESIGN 12), in this process
+// (MPI ranks do not fork): HD with a still camera after a first frame that slices, then navigation
+// orbiting 2 degrees a frame. Frame time is rank 0's, from a barrier to the composited 8-bit image.
+void benchSortLast(dist::Session& session, const std::vector<std::size_t>& counts, const GlyphType& type, int frames, int width, int height, bool json) {
+    if (session.root() && !json)
+        fmt::print("Volumetrics bench, sort-last: {} ranks, IceT {} (float RGBA, ordered blend), {}x{}, {} glyph, CPU renderer, {} ({} hardware "
+                   "threads on rank 0's machine)\n{:>8} | {:>8} {:>8} {:>8} {:>8} | {:>8} {:>8} {:>8} | {:>9} {:>9}\n",
+                   session.size(), dist::IceTCompositor::version(), width, height, type.name(), bench::cpuName(), std::thread::hardware_concurrency(),
+                   "N", "HD 1st s", "HD s", "draw s", "IceT s", "nav s", "draw s", "IceT s", "max MiB", "straddle");
+    SortLastRenderer renderer(session);
+    for (std::size_t n : counts) {
+        const Scene scene = bench::makeProtocolScene(type, n);
+        GlyphResources resources(scene.prefs.resolution, scene.prefs.templateLevels);
+        struct Mean {
+            double frame = 0, draw = 0, composite = 0;
+        };
+        auto run = [&](RenderMode mode, int count, float turn) {
+            Mean m;
+            Camera cam;
+            for (int f = 0; f < count; ++f) {
+                session.barrier();
+                renderer.render(scene, cam, resources, width, height, {.mode = mode});
+                m.frame += renderer.last().frameS / count;
+                m.draw += session.max(renderer.last().drawS) / count;
+                m.composite += renderer.last().compositeS / count;
+                cam.azimuth += turn;
+            }
+            return m;
+        };
+        const Mean first = run(RenderMode::HighDetail, 1, 0.0f);
+        const Mean hd = run(RenderMode::HighDetail, frames, 0.0f);
+        const Mean nav = run(RenderMode::Navigation, frames, 2.0f);
+        double members = 0;  // the parts' glyphs over all ranks
+        for (double g : session.gather(static_cast<double>(renderer.last().glyphs))) members += g;
+        const std::vector<double> peaks = session.gather(bench::peakRssMiB());
+        if (!session.root()) continue;
+        double peakMax = 0;
+        for (double p : peaks) peakMax = std::max(peakMax, p);
+        const double straddling = members - static_cast<double>(n);
+        if (json) {
+            std::string list;
+            for (double p : peaks) list += fmt::format("{}{:.1f}", list.empty() ? "" : ", ", p);
+            fmt::print("{{\"bench\": \"sort-last\", \"np\": {}, \"n\": {}, \"width\": {}, \"height\": {}, \"glyph\": \"{}\", \"hd_first_s\": {:.4f}, "
+                       "\"hd_frame_s\": {:.4f}, \"hd_draw_s\": {:.4f}, \"hd_composite_s\": {:.4f}, \"nav_frame_s\": {:.4f}, \"nav_draw_s\": {:.4f}, "
+                       "\"nav_composite_s\": {:.4f}, \"peak_mib\": [{}], \"straddling\": {:.0f}, \"icet\": \"{}\"}}\n",
+                       session.size(), n, width, height, type.name(), first.frame, hd.frame, hd.draw, hd.composite, nav.frame, nav.draw, nav.composite,
+                       list, straddling, dist::IceTCompositor::version());
+        } else {
+            fmt::print("{:>8} | {:>8.3f} {:>8.3f} {:>8.3f} {:>8.3f} | {:>8.3f} {:>8.3f} {:>8.3f} | {:>9.0f} {:>9.0f}\n", n, first.frame, hd.frame,
+                       hd.draw, hd.composite, nav.frame, nav.draw, nav.composite, peakMax, straddling);
+        }
+        std::fflush(stdout);
+    }
+    if (session.root() && !json)
+        fmt::print("\nHD 1st s: the first frame (slicing included); HD s, nav s: mean frame (rank 0, barrier to image); draw s: the slowest rank's\n"
+                   "part; IceT s: compositing on rank 0; max MiB: the largest peak memory of a rank; straddle: glyphs drawn by two parts or more.\n");
+}
+#endif
+
 std::string fps(double v) { return v >= 100 ? fmt::format("{:.0f}", v) : v >= 10 ? fmt::format("{:.1f}", v) : fmt::format("{:.2f}", v); }
 
 }  // namespace
@@ -109,6 +174,13 @@ void addBenchCommand(CLI::App& app) {
     cmd->callback([o] {
         const GlyphType* type = findGlyphType(o->glyph);
         if (!type) throw InputError(fmt::format("--glyph {}: unknown glyph type; glyph types: {}", o->glyph, glyphTypeNames()));
+#ifdef VOL_HAVE_MPI
+        if (dist::Session* session = mpiSession()) {
+            if (o->backend == "gl") throw InputError("--backend gl: under mpirun the bench draws sort-last with the CPU renderer; leave --backend out");
+            if (o->unshared || o->noLod) throw InputError("--unshared, --no-lod: single-process measurements; run the bench without mpirun for them");
+            return benchSortLast(*session, o->counts, *type, o->frames, o->width, o->height, o->json);
+        }
+#endif
         std::vector<bench::Backend> backends;
         if (o->backend != "gl") backends.push_back(bench::Backend::Cpu);
         if (o->backend != "cpu") backends.push_back(bench::Backend::Gl);

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "distributed.h"
 #include "vol/base/error.h"
 #include "vol/base/output_path.h"
 #include "vol/base/progress.h"
@@ -25,6 +26,7 @@ void addGenerateCommand(CLI::App& app) {
     cmd->add_option("--seed", o->settings.seed, "Random seed")->capture_default_str()->check(wholeNumber());
     cmd->add_option("-o,--out", o->out, "Output CSV file (.tsv: tab-separated)")->required()->check(nonEmpty("an output file name"));
     cmd->callback([o] {
+        requireOneProcess("generate");
         if (o->dataset != "2sphere") throw InputError(fmt::format("unknown data set {}; data sets: 2sphere", quotedText(o->dataset)));
         checkOutputPath(o->out, "-o");
         Table table = [&] {

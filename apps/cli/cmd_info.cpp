@@ -5,6 +5,7 @@
 #include <memory>
 #include <numeric>
 
+#include "distributed.h"
 #include "commands.h"
 #include "vol/base/text.h"
 #include "vol/data/time.h"
@@ -78,7 +79,10 @@ void addInfoCommand(CLI::App& app) {
     cmd->add_option("source", spec->data, "CSV or SQLite file, or 2sphere (default)")
         ->check(nonEmpty("a CSV or SQLite file, a postgresql:// URI or 2sphere"));
     addSourceOptions(*cmd, *spec);
-    cmd->callback([spec] { printInfo(loadSource(*spec)); });
+    cmd->callback([spec] {
+        requireOneProcess("info");
+        printInfo(loadSource(*spec));
+    });
 }
 
 }  // namespace vol::cli

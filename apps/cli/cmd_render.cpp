@@ -325,6 +325,7 @@ void addPickCommand(CLI::App& app) {
                     "stereo, 16-bit, 44100 Hz, mixed by OpenAL Soft's loopback device");
     cmd->add_option("--timbre", o->timbre, "Timbre of the tone: " + audio::timbreNames())->capture_default_str();
     cmd->callback([o, record] {
+        requireOneProcess("pick");
         if (record->count() > 0) return pickRecord(o->scene, o->record, o->json, o->sound);
         if (o->at.empty()) throw InputError("pick: give --at PX,PY (a pixel) or --record N (a record)");
         if (o->at[0] >= o->scene.width || o->at[1] >= o->scene.height)

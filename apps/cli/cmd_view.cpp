@@ -3,6 +3,7 @@
 
 #include <memory>
 
+#include "distributed.h"
 #include "scene_options.h"
 #include "viewer.h"
 #include "vol/base/error.h"
@@ -32,6 +33,7 @@ void addViewCommand(CLI::App& app) {
         ->capture_default_str()->check(CLI::IsMember({"auto", "cpu", "gl"}));
     addStereoOptions(*cmd, o->stereo);
     cmd->callback([o] {
+        requireOneProcess("view");
         BuiltScene b = buildScene(o->scene);  // checks the data, mapping and flags before any window opens
         viewer::ViewerOptions v = o->view;
         v.source = o->scene.source;

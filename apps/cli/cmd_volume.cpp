@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "distributed.h"
 #include "vol/base/error.h"
 #include "vol/base/output_path.h"
 #include "vol/base/progress.h"
@@ -147,6 +148,7 @@ void addVolumeCommand(CLI::App& app) {
         ->check(nonEmpty("an output file name"));
     cmd->add_option("--scale", o->scale, "Pixels per voxel in the PNG")->capture_default_str()->check(CLI::Range(1, 16));
     cmd->callback([o] {
+        requireOneProcess("volume");
         const GlyphType* type = findGlyphType(o->mapping.glyph);
         if (!type) throw InputError(fmt::format("--glyph {}: unknown glyph type; glyph types: {}", shownText(o->mapping.glyph), glyphTypeNames()));
         if (!o->stats && !o->templates && o->out.empty()) o->stats = true;

@@ -1,20 +1,64 @@
 // `volumetrics wall`: one picture per display wall (scene/walls.h), each through the off-axis frustum
-// of the wall as the head sees it, so that the walls of a CAVE join without a seam.
+// of the wall as the head sees it, so that the walls of a CAVE join without a seam. Under mpirun each
+// rank draws its walls (wall i on rank i mod K): rank 0 reads the head position of each frame (from
+// --head, a file or a UDP stream) and broadcasts it, and every rank waits for the others (a barrier,
+// the frame lock) before writing its frame.
 #include <fmt/format.h>
 
+#include <chrono>
+#include <cstring>
 #include <memory>
+#include <optional>
 
+#include "distributed.h"
 #include "scene_options.h"
 #include "vol/base/error.h"
 #include "vol/base/output_path.h"
 #include "vol/base/progress.h"
+#include "vol/io/head_tracking.h"
 #include "vol/io/png.h"
 #include "vol/render_cpu/cpu_renderer.h"
 #include "vol/scene/clusters.h"
 #include "vol/scene/frame_list.h"
 #include "vol/scene/walls.h"
+#ifdef VOL_HAVE_MPI
+#include "vol/dist/session.h"
+#endif
 
 namespace vol::cli {
+
+namespace {
+
+// Rank 0's value (a head position, a frame count), on every rank.
+template <class T>
+T fromRoot(T value) {
+#ifdef VOL_HAVE_MPI
+    if (dist::Session* s = mpiSession()) {
+        std::vector<char> bytes(sizeof value);
+        std::memcpy(bytes.data(), &value, sizeof value);
+        s->broadcast(bytes);
+        std::memcpy(&value, bytes.data(), sizeof value);
+    }
+#endif
+    return value;
+}
+
+void frameLock() {
+#ifdef VOL_HAVE_MPI
+    if (dist::Session* s = mpiSession()) s->barrier();
+#endif
+}
+
+RgbaImage drawWall(BuiltScene& b, GlyphResources& resources, const Camera& cam, const Wall& w) {
+    openClusters(b.scene, cam, w.width, w.height);
+    FrameOptions fo{.mode = b.mode, .grid = b.scene.prefs.grid};
+    const FrameList frame = buildFrameList(b.scene, cam, resources, w.width, w.height, fo);
+    CpuTarget target(w.width, w.height);
+    draw(frame, target);
+    return target.image();
+}
+
+}  // namespace
 
 void addWallCommand(CLI::App& app) {
     struct Options {
@@ -22,49 +66,118 @@ void addWallCommand(CLI::App& app) {
         std::string config;
         std::string prefix = "wall";
         std::vector<float> head;
+        std::string headFile;
+        int headUdp = -1;
+        int frames = 1;
+        double headWait = 10.0;
     };
     auto o = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand(
         "wall", "Render the scene on display walls (a CAVE): one PNG per wall of a configuration file, each through the frustum of the "
-                "wall as the head sees it (CPU renderer)");
+                "wall as the head sees it (CPU renderer); under mpirun, one rank per wall with the head broadcast and frames locked");
     addSceneOptions(*cmd, o->scene);
     cmd->add_option("--config", o->config,
-                    "FILE.json: the walls (corners in room coordinates, pixels), the head, room_to_world (README: Display walls)")
+                    "FILE.json: the walls (corners in room coordinates, pixels), the head, room_to_world, stereo (README: Display walls)")
         ->required()
         ->check(nonEmpty("a configuration file"));
-    cmd->add_option("-o,--out", o->prefix, "PREFIX: writes PREFIX-NAME.png for each wall NAME")->capture_default_str()
+    cmd->add_option("-o,--out", o->prefix, "PREFIX: writes PREFIX-NAME.png for each wall NAME (several frames: PREFIX-NAME_000.png ...)")
+        ->capture_default_str()
         ->check(nonEmpty("an output prefix"));
-    cmd->add_option("--head", o->head, "X,Y,Z: the head in room coordinates (default: the configuration's)")
-        ->delimiter(',')
-        ->expected(3)
-        ->check(numberIn(rules::kTarget));
-    cmd->callback([o] {
-        const DisplayConfig config = readDisplayConfig(o->config);
-        const glm::vec3 head = o->head.empty() ? config.head : glm::vec3(o->head[0], o->head[1], o->head[2]);
-        for (const Wall& w : config.walls)
-            if (static_cast<long long>(w.width) * w.height > kMaxImagePixels)
-                throw InputError(fmt::format("{}: wall {}: {}x{} pixels, larger than 64 megapixels", o->config, w.name, w.width, w.height));
-        BuiltScene b = buildScene(o->scene);
-        for (const Wall& w : config.walls) checkOutputPath(fmt::format("{}-{}.png", o->prefix, w.name), "-o");
-        reportRecords(b, "wall");
+    CLI::Option* head = cmd->add_option("--head", o->head, "X,Y,Z: the head in room coordinates (default: the configuration's)")
+                            ->delimiter(',')
+                            ->expected(3)
+                            ->check(numberIn(rules::kTarget));
+    CLI::Option* file = cmd->add_option("--head-file", o->headFile, "FILE: head positions, one frame each (lines \"X Y Z\"; README: Display walls)")
+                            ->check(nonEmpty("a head position file"));
+    CLI::Option* udp = cmd->add_option("--head-udp", o->headUdp, "PORT: head positions from a tracker, UDP datagrams \"X Y Z\"; each frame takes the newest")
+                           ->check(CLI::Range(0, 65535));
+    cmd->add_option("--frames", o->frames, "With --head-udp: frames to draw")->capture_default_str()->check(CLI::Range(1, 100000));
+    cmd->add_option("--head-wait", o->headWait, "With --head-udp: seconds to wait for the first position")->capture_default_str()
+        ->check(numberIn({0.0, 3600.0}));
+    head->excludes(file)->excludes(udp);
+    file->excludes(head)->excludes(udp);
+    udp->excludes(head)->excludes(file);
+    cmd->callback([o, udp] {
+        const int rank = mpiRank(), ranks = mpiSize();
+        if (o->frames > 1 && udp->count() == 0) throw InputError("--frames: goes with --head-udp (a head file has a frame per line)");
+        std::optional<DisplayConfig> configRead;
+        std::optional<BuiltScene> built;
+        std::vector<glm::vec3> heads;  // rank 0's
+        std::unique_ptr<UdpHeadReceiver> receiver;
+        int frames = o->frames;
+        together([&] {  // an input error on any rank stops them all
+            configRead.emplace(readDisplayConfig(o->config));
+            for (const Wall& w : configRead->walls) {
+                const long long eyes = configRead->stereo.mode == StereoMode::SideBySide || configRead->stereo.mode == StereoMode::TopBottom ? 2 : 1;
+                if (eyes * w.width * w.height > kMaxImagePixels)
+                    throw InputError(fmt::format("{}: wall {}: {}x{} pixels{}, larger than 64 megapixels", o->config, w.name, w.width, w.height,
+                                                 eyes == 2 ? " per eye" : ""));
+            }
+            if (!o->headFile.empty()) {
+                if (rank == 0) heads = readHeadFile(o->headFile);
+                frames = static_cast<int>(heads.size());
+            }
+            if (rank == 0 && udp->count() > 0) receiver = std::make_unique<UdpHeadReceiver>(o->headUdp);
+            built.emplace(buildScene(o->scene));
+        });
+        // the frame count is rank 0's (it read the file)
+        frames = fromRoot(frames);
+        const DisplayConfig& config = *configRead;
+        BuiltScene& b = *built;
+        auto mine = [&](std::size_t wall) { return static_cast<int>(wall % static_cast<std::size_t>(ranks)) == rank; };
+        auto outPath = [&](const Wall& w, int f) { return framePath(fmt::format("{}-{}.png", o->prefix, w.name), f, frames).string(); };
+        together([&] {
+            for (std::size_t i = 0; i < config.walls.size(); ++i)
+                if (mine(i))
+                    for (int f = 0; f < frames; ++f) checkOutputPath(outPath(config.walls[i], f), "-o");
+        });
+        if (rank == 0) {
+            reportRecords(b, "wall");
+            if (ranks > static_cast<int>(config.walls.size()))
+                fmt::print(stderr, "wall: {} ranks for {} walls: ranks {} to {} have no wall\n", ranks, config.walls.size(), config.walls.size(), ranks - 1);
+        }
         b.scene.prefs.legend = false;  // a legend on every wall would repeat; the axes and grid stay in the room
         GlyphResources resources(b.scene.prefs.resolution, b.scene.prefs.templateLevels);
-        for (const Wall& w : config.walls) {
-            const Camera cam = wallCamera(config, w, head);
-            openClusters(b.scene, cam, w.width, w.height);
-            RgbaImage img;
-            {
-                PhaseProgress progress(fmt::format("wall {}: drawing {} glyphs", w.name, b.scene.glyphs.size()), "stacks sliced");
-                FrameOptions fo{.mode = b.mode, .grid = b.scene.prefs.grid, .progress = [&progress](std::size_t d, std::size_t t) { progress(d, t); }};
-                const FrameList frame = buildFrameList(b.scene, cam, resources, w.width, w.height, fo);
-                CpuTarget target(w.width, w.height);
-                draw(frame, target);
-                img = target.image();
+        const glm::vec3 configured = o->head.empty() ? config.head : glm::vec3(o->head[0], o->head[1], o->head[2]);
+        const bool stereo = config.stereo.mode != StereoMode::Off;
+        for (int f = 0; f < frames; ++f) {
+            glm::vec3 at = configured;
+            if (rank == 0 && !heads.empty()) at = heads[static_cast<std::size_t>(f)];
+            if (rank == 0 && receiver) {
+                const auto p = receiver->newest(f == 0 ? static_cast<int>(o->headWait * 1000.0) : 0);
+                if (!p) {
+                    fmt::print(stderr, "wall: no head position on UDP port {} within {:g} s; using the configuration's\n", receiver->port(), o->headWait);
+                } else {
+                    at = *p;
+                }
             }
-            const std::string path = fmt::format("{}-{}.png", o->prefix, w.name);
-            writePng(path, img);
-            fmt::print(stderr, "wrote {} (wall {}, {}x{}, {} glyphs)\n", path, w.name, w.width, w.height, b.scene.glyphs.size());
+            at = fromRoot(at);
+            const auto start = std::chrono::steady_clock::now();
+            std::vector<std::pair<std::string, RgbaImage>> drawn;
+            for (std::size_t i = 0; i < config.walls.size(); ++i) {
+                if (!mine(i)) continue;
+                const Wall& w = config.walls[i];
+                PhaseProgress progress(fmt::format("wall {}: drawing {} glyphs", w.name, b.scene.glyphs.size()));
+                RgbaImage img = stereo ? composeStereo(drawWall(b, resources, wallCamera(config, w, wallEye(config, at, -1)), w),
+                                                       drawWall(b, resources, wallCamera(config, w, wallEye(config, at, +1)), w), config.stereo.mode)
+                                       : drawWall(b, resources, wallCamera(config, w, at), w);
+                drawn.emplace_back(w.name, std::move(img));
+            }
+            const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            frameLock();  // every wall's frame is ready: all are shown (written) together
+            for (std::size_t k = 0, i = 0; i < config.walls.size(); ++i) {
+                if (!mine(i)) continue;
+                const std::string path = outPath(config.walls[i], f);
+                writePng(path, drawn[k].second);
+                fmt::print(stderr, "wrote {} (wall {}, {}x{}, {} glyphs, head {:g},{:g},{:g}{}{}, {:.2f} s)\n", path, config.walls[i].name,
+                           drawn[k].second.width, drawn[k].second.height, b.scene.glyphs.size(), at.x, at.y, at.z,
+                           stereo ? fmt::format(", stereo {}", stereoModeName(config.stereo.mode)) : std::string(),
+                           ranks > 1 ? fmt::format(", rank {}", rank) : std::string(), seconds);
+                ++k;
+            }
         }
+        if (receiver && receiver->ignored() > 0)
+            fmt::print(stderr, "wall: {} of {} UDP datagrams were not head positions (expected \"X Y Z\")\n", receiver->ignored(), receiver->received());
     });
 }
 

@@ -66,9 +66,9 @@ int runDistributed(int argc, char** argv) {
         threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(std::max(1, cores / ranks)));
     }
     const int code = run(argc, argv);
-    // A rank that failed alone must not leave the others waiting in a collective: with several ranks,
-    // a failure ends them all (those that failed because another did, PeerFailed, end quietly).
-    if (code != 0 && session->size() > 1) {
+    // A rank that failed alone must not leave the others waiting in a collective: unless every rank
+    // ends here soon (a failure they all met: bad input), a failure ends them all (MPI_Abort).
+    if (code != 0 && session->size() > 1 && !session->allArrive(10.0)) {
         std::fflush(stderr);
         session->abort(code);
     }

@@ -2,7 +2,9 @@
 
 #include <mpi.h>
 
+#include <chrono>
 #include <cstdlib>
+#include <thread>
 #include <stdexcept>
 
 namespace vol::dist {
@@ -67,6 +69,19 @@ std::vector<double> Session::gather(double value) const {
     std::vector<double> out(static_cast<std::size_t>(size_));
     MPI_Allgather(&value, 1, MPI_DOUBLE, out.data(), 1, MPI_DOUBLE, MPI_COMM_WORLD);
     return out;
+}
+
+bool Session::allArrive(double seconds) const {
+    MPI_Request request;
+    MPI_Ibarrier(MPI_COMM_WORLD, &request);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    for (;;) {
+        int done = 0;
+        MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+        if (done) return true;
+        if (std::chrono::steady_clock::now() > deadline) return false;  // the request is left: the process aborts
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
 }
 
 void Session::abort(int code) const {

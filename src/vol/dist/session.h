@@ -35,6 +35,9 @@ public:
     std::vector<double> gather(double value) const;
     /// Ends every rank's process with this exit status (MPI_Abort).
     [[noreturn]] void abort(int code) const;
+    /// Whether every rank reaches this call within `seconds` (a non-blocking barrier, polled): a rank
+    /// that failed uses it to tell a failure all ranks met (they all end normally) from its own.
+    bool allArrive(double seconds) const;
 
     /// The process's session, or nullptr when not started by an MPI launcher (or not built with MPI).
     static Session* current();

@@ -48,8 +48,8 @@ DisplayConfig parseDisplayConfig(std::string_view text, const std::string& file)
     }
     if (!doc.is_object()) fail(file, "the document", "expected an object with \"walls\"");
     for (const auto& [key, value] : doc.items())
-        if (key != "walls" && key != "head" && key != "room_to_world")
-            fail(file, quotedText(key, 64), "unknown key (expected walls, head, room_to_world)");
+        if (key != "walls" && key != "head" && key != "room_to_world" && key != "stereo")
+            fail(file, quotedText(key, 64), "unknown key (expected walls, head, room_to_world, stereo)");
     DisplayConfig c;
     if (doc.contains("head")) c.head = point(doc["head"], file, "head");
     if (doc.contains("room_to_world")) {
@@ -63,6 +63,28 @@ DisplayConfig parseDisplayConfig(std::string_view text, const std::string& file)
             c.roomScale = r["scale"].get<float>();
         }
         if (r.contains("offset")) c.roomOffset = point(r["offset"], file, "room_to_world.offset");
+    }
+    if (doc.contains("stereo")) {
+        const json& st = doc["stereo"];
+        if (!st.is_object()) fail(file, "stereo", "expected {\"mode\": M, \"eye_separation\": S, \"right\": [x, y, z]}");
+        for (const auto& [key, value] : st.items())
+            if (key != "mode" && key != "eye_separation" && key != "right")
+                fail(file, "stereo." + quotedText(key, 64), "unknown key (expected mode, eye_separation, right)");
+        if (!st.contains("mode") || !st["mode"].is_string()) fail(file, "stereo.mode", "expected anaglyph, side-by-side, top-bottom or off");
+        const auto mode = parseStereoMode(st["mode"].get<std::string>());
+        if (!mode) fail(file, "stereo.mode", fmt::format("{}: expected anaglyph, side-by-side, top-bottom or off", quotedText(st["mode"].get<std::string>(), 64)));
+        c.stereo.mode = *mode;
+        if (st.contains("eye_separation")) {
+            const json& e = st["eye_separation"];
+            if (!e.is_number() || !(e.get<double>() > 0.0) || !(e.get<double>() <= 1e3))
+                fail(file, "stereo.eye_separation", "expected a number above 0 and at most 1000 (room units)");
+            c.stereo.separation = e.get<float>();
+        }
+        if (st.contains("right")) {
+            const glm::vec3 r = point(st["right"], file, "stereo.right");
+            if (!(glm::length(r) > 1e-6f)) fail(file, "stereo.right", "expected a direction, not [0, 0, 0]");
+            c.stereo.right = glm::normalize(r);
+        }
     }
     if (!doc.contains("walls") || !doc["walls"].is_array() || doc["walls"].empty())
         fail(file, "walls", "expected a list of at least one wall");
@@ -122,6 +144,10 @@ DisplayConfig readDisplayConfig(const std::string& path) {
 }
 
 Camera wallCamera(const DisplayConfig& config, const Wall& wall) { return wallCamera(config, wall, config.head); }
+
+glm::vec3 wallEye(const DisplayConfig& config, const glm::vec3& head, int eye) {
+    return head + config.stereo.right * (0.5f * config.stereo.separation * static_cast<float>(eye));
+}
 
 Camera wallCamera(const DisplayConfig& config, const Wall& wall, const glm::vec3& headRoom) {
     // In world units: the corners, the head, the wall's axes and inward normal.

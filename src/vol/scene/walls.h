@@ -8,7 +8,10 @@
 //   {"walls": [{"name": "front", "lower_left": [-1,-1,-1], "lower_right": [1,-1,-1], "upper_left": [-1,1,-1],
 //               "pixels": [1024, 1024]}, ...],
 //    "head": [0, 0, 0],                                   // optional, default the origin
-//    "room_to_world": {"scale": 0.5, "offset": [0.5, 0.5, 0.5]}}   // optional: world = offset + scale * room
+//    "room_to_world": {"scale": 0.5, "offset": [0.5, 0.5, 0.5]},   // optional: world = offset + scale * room
+//    "stereo": {"mode": "side-by-side", "eye_separation": 0.065, "right": [1, 0, 0]}}  // optional: a pair per wall
+// With stereo each wall is drawn twice, from each eye (the head -+ half the separation along `right`,
+// room units), each through the wall's own off-axis frustum: the wall is the focal plane.
 // Walls are vertical (their upper-left corner straight above the lower-left one, room y up) and
 // rectangular; lower-right lies to the right of lower-left as the head sees the wall; their pixels are
 // square (the pixel size has the wall's aspect ratio, within 1%).
@@ -18,6 +21,7 @@
 #include <vector>
 
 #include "vol/scene/camera.h"
+#include "vol/scene/stereo.h"
 
 namespace vol {
 
@@ -27,8 +31,15 @@ struct Wall {
     int width = 0, height = 0;                            // pixels
 };
 
+struct WallStereo {
+    StereoMode mode = StereoMode::Off;
+    float separation = 0.065f;       // room units between the eyes
+    glm::vec3 right{1.0f, 0, 0};     // unit: from the left eye to the right one, in the room
+};
+
 struct DisplayConfig {
     std::vector<Wall> walls;
+    WallStereo stereo;
     glm::vec3 head{0.0f};               // room coordinates
     float roomScale = 1.0f;             // world = roomOffset + roomScale * room
     glm::vec3 roomOffset{0.0f};
@@ -49,5 +60,8 @@ DisplayConfig readDisplayConfig(const std::string& path);
 /// The second form takes a tracked head position (room coordinates) instead of the configuration's.
 Camera wallCamera(const DisplayConfig& config, const Wall& wall);
 Camera wallCamera(const DisplayConfig& config, const Wall& wall, const glm::vec3& head);
+
+/// One eye of a head (room coordinates): eye -1 the left, +1 the right (the configuration's stereo).
+glm::vec3 wallEye(const DisplayConfig& config, const glm::vec3& head, int eye);
 
 }  // namespace vol
