@@ -29,10 +29,10 @@ inline std::string shellQuote(const std::string& s) {
     return q + "'";
 }
 
-/// `volumetrics ARGS` (ARGS as sh reads them), stderr with stdout.
-inline CliRun runCli(const std::string& args) {
+/// A command line for sh, stderr with stdout.
+inline CliRun runShell(const std::string& command) {
     CliRun r;
-    const std::string cmd = shellQuote(kCli) + " " + args + " 2>&1";
+    const std::string cmd = command + " 2>&1";
     std::FILE* p = ::popen(cmd.c_str(), "r");
     if (!p) return r;
     char buf[4096];
@@ -42,5 +42,8 @@ inline CliRun runCli(const std::string& args) {
     r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
     return r;
 }
+
+/// `volumetrics ARGS` (ARGS as sh reads them), stderr with stdout.
+inline CliRun runCli(const std::string& args) { return runShell(shellQuote(kCli) + " " + args); }
 
 }  // namespace vol::test
