@@ -143,6 +143,38 @@ TEST(Walls, TwoCoplanarWallsEqualOneWideWall) {
     EXPECT_LE(off, 160u * 160u / 500) << "more than 0.2% of the pixels differ by more than 2 levels";
 }
 
+// Stereo per wall: each eye through the wall's own frustum, the wall the focal plane. A point behind the
+// wall has uncrossed parallax (the right eye's image to the right), one in front crossed, one on the
+// wall none; the size is the separation times (1 - D/d) on the wall (D the wall's distance, d the point's).
+TEST(Walls, StereoPairsHaveTheParallaxOfTheEyeSeparation) {
+    std::string text = kCave;
+    text.insert(text.rfind('}'), R"(, "stereo": {"mode": "side-by-side", "eye_separation": 0.2, "right": [2, 0, 0]})");
+    const DisplayConfig c = parseDisplayConfig(text, "cave.json");
+    ASSERT_EQ(c.stereo.mode, StereoMode::SideBySide);
+    EXPECT_EQ(c.stereo.right, glm::vec3(1, 0, 0));
+    const Wall& front = c.walls[1];  // z = -1, 2 x 2 room units on 160 pixels: 80 pixels a unit
+    const glm::vec3 head = c.head;
+    const Camera left = wallCamera(c, front, wallEye(c, head, -1)), right = wallCamera(c, front, wallEye(c, head, +1));
+    for (float d : {0.5f, 1.0f, 2.0f, 4.0f}) {
+        const glm::vec3 p = c.toWorld(glm::vec3(0.1f, 0.2f, -d));
+        const float parallax = right.project(p, kPx, kPx).x - left.project(p, kPx, kPx).x;
+        EXPECT_NEAR(parallax, 0.2f * (1.0f - 1.0f / d) * 80.0f, 0.01f) << "depth " << d;
+        EXPECT_NEAR(right.project(p, kPx, kPx).y, left.project(p, kPx, kPx).y, 1e-3f) << "no vertical parallax";
+    }
+    // Drawn: a glyph 2 units away (behind the wall) moves right by 8 pixels from the left eye to the right.
+    const Scene s = glyphsAt({c.toWorld(glm::vec3(0.0f, 0.0f, -2.0f))}, 0.08f);
+    auto centreX = [](const RgbaImage& img) {
+        double sum = 0, n = 0;
+        for (int y = 0; y < img.height; ++y)
+            for (int x = 0; x < img.width; ++x)
+                if (lit(img, x, y)) sum += x, n += 1;
+        return n > 0 ? sum / n : -1.0;
+    };
+    const double l = centreX(renderWall(s, left, kPx, kPx)), r = centreX(renderWall(s, right, kPx, kPx));
+    ASSERT_GT(l, 0.0);
+    EXPECT_NEAR(r - l, 8.0, 1.0);
+}
+
 TEST(Walls, BadConfigurationsNameTheField) {
     auto fails = [](const std::string& text, const char* says) {
         try {
@@ -170,6 +202,10 @@ TEST(Walls, BadConfigurationsNameTheField) {
           "names another wall");
     fails(R"({"walls": [{)" + wall + R"(, "pixels": [10, 10]}], "head": [0, "x", 0]})", "head: expected [x, y, z]");
     fails(R"({"walls": [{)" + wall + R"(, "pixels": [10, 10]}], "room_to_world": {"scale": -1}})", "room_to_world.scale");
+    fails(R"({"walls": [{)" + wall + R"(, "pixels": [10, 10]}], "stereo": {"mode": "quad"}})", "stereo.mode");
+    fails(R"({"walls": [{)" + wall + R"(, "pixels": [10, 10]}], "stereo": {"mode": "anaglyph", "eye_separation": 0}})", "stereo.eye_separation");
+    fails(R"({"walls": [{)" + wall + R"(, "pixels": [10, 10]}], "stereo": {"mode": "anaglyph", "right": [0, 0, 0]}})", "stereo.right");
+    fails(R"({"walls": [{)" + wall + R"(, "pixels": [10, 10]}], "stereo": {"mode": "anaglyph", "eyes": 2}})", "unknown key");
 }
 
 }  // namespace
