@@ -100,7 +100,7 @@ void benchSortLast(dist::Session& session, const std::vector<std::size_t>& count
         const Scene scene = bench::makeProtocolScene(type, n);
         GlyphResources resources(scene.prefs.resolution, scene.prefs.templateLevels);
         struct Mean {
-            double frame = 0, draw = 0, composite = 0;
+            double frame = 0, draw = 0, composite = 0, split = 0, overlay = 0;
         };
         auto run = [&](RenderMode mode, int count, float turn) {
             Mean m;
@@ -111,6 +111,8 @@ void benchSortLast(dist::Session& session, const std::vector<std::size_t>& count
                 m.frame += renderer.last().frameS / count;
                 m.draw += session.max(renderer.last().drawS) / count;
                 m.composite += renderer.last().compositeS / count;
+                m.split += renderer.last().splitS / count;
+                m.overlay += renderer.last().overlayS / count;
                 cam.azimuth += turn;
             }
             return m;
@@ -130,9 +132,9 @@ void benchSortLast(dist::Session& session, const std::vector<std::size_t>& count
             for (double p : peaks) list += fmt::format("{}{:.1f}", list.empty() ? "" : ", ", p);
             fmt::print("{{\"bench\": \"sort-last\", \"np\": {}, \"n\": {}, \"width\": {}, \"height\": {}, \"glyph\": \"{}\", \"hd_first_s\": {:.4f}, "
                        "\"hd_frame_s\": {:.4f}, \"hd_draw_s\": {:.4f}, \"hd_composite_s\": {:.4f}, \"nav_frame_s\": {:.4f}, \"nav_draw_s\": {:.4f}, "
-                       "\"nav_composite_s\": {:.4f}, \"peak_mib\": [{}], \"straddling\": {:.0f}, \"icet\": \"{}\"}}\n",
+                       "\"nav_composite_s\": {:.4f}, \"hd_split_s\": {:.4f}, \"hd_overlay_s\": {:.4f}, \"peak_mib\": [{}], \"straddling\": {:.0f}, \"icet\": \"{}\"}}\n",
                        session.size(), n, width, height, type.name(), first.frame, hd.frame, hd.draw, hd.composite, nav.frame, nav.draw, nav.composite,
-                       list, straddling, dist::IceTCompositor::version());
+                       hd.split, hd.overlay, list, straddling, dist::IceTCompositor::version());
         } else {
             fmt::print("{:>8} | {:>8.3f} {:>8.3f} {:>8.3f} {:>8.3f} | {:>8.3f} {:>8.3f} {:>8.3f} | {:>9.0f} {:>9.0f}\n", n, first.frame, hd.frame,
                        hd.draw, hd.composite, nav.frame, nav.draw, nav.composite, peakMax, straddling);

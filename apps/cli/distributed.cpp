@@ -91,13 +91,23 @@ RgbaImage SortLastRenderer::render(const Scene& scene, const Camera& camera, Gly
     auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
     const auto start = Clock::now();
     timing_ = {};
-    const KdSplit split = splitScene(scene, resources, session_.size());
+    // The split depends on the glyphs' places only: made again when the glyph table changes.
+    const std::uint64_t hash = scene.type && !scene.glyphs.empty() ? resources.table(scene).hash : 0;
+    if (!split_ || hash != splitHash_) {
+        split_ = splitScene(scene, resources, session_.size());
+        splitHash_ = hash;
+    }
+    const KdSplit& split = *split_;
     timing_.splitS = since(start);
     const auto drawStart = Clock::now();
     drawPart(scene, camera, resources, width, height, split, session_.rank(), options, part_);
     timing_.drawS = since(drawStart);
     timing_.glyphs = split.members[static_cast<std::size_t>(session_.rank())].size();
     const std::vector<int> order = split.frontToBack(camera);  // part k is rank k's
+    // The ranks meet first, so that the compositing time is IceT's and not the wait for the slowest part.
+    const auto waitStart = Clock::now();
+    session_.barrier();
+    timing_.waitS = since(waitStart);
     compositor_->composite(part_, order, composite_);
     timing_.compositeS = compositor_->lastSeconds();
     RgbaImage image;

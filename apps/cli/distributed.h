@@ -4,6 +4,8 @@
 // Without an MPI launcher (or built without MPI) every command runs as one process.
 #include <exception>
 #include <functional>
+#include <memory>
+#include <optional>
 #include <string>
 
 #include "vol/base/image.h"
@@ -48,7 +50,8 @@ public:
     ~SortLastRenderer();
 
     struct Timing {
-        double splitS = 0, drawS = 0, compositeS = 0, overlayS = 0, frameS = 0;  // this rank's
+        // this rank's: the split, its part, waiting for the other parts, IceT, the overlay and 8-bit image (rank 0), all
+        double splitS = 0, drawS = 0, waitS = 0, compositeS = 0, overlayS = 0, frameS = 0;
         std::size_t glyphs = 0;  // this rank's part (straddling glyphs in two parts count in both)
     };
     /// The picture on rank 0 (opaque, over black); an empty image on the others. A collective.
@@ -59,6 +62,8 @@ private:
     dist::Session& session_;
     std::unique_ptr<dist::IceTCompositor> compositor_;
     CpuTarget part_, composite_;
+    std::optional<KdSplit> split_;
+    std::uint64_t splitHash_ = 0;  // GlyphTable::hash of the table split_ was made from
     Timing timing_;
 };
 #endif

@@ -21,9 +21,12 @@ namespace {
 
 std::filesystem::path outDir() { return test::testOutputDir("mpi"); }
 
-// `mpirun -np K volumetrics ARGS` on this machine (as root too: the test machines run as root).
+// `mpirun -np K volumetrics ARGS` on this machine (as root too: the test machines run as root). Under
+// AddressSanitizer the ranks keep every check but the leak check: OpenMPI leaves its plugins'
+// allocations at MPI_Finalize (unloaded, so no suppression can name them).
 test::CliRun runMpi(int ranks, const std::string& args) {
-    return test::runShell(fmt::format("env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 {} --oversubscribe -np {} {} {}",
+    return test::runShell(fmt::format("env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ASAN_OPTIONS=\"${{ASAN_OPTIONS:-}}:detect_leaks=0\" "
+                                      "{} --oversubscribe -np {} {} {}",
                                       shellQuote(VOL_MPIEXEC), ranks, shellQuote(test::kCli), args));
 }
 
