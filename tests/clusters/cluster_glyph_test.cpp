@@ -204,7 +204,9 @@ TEST(ClusterGlyphs, MembersAreHiddenFromOutsideAndShowFromInside) {
     EXPECT_GT(differingPixels(render(c.scene, inside), render(noMembers, inside)), 2000u);
     // and a click at the middle of the view finds a member, not the cluster glyph
     const auto hit = pick(c.scene, inside, res, kW / 2.0f, kH / 2.0f, kW, kH);
-    if (hit) EXPECT_NE(hit->record, kNoRecord);
+    if (hit) {
+        EXPECT_NE(hit->record, kNoRecord);
+    }
 }
 
 TEST(ClusterGlyphs, OpennessGrowsAsTheGlyphFillsTheView) {

@@ -217,7 +217,9 @@ TEST(PlotOverlay, TextureLegendShowsThePattern) {
             FrameList f;
             const RgbaImage img = render(p.scene, res, Camera{}, &f);
             for (const PlacedLegend& e : f.layout.entries)
-                if (std::string(featureName(e.feature)) == feature) EXPECT_EQ(e.kind, "samples");
+                if (std::string(featureName(e.feature)) == feature) {
+                    EXPECT_EQ(e.kind, "samples");
+                }
             return samplePatches(img, f, *parseFeature(feature), 5);
         };
         const auto stripes = patches(TexturePattern::Stripes), dots = patches(TexturePattern::Dots);
