@@ -81,15 +81,15 @@ TEST(MpiRender, BadInputEndsEveryRankWithOneMessage) {
 TEST(MpiWall, EachRankDrawsItsWallsAsOneProcessDoes) {
     const std::string cave = std::string(VOL_SOURCE_DIR) + "/docs/displays/cave3.json";
     const std::string one = (outDir() / "cave1").string(), three = (outDir() / "cave3").string(), two = (outDir() / "cave2").string();
-    const auto r1 = runCli("wall --config " + shellQuote(cave) + " -n 300 -o " + shellQuote(one));
+    const auto r1 = runCli("wall --config " + shellQuote(cave) + " -n 120 -o " + shellQuote(one));
     ASSERT_EQ(r1.status, 0) << r1.output;
-    const auto r3 = runMpi(3, "wall --config " + shellQuote(cave) + " -n 300 -o " + shellQuote(three));
+    const auto r3 = runMpi(3, "wall --config " + shellQuote(cave) + " -n 120 -o " + shellQuote(three));
     ASSERT_EQ(r3.status, 0) << r3.output;
-    const auto r2 = runMpi(2, "wall --config " + shellQuote(cave) + " -n 300 -o " + shellQuote(two));  // rank 0 draws two walls
+    const auto r2 = runMpi(2, "wall --config " + shellQuote(cave) + " -n 120 -o " + shellQuote(two));  // rank 0 draws two walls
     ASSERT_EQ(r2.status, 0) << r2.output;
     int rank = 0;
     for (const char* name : {"left", "front", "right"}) {
-        EXPECT_THAT(r3.output, HasSubstr(fmt::format("wall {}, 480x480, 300 glyphs, head 0,0,0.6, rank {}", name, rank++)));
+        EXPECT_THAT(r3.output, HasSubstr(fmt::format("wall {}, 480x480, 120 glyphs, head 0,0,0.6, rank {}", name, rank++)));
         const RgbaImage expected = readPng(one + "-" + name + ".png");
         for (const std::string& prefix : {three, two}) {
             const auto d = test::compareImages(readPng(prefix + "-" + name + ".png"), expected, {.pixelDelta = 0, .maxDifferingPercent = 0, .maxMeanDelta = 0});

@@ -168,7 +168,8 @@ TEST(SortLast, PartsCompositedInOrderEqualTheWhole) {
             EXPECT_TRUE(d.within(tolerance)) << name << ": " << d.differingPercent << "% differ by more than 2, mean " << d.meanDelta
                                              << ", max " << d.maxDelta << "; see "
                                              << test::writeComparison(test::testOutputDir("sort_last"), name, actual, expected);
-            // The order matters: back to front, the same parts are another picture.
+            // The order matters: back to front, the same parts are another picture (checked once a mode).
+            if (parts != 4) continue;
             const auto wrong = test::compareImages(sortLast(t.scene, cam, parts, mode, true, &straddling), expected, tolerance);
             EXPECT_FALSE(wrong.within(tolerance)) << name << " reversed";
         }

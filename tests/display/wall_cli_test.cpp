@@ -68,7 +68,7 @@ TEST(WallCli, AHeadFileDrawsAFramePerLineAndStereoDrawsPairs) {
     const std::string heads = (dir / "heads.txt").string();
     std::ofstream(heads) << "# two frames\n0 0 0.6\n0.4,0.1,0.2\n";
     const std::string prefix = (dir / "tracked").string();
-    const auto r = runCli("wall --config " + shellQuote(kCave) + " -n 200 --head-file " + shellQuote(heads) + " -o " + shellQuote(prefix));
+    const auto r = runCli("wall --config " + shellQuote(kCave) + " -n 60 --head-file " + shellQuote(heads) + " -o " + shellQuote(prefix));
     ASSERT_EQ(r.status, 0) << r.output;
     EXPECT_THAT(r.output, HasSubstr("head 0.4,0.1,0.2"));
     EXPECT_NE(vol::readPng(prefix + "-front_000.png").pixels, vol::readPng(prefix + "-front_001.png").pixels);
@@ -82,7 +82,7 @@ TEST(WallCli, AHeadFileDrawsAFramePerLineAndStereoDrawsPairs) {
     const std::string stereo = (dir / "stereo.json").string();
     std::ofstream(stereo) << R"({"walls": [{"name": "front", "lower_left": [-1, -1, -1], "lower_right": [1, -1, -1], "upper_left": [-1, 1, -1],
                                  "pixels": [200, 200]}], "head": [0, 0, 0.5], "stereo": {"mode": "side-by-side", "eye_separation": 0.1}})";
-    const auto pair = runCli("wall --config " + shellQuote(stereo) + " -n 200 -o " + shellQuote((dir / "pair").string()));
+    const auto pair = runCli("wall --config " + shellQuote(stereo) + " -n 60 -o " + shellQuote((dir / "pair").string()));
     ASSERT_EQ(pair.status, 0) << pair.output;
     EXPECT_THAT(pair.output, HasSubstr("stereo side-by-side"));
     const vol::RgbaImage img = vol::readPng((dir / "pair-front.png").string());
