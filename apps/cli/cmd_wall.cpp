@@ -117,7 +117,10 @@ void addWallCommand(CLI::App& app) {
                 if (rank == 0) heads = readHeadFile(o->headFile);
                 frames = static_cast<int>(heads.size());
             }
-            if (rank == 0 && udp->count() > 0) receiver = std::make_unique<UdpHeadReceiver>(o->headUdp);
+            if (rank == 0 && udp->count() > 0) {
+                receiver = std::make_unique<UdpHeadReceiver>(o->headUdp);
+                fmt::print(stderr, "wall: listening for head positions on UDP port {}\n", receiver->port());
+            }
             built.emplace(buildScene(o->scene));
         });
         // the frame count is rank 0's (it read the file)

@@ -57,8 +57,11 @@ TEST(MpiRender, RanksComposeTheOneProcessPicture) {
             EXPECT_GT(d.nonBlackPercent, 5.0);
             EXPECT_TRUE(d.within(kTolerance)) << ranks << " ranks, " << mode << ": " << d.differingPercent << "% differ, mean " << d.meanDelta
                                               << "; see " << test::writeComparison(outDir(), fmt::format("np{}_{}", ranks, mode), actual, expected);
-            // in fact the same to the byte on this machine: float compositing in the same order
-            EXPECT_LE(d.maxDelta, 1) << ranks << " ranks, " << mode;
+            // In fact far closer: float compositing in visibility order. Where glyphs that intersect (composited slice
+            // by slice in one process, by their slices' depths) meet a split plane, a few pixels may composite in
+            // another order; at most 1 in 10,000 differs by more than 2 (in this scene none does).
+            const test::ImageTolerance strict{.pixelDelta = 2, .maxDifferingPercent = 0.01, .maxMeanDelta = 0.01};
+            EXPECT_TRUE(test::compareImages(actual, expected, strict).within(strict)) << ranks << " ranks, " << mode << ": max " << d.maxDelta;
         }
     }
 }
