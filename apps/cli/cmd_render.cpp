@@ -46,9 +46,9 @@ namespace {
 // `mpirun -np K volumetrics render`: sort-last across the ranks, rank 0 writes (DESIGN 12).
 void renderSortLast(dist::Session& session, const SceneOptions& options, const std::string& out, int orbit, const StereoSettings& pair,
                     const std::string& stereoName, const std::string& backend, bool gpuSlicing, const std::string& describe) {
-    if (backend == "gl")
-        throw InputError("--backend gl: under mpirun every rank draws its part of the glyphs with the CPU renderer (sort-last); leave --backend out");
-    if (gpuSlicing) throw InputError("--gpu-slicing: an OpenGL option; under mpirun the ranks draw with the CPU renderer");
+#ifndef VOL_HAVE_GL
+    if (backend == "gl") throw InputError("--backend gl: this volumetrics was built without OpenGL (VOL_BUILD_GL=OFF)");
+#endif
     if (!describe.empty())
         throw InputError("--describe: under mpirun the glyphs are split among the ranks and no rank holds the whole frame; run without mpirun to describe it");
     std::optional<BuiltScene> built;
@@ -60,14 +60,40 @@ void renderSortLast(dist::Session& session, const SceneOptions& options, const s
     BuiltScene& b = *built;
     if (session.root()) reportRecords(b, "render");
     GlyphResources resources(b.scene.prefs.resolution, b.scene.prefs.templateLevels);
+    std::string drawnBy = "CPU renderer";
+#ifdef VOL_HAVE_GL
+    // Each rank its own context (on a cluster, its node's GPU); all ranks use OpenGL or none does.
+    std::unique_ptr<gl::EglContext> context;
+    std::unique_ptr<gl::Renderer> glRenderer;
+    if (backend != "cpu") {
+        std::string why;
+        context = gl::EglContext::create(&why);
+        const bool everywhere = session.allOk(context != nullptr);
+        if (!everywhere && backend == "gl")
+            together([&] {
+                if (!context) throw std::runtime_error("--backend gl: no OpenGL 4.3 context: " + why);
+            });
+        if (everywhere) {
+            glRenderer = std::make_unique<gl::Renderer>();
+            drawnBy = "gl: " + context->info().renderer;
+        } else {
+            context.reset();
+            if (session.root()) fmt::print(stderr, "render: no OpenGL context on every rank; the ranks draw with the CPU renderer\n");
+        }
+    }
+    SortLastRenderer renderer(session, glRenderer.get());
+    const bool gl = glRenderer != nullptr;  // --gpu-slicing is OpenGL's, as in one process
+#else
+    const bool gl = false;
     SortLastRenderer renderer(session);
+#endif
     const bool stereo = pair.mode != StereoMode::Off;
     for (int f = 0; f < orbit; ++f) {
         const Camera cam = b.cameraAt(360.0f * static_cast<float>(f) / static_cast<float>(orbit), options.width, options.height);
         openClusters(b.scene, cam, options.width, options.height);
         double drawMax = 0, composite = 0, frame = 0, members = 0;
         auto view = [&](const Camera& c) {
-            RgbaImage img = renderer.render(b.scene, c, resources, options.width, options.height, {.mode = b.mode});
+            RgbaImage img = renderer.render(b.scene, c, resources, options.width, options.height, {.mode = b.mode, .volumeSlicing = gpuSlicing && gl});
             drawMax += session.max(renderer.last().drawS);
             members = 0;
             for (double g : session.gather(static_cast<double>(renderer.last().glyphs))) members += g;
@@ -86,10 +112,10 @@ void renderSortLast(dist::Session& session, const SceneOptions& options, const s
         if (!session.root()) continue;
         const std::string path = framePath(out, f, orbit).string();
         writePng(path, img);
-        fmt::print(stderr, "wrote {} ({} {} glyphs, {}x{}, {}, sort-last on {} ranks: frame {:.3f} s, slowest part {:.3f} s, IceT {} composite "
+        fmt::print(stderr, "wrote {} ({} {} glyphs, {}x{}, {}, {}, sort-last on {} ranks: frame {:.3f} s, slowest part {:.3f} s, IceT {} composite "
                            "{:.3f} s, peak memory {:.0f} MiB per rank at most, {:.0f} glyphs in two parts or more{})\n",
                    path, b.scene.glyphs.size(), b.scene.type->name(), img.width, img.height, b.mode == RenderMode::Navigation ? "navigation" : "HD",
-                   session.size(), frame, drawMax, dist::IceTCompositor::version(), composite, peak,
+                   drawnBy, session.size(), frame, drawMax, dist::IceTCompositor::version(), composite, peak,
                    std::max(0.0, members - static_cast<double>(b.scene.glyphs.size())),
                    stereo ? fmt::format(", stereo {}", stereoName) : std::string());
     }

@@ -12,6 +12,10 @@
 #include "vol/dist/icet_compositor.h"
 #include "vol/dist/session.h"
 #endif
+#ifdef VOL_HAVE_GL
+#include "vol/render_gl/gl_renderer.h"
+#include "vol/render_gl/render_target.h"
+#endif
 
 namespace vol::cli {
 
@@ -80,8 +84,8 @@ void requireOneProcess(const std::string& command) {
 
 #ifdef VOL_HAVE_MPI
 
-SortLastRenderer::SortLastRenderer(dist::Session& session)
-    : session_(session), compositor_(std::make_unique<dist::IceTCompositor>(session)) {}
+SortLastRenderer::SortLastRenderer(dist::Session& session, gl::Renderer* gl)
+    : session_(session), gl_(gl), compositor_(std::make_unique<dist::IceTCompositor>(session)) {}
 
 SortLastRenderer::~SortLastRenderer() = default;
 
@@ -100,7 +104,16 @@ RgbaImage SortLastRenderer::render(const Scene& scene, const Camera& camera, Gly
     const KdSplit& split = *split_;
     timing_.splitS = since(start);
     const auto drawStart = Clock::now();
-    drawPart(scene, camera, resources, width, height, split, session_.rank(), options, part_);
+#ifdef VOL_HAVE_GL
+    if (gl_) {
+        buildPartFrame(frame_, scene, camera, resources, width, height, split, session_.rank(), options);
+        if (!glTarget_ || glTarget_->width() != width || glTarget_->height() != height) glTarget_ = std::make_unique<gl::RenderTarget>(width, height);
+        gl_->draw(frame_, glTarget_->viewport());
+        part_.width = width, part_.height = height;
+        glTarget_->readFloat(part_.pixels);
+    }
+#endif
+    if (!gl_) drawPart(scene, camera, resources, width, height, split, session_.rank(), options, part_);
     timing_.drawS = since(drawStart);
     timing_.glyphs = split.members[static_cast<std::size_t>(session_.rank())].size();
     const std::vector<int> order = split.frontToBack(camera);  // part k is rank k's

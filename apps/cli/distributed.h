@@ -15,6 +15,10 @@ namespace vol::dist {
 class Session;
 class IceTCompositor;
 }  // namespace vol::dist
+namespace vol::gl {
+class Renderer;
+class RenderTarget;
+}  // namespace vol::gl
 
 namespace vol::cli {
 
@@ -43,10 +47,11 @@ void requireOneProcess(const std::string& command);
 
 #ifdef VOL_HAVE_MPI
 /// Sort-last rendering across the ranks: each frame splits the glyphs (scene/kd_split.h), draws this
-/// rank's part, composites with IceT front to back to rank 0, which draws the overlay.
+/// rank's part (CPU renderer, or OpenGL when given one with its context current), composites with IceT
+/// front to back to rank 0, which draws the overlay (CPU renderer).
 class SortLastRenderer {
 public:
-    explicit SortLastRenderer(dist::Session& session);
+    explicit SortLastRenderer(dist::Session& session, gl::Renderer* gl = nullptr);
     ~SortLastRenderer();
 
     struct Timing {
@@ -60,6 +65,9 @@ public:
 
 private:
     dist::Session& session_;
+    gl::Renderer* gl_ = nullptr;
+    std::unique_ptr<gl::RenderTarget> glTarget_;
+    FrameList frame_;
     std::unique_ptr<dist::IceTCompositor> compositor_;
     CpuTarget part_, composite_;
     std::optional<KdSplit> split_;

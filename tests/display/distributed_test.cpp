@@ -66,6 +66,25 @@ TEST(MpiRender, RanksComposeTheOneProcessPicture) {
     }
 }
 
+// The ranks draw with OpenGL (each its own EGL context), cut by clip planes: as one OpenGL process draws it.
+TEST(MpiRender, OpenGLRanksComposeTheOneProcessPicture) {
+    const std::string scene = "-n 400 --glyph-size 0.07 --width 320 --height 240 --azimuth 30 --elevation 25 --backend gl";
+    const std::string single = (outDir() / "single_gl.png").string();
+    const auto one = runCli("render " + scene + " -o " + shellQuote(single));
+    if (one.status == 4) GTEST_SKIP() << "no OpenGL context: " << one.output;
+    ASSERT_EQ(one.status, 0) << one.output;
+    const std::string path = (outDir() / "np2_gl.png").string();
+    const auto r = runMpi(2, "render " + scene + " -o " + shellQuote(path));
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_THAT(r.output, HasSubstr("gl: "));
+    const RgbaImage actual = readPng(path), expected = readPng(single);
+    const test::ImageTolerance strict{.pixelDelta = 2, .maxDifferingPercent = 0.02, .maxMeanDelta = 0.01};
+    const auto d = test::compareImages(actual, expected, strict);
+    EXPECT_GT(d.nonBlackPercent, 5.0);
+    EXPECT_TRUE(d.within(strict)) << d.differingPercent << "% differ, mean " << d.meanDelta << "; see "
+                                  << test::writeComparison(outDir(), "np2_gl", actual, expected);
+}
+
 TEST(MpiRender, BadInputEndsEveryRankWithOneMessage) {
     const auto r = runMpi(2, "render --data /nonexistent/data.csv -o " + shellQuote((outDir() / "never.png").string()));
     EXPECT_EQ(r.status, 2) << r.output;
@@ -76,8 +95,10 @@ TEST(MpiRender, BadInputEndsEveryRankWithOneMessage) {
     const auto info = runMpi(2, "info");
     EXPECT_EQ(info.status, 2) << info.output;
     EXPECT_THAT(info.output, HasSubstr("info: runs in one process"));
-    const auto gl = runMpi(2, "render -n 10 --backend gl -o " + shellQuote((outDir() / "never.png").string()));
-    EXPECT_EQ(gl.status, 2) << gl.output;
+    const auto describe = runMpi(2, "render -n 10 --describe " + shellQuote((outDir() / "never.json").string()) + " -o " +
+                                        shellQuote((outDir() / "never.png").string()));
+    EXPECT_EQ(describe.status, 2) << describe.output;
+    EXPECT_THAT(describe.output, HasSubstr("--describe: under mpirun"));
     EXPECT_FALSE(std::filesystem::exists(outDir() / "never.png"));
 }
 

@@ -15,6 +15,7 @@
 #include "vol/mapping/glyph_instance.h"
 #include "vol/mapping/mapping.h"
 #include "vol/render_cpu/software_renderer.h"
+#include "vol/render_cpu/sort_last.h"
 #include "vol/scene/stereo.h"
 #include "vol/scene/walls.h"
 #include "vol/render_gl/egl_context.h"
@@ -367,6 +368,48 @@ TEST_F(GlRenderer, SubsetsCompositeToTheWhole) {
     const auto d = test::compareImages(composite, whole, {.pixelDelta = 3, .maxDifferingPercent = 0.1, .maxMeanDelta = 0.1});
     EXPECT_TRUE(d.within({.pixelDelta = 3, .maxDifferingPercent = 0.1, .maxMeanDelta = 0.1}))
         << d.differingPercent << "% differ, mean " << d.meanDelta;
+}
+
+// Sort-last with OpenGL ranks: each part's frame list cut to its box by clip planes, read back in float
+// and composited front to back, equals the whole; without the clip planes the straddling glyphs double.
+TEST_F(GlRenderer, ClippedPartsComposeToTheWhole) {
+    TestScene t = makeScene(300, "hourglass");
+    t.scene.prefs.glyphSize = 0.08f;
+    t.scene.prefs.lod.impostorPixels = 0;  // sliced: cut by the planes (impostors are drawn whole, by one part)
+    Camera cam;
+    cam.azimuth = 35.0f;
+    cam.elevation = 20.0f;
+    GlyphResources r(t.scene.prefs.resolution, t.scene.prefs.templateLevels);
+    const RgbaImage whole = gl::renderGl(*renderer_, t.scene, cam, r, 320, 240, {.grid = false}, true);
+    for (bool clipped : {true, false}) {
+        const KdSplit split = splitScene(t.scene, r, 3);
+        std::size_t members = 0;
+        for (const auto& m : split.members) members += m.size();
+        ASSERT_GT(members, t.scene.glyphs.size() + 20) << "the test needs glyphs across the planes";
+        CpuTarget acc(320, 240), part(320, 240);
+        gl::RenderTarget target(320, 240);
+        FrameList frame;
+        for (int p : split.frontToBack(cam)) {
+            buildPartFrame(frame, t.scene, cam, r, 320, 240, split, p, {.grid = false});
+            if (!clipped) frame.clip.reset();
+            renderer_->draw(frame, target.viewport());
+            target.readFloat(part.pixels);
+            compositeUnder(acc, part);
+        }
+        const RgbaImage composite = acc.image();
+        // Float compositing of exact cuts: far tighter than the GL-vs-CPU tolerances (a pixel or two where a cut edge falls).
+        constexpr test::ImageTolerance kStrict{.pixelDelta = 2, .maxDifferingPercent = 0.02, .maxMeanDelta = 0.01};
+        const auto d = test::compareImages(composite, whole, kStrict);
+        std::printf("%s: %.4f%% differ by more than 2, mean %.4f, max %d\n", clipped ? "clipped" : "not clipped", d.differingPercent, d.meanDelta, d.maxDelta);
+        if (clipped) {
+            EXPECT_GT(d.nonBlackPercent, 5.0);
+            EXPECT_TRUE(d.within(kStrict)) << d.differingPercent << "% differ, mean " << d.meanDelta << ", max " << d.maxDelta << "; see "
+                                                   << test::writeComparison(outputDir(), "gl_sort_last", composite, whole);
+        } else {
+            EXPECT_FALSE(d.within(kStrict)) << "without the clip planes the parts should double what straddles: " << d.differingPercent
+                                                    << "% differ, mean " << d.meanDelta;
+        }
+    }
 }
 
 // Stacks are uploaded once and reused; dropping the CPU slices drops the textures.

@@ -27,43 +27,50 @@ KdSplit splitScene(const Scene& scene, GlyphResources& resources, int parts) {
 namespace {
 
 // The overlay alone (no glyphs): its lines, its sprites, or both.
-void drawOverlayOnly(const Scene& scene, const Camera& camera, GlyphResources& resources, CpuTarget& target, bool lines, bool sprites) {
-    FrameList over;
+void buildOverlayOnly(FrameList& over, const Scene& scene, const Camera& camera, GlyphResources& resources, int width, int height, bool lines,
+                      bool sprites) {
+    over = FrameList{};
     over.camera = camera;
-    over.width = target.width;
-    over.height = target.height;
+    over.width = width;
+    over.height = height;
     over.type = scene.type;
     over.resources = &resources;
     buildOverlay(over, scene, resources);
     if (!lines) over.lines.clear();
     if (!sprites) over.sprites.clear();
-    draw(over, target);
 }
 
 }  // namespace
 
-FrameCounts drawPart(const Scene& scene, const Camera& camera, GlyphResources& resources, int width, int height, const KdSplit& split,
-                     int part, const PartOptions& options, CpuTarget& target) {
-    VOL_ASSERT(part >= 0 && static_cast<std::size_t>(part) < split.parts(), "drawPart: no such part");
+void buildPartFrame(FrameList& frame, const Scene& scene, const Camera& camera, GlyphResources& resources, int width, int height,
+                    const KdSplit& split, int part, const PartOptions& options) {
+    VOL_ASSERT(part >= 0 && static_cast<std::size_t>(part) < split.parts(), "buildPartFrame: no such part");
     const std::vector<int> order = split.frontToBack(camera);
     const bool lines = options.grid && order.back() == part;  // under everything: the back-most part's
-    target.resize(width, height);
     const std::vector<std::size_t>& members = split.members[static_cast<std::size_t>(part)];
     if (members.empty()) {  // (an empty subset would mean every glyph)
-        if (lines) drawOverlayOnly(scene, camera, resources, target, true, false);
-        return {};
+        buildOverlayOnly(frame, scene, camera, resources, width, height, lines, false);
+        return;
     }
     FrameOptions fo{.mode = options.mode, .volumeSlicing = options.volumeSlicing, .grid = lines,
                     .subset = members, .clip = split.boxes[static_cast<std::size_t>(part)], .progress = options.progress};
-    FrameList frame;
     buildFrameList(frame, scene, camera, resources, width, height, fo);
     frame.sprites.clear();  // drawn over the composite (drawOverlay)
+}
+
+FrameCounts drawPart(const Scene& scene, const Camera& camera, GlyphResources& resources, int width, int height, const KdSplit& split,
+                     int part, const PartOptions& options, CpuTarget& target) {
+    FrameList frame;
+    buildPartFrame(frame, scene, camera, resources, width, height, split, part, options);
+    target.resize(width, height);
     draw(frame, target);
     return frame.counts;
 }
 
 void drawOverlay(const Scene& scene, const Camera& camera, GlyphResources& resources, CpuTarget& target) {
-    drawOverlayOnly(scene, camera, resources, target, false, true);
+    FrameList over;
+    buildOverlayOnly(over, scene, camera, resources, target.width, target.height, false, true);
+    draw(over, target);
 }
 
 void compositeUnder(CpuTarget& acc, const CpuTarget& behind) {

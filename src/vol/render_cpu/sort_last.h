@@ -22,8 +22,13 @@ struct PartOptions {
     Progress progress;
 };
 
-/// Draws part `part` of the split into `target` (cleared, resized): its glyphs, cut to its box, and the
-/// grid lines when it is the back-most part for this camera. @returns its frame counts.
+/// The frame list of part `part` of the split: its glyphs, cut to its box, and the grid lines when it
+/// is the back-most part for this camera; no labels or legend (drawOverlay draws them over the
+/// composite). Any backend draws it into premultiplied RGBA over transparent black.
+void buildPartFrame(FrameList& frame, const Scene& scene, const Camera& camera, GlyphResources& resources, int width, int height,
+                    const KdSplit& split, int part, const PartOptions& options);
+
+/// buildPartFrame drawn by the CPU backend into `target` (cleared, resized). @returns its frame counts.
 FrameCounts drawPart(const Scene& scene, const Camera& camera, GlyphResources& resources, int width, int height, const KdSplit& split,
                      int part, const PartOptions& options, CpuTarget& target);
 

@@ -5,7 +5,6 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <stdexcept>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -221,12 +220,25 @@ void Renderer::draw(const Scene& scene, const Camera& camera, GlyphResources& re
 }
 
 void Renderer::draw(const FrameList& f, const Viewport& target, const GlDrawOptions& options) {
-    // Clipping to a sort-last box is the CPU backend's (render_cpu/detail/cpu_draw.h); drawing such a list here would double what straddles.
-    if (f.clip) throw std::logic_error("gl::Renderer::draw: a frame list clipped to a box (FrameOptions::clip) is drawn by the CPU backend only");
     Impl& im = *impl_;
     stats_ = {};
     stats_.prepareSeconds = f.buildSeconds;
     const glm::mat4 vp = viewProjection(f.camera, target.width, target.height);
+    // Sort-last (FrameList::clip): the box's finite faces as clip planes on the sliced items (impostors
+    // were left to the box holding their centre by the frame list); an infinite face keeps everything.
+    std::array<glm::vec4, 6> clip;
+    clip.fill(glm::vec4(0, 0, 0, 1));
+    if (f.clip)
+        for (int a = 0; a < 3; ++a) {
+            glm::vec3 n(0.0f);
+            n[a] = 1.0f;
+            if (std::isfinite(f.clip->lo[a])) clip[static_cast<std::size_t>(2 * a)] = glm::vec4(n, -f.clip->lo[a]);       // x >= lo
+            if (std::isfinite(f.clip->hi[a])) clip[static_cast<std::size_t>(2 * a + 1)] = glm::vec4(-n, f.clip->hi[a]);   // x <= hi
+        }
+    for (int i = 0; i < 6; ++i) {
+        if (f.clip) glEnable(GL_CLIP_DISTANCE0 + i);
+        else glDisable(GL_CLIP_DISTANCE0 + i);
+    }
 
     glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
     glViewport(0, 0, target.width, target.height);
@@ -445,6 +457,7 @@ void Renderer::draw(const FrameList& f, const Viewport& target, const GlDrawOpti
                     glUniform1ui(p.texturedMask, table.texturedMask);
                     glUniform1i(p.texturePattern, static_cast<GLint>(table.texturePattern));
                     glUniform1i(p.slabSamples, volumeSlab);
+                    glUniform4fv(p.clip, 6, &clip[0].x);
                     im.bindLayout(volume ? set.volumeVertices.id : set.stackVertices.id, volume || fullStackLayout);
                     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, volume ? set.volumeIndices.id : set.stackIndices.id);
                 }

@@ -37,6 +37,17 @@ RenderTarget::~RenderTarget() {
 
 RgbaImage RenderTarget::read(bool opaque) const { return readFramebuffer(framebuffer_, width_, height_, opaque); }
 
+void RenderTarget::readFloat(std::vector<glm::vec4>& out) const {
+    std::vector<glm::vec4> rows(static_cast<std::size_t>(width_) * height_);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width_, height_, GL_RGBA, GL_FLOAT, rows.data());
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    out.resize(rows.size());
+    for (int y = 0; y < height_; ++y)  // GL rows are bottom to top
+        std::copy_n(rows.begin() + static_cast<std::ptrdiff_t>(height_ - 1 - y) * width_, width_, out.begin() + static_cast<std::ptrdiff_t>(y) * width_);
+}
+
 RgbaImage readFramebuffer(unsigned framebuffer, int width, int height, bool opaque) {
     std::vector<float> rgba(static_cast<std::size_t>(width) * height * 4);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);

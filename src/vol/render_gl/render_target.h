@@ -2,6 +2,9 @@
 // An offscreen framebuffer to draw into and read back (DESIGN 6). Needs a current OpenGL context.
 #include <cstdint>
 
+#include <glm/vec4.hpp>
+#include <vector>
+
 #include "vol/base/image.h"
 
 namespace vol::gl {
@@ -34,6 +37,8 @@ public:
     /// (clamp, then round v * 255 + 0.5). opaque: alpha set to 1 (the colour over black);
     /// otherwise premultiplied alpha, for compositing.
     RgbaImage read(bool opaque = true) const;
+    /// Reads the frame back as premultiplied float RGBA, rows top to bottom (as CpuTarget holds it).
+    void readFloat(std::vector<glm::vec4>& out) const;
 
 private:
     int width_, height_;

@@ -101,7 +101,7 @@ struct FrameList {
     std::vector<const SliceStack*> stacks;
     std::vector<VolumeDraw> volumes;
     std::vector<const Impostor*> impostors;
-    std::optional<ClipBox> clip;         // FrameOptions::clip: what is drawn of the sliced items (CPU backend only)
+    std::optional<ClipBox> clip;         // FrameOptions::clip: what is drawn of the sliced items (every backend cuts them)
     std::vector<LineSegment> lines;      // drawn first, under the glyphs
     SpriteLayer sprites;                 // drawn last, over the glyphs: labels, legend, marks (scene/plot_overlay.h)
     PlotLayout layout;                   // where the axes, ticks and legend were drawn

@@ -79,6 +79,7 @@ const GlyphProgram& Programs::glyph(const GlyphVariant& v) {
     p.texturedMask = glGetUniformLocation(p.id, "uTexturedMask");
     p.texturePattern = glGetUniformLocation(p.id, "uTexturePattern");
     p.slabSamples = glGetUniformLocation(p.id, "uSlabSamples");
+    p.clip = glGetUniformLocation(p.id, "uClip");
     glUseProgram(p.id);
     glUniform1i(glGetUniformLocation(p.id, "uSlices"), 0);
     glUniform1i(glGetUniformLocation(p.id, "uPalettes"), 1);

@@ -16,6 +16,7 @@ GLuint linkProgram(const std::string& vertex, const std::string& fragment, const
 struct GlyphProgram {
     GLuint id = 0;
     GLint viewProj = -1, textureSize = -1, ambient = -1, specular = -1, texturedMask = -1, texturePattern = -1, slabSamples = -1;
+    GLint clip = -1;
 };
 
 struct ImpostorProgram {

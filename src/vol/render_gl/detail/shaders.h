@@ -62,6 +62,7 @@ layout(location = 7) in int aPlanes;       // hardware slicing: planes of the pr
 layout(location = 8) in int aLayerBase;    // hardware slicing: first layer of the template volume
 
 uniform mat4 uViewProj;
+uniform vec4 uClip[6];  // sort-last: the box's faces, kept where dot(plane, (world, 1)) >= 0 (FrameList::clip)
 
 flat out uint vPalette;
 flat out float vAlphaExponent;
@@ -79,6 +80,13 @@ out vec3 vGlyph;
 
 void main() {
     gl_Position = uViewProj * vec4(aWorld, 1.0);
+    const vec4 world = vec4(aWorld, 1.0);
+    gl_ClipDistance[0] = dot(uClip[0], world);
+    gl_ClipDistance[1] = dot(uClip[1], world);
+    gl_ClipDistance[2] = dot(uClip[2], world);
+    gl_ClipDistance[3] = dot(uClip[3], world);
+    gl_ClipDistance[4] = dot(uClip[4], world);
+    gl_ClipDistance[5] = dot(uClip[5], world);
     vPalette = aPalette;
     vAlphaExponent = aAlphaExponent;
 #if HARDWARE
