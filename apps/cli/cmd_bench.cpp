@@ -89,13 +89,14 @@ std::optional<bench::Figures> measureInChild(bench::Backend backend, std::size_t
 // `mpirun -np K volumetrics bench`: sort-last frames across the ranks (DESIGN 12), in this process
 // (MPI ranks do not fork): HD with a still camera after a first frame that slices, then navigation
 // orbiting 2 degrees a frame. Frame time is rank 0's, from a barrier to the composited 8-bit image.
-void benchSortLast(dist::Session& session, const std::vector<std::size_t>& counts, const GlyphType& type, int frames, int width, int height, bool json) {
+void benchSortLast(dist::Session& session, const std::vector<std::size_t>& counts, const GlyphType& type, int frames, int width, int height, bool json,
+                   bool rgba8) {
     if (session.root() && !json)
-        fmt::print("Volumetrics bench, sort-last: {} ranks, IceT {} (float RGBA, ordered blend), {}x{}, {} glyph, CPU renderer, {} ({} hardware "
+        fmt::print("Volumetrics bench, sort-last: {} ranks, IceT {} ({} RGBA, ordered blend), {}x{}, {} glyph, CPU renderer, {} ({} hardware "
                    "threads on rank 0's machine)\n{:>8} | {:>8} {:>8} {:>8} {:>8} | {:>8} {:>8} {:>8} | {:>9} {:>9}\n",
-                   session.size(), dist::IceTCompositor::version(), width, height, type.name(), bench::cpuName(), std::thread::hardware_concurrency(),
+                   session.size(), dist::IceTCompositor::version(), rgba8 ? "8-bit" : "float", width, height, type.name(), bench::cpuName(), std::thread::hardware_concurrency(),
                    "N", "HD 1st s", "HD s", "draw s", "IceT s", "nav s", "draw s", "IceT s", "max MiB", "straddle");
-    SortLastRenderer renderer(session);
+    SortLastRenderer renderer(session, nullptr, rgba8);
     for (std::size_t n : counts) {
         const Scene scene = bench::makeProtocolScene(type, n);
         GlyphResources resources(scene.prefs.resolution, scene.prefs.templateLevels);
@@ -132,9 +133,10 @@ void benchSortLast(dist::Session& session, const std::vector<std::size_t>& count
             for (double p : peaks) list += fmt::format("{}{:.1f}", list.empty() ? "" : ", ", p);
             fmt::print("{{\"bench\": \"sort-last\", \"np\": {}, \"n\": {}, \"width\": {}, \"height\": {}, \"glyph\": \"{}\", \"hd_first_s\": {:.4f}, "
                        "\"hd_frame_s\": {:.4f}, \"hd_draw_s\": {:.4f}, \"hd_composite_s\": {:.4f}, \"nav_frame_s\": {:.4f}, \"nav_draw_s\": {:.4f}, "
-                       "\"nav_composite_s\": {:.4f}, \"hd_split_s\": {:.4f}, \"hd_overlay_s\": {:.4f}, \"peak_mib\": [{}], \"straddling\": {:.0f}, \"icet\": \"{}\"}}\n",
+                       "\"nav_composite_s\": {:.4f}, \"hd_split_s\": {:.4f}, \"hd_overlay_s\": {:.4f}, \"peak_mib\": [{}], \"straddling\": {:.0f}, \"icet\": \"{}\", "
+                       "\"composite\": \"{}\"}}\n",
                        session.size(), n, width, height, type.name(), first.frame, hd.frame, hd.draw, hd.composite, nav.frame, nav.draw, nav.composite,
-                       hd.split, hd.overlay, list, straddling, dist::IceTCompositor::version());
+                       hd.split, hd.overlay, list, straddling, dist::IceTCompositor::version(), rgba8 ? "rgba8" : "float");
         } else {
             fmt::print("{:>8} | {:>8.3f} {:>8.3f} {:>8.3f} {:>8.3f} | {:>8.3f} {:>8.3f} {:>8.3f} | {:>9.0f} {:>9.0f}\n", n, first.frame, hd.frame,
                        hd.draw, hd.composite, nav.frame, nav.draw, nav.composite, peakMax, straddling);
@@ -159,6 +161,7 @@ void addBenchCommand(CLI::App& app) {
         int frames = 5;
         int width = 640, height = 480;
         bool json = false, unshared = false, noLod = false;
+        std::string composite = "float";
     };
     auto o = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("bench", "The seed's performance test (appendix H.2: 640x480, 128^3 volumes, 16 planes, 128x128 "
@@ -173,14 +176,16 @@ void addBenchCommand(CLI::App& app) {
     cmd->add_flag("--json", o->json, "Print one JSON object per (N, backend) instead of the table");
     cmd->add_flag("--unshared", o->unshared, "Also time slicing every glyph on its own (the seed's method; N <= 1000)");
     cmd->add_flag("--no-lod", o->noLod, "Every glyph from its slice stack: no impostors, no added planes");
-    cmd->callback([o] {
+    CLI::Option* composite = addCompositeOption(*cmd, o->composite);
+    cmd->callback([o, composite] {
+        requireMpiFor(composite);
         const GlyphType* type = findGlyphType(o->glyph);
         if (!type) throw InputError(fmt::format("--glyph {}: unknown glyph type; glyph types: {}", o->glyph, glyphTypeNames()));
 #ifdef VOL_HAVE_MPI
         if (dist::Session* session = mpiSession()) {
             if (o->backend == "gl") throw InputError("--backend gl: under mpirun the bench draws sort-last with the CPU renderer; leave --backend out");
             if (o->unshared || o->noLod) throw InputError("--unshared, --no-lod: single-process measurements; run the bench without mpirun for them");
-            return benchSortLast(*session, o->counts, *type, o->frames, o->width, o->height, o->json);
+            return benchSortLast(*session, o->counts, *type, o->frames, o->width, o->height, o->json, o->composite == "rgba8");
         }
 #endif
         std::vector<bench::Backend> backends;

@@ -45,7 +45,7 @@ namespace {
 
 // `mpirun -np K volumetrics render`: sort-last across the ranks, rank 0 writes (DESIGN 12).
 void renderSortLast(dist::Session& session, const SceneOptions& options, const std::string& out, int orbit, const StereoSettings& pair,
-                    const std::string& stereoName, const std::string& backend, bool gpuSlicing, const std::string& describe) {
+                    const std::string& stereoName, const std::string& backend, bool gpuSlicing, const std::string& describe, bool rgba8) {
 #ifndef VOL_HAVE_GL
     if (backend == "gl") throw InputError("--backend gl: this volumetrics was built without OpenGL (VOL_BUILD_GL=OFF)");
 #endif
@@ -81,7 +81,7 @@ void renderSortLast(dist::Session& session, const SceneOptions& options, const s
             if (session.root()) fmt::print(stderr, "render: no OpenGL context on every rank; the ranks draw with the CPU renderer\n");
         }
     }
-    SortLastRenderer renderer(session, glRenderer.get());
+    SortLastRenderer renderer(session, glRenderer.get(), rgba8);
     const bool gl = glRenderer != nullptr;  // --gpu-slicing is OpenGL's, as in one process
 #else
     const bool gl = false;
@@ -112,10 +112,10 @@ void renderSortLast(dist::Session& session, const SceneOptions& options, const s
         if (!session.root()) continue;
         const std::string path = framePath(out, f, orbit).string();
         writePng(path, img);
-        fmt::print(stderr, "wrote {} ({} {} glyphs, {}x{}, {}, {}, sort-last on {} ranks: frame {:.3f} s, slowest part {:.3f} s, IceT {} composite "
+        fmt::print(stderr, "wrote {} ({} {} glyphs, {}x{}, {}, {}, sort-last on {} ranks: frame {:.3f} s, slowest part {:.3f} s, IceT {} {} composite "
                            "{:.3f} s, peak memory {:.0f} MiB per rank at most, {:.0f} glyphs in two parts or more{})\n",
                    path, b.scene.glyphs.size(), b.scene.type->name(), img.width, img.height, b.mode == RenderMode::Navigation ? "navigation" : "HD",
-                   drawnBy, session.size(), frame, drawMax, dist::IceTCompositor::version(), composite, peak,
+                   drawnBy, session.size(), frame, drawMax, dist::IceTCompositor::version(), rgba8 ? "rgba8" : "float", composite, peak,
                    std::max(0.0, members - static_cast<double>(b.scene.glyphs.size())),
                    stereo ? fmt::format(", stereo {}", stereoName) : std::string());
     }
@@ -133,6 +133,7 @@ void addRenderCommand(CLI::App& app) {
         bool gpuSlicing = false;
         std::string describe;
         StereoFlags stereo;
+        std::string composite = "float";
     };
     auto o = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("render", "Render the scene headless to PNG (CPU software renderer or OpenGL)");
@@ -148,7 +149,9 @@ void addRenderCommand(CLI::App& app) {
                     "Write FILE.json: what the picture shows (axes with their ticks' values, labels and pixels, legend entries, records "
                     "drawn and not drawn by reason, the camera); with --orbit, one per frame (NAME_000.json ...)");
     addStereoOptions(*cmd, o->stereo);
-    cmd->callback([o] {
+    CLI::Option* composite = addCompositeOption(*cmd, o->composite);
+    cmd->callback([o, composite] {
+        requireMpiFor(composite);
         const StereoSettings pair = o->stereo.resolved();
         const bool stereo = pair.mode != StereoMode::Off;
         if (stereo && !o->describe.empty())
@@ -167,7 +170,7 @@ void addRenderCommand(CLI::App& app) {
         }
 #ifdef VOL_HAVE_MPI
         if (dist::Session* session = mpiSession()) return renderSortLast(*session, o->scene, o->out, o->orbit, pair, o->stereo.mode,
-                                                                         o->backend, o->gpuSlicing, o->describe);
+                                                                         o->backend, o->gpuSlicing, o->describe, o->composite == "rgba8");
 #endif
         BuiltScene b = buildScene(o->scene);  // every input is checked before EGL starts
         // Every output is checked once the inputs are open: none may replace an input or a non-file.

@@ -82,10 +82,23 @@ void requireOneProcess(const std::string& command) {
                                      command, mpiSize()));
 }
 
+CLI::Option* addCompositeOption(CLI::App& cmd, std::string& value) {
+    return cmd.add_option("--composite", value,
+                          "Under mpirun: what the ranks' pictures travel as, float (exact) or rgba8 (a quarter of the traffic, each part rounded)")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"float", "rgba8"}));
+}
+
+void requireMpiFor(const CLI::Option* option) {
+    if (option->count() > 0 && !mpiSession())
+        throw InputError(fmt::format("--composite {}: goes with mpirun (sort-last across ranks); this process runs alone", option->as<std::string>()));
+}
+
 #ifdef VOL_HAVE_MPI
 
-SortLastRenderer::SortLastRenderer(dist::Session& session, gl::Renderer* gl)
-    : session_(session), gl_(gl), compositor_(std::make_unique<dist::IceTCompositor>(session)) {}
+SortLastRenderer::SortLastRenderer(dist::Session& session, gl::Renderer* gl, bool rgba8)
+    : session_(session), gl_(gl),
+      compositor_(std::make_unique<dist::IceTCompositor>(session, rgba8 ? dist::CompositeFormat::Rgba8 : dist::CompositeFormat::Float)) {}
 
 SortLastRenderer::~SortLastRenderer() = default;
 

@@ -2,6 +2,7 @@
 // The CLI under mpirun (DESIGN 12): render and bench draw sort-last across the ranks (each rank its
 // k-d part of the glyphs, IceT compositing to rank 0, which writes); wall gives each rank its walls.
 // Without an MPI launcher (or built without MPI) every command runs as one process.
+#include <CLI/CLI.hpp>
 #include <exception>
 #include <functional>
 #include <memory>
@@ -45,13 +46,19 @@ void together(const std::function<void()>& f);
 /// Refuses to run a command with more than one rank: `command` runs in one process.
 void requireOneProcess(const std::string& command);
 
+/// --composite float|rgba8 (render and bench under mpirun). The returned option is checked by
+/// requireMpiFor: given without mpirun it would change nothing, so it is refused.
+CLI::Option* addCompositeOption(CLI::App& cmd, std::string& value);
+void requireMpiFor(const CLI::Option* option);
+
 #ifdef VOL_HAVE_MPI
 /// Sort-last rendering across the ranks: each frame splits the glyphs (scene/kd_split.h), draws this
 /// rank's part (CPU renderer, or OpenGL when given one with its context current), composites with IceT
 /// front to back to rank 0, which draws the overlay (CPU renderer).
 class SortLastRenderer {
 public:
-    explicit SortLastRenderer(dist::Session& session, gl::Renderer* gl = nullptr);
+    /// rgba8: the parts travel as 8-bit RGBA (dist::CompositeFormat::Rgba8), else float.
+    SortLastRenderer(dist::Session& session, gl::Renderer* gl = nullptr, bool rgba8 = false);
     ~SortLastRenderer();
 
     struct Timing {

@@ -85,6 +85,23 @@ TEST(MpiRender, OpenGLRanksComposeTheOneProcessPicture) {
                                   << test::writeComparison(outDir(), "np2_gl", actual, expected);
 }
 
+// --composite rgba8: a quarter of the traffic, each part rounded to bytes: within a few levels.
+TEST(MpiRender, EightBitCompositingStaysWithinRounding) {
+    const std::string scene = "-n 400 --glyph-size 0.07 --width 320 --height 240 --azimuth 30 --elevation 25";
+    const std::string single = (outDir() / "single_rgba8.png").string(), path = (outDir() / "np2_rgba8.png").string();
+    ASSERT_EQ(runCli("render " + scene + " -o " + shellQuote(single)).status, 0);
+    const auto r = runMpi(2, "render " + scene + " --composite rgba8 -o " + shellQuote(path));
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_THAT(r.output, HasSubstr("rgba8 composite"));
+    const auto d = test::compareImages(readPng(path), readPng(single), kTolerance);
+    EXPECT_TRUE(d.within(kTolerance));
+    EXPECT_LE(d.maxDelta, 3);  // two roundings of each part, at most
+    // without mpirun the flag would change nothing: refused
+    const auto alone = runCli("render -n 10 --composite rgba8 -o " + shellQuote((outDir() / "never.png").string()));
+    EXPECT_EQ(alone.status, 2) << alone.output;
+    EXPECT_THAT(alone.output, HasSubstr("--composite rgba8: goes with mpirun"));
+}
+
 TEST(MpiRender, BadInputEndsEveryRankWithOneMessage) {
     const auto r = runMpi(2, "render --data /nonexistent/data.csv -o " + shellQuote((outDir() / "never.png").string()));
     EXPECT_EQ(r.status, 2) << r.output;

@@ -4,6 +4,8 @@
 #include <IceTMPI.h>
 #include <fmt/format.h>
 #include <mpi.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include <chrono>
 #include <cstring>
@@ -21,14 +23,14 @@ void check(const char* what) {
 
 }  // namespace
 
-IceTCompositor::IceTCompositor(const Session& session) : session_(session) {
+IceTCompositor::IceTCompositor(const Session& session, CompositeFormat format) : session_(session), format_(format) {
     IceTCommunicator comm = icetCreateMPICommunicator(MPI_COMM_WORLD);
     communicator_ = comm;
     IceTContext context = icetCreateContext(comm);
     context_ = context;
     icetDiagnostics(ICET_DIAG_ERRORS | ICET_DIAG_ROOT_NODE);
     icetCompositeMode(ICET_COMPOSITE_MODE_BLEND);
-    icetSetColorFormat(ICET_IMAGE_COLOR_RGBA_FLOAT);
+    icetSetColorFormat(format == CompositeFormat::Float ? ICET_IMAGE_COLOR_RGBA_FLOAT : ICET_IMAGE_COLOR_RGBA_UBYTE);
     icetSetDepthFormat(ICET_IMAGE_DEPTH_NONE);
     icetStrategy(ICET_STRATEGY_REDUCE);
     icetSingleImageStrategy(ICET_SINGLE_IMAGE_STRATEGY_AUTOMATIC);
@@ -58,13 +60,33 @@ void IceTCompositor::composite(const CpuTarget& mine, std::span<const int> order
     const std::vector<IceTInt> ranks(order.begin(), order.end());
     icetCompositeOrder(ranks.data());
     const IceTFloat background[4] = {0, 0, 0, 0};
-    const IceTImage image = icetCompositeImage(mine.pixels.data(), nullptr, nullptr, nullptr, nullptr, background);
+    const void* colour = mine.pixels.data();
+    if (format_ == CompositeFormat::Rgba8) {
+        bytes_.resize(mine.pixels.size() * 4);
+        const float* src = &mine.pixels[0].x;
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, bytes_.size(), 1 << 16), [&](const tbb::blocked_range<std::size_t>& r) {
+            for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                const float v = src[i] > 0.0f ? (src[i] < 1.0f ? src[i] : 1.0f) : 0.0f;  // NaN: 0
+                bytes_[i] = static_cast<std::uint8_t>(v * 255.0f + 0.5f);
+            }
+        });
+        colour = bytes_.data();
+    }
+    const IceTImage image = icetCompositeImage(colour, nullptr, nullptr, nullptr, nullptr, background);
     check("compositing");
     if (session_.root()) {
         if (icetImageGetWidth(image) != width_ || icetImageGetHeight(image) != height_)
             throw std::runtime_error("IceT: the composite is not the size of the tile");
         out.resize(width_, height_);
-        std::memcpy(out.pixels.data(), icetImageGetColorcf(image), out.pixels.size() * sizeof(glm::vec4));
+        if (format_ == CompositeFormat::Float) {
+            std::memcpy(out.pixels.data(), icetImageGetColorcf(image), out.pixels.size() * sizeof(glm::vec4));
+        } else {
+            const IceTUByte* c = icetImageGetColorcub(image);
+            float* dst = &out.pixels[0].x;
+            tbb::parallel_for(tbb::blocked_range<std::size_t>(0, out.pixels.size() * 4, 1 << 16), [&](const tbb::blocked_range<std::size_t>& r) {
+                for (std::size_t i = r.begin(); i != r.end(); ++i) dst[i] = static_cast<float>(c[i]) * (1.0f / 255.0f);
+            });
+        }
     }
     seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
