@@ -121,13 +121,11 @@ void benchSortLast(dist::Session& session, const std::vector<std::size_t>& count
         const Mean first = run(RenderMode::HighDetail, 1, 0.0f);
         const Mean hd = run(RenderMode::HighDetail, frames, 0.0f);
         const Mean nav = run(RenderMode::Navigation, frames, 2.0f);
-        double members = 0;  // the parts' glyphs over all ranks
-        for (double g : session.gather(static_cast<double>(renderer.last().glyphs))) members += g;
         const std::vector<double> peaks = session.gather(bench::peakRssMiB());
         if (!session.root()) continue;
         double peakMax = 0;
         for (double p : peaks) peakMax = std::max(peakMax, p);
-        const double straddling = members - static_cast<double>(n);
+        const double straddling = static_cast<double>(renderer.last().straddling);
         if (json) {
             std::string list;
             for (double p : peaks) list += fmt::format("{}{:.1f}", list.empty() ? "" : ", ", p);

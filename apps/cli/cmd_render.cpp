@@ -85,18 +85,16 @@ void renderSortLast(dist::Session& session, const SceneOptions& options, const s
     const bool gl = glRenderer != nullptr;  // --gpu-slicing is OpenGL's, as in one process
 #else
     const bool gl = false;
-    SortLastRenderer renderer(session);
+    SortLastRenderer renderer(session, nullptr, rgba8);
 #endif
     const bool stereo = pair.mode != StereoMode::Off;
     for (int f = 0; f < orbit; ++f) {
         const Camera cam = b.cameraAt(360.0f * static_cast<float>(f) / static_cast<float>(orbit), options.width, options.height);
         openClusters(b.scene, cam, options.width, options.height);
-        double drawMax = 0, composite = 0, frame = 0, members = 0;
+        double drawMax = 0, composite = 0, frame = 0;
         auto view = [&](const Camera& c) {
             RgbaImage img = renderer.render(b.scene, c, resources, options.width, options.height, {.mode = b.mode, .volumeSlicing = gpuSlicing && gl});
             drawMax += session.max(renderer.last().drawS);
-            members = 0;
-            for (double g : session.gather(static_cast<double>(renderer.last().glyphs))) members += g;
             composite += renderer.last().compositeS;
             frame += renderer.last().frameS;
             return img;
@@ -113,10 +111,10 @@ void renderSortLast(dist::Session& session, const SceneOptions& options, const s
         const std::string path = framePath(out, f, orbit).string();
         writePng(path, img);
         fmt::print(stderr, "wrote {} ({} {} glyphs, {}x{}, {}, {}, sort-last on {} ranks: frame {:.3f} s, slowest part {:.3f} s, IceT {} {} composite "
-                           "{:.3f} s, peak memory {:.0f} MiB per rank at most, {:.0f} glyphs in two parts or more{})\n",
+                           "{:.3f} s, peak memory {:.0f} MiB per rank at most, {} glyphs in two parts or more{})\n",
                    path, b.scene.glyphs.size(), b.scene.type->name(), img.width, img.height, b.mode == RenderMode::Navigation ? "navigation" : "HD",
                    drawnBy, session.size(), frame, drawMax, dist::IceTCompositor::version(), rgba8 ? "rgba8" : "float", composite, peak,
-                   std::max(0.0, members - static_cast<double>(b.scene.glyphs.size())),
+                   renderer.last().straddling,
                    stereo ? fmt::format(", stereo {}", stereoName) : std::string());
     }
 }

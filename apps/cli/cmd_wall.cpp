@@ -49,9 +49,9 @@ void frameLock() {
 #endif
 }
 
-RgbaImage drawWall(BuiltScene& b, GlyphResources& resources, const Camera& cam, const Wall& w) {
+RgbaImage drawWall(BuiltScene& b, GlyphResources& resources, const Camera& cam, const Wall& w, PhaseProgress& progress) {
     openClusters(b.scene, cam, w.width, w.height);
-    FrameOptions fo{.mode = b.mode, .grid = b.scene.prefs.grid};
+    FrameOptions fo{.mode = b.mode, .grid = b.scene.prefs.grid, .progress = [&progress](std::size_t d, std::size_t t) { progress(d, t); }};
     const FrameList frame = buildFrameList(b.scene, cam, resources, w.width, w.height, fo);
     CpuTarget target(w.width, w.height);
     draw(frame, target);
@@ -92,11 +92,13 @@ void addWallCommand(CLI::App& app) {
     CLI::Option* udp = cmd->add_option("--head-udp", o->headUdp, "PORT: head positions from a tracker, UDP datagrams \"X Y Z\"; each frame takes the newest")
                            ->check(CLI::Range(0, 65535));
     cmd->add_option("--frames", o->frames, "With --head-udp: frames to draw")->capture_default_str()->check(CLI::Range(1, 100000));
-    cmd->add_option("--head-wait", o->headWait, "With --head-udp: seconds to wait for the first position")->capture_default_str()
-        ->check(numberIn({0.0, 3600.0}));
+    CLI::Option* wait = cmd->add_option("--head-wait", o->headWait, "With --head-udp: seconds to wait for the first position")
+                            ->capture_default_str()
+                            ->check(numberIn({0.0, 3600.0}));
     head->excludes(file)->excludes(udp);
     file->excludes(head)->excludes(udp);
     udp->excludes(head)->excludes(file);
+    wait->needs(udp);
     cmd->callback([o, udp] {
         const int rank = mpiRank(), ranks = mpiSize();
         if (o->frames > 1 && udp->count() == 0) throw InputError("--frames: goes with --head-udp (a head file has a frame per line)");
@@ -148,11 +150,11 @@ void addWallCommand(CLI::App& app) {
             if (rank == 0 && !heads.empty()) at = heads[static_cast<std::size_t>(f)];
             if (rank == 0 && receiver) {
                 const auto p = receiver->newest(f == 0 ? static_cast<int>(o->headWait * 1000.0) : 0);
-                if (!p) {
-                    fmt::print(stderr, "wall: no head position on UDP port {} within {:g} s; using the configuration's\n", receiver->port(), o->headWait);
-                } else {
-                    at = *p;
+                if (!p && f == 0) {
+                    fmt::print(stderr, "wall: no head position on UDP port {} within {:g} s; the configuration's until one comes\n", receiver->port(),
+                               o->headWait);
                 }
+                if (p) at = *p;
             }
             at = fromRoot(at);
             const auto start = std::chrono::steady_clock::now();
@@ -160,10 +162,11 @@ void addWallCommand(CLI::App& app) {
             for (std::size_t i = 0; i < config.walls.size(); ++i) {
                 if (!mine(i)) continue;
                 const Wall& w = config.walls[i];
-                PhaseProgress progress(fmt::format("wall {}: drawing {} glyphs", w.name, b.scene.glyphs.size()));
-                RgbaImage img = stereo ? composeStereo(drawWall(b, resources, wallCamera(config, w, wallEye(config, at, -1)), w),
-                                                       drawWall(b, resources, wallCamera(config, w, wallEye(config, at, +1)), w), config.stereo.mode)
-                                       : drawWall(b, resources, wallCamera(config, w, at), w);
+                PhaseProgress progress(fmt::format("wall {}: drawing {} glyphs", w.name, b.scene.glyphs.size()), "stacks sliced");
+                RgbaImage img = stereo ? composeStereo(drawWall(b, resources, wallCamera(config, w, wallEye(config, at, -1)), w, progress),
+                                                       drawWall(b, resources, wallCamera(config, w, wallEye(config, at, +1)), w, progress),
+                                                       config.stereo.mode)
+                                       : drawWall(b, resources, wallCamera(config, w, at), w, progress);
                 drawn.emplace_back(w.name, std::move(img));
             }
             const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

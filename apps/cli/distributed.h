@@ -64,7 +64,8 @@ public:
     struct Timing {
         // this rank's: the split, its part, waiting for the other parts, IceT, the overlay and 8-bit image (rank 0), all
         double splitS = 0, drawS = 0, waitS = 0, compositeS = 0, overlayS = 0, frameS = 0;
-        std::size_t glyphs = 0;  // this rank's part (straddling glyphs in two parts count in both)
+        std::size_t glyphs = 0;      // this rank's part (straddling glyphs in two parts count in both)
+        std::size_t straddling = 0;  // glyphs in two parts or more (the whole split's)
     };
     /// The picture on rank 0 (opaque, over black); an empty image on the others. A collective.
     RgbaImage render(const Scene& scene, const Camera& camera, GlyphResources& resources, int width, int height, const PartOptions& options);
@@ -73,12 +74,15 @@ public:
 private:
     dist::Session& session_;
     gl::Renderer* gl_ = nullptr;
+#ifdef VOL_HAVE_GL
     std::unique_ptr<gl::RenderTarget> glTarget_;
+#endif
     FrameList frame_;
     std::unique_ptr<dist::IceTCompositor> compositor_;
     CpuTarget part_, composite_;
     std::optional<KdSplit> split_;
     std::uint64_t splitHash_ = 0;  // GlyphTable::hash of the table split_ was made from
+    std::size_t straddling_ = 0;   // of split_
     Timing timing_;
 };
 #endif

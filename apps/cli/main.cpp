@@ -37,11 +37,17 @@ namespace {
 constexpr int kExitInput = 2, kExitMemory = 3, kExitFailure = 4;
 
 // One line, whatever the message holds: control characters escaped, at most a few KiB.
-// Under mpirun, ranks other than 0 say which they are.
+// Under mpirun with several ranks the message waits (pendingError) until the ranks know whether they
+// all failed (then rank 0 alone says it: they met the same input) or this one alone (then it says it).
+std::string pendingError;
+
 void printError(std::string_view message) {
-    const int rank = vol::cli::mpiRank();
-    const std::string who = rank > 0 ? fmt::format(" (rank {})", rank) : std::string();
-    std::fprintf(stderr, "volumetrics%s: error: %s\n", who.c_str(), vol::shownText(message, 2000).c_str());
+    const std::string line = vol::shownText(message, 2000);
+    if (vol::cli::mpiSize() > 1) {
+        pendingError = line;
+        return;
+    }
+    std::fprintf(stderr, "volumetrics: error: %s\n", line.c_str());
 }
 
 }  // namespace
@@ -68,9 +74,16 @@ int runDistributed(int argc, char** argv) {
     const int code = run(argc, argv);
     // A rank that failed alone must not leave the others waiting in a collective: unless every rank
     // ends here soon (a failure they all met: bad input), a failure ends them all (MPI_Abort).
-    if (code != 0 && session->size() > 1 && !session->allArrive(10.0)) {
-        std::fflush(stderr);
-        session->abort(code);
+    if (code != 0 && session->size() > 1) {
+        const bool all = session->allArrive(10.0);
+        if (!pendingError.empty() && (!all || session->rank() == 0)) {
+            const std::string who = session->rank() > 0 ? fmt::format(" (rank {})", session->rank()) : std::string();
+            std::fprintf(stderr, "volumetrics%s: error: %s\n", who.c_str(), pendingError.c_str());
+        }
+        if (!all) {
+            std::fflush(stderr);
+            session->abort(code);
+        }
     }
     threads.reset();
     session.reset();
@@ -120,11 +133,10 @@ int run(int argc, char** argv) {
     } catch (const vol::cli::PeerFailed& e) {
         return e.code;  // the rank that failed said why
     } catch (const vol::InputError& e) {
-        // Under mpirun every rank meets the same input errors (those of one rank alone: vol::cli::together)
-        if (vol::cli::mpiRank() == 0) printError(e.what());
+        printError(e.what());
         return kExitInput;
     } catch (const std::bad_alloc&) {
-        std::fprintf(stderr, "volumetrics: error: out of memory\n");
+        printError("out of memory");
         return kExitMemory;
     } catch (const std::exception& e) {
         printError(e.what());

@@ -71,7 +71,7 @@ TEST(MpiRender, OpenGLRanksComposeTheOneProcessPicture) {
     const std::string scene = "-n 400 --glyph-size 0.07 --width 320 --height 240 --azimuth 30 --elevation 25 --backend gl";
     const std::string single = (outDir() / "single_gl.png").string();
     const auto one = runCli("render " + scene + " -o " + shellQuote(single));
-    if (one.status == 4) GTEST_SKIP() << "no OpenGL context: " << one.output;
+    if (one.status == 4 || one.output.find("built without OpenGL") != std::string::npos) GTEST_SKIP() << "no OpenGL: " << one.output;
     ASSERT_EQ(one.status, 0) << one.output;
     const std::string path = (outDir() / "np2_gl.png").string();
     const auto r = runMpi(2, "render " + scene + " -o " + shellQuote(path));

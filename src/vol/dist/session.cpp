@@ -14,7 +14,7 @@ Session* g_current = nullptr;
 }
 
 bool launchedByMpi() {
-    for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK", "PMI_RANK", "SLURM_PROCID"})
+    for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK", "PMI_RANK"})
         if (std::getenv(v)) return true;
     return false;
 }
@@ -24,11 +24,18 @@ Session::Session(int* argc, char*** argv) {
     if (MPI_Init_thread(argc, argv, MPI_THREAD_FUNNELED, &provided) != MPI_SUCCESS) throw std::runtime_error("MPI_Init_thread failed");
     MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
     MPI_Comm_size(MPI_COMM_WORLD, &size_);
+    // allArrive's barrier on a communicator of its own: it never matches a collective the others are in
+    auto* failures = new MPI_Comm;
+    MPI_Comm_dup(MPI_COMM_WORLD, failures);
+    failures_ = failures;
     g_current = this;
 }
 
 Session::~Session() {
     g_current = nullptr;
+    auto* failures = static_cast<MPI_Comm*>(failures_);
+    MPI_Comm_free(failures);
+    delete failures;
     MPI_Finalize();
 }
 
@@ -73,7 +80,7 @@ std::vector<double> Session::gather(double value) const {
 
 bool Session::allArrive(double seconds) const {
     MPI_Request request;
-    MPI_Ibarrier(MPI_COMM_WORLD, &request);
+    MPI_Ibarrier(*static_cast<MPI_Comm*>(failures_), &request);
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
     for (;;) {
         int done = 0;

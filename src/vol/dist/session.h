@@ -8,7 +8,7 @@
 
 namespace vol::dist {
 
-/// Whether this process was started by an MPI launcher (mpirun, mpiexec, srun: their environment).
+/// Whether this process was started by an MPI launcher (mpirun, mpiexec, srun --mpi: their environment).
 bool launchedByMpi();
 
 class Session {
@@ -44,6 +44,7 @@ public:
 
 private:
     int rank_ = 0, size_ = 1;
+    void* failures_ = nullptr;  // MPI_Comm: a duplicate of the world for allArrive alone (heap-held: mpi.h stays here)
 };
 
 }  // namespace vol::dist

@@ -96,7 +96,7 @@ UdpHeadReceiver::~UdpHeadReceiver() {
 
 void UdpHeadReceiver::drain() {
     char buffer[kMaxDatagram + 1];
-    for (;;) {
+    for (int taken = 0; taken < 100'000; ++taken) {  // a flood waits for the next frame
         const ssize_t n = ::recv(fd_, buffer, sizeof buffer, MSG_DONTWAIT);
         if (n < 0) {
             if (errno == EINTR) continue;

@@ -233,12 +233,18 @@ void Renderer::draw(const FrameList& f, const Viewport& target, const GlDrawOpti
             glm::vec3 n(0.0f);
             n[a] = 1.0f;
             if (std::isfinite(f.clip->lo[a])) clip[static_cast<std::size_t>(2 * a)] = glm::vec4(n, -f.clip->lo[a]);       // x >= lo
-            if (std::isfinite(f.clip->hi[a])) clip[static_cast<std::size_t>(2 * a + 1)] = glm::vec4(-n, f.clip->hi[a]);   // x <= hi
+            // x < hi, as the box is half open (ClipBox::contains): the plane one float below hi
+            if (std::isfinite(f.clip->hi[a]))
+                clip[static_cast<std::size_t>(2 * a + 1)] = glm::vec4(-n, std::nextafter(f.clip->hi[a], -ClipBox::kInf));
         }
-    for (int i = 0; i < 6; ++i) {
-        if (f.clip) glEnable(GL_CLIP_DISTANCE0 + i);
-        else glDisable(GL_CLIP_DISTANCE0 + i);
-    }
+    // Only the glyph programs write gl_ClipDistance: the planes are on while their runs draw, off otherwise.
+    auto clipPlanes = [&](bool on) {
+        for (int i = 0; i < 6; ++i) {
+            if (on) glEnable(GL_CLIP_DISTANCE0 + i);
+            else glDisable(GL_CLIP_DISTANCE0 + i);
+        }
+    };
+    clipPlanes(false);
 
     glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
     glViewport(0, 0, target.width, target.height);
@@ -437,6 +443,7 @@ void Renderer::draw(const FrameList& f, const Viewport& target, const GlDrawOpti
             if (!any || run.kind != bound) {
                 any = true;
                 bound = run.kind;
+                clipPlanes(run.kind != DrawKind::Impostor && f.clip.has_value());
                 if (run.kind == DrawKind::Impostor) {
                     const detail::ImpostorProgram& p = im.programs.impostor(impostorVariant);
                     glUseProgram(p.id);
@@ -479,6 +486,7 @@ void Renderer::draw(const FrameList& f, const Viewport& target, const GlDrawOpti
         stats_.drawSeconds = since(t0);
         stats_.glyphs = f.counts.glyphs - f.counts.culled;
     }
+    clipPlanes(false);  // the sprites, the overlay and whatever the caller draws next are not cut
 
     im.sprites.draw(f.sprites, target.width, target.height);
     if (!options.overlay.empty()) {
