@@ -114,10 +114,6 @@ RgbaImage SortLastRenderer::render(const Scene& scene, const Camera& camera, Gly
     if (!split_ || hash != splitHash_) {
         split_ = splitScene(scene, resources, session_.size());
         splitHash_ = hash;
-        std::vector<std::uint16_t> parts(scene.glyphs.size(), 0);  // at most kMaxParts (4096) each
-        for (const auto& m : split_->members)
-            for (std::size_t g : m) ++parts[g];
-        straddling_ = static_cast<std::size_t>(std::count_if(parts.begin(), parts.end(), [](std::uint16_t k) { return k > 1; }));
     }
     const KdSplit& split = *split_;
     timing_.splitS = since(start);
@@ -134,7 +130,7 @@ RgbaImage SortLastRenderer::render(const Scene& scene, const Camera& camera, Gly
     if (!gl_) drawPart(scene, camera, resources, width, height, split, session_.rank(), options, part_);
     timing_.drawS = since(drawStart);
     timing_.glyphs = split.members[static_cast<std::size_t>(session_.rank())].size();
-    timing_.straddling = straddling_;
+    timing_.straddling = split.straddling;
     const std::vector<int> order = split.frontToBack(camera);  // part k is rank k's
     // The ranks meet first, so that the compositing time is IceT's and not the wait for the slowest part.
     const auto waitStart = Clock::now();

@@ -82,7 +82,6 @@ private:
     CpuTarget part_, composite_;
     std::optional<KdSplit> split_;
     std::uint64_t splitHash_ = 0;  // GlyphTable::hash of the table split_ was made from
-    std::size_t straddling_ = 0;   // of split_
     Timing timing_;
 };
 #endif

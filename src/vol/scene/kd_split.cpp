@@ -75,17 +75,20 @@ KdSplit splitGlyphs(std::span<const glm::vec3> centres, std::span<const float> r
         const glm::vec3 c = centres[g];
         const float r = std::abs(radii[g]);
         stack.assign(1, s.nodes.empty() ? -1 : 0);
+        int parts = 0;
         while (!stack.empty()) {
             const int at = stack.back();
             stack.pop_back();
             if (at < 0) {
                 s.members[static_cast<std::size_t>(-1 - at)].push_back(g);
+                ++parts;
                 continue;
             }
             const KdSplit::Node& n = s.nodes[static_cast<std::size_t>(at)];
             if (c[n.axis] + r >= n.split) stack.push_back(n.high);
             if (c[n.axis] - r < n.split) stack.push_back(n.low);
         }
+        s.straddling += parts > 1;
     }
     for (auto& m : s.members) std::sort(m.begin(), m.end());
     return s;

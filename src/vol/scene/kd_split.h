@@ -40,6 +40,7 @@ struct KdSplit {
     std::vector<ClipBox> boxes;               // per part
     std::vector<std::vector<std::size_t>> members;  // per part: glyph indices (ascending) whose sphere reaches its box
     std::vector<Node> nodes;                  // nodes[0] the root (none for one part)
+    std::size_t straddling = 0;               // glyphs in two parts or more
 
     std::size_t parts() const { return boxes.size(); }
     /// The parts front to back as seen by the camera (perspective: from its eye; orthographic: along its view).
