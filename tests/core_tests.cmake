@@ -2,7 +2,8 @@
 # Included by tests/CMakeLists.txt, which defines vol_add_test(). Test data lives in tests/data/files/.
 
 vol_add_test(vol_data_tests
-  SOURCES data/csv_reader_test.cpp data/csv_errors_test.cpp data/csv_writer_test.cpp data/sqlite_source_test.cpp
+  SOURCES data/csv_reader_test.cpp data/csv_errors_test.cpp data/csv_blocks_test.cpp data/csv_writer_test.cpp
+          data/sqlite_source_test.cpp
           data/normalize_test.cpp data/two_sphere_test.cpp data/types_test.cpp
   LIBS vol_data SQLite::SQLite3 GTest::gmock)
 

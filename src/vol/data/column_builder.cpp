@@ -188,6 +188,9 @@ void RowLimiter::check() {
 }
 
 bool isMissingMarker(std::string_view text, bool exact) {
+    // The markers are at most 4 characters long: a longer text with no blanks around it is a value.
+    const auto blank = [](char c) { return c == ' ' || c == '\t'; };
+    if (text.size() > 4 && (exact || (!blank(text.front()) && !blank(text.back())))) return false;
     if (!exact) text = trim(text);
     return text.empty() || equalsNoCase(text, "na") || equalsNoCase(text, "n/a") || equalsNoCase(text, "nan") ||
            equalsNoCase(text, "null");

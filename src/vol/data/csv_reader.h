@@ -2,7 +2,10 @@
 // CSV reader: RFC 4180 quoting (delimiters, quotes and newlines inside quoted fields, "" for a quote),
 // LF or CRLF line ends, an optional UTF-8 byte order mark, a header row, per-column kind inference
 // and missing values (see column_builder.h). Streams the file in fixed-size chunks, so memory stays
-// close to the size of the parsed columns.
+// close to the size of the parsed columns. The calling thread splits the fields into blocks; each
+// block is converted column by column in parallel (oneTBB) while the next one is split. A column
+// sees its values in row order, and the error reported is the earliest bad field in the file,
+// whether the splitting or a column found it: the result is that of reading value by value.
 #include <cstddef>
 #include <filesystem>
 #include <string>
