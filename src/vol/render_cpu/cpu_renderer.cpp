@@ -46,6 +46,7 @@ void draw(const FrameList& frame, CpuTarget& target) {
     c.frame = &frame;
     c.target = &target;
     c.worldRay = cameraRays(frame.camera, frame.width, frame.height);
+    c.projector = frame.camera.projector(frame.width, frame.height);
     for (int i = 0; i < 256; ++i) {
         const auto k = static_cast<std::size_t>(i);
         c.specular[k] = std::pow(static_cast<float>(i) / 255.0f, frame.specularExponent);

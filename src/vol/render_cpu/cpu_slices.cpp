@@ -61,7 +61,7 @@ void drawPolygon(const FrameContext& c, const SlicedGlyph& g, const SliceStack& 
     std::array<glm::vec2, SliceFootprint::kMaxVertices> v;
     float minX = 1e30f, maxX = -1e30f, minY = 1e30f, maxY = -1e30f;
     for (int m = 0; m < shape.count; ++m) {
-        const glm::vec3 s = cam.project(g.placement.toWorld(shape.vertices[m]), f.width, f.height);
+        const glm::vec3 s = c.projector.project(g.placement.toWorld(shape.vertices[m]));
         v[m] = {s.x, s.y};
         minX = std::min(minX, s.x), maxX = std::max(maxX, s.x), minY = std::min(minY, s.y), maxY = std::max(maxY, s.y);
     }
@@ -163,7 +163,7 @@ SlicedGlyph prepareSliced(const FrameContext& c, const FrameItem& item) {
     float minX = 1e30f, maxX = -1e30f, minY = 1e30f, maxY = -1e30f;
     for (int corner = 0; corner < 8; ++corner) {
         const glm::vec3 q((corner & 1) ? 1 : -1, (corner & 2) ? 1 : -1, (corner & 4) ? 1 : -1);
-        const glm::vec3 s = f.camera.project(g.placement.toWorld(q), f.width, f.height);
+        const glm::vec3 s = c.projector.project(g.placement.toWorld(q));
         minX = std::min(minX, s.x), maxX = std::max(maxX, s.x), minY = std::min(minY, s.y), maxY = std::max(maxY, s.y);
     }
     if (f.clip && !f.clip->containsSphere(g.placement.centre, g.placement.halfSize * 1.7320508f)) {
@@ -267,9 +267,8 @@ void drawVolume(const FrameContext& c, const FrameItem& item, const SlicedGlyph&
 
 void drawLines(const FrameContext& c) {
     CpuTarget& f = *c.target;
-    const Camera& cam = c.frame->camera;
     for (const LineSegment& l : c.frame->lines) {
-        const glm::vec3 a = cam.project(l.a, f.width, f.height), b = cam.project(l.b, f.width, f.height);
+        const glm::vec3 a = c.projector.project(l.a), b = c.projector.project(l.b);
         const float len = std::max(std::abs(b.x - a.x), std::abs(b.y - a.y));
         if (!(len < 1e6f)) continue;  // behind a perspective eye, or not finite
         const int steps = std::max(1, static_cast<int>(std::ceil(len)));

@@ -44,18 +44,14 @@ Ray Camera::ray(float px, float py, int width, int height) const {
     return {eye(), glm::normalize(forward() + right() * (sx * t) + up() * (sy * t))};
 }
 
-glm::vec3 Camera::project(const glm::vec3& p, int width, int height) const {
-    const glm::vec3 rel = p - eye();
-    const float depth = glm::dot(rel, forward());
-    float x = glm::dot(rel, right()), y = glm::dot(rel, up());
-    if (projection == Projection::Orthographic) {
-        const float h = halfHeight();
-        x /= h, y /= h;
-    } else {
-        const float t = depth * perspectiveScale();
-        x /= t, y /= t;
-    }
-    return {0.5f * width + (x + screenShift) * 0.5f * height, 0.5f * height - (y + screenShiftY) * 0.5f * height, depth};
+Projector Camera::projector(int width, int height) const {
+    Projector p;
+    p.eye = eye(), p.forward = forward(), p.right = right(), p.up = up();
+    p.orthographic = projection == Projection::Orthographic;
+    p.scale = p.orthographic ? halfHeight() : perspectiveScale();
+    p.screenShift = screenShift, p.screenShiftY = screenShiftY;
+    p.width = width, p.height = height;
+    return p;
 }
 
 }  // namespace vol

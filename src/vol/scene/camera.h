@@ -1,5 +1,6 @@
 #pragma once
 // The camera of the 3D scatter plot. World space: the data's unit cube [0,1]^3, y up.
+#include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
 namespace vol {
@@ -9,6 +10,27 @@ enum class Projection : unsigned char { Orthographic, Perspective };
 struct Ray {
     glm::vec3 origin{0};
     glm::vec3 direction{0, 0, -1};  // unit
+};
+
+/// A camera's frame and scale for one image size, computed once: project() as Camera::project gives,
+/// without the trigonometry for every point (the renderers project many).
+struct Projector {
+    glm::vec3 eye{0}, forward{0}, right{0}, up{0};
+    bool orthographic = true;
+    float scale = 1.0f;  // orthographic: halfHeight(); perspective: perspectiveScale()
+    float screenShift = 0.0f, screenShiftY = 0.0f;
+    int width = 0, height = 0;
+
+    /// Image position (px, py) and depth along forward of a world point.
+    glm::vec3 project(const glm::vec3& world) const {
+        const glm::vec3 rel = world - eye;
+        const float depth = glm::dot(rel, forward);
+        float x = glm::dot(rel, right), y = glm::dot(rel, up);
+        const float t = orthographic ? scale : depth * scale;
+        x /= t, y /= t;
+        const float h = 0.5f * static_cast<float>(height);
+        return {0.5f * static_cast<float>(width) + (x + screenShift) * h, h - (y + screenShiftY) * h, depth};
+    }
 };
 
 struct Camera {
@@ -44,8 +66,10 @@ struct Camera {
 
     /// The ray through image point (px, py) (pixels, origin top left, pixel centres at +0.5).
     Ray ray(float px, float py, int width, int height) const;
-    /// Image position (px, py) and depth along forward() of a world point.
-    glm::vec3 project(const glm::vec3& world, int width, int height) const;
+    /// Image position (px, py) and depth along forward() of a world point (projector(width, height)).
+    glm::vec3 project(const glm::vec3& world, int width, int height) const { return projector(width, height).project(world); }
+    /// The frame and scale project() uses, for projecting many points.
+    Projector projector(int width, int height) const;
 };
 
 }  // namespace vol

@@ -52,6 +52,7 @@ struct FrameContext {
     const FrameList* frame = nullptr;
     CpuTarget* target = nullptr;
     AffineRay worldRay;
+    Projector projector;                 // the frame's camera at the target's size
     std::array<float, 256> specular{};  // (i / 255)^m
     // The light of an intensity byte without the specular term, per shading.
     std::array<float, 256> lambertLight{}, gradeLight{}, unlit{};
