@@ -234,11 +234,13 @@ TEST(NavigationLod, EachGlyphDrawsTheStackOfItsLevel) {
 TEST(DepthSort, RadixSortIsAStableSortByKey) {
     std::mt19937 rng(11);
     std::uniform_real_distribution<float> u(-50.0f, 50.0f);
-    for (std::size_t n : {0u, 1u, 2u, 17u, 1000u, 70000u}) {
+    // 70,000 and more: sorted in chunks on all threads
+    for (std::size_t n : {0u, 1u, 2u, 17u, 1000u, 70000u, 1000003u}) {
         std::vector<float> depth(n);
         for (float& d : depth) d = std::round(u(rng) * 4.0f) / 4.0f;  // many equal keys
         if (n > 3) depth[1] = -0.0f, depth[2] = 0.0f;
-        std::vector<std::uint32_t> keys(n), values(n), scratch;
+        std::vector<std::uint32_t> keys(n), values(n);
+        std::vector<std::uint64_t> scratch;
         for (std::size_t i = 0; i < n; ++i) keys[i] = orderedBits(depth[i]), values[i] = static_cast<std::uint32_t>(i);
         radixSort(keys, values, scratch);
         std::vector<std::uint32_t> expected(n);
@@ -248,6 +250,7 @@ TEST(DepthSort, RadixSortIsAStableSortByKey) {
         });
         EXPECT_EQ(values, expected) << n;
         for (std::size_t i = 1; i < n; ++i) EXPECT_LE(depth[values[i - 1]], depth[values[i]]);
+        for (std::size_t i = 0; i < n; ++i) ASSERT_EQ(keys[i], orderedBits(depth[values[i]])) << i;  // the keys moved with them
     }
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // Sorting by depth for compositing (DESIGN 10): a stable LSD radix sort of 32-bit keys, linear in the
-// count, for the millions of glyphs of a large frame.
+// count, for the millions of glyphs of a large frame (fewer than 2^32 keys).
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -17,7 +17,8 @@ inline std::uint32_t orderedBits(float f) {
 }
 
 /// Sorts `values` by `keys` ascending, stably (equal keys keep their order); both spans are permuted
-/// together. `scratch` holds temporary storage between calls.
-void radixSort(std::span<std::uint32_t> keys, std::span<std::uint32_t> values, std::vector<std::uint32_t>& scratch);
+/// together. `scratch` holds temporary storage between calls. Large inputs are sorted on all threads
+/// (oneTBB): the result does not depend on how many.
+void radixSort(std::span<std::uint32_t> keys, std::span<std::uint32_t> values, std::vector<std::uint64_t>& scratch);
 
 }  // namespace vol

@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -189,7 +190,8 @@ void interleaveOverlaps(FrameList& f, const GlyphTable& t, const Camera& cam, st
             keys.push_back(orderedBits(-key));
         }
     }
-    std::vector<std::uint32_t> order(items.size()), scratch;
+    std::vector<std::uint32_t> order(items.size());
+    std::vector<std::uint64_t> scratch;
     std::iota(order.begin(), order.end(), 0u);
     radixSort(keys, order, scratch);
     f.items.resize(items.size());
@@ -225,7 +227,7 @@ std::vector<std::size_t> backToFront(const Scene& scene, const Camera& camera, s
         keys[i] = orderedBits(-(camera.projection == Projection::Orthographic ? glm::dot(c - eye, fwd) : glm::length(c - eye)));
         index[i] = static_cast<std::uint32_t>(i);
     }
-    std::vector<std::uint32_t> scratch;
+    std::vector<std::uint64_t> scratch;
     radixSort(keys, index, scratch);
     std::vector<std::size_t> sorted(order.size());
     for (std::size_t i = 0; i < order.size(); ++i) sorted[i] = order[index[i]];
@@ -294,14 +296,16 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
     // thread's, through references, so that the parallel bodies below, run on any thread, use them.
     struct Work {
         std::vector<Candidate> cand, sorted;
-        std::vector<std::uint32_t> keys, order, sortKeys, scratch;
+        std::vector<std::uint32_t> keys, order, sortKeys;
+        std::vector<std::uint64_t> scratch;
         std::vector<std::uint8_t> visible;
     };
     thread_local Work work;
     std::vector<Candidate>&cand = work.cand, &sorted = work.sorted;
-    std::vector<std::uint32_t>&keys = work.keys, &order = work.order, &sortKeys = work.sortKeys, &scratch = work.scratch;
+    std::vector<std::uint32_t>&keys = work.keys, &order = work.order, &sortKeys = work.sortKeys;
+    std::vector<std::uint64_t>& scratch = work.scratch;
     std::vector<std::uint8_t>& visible = work.visible;
-    cand.assign(n, Candidate{});
+    cand.resize(n);  // each visible one written whole below; the others are not read
     keys.resize(n);
     visible.resize(n);
     const float orthoPixels = 0.5f * H / cam.halfHeight();
@@ -326,7 +330,7 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
                 ppu = 0.5f * H / (depth * cam.perspectiveScale());
                 grow = 1.0f / std::sqrt(1.0f - (sphere / depth) * (sphere / depth));
             }
-            Candidate& c = cand[i];
+            Candidate c;
             c.glyph = gi;
             c.x = 0.5f * W + glm::dot(rel, right) * ppu + cam.screenShift * 0.5f * H;
             c.y = 0.5f * H - glm::dot(rel, up) * ppu - cam.screenShiftY * 0.5f * H;
@@ -369,18 +373,32 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
                 continue;
             }
             keys[i] = orderedBits(-(ortho ? depth : glm::length(rel)));
+            cand[i] = c;
         }
     });
 
     // 2. The visible ones, back to front (stable: equal depths keep the glyph order).
-    order.clear();
-    order.reserve(n);
+    // The visible ones in glyph order with their keys, chunk by chunk in parallel: each chunk's count,
+    // then each chunk writes from where the chunks before it end.
+    constexpr std::size_t kChunk = 32768;
+    const std::size_t chunks = (n + kChunk - 1) / kChunk;
+    std::vector<std::size_t> chunkVisible(chunks + 1, 0), chunkSliced(chunks, 0);
+    tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
+        std::size_t count = 0, slicedHere = 0;
+        for (std::size_t i = c * kChunk; i < std::min(n, (c + 1) * kChunk); ++i)
+            if (visible[i]) ++count, slicedHere += cand[i].kind != DrawKind::Impostor;
+        chunkVisible[c + 1] = count, chunkSliced[c] = slicedHere;
+    });
     std::size_t sliced = 0;  // visible glyphs drawn from slices (stacks or volumes)
-    for (std::size_t i = 0; i < n; ++i)
-        if (visible[i]) order.push_back(static_cast<std::uint32_t>(i)), sliced += cand[i].kind != DrawKind::Impostor;
-    f.counts.culled = n - order.size();
+    for (std::size_t c = 0; c < chunks; ++c) chunkVisible[c + 1] += chunkVisible[c], sliced += chunkSliced[c];
+    order.resize(chunkVisible[chunks]);
     sortKeys.resize(order.size());
-    for (std::size_t k = 0; k < order.size(); ++k) sortKeys[k] = keys[order[k]];
+    tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
+        std::size_t k = chunkVisible[c];
+        for (std::size_t i = c * kChunk; i < std::min(n, (c + 1) * kChunk); ++i)
+            if (visible[i]) order[k] = static_cast<std::uint32_t>(i), sortKeys[k] = keys[i], ++k;
+    });
+    f.counts.culled = n - order.size();
     radixSort(sortKeys, order, scratch);
     // The candidates in that order, so that what follows reads them one after another.
     sorted.resize(order.size());
@@ -473,7 +491,9 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
     if (useDense) {
         for (const Candidate& c : sorted)
             if (c.kind == DrawKind::Impostor && dense[c.dense] == UINT32_MAX) dense[c.dense] = impostorSlot(t.places[c.glyph], c.level);
+        std::atomic<std::size_t> denseImpostors{0};
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, sorted.size(), 16384), [&](const tbb::blocked_range<std::size_t>& r) {
+            std::size_t count = 0;
             for (std::size_t k = r.begin(); k != r.end(); ++k) {
                 const Candidate& c = sorted[k];
                 if (c.kind != DrawKind::Impostor) continue;
@@ -482,15 +502,16 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
                 item.glyph = c.glyph, item.kind = c.kind;
                 item.x = c.x, item.y = c.y, item.radius = c.radius, item.scale = c.scale;
                 item.resource = dense[c.dense];
+                ++count;
             }
+            denseImpostors += count;
         });
+        f.counts.impostors += denseImpostors;
     }
-    for (std::size_t k = 0; k < sorted.size(); ++k) {
+    // The other items one by one (with the dense table, only glyphs drawn from slices are left).
+    for (std::size_t k = 0; k < sorted.size() && (!useDense || sliced > 0); ++k) {
         const Candidate& c = sorted[k];
-        if (useDense && c.kind == DrawKind::Impostor) {
-            ++f.counts.impostors;
-            continue;
-        }
+        if (useDense && c.kind == DrawKind::Impostor) continue;
         const GlyphPlace& g = t.places[c.glyph];
         FrameItem item;
         item.glyph = c.glyph;
