@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <chrono>
 #include <cstdio>
 #include <map>
 #include <set>
@@ -184,6 +185,15 @@ void ScriptPlayer::beforeFrame(App& app, ImGuiIO& io) {
 
 void ScriptPlayer::afterFrame(App& app, const RgbaImage& window) {
     if (done()) return;
+    // The 3D views shown since the last `stats`, and their build and draw times.
+    const auto now = std::chrono::steady_clock::now();
+    if (!statsStarted_) statsStarted_ = true, statsSince_ = now, lastDraws_ = app.viewDraws();
+    if (app.viewDraws() != lastDraws_) {
+        statsViews_ += app.viewDraws() - lastDraws_;
+        statsMs_ += app.viewMilliseconds();
+        ++statsTimed_;
+        lastDraws_ = app.viewDraws();
+    }
     const Command& c = commands_[current_];
     const std::string& cmd = c.words[0];
     const int step = step_++;
@@ -283,6 +293,16 @@ void ScriptPlayer::afterFrame(App& app, const RgbaImage& window) {
         } catch (const std::exception& e) {
             fail(e.what());
         }
+        next();
+    } else if (cmd == "stats") {
+        const double seconds = std::chrono::duration<double>(now - statsSince_).count();
+        const RgbaImage view = app.viewImage();
+        std::printf("stats: %s | %zu glyphs | view %dx%d | %llu 3D views in %.2f s (%.1f a second) | build and draw %.1f ms a view | %s\n",
+                    app.viewMode() == RenderMode::HighDetail ? "HD" : "navigation", app.scene().glyphs.size(), view.width, view.height,
+                    static_cast<unsigned long long>(statsViews_), seconds, seconds > 0 ? static_cast<double>(statsViews_) / seconds : 0.0,
+                    statsTimed_ ? statsMs_ / static_cast<double>(statsTimed_) : 0.0, app.cpuView() ? "CPU renderer" : "OpenGL");
+        std::fflush(stdout);
+        statsSince_ = now, statsViews_ = 0, statsMs_ = 0, statsTimed_ = 0;
         next();
     } else if (cmd == "quit") {
         current_ = commands_.size();

@@ -24,9 +24,13 @@
 //   expect-selected RECORD|cluster|none    expect-detail TEXT...
 //   expect-mode hd|nav           expect-glyphs N     expect-not-blank (the last window screenshot)
 //   save-mapping PATH | load-mapping PATH    type TEXT into the focused text field
+//   stats                        print (stdout) the 3D views shown since the last stats, how many a
+//                                second, their mean build and draw time, the mode and the renderer
 //   quit
 #include <imgui.h>
 
+#include <chrono>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -70,6 +74,10 @@ private:
     bool ctrl_ = false;
     RgbaImage marked_;
     RgbaImage lastWindow_;
+    bool statsStarted_ = false;
+    std::chrono::steady_clock::time_point statsSince_;
+    std::uint64_t lastDraws_ = 0, statsViews_ = 0, statsTimed_ = 0;
+    double statsMs_ = 0;
 };
 
 }  // namespace vol::viewer

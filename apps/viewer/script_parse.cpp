@@ -64,6 +64,7 @@ const std::map<std::string, Syntax, std::less<>>& syntax() {
         {"save-mapping", {{word("PATH")}, 1}},
         {"load-mapping", {{word("PATH")}, 1}},
         {"type", {{word("TEXT")}, 1, true}},
+        {"stats", {{}, 0}},
         {"quit", {{}, 0}},
     };
     return s;

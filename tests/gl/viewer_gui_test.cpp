@@ -10,6 +10,7 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <set>
+#include <regex>
 #include <string>
 
 #include "app.h"
@@ -163,8 +164,20 @@ TEST_F(ViewerGui, ScreenshotIsNotBlank) {
 TEST_F(ViewerGui, DraggingNavigatesThenHighDetailReturns) {
     App& app = viewer_->app();
     const float azimuth = app.camera().azimuth;
-    EXPECT_EQ(run("drag-view 300 300 380 330\nexpect-mode nav\nwait-hd\nexpect-mode hd\n"), 0);
+    testing::internal::CaptureStdout();
+    EXPECT_EQ(run("stats\ndrag-view 300 300 380 330\nexpect-mode nav\nstats\nwait-hd\nexpect-mode hd\n"), 0);
+    const std::string stats = testing::internal::GetCapturedStdout();
     EXPECT_NE(app.camera().azimuth, azimuth);
+    // `stats` reports the views the drag showed (navigating), counted since the stats before it
+    const auto second = stats.find("stats: navigation");
+    ASSERT_NE(second, std::string::npos) << stats;
+    const std::string line = stats.substr(second, stats.find('\n', second) - second);
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(line, m, std::regex(R"(\| (\d+) 3D views in [0-9.]+ s \(([0-9.]+) a second\) \| build and draw ([0-9.]+) ms a view)")))
+        << line;
+    EXPECT_GE(std::stoul(m[1].str()), 1u) << line;
+    EXPECT_GT(std::stod(m[2].str()), 0.0) << line;
+    EXPECT_GT(std::stod(m[3].str()), 0.0) << line;
     EXPECT_EQ(run("mark\nwheel 3\nwait-hd\nexpect-view-changed\nkey N\nwait 3\nexpect-mode nav\nkey R\nwait 2\nexpect-mode hd\n"), 0);
 }
 

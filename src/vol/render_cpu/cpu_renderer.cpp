@@ -113,21 +113,42 @@ void draw(const FrameList& frame, CpuTarget& target) {
             lastBand[i] = static_cast<std::uint16_t>(std::clamp(static_cast<int>(std::floor(bottom)) / kBand, 0, bands - 1));
         }
     });
-    start.assign(static_cast<std::size_t>(bands) + 1, 0);
-    for (std::size_t i = 0; i < n; ++i)
-        for (int b = firstBand[i]; b <= lastBand[i]; ++b) ++start[static_cast<std::size_t>(b) + 1];
-    for (int b = 0; b < bands; ++b) start[static_cast<std::size_t>(b) + 1] += start[static_cast<std::size_t>(b)];
+    // The bands' lists, chunk by chunk of items in parallel: each chunk counts its items per band, then
+    // writes them from where, in each band, the chunks before it end (every band's list stays in
+    // compositing order).
+    const std::size_t chunks = std::max<std::size_t>(1, std::min<std::size_t>(64, n / 16384));
+    const std::size_t chunkItems = (n + chunks - 1) / chunks;
+    const auto bandCount = static_cast<std::size_t>(bands);
+    fill.assign(chunks * bandCount, 0);  // per chunk and band: its count, then where it writes next
+    tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
+        std::uint32_t* count = &fill[c * bandCount];
+        for (std::size_t i = c * chunkItems; i < std::min(n, (c + 1) * chunkItems); ++i)
+            for (int b = firstBand[i]; b <= lastBand[i]; ++b) ++count[b];
+    });
+    start.assign(bandCount + 1, 0);
+    std::uint32_t sum = 0;
+    for (std::size_t b = 0; b < bandCount; ++b) {
+        start[b] = sum;
+        for (std::size_t c = 0; c < chunks; ++c) {
+            const std::uint32_t here = fill[c * bandCount + b];
+            fill[c * bandCount + b] = sum;
+            sum += here;
+        }
+    }
+    start[bandCount] = sum;
     // With each binned item, the columns its bounding circle spans: the band's test of what is hidden
     // already reads one compact list, and only the items it draws are read (they lie in depth order,
     // scattered across the frame's memory as seen from one band).
     auto column = [](float v) { return static_cast<std::int16_t>(v > -32768.0f ? (v < 32767.0f ? v : 32767.0f) : -32768.0f); };  // NaN: far left
-    binned.resize(start.back());
-    fill.assign(start.begin(), start.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) {
-        const FrameItem& it = frame.items[i];
-        const Binned entry{static_cast<std::uint32_t>(i), column(std::floor(it.x - it.radius)), column(std::ceil(it.x + it.radius))};
-        for (int b = firstBand[i]; b <= lastBand[i]; ++b) binned[fill[static_cast<std::size_t>(b)]++] = entry;
-    }
+    binned.resize(sum);
+    tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
+        std::uint32_t* at = &fill[c * bandCount];
+        for (std::size_t i = c * chunkItems; i < std::min(n, (c + 1) * chunkItems); ++i) {
+            const FrameItem& it = frame.items[i];
+            const Binned entry{static_cast<std::uint32_t>(i), column(std::floor(it.x - it.radius)), column(std::ceil(it.x + it.radius))};
+            for (int b = firstBand[i]; b <= lastBand[i]; ++b) binned[at[b]++] = entry;
+        }
+    });
 
     // Each band front to back into a buffer of its own, then over what the target holds.
     tbb::parallel_for(0, bands, [&](int b) {
