@@ -96,6 +96,12 @@ TEST(Text, ShownTextIsShortEscapedAndCutAtCharacters) {
     EXPECT_EQ(describeInvalidUtf8("caf\xE9"), "invalid UTF-8 (byte 4 of the value is 0xE9)");
 }
 
+TEST(Text, PluralTakesTheNounForTheCount) {
+    EXPECT_EQ(vol::plural(0, "record", "records"), "0 records");
+    EXPECT_EQ(vol::plural(1, "record", "records"), "1 record");
+    EXPECT_EQ(vol::plural(2, "category", "categories"), "2 categories");
+}
+
 TEST(Text, DoubleQuotedNamesDoubleTheirQuotes) {
     EXPECT_EQ(doubleQuotedName("Price"), "\"Price\"");
     EXPECT_EQ(doubleQuotedName("say \"hi\""), "\"say \"\"hi\"\"\"");

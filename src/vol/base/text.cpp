@@ -87,4 +87,6 @@ std::string quotedText(std::string_view s, std::size_t maxBytes) {
     return cut ? fmt::format("\"{}...\" ({} bytes)", shown, s.size()) : fmt::format("\"{}\"", shown);
 }
 
+std::string plural(std::size_t n, std::string_view one, std::string_view many) { return fmt::format("{} {}", n, n == 1 ? one : many); }
+
 }  // namespace vol

@@ -24,6 +24,9 @@ std::string doubleQuotedName(std::string_view name);
 /// U+10FFFF included), or std::string_view::npos when the text is valid.
 std::size_t findInvalidUtf8(std::string_view text);
 
+/// A count with its noun: "1 record", "3 records" (`one` for exactly 1, else `many`).
+std::string plural(std::size_t n, std::string_view one, std::string_view many);
+
 /// "" when the text is valid UTF-8, else "invalid UTF-8 (byte N of the WHAT is 0xNN)".
 std::string describeInvalidUtf8(std::string_view text, std::string_view what = "value");
 

@@ -21,8 +21,6 @@ namespace {
 
 constexpr std::string_view kKMeans = "k-means:";
 
-std::string plural(std::size_t n, const char* one, const char* many) { return fmt::format("{} {}", n, n == 1 ? one : many); }
-
 std::vector<std::string> splitNames(std::string_view s) {
     std::vector<std::string> out;
     std::size_t start = 0;

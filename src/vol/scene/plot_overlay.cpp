@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 
+#include "vol/base/text.h"
 #include "vol/mapping/mapping.h"
 #include "vol/scene/guides.h"
 #include "vol/scene/impostor.h"
@@ -471,8 +472,6 @@ std::string compactNumber(double v) {
     if (a >= 1e3) return fmt::format("{:.3g}k", v / 1e3);
     return fmt::format("{:.3g}", v);
 }
-
-std::string plural(std::size_t n, const char* one, const char* many) { return fmt::format("{} {}", n, n == 1 ? one : many); }
 
 // The lines under the plot: the records, drawn and not, and why.
 std::vector<std::string> noteLines(const RecordAccount& r) {
