@@ -260,7 +260,8 @@ void App::setLiveRemap(bool on) {
 
 Settings App::appliedSettings() const {
     return {.mapping = mapping_, .prefs = scene_.prefs, .records = recordsPref_, .gpuSlicing = gpuSlicing_,
-            .navWhileMoving = navWhileMoving_, .hdWhenStopped = hdWhenStopped_, .stillSeconds = stillSeconds_,
+            .navWhileMoving = navWhileMoving_, .hdWhenStopped = hdWhenStopped_, .halfNavigation = halfNavigation_,
+            .stillSeconds = stillSeconds_,
             .sound = soundOn_, .sonar = sonarOn_, .tone = tone_, .stereo = stereo_};
 }
 
@@ -273,6 +274,7 @@ void App::apply(const Settings& next) {
     gpuSlicing_ = next.gpuSlicing;
     navWhileMoving_ = next.navWhileMoving;
     hdWhenStopped_ = next.hdWhenStopped;
+    if (next.halfNavigation != halfNavigation_) halfNavigation_ = next.halfNavigation, viewDirty_ = true;
     stillSeconds_ = next.stillSeconds;
     soundOn_ = next.sound;
     sonarOn_ = next.sonar;
@@ -587,6 +589,7 @@ void App::renderView(RenderMode mode) {
     r.camera = camera_;
     r.width = view_->width(), r.height = view_->height();
     r.options = {.mode = mode, .volumeSlicing = gpuSlicing_, .grid = true};
+    r.navigationScale = halfNavigation_ ? 2 : 1;
     r.stereo = stereo_;
     if (selected_) r.overlay = boxLines(placeGlyph(scene_.glyphs[*selected_], scene_.prefs), glm::vec4(1.0f, 1.0f, 0.2f, 1.0f));
     view3d_->submit(std::move(r));
@@ -887,6 +890,10 @@ void App::drawPreferencesPanel() {
     remember("pref:gpu-slicing");
     ImGui::Checkbox("navigation mode while moving", &edit_.navWhileMoving);
     ImGui::Checkbox("HD when motion stops", &edit_.hdWhenStopped);
+    ImGui::Checkbox("navigate at half resolution", &edit_.halfNavigation);
+    remember("pref:half-navigation");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("the CPU renderer draws the moving view at half its size, shown enlarged (HD at rest is full size)");
     ImGui::SliderFloat("rest before HD (s)", &edit_.stillSeconds, 0.05f, 2.0f);
     // Levels of detail (DESIGN 10): impostors far, more planes near.
     ImGui::SliderFloat("impostors below (px)", &p.lod.impostorPixels, 0.0f, 64.0f, "%.0f");

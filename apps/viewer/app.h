@@ -48,6 +48,7 @@ struct Settings {
     std::size_t records = 0;  // 2sphere: records generated; a file: the first N (0 = all)
     bool gpuSlicing = false;  // HD by hardware slicing (template volumes sampled in the shader)
     bool navWhileMoving = true, hdWhenStopped = true;
+    bool halfNavigation = true;  // the CPU renderer draws navigation views at half the view's size (shown enlarged)
     float stillSeconds = 0.35f;  // how long the camera must rest before the HD reslice
     bool sound = true;           // tones on hover and pick, when the sound feature is mapped
     bool sonar = true;           // while flying, the nearest glyphs' tones
@@ -250,6 +251,7 @@ private:
 
     // Modes (DESIGN 7): navigation while moving, HD when motion stops and on R.
     bool navWhileMoving_ = true, hdWhenStopped_ = true, holdNavigation_ = false;
+    bool halfNavigation_ = true;
     bool gpuSlicing_ = false;  // HD by hardware slicing (template volumes sampled in the shader)
     float stillSeconds_ = 0.35f;  // how long the camera must rest before the HD reslice
     bool soundOn_ = true, sonarOn_ = true;

@@ -95,9 +95,12 @@ void ViewRenderer::build(ViewRequest& request) {
         for (int y = 0; y < std::min(pair.height, image_.height); ++y)
             std::copy_n(pair.at(0, y), static_cast<std::size_t>(std::min(pair.width, image_.width)) * 4, image_.at(0, y));
         for (std::size_t i = 3; i < image_.pixels.size(); i += 4) image_.pixels[i] = 255;
-    } else {
-        buildFrameList(frame_, *request.scene, request.camera, *resources_, request.width, request.height, request.options);
     }
+    // Navigating with the CPU renderer: the view built and drawn smaller, then enlarged (each drawn pixel
+    // shown as scale x scale pixels); the camera frames the same view at any size.
+    const int scale = cpu_ && !stereo && request.options.mode == RenderMode::Navigation ? std::clamp(request.navigationScale, 1, 4) : 1;
+    const int w = std::max(1, request.width / scale), h = std::max(1, request.height / scale);
+    if (!stereo) buildFrameList(frame_, *request.scene, request.camera, *resources_, w, h, request.options);
     result_ = {};
     result_.mode = request.options.mode;
     result_.camera = request.camera;
@@ -108,9 +111,14 @@ void ViewRenderer::build(ViewRequest& request) {
     result_.unsharedTemplateBytes = resources_->unsharedTemplateBytes();
     if (cpu_ && !stereo) {
         const auto t1 = Clock::now();
-        target_.resize(request.width, request.height);
+        target_.resize(w, h);
         draw(frame_, target_);
-        target_.image(image_, true);
+        if (scale == 1) {
+            target_.image(image_, true);
+        } else {
+            target_.image(small_, true);
+            resizeNearest(small_, request.width, request.height, image_);
+        }
         result_.drawMs = ms(t1);
     }
     done_ = 0, total_ = 0;

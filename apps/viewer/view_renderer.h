@@ -38,6 +38,7 @@ struct ViewRequest {
     std::vector<gl::OverlayLine> overlay;  // drawn over the glyphs (the selection box)
     bool newView = false;                  // HD of a new view: the old view's HD stacks are dropped first
     StereoSettings stereo;                 // a pair (drawn by the CPU renderer whatever the backend; no overlay)
+    int navigationScale = 1;               // the CPU renderer draws a navigation view at 1/scale of the size, enlarged
 };
 
 /// What the view shows, once presented.
@@ -82,6 +83,7 @@ private:
     FrameList frame_;
     CpuTarget target_;
     RgbaImage image_;             // the CPU frame, rows flipped for the GL texture
+    RgbaImage small_;             // a navigation frame drawn smaller, before it is enlarged into image_
     std::vector<std::uint8_t> upload_;
     ViewRequest building_;        // the request frame_ was built for
     ViewResult result_, shown_;

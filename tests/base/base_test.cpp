@@ -6,12 +6,14 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include "vol/base/atomic_file.h"
 #include "vol/base/error.h"
+#include "vol/base/image.h"
 #include "vol/base/input_file.h"
 #include "vol/base/limits.h"
 #include "vol/base/output_path.h"
@@ -94,6 +96,23 @@ TEST(Text, ShownTextIsShortEscapedAndCutAtCharacters) {
     EXPECT_EQ(findInvalidUtf8("\xED\xA0\x80"), 0u);     // surrogate
     EXPECT_EQ(findInvalidUtf8("x\xF4\x90\x80\x80"), 1u);  // past U+10FFFF
     EXPECT_EQ(describeInvalidUtf8("caf\xE9"), "invalid UTF-8 (byte 4 of the value is 0xE9)");
+}
+
+TEST(Image, ResizeNearestRepeatsEachPixel) {
+    vol::RgbaImage src(3, 2);
+    for (std::size_t i = 0; i < src.pixels.size(); ++i) src.pixels[i] = static_cast<std::uint8_t>(i + 1);
+    vol::RgbaImage out;
+    vol::resizeNearest(src, 6, 4, out);
+    ASSERT_EQ(out.width, 6);
+    ASSERT_EQ(out.height, 4);
+    for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 6; ++x) EXPECT_EQ(std::memcmp(out.at(x, y), src.at(x / 2, y / 2), 4), 0) << x << "," << y;
+    vol::resizeNearest(src, 7, 5, out);  // not a whole multiple: every pixel still one of the source's, corners kept
+    EXPECT_EQ(std::memcmp(out.at(0, 0), src.at(0, 0), 4), 0);
+    EXPECT_EQ(std::memcmp(out.at(6, 4), src.at(2, 1), 4), 0);
+    EXPECT_EQ(std::memcmp(out.at(3, 2), src.at(1, 1), 4), 0);
+    vol::resizeNearest(vol::RgbaImage{}, 2, 2, out);
+    EXPECT_EQ(out.pixels, std::vector<std::uint8_t>(16, 0));
 }
 
 TEST(Text, PluralTakesTheNounForTheCount) {

@@ -6,11 +6,12 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <filesystem>
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
-#include <set>
 #include <regex>
+#include <set>
 #include <string>
 
 #include "app.h"
@@ -179,6 +180,36 @@ TEST_F(ViewerGui, DraggingNavigatesThenHighDetailReturns) {
     EXPECT_GT(std::stod(m[2].str()), 0.0) << line;
     EXPECT_GT(std::stod(m[3].str()), 0.0) << line;
     EXPECT_EQ(run("mark\nwheel 3\nwait-hd\nexpect-view-changed\nkey N\nwait 3\nexpect-mode nav\nkey R\nwait 2\nexpect-mode hd\n"), 0);
+}
+
+// The share of horizontal pixel pairs (x even, x + 1) that are equal: 1 for a picture enlarged 2x.
+double pairedColumns(const RgbaImage& img) {
+    std::size_t same = 0, all = 0;
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x + 1 < img.width; x += 2, ++all)
+            same += std::memcmp(img.at(x, y), img.at(x + 1, y), 4) == 0;
+    return all ? static_cast<double>(same) / static_cast<double>(all) : 0.0;
+}
+
+// With the CPU renderer, navigation views are drawn at half size and shown enlarged (the preference,
+// on by default); HD at rest is drawn at full size; with the preference off, navigation is too.
+TEST_F(ViewerGui, NavigationAtHalfResolutionIsAPreference) {
+    App& app = viewer_->app();
+    if (!app.cpuView()) GTEST_SKIP() << "the view is drawn by OpenGL here";
+    const double hd = pairedColumns(app.viewImage());
+    ASSERT_EQ(run("key N\nwait 3\nexpect-mode nav\n"), 0);
+    const double halfNav = pairedColumns(app.viewImage());
+    EXPECT_GT(halfNav, 0.999);
+    EXPECT_LT(hd, 0.99);  // glyph edges, ticks and text are not drawn in pairs of columns
+    ASSERT_EQ(run("key R\nwait 2\nexpect-mode hd\n"), 0);
+    ASSERT_TRUE(app.settings().halfNavigation);
+    // the panels above folded, so that the checkbox is inside the window
+    ASSERT_EQ(run("click header:data\nwait 2\nclick header:glyphs\nwait 2\nclick header:selection\nwait 2\nclick header:preferences\nwait 2\n"
+                  "click pref:half-navigation\nwait 2\n"),
+              0);
+    EXPECT_FALSE(app.settings().halfNavigation);
+    ASSERT_EQ(run("key N\nwait 3\nexpect-mode nav\n"), 0);
+    EXPECT_LT(pairedColumns(app.viewImage()), 0.99);
 }
 
 TEST_F(ViewerGui, GlyphTypesAndMappingFiles) {
