@@ -76,17 +76,21 @@ void ViewRenderer::build(ViewRequest& request) {
     done_ = 0, total_ = 0;
     request.options.progress = [this](std::size_t d, std::size_t t) { done_ = d, total_ = t; };
     const bool stereo = request.stereo.mode != StereoMode::Off;
+    // Navigating with the CPU renderer: the view built and drawn smaller, then enlarged (each drawn pixel
+    // shown as scale x scale pixels); the camera frames the same view at any size.
+    const int scale = cpu_ && !stereo && request.options.mode == RenderMode::Navigation ? std::clamp(request.navigationScale, 1, 4) : 1;
+    const int w = std::max(1, request.width / scale), h = std::max(1, request.height / scale);
     if (stereo) {
         // Each eye built and drawn in turn (a frame list lives until the next build), then the two in one
         // picture of the view's size; the eyes see in perspective.
         Camera centre = request.camera;
         centre.projection = Projection::Perspective;
-        int w = 0, h = 0;
-        stereoEyeSize(request.stereo.mode, request.width, request.height, w, h);
+        int eyeW = 0, eyeH = 0;
+        stereoEyeSize(request.stereo.mode, request.width, request.height, eyeW, eyeH);
         RgbaImage eyes[2];
         for (int e = 0; e < 2; ++e) {
-            buildFrameList(frame_, *request.scene, stereoEye(centre, e == 0 ? -1 : 1, request.stereo), *resources_, w, h, request.options);
-            target_.resize(w, h);
+            buildFrameList(frame_, *request.scene, stereoEye(centre, e == 0 ? -1 : 1, request.stereo), *resources_, eyeW, eyeH, request.options);
+            target_.resize(eyeW, eyeH);
             draw(frame_, target_);
             target_.image(eyes[e], true);
         }
@@ -95,12 +99,9 @@ void ViewRenderer::build(ViewRequest& request) {
         for (int y = 0; y < std::min(pair.height, image_.height); ++y)
             std::copy_n(pair.at(0, y), static_cast<std::size_t>(std::min(pair.width, image_.width)) * 4, image_.at(0, y));
         for (std::size_t i = 3; i < image_.pixels.size(); i += 4) image_.pixels[i] = 255;
+    } else {
+        buildFrameList(frame_, *request.scene, request.camera, *resources_, w, h, request.options);
     }
-    // Navigating with the CPU renderer: the view built and drawn smaller, then enlarged (each drawn pixel
-    // shown as scale x scale pixels); the camera frames the same view at any size.
-    const int scale = cpu_ && !stereo && request.options.mode == RenderMode::Navigation ? std::clamp(request.navigationScale, 1, 4) : 1;
-    const int w = std::max(1, request.width / scale), h = std::max(1, request.height / scale);
-    if (!stereo) buildFrameList(frame_, *request.scene, request.camera, *resources_, w, h, request.options);
     result_ = {};
     result_.mode = request.options.mode;
     result_.camera = request.camera;

@@ -377,9 +377,9 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
         }
     });
 
-    // 2. The visible ones, back to front (stable: equal depths keep the glyph order).
-    // The visible ones in glyph order with their keys, chunk by chunk in parallel: each chunk's count,
-    // then each chunk writes from where the chunks before it end.
+    // 2. The visible ones, back to front (stable: equal depths keep the glyph order). First in glyph
+    // order with their keys, chunk by chunk in parallel: each chunk's count, then each chunk writes
+    // from where the chunks before it end.
     constexpr std::size_t kChunk = 32768;
     const std::size_t chunks = (n + kChunk - 1) / kChunk;
     std::vector<std::size_t> chunkVisible(chunks + 1, 0), chunkSliced(chunks, 0);
@@ -509,7 +509,8 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
         f.counts.impostors += denseImpostors;
     }
     // The other items one by one (with the dense table, only glyphs drawn from slices are left).
-    for (std::size_t k = 0; k < sorted.size() && (!useDense || sliced > 0); ++k) {
+    const std::size_t oneByOne = !useDense || sliced > 0 ? sorted.size() : 0;
+    for (std::size_t k = 0; k < oneByOne; ++k) {
         const Candidate& c = sorted[k];
         if (useDense && c.kind == DrawKind::Impostor) continue;
         const GlyphPlace& g = t.places[c.glyph];
