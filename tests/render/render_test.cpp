@@ -1,12 +1,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <set>
 #include <string>
 #include <vector>
 
 #include "render/render_helpers.h"
+#include "support/image_compare.h"
 #include "vol/io/png.h"
 #include "vol/scene/picking.h"
 
@@ -113,6 +115,33 @@ TEST(CpuRenderer, SharedAndUnsharedSlicesGiveTheSameImage) {
     EXPECT_EQ(shared.pixels, unshared.pixels);
     EXPECT_LT(a.sliceStackCount(), 40u);
     EXPECT_EQ(b.sliceStackCount(), 40u);
+}
+
+// A stack's pixels sample their slice textures through texel coordinates set up once per polygon
+// (affine in the pixel, divided by an affine W with perspective); the volume draw finds the same
+// planes' points ray by ray and samples the template. One hourglass filling the image, 16 planes,
+// textures as fine as the volume: the two differ only where a texel centre and the ray's point fall
+// in different voxels, in both projections (a texel mapping stretched by 5% differs 4 to 5 times as much).
+TEST(CpuRenderer, StackPixelsSampleWhereTheirRaysCrossThePlanes) {
+    Scene s = test::singleGlyphScene("hourglass", 0.4f);
+    s.prefs.resolution = 128;
+    s.prefs.slicing = {.planes = 16, .textureSize = 128, .shading = Shading::Lambert, .slabSamples = 1};
+    s.prefs.lod.impostorPixels = 0, s.prefs.lod.nearSpacing = 0;
+    for (const Projection projection : {Projection::Orthographic, Projection::Perspective}) {
+        Camera cam;
+        cam.projection = projection;
+        cam.azimuth = 35.0f, cam.elevation = 20.0f;
+        cam.zoom = projection == Projection::Orthographic ? 2.0f : 1.6f;
+        GlyphResources res(s.prefs.resolution, s.prefs.templateLevels);
+        const RgbaImage stacks = renderCpu(s, cam, res, 400, 400, {.mode = RenderMode::HighDetail, .grid = false});
+        const RgbaImage rays = renderCpu(s, cam, res, 400, 400, {.mode = RenderMode::HighDetail, .grid = false, .volumeSlicing = true});
+        const test::LitDifference d = test::compareLit(stacks, rays);
+        std::printf("[ stack vs rays ] %s: %zu lit, mean %.2f, %.2f%% > 24\n", projection == Projection::Orthographic ? "orthographic" : "perspective",
+                    d.lit, d.mean, d.overPercent);
+        EXPECT_GT(d.lit, 30000u);
+        EXPECT_LE(d.mean, 6.0);         // measured 4.0 orthographic, 4.5 perspective (stretched 5%: 19, 20)
+        EXPECT_LE(d.overPercent, 10.0);  // measured 6.3%, 6.9% (stretched: 30%, 32%)
+    }
 }
 
 }  // namespace

@@ -19,13 +19,19 @@ void CpuTarget::image(RgbaImage& out, bool opaque) const {
     if (pixels.empty()) return;
     const float* src = reinterpret_cast<const float*>(pixels.data());
     std::uint8_t* dst = out.pixels.data();
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pixels.size(), 16384), [&](const tbb::blocked_range<std::size_t>& r) {
-        for (std::size_t j = 4 * r.begin(); j != 4 * r.end(); ++j) {
-            const float x = src[j], v = x > 0.0f ? (x < 1.0f ? x : 1.0f) : 0.0f;  // NaN: 0
-            dst[j] = static_cast<std::uint8_t>(v * 255.0f + 0.5f);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pixels.size(), 16384), [src, dst, opaque](const tbb::blocked_range<std::size_t>& r) {
+        // Local restricted pointers: stores through a byte pointer would otherwise reload the source's.
+        const float* __restrict in = src + 4 * r.begin();
+        std::uint8_t* __restrict out = dst + 4 * r.begin();
+        const std::size_t count = 4 * (r.end() - r.begin());
+        for (std::size_t j = 0; j != count; ++j) {
+            float v = in[j];
+            v = v > 0.0f ? v : 0.0f;  // NaN: 0
+            v = v < 1.0f ? v : 1.0f;
+            out[j] = static_cast<std::uint8_t>(static_cast<int>(v * 255.0f + 0.5f));
         }
         if (opaque)
-            for (std::size_t i = r.begin(); i != r.end(); ++i) dst[4 * i + 3] = 255;
+            for (std::size_t j = 3; j < count; j += 4) out[j] = 255;
     });
 }
 
@@ -37,6 +43,7 @@ RgbaImage CpuTarget::image(bool opaque) const {
 
 namespace {
 constexpr int kBand = 8;  // rows per band: the unit of parallel work
+constexpr std::size_t kMaxPolygonSetups = std::size_t{1} << 19;  // about 60 MB of set-up polygons a frame
 }
 
 void draw(const FrameList& frame, CpuTarget& target) {
@@ -67,7 +74,8 @@ void draw(const FrameList& frame, CpuTarget& target) {
         std::int16_t x0, x1;
     };
     struct Work {
-        std::vector<std::uint32_t> slicedOf, firstItem, start, fill;
+        std::vector<std::uint32_t> slicedOf, firstItem, start, fill, polygonFirst;
+        std::vector<PolygonSetup> setups;
         std::vector<std::uint16_t> firstBand, lastBand;
         std::vector<Binned> binned;
     };
@@ -75,12 +83,18 @@ void draw(const FrameList& frame, CpuTarget& target) {
     std::vector<std::uint32_t>&slicedOf = work.slicedOf, &firstItem = work.firstItem, &start = work.start, &fill = work.fill;
     std::vector<std::uint16_t>&firstBand = work.firstBand, &lastBand = work.lastBand;
     std::vector<Binned>& binned = work.binned;
+    std::vector<std::uint32_t>& polygonFirst = work.polygonFirst;
+    std::vector<PolygonSetup>& setups = work.setups;
     slicedOf.assign(n, UINT32_MAX);
+    polygonFirst.resize(n);
     firstItem.clear();
     std::unordered_map<std::uint64_t, std::uint32_t> interleaved;
+    std::size_t polygons = 0;
     for (std::size_t i = 0; i < n; ++i) {
         const FrameItem& it = frame.items[i];
         if (it.kind == DrawKind::Impostor) continue;
+        polygonFirst[i] = static_cast<std::uint32_t>(std::min<std::size_t>(polygons, UINT32_MAX));
+        polygons += polygonCount(c, it);
         if (it.slice != FrameItem::kWhole) {
             const std::uint64_t key = static_cast<std::uint64_t>(it.glyph) << 32 | it.resource << 1 | (it.kind == DrawKind::Volume ? 1u : 0u);
             auto [at, added] = interleaved.try_emplace(key, static_cast<std::uint32_t>(firstItem.size()));
@@ -93,6 +107,15 @@ void draw(const FrameList& frame, CpuTarget& target) {
     }
     std::vector<SlicedGlyph> glyphs(firstItem.size());
     tbb::parallel_for(std::size_t{0}, firstItem.size(), [&](std::size_t k) { glyphs[k] = prepareSliced(c, frame.items[firstItem[k]]); });
+    // Each stack polygon's pixels and texel mapping once, not once per band it crosses; beyond a bound
+    // (a crowd of stacks drawn with no impostors) the bands set up their polygons themselves.
+    const bool setUp = polygons <= kMaxPolygonSetups;
+    setups.resize(setUp ? polygons : 0);
+    if (setUp)
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const tbb::blocked_range<std::size_t>& r) {
+            for (std::size_t i = r.begin(); i != r.end(); ++i)
+                if (frame.items[i].kind == DrawKind::Stack) setupPolygons(c, frame.items[i], glyphs[slicedOf[i]], &setups[polygonFirst[i]]);
+        });
 
     // Items into bands of rows, in compositing order: each item's bands (in parallel), then the lists.
     const int bands = (frame.height + kBand - 1) / kBand;
@@ -167,7 +190,7 @@ void draw(const FrameList& frame, CpuTarget& target) {
             const FrameItem& it = frame.items[i];
             switch (it.kind) {
                 case DrawKind::Impostor: drawImpostor(c, it, band); break;
-                case DrawKind::Stack: drawStack(c, it, glyphs[slicedOf[i]], band); break;
+                case DrawKind::Stack: drawStack(c, it, glyphs[slicedOf[i]], setUp ? &setups[polygonFirst[i]] : nullptr, band); break;
                 case DrawKind::Volume: drawVolume(c, it, glyphs[slicedOf[i]], band); break;
             }
         }

@@ -94,64 +94,113 @@ void interleaveOverlaps(FrameList& f, const GlyphTable& t, const Camera& cam, st
         const glm::vec3 rel = t.places[glyph].centre - eye;
         return ortho ? glm::dot(rel, fwd) : glm::length(rel);
     };
-    // The sliced items, binned into a screen grid of cells as wide as the largest bounding circle.
+    // The sliced items, binned into a screen grid of cells as wide as the largest bounding circle, each
+    // with what the pair test reads (its circle, depth and bounding sphere) in one compact record.
+    struct Disc {
+        float x, y, radius, depth, sphere;
+    };
     std::vector<std::uint32_t> sliced;
+    std::vector<Disc> discs;
     float largest = 0.0f;
-    for (std::uint32_t i = 0; i < f.items.size(); ++i)
-        if (f.items[i].kind != DrawKind::Impostor) sliced.push_back(i), largest = std::max(largest, f.items[i].radius);
+    for (std::uint32_t i = 0; i < f.items.size(); ++i) {
+        const FrameItem& it = f.items[i];
+        if (it.kind == DrawKind::Impostor) continue;
+        sliced.push_back(i), largest = std::max(largest, it.radius);
+        discs.push_back({it.x, it.y, it.radius, keyOf(it.glyph), t.places[it.glyph].halfSize * kSqrt3});
+    }
     if (sliced.size() < 2 || !(largest > 0.0f)) return;
     const float cell = std::max(2.0f * largest, 8.0f);
     const int columns = std::clamp(static_cast<int>(static_cast<float>(f.width) / cell) + 3, 1, 4096);
     const int rows = std::clamp(static_cast<int>(static_cast<float>(f.height) / cell) + 3, 1, 4096);
     auto cellOf = [&](float v, int count) { return std::clamp(static_cast<int>(std::floor(v / cell)) + 1, 0, count - 1); };
-    std::vector<std::vector<std::uint32_t>> grid(static_cast<std::size_t>(columns) * rows);
+    // The grid as one list sorted by cell (counting sort): cell c holds byCell[cellStart[c]..cellStart[c+1]).
+    const std::size_t cells = static_cast<std::size_t>(columns) * rows;
+    std::vector<std::uint32_t> cellStart(cells + 1, 0), byCell(sliced.size()), cellOfDisc(sliced.size());
     for (std::uint32_t k = 0; k < sliced.size(); ++k) {
-        const FrameItem& it = f.items[sliced[k]];
-        grid[static_cast<std::size_t>(cellOf(it.y, rows)) * columns + cellOf(it.x, columns)].push_back(k);
+        cellOfDisc[k] = static_cast<std::uint32_t>(cellOf(discs[k].y, rows)) * columns + static_cast<std::uint32_t>(cellOf(discs[k].x, columns));
+        ++cellStart[cellOfDisc[k] + 1];
     }
+    for (std::size_t c = 0; c < cells; ++c) cellStart[c + 1] += cellStart[c];
+    {
+        std::vector<std::uint32_t> at(cellStart.begin(), cellStart.end() - 1);
+        for (std::uint32_t k = 0; k < sliced.size(); ++k) byCell[at[cellOfDisc[k]]++] = k;  // ascending k in each cell
+    }
+    auto cellSize = [&](std::size_t c) { return static_cast<std::size_t>(cellStart[c + 1] - cellStart[c]); };
     // Dense crowds (a million glyphs drawn large) would make the pair tests quadratic, and their groups
     // one item per slice per glyph: beyond a bound the frame keeps glyph-by-glyph order (counted).
     std::size_t pairs = 0;
-    for (std::size_t c = 0; c < grid.size(); ++c) {
+    for (std::size_t c = 0; c < cells; ++c) {
         const int cx = static_cast<int>(c) % columns, cy = static_cast<int>(c) / columns;
         std::size_t around = 0;
         for (int y = std::max(0, cy - 1); y <= std::min(rows - 1, cy + 1); ++y)
-            for (int x = std::max(0, cx - 1); x <= std::min(columns - 1, cx + 1); ++x) around += grid[static_cast<std::size_t>(y) * columns + x].size();
-        pairs += grid[c].size() * around / 2;
+            for (int x = std::max(0, cx - 1); x <= std::min(columns - 1, cx + 1); ++x) around += cellSize(static_cast<std::size_t>(y) * columns + x);
+        pairs += cellSize(c) * around / 2;
     }
     if (pairs > maxPairs || sliced.size() > maxGlyphs) {
         f.counts.interleaveSkipped = sliced.size();
         return;
     }
-    Groups groups(sliced.size());
-    bool any = false;
-    for (std::uint32_t k = 0; k < sliced.size(); ++k) {
-        const FrameItem& a = f.items[sliced[k]];
-        const float depthA = keyOf(a.glyph), sphereA = t.places[a.glyph].halfSize * kSqrt3;
-        const int cx = cellOf(a.x, columns), cy = cellOf(a.y, rows);
-        for (int y = std::max(0, cy - 1); y <= std::min(rows - 1, cy + 1); ++y)
-            for (int x = std::max(0, cx - 1); x <= std::min(columns - 1, cx + 1); ++x)
-                for (std::uint32_t other : grid[static_cast<std::size_t>(y) * columns + x]) {
-                    if (other <= k) continue;
-                    const FrameItem& b = f.items[sliced[other]];
-                    const float dx = a.x - b.x, dy = a.y - b.y, r = a.radius + b.radius;
-                    if (dx * dx + dy * dy >= r * r) continue;  // apart on screen
-                    if (std::abs(depthA - keyOf(b.glyph)) >= sphereA + t.places[b.glyph].halfSize * kSqrt3) continue;  // apart in depth
-                    groups.join(k, other);
-                    any = true;
-                }
+    // Every pair of discs in one cell or in neighbouring ones, each pair once: a cell with itself and
+    // with the four neighbours after it (right, and the three below). The discs are laid out by cell,
+    // a column of floats per field, so that one disc is tested against a run of others at once; the
+    // groups are over those positions, each group then named by its first item (in compositing order).
+    const std::size_t count = sliced.size();
+    std::vector<float> X(count), Y(count), R(count), D(count), S(count);
+    for (std::size_t pos = 0; pos < count; ++pos) {
+        const Disc& d = discs[byCell[pos]];
+        X[pos] = d.x, Y[pos] = d.y, R[pos] = d.radius, D[pos] = d.depth, S[pos] = d.sphere;
     }
+    std::size_t largestCell = 0;
+    for (std::size_t c = 0; c < cells; ++c) largestCell = std::max(largestCell, cellSize(c));
+    std::vector<std::uint8_t> hit(largestCell);
+    Groups groups(count);
+    bool any = false;
+    // Disc i against discs from..to-1: together on screen and in depth (the bounding spheres' depth
+    // ranges overlap).
+    auto test = [&](std::uint32_t i, std::uint32_t from, std::uint32_t to) {
+        const float ax = X[i], ay = Y[i], ar = R[i], ad = D[i], as = S[i];
+        const std::uint32_t m = to - from;
+        const float *x = &X[from], *y = &Y[from], *r = &R[from], *d = &D[from], *sp = &S[from];
+        for (std::uint32_t j = 0; j < m; ++j) {
+            const float dx = ax - x[j], dy = ay - y[j], rr = ar + r[j];
+            hit[j] = static_cast<std::uint8_t>((dx * dx + dy * dy < rr * rr) & (std::abs(ad - d[j]) < as + sp[j]));
+        }
+        for (std::uint32_t j = 0; j < m; ++j)
+            if (hit[j]) groups.join(i, from + j), any = true;
+    };
+    for (int cy = 0; cy < rows; ++cy)
+        for (int cx = 0; cx < columns; ++cx) {
+            const std::size_t c = static_cast<std::size_t>(cy) * columns + cx;
+            const std::uint32_t begin = cellStart[c], end = cellStart[c + 1];
+            if (begin == end) continue;
+            for (std::uint32_t i = begin; i + 1 < end; ++i) test(i, i + 1, end);
+            constexpr int kAfter[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
+            for (const auto& d : kAfter) {
+                const int nx = cx + d[0], ny = cy + d[1];
+                if (nx < 0 || nx >= columns || ny >= rows) continue;
+                const std::size_t o = static_cast<std::size_t>(ny) * columns + nx;
+                if (cellStart[o] == cellStart[o + 1]) continue;
+                for (std::uint32_t i = begin; i < end; ++i) test(i, cellStart[o], cellStart[o + 1]);
+            }
+        }
     if (!any) return;
-    std::vector<std::uint32_t> size(sliced.size(), 0);
-    for (std::uint32_t k = 0; k < sliced.size(); ++k) ++size[groups.find(k)];
+    // Per group (by its root position): its size and its first disc (the lowest k).
+    std::vector<std::uint32_t> size(count, 0), first(count, UINT32_MAX), rootOf(count);
+    for (std::uint32_t pos = 0; pos < count; ++pos) {
+        const std::uint32_t root = groups.find(pos);
+        rootOf[byCell[pos]] = root;
+        ++size[root];
+        first[root] = std::min(first[root], byCell[pos]);
+    }
     // Every item with its key; grouped ones one per slice.
     std::vector<FrameItem> items;
     std::vector<std::uint32_t> keys;
     items.reserve(f.items.size());
     std::vector<std::uint8_t> split(f.items.size(), 0);
     std::vector<std::uint32_t> groupOf(f.items.size(), 0);
-    for (std::uint32_t k = 0; k < sliced.size(); ++k)
-        if (size[groups.find(k)] > 1) split[sliced[k]] = 1, groupOf[sliced[k]] = sliced[groups.find(k)];
+    for (std::uint32_t k = 0; k < count; ++k)
+        if (size[rootOf[k]] > 1) split[sliced[k]] = 1, groupOf[sliced[k]] = sliced[first[rootOf[k]]];
+    std::vector<float> offsets;  // the planes of a split item (glyph frame offsets along their normal)
     for (std::uint32_t i = 0; i < f.items.size(); ++i) {
         const FrameItem& it = f.items[i];
         if (!split[i]) {
@@ -163,7 +212,7 @@ void interleaveOverlaps(FrameList& f, const GlyphTable& t, const Camera& cam, st
         const GlyphPlace& g = t.places[it.glyph];
         const glm::mat3& rotation = t.rotations[g.rotation];
         glm::vec3 normal(0.0f);  // the planes' normal, glyph frame
-        std::vector<float> offsets;
+        offsets.clear();
         if (it.kind == DrawKind::Stack) {
             const SliceStack& st = *f.stacks[it.resource];
             normal = st.direction;

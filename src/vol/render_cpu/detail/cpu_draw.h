@@ -2,6 +2,7 @@
 // Internals of the CPU backend: what each kind of frame item needs to be drawn into a band of rows.
 #include <array>
 #include <vector>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
@@ -82,8 +83,23 @@ struct SlicedGlyph {
 
 SlicedGlyph prepareSliced(const FrameContext& c, const FrameItem& item);
 
-// Draws one item under what a band holds.
-void drawStack(const FrameContext& c, const FrameItem& item, const SlicedGlyph& g, const Band& band);
+// Per stack polygon, once a frame: the pixels its footprint covers and the texel each samples.
+struct PolygonSetup {
+    int x0 = 0, x1 = -1, y0 = 0, y1 = -1;         // pixel bounds on the target (inclusive; x1 < x0: none)
+    float pyMin = -1e30f, pyMax = 1e30f;          // row centres inside (the horizontal edges)
+    int lefts = 0, rights = 0;
+    std::array<glm::vec2, 4> left{}, right{};     // bounding edges: x = e.x + e.y * row centre
+    float xc = 0, yc = 0;                         // the reference pixel
+    glm::vec3 uvw{0}, uvwX{0}, uvwY{0};           // texel coordinates (U, V) and W there, per +1 x, per +1 y
+};
+
+PolygonSetup setupPolygon(const FrameContext& c, const SlicedGlyph& g, const SliceStack& st, std::size_t pi);
+/// The polygons a stack item draws (0 for other kinds), and their setups (polygon order; one for a slice item).
+std::size_t polygonCount(const FrameContext& c, const FrameItem& item);
+void setupPolygons(const FrameContext& c, const FrameItem& item, const SlicedGlyph& g, PolygonSetup* out);
+
+// Draws one item under what a band holds. setups: the item's polygon setups, or null (set up per band).
+void drawStack(const FrameContext& c, const FrameItem& item, const SlicedGlyph& g, const PolygonSetup* setups, const Band& band);
 void drawVolume(const FrameContext& c, const FrameItem& item, const SlicedGlyph& g, const Band& band);
 void drawImpostor(const FrameContext& c, const FrameItem& item, const Band& band);
 void drawLines(const FrameContext& c);
