@@ -214,8 +214,7 @@ void addRenderCommand(CLI::App& app) {
                     FrameOptions fo{.mode = b.mode, .grid = true, .progress = onProgress};
                     buildFrameList(cpuFrame, b.scene, view, resources, o->scene.width, o->scene.height, fo);
                     CpuTarget target(o->scene.width, o->scene.height);
-                    draw(cpuFrame, target);
-                    img = target.image();
+                    draw(cpuFrame, target, img);
                     drawn = &cpuFrame;
                 }
                 return img;

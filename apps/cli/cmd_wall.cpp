@@ -54,8 +54,9 @@ RgbaImage drawWall(BuiltScene& b, GlyphResources& resources, const Camera& cam, 
     FrameOptions fo{.mode = b.mode, .grid = b.scene.prefs.grid, .progress = [&progress](std::size_t d, std::size_t t) { progress(d, t); }};
     const FrameList frame = buildFrameList(b.scene, cam, resources, w.width, w.height, fo);
     CpuTarget target(w.width, w.height);
-    draw(frame, target);
-    return target.image();
+    RgbaImage image;
+    draw(frame, target, image);
+    return image;
 }
 
 }  // namespace

@@ -91,8 +91,7 @@ void ViewRenderer::build(ViewRequest& request) {
         for (int e = 0; e < 2; ++e) {
             buildFrameList(frame_, *request.scene, stereoEye(centre, e == 0 ? -1 : 1, request.stereo), *resources_, eyeW, eyeH, request.options);
             target_.resize(eyeW, eyeH);
-            draw(frame_, target_);
-            target_.image(eyes[e], true);
+            draw(frame_, target_, eyes[e], true);
         }
         const RgbaImage pair = composeStereo(eyes[0], eyes[1], request.stereo.mode);
         image_ = RgbaImage(request.width, request.height);  // an odd size leaves a black last column or row
@@ -113,11 +112,10 @@ void ViewRenderer::build(ViewRequest& request) {
     if (cpu_ && !stereo) {
         const auto t1 = Clock::now();
         target_.resize(w, h);
-        draw(frame_, target_);
         if (scale == 1) {
-            target_.image(image_, true);
+            draw(frame_, target_, image_, true);
         } else {
-            target_.image(small_, true);
+            draw(frame_, target_, small_, true);
             resizeNearest(small_, request.width, request.height, image_);
         }
         result_.drawMs = ms(t1);

@@ -144,8 +144,7 @@ public:
     CpuDrawer(int w, int h) : target_(w, h), image_(w, h) {}
     void draw(const FrameList& frame) override {
         target_.clear();
-        vol::draw(frame, target_);
-        target_.image(image_);
+        vol::draw(frame, target_, image_);
     }
     std::string renderer() const override { return fmt::format("CPU renderer ({})", cpuName()); }
 

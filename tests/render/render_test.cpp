@@ -144,5 +144,35 @@ TEST(CpuRenderer, StackPixelsSampleWhereTheirRaysCrossThePlanes) {
     }
 }
 
+// The picture converted band by band as it is drawn is the picture converted after drawing: glyphs
+// of every kind, the grid's lines under them and the labels and legend (sprites) over them, opaque
+// or premultiplied, into an image of another size at first.
+TEST(CpuRenderer, BandByBandPictureIsThePictureAfterDrawing) {
+    Scene s = test::twoSphereScene("hourglass", 300, 2);
+    s.prefs.glyphSize = 0.05f;
+    Camera cam;
+    cam.azimuth = 20.0f;
+    GlyphResources res(s.prefs.resolution, s.prefs.templateLevels);
+    FrameList frame = buildFrameList(s, cam, res, 330, 250, {.mode = RenderMode::HighDetail, .grid = true});
+    // Sprites across band edges and the image's edges, translucent over glyphs and lines.
+    frame.sprites.addRect(100, 5, 90, 60, {0.9f, 0.2f, 0.1f, 0.5f});
+    frame.sprites.addRect(-10, 230, 80, 40, {0.1f, 0.8f, 0.3f, 0.7f});
+    frame.sprites.addRect(300, 117, 50, 3, {1.0f, 1.0f, 1.0f, 1.0f});
+    frame.sprites.finish();
+    ASSERT_FALSE(frame.lines.empty());
+    for (const bool opaque : {true, false}) {
+        CpuTarget a(330, 250), b(330, 250);
+        draw(frame, a);
+        const RgbaImage after = a.image(opaque);
+        RgbaImage banded(7, 5);
+        draw(frame, b, banded, opaque);
+        ASSERT_EQ(banded.width, 330);
+        ASSERT_EQ(banded.height, 250);
+        EXPECT_EQ(banded.pixels, after.pixels) << (opaque ? "opaque" : "premultiplied");
+        EXPECT_EQ(a.pixels, b.pixels);
+        EXPECT_GT(coveredPixels(banded), 1000u);
+    }
+}
+
 }  // namespace
 }  // namespace vol

@@ -10,6 +10,8 @@
 #include <set>
 
 #include "scene/scene_test_util.h"
+#include "vol/base/error.h"
+#include "vol/base/limits.h"
 #include "vol/scene/depth_sort.h"
 #include "vol/scene/frame_list.h"
 
@@ -168,6 +170,54 @@ TEST(FrameList, GlyphsOfOneShapeAndPoseShareOneImpostorAndOneStack) {
     f = buildFrameList(s, Camera{}, res, kW, kH);
     EXPECT_EQ(res.sliceStackCount(), 1u);
     EXPECT_EQ(res.generation(), generation);
+}
+
+// A frame list built again in place (the viewer's and the benchmark's way) holds the items a fresh
+// one would, whatever the frame before held; a frame refused half-way (the memory budget) holds none.
+TEST(FrameList, AFrameBuiltInPlaceHoldsOnlyItsOwnItems) {
+    Scene s = test::twoSphereScene("cross", 400, 4, {"shape=0.3", "size=0.5"});
+    GlyphResources res(s.prefs.resolution, s.prefs.templateLevels);
+    FrameList f;
+    auto expectSameItems = [&](const FrameList& fresh, const char* what) {
+        ASSERT_EQ(f.items.size(), fresh.items.size()) << what;
+        for (std::size_t k = 0; k < fresh.items.size(); ++k) {
+            const FrameItem &a = f.items[k], &b = fresh.items[k];
+            ASSERT_EQ(a.glyph, b.glyph) << what << " item " << k;
+            ASSERT_EQ(a.kind, b.kind) << what << " item " << k;
+            ASSERT_EQ(a.slice, b.slice) << what << " item " << k;
+            ASSERT_EQ(a.reversed, b.reversed) << what << " item " << k;
+            ASSERT_EQ(a.x, b.x) << what << " item " << k;
+            ASSERT_EQ(a.radius, b.radius) << what << " item " << k;
+            if (a.kind == DrawKind::Impostor) ASSERT_EQ(f.impostors[a.resource], fresh.impostors[b.resource]) << what << " item " << k;
+            if (a.kind == DrawKind::Stack) ASSERT_EQ(f.stacks[a.resource], fresh.stacks[b.resource]) << what << " item " << k;
+        }
+    };
+    s.prefs.glyphSize = 0.04f;  // 20 px: stacks, sliced together where they overlap
+    buildFrameList(f, s, Camera{}, res, kW, kH, {});
+    ASSERT_GT(f.counts.interleaved, 0u);
+    const std::size_t many = f.items.size();
+    s.prefs.glyphSize = 0.01f;  // 5 px: orthographic impostors only, fewer items than before
+    buildFrameList(f, s, Camera{}, res, kW, kH, {});
+    expectSameItems(buildFrameList(s, Camera{}, res, kW, kH), "impostors after stacks");
+    ASSERT_LT(f.items.size(), many);
+    ASSERT_EQ(f.counts.impostors, f.items.size());
+    Camera perspective;
+    perspective.projection = Projection::Perspective;
+    buildFrameList(f, s, perspective, res, kW, kH, {});
+    expectSameItems(buildFrameList(s, perspective, res, kW, kH), "perspective impostors");
+    const std::vector<std::size_t> subset{3, 50, 51, 399};
+    buildFrameList(f, s, Camera{}, res, kW, kH, {.subset = subset});
+    expectSameItems(buildFrameList(s, Camera{}, res, kW, kH, {.subset = subset}), "a subset");
+    // Stacks that do not fit the budget: refused before any is made, and the frame holds no items.
+    s.prefs.glyphSize = 0.04f;
+    s.prefs.slicing.textureSize = 512;
+    const ResourceLimits before = resourceLimits();
+    ResourceLimits tight = before;
+    tight.memoryBudget = residentBytes() + (std::size_t{1} << 20);
+    setResourceLimits(tight);
+    EXPECT_THROW(buildFrameList(f, s, Camera{}, res, kW, kH, {}), InputError);
+    setResourceLimits(before);
+    EXPECT_TRUE(f.items.empty());
 }
 
 // Navigation level of detail (DESIGN 5): the planes of a glyph's navigation stack follow its size on

@@ -6,12 +6,12 @@
 
 namespace vol::cpu {
 
-void drawSprites(const FrameContext& c) {
+void drawSprites(const FrameContext& c, int rowBegin, int rowEnd) {
     const SpriteLayer& layer = c.frame->sprites;
     CpuTarget& f = *c.target;
     for (const Sprite& s : layer.sprites) {
         const int x0 = std::max(0, s.x), x1 = std::min(f.width, s.x + s.width);
-        const int y0 = std::max(0, s.y), y1 = std::min(f.height, s.y + s.height);
+        const int y0 = std::max({0, rowBegin, s.y}), y1 = std::min({f.height, rowEnd, s.y + s.height});
         for (int y = y0; y < y1; ++y) {
             const std::uint32_t* src = &layer.texels[s.offset + static_cast<std::size_t>(y - s.y) * s.width];
             glm::vec4* dst = &f.pixels[static_cast<std::size_t>(y) * f.width];

@@ -12,27 +12,31 @@
 
 namespace vol {
 
+namespace {
+
+// Pixels begin..end of the target into the image's bytes (the same indices).
+void toBytes(const CpuTarget& target, RgbaImage& out, std::size_t begin, std::size_t end, bool opaque) {
+    // Restricted pointers: stores through a byte pointer would otherwise reload the source's.
+    const float* __restrict in = reinterpret_cast<const float*>(target.pixels.data()) + 4 * begin;
+    std::uint8_t* __restrict bytes = out.pixels.data() + 4 * begin;
+    const std::size_t count = 4 * (end - begin);
+    for (std::size_t j = 0; j != count; ++j) {
+        float v = in[j];
+        v = v > 0.0f ? v : 0.0f;  // NaN: 0
+        v = v < 1.0f ? v : 1.0f;
+        bytes[j] = static_cast<std::uint8_t>(static_cast<int>(v * 255.0f + 0.5f));
+    }
+    if (opaque)  // alpha 255: over black the premultiplied colour is the colour
+        for (std::size_t j = 3; j < count; j += 4) bytes[j] = 255;
+}
+
+}  // namespace
+
 void CpuTarget::image(RgbaImage& out, bool opaque) const {
     if (out.width != width || out.height != height) out = RgbaImage(width, height);
-    // Channel by channel over the floats (a loop the compiler vectorizes); opaque: alpha 255, as over
-    // black the premultiplied colour is the colour.
     if (pixels.empty()) return;
-    const float* src = reinterpret_cast<const float*>(pixels.data());
-    std::uint8_t* dst = out.pixels.data();
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pixels.size(), 16384), [src, dst, opaque](const tbb::blocked_range<std::size_t>& r) {
-        // Local restricted pointers: stores through a byte pointer would otherwise reload the source's.
-        const float* __restrict in = src + 4 * r.begin();
-        std::uint8_t* __restrict out = dst + 4 * r.begin();
-        const std::size_t count = 4 * (r.end() - r.begin());
-        for (std::size_t j = 0; j != count; ++j) {
-            float v = in[j];
-            v = v > 0.0f ? v : 0.0f;  // NaN: 0
-            v = v < 1.0f ? v : 1.0f;
-            out[j] = static_cast<std::uint8_t>(static_cast<int>(v * 255.0f + 0.5f));
-        }
-        if (opaque)
-            for (std::size_t j = 3; j < count; j += 4) out[j] = 255;
-    });
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pixels.size(), 16384),
+                      [&](const tbb::blocked_range<std::size_t>& r) { toBytes(*this, out, r.begin(), r.end(), opaque); });
 }
 
 RgbaImage CpuTarget::image(bool opaque) const {
@@ -43,10 +47,12 @@ RgbaImage CpuTarget::image(bool opaque) const {
 
 namespace {
 constexpr int kBand = 8;  // rows per band: the unit of parallel work
-constexpr std::size_t kMaxPolygonSetups = std::size_t{1} << 19;  // about 60 MB of set-up polygons a frame
+constexpr std::size_t kMaxPolygonSetups = std::size_t{1} << 19;  // about 70 MB of set-up polygons a frame
 }
 
-void draw(const FrameList& frame, CpuTarget& target) {
+namespace {
+
+void drawFrame(const FrameList& frame, CpuTarget& target, RgbaImage* image, bool opaqueImage) {
     using namespace cpu;
     if (target.width != frame.width || target.height != frame.height) target.resize(frame.width, frame.height);
     FrameContext c;
@@ -63,7 +69,11 @@ void draw(const FrameList& frame, CpuTarget& target) {
     }
     drawLines(c);
     const std::size_t n = frame.items.size();
-    if (n == 0) return drawSprites(c);
+    if (n == 0) {
+        drawSprites(c, 0, frame.height);
+        if (image) target.image(*image, opaqueImage);
+        return;
+    }
 
     // Glyphs drawn from slices get their palettes and rays once (impostors need neither); the items of
     // one interleaved glyph (one per slice) share them.
@@ -183,7 +193,10 @@ void draw(const FrameList& frame, CpuTarget& target) {
         opaque.assign(static_cast<std::size_t>((band.width + kTile - 1) / kTile), 0);
         band.pixels = buffer.data();
         band.opaque = opaque.data();
-        for (std::uint32_t k = start[static_cast<std::size_t>(b) + 1]; k-- > start[static_cast<std::size_t>(b)];) {
+        const std::uint32_t first = start[static_cast<std::size_t>(b)];
+        for (std::uint32_t k = start[static_cast<std::size_t>(b) + 1]; k-- > first;) {
+            // The items lie scattered in memory as seen from a band: asked for a few ahead.
+            if (k >= first + 8) __builtin_prefetch(&frame.items[binned[k - 8].item]);
             const Binned& e = binned[k];
             if (band.hidden(e.x0, e.x1)) continue;
             const std::uint32_t i = e.item;
@@ -196,8 +209,21 @@ void draw(const FrameList& frame, CpuTarget& target) {
         }
         glm::vec4* dst = &target.pixels[static_cast<std::size_t>(band.rowBegin) * frame.width];
         for (std::size_t p = 0; p < buffer.size(); ++p) dst[p] = buffer[p] + dst[p] * (1.0f - buffer[p].a);
+        drawSprites(c, band.rowBegin, band.rowEnd);  // labels, legend and marks, over the glyphs
+        if (image) {
+            const std::size_t first = static_cast<std::size_t>(band.rowBegin) * frame.width;
+            toBytes(target, *image, first, first + buffer.size(), opaqueImage);
+        }
     });
-    drawSprites(c);  // labels, legend and marks, over the glyphs
+}
+
+}  // namespace
+
+void draw(const FrameList& frame, CpuTarget& target) { drawFrame(frame, target, nullptr, true); }
+
+void draw(const FrameList& frame, CpuTarget& target, RgbaImage& image, bool opaque) {
+    if (image.width != frame.width || image.height != frame.height) image = RgbaImage(frame.width, frame.height);
+    drawFrame(frame, target, &image, opaque);
 }
 
 }  // namespace vol

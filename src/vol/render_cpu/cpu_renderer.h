@@ -34,5 +34,8 @@ struct CpuTarget {
 /// Draws the frame over what the target holds (premultiplied "over"). The target must have the
 /// frame's size.
 void draw(const FrameList& frame, CpuTarget& target);
+/// The same, and the picture in 8 bits as target.image(image, opaque) would then give it, each band of
+/// rows converted as soon as it is drawn (while it is in cache) instead of in a pass of its own.
+void draw(const FrameList& frame, CpuTarget& target, RgbaImage& image, bool opaque = true);
 
 }  // namespace vol

@@ -14,8 +14,9 @@ RgbaImage renderCpu(const Scene& scene, const Camera& camera, GlyphResources& re
     fo.interleaveOverlaps = options.interleaveOverlaps;
     const FrameList frame = buildFrameList(scene, camera, resources, width, height, fo);
     CpuTarget target(width, height);
-    draw(frame, target);
-    return target.image(options.opaqueBackground);
+    RgbaImage image;
+    draw(frame, target, image, options.opaqueBackground);
+    return image;
 }
 
 }  // namespace vol

@@ -294,7 +294,15 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
     f.resources = &res;
     f.ambient = scene.prefs.ambient;
     f.specularExponent = scene.prefs.specularExponent;
-    f.items.clear();
+    // The items are written over in place (each one whole, below), not constructed again each frame;
+    // a frame that fails half-way is left with none.
+    struct ItemsOnFailure {
+        std::vector<FrameItem>& items;
+        bool built = false;
+        ~ItemsOnFailure() {
+            if (!built) items.clear();
+        }
+    } itemsOnFailure{f.items};
     f.stacks.clear();
     f.volumes.clear();
     f.impostors.clear();
@@ -307,6 +315,8 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
     if (o.grid) buildOverlay(f, scene, res);  // scene/plot_overlay.h
     f.table = nullptr;
     if (!scene.type || scene.glyphs.empty() || width <= 0 || height <= 0) {
+        f.items.clear();
+        itemsOnFailure.built = true;
         f.generation = res.generation();
         f.buildSeconds = since(start);
         return;
@@ -449,10 +459,17 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
     });
     f.counts.culled = n - order.size();
     radixSort(sortKeys, order, scratch);
-    // The candidates in that order, so that what follows reads them one after another.
-    sorted.resize(order.size());
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, order.size(), 16384), [&](const tbb::blocked_range<std::size_t>& r) {
-        for (std::size_t k = r.begin(); k != r.end(); ++k) sorted[k] = cand[order[k]];
+    // The candidates in that order, so that what follows reads them one after another; a frame of
+    // orthographic impostors only reads each once, straight from where it is (below).
+    const bool onlyDense = useDense && sliced == 0;
+    sorted.resize(onlyDense ? 0 : order.size());
+    if (!onlyDense) tbb::parallel_for(tbb::blocked_range<std::size_t>(0, order.size(), 16384), [&](const tbb::blocked_range<std::size_t>& r) {
+        // Reads at random: asked for a few ahead, so that several are on their way at once.
+        constexpr std::size_t kAhead = 16;
+        for (std::size_t k = r.begin(); k != r.end(); ++k) {
+            if (k + kAhead < r.end()) __builtin_prefetch(&cand[order[k + kAhead]]);
+            sorted[k] = cand[order[k]];
+        }
     });
 
     // 3. What each draws from: shared stacks, impostors and volumes, made where missing.
@@ -502,26 +519,26 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
     std::vector<GlyphResources::StackJob> stackJobs;
     std::vector<std::uint32_t> stackJobSlot;
     const float impostorSteps = ortho ? kImpostorStepsOrthographic : kImpostorStepsPerspective;
-    f.items.resize(sorted.size());
+    f.items.resize(order.size());
     // The impostor of a glyph: orthographic, every glyph of a pose sees the same view, so the slot is
     // looked up by (shape, pose, size) in a table; perspective, by the glyph's own quantized view.
     std::vector<std::array<std::int16_t, 3>> poseDirKey(t.rotations.size()), poseUpKey(t.rotations.size());
     for (std::size_t r = 0; r < t.rotations.size(); ++r)
         poseDirKey[r] = GlyphResources::directionKey(poseDir[r], impostorSteps), poseUpKey[r] = GlyphResources::directionKey(poseUp[r], impostorSteps);
     std::vector<std::uint32_t> dense(useDense ? denseSize : 0, UINT32_MAX);
-    auto impostorSlot = [&](const GlyphPlace& g, int level) {
-        ImpostorId id{g.shape, {}, {}, static_cast<std::uint8_t>(level)};
+    auto impostorSlot = [&](std::uint32_t shape, std::uint32_t rotation, const glm::vec3& centre, int level) {
+        ImpostorId id{shape, {}, {}, static_cast<std::uint8_t>(level)};
         if (ortho) {
-            id.dir = poseDirKey[g.rotation], id.up = poseUpKey[g.rotation];
+            id.dir = poseDirKey[rotation], id.up = poseUpKey[rotation];
         } else {
-            const glm::mat3 inv = glm::transpose(t.rotations[g.rotation]);
-            id.dir = GlyphResources::directionKey(glm::normalize(inv * (g.centre - eye)), impostorSteps);
+            const glm::mat3 inv = glm::transpose(t.rotations[rotation]);
+            id.dir = GlyphResources::directionKey(glm::normalize(inv * (centre - eye)), impostorSteps);
             id.up = GlyphResources::directionKey(glm::normalize(inv * up), impostorSteps);
         }
         auto [it, added] = impostorIndex.try_emplace(id, static_cast<std::uint32_t>(f.impostors.size()));
         if (added) {
             ImpostorKey key;
-            key.shape = TemplateCache::coarser(t.shapes[g.shape], kImpostorShapeLevels, impostorResolution(kImpostorSizes[level], prefs.resolution));
+            key.shape = TemplateCache::coarser(t.shapes[shape], kImpostorShapeLevels, impostorResolution(kImpostorSizes[level], prefs.resolution));
             key.dx = id.dir[0], key.dy = id.dir[1], key.dz = id.dir[2];
             key.ux = id.up[0], key.uy = id.up[1], key.uz = id.up[2];
             key.size = id.size;
@@ -535,16 +552,41 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
         }
         return it->second;
     };
-    // Orthographic impostors: their table's slots first (new ones in compositing order, as the loop
-    // below would make them), then their items, in parallel.
+    // Orthographic impostors: their table's slots first, then their items, in parallel. Slots are made
+    // in compositing order, as the loop below would make them; in a frame of these impostors only, in
+    // the order of their (shape, pose, size) cells (the cells in use marked in glyph order).
     if (useDense) {
-        for (const Candidate& c : sorted)
-            if (c.kind == DrawKind::Impostor && dense[c.dense] == UINT32_MAX) dense[c.dense] = impostorSlot(t.places[c.glyph], c.level);
+        if (onlyDense) {
+            std::vector<std::uint8_t> used(denseSize, 0);
+            constexpr std::size_t kMarkChunk = 65536;
+            const std::size_t markChunks = (n + kMarkChunk - 1) / kMarkChunk;
+            std::vector<std::vector<std::uint32_t>> cellsOf(markChunks);  // per chunk: its cells, once each
+            tbb::parallel_for(std::size_t{0}, markChunks, [&](std::size_t m) {
+                std::vector<std::uint8_t> mine(denseSize, 0);
+                for (std::size_t i = m * kMarkChunk; i < std::min(n, (m + 1) * kMarkChunk); ++i)
+                    if (visible[i] && !mine[cand[i].dense]) mine[cand[i].dense] = 1, cellsOf[m].push_back(cand[i].dense);
+            });
+            for (const auto& cells : cellsOf)
+                for (std::uint32_t cell : cells) used[cell] = 1;
+            const std::size_t sizes = kImpostorSizes.size(), rotations = t.rotations.size();
+            for (std::size_t cell = 0; cell < denseSize; ++cell)
+                if (used[cell])
+                    dense[cell] = impostorSlot(static_cast<std::uint32_t>(cell / sizes / rotations), static_cast<std::uint32_t>(cell / sizes % rotations),
+                                               glm::vec3(0.0f), static_cast<int>(cell % sizes));
+        } else {
+            for (const Candidate& c : sorted)
+                if (c.kind == DrawKind::Impostor && dense[c.dense] == UINT32_MAX) {
+                    const GlyphPlace& g = t.places[c.glyph];
+                    dense[c.dense] = impostorSlot(g.shape, g.rotation, g.centre, c.level);
+                }
+        }
         std::atomic<std::size_t> denseImpostors{0};
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, sorted.size(), 16384), [&](const tbb::blocked_range<std::size_t>& r) {
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, order.size(), 16384), [&](const tbb::blocked_range<std::size_t>& r) {
             std::size_t count = 0;
+            constexpr std::size_t kAhead = 16;
             for (std::size_t k = r.begin(); k != r.end(); ++k) {
-                const Candidate& c = sorted[k];
+                if (onlyDense && k + kAhead < r.end()) __builtin_prefetch(&cand[order[k + kAhead]]);
+                const Candidate& c = onlyDense ? cand[order[k]] : sorted[k];
                 if (c.kind != DrawKind::Impostor) continue;
                 FrameItem& item = f.items[k];
                 item = {};
@@ -558,7 +600,7 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
         f.counts.impostors += denseImpostors;
     }
     // The other items one by one (with the dense table, only glyphs drawn from slices are left).
-    const std::size_t oneByOne = !useDense || sliced > 0 ? sorted.size() : 0;
+    const std::size_t oneByOne = onlyDense ? 0 : sorted.size();
     for (std::size_t k = 0; k < oneByOne; ++k) {
         const Candidate& c = sorted[k];
         if (useDense && c.kind == DrawKind::Impostor) continue;
@@ -568,7 +610,7 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
         item.kind = c.kind;
         item.x = c.x, item.y = c.y, item.radius = c.radius, item.scale = c.scale;
         if (c.kind == DrawKind::Impostor) {
-            item.resource = impostorSlot(g, c.level);
+            item.resource = impostorSlot(g.shape, g.rotation, g.centre, c.level);
             ++f.counts.impostors;
         } else if (c.kind == DrawKind::Volume) {
             const glm::vec3 dir = GlyphResources::hdDirection(glyphDirection(g));
@@ -629,6 +671,7 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
             else if (it.kind == DrawKind::Volume) f.counts.planes += static_cast<std::size_t>(f.volumes[it.resource].planes);
         }
     }
+    itemsOnFailure.built = true;
     f.generation = res.generation();
     f.buildSeconds = since(start);
 }

@@ -103,6 +103,6 @@ void drawStack(const FrameContext& c, const FrameItem& item, const SlicedGlyph& 
 void drawVolume(const FrameContext& c, const FrameItem& item, const SlicedGlyph& g, const Band& band);
 void drawImpostor(const FrameContext& c, const FrameItem& item, const Band& band);
 void drawLines(const FrameContext& c);
-void drawSprites(const FrameContext& c);  // cpu_overlay.cpp
+void drawSprites(const FrameContext& c, int rowBegin, int rowEnd);  // rows rowBegin..rowEnd-1 (cpu_overlay.cpp)
 
 }  // namespace vol::cpu
