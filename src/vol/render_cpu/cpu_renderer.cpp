@@ -83,15 +83,19 @@ void drawFrame(const FrameList& frame, CpuTarget& target, RgbaImage* image, bool
         std::uint32_t item;
         std::int16_t x0, x1;
     };
+    struct Span {  // an item's bands (first > last: none) and columns
+        std::uint16_t firstBand, lastBand;
+        std::int16_t x0, x1;
+    };
     struct Work {
         std::vector<std::uint32_t> slicedOf, firstItem, start, fill, polygonFirst;
         std::vector<PolygonSetup> setups;
-        std::vector<std::uint16_t> firstBand, lastBand;
+        std::vector<Span> spans;
         std::vector<Binned> binned;
     };
     thread_local Work work;
     std::vector<std::uint32_t>&slicedOf = work.slicedOf, &firstItem = work.firstItem, &start = work.start, &fill = work.fill;
-    std::vector<std::uint16_t>&firstBand = work.firstBand, &lastBand = work.lastBand;
+    std::vector<Span>& spans = work.spans;
     std::vector<Binned>& binned = work.binned;
     std::vector<std::uint32_t>& polygonFirst = work.polygonFirst;
     std::vector<PolygonSetup>& setups = work.setups;
@@ -127,36 +131,38 @@ void drawFrame(const FrameList& frame, CpuTarget& target, RgbaImage* image, bool
                 if (frame.items[i].kind == DrawKind::Stack) setupPolygons(c, frame.items[i], glyphs[slicedOf[i]], &setups[polygonFirst[i]]);
         });
 
-    // Items into bands of rows, in compositing order: each item's bands (in parallel), then the lists.
+    // Items into bands of rows, in compositing order, chunk by chunk of items in parallel: each chunk
+    // finds its items' rows and columns and counts them per band, then writes them from where, in each
+    // band, the chunks before it end (every band's list stays in compositing order). With each binned
+    // item, the columns its bounding circle spans: the band's test of what is hidden reads one compact
+    // list, and only the items it draws are read (they lie in depth order, scattered across the
+    // frame's memory as seen from one band).
     const int bands = (frame.height + kBand - 1) / kBand;
-    firstBand.resize(n), lastBand.resize(n);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 8192), [&](const tbb::blocked_range<std::size_t>& r) {
-        for (std::size_t i = r.begin(); i != r.end(); ++i) {
+    spans.resize(n);
+    const std::size_t chunks = std::max<std::size_t>(1, std::min<std::size_t>(64, n / 16384));
+    const std::size_t chunkItems = (n + chunks - 1) / chunks;
+    const auto bandCount = static_cast<std::size_t>(bands);
+    fill.assign(chunks * bandCount, 0);  // per chunk and band: its count, then where it writes next
+    auto column = [](float v) { return static_cast<std::int16_t>(v > -32768.0f ? (v < 32767.0f ? v : 32767.0f) : -32768.0f); };  // NaN: far left
+    tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
+        std::uint32_t* count = &fill[c * bandCount];
+        for (std::size_t i = c * chunkItems; i < std::min(n, (c + 1) * chunkItems); ++i) {
             const FrameItem& it = frame.items[i];
             float top = it.y - it.radius, bottom = it.y + it.radius;
             if (slicedOf[i] != UINT32_MAX) {
                 const SlicedGlyph& g = glyphs[slicedOf[i]];
                 top = static_cast<float>(g.y0), bottom = static_cast<float>(g.y1);
             }
+            Span& sp = spans[i];
+            sp.x0 = column(std::floor(it.x - it.radius)), sp.x1 = column(std::ceil(it.x + it.radius));
             if (!(bottom >= 0.0f) || !(top < static_cast<float>(frame.height))) {
-                firstBand[i] = 1, lastBand[i] = 0;  // none
+                sp.firstBand = 1, sp.lastBand = 0;  // none
                 continue;
             }
-            firstBand[i] = static_cast<std::uint16_t>(std::clamp(static_cast<int>(std::floor(top)) / kBand, 0, bands - 1));
-            lastBand[i] = static_cast<std::uint16_t>(std::clamp(static_cast<int>(std::floor(bottom)) / kBand, 0, bands - 1));
+            sp.firstBand = static_cast<std::uint16_t>(std::clamp(static_cast<int>(std::floor(top)) / kBand, 0, bands - 1));
+            sp.lastBand = static_cast<std::uint16_t>(std::clamp(static_cast<int>(std::floor(bottom)) / kBand, 0, bands - 1));
+            for (int b = sp.firstBand; b <= sp.lastBand; ++b) ++count[b];
         }
-    });
-    // The bands' lists, chunk by chunk of items in parallel: each chunk counts its items per band, then
-    // writes them from where, in each band, the chunks before it end (every band's list stays in
-    // compositing order).
-    const std::size_t chunks = std::max<std::size_t>(1, std::min<std::size_t>(64, n / 16384));
-    const std::size_t chunkItems = (n + chunks - 1) / chunks;
-    const auto bandCount = static_cast<std::size_t>(bands);
-    fill.assign(chunks * bandCount, 0);  // per chunk and band: its count, then where it writes next
-    tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
-        std::uint32_t* count = &fill[c * bandCount];
-        for (std::size_t i = c * chunkItems; i < std::min(n, (c + 1) * chunkItems); ++i)
-            for (int b = firstBand[i]; b <= lastBand[i]; ++b) ++count[b];
     });
     start.assign(bandCount + 1, 0);
     std::uint32_t sum = 0;
@@ -169,17 +175,13 @@ void drawFrame(const FrameList& frame, CpuTarget& target, RgbaImage* image, bool
         }
     }
     start[bandCount] = sum;
-    // With each binned item, the columns its bounding circle spans: the band's test of what is hidden
-    // already reads one compact list, and only the items it draws are read (they lie in depth order,
-    // scattered across the frame's memory as seen from one band).
-    auto column = [](float v) { return static_cast<std::int16_t>(v > -32768.0f ? (v < 32767.0f ? v : 32767.0f) : -32768.0f); };  // NaN: far left
     binned.resize(sum);
     tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
         std::uint32_t* at = &fill[c * bandCount];
         for (std::size_t i = c * chunkItems; i < std::min(n, (c + 1) * chunkItems); ++i) {
-            const FrameItem& it = frame.items[i];
-            const Binned entry{static_cast<std::uint32_t>(i), column(std::floor(it.x - it.radius)), column(std::ceil(it.x + it.radius))};
-            for (int b = firstBand[i]; b <= lastBand[i]; ++b) binned[at[b]++] = entry;
+            const Span& sp = spans[i];
+            const Binned entry{static_cast<std::uint32_t>(i), sp.x0, sp.x1};
+            for (int b = sp.firstBand; b <= sp.lastBand; ++b) binned[at[b]++] = entry;
         }
     });
 
