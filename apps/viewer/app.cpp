@@ -14,6 +14,7 @@
 #include "vol/base/atomic_file.h"
 #include "vol/base/error.h"
 #include "vol/mapping/glyph_instance.h"
+#include "vol/render_cpu/software_renderer.h"
 #include "vol/scene/plot_overlay.h"
 #include "vol/scene/plot_scene.h"
 
@@ -415,6 +416,22 @@ std::optional<std::filesystem::path> App::takeScreenshotRequest() {
     return r;
 }
 
+void App::drawViewBeneath(int framebufferWidth, int framebufferHeight) const {
+    if (!view_ || !viewRect_) return;
+    const ImGuiIO& io = ImGui::GetIO();
+    const float sx = io.DisplaySize.x > 0 ? static_cast<float>(framebufferWidth) / io.DisplaySize.x : 1.0f;
+    const float sy = io.DisplaySize.y > 0 ? static_cast<float>(framebufferHeight) / io.DisplaySize.y : 1.0f;
+    const Rect& r = *viewRect_;
+    GLint drawn = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &drawn);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, view_->viewport().framebuffer);
+    // Window coordinates: row 0 at the bottom, as the view's framebuffer holds its picture.
+    glBlitFramebuffer(0, 0, view_->width(), view_->height(), static_cast<GLint>(std::lround(r.x0 * sx)),
+                      framebufferHeight - static_cast<GLint>(std::lround(r.y1 * sy)), static_cast<GLint>(std::lround(r.x1 * sx)),
+                      framebufferHeight - static_cast<GLint>(std::lround(r.y0 * sy)), GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(drawn));
+}
+
 RgbaImage App::viewImage() const { return view_ ? view_->read(true) : RgbaImage{}; }
 RgbaImage App::previewImage() const { return preview_ ? preview_->read(true) : RgbaImage{}; }
 
@@ -425,6 +442,7 @@ void App::frame() {
     const auto now = std::chrono::steady_clock::now();
     frameMs_ = 0.9 * frameMs_ + 0.1 * std::chrono::duration<double, std::milli>(now - lastFrame_).count();
     lastFrame_ = now;
+    viewRect_.reset();
     const float dt = std::clamp(io.DeltaTime, 0.0f, 0.25f);
     time_ += dt;
     nextWidgets_.clear();
@@ -445,9 +463,10 @@ void App::frame() {
     ImGui::SetNextWindowSize(ImVec2(view.x1 - view.x0, view.y1 - view.y0));
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
     ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 0.0f);
+    // No background: the view's picture covers the window (a software rasterizer would blend both).
     ImGui::Begin("3D view", nullptr,
                  ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoBringToFrontOnFocus |
-                     ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoScrollWithMouse);
+                     ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoBackground);
     handleViewMouse(view);
     const bool moved = camera_.azimuth != before.azimuth || camera_.elevation != before.elevation || camera_.zoom != before.zoom ||
                        camera_.distance != before.distance || camera_.target != before.target ||
@@ -459,9 +478,9 @@ void App::frame() {
     updateView(view);
     if (previewDirty_) drawPreview();  // turned by the mouse
     if (view_) {
-        ImGui::GetWindowDrawList()->AddImage(textureId(view_->texture()), ImVec2(view.x0, view.y0),
-                                             ImVec2(view.x0 + view_->width(), view.y0 + view_->height()), ImVec2(0, 1),
-                                             ImVec2(1, 0));
+        // The picture itself is copied into the window's framebuffer under the GUI (drawViewBeneath):
+        // drawn as an ImGui image it would be a blended, textured quad, dear on a software rasterizer.
+        viewRect_ = {view.x0, view.y0, view.x0 + static_cast<float>(view_->width()), view.y0 + static_cast<float>(view_->height())};
         // Legend of the mode, top right of the view.
         const std::string tag = shownMode_ == RenderMode::HighDetail ? "HD" : "NAVIGATION";
         ImGui::GetWindowDrawList()->AddText(ImVec2(view.x1 - 12 - ImGui::CalcTextSize(tag.c_str()).x, view.y0 + 8),
@@ -607,10 +626,10 @@ void App::presentView() {
     renderedCamera_ = shown.camera;
     shownMode_ = shown.mode;
     ++viewDraws_;
-    drawPreview();
+    drawPreview(shownMode_);  // navigating while the view is, in detail when it is
 }
 
-void App::drawPreview() {
+void App::drawPreview(RenderMode mode) {
     previewDirty_ = false;
     if (scene_.glyphs.empty()) return;
     // One glyph with the current mapping, filling the preview, seen like the main view.
@@ -627,11 +646,17 @@ void App::drawPreview() {
     cam.projection = Projection::Orthographic;
     cam.azimuth += previewAzimuth_;  // turned by dragging the preview
     cam.elevation = std::clamp(cam.elevation + previewElevation_, -89.0f, 89.0f);
+    if (view3d_->cpu()) {
+        // The renderer the 3D view uses (the faster here): on llvmpipe the GL renderer's HD preview cost
+        // more than the GUI's whole frame while the view was dragged (it follows the view's camera).
+        const RgbaImage image = renderCpu(one, cam, *previewResources_, kPreviewSize, kPreviewSize, {.mode = mode, .grid = false});
+        uploadImage(image, preview_->texture(), previewUpload_);
+        return;
+    }
     // The last frame's GUI sampled this texture; on Mesa llvmpipe, drawing into it again before that work
     // has finished can leave the previous picture in place (seen while the preview turns), so finish first.
     glFinish();
-    renderer_->draw(one, cam, *previewResources_, *preview_,
-                    {.mode = RenderMode::HighDetail, .hardwareSlicing = gpuSlicing_, .grid = false, .opaque = true});
+    renderer_->draw(one, cam, *previewResources_, *preview_, {.mode = mode, .hardwareSlicing = gpuSlicing_, .grid = false, .opaque = true});
 }
 
 // ---- panels ----

@@ -110,6 +110,10 @@ public:
     std::optional<Rect> widget(const std::string& id) const;
     /// The 3D view as last drawn, and how many times it has been drawn.
     RgbaImage viewImage() const;
+    /// Copies the 3D view's picture into the bound framebuffer (framebufferWidth x framebufferHeight,
+    /// the display's size in its pixels) where the GUI places it: after clearing, before the GUI's
+    /// draw data, which draws over it.
+    void drawViewBeneath(int framebufferWidth, int framebufferHeight) const;
     std::uint64_t viewDraws() const { return viewDraws_; }
     double viewMilliseconds() const { return viewMs_; }
     /// The backend drawing the 3D view ("CPU" or "OpenGL").
@@ -211,7 +215,7 @@ private:
     void initBrushes();
     void applyFilters();
     void flyToHighlighted();
-    void drawPreview();
+    void drawPreview(RenderMode mode = RenderMode::HighDetail);  // the mode of the view it follows
     void drawStatusBar();
     void updateView(const Rect& view);
     Camera homeCamera() const;  // the options' camera, framed to the view when asked
@@ -241,6 +245,8 @@ private:
     bool snapshotStale_ = true;
     std::unique_ptr<gl::Renderer> renderer_;
     std::unique_ptr<gl::RenderTarget> view_, preview_;
+    std::optional<Rect> viewRect_;  // where the GUI shows view_ this frame (drawViewBeneath)
+    std::vector<std::uint8_t> previewUpload_;  // the CPU-drawn preview on its way to its texture
     Camera camera_, renderedCamera_, hdCamera_;
     bool hdCameraValid_ = false;
 

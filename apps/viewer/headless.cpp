@@ -49,6 +49,7 @@ struct HeadlessViewer::Impl {
         glDisable(GL_SCISSOR_TEST);
         glClearColor(0.08f, 0.08f, 0.09f, 1.0f);
         glClear(GL_COLOR_BUFFER_BIT);
+        app->drawViewBeneath(width, height);
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
         RgbaImage shot;

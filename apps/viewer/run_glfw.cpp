@@ -88,6 +88,7 @@ int runViewer(const ViewerOptions& options) {
             glDisable(GL_SCISSOR_TEST);
             glClearColor(0.08f, 0.08f, 0.09f, 1.0f);
             glClear(GL_COLOR_BUFFER_BIT);
+            app.drawViewBeneath(w, h);
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
             RgbaImage shot;
             const auto request = app.takeScreenshotRequest();

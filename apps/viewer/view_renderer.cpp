@@ -1,5 +1,7 @@
 #include "view_renderer.h"
 
+#include "vol/scene/plot_overlay.h"
+
 #include <epoxy/gl.h>
 
 #include <algorithm>
@@ -98,8 +100,17 @@ void ViewRenderer::build(ViewRequest& request) {
         for (int y = 0; y < std::min(pair.height, image_.height); ++y)
             std::copy_n(pair.at(0, y), static_cast<std::size_t>(std::min(pair.width, image_.width)) * 4, image_.at(0, y));
         for (std::size_t i = 3; i < image_.pixels.size(); i += 4) image_.pixels[i] = 255;
-    } else {
+    } else if (scale == 1 || !request.options.grid) {
         buildFrameList(frame_, *request.scene, request.camera, *resources_, w, h, request.options);
+    } else {
+        // Smaller: the overlay made at the view's own size (its labels and legend are drawn over the
+        // enlarged picture, below), its world-space lines drawn with the glyphs, under them.
+        labels_.camera = request.camera, labels_.width = request.width, labels_.height = request.height;
+        buildOverlay(labels_, *request.scene, *resources_);
+        FrameOptions glyphsOnly = request.options;
+        glyphsOnly.grid = false;
+        buildFrameList(frame_, *request.scene, request.camera, *resources_, w, h, glyphsOnly);
+        frame_.lines = labels_.lines;
     }
     result_ = {};
     result_.mode = request.options.mode;
@@ -115,13 +126,28 @@ void ViewRenderer::build(ViewRequest& request) {
         if (scale == 1) {
             draw(frame_, target_, image_, true);
         } else {
+            // The labels and legend at the view's own size, over the enlarged picture (drawn small, they
+            // would be enlarged too: blocky, and laid out for the small picture's text size).
             draw(frame_, target_, small_, true);
             resizeNearest(small_, request.width, request.height, image_);
+            if (request.options.grid) drawSprites(labels_.sprites, image_);
         }
         result_.drawMs = ms(t1);
     }
     done_ = 0, total_ = 0;
     building_ = std::move(request);
+}
+
+void uploadImage(const RgbaImage& image, unsigned texture, std::vector<std::uint8_t>& scratch) {
+    // Rows bottom to top, as a render target's texture holds them (the GUI shows it flipped back).
+    const std::size_t row = static_cast<std::size_t>(image.width) * 4;
+    scratch.resize(image.pixels.size());
+    for (int y = 0; y < image.height; ++y)
+        std::copy_n(&image.pixels[static_cast<std::size_t>(image.height - 1 - y) * row], row, &scratch[static_cast<std::size_t>(y) * row]);
+    glBindTexture(GL_TEXTURE_2D, texture);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE, scratch.data());
+    glBindTexture(GL_TEXTURE_2D, 0);
 }
 
 bool ViewRenderer::present(gl::Renderer& renderer, gl::RenderTarget& view) {
@@ -131,15 +157,7 @@ bool ViewRenderer::present(gl::Renderer& renderer, gl::RenderTarget& view) {
     if (shownNow) {
         const auto t0 = Clock::now();
         if (cpu_ || building_.stereo.mode != StereoMode::Off) {
-            // Rows bottom to top, as the view's texture holds them (the GUI shows it flipped back).
-            const std::size_t row = static_cast<std::size_t>(image_.width) * 4;
-            upload_.resize(image_.pixels.size());
-            for (int y = 0; y < image_.height; ++y)
-                std::copy_n(&image_.pixels[static_cast<std::size_t>(image_.height - 1 - y) * row], row, &upload_[static_cast<std::size_t>(y) * row]);
-            glBindTexture(GL_TEXTURE_2D, view.texture());
-            glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-            glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, image_.width, image_.height, GL_RGBA, GL_UNSIGNED_BYTE, upload_.data());
-            glBindTexture(GL_TEXTURE_2D, 0);
+            uploadImage(image_, view.texture(), upload_);
             if (!building_.overlay.empty() && building_.stereo.mode == StereoMode::Off) {  // the selection box, over the picture
                 FrameList lines;
                 lines.camera = building_.camera, lines.width = view.width(), lines.height = view.height();

@@ -50,6 +50,10 @@ struct ViewResult {
     std::size_t templateBytes = 0, unsharedTemplateBytes = 0;  // GlyphResources: held, and without reduced forms and shared bricks
 };
 
+/// Copies an image (row 0 at the top) into a render target's colour texture of its size (row 0 at the
+/// bottom), through `scratch`.
+void uploadImage(const RgbaImage& image, unsigned texture, std::vector<std::uint8_t>& scratch);
+
 class ViewRenderer {
 public:
     /// async false: submit() does the work on the calling thread (the headless viewer's scripts are
@@ -81,6 +85,7 @@ private:
     const bool cpu_, async_;
     std::unique_ptr<GlyphResources> resources_;
     FrameList frame_;
+    FrameList labels_;            // navigating at a smaller size: the overlay at the view's size
     CpuTarget target_;
     RgbaImage image_;             // the CPU frame, rows flipped for the GL texture
     RgbaImage small_;             // a navigation frame drawn smaller, before it is enlarged into image_

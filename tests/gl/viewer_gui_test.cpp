@@ -183,11 +183,18 @@ TEST_F(ViewerGui, DraggingNavigatesThenHighDetailReturns) {
 }
 
 // The share of horizontal pixel pairs (x even, x + 1) that are equal: 1 for a picture enlarged 2x.
+// Of the pairs of columns (0,1), (2,3), ... left of the legend's column where a pixel is strongly
+// coloured (glyphs; the labels, ticks and grid are grey or white), the fraction whose two pixels are
+// the same.
 double pairedColumns(const RgbaImage& img) {
+    auto coloured = [](const std::uint8_t* p) { return std::max({p[0], p[1], p[2]}) - std::min({p[0], p[1], p[2]}) > 60; };
     std::size_t same = 0, all = 0;
     for (int y = 0; y < img.height; ++y)
-        for (int x = 0; x + 1 < img.width; x += 2, ++all)
+        for (int x = 0; x + 1 < img.width * 65 / 100; x += 2) {
+            if (!coloured(img.at(x, y)) && !coloured(img.at(x + 1, y))) continue;
+            ++all;
             same += std::memcmp(img.at(x, y), img.at(x + 1, y), 4) == 0;
+        }
     return all ? static_cast<double>(same) / static_cast<double>(all) : 0.0;
 }
 
@@ -196,11 +203,20 @@ double pairedColumns(const RgbaImage& img) {
 TEST_F(ViewerGui, NavigationAtHalfResolutionIsAPreference) {
     App& app = viewer_->app();
     if (!app.cpuView()) GTEST_SKIP() << "the view is drawn by OpenGL here";
-    const double hd = pairedColumns(app.viewImage());
+    const RgbaImage hdImage = app.viewImage();
+    const double hd = pairedColumns(hdImage);
     ASSERT_EQ(run("key N\nwait 3\nexpect-mode nav\n"), 0);
-    const double halfNav = pairedColumns(app.viewImage());
+    const RgbaImage navImage = app.viewImage();
+    const double halfNav = pairedColumns(navImage);
+    // The legend's first entry (top right, over the background) is drawn at the view's own size in both.
+    std::size_t same = 0, all = 0;
+    for (int y = navImage.height * 2 / 100; y < navImage.height * 12 / 100; ++y)
+        for (int x = navImage.width * 80 / 100; x < navImage.width; ++x, ++all) same += std::memcmp(navImage.at(x, y), hdImage.at(x, y), 4) == 0;
+    const double legendSame = static_cast<double>(same) / static_cast<double>(std::max<std::size_t>(all, 1));
+    std::printf("paired columns: HD %.4f, navigation %.4f; legend as in HD: %.4f\n", hd, halfNav, legendSame);
     EXPECT_GT(halfNav, 0.999);
-    EXPECT_LT(hd, 0.99);  // glyph edges, ticks and text are not drawn in pairs of columns
+    EXPECT_LT(hd, 0.9);  // glyph edges are not drawn in pairs of columns
+    EXPECT_GT(legendSame, 0.99);
     ASSERT_EQ(run("key R\nwait 2\nexpect-mode hd\n"), 0);
     ASSERT_TRUE(app.settings().halfNavigation);
     // the panels above folded, so that the checkbox is inside the window

@@ -51,6 +51,25 @@ TEST(PlotOverlay, AxesCarryTitlesAndTicksInDataUnits) {
     EXPECT_FALSE(f.sprites.empty());
 }
 
+// The overlay of a frame built on its own (the viewer navigating at a smaller size makes its labels
+// at the view's size): built again into the same frame it replaces what the frame held.
+TEST(PlotOverlay, BuildingAgainReplacesTheOverlay) {
+    Plot p(kMap);
+    GlyphResources res(p.scene.prefs.resolution, p.scene.prefs.templateLevels);
+    FrameList f;
+    f.camera = frameCamera(Camera{}, p.scene, kW, kH), f.width = kW, f.height = kH;
+    buildOverlay(f, p.scene, res);
+    const std::size_t sprites = f.sprites.sprites.size(), texels = f.sprites.texels.size(), lines = f.lines.size();
+    const std::size_t axes = f.layout.axesPlaced.size();
+    ASSERT_GT(sprites, 10u);
+    ASSERT_GT(lines, 10u);
+    buildOverlay(f, p.scene, res);
+    EXPECT_EQ(f.sprites.sprites.size(), sprites);
+    EXPECT_EQ(f.sprites.texels.size(), texels);
+    EXPECT_EQ(f.lines.size(), lines);
+    EXPECT_EQ(f.layout.axesPlaced.size(), axes);
+}
+
 TEST(PlotOverlay, NoAxesLeavesOutTitlesTicksAndLabels) {
     Plot p(kMap);
     p.scene.prefs.axes = false;

@@ -174,5 +174,35 @@ TEST(CpuRenderer, BandByBandPictureIsThePictureAfterDrawing) {
     }
 }
 
+// Sprites blended over an 8-bit picture (the viewer's labels over an enlarged navigation view) are the
+// sprites draw() blends over its float target, within a level of rounding.
+TEST(CpuRenderer, SpritesOverAPictureMatchSpritesOverTheTarget) {
+    FrameList frame;
+    frame.width = 120, frame.height = 90;
+    frame.sprites.addRect(10, 5, 70, 40, {0.9f, 0.2f, 0.1f, 0.5f});
+    frame.sprites.addRect(50, 30, 80, 70, {0.1f, 0.8f, 0.9f, 0.75f});
+    frame.sprites.addRect(-5, 60, 20, 10, {1.0f, 1.0f, 1.0f, 1.0f});
+    frame.sprites.finish();
+    CpuTarget target(120, 90);
+    RgbaImage picture(120, 90);
+    for (int y = 0; y < 90; ++y)  // the same opaque background in both
+        for (int x = 0; x < 120; ++x) {
+            const glm::vec4 c(static_cast<float>(x) / 119.0f, static_cast<float>(y) / 89.0f, 0.3f, 1.0f);
+            target.pixels[static_cast<std::size_t>(y) * 120 + x] = c;
+            for (int k = 0; k < 4; ++k) picture.at(x, y)[k] = static_cast<std::uint8_t>(c[k] * 255.0f + 0.5f);
+        }
+    const RgbaImage background = picture;
+    draw(frame, target);
+    drawSprites(frame.sprites, picture);
+    const RgbaImage expected = target.image(true);
+    int worst = 0, changed = 0;
+    for (std::size_t i = 0; i < expected.pixels.size(); ++i) {
+        worst = std::max(worst, std::abs(static_cast<int>(expected.pixels[i]) - static_cast<int>(picture.pixels[i])));
+        changed += std::abs(static_cast<int>(picture.pixels[i]) - static_cast<int>(background.pixels[i])) > 8;
+    }
+    EXPECT_LE(worst, 1);
+    EXPECT_GT(changed, 5000);  // the sprites' channels that changed
+}
+
 }  // namespace
 }  // namespace vol

@@ -1,30 +1,62 @@
 // The CPU backend's sprites: each premultiplied RGBA8 texel "over" the pixel it covers, last, over
 // the glyphs (scene/sprites.h).
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 
 #include "vol/render_cpu/detail/cpu_draw.h"
 
 namespace vol::cpu {
 
-void drawSprites(const FrameContext& c, int rowBegin, int rowEnd) {
-    const SpriteLayer& layer = c.frame->sprites;
-    CpuTarget& f = *c.target;
+namespace {
+
+// A sprite texel (premultiplied RGBA8) "over" a premultiplied pixel.
+inline void over(std::uint32_t t, glm::vec4& dst) {
+    const glm::vec4 v = glm::vec4(static_cast<float>(t & 0xFF), static_cast<float>((t >> 8) & 0xFF), static_cast<float>((t >> 16) & 0xFF),
+                                  static_cast<float>(t >> 24)) *
+                        (1.0f / 255.0f);
+    dst = v + dst * (1.0f - v.a);
+}
+
+// Every texel of the layer's sprites in rows rowBegin..rowEnd-1 of a width x height picture.
+template <class Blend>
+void forSpriteTexels(const SpriteLayer& layer, int width, int height, int rowBegin, int rowEnd, Blend&& blend) {
     for (const Sprite& s : layer.sprites) {
-        const int x0 = std::max(0, s.x), x1 = std::min(f.width, s.x + s.width);
-        const int y0 = std::max({0, rowBegin, s.y}), y1 = std::min({f.height, rowEnd, s.y + s.height});
+        const int x0 = std::max(0, s.x), x1 = std::min(width, s.x + s.width);
+        const int y0 = std::max({0, rowBegin, s.y}), y1 = std::min({height, rowEnd, s.y + s.height});
         for (int y = y0; y < y1; ++y) {
             const std::uint32_t* src = &layer.texels[s.offset + static_cast<std::size_t>(y - s.y) * s.width];
-            glm::vec4* dst = &f.pixels[static_cast<std::size_t>(y) * f.width];
-            for (int x = x0; x < x1; ++x) {
-                const std::uint32_t t = src[x - s.x];
-                if (t == 0) continue;
-                const glm::vec4 p(static_cast<float>(t & 0xFF), static_cast<float>((t >> 8) & 0xFF), static_cast<float>((t >> 16) & 0xFF),
-                                  static_cast<float>(t >> 24));
-                const glm::vec4 v = p * (1.0f / 255.0f);
-                dst[x] = v + dst[x] * (1.0f - v.a);
-            }
+            for (int x = x0; x < x1; ++x)
+                if (const std::uint32_t t = src[x - s.x]) blend(x, y, t);
         }
     }
 }
 
+}  // namespace
+
+void drawSprites(const FrameContext& c, int rowBegin, int rowEnd) {
+    CpuTarget& f = *c.target;
+    forSpriteTexels(c.frame->sprites, f.width, f.height, rowBegin, rowEnd,
+                    [&](int x, int y, std::uint32_t t) { over(t, f.pixels[static_cast<std::size_t>(y) * f.width + x]); });
+}
+
 }  // namespace vol::cpu
+
+namespace vol {
+
+void drawSprites(const SpriteLayer& layer, RgbaImage& image) {
+    // In 8 bits: each channel src + dst (255 - a) / 255, rounded; bands of rows in parallel.
+    constexpr int kRows = 32;
+    tbb::parallel_for(0, (image.height + kRows - 1) / kRows, [&](int band) {
+        cpu::forSpriteTexels(layer, image.width, image.height, band * kRows, (band + 1) * kRows, [&](int x, int y, std::uint32_t t) {
+            std::uint8_t* p = image.at(x, y);
+            const unsigned keep = 255u - (t >> 24);
+            for (int k = 0; k < 4; ++k) {
+                const unsigned v = ((t >> (8 * k)) & 0xFFu) + (p[k] * keep + 127u) / 255u;
+                p[k] = static_cast<std::uint8_t>(v < 255u ? v : 255u);
+            }
+        });
+    });
+}
+
+}  // namespace vol

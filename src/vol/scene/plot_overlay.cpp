@@ -710,6 +710,9 @@ OverlayMargins overlayMargins(const Scene& scene, int width, int height) {
 }
 
 void buildOverlay(FrameList& f, const Scene& scene, GlyphResources& res) {
+    f.lines.clear();
+    f.sprites.clear();
+    f.layout.clear();
     if (!scene.guides || !scene.type) {
         if (scene.prefs.grid) plainOverlay(f);
         return;
