@@ -120,6 +120,8 @@ public:
     bool cpuView() const { return view3d_->cpu(); }
     /// Whether the view's worker is building or drawing a frame.
     bool viewBusy() const { return view3d_->busy(); }
+    /// Before a GUI frame: waits up to `seconds` for a 3D view being built (the GUI stays responsive).
+    void waitForView(double seconds) { view3d_->waitWhileBuilding(seconds); }
     /// Nothing left to show: no change waits to be drawn, no frame is being built, and the view shows
     /// the mode it asked for (scripts wait for this before comparing pictures).
     bool viewSettled() const {

@@ -75,6 +75,7 @@ int runViewer(const ViewerOptions& options) {
         while (!glfwWindowShouldClose(window) && !app.quitRequested()) {
             if (player || app.busy()) glfwPollEvents();
             else glfwWaitEventsTimeout(0.1);  // idle: no need to redraw 30 times a second on a CPU renderer
+            app.waitForView(1.0 / 30.0);      // a view on its way: shown in this frame rather than the next
             ImGui_ImplOpenGL3_NewFrame();
             ImGui_ImplGlfw_NewFrame();
             if (player) player->beforeFrame(app, io);

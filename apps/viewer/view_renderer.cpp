@@ -181,6 +181,11 @@ bool ViewRenderer::busy() const {
     return state_ != State::Idle || pending_.has_value();
 }
 
+void ViewRenderer::waitWhileBuilding(double seconds) {
+    std::unique_lock lock(mutex_);
+    wake_.wait_for(lock, std::chrono::duration<double>(seconds), [&] { return state_ != State::Building; });
+}
+
 void ViewRenderer::waitIdle(std::unique_lock<std::mutex>& lock) {
     // A finished frame that nobody presented is dropped; a frame being built is waited for.
     wake_.wait(lock, [&] { return state_ != State::Building; });

@@ -69,6 +69,9 @@ public:
     bool present(gl::Renderer& renderer, gl::RenderTarget& view);
     /// Building or drawing, or a request waiting.
     bool busy() const;
+    /// While a view is being built, waits until it is ready or `seconds` have passed (a GUI frame drawn
+    /// meanwhile would show the previous view again, taking the processor from the build).
+    void waitWhileBuilding(double seconds);
     /// Slicing progress of the frame being built: (done, total) units, (0, 0) when none.
     std::pair<std::size_t, std::size_t> progress() const { return {done_.load(), total_.load()}; }
     const ViewResult& shown() const { return shown_; }
