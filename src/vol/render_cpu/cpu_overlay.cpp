@@ -45,16 +45,15 @@ void drawSprites(const FrameContext& c, int rowBegin, int rowEnd) {
 namespace vol {
 
 void drawSprites(const SpriteLayer& layer, RgbaImage& image) {
-    // In 8 bits: each channel src + dst (255 - a) / 255, rounded; bands of rows in parallel.
+    // The same "over" as on a float target, each pixel read from and rounded back to 8 bits; bands of
+    // rows in parallel.
     constexpr int kRows = 32;
     tbb::parallel_for(0, (image.height + kRows - 1) / kRows, [&](int band) {
         cpu::forSpriteTexels(layer, image.width, image.height, band * kRows, (band + 1) * kRows, [&](int x, int y, std::uint32_t t) {
             std::uint8_t* p = image.at(x, y);
-            const unsigned keep = 255u - (t >> 24);
-            for (int k = 0; k < 4; ++k) {
-                const unsigned v = ((t >> (8 * k)) & 0xFFu) + (p[k] * keep + 127u) / 255u;
-                p[k] = static_cast<std::uint8_t>(v < 255u ? v : 255u);
-            }
+            glm::vec4 d = glm::vec4(p[0], p[1], p[2], p[3]) * (1.0f / 255.0f);
+            cpu::over(t, d);
+            for (int k = 0; k < 4; ++k) p[k] = static_cast<std::uint8_t>(std::clamp(d[k], 0.0f, 1.0f) * 255.0f + 0.5f);
         });
     });
 }

@@ -46,11 +46,9 @@ RgbaImage CpuTarget::image(bool opaque) const {
 }
 
 namespace {
+
 constexpr int kBand = 8;  // rows per band: the unit of parallel work
 constexpr std::size_t kMaxPolygonSetups = std::size_t{1} << 19;  // about 70 MB of set-up polygons a frame
-}
-
-namespace {
 
 void drawFrame(const FrameList& frame, CpuTarget& target, RgbaImage* image, bool opaqueImage) {
     using namespace cpu;
@@ -213,8 +211,8 @@ void drawFrame(const FrameList& frame, CpuTarget& target, RgbaImage* image, bool
         for (std::size_t p = 0; p < buffer.size(); ++p) dst[p] = buffer[p] + dst[p] * (1.0f - buffer[p].a);
         drawSprites(c, band.rowBegin, band.rowEnd);  // labels, legend and marks, over the glyphs
         if (image) {
-            const std::size_t first = static_cast<std::size_t>(band.rowBegin) * frame.width;
-            toBytes(target, *image, first, first + buffer.size(), opaqueImage);
+            const std::size_t firstPixel = static_cast<std::size_t>(band.rowBegin) * frame.width;
+            toBytes(target, *image, firstPixel, firstPixel + buffer.size(), opaqueImage);
         }
     });
 }

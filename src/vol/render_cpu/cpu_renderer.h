@@ -35,7 +35,7 @@ struct CpuTarget {
 /// frame's size.
 void draw(const FrameList& frame, CpuTarget& target);
 /// Blends a frame's sprites (labels, legend, marks) over an 8-bit picture (straight colour over black,
-/// or premultiplied): "over", as draw() blends them over its target, in 8-bit arithmetic.
+/// or premultiplied): "over", as draw() blends them over its target, rounded to 8 bits.
 void drawSprites(const SpriteLayer& layer, RgbaImage& image);
 /// The same, and the picture in 8 bits as target.image(image, opaque) would then give it, each band of
 /// rows converted as soon as it is drawn (while it is in cache) instead of in a pass of its own.

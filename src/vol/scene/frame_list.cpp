@@ -94,20 +94,11 @@ void interleaveOverlaps(FrameList& f, const GlyphTable& t, const Camera& cam, st
         const glm::vec3 rel = t.places[glyph].centre - eye;
         return ortho ? glm::dot(rel, fwd) : glm::length(rel);
     };
-    // The sliced items, binned into a screen grid of cells as wide as the largest bounding circle, each
-    // with what the pair test reads (its circle, depth and bounding sphere) in one compact record.
-    struct Disc {
-        float x, y, radius, depth, sphere;
-    };
+    // The sliced items, binned into a screen grid of cells as wide as the largest bounding circle.
     std::vector<std::uint32_t> sliced;
-    std::vector<Disc> discs;
     float largest = 0.0f;
-    for (std::uint32_t i = 0; i < f.items.size(); ++i) {
-        const FrameItem& it = f.items[i];
-        if (it.kind == DrawKind::Impostor) continue;
-        sliced.push_back(i), largest = std::max(largest, it.radius);
-        discs.push_back({it.x, it.y, it.radius, keyOf(it.glyph), t.places[it.glyph].halfSize * kSqrt3});
-    }
+    for (std::uint32_t i = 0; i < f.items.size(); ++i)
+        if (f.items[i].kind != DrawKind::Impostor) sliced.push_back(i), largest = std::max(largest, f.items[i].radius);
     if (sliced.size() < 2 || !(largest > 0.0f)) return;
     const float cell = std::max(2.0f * largest, 8.0f);
     const int columns = std::clamp(static_cast<int>(static_cast<float>(f.width) / cell) + 3, 1, 4096);
@@ -115,15 +106,16 @@ void interleaveOverlaps(FrameList& f, const GlyphTable& t, const Camera& cam, st
     auto cellOf = [&](float v, int count) { return std::clamp(static_cast<int>(std::floor(v / cell)) + 1, 0, count - 1); };
     // The grid as one list sorted by cell (counting sort): cell c holds byCell[cellStart[c]..cellStart[c+1]).
     const std::size_t cells = static_cast<std::size_t>(columns) * rows;
-    std::vector<std::uint32_t> cellStart(cells + 1, 0), byCell(sliced.size()), cellOfDisc(sliced.size());
+    std::vector<std::uint32_t> cellStart(cells + 1, 0), byCell(sliced.size()), cellOfItem(sliced.size());
     for (std::uint32_t k = 0; k < sliced.size(); ++k) {
-        cellOfDisc[k] = static_cast<std::uint32_t>(cellOf(discs[k].y, rows)) * columns + static_cast<std::uint32_t>(cellOf(discs[k].x, columns));
-        ++cellStart[cellOfDisc[k] + 1];
+        const FrameItem& it = f.items[sliced[k]];
+        cellOfItem[k] = static_cast<std::uint32_t>(cellOf(it.y, rows)) * columns + static_cast<std::uint32_t>(cellOf(it.x, columns));
+        ++cellStart[cellOfItem[k] + 1];
     }
     for (std::size_t c = 0; c < cells; ++c) cellStart[c + 1] += cellStart[c];
     {
         std::vector<std::uint32_t> at(cellStart.begin(), cellStart.end() - 1);
-        for (std::uint32_t k = 0; k < sliced.size(); ++k) byCell[at[cellOfDisc[k]]++] = k;  // ascending k in each cell
+        for (std::uint32_t k = 0; k < sliced.size(); ++k) byCell[at[cellOfItem[k]]++] = k;  // ascending k in each cell
     }
     auto cellSize = [&](std::size_t c) { return static_cast<std::size_t>(cellStart[c + 1] - cellStart[c]); };
     // Dense crowds (a million glyphs drawn large) would make the pair tests quadratic, and their groups
@@ -140,22 +132,23 @@ void interleaveOverlaps(FrameList& f, const GlyphTable& t, const Camera& cam, st
         f.counts.interleaveSkipped = sliced.size();
         return;
     }
-    // Every pair of discs in one cell or in neighbouring ones, each pair once: a cell with itself and
-    // with the four neighbours after it (right, and the three below). The discs are laid out by cell,
-    // a column of floats per field, so that one disc is tested against a run of others at once; the
-    // groups are over those positions, each group then named by its first item (in compositing order).
+    // Every pair of items in one cell or in neighbouring ones, each pair once: a cell with itself and
+    // with the four neighbours after it (right, and the three below). What the test reads (the bounding
+    // circle, the depth and the bounding sphere) is laid out by cell, a column of floats per field, so
+    // that one item is tested against a run of others at once; the groups are over those positions,
+    // each group then named by its first item (in compositing order).
     const std::size_t count = sliced.size();
     std::vector<float> X(count), Y(count), R(count), D(count), S(count);
     for (std::size_t pos = 0; pos < count; ++pos) {
-        const Disc& d = discs[byCell[pos]];
-        X[pos] = d.x, Y[pos] = d.y, R[pos] = d.radius, D[pos] = d.depth, S[pos] = d.sphere;
+        const FrameItem& it = f.items[sliced[byCell[pos]]];
+        X[pos] = it.x, Y[pos] = it.y, R[pos] = it.radius, D[pos] = keyOf(it.glyph), S[pos] = t.places[it.glyph].halfSize * kSqrt3;
     }
     std::size_t largestCell = 0;
     for (std::size_t c = 0; c < cells; ++c) largestCell = std::max(largestCell, cellSize(c));
     std::vector<std::uint8_t> hit(largestCell);
     Groups groups(count);
     bool any = false;
-    // Disc i against discs from..to-1: together on screen and in depth (the bounding spheres' depth
+    // Item i against items from..to-1 (positions): together on screen and in depth (the bounding spheres' depth
     // ranges overlap).
     auto test = [&](std::uint32_t i, std::uint32_t from, std::uint32_t to) {
         const float ax = X[i], ay = Y[i], ar = R[i], ad = D[i], as = S[i];
@@ -184,7 +177,7 @@ void interleaveOverlaps(FrameList& f, const GlyphTable& t, const Camera& cam, st
             }
         }
     if (!any) return;
-    // Per group (by its root position): its size and its first disc (the lowest k).
+    // Per group (by its root position): its size and its first item (the lowest k).
     std::vector<std::uint32_t> size(count, 0), first(count, UINT32_MAX), rootOf(count);
     for (std::uint32_t pos = 0; pos < count; ++pos) {
         const std::uint32_t root = groups.find(pos);
