@@ -188,8 +188,12 @@ TEST(FrameList, AFrameBuiltInPlaceHoldsOnlyItsOwnItems) {
             ASSERT_EQ(a.reversed, b.reversed) << what << " item " << k;
             ASSERT_EQ(a.x, b.x) << what << " item " << k;
             ASSERT_EQ(a.radius, b.radius) << what << " item " << k;
-            if (a.kind == DrawKind::Impostor) ASSERT_EQ(f.impostors[a.resource], fresh.impostors[b.resource]) << what << " item " << k;
-            if (a.kind == DrawKind::Stack) ASSERT_EQ(f.stacks[a.resource], fresh.stacks[b.resource]) << what << " item " << k;
+            if (a.kind == DrawKind::Impostor) {
+                ASSERT_EQ(f.impostors[a.resource], fresh.impostors[b.resource]) << what << " item " << k;
+            }
+            if (a.kind == DrawKind::Stack) {
+                ASSERT_EQ(f.stacks[a.resource], fresh.stacks[b.resource]) << what << " item " << k;
+            }
         }
     };
     s.prefs.glyphSize = 0.04f;  // 20 px: stacks, sliced together where they overlap
@@ -279,6 +283,33 @@ TEST(NavigationLod, EachGlyphDrawsTheStackOfItsLevel) {
     // The stacks stay: a second frame of the same view reuses every one.
     const FrameList again = buildFrameList(s, cam, res, 640, 480, {.mode = RenderMode::Navigation, .interleaveOverlaps = false});
     for (const FrameItem& it : again.items) EXPECT_EQ(again.stacks[it.resource], stackOf[it.glyph]);
+}
+
+// The first navigation frame that needs a template's stack at a level makes its three axes, so that a
+// view turning past 45 degrees draws at once instead of slicing in the middle of an orbit.
+TEST(NavigationLod, TurningTheViewMakesNoNewStack) {
+    Scene s = test::twoSphereScene("hourglass", 60, 2, {"size=Z"});
+    s.prefs.lod.impostorPixels = 0;  // stacks at every size
+    Camera cam;
+    GlyphResources res(s.prefs.resolution, s.prefs.templateLevels);
+    const FrameList first = buildFrameList(s, cam, res, 640, 480, {.mode = RenderMode::Navigation, .interleaveOverlaps = false});
+    ASSERT_FALSE(first.items.empty());
+    const std::size_t bytes = res.sliceBytes();
+    std::map<std::uint32_t, glm::vec3> directionOf;
+    for (const FrameItem& it : first.items) directionOf[it.glyph] = first.stacks[it.resource]->direction;
+    std::size_t turned = 0;
+    for (float azimuth : {30.0f, 60.0f, 90.0f, 135.0f}) {
+        Camera c = cam;
+        c.azimuth += azimuth;
+        c.elevation += azimuth / 3.0f;
+        const FrameList f = buildFrameList(s, c, res, 640, 480, {.mode = RenderMode::Navigation, .interleaveOverlaps = false});
+        EXPECT_EQ(res.sliceBytes(), bytes) << "azimuth +" << azimuth;
+        for (const FrameItem& it : f.items) {
+            ASSERT_NE(f.stacks[it.resource], nullptr);
+            if (directionOf.contains(it.glyph) && f.stacks[it.resource]->direction != directionOf[it.glyph]) ++turned;
+        }
+    }
+    EXPECT_GT(turned, 30u);  // the views did cross to other axes
 }
 
 TEST(DepthSort, RadixSortIsAStableSortByKey) {

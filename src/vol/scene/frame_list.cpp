@@ -486,11 +486,12 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
                 }
                 estimate.push_back({nullptr, dir, -1, 0, nullptr});
             } else {
-                const StackId id{g.shape, {static_cast<std::int16_t>(c.axis & 3), static_cast<std::int16_t>(c.level), 0}};
+                // All three axes of a (template, level) are made together (below).
+                const StackId id{g.shape, {0, static_cast<std::int16_t>(c.level), 0}};
                 if (!counted.try_emplace(id, 0).second) continue;
                 const TemplateSlices* ts = res.findTemplate(t.shapes[g.shape]);
-                if (ts && res.findAxisStack(*ts, c.axis & 3, c.level, stackSettings)) continue;
-                estimate.push_back({nullptr, {}, c.axis & 3, c.level, nullptr});
+                for (int axis = 0; axis < 3; ++axis)
+                    if (!ts || !res.findAxisStack(*ts, axis, c.level, stackSettings)) estimate.push_back({nullptr, {}, axis, c.level, nullptr});
             }
         }
         GlyphResources::checkStackMemory(estimate, stackSettings, prefs);
@@ -510,7 +511,9 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
     std::vector<GlyphResources::ImpostorJob> impostorJobs;
     std::vector<std::uint32_t> impostorJobSlot;  // f.impostors index of each job
     std::vector<GlyphResources::StackJob> stackJobs;
-    std::vector<std::uint32_t> stackJobSlot;
+    std::vector<std::uint32_t> stackJobSlot;  // f.stacks index of each job; kNoSlot: made for later frames
+    constexpr std::uint32_t kNoSlot = UINT32_MAX;
+    std::unordered_map<StackId, std::size_t, BytesHash<StackId>> queuedAxes;  // navigation axes queued with no slot: their job
     const float impostorSteps = ortho ? kImpostorStepsOrthographic : kImpostorStepsPerspective;
     f.items.resize(order.size());
     // The impostor of a glyph: orthographic, every glyph of a pose sees the same view, so the slot is
@@ -633,9 +636,25 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
                     const SliceStack* found = hd ? res.findHdStack(ts.glyph->key, dir, stackSettings)
                                                  : res.findAxisStack(ts, c.axis & 3, c.level, stackSettings);
                     f.stacks.push_back(found);
-                    if (!found) {
+                    const auto queued = hd ? queuedAxes.end() : queuedAxes.find(id);
+                    if (!found && queued != queuedAxes.end()) {
+                        stackJobSlot[queued->second] = it->second;  // queued with another axis of its template
+                    } else if (!found) {
                         stackJobs.push_back({&ts, dir, hd ? -1 : (c.axis & 3), hd ? 0 : c.level, nullptr});
                         stackJobSlot.push_back(it->second);
+                        // Navigation: the template's other axes at this level too, so that a view turning
+                        // past 45 degrees finds them made (orbiting would stall on the first frame that
+                        // needs one). They fill no slot of this frame.
+                        if (!hd)
+                            for (int axis = 0; axis < 3; ++axis) {
+                                const StackId other{g.shape, {static_cast<std::int16_t>(axis), static_cast<std::int16_t>(c.level), 0}};
+                                if (axis == (c.axis & 3) || stackIndex.contains(other) || queuedAxes.contains(other) ||
+                                    res.findAxisStack(ts, axis, c.level, stackSettings))
+                                    continue;
+                                queuedAxes.emplace(other, stackJobs.size());
+                                stackJobs.push_back({&ts, dir, axis, c.level, nullptr});
+                                stackJobSlot.push_back(kNoSlot);
+                            }
                     }
                 }
                 slot = it->second;
@@ -651,7 +670,8 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
     }
     if (!stackJobs.empty()) {
         res.makeStacks(stackJobs, stackSettings, prefs, o.progress, !hd || o.shareSlices);
-        for (std::size_t j = 0; j < stackJobs.size(); ++j) f.stacks[stackJobSlot[j]] = stackJobs[j].result;
+        for (std::size_t j = 0; j < stackJobs.size(); ++j)
+            if (stackJobSlot[j] != kNoSlot) f.stacks[stackJobSlot[j]] = stackJobs[j].result;
     }
     f.sliceSeconds = since(sliceStart);
     // Stacks with no polygon draw nothing.
