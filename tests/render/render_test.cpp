@@ -144,6 +144,41 @@ TEST(CpuRenderer, StackPixelsSampleWhereTheirRaysCrossThePlanes) {
     }
 }
 
+// A glyph drawn from its volume (the near level) is marched front to back stepping over empty bricks
+// and compositing the planes whose samples fall in one voxel as one slab: the picture of the same
+// planes drawn one by one (one item per plane, as where glyphs interleave), within rounding. The
+// close-up of the level-of-detail test, in both projections.
+TEST(CpuRenderer, AVolumeMarchedInStridesIsTheVolumeDrawnPlaneByPlane) {
+    Scene s = test::singleGlyphScene("hourglass", 0.4f);
+    for (const Projection projection : {Projection::Orthographic, Projection::Perspective}) {
+        Camera cam;
+        cam.projection = projection;
+        cam.zoom = projection == Projection::Orthographic ? 2.3f : 1.8f;
+        GlyphResources res(s.prefs.resolution, s.prefs.templateLevels);
+        const FrameList whole = buildFrameList(s, cam, res, 300, 300, {.mode = RenderMode::HighDetail, .grid = false});
+        ASSERT_EQ(whole.items.size(), 1u);
+        ASSERT_EQ(whole.items[0].kind, DrawKind::Volume);
+        const int planes = whole.volumes[0].planes;
+        ASSERT_GT(planes, 200);  // planes about a pixel apart: several to a voxel
+        FrameList byPlane = whole;
+        byPlane.items.clear();
+        for (int i = 0; i < planes; ++i) {  // back to front: plane 0 is the farthest
+            FrameItem it = whole.items[0];
+            it.slice = static_cast<std::uint16_t>(i);
+            byPlane.items.push_back(it);
+        }
+        CpuTarget a(300, 300), b(300, 300);
+        draw(whole, a);
+        draw(byPlane, b);
+        const test::ImageDifference d = test::compareImages(a.image(), b.image(), {.pixelDelta = 2, .maxDifferingPercent = 0.1, .maxMeanDelta = 0.1});
+        std::printf("[ volume strides ] %s: max %d, mean %.4f, %.3f%% > 2, %.1f%% lit\n", projection == Projection::Orthographic ? "orthographic" : "perspective",
+                    d.maxDelta, d.meanDelta, d.differingPercent, d.nonBlackPercent);
+        EXPECT_GT(d.nonBlackPercent, 20.0);
+        EXPECT_TRUE(d.within({.pixelDelta = 2, .maxDifferingPercent = 0.1, .maxMeanDelta = 0.1}));
+        EXPECT_LE(d.maxDelta, 4);
+    }
+}
+
 // The picture converted band by band as it is drawn is the picture converted after drawing: glyphs
 // of every kind, the grid's lines under them and the labels and legend (sprites) over them, opaque
 // or premultiplied, into an image of another size at first.

@@ -3,6 +3,7 @@
 // sum as back to front), and the lines under them.
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 
@@ -293,10 +294,11 @@ void drawVolume(const FrameContext& c, const FrameItem& item, const SlicedGlyph&
     const ShadingVolume& vol = *vd.volume;
     const glm::vec3 n = vd.direction;
     const int d = vol.dim();
-    const float scale = 0.5f * static_cast<float>(d);
+    const float fd = static_cast<float>(d), scale = 0.5f * fd;
     const int k = std::max(1, vd.slabSamples);
     const glm::vec3 slabStep = -n * (g.alphaExponent * sh::referenceSpacing() / static_cast<float>(k));
     const int planes = static_cast<int>(g.planes.size());
+    const float inverseSpacing = planes > 1 ? 1.0f / (g.planes[0] - g.planes[1]) : 0.0f;  // planes are evenly spaced
     const float ambient = c.frame->ambient;
     const bool textured = g.texture > 0.0f && g.texturedMask != 0;
     for (int y = y0; y <= y1; ++y) {
@@ -325,37 +327,87 @@ void drawVolume(const FrameContext& c, const FrameItem& item, const SlicedGlyph&
             if (tNear > tFar) std::swap(tNear, tFar);
             // Planes are back to front, offsets descending; walk from the front (the smallest offset),
             // under what the band holds, until the pixel is opaque. An interleaved item draws one plane.
-            const int first = item.slice == FrameItem::kWhole ? planes - 1 : std::min<int>(item.slice, planes - 1);
+            // The first plane at or beyond the ray's entry is found by bisection, not walked to.
+            int first = item.slice == FrameItem::kWhole ? planes - 1 : std::min<int>(item.slice, planes - 1);
             const int last = item.slice == FrameItem::kWhole ? 0 : first;
+            if (item.slice == FrameItem::kWhole)
+                first = static_cast<int>(std::upper_bound(g.planes.begin(), g.planes.end(), tNear - 1e-4f, std::greater<float>()) - g.planes.begin()) - 1;
+            const float invNr = 1.0f / nr;
+            // Voxel coordinates move by dv per unit of plane offset. With one sample a plane (k = 1) the
+            // planes whose samples stay in an empty brick are stepped over, and those whose samples stay
+            // in one voxel are composited at once, as one slab as thick as all of them (the same sum as
+            // one by one; not where the colour depends on the point: clipping, texture, depth grading).
+            const glm::vec3 dv = r * (invNr * scale);
+            const bool runs = k == 1 && !g.clipped && !textured && vd.shading != Shading::DepthGrading;
+            // The plane offset where the ray, at offset t and voxel coordinates v, leaves the cell of
+            // `size` voxels holding it (less a margin: a plane just past the edge is sampled, not skipped).
+            const glm::vec3 inverse(dv.x != 0.0f ? 1.0f / dv.x : 0.0f, dv.y != 0.0f ? 1.0f / dv.y : 0.0f, dv.z != 0.0f ? 1.0f / dv.z : 0.0f);
+            auto leave = [&](float t, const glm::vec3& v, int shift) {
+                float exit = 1e30f;
+                const float size = static_cast<float>(1 << shift);
+                for (int a = 0; a < 3; ++a) {
+                    const float lo = static_cast<float>((static_cast<int>(v[a]) >> shift) << shift);
+                    if (dv[a] > 0.0f) exit = std::min(exit, t + (lo + size - v[a]) * inverse[a]);
+                    else if (dv[a] < 0.0f) exit = std::min(exit, t + (lo - v[a]) * inverse[a]);
+                }
+                return exit - 1e-4f;
+            };
+            // From plane i, the front-most plane at or beyond `exit` (or `last`): a guess from the even
+            // spacing, then corrected against the offsets themselves.
+            auto skipTo = [&](int i, float exit) {
+                const float ahead = (exit - g.planes[static_cast<std::size_t>(i)]) * inverseSpacing;
+                int j = std::max(last, i - (ahead > 0.0f ? static_cast<int>(std::min(ahead, 1e6f)) : 0));
+                while (j - 1 >= last && g.planes[static_cast<std::size_t>(j - 1)] < exit) --j;
+                while (j < i && g.planes[static_cast<std::size_t>(j)] >= exit) ++j;
+                return j;
+            };
             for (int i = first; i >= last; --i) {
                 const float t = g.planes[static_cast<std::size_t>(i)];
                 if (t < tNear - 1e-4f) continue;
                 if (t > tFar + 1e-4f) break;
-                glm::vec3 q = o + r * ((t - no) / nr);
+                glm::vec3 q = o + r * ((t - no) * invNr);
                 if (!g.keeps(q)) continue;
-                int occupied = 0;
+                int occupied = 0, run = 1;
                 std::uint16_t voxel = 0;
-                for (int m = 0; m < k; ++m, q += slabStep) {
-                    const glm::vec3 v = glm::floor((q + 1.0f) * scale);
-                    if (v.x < 0.0f || v.y < 0.0f || v.z < 0.0f || v.x >= static_cast<float>(d) || v.y >= static_cast<float>(d) ||
-                        v.z >= static_cast<float>(d))
+                if (k == 1) {
+                    // Inside the volume the voxel coordinates are >= 0: truncation is the floor.
+                    const glm::vec3 v = (q + 1.0f) * scale;
+                    if (!(v.x >= 0.0f && v.y >= 0.0f && v.z >= 0.0f && v.x < fd && v.y < fd && v.z < fd)) continue;
+                    const int vi = static_cast<int>(v.x), vj = static_cast<int>(v.y), vk = static_cast<int>(v.z);
+                    if (vol.emptyBrick(vi >> 2, vj >> 2, vk >> 2)) {
+                        i = skipTo(i, leave(t, v, 2));
                         continue;
-                    const std::uint16_t w = vol.voxel(vol.brickIndex(static_cast<int>(v.x), static_cast<int>(v.y), static_cast<int>(v.z)));
-                    if ((w & 0xFF) == 0) continue;
-                    ++occupied;
-                    voxel = w;  // the front-most occupied sample wins
+                    }
+                    voxel = vol.voxel(vol.brickIndex(vi, vj, vk));
+                    if ((voxel & 0xFF) == 0) continue;
+                    occupied = 1;
+                    if (runs) {
+                        const int j = skipTo(i, std::min(leave(t, v, 0), tFar + 1e-4f));
+                        run += i - j;
+                        i = j;
+                    }
+                } else {
+                    for (int m = 0; m < k; ++m, q += slabStep) {
+                        const glm::vec3 v = (q + 1.0f) * scale;
+                        if (!(v.x >= 0.0f && v.y >= 0.0f && v.z >= 0.0f && v.x < fd && v.y < fd && v.z < fd)) continue;
+                        const std::uint16_t w = vol.voxel(vol.brickIndex(static_cast<int>(v.x), static_cast<int>(v.y), static_cast<int>(v.z)));
+                        if ((w & 0xFF) == 0) continue;
+                        ++occupied;
+                        voxel = w;  // the front-most occupied sample wins
+                    }
+                    if (occupied == 0) continue;
                 }
-                if (occupied == 0) continue;
                 const int m = voxel & 0xFF;
                 const float coverage = occupied == k ? 1.0f : sh::toByte(static_cast<float>(occupied) / static_cast<float>(k)) / 255.0f;
-                const float alpha = sh::coveredSlabAlpha(g.opacity[m], coverage, g.alphaExponent);
+                float alpha = occupied == k ? g.sliceAlpha[m] : sh::coveredSlabAlpha(g.opacity[m], coverage, g.alphaExponent);
                 if (alpha <= 0.0f) continue;
+                if (run > 1) alpha = sh::slabAlpha(g.log2Transmit[m], g.alphaExponent * static_cast<float>(run));
                 int intensity = 255;
                 if (vd.shading == Shading::Lambert) intensity = g.lambert[voxel >> 8];
                 else if (vd.shading == Shading::DepthGrading)
                     intensity = static_cast<int>(sh::toByte(sh::depthGrade(static_cast<float>(i), static_cast<float>(planes))));
                 float light = texelLight(vd.shading, ambient, g.specular, c.specular, intensity);
-                if (textured && ((g.texturedMask >> m) & 1u)) light *= sh::textureFactor(g.texture, g.textureOrientation, g.texturePattern, o + r * ((t - no) / nr));
+                if (textured && ((g.texturedMask >> m) & 1u)) light *= sh::textureFactor(g.texture, g.textureOrientation, g.texturePattern, o + r * ((t - no) * invNr));
                 band.under(x, dst, sh::litColour(g.colour[m], light) * alpha, alpha);
                 if (dst.a >= kOpaque) break;
             }

@@ -216,6 +216,7 @@ ShadingVolume::ShadingVolume(const LabelVolume& labels, bool share) : d_(labels.
     // voxels outside a d that is not a multiple of 4. A table of brick offsets leads to them.
     if (!share) {
         voxels_ = std::move(dense);
+        findEmptyBricks();
         return;
     }
     std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> seen;
@@ -236,6 +237,15 @@ ShadingVolume::ShadingVolume(const LabelVolume& labels, bool share) : d_(labels.
         offsets_[b] = at;
     }
     voxels_.shrink_to_fit();
+    findEmptyBricks();
+}
+
+void ShadingVolume::findEmptyBricks() {
+    emptyBricks_.assign(offsets_.size(), 0);
+    for (std::size_t b = 0; b < offsets_.size(); ++b) {
+        const std::uint16_t* brick = voxels_.data() + offsets_[b];
+        emptyBricks_[b] = std::all_of(brick, brick + 64, [](std::uint16_t v) { return (v & 0xFF) == 0; }) ? 1 : 0;
+    }
 }
 
 ShadingVolume::ShadingVolume(const std::shared_ptr<const LabelVolume>& labels) : ShadingVolume(*labels) {}

@@ -53,6 +53,11 @@ public:
     std::size_t denseBytes() const { return offsets_.size() * 64 * sizeof(std::uint16_t); }
     /// Bricks stored (distinct), of all bricks.
     std::size_t storedBricks() const { return voxels_.size() / 64; }
+    /// Whether the brick of voxels 4 bi..4 bi + 3 along i (and likewise j, k) holds no material: a ray
+    /// may step over it.
+    bool emptyBrick(int bi, int bj, int bk) const {
+        return emptyBricks_[(static_cast<std::size_t>(bk) * bricks_ + static_cast<std::size_t>(bj)) * bricks_ + static_cast<std::size_t>(bi)] != 0;
+    }
     std::size_t bricks() const { return offsets_.size(); }
 
 private:
@@ -60,6 +65,9 @@ private:
     std::size_t bricks_ = 0;               // bricks per axis: ceil(d / 4)
     std::vector<std::uint32_t> offsets_;   // per brick: where its 64 voxels start in voxels_
     std::vector<std::uint16_t> voxels_;    // the distinct bricks, 64 entries each
+    std::vector<std::uint8_t> emptyBricks_;  // per brick: 1 when its 64 labels are 0
+
+    void findEmptyBricks();
 };
 
 }  // namespace vol
