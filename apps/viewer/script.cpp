@@ -187,7 +187,11 @@ void ScriptPlayer::afterFrame(App& app, const RgbaImage& window) {
     if (done()) return;
     // The 3D views shown since the last `stats`, and their build and draw times.
     const auto now = std::chrono::steady_clock::now();
-    if (!statsStarted_) statsStarted_ = true, statsSince_ = now, lastDraws_ = app.viewDraws();
+    if (!statsStarted_) statsStarted_ = true, statsSince_ = now, lastDraws_ = app.viewDraws(), lastFrame_ = now;
+    // And the GUI's own frames: how many, and the longest time from one to the next.
+    ++statsFrames_;
+    statsLongestMs_ = std::max(statsLongestMs_, std::chrono::duration<double, std::milli>(now - lastFrame_).count());
+    lastFrame_ = now;
     if (app.viewDraws() != lastDraws_) {
         statsViews_ += app.viewDraws() - lastDraws_;
         statsMs_ += app.viewMilliseconds();
@@ -297,12 +301,14 @@ void ScriptPlayer::afterFrame(App& app, const RgbaImage& window) {
     } else if (cmd == "stats") {
         const double seconds = std::chrono::duration<double>(now - statsSince_).count();
         const RgbaImage view = app.viewImage();
-        std::printf("stats: %s | %zu glyphs | view %dx%d | %llu 3D views in %.2f s (%.1f a second) | build and draw %.1f ms a view | %s\n",
+        std::printf("stats: %s | %zu glyphs | view %dx%d | %llu 3D views in %.2f s (%.1f a second) | build and draw %.1f ms a view | "
+                    "%llu GUI frames, the longest %.0f ms | %s\n",
                     app.viewMode() == RenderMode::HighDetail ? "HD" : "navigation", app.scene().glyphs.size(), view.width, view.height,
                     static_cast<unsigned long long>(statsViews_), seconds, seconds > 0 ? static_cast<double>(statsViews_) / seconds : 0.0,
-                    statsTimed_ ? statsMs_ / static_cast<double>(statsTimed_) : 0.0, app.cpuView() ? "CPU renderer" : "OpenGL");
+                    statsTimed_ ? statsMs_ / static_cast<double>(statsTimed_) : 0.0, static_cast<unsigned long long>(statsFrames_),
+                    statsLongestMs_, app.cpuView() ? "CPU renderer" : "OpenGL");
         std::fflush(stdout);
-        statsSince_ = now, statsViews_ = 0, statsMs_ = 0, statsTimed_ = 0;
+        statsSince_ = now, statsViews_ = 0, statsMs_ = 0, statsTimed_ = 0, statsFrames_ = 0, statsLongestMs_ = 0;
         next();
     } else if (cmd == "quit") {
         current_ = commands_.size();

@@ -75,9 +75,9 @@ private:
     RgbaImage marked_;
     RgbaImage lastWindow_;
     bool statsStarted_ = false;
-    std::chrono::steady_clock::time_point statsSince_;
-    std::uint64_t lastDraws_ = 0, statsViews_ = 0, statsTimed_ = 0;
-    double statsMs_ = 0;
+    std::chrono::steady_clock::time_point statsSince_, lastFrame_;
+    std::uint64_t lastDraws_ = 0, statsViews_ = 0, statsTimed_ = 0, statsFrames_ = 0;
+    double statsMs_ = 0, statsLongestMs_ = 0;
 };
 
 }  // namespace vol::viewer
