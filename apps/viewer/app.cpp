@@ -611,6 +611,12 @@ void App::renderView(RenderMode mode) {
     r.navigationScale = halfNavigation_ ? 2 : 1;
     r.stereo = stereo_;
     if (selected_) r.overlay = boxLines(placeGlyph(scene_.glyphs[*selected_], scene_.prefs), glm::vec4(1.0f, 1.0f, 0.2f, 1.0f));
+    if (view3d_->cpu() && !scene_.glyphs.empty()) {
+        auto one = std::make_shared<Scene>();
+        previewScene(*one, r.previewCamera);
+        r.previewScene = std::move(one);
+        r.previewSize = kPreviewSize;
+    }
     view3d_->submit(std::move(r));
     viewDirty_ = false;
     sceneChanged_ = false;
@@ -626,29 +632,37 @@ void App::presentView() {
     renderedCamera_ = shown.camera;
     shownMode_ = shown.mode;
     ++viewDraws_;
-    drawPreview(shownMode_);  // navigating while the view is, in detail when it is
+    // The preview, navigating while the view is, in detail when it is: drawn with the view by the CPU
+    // renderer's worker, here by OpenGL.
+    if (!view3d_->cpu()) drawPreview(shownMode_);
+    else if (!shown.preview.pixels.empty()) uploadImage(shown.preview, preview_->texture(), previewUpload_);
 }
 
-void App::drawPreview(RenderMode mode) {
-    previewDirty_ = false;
-    if (scene_.glyphs.empty()) return;
+void App::previewScene(Scene& one, Camera& cam) const {
     // One glyph with the current mapping, filling the preview, seen like the main view.
-    Scene one;
     one.type = scene_.type;
     one.prefs = scene_.prefs;
     GlyphInstance g = scene_.glyphs[selected_.value_or(0)];
     g.values[index(Feature::X)] = g.values[index(Feature::Y)] = g.values[index(Feature::Z)] = 0.5f;
     one.prefs.glyphSize = 0.42f / (0.5f + g[Feature::Size]);
     one.glyphs.push_back(g);
-    Camera cam = camera_;
+    cam = camera_;
     cam.target = glm::vec3(0.5f);
     cam.zoom = 1.35f;
     cam.projection = Projection::Orthographic;
     cam.azimuth += previewAzimuth_;  // turned by dragging the preview
     cam.elevation = std::clamp(cam.elevation + previewElevation_, -89.0f, 89.0f);
+}
+
+void App::drawPreview(RenderMode mode) {
+    previewDirty_ = false;
+    if (scene_.glyphs.empty()) return;
+    Scene one;
+    Camera cam;
+    previewScene(one, cam);
     if (view3d_->cpu()) {
-        // The renderer the 3D view uses (the faster here): on llvmpipe the GL renderer's HD preview cost
-        // more than the GUI's whole frame while the view was dragged (it follows the view's camera).
+        // Turned by the mouse: drawn here at once, by the renderer the 3D view uses (the faster here; on
+        // llvmpipe the GL renderer's HD preview cost more than the GUI's whole frame).
         const RgbaImage image = renderCpu(one, cam, *previewResources_, kPreviewSize, kPreviewSize, {.mode = mode, .grid = false});
         uploadImage(image, preview_->texture(), previewUpload_);
         return;

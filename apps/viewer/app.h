@@ -218,6 +218,7 @@ private:
     void applyFilters();
     void flyToHighlighted();
     void drawPreview(RenderMode mode = RenderMode::HighDetail);  // the mode of the view it follows
+    void previewScene(Scene& one, Camera& camera) const;         // what the preview shows, and from where
     void drawStatusBar();
     void updateView(const Rect& view);
     Camera homeCamera() const;  // the options' camera, framed to the view when asked

@@ -1,5 +1,6 @@
 #include "view_renderer.h"
 
+#include "vol/render_cpu/software_renderer.h"
 #include "vol/scene/plot_overlay.h"
 
 #include <epoxy/gl.h>
@@ -134,6 +135,9 @@ void ViewRenderer::build(ViewRequest& request) {
         }
         result_.drawMs = ms(t1);
     }
+    if (cpu_ && request.previewScene && request.previewSize > 0)
+        result_.preview = renderCpu(*request.previewScene, request.previewCamera, *resources_, request.previewSize, request.previewSize,
+                                    {.mode = request.options.mode, .grid = false});
     done_ = 0, total_ = 0;
     building_ = std::move(request);
 }

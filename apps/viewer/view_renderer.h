@@ -39,6 +39,11 @@ struct ViewRequest {
     bool newView = false;                  // HD of a new view: the old view's HD stacks are dropped first
     StereoSettings stereo;                 // a pair (drawn by the CPU renderer whatever the backend; no overlay)
     int navigationScale = 1;               // the CPU renderer draws a navigation view at 1/scale of the size, enlarged
+    // The CPU renderer also draws the selection preview after the view (the glyph's templates are the
+    // view's: made once, off the GUI thread), in the view's mode, previewSize pixels square.
+    std::shared_ptr<const Scene> previewScene;
+    Camera previewCamera;
+    int previewSize = 0;
 };
 
 /// What the view shows, once presented.
@@ -48,6 +53,7 @@ struct ViewResult {
     FrameCounts counts;
     double buildMs = 0, drawMs = 0, sliceMs = 0;  // frame list (of which making slices and impostors), drawing
     std::size_t templateBytes = 0, unsharedTemplateBytes = 0;  // GlyphResources: held, and without reduced forms and shared bricks
+    RgbaImage preview;                                         // the request's preview, where it asked for one
 };
 
 /// Copies an image (row 0 at the top) into a render target's colour texture of its size (row 0 at the

@@ -5,6 +5,7 @@
 // chosen on hover, pick and while flying (headless, so silent: counted, not heard).
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <chrono>
 
 #include <cstring>
 #include <filesystem>
@@ -410,29 +411,38 @@ TEST_F(ViewerGui, TonesOnHoverPickAndWhileFlying) {
 }
 
 // With the view built off the GUI thread (the windowed viewer's way), frames keep coming while a
-// slow frame is sliced, and the new picture arrives when it is done.
+// slow frame is sliced, and the new picture (and, with the CPU renderer, the preview drawn with it)
+// arrives when it is done.
 TEST(ViewerAsync, TheGuiRunsWhileAFrameIsBuilt) {
     std::string why;
     if (!gl::eglAvailable(&why)) GTEST_SKIP() << "no EGL display / OpenGL 4.3 core context: " << why;
     ViewerOptions o;
     o.source.records = 1000;
-    o.prefs.resolution = 96;  // templates that take a while to make: the first frame is slow
+    o.prefs.resolution = 256;  // templates that take a while to make (about a second): the first view is slow
     o.width = 800, o.height = 500;
     o.asyncView = true;
     HeadlessViewer viewer(o);
     App& app = viewer.app();
     EXPECT_TRUE(app.cpuView() || !gl::currentRenderer().empty());
     int framesWhileBusy = 0, frames = 0;
+    double longestMs = 0;
     for (; frames < 20000 && (app.viewDraws() == 0 || app.viewBusy()); ++frames) {
+        const auto f0 = std::chrono::steady_clock::now();
         viewer.frame();
+        if (frames > 0) longestMs = std::max(longestMs, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - f0).count());
         if (app.viewBusy()) ++framesWhileBusy;
     }
+    // (A figure, not a test: the preview's templates were made on the GUI thread, in one frame of about
+    // a second, before the worker drew the preview.)
+    std::printf("[ async ] %d GUI frames while the first view was built, the longest %.0f ms\n", framesWhileBusy, longestMs);
     EXPECT_GT(framesWhileBusy, 3) << "the GUI waited for the frame";
     EXPECT_GE(app.viewDraws(), 1u);
     // The picture is the scene's: HD once the camera rests.
     for (int i = 0; i < 20000 && (app.viewMode() != RenderMode::HighDetail || app.viewBusy()); ++i) viewer.frame();
     EXPECT_EQ(app.viewMode(), RenderMode::HighDetail);
     EXPECT_EQ(viewer.runScript("expect-not-blank\n"), 0);
+    // The preview came with the view (the CPU renderer's worker draws it).
+    EXPECT_GT(litAndColours(app.previewImage()).first, 5.0);
 }
 
 // Find and filter (seed H.3 task 5): the search field highlights the records an expression matches and
