@@ -616,6 +616,7 @@ void App::renderView(RenderMode mode) {
         previewScene(*one, r.previewCamera);
         r.previewScene = std::move(one);
         r.previewSize = kPreviewSize;
+        r.previewStamp = previewStamp_;
     }
     view3d_->submit(std::move(r));
     viewDirty_ = false;
@@ -635,7 +636,8 @@ void App::presentView() {
     // The preview, navigating while the view is, in detail when it is: drawn with the view by the CPU
     // renderer's worker, here by OpenGL.
     if (!view3d_->cpu()) drawPreview(shownMode_);
-    else if (!shown.preview.pixels.empty()) uploadImage(shown.preview, preview_->texture(), previewUpload_);
+    else if (!shown.preview.pixels.empty() && shown.previewStamp == previewStamp_)  // not from before a turn
+        uploadImage(shown.preview, preview_->texture(), previewUpload_);
 }
 
 void App::previewScene(Scene& one, Camera& cam) const {
@@ -837,7 +839,7 @@ void App::drawSelectionPanel() {
         turned = true;
     }
     if (ImGui::IsItemClicked(ImGuiMouseButton_Right)) previewAzimuth_ = previewElevation_ = 0, turned = true;
-    if (turned) previewDirty_ = true;
+    if (turned) previewDirty_ = true, ++previewStamp_;
     ImGui::SameLine();
     ImGui::BeginGroup();
     if (detail_.empty()) ImGui::TextWrapped("Click a glyph in the 3D view to see its record. The preview shows %s.",

@@ -283,6 +283,7 @@ private:
     // The preview's own turn against the main camera (dragged with the mouse).
     float previewAzimuth_ = 0, previewElevation_ = 0;
     bool previewDirty_ = false;
+    std::uint64_t previewStamp_ = 0;  // turns of the preview by the mouse (a view asked for before one brings an old preview)
 
     // Sound: the device (none headless or without audio hardware), what was played, the hovered glyph.
     std::unique_ptr<audio::AudioDevice> audio_;

@@ -302,7 +302,7 @@ void ScriptPlayer::afterFrame(App& app, const RgbaImage& window) {
         const double seconds = std::chrono::duration<double>(now - statsSince_).count();
         const RgbaImage view = app.viewImage();
         std::printf("stats: %s | %zu glyphs | view %dx%d | %llu 3D views in %.2f s (%.1f a second) | build and draw %.1f ms a view | "
-                    "%llu GUI frames, the longest %.0f ms | %s\n",
+                    "%llu GUI frames, the longest %.1f ms | %s\n",
                     app.viewMode() == RenderMode::HighDetail ? "HD" : "navigation", app.scene().glyphs.size(), view.width, view.height,
                     static_cast<unsigned long long>(statsViews_), seconds, seconds > 0 ? static_cast<double>(statsViews_) / seconds : 0.0,
                     statsTimed_ ? statsMs_ / static_cast<double>(statsTimed_) : 0.0, static_cast<unsigned long long>(statsFrames_),

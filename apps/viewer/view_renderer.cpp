@@ -25,7 +25,10 @@ bool softwareRenderer(const std::string& glRenderer) {
 }
 
 ViewRenderer::ViewRenderer(bool cpu, bool async, int resolution, int templateLevels)
-    : cpu_(cpu), async_(async), resources_(std::make_unique<GlyphResources>(resolution, templateLevels)) {
+    : cpu_(cpu),
+      async_(async),
+      resources_(std::make_unique<GlyphResources>(resolution, templateLevels)),
+      previewResources_(std::make_unique<GlyphResources>(resolution, templateLevels)) {
     if (async_) worker_ = std::thread([this] { run(); });
 }
 
@@ -135,9 +138,11 @@ void ViewRenderer::build(ViewRequest& request) {
         }
         result_.drawMs = ms(t1);
     }
-    if (cpu_ && request.previewScene && request.previewSize > 0)
-        result_.preview = renderCpu(*request.previewScene, request.previewCamera, *resources_, request.previewSize, request.previewSize,
-                                    {.mode = request.options.mode, .grid = false});
+    if (cpu_ && request.previewScene && request.previewSize > 0) {
+        result_.preview = renderCpu(*request.previewScene, request.previewCamera, *previewResources_, request.previewSize,
+                                    request.previewSize, {.mode = request.options.mode, .grid = false});
+        result_.previewStamp = request.previewStamp;
+    }
     done_ = 0, total_ = 0;
     building_ = std::move(request);
 }
@@ -201,14 +206,17 @@ void ViewRenderer::resetResources(int resolution, int templateLevels) {
     pending_.reset();
     waitIdle(lock);
     resources_ = std::make_unique<GlyphResources>(resolution, templateLevels);
+    previewResources_ = std::make_unique<GlyphResources>(resolution, templateLevels);
 }
 
 void ViewRenderer::clearResources(bool slicesOnly) {
     std::unique_lock lock(mutex_);
     pending_.reset();
     waitIdle(lock);
-    if (slicesOnly) resources_->clearSlices();
-    else resources_->clear();
+    for (GlyphResources* r : {resources_.get(), previewResources_.get()}) {
+        if (slicesOnly) r->clearSlices();
+        else r->clear();
+    }
 }
 
 }  // namespace vol::viewer

@@ -44,6 +44,7 @@ struct ViewRequest {
     std::shared_ptr<const Scene> previewScene;
     Camera previewCamera;
     int previewSize = 0;
+    std::uint64_t previewStamp = 0;  // the preview's turn when asked for (a later turn is drawn at once, on the GUI thread)
 };
 
 /// What the view shows, once presented.
@@ -54,6 +55,7 @@ struct ViewResult {
     double buildMs = 0, drawMs = 0, sliceMs = 0;  // frame list (of which making slices and impostors), drawing
     std::size_t templateBytes = 0, unsharedTemplateBytes = 0;  // GlyphResources: held, and without reduced forms and shared bricks
     RgbaImage preview;                                         // the request's preview, where it asked for one
+    std::uint64_t previewStamp = 0;                            // and its previewStamp
 };
 
 /// Copies an image (row 0 at the top) into a render target's colour texture of its size (row 0 at the
@@ -93,6 +95,9 @@ private:
 
     const bool cpu_, async_;
     std::unique_ptr<GlyphResources> resources_;
+    // The preview's own (its one-glyph table would replace the view's, which is rebuilt for every glyph
+    // when it changes; its stacks stay when a new view drops the view's).
+    std::unique_ptr<GlyphResources> previewResources_;
     FrameList frame_;
     FrameList labels_;            // navigating at a smaller size: the overlay at the view's size
     CpuTarget target_;

@@ -181,9 +181,9 @@ TEST_F(ViewerGui, DraggingNavigatesThenHighDetailReturns) {
     EXPECT_GT(std::stod(m[2].str()), 0.0) << line;
     EXPECT_GT(std::stod(m[3].str()), 0.0) << line;
     // and the GUI frames in that time (the drag's 12 at least), with the longest gap between two
-    ASSERT_TRUE(std::regex_search(line, m, std::regex(R"(\| (\d+) GUI frames, the longest (\d+) ms \|)"))) << line;
+    ASSERT_TRUE(std::regex_search(line, m, std::regex(R"(\| (\d+) GUI frames, the longest ([0-9.]+) ms \|)"))) << line;
     EXPECT_GE(std::stoul(m[1].str()), 12u) << line;
-    EXPECT_GT(std::stoul(m[2].str()), 0u) << line;
+    EXPECT_GT(std::stod(m[2].str()), 0.0) << line;
     EXPECT_EQ(run("mark\nwheel 3\nwait-hd\nexpect-view-changed\nkey N\nwait 3\nexpect-mode nav\nkey R\nwait 2\nexpect-mode hd\n"), 0);
 }
 

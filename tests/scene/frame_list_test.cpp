@@ -312,6 +312,38 @@ TEST(NavigationLod, TurningTheViewMakesNoNewStack) {
     EXPECT_GT(turned, 30u);  // the views did cross to other axes
 }
 
+// The other axes are made only where they fit the memory budget: a budget with room for the one axis
+// a view needs draws that view (and makes the others at the next frame that needs them).
+TEST(NavigationLod, TheOtherAxesNeverRefuseAFrame) {
+    Scene s = test::singleGlyphScene("hourglass", 0.2f);
+    s.prefs.navigation.planes = 64, s.prefs.navigation.textureSize = 512;  // a navigation stack of about 64 MiB
+    s.prefs.navigationLod.enabled = false;
+    Camera cam;
+    GlyphResources res(s.prefs.resolution, s.prefs.templateLevels);
+    buildFrameList(s, cam, res, 640, 480, {.mode = RenderMode::HighDetail});  // the template made first
+    const std::vector<GlyphResources::StackJob> one{{nullptr, {}, 0, 0, nullptr}};
+    const std::vector<GlyphResources::StackJob> three(3, one[0]);
+    const ResourceLimits before = resourceLimits();
+    ResourceLimits limits = before;
+    limits.memoryBudget = residentBytes() + (std::size_t{128} << 20);  // one stack and its margin, not three
+    setResourceLimits(limits);
+    const bool oneFits = GlyphResources::stackMemoryFits(one, s.prefs.navigation, s.prefs);
+    const bool threeFit = GlyphResources::stackMemoryFits(three, s.prefs.navigation, s.prefs);
+    FrameList f;
+    EXPECT_NO_THROW(buildFrameList(f, s, cam, res, 640, 480, {.mode = RenderMode::Navigation}));
+    const std::size_t bytes = res.sliceBytes();
+    setResourceLimits(before);
+    ASSERT_TRUE(oneFits);
+    ASSERT_FALSE(threeFit);
+    ASSERT_EQ(f.items.size(), 1u);
+    EXPECT_GT(bytes, std::size_t{32} << 20);
+    EXPECT_LT(bytes, std::size_t{100} << 20);  // the one axis only
+    // With room, a frame makes all three.
+    GlyphResources roomy(s.prefs.resolution, s.prefs.templateLevels);
+    buildFrameList(s, cam, roomy, 640, 480, {.mode = RenderMode::Navigation});
+    EXPECT_GT(roomy.sliceBytes(), 3 * bytes - (std::size_t{1} << 20));
+}
+
 TEST(DepthSort, RadixSortIsAStableSortByKey) {
     std::mt19937 rng(11);
     std::uniform_real_distribution<float> u(-50.0f, 50.0f);

@@ -108,11 +108,15 @@ std::size_t residentBytes() {
     return resident * static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
 }
 
-void requireWithinMemoryBudget(double bytes, std::string_view what, std::string_view hint) {
-    const std::size_t budget = resourceLimits().memoryBudget;
+bool withinMemoryBudget(double bytes) {
     // What the process holds already counts too: the budget bounds the whole process.
+    return !(bytes + static_cast<double>(residentBytes()) > static_cast<double>(resourceLimits().memoryBudget));
+}
+
+void requireWithinMemoryBudget(double bytes, std::string_view what, std::string_view hint) {
+    if (withinMemoryBudget(bytes)) return;
+    const std::size_t budget = resourceLimits().memoryBudget;
     const double held = static_cast<double>(residentBytes());
-    if (!(bytes + held > static_cast<double>(budget))) return;
     std::string need = formatBytes(bytes), have = formatBytes(static_cast<double>(budget));
     if (need == have)  // just over: the rounded figures alone would read as equal
         need += fmt::format(" ({:.0f} bytes)", bytes), have += fmt::format(" ({} bytes)", budget);

@@ -49,5 +49,7 @@ std::size_t residentBytes();
 ///         (--memory-budget); HINT" when bytes, with the memory the process holds already, exceed
 ///         the budget. Call it before allocating.
 void requireWithinMemoryBudget(double bytes, std::string_view what, std::string_view hint);
+/// Whether requireWithinMemoryBudget(bytes, ...) would pass.
+bool withinMemoryBudget(double bytes);
 
 }  // namespace vol

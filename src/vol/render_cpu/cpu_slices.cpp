@@ -352,8 +352,8 @@ void drawVolume(const FrameContext& c, const FrameItem& item, const SlicedGlyph&
                 }
                 return exit - 1e-4f;
             };
-            // From plane i, the front-most plane at or beyond `exit` (or `last`): a guess from the even
-            // spacing, then corrected against the offsets themselves.
+            // From plane i, the last plane before `exit` (at least `last`; the loop's next step is the
+            // first at or beyond it): a guess from the even spacing, corrected against the offsets.
             auto skipTo = [&](int i, float exit) {
                 const float ahead = (exit - g.planes[static_cast<std::size_t>(i)]) * inverseSpacing;
                 int j = std::max(last, i - (ahead > 0.0f ? static_cast<int>(std::min(ahead, 1e6f)) : 0));

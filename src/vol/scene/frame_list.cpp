@@ -468,11 +468,12 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
     // 3. What each draws from: shared stacks, impostors and volumes, made where missing.
     const auto sliceStart = Clock::now();
     const SliceSettings& stackSettings = hd ? prefs.slicing : prefs.navigation;
+    bool makeOtherAxes = false;  // navigation: the other axes of the templates whose stacks are made
     {
         // The stacks this frame will make, checked against the memory budget before any template or
         // shading volume is made for them (a refused frame costs next to nothing; with none, the check
         // still weighs what the process holds).
-        std::vector<GlyphResources::StackJob> estimate;
+        std::vector<GlyphResources::StackJob> estimate, otherAxes;
         std::unordered_map<StackId, std::uint8_t, BytesHash<StackId>> counted;
         for (const Candidate& c : sorted) {
             if (sliced == 0) break;
@@ -486,15 +487,21 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
                 }
                 estimate.push_back({nullptr, dir, -1, 0, nullptr});
             } else {
-                // All three axes of a (template, level) are made together (below).
-                const StackId id{g.shape, {0, static_cast<std::int16_t>(c.level), 0}};
+                const StackId id{g.shape, {static_cast<std::int16_t>(c.axis & 3), static_cast<std::int16_t>(c.level), 0}};
                 if (!counted.try_emplace(id, 0).second) continue;
                 const TemplateSlices* ts = res.findTemplate(t.shapes[g.shape]);
-                for (int axis = 0; axis < 3; ++axis)
-                    if (!ts || !res.findAxisStack(*ts, axis, c.level, stackSettings)) estimate.push_back({nullptr, {}, axis, c.level, nullptr});
+                if (ts && res.findAxisStack(*ts, c.axis & 3, c.level, stackSettings)) continue;
+                estimate.push_back({nullptr, {}, c.axis & 3, c.level, nullptr});
+                for (int axis = 0; axis < 3; ++axis)  // the template's other axes, made with it where they fit (below)
+                    if (axis != (c.axis & 3) && (!ts || !res.findAxisStack(*ts, axis, c.level, stackSettings)))
+                        otherAxes.push_back({nullptr, {}, axis, c.level, nullptr});
             }
         }
         GlyphResources::checkStackMemory(estimate, stackSettings, prefs);
+        // The other axes (overcounted where two glyphs of a template see it along different axes) only
+        // where they fit with the rest: a frame is never refused for them.
+        estimate.insert(estimate.end(), otherAxes.begin(), otherAxes.end());
+        makeOtherAxes = !otherAxes.empty() && GlyphResources::stackMemoryFits(estimate, stackSettings, prefs);
     }
     if (sliced > 0) {
         std::vector<TemplateKey> needed;
@@ -645,7 +652,7 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
                         // Navigation: the template's other axes at this level too, so that a view turning
                         // past 45 degrees finds them made (orbiting would stall on the first frame that
                         // needs one). They fill no slot of this frame.
-                        if (!hd)
+                        if (makeOtherAxes)
                             for (int axis = 0; axis < 3; ++axis) {
                                 const StackId other{g.shape, {static_cast<std::int16_t>(axis), static_cast<std::int16_t>(c.level), 0}};
                                 if (axis == (c.axis & 3) || stackIndex.contains(other) || queuedAxes.contains(other) ||

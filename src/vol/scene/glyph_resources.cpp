@@ -21,18 +21,33 @@ namespace vol {
 
 // The memory the new stacks will hold, checked against the memory budget (--memory-budget, which
 // counts what the process holds already) before any texel is allocated.
-void GlyphResources::checkStackMemory(std::span<const StackJob> jobs, const SliceSettings& st, const ScenePreferences& prefs) {
-    const double texels = static_cast<double>(st.textureSize) * static_cast<double>(st.textureSize);
-    const double perPlane = texels * sizeof(SliceTexel) + sizeof(SlicePolygon) + sizeof(TexelBounds) + sizeof(SliceFootprint);
+namespace {
+// What stack jobs will hold: bytes, the most planes of one, and whether any is a navigation stack.
+struct StackEstimate {
     double bytes = 0;
     int most = 0;
     bool nav = false;
-    for (const StackJob& job : jobs) {
-        const int planes = job.axis >= 0 ? navigationPlanes(prefs, job.level) : st.planes;
-        bytes += perPlane * planes;
-        most = std::max(most, planes);
-        nav = nav || job.axis >= 0;
+};
+StackEstimate estimateStacks(std::span<const GlyphResources::StackJob> jobs, const SliceSettings& st, const ScenePreferences& prefs) {
+    const double texels = static_cast<double>(st.textureSize) * static_cast<double>(st.textureSize);
+    const double perPlane = texels * sizeof(SliceTexel) + sizeof(SlicePolygon) + sizeof(TexelBounds) + sizeof(SliceFootprint);
+    StackEstimate e;
+    for (const GlyphResources::StackJob& job : jobs) {
+        const int planes = job.axis >= 0 ? GlyphResources::navigationPlanes(prefs, job.level) : st.planes;
+        e.bytes += perPlane * planes;
+        e.most = std::max(e.most, planes);
+        e.nav = e.nav || job.axis >= 0;
     }
+    return e;
+}
+}  // namespace
+
+bool GlyphResources::stackMemoryFits(std::span<const StackJob> jobs, const SliceSettings& st, const ScenePreferences& prefs) {
+    return withinMemoryBudget(estimateStacks(jobs, st, prefs).bytes);
+}
+
+void GlyphResources::checkStackMemory(std::span<const StackJob> jobs, const SliceSettings& st, const ScenePreferences& prefs) {
+    const auto [bytes, most, nav] = estimateStacks(jobs, st, prefs);
     requireWithinMemoryBudget(bytes,
                               fmt::format("{} {} slice stacks of up to {} planes of {}x{} texels", jobs.size(), nav ? "navigation" : "HD",
                                           most, st.textureSize, st.textureSize),

@@ -116,6 +116,8 @@ public:
     /// budget (base/limits.h), before any template or shading volume is made for them.
     /// @throws InputError naming the estimate and the flags that lower it
     static void checkStackMemory(std::span<const StackJob> jobs, const SliceSettings& settings, const ScenePreferences& prefs);
+    /// Whether checkStackMemory would pass.
+    static bool stackMemoryFits(std::span<const StackJob> jobs, const SliceSettings& settings, const ScenePreferences& prefs);
     /// The template entry of a key when it exists already (no template is made), else nullptr.
     const TemplateSlices* findTemplate(const TemplateKey& key) const;
     /// Called at the start of every frame: drops the impostors when they have grown beyond their budget
