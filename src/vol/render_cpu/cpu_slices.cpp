@@ -301,6 +301,13 @@ void drawVolume(const FrameContext& c, const FrameItem& item, const SlicedGlyph&
     const float inverseSpacing = planes > 1 ? 1.0f / (g.planes[0] - g.planes[1]) : 0.0f;  // planes are evenly spaced
     const float ambient = c.frame->ambient;
     const bool textured = g.texture > 0.0f && g.texturedMask != 0;
+    // With one sample a plane (k = 1) the planes whose samples stay in an empty brick are stepped over,
+    // and those whose samples stay in one voxel are composited at once, as one slab as thick as all of
+    // them (the same sum as one by one; not where the colour depends on the point: clipping, texture,
+    // depth grading).
+    const bool runs = k == 1 && !g.clipped && !textured && vd.shading != Shading::DepthGrading;
+    // Voxel coordinates (>= 0 inside the volume: truncation is the floor there).
+    auto inside = [fd](const glm::vec3& v) { return v.x >= 0.0f && v.y >= 0.0f && v.z >= 0.0f && v.x < fd && v.y < fd && v.z < fd; };
     for (int y = y0; y <= y1; ++y) {
         glm::vec4* row = band.row(y);
         for (int x = x0; x <= x1; ++x) {
@@ -333,12 +340,7 @@ void drawVolume(const FrameContext& c, const FrameItem& item, const SlicedGlyph&
             if (item.slice == FrameItem::kWhole)
                 first = static_cast<int>(std::upper_bound(g.planes.begin(), g.planes.end(), tNear - 1e-4f, std::greater<float>()) - g.planes.begin()) - 1;
             const float invNr = 1.0f / nr;
-            // Voxel coordinates move by dv per unit of plane offset. With one sample a plane (k = 1) the
-            // planes whose samples stay in an empty brick are stepped over, and those whose samples stay
-            // in one voxel are composited at once, as one slab as thick as all of them (the same sum as
-            // one by one; not where the colour depends on the point: clipping, texture, depth grading).
-            const glm::vec3 dv = r * (invNr * scale);
-            const bool runs = k == 1 && !g.clipped && !textured && vd.shading != Shading::DepthGrading;
+            const glm::vec3 dv = r * (invNr * scale);  // voxel coordinates per unit of plane offset
             // The plane offset where the ray, at offset t and voxel coordinates v, leaves the cell of
             // `size` voxels holding it (less a margin: a plane just past the edge is sampled, not skipped).
             const glm::vec3 inverse(dv.x != 0.0f ? 1.0f / dv.x : 0.0f, dv.y != 0.0f ? 1.0f / dv.y : 0.0f, dv.z != 0.0f ? 1.0f / dv.z : 0.0f);
@@ -370,9 +372,8 @@ void drawVolume(const FrameContext& c, const FrameItem& item, const SlicedGlyph&
                 int occupied = 0, run = 1;
                 std::uint16_t voxel = 0;
                 if (k == 1) {
-                    // Inside the volume the voxel coordinates are >= 0: truncation is the floor.
                     const glm::vec3 v = (q + 1.0f) * scale;
-                    if (!(v.x >= 0.0f && v.y >= 0.0f && v.z >= 0.0f && v.x < fd && v.y < fd && v.z < fd)) continue;
+                    if (!inside(v)) continue;
                     const int vi = static_cast<int>(v.x), vj = static_cast<int>(v.y), vk = static_cast<int>(v.z);
                     if (vol.emptyBrick(vi >> 2, vj >> 2, vk >> 2)) {
                         i = skipTo(i, leave(t, v, 2));
@@ -389,7 +390,7 @@ void drawVolume(const FrameContext& c, const FrameItem& item, const SlicedGlyph&
                 } else {
                     for (int m = 0; m < k; ++m, q += slabStep) {
                         const glm::vec3 v = (q + 1.0f) * scale;
-                        if (!(v.x >= 0.0f && v.y >= 0.0f && v.z >= 0.0f && v.x < fd && v.y < fd && v.z < fd)) continue;
+                        if (!inside(v)) continue;
                         const std::uint16_t w = vol.voxel(vol.brickIndex(static_cast<int>(v.x), static_cast<int>(v.y), static_cast<int>(v.z)));
                         if ((w & 0xFF) == 0) continue;
                         ++occupied;

@@ -521,6 +521,19 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
     std::vector<std::uint32_t> stackJobSlot;  // f.stacks index of each job; kNoSlot: made for later frames
     constexpr std::uint32_t kNoSlot = UINT32_MAX;
     std::unordered_map<StackId, std::size_t, BytesHash<StackId>> queuedAxes;  // navigation axes queued with no slot: their job
+    // Navigation: a template's other axes at the level of a stack being made, so that a view turning past
+    // 45 degrees finds them made (orbiting would stall on the first frame that needs one). They fill no
+    // slot of this frame; a later glyph of the frame that needs one takes its job over.
+    auto queueOtherAxes = [&](const TemplateSlices& ts, std::uint32_t shape, int made, int level) {
+        for (int axis = 0; axis < 3; ++axis) {
+            const StackId other{shape, {static_cast<std::int16_t>(axis), static_cast<std::int16_t>(level), 0}};
+            if (axis == made || stackIndex.contains(other) || queuedAxes.contains(other) || res.findAxisStack(ts, axis, level, stackSettings))
+                continue;
+            queuedAxes.emplace(other, stackJobs.size());
+            stackJobs.push_back({&ts, glm::vec3(0.0f), axis, level, nullptr});
+            stackJobSlot.push_back(kNoSlot);
+        }
+    };
     const float impostorSteps = ortho ? kImpostorStepsOrthographic : kImpostorStepsPerspective;
     f.items.resize(order.size());
     // The impostor of a glyph: orthographic, every glyph of a pose sees the same view, so the slot is
@@ -643,25 +656,14 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
                     const SliceStack* found = hd ? res.findHdStack(ts.glyph->key, dir, stackSettings)
                                                  : res.findAxisStack(ts, c.axis & 3, c.level, stackSettings);
                     f.stacks.push_back(found);
-                    const auto queued = hd ? queuedAxes.end() : queuedAxes.find(id);
-                    if (!found && queued != queuedAxes.end()) {
-                        stackJobSlot[queued->second] = it->second;  // queued with another axis of its template
-                    } else if (!found) {
-                        stackJobs.push_back({&ts, dir, hd ? -1 : (c.axis & 3), hd ? 0 : c.level, nullptr});
-                        stackJobSlot.push_back(it->second);
-                        // Navigation: the template's other axes at this level too, so that a view turning
-                        // past 45 degrees finds them made (orbiting would stall on the first frame that
-                        // needs one). They fill no slot of this frame.
-                        if (makeOtherAxes)
-                            for (int axis = 0; axis < 3; ++axis) {
-                                const StackId other{g.shape, {static_cast<std::int16_t>(axis), static_cast<std::int16_t>(c.level), 0}};
-                                if (axis == (c.axis & 3) || stackIndex.contains(other) || queuedAxes.contains(other) ||
-                                    res.findAxisStack(ts, axis, c.level, stackSettings))
-                                    continue;
-                                queuedAxes.emplace(other, stackJobs.size());
-                                stackJobs.push_back({&ts, dir, axis, c.level, nullptr});
-                                stackJobSlot.push_back(kNoSlot);
-                            }
+                    if (!found) {
+                        if (const auto queued = queuedAxes.find(id); queued != queuedAxes.end()) {
+                            stackJobSlot[queued->second] = it->second;  // queued with another axis of its template
+                        } else {
+                            stackJobs.push_back({&ts, dir, hd ? -1 : (c.axis & 3), hd ? 0 : c.level, nullptr});
+                            stackJobSlot.push_back(it->second);
+                            if (makeOtherAxes) queueOtherAxes(ts, g.shape, c.axis & 3, c.level);
+                        }
                     }
                 }
                 slot = it->second;

@@ -19,8 +19,6 @@
 
 namespace vol {
 
-// The memory the new stacks will hold, checked against the memory budget (--memory-budget, which
-// counts what the process holds already) before any texel is allocated.
 namespace {
 // What stack jobs will hold: bytes, the most planes of one, and whether any is a navigation stack.
 struct StackEstimate {
@@ -46,6 +44,8 @@ bool GlyphResources::stackMemoryFits(std::span<const StackJob> jobs, const Slice
     return withinMemoryBudget(estimateStacks(jobs, st, prefs).bytes);
 }
 
+// The memory the new stacks will hold, checked against the memory budget (--memory-budget, which
+// counts what the process holds already) before any texel is allocated.
 void GlyphResources::checkStackMemory(std::span<const StackJob> jobs, const SliceSettings& st, const ScenePreferences& prefs) {
     const auto [bytes, most, nav] = estimateStacks(jobs, st, prefs);
     requireWithinMemoryBudget(bytes,
