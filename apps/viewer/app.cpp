@@ -102,8 +102,8 @@ App::App(const ViewerOptions& options)
     projectionPref_ = camera_.projection == Projection::Orthographic ? 0 : 1;
     glRenderer_ = gl::currentRenderer();
     const bool cpu = options.backend == "cpu" || (options.backend != "gl" && softwareRenderer(glRenderer_));
-    view3d_ = std::make_unique<ViewRenderer>(cpu, options.asyncView.value_or(!options.headless), scene_.prefs.resolution,
-                                             scene_.prefs.templateLevels);
+    asyncData_ = options.asyncView.value_or(!options.headless);
+    view3d_ = std::make_unique<ViewRenderer>(cpu, asyncData_, scene_.prefs.resolution, scene_.prefs.templateLevels);
     pickResources_ = std::make_unique<GlyphResources>(scene_.prefs.resolution, scene_.prefs.templateLevels);
     previewResources_ = std::make_unique<GlyphResources>(scene_.prefs.resolution, scene_.prefs.templateLevels);
     edit_ = committed_ = appliedSettings();
@@ -405,7 +405,7 @@ void App::remember(const std::string& id) {
 }
 
 bool App::busy() const {
-    return orbiting_ || hdRequested_ || viewDirty_ || view3d_->busy() || screenshotRequest_ || time_ - lastMotion_ < stillSeconds_ + 0.2 ||
+    return orbiting_ || hdRequested_ || viewDirty_ || view3d_->busy() || readingData() || screenshotRequest_ || time_ - lastMotion_ < stillSeconds_ + 0.2 ||
            time_ < voicesUntil_ ||  // delayed sonar tones start from frame()
            ImGui::IsAnyMouseDown() || (shownMode_ == RenderMode::Navigation && hdWhenStopped_ && !holdNavigation_);
 }
@@ -446,6 +446,7 @@ void App::frame() {
     const float dt = std::clamp(io.DeltaTime, 0.0f, 0.25f);
     time_ += dt;
     nextWidgets_.clear();
+    finishOpen();  // a source read since the last frame
 
     const Rect view{kSidebarWidth, 0, std::max(kSidebarWidth + 16, io.DisplaySize.x), std::max(16.0f, io.DisplaySize.y - kStatusHeight)};
     const Camera before = camera_;
@@ -1044,8 +1045,9 @@ void App::drawStatusBar() {
                                  ? fmt::format(" | tone {:.0f} Hz{}", lastVoices_.back().hz, audio_ ? "" : " (silent)")
                                  : std::string();
     const auto [done, total] = view3d_->progress();
-    const std::string working = view3d_->busy() ? total > 0 ? fmt::format(" | slicing {}/{}", done, total) : std::string(" | building")
-                                                : std::string();
+    std::string working = view3d_->busy() ? total > 0 ? fmt::format(" | slicing {}/{}", done, total) : std::string(" | building")
+                                          : std::string();
+    if (readingData()) working += " | reading data";
     const FrameCounts& c = view3d_->shown().counts;
     const double mib = 1.0 / (1024.0 * 1024.0);
     ImGui::Text("%s | %zu %s glyphs (%zu impostors, %zu stacks, %zu near) | 3D frame %.1f ms (%.1f fps, slicing %.0f ms)%s | UI %.0f fps | "

@@ -5,6 +5,7 @@
 #include <array>
 #include <chrono>
 #include <filesystem>
+#include <future>
 #include <map>
 #include <memory>
 #include <optional>
@@ -161,6 +162,12 @@ public:
     bool openData(const SourceSpec& spec);
     /// Opens the current source again (a file that changed on disk).
     bool reloadData() { return openData(options_.source); }
+    /// The panel's Open and Reload: as openData, but with the view built off the GUI thread (a window) the
+    /// source is read on a thread of its own, so that a large file or a slow database leaves the GUI
+    /// running; frame() takes the table once it is read. One read at a time (the buttons wait meanwhile).
+    void beginOpen(const SourceSpec& spec);
+    /// A source being read by beginOpen (the panel and the status bar say so; scripts wait for it).
+    bool readingData() const { return reading_.valid(); }
     const std::string& dataError() const { return dataError_; }
     const std::string& dataMessage() const { return dataMessage_; }
     const SourceSpec& source() const { return options_.source; }
@@ -214,6 +221,13 @@ private:
     void drawFindPanel();
     void drawDataPanel();
     void listDirectory();
+    /// Whether openData may read the source (not a directory, FIFO or device: they would block); else
+    /// dataError_ says why.
+    bool readable(const SourceSpec& spec);
+    /// The rest of openData, with the table read.
+    bool adoptTable(const SourceSpec& spec, Table next);
+    /// Takes the table beginOpen has read, once it is (a failed read: its error in the panel).
+    void finishOpen();
     void initBrushes();
     void applyFilters();
     void flyToHighlighted();
@@ -307,6 +321,11 @@ private:
     std::string probedFor_;                 // the path sqlitePath_ and dataTables_ were worked out for
     bool listed_ = false;                   // dataEntries_ holds the listing for listedFor_
     bool sqlitePath_ = false;
+    // A source beginOpen reads off the GUI thread: the read, what it reads, since when.
+    bool asyncData_ = false;
+    std::future<Table> reading_;
+    SourceSpec readingSpec_;
+    std::chrono::steady_clock::time_point readingSince_;
     // Find and filter: --where as given, the ranges, the search.
     std::vector<std::uint8_t> whereKeep_;
     std::string whereText_;

@@ -47,8 +47,8 @@ constexpr std::size_t kMaxListed = 400;
 
 }  // namespace
 
-bool App::openData(const SourceSpec& spec) {
-    // The GUI thread reads the source: what is not a regular file (a FIFO, a device) would block it.
+bool App::readable(const SourceSpec& spec) {
+    // What is not a regular file (a FIFO, a device) would block its reader, and the viewer's exit with it.
     if (!isGenerator(spec.data) && !isPostgres(spec.data)) {
         std::error_code ec;
         const fs::file_status st = fs::status(spec.data, ec);
@@ -58,6 +58,11 @@ bool App::openData(const SourceSpec& spec) {
             return false;
         }
     }
+    return true;
+}
+
+bool App::openData(const SourceSpec& spec) {
+    if (!readable(spec)) return false;
     Table next;
     try {
         next = openSource(spec);
@@ -65,6 +70,35 @@ bool App::openData(const SourceSpec& spec) {
         dataError_ = e.what();
         return false;
     }
+    return adoptTable(spec, std::move(next));
+}
+
+void App::beginOpen(const SourceSpec& spec) {
+    if (readingData()) return;
+    if (!asyncData_) {
+        openData(spec);
+        return;
+    }
+    if (!readable(spec)) return;
+    readingSpec_ = spec;
+    readingSince_ = std::chrono::steady_clock::now();
+    // The reader touches nothing of the viewer's: the spec is its own copy, the table its result.
+    reading_ = std::async(std::launch::async, [spec] { return openSource(spec); });
+}
+
+void App::finishOpen() {
+    if (!readingData() || reading_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
+    Table next;
+    try {
+        next = reading_.get();
+    } catch (const std::exception& e) {
+        dataError_ = e.what();
+        return;
+    }
+    adoptTable(readingSpec_, std::move(next));
+}
+
+bool App::adoptTable(const SourceSpec& spec, Table next) {
     dataError_.clear();
     std::vector<std::string> notes;
     // The mapping on the new table: a feature keeps its dimension where the new table has one of that
@@ -194,19 +228,26 @@ void App::drawDataPanel() {
         if (ImGui::InputText("##query", &dataQuery_) && !dataQuery_.empty()) dataTable_.clear();
         remember("field:data-query");
     }
+    ImGui::BeginDisabled(readingData());  // one read at a time
     if (ImGui::Button("Open")) {
         SourceSpec spec{.data = dataPath_ == "2sphere" ? "" : dataPath_};
         if (spec.data == options_.source.data) spec.kinds = options_.source.kinds;  // --kind names this source's columns
         if (database) spec.table = dataTable_, spec.query = dataQuery_;
         if (isGenerator(spec.data)) spec.records = std::max<std::size_t>(recordsPref_, 1000);
-        openData(spec);
+        beginOpen(spec);
     }
     remember("button:open-data");
     ImGui::SameLine();
-    if (ImGui::Button("Reload")) reloadData();
+    if (ImGui::Button("Reload")) beginOpen(options_.source);
     remember("button:reload-data");
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("read the current source again (a file that changed)");
-    if (!dataError_.empty()) {
+    ImGui::EndDisabled();
+    if (readingData()) {
+        ImGui::PushTextWrapPos(0.0f);
+        ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.4f, 1.0f), "reading %s ... %.1f s", isGenerator(readingSpec_.data) ? "2sphere" : shownText(readingSpec_.data, 256).c_str(),
+                           std::chrono::duration<double>(std::chrono::steady_clock::now() - readingSince_).count());
+        ImGui::PopTextWrapPos();
+    } else if (!dataError_.empty()) {
         ImGui::PushTextWrapPos(0.0f);
         ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.35f, 1.0f), "%s", dataError_.c_str());
         ImGui::PopTextWrapPos();

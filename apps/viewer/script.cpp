@@ -198,6 +198,9 @@ void ScriptPlayer::afterFrame(App& app, const RgbaImage& window) {
         ++statsTimed_;
         lastDraws_ = app.viewDraws();
     }
+    // A source the data panel is reading: the script goes on once it is read (as with a slow frame, the
+    // GUI keeps drawing meanwhile).
+    if (app.readingData()) return;
     const Command& c = commands_[current_];
     const std::string& cmd = c.words[0];
     const int step = step_++;

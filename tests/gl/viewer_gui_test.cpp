@@ -445,6 +445,61 @@ TEST(ViewerAsync, TheGuiRunsWhileAFrameIsBuilt) {
     EXPECT_GT(litAndColours(app.previewImage()).first, 5.0);
 }
 
+// With a window, the data panel reads a source off the GUI thread: frames keep coming while a slow query
+// runs, the table arrives when it is read, a script waits for it, a failed read changes nothing.
+TEST(ViewerAsync, TheGuiRunsWhileDataIsRead) {
+    std::string why;
+    if (!gl::eglAvailable(&why)) GTEST_SKIP() << "no EGL display / OpenGL 4.3 core context: " << why;
+    test::TempDir dir;
+    const std::string db = dir.file("slow.sqlite").string();
+    sqlite3* h = nullptr;
+    ASSERT_EQ(sqlite3_open(db.c_str(), &h), SQLITE_OK);
+    std::string sql = "CREATE TABLE t (X REAL, Y REAL, Z REAL);";
+    for (int i = 0; i < 20; ++i) sql += fmt::format("INSERT INTO t VALUES ({}, {}, {});", i * 0.05, (i * 7 % 20) * 0.05, i * 0.01);
+    ASSERT_EQ(sqlite3_exec(h, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK);
+    // A query that takes a while (counting to a million first): half a second or so.
+    const std::string slow = "SELECT X, Y, Z FROM t WHERE (WITH RECURSIVE c(i) AS (SELECT 1 UNION ALL SELECT i + 1 FROM c WHERE i < 1000000) "
+                             "SELECT count(*) FROM c) > 0";
+    ViewerOptions o;
+    o.source.records = 300;
+    o.width = 800, o.height = 500;
+    o.asyncView = true;
+    HeadlessViewer viewer(o);
+    App& app = viewer.app();
+    for (int i = 0; i < 20000 && (app.viewDraws() == 0 || app.viewBusy()); ++i) viewer.frame();
+    ASSERT_EQ(app.table().rows(), 300u);
+    app.beginOpen(SourceSpec{.data = db, .query = slow});
+    EXPECT_TRUE(app.readingData());
+    app.beginOpen(SourceSpec{.data = db, .table = "t"});  // one read at a time: ignored
+    int framesWhileReading = 0;
+    const auto start = std::chrono::steady_clock::now();
+    while (app.readingData() && std::chrono::steady_clock::now() - start < std::chrono::seconds(120)) {
+        viewer.frame();
+        if (!app.readingData()) break;
+        ++framesWhileReading;
+        EXPECT_EQ(app.table().rows(), 300u);  // the old table until the new one is read
+    }
+    std::printf("[ async ] %d GUI frames while the query ran (%.2f s)\n", framesWhileReading,
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    EXPECT_FALSE(app.readingData());
+    EXPECT_GT(framesWhileReading, 3) << "the GUI waited for the read";
+    EXPECT_EQ(app.dataError(), "");
+    EXPECT_EQ(app.table().rows(), 20u);
+    EXPECT_EQ(app.scene().glyphs.size(), 20u);
+    EXPECT_EQ(app.source().query, slow);
+    // Reload after the table grew: the script's next line runs once the read is done.
+    ASSERT_EQ(sqlite3_exec(h, "INSERT INTO t VALUES (0.5, 0.5, 0.5), (0.6, 0.6, 0.6);", nullptr, nullptr, nullptr), SQLITE_OK);
+    sqlite3_close(h);
+    EXPECT_EQ(viewer.runScript("click header:source\nwait 2\nclick button:reload-data\nexpect-glyphs 22\n"), 0);
+    EXPECT_EQ(app.table().rows(), 22u);
+    // A read that fails: its error in the panel, the table as it was.
+    app.beginOpen(SourceSpec{.data = db, .table = "nothere"});
+    for (int i = 0; i < 20000 && app.readingData(); ++i) viewer.frame();
+    EXPECT_NE(app.dataError().find("nothere"), std::string::npos) << app.dataError();
+    EXPECT_EQ(app.table().rows(), 22u);
+    EXPECT_EQ(app.scene().glyphs.size(), 22u);
+}
+
 // Find and filter (seed H.3 task 5): the search field highlights the records an expression matches and
 // flies to them; a range per dimension brushes the records outside it away, with counts.
 constexpr const char* kOpenFindPanel = "click header:data\nwait 2\nclick header:find\nwait 2\n";  // the mapping panel folded
