@@ -293,6 +293,9 @@ void App::apply(const Settings& next) {
         recordsPref_ = next.records;
         if (options_.source.data.empty() || options_.source.data == "2sphere") loadTable();  // a new 2sphere table
     }
+    if (p.resolution != q.resolution || p.templateLevels != q.templateLevels || newType || !(p.slicing == q.slicing) ||
+        !(p.navigation == q.navigation))
+        waitPreview();
     if (p.resolution != q.resolution || p.templateLevels != q.templateLevels) {
         view3d_->resetResources(p.resolution, p.templateLevels);
         pickResources_ = std::make_unique<GlyphResources>(p.resolution, p.templateLevels);
@@ -405,7 +408,7 @@ void App::remember(const std::string& id) {
 }
 
 bool App::busy() const {
-    return orbiting_ || hdRequested_ || viewDirty_ || view3d_->busy() || readingData() || screenshotRequest_ || time_ - lastMotion_ < stillSeconds_ + 0.2 ||
+    return orbiting_ || hdRequested_ || viewDirty_ || view3d_->busy() || readingData() || previewBusy() || screenshotRequest_ || time_ - lastMotion_ < stillSeconds_ + 0.2 ||
            time_ < voicesUntil_ ||  // delayed sonar tones start from frame()
            ImGui::IsAnyMouseDown() || (shownMode_ == RenderMode::Navigation && hdWhenStopped_ && !holdNavigation_);
 }
@@ -477,6 +480,7 @@ void App::frame() {
         viewDirty_ = true;
     }
     updateView(view);
+    takePreview();
     if (previewDirty_) drawPreview();  // turned by the mouse
     if (view_) {
         // The picture itself is copied into the window's framebuffer under the GUI (drawViewBeneath):
@@ -637,8 +641,10 @@ void App::presentView() {
     // The preview, navigating while the view is, in detail when it is: drawn with the view by the CPU
     // renderer's worker, here by OpenGL.
     if (!view3d_->cpu()) drawPreview(shownMode_);
-    else if (!shown.preview.pixels.empty() && shown.previewStamp == previewStamp_)  // not from before a turn
+    else if (!shown.preview.pixels.empty() && shown.previewStamp == previewStamp_) {  // not from before a turn
         uploadImage(shown.preview, preview_->texture(), previewUpload_);
+        previewShownStamp_ = shown.previewStamp;
+    }
 }
 
 void App::previewScene(Scene& one, Camera& cam) const {
@@ -658,22 +664,59 @@ void App::previewScene(Scene& one, Camera& cam) const {
 }
 
 void App::drawPreview(RenderMode mode) {
+    if (view3d_->cpu() && previewJob_.valid()) return;  // one at a time: the newest turn once it is drawn (previewDirty_ stays)
     previewDirty_ = false;
     if (scene_.glyphs.empty()) return;
-    Scene one;
+    auto one = std::make_shared<Scene>();
     Camera cam;
-    previewScene(one, cam);
+    previewScene(*one, cam);
     if (view3d_->cpu()) {
-        // Turned by the mouse: drawn here at once, by the renderer the 3D view uses (the faster here; on
-        // llvmpipe the GL renderer's HD preview cost more than the GUI's whole frame).
-        const RgbaImage image = renderCpu(one, cam, *previewResources_, kPreviewSize, kPreviewSize, {.mode = mode, .grid = false});
-        uploadImage(image, preview_->texture(), previewUpload_);
+        // Turned by the mouse: drawn by the renderer the 3D view uses (the faster here; on llvmpipe the GL
+        // renderer's HD preview cost more than the GUI's whole frame), in a window off the GUI thread (the
+        // first turn makes the glyph's templates, a second at resolution 256).
+        const CpuRenderOptions options{.mode = mode, .grid = false};
+        GlyphResources* resources = previewResources_.get();
+        auto draw = [one, cam, options, resources] { return renderCpu(*one, cam, *resources, kPreviewSize, kPreviewSize, options); };
+        previewJobStamp_ = previewStamp_;
+        if (asyncData_) {
+            previewJob_ = std::async(std::launch::async, draw);
+            return;
+        }
+        uploadImage(draw(), preview_->texture(), previewUpload_);
+        previewShownStamp_ = previewJobStamp_;
         return;
     }
     // The last frame's GUI sampled this texture; on Mesa llvmpipe, drawing into it again before that work
     // has finished can leave the previous picture in place (seen while the preview turns), so finish first.
     glFinish();
-    renderer_->draw(one, cam, *previewResources_, *preview_, {.mode = mode, .hardwareSlicing = gpuSlicing_, .grid = false, .opaque = true});
+    renderer_->draw(*one, cam, *previewResources_, *preview_, {.mode = mode, .hardwareSlicing = gpuSlicing_, .grid = false, .opaque = true});
+}
+
+void App::turnPreview(float azimuth, float elevation) {
+    previewAzimuth_ = std::fmod(previewAzimuth_ + azimuth, 360.0f);
+    previewElevation_ = std::clamp(previewElevation_ + elevation, -89.0f - camera_.elevation, 89.0f - camera_.elevation);
+    previewDirty_ = true;
+    ++previewStamp_;
+}
+
+void App::takePreview() {
+    if (!previewJob_.valid() || previewJob_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
+    RgbaImage image;
+    try {
+        image = previewJob_.get();
+    } catch (const std::exception&) {  // (the memory budget) the preview stays as it was
+        return;
+    }
+    if (previewJobStamp_ < previewShownStamp_) return;  // the view's worker brought a later turn meanwhile
+    uploadImage(image, preview_->texture(), previewUpload_);
+    previewShownStamp_ = previewJobStamp_;
+}
+
+void App::waitPreview() {
+    if (!previewJob_.valid()) return;
+    previewJob_.wait();
+    previewJob_ = {};       // drawn from what is about to change
+    previewDirty_ = true;  // drawn again with the new
 }
 
 // ---- panels ----
@@ -833,14 +876,9 @@ void App::drawSelectionPanel() {
                            ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("drag: turn the glyph; right-click: face the main view");
     const ImGuiIO& io = ImGui::GetIO();
-    bool turned = false;
-    if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left) && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0)) {
-        previewAzimuth_ = std::fmod(previewAzimuth_ - 0.6f * io.MouseDelta.x, 360.0f);
-        previewElevation_ = std::clamp(previewElevation_ + 0.6f * io.MouseDelta.y, -89.0f - camera_.elevation, 89.0f - camera_.elevation);
-        turned = true;
-    }
-    if (ImGui::IsItemClicked(ImGuiMouseButton_Right)) previewAzimuth_ = previewElevation_ = 0, turned = true;
-    if (turned) previewDirty_ = true, ++previewStamp_;
+    if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left) && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0))
+        turnPreview(-0.6f * io.MouseDelta.x, 0.6f * io.MouseDelta.y);
+    if (ImGui::IsItemClicked(ImGuiMouseButton_Right)) turnPreview(-previewAzimuth_, -previewElevation_);
     ImGui::SameLine();
     ImGui::BeginGroup();
     if (detail_.empty()) ImGui::TextWrapped("Click a glyph in the 3D view to see its record. The preview shows %s.",

@@ -94,6 +94,10 @@ public:
     RgbaImage previewImage() const;
     float previewAzimuth() const { return previewAzimuth_; }
     float previewElevation() const { return previewElevation_; }
+    /// Turns the preview's glyph by these degrees (dragging the preview; a right-click turns it back).
+    void turnPreview(float azimuth, float elevation);
+    /// The preview turned by the mouse being drawn off the GUI thread (the CPU renderer, in a window).
+    bool previewBusy() const { return previewJob_.valid(); }
     /// Tones: how many were played (or, with no audio device, would have been), the last of them, and
     /// the audio device's state ("" while none was needed yet).
     std::size_t voicesPlayed() const { return voicesPlayed_; }
@@ -232,6 +236,8 @@ private:
     void applyFilters();
     void flyToHighlighted();
     void drawPreview(RenderMode mode = RenderMode::HighDetail);  // the mode of the view it follows
+    void takePreview();  // the turned preview drawn off the GUI thread, once it is
+    void waitPreview();  // before previewResources_ change
     void previewScene(Scene& one, Camera& camera) const;         // what the preview shows, and from where
     void drawStatusBar();
     void updateView(const Rect& view);
@@ -298,6 +304,7 @@ private:
     float previewAzimuth_ = 0, previewElevation_ = 0;
     bool previewDirty_ = false;
     std::uint64_t previewStamp_ = 0;  // turns of the preview by the mouse (a view asked for before one brings an old preview)
+    std::uint64_t previewShownStamp_ = 0;  // the turn the preview's texture shows
 
     // Sound: the device (none headless or without audio hardware), what was played, the hovered glyph.
     std::unique_ptr<audio::AudioDevice> audio_;
@@ -337,6 +344,10 @@ private:
     std::size_t foundCount_ = 0;
     int projectionPref_ = 0;
     std::string glRenderer_;
+    // The turned preview drawn off the GUI thread, and its turn (last: it is waited for before the
+    // resources it draws from go).
+    std::future<RgbaImage> previewJob_;
+    std::uint64_t previewJobStamp_ = 0;
 };
 
 }  // namespace vol::viewer

@@ -432,8 +432,7 @@ TEST(ViewerAsync, TheGuiRunsWhileAFrameIsBuilt) {
         if (frames > 0) longestMs = std::max(longestMs, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - f0).count());
         if (app.viewBusy()) ++framesWhileBusy;
     }
-    // (A figure, not a test: the preview's templates were made on the GUI thread, in one frame of about
-    // a second, before the worker drew the preview.)
+    // (A figure, not a test: the longest GUI frame meanwhile.)
     std::printf("[ async ] %d GUI frames while the first view was built, the longest %.0f ms\n", framesWhileBusy, longestMs);
     EXPECT_GT(framesWhileBusy, 3) << "the GUI waited for the frame";
     EXPECT_GE(app.viewDraws(), 1u);
@@ -443,6 +442,55 @@ TEST(ViewerAsync, TheGuiRunsWhileAFrameIsBuilt) {
     EXPECT_EQ(viewer.runScript("expect-not-blank\n"), 0);
     // The preview came with the view (the CPU renderer's worker draws it).
     EXPECT_GT(litAndColours(app.previewImage()).first, 5.0);
+}
+
+// With a window, the preview turned by the mouse is drawn off the GUI thread too (the first turn makes
+// the glyph's templates for the preview: about a second at resolution 256): frames keep coming, and the
+// turned glyph arrives.
+TEST(ViewerAsync, TheTurnedPreviewIsDrawnOffTheGuiThread) {
+    std::string why;
+    if (!gl::eglAvailable(&why)) GTEST_SKIP() << "no EGL display / OpenGL 4.3 core context: " << why;
+    ViewerOptions o;
+    o.source.records = 200;
+    o.prefs.resolution = 256;
+    o.width = 800, o.height = 500;
+    o.asyncView = true;
+    o.backend = "cpu";
+    HeadlessViewer viewer(o);
+    App& app = viewer.app();
+    for (int i = 0; i < 20000 && (app.viewMode() != RenderMode::HighDetail || app.viewBusy()); ++i) viewer.frame();
+    ASSERT_EQ(app.viewMode(), RenderMode::HighDetail);
+    viewer.frame();
+    const RgbaImage facing = app.previewImage();
+    ASSERT_GT(litAndColours(facing).first, 5.0);
+    app.turnPreview(50.0f, 0.0f);
+    int framesWhileBusy = 0;
+    double longestMs = 0;
+    const auto start = std::chrono::steady_clock::now();
+    for (int i = 0; i < 20000 && (i == 0 || app.previewBusy()); ++i) {
+        const auto f0 = std::chrono::steady_clock::now();
+        viewer.frame();
+        longestMs = std::max(longestMs, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - f0).count());
+        framesWhileBusy += app.previewBusy();
+    }
+    viewer.frame();
+    std::printf("[ async ] %d GUI frames while the turned preview was drawn (%.2f s), the longest %.0f ms\n", framesWhileBusy,
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), longestMs);
+    EXPECT_GT(framesWhileBusy, 3) << "the GUI waited for the preview";
+    const RgbaImage turned = app.previewImage();
+    ASSERT_EQ(turned.pixels.size(), facing.pixels.size());
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < turned.pixels.size(); i += 4)
+        differ += std::abs(turned.pixels[i] - facing.pixels[i]) + std::abs(turned.pixels[i + 1] - facing.pixels[i + 1]) > 24;
+    EXPECT_GT(differ, turned.pixels.size() / 4 / 50) << "the preview did not turn";
+    // turned back: the facing picture again
+    app.turnPreview(-app.previewAzimuth(), -app.previewElevation());
+    for (int i = 0; i < 20000 && (i == 0 || app.previewBusy()); ++i) viewer.frame();
+    viewer.frame();
+    const RgbaImage back = app.previewImage();
+    std::size_t stillDiffer = 0;
+    for (std::size_t i = 0; i < back.pixels.size(); i += 4) stillDiffer += back.pixels[i] != facing.pixels[i];
+    EXPECT_EQ(stillDiffer, 0u);
 }
 
 // With a window, the data panel reads a source off the GUI thread: frames keep coming while a slow query
