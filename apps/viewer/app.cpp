@@ -606,7 +606,10 @@ void App::renderView(RenderMode mode) {
     // Cluster glyphs open as the camera nears them (their members show, their shells fade).
     if (openClusters(scene_, camera_, view_->width(), view_->height())) snapshotStale_ = true;
     if (snapshotStale_ || !snapshot_) {
-        snapshot_ = std::make_shared<const Scene>(scene_);
+        // Copied into the last snapshot where the worker has let go of it (it does once a frame is built):
+        // its memory reused (a fresh copy of 10^6 glyphs went mostly to page faults, 0.7 s here).
+        if (snapshot_ && snapshot_.use_count() == 1) *snapshot_ = scene_;
+        else snapshot_ = std::make_shared<Scene>(scene_);
         snapshotStale_ = false;
     }
     r.scene = snapshot_;

@@ -264,7 +264,7 @@ private:
     Scene scene_;
     std::unique_ptr<ViewRenderer> view3d_;                        // the 3D view, built off this thread
     std::unique_ptr<GlyphResources> pickResources_, previewResources_;
-    std::shared_ptr<const Scene> snapshot_;                       // what the view's requests draw
+    std::shared_ptr<Scene> snapshot_;  // what the view's requests draw (const to the worker; this thread copies into it only when alone)
     bool snapshotStale_ = true;
     std::unique_ptr<gl::Renderer> renderer_;
     std::unique_ptr<gl::RenderTarget> view_, preview_;

@@ -144,6 +144,10 @@ void ViewRenderer::build(ViewRequest& request) {
         result_.previewStamp = request.previewStamp;
     }
     done_ = 0, total_ = 0;
+    // The frame holds nothing of the scenes (only the resources'): let go of them, so that the GUI thread
+    // can copy its next snapshot into the same memory.
+    request.scene.reset();
+    request.previewScene.reset();
     building_ = std::move(request);
 }
 

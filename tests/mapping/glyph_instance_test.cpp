@@ -6,6 +6,7 @@
 #include "vol/data/csv_reader.h"
 #include "vol/data/normalize.h"
 #include "vol/mapping/glyph_instance.h"
+#include "vol/mapping/instances.h"
 #include "vol/mapping/mapping.h"
 
 using vol::Binding;
@@ -95,4 +96,36 @@ TEST(GlyphInstances, ShapeOfIgnoresParametersTheTypeLacks) {
     EXPECT_EQ(glyph("hourglass").shapeOf(v), (vol::ShapeParams{.shape = 0.3f, .sand = 0.9f}));
     EXPECT_EQ(glyph("cross").shapeOf(v), (vol::ShapeParams{.shape = 0.3f, .sand = 0.0f}));
     EXPECT_EQ(glyph("diamond").shapeOf(v), (vol::ShapeParams{.shape = 0.3f, .sand = 0.0f}));
+}
+
+// Made again into the same Instances (the viewer reuses their memory): as made afresh, report and all,
+// nothing left of the earlier, larger table.
+TEST(GlyphInstances, MadeAgainInPlaceAsAfresh) {
+    const vol::Table big = vol::parseCsv("a,b\n0,1\nNA,2\n10,3\n5,5\n7,NA\n1,1\n", "big.csv");
+    const vol::NormalizedTable bigNorm(big), norm(table());
+    Mapping m(glyph("hourglass"));
+    m.bind(Feature::X, dim(0));
+    m.bind(Feature::SandHeight, dim(1));
+    m.bind(Feature::Size, constant(0.25f));
+    vol::Instances reused = vol::makeInstances(m, big, bigNorm, {.missing = vol::MissingMode::Default});
+    ASSERT_EQ(reused.glyphs.size(), 6u);
+    ASSERT_EQ(reused.report.marked.size(), 2u);
+    for (const vol::MissingMode mode : {vol::MissingMode::Skip, vol::MissingMode::Default, vol::MissingMode::Shelf}) {
+        SCOPED_TRACE(std::string(vol::missingModeName(mode)));
+        const std::vector<std::uint8_t> keep = {1, 1, 0, 1};
+        const vol::Instances fresh = vol::makeInstances(m, table(), norm, {.missing = mode, .keep = keep});
+        vol::makeInstances(reused, m, table(), norm, {.missing = mode, .keep = keep});
+        ASSERT_EQ(reused.glyphs.size(), fresh.glyphs.size());
+        for (std::size_t g = 0; g < fresh.glyphs.size(); ++g) {
+            EXPECT_EQ(reused.glyphs[g].record, fresh.glyphs[g].record);
+            for (std::size_t f = 0; f < vol::kFeatureCount; ++f) EXPECT_EQ(reused.glyphs[g].values[f], fresh.glyphs[g].values[f]) << g << " " << f;
+        }
+        EXPECT_EQ(reused.report.total, fresh.report.total);
+        EXPECT_EQ(reused.report.filtered, fresh.report.filtered);
+        EXPECT_EQ(reused.report.skipped, fresh.report.skipped);
+        EXPECT_EQ(reused.report.shelved, fresh.report.shelved);
+        EXPECT_EQ(reused.report.missing, fresh.report.missing);
+        EXPECT_EQ(reused.report.marked, fresh.report.marked);
+        EXPECT_EQ(fresh.report.filtered, 1u);
+    }
 }

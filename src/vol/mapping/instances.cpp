@@ -22,6 +22,15 @@ std::optional<MissingMode> parseMissingMode(std::string_view name) {
 
 Instances makeInstances(const Mapping& mapping, const Table& table, const NormalizedTable& normalized, const InstanceOptions& o) {
     Instances out;
+    makeInstances(out, mapping, table, normalized, o);
+    return out;
+}
+
+void makeInstances(Instances& out, const Mapping& mapping, const Table& table, const NormalizedTable& normalized, const InstanceOptions& o) {
+    out.glyphs.clear();
+    out.report = {};
+    const std::size_t rows = o.limit == 0 ? normalized.rows() : std::min(o.limit, normalized.rows());
+    if (out.glyphs.capacity() > 2 * rows + 4096) std::vector<GlyphInstance>().swap(out.glyphs);  // not kept for a far smaller table
     InstanceReport& rep = out.report;
     const std::size_t n = o.limit == 0 ? normalized.rows() : std::min(o.limit, normalized.rows());
     rep.total = n;
@@ -34,6 +43,7 @@ Instances makeInstances(const Mapping& mapping, const Table& table, const Normal
         const Binding& b = mapping.binding(s.feature);
         if (b.kind == Binding::Kind::Dimension && std::find(mapped.begin(), mapped.end(), b.column) == mapped.end()) mapped.push_back(b.column);
     }
+    const InstancePlan plan(mapping);
     out.glyphs.reserve(n);
     for (std::size_t r = 0; r < n; ++r) {
         if (!o.keep.empty() && (r >= o.keep.size() || !o.keep[r])) {
@@ -50,7 +60,7 @@ Instances makeInstances(const Mapping& mapping, const Table& table, const Normal
             ++rep.skipped;
             continue;
         }
-        GlyphInstance g = makeInstance(mapping, normalized, r);  // a missing value takes the feature's default
+        GlyphInstance g = plan.instance(normalized, r);  // a missing value takes the feature's default
         if (anyMissing) {
             bool marked = false, shelved = false;
             for (std::size_t f = 0; f < kFeatureCount; ++f) {
@@ -65,7 +75,6 @@ Instances makeInstances(const Mapping& mapping, const Table& table, const Normal
         }
         out.glyphs.push_back(g);
     }
-    return out;
 }
 
 }  // namespace vol

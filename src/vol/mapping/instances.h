@@ -52,5 +52,9 @@ struct Instances {
 /// The instances of the records under a missing-value mode. `table` is the source of `normalized`
 /// (it tells a missing value from one outside a user's range, which is never drawn in any mode).
 Instances makeInstances(const Mapping& mapping, const Table& table, const NormalizedTable& normalized, const InstanceOptions& options);
+/// The same into `out`, whose glyph vector keeps its memory (made again for 10^6 records, most of the time
+/// went to the fresh memory's page faults).
+void makeInstances(Instances& out, const Mapping& mapping, const Table& table, const NormalizedTable& normalized,
+                   const InstanceOptions& options);
 
 }  // namespace vol

@@ -21,7 +21,9 @@ PlotData makePlotScene(Scene& scene, const Mapping& mapping, const Table& table,
             colours.categories[index(f.feature)] =
                 static_cast<std::uint16_t>(std::clamp<std::size_t>(table.column(b.column).categories.size(), 1, 65535));
     }
-    Instances inst = makeInstances(mapping, table, *d.normalized, {.missing = o.missing, .limit = o.limit, .keep = o.keep});
+    Instances inst;
+    inst.glyphs = std::move(scene.glyphs);  // its memory, made again
+    makeInstances(inst, mapping, table, *d.normalized, {.missing = o.missing, .limit = o.limit, .keep = o.keep});
     scene.glyphs = std::move(inst.glyphs);
     scene.marks.clear();
     d.records.reserve(scene.glyphs.size());
