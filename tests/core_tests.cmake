@@ -1,6 +1,10 @@
 # The core test suite (the "foundation" issue): one GoogleTest executable per module of src/vol plus the CLI.
 # Included by tests/CMakeLists.txt, which defines vol_add_test(). Test data lives in tests/data/files/.
 
+vol_add_test(vol_large_allocation_tests
+  SOURCES base/large_allocations_test.cpp
+  LIBS vol_large_allocations)
+
 vol_add_test(vol_data_tests
   SOURCES data/csv_reader_test.cpp data/csv_errors_test.cpp data/csv_blocks_test.cpp data/csv_writer_test.cpp
           data/sqlite_source_test.cpp

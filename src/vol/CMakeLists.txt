@@ -6,6 +6,9 @@ add_library(vol_base STATIC base/error.cpp base/atomic_file.cpp base/text.cpp ba
                             base/input_file.cpp base/output_path.cpp base/interrupt.cpp base/progress.cpp)
 target_include_directories(vol_base PUBLIC ${VOL_SRC})
 target_link_libraries(vol_base PUBLIC fmt::fmt Threads::Threads PRIVATE vol_warnings)
+# operator new for the executables: large blocks on transparent huge pages (base/large_allocations.cpp).
+add_library(vol_large_allocations OBJECT base/large_allocations.cpp)
+target_link_libraries(vol_large_allocations PRIVATE vol_warnings)
 
 add_library(vol_data STATIC data/table.cpp data/column_builder.cpp data/csv_reader.cpp data/sqlite_source.cpp
                             data/normalize.cpp data/two_sphere.cpp data/source.cpp data/csv_writer.cpp
