@@ -608,8 +608,15 @@ void App::renderView(RenderMode mode) {
     if (snapshotStale_ || !snapshot_) {
         // Copied into the last snapshot where the worker has let go of it (it does once a frame is built):
         // its memory reused (a fresh copy of 10^6 glyphs went mostly to page faults, 0.7 s here).
-        if (snapshot_ && snapshot_.use_count() == 1) *snapshot_ = scene_;
-        else snapshot_ = std::make_shared<Scene>(scene_);
+        // (The acquire fence orders the worker's reads of it, before it let go, before these writes; a far
+        // smaller scene gets a snapshot of its own size.)
+        const bool alone = snapshot_ && snapshot_.use_count() == 1 && snapshot_->glyphs.capacity() <= 2 * scene_.glyphs.size() + 4096;
+        if (alone) {
+            std::atomic_thread_fence(std::memory_order_acquire);
+            *snapshot_ = scene_;
+        } else {
+            snapshot_ = std::make_shared<Scene>(scene_);
+        }
         snapshotStale_ = false;
     }
     r.scene = snapshot_;
@@ -625,6 +632,7 @@ void App::renderView(RenderMode mode) {
         r.previewScene = std::move(one);
         r.previewSize = kPreviewSize;
         r.previewStamp = previewStamp_;
+        r.previewIssue = ++previewIssued_;
     }
     view3d_->submit(std::move(r));
     viewDirty_ = false;
@@ -644,9 +652,10 @@ void App::presentView() {
     // The preview, navigating while the view is, in detail when it is: drawn with the view by the CPU
     // renderer's worker, here by OpenGL.
     if (!view3d_->cpu()) drawPreview(shownMode_);
-    else if (!shown.preview.pixels.empty() && shown.previewStamp == previewStamp_) {  // not from before a turn
+    else if (!shown.preview.pixels.empty() && shown.previewStamp == previewStamp_ &&  // not from before a turn
+             shown.previewIssue > previewShownIssue_) {                              // nor older than the one shown
         uploadImage(shown.preview, preview_->texture(), previewUpload_);
-        previewShownStamp_ = shown.previewStamp;
+        previewShownIssue_ = shown.previewIssue;
     }
 }
 
@@ -680,13 +689,13 @@ void App::drawPreview(RenderMode mode) {
         const CpuRenderOptions options{.mode = mode, .grid = false};
         GlyphResources* resources = previewResources_.get();
         auto draw = [one, cam, options, resources] { return renderCpu(*one, cam, *resources, kPreviewSize, kPreviewSize, options); };
-        previewJobStamp_ = previewStamp_;
+        previewJobIssue_ = ++previewIssued_;
         if (asyncData_) {
             previewJob_ = std::async(std::launch::async, draw);
             return;
         }
         uploadImage(draw(), preview_->texture(), previewUpload_);
-        previewShownStamp_ = previewJobStamp_;
+        previewShownIssue_ = previewJobIssue_;
         return;
     }
     // The last frame's GUI sampled this texture; on Mesa llvmpipe, drawing into it again before that work
@@ -710,9 +719,9 @@ void App::takePreview() {
     } catch (const std::exception&) {  // (the memory budget) the preview stays as it was
         return;
     }
-    if (previewJobStamp_ < previewShownStamp_) return;  // the view's worker brought a later turn meanwhile
+    if (previewJobIssue_ < previewShownIssue_) return;  // the view's worker brought a later picture meanwhile
     uploadImage(image, preview_->texture(), previewUpload_);
-    previewShownStamp_ = previewJobStamp_;
+    previewShownIssue_ = previewJobIssue_;
 }
 
 void App::waitPreview() {

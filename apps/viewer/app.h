@@ -304,7 +304,9 @@ private:
     float previewAzimuth_ = 0, previewElevation_ = 0;
     bool previewDirty_ = false;
     std::uint64_t previewStamp_ = 0;  // turns of the preview by the mouse (a view asked for before one brings an old preview)
-    std::uint64_t previewShownStamp_ = 0;  // the turn the preview's texture shows
+    // Every preview picture asked for (of the view's worker or the turned preview's job) is numbered: an
+    // earlier one never covers a later (the glyph selected, the mapping may have changed in between).
+    std::uint64_t previewIssued_ = 0, previewShownIssue_ = 0;
 
     // Sound: the device (none headless or without audio hardware), what was played, the hovered glyph.
     std::unique_ptr<audio::AudioDevice> audio_;
@@ -347,7 +349,7 @@ private:
     // The turned preview drawn off the GUI thread, and its turn (last: it is waited for before the
     // resources it draws from go).
     std::future<RgbaImage> previewJob_;
-    std::uint64_t previewJobStamp_ = 0;
+    std::uint64_t previewJobIssue_ = 0;
 };
 
 }  // namespace vol::viewer

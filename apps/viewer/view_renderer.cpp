@@ -142,6 +142,7 @@ void ViewRenderer::build(ViewRequest& request) {
         result_.preview = renderCpu(*request.previewScene, request.previewCamera, *previewResources_, request.previewSize,
                                     request.previewSize, {.mode = request.options.mode, .grid = false});
         result_.previewStamp = request.previewStamp;
+        result_.previewIssue = request.previewIssue;
     }
     done_ = 0, total_ = 0;
     // The frame holds nothing of the scenes (only the resources'): let go of them, so that the GUI thread

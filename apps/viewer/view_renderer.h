@@ -44,7 +44,8 @@ struct ViewRequest {
     std::shared_ptr<const Scene> previewScene;
     Camera previewCamera;
     int previewSize = 0;
-    std::uint64_t previewStamp = 0;  // the preview's turn when asked for (a later turn is drawn at once, on the GUI thread)
+    std::uint64_t previewStamp = 0;  // the preview's turn when asked for (a later turn is drawn by the GUI's own job)
+    std::uint64_t previewIssue = 0;  // when it was asked for, among all the preview pictures asked for
 };
 
 /// What the view shows, once presented.
@@ -55,7 +56,7 @@ struct ViewResult {
     double buildMs = 0, drawMs = 0, sliceMs = 0;  // frame list (of which making slices and impostors), drawing
     std::size_t templateBytes = 0, unsharedTemplateBytes = 0;  // GlyphResources: held, and without reduced forms and shared bricks
     RgbaImage preview;                                         // the request's preview, where it asked for one
-    std::uint64_t previewStamp = 0;                            // and its previewStamp
+    std::uint64_t previewStamp = 0, previewIssue = 0;          // and its previewStamp and previewIssue
 };
 
 /// Copies an image (row 0 at the top) into a render target's colour texture of its size (row 0 at the

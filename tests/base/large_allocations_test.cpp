@@ -4,13 +4,30 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <memory>
 #include <new>
+#include <string>
 #include <vector>
 
 namespace {
 
 bool aligned2MiB(const void* p) { return reinterpret_cast<std::uintptr_t>(p) % (std::uintptr_t{2} << 20) == 0; }
+
+// The VmFlags of the mapping that holds `p` (/proc/self/smaps), "" when none is found.
+std::string vmFlagsAt(const void* p) {
+    std::ifstream smaps("/proc/self/smaps");
+    const auto at = reinterpret_cast<std::uintptr_t>(p);
+    bool inside = false;
+    for (std::string line; std::getline(smaps, line);) {
+        unsigned long lo = 0, hi = 0;
+        if (std::sscanf(line.c_str(), "%lx-%lx ", &lo, &hi) == 2 && line.find(':') > line.find(' ')) inside = at >= lo && at < hi;
+        else if (inside && line.starts_with("VmFlags:")) return line;
+    }
+    return "";
+}
 
 TEST(LargeAllocations, LargeBlocksAreOnHugePageBoundaries) {
 #if defined(__SANITIZE_ADDRESS__)
@@ -19,6 +36,10 @@ TEST(LargeAllocations, LargeBlocksAreOnHugePageBoundaries) {
     for (std::size_t mib : {8, 9, 100}) {
         std::vector<std::uint8_t> v(mib << 20, 0);
         EXPECT_TRUE(aligned2MiB(v.data())) << mib << " MiB at " << static_cast<const void*>(v.data());
+        // advised for huge pages (the kernel has them: MADV_HUGEPAGE sets the mapping's "hg" flag)
+        if (std::filesystem::exists("/sys/kernel/mm/transparent_hugepage/enabled")) {
+            EXPECT_NE(vmFlagsAt(v.data()).find(" hg"), std::string::npos) << vmFlagsAt(v.data());
+        }
         v.back() = 7;  // the last byte is there
         v[v.size() / 2] = 3;
         EXPECT_EQ(v.back() + v[v.size() / 2], 10);
@@ -43,6 +64,9 @@ TEST(LargeAllocations, SmallBlocksAndFailuresAsUsual) {
     EXPECT_THROW((void)::operator new(huge), std::bad_alloc);
     EXPECT_THROW((void)::operator new[](huge), std::bad_alloc);
     EXPECT_EQ(::operator new(huge, std::nothrow), nullptr);
+    volatile std::size_t most = SIZE_MAX;  // (volatile: not a constant the compiler warns of)
+    EXPECT_THROW((void)::operator new(most), std::bad_alloc);  // not rounded up to a tiny block
+    EXPECT_THROW((void)::operator new(most - 4096), std::bad_alloc);
 #endif
 }
 

@@ -9,6 +9,7 @@
 #if !defined(__SANITIZE_ADDRESS__)
 #include <sys/mman.h>
 
+#include <cstdint>
 #include <cstdlib>
 #include <new>
 
@@ -20,6 +21,7 @@ constexpr std::size_t kLarge = std::size_t{8} << 20;
 void* allocate(std::size_t n) {
     for (;;) {
         if (n >= kLarge) {
+            if (n > SIZE_MAX - kHugePage) throw std::bad_alloc();  // (rounded up it would wrap to a tiny block)
             const std::size_t rounded = (n + kHugePage - 1) / kHugePage * kHugePage;
             if (void* p = std::aligned_alloc(kHugePage, rounded)) {
                 ::madvise(p, rounded, MADV_HUGEPAGE);  // advice: where it is refused the block is an ordinary one
