@@ -492,6 +492,12 @@ void App::frame() {
                                             shownMode_ == RenderMode::HighDetail ? IM_COL32(120, 255, 120, 255)
                                                                                   : IM_COL32(255, 200, 80, 255),
                                             tag.c_str());
+        // A view that could not be made (the memory budget): why, over the last picture.
+        if (const std::string& error = view3d_->error(); !error.empty()) {
+            const std::string text = "The 3D view could not be drawn: " + error;
+            ImGui::GetWindowDrawList()->AddText(ImGui::GetFont(), ImGui::GetFontSize(), ImVec2(view.x0 + 12, view.y0 + 30),
+                                                IM_COL32(255, 110, 90, 255), text.c_str(), nullptr, view.x1 - view.x0 - 24);
+        }
     }
     ImGui::End();
     ImGui::PopStyleVar(2);

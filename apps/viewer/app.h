@@ -123,6 +123,8 @@ public:
     double viewMilliseconds() const { return viewMs_; }
     /// The backend drawing the 3D view ("CPU" or "OpenGL").
     bool cpuView() const { return view3d_->cpu(); }
+    /// Why the 3D view's last frame could not be made (its slices would pass the memory budget); "" when it was.
+    const std::string& viewError() const { return view3d_->error(); }
     /// Whether the view's worker is building or drawing a frame.
     bool viewBusy() const { return view3d_->busy(); }
     /// Before a GUI frame: waits up to `seconds` for a 3D view being built (the GUI stays responsive).

@@ -222,8 +222,12 @@ void ScriptPlayer::afterFrame(App& app, const RgbaImage& window) {
     } else if (cmd == "wait") {
         if (step + 1 >= static_cast<int>(number(1))) next();
     } else if (cmd == "wait-hd") {
-        if (app.viewMode() == RenderMode::HighDetail && app.viewSettled() && step >= 1) next();
-        else if (step > 600) {
+        if (app.viewMode() == RenderMode::HighDetail && app.viewSettled() && step >= 1) {
+            next();
+        } else if (!app.viewError().empty() && !app.viewBusy()) {
+            fail("the view did not reach HD: " + app.viewError());
+            next();
+        } else if (step > 600) {
             fail("the view did not reach HD in 600 frames");
             next();
         }

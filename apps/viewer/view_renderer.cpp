@@ -77,6 +77,23 @@ void ViewRenderer::run() {
 }
 
 void ViewRenderer::build(ViewRequest& request) {
+    // A frame that cannot be made (its stacks would pass the memory budget) is said, not thrown: on the
+    // worker an exception would end the program.
+    try {
+        buildFrame(request);
+    } catch (const std::exception& e) {
+        result_ = {};
+        result_.mode = request.options.mode;
+        result_.camera = request.camera;
+        result_.error = e.what();
+        done_ = 0, total_ = 0;
+        request.scene.reset();
+        request.previewScene.reset();
+        building_ = std::move(request);
+    }
+}
+
+void ViewRenderer::buildFrame(ViewRequest& request) {
     const auto t0 = Clock::now();
     if (request.newView) resources_->clearSlices();
     done_ = 0, total_ = 0;
@@ -167,7 +184,8 @@ void uploadImage(const RgbaImage& image, unsigned texture, std::vector<std::uint
 bool ViewRenderer::present(gl::Renderer& renderer, gl::RenderTarget& view) {
     std::unique_lock lock(mutex_);
     if (state_ != State::Ready) return false;
-    bool shownNow = building_.width == view.width() && building_.height == view.height();
+    error_ = result_.error;
+    bool shownNow = error_.empty() && building_.width == view.width() && building_.height == view.height();
     if (shownNow) {
         const auto t0 = Clock::now();
         if (cpu_ || building_.stereo.mode != StereoMode::Off) {

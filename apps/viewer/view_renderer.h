@@ -57,6 +57,7 @@ struct ViewResult {
     std::size_t templateBytes = 0, unsharedTemplateBytes = 0;  // GlyphResources: held, and without reduced forms and shared bricks
     RgbaImage preview;                                         // the request's preview, where it asked for one
     std::uint64_t previewStamp = 0, previewIssue = 0;          // and its previewStamp and previewIssue
+    std::string error;                                         // why the frame could not be made (the memory budget)
 };
 
 /// Copies an image (row 0 at the top) into a render target's colour texture of its size (row 0 at the
@@ -84,6 +85,9 @@ public:
     /// Slicing progress of the frame being built: (done, total) units, (0, 0) when none.
     std::pair<std::size_t, std::size_t> progress() const { return {done_.load(), total_.load()}; }
     const ViewResult& shown() const { return shown_; }
+    /// Why the last frame brought by present() could not be made ("" when it was): the view keeps its
+    /// last picture. Cleared by the next frame made.
+    const std::string& error() const { return error_; }
     /// New templates (resolution or levels changed), or every template and slice dropped (another glyph
     /// type) or only the slices (slice settings changed). Waits for the worker.
     void resetResources(int resolution, int templateLevels);
@@ -91,7 +95,8 @@ public:
 
 private:
     void run();
-    void build(ViewRequest& request);  // on the worker (or the caller when not async)
+    void build(ViewRequest& request);  // on the worker (or the caller when not async); never throws
+    void buildFrame(ViewRequest& request);
     void waitIdle(std::unique_lock<std::mutex>& lock);
 
     const bool cpu_, async_;
@@ -107,6 +112,7 @@ private:
     std::vector<std::uint8_t> upload_;
     ViewRequest building_;        // the request frame_ was built for
     ViewResult result_, shown_;
+    std::string error_;
 
     mutable std::mutex mutex_;
     std::condition_variable wake_;

@@ -9,6 +9,8 @@
 
 #include <cstring>
 #include <filesystem>
+#include <unistd.h>
+#include <fstream>
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <regex>
@@ -23,6 +25,7 @@
 #include "support/core_test_util.h"
 #include "vol/audio/spatial.h"
 #include "vol/base/error.h"
+#include "vol/base/limits.h"
 #include "vol/io/png.h"
 #include "vol/render_gl/egl_context.h"
 #include "vol/render_cpu/software_renderer.h"
@@ -491,6 +494,47 @@ TEST(ViewerAsync, TheTurnedPreviewIsDrawnOffTheGuiThread) {
     std::size_t stillDiffer = 0;
     for (std::size_t i = 0; i < back.pixels.size(); i += 4) stillDiffer += back.pixels[i] != facing.pixels[i];
     EXPECT_EQ(stillDiffer, 0u);
+}
+
+// A view whose slices would pass the memory budget is said over the last picture, not thrown: on the
+// windowed viewer's worker the exception ended the program. The next view that fits clears it.
+TEST(ViewerAsync, AViewOverTheMemoryBudgetIsSaidNotThrown) {
+    std::string why;
+    if (!gl::eglAvailable(&why)) GTEST_SKIP() << "no EGL display / OpenGL 4.3 core context: " << why;
+    const ResourceLimits before = resourceLimits();
+    struct Restore {
+        ResourceLimits limits;
+        ~Restore() { setResourceLimits(limits); }
+    } restore{before};
+    // What the process holds now and 384 MiB more: HD stacks of 128 planes of 256^2 texels for 1000
+    // glyphs need about 770 MiB (the navigation view's, 16 planes of 64^2, a few).
+    long pages = 0, resident = 0;
+    std::ifstream("/proc/self/statm") >> pages >> resident;
+    ResourceLimits tight = before;
+    tight.memoryBudget = static_cast<std::size_t>(resident) * static_cast<std::size_t>(sysconf(_SC_PAGESIZE)) + (std::size_t{384} << 20);
+    setResourceLimits(tight);
+    ViewerOptions o;
+    o.source.records = 1000;
+    o.width = 1280, o.height = 800;  // the window's default: glyphs large enough for those stacks
+    o.asyncView = true;
+    o.backend = "cpu";
+    o.prefs.slicing.planes = 128;
+    o.prefs.slicing.textureSize = 256;
+    HeadlessViewer viewer(o);
+    App& app = viewer.app();
+    for (int i = 0; i < 20000 && (app.viewError().empty() || app.viewBusy()); ++i) viewer.frame();
+    EXPECT_NE(app.viewError().find("memory budget"), std::string::npos) << app.viewError();
+    EXPECT_EQ(app.viewMode(), RenderMode::Navigation);  // the navigation view fitted and stays
+    for (int i = 0; i < 5; ++i) viewer.frame();  // frames keep coming
+    EXPECT_EQ(viewer.runScript("wait-hd\n"), 1);  // said at once, not after 600 frames
+    // Settings that fit: HD, and the error gone.
+    Settings s = app.settings();
+    s.prefs.slicing.planes = 16;
+    s.prefs.slicing.textureSize = 64;
+    app.setSettings(s);
+    EXPECT_EQ(viewer.runScript("wait-hd\n"), 0);
+    EXPECT_EQ(app.viewError(), "");
+    EXPECT_EQ(app.viewMode(), RenderMode::HighDetail);
 }
 
 // With a window, the data panel reads a source off the GUI thread: frames keep coming while a slow query
