@@ -527,7 +527,9 @@ TEST(ViewerAsync, AViewOverTheMemoryBudgetIsSaidNotThrown) {
     EXPECT_EQ(app.viewMode(), RenderMode::Navigation);  // the navigation view fitted and stays
     for (int i = 0; i < 5; ++i) viewer.frame();  // frames keep coming
     EXPECT_EQ(viewer.runScript("wait-hd\n"), 1);  // said at once, not after 600 frames
-    // Settings that fit: HD, and the error gone.
+    // A view that fits (the budget lifted: under AddressSanitizer what the process holds grows past the
+    // tight one by itself): HD, and the error gone.
+    setResourceLimits(before);
     Settings s = app.settings();
     s.prefs.slicing.planes = 16;
     s.prefs.slicing.textureSize = 64;
