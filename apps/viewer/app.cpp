@@ -293,10 +293,10 @@ void App::apply(const Settings& next) {
         recordsPref_ = next.records;
         if (options_.source.data.empty() || options_.source.data == "2sphere") loadTable();  // a new 2sphere table
     }
-    if (p.resolution != q.resolution || p.templateLevels != q.templateLevels || newType || !(p.slicing == q.slicing) ||
-        !(p.navigation == q.navigation))
-        waitPreview();
-    if (p.resolution != q.resolution || p.templateLevels != q.templateLevels) {
+    const bool newTemplates = p.resolution != q.resolution || p.templateLevels != q.templateLevels;
+    const bool newSlices = !(p.slicing == q.slicing) || !(p.navigation == q.navigation);
+    if (newTemplates || newType || newSlices) waitPreview();  // the turned preview's job draws from previewResources_
+    if (newTemplates) {
         view3d_->resetResources(p.resolution, p.templateLevels);
         pickResources_ = std::make_unique<GlyphResources>(p.resolution, p.templateLevels);
         previewResources_ = std::make_unique<GlyphResources>(p.resolution, p.templateLevels);
@@ -304,7 +304,7 @@ void App::apply(const Settings& next) {
         view3d_->clearResources(false);
         pickResources_->clear();
         previewResources_->clear();
-    } else if (!(p.slicing == q.slicing) || !(p.navigation == q.navigation)) {
+    } else if (newSlices) {
         view3d_->clearResources(true);
         previewResources_->clearSlices();
     }
@@ -408,8 +408,8 @@ void App::remember(const std::string& id) {
 }
 
 bool App::busy() const {
-    return orbiting_ || hdRequested_ || viewDirty_ || view3d_->busy() || readingData() || previewBusy() || screenshotRequest_ || time_ - lastMotion_ < stillSeconds_ + 0.2 ||
-           time_ < voicesUntil_ ||  // delayed sonar tones start from frame()
+    return orbiting_ || hdRequested_ || viewDirty_ || view3d_->busy() || readingData() || previewBusy() || screenshotRequest_ ||
+           time_ - lastMotion_ < stillSeconds_ + 0.2 || time_ < voicesUntil_ ||  // delayed sonar tones start from frame()
            ImGui::IsAnyMouseDown() || (shownMode_ == RenderMode::Navigation && hdWhenStopped_ && !holdNavigation_);
 }
 
