@@ -11,6 +11,18 @@ option(VOL_BUILD_VIEWER "Build the interactive viewer, volumetrics view (GLFW, D
 include(CMakeDependentOption)
 cmake_dependent_option(VOL_BUILD_GL_TESTS "Build the OpenGL tests (ctest label gl)" ON "VOL_BUILD_TESTS;VOL_BUILD_GL" OFF)
 
+# A compiler cache where one is installed. base_dir makes the paths in each command relative to the
+# build, and the working directory stays out of the hash, so a checkout in another folder (CI's fresh
+# clone) reuses what an earlier build compiled. Every path a source needs comes through the command
+# line or one generated file (tests/support/paths.h), never through a definition.
+option(VOL_CCACHE "Compile through ccache when it is installed" ON)
+if(VOL_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(VOL_CCACHE_PROGRAM ccache)
+  if(VOL_CCACHE_PROGRAM)
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_SOURCE_DIR} CCACHE_NOHASHDIR=1 ${VOL_CCACHE_PROGRAM})
+  endif()
+endif()
+
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)

@@ -4,7 +4,7 @@
 # Usage: scripts/bootstrap.sh [fuzz]   (fuzz: also clang-14 and the libFuzzer runtime, for scripts/fuzz.sh)
 set -euo pipefail
 packages=(
-  build-essential cmake ninja-build pkg-config
+  build-essential cmake ninja-build pkg-config ccache
   libfmt-dev libtbb-dev libsqlite3-dev libpng-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libpq-dev postgresql

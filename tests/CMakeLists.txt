@@ -1,14 +1,17 @@
 include(GoogleTest)
 
+# The checkout's and the build's paths, in one generated source (support/paths.h says why).
+configure_file(support/paths.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/support/paths.cpp @ONLY)
+add_library(vol_test_paths STATIC ${CMAKE_CURRENT_BINARY_DIR}/support/paths.cpp)
+target_include_directories(vol_test_paths PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
 # vol_add_test(NAME SOURCES... LIBS lib... [LABELS label...]): one GoogleTest executable per module,
 # each case listed in ctest.
 function(vol_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main vol_warnings)
-  target_compile_definitions(${name} PRIVATE VOL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/files"
-                                             VOL_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  target_link_libraries(${name} PRIVATE ${T_LIBS} vol_test_paths GTest::gtest_main vol_warnings)
   if(T_LABELS)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS "${T_LABELS}")
   else()

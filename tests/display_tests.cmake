@@ -1,10 +1,9 @@
 # Displays: walls of a CAVE through off-axis frusta (scene/walls.h) and the wall command.
 vol_add_test(vol_display_tests SOURCES display/walls_test.cpp display/wall_cli_test.cpp display/sort_last_test.cpp display/head_tracking_test.cpp LIBS vol_render_cpu vol_io GTest::gmock)
-target_compile_definitions(vol_display_tests PRIVATE VOL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(vol_display_tests volumetrics)
 # Under mpirun: sort-last render on 1, 2 and 4 ranks and walls on several (only when built with MPI and IceT).
 if(TARGET vol_dist)
   vol_add_test(vol_mpi_tests SOURCES display/distributed_test.cpp LIBS vol_io fmt::fmt GTest::gmock LABELS mpi)
-  target_compile_definitions(vol_mpi_tests PRIVATE VOL_SOURCE_DIR="${CMAKE_SOURCE_DIR}" VOL_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  target_compile_definitions(vol_mpi_tests PRIVATE VOL_MPIEXEC="${MPIEXEC_EXECUTABLE}")
   add_dependencies(vol_mpi_tests volumetrics)
 endif()

@@ -7,7 +7,6 @@ vol_add_test(robustness_tests
   SOURCES robustness/bad_input_test.cpp robustness/fuzz_regressions_test.cpp robustness/hostile_flags_test.cpp
           robustness/file_policy_test.cpp robustness/limits_test.cpp robustness/data_edges_test.cpp
   LIBS vol_mapping SQLite::SQLite3)
-target_compile_definitions(robustness_tests PRIVATE VOL_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz")
 target_include_directories(robustness_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
 add_dependencies(robustness_tests volumetrics)
 if(TARGET vol_viewer_script)

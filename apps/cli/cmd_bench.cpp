@@ -19,6 +19,7 @@
 #ifdef VOL_HAVE_MPI
 #include "vol/dist/icet_compositor.h"
 #include "vol/dist/session.h"
+#include "vol/base/standard_streams.h"
 #endif
 
 namespace vol::cli {
@@ -203,7 +204,7 @@ void addBenchCommand(CLI::App& app) {
                 std::string error;
                 const auto f = measureInChild(b, n, opts, error);
                 if (!f) {
-                    fmt::print(stderr, "bench: {} N = {}: {}\n", bench::backendName(b), n, error);
+                    note("bench: {} N = {}: {}\n", bench::backendName(b), n, error);
                     continue;
                 }
                 results[{n, static_cast<int>(b)}] = *f;

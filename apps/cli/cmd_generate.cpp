@@ -10,6 +10,7 @@
 #include "vol/base/text.h"
 #include "vol/data/csv_writer.h"
 #include "vol/data/two_sphere.h"
+#include "vol/base/standard_streams.h"
 
 namespace vol::cli {
 
@@ -37,7 +38,7 @@ void addGenerateCommand(CLI::App& app) {
             PhaseProgress progress(fmt::format("writing {}", o->out));
             writeCsv(o->out, table);
         }
-        fmt::print(stderr, "wrote {} records to {}\n", o->settings.records, o->out);
+        note("wrote {} records to {}\n", o->settings.records, shownText(o->out, 256));
     });
 }
 

@@ -19,8 +19,6 @@ namespace {
 constexpr std::size_t kShownBytes = 40;
 std::string shorten(std::string_view s) { return shownText(s, kShownBytes); }
 
-std::string plural(std::size_t n, std::string_view one, std::string_view many) { return fmt::format("{} {}", n, n == 1 ? one : many); }
-
 // Full precision: numbers in shortest round-trip form (every digit the value has, no more), dates
 // at the finest unit either end needs.
 std::string describeRange(const Column& c) {
@@ -55,7 +53,7 @@ std::string describeCategories(const Column& c) {
 }
 
 void printInfo(const Table& t) {
-    fmt::print("source: {}\nrows: {}\ncolumns: {}\n", t.source(), t.rows(), t.columnCount());
+    fmt::print("source: {}\nrows: {}\ncolumns: {}\n", shownText(t.source(), 256), t.rows(), t.columnCount());
     std::size_t w = 4, rw = 5;  // the name and range columns as wide as their widest entry
     std::vector<std::string> ranges;
     for (const Column& c : t.columns()) {

@@ -36,6 +36,7 @@
 #ifdef VOL_HAVE_GL
 #include "vol/render_gl/egl_context.h"
 #include "vol/render_gl/gl_renderer.h"
+#include "vol/base/standard_streams.h"
 #endif
 
 namespace vol::cli {
@@ -78,7 +79,7 @@ void renderSortLast(dist::Session& session, const SceneOptions& options, const s
             drawnBy = "gl: " + context->info().renderer;
         } else {
             context.reset();
-            if (session.root()) fmt::print(stderr, "render: no OpenGL context on every rank; the ranks draw with the CPU renderer\n");
+            if (session.root()) note("render: no OpenGL context on every rank; the ranks draw with the CPU renderer\n");
         }
     }
     SortLastRenderer renderer(session, glRenderer.get(), rgba8);
@@ -110,9 +111,9 @@ void renderSortLast(dist::Session& session, const SceneOptions& options, const s
         if (!session.root()) continue;
         const std::string path = framePath(out, f, orbit).string();
         writePng(path, img);
-        fmt::print(stderr, "wrote {} ({} {} glyphs, {}x{}, {}, {}, sort-last on {} ranks: frame {:.3f} s, slowest part {:.3f} s, IceT {} {} composite "
+        note("wrote {} ({} {} glyphs, {}x{}, {}, {}, sort-last on {} ranks: frame {:.3f} s, slowest part {:.3f} s, IceT {} {} composite "
                            "{:.3f} s, peak memory {:.0f} MiB per rank at most, {} glyphs in two parts or more{})\n",
-                   path, b.scene.glyphs.size(), b.scene.type->name(), img.width, img.height, b.mode == RenderMode::Navigation ? "navigation" : "HD",
+                   shownText(path, 256), b.scene.glyphs.size(), b.scene.type->name(), img.width, img.height, b.mode == RenderMode::Navigation ? "navigation" : "HD",
                    drawnBy, session.size(), frame, drawMax, dist::IceTCompositor::version(), rgba8 ? "rgba8" : "float", composite, peak,
                    renderer.last().straddling,
                    stereo ? fmt::format(", stereo {}", stereoName) : std::string());
@@ -184,7 +185,7 @@ void addRenderCommand(CLI::App& app) {
             context = gl::EglContext::create(&why);
             // the environment, not the input: exit status 4
             if (!context && o->backend == "gl") throw std::runtime_error("--backend gl: no OpenGL 4.3 context: " + why);
-            if (!context) fmt::print(stderr, "render: no OpenGL context ({}); using the CPU renderer\n", why);
+            if (!context) note("render: no OpenGL context ({}); using the CPU renderer\n", why);
             if (context) renderer = std::make_unique<gl::Renderer>();
         }
 #else
@@ -229,10 +230,10 @@ void addRenderCommand(CLI::App& app) {
             }
             if (!o->describe.empty()) {
                 const std::string json = framePath(o->describe, f, o->orbit, ".json").string();
-                const std::string text = describeFrame(*drawn, b, path).dump(2) + "\n";
+                const std::string text = describeFrame(*drawn, b, path).dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
                 writeBytesAtomically(json, std::span<const char>(text.data(), text.size()));
             }
-            fmt::print(stderr, "wrote {} ({} {} glyphs, {}x{}, {}, {}{})\n", path, b.scene.glyphs.size(), b.scene.type->name(),
+            note("wrote {} ({} {} glyphs, {}x{}, {}, {}{})\n", shownText(path, 256), b.scene.glyphs.size(), b.scene.type->name(),
                        img.width, img.height, b.mode == RenderMode::Navigation ? "navigation" : "HD", backend,
                        stereo ? fmt::format(", stereo {}", o->stereo.mode) : std::string());
         }
@@ -322,7 +323,7 @@ void pickRecord(const SceneOptions& options, std::size_t record, bool json, cons
     const std::string where = fmt::format("pixel {},{} (depth {:.4f})", static_cast<long>(loc->px.x), static_cast<long>(loc->px.y), loc->depth);
     if (loc->visible) fmt::print("record {}: visible at {}\n", record, where);
     else if (hiddenBy >= 0) fmt::print("record {}: hidden at {} behind record {}\n", record, where, hiddenBy);
-    else if (hiddenByCluster) fmt::print("record {}: hidden at {} behind the glyph of {}\n", record, where, hiddenByCluster->label);
+    else if (hiddenByCluster) fmt::print("record {}: hidden at {} behind the glyph of {}\n", record, where, shownText(hiddenByCluster->label, 200));
     else fmt::print("record {}: not visible at {}: {}\n", record, where, reason);
 }
 
@@ -376,7 +377,7 @@ void addPickCommand(CLI::App& app) {
         if (!hit) {
             if (o->json) fmt::print("{{\"hit\": false}}\n");
             else fmt::print("nothing at pixel {},{}\n", o->at[0], o->at[1]);
-            if (!o->sound.empty()) fmt::print(stderr, "pick: nothing at pixel {},{}; no sound written to {}\n", o->at[0], o->at[1], o->sound);
+            if (!o->sound.empty()) note("pick: nothing at pixel {},{}; no sound written to {}\n", o->at[0], o->at[1], shownText(o->sound, 256));
             return;
         }
         if (const ClusterGroup* group = b.scene.clusters ? b.scene.clusters->groupOfShell(hit->glyph) : nullptr) {
@@ -393,10 +394,10 @@ void addPickCommand(CLI::App& app) {
             try {
                 samples = audio::renderVoices(std::span(&*voice, 1), settings, 44100);
             } catch (const std::runtime_error& e) {
-                throw InputError(fmt::format("--sound {}: {}", o->sound, e.what()));
+                throw InputError(fmt::format("--sound {}: {}", shownText(o->sound, 256), e.what()));
             }
             audio::writeWav(o->sound, {.channels = 2, .sampleRate = 44100, .samples = std::move(samples)});
-            fmt::print(stderr, "wrote {} (record {}: {:.1f} Hz, {}, heard from ({:.2f}, {:.2f}, {:.2f}))\n", o->sound, hit->record,
+            note("wrote {} (record {}: {:.1f} Hz, {}, heard from ({:.2f}, {:.2f}, {:.2f}))\n", shownText(o->sound, 256), hit->record,
                        voice->hz, o->timbre, voice->direction.x, voice->direction.y, voice->direction.z);
         }
         const std::vector<std::string> mapping = describeMapping(b.mapping, b.table);

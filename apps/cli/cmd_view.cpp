@@ -7,6 +7,7 @@
 #include "scene_options.h"
 #include "viewer.h"
 #include "vol/base/error.h"
+#include "vol/base/output_path.h"
 #include "vol/base/text.h"
 
 namespace vol::cli {
@@ -34,6 +35,7 @@ void addViewCommand(CLI::App& app) {
     addStereoOptions(*cmd, o->stereo);
     cmd->callback([o] {
         requireOneProcess("view");
+        checkOutputDirectory(o->view.screenshotDir, "--screenshot-dir");
         BuiltScene b = buildScene(o->scene);  // checks the data, mapping and flags before any window opens
         viewer::ViewerOptions v = o->view;
         v.source = o->scene.source;

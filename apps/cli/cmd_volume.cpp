@@ -19,6 +19,7 @@
 #include "vol/mapping/glyph_instance.h"
 #include "vol/slicing/shading_volume.h"
 #include "vol/volume/codecs.h"
+#include "vol/base/standard_streams.h"
 
 namespace vol::cli {
 
@@ -159,7 +160,7 @@ void addVolumeCommand(CLI::App& app) {
         if (o->templates) printTemplateStats(*o);
         if (!o->out.empty()) {
             writePng(o->out, middleSlice(type->voxelize(p, o->d), o->scale));
-            fmt::print(stderr, "wrote the middle slice to {}\n", o->out);
+            note("wrote the middle slice to {}\n", shownText(o->out, 256));
         }
     });
 }

@@ -15,6 +15,7 @@
 #include "vol/base/error.h"
 #include "vol/base/output_path.h"
 #include "vol/base/progress.h"
+#include "vol/base/text.h"
 #include "vol/io/head_tracking.h"
 #include "vol/io/png.h"
 #include "vol/render_cpu/cpu_renderer.h"
@@ -23,6 +24,7 @@
 #include "vol/scene/walls.h"
 #ifdef VOL_HAVE_MPI
 #include "vol/dist/session.h"
+#include "vol/base/standard_streams.h"
 #endif
 
 namespace vol::cli {
@@ -77,6 +79,10 @@ void addWallCommand(CLI::App& app) {
         "wall", "Render the scene on display walls (a CAVE): one PNG per wall of a configuration file, each through the frustum of the "
                 "wall as the head sees it (CPU renderer); under mpirun, one rank per wall with the head broadcast and frames locked");
     addSceneOptions(*cmd, o->scene);
+    // Each wall's frustum and pixels come from the configuration and the head: the camera and image
+    // flags would be ignored, so they are not taken.
+    for (const char* flag : {"--azimuth", "--elevation", "--zoom", "--perspective", "--fov", "--target", "--width", "--height"})
+        cmd->remove_option(cmd->get_option(flag));
     cmd->add_option("--config", o->config,
                     "FILE.json: the walls (corners in room coordinates, pixels), the head, room_to_world, stereo (README: Display walls)")
         ->required()
@@ -122,7 +128,7 @@ void addWallCommand(CLI::App& app) {
             }
             if (rank == 0 && udp->count() > 0) {
                 receiver = std::make_unique<UdpHeadReceiver>(o->headUdp);
-                fmt::print(stderr, "wall: listening for head positions on UDP port {}\n", receiver->port());
+                note("wall: listening for head positions on UDP port {}\n", receiver->port());
             }
             built.emplace(buildScene(o->scene));
         });
@@ -140,7 +146,7 @@ void addWallCommand(CLI::App& app) {
         if (rank == 0) {
             reportRecords(b, "wall");
             if (ranks > static_cast<int>(config.walls.size()))
-                fmt::print(stderr, "wall: {} ranks for {} walls: ranks {} to {} have no wall\n", ranks, config.walls.size(), config.walls.size(), ranks - 1);
+                note("wall: {} ranks for {} walls: ranks {} to {} have no wall\n", ranks, config.walls.size(), config.walls.size(), ranks - 1);
         }
         b.scene.prefs.legend = false;  // a legend on every wall would repeat; the axes and grid stay in the room
         GlyphResources resources(b.scene.prefs.resolution, b.scene.prefs.templateLevels);
@@ -152,7 +158,7 @@ void addWallCommand(CLI::App& app) {
             if (rank == 0 && receiver) {
                 const auto p = receiver->newest(f == 0 ? static_cast<int>(o->headWait * 1000.0) : 0);
                 if (!p && f == 0) {
-                    fmt::print(stderr, "wall: no head position on UDP port {} within {:g} s; the configuration's until one comes\n", receiver->port(),
+                    note("wall: no head position on UDP port {} within {:g} s; the configuration's until one comes\n", receiver->port(),
                                o->headWait);
                 }
                 if (p) at = *p;
@@ -176,7 +182,7 @@ void addWallCommand(CLI::App& app) {
                 if (!mine(i)) continue;
                 const std::string path = outPath(config.walls[i], f);
                 writePng(path, drawn[k].second);
-                fmt::print(stderr, "wrote {} (wall {}, {}x{}, {} glyphs, head {:g},{:g},{:g}{}{}, {:.2f} s)\n", path, config.walls[i].name,
+                note("wrote {} (wall {}, {}x{}, {} glyphs, head {:g},{:g},{:g}{}{}, {:.2f} s)\n", shownText(path, 256), shownText(config.walls[i].name, 64),
                            drawn[k].second.width, drawn[k].second.height, b.scene.glyphs.size(), at.x, at.y, at.z,
                            stereo ? fmt::format(", stereo {}", stereoModeName(config.stereo.mode)) : std::string(),
                            ranks > 1 ? fmt::format(", rank {}", rank) : std::string(), seconds);
@@ -184,7 +190,7 @@ void addWallCommand(CLI::App& app) {
             }
         }
         if (receiver && receiver->ignored() > 0)
-            fmt::print(stderr, "wall: {} of {} UDP datagrams were not head positions (expected \"X Y Z\")\n", receiver->ignored(), receiver->received());
+            note("wall: {} of {} UDP datagrams were not head positions (expected \"X Y Z\")\n", receiver->ignored(), receiver->received());
     });
 }
 

@@ -20,6 +20,10 @@ CLI::Validator wholeNumber(unsigned long long max = ~0ull);
 /// A path or a source name that is not the empty string.
 CLI::Validator nonEmpty(const std::string& expected);
 
+/// Every option of the app and its subcommands that takes a value refuses an empty one (added last,
+/// once the subcommands have their options).
+void refuseEmptyValues(CLI::App& app);
+
 /// --memory-budget, --timeout, --max-rows: set the process's resource limits (vol/base/limits.h)
 /// as soon as they are parsed.
 void addLimitOptions(CLI::App& cmd);

@@ -27,6 +27,7 @@
 #include "distributed.h"
 #include "vol/base/error.h"
 #include "vol/base/interrupt.h"
+#include "vol/base/standard_streams.h"
 #include "vol/base/text.h"
 #ifdef VOL_HAVE_MPI
 #include "vol/dist/session.h"
@@ -91,11 +92,22 @@ int runDistributed(int argc, char** argv) {
 }
 #endif
 
+// The command's status, or 4 when what it wrote to standard output did not all arrive (a full disk,
+// a closed descriptor): the work is lost to whoever reads it.
+int finish(int code) {
+    if (const std::string failed = vol::finishStandardOutput(); !failed.empty() && code == 0) {
+        std::fprintf(stderr, "volumetrics: error: standard output: %s; what the command wrote there is lost\n", failed.c_str());
+        return kExitFailure;
+    }
+    return code;
+}
+
 int main(int argc, char** argv) {
+    vol::guardStandardDescriptors();
 #ifdef VOL_HAVE_MPI
-    if (vol::dist::launchedByMpi()) return runDistributed(argc, argv);
+    if (vol::dist::launchedByMpi()) return finish(runDistributed(argc, argv));
 #endif
-    return run(argc, argv);
+    return finish(run(argc, argv));
 }
 
 int run(int argc, char** argv) {
@@ -117,6 +129,7 @@ int run(int argc, char** argv) {
 #endif
     vol::cli::addBenchCommand(app);
     vol::cli::addWallCommand(app);
+    vol::cli::refuseEmptyValues(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::RuntimeError& e) {

@@ -33,6 +33,14 @@ CLI::Validator nonEmpty(const std::string& expected) {
         "");
 }
 
+void refuseEmptyValues(CLI::App& app) {
+    // A flag given an empty value ("--describe ''", "-o ''") never means "the default": it is refused
+    // naming the flag, before any work starts. Flags without a value (--json) take none.
+    for (CLI::Option* opt : app.get_options([](CLI::Option* o) { return o->get_type_size_max() > 0 && o->get_items_expected_max() > 0; }))
+        opt->check(nonEmpty("a value"));
+    for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) refuseEmptyValues(*sub);
+}
+
 void addLimitOptions(CLI::App& cmd) {
     const auto* g = "Limits";
     cmd.add_option_function<std::string>(

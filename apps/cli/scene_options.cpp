@@ -9,6 +9,7 @@
 #include "vol/mapping/glyph_instance.h"
 #include "vol/scene/plot_overlay.h"
 #include "vol/scene/plot_scene.h"
+#include "vol/base/standard_streams.h"
 
 #include <algorithm>
 #include <cmath>
@@ -223,12 +224,12 @@ void reportRecords(const BuiltScene& b, const char* command) {
     if (r.drawn < r.total) {
         std::string why;
         for (const auto& [reason, n] : r.notDrawn) why += fmt::format("{}{} ({})", why.empty() ? "" : ", ", reason, n);
-        fmt::print(stderr, "{}: {} of {} {} not drawn: {}\n", command, r.total - r.drawn, r.total, r.total == 1 ? "record" : "records", why);
+        note("{}: {} of {} {} not drawn: {}\n", command, r.total - r.drawn, r.total, r.total == 1 ? "record" : "records", why);
     }
     if (!r.drawnMissing.empty()) {
         std::string what;
         for (const auto& [name, n] : r.drawnMissing) what += fmt::format("{}{} ({})", what.empty() ? "" : ", ", name, n);
-        fmt::print(stderr, "{}: drawn {} although missing: {}\n", command, r.missing == MissingMode::Shelf ? "on a shelf or at a default" : "at a default, ringed",
+        note("{}: drawn {} although missing: {}\n", command, r.missing == MissingMode::Shelf ? "on a shelf or at a default" : "at a default, ringed",
                    what);
     }
 }

@@ -13,6 +13,8 @@
 #include "vol/audio/spatial.h"
 #include "vol/base/atomic_file.h"
 #include "vol/base/error.h"
+#include "vol/base/text.h"
+#include "vol/io/png.h"
 #include "vol/mapping/glyph_instance.h"
 #include "vol/render_cpu/software_renderer.h"
 #include "vol/scene/plot_overlay.h"
@@ -166,6 +168,7 @@ void App::rebuildInstances() {
         // A grouping the new mapping or table cannot make (a nominal dimension on x, a column gone):
         // the records are drawn without it, and the panel says why.
         message_ = fmt::format("no cluster glyphs: {}", e.what());
+        messageIsError_ = true;
         plot.cluster = nullptr;
         makePlotScene(scene_, mapping_, table_, plot);
     }
@@ -419,6 +422,23 @@ std::optional<std::filesystem::path> App::takeScreenshotRequest() {
     return r;
 }
 
+void App::nextScreenshot() {
+    screenshotRequest_ = std::filesystem::path(options_.screenshotDir) / fmt::format("volumetrics-{:03d}.png", screenshotCount_++);
+}
+
+std::string App::saveScreenshot(const std::filesystem::path& path, const RgbaImage& image) {
+    try {
+        writePng(path, image);
+        message_ = "wrote " + shownText(path.string(), 200);
+        messageIsError_ = false;
+        return {};
+    } catch (const std::exception& e) {
+        message_ = "screenshot not written: " + shownText(e.what(), 400);
+        messageIsError_ = true;
+        return message_;
+    }
+}
+
 void App::drawViewBeneath(int framebufferWidth, int framebufferHeight) const {
     if (!view_ || !viewRect_) return;
     const ImGuiIO& io = ImGui::GetIO();
@@ -535,8 +555,7 @@ void App::handleKeys(float dt) {
         projectionPref_ = camera_.projection == Projection::Orthographic ? 0 : 1;
     }
     if (ImGui::IsKeyPressed(key::Home, false) || ImGui::IsKeyPressed(key::H, false)) camera_ = homeCamera();
-    if (ImGui::IsKeyPressed(key::P, false) || ImGui::IsKeyPressed(key::F12, false))
-        screenshotRequest_ = std::filesystem::path(options_.screenshotDir) / fmt::format("volumetrics-{:03d}.png", screenshotCount_++);
+    if (ImGui::IsKeyPressed(key::P, false) || ImGui::IsKeyPressed(key::F12, false)) nextScreenshot();
     if (ImGui::IsKeyPressed(key::F1, false)) help_ = !help_;
     if (ImGui::IsKeyPressed(key::Escape, false)) quit_ = true;
 }
@@ -1041,8 +1060,7 @@ void App::drawRunPanel() {
     remember("button:orbit");
     if (ImGui::Button("Reset camera (H)")) camera_ = homeCamera();
     ImGui::SameLine();
-    if (ImGui::Button("Screenshot (P)"))
-        screenshotRequest_ = std::filesystem::path(options_.screenshotDir) / fmt::format("volumetrics-{:03d}.png", screenshotCount_++);
+    if (ImGui::Button("Screenshot (P)")) nextScreenshot();
     remember("button:screenshot");
     ImGui::SetNextItemWidth(220);
     ImGui::InputText("##mappingpath", &mappingPath_);
@@ -1053,8 +1071,10 @@ void App::drawRunPanel() {
         try {
             action();
             message_ = done + mappingPath_;
+            messageIsError_ = false;
         } catch (const std::exception& e) {
             message_ = e.what();
+            messageIsError_ = true;
         }
     };
     if (ImGui::Button("Save")) mappingFile("saved ", [&] { saveMapping(mappingPath_); });
@@ -1106,6 +1126,10 @@ void App::drawStatusBar() {
     if (readingData()) working += " | reading data";
     const FrameCounts& c = view3d_->shown().counts;
     const double mib = 1.0 / (1024.0 * 1024.0);
+    if (messageIsError_ && !message_.empty()) {
+        ImGui::TextColored(ImVec4(1.0f, 0.55f, 0.4f, 1.0f), "%s", message_.c_str());
+        ImGui::SameLine();
+    }
     ImGui::Text("%s | %zu %s glyphs (%zu impostors, %zu stacks, %zu near) | 3D frame %.1f ms (%.1f fps, slicing %.0f ms)%s | UI %.0f fps | "
                 "templates %.1f MiB (unreduced %.1f) | %s | %s%s",
                 shownMode_ == RenderMode::HighDetail ? "HD" : "navigation", scene_.glyphs.size(), std::string(scene_.type->name()).c_str(),

@@ -76,6 +76,11 @@ public:
     /// A screenshot asked for this frame (key P / F12, the Run panel, a script): where to write the window.
     std::optional<std::filesystem::path> takeScreenshotRequest();
     void requestScreenshot(const std::filesystem::path& path) { screenshotRequest_ = path; }
+    /// Writes a screenshot the loop took. A failure (the folder gone, the disk full) is said in the status
+    /// bar and the Run panel, and the viewer goes on; returns the error, "" when written.
+    std::string saveScreenshot(const std::filesystem::path& path, const RgbaImage& image);
+    /// What the status bar says of the last action that failed ("" when none).
+    std::string statusAlert() const { return messageIsError_ ? message_ : std::string(); }
 
     // ---- queries (status bar, scripts, tests) ----
     const Table& table() const { return table_; }
@@ -324,6 +329,8 @@ private:
     std::chrono::steady_clock::time_point lastFrame_ = std::chrono::steady_clock::now();
     std::string mappingPath_ = "mapping.json";
     std::string message_;  // last action's result, shown in the Run panel
+    bool messageIsError_ = false;  // and in the status bar while it is an error
+    void nextScreenshot();     // asks for the next numbered screenshot in --screenshot-dir
     std::size_t recordsPref_ = 0;
     // The data panel: the fields, the listing of the typed path's directory, the SQLite/PostgreSQL tables.
     std::string dataPath_, dataTable_, dataQuery_, dataError_, dataMessage_, listedFor_;

@@ -55,7 +55,7 @@ struct HeadlessViewer::Impl {
         RgbaImage shot;
         const auto request = app->takeScreenshotRequest();
         if (request || (player && player->wantsWindow())) shot = window->read(true);
-        if (request) writePng(*request, shot);
+        if (request) app->saveScreenshot(*request, shot);
         if (player) player->afterFrame(*app, shot);
     }
 };

@@ -16,6 +16,7 @@
 #include "vol/base/error.h"
 #include "vol/base/input_file.h"
 #include "vol/base/limits.h"
+#include "vol/base/text.h"
 #include "vol/io/png.h"
 #include "vol/render_gl/render_target.h"
 
@@ -95,8 +96,9 @@ int runViewer(const ViewerOptions& options) {
             const auto request = app.takeScreenshotRequest();
             if (request || (player && player->wantsWindow())) shot = gl::readFramebuffer(0, w, h, true);
             if (request) {
-                writePng(*request, shot);
-                std::fprintf(stderr, "volumetrics view: wrote %s\n", request->string().c_str());
+                const std::string failed = app.saveScreenshot(*request, shot);
+                if (failed.empty()) std::fprintf(stderr, "volumetrics view: wrote %s\n", shownText(request->string(), 400).c_str());
+                else std::fprintf(stderr, "volumetrics view: %s\n", failed.c_str());
             }
             if (player) {
                 player->afterFrame(app, shot);

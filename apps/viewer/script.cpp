@@ -231,13 +231,12 @@ void ScriptPlayer::afterFrame(App& app, const RgbaImage& window) {
             fail("the view did not reach HD in 600 frames");
             next();
         }
-    } else if (cmd == "screenshot") {
-        lastWindow_ = window;
-        if (window.pixels.empty()) fail("no window image");
-        else writePng(c.words[1], window);
-        next();
-    } else if (cmd == "screenshot-view") {
-        writePng(c.words[1], app.viewImage());
+    } else if (cmd == "screenshot" || cmd == "screenshot-view") {
+        // A picture that cannot be written is a failed check; the script goes on.
+        if (cmd == "screenshot") lastWindow_ = window;
+        const RgbaImage& picture = cmd == "screenshot" ? window : app.viewImage();
+        if (picture.pixels.empty()) fail(cmd == "screenshot" ? "no window image" : "no view image");
+        else if (const std::string failed = app.saveScreenshot(c.words[1], picture); !failed.empty()) fail(failed);
         next();
     } else if (cmd == "mark") {
         marked_ = app.viewImage();

@@ -3,9 +3,10 @@
 set(VOL_SRC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 
 add_library(vol_base STATIC base/error.cpp base/atomic_file.cpp base/text.cpp base/validate.cpp base/limits.cpp
-                            base/input_file.cpp base/output_path.cpp base/interrupt.cpp base/progress.cpp)
+                            base/input_file.cpp base/output_path.cpp base/interrupt.cpp base/progress.cpp
+                            base/standard_streams.cpp base/json_document.cpp)
 target_include_directories(vol_base PUBLIC ${VOL_SRC})
-target_link_libraries(vol_base PUBLIC fmt::fmt Threads::Threads PRIVATE vol_warnings)
+target_link_libraries(vol_base PUBLIC fmt::fmt Threads::Threads nlohmann_json::nlohmann_json PRIVATE vol_warnings)
 # operator new for the executables: large blocks on transparent huge pages (base/large_allocations.cpp).
 add_library(vol_large_allocations OBJECT base/large_allocations.cpp)
 target_link_libraries(vol_large_allocations PRIVATE vol_warnings)
@@ -22,7 +23,7 @@ target_link_libraries(vol_volume PUBLIC vol_base PRIVATE vol_warnings)
 
 add_library(vol_glyphs STATIC glyphs/feature.cpp glyphs/palette.cpp glyphs/glyph_type.cpp glyphs/cross.cpp
                               glyphs/diamond.cpp glyphs/hourglass.cpp glyphs/registry.cpp glyphs/template_cache.cpp
-                              glyphs/implicit_shape.cpp glyphs/file_glyph.cpp glyphs/json_positions.cpp glyphs/glyph_file.cpp)
+                              glyphs/implicit_shape.cpp glyphs/file_glyph.cpp glyphs/glyph_file.cpp)
 target_link_libraries(vol_glyphs PUBLIC vol_volume TBB::tbb PRIVATE nlohmann_json::nlohmann_json vol_warnings)
 
 add_library(vol_mapping STATIC mapping/mapping.cpp mapping/glyph_instance.cpp mapping/instances.cpp)

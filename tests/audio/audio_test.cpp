@@ -15,12 +15,13 @@
 #include "vol/audio/wav.h"
 #include "vol/base/error.h"
 #include "vol/glyphs/glyph_type.h"
+#include "support/paths.h"
 
 namespace vol::audio {
 namespace {
 
 std::filesystem::path outputDir() {
-    const auto d = std::filesystem::path(VOL_BINARY_DIR) / "test-output" / "audio";
+    const auto d = std::filesystem::path(vol::test::binaryDir()) / "test-output" / "audio";
     std::filesystem::create_directories(d);
     return d;
 }

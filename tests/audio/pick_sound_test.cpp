@@ -13,12 +13,13 @@
 #include "vol/audio/wav.h"
 #include "vol/base/error.h"
 #include "vol/scene/camera.h"
+#include "support/paths.h"
 
 namespace vol {
 namespace {
 
 std::filesystem::path outputDir() {
-    const auto d = std::filesystem::path(VOL_BINARY_DIR) / "test-output" / "audio";
+    const auto d = std::filesystem::path(vol::test::binaryDir()) / "test-output" / "audio";
     std::filesystem::create_directories(d);
     return d;
 }

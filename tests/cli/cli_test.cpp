@@ -13,6 +13,7 @@
 #include "support/cli_run.h"
 #include "support/core_test_util.h"
 #include "vol/io/png.h"
+#include "support/paths.h"
 
 using ::testing::HasSubstr;
 using ::testing::Not;
@@ -21,7 +22,7 @@ namespace {
 
 using vol::test::CliRun;
 using vol::test::kCli;
-const std::string kData = VOL_TEST_DATA_DIR;
+const std::string kData = vol::test::testDataDir();
 
 std::string quote(const std::string& s) { return vol::test::shellQuote(s); }
 CliRun run(const std::string& args) { return vol::test::runCli(args); }

@@ -8,6 +8,7 @@
 
 #include "robustness/cli_runner.h"
 #include "vol/io/png.h"
+#include "support/paths.h"
 
 using ::testing::HasSubstr;
 using vol::test::CliResult;
@@ -15,7 +16,7 @@ using vol::test::runCli;
 
 namespace {
 
-std::string examplePath(const std::string& name) { return std::string(VOL_TEST_DATA_DIR) + "/../../../glyphs/" + name; }
+std::string examplePath(const std::string& name) { return std::string(vol::test::testDataDir()) + "/../../../glyphs/" + name; }
 
 // Pixels brighter than the black background (the glyphs and the grid).
 std::size_t litPixels(const vol::RgbaImage& image) {

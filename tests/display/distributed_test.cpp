@@ -11,6 +11,7 @@
 #include "support/cli_run.h"
 #include "support/image_compare.h"
 #include "vol/io/png.h"
+#include "support/paths.h"
 
 using ::testing::HasSubstr;
 using vol::test::runCli;
@@ -120,7 +121,7 @@ TEST(MpiRender, BadInputEndsEveryRankWithOneMessage) {
 }
 
 TEST(MpiWall, EachRankDrawsItsWallsAsOneProcessDoes) {
-    const std::string cave = std::string(VOL_SOURCE_DIR) + "/docs/displays/cave3.json";
+    const std::string cave = std::string(vol::test::sourceDir()) + "/docs/displays/cave3.json";
     const std::string one = (outDir() / "cave1").string(), three = (outDir() / "cave3").string(), two = (outDir() / "cave2").string();
     const auto r1 = runCli("wall --config " + shellQuote(cave) + " -n 120 -o " + shellQuote(one));
     ASSERT_EQ(r1.status, 0) << r1.output;

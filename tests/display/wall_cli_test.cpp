@@ -17,6 +17,7 @@
 #include "support/cli_run.h"
 #include "vol/io/head_tracking.h"
 #include "vol/io/png.h"
+#include "support/paths.h"
 
 using ::testing::HasSubstr;
 using vol::test::runCli;
@@ -26,7 +27,7 @@ namespace {
 
 std::filesystem::path outDir() { return vol::test::testOutputDir("walls"); }
 
-const std::string kCave = std::string(VOL_SOURCE_DIR) + "/docs/displays/cave3.json";
+const std::string kCave = std::string(vol::test::sourceDir()) + "/docs/displays/cave3.json";
 
 TEST(WallCli, WritesOnePicturePerWall) {
     const std::string prefix = (outDir() / "cave").string();

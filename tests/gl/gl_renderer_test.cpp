@@ -20,6 +20,7 @@
 #include "vol/scene/walls.h"
 #include "vol/render_gl/egl_context.h"
 #include "vol/render_gl/gl_renderer.h"
+#include "support/paths.h"
 
 namespace vol {
 namespace {
@@ -37,7 +38,7 @@ constexpr test::ImageTolerance kTolerance{.pixelDelta = 24, .maxDifferingPercent
 constexpr test::ImageTolerance kHardwareTolerance{.pixelDelta = 24, .maxDifferingPercent = 0.8, .maxMeanDelta = 0.5};
 constexpr test::ImageTolerance kGlyphTolerance{.pixelDelta = 2, .maxDifferingPercent = 0.5, .maxMeanDelta = 0.15};
 
-std::filesystem::path outputDir() { return std::filesystem::path(VOL_BINARY_DIR) / "test-output" / "gl"; }
+std::filesystem::path outputDir() { return std::filesystem::path(vol::test::binaryDir()) / "test-output" / "gl"; }
 
 struct TestScene {
     Table table;
@@ -255,7 +256,7 @@ TEST_F(GlRenderer, AppearanceFeaturesMatchCpu) {
 // and the arrow posed, so that its head points in every direction.
 TEST_F(GlRenderer, GlyphFileTypesMatchCpu) {
     for (const char* glyph : {"superquadric", "arrow"}) {
-        if (!findGlyphType(glyph)) loadGlyphFile(std::string(VOL_TEST_DATA_DIR) + "/../../../glyphs/" + glyph + ".json");
+        if (!findGlyphType(glyph)) loadGlyphFile(std::string(vol::test::testDataDir()) + "/../../../glyphs/" + glyph + ".json");
         TestScene t = makeScene(60, glyph, {"shape=Trend", "pose=Radius", "heading=X", "colour1=Y", "specular=Z"});
         Camera cam;
         cam.zoom = 1.6f;

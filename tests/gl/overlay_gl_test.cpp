@@ -14,6 +14,7 @@
 #include "vol/render_gl/gl_renderer.h"
 #include "vol/scene/plot_overlay.h"
 #include "vol/scene/plot_scene.h"
+#include "support/paths.h"
 
 namespace vol {
 namespace {
@@ -25,7 +26,7 @@ namespace {
 constexpr test::ImageTolerance kFrame{.pixelDelta = 24, .maxDifferingPercent = 1.0, .maxMeanDelta = 0.6};
 constexpr test::ImageTolerance kSprites{.pixelDelta = 1, .maxDifferingPercent = 0.0, .maxMeanDelta = 0.01};
 
-std::filesystem::path outputDir() { return std::filesystem::path(VOL_BINARY_DIR) / "test-output" / "gl"; }
+std::filesystem::path outputDir() { return std::filesystem::path(vol::test::binaryDir()) / "test-output" / "gl"; }
 
 class GlOverlay : public ::testing::Test {
 protected:

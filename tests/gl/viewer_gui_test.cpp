@@ -31,12 +31,13 @@
 #include "vol/render_cpu/software_renderer.h"
 #include "vol/scene/picking.h"
 #include "vol/scene/stereo.h"
+#include "support/paths.h"
 
 namespace vol::viewer {
 namespace {
 
 std::filesystem::path outputDir() {
-    const auto d = std::filesystem::path(VOL_BINARY_DIR) / "test-output" / "viewer";
+    const auto d = std::filesystem::path(vol::test::binaryDir()) / "test-output" / "viewer";
     std::filesystem::create_directories(d);
     return d;
 }

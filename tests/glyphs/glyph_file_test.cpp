@@ -13,7 +13,8 @@
 #include "vol/base/error.h"
 #include "vol/glyphs/file_glyph.h"
 #include "vol/glyphs/glyph_file.h"
-#include "vol/glyphs/json_positions.h"
+#include "vol/base/json_document.h"
+#include "support/paths.h"
 
 using ::testing::HasSubstr;
 using vol::Feature;
@@ -22,7 +23,7 @@ using vol::LabelVolume;
 
 namespace {
 
-std::string examplePath(const std::string& name) { return std::string(VOL_TEST_DATA_DIR) + "/../../../glyphs/" + name; }
+std::string examplePath(const std::string& name) { return std::string(vol::test::testDataDir()) + "/../../../glyphs/" + name; }
 
 std::string readText(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
@@ -246,7 +247,7 @@ TEST(GlyphFile, ErrorsNameLineColumnAndField) {
         {head + "{\"type\": \"box\", \"radii\": [1, 1e-320, 1]}" + tail, "materials[0].solid.radii[1]: expected a positive number (1e-6 to 10), got 1e-320"},
         {head + "{\"type\": \"box\", \"radii\": [1, 1]}" + tail, "bad.json:4: column 38: materials[0].solid.radii: expected an array of 3 numbers"},
         {head + "{\"type\": \"box\", \"radii\": [1, 1, 1], \"size\": 2}" + tail, "bad.json:4: column 49: materials[0].solid: unknown key \"size\""},
-        {head + "{\"type\": \"box\", \"radii\": [1, 1, 1], \"type\": \"box\"}" + tail, "bad.json:4: column 49: this key appears twice"},
+        {head + "{\"type\": \"box\", \"radii\": [1, 1, 1], \"type\": \"box\"}" + tail, "bad.json:4: column 49: key \"type\" appears twice"},
         {head + "{\"type\": \"box\", \"radii\": [1, 1, {\"from\": 0.5, \"to\": 1, \"by\": \"size\"}]}" + tail,
          "materials[0].solid.radii[2].by: expected \"shape\" or \"sand_height\""},
         {head + "{\"type\": \"revolution\", \"profile\": [[0, 1],\n [-0.5, 1]]}" + tail, "bad.json:5: column 3: materials[0].solid.profile[1][0]: expected b at least"},
@@ -328,7 +329,7 @@ TEST(GlyphFile, LoadRegistersOnceAndRefusesClashes) {
 
 // The README's example ("Glyphs of your own", the first json block) is a valid glyph file.
 TEST(GlyphFile, ReadmeExampleParses) {
-    const std::string readme = readText(std::string(VOL_TEST_DATA_DIR) + "/../../../README.md");
+    const std::string readme = readText(std::string(vol::test::testDataDir()) + "/../../../README.md");
     const std::size_t section = readme.find("### Glyphs of your own");
     ASSERT_NE(section, std::string::npos);
     const std::size_t begin = readme.find("```json\n", section);

@@ -8,6 +8,7 @@
 #include "vol/glyphs/glyph_file.h"
 #include "vol/glyphs/glyph_type.h"
 #include "vol/volume/reduced_form.h"
+#include "support/paths.h"
 
 using vol::GlyphType;
 using vol::LabelVolume;
@@ -61,7 +62,7 @@ class ReducedFormExact : public ::testing::TestWithParam<std::string> {
 protected:
     const GlyphType& type() const {
         if (const GlyphType* t = vol::findGlyphType(GetParam())) return *t;
-        return vol::loadGlyphFile(std::string(VOL_TEST_DATA_DIR) + "/../../../glyphs/" + GetParam() + ".json");
+        return vol::loadGlyphFile(std::string(vol::test::testDataDir()) + "/../../../glyphs/" + GetParam() + ".json");
     }
 };
 

@@ -79,8 +79,8 @@ TEST(MappingJson, GlyphOnly) {
 
 TEST(MappingJson, NotJson) {
     const std::string m = errorOf("{\"glyph\": \"cross\", ");
-    EXPECT_THAT(m, StartsWith("m.json: "));
-    EXPECT_THAT(m, HasSubstr("not valid JSON"));
+    // FILE:LINE: column C, where the parser stopped, as every JSON file the tool reads says it
+    EXPECT_THAT(m, StartsWith("m.json:1: column 20: not valid JSON: "));
     EXPECT_THAT(errorOf("glyph = cross"), HasSubstr("not valid JSON"));
 }
 

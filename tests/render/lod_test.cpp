@@ -12,6 +12,7 @@
 
 #include "render/render_helpers.h"
 #include "support/image_compare.h"
+#include "support/paths.h"
 
 namespace vol {
 namespace {
@@ -34,7 +35,7 @@ void denseSlicing(ScenePreferences& p) {
 double blurredDifference(const std::string& name, const RgbaImage& a, const RgbaImage& b) {
     const test::LitDifference d = test::compareLit(test::boxBlurred(a, 2), test::boxBlurred(b, 2));
     std::printf("[ lod ] %s: %zu lit pixels, blurred mean difference %.2f\n", name.c_str(), d.lit, d.mean);
-    if (std::getenv("VOL_LOD_TEST_IMAGES")) test::writeComparison(std::filesystem::path(VOL_BINARY_DIR) / "image-diffs", name, a, b);
+    if (std::getenv("VOL_LOD_TEST_IMAGES")) test::writeComparison(std::filesystem::path(vol::test::binaryDir()) / "image-diffs", name, a, b);
     EXPECT_GT(d.lit, 2000u) << name;
     return d.mean;
 }
@@ -86,7 +87,7 @@ TEST(LevelOfDetail, ACloseUpLooksSolid) {
     const RgbaImage banded = renderWith(s, cam, 500, 500, stacksOnly);
     const test::LitDifference d = test::compareLit(near, reference), b = test::compareLit(banded, reference);
     std::printf("[ lod ] close-up: mean %.2f, %.1f%% > 24; 16 planes: mean %.2f, %.1f%% > 24\n", d.mean, d.overPercent, b.mean, b.overPercent);
-    if (std::getenv("VOL_LOD_TEST_IMAGES")) test::writeComparison(std::filesystem::path(VOL_BINARY_DIR) / "image-diffs", "closeup", near, reference);
+    if (std::getenv("VOL_LOD_TEST_IMAGES")) test::writeComparison(std::filesystem::path(vol::test::binaryDir()) / "image-diffs", "closeup", near, reference);
     EXPECT_GT(d.lit, 100000u);
     EXPECT_LE(d.mean, 8.0);
     EXPECT_LE(d.overPercent, 10.0);

@@ -11,6 +11,7 @@
 #include "support/image_compare.h"
 #include "vol/scene/shading.h"
 #include "vol/slicing/slice_plane.h"
+#include "support/paths.h"
 
 namespace vol {
 namespace {
@@ -101,7 +102,7 @@ void check(const char* name, ScenePreferences prefs, double maxMean) {
     std::printf("[ overlap ] %s: slice by slice mean %.2f (%.1f%% > 24); glyph by glyph mean %.2f (%.1f%% > 24)\n", name, t.mean,
                 t.overPercent, a.mean, a.overPercent);
     if (std::getenv("VOL_LOD_TEST_IMAGES")) {
-        const auto dir = std::filesystem::path(VOL_BINARY_DIR) / "image-diffs";
+        const auto dir = std::filesystem::path(vol::test::binaryDir()) / "image-diffs";
         test::writeComparison(dir, std::string(name) + "_together", together, truth);
         test::writeComparison(dir, std::string(name) + "_apart", apart, truth);
     }

@@ -15,6 +15,7 @@
 #include "support/image_compare.h"
 #include "render/render_helpers.h"
 #include "vol/scene/shading.h"
+#include "support/paths.h"
 
 namespace vol {
 namespace {
@@ -135,8 +136,8 @@ TEST(Pose, EachAngleChangesThePicture) {
         // Same values, same picture (the comparison is not noise).
         EXPECT_EQ(changedPercentOfGlyphPixels(a, draw(lo)), 0.0);
         if (changed <= kVisible) {
-            writePng(std::filesystem::path(VOL_BINARY_DIR) / "pose_a.png", a);
-            writePng(std::filesystem::path(VOL_BINARY_DIR) / "pose_b.png", b);
+            writePng(std::filesystem::path(vol::test::binaryDir()) / "pose_a.png", a);
+            writePng(std::filesystem::path(vol::test::binaryDir()) / "pose_b.png", b);
         }
     }
 }

@@ -12,11 +12,12 @@
 #include "vol/data/two_sphere.h"
 #include "vol/io/png.h"
 #include "vol/render_cpu/software_renderer.h"
+#include "support/paths.h"
 
 namespace vol {
 namespace {
 
-const std::filesystem::path kReferenceDir = std::filesystem::path(VOL_TEST_DATA_DIR).parent_path().parent_path() / "reference";
+const std::filesystem::path kReferenceDir = std::filesystem::path(vol::test::testDataDir()).parent_path().parent_path() / "reference";
 constexpr test::ImageTolerance kTolerance{.pixelDelta = 16, .maxDifferingPercent = 0.5, .maxMeanDelta = 0.5};
 
 void checkAgainstReference(const std::string& name, const RgbaImage& actual) {
@@ -30,7 +31,7 @@ void checkAgainstReference(const std::string& name, const RgbaImage& actual) {
     const test::ImageDifference d = test::compareImages(actual, expected, kTolerance);
     EXPECT_GT(d.nonBlackPercent, 1.0) << "reference looks blank";
     if (!d.within(kTolerance)) {
-        const auto diff = test::writeComparison(std::filesystem::path(VOL_BINARY_DIR) / "image-diffs", name, actual, expected);
+        const auto diff = test::writeComparison(std::filesystem::path(vol::test::binaryDir()) / "image-diffs", name, actual, expected);
         ADD_FAILURE() << name << ": " << d.differingPercent << "% of pixels differ (max " << kTolerance.maxDifferingPercent
                       << "%), mean delta " << d.meanDelta << " (max " << kTolerance.maxMeanDelta << "); see " << diff;
     }

@@ -8,6 +8,7 @@
 #include "vol/glyphs/hourglass.h"
 #include "vol/io/png.h"
 #include "vol/scene/picking.h"
+#include "support/paths.h"
 
 namespace vol {
 namespace {
@@ -58,7 +59,7 @@ TEST(SeedMapping, TableH1SandColourFollowsXAndY) {
     const Camera cam = sideCamera();
     GlyphResources res(s.prefs.resolution, s.prefs.templateLevels);
     const RgbaImage img = renderCpu(s, cam, res, kW, kH, {});
-    writePng(VOL_BINARY_DIR "/seed_h1_unshaded.png", img);
+    writePng(vol::test::binaryDir() + "/seed_h1_unshaded.png", img);
     const auto alone = test::isolatedGlyphs(s, cam, kW, kH);
     ASSERT_GE(alone.size(), 8u);
     for (std::size_t g : alone) {
@@ -136,7 +137,7 @@ TEST(SeedMapping, RemapFromTableH1ToH2ChangesExactlyTheRemappedFeatures) {
     GlyphResources res(b.prefs.resolution, b.prefs.templateLevels);
     const RgbaImage first = renderCpu(a, cam, res, kW, kH, {});
     const RgbaImage second = renderCpu(b, cam, res, kW, kH, {});
-    writePng(VOL_BINARY_DIR "/seed_h2_unshaded.png", second);
+    writePng(vol::test::binaryDir() + "/seed_h2_unshaded.png", second);
     EXPECT_NE(first.pixels, second.pixels);
     const auto alone = test::isolatedGlyphs(b, cam, kW, kH);
     ASSERT_GE(alone.size(), 5u);

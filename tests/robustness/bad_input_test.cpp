@@ -193,7 +193,7 @@ TEST(BadCsv, NaNIsMissingInfinityIsAnError) {
 TEST(BadMapping, FileThatIsNotJson) {
     TempDir dir("map");
     expectInputError(runCli({"volume", "--templates", "-n", "10", "--mapping", dir.file("m.json", "glyph: hourglass\n")}),
-                     "m.json: not valid JSON");
+                     "m.json:1: column 1: not valid JSON");
     expectInputError(runCli({"volume", "--templates", "-n", "10", "--mapping", dir.file("bin.json", std::string("\0\1\2", 3))}),
                      "not valid JSON");
     expectInputError(runCli({"volume", "--templates", "-n", "10", "--mapping", dir.file("e.json", "")}), "not valid JSON");

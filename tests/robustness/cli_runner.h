@@ -24,6 +24,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include "support/paths.h"
 
 namespace vol::test {
 
@@ -44,7 +45,7 @@ struct CliResult {
 /// The executable under test: the build's, or VOL_TEST_CLI (to run these tests against another build).
 inline std::string volumetricsBinary() {
     if (const char* other = std::getenv("VOL_TEST_CLI"); other && *other) return other;
-    return std::string(VOL_BINARY_DIR) + "/apps/cli/volumetrics";
+    return std::string(vol::test::binaryDir()) + "/apps/cli/volumetrics";
 }
 
 struct CliOptions {

@@ -19,6 +19,7 @@
 #include "vol/data/normalize.h"
 #include "vol/data/two_sphere.h"
 #include "vol/mapping/mapping.h"
+#include "support/paths.h"
 
 namespace vol {
 namespace {
@@ -26,7 +27,7 @@ namespace {
 std::vector<std::filesystem::path> inputs(const std::string& kind) {
     std::vector<std::filesystem::path> files;
     for (const char* set : {"regressions", "corpus"}) {
-        const std::filesystem::path dir = std::filesystem::path(VOL_FUZZ_DIR) / set / kind;
+        const std::filesystem::path dir = std::filesystem::path(vol::test::fuzzDir()) / set / kind;
         if (!std::filesystem::is_directory(dir)) continue;
         for (const auto& e : std::filesystem::directory_iterator(dir))
             if (e.is_regular_file()) files.push_back(e.path());
@@ -37,7 +38,7 @@ std::vector<std::filesystem::path> inputs(const std::string& kind) {
 
 TEST(FuzzRegressions, CsvInputsParseOrFailCleanly) {
     const auto files = inputs("csv");
-    ASSERT_FALSE(files.empty()) << "no inputs under " << VOL_FUZZ_DIR;
+    ASSERT_FALSE(files.empty()) << "no inputs under " << vol::test::fuzzDir();
     for (const auto& f : files) {
         SCOPED_TRACE(f.string());
         EXPECT_NO_THROW(fuzz::csvOne(test::readFile(f)));
@@ -46,7 +47,7 @@ TEST(FuzzRegressions, CsvInputsParseOrFailCleanly) {
 
 TEST(FuzzRegressions, MappingInputsParseOrFailCleanly) {
     const auto files = inputs("mapping");
-    ASSERT_FALSE(files.empty()) << "no inputs under " << VOL_FUZZ_DIR;
+    ASSERT_FALSE(files.empty()) << "no inputs under " << vol::test::fuzzDir();
     for (const auto& f : files) {
         SCOPED_TRACE(f.string());
         EXPECT_NO_THROW(fuzz::mappingOne(test::readFile(f)));
@@ -55,7 +56,7 @@ TEST(FuzzRegressions, MappingInputsParseOrFailCleanly) {
 
 TEST(FuzzRegressions, GlyphFileInputsParseOrFailCleanly) {
     const auto files = inputs("glyph_file");
-    ASSERT_FALSE(files.empty()) << "no inputs under " << VOL_FUZZ_DIR;
+    ASSERT_FALSE(files.empty()) << "no inputs under " << vol::test::fuzzDir();
     for (const auto& f : files) {
         SCOPED_TRACE(f.string());
         EXPECT_NO_THROW(fuzz::glyphFileOne(test::readFile(f)));
@@ -64,7 +65,7 @@ TEST(FuzzRegressions, GlyphFileInputsParseOrFailCleanly) {
 
 TEST(FuzzRegressions, FilterInputsParseOrFailCleanly) {
     const auto files = inputs("filter");
-    ASSERT_FALSE(files.empty()) << "no inputs under " << VOL_FUZZ_DIR;
+    ASSERT_FALSE(files.empty()) << "no inputs under " << vol::test::fuzzDir();
     for (const auto& f : files) {
         SCOPED_TRACE(f.string());
         EXPECT_NO_THROW(fuzz::filterOne(test::readFile(f)));
@@ -80,7 +81,8 @@ TEST(FuzzRegressions, MappingNumberOutOfDoubleRangeIsAnInputError) {
             parseMappingJson(text, "m.json", table);
             ADD_FAILURE() << "expected an InputError";
         } catch (const InputError& e) {
-            EXPECT_NE(std::string(e.what()).find("m.json: not valid JSON"), std::string::npos) << e.what();
+            EXPECT_EQ(std::string(e.what()).rfind("m.json:1: column ", 0), 0u) << e.what();
+            EXPECT_NE(std::string(e.what()).find(": not valid JSON: number overflow"), std::string::npos) << e.what();
         }
     }
 }

@@ -13,6 +13,7 @@
 #include "robustness/cli_runner.h"
 #include "script_parse.h"
 #include "vol/base/error.h"
+#include "support/paths.h"
 
 namespace vol::viewer {
 namespace {
@@ -92,7 +93,7 @@ TEST(ScriptParse, MessagesStayShort) {
 std::vector<std::filesystem::path> inputs() {
     std::vector<std::filesystem::path> files;
     for (const char* set : {"regressions", "corpus"}) {
-        const std::filesystem::path dir = std::filesystem::path(VOL_FUZZ_DIR) / set / "view_script";
+        const std::filesystem::path dir = std::filesystem::path(vol::test::fuzzDir()) / set / "view_script";
         if (!std::filesystem::is_directory(dir)) continue;
         for (const auto& e : std::filesystem::directory_iterator(dir))
             if (e.is_regular_file()) files.push_back(e.path());
@@ -103,13 +104,13 @@ std::vector<std::filesystem::path> inputs() {
 
 TEST(FuzzRegressions, ViewScriptInputsParseOrFailCleanly) {
     const auto files = inputs();
-    ASSERT_GE(files.size(), 5u) << "no inputs under " << VOL_FUZZ_DIR;
+    ASSERT_GE(files.size(), 5u) << "no inputs under " << vol::test::fuzzDir();
     for (const auto& f : files) {
         SCOPED_TRACE(f.string());
         EXPECT_NO_THROW(fuzz::viewScriptOne(test::readFile(f)));
     }
     // the checked-in scripts of the docs and the GUI test parse
-    EXPECT_NO_THROW(parseScript(test::readFile(std::filesystem::path(VOL_FUZZ_DIR) / "corpus/view_script/smoke.script"), "smoke"));
+    EXPECT_NO_THROW(parseScript(test::readFile(std::filesystem::path(vol::test::fuzzDir()) / "corpus/view_script/smoke.script"), "smoke"));
 }
 
 }  // namespace

@@ -5,10 +5,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include "support/paths.h"
 
 namespace vol::test {
 
-inline const std::string kCli = VOL_BINARY_DIR "/apps/cli/volumetrics";
+inline const std::string kCli = vol::test::binaryDir() + "/apps/cli/volumetrics";
 
 struct CliRun {
     int status = -1;     // exit status, or -1 when it did not exit normally
@@ -17,7 +18,7 @@ struct CliRun {
 
 /// build/<preset>/test-output/NAME, made if missing: where a test's pictures stay to be looked at.
 inline std::filesystem::path testOutputDir(const std::string& name) {
-    const auto d = std::filesystem::path(VOL_BINARY_DIR) / "test-output" / name;
+    const auto d = std::filesystem::path(vol::test::binaryDir()) / "test-output" / name;
     std::filesystem::create_directories(d);
     return d;
 }

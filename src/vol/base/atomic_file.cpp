@@ -61,9 +61,11 @@ void writeBytesAtomically(const std::filesystem::path& path, std::span<const cha
     writeFileAtomically(path, [&](const std::filesystem::path& tmp) {
         std::FILE* f = std::fopen(tmp.c_str(), "wb");
         if (!f) throw InputError(fmt::format("{}: cannot write: {}", path.string(), std::strerror(errno)));
-        bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
-        ok = (std::fclose(f) == 0) && ok;
-        if (!ok) throw InputError(fmt::format("{}: write failed (disk full?)", path.string()));
+        errno = 0;
+        bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size() && std::fflush(f) == 0;
+        int err = errno;
+        if (std::fclose(f) != 0 && ok) ok = false, err = errno;
+        if (!ok) throw WriteError(fmt::format("{}: write failed: {}", path.string(), err ? std::strerror(err) : "an I/O error"));
     });
 }
 

@@ -13,6 +13,13 @@ public:
     explicit InputError(const std::string& message) : std::runtime_error(message) {}
 };
 
+/// A write that failed after its target was accepted: the disk full, a file past the size limit
+/// (ulimit -f), an I/O error, standard output closed or full. Not bad input: exit status 4.
+class WriteError : public std::runtime_error {
+public:
+    explicit WriteError(const std::string& message) : std::runtime_error(message) {}
+};
+
 /// A data file that cannot be parsed; the message reads FILE:LINE: column N: ("NAME") what was expected.
 class ParseError : public InputError {
 public:

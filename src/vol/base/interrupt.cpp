@@ -57,6 +57,9 @@ void installInterruptHandlers() {
         if (old.sa_handler == SIG_IGN) continue;  // started with the signal ignored (nohup, &): keep it so
         sigaction(sig, &sa, nullptr);
     }
+    // A file past the size limit (ulimit -f): the write fails with EFBIG and is reported like a full
+    // disk (the temporary removed), instead of SIGXFSZ ending the process with the temporary left.
+    std::signal(SIGXFSZ, SIG_IGN);
 }
 
 int interruptSignal() { return received; }

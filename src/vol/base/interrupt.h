@@ -4,7 +4,8 @@
 //     interrupted write leaves nothing behind) and ends the process as the signal would;
 //   - inside one (a database query), it calls the section's cancel function, which must be
 //     async-signal-safe (PQcancel is; SQLite's progress handler polls interruptSignal()), and the
-//     code running the section throws Interrupted once the query has stopped; main exits 128 + signal.
+//     code running the section throws Interrupted once the query has stopped; main exits 128 + signal;
+//   - SIGXFSZ is ignored: a write past the file size limit fails with EFBIG like any failed write.
 #include <stdexcept>
 #include <string>
 

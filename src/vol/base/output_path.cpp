@@ -4,6 +4,7 @@
 
 #include <cctype>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
@@ -45,6 +46,16 @@ void checkOutputPath(const std::filesystem::path& path, std::string_view flag) {
         if (::stat(dir.c_str(), &d) != 0 || !S_ISDIR(d.st_mode))
             throw InputError(fmt::format("{}: cannot write: the directory {} does not exist", where, shownText(dir.string(), 256)));
     }
+}
+
+void checkOutputDirectory(const std::filesystem::path& dir, std::string_view flag) {
+    if (dir.empty()) throw InputError(fmt::format("{}: an empty folder name", flag));
+    const std::string where = fmt::format("{} {}", flag, shownText(dir.string(), 256));
+    struct stat st {};
+    if (::stat(dir.c_str(), &st) != 0) throw InputError(fmt::format("{}: {}", where, std::strerror(errno)));
+    if (!S_ISDIR(st.st_mode)) throw InputError(fmt::format("{}: not a folder", where));
+    if (::access(dir.c_str(), W_OK | X_OK) != 0)
+        throw InputError(fmt::format("{}: cannot make files there: {}", where, std::strerror(errno)));
 }
 
 std::filesystem::path framePath(const std::filesystem::path& out, int frame, int frames, std::string_view ext) {

@@ -20,6 +20,11 @@ namespace vol {
 /// directory that does not exist.
 void checkOutputPath(const std::filesystem::path& path, std::string_view flag = {});
 
+/// @throws InputError "FLAG DIR: ..." when files cannot be made in `dir`: empty, missing, not a
+/// directory, or not writable by this process. For output folders checked at start (the viewer's
+/// --screenshot-dir), so that a key pressed later does not find out.
+void checkOutputDirectory(const std::filesystem::path& dir, std::string_view flag);
+
 /// The path of frame `frame` of `frames` derived from an output name: "orbit.png" gives
 /// "orbit_000.png" ... with as many digits as the last frame needs (at least 3), so the names sort in
 /// frame order; a name without the extension `ext` (lower case, with its dot) gets it. One frame: the

@@ -1,4 +1,5 @@
 #include "vol/base/progress.h"
+#include "vol/base/standard_streams.h"
 
 #include <fmt/format.h>
 #include <unistd.h>
@@ -33,8 +34,8 @@ PhaseProgress::~PhaseProgress() {
     ticker_.join();
     if (shown_) {
         const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-        if (std::uncaught_exceptions() > uncaught_) fmt::print(stderr, "\r\033[K");
-        else fmt::print(stderr, "\r\033[K{}: done in {:.1f} s\n", name_, s);
+        if (std::uncaught_exceptions() > uncaught_) note("\r\033[K");
+        else note("\r\033[K{}: done in {:.1f} s\n", name_, s);
         std::fflush(stderr);
     }
 }
@@ -53,7 +54,7 @@ void PhaseProgress::run() {
     for (;;) {
         const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
         // \r and "erase to the end of the line": the line is redrawn in place
-        fmt::print(stderr, "\r\033[K{}", line(s));
+        note("\r\033[K{}", line(s));
         std::fflush(stderr);
         shown_ = true;
         if (wake_.wait_for(lock, std::chrono::milliseconds(250), [this] { return finished_; })) return;

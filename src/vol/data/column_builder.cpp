@@ -166,10 +166,6 @@ DeclaredType sqliteDeclaredType(const char* declared) {
     return DeclaredType::None;  // NUMERIC affinity (NUMERIC, DECIMAL, BOOLEAN, DATE, ...): what the values say
 }
 
-double timeFromNumber(double value) {
-    if (value == std::floor(value) && value >= 1 && value <= 9999) return fromCivil({.year = static_cast<int>(value)});
-    return value;
-}
 
 RowLimiter::RowLimiter(std::string where, std::size_t columns)
     : where_(std::move(where)), columns_(columns), maxRows_(resourceLimits().maxRows),
@@ -265,7 +261,14 @@ ColumnBuilder::Result ColumnBuilder::addForcedNumber(double value, std::string_v
             if (value != std::floor(value)) return mismatch("a whole number", text.empty() ? numberText(value) : std::string(text));
             pushValue(value);
             return Result::Ok;
-        case ColumnKind::Time: pushValue(timeFromNumber(value)); return Result::Ok;
+        case ColumnKind::Time: {
+            const double seconds = timeFromNumber(value);
+            if (!isCalendarTime(seconds))
+                return mismatch("a date, a year or seconds since 1970 within the years 0 to 9999",
+                                text.empty() ? numberText(value) : std::string(text));
+            pushValue(seconds);
+            return Result::Ok;
+        }
         case ColumnKind::Quantitative: pushValue(value); return Result::Ok;
     }
     return Result::Ok;
@@ -326,7 +329,12 @@ ColumnBuilder::Result ColumnBuilder::addText(std::string_view text, bool exact) 
                     return Result::Ok;
                 }
                 break;  // a number among dates or text: text
-            case NumberParse::NonFinite: return Result::NonFinite;
+            case NumberParse::NonFinite:
+                // Among text or dates it is text, as a number there is; among numbers an error where it
+                // stands; before any value the column's other values decide (deferNonFinite).
+                if (mode_ == Mode::Text || mode_ == Mode::Date) break;
+                if (mode_ == Mode::Number) return Result::NonFinite;
+                return deferNonFinite(t);
             case NumberParse::NotNumber: break;
         }
     }
@@ -340,8 +348,22 @@ ColumnBuilder::Result ColumnBuilder::addText(std::string_view text, bool exact) 
     return Result::Ok;
 }
 
+ColumnBuilder::Result ColumnBuilder::deferNonFinite(std::string_view text) {
+    // Kept as an original text (never equal to a canonical form), so becomeText() finds it.
+    originalText_.append(text);
+    originalRows_.push_back(values_.size());
+    originalEnds_.push_back(originalText_.size());
+    if (pendingRows_.empty()) pendingText_ = std::string(text);
+    pendingRows_.push_back(values_.size());
+    addMissing();
+    return pendingRows_.size() == 1 ? Result::Deferred : Result::Ok;
+}
+
 void ColumnBuilder::becomeText() {
     if (mode_ == Mode::Text) return;
+    for (std::size_t row : pendingRows_) missing_[row] = 0;  // categories from here on
+    present_ += pendingRows_.size();
+    pendingRows_.clear();
     // The values so far become categories, each written as it was read.
     const bool dates = mode_ == Mode::Date;
     mode_ = Mode::Text;
@@ -405,6 +427,21 @@ Column ColumnBuilder::finish() && {
     c.values = std::move(values_);
     c.missing = std::move(missing_);
     return c;
+}
+
+void checkDistinctColumnNames(const std::vector<std::string>& names, std::string_view where) {
+    std::unordered_map<std::string_view, std::size_t> seen;
+    for (std::size_t c = 0; c < names.size(); ++c)
+        if (auto [it, added] = seen.try_emplace(names[c], c); !added)
+            throw InputError(fmt::format("{}: column {}: duplicate column name {} (also column {}); give each column its own name (AS)",
+                                         shownText(where, 256), c + 1, quotedText(names[c]), it->second + 1));
+}
+
+void refuseUnresolvedNonFinite(const std::vector<ColumnBuilder>& builders, const std::vector<std::string>& names, std::string_view where) {
+    for (std::size_t c = 0; c < builders.size(); ++c)
+        if (auto u = builders[c].unresolvedNonFinite())
+            throw InputError(fmt::format("{}: row {}, column {}: expected a finite number or NULL, got {}", where, u->row + 1,
+                                         quotedText(names[c]), quotedText(u->text)));
 }
 
 }  // namespace vol

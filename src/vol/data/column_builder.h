@@ -79,9 +79,6 @@ struct ColumnOptions {
     const KindOverride* forced = nullptr;  // --kind; must outlive the builder
 };
 
-/// How a forced time column reads a number: a whole number 1..9999 is that year (January 1st, UTC);
-/// any other number is seconds since 1970-01-01 00:00:00 UTC (Unix time).
-double timeFromNumber(double value);
 
 /// Counts the rows a source delivers and refuses, naming the source, more than
 /// resourceLimits().maxRows (--max-rows) or columns whose memory would pass the memory budget.
@@ -108,7 +105,12 @@ class ColumnBuilder {
 public:
     /// NonFinite: an infinite or out-of-range number. Mismatch: a value the forced kind cannot take
     /// (error() says which and why). Either way nothing was added.
-    enum class Result { Ok, NonFinite, Mismatch };
+    /// Text that reads as an infinite number ("Infinity", "-inf", "1e999") is a category among text
+    /// or dates and NonFinite among numbers. Before the column's first value it is Deferred: added,
+    /// and a category if the column turns out to be text; if it does not, unresolvedNonFinite() names
+    /// it before finish() and the caller refuses it where it read it (so a column of names that starts
+    /// with "Infinity" keeps it as a name). Only the first such value is Deferred, the rest are Ok.
+    enum class Result { Ok, NonFinite, Mismatch, Deferred };
 
     explicit ColumnBuilder(std::string name, ColumnOptions options = {});
 
@@ -125,6 +127,16 @@ public:
     const std::string& error() const { return error_; }
 
     std::size_t size() const { return values_.size(); }
+    /// The row (0-based) of the first infinite number given as text, when the column did not turn out
+    /// to be text: an error for the caller to report at the place it recorded for Result::Deferred.
+    struct Unresolved {
+        std::size_t row = 0;
+        std::string text;
+    };
+    std::optional<Unresolved> unresolvedNonFinite() const {
+        if (mode_ == Mode::Text || pendingRows_.empty()) return std::nullopt;
+        return Unresolved{pendingRows_.front(), pendingText_};
+    }
     /// Ends the column: sorts nominal categories and settles the kind.
     Column finish() &&;
 
@@ -138,6 +150,7 @@ private:
     void pushValue(double value);
     void keepOriginal(std::string_view text, std::string_view canonical);
     void becomeText();
+    Result deferNonFinite(std::string_view text);
     void addCategory(std::string_view text);
     Result mismatch(std::string_view expected, std::string_view got);
 
@@ -160,6 +173,18 @@ private:
     std::unordered_map<std::string, std::uint32_t> codes_;
     std::vector<std::string> categories_;
     std::string error_;
+    // rows holding an infinite number given as text (kept among the originals, marked missing until the
+    // column becomes text and they become categories)
+    std::vector<std::size_t> pendingRows_;
+    std::string pendingText_;  // the first of them as written
 };
+
+/// For the typed sources (SQLite, PostgreSQL): refuses a result whose column names repeat (a query's
+/// `SELECT a, a`; every name must say which column it is), naming both places.
+void checkDistinctColumnNames(const std::vector<std::string>& names, std::string_view where);
+
+/// For the typed sources: throws for the first column whose infinite number (given as text) stayed in
+/// a numeric column, as "WHERE: row N, column "C": expected a finite number or NULL, got "inf"".
+void refuseUnresolvedNonFinite(const std::vector<ColumnBuilder>& builders, const std::vector<std::string>& names, std::string_view where);
 
 }  // namespace vol

@@ -105,6 +105,10 @@ public:
         }
         drain();
         convert(current_, true);
+        // An infinite number given as text in a column that stayed numeric: refused where it was read.
+        for (std::size_t c = 0; c < builders_.size(); ++c)
+            if (builders_[c].unresolvedNonFinite())
+                fail(deferred_[c].line, c + 1, fmt::format("expected a finite number or a missing value, got {}", quotedText(deferred_[c].text)));
         std::vector<Column> columns(builders_.size());
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, builders_.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
             for (std::size_t c = r.begin(); c != r.end(); ++c) columns[c] = std::move(builders_[c]).finish();
@@ -217,7 +221,9 @@ private:
                 const std::size_t begin = k == 0 ? 0 : FieldBlock::endOf(ends[k - 1]), end = FieldBlock::endOf(ends[k]);
                 const ColumnBuilder::Result result =
                     builder.addText(std::string_view(text + begin, end - begin), (ends[k] & FieldBlock::kQuoted) != 0);
-                if (result != ColumnBuilder::Result::Ok) {
+                if (result == ColumnBuilder::Result::Deferred) {
+                    deferred_[c] = {block.lineOf(k), std::string(text + begin, end - begin)};
+                } else if (result != ColumnBuilder::Result::Ok) {
                     failures_[c] = {k, result, result == ColumnBuilder::Result::Mismatch ? builder.error() : std::string()};
                     return;
                 }
@@ -381,6 +387,7 @@ private:
             const std::vector<const KindOverride*> forced = matchKindOverrides(options_.kinds, names_, name_);
             builders_.reserve(names_.size());
             for (std::size_t c = 0; c < names_.size(); ++c) builders_.emplace_back(names_[c], ColumnOptions{.forced = forced[c]});
+            deferred_.assign(names_.size(), DeferredValue{});
             rows_.emplace(name_, names_.size());
         } else if (column_ != builders_.size()) {
             // The column named is the first one the row lacks.
@@ -403,6 +410,11 @@ private:
     alignas(64) bool inFlight_ = false;
     bool conversionFailed_ = false;  // the error on its way out is a conversion's: no fields come before it
     std::vector<ConversionFailure> failures_;  // per column, the last converted block's first failure
+    struct DeferredValue {
+        std::size_t line = 0;
+        std::string text;
+    };
+    std::vector<DeferredValue> deferred_;  // per column, where its first infinite number (as text) was read
     tbb::task_group tasks_;
     bool highBit_ = false;
     bool quoted_ = false;  // the current field was quoted

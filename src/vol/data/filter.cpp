@@ -307,7 +307,8 @@ private:
             return;
         }
         if (lit.kind == Operand::Kind::Number) {
-            number = lit.number;
+            // On a time column a number is read as --kind reads it: 2021 is the year, not 2021 s after 1970.
+            number = column.kind == ColumnKind::Time ? timeFromNumber(lit.number) : lit.number;
             return;
         }
         if (column.kind == ColumnKind::Time) {

@@ -280,10 +280,11 @@ Table readPostgres(const std::string& url, const PostgresRequest& request) {
             if (const std::string bad = describeInvalidUtf8(names.back(), "name"); !bad.empty())
                 throw InputError(fmt::format("{}: column {}: {}", where, c + 1, bad));
             if (PQftype(r, c) == kByteaOid)
-                throw InputError(fmt::format("{}: column \"{}\" is bytea (binary); expected numbers, text or NULL", where,
-                                             names.back()));
+                throw InputError(fmt::format("{}: column {} is bytea (binary); expected numbers, text or NULL", where,
+                                             quotedText(names.back())));
             kinds.push_back(valueKind(PQftype(r, c)));
         }
+        checkDistinctColumnNames(names, where);
         // --kind: every column it names must be in the result
         const std::vector<const KindOverride*> forced =
             matchKindOverrides(request.kinds, names, request.table.empty() ? where : where + ":" + request.table);
@@ -357,6 +358,7 @@ Table readPostgres(const std::string& url, const PostgresRequest& request) {
     section.throwIfInterrupted();
     s.exec("ROLLBACK");  // nothing was written; end the read-only transaction without a commit
 
+    refuseUnresolvedNonFinite(builders, names, where);
     std::vector<Column> columns;
     columns.reserve(builders.size());
     for (ColumnBuilder& b : builders) columns.push_back(std::move(b).finish());

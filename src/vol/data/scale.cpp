@@ -7,8 +7,11 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
+#include <utility>
 
 #include "vol/base/error.h"
+#include "vol/base/text.h"
 #include "vol/data/time.h"
 
 namespace vol {
@@ -92,8 +95,9 @@ double ColumnTransform::toUnit(double value) const {
     if (std::isnan(value)) return kNaN;
     if (value < lo_ || value > hi_) return constant() && value == lo_ ? 0.5 : kNaN;
     if (constant()) return 0.5;
-    const double span = fhi_ - flo_;
-    double t = span > 0 ? (forward(value) - flo_) / span : 0.5;
+    // In halves: the width of -1e308..1e308 overflows a double, half of it does not.
+    const double halfSpan = 0.5 * fhi_ - 0.5 * flo_;
+    double t = halfSpan > 0 ? (0.5 * forward(value) - 0.5 * flo_) / halfSpan : 0.5;
     t = std::clamp(t, 0.0, 1.0);
     return invert_ ? 1.0 - t : t;
 }
@@ -101,7 +105,7 @@ double ColumnTransform::toUnit(double value) const {
 double ColumnTransform::fromUnit(double t) const {
     if (invert_) t = 1.0 - t;
     if (constant()) return lo_;
-    const double f = flo_ + t * (fhi_ - flo_);
+    const double f = (1.0 - t) * flo_ + t * fhi_;  // no width that could overflow
     switch (kind_) {
         case ScaleKind::Linear: return f;
         case ScaleKind::Log: return std::pow(10.0, f);
@@ -143,7 +147,18 @@ std::optional<double> parseBound(const Column& column, std::string_view text) {
     const char* b = text.data() + (text.front() == '+' ? 1 : 0);
     auto [p, ec] = std::from_chars(b, text.data() + text.size(), v);
     if (ec != std::errc() || p != text.data() + text.size() || !std::isfinite(v)) return std::nullopt;
-    return v;
+    // On a time column a number is read as --kind reads it: 2020 is the year.
+    return column.kind == ColumnKind::Time ? timeFromNumber(v) : v;
+}
+
+// LO,HI split at the comma that leaves two bounds: dates may hold commas of their own
+// ("Jan 1, 2020,Jan 1, 2022"). nullopt when no comma does.
+std::optional<std::pair<double, double>> parseBounds(const Column& column, std::string_view value) {
+    for (std::size_t comma = value.find(','); comma != std::string_view::npos; comma = value.find(',', comma + 1)) {
+        const auto lo = parseBound(column, value.substr(0, comma)), hi = parseBound(column, value.substr(comma + 1));
+        if (lo && hi) return std::pair{*lo, *hi};
+    }
+    return std::nullopt;
 }
 
 }  // namespace
@@ -173,14 +188,15 @@ std::vector<ColumnScale> resolveScales(const Table& table, std::span<const std::
         const Column& col = table.column(c);
         if (col.kind == ColumnKind::Nominal) throw InputError(fmt::format("--range {}: \"{}\" is nominal (it has no numeric range)", s, col.name));
         const std::string_view value = std::string_view(s).substr(eq + 1);
-        const auto comma = value.find(',');
-        if (comma == std::string_view::npos) throw InputError(fmt::format("--range {}: expected COLUMN=LO,HI", s));
-        const auto lo = parseBound(col, value.substr(0, comma)), hi = parseBound(col, value.substr(comma + 1));
-        if (!lo || !hi)
-            throw InputError(fmt::format("--range {}: expected two numbers{} LO,HI", s, col.kind == ColumnKind::Time ? " or dates" : ""));
-        if (!(*hi > *lo)) throw InputError(fmt::format("--range {}: LO must be below HI", s));
-        if (!seenRange.emplace(c, s).second) throw InputError(fmt::format("--range {}: column \"{}\" given a range twice", s, col.name));
-        out[c].lo = lo, out[c].hi = hi;
+        if (value.find(',') == std::string_view::npos) throw InputError(fmt::format("--range {}: expected COLUMN=LO,HI", shownText(s)));
+        const auto bounds = parseBounds(col, value);
+        if (!bounds)
+            throw InputError(fmt::format("--range {}: expected two numbers{} LO,HI", shownText(s),
+                                         col.kind == ColumnKind::Time ? " or dates (a year, or a date in a form of README's Column types)" : ""));
+        if (!(bounds->second > bounds->first)) throw InputError(fmt::format("--range {}: LO must be below HI", shownText(s)));
+        if (!seenRange.emplace(c, s).second)
+            throw InputError(fmt::format("--range {}: column {} given a range twice", shownText(s), quotedText(col.name)));
+        out[c].lo = bounds->first, out[c].hi = bounds->second;
     }
     return out;
 }

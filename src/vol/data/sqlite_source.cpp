@@ -123,6 +123,7 @@ Table readSqlite(const std::filesystem::path& path, const SqliteRequest& request
         if (const std::string bad = describeInvalidUtf8(names.back(), "name"); !bad.empty())
             throw InputError(fmt::format("{}: column {}: {}", where, c + 1, bad));
     }
+    checkDistinctColumnNames(names, where);
     // --kind: every column it names must be in the result (said before any row is read)
     const std::vector<const KindOverride*> forced = matchKindOverrides(request.kinds, names, source);
     for (int c = 0; c < n; ++c)
@@ -175,6 +176,7 @@ Table readSqlite(const std::filesystem::path& path, const SqliteRequest& request
             throw InputError(fmt::format("{}: the query ran longer than {} s (--timeout) and was stopped", where, timeout));
     }
     if (rc != SQLITE_DONE) throw InputError(fmt::format("{}: SQL error: {}", where, shownText(sqlite3_errmsg(db.get()), 512)));
+    refuseUnresolvedNonFinite(builders, names, where);
     std::vector<Column> columns;
     for (ColumnBuilder& b : builders) columns.push_back(std::move(b).finish());
     return Table(source, std::move(columns));

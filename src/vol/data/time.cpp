@@ -173,7 +173,15 @@ std::optional<double> parseDateTime(std::string_view text) {
     return finish(r, y, m, d, true);
 }
 
+double timeFromNumber(double value) {
+    if (value == std::floor(value) && value >= 1 && value <= 9999) return fromCivil({.year = static_cast<int>(value)});
+    return value;
+}
+
 CivilTime civilTime(double seconds) {
+    // Outside the calendar's years (or NaN) the fields would overflow: the nearest end instead.
+    if (!(seconds >= kFirstCalendarSecond)) seconds = kFirstCalendarSecond;
+    if (seconds > kLastCalendarSecond) seconds = kLastCalendarSecond;
     const double days = std::floor(seconds / 86400.0);
     double rest = seconds - days * 86400.0;
     CivilTime t;
@@ -203,6 +211,7 @@ TimeUnit timeUnitOf(double seconds) {
 }
 
 std::string formatDateTime(double seconds, TimeUnit unit) {
+    if (!isCalendarTime(seconds)) return fmt::format("{:g} s", seconds);
     const CivilTime t = civilTime(seconds + (unit == TimeUnit::Second ? 0.0005 : 0.0));
     switch (unit) {
         case TimeUnit::Year: return fmt::format("{}", t.year);

@@ -16,11 +16,22 @@ namespace vol {
 /// A bare number (a year such as 1998) is not a date: it stays a number.
 std::optional<double> parseDateTime(std::string_view text);
 
+/// How a number is read where a time is expected (--kind COLUMN=time, a bound of --range, a number
+/// compared with a time column in --where): a whole number 1..9999 is that year (January 1st, UTC); any
+/// other number is seconds since 1970-01-01 00:00:00 UTC (Unix time).
+double timeFromNumber(double value);
+
+/// The times a time column holds: from 0000-01-01 to 9999-12-31 23:59:59 UTC, the years a date is
+/// written with (seconds since 1970: -62167219200 to 253402300799).
+inline constexpr double kFirstCalendarSecond = -62167219200.0, kLastCalendarSecond = 253402300799.0;
+inline bool isCalendarTime(double seconds) { return seconds >= kFirstCalendarSecond && seconds <= kLastCalendarSecond; }
+
 /// The finest unit a time value needs to be written without loss, for choosing tick labels.
 enum class TimeUnit : std::uint8_t { Year, Month, Day, Hour, Minute, Second };
 
 /// The text of a time value at a unit: Year "1998", Month "Jun 1998", Day "1998-06-12",
-/// Hour and Minute "1998-06-12 14:30", Second "1998-06-12 14:30:05" (UTC).
+/// Hour and Minute "1998-06-12 14:30", Second "1998-06-12 14:30:05" (UTC). A value outside the
+/// calendar's years (isCalendarTime) is written as seconds: "1e+300 s".
 std::string formatDateTime(double seconds, TimeUnit unit);
 /// The unit a value needs: Second when it has seconds, Minute when minutes, ..., Day at midnight.
 TimeUnit timeUnitOf(double seconds);

@@ -5,6 +5,7 @@
 #include <cctype>
 #include <cmath>
 #include <initializer_list>
+#include <algorithm>
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -12,7 +13,7 @@
 #include "vol/base/error.h"
 #include "vol/base/input_file.h"
 #include "vol/base/text.h"
-#include "vol/glyphs/json_positions.h"
+#include "vol/base/json_document.h"
 
 namespace vol {
 
@@ -57,8 +58,7 @@ public:
     Reader(std::string_view text, const std::string& file) : text_(text), file_(file) {}
 
     [[noreturn]] void fail(std::size_t offset, const std::string& field, const std::string& what) const {
-        const LineColumn lc = lineColumnAt(text_, offset);
-        throw ParseError(shownText(file_, 256), lc.line, lc.column, field.empty() ? what : field + ": " + what);
+        failAt(text_, file_, offset, field.empty() ? what : field + ": " + what);
     }
     [[noreturn]] void fail(const Node& n, const std::string& what) const { fail(n.pos.offset, n.field, what); }
 
@@ -183,6 +183,9 @@ public:
         const Node name = required(n, "name", "the material's name");
         m.name = string(name, "the material's name");
         if (m.name.empty() || m.name.size() > kMaxGlyphNameBytes) fail(name, fmt::format("expected a name of 1 to {} bytes", kMaxGlyphNameBytes));
+        // Shown in the legend, pick and the viewer: no control characters (a newline would forge a line).
+        if (std::any_of(m.name.begin(), m.name.end(), [](char ch) { return static_cast<unsigned char>(ch) < 0x20 || ch == 0x7F; }))
+            fail(name, fmt::format("expected a name without control characters, got {}", quotedText(m.name, 60)));
         constexpr std::string_view kColour = "two colour features such as [\"colour1\", \"colour2\"], or an [r, g, b] colour in [0,1]";
         const Node colour = required(n, "colour", kColour);
         expectArray(colour, 2, 3, kColour);
@@ -241,56 +244,13 @@ private:
     const std::string& file_;
 };
 
-// nlohmann reports a number too large for a double ("1e400") without its position: find the literal
-// (outside strings) to name its line.
-std::size_t findLiteral(std::string_view text, std::string_view literal) {
-    bool inString = false;
-    for (std::size_t n = 0; n < text.size(); ++n) {
-        const char ch = text[n];
-        if (inString) {
-            if (ch == '\\') ++n;
-            else if (ch == '"') inString = false;
-        } else if (ch == '"') {
-            inString = true;
-        } else if (!literal.empty() && text.substr(n, literal.size()) == literal) {
-            return n;
-        }
-    }
-    return 0;
-}
-
-// "[json.exception.parse_error.101] parse error at line 1, column 5: syntax error ..." -> "syntax error ..."
-std::string withoutPrefix(std::string_view what) {
-    const std::size_t column = what.find("column ");
-    const std::size_t colon = what.find(": ", column == std::string_view::npos ? 0 : column);
-    if (colon != std::string_view::npos) what.remove_prefix(colon + 2);
-    else if (what.starts_with("[json.exception.") && what.find("] ") != std::string_view::npos) what.remove_prefix(what.find("] ") + 2);
-    return shownText(what, 300);
-}
-
 }  // namespace
 
 FileGlyphSpec parseGlyphFile(std::string_view text, const std::string& fileName) {
     const Reader reader(text, fileName);
     if (text.size() > kMaxGlyphFileBytes) reader.fail(kMaxGlyphFileBytes, "", fmt::format("a glyph file may hold at most {} bytes", kMaxGlyphFileBytes));
-    // Depth first: the position scan below recurses once per level.
-    if (const std::size_t deep = findNestingBeyond(text, kMaxGlyphJsonDepth); deep != std::string_view::npos)
-        reader.fail(deep, "", fmt::format("JSON nested deeper than {} levels", kMaxGlyphJsonDepth));
-    json doc;
-    try {
-        doc = json::parse(text.begin(), text.end());
-    } catch (const json::parse_error& e) {
-        reader.fail(e.byte > 0 ? e.byte - 1 : 0, "", "not valid JSON: " + withoutPrefix(e.what()));
-    } catch (const json::exception& e) {  // out_of_range 406: a number beyond a double
-        const std::string what = e.what();
-        const std::size_t q = what.find('\''), q2 = what.rfind('\'');
-        const std::string literal = q != std::string::npos && q2 > q ? what.substr(q + 1, q2 - q - 1) : "";
-        reader.fail(findLiteral(text, literal), "", "not valid JSON: " + withoutPrefix(what));
-    }
-    std::size_t duplicate = std::string_view::npos;
-    const JsonPosition positions = scanJsonPositions(text, duplicate);
-    if (duplicate != std::string_view::npos) reader.fail(duplicate, "", "this key appears twice in its object");
-    return reader.glyph(Node{doc, positions, ""});
+    const JsonDocument doc = parseJsonDocument(text, fileName, kMaxGlyphJsonDepth);
+    return reader.glyph(Node{doc.value, doc.positions, ""});
 }
 
 const GlyphType& loadGlyphFile(const std::string& path) {

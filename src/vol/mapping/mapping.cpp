@@ -14,6 +14,7 @@
 #include "vol/base/assert.h"
 #include "vol/base/error.h"
 #include "vol/base/input_file.h"
+#include "vol/base/json_document.h"
 #include "vol/base/limits.h"
 #include "vol/base/text.h"
 
@@ -145,29 +146,16 @@ Mapping applyAssignments(Mapping m, const Table& table, std::span<const std::str
     return m;
 }
 
+namespace {
+// A mapping is an object of two levels: {"glyph": ..., "features": {...}}.
+constexpr int kMaxMappingJsonDepth = 8;
+}  // namespace
+
 Mapping parseMappingJson(std::string_view text, const std::string& fileName, const Table& table) {
     using nlohmann::json;
     const std::string where = shownText(fileName, 256) + ": ";
-    // Duplicate keys are an error (nlohmann keeps the last silently): track keys per open object.
-    std::vector<std::set<std::string>> openKeys;
-    std::string duplicate;
-    json::parser_callback_t callback = [&](int, json::parse_event_t event, json& parsed) {
-        if (event == json::parse_event_t::object_start) openKeys.emplace_back();
-        else if (event == json::parse_event_t::object_end && !openKeys.empty()) openKeys.pop_back();
-        else if (event == json::parse_event_t::key && !openKeys.empty()) {
-            const std::string key = parsed.get<std::string>();
-            if (!openKeys.back().insert(key).second && duplicate.empty()) duplicate = key;
-        }
-        return true;
-    };
-    json doc;
-    try {
-        doc = json::parse(text.begin(), text.end(), callback);
-    } catch (const json::exception& e) {  // parse_error, and out_of_range for a number such as 1e400
-        throw InputError(fmt::format("{}not valid JSON: {}", where, shownText(e.what(), 300)));
-    }
-    if (!duplicate.empty())
-        throw InputError(fmt::format("{}key {} appears twice; a feature takes at most one dimension", where, quotedText(duplicate)));
+    // Syntax errors and keys given twice (nlohmann would keep the last silently) name their line and column.
+    const json doc = parseJsonDocument(text, fileName, kMaxMappingJsonDepth).value;
     if (!doc.is_object()) throw InputError(where + "expected a JSON object with \"glyph\" and \"features\"");
     for (const auto& [key, value] : doc.items())
         if (key != "glyph" && key != "features")
@@ -223,7 +211,7 @@ std::vector<std::string> describeMapping(const Mapping& m, const Table& table) {
         const Binding& b = m.binding(s.feature);
         if (b.kind == Binding::Kind::Dimension) byColumn[b.column].push_back(featureName(s.feature));
     }
-    for (const auto& [c, fs] : byColumn) lines.push_back(fmt::format("{} -> {}", table.column(c).name, fmt::join(fs, ", ")));
+    for (const auto& [c, fs] : byColumn) lines.push_back(fmt::format("{} -> {}", shownText(table.column(c).name, 200), fmt::join(fs, ", ")));
     for (const FeatureSpec& s : m.type().features()) {
         const Binding& b = m.binding(s.feature);
         if (b.kind == Binding::Kind::Constant) lines.push_back(fmt::format("{} = {}", featureName(s.feature), b.constant));

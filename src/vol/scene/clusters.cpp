@@ -277,7 +277,7 @@ GroupSummary summarizeGroup(const ClusterGroup& group, const Scene& scene, const
 
 std::vector<std::string> describeGroup(const GroupSummary& s) {
     std::vector<std::string> out;
-    out.push_back(fmt::format("{}: {}", s.label, plural(s.count, "record", "records")));
+    out.push_back(fmt::format("{}: {}", shownText(s.label, 200), plural(s.count, "record", "records")));
     for (const ColumnSummary& c : s.columns) {
         std::string line = fmt::format("  {} = ", shownText(c.name, 200));
         if (c.values == 0) line += "(all missing)";

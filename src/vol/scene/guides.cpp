@@ -55,9 +55,10 @@ std::vector<Tick> samples(const Column& column, const ColumnTransform& t, int co
             return out;
         }
     }
-    const double span = t.hi() - t.lo();
-    // values written to two significant digits of the span (the ends as they are, at that precision)
-    const double step = span > 0 ? std::pow(10.0, std::floor(std::log10(span)) - 1) : 1.0;
+    // values written to two significant digits of the span (the ends as they are, at that precision);
+    // the span in halves, as it may pass the largest double (-1e308..1e308)
+    const double halfSpan = 0.5 * t.hi() - 0.5 * t.lo();
+    const double step = halfSpan > 0 ? std::pow(10.0, std::floor(std::log10(halfSpan) + std::log10(2.0)) - 1) : 1.0;
     for (int i = 0; i < count; ++i) {
         const double u = count == 1 || t.constant() ? 0.5 : static_cast<double>(i) / (count - 1);
         double v = t.fromUnit(u);

@@ -189,12 +189,14 @@ AxisPlan planAxis(const AxisGuide& g, const Camera& cam, int W, int H, const Fon
     const std::size_t first = g.shelf ? 1 : 0;
     const float padding = 0.3f * static_cast<float>(m.text);
     auto clearOfShelf = [&](std::size_t i) { return first == 0 || i == 0 || !boxes[i].overlaps(boxes[0], padding); };
+    // A trial visits only the labels it keeps (n / stride of them), so all trials together cost
+    // n log n, not n^2 (an axis of 10^5 categories).
     std::size_t stride = 1;
     for (; stride < std::max<std::size_t>(all.size(), 1); ++stride) {
         bool clear = true;
         std::size_t last = SIZE_MAX;
-        for (std::size_t i = first; i < all.size() && clear; ++i) {
-            if ((i - first) % stride != 0 || !clearOfShelf(i)) continue;
+        for (std::size_t i = first; i < all.size() && clear; i += stride) {
+            if (!clearOfShelf(i)) continue;
             if (last != SIZE_MAX && boxes[i].overlaps(boxes[last], padding)) clear = false;
             last = i;
         }
@@ -497,19 +499,26 @@ std::vector<std::string> noteLines(const RecordAccount& r) {
 std::vector<std::string> wrap(const Font& font, const std::string& line, int size, int pixels) {
     std::vector<std::string> out;
     std::string current;
+    // Each piece measured once, the line's width kept as a sum (kerning across a join is left out;
+    // the last fitText keeps every line inside), so a line of many pieces costs its length.
+    int currentWidth = 0;
+    const int indent = font.width("  ", size), blank = font.width(" ", size);
     std::size_t start = 0;
     while (start <= line.size()) {
         std::size_t end = line.find(", ", start);
         const std::string piece = line.substr(start, end == std::string::npos ? std::string::npos : end + 1 - start);
-        const std::string trial = current + piece;
-        if (!current.empty() && font.width(trial, size) > pixels) {
-            out.push_back(current);
+        const int pieceWidth = font.width(font.fit(piece, size, pixels), size);
+        if (!current.empty() && currentWidth + pieceWidth > pixels) {
+            out.push_back(std::move(current));
             current = "  " + piece;
+            currentWidth = indent + pieceWidth;
         } else {
-            current = trial;
+            current += piece;
+            currentWidth += pieceWidth;
         }
         if (end == std::string::npos) break;
         current += " ";
+        currentWidth += blank;
         start = end + 2;
     }
     if (!current.empty()) out.push_back(current);

@@ -30,6 +30,7 @@ struct Font::Impl {
     mutable std::mutex mutex;
     mutable std::map<std::pair<char32_t, int>, CachedGlyph> glyphs;
     mutable int size = 0;
+    mutable std::size_t measured = 0;  // code points measured by width() and fit(), for tests
 
     void setSize(int pixels) const {
         if (size == pixels) return;
@@ -94,35 +95,48 @@ const Font& Font::standard() {
     return font;
 }
 
+char32_t nextCodePoint(std::string_view s, std::size_t& i) {
+    const auto b = static_cast<unsigned char>(s[i]);
+    const int n = b < 0x80 ? 0 : (b >> 5) == 6 ? 1 : (b >> 4) == 14 ? 2 : (b >> 3) == 30 ? 3 : -1;
+    if (n < 0 || i + static_cast<std::size_t>(n) >= s.size()) {  // a stray byte, or cut short
+        ++i;
+        return U'\uFFFD';
+    }
+    char32_t c = n == 0 ? b : n == 1 ? (b & 0x1F) : n == 2 ? (b & 0x0F) : (b & 0x07);
+    for (int k = 1; k <= n; ++k) {
+        const auto cb = static_cast<unsigned char>(s[i + static_cast<std::size_t>(k)]);
+        if ((cb >> 6) != 2) {
+            ++i;
+            return U'\uFFFD';
+        }
+        c = (c << 6) | (cb & 0x3F);
+    }
+    i += static_cast<std::size_t>(n) + 1;
+    return c;
+}
+
 std::vector<char32_t> decodeUtf8(std::string_view s) {
     std::vector<char32_t> out;
-    for (std::size_t i = 0; i < s.size();) {
-        const auto b = static_cast<unsigned char>(s[i]);
-        const int n = b < 0x80 ? 0 : (b >> 5) == 6 ? 1 : (b >> 4) == 14 ? 2 : (b >> 3) == 30 ? 3 : -1;
-        if (n < 0 || i + static_cast<std::size_t>(n) >= s.size()) {  // a stray byte, or cut short
-            out.push_back(U'\uFFFD');
-            ++i;
-            continue;
-        }
-        char32_t c = n == 0 ? b : n == 1 ? (b & 0x1F) : n == 2 ? (b & 0x0F) : (b & 0x07);
-        bool ok = true;
-        for (int k = 1; k <= n; ++k) {
-            const auto cb = static_cast<unsigned char>(s[i + static_cast<std::size_t>(k)]);
-            if ((cb >> 6) != 2) {
-                ok = false;
-                break;
-            }
-            c = (c << 6) | (cb & 0x3F);
-        }
-        if (!ok) {
-            out.push_back(U'\uFFFD');
-            ++i;
-            continue;
-        }
-        out.push_back(c);
-        i += static_cast<std::size_t>(n) + 1;
-    }
+    for (std::size_t i = 0; i < s.size();) out.push_back(nextCodePoint(s, i));
     return out;
+}
+
+void appendUtf8(std::string& out, char32_t v) {
+    if (v < 0x80) {
+        out += static_cast<char>(v);
+    } else if (v < 0x800) {
+        out += static_cast<char>(0xC0 | (v >> 6));
+        out += static_cast<char>(0x80 | (v & 0x3F));
+    } else if (v < 0x10000) {
+        out += static_cast<char>(0xE0 | (v >> 12));
+        out += static_cast<char>(0x80 | ((v >> 6) & 0x3F));
+        out += static_cast<char>(0x80 | (v & 0x3F));
+    } else {
+        out += static_cast<char>(0xF0 | (v >> 18));
+        out += static_cast<char>(0x80 | ((v >> 12) & 0x3F));
+        out += static_cast<char>(0x80 | ((v >> 6) & 0x3F));
+        out += static_cast<char>(0x80 | (v & 0x3F));
+    }
 }
 
 int Font::ascent(int pixels) const {
@@ -141,12 +155,45 @@ int Font::width(std::string_view utf8, int pixels) const {
     std::lock_guard lock(impl_->mutex);
     long pen = 0;
     unsigned previous = 0;
-    for (char32_t c : decodeUtf8(utf8)) {
-        const CachedGlyph& g = impl_->glyph(c, pixels);
+    for (std::size_t i = 0; i < utf8.size();) {
+        const CachedGlyph& g = impl_->glyph(nextCodePoint(utf8, i), pixels);
         pen += impl_->kerning(previous, g.index) + g.advance;
         previous = g.index;
+        ++impl_->measured;
     }
     return static_cast<int>((pen + 63) >> 6);
+}
+
+std::string Font::fit(std::string_view utf8, int pixels, int maxWidth) const {
+    std::lock_guard lock(impl_->mutex);
+    const long limit = static_cast<long>(maxWidth) * 64;
+    const CachedGlyph& dots = impl_->glyph(U'\u2026', pixels);
+    // One pass: the pen after each code point; `cut` is the longest prefix whose pen plus the
+    // ellipsis (kerned after it) fits. The pass ends where the pen alone passes the width, so a
+    // label of a megabyte costs what its visible part costs.
+    std::string out;
+    std::size_t cut = 0;  // bytes of `out` kept when the text does not fit
+    long pen = 0;
+    unsigned previous = 0;
+    for (std::size_t i = 0; i < utf8.size();) {
+        const char32_t c = nextCodePoint(utf8, i);
+        const CachedGlyph& g = impl_->glyph(c, pixels);
+        ++impl_->measured;
+        pen += impl_->kerning(previous, g.index) + g.advance;
+        previous = g.index;
+        if (pen > limit) {
+            out.resize(cut);
+            return out + "\u2026";
+        }
+        appendUtf8(out, c);
+        if (pen + impl_->kerning(g.index, dots.index) + dots.advance <= limit) cut = out.size();
+    }
+    return out;
+}
+
+std::size_t Font::measuredCodePoints() const {
+    std::lock_guard lock(impl_->mutex);
+    return impl_->measured;
 }
 
 AlphaBitmap Font::render(std::string_view utf8, int pixels) const {
@@ -195,29 +242,6 @@ AlphaBitmap Font::render(std::string_view utf8, int pixels) const {
     return out;
 }
 
-std::string fitText(const Font& font, std::string_view utf8, int size, int pixels) {
-    if (font.width(utf8, size) <= pixels) return std::string(utf8);
-    const std::vector<char32_t> cps = decodeUtf8(utf8);
-    // Re-encode the first n code points plus an ellipsis, shortest first that fits going down.
-    auto encode = [](const std::vector<char32_t>& c, std::size_t n) {
-        std::string s;
-        for (std::size_t i = 0; i < n; ++i) {
-            const char32_t v = c[i];
-            if (v < 0x80) s += static_cast<char>(v);
-            else if (v < 0x800) s += static_cast<char>(0xC0 | (v >> 6)), s += static_cast<char>(0x80 | (v & 0x3F));
-            else if (v < 0x10000)
-                s += static_cast<char>(0xE0 | (v >> 12)), s += static_cast<char>(0x80 | ((v >> 6) & 0x3F)), s += static_cast<char>(0x80 | (v & 0x3F));
-            else
-                s += static_cast<char>(0xF0 | (v >> 18)), s += static_cast<char>(0x80 | ((v >> 12) & 0x3F)),
-                    s += static_cast<char>(0x80 | ((v >> 6) & 0x3F)), s += static_cast<char>(0x80 | (v & 0x3F));
-        }
-        return s + "\u2026";
-    };
-    for (std::size_t n = cps.size(); n-- > 0;) {
-        std::string s = encode(cps, n);
-        if (font.width(s, size) <= pixels || n == 0) return s;
-    }
-    return "\u2026";
-}
+std::string fitText(const Font& font, std::string_view utf8, int size, int pixels) { return font.fit(utf8, size, pixels); }
 
 }  // namespace vol

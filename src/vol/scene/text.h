@@ -39,6 +39,12 @@ public:
     /// Advance width of the text in pixels (what render() would make, without drawing).
     int width(std::string_view utf8, int pixels) const;
     /// Ascender and descender of a size, pixels (line height = ascent + descent).
+    /// The longest start of the text (whole code points) that fits in `maxWidth` pixels, ending in
+    /// "…" when cut; the whole text when it fits. Linear in the part measured: it stops where the
+    /// text passes the width.
+    std::string fit(std::string_view utf8, int pixels, int maxWidth) const;
+    /// Code points measured so far by width() and fit() (tests count the work of a layout with it).
+    std::size_t measuredCodePoints() const;
     int ascent(int pixels) const;
     int descent(int pixels) const;
     const std::string& path() const { return path_; }
@@ -52,7 +58,11 @@ private:
 
 /// Decodes UTF-8 into code points (U+FFFD for invalid sequences).
 std::vector<char32_t> decodeUtf8(std::string_view text);
-/// The text cut to at most `pixels` wide, ending in "…" when cut (whole code points).
+/// The next code point of UTF-8 text at byte i (U+FFFD for an invalid byte), i moved past it.
+char32_t nextCodePoint(std::string_view text, std::size_t& i);
+/// Appends a code point as UTF-8.
+void appendUtf8(std::string& out, char32_t codePoint);
+/// The text cut to at most `pixels` wide, ending in "…" when cut (whole code points): font.fit().
 std::string fitText(const Font& font, std::string_view utf8, int size, int pixels);
 
 }  // namespace vol

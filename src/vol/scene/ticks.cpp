@@ -12,9 +12,10 @@ namespace vol {
 
 namespace {
 
-// A nice step (1, 2 or 5 times a power of ten) giving about `target` intervals over span.
-double niceStep(double span, int target) {
-    const double raw = span / std::max(1, target);
+// A nice step (1, 2 or 5 times a power of ten) giving about `target` intervals from lo to hi. The span
+// is taken in halves, so a range of -1e308..1e308 (whose width overflows a double) still has a step.
+double niceStep(double lo, double hi, int target) {
+    const double raw = (0.5 * hi - 0.5 * lo) / (0.5 * std::max(1, target));
     const double p = std::pow(10.0, std::floor(std::log10(raw)));
     const double m = raw / p;
     return (m < 1.4 ? 1.0 : m < 2.8 ? 2.0 : m < 6.0 ? 5.0 : 10.0) * p;
@@ -51,7 +52,7 @@ void place(std::vector<Tick>& ticks, const ColumnTransform& t) {
 
 std::vector<Tick> linearTicks(double lo, double hi, int target, bool integers) {
     std::vector<Tick> out;
-    double step = niceStep(hi - lo, target);
+    double step = niceStep(lo, hi, target);
     if (integers) step = std::max(1.0, std::round(step));
     // k * step, written as k / (1 / step) below 1 so that 3 steps of 0.1 are 0.3, not 0.30000000000000004
     const double inverse = step < 1 ? std::round(1 / step) : 0;
@@ -113,7 +114,7 @@ std::vector<Tick> timeTicks(double lo, double hi, int target) {
     std::vector<Tick> out;
     if (want > 365.25 * 86400) {  // whole years at a nice step
         const CivilTime a = civilTime(lo), b = civilTime(hi);
-        const int step = std::max(1, static_cast<int>(niceStep(static_cast<double>(b.year - a.year) + 1e-9, target)));
+        const int step = std::max(1, static_cast<int>(niceStep(0.0, static_cast<double>(b.year - a.year) + 1e-9, target)));
         for (int y = (a.year + step - 1) / step * step; y <= b.year; y += step) {
             const double v = fromCivil({.year = y});
             if (v >= lo && v <= hi) out.push_back({v, formatDateTime(v, TimeUnit::Year), 0});

@@ -10,6 +10,7 @@
 
 #include "vol/base/error.h"
 #include "vol/base/input_file.h"
+#include "vol/base/json_document.h"
 #include "vol/base/text.h"
 
 namespace vol {
@@ -19,9 +20,10 @@ namespace {
 using json = nlohmann::json;
 constexpr std::size_t kMaxConfigBytes = std::size_t{1} << 20;
 constexpr float kMaxCoordinate = 1e6f;
+constexpr int kMaxConfigDepth = 16;  // walls: an object of arrays of objects of corner arrays
 
 [[noreturn]] void fail(const std::string& file, const std::string& where, const std::string& what) {
-    throw InputError(fmt::format("{}: {}: {}", file, where, what));
+    throw InputError(fmt::format("{}: {}: {}", shownText(file, 256), where, what));
 }
 
 glm::vec3 point(const json& j, const std::string& file, const std::string& where) {
@@ -40,12 +42,8 @@ glm::vec3 point(const json& j, const std::string& file, const std::string& where
 }  // namespace
 
 DisplayConfig parseDisplayConfig(std::string_view text, const std::string& file) {
-    json doc;
-    try {
-        doc = json::parse(text.begin(), text.end());
-    } catch (const json::exception& e) {
-        throw InputError(fmt::format("{}: not valid JSON: {}", file, e.what()));
-    }
+    // Syntax errors and keys given twice (nlohmann would keep the last silently) name their line and column.
+    const json doc = parseJsonDocument(text, file, kMaxConfigDepth).value;
     if (!doc.is_object()) fail(file, "the document", "expected an object with \"walls\"");
     for (const auto& [key, value] : doc.items())
         if (key != "walls" && key != "head" && key != "room_to_world" && key != "stereo")

@@ -1,8 +1,13 @@
 #pragma once
-// Where each value of a JSON text starts, so that errors found after parsing (a missing radius, an
-// exponent <= 0) can name the line and column of the field (nlohmann::json keeps no positions).
+// The JSON files the tool reads (glyph files, mapping files, display configurations), read one way:
+// parseJsonDocument() refuses a syntax error, a number past a double, nesting deeper than the file's
+// kind allows and a key given twice in one object, each as FILE:LINE: column C: what; and it keeps
+// where each value starts, so that errors found after parsing (a missing radius, an exponent <= 0)
+// can name the line and column of the field too (nlohmann::json keeps no positions).
 // scanJsonPositions() runs over a text nlohmann::json has accepted, and mirrors its tree: one
 // JsonPosition per value, members of an object with their keys, elements of an array in order.
+#include <nlohmann/json.hpp>
+
 #include <cstddef>
 #include <string>
 #include <string_view>
@@ -32,7 +37,19 @@ std::size_t findNestingBeyond(std::string_view text, int maxDepth);
 
 /// The positions of a text that nlohmann::json parsed without error and that nests at most as deep as
 /// findNestingBeyond() allowed. Sets `duplicate` to the offset of the first key repeated in its
-/// object (npos when none).
-JsonPosition scanJsonPositions(std::string_view text, std::size_t& duplicate);
+/// object (npos when none), and `duplicateKey` (when given) to that key.
+JsonPosition scanJsonPositions(std::string_view text, std::size_t& duplicate, std::string* duplicateKey = nullptr);
+
+struct JsonDocument {
+    nlohmann::json value;
+    JsonPosition positions;
+};
+
+/// Parses the text of a JSON file. @throws ParseError "FILE:LINE: column C: not valid JSON: what the
+/// parser expected", "...: JSON nested deeper than N levels" or "...: key "k" appears twice in its object".
+JsonDocument parseJsonDocument(std::string_view text, const std::string& file, int maxDepth);
+
+/// @throws ParseError "FILE:LINE: column C: what" for a byte offset of the text.
+[[noreturn]] void failAt(std::string_view text, const std::string& file, std::size_t offset, const std::string& what);
 
 }  // namespace vol
