@@ -9,6 +9,7 @@ option(VOL_BUILD_GL "Build the OpenGL renderer (libepoxy, EGL) and the render --
 option(VOL_WITH_MPI "Distributed rendering (sort-last with IceT, walls on MPI ranks): on when OpenMPI and IceT are found" ON)
 option(VOL_BUILD_VIEWER "Build the interactive viewer, volumetrics view (GLFW, Dear ImGui); needs VOL_BUILD_GL" ON)
 include(CMakeDependentOption)
+option(VOL_IMAGE_TESTS "Build the image and performance-shaped tests (pictures against references and the renderers against each other); the sanitizer build leaves them out and keeps every test that feeds input" ON)
 cmake_dependent_option(VOL_BUILD_GL_TESTS "Build the OpenGL tests (ctest label gl)" ON "VOL_BUILD_TESTS;VOL_BUILD_GL" OFF)
 
 # A compiler cache where one is installed. base_dir makes the paths in each command relative to the
@@ -34,8 +35,12 @@ endif()
 add_library(vol_warnings INTERFACE)
 target_compile_options(vol_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
 if(VOL_SANITIZE)
-  target_compile_options(vol_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  target_link_options(vol_warnings INTERFACE -fsanitize=address,undefined)
+  # -Wno-maybe-uninitialized: GCC 12 at -O1 with ASan warns inside <regex> and <functional> (false positives)
+  target_compile_options(vol_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+                                                -Wno-maybe-uninitialized)
+  # -no-pie: an instrumented executable of 90 MB carries about a million relative relocations, which the
+  # loader applied at every start (0.27 -> 0.18 s a process; the tests start thousands)
+  target_link_options(vol_warnings INTERFACE -fsanitize=address,undefined -no-pie)
 endif()
 
 find_package(fmt REQUIRED)

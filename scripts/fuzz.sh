@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs one libFuzzer target for a bounded time (not part of CI).
-# Usage: scripts/fuzz.sh csv|mapping|view_script|filter|glyph_file [SECONDS=600] [extra libFuzzer flags...]
+# Usage: scripts/fuzz.sh csv|mapping|view_script|filter|glyph_file|walls|head|dates|specs [SECONDS=600] [extra libFuzzer flags...]
 #   Builds the "fuzz" preset (clang++-14, -fsanitize=fuzzer,address,undefined) into build/fuzz,
 #   seeds from tests/fuzz/corpus/TARGET (read-only) and tests/fuzz/regressions/TARGET, keeps the
 #   growing corpus in build/fuzz/corpus/TARGET, and writes crashers to build/fuzz/artifacts/TARGET/.
@@ -8,10 +8,10 @@
 #   replays every file there).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-target="${1:?usage: scripts/fuzz.sh csv|mapping|view_script|filter|glyph_file [SECONDS] [libFuzzer flags...]}"
+target="${1:?usage: scripts/fuzz.sh csv|mapping|view_script|filter|glyph_file|walls|head|dates|specs [SECONDS] [libFuzzer flags...]}"
 seconds="${2:-600}"
 shift $(( $# >= 2 ? 2 : 1 ))
-case "$target" in csv|mapping|view_script|filter|glyph_file) ;; *) echo "fuzz.sh: unknown target '$target' (csv, mapping, view_script, filter, glyph_file)" >&2; exit 2;; esac
+case "$target" in csv|mapping|view_script|filter|glyph_file|walls|head|dates|specs) ;; *) echo "fuzz.sh: unknown target '$target' (csv, mapping, view_script, filter, glyph_file, walls, head, dates, specs)" >&2; exit 2;; esac
 scripts/bootstrap.sh fuzz  # clang-14 and libclang-rt-14-dev (libFuzzer) from apt, when missing
 command -v clang++-14 >/dev/null || { echo "fuzz.sh: clang++-14 is needed (apt-get install clang-14 libclang-rt-14-dev)" >&2; exit 2; }
 cmake --preset fuzz >/dev/null

@@ -1,9 +1,10 @@
 # OpenGL tests (STYLE 3.8): their own executables and ctest label "gl". They need an EGL display
 # (Mesa llvmpipe through EGL_PLATFORM_SURFACELESS_MESA, no X server) and GTEST_SKIP without one.
 # Run only these: ctest -L gl; leave them out: ctest -LE gl.
-if(VOL_BUILD_GL_TESTS AND TARGET vol_render_gl)
-  vol_add_test(vol_gl_tests SOURCES gl/gl_renderer_test.cpp LIBS vol_render_gl vol_render_cpu vol_io LABELS gl)
-  vol_add_test(vol_gl_overlay_tests SOURCES gl/overlay_gl_test.cpp LIBS vol_render_gl vol_render_cpu vol_io LABELS gl)
+# The renderers' pictures against each other: the release build only (VOL_IMAGE_TESTS).
+if(VOL_BUILD_GL_TESTS AND VOL_IMAGE_TESTS AND TARGET vol_render_gl)
+  vol_add_test(vol_gl_tests SOURCES gl/gl_renderer_test.cpp LIBS vol_render_gl vol_render_cpu vol_io LABELS gl image)
+  vol_add_test(vol_gl_overlay_tests SOURCES gl/overlay_gl_test.cpp LIBS vol_render_gl vol_render_cpu vol_io LABELS gl image)
 endif()
 
 # The viewer's GUI, headless: EGL plus synthesized Dear ImGui input (no X server needed).

@@ -6,7 +6,8 @@ find_package(PostgreSQL REQUIRED)
 vol_add_test(robustness_tests
   SOURCES robustness/bad_input_test.cpp robustness/fuzz_regressions_test.cpp robustness/hostile_flags_test.cpp
           robustness/file_policy_test.cpp robustness/limits_test.cpp robustness/data_edges_test.cpp
-  LIBS vol_mapping SQLite::SQLite3)
+          robustness/writes_test.cpp robustness/linear_work_test.cpp robustness/refused_flags_test.cpp
+  LIBS vol_mapping vol_scene vol_io SQLite::SQLite3)
 target_include_directories(robustness_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
 add_dependencies(robustness_tests volumetrics)
 if(TARGET vol_viewer_script)

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "commands.h"
+#include "scene_options.h"
 #include "distributed.h"
 #include "protocol.h"
 #include "vol/base/error.h"
@@ -178,6 +179,8 @@ void addBenchCommand(CLI::App& app) {
     CLI::Option* composite = addCompositeOption(*cmd, o->composite);
     cmd->callback([o, composite] {
         requireMpiFor(composite);
+        for (std::size_t n : o->counts)
+            if (n == 0) throw InputError("-n 0: expected a glyph count of at least 1");
         const GlyphType* type = findGlyphType(o->glyph);
         if (!type) throw InputError(fmt::format("--glyph {}: unknown glyph type; glyph types: {}", o->glyph, glyphTypeNames()));
 #ifdef VOL_HAVE_MPI
@@ -190,6 +193,8 @@ void addBenchCommand(CLI::App& app) {
         std::vector<bench::Backend> backends;
         if (o->backend != "gl") backends.push_back(bench::Backend::Cpu);
         if (o->backend != "cpu") backends.push_back(bench::Backend::Gl);
+        requirePictureMemory(static_cast<double>(o->width) * o->height * kGlPictureBytes,
+                             fmt::format("a picture of {}x{} pixels", o->width, o->height));
         const bench::Options opts{.type = type, .width = o->width, .height = o->height, .frames = o->frames, .unshared = o->unshared, .lod = !o->noLod};
         if (!o->json) {
             fmt::print("Volumetrics bench: {} ({} hardware threads)\n", bench::cpuName(), std::thread::hardware_concurrency());
@@ -198,6 +203,7 @@ void addBenchCommand(CLI::App& app) {
                        o->width, o->height, type->name(), o->frames, o->noLod ? "off" : "on");
         }
         std::map<std::pair<std::size_t, int>, bench::Figures> results;
+        std::size_t failed = 0;
         for (bench::Backend b : backends) {
             bool header = false;
             for (std::size_t n : o->counts) {
@@ -205,6 +211,7 @@ void addBenchCommand(CLI::App& app) {
                 const auto f = measureInChild(b, n, opts, error);
                 if (!f) {
                     note("bench: {} N = {}: {}\n", bench::backendName(b), n, error);
+                    ++failed;
                     continue;
                 }
                 results[{n, static_cast<int>(b)}] = *f;
@@ -232,6 +239,9 @@ void addBenchCommand(CLI::App& app) {
                 std::fflush(stdout);
             }
         }
+        // The figures that came are printed; the status says that some did not.
+        if (failed > 0)
+            throw std::runtime_error(fmt::format("{} of {} measurements failed (said above)", failed, backends.size() * o->counts.size()));
         if (o->json) return;
         // Ratios measured in this run.
         fmt::print("\n");

@@ -176,6 +176,14 @@ void addRenderCommand(CLI::App& app) {
         for (int f = 0; f < o->orbit; ++f) checkOutputPath(framePath(o->out, f, o->orbit), "-o");
         for (int f = 0; f < o->orbit && !o->describe.empty(); ++f) checkOutputPath(framePath(o->describe, f, o->orbit, ".json"), "--describe");
         reportRecords(b, "render");
+        {
+            // Each view's target and picture, and a pair's composed picture, before any is made.
+            const double pixels = static_cast<double>(o->scene.width) * o->scene.height;
+            const double perView = pixels * (o->backend == "cpu" ? kCpuPictureBytes : kGlPictureBytes);
+            const double pair = stereo ? perView + pixels * 4.0 * 3.0 : perView;  // both eyes' pictures and the pair's
+            requirePictureMemory(pair, fmt::format("{} picture{} of {}x{} pixels", stereo ? "a stereo pair of" : "a", stereo ? "s" : "",
+                                                   o->scene.width, o->scene.height));
+        }
         GlyphResources resources(b.scene.prefs.resolution, b.scene.prefs.templateLevels);
 #ifdef VOL_HAVE_GL
         std::unique_ptr<gl::EglContext> context;
@@ -212,9 +220,10 @@ void addRenderCommand(CLI::App& app) {
                 }
 #endif
                 if (img.pixels.empty()) {
+                    // The target first, so that the frame list's estimates (slice stacks) count it as held.
+                    CpuTarget target(o->scene.width, o->scene.height);
                     FrameOptions fo{.mode = b.mode, .grid = true, .progress = onProgress};
                     buildFrameList(cpuFrame, b.scene, view, resources, o->scene.width, o->scene.height, fo);
-                    CpuTarget target(o->scene.width, o->scene.height);
                     draw(cpuFrame, target, img);
                     drawn = &cpuFrame;
                 }

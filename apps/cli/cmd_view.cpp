@@ -37,6 +37,9 @@ void addViewCommand(CLI::App& app) {
         requireOneProcess("view");
         checkOutputDirectory(o->view.screenshotDir, "--screenshot-dir");
         BuiltScene b = buildScene(o->scene);  // checks the data, mapping and flags before any window opens
+        // The 3D view's target and picture, the picture shown while the next is built, and the window's.
+        requirePictureMemory(static_cast<double>(o->scene.width) * o->scene.height * (kCpuPictureBytes + 3 * 4.0),
+                             fmt::format("a view of {}x{} pixels", o->scene.width, o->scene.height));
         viewer::ViewerOptions v = o->view;
         v.source = o->scene.source;
         v.limit = o->scene.limit;

@@ -5,6 +5,7 @@
 // the frame lock) before writing its frame.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <memory>
@@ -53,9 +54,9 @@ void frameLock() {
 
 RgbaImage drawWall(BuiltScene& b, GlyphResources& resources, const Camera& cam, const Wall& w, PhaseProgress& progress) {
     openClusters(b.scene, cam, w.width, w.height);
+    CpuTarget target(w.width, w.height);  // first, so that the frame list's estimates count it as held
     FrameOptions fo{.mode = b.mode, .grid = b.scene.prefs.grid, .progress = [&progress](std::size_t d, std::size_t t) { progress(d, t); }};
     const FrameList frame = buildFrameList(b.scene, cam, resources, w.width, w.height, fo);
-    CpuTarget target(w.width, w.height);
     RgbaImage image;
     draw(frame, target, image);
     return image;
@@ -131,6 +132,18 @@ void addWallCommand(CLI::App& app) {
                 note("wall: listening for head positions on UDP port {}\n", receiver->port());
             }
             built.emplace(buildScene(o->scene));
+            // This rank's walls are all drawn before any is written (the frame lock): each one's picture
+            // (both eyes' and the pair's in stereo) held at once, and one float target at a time.
+            const bool pair = configRead->stereo.mode != StereoMode::Off;
+            double held = 0, target = 0;
+            for (std::size_t i = 0; i < configRead->walls.size(); ++i) {
+                if (static_cast<int>(i % static_cast<std::size_t>(ranks)) != rank) continue;
+                const double pixels = static_cast<double>(configRead->walls[i].width) * configRead->walls[i].height;
+                held += pixels * 4.0 * (pair ? 3.0 : 1.0);
+                target = std::max(target, pixels * (kCpuPictureBytes - 4.0));
+            }
+            requirePictureMemory(held + target, fmt::format("the pictures of {} wall{}", configRead->walls.size(),
+                                                            configRead->walls.size() == 1 ? "" : "s"));
         });
         // the frame count is rank 0's (it read the file)
         frames = fromRoot(frames);

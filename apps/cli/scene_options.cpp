@@ -131,6 +131,10 @@ StereoSettings StereoFlags::resolved() const {
     return r;
 }
 
+void requirePictureMemory(double bytes, const std::string& pictures) {
+    requireWithinMemoryBudget(bytes, pictures, "lower --width and --height (or raise --memory-budget)");
+}
+
 BuiltScene buildScene(const SceneOptions& o) {
     if (static_cast<long long>(o.width) * o.height > kMaxImagePixels)
         throw InputError(fmt::format("--width {} --height {}: image larger than 64 megapixels", o.width, o.height));

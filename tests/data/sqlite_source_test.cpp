@@ -167,6 +167,25 @@ TEST_F(SqliteSource, InfinityRejected) {
     EXPECT_THAT(m, HasSubstr("column \"v\""));
 }
 
+// A result whose names repeat cannot say which column a flag or a feature means: refused, naming both.
+// (It was taken, the second column hidden behind the first's name.)
+TEST_F(SqliteSource, AResultWithARepeatedColumnNameIsRefused) {
+    const std::string m = errorOf({.table = {}, .query = "SELECT i, r, i FROM t"});
+    EXPECT_THAT(m, HasSubstr("column 3: duplicate column name \"i\" (also column 1)"));
+    EXPECT_THAT(errorOf({.table = {}, .query = "SELECT i AS a, r AS a FROM t"}), HasSubstr("duplicate column name \"a\""));
+    EXPECT_EQ(readQuery("SELECT i, i AS j FROM t").columnCount(), 2u);  // named apart: read
+}
+
+// Text that reads as an infinite number is a category in a text column, and refused in a numeric one
+// with its row (a REAL infinity is refused as before).
+TEST_F(SqliteSource, InfinityAsTextIsACategoryInATextColumn) {
+    const Table t = readQuery("SELECT 'Infinity' AS w UNION ALL SELECT 'Bob' UNION ALL SELECT 'inf'");
+    EXPECT_EQ(t.column(0).kind, ColumnKind::Nominal);
+    EXPECT_THAT(t.column(0).categories, ElementsAre("Bob", "Infinity", "inf"));
+    const std::string m = errorOf({.table = {}, .query = "SELECT 'Infinity' AS w UNION ALL SELECT '3'"});
+    EXPECT_THAT(m, HasSubstr("row 1, column \"w\": expected a finite number or NULL, got \"Infinity\""));
+}
+
 TEST_F(SqliteSource, TableXorQuery) {
     EXPECT_FALSE(errorOf({.table = {}, .query = {}}).empty());
     EXPECT_FALSE(errorOf({.table = "t", .query = "SELECT * FROM t"}).empty());

@@ -231,6 +231,27 @@ TEST(TextColumn, DatesBeforeTextKeepTheirTexts) {
 
 // --- dates ------------------------------------------------------------------------------------
 
+// Text that reads as an infinite number ("Infinity", "-inf", "1e999") is a category among text, whether
+// it comes first or later; among numbers it is refused at its line. (A text column of names holding
+// "Infinity" refused the whole file.)
+TEST(TextColumn, InfinityAmongTextIsACategory) {
+    const Table t = parse("name,v\nInfinity,1\nBob,2\n-inf,3\nAlice,4\n");
+    EXPECT_EQ(col(t, "name").kind, ColumnKind::Nominal);
+    EXPECT_EQ(texts(col(t, "name")), (std::vector<std::string>{"Infinity", "Bob", "-inf", "Alice"}));
+    EXPECT_EQ(col(t, "name").missingCount(), 0u);
+    // after text, and among dates
+    EXPECT_EQ(col(parse("n\nBob\nInfinity\n"), "n").kind, ColumnKind::Nominal);
+    EXPECT_EQ(col(parse("d\n2020-01-01\ninf\n"), "d").kind, ColumnKind::Nominal);
+    // among numbers: refused where it stands, before or after them
+    EXPECT_THAT(inputErrorOf([] { (void)parse("v\n1\nInfinity\n3\n"); }), HasSubstr("t.csv:3: column 1"));
+    const std::string first = inputErrorOf([] { (void)parse("a,v\nx,Infinity\ny,2\nz,3\n"); });
+    EXPECT_THAT(first, HasSubstr("t.csv:2: column 2"));
+    EXPECT_THAT(first, HasSubstr("expected a finite number or a missing value, got \"Infinity\""));
+    EXPECT_THAT(inputErrorOf([] { (void)parse("v\n1e999\n"); }), HasSubstr("t.csv:2: column 1"));
+    // a missing value between them changes nothing
+    EXPECT_EQ(col(parse("n\ninf\nNA\nBob\n"), "n").missingCount(), 1u);
+}
+
 TEST(TimeColumn, DatesAndDateTimesAreTime) {
     const Table t = parse("d,dt,us\n1998-06-12,1998-06-12T14:30:05Z,Jun 12 1998\n1999-01-02,1999-01-02 08:00,\"June 1, 1999\"\n,NA,NA\n");
     EXPECT_EQ(col(t, "d").kind, ColumnKind::Time);
@@ -344,6 +365,22 @@ TEST_F(KindFlag, UnknownColumnKindOrATwiceGivenColumnNamesTheFlag) {
     EXPECT_THAT(errorOf(csv, {"a=nominal", "a=time"}), HasSubstr("--kind a=time: column \"a\" is given a kind twice"));
     // a name holding '=': the kind follows the last one
     EXPECT_EQ(col(open("x=y\n1\n", {"x=y=nominal"}), "x=y").kind, ColumnKind::Nominal);
+}
+
+// A time column holds the years a date is written with: a number far outside them is refused where it
+// stands instead of being written as the year 2030437271 (or overflowing the calendar's fields).
+TEST_F(KindFlag, ATimeOutsideTheCalendarsYearsIsRefused) {
+    const std::string m = errorOf("id,stamp\n1,915148800\n2,1e300\n", {"stamp=time"});
+    EXPECT_THAT(m, HasSubstr("k.csv:3: column 2"));
+    EXPECT_THAT(m, HasSubstr("within the years 1 to 9999"));
+    EXPECT_THAT(m, HasSubstr("\"1e300\""));
+    EXPECT_THAT(errorOf("s\n-1e13\n", {"s=time"}), HasSubstr("within the years 1 to 9999"));
+    // the last second of 9999 and the first of year 1 are in; one past either is out
+    const Table t = open("s\n253402300799\n-62135596800\n", {"s=time"});
+    EXPECT_EQ(col(t, "s").rawText(0), "9999-12-31 23:59:59");
+    EXPECT_EQ(col(t, "s").rawText(1), "0001-01-01");
+    EXPECT_THAT(errorOf("s\n253402300800\n", {"s=time"}), HasSubstr("within the years 1 to 9999"));
+    EXPECT_THAT(errorOf("s\n-62135596801\n", {"s=time"}), HasSubstr("within the years 1 to 9999"));
 }
 
 TEST_F(KindFlag, TheGeneratorTakesKindsToo) {

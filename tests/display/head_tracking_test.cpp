@@ -27,6 +27,11 @@ TEST(HeadTracking, ParsesThreeNumbersSpacedOrCommaSeparated) {
     EXPECT_EQ(parseHeadPosition("-1e2 0 1e-3"), glm::vec3(-100.0f, 0.0f, 0.001f));
     for (const char* bad : {"", "1 2", "1 2 3 4", "1 2 x", "nan 0 0", "inf 0 0", "1e300 0 0", "1001 0 0", "1,,2,3", "1 2 3,", "0x1 0 0"})
         EXPECT_FALSE(parseHeadPosition(bad).has_value()) << '"' << bad << '"';
+    // the bound on both signs and every axis: +-1000 in, beyond it out
+    EXPECT_EQ(parseHeadPosition("1000 -1000 1000"), glm::vec3(1000, -1000, 1000));
+    EXPECT_EQ(parseHeadPosition("-1000 1000 -1000"), glm::vec3(-1000, 1000, -1000));
+    for (const char* beyond : {"-1001 0 0", "0 1001 0", "0 -1001 0", "0 0 1001", "0 0 -1001", "-1000.5 0 0", "-inf 0 0", "0 0 -nan"})
+        EXPECT_FALSE(parseHeadPosition(beyond).has_value()) << '"' << beyond << '"';
 }
 
 TEST(HeadTracking, AFileHasAFramePerLineAndNamesItsBadLine) {

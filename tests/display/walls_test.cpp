@@ -186,7 +186,7 @@ TEST(Walls, BadConfigurationsNameTheField) {
         }
     };
     const std::string wall = R"("lower_left": [-1, -1, -1], "lower_right": [1, -1, -1], "upper_left": [-1, 1, -1])";
-    fails("{", "not valid JSON");
+    fails("{", "bad.json:1: column 2: not valid JSON");
     fails("[]", "expected an object");
     fails(R"({"walls": []})", "walls: expected a list of at least one wall");
     fails(R"({"walls": [{)" + wall + "}]}", "missing \"pixels\"");
@@ -206,6 +206,31 @@ TEST(Walls, BadConfigurationsNameTheField) {
     fails(R"({"walls": [{)" + wall + R"(, "pixels": [10, 10]}], "stereo": {"mode": "anaglyph", "eye_separation": 0}})", "stereo.eye_separation");
     fails(R"({"walls": [{)" + wall + R"(, "pixels": [10, 10]}], "stereo": {"mode": "anaglyph", "right": [0, 0, 0]}})", "stereo.right");
     fails(R"({"walls": [{)" + wall + R"(, "pixels": [10, 10]}], "stereo": {"mode": "anaglyph", "eyes": 2}})", "unknown key");
+}
+
+// Syntax errors and repeated keys say the line and column, as every JSON file the tool reads does
+// (they printed the parser library's own text, "[json.exception.parse_error.101] ...", and a key given
+// twice silently took the second value).
+TEST(Walls, JsonErrorsNameTheLineAndColumn) {
+    auto message = [](const std::string& text) {
+        try {
+            parseDisplayConfig(text, "cave.json");
+        } catch (const InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    const std::string wall = R"("lower_left": [-1, -1, -1], "lower_right": [1, -1, -1], "upper_left": [-1, 1, -1], "pixels": [10, 10])";
+    EXPECT_EQ(message("{\"walls\": [\n  {" + wall + "},\n  {" + wall + " x}]}"),
+              "cave.json:3: column 106: not valid JSON: syntax error while parsing object - invalid literal; last read: '10]"
+              " x'; expected '}'");
+    const std::string twice = message("{\"walls\": [{" + wall + "}],\n \"head\": [0, 0, 0],\n \"head\": [1, 1, 1]}");
+    EXPECT_EQ(twice, "cave.json:3: column 2: key \"head\" appears twice in its object");
+    EXPECT_EQ(message("{\"walls\": [{\"name\": \"a\", \"name\": \"b\", " + wall + "}]}").substr(0, 22), "cave.json:1: column 26");
+    EXPECT_NE(message("{\"walls\": [{" + wall + "}], \"head\": [0, 0, 1e400]}").find("cave.json:1: column "), std::string::npos);
+    EXPECT_EQ(message(std::string(100, '[')).substr(0, 20), "cave.json:1: column ");
+    for (const std::string& m : {message("{"), message("{\"walls\": 1e999}")})
+        EXPECT_EQ(m.find("json.exception"), std::string::npos) << m;
 }
 
 }  // namespace

@@ -126,6 +126,30 @@ TEST(Filter, DatesCompareWithTimeColumns) {
     EXPECT_NE(errorOf(t, "Sold > 'yesterday'").find("expected a date"), std::string::npos);
 }
 
+// A bare number against a time column is read as --kind reads it: a whole number 1..9999 is that year
+// (January 1st), any other number seconds since 1970. (It was 2021 seconds after 1970: every record matched.)
+TEST(Filter, ABareNumberAgainstATimeColumnIsAYear) {
+    Column sold;
+    sold.name = "Sold";
+    sold.kind = ColumnKind::Time;
+    for (const char* d : {"2019-06-12", "2020-12-31", "2021-01-01", "2021-03-05", "2022-07-01"}) {
+        sold.values.push_back(*parseDateTime(d));
+        sold.missing.push_back(0);
+    }
+    const Table t("d.csv", {sold});
+    EXPECT_EQ(matching(t, "Sold >= 2021"), (Rows{2, 3, 4}));
+    EXPECT_EQ(matching(t, "Sold < 2021"), (Rows{0, 1}));
+    EXPECT_EQ(matching(t, "Sold in 2020..2021"), (Rows{1, 2}));  // from 2020-01-01 to 2021-01-01, both ends in
+    EXPECT_EQ(matching(t, "Sold == 2021"), (Rows{2}));
+    // the edges of the year rule: 1 and 9999 are years, 0, 10000 and 2021.5 are seconds
+    EXPECT_EQ(matching(t, "Sold > 9999"), (Rows{}));
+    EXPECT_EQ(matching(t, "Sold > 10000"), (Rows{0, 1, 2, 3, 4}));
+    EXPECT_EQ(matching(t, "Sold > 1"), (Rows{0, 1, 2, 3, 4}));
+    EXPECT_EQ(matching(t, "Sold > 0"), (Rows{0, 1, 2, 3, 4}));
+    EXPECT_EQ(matching(t, "Sold > 2021.5"), (Rows{0, 1, 2, 3, 4}));
+    EXPECT_EQ(matching(t, "Sold > 1650000000"), (Rows{4}));  // seconds: 2022-04-15
+}
+
 TEST(Filter, ParseErrorsNameTheFlagThePositionAndWhatWasExpected) {
     struct Case {
         const char* expr;

@@ -167,6 +167,38 @@ TEST_F(ViewerGui, ScreenshotIsNotBlank) {
     EXPECT_TRUE(std::filesystem::exists(outputDir() / "volumetrics-000.png"));
 }
 
+// A screenshot that cannot be written (its folder gone since the start, a full disk) is said in the status
+// bar and the Run panel, and the viewer goes on; in a script it is a failed check, not the end. (The key
+// with a missing folder ended the viewer, exit 2 in mid-use.)
+TEST(ViewerScreenshots, AScreenshotThatCannotBeWrittenIsSaidAndTheViewerGoesOn) {
+    std::string why;
+    if (!gl::eglAvailable(&why)) GTEST_SKIP() << "no EGL display / OpenGL 4.3 core context: " << why;
+    const auto dir = outputDir() / "gone";
+    std::filesystem::create_directories(dir);
+    ViewerOptions o;
+    o.source.records = 50;
+    o.width = 1000;
+    o.height = 700;
+    o.screenshotDir = dir.string();
+    HeadlessViewer viewer(o);
+    ASSERT_EQ(viewer.runScript("wait 2\n"), 0);
+    std::filesystem::remove_all(dir);
+    EXPECT_EQ(viewer.runScript("key P\nwait 2\n"), 0);
+    EXPECT_NE(viewer.app().statusAlert().find("screenshot not written"), std::string::npos) << viewer.app().statusAlert();
+    EXPECT_NE(viewer.app().statusAlert().find("does not exist"), std::string::npos) << viewer.app().statusAlert();
+    // a script's screenshot: one failed check, and the next command still runs
+    testing::internal::CaptureStderr();
+    EXPECT_EQ(viewer.runScript("screenshot " + (dir / "a.png").string() + "\nscreenshot-view /dev/null\nwait-hd\nexpect-mode hd\n"), 2);
+    const std::string said = testing::internal::GetCapturedStderr();
+    EXPECT_NE(said.find("screenshot not written"), std::string::npos) << said;
+    // the folder back: the key writes, and the alert goes
+    std::filesystem::create_directories(dir);
+    EXPECT_EQ(viewer.runScript("key P\nwait 2\n"), 0);
+    EXPECT_TRUE(std::filesystem::exists(dir / "volumetrics-001.png"));
+    EXPECT_EQ(viewer.app().statusAlert(), "");
+    std::filesystem::remove_all(dir);
+}
+
 TEST_F(ViewerGui, DraggingNavigatesThenHighDetailReturns) {
     App& app = viewer_->app();
     const float azimuth = app.camera().azimuth;

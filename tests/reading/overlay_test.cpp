@@ -287,5 +287,28 @@ TEST(Text, FreeTypeRastersTextAndCutsItShort) {
     EXPECT_EQ(decodeUtf8("a\u00e9\u2026\xff"), (std::vector<char32_t>{U'a', U'\u00e9', U'\u2026', U'\uFFFD'}));
 }
 
+// Cutting a label measures what it shows, once: a label of a megabyte costs what 60 pixels of it cost.
+// (Cutting one code point at a time and measuring each try took 7 s for 10 KB, minutes for 40 KB.)
+TEST(Text, FittingMeasuresOnlyThePartShownAndEachCodePointOnce) {
+    const Font& font = Font::standard();
+    const std::string label(1u << 20, 'W');
+    const std::size_t before = font.measuredCodePoints();
+    const std::string cut = fitText(font, label, 12, 60);
+    const std::size_t measured = font.measuredCodePoints() - before;
+    const int wide = font.width("W", 12);
+    ASSERT_GT(wide, 0);
+    // the code points that fit, the one that does not, and no second pass
+    EXPECT_LE(measured, static_cast<std::size_t>(60 / wide + 2)) << measured << " code points measured";
+    EXPECT_LE(font.width(cut, 12), 60);
+    EXPECT_EQ(cut, std::string(cut.size() - 3, 'W') + "\u2026");
+    // the longest start that fits: one more W and the ellipsis would not
+    EXPECT_GT(font.width(std::string(cut.size() - 2, 'W') + "\u2026", 12), 60);
+    // a text that fits comes back whole; an invalid byte as U+FFFD, as drawn
+    EXPECT_EQ(fitText(font, "Price", 12, 200), "Price");
+    EXPECT_EQ(fitText(font, "a\xff", 12, 200), "a\uFFFD");
+    // no room even for the ellipsis: the ellipsis alone
+    EXPECT_EQ(fitText(font, label, 12, 1), "\u2026");
+}
+
 }  // namespace
 }  // namespace vol

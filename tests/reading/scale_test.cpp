@@ -7,6 +7,7 @@
 #include "reading_test_util.h"
 #include "vol/base/error.h"
 #include "vol/data/scale.h"
+#include "vol/data/time.h"
 
 namespace vol {
 namespace {
@@ -83,6 +84,56 @@ TEST(ResolveScales, BadFlagsNameTheFlag) {
     EXPECT_THAT(message({}, {}, {"Price=5,1"}), HasSubstr("--range Price=5,1: LO must be below HI"));
     EXPECT_THAT(message({}, {}, {"Price=a,b"}), HasSubstr("--range Price=a,b: expected two numbers"));
     EXPECT_THAT(message({"Price=log", "Price=sqrt"}, {}, {}), HasSubstr("given a scale twice"));
+}
+
+// On a time column a bound is a date in any form the column's dates take, or a number read as --kind
+// reads it (a whole number 1..9999 is the year); dates may hold commas of their own.
+TEST(ResolveScales, TimeRangesTakeYearsAndDatesWithCommas) {
+    const Table t("t.csv", {test::textColumn("Day", {"2019-06-12", "2020-03-01", "2021-11-30", "2023-01-01"})});
+    ASSERT_EQ(t.column(0).kind, ColumnKind::Time);
+    auto range = [&](const std::string& spec) { return resolveScales(t, {}, {}, std::vector<std::string>{spec})[0]; };
+    const ColumnScale years = range("Day=2020,2021");
+    EXPECT_EQ(years.lo, parseDateTime("2020-01-01"));
+    EXPECT_EQ(years.hi, parseDateTime("2021-01-01"));
+    const ColumnScale english = range("Day=Jan 1, 2020,Jan 1, 2022");
+    EXPECT_EQ(english.lo, parseDateTime("2020-01-01"));
+    EXPECT_EQ(english.hi, parseDateTime("2022-01-01"));
+    EXPECT_EQ(range("Day=June 12, 1998,2021").hi, parseDateTime("2021-01-01"));
+    EXPECT_EQ(range("Day=1998-06-12, 2021-01-01").lo, parseDateTime("1998-06-12"));
+    // seconds stay seconds outside 1..9999
+    EXPECT_EQ(range("Day=0,1600000000").hi, 1600000000.0);
+    // and a range of years draws the records in it
+    const ColumnTransform in2020(t.column(0), years);
+    EXPECT_TRUE(std::isnan(in2020.toUnit(*parseDateTime("2019-06-12"))));
+    EXPECT_FALSE(std::isnan(in2020.toUnit(*parseDateTime("2020-03-01"))));
+    auto message = [&](const std::string& spec) {
+        try {
+            range(spec);
+        } catch (const InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    EXPECT_THAT(message("Day=Jan 1, 2020"), HasSubstr("expected two numbers or dates"));
+    EXPECT_THAT(message("Day=2021,2020"), HasSubstr("LO must be below HI"));
+}
+
+// A column from -1e308 to 1e308: its width passes the largest double, half of it does not. Every value
+// has a position (none is "outside --range" without a range), and the axis has ticks.
+TEST(ColumnTransform, ARangeWiderThanTheLargestDoubleKeepsEveryValue) {
+    const Column c = test::numberColumn("v", {-1e308, -1.0, 0.0, 5e307, 1e308});
+    const ColumnTransform t(c, {});
+    EXPECT_DOUBLE_EQ(t.toUnit(-1e308), 0.0);
+    EXPECT_DOUBLE_EQ(t.toUnit(1e308), 1.0);
+    EXPECT_NEAR(t.toUnit(0.0), 0.5, 1e-12);
+    EXPECT_NEAR(t.toUnit(5e307), 0.75, 1e-12);
+    EXPECT_DOUBLE_EQ(t.fromUnit(1.0), 1e308);
+    EXPECT_DOUBLE_EQ(t.fromUnit(0.0), -1e308);
+    EXPECT_NEAR(t.fromUnit(0.5), 0.0, 1e292);
+    for (float u : normalizeColumn(c, t)) EXPECT_FALSE(std::isnan(u));
+    // a range on one sign only stays exact
+    const Column small = test::numberColumn("s", {-3.0, -1.0});
+    EXPECT_DOUBLE_EQ(ColumnTransform(small, {}).toUnit(-2.0), 0.5);
 }
 
 }  // namespace

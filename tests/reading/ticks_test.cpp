@@ -126,5 +126,96 @@ TEST(DateTime, WrittenBack) {
     EXPECT_EQ(fromCivil({.year = 1999, .month = 14}), *parseDateTime("2000-02-01"));  // months carry into years
 }
 
+// The calendar at its edges: leap years by all three rules, the last day of each month, dates before
+// 1970 and at the ends of the years a date is written with.
+TEST(DateTime, CalendarRulesAtTheirEdges) {
+    for (const char* leap : {"2000-02-29", "2024-02-29", "1996-02-29", "1600-02-29", "0004-02-29"}) EXPECT_TRUE(parseDateTime(leap)) << leap;
+    for (const char* notLeap : {"1900-02-29", "2023-02-29", "2100-02-29", "1700-02-29"}) EXPECT_FALSE(parseDateTime(notLeap)) << notLeap;
+    for (const char* last : {"2023-01-31", "2023-04-30", "2023-06-30", "2023-09-30", "2023-11-30", "2023-12-31"})
+        EXPECT_TRUE(parseDateTime(last)) << last;
+    for (const char* past : {"2023-04-31", "2023-06-31", "2023-09-31", "2023-11-31", "2023-12-32", "2023-00-10", "2023-01-00"})
+        EXPECT_FALSE(parseDateTime(past)) << past;
+    // the day after the last of February, either side of the leap rules
+    EXPECT_EQ(*parseDateTime("2000-03-01") - *parseDateTime("2000-02-28"), 2 * 86400.0);
+    EXPECT_EQ(*parseDateTime("1900-03-01") - *parseDateTime("1900-02-28"), 86400.0);
+    EXPECT_EQ(*parseDateTime("2001-01-01") - *parseDateTime("2000-01-01"), 366 * 86400.0);
+    // before 1970 and across it, to the second
+    EXPECT_EQ(parseDateTime("1969-12-31T23:59:59Z"), -1.0);
+    EXPECT_EQ(formatDateTime(-1.0, TimeUnit::Second), "1969-12-31 23:59:59");
+    EXPECT_EQ(formatDateTime(-86400.0 * 365, TimeUnit::Day), "1969-01-01");
+    EXPECT_EQ(formatDateTime(*parseDateTime("1600-03-01"), TimeUnit::Day), "1600-03-01");
+    // every day from 1890 to 2110 goes through its fields and back
+    for (double day = -29220; day <= 51134; day += 1) {
+        const CivilTime c = civilTime(day * 86400.0);
+        ASSERT_EQ(fromCivil(c), day * 86400.0) << day;
+        ASSERT_GE(c.day, 1);
+        ASSERT_LE(c.day, 31);
+    }
+    // the ends of the calendar, and past them: no overflow, seconds written as seconds
+    EXPECT_EQ(parseDateTime("0001-01-01"), kFirstCalendarSecond);
+    EXPECT_FALSE(parseDateTime("0000-12-31"));
+    EXPECT_EQ(formatDateTime(kFirstCalendarSecond, TimeUnit::Day), "0001-01-01");
+    EXPECT_EQ(formatDateTime(kLastCalendarSecond, TimeUnit::Second), "9999-12-31 23:59:59");
+    EXPECT_TRUE(isCalendarTime(kLastCalendarSecond));
+    EXPECT_FALSE(isCalendarTime(kLastCalendarSecond + 1));
+    EXPECT_FALSE(isCalendarTime(kFirstCalendarSecond - 1));
+    EXPECT_EQ(formatDateTime(1e300, TimeUnit::Year), "1e+300 s");
+    EXPECT_EQ(formatDateTime(-1e300, TimeUnit::Day), "-1e+300 s");
+    EXPECT_EQ(formatDateTime(std::nan(""), TimeUnit::Day), "nan s");
+    EXPECT_EQ(civilTime(1e300).year, 9999);
+    EXPECT_EQ(civilTime(-1e300).year, 1);
+}
+
+// How a number is read as a time: a whole year 1..9999 on both edges, anything else seconds.
+TEST(DateTime, NumbersAsTimesAtTheEdgesOfTheYearRule) {
+    EXPECT_EQ(timeFromNumber(1), fromCivil({.year = 1}));
+    EXPECT_EQ(timeFromNumber(9999), fromCivil({.year = 9999}));
+    EXPECT_EQ(timeFromNumber(2021), *parseDateTime("2021-01-01"));
+    EXPECT_EQ(timeFromNumber(0), 0.0);
+    EXPECT_EQ(timeFromNumber(10000), 10000.0);
+    EXPECT_EQ(timeFromNumber(-2021), -2021.0);
+    EXPECT_EQ(timeFromNumber(2021.5), 2021.5);
+}
+
+// Sub-day ticks on an axis that starts between the hours: on the step's own marks (:00, :15, :30 ...),
+// none before the start, the first one after it.
+TEST(Ticks, SubDayTicksSitOnTheirStepsWhereverTheAxisStarts) {
+    const double start = *parseDateTime("2024-03-10T14:37:12Z"), end = *parseDateTime("2024-03-10T16:05:00Z");
+    Column c;
+    c.name = "t";
+    c.kind = ColumnKind::Time;
+    c.values = {start, end};
+    c.missing = {0, 0};
+    const std::vector<Tick> ticks = niceTicks(c, ColumnTransform(c, {}), 6);
+    ASSERT_GE(ticks.size(), 3u);
+    EXPECT_EQ(ticks.front().label, "2024-03-10 14:45");
+    for (const Tick& k : ticks) {
+        EXPECT_GE(k.value, start);
+        EXPECT_LE(k.value, end);
+        const CivilTime t = civilTime(k.value);
+        EXPECT_EQ(t.minute % 15, 0) << k.label;
+        EXPECT_EQ(t.second, 0) << k.label;
+    }
+    // seconds, from a start at .4 of a second
+    c.values = {start + 0.4, start + 50};
+    const std::vector<Tick> fine = niceTicks(c, ColumnTransform(c, {}), 6);
+    ASSERT_GE(fine.size(), 3u);
+    for (const Tick& k : fine) EXPECT_EQ(std::fmod(civilTime(k.value).second, 5.0), 0.0) << k.label;
+    EXPECT_EQ(fine.front().label, "2024-03-10 14:37:15");
+}
+
+// A linear axis over -1e308..1e308 still has ticks at nice values inside it.
+TEST(Ticks, AnAxisWiderThanTheLargestDoubleHasTicks) {
+    const Column c = test::numberColumn("v", {-1e308, 1e308});
+    const std::vector<Tick> ticks = niceTicks(c, ColumnTransform(c, {}), 6);
+    ASSERT_GE(ticks.size(), 3u);
+    for (const Tick& k : ticks) {
+        EXPECT_TRUE(std::isfinite(k.value));
+        EXPECT_GE(k.position, 0.0f);
+        EXPECT_LE(k.position, 1.0f);
+    }
+    EXPECT_EQ(ticks[ticks.size() / 2].label, "0");
+}
+
 }  // namespace
 }  // namespace vol

@@ -57,6 +57,10 @@ struct CliOptions {
     bool stderrOnTerminal = false;   // stderr is a pseudo terminal (stdout stays a pipe)
     double signalAfterSeconds = 0;   // with `signal`: sent once the child has run this long
     int signal = 0;
+    std::string stdoutFile;          // standard output is this file (e.g. /dev/full) instead of a pipe
+    bool closeStdout = false;        // the child starts with standard output closed
+    bool closeStderr = false;        // ... standard error closed (nothing of it is captured)
+    long long fileSizeLimit = -1;    // RLIMIT_FSIZE in bytes (ulimit -f), -1: unchanged
 };
 
 inline CliResult runCli(const std::vector<std::string>& args, const CliOptions& o) {
@@ -80,6 +84,17 @@ inline CliResult runCli(const std::vector<std::string>& args, const CliOptions& 
         dup2(o.stderrOnTerminal ? ptySlave : errPipe[1], 2);
         for (int fd : {outPipe[0], outPipe[1], errPipe[0], errPipe[1], inPipe[0], inPipe[1], ptyMaster, ptySlave})
             if (fd > 2) close(fd);
+        if (!o.stdoutFile.empty()) {
+            const int fd = ::open(o.stdoutFile.c_str(), O_WRONLY);
+            if (fd < 0 || dup2(fd, 1) < 0) _exit(125);
+            if (fd > 2) close(fd);
+        }
+        if (o.closeStdout) close(1);
+        if (o.closeStderr) close(2);
+        if (o.fileSizeLimit >= 0) {
+            const rlimit limit{static_cast<rlim_t>(o.fileSizeLimit), static_cast<rlim_t>(o.fileSizeLimit)};
+            setrlimit(RLIMIT_FSIZE, &limit);
+        }
         for (const std::string& e : o.env) putenv(const_cast<char*>(e.c_str()));
         if (o.asNobody && (setgroups(0, nullptr) != 0 || setgid(65534) != 0 || setuid(65534) != 0)) {
             std::perror("setuid nobody");

@@ -13,6 +13,7 @@
 
 #include "fuzz_checks.h"  // fuzz/: the same calls and invariants as the fuzz targets
 #include "fuzz_glyph_file_checks.h"
+#include "fuzz_spec_checks.h"
 #include "robustness/cli_runner.h"
 #include "vol/base/error.h"
 #include "vol/data/csv_reader.h"
@@ -70,6 +71,24 @@ TEST(FuzzRegressions, FilterInputsParseOrFailCleanly) {
         SCOPED_TRACE(f.string());
         EXPECT_NO_THROW(fuzz::filterOne(test::readFile(f)));
     }
+}
+
+// The parsers with no seeds before this round: wall configurations, head positions, dates, and the
+// --range / --scale / --invert / --kind specs (fuzz/fuzz_spec_checks.h).
+TEST(FuzzRegressions, WallHeadDateAndSpecInputsParseOrFailCleanly) {
+    for (const auto& [kind, check] : std::vector<std::pair<std::string, void (*)(std::string_view)>>{
+             {"walls", fuzz::wallsOne}, {"head", fuzz::headOne}, {"dates", fuzz::dateOne}, {"specs", fuzz::specOne}}) {
+        const auto files = inputs(kind);
+        EXPECT_GE(files.size(), 2u) << "no inputs for " << kind << " under " << vol::test::fuzzDir();
+        for (const auto& f : files) {
+            SCOPED_TRACE(f.string());
+            EXPECT_NO_THROW(check(test::readFile(f)));
+        }
+    }
+    // forms the seeds leave out: a leap day's time, a year range, a bare brace
+    EXPECT_NO_THROW(fuzz::dateOne("2024-02-29T12:00:00Z"));
+    EXPECT_NO_THROW(fuzz::specOne(std::string("\x00day=2020,2021\n")));
+    EXPECT_NO_THROW(fuzz::wallsOne("{"));
 }
 
 TEST(FuzzRegressions, MappingNumberOutOfDoubleRangeIsAnInputError) {

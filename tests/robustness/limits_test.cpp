@@ -103,6 +103,36 @@ TEST(MemoryBudget, GlyphsAndTemplatesAreEstimatedToo) {
         EXPECT_EQ(runCli({"info", "-n", "5", "--memory-budget", good}).exitCode, 0) << good;
 }
 
+// Pictures count: a large image, a stereo pair's two eyes and their composed picture, every wall's
+// picture, each refused before it is allocated, naming what is over. (A 5000x5000 render under a
+// 150 MiB budget peaked at 502 MiB and exited 0.)
+TEST(MemoryBudget, PicturesEyesAndWallsAreCounted) {
+    TempDir dir("budget");
+    CliResult r = runCli({"render", "-n", "10", "--width", "5000", "--height", "5000", "--memory-budget", "150M", "-o", dir / "big.png"}, 60.0);
+    expectInputError(r, "a picture of 5000x5000 pixels would need about");
+    EXPECT_NE(r.err.find("lower --width and --height"), std::string::npos) << r.describe();
+    EXPECT_LT(r.maxRssKb, 150L << 10) << "allocated before refusing\n" << r.describe();
+    EXPECT_FALSE(std::filesystem::exists(dir / "big.png"));
+    // the same picture under a budget that holds it is drawn
+    if (!kSanitized) {
+        r = runCli({"render", "-n", "10", "--width", "2000", "--height", "2000", "--memory-budget", "400M", "-o", dir / "ok.png"}, 120.0);
+        EXPECT_EQ(r.exitCode, 0) << r.describe();
+        EXPECT_LT(r.maxRssKb, 400L << 10) << r.describe();
+    }
+    // a stereo pair: two eyes and the pair, more than one picture of the same size
+    r = runCli({"render", "-n", "10", "--width", "3000", "--height", "3000", "--stereo", "side-by-side", "--memory-budget", "256M",
+                "-o", dir / "pair.png"}, 60.0);
+    expectInputError(r, "a stereo pair of pictures of 3000x3000 pixels would need about");
+    // walls: each one's picture, all held until the frame is written
+    const std::string config = dir.file("walls.json", R"({"walls": [
+        {"name": "a", "lower_left": [-1, 0, -1], "lower_right": [1, 0, -1], "upper_left": [-1, 2, -1], "pixels": [3000, 3000]},
+        {"name": "b", "lower_left": [1, 0, -1], "lower_right": [1, 0, 1], "upper_left": [1, 2, -1], "pixels": [3000, 3000]}],
+        "head": [0, 1, 0]})");
+    r = runCli({"wall", "--config", config, "-n", "10", "-o", dir / "w", "--memory-budget", "150M"}, 60.0);
+    expectInputError(r, "the pictures of 2 walls would need about");
+    for (const std::string& f : test::filesIn(dir.path())) EXPECT_EQ(f.rfind("w-", 0), std::string::npos) << f << " written";
+}
+
 TEST(MemoryBudget, AWideTableIsCheckedAsItGrows) {
     // 2000 columns: the columns' memory is checked every million values, not every 65536 rows
     TempDir dir("wide");

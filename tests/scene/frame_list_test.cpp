@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <glm/geometric.hpp>
 #include <random>
 #include <map>
@@ -12,6 +13,7 @@
 #include "scene/scene_test_util.h"
 #include "vol/base/error.h"
 #include "vol/base/limits.h"
+#include "vol/slicing/slice_plane.h"
 #include "vol/scene/depth_sort.h"
 #include "vol/scene/frame_list.h"
 
@@ -149,6 +151,42 @@ TEST(FrameList, LevelOfDetailFollowsTheGlyphsSizeOnScreen) {
     s.prefs.lod.nearSpacing = 0.0f;
     EXPECT_EQ(levelAt(s, 0.2f, RenderMode::HighDetail), DrawKind::Stack);
     EXPECT_EQ(levelAt(s, 8.0f, RenderMode::HighDetail), DrawKind::Stack);
+}
+
+// The two thresholds at their edges: a glyph exactly as wide as --impostor-pixels is sliced (an impostor
+// only below it), and one whose stack planes lie exactly --near-spacing apart keeps its stack (the near
+// level only beyond it).
+TEST(FrameList, LevelThresholdsHoldAtTheirEdges) {
+    Scene s = test::singleGlyphScene("hourglass", 0.04f);
+    Camera cam;
+    cam.zoom = 2.0f;
+    cam.azimuth = 0.0f, cam.elevation = 0.0f;  // looking along an axis: the cube's depth extent is its side, exactly
+    GlyphResources res(s.prefs.resolution, s.prefs.templateLevels);
+    auto first = [&](const LevelOfDetail& lod) {
+        s.prefs.lod = lod;
+        FrameList f = buildFrameList(s, cam, res, kW, kH, {});
+        EXPECT_EQ(f.items.size(), 1u);
+        return f;
+    };
+    const FrameList off = first({.impostorPixels = 0.0f, .nearSpacing = 0.0f, .planePixels = 1.0f, .maxPlanes = 512});
+    ASSERT_EQ(off.items[0].kind, DrawKind::Stack);
+    const float side = 2.0f * off.items[0].scale;  // the glyph's cube on screen, pixels
+    ASSERT_GT(side, 30.0f);
+    EXPECT_EQ(first({.impostorPixels = side, .nearSpacing = 0.0f}).items[0].kind, DrawKind::Stack);
+    EXPECT_EQ(first({.impostorPixels = std::nextafter(side, 1e9f), .nearSpacing = 0.0f}).items[0].kind, DrawKind::Impostor);
+    // the planes' spacing: the cube's depth extent along the view (its side) over the stack's planes
+    const FrameList nearest = first({.impostorPixels = 0.0f, .nearSpacing = 0.01f, .planePixels = 1.0f, .maxPlanes = 512});
+    ASSERT_EQ(nearest.items[0].kind, DrawKind::Volume);
+    ASSERT_FLOAT_EQ(supportExtent(nearest.volumes[nearest.items[0].resource].direction), 1.0f);
+    const float spacing = side / static_cast<float>(s.prefs.slicing.planes);
+    EXPECT_EQ(first({.impostorPixels = 0.0f, .nearSpacing = spacing, .planePixels = 1.0f, .maxPlanes = 512}).items[0].kind, DrawKind::Stack);
+    EXPECT_EQ(first({.impostorPixels = 0.0f, .nearSpacing = std::nextafter(spacing, 0.0f), .planePixels = 1.0f, .maxPlanes = 512}).items[0].kind,
+              DrawKind::Volume);
+    // the near level needs more planes than the stack: --max-planes at the stack's count keeps the stack
+    EXPECT_EQ(first({.impostorPixels = 0.0f, .nearSpacing = 0.01f, .planePixels = 1.0f, .maxPlanes = s.prefs.slicing.planes}).items[0].kind,
+              DrawKind::Stack);
+    EXPECT_EQ(first({.impostorPixels = 0.0f, .nearSpacing = 0.01f, .planePixels = 1.0f, .maxPlanes = s.prefs.slicing.planes + 1}).items[0].kind,
+              DrawKind::Volume);
 }
 
 TEST(FrameList, GlyphsOfOneShapeAndPoseShareOneImpostorAndOneStack) {

@@ -264,7 +264,7 @@ ColumnBuilder::Result ColumnBuilder::addForcedNumber(double value, std::string_v
         case ColumnKind::Time: {
             const double seconds = timeFromNumber(value);
             if (!isCalendarTime(seconds))
-                return mismatch("a date, a year or seconds since 1970 within the years 0 to 9999",
+                return mismatch("a date, a year or seconds since 1970 within the years 1 to 9999",
                                 text.empty() ? numberText(value) : std::string(text));
             pushValue(seconds);
             return Result::Ok;

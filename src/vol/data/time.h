@@ -21,9 +21,9 @@ std::optional<double> parseDateTime(std::string_view text);
 /// other number is seconds since 1970-01-01 00:00:00 UTC (Unix time).
 double timeFromNumber(double value);
 
-/// The times a time column holds: from 0000-01-01 to 9999-12-31 23:59:59 UTC, the years a date is
-/// written with (seconds since 1970: -62167219200 to 253402300799).
-inline constexpr double kFirstCalendarSecond = -62167219200.0, kLastCalendarSecond = 253402300799.0;
+/// The times a time column holds: from 0001-01-01 to 9999-12-31 23:59:59 UTC, the years a date is
+/// written with (seconds since 1970: -62135596800 to 253402300799).
+inline constexpr double kFirstCalendarSecond = -62135596800.0, kLastCalendarSecond = 253402300799.0;
 inline bool isCalendarTime(double seconds) { return seconds >= kFirstCalendarSecond && seconds <= kLastCalendarSecond; }
 
 /// The finest unit a time value needs to be written without loss, for choosing tick labels.
