@@ -5,9 +5,15 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 preset="${1:-release}"
+phase() { echo "test.sh $preset: $1 in $(( SECONDS - ${2} )) s" >&2; }
+start=$SECONDS
 scripts/bootstrap.sh
 cmake --preset "$preset" >/dev/null
+phase "set-up and configure" "$start"
+start=$SECONDS
 cmake --build --preset "$preset"
+phase "build" "$start"
+[ "${VOL_CCACHE_STATS:-0}" = 1 ] && command -v ccache >/dev/null && ccache --show-stats | grep -iE "hits|misses" >&2
 # A private PostgreSQL server for the PostgreSQL tests (they fail without it), stopped on exit.
 source scripts/test_postgres.sh
 trap vol_pg_stop EXIT
@@ -24,4 +30,6 @@ if [ "$preset" = asan ]; then
   export ASAN_OPTIONS="${ASAN_OPTIONS:-halt_on_error=1:abort_on_error=1:detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1:intercept_tls_get_addr=0}"
   export UBSAN_OPTIONS="${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}"
 fi
+start=$SECONDS
+trap 'phase "tests" "$start"; vol_pg_stop' EXIT
 ctest --preset "$preset"

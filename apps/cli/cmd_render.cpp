@@ -55,6 +55,7 @@ void renderSortLast(dist::Session& session, const SceneOptions& options, const s
     std::optional<BuiltScene> built;
     together([&] {  // an input error on any rank stops them all
         built.emplace(buildScene(options));
+        refuseUnmappedScales(*built);
         if (session.root())
             for (int f = 0; f < orbit; ++f) checkOutputPath(framePath(out, f, orbit), "-o");
     });
@@ -149,8 +150,10 @@ void addRenderCommand(CLI::App& app) {
                     "drawn and not drawn by reason, the camera); with --orbit, one per frame (NAME_000.json ...)");
     addStereoOptions(*cmd, o->stereo);
     CLI::Option* composite = addCompositeOption(*cmd, o->composite);
-    cmd->callback([o, composite] {
+    cmd->callback([o, composite, cmd] {
         requireMpiFor(composite);
+        refuseIgnoredSceneFlags(*cmd, o->scene, SceneUse::Picture);
+        if (o->gpuSlicing && o->backend == "cpu") throw InputError("--gpu-slicing: samples the volumes in OpenGL's shaders, and --backend is cpu; leave it out");
         const StereoSettings pair = o->stereo.resolved();
         const bool stereo = pair.mode != StereoMode::Off;
         if (stereo && !o->describe.empty())
@@ -172,6 +175,7 @@ void addRenderCommand(CLI::App& app) {
                                                                          o->backend, o->gpuSlicing, o->describe, o->composite == "rgba8");
 #endif
         BuiltScene b = buildScene(o->scene);  // every input is checked before EGL starts
+        refuseUnmappedScales(b);
         // Every output is checked once the inputs are open: none may replace an input or a non-file.
         for (int f = 0; f < o->orbit; ++f) checkOutputPath(framePath(o->out, f, o->orbit), "-o");
         for (int f = 0; f < o->orbit && !o->describe.empty(); ++f) checkOutputPath(framePath(o->describe, f, o->orbit, ".json"), "--describe");
@@ -283,6 +287,7 @@ void printCluster(const ClusterGroup& group, const BuiltScene& b, std::string_vi
 void pickRecord(const SceneOptions& options, std::size_t record, bool json, const std::string& sound) {
     if (!sound.empty()) throw InputError("--sound: goes with --at (the tone of the glyph at a pixel), not with --record");
     BuiltScene b = buildScene(options);
+    refuseUnmappedScales(b);
     if (record >= b.table.rows())
         throw InputError(fmt::format("--record {}: no such record; {} has {} (0 to {})", record, b.table.source(), b.table.rows(),
                                      b.table.rows() - 1));
@@ -359,11 +364,12 @@ void addPickCommand(CLI::App& app) {
                               ->excludes(at);
     at->excludes(record);
     cmd->add_flag("--json", o->json, "Print JSON");
-    cmd->add_option("--sound", o->sound,
-                    "Write the picked glyph's tone (its sound feature's pitch, heard from where it is drawn) to FILE.wav: "
-                    "stereo, 16-bit, 44100 Hz, mixed by OpenAL Soft's loopback device");
-    cmd->add_option("--timbre", o->timbre, "Timbre of the tone: " + audio::timbreNames())->capture_default_str();
-    cmd->callback([o, record] {
+    CLI::Option* sound = cmd->add_option("--sound", o->sound,
+                                         "Write the picked glyph's tone (its sound feature's pitch, heard from where it is drawn) to FILE.wav: "
+                                         "stereo, 16-bit, 44100 Hz, mixed by OpenAL Soft's loopback device");
+    cmd->add_option("--timbre", o->timbre, "Timbre of the tone written by --sound: " + audio::timbreNames())->capture_default_str()->needs(sound);
+    cmd->callback([o, record, cmd] {
+        refuseIgnoredSceneFlags(*cmd, o->scene, SceneUse::Picture);
         requireOneProcess("pick");
         if (record->count() > 0) return pickRecord(o->scene, o->record, o->json, o->sound);
         if (o->at.empty()) throw InputError("pick: give --at PX,PY (a pixel) or --record N (a record)");
@@ -379,6 +385,7 @@ void addPickCommand(CLI::App& app) {
             checkOutputPath(o->sound, "--sound");
         }
         BuiltScene b = buildScene(o->scene);
+        refuseUnmappedScales(b);
         GlyphResources resources(b.scene.prefs.resolution, b.scene.prefs.templateLevels);
         openClusters(b.scene, b.camera, o->scene.width, o->scene.height);
         const float px = o->at[0] + 0.5f, py = o->at[1] + 0.5f;

@@ -24,17 +24,19 @@ void addViewCommand(CLI::App& app) {
     o->scene.height = 800;
     CLI::App* cmd = app.add_subcommand("view", "Open the interactive viewer (GLFW window, Dear ImGui panels, OpenGL)");
     addSceneOptions(*cmd, o->scene);
-    cmd->add_option("--script", o->view.script, "Run a script of synthesized input and checks (apps/viewer/script.h), then exit")
+    CLI::Option* script = cmd->add_option("--script", o->view.script, "Run a script of synthesized input and checks (apps/viewer/script.h), then exit")
         ->check(nonEmpty("a script file"));
     cmd->add_option("--screenshot-dir", o->view.screenshotDir, "Where the screenshot key (P) writes")->capture_default_str();
-    cmd->add_flag("--headless", o->view.headless, "No window: EGL and an offscreen framebuffer (with --script, or --frames)");
-    cmd->add_option("--frames", o->view.frames, "Headless without a script: frames to run")->check(CLI::Range(0, 100000));
+    CLI::Option* headless = cmd->add_flag("--headless", o->view.headless, "No window: EGL and an offscreen framebuffer (with --script, or --frames)");
+    CLI::Option* frames = cmd->add_option("--frames", o->view.frames, "Headless without a script: frames to run")->check(CLI::Range(1, 100000));
+    frames->needs(headless)->excludes(script);
     cmd->add_option("--renderer", o->view.backend,
                     "The 3D view's renderer: auto (the CPU renderer where OpenGL is a software rasterizer, else OpenGL), cpu or gl")
         ->capture_default_str()->check(CLI::IsMember({"auto", "cpu", "gl"}));
     addStereoOptions(*cmd, o->stereo);
-    cmd->callback([o] {
+    cmd->callback([o, cmd] {
         requireOneProcess("view");
+        refuseIgnoredSceneFlags(*cmd, o->scene, SceneUse::Viewer);
         checkOutputDirectory(o->view.screenshotDir, "--screenshot-dir");
         BuiltScene b = buildScene(o->scene);  // checks the data, mapping and flags before any window opens
         // The 3D view's target and picture, the picture shown while the next is built, and the window's.

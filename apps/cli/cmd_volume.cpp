@@ -148,10 +148,20 @@ void addVolumeCommand(CLI::App& app) {
     cmd->add_option("--out", o->out, "Write the middle slice (c = 0, coloured by material, b up) to this PNG")
         ->check(nonEmpty("an output file name"));
     cmd->add_option("--scale", o->scale, "Pixels per voxel in the PNG")->capture_default_str()->check(CLI::Range(1, 16));
-    cmd->callback([o] {
+    cmd->callback([o, cmd] {
         requireOneProcess("volume");
         const GlyphType* type = findGlyphType(o->mapping.glyph);
         if (!type) throw InputError(fmt::format("--glyph {}: unknown glyph type; glyph types: {}", shownText(o->mapping.glyph), glyphTypeNames()));
+        // Flags the chosen work would not use are refused, not ignored.
+        auto given = [&](const char* flag) { return cmd->get_option(flag)->count() > 0; };
+        if (!o->templates)
+            for (const char* flag : {"--data", "--table", "--query", "--records", "--seed", "--kind", "--map", "--mapping", "--levels", "--max-rows", "--timeout"})
+                if (given(flag)) throw InputError(fmt::format("{}: reads a data source for --templates, and --templates is not given; leave it out", flag));
+        if (given("--sand") && !type->accepts(Feature::SandHeight))
+            throw InputError(fmt::format("--sand: the {} glyph has no sand; leave it out", type->name()));
+        if (o->templates && !o->stats && o->out.empty())
+            for (const char* flag : {"--shape", "--sand"})
+                if (given(flag)) throw InputError(fmt::format("{}: shapes the one glyph of --stats and --out, and only --templates is asked for; leave it out", flag));
         if (!o->stats && !o->templates && o->out.empty()) o->stats = true;
         if (!o->out.empty() && !o->templates) checkOutputPath(o->out, "--out");  // with --templates: once the source is open
         const ShapeParams p{.shape = o->shape, .sand = type->accepts(Feature::SandHeight) ? o->sand : 0.0f};

@@ -94,7 +94,7 @@ void addWallCommand(CLI::App& app) {
     CLI::Option* head = cmd->add_option("--head", o->head, "X,Y,Z: the head in room coordinates (default: the configuration's)")
                             ->delimiter(',')
                             ->expected(3)
-                            ->check(numberIn(rules::kTarget));
+                            ->check(numberIn(rules::kRoom));
     CLI::Option* file = cmd->add_option("--head-file", o->headFile, "FILE: head positions, one frame each (lines \"X Y Z\"; README: Display walls)")
                             ->check(nonEmpty("a head position file"));
     CLI::Option* udp = cmd->add_option("--head-udp", o->headUdp, "PORT: head positions from a tracker, UDP datagrams \"X Y Z\"; each frame takes the newest")
@@ -107,7 +107,8 @@ void addWallCommand(CLI::App& app) {
     file->excludes(head)->excludes(udp);
     udp->excludes(head)->excludes(file);
     wait->needs(udp);
-    cmd->callback([o, udp] {
+    cmd->callback([o, udp, cmd] {
+        refuseIgnoredSceneFlags(*cmd, o->scene, SceneUse::Picture);
         const int rank = mpiRank(), ranks = mpiSize();
         if (o->frames > 1 && udp->count() == 0) throw InputError("--frames: goes with --head-udp (a head file has a frame per line)");
         std::optional<DisplayConfig> configRead;
@@ -123,8 +124,18 @@ void addWallCommand(CLI::App& app) {
                     throw InputError(fmt::format("{}: wall {}: {}x{} pixels{}, larger than 64 megapixels", o->config, w.name, w.width, w.height,
                                                  eyes == 2 ? " per eye" : ""));
             }
+            // Every head the walls are drawn for sees each wall from the front (on or behind a wall's
+            // plane there is no frustum: the picture would show nothing of the data).
+            auto facing = [&](const glm::vec3& h, const std::string& where) {
+                if (const Wall* w = wallNotFacing(*configRead, h))
+                    throw InputError(fmt::format("{}: the head {:g},{:g},{:g} is on or behind wall {}{}; expected a head in front of every wall",
+                                                 where, h.x, h.y, h.z, shownText(w->name, 64),
+                                                 configRead->stereo.mode != StereoMode::Off ? " (either eye)" : ""));
+            };
+            if (!o->head.empty()) facing(glm::vec3(o->head[0], o->head[1], o->head[2]), "--head");
             if (!o->headFile.empty()) {
                 if (rank == 0) heads = readHeadFile(o->headFile);
+                for (std::size_t k = 0; k < heads.size(); ++k) facing(heads[k], fmt::format("{}: position {}", shownText(o->headFile, 256), k + 1));
                 frames = static_cast<int>(heads.size());
             }
             if (rank == 0 && udp->count() > 0) {
@@ -132,6 +143,7 @@ void addWallCommand(CLI::App& app) {
                 note("wall: listening for head positions on UDP port {}\n", receiver->port());
             }
             built.emplace(buildScene(o->scene));
+            refuseUnmappedScales(*built);
             // This rank's walls are all drawn before any is written (the frame lock): each one's picture
             // (both eyes' and the pair's in stereo) held at once, and one float target at a time.
             const bool pair = configRead->stereo.mode != StereoMode::Off;
@@ -165,8 +177,10 @@ void addWallCommand(CLI::App& app) {
         GlyphResources resources(b.scene.prefs.resolution, b.scene.prefs.templateLevels);
         const glm::vec3 configured = o->head.empty() ? config.head : glm::vec3(o->head[0], o->head[1], o->head[2]);
         const bool stereo = config.stereo.mode != StereoMode::Off;
+        std::size_t behind = 0;  // UDP positions on or behind a wall, not used
+        glm::vec3 lastTracked = configured;
         for (int f = 0; f < frames; ++f) {
-            glm::vec3 at = configured;
+            glm::vec3 at = receiver ? lastTracked : configured;
             if (rank == 0 && !heads.empty()) at = heads[static_cast<std::size_t>(f)];
             if (rank == 0 && receiver) {
                 const auto p = receiver->newest(f == 0 ? static_cast<int>(o->headWait * 1000.0) : 0);
@@ -174,8 +188,10 @@ void addWallCommand(CLI::App& app) {
                     note("wall: no head position on UDP port {} within {:g} s; the configuration's until one comes\n", receiver->port(),
                                o->headWait);
                 }
-                if (p) at = *p;
+                if (p && !wallNotFacing(config, *p)) at = *p;
+                else if (p) ++behind;  // a tracker's sample behind a wall: the last good head stays
             }
+            lastTracked = at;
             at = fromRoot(at);
             const auto start = std::chrono::steady_clock::now();
             std::vector<std::pair<std::string, RgbaImage>> drawn;
@@ -202,6 +218,9 @@ void addWallCommand(CLI::App& app) {
                 ++k;
             }
         }
+        if (behind > 0)
+            note("wall: {} frame{} had a head position on or behind a wall and kept the last one in front of them all\n", behind,
+                 behind == 1 ? "" : "s");
         if (receiver && receiver->ignored() > 0)
             note("wall: {} of {} UDP datagrams were not head positions (expected \"X Y Z\")\n", receiver->ignored(), receiver->received());
     });

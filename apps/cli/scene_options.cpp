@@ -131,6 +131,48 @@ StereoSettings StereoFlags::resolved() const {
     return r;
 }
 
+void refuseIgnoredSceneFlags(const CLI::App& cmd, const SceneOptions& o, SceneUse use) {
+    auto given = [&](const char* flag) {
+        const CLI::Option* opt = cmd.get_option_no_throw(flag);
+        return opt && opt->count() > 0;
+    };
+    auto refuse = [](const std::string& flag, const std::string& why) { throw InputError(fmt::format("{}: {}; leave it out", flag, why)); };
+    if (!o.source.data.empty())
+        for (const char* flag : {"--records", "--seed"})
+            if (given(flag)) refuse(flag, "sizes and seeds the 2sphere generator, and the data come from --data " + shownText(o.source.data, 200));
+    if (given("--cluster-seed") && !o.cluster.starts_with("k-means"))
+        refuse("--cluster-seed", "seeds k-means, and no --cluster k-means:K is given");
+    if (use == SceneUse::Viewer) return;
+    const bool perspective = o.perspective || (given("--stereo") && cmd.get_option("--stereo")->as<std::string>() != "off");
+    if (given("--fov") && !perspective) refuse("--fov", "the field of view of a perspective, and the view is orthographic (--perspective)");
+    if (!given("--stereo") || cmd.get_option("--stereo")->as<std::string>() == "off")
+        for (const char* flag : {"--focal-distance", "--eye-separation"})
+            if (given(flag)) refuse(flag, "a setting of the stereo pair, and no --stereo is given");
+    const bool nav = o.mode == "nav";
+    for (const char* flag : {"--planes", "--texture", "--slab", "--shading", "--near-spacing", "--plane-pixels", "--max-planes"})
+        if (nav && given(flag)) refuse(flag, "sets HD slicing, and --mode nav draws the navigation stacks");
+    for (const char* flag : {"--nav-planes", "--nav-texture", "--nav-lod", "--nav-min-planes"})
+        if (!nav && given(flag)) refuse(flag, "sets the navigation stacks, and the picture is HD (--mode nav draws them)");
+}
+
+void refuseUnmappedScales(const BuiltScene& b) {
+    auto refuse = [](const std::string& flag, const std::string& why) { throw InputError(fmt::format("{}: {}; leave it out", flag, why)); };
+    // A scale, inversion or range of a column no feature is driven by would change nothing.
+    for (std::size_t c = 0; c < b.scales.size(); ++c) {
+        const ColumnScale& s = b.scales[c];
+        if (s.kind == ScaleKind::Linear && !s.invert && !s.lo) continue;
+        bool mapped = false;
+        for (std::size_t f = 0; f < kFeatureCount && !mapped; ++f) {
+            const Binding& bd = b.mapping.binding(static_cast<Feature>(f));
+            mapped = bd.kind == Binding::Kind::Dimension && bd.column == c;
+        }
+        if (!mapped)
+            refuse(s.lo ? "--range" : s.invert ? "--invert" : "--scale",
+                   fmt::format("column {} drives no feature of the mapping (map it, e.g. --map x={})", quotedText(b.table.column(c).name),
+                               shownText(b.table.column(c).name, 64)));
+    }
+}
+
 void requirePictureMemory(double bytes, const std::string& pictures) {
     requireWithinMemoryBudget(bytes, pictures, "lower --width and --height (or raise --memory-budget)");
 }

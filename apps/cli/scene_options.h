@@ -99,6 +99,18 @@ struct BuiltScene {
 /// Loads the source, resolves the mapping, makes the instances and the guides. @throws InputError.
 BuiltScene buildScene(const SceneOptions& o);
 
+/// What a command does with the scene flags: the viewer switches projection and mode itself and maps
+/// columns later, so it takes flags a picture would ignore.
+enum class SceneUse { Picture, Viewer };
+/// Refuses the scene flags given on the command line that the command would ignore (README: "Empty
+/// values and ignored flags"): the generator's -n and --seed with --data; --cluster-seed without
+/// k-means; and for a picture (render, pick, wall) --fov without a perspective, the stereo settings
+/// without --stereo, the HD slicing flags in navigation mode and the navigation flags in HD. Called
+/// before any work. @throws InputError naming the flag.
+void refuseIgnoredSceneFlags(const CLI::App& cmd, const SceneOptions& o, SceneUse use);
+/// For a picture: refuses a --scale, --invert or --range of a column that drives no feature.
+void refuseUnmappedScales(const BuiltScene& b);
+
 /// "6 of 398 records not drawn: Horsepower missing (6)" on stderr when records were left out or
 /// drawn at a default, prefixed with the command's name.
 void reportRecords(const BuiltScene& b, const char* command);

@@ -31,7 +31,7 @@ std::string readScript(const std::string& path) { return readSmallInputFile(path
 int runHeadless(const ViewerOptions& options) {
     // The script is read and checked before the OpenGL context exists: a bad script is bad input.
     const std::string script = options.script.empty() ? std::string() : readScript(options.script);
-    if (!options.script.empty()) (void)parseScript(script, options.script);
+    if (!options.script.empty()) checkScriptOutputs(parseScript(script, options.script), options.script);
     HeadlessViewer viewer(options);
     if (!options.script.empty()) {
         const int failures = viewer.runScript(script, options.script);
@@ -47,7 +47,11 @@ int runHeadless(const ViewerOptions& options) {
 int runViewer(const ViewerOptions& options) {
     if (options.headless) return runHeadless(options);
     std::unique_ptr<ScriptPlayer> player;
-    if (!options.script.empty()) player = std::make_unique<ScriptPlayer>(readScript(options.script), options.script);
+    if (!options.script.empty()) {
+        const std::string script = readScript(options.script);
+        checkScriptOutputs(parseScript(script, options.script), options.script);
+        player = std::make_unique<ScriptPlayer>(script, options.script);
+    }
 
     glfwSetErrorCallback([](int code, const char* what) { std::fprintf(stderr, "volumetrics view: GLFW error %d: %s\n", code, what); });
     if (!glfwInit())

@@ -295,7 +295,11 @@ void ScriptPlayer::afterFrame(App& app, const RgbaImage& window) {
             fail(fmt::format("the window looks blank: {:.1f}% lit pixels, {} colours", litPercent, colours.size()));
         next();
     } else if (cmd == "save-mapping") {
-        app.saveMapping(c.words[1]);
+        try {
+            app.saveMapping(c.words[1]);  // a file that cannot be written: a failed check, not the end
+        } catch (const std::exception& e) {
+            fail(e.what());
+        }
         next();
     } else if (cmd == "load-mapping") {
         try {

@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "vol/base/error.h"
+#include "vol/base/output_path.h"
 #include "vol/base/text.h"
 #include "vol/base/validate.h"
 
@@ -130,6 +131,12 @@ std::vector<ScriptCommand> parseScript(std::string_view text, const std::string&
         commands.push_back(std::move(c));
     }
     return commands;
+}
+
+void checkScriptOutputs(const std::vector<ScriptCommand>& commands, const std::string& name) {
+    for (const ScriptCommand& c : commands)
+        if ((c.words[0] == "screenshot" || c.words[0] == "screenshot-view" || c.words[0] == "save-mapping") && c.words.size() > 1)
+            checkOutputPath(c.words[1], fmt::format("{}:{}: {}", shownText(name, 256), c.line, c.words[0]));
 }
 
 }  // namespace vol::viewer

@@ -19,6 +19,11 @@ struct ScriptCommand {
 /// @throws InputError "NAME:LINE: COMMAND: ARGUMENT: what was expected, got ..." for the first bad line.
 std::vector<ScriptCommand> parseScript(std::string_view text, const std::string& name);
 
+/// The files a script writes (screenshot, screenshot-view, save-mapping), checked against the output
+/// policy (base/output_path.h) before any window opens, as a command checks its outputs before any
+/// work. @throws InputError "NAME:LINE: COMMAND PATH: why".
+void checkScriptOutputs(const std::vector<ScriptCommand>& commands, const std::string& name);
+
 /// The key names `key` accepts.
 const std::vector<std::string>& scriptKeyNames();
 

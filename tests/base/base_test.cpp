@@ -44,10 +44,16 @@ public:
         std::ofstream(path_ / n, std::ios::binary) << content;
         return (path_ / n).string();
     }
+    const std::filesystem::path& path() const { return path_; }
 
 private:
     std::filesystem::path path_;
 };
+
+std::string readText(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
 
 TEST(Validate, FiniteNumbersInRange) {
     const NumberRule zoom = rules::kZoom;
@@ -96,6 +102,11 @@ TEST(Text, ShownTextIsShortEscapedAndCutAtCharacters) {
     EXPECT_EQ(findInvalidUtf8("\xED\xA0\x80"), 0u);     // surrogate
     EXPECT_EQ(findInvalidUtf8("x\xF4\x90\x80\x80"), 1u);  // past U+10FFFF
     EXPECT_EQ(describeInvalidUtf8("caf\xE9"), "invalid UTF-8 (byte 4 of the value is 0xE9)");
+    // characters that reorder a terminal's line: escaped too (a name holding U+202E showed its tail reversed)
+    EXPECT_EQ(shownText("abc\u202Egpj.exe"), "abc\\u202Egpj.exe");
+    EXPECT_EQ(shownText("\u2066x\u2069\u200F\u061C\u0085"), "\\u2066x\\u2069\\u200F\\u061C\\u0085");
+    EXPECT_EQ(shownText("\u2029\u00A0\u2010"), "\u2029\u00A0\u2010");  // the neighbours of the ranges are text
+    EXPECT_EQ(shownText("\u202Ax", 6), "\\u202A... (4 bytes)");
 }
 
 TEST(Image, ResizeNearestRepeatsEachPixel) {
@@ -203,6 +214,48 @@ TEST(OutputPath, InputsFifosAndDirectoriesAreNotOutputs) {
     umask(mask);
     EXPECT_EQ(st.st_mode & 0777, 0666 & ~mask);
     clearRegisteredInputs();
+}
+
+// A file replaced keeps its permissions (a private file stays private), and a symbolic link to a file
+// is written through: the link stays a link and its target gets the new contents. (The replacement
+// was 0644 and the link became a file, its old target left stale.)
+TEST(OutputPath, AReplacedFileKeepsItsModeAndALinkIsWrittenThrough) {
+    TempDir dir;
+    const std::string priv = dir.file("private.png", "old");
+    ASSERT_EQ(chmod(priv.c_str(), 0600), 0);
+    writeBytesAtomically(priv, std::string_view("new"));
+    struct stat st {};
+    ASSERT_EQ(stat(priv.c_str(), &st), 0);
+    EXPECT_EQ(st.st_mode & 0777, 0600u);
+    std::filesystem::create_directories(dir / "sub");
+    const std::string target = dir.file("sub/target.png", "old");
+    std::filesystem::create_symlink("sub/target.png", dir / "link.png");
+    writeBytesAtomically(dir / "link.png", std::string_view("through"));
+    EXPECT_TRUE(std::filesystem::is_symlink(dir / "link.png"));
+    EXPECT_EQ(readText(target), "through");
+    for (const auto& e : std::filesystem::directory_iterator(dir / "sub")) EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos);
+    EXPECT_EQ(resolvedOutputPath(dir / "link.png"), std::filesystem::canonical(target));
+    EXPECT_EQ(resolvedOutputPath(priv), priv);
+}
+
+// The files SQLite reads with a database are the database's: an output named so is refused, whether it
+// exists or not, through any name of its folder. (A PNG over the -wal file emptied the database.)
+TEST(OutputPath, AnSqliteDatabasesCompanionFilesAreInputsToo) {
+    TempDir dir;
+    clearRegisteredInputs();
+    const std::string db = dir.file("d.db", "x");
+    registerInputCompanions(db, {"-wal", "-shm", "-journal"}, "an SQLite database");
+    dir.file("d.db-wal", "wal");
+    EXPECT_NE(messageOf([&] { checkOutputPath(db + "-wal", "-o"); }).find("is the wal file of the SQLite database"), std::string::npos);
+    EXPECT_NE(messageOf([&] { checkOutputPath(db + "-shm"); }).find("is the shm file of the SQLite database"), std::string::npos);
+    EXPECT_NE(messageOf([&] { checkOutputPath(dir / "./d.db-journal"); }).find("journal file"), std::string::npos);
+    std::filesystem::create_directory_symlink(dir.path(), dir / "alias");
+    EXPECT_NE(messageOf([&] { checkOutputPath(dir / "alias/d.db-wal"); }).find("wal file"), std::string::npos);
+    EXPECT_THROW(writeBytesAtomically(db + "-wal", std::string_view("png")), InputError);
+    EXPECT_EQ(readText(db + "-wal"), "wal");
+    EXPECT_NO_THROW(checkOutputPath(db + "-other"));
+    clearRegisteredInputs();
+    EXPECT_NO_THROW(checkOutputPath(db + "-wal"));
 }
 
 TEST(InputFile, KindsAndPipes) {

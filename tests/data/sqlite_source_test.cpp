@@ -174,6 +174,8 @@ TEST_F(SqliteSource, AResultWithARepeatedColumnNameIsRefused) {
     EXPECT_THAT(m, HasSubstr("column 3: duplicate column name \"i\" (also column 1)"));
     EXPECT_THAT(errorOf({.table = {}, .query = "SELECT i AS a, r AS a FROM t"}), HasSubstr("duplicate column name \"a\""));
     EXPECT_EQ(readQuery("SELECT i, i AS j FROM t").columnCount(), 2u);  // named apart: read
+    // a column with an empty name is called by its place, as in a CSV file
+    EXPECT_EQ(readQuery("SELECT i AS \"\", r FROM t").column(0).name, "column 1");
 }
 
 // Text that reads as an infinite number is a category in a text column, and refused in a numeric one

@@ -148,6 +148,10 @@ TEST(Filter, ABareNumberAgainstATimeColumnIsAYear) {
     EXPECT_EQ(matching(t, "Sold > 0"), (Rows{0, 1, 2, 3, 4}));
     EXPECT_EQ(matching(t, "Sold > 2021.5"), (Rows{0, 1, 2, 3, 4}));
     EXPECT_EQ(matching(t, "Sold > 1650000000"), (Rows{4}));  // seconds: 2022-04-15
+    // beyond the calendar's years a number is no time: refused naming the column, on both signs
+    EXPECT_NE(errorOf(t, "Sold >= 1e300").find("the time column \"Sold\" holds the years 1 to 9999"), std::string::npos);
+    EXPECT_NE(errorOf(t, "Sold < -1e300").find("holds the years 1 to 9999"), std::string::npos);
+    EXPECT_NE(errorOf(t, "Sold in 0..1e13").find("found 1e13"), std::string::npos);
 }
 
 TEST(Filter, ParseErrorsNameTheFlagThePositionAndWhatWasExpected) {

@@ -191,6 +191,8 @@ TEST(ViewerScreenshots, AScreenshotThatCannotBeWrittenIsSaidAndTheViewerGoesOn) 
     EXPECT_EQ(viewer.runScript("screenshot " + (dir / "a.png").string() + "\nscreenshot-view /dev/null\nwait-hd\nexpect-mode hd\n"), 2);
     const std::string said = testing::internal::GetCapturedStderr();
     EXPECT_NE(said.find("screenshot not written"), std::string::npos) << said;
+    // a mapping that cannot be saved: the same
+    EXPECT_EQ(viewer.runScript("save-mapping " + (dir / "m.json").string() + "\nwait 1\n"), 1);
     // the folder back: the key writes, and the alert goes
     std::filesystem::create_directories(dir);
     EXPECT_EQ(viewer.runScript("key P\nwait 2\n"), 0);

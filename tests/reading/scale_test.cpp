@@ -116,6 +116,8 @@ TEST(ResolveScales, TimeRangesTakeYearsAndDatesWithCommas) {
     };
     EXPECT_THAT(message("Day=Jan 1, 2020"), HasSubstr("expected two numbers or dates"));
     EXPECT_THAT(message("Day=2021,2020"), HasSubstr("LO must be below HI"));
+    EXPECT_THAT(message("Day=1e300,1e301"), HasSubstr("within the years 1 to 9999"));
+    EXPECT_THAT(message("Day=-1e300,2020"), HasSubstr("within the years 1 to 9999"));
 }
 
 // A column from -1e308 to 1e308: its width passes the largest double, half of it does not. Every value

@@ -164,6 +164,12 @@ TEST(DateTime, CalendarRulesAtTheirEdges) {
     EXPECT_EQ(formatDateTime(std::nan(""), TimeUnit::Day), "nan s");
     EXPECT_EQ(civilTime(1e300).year, 9999);
     EXPECT_EQ(civilTime(-1e300).year, 1);
+    // a zone, a leap second or 24:00 that carry a date past the calendar: not a date (it was accepted and
+    // then written as seconds); inside the calendar they stay dates
+    for (const char* past : {"9999-12-31T23:59:60Z", "9999-12-31T24:00:00Z", "9999-12-31T23:00:00-05:00", "0001-01-01T00:00:00+05:00"})
+        EXPECT_FALSE(parseDateTime(past)) << past;
+    EXPECT_EQ(parseDateTime("9999-12-31T23:00:00+05:00"), kLastCalendarSecond + 1 - 6 * 3600.0);
+    EXPECT_EQ(parseDateTime("0001-01-01T05:00:00+05:00"), kFirstCalendarSecond);
 }
 
 // How a number is read as a time: a whole year 1..9999 on both edges, anything else seconds.

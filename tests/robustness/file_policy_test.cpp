@@ -100,6 +100,28 @@ TEST(OutputPolicy, SqliteMappingAndScriptInputsAreProtectedToo) {
 #endif
 }
 
+// The files SQLite reads with a database (its -wal, -shm, -journal) are inputs too: a picture named so
+// is refused, and the database still holds its rows. (A PNG written over the -wal file emptied it.)
+TEST(OutputPolicy, AnSqliteDatabasesWalFileIsNotAnOutput) {
+    TempDir dir("wal");
+    const std::string db = dir / "w.db";
+    sqlite3* h = nullptr;
+    ASSERT_EQ(sqlite3_open(db.c_str(), &h), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(h, "PRAGMA journal_mode = WAL; PRAGMA wal_autocheckpoint = 0; CREATE TABLE t (x REAL, y REAL, z REAL);"
+                              "INSERT INTO t VALUES (1, 2, 3), (2, 3, 4);", nullptr, nullptr, nullptr), SQLITE_OK);
+    // the rows are still in the WAL when the tool reads the database (the connection stays open)
+    ASSERT_TRUE(std::filesystem::exists(db + "-wal"));
+    for (const char* companion : {"-wal", "-shm", "-journal"}) {
+        SCOPED_TRACE(companion);
+        const CliResult r = runCli({"render", "--data", db, "--table", "t", "--width", "80", "--height", "60", "-o", db + companion});
+        expectInputError(r, std::string(companion).substr(1) + " file of the SQLite database");
+    }
+    const CliResult info = runCli({"info", "--data", db, "--table", "t"});
+    EXPECT_EQ(info.exitCode, 0) << info.describe();
+    EXPECT_NE(info.out.find("rows: 2"), std::string::npos) << info.describe();
+    sqlite3_close(h);
+}
+
 TEST(OutputPolicy, NonRegularTargetsAreRefusedNotReplaced) {
     TempDir dir("kinds");
     ASSERT_EQ(mkfifo((dir / "fifo.png").c_str(), 0600), 0);

@@ -161,8 +161,11 @@ TEST(HostileFloatFlags, ValuesAtTheEdgesOfEachRangeAreAccepted) {
         {"--nav-lod", "1e-999"}, {"--target", "-100,0,100"}, {"--azimuth", "+12.5e1"}};
     for (const auto& [flag, value] : edges) {
         SCOPED_TRACE(flag + " " + value);
-        const CliResult r = runCli({"render", "-n", "5", "--width", "40", "--height", "30", "-d", "8", "--planes", "2", "--texture",
-                                    "4", "-o", dir / "edge.png", "--perspective", flag, value},
+        // a navigation flag with --mode nav, the rest in HD (a flag the mode would ignore is refused)
+        const bool nav = flag.starts_with("--nav");
+        const CliResult r = runCli({"render", "-n", "5", "--width", "40", "--height", "30", "-d", "8", nav ? "--nav-planes" : "--planes", "2",
+                                    nav ? "--nav-texture" : "--texture", "4", "--mode", nav ? "nav" : "hd", "-o", dir / "edge.png",
+                                    "--perspective", flag, value},
                                    30.0);
         EXPECT_EQ(r.exitCode, 0) << r.describe();
     }

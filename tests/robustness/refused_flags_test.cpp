@@ -86,6 +86,75 @@ TEST(RefusedFlags, WallTakesNoCameraOrImageFlags) {
     EXPECT_EQ(r.exitCode, 0) << r.describe();
 }
 
+// Flags the work would not use: each refused, naming itself, before any work.
+TEST(RefusedFlags, FlagsTheWorkWouldIgnore) {
+    TempDir dir("flags");
+    const std::string csv = dir.file("a.csv", "Name,X,Y,Z,Day\na,1,2,3,2020-01-01\nb,2,3,4,2020-02-01\nc,3,5,6,2020-03-01\n");
+    const std::string png = dir / "p.png";
+    const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+        {{"render", "--fov", "30"}, "--fov: the field of view of a perspective"},
+        {{"render", "--focal-distance", "3"}, "--focal-distance: a setting of the stereo pair"},
+        {{"render", "--eye-separation", "0.1"}, "--eye-separation: a setting of the stereo pair"},
+        {{"render", "--gpu-slicing"}, "--gpu-slicing: samples the volumes in OpenGL"},
+        {{"render", "--cluster-seed", "9"}, "--cluster-seed: seeds k-means"},
+        {{"render", "--cluster", "Name", "--cluster-seed", "9"}, "--cluster-seed: seeds k-means"},
+        {{"render", "--mode", "nav", "--slab", "4"}, "--slab: sets HD slicing"},
+        {{"render", "--mode", "nav", "--near-spacing", "3"}, "--near-spacing: sets HD slicing"},
+        {{"render", "--mode", "nav", "--planes", "32"}, "--planes: sets HD slicing"},
+        {{"render", "--nav-planes", "8"}, "--nav-planes: sets the navigation stacks"},
+        {{"render", "--nav-texture", "32"}, "--nav-texture: sets the navigation stacks"},
+        {{"render", "-n", "5"}, "--records: sizes and seeds the 2sphere generator"},
+        {{"pick", "--at", "10,10", "--seed", "5"}, "--seed: sizes and seeds the 2sphere generator"},
+        {{"pick", "--at", "10,10", "--timbre", "organ"}, "--timbre requires --sound"},
+        {{"render", "--range", "Day=2020-01-15,2020-04-01"}, "--range: column \"Day\" drives no feature"},
+        {{"render", "--scale", "Day=rank"}, "--scale: column \"Day\" drives no feature"},
+        {{"pick", "--record", "0", "--invert", "Day"}, "--invert: column \"Day\" drives no feature"},
+    };
+    for (const auto& [flags, says] : cases) {
+        std::vector<std::string> args = {flags[0], "--data", csv, "--width", "80", "--height", "60"};
+        if (flags[0] == "render") args.insert(args.end(), {"-o", png});
+        args.insert(args.end(), flags.begin() + 1, flags.end());
+        SCOPED_TRACE(args[0] + " " + flags.back());
+        expectRefused(runCli(args), says);
+        EXPECT_FALSE(std::filesystem::exists(png));
+    }
+    // the same flags where the work uses them are taken
+    for (const std::vector<std::string>& used : {std::vector<std::string>{"--perspective", "--fov", "30"}, {"--stereo", "anaglyph", "--focal-distance", "3"},
+                                                 {"--mode", "nav", "--nav-planes", "8"}, {"--map", "x=Day", "--range", "Day=2020-01-15,2020-04-01"}}) {
+        std::vector<std::string> args = {"render", "--data", csv, "--width", "80", "--height", "60", "-o", png};
+        args.insert(args.end(), used.begin(), used.end());
+        const CliResult r = runCli(args);
+        EXPECT_EQ(r.exitCode, 0) << r.describe();
+    }
+    // volume: the source flags without --templates, --sand on a glyph without sand, the one glyph's shape with --templates alone
+    expectRefused(runCli({"volume", "--data", csv, "--stats"}), "--data: reads a data source for --templates");
+    expectRefused(runCli({"volume", "-n", "50", "--stats"}), "--records: reads a data source for --templates");
+    expectRefused(runCli({"volume", "--glyph", "cross", "--sand", "0.3"}), "--sand: the cross glyph has no sand");
+    expectRefused(runCli({"volume", "--templates", "-n", "20", "-d", "8", "--shape", "0.5"}), "--shape: shapes the one glyph");
+    EXPECT_EQ(runCli({"volume", "--templates", "-n", "20", "-d", "8", "--shape", "0.5", "--stats"}).exitCode, 0);
+#ifdef VOL_TEST_HAVE_VIEWER
+    // the viewer: --frames needs --headless and goes without a script; 0 frames would run none
+    expectRefused(runCli({"view", "--headless", "--frames", "0", "-n", "5"}), "--frames");
+    expectRefused(runCli({"view", "--frames", "3", "-n", "5"}), "--frames requires --headless");
+    expectRefused(runCli({"view", "--headless", "--frames", "3", "--script", csv, "-n", "5"}), "excludes");
+#endif
+}
+
+// A head on or behind a wall's plane has no frustum: refused for --head and a head file's positions;
+// the head flag takes the room's range, as head files and trackers do.
+TEST(RefusedFlags, AHeadBehindAWallIsRefused) {
+    TempDir dir("flags");
+    const std::string config = dir.file("walls.json", R"({"walls": [{"name": "front", "lower_left": [-1, 0, -1], "lower_right": [1, 0, -1],
+        "upper_left": [-1, 2, -1], "pixels": [48, 48]}], "head": [0, 1, 1]})");
+    for (const char* head : {"0,0,-1.5", "0,1,-1", "0.5,1,-1"})
+        expectRefused(runCli({"wall", "--config", config, "-o", dir / "w", "-n", "10", "--head", head}), "--head: the head");
+    const std::string heads = dir.file("heads.txt", "0 1 0.5\n0 1 -2\n");
+    expectRefused(runCli({"wall", "--config", config, "-o", dir / "w", "-n", "10", "--head-file", heads}), "heads.txt: position 2: the head 0,1,-2 is on or behind wall front");
+    EXPECT_FALSE(std::filesystem::exists(dir / "w-front_000.png"));
+    EXPECT_EQ(runCli({"wall", "--config", config, "-o", dir / "w", "-n", "10", "--head", "0,1,500"}).exitCode, 0);
+    expectRefused(runCli({"wall", "--config", config, "-o", dir / "w", "-n", "10", "--head", "0,1,1001"}), "--head");
+}
+
 TEST(RefusedFlags, BenchRefusesAZeroCountBeforeMeasuring) {
     const CliResult r = runCli({"bench", "-n", "0", "--backend", "cpu", "--frames", "1"});
     expectRefused(r, "-n 0: expected a glyph count of at least 1");
@@ -101,6 +170,16 @@ TEST(RefusedFlags, TheViewersScreenshotFolderIsCheckedAtTheStart) {
              {dir / "missing", "No such file or directory"}, {file, "not a folder"}}) {
         const CliResult r = runCli({"view", "--headless", "--frames", "1", "-n", "10", "--screenshot-dir", folder});
         expectRefused(r, "--screenshot-dir " + folder + ": " + says);
+    }
+    // and a script's outputs before its first command: a device, a missing folder, the script itself
+    for (const auto& [line, says] : std::vector<std::pair<std::string, std::string>>{
+             {"screenshot /dev/null", "s.script:2: screenshot /dev/null: is a character device"},
+             {"screenshot-view " + dir / "no/x.png", "does not exist"},
+             {"save-mapping " + dir / "s.script", "is the viewer script"}}) {
+        const std::string script = dir.file("s.script", "wait 1\n" + line + "\n");
+        const CliResult r = runCli({"view", "--headless", "-n", "10", "--script", script});
+        expectRefused(r, says);
+        EXPECT_EQ(r.err.find("wait"), std::string::npos) << "the script ran first\n" << r.describe();
     }
 }
 #endif

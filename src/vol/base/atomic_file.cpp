@@ -27,14 +27,18 @@ mode_t newFileMode() {
 }
 }  // namespace
 
-void writeFileAtomically(const std::filesystem::path& path,
+void writeFileAtomically(const std::filesystem::path& requested,
                          const std::function<void(const std::filesystem::path& tmpPath)>& write) {
-    checkOutputPath(path);
+    checkOutputPath(requested);
+    // Through a symbolic link to its target, beside which the temporary is made (same file system).
+    const std::filesystem::path path = resolvedOutputPath(requested);
     // A fresh name no one else holds (mkstemp: O_CREAT | O_EXCL, so never a link someone planted).
     std::string name = path.string() + ".tmp-XXXXXX";
     const int fd = ::mkstemp(name.data());
     if (fd < 0) throw InputError(fmt::format("{}: cannot write: {}", path.string(), std::strerror(errno)));
-    ::fchmod(fd, newFileMode());
+    // A file replaced keeps its permissions (a private file stays private); a new one gets 0666 less the umask.
+    struct stat old {};
+    ::fchmod(fd, ::stat(path.c_str(), &old) == 0 ? static_cast<mode_t>(old.st_mode & 0777) : newFileMode());
     ::close(fd);
     const std::filesystem::path tmp = name;
     const int slot = rememberTemporaryFile(name);  // removed if a signal ends the process meanwhile

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <mutex>
 #include <vector>
 
@@ -214,11 +215,45 @@ std::string findInput(dev_t device, ino_t inode) {
     return {};
 }
 
+namespace {
+struct Companion {
+    std::string path;  // absolute, its folder's real path and the file's name
+    std::string description;
+};
+std::vector<Companion>& companions() {
+    static std::vector<Companion> c;
+    return c;
+}
+}  // namespace
+
+std::string absoluteName(const std::string& path) {
+    std::error_code ec;
+    const std::filesystem::path p = std::filesystem::absolute(path, ec);
+    if (ec) return path;
+    const std::filesystem::path dir = std::filesystem::weakly_canonical(p.parent_path(), ec);
+    return ec ? p.string() : (dir / p.filename()).string();
+}
+
+void registerInputCompanions(const std::string& path, std::initializer_list<std::string_view> suffixes, std::string_view what) {
+    const std::string base = absoluteName(path);
+    std::lock_guard lock(registryMutex);
+    for (std::string_view suffix : suffixes)
+        companions().push_back({base + std::string(suffix), fmt::format("the {} file of {} {}", suffix.substr(1), definite(what), shownText(path, 256))});
+}
+
+std::string findInputCompanion(const std::string& absolutePath) {
+    std::lock_guard lock(registryMutex);
+    for (const Companion& c : companions())
+        if (c.path == absolutePath) return c.description;
+    return {};
+}
+
 void clearRegisteredInputs() {
     std::lock_guard lock(registryMutex);
     for (const Registered& r : registry())
         if (r.fd >= 0) ::close(r.fd);
     registry().clear();
+    companions().clear();
 }
 
 }  // namespace vol

@@ -12,6 +12,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <initializer_list>
 #include <string>
 #include <string_view>
 
@@ -72,6 +73,16 @@ void registerOpenInput(int fd, dev_t device, ino_t inode, const std::string& pat
 void registerInputPath(const std::string& path, std::string_view what);
 /// The input with this device and inode, as "the data file d.csv", or "" when it is not one.
 std::string findInput(dev_t device, ino_t inode);
+/// The path made absolute with its folder's symbolic links resolved (the file itself need not exist):
+/// two names of one place compare equal.
+std::string absoluteName(const std::string& path);
+/// Remembers files that belong to an input without being it, by name (they may not exist yet): an
+/// SQLite database's -wal, -shm and -journal files, which SQLite reads with it, so that an output
+/// named so would change the database. `what` as for registerInput.
+void registerInputCompanions(const std::string& path, std::initializer_list<std::string_view> suffixes, std::string_view what);
+/// The description of the input whose companion `absolutePath` is ("the journal of the SQLite
+/// database x.db"), or "" when it is none.
+std::string findInputCompanion(const std::string& absolutePath);
 /// Forgets every registered input (tests).
 void clearRegisteredInputs();
 

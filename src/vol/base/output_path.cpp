@@ -35,6 +35,8 @@ void checkOutputPath(const std::filesystem::path& path, std::string_view flag) {
         }
         if (const std::string input = findInput(st.st_dev, st.st_ino); !input.empty())
             throw InputError(fmt::format("{}: is {}, an input of this command; refusing to overwrite it", where, input));
+        if (const std::string companion = findInputCompanion(absoluteName(resolvedOutputPath(path).string())); !companion.empty())
+            throw InputError(fmt::format("{}: is {}, an input of this command; refusing to overwrite it", where, companion));
     } else if (errno != ENOENT) {
         throw InputError(fmt::format("{}: cannot write: {}", where, std::strerror(errno)));
     } else {
@@ -45,6 +47,9 @@ void checkOutputPath(const std::filesystem::path& path, std::string_view flag) {
         struct stat d {};
         if (::stat(dir.c_str(), &d) != 0 || !S_ISDIR(d.st_mode))
             throw InputError(fmt::format("{}: cannot write: the directory {} does not exist", where, shownText(dir.string(), 256)));
+        // A name SQLite would read with an input database (its -wal, -shm or -journal file).
+        if (const std::string companion = findInputCompanion(absoluteName(text)); !companion.empty())
+            throw InputError(fmt::format("{}: is {}, an input of this command; refusing to write it", where, companion));
     }
 }
 
@@ -56,6 +61,14 @@ void checkOutputDirectory(const std::filesystem::path& dir, std::string_view fla
     if (!S_ISDIR(st.st_mode)) throw InputError(fmt::format("{}: not a folder", where));
     if (::access(dir.c_str(), W_OK | X_OK) != 0)
         throw InputError(fmt::format("{}: cannot make files there: {}", where, std::strerror(errno)));
+}
+
+std::filesystem::path resolvedOutputPath(const std::filesystem::path& path) {
+    struct stat link {};
+    if (::lstat(path.c_str(), &link) != 0 || !S_ISLNK(link.st_mode)) return path;
+    std::error_code ec;
+    const std::filesystem::path target = std::filesystem::canonical(path, ec);
+    return ec ? path : target;
 }
 
 std::filesystem::path framePath(const std::filesystem::path& out, int frame, int frames, std::string_view ext) {

@@ -5,8 +5,11 @@
 //     the viewer script);
 //   - an output never replaces something that is not a regular file (a directory, a FIFO, a device
 //     such as /dev/null, a socket): those are refused, not turned into regular files;
+//   - an output never writes a file SQLite reads with an input database (its -wal, -shm, -journal);
 //   - it is written under a fresh temporary name in the same directory and renamed over the target
-//     only when complete (atomic_file.h), so a failure leaves no partial file.
+//     only when complete (atomic_file.h), so a failure leaves no partial file; a file it replaces
+//     keeps its permissions, and a symbolic link to a regular file is written through (the link
+//     stays, its target gets the new contents).
 // Commands check their outputs before the work starts (so a refusal costs nothing), and the atomic
 // writer checks again just before the rename.
 #include <filesystem>
@@ -19,6 +22,10 @@ namespace vol {
 /// directory name (ends in /), an existing non-regular file, one of this process's inputs, or in a
 /// directory that does not exist.
 void checkOutputPath(const std::filesystem::path& path, std::string_view flag = {});
+
+/// Where a write to `path` lands: the file a symbolic link names (so the link stays a link and its
+/// target gets the new contents), else the path itself.
+std::filesystem::path resolvedOutputPath(const std::filesystem::path& path);
 
 /// @throws InputError "FLAG DIR: ..." when files cannot be made in `dir`: empty, missing, not a
 /// directory, or not writable by this process. For output folders checked at start (the viewer's

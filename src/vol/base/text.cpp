@@ -51,6 +51,21 @@ std::string describeInvalidUtf8(std::string_view text, std::string_view what) {
 }
 
 namespace {
+// The code point of a valid sequence of 1 to 4 bytes.
+std::uint32_t codePointOf(const unsigned char* p, std::size_t len) {
+    if (len == 1) return p[0];
+    std::uint32_t cp = p[0] & (len == 2 ? 0x1Fu : len == 3 ? 0x0Fu : 0x07u);
+    for (std::size_t k = 1; k < len; ++k) cp = (cp << 6) | (p[k] & 0x3Fu);
+    return cp;
+}
+
+// A character that reorders or hides the text around it on a terminal: the C1 controls, the Arabic
+// letter mark, the left-to-right and right-to-left marks, embeddings, overrides and isolates.
+bool reordersText(std::uint32_t cp) {
+    return (cp >= 0x80 && cp <= 0x9F) || cp == 0x061C || cp == 0x200E || cp == 0x200F || (cp >= 0x202A && cp <= 0x202E) ||
+           (cp >= 0x2066 && cp <= 0x2069);
+}
+
 // The shown part of s and whether it was cut.
 std::pair<std::string, bool> shownPart(std::string_view s, std::size_t maxBytes) {
     const auto* p = reinterpret_cast<const unsigned char*>(s.data());
@@ -59,10 +74,17 @@ std::pair<std::string, bool> shownPart(std::string_view s, std::size_t maxBytes)
     while (i < s.size()) {
         const std::size_t len = validSequence(p, i, s.size());
         const bool escaped = len == 0 || (len == 1 && (p[i] < 0x20 || p[i] == 0x7F));  // invalid or control: \xNN
-        const std::size_t shown = escaped ? 4 : len;
+        // A bidirectional override or isolate (U+202E ...) or a C1 control: \uNNNN, so a name cannot reorder a line.
+        const bool format = len > 1 && reordersText(codePointOf(p + i, len));
+        const std::size_t shown = escaped ? 4 : format ? 6 : len;
         if (out.size() + shown > maxBytes) break;
-        if (escaped) out += fmt::format("\\x{:02X}", p[i]), ++i;
-        else out.append(s.substr(i, len)), i += len;
+        if (escaped) {
+            out += fmt::format("\\x{:02X}", p[i]), ++i;
+        } else if (format) {
+            out += fmt::format("\\u{:04X}", codePointOf(p + i, len)), i += len;
+        } else {
+            out.append(s.substr(i, len)), i += len;
+        }
     }
     return {std::move(out), i < s.size()};
 }

@@ -10,7 +10,9 @@ namespace vol {
 inline constexpr std::size_t kShownTextBytes = 64;
 
 /// `text` for a message: cut to at most maxBytes at a UTF-8 character boundary (then "..." and its
-/// size in bytes), with control characters and invalid UTF-8 bytes written as \xNN. Not quoted.
+/// size in bytes), with control characters and invalid UTF-8 bytes written as \xNN, and the characters
+/// that reorder a line on a terminal (C1 controls, bidirectional marks, embeddings, overrides and
+/// isolates such as U+202E) as \uNNNN. Not quoted.
 std::string shownText(std::string_view text, std::size_t maxBytes = kShownTextBytes);
 
 /// shownText in double quotes: "abc", "aaaa..." (30000000 bytes).

@@ -24,6 +24,7 @@ inline constexpr NumberRule kFieldOfView{5.0, 150.0};       // degrees
 inline constexpr NumberRule kFocalDistance{0.0, 1000.0};    // world units; 0: the default
 inline constexpr NumberRule kEyeSeparation{0.0, 10.0};      // world units; 0: the default
 inline constexpr NumberRule kTarget{-100.0, 100.0};         // world units (the data fill the unit cube)
+inline constexpr NumberRule kRoom{-1000.0, 1000.0};         // room units: a head position (as head files and trackers give it)
 inline constexpr NumberRule kGlyphSize{0.001, 1.0};
 inline constexpr NumberRule kOpacity{0.0, 1.0};
 inline constexpr NumberRule kUnit{0.0, 1.0};                // a normalized value (shape, sand)

@@ -166,7 +166,6 @@ DeclaredType sqliteDeclaredType(const char* declared) {
     return DeclaredType::None;  // NUMERIC affinity (NUMERIC, DECIMAL, BOOLEAN, DATE, ...): what the values say
 }
 
-
 RowLimiter::RowLimiter(std::string where, std::size_t columns)
     : where_(std::move(where)), columns_(columns), maxRows_(resourceLimits().maxRows),
       checkEvery_(std::max<std::size_t>(1, (std::size_t{1} << 20) / std::max<std::size_t>(1, columns))), untilCheck_(checkEvery_) {}

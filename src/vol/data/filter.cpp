@@ -309,6 +309,10 @@ private:
         if (lit.kind == Operand::Kind::Number) {
             // On a time column a number is read as --kind reads it: 2021 is the year, not 2021 s after 1970.
             number = column.kind == ColumnKind::Time ? timeFromNumber(lit.number) : lit.number;
+            if (column.kind == ColumnKind::Time && !isCalendarTime(number))
+                error(lit.token->pos, fmt::format("the time column {} holds the years 1 to 9999: expected a year, a date in quotes or seconds "
+                                                  "since 1970 within them, found {}",
+                                                  quotedText(column.name), shownText(text_.substr(lit.token->pos, lit.token->length), 32)));
             return;
         }
         if (column.kind == ColumnKind::Time) {

@@ -147,8 +147,11 @@ std::optional<double> parseBound(const Column& column, std::string_view text) {
     const char* b = text.data() + (text.front() == '+' ? 1 : 0);
     auto [p, ec] = std::from_chars(b, text.data() + text.size(), v);
     if (ec != std::errc() || p != text.data() + text.size() || !std::isfinite(v)) return std::nullopt;
-    // On a time column a number is read as --kind reads it: 2020 is the year.
-    return column.kind == ColumnKind::Time ? timeFromNumber(v) : v;
+    // On a time column a number is read as --kind reads it: 2020 is the year; it must lie in the calendar.
+    if (column.kind != ColumnKind::Time) return v;
+    const double t = timeFromNumber(v);
+    if (!isCalendarTime(t)) return std::nullopt;
+    return t;
 }
 
 // LO,HI split at the comma that leaves two bounds: dates may hold commas of their own
@@ -192,7 +195,7 @@ std::vector<ColumnScale> resolveScales(const Table& table, std::span<const std::
         const auto bounds = parseBounds(col, value);
         if (!bounds)
             throw InputError(fmt::format("--range {}: expected two numbers{} LO,HI", shownText(s),
-                                         col.kind == ColumnKind::Time ? " or dates (a year, or a date in a form of README's Column types)" : ""));
+                                         col.kind == ColumnKind::Time ? " or dates (a year, a date, or seconds since 1970 within the years 1 to 9999)" : ""));
         if (!(bounds->second > bounds->first)) throw InputError(fmt::format("--range {}: LO must be below HI", shownText(s)));
         if (!seenRange.emplace(c, s).second)
             throw InputError(fmt::format("--range {}: column {} given a range twice", shownText(s), quotedText(col.name)));

@@ -93,6 +93,8 @@ Table readSqlite(const std::filesystem::path& path, const SqliteRequest& request
         InputFile in = InputFile::open(path.string(), "an SQLite database file");
         if (!in.isRegular())
             throw InputError(fmt::format("{}: an SQLite database must be a regular file, not {}", where, describeFileKind(in.kind())));
+        // The files SQLite reads with it: an output named so would change the database.
+        registerInputCompanions(path.string(), {"-wal", "-shm", "-journal"}, "an SQLite database");
     }
     sqlite3* raw = nullptr;
     int rc = sqlite3_open_v2(path.c_str(), &raw, SQLITE_OPEN_READONLY, nullptr);
@@ -119,7 +121,7 @@ Table readSqlite(const std::filesystem::path& path, const SqliteRequest& request
     std::vector<std::string> names;
     for (int c = 0; c < n; ++c) {
         const char* nm = sqlite3_column_name(st.get(), c);
-        names.emplace_back(nm ? nm : fmt::format("column {}", c + 1));
+        names.emplace_back(nm && *nm ? std::string(nm) : fmt::format("column {}", c + 1));
         if (const std::string bad = describeInvalidUtf8(names.back(), "name"); !bad.empty())
             throw InputError(fmt::format("{}: column {}: {}", where, c + 1, bad));
     }

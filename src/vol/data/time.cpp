@@ -125,7 +125,10 @@ std::optional<double> finish(Reader& r, int y, int m, int d, bool allowTime) {
     }
     r.blanks();
     if (!r.done()) return std::nullopt;
-    return static_cast<double>(daysFromCivil(y, static_cast<unsigned>(m), static_cast<unsigned>(d))) * 86400.0 + t;
+    // A zone, a leap second or 24:00 may carry the first or last day past the calendar's years.
+    const double seconds = static_cast<double>(daysFromCivil(y, static_cast<unsigned>(m), static_cast<unsigned>(d))) * 86400.0 + t;
+    if (!isCalendarTime(seconds)) return std::nullopt;
+    return seconds;
 }
 
 }  // namespace

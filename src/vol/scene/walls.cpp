@@ -129,8 +129,7 @@ DisplayConfig parseDisplayConfig(std::string_view text, const std::string& file)
             fail(file, where + ".pixels", fmt::format("{}x{} pixels are not square on a {:g} x {:g} wall (aspect {:.4f}, pixels {:.4f})", wall.width,
                                                       wall.height, w0, h0, aspect, pixels));
         // The head must see the wall's front: lower-right to the right of lower-left.
-        const glm::vec3 normal = glm::normalize(glm::cross(x, y));  // towards the head when seen from the front
-        if (!(glm::dot(c.head - wall.lowerLeft, normal) > 1e-6f))
+        if (!headFacesWall(wall, c.head))
             fail(file, where, "the head is behind the wall or on it (seen from the head, lower_right must lie right of lower_left)");
         c.walls.push_back(std::move(wall));
     }
@@ -142,6 +141,20 @@ DisplayConfig readDisplayConfig(const std::string& path) {
 }
 
 Camera wallCamera(const DisplayConfig& config, const Wall& wall) { return wallCamera(config, wall, config.head); }
+
+bool headFacesWall(const Wall& wall, const glm::vec3& head) {
+    const glm::vec3 normal = glm::normalize(glm::cross(wall.lowerRight - wall.lowerLeft, wall.upperLeft - wall.lowerLeft));
+    return glm::dot(head - wall.lowerLeft, normal) > 1e-6f;  // NaN: false
+}
+
+const Wall* wallNotFacing(const DisplayConfig& config, const glm::vec3& head) {
+    for (const Wall& w : config.walls) {
+        if (!headFacesWall(w, head)) return &w;
+        if (config.stereo.mode != StereoMode::Off && (!headFacesWall(w, wallEye(config, head, -1)) || !headFacesWall(w, wallEye(config, head, +1))))
+            return &w;
+    }
+    return nullptr;
+}
 
 glm::vec3 wallEye(const DisplayConfig& config, const glm::vec3& head, int eye) {
     return head + config.stereo.right * (0.5f * config.stereo.separation * static_cast<float>(eye));

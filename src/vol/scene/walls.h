@@ -64,4 +64,10 @@ Camera wallCamera(const DisplayConfig& config, const Wall& wall, const glm::vec3
 /// One eye of a head (room coordinates): eye -1 the left, +1 the right (the configuration's stereo).
 glm::vec3 wallEye(const DisplayConfig& config, const glm::vec3& head, int eye);
 
+/// Whether a point of the room (a head, an eye) is in front of the wall (on the side its front faces,
+/// not on its plane): a wall's frustum exists only from there.
+bool headFacesWall(const Wall& wall, const glm::vec3& head);
+/// The first wall the head (in stereo, either eye) is not in front of, or nullptr when it sees them all.
+const Wall* wallNotFacing(const DisplayConfig& config, const glm::vec3& head);
+
 }  // namespace vol
