@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "vol/base/text.h"
+#include "vol/scene/clusters.h"
 
 namespace vol::cli {
 
@@ -72,6 +73,19 @@ nlohmann::ordered_json describeFrame(const FrameList& f, const BuiltScene& b, co
     if (r.shelved) records["on_shelf"] = r.shelved;
     if (b.scene.guides && !b.scene.guides->records.highlight.empty())
         records["highlighted"] = {{"expression", b.scene.guides->records.highlight}, {"count", b.scene.guides->records.highlighted}};
+    // Cluster glyphs: each group, how open it is from this camera (0: its records are hidden inside the
+    // one glyph, 1: they are drawn one by one), and how many records the closed ones hold.
+    if (b.scene.clusters) {
+        nlohmann::ordered_json groups = nlohmann::ordered_json::array();
+        std::size_t inClosed = 0;
+        for (const ClusterGroup& g : b.scene.clusters->groups) {
+            const float open = g.shell < b.scene.glyphs.size() ? 1.0f - b.scene.glyphs[g.shell].opacity : 0.0f;
+            if (open <= 0.0f) inClosed += g.members.size();
+            groups.push_back({{"label", g.label}, {"records", g.members.size()}, {"openness", std::round(static_cast<double>(open) * 1e3) / 1e3}});
+        }
+        j["clusters"] = {{"method", b.scene.clusters->method}, {"groups", groups}, {"unclustered", b.scene.clusters->unclustered}};
+        records["in_closed_clusters"] = inClosed;  // of "drawn": shown as their cluster's glyph, not one by one
+    }
     j["records"] = records;
     j["notes"] = f.layout.notes;
     const Camera& c = f.camera;

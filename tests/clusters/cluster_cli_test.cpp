@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <fstream>
 
 #include "support/cli_run.h"
 #include "vol/io/png.h"
@@ -50,6 +51,34 @@ TEST(ClusterCli, RenderDrawsClusterGlyphsAndPickReportsTheGroup) {
     EXPECT_THAT(rec.output, HasSubstr("inside the glyph of cluster"));
     // The same record without clusters is found.
     EXPECT_THAT(runCli("pick --record 0 -n 500").output, ::testing::Not(HasSubstr("cluster")));
+}
+
+// The description says what the picture shows: the cluster glyphs, how open each is, and how many
+// records the closed ones hold (it said nothing of them and counted their records as drawn one by one).
+TEST(ClusterCli, TheDescriptionListsTheClusterGlyphs) {
+    const std::string png = (outDir() / "described.png").string(), json = (outDir() / "described.json").string();
+    const auto r = runCli("render -n 500 --cluster k-means:2 -o " + png + " --describe " + json);
+    ASSERT_EQ(r.status, 0) << r.output;
+    std::ifstream in(json);
+    const auto j = nlohmann::json::parse(in);
+    ASSERT_TRUE(j.contains("clusters")) << j.dump(1);
+    EXPECT_EQ(j["clusters"]["method"], "k-means++ (K = 2, seed 1) on X, Y, Z");
+    ASSERT_EQ(j["clusters"]["groups"].size(), 2u);
+    std::size_t members = 0, closed = 0;
+    for (const auto& g : j["clusters"]["groups"]) {
+        members += g["records"].get<std::size_t>();
+        if (g["openness"].get<double>() <= 0.0) closed += g["records"].get<std::size_t>();
+        EXPECT_GE(g["openness"].get<double>(), 0.0);
+        EXPECT_LE(g["openness"].get<double>(), 1.0);
+    }
+    EXPECT_EQ(members + j["clusters"]["unclustered"].get<std::size_t>(), 500u);
+    EXPECT_EQ(j["records"]["in_closed_clusters"].get<std::size_t>(), closed);
+    EXPECT_GT(closed, 0u);  // from the framed camera both clusters are closed
+    // without --cluster there is no such section
+    const auto plain = runCli("render -n 50 -o " + png + " --describe " + json);
+    ASSERT_EQ(plain.status, 0) << plain.output;
+    std::ifstream again(json);
+    EXPECT_FALSE(nlohmann::json::parse(again).contains("clusters"));
 }
 
 TEST(ClusterCli, GroupingByAColumn) {
