@@ -10,10 +10,13 @@ start=$SECONDS
 scripts/bootstrap.sh
 cmake --preset "$preset" >/dev/null
 phase "set-up and configure" "$start"
+# VOL_CCACHE_STATS=1: the compiler cache's hits and misses of this build (its counters are zeroed first).
+stats=0
+[ "${VOL_CCACHE_STATS:-0}" = 1 ] && command -v ccache >/dev/null && stats=1 && ccache --zero-stats >/dev/null
 start=$SECONDS
 cmake --build --preset "$preset"
 phase "build" "$start"
-[ "${VOL_CCACHE_STATS:-0}" = 1 ] && command -v ccache >/dev/null && ccache --show-stats | grep -iE "hits|misses" >&2
+[ "$stats" = 1 ] && ccache --show-stats | grep -E "Hits|Misses" | sed "s/^/test.sh $preset: ccache /" >&2
 # A private PostgreSQL server for the PostgreSQL tests (they fail without it), stopped on exit.
 source scripts/test_postgres.sh
 trap vol_pg_stop EXIT

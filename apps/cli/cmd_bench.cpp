@@ -16,11 +16,11 @@
 #include "distributed.h"
 #include "protocol.h"
 #include "vol/base/error.h"
+#include "vol/base/standard_streams.h"
 #include "vol/data/two_sphere.h"
 #ifdef VOL_HAVE_MPI
 #include "vol/dist/icet_compositor.h"
 #include "vol/dist/session.h"
-#include "vol/base/standard_streams.h"
 #endif
 
 namespace vol::cli {
@@ -168,11 +168,11 @@ void addBenchCommand(CLI::App& app) {
                                                 "slice textures, 2sphere) on the CPU and OpenGL backends");
     cmd->add_option("-n,--records", o->counts, "Glyph counts (above 1000 the glyph size shrinks as 0.04 (1000/N)^(1/3))")->capture_default_str()
         ->check(wholeNumber(kMaxTwoSphereRecords));
-    cmd->add_option("--backend", o->backend, "cpu, gl or all")->capture_default_str()->check(CLI::IsMember({"cpu", "gl", "all"}));
+    cmd->add_option("--backend", o->backend, "cpu, gl or all")->capture_default_str()->check(oneOf({"cpu", "gl", "all"}));
     cmd->add_option("--glyph", o->glyph, "Glyph type")->capture_default_str();
-    cmd->add_option("--frames", o->frames, "Frames averaged per figure")->capture_default_str()->check(CLI::Range(1, 1000));
-    cmd->add_option("--width", o->width, "Image width")->capture_default_str()->check(CLI::Range(16, 8192));
-    cmd->add_option("--height", o->height, "Image height")->capture_default_str()->check(CLI::Range(16, 8192));
+    cmd->add_option("--frames", o->frames, "Frames averaged per figure")->capture_default_str()->check(numberIn({1, 1000, true}));
+    cmd->add_option("--width", o->width, "Image width")->capture_default_str()->check(numberIn({16, 8192, true}));
+    cmd->add_option("--height", o->height, "Image height")->capture_default_str()->check(numberIn({16, 8192, true}));
     cmd->add_flag("--json", o->json, "Print one JSON object per (N, backend) instead of the table");
     cmd->add_flag("--unshared", o->unshared, "Also time slicing every glyph on its own (the seed's method; N <= 1000)");
     cmd->add_flag("--no-lod", o->noLod, "Every glyph from its slice stack: no impostors, no added planes");

@@ -20,6 +20,7 @@
 #include "vol/audio/openal_output.h"
 #include "vol/audio/wav.h"
 #include "vol/base/error.h"
+#include "vol/base/standard_streams.h"
 #include "vol/base/output_path.h"
 #include "vol/base/progress.h"
 #include "vol/base/text.h"
@@ -36,7 +37,6 @@
 #ifdef VOL_HAVE_GL
 #include "vol/render_gl/egl_context.h"
 #include "vol/render_gl/gl_renderer.h"
-#include "vol/base/standard_streams.h"
 #endif
 
 namespace vol::cli {
@@ -55,7 +55,11 @@ void renderSortLast(dist::Session& session, const SceneOptions& options, const s
     std::optional<BuiltScene> built;
     together([&] {  // an input error on any rank stops them all
         built.emplace(buildScene(options));
-        refuseUnmappedScales(*built);
+        refuseUnmappedScales(*built, options);
+        // each rank's float part and picture, and on rank 0 the composite's pictures
+        const double pixels = static_cast<double>(options.width) * options.height;
+        requirePictureMemory(pixels * (kCpuPictureBytes - 4.0) + heldPictureBytes(pixels, pair.mode),
+                             fmt::format("a picture of {}x{} pixels", options.width, options.height));
         if (session.root())
             for (int f = 0; f < orbit; ++f) checkOutputPath(framePath(out, f, orbit), "-o");
     });
@@ -141,9 +145,9 @@ void addRenderCommand(CLI::App& app) {
     cmd->add_option("-o,--out", o->out, "Output PNG (with --orbit K: NAME_000.png ..., numbered to sort in frame order)")
         ->capture_default_str()
         ->check(nonEmpty("an output file name"));
-    cmd->add_option("--orbit", o->orbit, "Write K frames orbiting the data")->capture_default_str()->check(CLI::Range(1, 3600));
+    cmd->add_option("--orbit", o->orbit, "Write K frames orbiting the data")->capture_default_str()->check(numberIn({1, 3600, true}));
     cmd->add_option("--backend", o->backend, "cpu (the software reference), gl (OpenGL through headless EGL) or auto (gl when an EGL context can be made)")
-        ->capture_default_str()->check(CLI::IsMember({"cpu", "gl", "auto"}));
+        ->capture_default_str()->check(oneOf({"cpu", "gl", "auto"}));
     cmd->add_flag("--gpu-slicing", o->gpuSlicing, "OpenGL HD: sample the template volumes in the shader (hardware slicing) instead of uploading CPU slices");
     cmd->add_option("--describe", o->describe,
                     "Write FILE.json: what the picture shows (axes with their ticks' values, labels and pixels, legend entries, records "
@@ -175,18 +179,19 @@ void addRenderCommand(CLI::App& app) {
                                                                          o->backend, o->gpuSlicing, o->describe, o->composite == "rgba8");
 #endif
         BuiltScene b = buildScene(o->scene);  // every input is checked before EGL starts
-        refuseUnmappedScales(b);
+        refuseUnmappedScales(b, o->scene);
         // Every output is checked once the inputs are open: none may replace an input or a non-file.
         for (int f = 0; f < o->orbit; ++f) checkOutputPath(framePath(o->out, f, o->orbit), "-o");
         for (int f = 0; f < o->orbit && !o->describe.empty(); ++f) checkOutputPath(framePath(o->describe, f, o->orbit, ".json"), "--describe");
         reportRecords(b, "render");
         {
             // Each view's target and picture, and a pair's composed picture, before any is made.
+            // one view's target (and its picture) at a time, and the pictures held: the eyes' and the pair's
             const double pixels = static_cast<double>(o->scene.width) * o->scene.height;
             const double perView = pixels * (o->backend == "cpu" ? kCpuPictureBytes : kGlPictureBytes);
-            const double pair = stereo ? perView + pixels * 4.0 * 3.0 : perView;  // both eyes' pictures and the pair's
-            requirePictureMemory(pair, fmt::format("{} picture{} of {}x{} pixels", stereo ? "a stereo pair of" : "a", stereo ? "s" : "",
-                                                   o->scene.width, o->scene.height));
+            requirePictureMemory(perView - pixels * 4.0 + heldPictureBytes(pixels, pair.mode),
+                                 fmt::format("{} picture{} of {}x{} pixels", stereo ? "a stereo pair of" : "a", stereo ? "s" : "",
+                                             o->scene.width, o->scene.height));
         }
         GlyphResources resources(b.scene.prefs.resolution, b.scene.prefs.templateLevels);
 #ifdef VOL_HAVE_GL
@@ -287,7 +292,7 @@ void printCluster(const ClusterGroup& group, const BuiltScene& b, std::string_vi
 void pickRecord(const SceneOptions& options, std::size_t record, bool json, const std::string& sound) {
     if (!sound.empty()) throw InputError("--sound: goes with --at (the tone of the glyph at a pixel), not with --record");
     BuiltScene b = buildScene(options);
-    refuseUnmappedScales(b);
+    refuseUnmappedScales(b, options);
     if (record >= b.table.rows())
         throw InputError(fmt::format("--record {}: no such record; {} has {} (0 to {})", record, b.table.source(), b.table.rows(),
                                      b.table.rows() - 1));
@@ -385,7 +390,7 @@ void addPickCommand(CLI::App& app) {
             checkOutputPath(o->sound, "--sound");
         }
         BuiltScene b = buildScene(o->scene);
-        refuseUnmappedScales(b);
+        refuseUnmappedScales(b, o->scene);
         GlyphResources resources(b.scene.prefs.resolution, b.scene.prefs.templateLevels);
         openClusters(b.scene, b.camera, o->scene.width, o->scene.height);
         const float px = o->at[0] + 0.5f, py = o->at[1] + 0.5f;

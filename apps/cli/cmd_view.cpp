@@ -26,18 +26,19 @@ void addViewCommand(CLI::App& app) {
     addSceneOptions(*cmd, o->scene);
     CLI::Option* script = cmd->add_option("--script", o->view.script, "Run a script of synthesized input and checks (apps/viewer/script.h), then exit")
         ->check(nonEmpty("a script file"));
-    cmd->add_option("--screenshot-dir", o->view.screenshotDir, "Where the screenshot key (P) writes")->capture_default_str();
+    CLI::Option* shots = cmd->add_option("--screenshot-dir", o->view.screenshotDir, "Where the screenshot key (P) writes")->capture_default_str();
     CLI::Option* headless = cmd->add_flag("--headless", o->view.headless, "No window: EGL and an offscreen framebuffer (with --script, or --frames)");
-    CLI::Option* frames = cmd->add_option("--frames", o->view.frames, "Headless without a script: frames to run")->check(CLI::Range(1, 100000));
+    CLI::Option* frames = cmd->add_option("--frames", o->view.frames, "Headless without a script: frames to run")->check(numberIn({1, 100000, true}));
     frames->needs(headless)->excludes(script);
     cmd->add_option("--renderer", o->view.backend,
                     "The 3D view's renderer: auto (the CPU renderer where OpenGL is a software rasterizer, else OpenGL), cpu or gl")
-        ->capture_default_str()->check(CLI::IsMember({"auto", "cpu", "gl"}));
+        ->capture_default_str()->check(oneOf({"auto", "cpu", "gl"}));
     addStereoOptions(*cmd, o->stereo);
-    cmd->callback([o, cmd] {
+    cmd->callback([o, cmd, shots] {
         requireOneProcess("view");
         refuseIgnoredSceneFlags(*cmd, o->scene, SceneUse::Viewer);
-        checkOutputDirectory(o->view.screenshotDir, "--screenshot-dir");
+        // A folder named is checked at start; the default (the working folder) is said when a screenshot fails.
+        if (shots->count() > 0) checkOutputDirectory(o->view.screenshotDir, "--screenshot-dir");
         BuiltScene b = buildScene(o->scene);  // checks the data, mapping and flags before any window opens
         // The 3D view's target and picture, the picture shown while the next is built, and the window's.
         requirePictureMemory(static_cast<double>(o->scene.width) * o->scene.height * (kCpuPictureBytes + 3 * 4.0),

@@ -141,19 +141,19 @@ void addVolumeCommand(CLI::App& app) {
     addSourceOptions(*cmd, o->source);
     cmd->add_option("--shape", o->shape, "Shape morph value in [0,1]")->capture_default_str()->check(numberIn(rules::kUnit));
     cmd->add_option("--sand", o->sand, "Sand height in [0,1] (hourglass)")->capture_default_str()->check(numberIn(rules::kUnit));
-    cmd->add_option("-d,--resolution", o->d, "Volume resolution d (d^3 voxels), 8..256")->capture_default_str()->check(CLI::Range(8, 256));
-    cmd->add_option("--levels", o->levels, "Template levels K per shape parameter")->capture_default_str()->check(CLI::Range(2, 1024));
+    cmd->add_option("-d,--resolution", o->d, "Volume resolution d (d^3 voxels), 8..256")->capture_default_str()->check(numberIn({8, 256, true}));
+    cmd->add_option("--levels", o->levels, "Template levels K per shape parameter")->capture_default_str()->check(numberIn({2, 1024, true}));
     cmd->add_flag("--stats", o->stats, "Print the bytes of each representation and its ratio against 32-bit RGBA d^3");
     cmd->add_flag("--templates", o->templates, "Build the templates of every record of the source (-n for 2sphere) and print their memory");
     cmd->add_option("--out", o->out, "Write the middle slice (c = 0, coloured by material, b up) to this PNG")
         ->check(nonEmpty("an output file name"));
-    cmd->add_option("--scale", o->scale, "Pixels per voxel in the PNG")->capture_default_str()->check(CLI::Range(1, 16));
+    cmd->add_option("--scale", o->scale, "Pixels per voxel in the PNG")->capture_default_str()->check(numberIn({1, 16, true}));
     cmd->callback([o, cmd] {
         requireOneProcess("volume");
         const GlyphType* type = findGlyphType(o->mapping.glyph);
         if (!type) throw InputError(fmt::format("--glyph {}: unknown glyph type; glyph types: {}", shownText(o->mapping.glyph), glyphTypeNames()));
         // Flags the chosen work would not use are refused, not ignored.
-        auto given = [&](const char* flag) { return cmd->get_option(flag)->count() > 0; };
+        auto given = [&](const char* flag) { return flagGiven(*cmd, flag); };
         if (!o->templates)
             for (const char* flag : {"--data", "--table", "--query", "--records", "--seed", "--kind", "--map", "--mapping", "--levels", "--max-rows", "--timeout"})
                 if (given(flag)) throw InputError(fmt::format("{}: reads a data source for --templates, and --templates is not given; leave it out", flag));

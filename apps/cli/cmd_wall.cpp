@@ -14,6 +14,7 @@
 #include "distributed.h"
 #include "scene_options.h"
 #include "vol/base/error.h"
+#include "vol/base/standard_streams.h"
 #include "vol/base/output_path.h"
 #include "vol/base/progress.h"
 #include "vol/base/text.h"
@@ -25,7 +26,6 @@
 #include "vol/scene/walls.h"
 #ifdef VOL_HAVE_MPI
 #include "vol/dist/session.h"
-#include "vol/base/standard_streams.h"
 #endif
 
 namespace vol::cli {
@@ -98,8 +98,8 @@ void addWallCommand(CLI::App& app) {
     CLI::Option* file = cmd->add_option("--head-file", o->headFile, "FILE: head positions, one frame each (lines \"X Y Z\"; README: Display walls)")
                             ->check(nonEmpty("a head position file"));
     CLI::Option* udp = cmd->add_option("--head-udp", o->headUdp, "PORT: head positions from a tracker, UDP datagrams \"X Y Z\"; each frame takes the newest")
-                           ->check(CLI::Range(0, 65535));
-    cmd->add_option("--frames", o->frames, "With --head-udp: frames to draw")->capture_default_str()->check(CLI::Range(1, 100000));
+                           ->check(numberIn({0, 65535, true}));
+    cmd->add_option("--frames", o->frames, "With --head-udp: frames to draw")->capture_default_str()->check(numberIn({1, 100000, true}));
     CLI::Option* wait = cmd->add_option("--head-wait", o->headWait, "With --head-udp: seconds to wait for the first position")
                             ->capture_default_str()
                             ->check(numberIn({0.0, 3600.0}));
@@ -143,19 +143,20 @@ void addWallCommand(CLI::App& app) {
                 note("wall: listening for head positions on UDP port {}\n", receiver->port());
             }
             built.emplace(buildScene(o->scene));
-            refuseUnmappedScales(*built);
+            refuseUnmappedScales(*built, o->scene);
             // This rank's walls are all drawn before any is written (the frame lock): each one's picture
             // (both eyes' and the pair's in stereo) held at once, and one float target at a time.
-            const bool pair = configRead->stereo.mode != StereoMode::Off;
             double held = 0, target = 0;
+            std::size_t walls = 0;
             for (std::size_t i = 0; i < configRead->walls.size(); ++i) {
                 if (static_cast<int>(i % static_cast<std::size_t>(ranks)) != rank) continue;
                 const double pixels = static_cast<double>(configRead->walls[i].width) * configRead->walls[i].height;
-                held += pixels * 4.0 * (pair ? 3.0 : 1.0);
+                held += heldPictureBytes(pixels, configRead->stereo.mode);
                 target = std::max(target, pixels * (kCpuPictureBytes - 4.0));
+                ++walls;
             }
-            requirePictureMemory(held + target, fmt::format("the pictures of {} wall{}", configRead->walls.size(),
-                                                            configRead->walls.size() == 1 ? "" : "s"));
+            requirePictureMemory(held + target, fmt::format("the pictures of {} wall{}{}", walls, walls == 1 ? "" : "s",
+                                                            ranks > 1 ? " on this rank" : ""));
         });
         // the frame count is rank 0's (it read the file)
         frames = fromRoot(frames);

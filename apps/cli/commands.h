@@ -17,8 +17,14 @@ namespace vol::cli {
 CLI::Validator numberIn(const NumberRule& rule);
 /// A whole number, no sign: "-1" is refused rather than wrapped around to 2^64 - 1.
 CLI::Validator wholeNumber(unsigned long long max = ~0ull);
+/// One of the choices, named in the message: "expected one of hd, nav, got \"x\"" (CLI::IsMember says
+/// "x not in {hd,nav}", and nothing of an empty value).
+CLI::Validator oneOf(std::vector<std::string> choices);
 /// A path or a source name that is not the empty string.
 CLI::Validator nonEmpty(const std::string& expected);
+
+/// Whether the command line gave this flag (false for a flag the command does not have).
+bool flagGiven(const CLI::App& cmd, const char* flag);
 
 /// Every option of the app and its subcommands that takes a value refuses an empty one (added last,
 /// once the subcommands have their options).

@@ -1,5 +1,7 @@
 #include "distributed.h"
 
+#include "commands.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -87,7 +89,7 @@ CLI::Option* addCompositeOption(CLI::App& cmd, std::string& value) {
     return cmd.add_option("--composite", value,
                           "Under mpirun: what the ranks' pictures travel as, float (exact) or rgba8 (a quarter of the traffic, each part rounded)")
         ->capture_default_str()
-        ->check(CLI::IsMember({"float", "rgba8"}));
+        ->check(oneOf({"float", "rgba8"}));
 }
 
 void requireMpiFor(const CLI::Option* option) {

@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <exception>
 #include <new>
+#include <system_error>
 
 #include <tbb/global_control.h>
 
@@ -148,6 +149,11 @@ int run(int argc, char** argv) {
     } catch (const vol::InputError& e) {
         printError(e.what());
         return kExitInput;
+    } catch (const std::system_error& e) {
+        // fmt::print throws when standard output refuses more than its buffer (a full disk, a closed pipe)
+        if (std::ferror(stdout)) printError(fmt::format("standard output: {}; what the command wrote there is lost", e.code().message()));
+        else printError(e.what());
+        return kExitFailure;
     } catch (const std::bad_alloc&) {
         printError("out of memory");
         return kExitMemory;

@@ -27,10 +27,27 @@ CLI::Validator wholeNumber(unsigned long long max) {
         "");
 }
 
+CLI::Validator oneOf(std::vector<std::string> choices) {
+    std::string list;
+    for (const std::string& c : choices) list += (list.empty() ? "" : ", ") + c;
+    return CLI::Validator(
+        [choices, list](std::string& value) {
+            for (const std::string& c : choices)
+                if (value == c) return std::string();
+            return fmt::format("expected one of {}, got {}", list, quotedText(value));
+        },
+        "{" + list + "}");
+}
+
 CLI::Validator nonEmpty(const std::string& expected) {
     return CLI::Validator(
         [expected](std::string& value) { return value.empty() ? fmt::format("an empty string; expected {}", expected) : std::string(); },
         "");
+}
+
+bool flagGiven(const CLI::App& cmd, const char* flag) {
+    const CLI::Option* opt = cmd.get_option_no_throw(flag);
+    return opt && opt->count() > 0;
 }
 
 void refuseEmptyValues(CLI::App& app) {

@@ -21,17 +21,17 @@ void addSceneOptions(CLI::App& cmd, SceneOptions& o) {
     addMappingOptions(cmd, o.mapping);
     cmd.add_option("--limit", o.limit, "Use only the first N records of the source (0 = all)")->check(wholeNumber());
     auto* g = "Preferences";
-    cmd.add_option("-d,--resolution", o.prefs.resolution, "Template volume resolution")->group(g)->capture_default_str()->check(CLI::Range(8, 256));
-    cmd.add_option("--planes", o.prefs.slicing.planes, "Slice planes per glyph (HD)")->group(g)->capture_default_str()->check(CLI::Range(1, 512));
-    cmd.add_option("--texture", o.prefs.slicing.textureSize, "Slice texture resolution (HD)")->group(g)->capture_default_str()->check(CLI::Range(4, 1024));
-    cmd.add_option("--nav-planes", o.prefs.navigation.planes, "Planes per navigation stack")->group(g)->capture_default_str()->check(CLI::Range(1, 512));
-    cmd.add_option("--nav-texture", o.prefs.navigation.textureSize, "Navigation texture resolution")->group(g)->capture_default_str()->check(CLI::Range(4, 1024));
+    cmd.add_option("-d,--resolution", o.prefs.resolution, "Template volume resolution")->group(g)->capture_default_str()->check(numberIn({8, 256, true}));
+    cmd.add_option("--planes", o.prefs.slicing.planes, "Slice planes per glyph (HD)")->group(g)->capture_default_str()->check(numberIn({1, 512, true}));
+    cmd.add_option("--texture", o.prefs.slicing.textureSize, "Slice texture resolution (HD)")->group(g)->capture_default_str()->check(numberIn({4, 1024, true}));
+    cmd.add_option("--nav-planes", o.prefs.navigation.planes, "Planes per navigation stack")->group(g)->capture_default_str()->check(numberIn({1, 512, true}));
+    cmd.add_option("--nav-texture", o.prefs.navigation.textureSize, "Navigation texture resolution")->group(g)->capture_default_str()->check(numberIn({4, 1024, true}));
     cmd.add_option("--nav-lod", o.prefs.navigationLod.pixelsPerPlane,
                    "Navigation level of detail: at most this many pixels between planes across a glyph on screen, down to "
                    "--nav-min-planes (0 = off: every stack has --nav-planes)")
         ->group(g)->capture_default_str()->check(numberIn(rules::kNavigationLod));
     cmd.add_option("--nav-min-planes", o.prefs.navigationLod.minPlanes, "Fewest planes the navigation level of detail leaves")
-        ->group(g)->capture_default_str()->check(CLI::Range(1, 512));
+        ->group(g)->capture_default_str()->check(numberIn({1, 512, true}));
     auto* lod = "Level of detail";
     cmd.add_option("--impostor-pixels", o.prefs.lod.impostorPixels,
                    "Far: a glyph whose cube is narrower than this on screen is drawn as an impostor (0 = never)")
@@ -43,22 +43,22 @@ void addSceneOptions(CLI::App& cmd, SceneOptions& o) {
     cmd.add_option("--plane-pixels", o.prefs.lod.planePixels, "Near: pixels between planes")->group(lod)->capture_default_str()
         ->check(numberIn(rules::kPlanePixels));
     cmd.add_option("--max-planes", o.prefs.lod.maxPlanes, "Near: most planes per glyph")->group(lod)->capture_default_str()
-        ->check(CLI::Range(1, 4096));
+        ->check(numberIn({1, 4096, true}));
     cmd.add_flag("--no-lod", o.noLod, "Every glyph from its slice stack (the same as --impostor-pixels 0 --near-spacing 0)")->group(lod);
-    cmd.add_option("--levels", o.prefs.templateLevels, "Template levels per shape parameter")->group(g)->capture_default_str()->check(CLI::Range(2, 1024));
-    cmd.add_option("--pose-levels", o.prefs.poseLevels, "Quantization levels of the pose tilt")->group(g)->capture_default_str()->check(CLI::Range(2, 1024));
+    cmd.add_option("--levels", o.prefs.templateLevels, "Template levels per shape parameter")->group(g)->capture_default_str()->check(numberIn({2, 1024, true}));
+    cmd.add_option("--pose-levels", o.prefs.poseLevels, "Quantization levels of the pose tilt")->group(g)->capture_default_str()->check(numberIn({2, 1024, true}));
     cmd.add_option("--shading", o.shading, "lambert, depth (plane depth grading) or none")->group(g)->capture_default_str()
-        ->check(CLI::IsMember({"lambert", "depth", "none"}));
+        ->check(oneOf({"lambert", "depth", "none"}));
     cmd.add_option("--texture-pattern", o.texturePattern, "The texture feature's pattern: noise, stripes or dots")->group(g)->capture_default_str()
-        ->check(CLI::IsMember({"noise", "stripes", "dots"}));
-    cmd.add_option("--slab", o.prefs.slicing.slabSamples, "Samples per texel across each slab (1 = off)")->group(g)->capture_default_str()->check(CLI::Range(1, 64));
+        ->check(oneOf({"noise", "stripes", "dots"}));
+    cmd.add_option("--slab", o.prefs.slicing.slabSamples, "Samples per texel across each slab (1 = off)")->group(g)->capture_default_str()->check(numberIn({1, 64, true}));
     cmd.add_option("--glyph-size", o.prefs.glyphSize, "Half-extent of a glyph of size 0.5, in units of the plot")->group(g)->capture_default_str()->check(numberIn(rules::kGlyphSize));
     cmd.add_option("--colour-map,--color-map", o.colourMode,
                    "auto (two hues per part on the seed's 2sphere columns X, Y, Z, W; viridis otherwise), hues or viridis (its low end "
                    "lifted to stay visible on black); a nominal dimension always picks categorical colours")
-        ->group(g)->capture_default_str()->check(CLI::IsMember({"auto", "hues", "viridis"}));
+        ->group(g)->capture_default_str()->check(oneOf({"auto", "hues", "viridis"}));
     cmd.add_option("--quantize-colours,--quantize-colors", o.prefs.colours.quantizeSteps, "Snap colour values to N steps (2..6; 0 = off)")->group(g)
-        ->check(CLI::Range(0, 6));
+        ->check(numberIn({0, 6, true}));
     cmd.add_option("--glass-opacity", o.prefs.colours.glassOpacity, "Hourglass glass opacity (0 hides it)")->group(g)->capture_default_str()->check(numberIn(rules::kOpacity));
     cmd.add_flag("!--no-grid", o.prefs.grid, "Leave out the grid lines")->group(g);
     auto* r = "Reading the picture";
@@ -67,7 +67,7 @@ void addSceneOptions(CLI::App& cmd, SceneOptions& o) {
     cmd.add_option("--missing", o.missing,
                    "A record missing a mapped value: skip (not drawn, counted), default (drawn at the feature's default, ringed) or "
                    "shelf (a missing position on a shelf just outside its axis)")
-        ->group(r)->capture_default_str()->check(CLI::IsMember({"skip", "default", "shelf"}));
+        ->group(r)->capture_default_str()->check(oneOf({"skip", "default", "shelf"}));
     cmd.add_option("--scale", o.scales, "COLUMN=linear|log|sqrt|rank: the scale of a dimension (repeatable; names may hold spaces)")->group(r);
     cmd.add_option("--invert", o.inverted, "COLUMN: high values low (repeatable)")->group(r);
     cmd.add_option("--range", o.ranges, "COLUMN=LO,HI: the values mapped to the ends (dates on a time column); values outside are not drawn")
@@ -95,10 +95,10 @@ void addSceneOptions(CLI::App& cmd, SceneOptions& o) {
     cmd.add_flag("--perspective", o.perspective, "Perspective projection (default orthographic)")->group(c);
     cmd.add_option("--fov", o.camera.fovY, "Perspective vertical field of view, degrees")->group(c)->capture_default_str()->check(numberIn(rules::kFieldOfView));
     cmd.add_option("--target", o.target, "Point looked at: X,Y,Z (default: framed so the plot fills the image)")->group(c)->delimiter(',')->expected(3)->check(numberIn(rules::kTarget));
-    cmd.add_option("--width", o.width, "Image width")->group(c)->capture_default_str()->check(CLI::Range(1, 16384));
-    cmd.add_option("--height", o.height, "Image height")->group(c)->capture_default_str()->check(CLI::Range(1, 16384));
+    cmd.add_option("--width", o.width, "Image width")->group(c)->capture_default_str()->check(numberIn({1, 16384, true}));
+    cmd.add_option("--height", o.height, "Image height")->group(c)->capture_default_str()->check(numberIn({1, 16384, true}));
     cmd.add_option("--mode", o.mode, "hd (shaded view-aligned slices) or nav (axis stacks)")->capture_default_str()
-        ->check(CLI::IsMember({"hd", "nav"}));
+        ->check(oneOf({"hd", "nav"}));
 }
 
 namespace {
@@ -115,7 +115,7 @@ void addStereoOptions(CLI::App& cmd, StereoFlags& s) {
                    "(render: twice as high)")
         ->group(g)
         ->capture_default_str()
-        ->check(CLI::IsMember({"off", "anaglyph", "side-by-side", "top-bottom"}));
+        ->check(oneOf({"off", "anaglyph", "side-by-side", "top-bottom"}));
     cmd.add_option("--focal-distance", s.settings.focalDistance,
                    "Stereo: world units from the eyes to the plane seen without parallax (0 = the distance to the target)")
         ->group(g)
@@ -132,17 +132,14 @@ StereoSettings StereoFlags::resolved() const {
 }
 
 void refuseIgnoredSceneFlags(const CLI::App& cmd, const SceneOptions& o, SceneUse use) {
-    auto given = [&](const char* flag) {
-        const CLI::Option* opt = cmd.get_option_no_throw(flag);
-        return opt && opt->count() > 0;
-    };
+    auto given = [&](const char* flag) { return flagGiven(cmd, flag); };
     auto refuse = [](const std::string& flag, const std::string& why) { throw InputError(fmt::format("{}: {}; leave it out", flag, why)); };
     if (!o.source.data.empty())
         for (const char* flag : {"--records", "--seed"})
             if (given(flag)) refuse(flag, "sizes and seeds the 2sphere generator, and the data come from --data " + shownText(o.source.data, 200));
+    if (use == SceneUse::Viewer) return;  // it groups records by k-means later, from its panel, with the seed
     if (given("--cluster-seed") && !o.cluster.starts_with("k-means"))
         refuse("--cluster-seed", "seeds k-means, and no --cluster k-means:K is given");
-    if (use == SceneUse::Viewer) return;
     const bool perspective = o.perspective || (given("--stereo") && cmd.get_option("--stereo")->as<std::string>() != "off");
     if (given("--fov") && !perspective) refuse("--fov", "the field of view of a perspective, and the view is orthographic (--perspective)");
     if (!given("--stereo") || cmd.get_option("--stereo")->as<std::string>() == "off")
@@ -155,21 +152,35 @@ void refuseIgnoredSceneFlags(const CLI::App& cmd, const SceneOptions& o, SceneUs
         if (!nav && given(flag)) refuse(flag, "sets the navigation stacks, and the picture is HD (--mode nav draws them)");
 }
 
-void refuseUnmappedScales(const BuiltScene& b) {
-    auto refuse = [](const std::string& flag, const std::string& why) { throw InputError(fmt::format("{}: {}; leave it out", flag, why)); };
-    // A scale, inversion or range of a column no feature is driven by would change nothing.
-    for (std::size_t c = 0; c < b.scales.size(); ++c) {
-        const ColumnScale& s = b.scales[c];
-        if (s.kind == ScaleKind::Linear && !s.invert && !s.lo) continue;
-        bool mapped = false;
-        for (std::size_t f = 0; f < kFeatureCount && !mapped; ++f) {
+void refuseUnmappedScales(const BuiltScene& b, const SceneOptions& o) {
+    // A scale, inversion or range of a column that neither drives a feature nor is grouped by a
+    // cluster would change nothing (the flags name the column; resolveScales has checked them).
+    auto used = [&](std::size_t c) {
+        for (std::size_t f = 0; f < kFeatureCount; ++f) {
             const Binding& bd = b.mapping.binding(static_cast<Feature>(f));
-            mapped = bd.kind == Binding::Kind::Dimension && bd.column == c;
+            if (bd.kind == Binding::Kind::Dimension && bd.column == c) return true;
         }
-        if (!mapped)
-            refuse(s.lo ? "--range" : s.invert ? "--invert" : "--scale",
-                   fmt::format("column {} drives no feature of the mapping (map it, e.g. --map x={})", quotedText(b.table.column(c).name),
-                               shownText(b.table.column(c).name, 64)));
+        return b.scene.clusters && std::find(b.scene.clusters->columns.begin(), b.scene.clusters->columns.end(), c) != b.scene.clusters->columns.end();
+    };
+    auto check = [&](const char* flag, const std::vector<std::string>& values, bool named) {
+        for (const std::string& v : values) {
+            const std::string name = named ? v : v.substr(0, v.rfind('='));
+            const auto c = b.table.find(name);
+            if (c && !used(*c))
+                throw InputError(fmt::format("{} {}: column {} drives no feature of the mapping (map it, e.g. --map x={}); leave it out", flag,
+                                             shownText(v, 64), quotedText(name), shownText(name, 64)));
+        }
+    };
+    check("--scale", o.scales, false);
+    check("--invert", o.inverted, true);
+    check("--range", o.ranges, false);
+}
+
+double heldPictureBytes(double pixels, StereoMode stereo) {
+    switch (stereo) {
+        case StereoMode::Off: return pixels * 4.0;
+        case StereoMode::Anaglyph: return pixels * 4.0 * 3.0;
+        default: return pixels * 4.0 * 4.0;  // two eyes, and the pair of twice their size
     }
 }
 

@@ -29,6 +29,9 @@ inline constexpr double kCpuPictureBytes = 20.0, kGlPictureBytes = 40.0;
 /// a composed pair), with what the process holds already, would pass the memory budget. Called before
 /// the first picture is allocated, once the data is in memory.
 void requirePictureMemory(double bytes, const std::string& pictures);
+/// The 8-bit pictures a view of `pixels` leaves once drawn, in bytes: one, or in stereo both eyes'
+/// and the pair composed of them (side by side or top and bottom: twice the pixels; anaglyph: once).
+double heldPictureBytes(double pixels, StereoMode stereo);
 
 struct SceneOptions {
     SourceSpec source{.records = 50};
@@ -108,8 +111,9 @@ enum class SceneUse { Picture, Viewer };
 /// without --stereo, the HD slicing flags in navigation mode and the navigation flags in HD. Called
 /// before any work. @throws InputError naming the flag.
 void refuseIgnoredSceneFlags(const CLI::App& cmd, const SceneOptions& o, SceneUse use);
-/// For a picture: refuses a --scale, --invert or --range of a column that drives no feature.
-void refuseUnmappedScales(const BuiltScene& b);
+/// For a picture: refuses a --scale, --invert or --range of a column that neither drives a feature
+/// nor is grouped by --cluster.
+void refuseUnmappedScales(const BuiltScene& b, const SceneOptions& o);
 
 /// "6 of 398 records not drawn: Horsepower missing (6)" on stderr when records were left out or
 /// drawn at a default, prefixed with the command's name.

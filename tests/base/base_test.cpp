@@ -236,6 +236,13 @@ TEST(OutputPath, AReplacedFileKeepsItsModeAndALinkIsWrittenThrough) {
     for (const auto& e : std::filesystem::directory_iterator(dir / "sub")) EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos);
     EXPECT_EQ(resolvedOutputPath(dir / "link.png"), std::filesystem::canonical(target));
     EXPECT_EQ(resolvedOutputPath(priv), priv);
+    // a read-only file stays read-only, and is replaced (the temporary is writable until the rename)
+    const std::string readOnly = dir.file("ro.png", "old");
+    ASSERT_EQ(chmod(readOnly.c_str(), 0444), 0);
+    writeBytesAtomically(readOnly, std::string_view("new"));
+    EXPECT_EQ(readText(readOnly), "new");
+    ASSERT_EQ(stat(readOnly.c_str(), &st), 0);
+    EXPECT_EQ(st.st_mode & 0777, 0444u);
 }
 
 // The files SQLite reads with a database are the database's: an output named so is refused, whether it
@@ -254,6 +261,13 @@ TEST(OutputPath, AnSqliteDatabasesCompanionFilesAreInputsToo) {
     EXPECT_THROW(writeBytesAtomically(db + "-wal", std::string_view("png")), InputError);
     EXPECT_EQ(readText(db + "-wal"), "wal");
     EXPECT_NO_THROW(checkOutputPath(db + "-other"));
+    // through a link to the database: SQLite keeps its files beside the file itself
+    clearRegisteredInputs();
+    std::filesystem::create_symlink(db, dir / "link.db");
+    registerInputCompanions(dir / "link.db", {"-wal", "-shm", "-journal"}, "an SQLite database");
+    registerInputCompanions(dir / "link.db", {"-wal", "-shm", "-journal"}, "an SQLite database");  // twice: once known
+    EXPECT_NE(messageOf([&] { checkOutputPath(db + "-wal"); }).find("wal file"), std::string::npos);
+    EXPECT_NE(messageOf([&] { checkOutputPath(dir / "link.db-shm"); }).find("shm file"), std::string::npos);
     clearRegisteredInputs();
     EXPECT_NO_THROW(checkOutputPath(db + "-wal"));
 }

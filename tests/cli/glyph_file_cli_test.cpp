@@ -16,7 +16,7 @@ using vol::test::runCli;
 
 namespace {
 
-std::string examplePath(const std::string& name) { return std::string(vol::test::testDataDir()) + "/../../../glyphs/" + name; }
+std::string examplePath(const std::string& name) { return vol::test::sourceDir() + "/glyphs/" + name; }
 
 // Pixels brighter than the black background (the glyphs and the grid).
 std::size_t litPixels(const vol::RgbaImage& image) {

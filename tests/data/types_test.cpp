@@ -242,6 +242,7 @@ TEST(TextColumn, InfinityAmongTextIsACategory) {
     // after text, and among dates
     EXPECT_EQ(col(parse("n\nBob\nInfinity\n"), "n").kind, ColumnKind::Nominal);
     EXPECT_EQ(col(parse("d\n2020-01-01\ninf\n"), "d").kind, ColumnKind::Nominal);
+    EXPECT_EQ(texts(col(parse("d\ninf\n2020-01-01\n"), "d")), (std::vector<std::string>{"inf", "2020-01-01"}));  // either order
     // among numbers: refused where it stands, before or after them
     EXPECT_THAT(inputErrorOf([] { (void)parse("v\n1\nInfinity\n3\n"); }), HasSubstr("t.csv:3: column 1"));
     const std::string first = inputErrorOf([] { (void)parse("a,v\nx,Infinity\ny,2\nz,3\n"); });

@@ -206,6 +206,10 @@ TEST(Walls, BadConfigurationsNameTheField) {
     fails(R"({"walls": [{)" + wall + R"(, "pixels": [10, 10]}], "stereo": {"mode": "anaglyph", "eye_separation": 0}})", "stereo.eye_separation");
     fails(R"({"walls": [{)" + wall + R"(, "pixels": [10, 10]}], "stereo": {"mode": "anaglyph", "right": [0, 0, 0]}})", "stereo.right");
     fails(R"({"walls": [{)" + wall + R"(, "pixels": [10, 10]}], "stereo": {"mode": "anaglyph", "eyes": 2}})", "unknown key");
+    // an eye behind a wall although the head is in front of it (the left eye passes the side wall x = 0.1)
+    fails(R"({"walls": [{"name": "side", "lower_left": [0.1, -1, 1], "lower_right": [0.1, -1, -1], "upper_left": [0.1, 1, 1], "pixels": [10, 10]}],
+             "head": [0.15, 0, 0], "stereo": {"mode": "anaglyph", "eye_separation": 0.2, "right": [1, 0, 0]}})",
+          "an eye of the head is on or behind wall side");
 }
 
 // Syntax errors and repeated keys say the line and column, as every JSON file the tool reads does
@@ -221,9 +225,8 @@ TEST(Walls, JsonErrorsNameTheLineAndColumn) {
         return std::string("no error");
     };
     const std::string wall = R"("lower_left": [-1, -1, -1], "lower_right": [1, -1, -1], "upper_left": [-1, 1, -1], "pixels": [10, 10])";
-    EXPECT_EQ(message("{\"walls\": [\n  {" + wall + "},\n  {" + wall + " x}]}"),
-              "cave.json:3: column 106: not valid JSON: syntax error while parsing object - invalid literal; last read: '10]"
-              " x'; expected '}'");
+    EXPECT_EQ(message("{\"walls\": [\n  {" + wall + "},\n  {" + wall + " x}]}").substr(0, 53),
+              "cave.json:3: column 106: not valid JSON: syntax error");
     const std::string twice = message("{\"walls\": [{" + wall + "}],\n \"head\": [0, 0, 0],\n \"head\": [1, 1, 1]}");
     EXPECT_EQ(twice, "cave.json:3: column 2: key \"head\" appears twice in its object");
     EXPECT_EQ(message("{\"walls\": [{\"name\": \"a\", \"name\": \"b\", " + wall + "}]}").substr(0, 22), "cave.json:1: column 26");

@@ -256,7 +256,7 @@ TEST_F(GlRenderer, AppearanceFeaturesMatchCpu) {
 // and the arrow posed, so that its head points in every direction.
 TEST_F(GlRenderer, GlyphFileTypesMatchCpu) {
     for (const char* glyph : {"superquadric", "arrow"}) {
-        if (!findGlyphType(glyph)) loadGlyphFile(std::string(vol::test::testDataDir()) + "/../../../glyphs/" + glyph + ".json");
+        if (!findGlyphType(glyph)) loadGlyphFile(vol::test::sourceDir() + "/glyphs/" + glyph + ".json");
         TestScene t = makeScene(60, glyph, {"shape=Trend", "pose=Radius", "heading=X", "colour1=Y", "specular=Z"});
         Camera cam;
         cam.zoom = 1.6f;

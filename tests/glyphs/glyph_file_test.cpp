@@ -23,7 +23,7 @@ using vol::LabelVolume;
 
 namespace {
 
-std::string examplePath(const std::string& name) { return std::string(vol::test::testDataDir()) + "/../../../glyphs/" + name; }
+std::string examplePath(const std::string& name) { return vol::test::sourceDir() + "/glyphs/" + name; }
 
 std::string readText(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
@@ -329,7 +329,7 @@ TEST(GlyphFile, LoadRegistersOnceAndRefusesClashes) {
 
 // The README's example ("Glyphs of your own", the first json block) is a valid glyph file.
 TEST(GlyphFile, ReadmeExampleParses) {
-    const std::string readme = readText(std::string(vol::test::testDataDir()) + "/../../../README.md");
+    const std::string readme = readText(vol::test::sourceDir() + "/README.md");
     const std::size_t section = readme.find("### Glyphs of your own");
     ASSERT_NE(section, std::string::npos);
     const std::size_t begin = readme.find("```json\n", section);

@@ -62,7 +62,7 @@ class ReducedFormExact : public ::testing::TestWithParam<std::string> {
 protected:
     const GlyphType& type() const {
         if (const GlyphType* t = vol::findGlyphType(GetParam())) return *t;
-        return vol::loadGlyphFile(std::string(vol::test::testDataDir()) + "/../../../glyphs/" + GetParam() + ".json");
+        return vol::loadGlyphFile(vol::test::sourceDir() + "/glyphs/" + GetParam() + ".json");
     }
 };
 

@@ -158,6 +158,8 @@ TEST(DateTime, CalendarRulesAtTheirEdges) {
     EXPECT_EQ(formatDateTime(kLastCalendarSecond, TimeUnit::Second), "9999-12-31 23:59:59");
     EXPECT_TRUE(isCalendarTime(kLastCalendarSecond));
     EXPECT_FALSE(isCalendarTime(kLastCalendarSecond + 1));
+    EXPECT_TRUE(isCalendarTime(kLastCalendarSecond + 0.5));  // the last second, to its end
+    EXPECT_EQ(parseDateTime("9999-12-31T23:59:59.5"), kLastCalendarSecond + 0.5);
     EXPECT_FALSE(isCalendarTime(kFirstCalendarSecond - 1));
     EXPECT_EQ(formatDateTime(1e300, TimeUnit::Year), "1e+300 s");
     EXPECT_EQ(formatDateTime(-1e300, TimeUnit::Day), "-1e+300 s");

@@ -213,7 +213,7 @@ TEST(BadArguments, HugeVolumeResolution) {
         EXPECT_LT(r.maxRssKb, kRssLimitKb) << r.describe();
     }
     const CliResult r = runCli({"volume", "-d", "100000"});
-    EXPECT_NE(r.err.find("not in range 8 to 256"), std::string::npos) << r.describe();
+    EXPECT_NE(r.err.find("expected a whole number in 8..256"), std::string::npos) << r.describe();
 }
 
 TEST(BadArguments, TemplatesBeyondTheMemoryBudget) {

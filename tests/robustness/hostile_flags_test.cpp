@@ -295,7 +295,10 @@ TEST(Failures, AnOpenGlFailureExitsFourWithAMessageInsteadOfAborting) {
     const CliResult r = runCli({"render", "--backend", "gl", "-n", "5", "--width", "40", "--height", "30", "-o", dir / "g.png"}, o);
     EXPECT_EQ(r.signal, 0) << r.describe();
     if (r.err.find("built without OpenGL") != std::string::npos) GTEST_SKIP() << "built without OpenGL";
+    // A machine without EGL has no driver to fail: the same exit status, for the reason it has.
     EXPECT_EQ(r.exitCode, 4) << r.describe();
+    if (r.err.find("no EGL display") != std::string::npos || r.err.find("no EGL library") != std::string::npos)
+        GTEST_SKIP() << "no EGL here: " << r.err;
     EXPECT_NE(r.err.find("volumetrics: error:"), std::string::npos) << r.describe();
     EXPECT_NE(r.err.find("gl::Renderer"), std::string::npos) << r.describe();
     EXPECT_TRUE(test::filesIn(dir.path()).empty());

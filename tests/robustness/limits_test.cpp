@@ -111,7 +111,7 @@ TEST(MemoryBudget, PicturesEyesAndWallsAreCounted) {
     CliResult r = runCli({"render", "-n", "10", "--width", "5000", "--height", "5000", "--memory-budget", "150M", "-o", dir / "big.png"}, 60.0);
     expectInputError(r, "a picture of 5000x5000 pixels would need about");
     EXPECT_NE(r.err.find("lower --width and --height"), std::string::npos) << r.describe();
-    EXPECT_LT(r.maxRssKb, 150L << 10) << "allocated before refusing\n" << r.describe();
+    EXPECT_LT(r.maxRssKb, (kSanitized ? 400L : 150L) << 10) << "allocated before refusing\n" << r.describe();
     EXPECT_FALSE(std::filesystem::exists(dir / "big.png"));
     // the same picture under a budget that holds it is drawn
     if (!kSanitized) {

@@ -57,8 +57,10 @@ TEST(RefusedFlags, EveryOptionOfEveryCommandRefusesAnEmptyValue) {
             std::vector<std::string> args = command;
             args.push_back(flag);
             args.push_back("");
-            // "FLAG: an empty string", or a number flag's own "FLAG: expected a whole number ..., got """
-            expectRefused(runCli(args, 20.0), flag + ": ");
+            // "FLAG: an empty string", or a number flag's own "FLAG: expected ..., got """
+            const CliResult r = runCli(args, 20.0);
+            expectRefused(r, flag + ": ");
+            EXPECT_TRUE(r.err.find(flag + ": an empty string") != std::string::npos || r.err.find("got \"\"") != std::string::npos) << r.describe();
             ++checked;
         }
     }
@@ -106,9 +108,10 @@ TEST(RefusedFlags, FlagsTheWorkWouldIgnore) {
         {{"render", "-n", "5"}, "--records: sizes and seeds the 2sphere generator"},
         {{"pick", "--at", "10,10", "--seed", "5"}, "--seed: sizes and seeds the 2sphere generator"},
         {{"pick", "--at", "10,10", "--timbre", "organ"}, "--timbre requires --sound"},
-        {{"render", "--range", "Day=2020-01-15,2020-04-01"}, "--range: column \"Day\" drives no feature"},
-        {{"render", "--scale", "Day=rank"}, "--scale: column \"Day\" drives no feature"},
-        {{"pick", "--record", "0", "--invert", "Day"}, "--invert: column \"Day\" drives no feature"},
+        {{"render", "--range", "Day=2020-01-15,2020-04-01"}, "--range Day=2020-01-15,2020-04-01: column \"Day\" drives no feature"},
+        {{"render", "--scale", "Day=rank"}, "--scale Day=rank: column \"Day\" drives no feature"},
+        {{"render", "--scale", "Day=linear"}, "--scale Day=linear: column \"Day\" drives no feature"},
+        {{"pick", "--record", "0", "--invert", "Day"}, "--invert Day: column \"Day\" drives no feature"},
     };
     for (const auto& [flags, says] : cases) {
         std::vector<std::string> args = {flags[0], "--data", csv, "--width", "80", "--height", "60"};
@@ -120,7 +123,8 @@ TEST(RefusedFlags, FlagsTheWorkWouldIgnore) {
     }
     // the same flags where the work uses them are taken
     for (const std::vector<std::string>& used : {std::vector<std::string>{"--perspective", "--fov", "30"}, {"--stereo", "anaglyph", "--focal-distance", "3"},
-                                                 {"--mode", "nav", "--nav-planes", "8"}, {"--map", "x=Day", "--range", "Day=2020-01-15,2020-04-01"}}) {
+                                                 {"--mode", "nav", "--nav-planes", "8"}, {"--map", "x=Day", "--range", "Day=2020-01-15,2020-04-01"},
+                                                 {"--cluster", "k-means:2:X,Day", "--scale", "Day=rank"}}) {
         std::vector<std::string> args = {"render", "--data", csv, "--width", "80", "--height", "60", "-o", png};
         args.insert(args.end(), used.begin(), used.end());
         const CliResult r = runCli(args);

@@ -30,20 +30,18 @@ void expectWriteFailed(const CliResult& r, const std::string& expected) {
 TEST(CheckedWrites, StandardOutputOnAFullDiskIsAnError) {
     TempDir dir("writes");
     const std::string csv = dir.file("small.csv", kSmallCsv);
+    std::string header, row;
+    for (int c = 0; c < 4000; ++c) header += (c ? ",column_" : "column_") + std::to_string(c), row += c ? ",1.5" : "1.5";
+    const std::string wide = dir.file("wide.csv", header + "\n" + row + "\n" + row + "\n");
     CliOptions full;
     full.stdoutFile = "/dev/full";
     for (const std::vector<std::string>& args :
          {std::vector<std::string>{"info", "--data", csv}, {"pick", "--json", "--at", "320,240", "--data", csv},
           {"pick", "--record", "0", "--data", csv}, {"volume", "--glyph", "cross", "--shape", "0.5", "-d", "16", "--stats"},
-          {"volume", "--templates", "-n", "20", "-d", "16"}, {"render", "--data", csv, "--describe", "/dev/stdout", "-o", dir / "p.png"}}) {
+          {"volume", "--templates", "-n", "20", "-d", "16"}, {"render", "--help"}, {"info", "--data", wide}}) {
         SCOPED_TRACE(args[0] + " " + args[1]);
-        const CliResult r = runCli(args, full);
-        if (args[0] == "render") {
-            // /dev/stdout is a device: refused as an output before any work, never written
-            EXPECT_EQ(r.exitCode, 2) << r.describe();
-            continue;
-        }
-        expectWriteFailed(r, "standard output: No space left on device");
+        // the last prints more than the output's buffer: the write fails before the end, said the same way
+        expectWriteFailed(runCli(args, full), "standard output: No space left on device");
     }
     // The same commands with somewhere to write succeed: the failure was the disk's.
     EXPECT_EQ(runCli({"info", "--data", csv}).exitCode, 0);

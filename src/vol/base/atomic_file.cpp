@@ -36,10 +36,13 @@ void writeFileAtomically(const std::filesystem::path& requested,
     std::string name = path.string() + ".tmp-XXXXXX";
     const int fd = ::mkstemp(name.data());
     if (fd < 0) throw InputError(fmt::format("{}: cannot write: {}", path.string(), std::strerror(errno)));
-    // A file replaced keeps its permissions (a private file stays private); a new one gets 0666 less the umask.
-    struct stat old {};
-    ::fchmod(fd, ::stat(path.c_str(), &old) == 0 ? static_cast<mode_t>(old.st_mode & 0777) : newFileMode());
+    // Writable while it is written; a file replaced keeps its permissions (a private file stays private,
+    // a read-only one read-only), given to the temporary just before the rename; a new file gets 0666
+    // less the umask.
+    ::fchmod(fd, newFileMode() | S_IWUSR);
     ::close(fd);
+    struct stat old {};
+    const mode_t mode = ::stat(path.c_str(), &old) == 0 ? static_cast<mode_t>(old.st_mode & 0777) : newFileMode();
     const std::filesystem::path tmp = name;
     const int slot = rememberTemporaryFile(name);  // removed if a signal ends the process meanwhile
     const auto discard = [&] {
@@ -49,6 +52,7 @@ void writeFileAtomically(const std::filesystem::path& requested,
     try {
         write(tmp);
         checkOutputPath(path);  // again: the target may have changed while the output was made
+        if (::chmod(tmp.c_str(), mode) != 0) throw WriteError(fmt::format("{}: cannot write: {}", path.string(), std::strerror(errno)));
     } catch (...) {
         discard();
         throw;
@@ -61,15 +65,29 @@ void writeFileAtomically(const std::filesystem::path& requested,
     forgetTemporaryFile(slot);
 }
 
+void writeStream(const std::filesystem::path& tmp, const std::filesystem::path& path, const std::function<bool(std::FILE*)>& write) {
+    std::FILE* f = std::fopen(tmp.c_str(), "wb");
+    if (!f) throw InputError(fmt::format("{}: cannot write: {}", path.string(), std::strerror(errno)));
+    errno = 0;
+    bool written = false;
+    try {
+        written = write(f);
+    } catch (...) {
+        std::fclose(f);
+        throw;
+    }
+    const bool flushed = written && std::fflush(f) == 0 && !std::ferror(f);
+    int err = errno;
+    const bool closed = std::fclose(f) == 0;
+    if (written && flushed && closed) return;
+    if (flushed && !closed) err = errno;
+    // A full disk or a file past ulimit -f: the environment's failure (exit 4).
+    throw WriteError(fmt::format("{}: write failed: {}", path.string(), err ? std::strerror(err) : "an I/O error"));
+}
+
 void writeBytesAtomically(const std::filesystem::path& path, std::span<const char> bytes) {
     writeFileAtomically(path, [&](const std::filesystem::path& tmp) {
-        std::FILE* f = std::fopen(tmp.c_str(), "wb");
-        if (!f) throw InputError(fmt::format("{}: cannot write: {}", path.string(), std::strerror(errno)));
-        errno = 0;
-        bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size() && std::fflush(f) == 0;
-        int err = errno;
-        if (std::fclose(f) != 0 && ok) ok = false, err = errno;
-        if (!ok) throw WriteError(fmt::format("{}: write failed: {}", path.string(), err ? std::strerror(err) : "an I/O error"));
+        writeStream(tmp, path, [&](std::FILE* f) { return std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size(); });
     });
 }
 

@@ -235,10 +235,19 @@ std::string absoluteName(const std::string& path) {
 }
 
 void registerInputCompanions(const std::string& path, std::initializer_list<std::string_view> suffixes, std::string_view what) {
-    const std::string base = absoluteName(path);
+    // Beside the name given and beside the file a link names (SQLite keeps its files by the database's own).
+    std::vector<std::string> bases = {absoluteName(path)};
+    std::error_code ec;
+    const std::filesystem::path real = std::filesystem::canonical(path, ec);
+    if (!ec && real.string() != bases[0]) bases.push_back(real.string());
     std::lock_guard lock(registryMutex);
-    for (std::string_view suffix : suffixes)
-        companions().push_back({base + std::string(suffix), fmt::format("the {} file of {} {}", suffix.substr(1), definite(what), shownText(path, 256))});
+    for (const std::string& base : bases)
+        for (std::string_view suffix : suffixes) {
+            const std::string name = base + std::string(suffix);
+            bool known = false;
+            for (const Companion& c : companions()) known = known || c.path == name;
+            if (!known) companions().push_back({name, fmt::format("the {} file of {} {}", suffix.substr(1), definite(what), shownText(path, 256))});
+        }
 }
 
 std::string findInputCompanion(const std::string& absolutePath) {

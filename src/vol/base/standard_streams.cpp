@@ -11,14 +11,13 @@
 namespace vol {
 
 void guardStandardDescriptors() {
-    for (int fd = 0; fd <= 2; ++fd) {
-        if (::fcntl(fd, F_GETFD) != -1 || errno != EBADF) continue;
-        const int taken = ::open("/dev/null", fd == 0 ? O_WRONLY : O_RDONLY);
-        if (taken >= 0 && taken != fd) {  // a lower descriptor was closed too: it is taken first
-            ::dup2(taken, fd);
-            ::close(taken);
-        }
-    }
+    // In order: open() takes the lowest free descriptor, which is this one.
+    for (int fd = 0; fd <= 2; ++fd)
+        if (::fcntl(fd, F_GETFD) == -1 && errno == EBADF) (void)::open("/dev/null", fd == 0 ? O_WRONLY : O_RDONLY);
+    // Standard output carries results, not progress: a larger buffer, so that what a command prints
+    // usually reaches it at the end, where a failure is reported with its reason (a full disk).
+    static char buffer[1 << 16];
+    std::setvbuf(stdout, buffer, _IOFBF, sizeof buffer);
 }
 
 std::string finishStandardOutput() {
@@ -29,12 +28,12 @@ std::string finishStandardOutput() {
     const bool flushed = std::fflush(stdout) == 0;
     if (!flushed && errno) err = errno;
     const bool failed = streamFailed || !flushed || std::ferror(stdout);
-    // Closing reveals what a write-back cache held (NFS); stdout is not used after this.
+    // Closing the descriptor reveals what a write-back cache held (NFS). The FILE stays open (empty):
+    // the C++ streams flush it once more at exit.
     errno = 0;
-    if (std::fclose(stdout) != 0 && !failed) return std::strerror(errno ? errno : EIO);
+    if (::close(STDOUT_FILENO) != 0 && !failed && errno != EBADF) return std::strerror(errno);
     if (!failed) return {};
-    if (err == 0) err = EIO;
-    return std::strerror(err);
+    return std::strerror(err ? err : EIO);
 }
 
 void writeToStderr(std::string_view text) noexcept {

@@ -11,7 +11,8 @@ namespace vol {
 /// Call first thing in main(). Each of the descriptors 0, 1 and 2 that is closed is taken by /dev/null
 /// opened the wrong way round (standard input write-only, standard output and error read-only): no
 /// file the process opens later can take its number (and get the process's messages written into
-/// it), while reading or writing there still fails as on a closed descriptor.
+/// it), while reading or writing there still fails as on a closed descriptor. Standard output gets a
+/// buffer of 64 KiB (it carries results; progress and messages go to standard error).
 void guardStandardDescriptors();
 
 /// Call last: flushes and closes standard output. Returns "" when everything written reached it, else

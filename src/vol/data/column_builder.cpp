@@ -337,7 +337,8 @@ ColumnBuilder::Result ColumnBuilder::addText(std::string_view text, bool exact) 
             case NumberParse::NotNumber: break;
         }
     }
-    if (mode_ == Mode::Empty || mode_ == Mode::Date)
+    // A date after an infinite number (deferred): text, as an infinite number among dates is.
+    if ((mode_ == Mode::Empty && pendingRows_.empty()) || mode_ == Mode::Date)
         if (auto seconds = parseDateTime(t)) {
             pushDate(*seconds, t);
             return Result::Ok;

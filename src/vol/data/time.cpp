@@ -184,7 +184,7 @@ double timeFromNumber(double value) {
 CivilTime civilTime(double seconds) {
     // Outside the calendar's years (or NaN) the fields would overflow: the nearest end instead.
     if (!(seconds >= kFirstCalendarSecond)) seconds = kFirstCalendarSecond;
-    if (seconds > kLastCalendarSecond) seconds = kLastCalendarSecond;
+    if (!isCalendarTime(seconds)) seconds = kLastCalendarSecond;
     const double days = std::floor(seconds / 86400.0);
     double rest = seconds - days * 86400.0;
     CivilTime t;

@@ -24,7 +24,8 @@ double timeFromNumber(double value);
 /// The times a time column holds: from 0001-01-01 to 9999-12-31 23:59:59 UTC, the years a date is
 /// written with (seconds since 1970: -62135596800 to 253402300799).
 inline constexpr double kFirstCalendarSecond = -62135596800.0, kLastCalendarSecond = 253402300799.0;
-inline bool isCalendarTime(double seconds) { return seconds >= kFirstCalendarSecond && seconds <= kLastCalendarSecond; }
+/// Within the calendar's years: from its first second up to the end of its last (23:59:59.999...).
+inline bool isCalendarTime(double seconds) { return seconds >= kFirstCalendarSecond && seconds < kLastCalendarSecond + 1.0; }
 
 /// The finest unit a time value needs to be written without loss, for choosing tick labels.
 enum class TimeUnit : std::uint8_t { Year, Month, Day, Hour, Minute, Second };

@@ -20,19 +20,13 @@ void writePng(const std::filesystem::path& path, const RgbaImage& image) {
         img.width = static_cast<png_uint_32>(image.width);
         img.height = static_cast<png_uint_32>(image.height);
         img.format = PNG_FORMAT_RGBA;
-        std::FILE* f = std::fopen(tmp.c_str(), "wb");
-        if (!f) throw InputError(fmt::format("{}: cannot write: {}", path.string(), std::strerror(errno)));
-        errno = 0;
-        const bool encoded = png_image_write_to_stdio(&img, f, 0, image.pixels.data(), image.width * 4, nullptr) != 0;
-        const bool flushed = encoded && std::fflush(f) == 0 && !std::ferror(f);
-        const int writeErr = errno;
-        const bool closed = std::fclose(f) == 0;
-        if (encoded && flushed && closed) return;
-        // A full disk or a file past ulimit -f is the environment's failure (exit 4), as is an image
-        // libpng refuses without an errno (the tool's).
-        const int err = !flushed ? writeErr : errno;
-        if (err) throw WriteError(fmt::format("{}: write failed: {}", path.string(), std::strerror(err)));
-        throw std::runtime_error(fmt::format("{}: cannot write PNG: {}", path.string(), img.message));
+        writeStream(tmp, path, [&](std::FILE* f) {
+            if (png_image_write_to_stdio(&img, f, 0, image.pixels.data(), image.width * 4, nullptr) != 0) return true;
+            // libpng's own refusal sets no errno: its message, as the tool's failure (exit 4)
+            if (errno == 0)
+                throw std::runtime_error(fmt::format("{}: cannot write PNG: {}", path.string(), img.message[0] ? img.message : "libpng refused the image"));
+            return false;  // a failed write: writeStream says why
+        });
     });
 }
 

@@ -38,13 +38,13 @@ public:
     AlphaBitmap render(std::string_view utf8, int pixels) const;
     /// Advance width of the text in pixels (what render() would make, without drawing).
     int width(std::string_view utf8, int pixels) const;
-    /// Ascender and descender of a size, pixels (line height = ascent + descent).
     /// The longest start of the text (whole code points) that fits in `maxWidth` pixels, ending in
     /// "…" when cut; the whole text when it fits. Linear in the part measured: it stops where the
     /// text passes the width.
     std::string fit(std::string_view utf8, int pixels, int maxWidth) const;
     /// Code points measured so far by width() and fit() (tests count the work of a layout with it).
     std::size_t measuredCodePoints() const;
+    /// Ascender and descender of a size, pixels (line height = ascent + descent).
     int ascent(int pixels) const;
     int descent(int pixels) const;
     const std::string& path() const { return path_; }

@@ -133,6 +133,10 @@ DisplayConfig parseDisplayConfig(std::string_view text, const std::string& file)
             fail(file, where, "the head is behind the wall or on it (seen from the head, lower_right must lie right of lower_left)");
         c.walls.push_back(std::move(wall));
     }
+    // In stereo each eye, half the separation to either side of the head, must see every wall too.
+    if (const Wall* w = wallNotFacing(c, c.head))
+        fail(file, "stereo.eye_separation", fmt::format("an eye of the head is on or behind wall {} ({:g} room units apart)", shownText(w->name, 64),
+                                                        c.stereo.separation));
     return c;
 }
 
