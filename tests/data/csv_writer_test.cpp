@@ -8,6 +8,7 @@
 #include "data/table_expect.h"
 #include "support/core_test_util.h"
 #include "vol/base/error.h"
+#include "vol/data/column_builder.h"
 #include "vol/data/csv_reader.h"
 #include "vol/data/csv_writer.h"
 #include "vol/data/two_sphere.h"
@@ -79,6 +80,24 @@ TEST(CsvWriter, MissingIsAnEmptyFieldAndQuotesOnlyWhenNeeded) {
     const auto path = dir.file("o.csv");
     vol::writeCsv(path, t);
     EXPECT_EQ(slurp(path), "a,b\n1,x y\n,\"p,q\"\n");
+}
+
+// Every character that ends a field or a record outside quotes is quoted: a comma, a quote, a tab,
+// a line feed and a carriage return (alone, as an old Mac line end), and the text reads back the same.
+TEST(CsvWriter, EachSeparatorInAFieldIsQuotedAndReadsBack) {
+    for (const std::string& field : {std::string("a,b"), std::string("a\"b"), std::string("a\nb"), std::string("a\rb"), std::string("a\tb"),
+                                     std::string("a\r\nb")}) {
+        SCOPED_TRACE(field);
+        vol::ColumnBuilder name("name");
+        name.addText(field, true);
+        name.addText("plain", true);
+        const Table t("in.csv", {std::move(name).finish()});
+        const std::string csv = vol::formatCsv(t);
+        EXPECT_EQ(csv.substr(0, 6), "name\n\"") << csv;  // the field opens with a quote
+        const Table back = vol::parseCsv(csv, "back.csv");
+        ASSERT_EQ(back.rows(), 2u) << csv;
+        EXPECT_EQ(back.column(0).rawText(0), field);
+    }
 }
 
 TEST(CsvWriter, WriteIntoMissingDirectoryFails) {

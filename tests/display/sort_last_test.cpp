@@ -81,6 +81,22 @@ TEST(KdSplit, AGlyphCrossingAPlaneBelongsToBothSides) {
     EXPECT_EQ(n.frontToBack(Camera{}).size(), 3u);
 }
 
+// At the plane exactly: a sphere touching it from below reaches the high side too (what lies on the
+// plane is drawn by the high part), one touching it from above does not reach the low side.
+TEST(KdSplit, ASphereTouchingThePlaneFromBelowBelongsToBothSides) {
+    const std::vector<glm::vec3> c{{0.125f, 0.5f, 0.5f}, {0.25f, 0.5f, 0.5f}, {0.75f, 0.5f, 0.5f}, {0.875f, 0.5f, 0.5f}};
+    const KdSplit s = splitGlyphs(c, std::vector<float>{0.0f, 0.5f, 0.0f, 0.125f}, 2);
+    ASSERT_EQ(s.nodes.size(), 1u);
+    ASSERT_EQ(s.nodes[0].split, 0.75f);  // the third centre: every sum below is exact
+    EXPECT_EQ(s.members[0], (std::vector<std::size_t>{0, 1}));
+    EXPECT_EQ(s.members[1], (std::vector<std::size_t>{1, 2, 3}));
+    EXPECT_EQ(s.straddling, 1u);
+    // just short of the plane: the low side only
+    const KdSplit t = splitGlyphs(c, std::vector<float>{0.0f, 0.4999f, 0.0f, 0.125f}, 2);
+    EXPECT_EQ(t.members[0], (std::vector<std::size_t>{0, 1}));
+    EXPECT_EQ(t.members[1], (std::vector<std::size_t>{2, 3}));
+}
+
 // For any eye, a point in front of another on the same ray lies in a part no later in the order.
 TEST(KdSplit, FrontToBackOrdersThePartsAsAnyEyeSeesThem) {
     const KdSplit s = splitGlyphs(randomPoints(500, 3), std::vector<float>(500, 0.0f), 7);

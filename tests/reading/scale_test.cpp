@@ -25,6 +25,21 @@ TEST(ColumnTransform, EachScaleAndItsInverse) {
         for (double v : {1.0, 10.0, 100.0, 1000.0}) EXPECT_NEAR(t->fromUnit(t->toUnit(v)), v, 1e-9 * v);
 }
 
+// The domains at their edges: a square root takes 0 (and refuses anything below it), a logarithm needs
+// values above 0 (0 itself refused); both on the column's values and on a range's low end.
+TEST(ColumnTransform, SqrtTakesZeroAndLogDoesNot) {
+    const Column c = test::numberColumn("v", {0, 4, 9});
+    const ColumnTransform sq(c, {.kind = ScaleKind::Sqrt});
+    EXPECT_DOUBLE_EQ(sq.toUnit(0), 0.0);
+    EXPECT_DOUBLE_EQ(sq.toUnit(4), 2.0 / 3.0);
+    EXPECT_DOUBLE_EQ(sq.toUnit(9), 1.0);
+    EXPECT_THROW(ColumnTransform(c, {.kind = ScaleKind::Log}), InputError);
+    EXPECT_THROW(ColumnTransform(test::numberColumn("n", {-1e-9, 4}), {.kind = ScaleKind::Sqrt}), InputError);
+    EXPECT_NO_THROW(ColumnTransform(test::numberColumn("p", {1e-300, 4}), {.kind = ScaleKind::Log}));
+    EXPECT_NO_THROW(ColumnTransform(c, {.kind = ScaleKind::Sqrt, .lo = 0.0, .hi = 9.0}));
+    EXPECT_THROW(ColumnTransform(test::numberColumn("q", {1, 4}), {.kind = ScaleKind::Sqrt, .lo = -1.0, .hi = 9.0}), InputError);
+}
+
 TEST(ColumnTransform, RankTiesShareTheirMeanRank) {
     const Column c = test::numberColumn("v", {1, 5, 5, 9});
     const ColumnTransform t(c, {.kind = ScaleKind::Rank});

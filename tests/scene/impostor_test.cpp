@@ -63,6 +63,30 @@ TEST(Impostor, ACubeSeenFaceOnIsOneSegmentAsThickAsTheCube) {
     EXPECT_EQ(mid.intensity[0][0], 255);  // unshaded
 }
 
+// Depth grading in an impostor is the slices' own (slicer: plane n of N at (n + 1) / N, the nearest the
+// brightest): a thin slab near the viewer is bright, the same slab at the back dark, each at the grade
+// of its depth along the view, (L - t) / 2L.
+TEST(Impostor, DepthGradingIsBrightInFrontAsInTheSlices) {
+    auto slab = [](int d, double c0, double c1) {
+        LabelVolume v(d);
+        for (int k = 0; k < d; ++k)
+            for (int j = 0; j < d; ++j)
+                for (int i = 0; i < d; ++i)
+                    if (voxelCentre(k, d) > c0 && voxelCentre(k, d) < c1 && std::abs(voxelCentre(i, d)) < 0.5 && std::abs(voxelCentre(j, d)) < 0.5)
+                        v.set(i, j, k, 1);
+        return v;
+    };
+    // looking along +c from the c = -1 side: the viewer's side is c < 0
+    const Impostor front = makeImpostor(*shadingOf(slab(32, -0.7, -0.5)), {0, 0, 1}, {0, 1, 0}, 16, Shading::DepthGrading);
+    const Impostor back = makeImpostor(*shadingOf(slab(32, 0.5, 0.7)), {0, 0, 1}, {0, 1, 0}, 16, Shading::DepthGrading);
+    const ImpostorTexel &f = front.texel(8, 8), &b = back.texel(8, 8);
+    ASSERT_EQ(f.segments, 1);
+    ASSERT_EQ(b.segments, 1);
+    EXPECT_NEAR(f.intensity[0][2], 255.0 * (1.0 + 0.6) / 2.0, 12.0);  // t = -0.6 of L = 1
+    EXPECT_NEAR(b.intensity[0][2], 255.0 * (1.0 - 0.6) / 2.0, 12.0);  // t = +0.6
+    EXPECT_GT(f.intensity[0][2], b.intensity[0][2] + 100);
+}
+
 TEST(Impostor, AnHourglassSeenFromTheSideHasGlassSandGlass) {
     const GlyphType& h = *findGlyphType("hourglass");
     const auto vol = shadingOf(h.voxelize({.shape = 0.0f, .sand = 0.5f}, 64));  // a cylinder half full of sand
