@@ -51,8 +51,10 @@ wait-hd
 stats
 EOF
 }
-# Enough rounds for the time asked (a round takes a few seconds); the clock below ends it.
-{ echo "wait-hd"; echo "stats"; for _ in $(seq 1 5000); do round; done; } > "$work/soak.script"
+# Rounds for more than the time asked (a round takes several seconds; the clock below ends it), as many
+# as a script may hold (1 MiB).
+per=$(round | wc -c)
+{ echo "wait-hd"; echo "stats"; for _ in $(seq 1 $(( (1048576 - 64) / per ))); do round; done; } > "$work/soak.script"
 xvfb-run -a -s "-screen 0 1280x800x24" timeout "$((minutes * 60))" \
   "$bin" view --data "$work/data.csv" --renderer auto --script "$work/soak.script" > "$work/stats.txt" 2> "$work/stderr.txt" &
 runner=$!
@@ -67,6 +69,7 @@ while kill -0 "$runner" 2>/dev/null; do
   sleep 10
 done
 wait "$runner" || true  # timeout ends it: 124
+[ -s "$samples" ] || { echo "soak: the viewer did not run:" >&2; cat "$work/stderr.txt" >&2; exit 1; }
 rounds=$(grep -c '^stats:' "$work/stats.txt" || true)
 echo "soak: $minutes min, $records records, $rounds rounds (stats lines), renderer: $(tail -1 "$work/stats.txt" | awk -F'| ' '{print $NF}')"
 awk 'NR == 1 {first = $2} $1 >= 60 && !m {m = $2; mt = $1} {last = $2; lt = $1; if ($2 > peak) peak = $2}

@@ -38,8 +38,8 @@ std::optional<ScaleKind> parseScale(std::string_view name) {
 
 ColumnTransform::ColumnTransform(const Column& column, const ColumnScale& scale) : kind_(scale.kind), invert_(scale.invert) {
     if (column.kind == ColumnKind::Nominal && kind_ != ScaleKind::Linear)
-        throw InputError(fmt::format("--scale {}={}: \"{}\" is nominal (categories have no {} scale)", column.name,
-                                     scaleName(kind_), column.name, scaleName(kind_)));
+        throw InputError(fmt::format("--scale {}={}: {} is nominal (categories have no {} scale)", shownText(column.name),
+                                     scaleName(kind_), quotedText(column.name), scaleName(kind_)));
     if (column.kind == ColumnKind::Nominal) {
         lo_ = 0;
         hi_ = column.categories.empty() ? 0.0 : static_cast<double>(column.categories.size() - 1);
@@ -49,16 +49,16 @@ ColumnTransform::ColumnTransform(const Column& column, const ColumnScale& scale)
     if (scale.lo) lo_ = *scale.lo;
     if (scale.hi) hi_ = *scale.hi;
     if ((scale.lo || scale.hi) && !(hi_ > lo_))
-        throw InputError(fmt::format("--range {}: the low end must be below the high end (got {} and {})", column.name, lo_, hi_));
+        throw InputError(fmt::format("--range {}: the low end must be below the high end (got {} and {})", shownText(column.name), lo_, hi_));
     if (kind_ == ScaleKind::Log || kind_ == ScaleKind::Sqrt) {
         std::size_t bad = 0;
         const bool log = kind_ == ScaleKind::Log;
         for (std::size_t i = 0; i < column.size(); ++i)
             if (!column.missing[i] && (log ? !(column.values[i] > 0) : !(column.values[i] >= 0))) ++bad;
         if (bad || (log ? !(lo_ > 0) : !(lo_ >= 0)))
-            throw InputError(fmt::format("--scale {}={}: \"{}\" has {} {} {} (a {} scale needs {}); try --scale \"{}=rank\"",
-                                         column.name, scaleName(kind_), column.name, bad, bad == 1 ? "value" : "values",
-                                         log ? "<= 0" : "< 0", scaleName(kind_), log ? "values > 0" : "values >= 0", column.name));
+            throw InputError(fmt::format("--scale {}={}: {} has {} {} {} (a {} scale needs {}); try --scale \"{}=rank\"",
+                                         shownText(column.name), scaleName(kind_), quotedText(column.name), bad, bad == 1 ? "value" : "values",
+                                         log ? "<= 0" : "< 0", scaleName(kind_), log ? "values > 0" : "values >= 0", shownText(column.name)));
     }
     if (kind_ == ScaleKind::Rank) {
         for (std::size_t i = 0; i < column.size(); ++i)
@@ -134,7 +134,8 @@ std::size_t findColumn(const Table& table, std::string_view name, std::string_vi
     if (auto i = table.find(name)) return *i;
     std::string names;
     for (const std::string& n : table.columnNames()) names += (names.empty() ? "" : ", ") + n;
-    throw InputError(fmt::format("{} {}: no column \"{}\" in {}; columns: {}", flag, whole, name, table.source(), names));
+    throw InputError(fmt::format("{} {}: no column {} in {}; columns: {}", flag, shownText(whole), quotedText(name), shownText(table.source(), 256),
+                                 shownText(names, 300)));
 }
 
 std::optional<double> parseBound(const Column& column, std::string_view text) {
@@ -173,11 +174,12 @@ std::vector<ColumnScale> resolveScales(const Table& table, std::span<const std::
     for (const std::string& s : scales) {
         const auto eq = s.rfind('=');
         if (eq == std::string::npos || eq == 0)
-            throw InputError(fmt::format("--scale {}: expected COLUMN=linear|log|sqrt|rank", s));
+            throw InputError(fmt::format("--scale {}: expected COLUMN=linear|log|sqrt|rank", shownText(s)));
         const std::size_t c = findColumn(table, std::string_view(s).substr(0, eq), "--scale", s);
         const auto kind = parseScale(std::string_view(s).substr(eq + 1));
-        if (!kind) throw InputError(fmt::format("--scale {}: unknown scale \"{}\"; scales: linear, log, sqrt, rank", s, s.substr(eq + 1)));
-        if (!seenScale.emplace(c, s).second) throw InputError(fmt::format("--scale {}: column \"{}\" given a scale twice", s, table.column(c).name));
+        if (!kind) throw InputError(fmt::format("--scale {}: unknown scale {}; scales: linear, log, sqrt, rank", shownText(s), quotedText(s.substr(eq + 1))));
+        if (!seenScale.emplace(c, s).second)
+            throw InputError(fmt::format("--scale {}: column {} given a scale twice", shownText(s), quotedText(table.column(c).name)));
         out[c].kind = *kind;
     }
     for (const std::string& name : inverted) {
@@ -186,10 +188,11 @@ std::vector<ColumnScale> resolveScales(const Table& table, std::span<const std::
     }
     for (const std::string& s : ranges) {
         const auto eq = s.rfind('=');
-        if (eq == std::string::npos || eq == 0) throw InputError(fmt::format("--range {}: expected COLUMN=LO,HI", s));
+        if (eq == std::string::npos || eq == 0) throw InputError(fmt::format("--range {}: expected COLUMN=LO,HI", shownText(s)));
         const std::size_t c = findColumn(table, std::string_view(s).substr(0, eq), "--range", s);
         const Column& col = table.column(c);
-        if (col.kind == ColumnKind::Nominal) throw InputError(fmt::format("--range {}: \"{}\" is nominal (it has no numeric range)", s, col.name));
+        if (col.kind == ColumnKind::Nominal)
+            throw InputError(fmt::format("--range {}: {} is nominal (it has no numeric range)", shownText(s), quotedText(col.name)));
         const std::string_view value = std::string_view(s).substr(eq + 1);
         if (value.find(',') == std::string_view::npos) throw InputError(fmt::format("--range {}: expected COLUMN=LO,HI", shownText(s)));
         const auto bounds = parseBounds(col, value);
