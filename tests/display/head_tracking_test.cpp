@@ -51,6 +51,20 @@ TEST(HeadTracking, AFileHasAFramePerLineAndNamesItsBadLine) {
     EXPECT_THROW(readHeadFile(dir.path().string()), InputError);  // a directory
 }
 
+// The frame limit at its edge: kMaxHeadFrames positions are read, one more is refused naming the limit.
+TEST(HeadTracking, AFileHoldsAtMostTheFrameLimit) {
+    test::TempDir dir;
+    std::string lines;
+    for (std::size_t i = 0; i < kMaxHeadFrames; ++i) lines += "0 0 0\n";
+    EXPECT_EQ(readHeadFile(dir.write("full.txt", lines).string()).size(), kMaxHeadFrames);
+    try {
+        readHeadFile(dir.write("over.txt", lines + "0 0 0\n").string());
+        FAIL() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_THAT(e.what(), HasSubstr("over.txt: more than 100000 head positions (frames)"));
+    }
+}
+
 void send(int port, const std::string& text) {
     const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
     ASSERT_GE(fd, 0);

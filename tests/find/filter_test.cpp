@@ -50,7 +50,13 @@ TEST(Filter, ComparisonsOfNumbers) {
     EXPECT_EQ(matching(cars(), "Doors = 4"), (Rows{3, 8}));  // SQL's =
     EXPECT_EQ(matching(cars(), "Doors != 5"), (Rows{0, 3, 5, 8}));
     EXPECT_EQ(matching(cars(), "Doors <> 5"), (Rows{0, 3, 5, 8}));
-    EXPECT_EQ(matching(cars(), "30000 < Price"), (Rows{2, 9}));  // the literal on the left
+    // The literal on the left: each comparison mirrored, the equal value on its side of the bound.
+    EXPECT_EQ(matching(cars(), "30000 < Price"), (Rows{2, 9}));
+    EXPECT_EQ(matching(cars(), "30000 <= Price"), (Rows{2, 5, 9}));
+    EXPECT_EQ(matching(cars(), "5200 > Price"), (Rows{0}));
+    EXPECT_EQ(matching(cars(), "5200 >= Price"), (Rows{0, 6}));
+    EXPECT_EQ(matching(cars(), "4 == Doors"), (Rows{3, 8}));
+    EXPECT_EQ(matching(cars(), "5 != Doors"), (Rows{0, 3, 5, 8}));
     EXPECT_EQ(matching(cars(), "Price>-1e3"), Rows({0, 1, 2, 3, 4, 5, 6, 7, 8, 9}));
     EXPECT_EQ(matching(cars(), "Price > 1e308"), Rows{});
 }

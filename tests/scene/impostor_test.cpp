@@ -63,6 +63,24 @@ TEST(Impostor, ACubeSeenFaceOnIsOneSegmentAsThickAsTheCube) {
     EXPECT_EQ(mid.intensity[0][0], 255);  // unshaded
 }
 
+// A glyph filling its whole cube, seen face on, fills the image to its edges: the occupied rectangle
+// is every texel, the first column and row included (drawing skips what lies outside it).
+TEST(Impostor, AFullCubeSeenFaceOnOccupiesTheWholeImage) {
+    const int d = 16;
+    LabelVolume full(d);
+    for (int k = 0; k < d; ++k)
+        for (int j = 0; j < d; ++j)
+            for (int i = 0; i < d; ++i) full.set(i, j, k, 1);
+    const auto vol = shadingOf(std::move(full));
+    const Impostor im = makeImpostor(*vol, {0, 0, 1}, {0, 1, 0}, 16, Shading::None);
+    for (int y = 0; y < 16; ++y)
+        for (int x = 0; x < 16; ++x) ASSERT_EQ(im.texel(x, y).segments, 1) << x << "," << y;
+    EXPECT_EQ(im.occupied.minX, 0);
+    EXPECT_EQ(im.occupied.maxX, 15);
+    EXPECT_EQ(im.occupied.minY, 0);
+    EXPECT_EQ(im.occupied.maxY, 15);
+}
+
 // Depth grading in an impostor is the slices' own (slicer: plane n of N at (n + 1) / N, the nearest the
 // brightest): a thin slab near the viewer is bright, the same slab at the back dark, each at the grade
 // of its depth along the view, (L - t) / 2L.
