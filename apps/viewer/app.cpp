@@ -107,7 +107,7 @@ App::App(const ViewerOptions& options)
     asyncData_ = options.asyncView.value_or(!options.headless);
     view3d_ = std::make_unique<ViewRenderer>(cpu, asyncData_, scene_.prefs.resolution, scene_.prefs.templateLevels);
     pickResources_ = std::make_unique<GlyphResources>(scene_.prefs.resolution, scene_.prefs.templateLevels);
-    previewResources_ = std::make_unique<GlyphResources>(scene_.prefs.resolution, scene_.prefs.templateLevels);
+    previewResources_ = std::make_shared<GlyphResources>(scene_.prefs.resolution, scene_.prefs.templateLevels);
     edit_ = committed_ = appliedSettings();
     rebuildInstances();
     // Sound: the default output device; none headless (tests, CI), and none on a machine without audio:
@@ -298,18 +298,24 @@ void App::apply(const Settings& next) {
     }
     const bool newTemplates = p.resolution != q.resolution || p.templateLevels != q.templateLevels;
     const bool newSlices = !(p.slicing == q.slicing) || !(p.navigation == q.navigation);
-    if (newTemplates || newType || newSlices) waitPreview();  // the turned preview's job draws from previewResources_
+    // Nothing here waits on a build: the view's worker makes its change before its next build, and the
+    // turned preview's job (drawing from previewResources_) keeps the old resources while a fresh set
+    // takes their place.
+    const bool previewDrawing = previewJob_.valid();
+    if (newTemplates || newType || newSlices) retirePreview();
     if (newTemplates) {
         view3d_->resetResources(p.resolution, p.templateLevels);
         pickResources_ = std::make_unique<GlyphResources>(p.resolution, p.templateLevels);
-        previewResources_ = std::make_unique<GlyphResources>(p.resolution, p.templateLevels);
+        previewResources_ = std::make_shared<GlyphResources>(p.resolution, p.templateLevels);
     } else if (newType) {  // other shapes: drop the templates and slices of the old type
         view3d_->clearResources(false);
         pickResources_->clear();
-        previewResources_->clear();
+        if (previewDrawing) previewResources_ = std::make_shared<GlyphResources>(p.resolution, p.templateLevels);
+        else previewResources_->clear();
     } else if (newSlices) {
         view3d_->clearResources(true);
-        previewResources_->clearSlices();
+        if (previewDrawing) previewResources_ = std::make_shared<GlyphResources>(p.resolution, p.templateLevels);
+        else previewResources_->clearSlices();
     }
     rebuildInstances();
 }
@@ -712,7 +718,7 @@ void App::drawPreview(RenderMode mode) {
         // renderer's HD preview cost more than the GUI's whole frame), in a window off the GUI thread (the
         // first turn makes the glyph's templates, a second at resolution 256).
         const CpuRenderOptions options{.mode = mode, .grid = false};
-        GlyphResources* resources = previewResources_.get();
+        std::shared_ptr<GlyphResources> resources = previewResources_;
         auto draw = [one, cam, options, resources] { return renderCpu(*one, cam, *resources, kPreviewSize, kPreviewSize, options); };
         previewJobIssue_ = ++previewIssued_;
         if (asyncData_) {
@@ -744,16 +750,15 @@ void App::takePreview() {
     } catch (const std::exception&) {  // (the memory budget) the preview stays as it was
         return;
     }
-    if (previewJobIssue_ < previewShownIssue_) return;  // the view's worker brought a later picture meanwhile
+    if (previewJobIssue_ < previewShownIssue_) return;   // the view's worker brought a later picture meanwhile
+    if (previewJobIssue_ <= previewStaleIssue_) return;  // drawn from what has changed since (previewDirty_ is set)
     uploadImage(image, preview_->texture(), previewUpload_);
     previewShownIssue_ = previewJobIssue_;
 }
 
-void App::waitPreview() {
-    if (!previewJob_.valid()) return;
-    previewJob_.wait();
-    previewJob_ = {};       // drawn from what is about to change
-    previewDirty_ = true;  // drawn again with the new
+void App::retirePreview() {
+    if (previewJob_.valid()) previewStaleIssue_ = previewJobIssue_;  // not shown when it is done
+    previewDirty_ = true;                                           // drawn again with the new
 }
 
 // ---- panels ----

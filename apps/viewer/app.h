@@ -244,7 +244,7 @@ private:
     void flyToHighlighted();
     void drawPreview(RenderMode mode = RenderMode::HighDetail);  // the mode of the view it follows
     void takePreview();  // the turned preview drawn off the GUI thread, once it is
-    void waitPreview();  // before previewResources_ change
+    void retirePreview();  // before what the preview is drawn from changes: a picture being drawn is not shown
     void previewScene(Scene& one, Camera& camera) const;         // what the preview shows, and from where
     void drawStatusBar();
     void updateView(const Rect& view);
@@ -270,7 +270,8 @@ private:
     Mapping mapping_;
     Scene scene_;
     std::unique_ptr<ViewRenderer> view3d_;                        // the 3D view, built off this thread
-    std::unique_ptr<GlyphResources> pickResources_, previewResources_;
+    std::unique_ptr<GlyphResources> pickResources_;
+    std::shared_ptr<GlyphResources> previewResources_;  // shared with the preview's job while it draws
     std::shared_ptr<Scene> snapshot_;  // what the view's requests draw (const to the worker; this thread copies into it only when alone)
     bool snapshotStale_ = true;
     std::unique_ptr<gl::Renderer> renderer_;
@@ -359,6 +360,7 @@ private:
     // resources it draws from go).
     std::future<RgbaImage> previewJob_;
     std::uint64_t previewJobIssue_ = 0;
+    std::uint64_t previewStaleIssue_ = 0;  // jobs up to this issue draw what has changed since
 };
 
 }  // namespace vol::viewer

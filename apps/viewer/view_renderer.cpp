@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cctype>
 #include <chrono>
+#include <utility>
 
 namespace vol::viewer {
 
@@ -46,7 +47,9 @@ void ViewRenderer::submit(ViewRequest request) {
         std::unique_lock lock(mutex_);
         waitIdle(lock);
         state_ = State::Building;
+        const ResourceChange c = std::exchange(change_, {});
         lock.unlock();
+        applyChange(c);
         build(request);
         lock.lock();
         state_ = State::Ready;
@@ -68,10 +71,15 @@ void ViewRenderer::run() {
         ViewRequest request = std::move(*pending_);
         pending_.reset();
         state_ = State::Building;
+        const ResourceChange c = std::exchange(change_, {});
+        const std::uint64_t generation = generation_;
         lock.unlock();
+        applyChange(c);
         build(request);
         lock.lock();
-        state_ = State::Ready;  // until the GUI thread presents it
+        // Until the GUI thread presents it; dropped when the resources changed meanwhile (it shows what
+        // was there before the change).
+        state_ = generation == generation_ ? State::Ready : State::Idle;
         wake_.notify_all();
     }
 }
@@ -224,22 +232,41 @@ void ViewRenderer::waitIdle(std::unique_lock<std::mutex>& lock) {
     state_ = State::Idle;
 }
 
-void ViewRenderer::resetResources(int resolution, int templateLevels) {
-    std::unique_lock lock(mutex_);
-    pending_.reset();
-    waitIdle(lock);
-    resources_ = std::make_unique<GlyphResources>(resolution, templateLevels);
-    previewResources_ = std::make_unique<GlyphResources>(resolution, templateLevels);
-}
-
-void ViewRenderer::clearResources(bool slicesOnly) {
-    std::unique_lock lock(mutex_);
-    pending_.reset();
-    waitIdle(lock);
-    for (GlyphResources* r : {resources_.get(), previewResources_.get()}) {
-        if (slicesOnly) r->clearSlices();
-        else r->clear();
+void ViewRenderer::change(ResourceChange c) {
+    std::lock_guard lock(mutex_);
+    pending_.reset();                               // asked for with what changes
+    if (state_ == State::Ready) state_ = State::Idle;  // built from it, not presented
+    ++generation_;
+    if (c.kind >= change_.kind) change_ = c;        // new templates include dropping them, dropping them the slices
+    if (!async_) {                                  // nothing builds meanwhile: at once
+        applyChange(change_);
+        change_ = {};
     }
 }
+
+void ViewRenderer::applyChange(const ResourceChange& c) {
+    using Kind = ResourceChange::Kind;
+    switch (c.kind) {
+        case Kind::None: break;
+        case Kind::New:
+            resources_ = std::make_unique<GlyphResources>(c.resolution, c.templateLevels);
+            previewResources_ = std::make_unique<GlyphResources>(c.resolution, c.templateLevels);
+            break;
+        case Kind::All:
+            resources_->clear();
+            previewResources_->clear();
+            break;
+        case Kind::Slices:
+            resources_->clearSlices();
+            previewResources_->clearSlices();
+            break;
+    }
+}
+
+void ViewRenderer::resetResources(int resolution, int templateLevels) {
+    change({.kind = ResourceChange::Kind::New, .resolution = resolution, .templateLevels = templateLevels});
+}
+
+void ViewRenderer::clearResources(bool slicesOnly) { change({.kind = slicesOnly ? ResourceChange::Kind::Slices : ResourceChange::Kind::All}); }
 
 }  // namespace vol::viewer

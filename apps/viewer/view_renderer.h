@@ -89,7 +89,9 @@ public:
     /// last picture. Cleared by the next frame made.
     const std::string& error() const { return error_; }
     /// New templates (resolution or levels changed), or every template and slice dropped (another glyph
-    /// type) or only the slices (slice settings changed). Waits for the worker.
+    /// type) or only the slices (slice settings changed). Never waits: the worker makes the change before
+    /// its next build, and a view being built meanwhile (from what changes) is dropped when it is done,
+    /// as is one built and not yet presented; the GUI keeps the last picture until the next request's.
     void resetResources(int resolution, int templateLevels);
     void clearResources(bool slicesOnly);
 
@@ -98,6 +100,13 @@ private:
     void build(ViewRequest& request);  // on the worker (or the caller when not async); never throws
     void buildFrame(ViewRequest& request);
     void waitIdle(std::unique_lock<std::mutex>& lock);
+    // What changes in the resources before the next build, the strongest asked for since the last one.
+    struct ResourceChange {
+        enum class Kind { None, Slices, All, New } kind = Kind::None;
+        int resolution = 0, templateLevels = 0;  // Kind::New
+    };
+    void change(ResourceChange c);                 // under the lock: asked by the GUI thread
+    void applyChange(const ResourceChange& c);     // on the worker, before a build
 
     const bool cpu_, async_;
     std::unique_ptr<GlyphResources> resources_;
@@ -118,6 +127,8 @@ private:
     std::condition_variable wake_;
     std::optional<ViewRequest> pending_;
     enum class State { Idle, Building, Ready } state_ = State::Idle;
+    ResourceChange change_;
+    std::uint64_t generation_ = 0;  // resource changes asked for; a build from an older one is dropped
     bool quit_ = false;
     std::atomic<std::size_t> done_{0}, total_{0};
     std::thread worker_;

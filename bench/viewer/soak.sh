@@ -54,7 +54,8 @@ EOF
 # Rounds for more than the time asked (a round takes several seconds; the clock below ends it), as many
 # as a script may hold (1 MiB).
 per=$(round | wc -c)
-{ echo "wait-hd"; echo "stats"; for _ in $(seq 1 $(( (1048576 - 64) / per ))); do round; done; } > "$work/soak.script"
+# The data source panel opened once, for its Reload button.
+{ printf 'wait-hd\nclick header:source\nwait 2\nstats\n'; for _ in $(seq 1 $(( (1048576 - 64) / per ))); do round; done; } > "$work/soak.script"
 xvfb-run -a -s "-screen 0 1280x800x24" timeout "$((minutes * 60))" \
   "$bin" view --data "$work/data.csv" --renderer auto --script "$work/soak.script" > "$work/stats.txt" 2> "$work/stderr.txt" &
 runner=$!
@@ -62,7 +63,9 @@ samples="$work/rss.txt"
 start=$(date +%s)
 viewer=""
 while kill -0 "$runner" 2>/dev/null; do
-  [ -n "$viewer" ] || viewer=$(pgrep -f "view --data $work/data.csv" | while read -r p; do [ "$(cat /proc/$p/comm)" = volumetrics ] && echo "$p"; done | head -1)
+  # The viewer under xvfb-run and timeout (none yet while Xvfb starts; the loop stays true for set -e).
+  [ -n "$viewer" ] || viewer=$({ pgrep -f "view --data $work/data.csv" || true; } |
+    while read -r p; do if [ "$(cat "/proc/$p/comm" 2>/dev/null)" = volumetrics ]; then echo "$p"; fi; done | head -1)
   if [ -n "$viewer" ] && [ -r "/proc/$viewer/status" ]; then
     echo "$(( $(date +%s) - start )) $(awk '/VmRSS/ {print $2}' "/proc/$viewer/status")" >> "$samples"
   fi
@@ -71,12 +74,14 @@ done
 wait "$runner" || true  # timeout ends it: 124
 [ -s "$samples" ] || { echo "soak: the viewer did not run:" >&2; cat "$work/stderr.txt" >&2; exit 1; }
 rounds=$(grep -c '^stats:' "$work/stats.txt" || true)
-echo "soak: $minutes min, $records records, $rounds rounds (stats lines), renderer: $(tail -1 "$work/stats.txt" | awk -F'| ' '{print $NF}')"
+echo "soak: $minutes min, $records records, $rounds rounds (stats lines), renderer: $(grep '^stats:' "$work/stats.txt" | tail -1 | awk -F' [|] ' '{print $NF}')"
 awk 'NR == 1 {first = $2} $1 >= 60 && !m {m = $2; mt = $1} {last = $2; lt = $1; if ($2 > peak) peak = $2}
      END {printf "soak: resident memory %.1f MiB at %d s, %.1f MiB at %d s (peak %.1f MiB): growth after the first minute %+.1f%%\n",
           m / 1024, mt, last / 1024, lt, peak / 1024, m ? 100 * (last - m) / m : 0}' "$samples"
 grep '^stats:' "$work/stats.txt" | sed -E 's/.*the longest ([0-9.]+) ms.*/\1/' |
   sort -n | awk '{a[NR] = $1} END {printf "soak: longest gap between GUI frames per round: median %.1f ms, max %.1f ms (%d rounds)\n", a[int((NR + 1) / 2)], a[NR], NR}'
-failed=$(grep -c 'failed\|error' "$work/stderr.txt" || true)
+# (the audio library's own lines when the machine has no sound device are not the viewer's)
+grep -v '^ALSA lib\|^AL lib\|sound: no audio device' "$work/stderr.txt" > "$work/said.txt" || true
+failed=$(grep -c 'failed\|error' "$work/said.txt" || true)
 echo "soak: $failed script failures or errors on stderr"
-grep 'failed\|error' "$work/stderr.txt" | head -5 || true
+grep 'failed\|error' "$work/said.txt" | head -5 || true
