@@ -531,6 +531,46 @@ TEST(ViewerAsync, TheTurnedPreviewIsDrawnOffTheGuiThread) {
     EXPECT_EQ(stillDiffer, 0u);
 }
 
+// A glyph type changed while a view is being built does not wait for that build (the worker is still at
+// it when the change returns: it used to be waited for, up to a third of a second a change), and the
+// view, made of the old shapes, is dropped: the picture that settles is the new type's, as the
+// software renderer draws the scene from scratch.
+TEST(ViewerAsync, AGlyphTypeChangedWhileAViewIsBuiltNeitherWaitsNorEndsOnTheOldShapes) {
+    std::string why;
+    if (!gl::eglAvailable(&why)) GTEST_SKIP() << "no EGL display / OpenGL 4.3 core context: " << why;
+    ViewerOptions o;
+    o.source.records = 300;
+    o.prefs.resolution = 256;  // templates that take a while to make: each new type's first view is slow
+    o.width = 800, o.height = 500;
+    o.asyncView = true;
+    o.backend = "cpu";
+    o.glyph = "cross";
+    HeadlessViewer viewer(o);
+    App& app = viewer.app();
+    auto settle = [&] { ASSERT_EQ(viewer.runScript("wait-hd\n"), 0); };  // the script's own "nothing on its way"
+    auto typeNamed = [](std::string_view name) -> const GlyphType& {
+        const GlyphType* t = findGlyphType(name);
+        if (!t) throw std::runtime_error("no glyph type " + std::string(name));
+        return *t;
+    };
+    settle();
+    ASSERT_EQ(app.viewMode(), RenderMode::HighDetail);
+    const RgbaImage crosses = app.viewImage();
+    app.setGlyphType(typeNamed("diamond"));
+    for (int i = 0; i < 20000 && !app.viewBusy(); ++i) viewer.frame();  // the diamonds' view on its way
+    ASSERT_TRUE(app.viewBusy());
+    app.setGlyphType(typeNamed("hourglass"));
+    EXPECT_TRUE(app.viewBusy()) << "the change waited for the view being built";
+    settle();
+    ASSERT_EQ(app.viewMode(), RenderMode::HighDetail);
+    ASSERT_EQ(app.scene().type, &typeNamed("hourglass"));
+    const RgbaImage view = app.viewImage();
+    GlyphResources fresh(app.scene().prefs.resolution, app.scene().prefs.templateLevels);
+    const RgbaImage expected = renderCpu(app.scene(), app.camera(), fresh, view.width, view.height, {.mode = RenderMode::HighDetail});
+    EXPECT_LT(changedPercent(view, expected), 1.0);
+    EXPECT_GT(changedPercent(view, crosses), 5.0);  // the shapes did change
+}
+
 // A view whose slices would pass the memory budget is said over the last picture, not thrown: on the
 // windowed viewer's worker the exception ended the program. The next view that fits clears it.
 TEST(ViewerAsync, AViewOverTheMemoryBudgetIsSaidNotThrown) {
