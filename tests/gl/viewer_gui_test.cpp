@@ -547,7 +547,10 @@ TEST(ViewerAsync, AGlyphTypeChangedWhileAViewIsBuiltNeitherWaitsNorEndsOnTheOldS
     o.glyph = "cross";
     HeadlessViewer viewer(o);
     App& app = viewer.app();
-    auto settle = [&] { ASSERT_EQ(viewer.runScript("wait-hd\n"), 0); };  // the script's own "nothing on its way"
+    auto settle = [&] {  // as a script's wait-hd, with room for a sanitizer's build: HD and nothing on its way
+        for (int i = 0; i < 20000 && !(app.viewMode() == RenderMode::HighDetail && app.viewSettled()); ++i) viewer.frame();
+        ASSERT_EQ(viewer.runScript("wait-hd\n"), 0);
+    };
     auto typeNamed = [](std::string_view name) -> const GlyphType& {
         const GlyphType* t = findGlyphType(name);
         if (!t) throw std::runtime_error("no glyph type " + std::string(name));
