@@ -46,10 +46,8 @@ void ViewRenderer::submit(ViewRequest request) {
     if (!async_) {
         std::unique_lock lock(mutex_);
         waitIdle(lock);
-        state_ = State::Building;
-        const ResourceChange c = std::exchange(change_, {});
+        state_ = State::Building;  // (change() applies a resource change at once here: nothing builds meanwhile)
         lock.unlock();
-        applyChange(c);
         build(request);
         lock.lock();
         state_ = State::Ready;
