@@ -16,6 +16,7 @@
 #include "distributed.h"
 #include "protocol.h"
 #include "vol/base/error.h"
+#include "vol/base/output_path.h"
 #include "vol/base/standard_streams.h"
 #include "vol/data/two_sphere.h"
 #ifdef VOL_HAVE_MPI
@@ -162,6 +163,7 @@ void addBenchCommand(CLI::App& app) {
         int width = 640, height = 480;
         bool json = false, unshared = false, noLod = false;
         std::string composite = "float";
+        std::string path = "overview", projection = "orthographic", stopPictures;
     };
     auto o = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("bench", "The seed's performance test (appendix H.2: 640x480, 128^3 volumes, 16 planes, 128x128 "
@@ -176,9 +178,26 @@ void addBenchCommand(CLI::App& app) {
     cmd->add_flag("--json", o->json, "Print one JSON object per (N, backend) instead of the table");
     cmd->add_flag("--unshared", o->unshared, "Also time slicing every glyph on its own (the seed's method; N <= 1000)");
     cmd->add_flag("--no-lod", o->noLod, "Every glyph from its slice stack: no impostors, no added planes");
+    cmd->add_option("--path", o->path, "overview (the seed's protocol), orbit (2 degrees a frame) or fly (perspective, into the densest "
+                                       "region and through it); orbit and fly time every frame (DESIGN 8)")
+        ->capture_default_str()->check(oneOf({"overview", "orbit", "fly"}));
+    CLI::Option* projection = cmd->add_option("--projection", o->projection, "orthographic or perspective (overview and orbit; fly is perspective)")
+                                  ->capture_default_str()->check(oneOf({"orthographic", "perspective"}));
+    CLI::Option* stops = cmd->add_option("--stop-pictures", o->stopPictures, "orbit, fly: write the HD picture at each stop to NAME_000.png ... "
+                                                                         "NAME_004.png (one N and one backend)");
     CLI::Option* composite = addCompositeOption(*cmd, o->composite);
-    cmd->callback([o, composite] {
+    cmd->callback([o, composite, projection, stops] {
         requireMpiFor(composite);
+        const bench::Path path = *bench::pathNamed(o->path);
+        const Projection proj = o->projection == "perspective" ? Projection::Perspective : Projection::Orthographic;
+        if (path == bench::Path::Fly && projection->count() > 0 && proj != Projection::Perspective)
+            throw InputError("--projection orthographic: the fly path is perspective (it goes inside the data); leave --projection out");
+        if (stops->count() > 0) {
+            if (path == bench::Path::Overview) throw InputError("--stop-pictures: the overview path has no stops; add --path orbit or --path fly");
+            if (o->counts.size() != 1 || o->backend == "all")
+                throw InputError("--stop-pictures: one glyph count (-n N) and one backend (--backend cpu or gl), so that the pictures are of one measurement");
+            for (int k = 0; k < bench::kPathStops; ++k) checkOutputPath(framePath(o->stopPictures, k, bench::kPathStops), "--stop-pictures");
+        }
         for (std::size_t n : o->counts)
             if (n == 0) throw InputError("-n 0: expected a glyph count of at least 1");
         const GlyphType* type = findGlyphType(o->glyph);
@@ -187,6 +206,8 @@ void addBenchCommand(CLI::App& app) {
         if (dist::Session* session = mpiSession()) {
             if (o->backend == "gl") throw InputError("--backend gl: under mpirun the bench draws sort-last with the CPU renderer; leave --backend out");
             if (o->unshared || o->noLod) throw InputError("--unshared, --no-lod: single-process measurements; run the bench without mpirun for them");
+            if (path != bench::Path::Overview || proj != Projection::Orthographic)
+                throw InputError("--path, --projection: single-process measurements; run the bench without mpirun for them");
             return benchSortLast(*session, o->counts, *type, o->frames, o->width, o->height, o->json, o->composite == "rgba8");
         }
 #endif
@@ -195,12 +216,17 @@ void addBenchCommand(CLI::App& app) {
         if (o->backend != "cpu") backends.push_back(bench::Backend::Gl);
         requirePictureMemory(static_cast<double>(o->width) * o->height * kGlPictureBytes,
                              fmt::format("a picture of {}x{} pixels", o->width, o->height));
-        const bench::Options opts{.type = type, .width = o->width, .height = o->height, .frames = o->frames, .unshared = o->unshared, .lod = !o->noLod};
+        const bench::Options opts{.type = type, .width = o->width, .height = o->height, .frames = o->frames, .unshared = o->unshared, .lod = !o->noLod,
+                                  .path = path, .projection = path == bench::Path::Fly ? Projection::Perspective : proj,
+                                  .stopPictures = o->stopPictures};
         if (!o->json) {
             fmt::print("Volumetrics bench: {} ({} hardware threads)\n", bench::cpuName(), std::thread::hardware_concurrency());
             fmt::print("window {}x{}, volumes 128^3, 16 planes, 128x128 slice textures, 2sphere data, {} glyph, default mapping "
                        "(seed table H.1), {} frames per figure, levels of detail {}\n",
                        o->width, o->height, type->name(), o->frames, o->noLod ? "off" : "on");
+            if (path != bench::Path::Overview)
+                fmt::print("path {}, {}: {} frames navigating, then in HD; {} stops where HD settles\n", o->path,
+                           bench::projectionName(opts.projection), bench::kPathFrames, bench::kPathStops);
         }
         std::map<std::pair<std::size_t, int>, bench::Figures> results;
         std::size_t failed = 0;
@@ -217,6 +243,19 @@ void addBenchCommand(CLI::App& app) {
                 results[{n, static_cast<int>(b)}] = *f;
                 if (o->json) {
                     fmt::print("{}\n", f->json());
+                    std::fflush(stdout);
+                    continue;
+                }
+                if (path != bench::Path::Overview) {
+                    if (!header) {
+                        header = true;
+                        fmt::print("\n{}\n", f->renderer);
+                        fmt::print("{:>8} | {:>8} {:>8} {:>8} | {:>8} {:>8} {:>8} | {:>9} | {:>9} {:>7} {:>7} {:>7} | {:>8}\n", "N", "nav p50", "nav p95",
+                                   "nav max", "HD p50", "HD p95", "HD max", "settle", "impostors", "stacks", "volumes", "culled", "peak MiB");
+                    }
+                    fmt::print("{:>8} | {:>8.1f} {:>8.1f} {:>8.1f} | {:>8.1f} {:>8.1f} {:>8.1f} | {:>9.1f} | {:>9} {:>7} {:>7} {:>7} | {:>8.0f}\n", n, f->navMsP50,
+                               f->navMsP95, f->navMsMax, f->hdMsP50, f->hdMsP95, f->hdMsMax, f->settleMsMax, f->impostors, f->stacks, f->volumes,
+                               f->culled, f->peakMib);
                     std::fflush(stdout);
                     continue;
                 }
@@ -243,6 +282,11 @@ void addBenchCommand(CLI::App& app) {
         if (failed > 0)
             throw std::runtime_error(fmt::format("{} of {} measurements failed (said above)", failed, backends.size() * o->counts.size()));
         if (o->json) return;
+        if (path != bench::Path::Overview) {
+            fmt::print("\nmilliseconds per frame (build and draw) along the path: p50, p95, max; settle: the longest first HD frame at a\n"
+                       "stop; impostors/stacks/volumes/culled: the HD frame with the most sliced glyphs.\n");
+            return;
+        }
         // Ratios measured in this run.
         fmt::print("\n");
         for (std::size_t n : o->counts) {

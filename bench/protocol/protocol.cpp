@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <cmath>
@@ -10,7 +11,9 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "vol/base/output_path.h"
 #include "vol/data/normalize.h"
+#include "vol/io/png.h"
 #include "vol/data/two_sphere.h"
 #include "vol/mapping/glyph_instance.h"
 #include "vol/render_cpu/cpu_renderer.h"
@@ -73,6 +76,71 @@ Scene makeProtocolScene(const GlyphType& type, std::size_t n) {
 
 const char* backendName(Backend b) { return b == Backend::Cpu ? "cpu" : "gl"; }
 
+const char* pathName(Path p) { return p == Path::Overview ? "overview" : p == Path::Orbit ? "orbit" : "fly"; }
+std::optional<Path> pathNamed(const std::string& name) {
+    for (Path p : {Path::Overview, Path::Orbit, Path::Fly})
+        if (name == pathName(p)) return p;
+    return std::nullopt;
+}
+const char* projectionName(Projection p) { return p == Projection::Orthographic ? "orthographic" : "perspective"; }
+
+double percentile(std::vector<double> values, double p) {
+    if (values.empty()) return 0.0;
+    std::sort(values.begin(), values.end());
+    const auto rank = static_cast<std::size_t>(std::ceil(std::clamp(p, 0.0, 1.0) * static_cast<double>(values.size())));
+    return values[std::clamp<std::size_t>(rank, 1, values.size()) - 1];
+}
+
+glm::vec3 densestPoint(const Scene& scene) {
+    constexpr int kCells = 8;
+    std::vector<std::uint32_t> count(kCells * kCells * kCells, 0);
+    std::vector<glm::dvec3> sum(count.size(), glm::dvec3(0.0));
+    for (const GlyphInstance& g : scene.glyphs) {
+        const glm::vec3 c(g[Feature::X], g[Feature::Y], g[Feature::Z]);
+        if (!(c.x >= 0.0f && c.x <= 1.0f && c.y >= 0.0f && c.y <= 1.0f && c.z >= 0.0f && c.z <= 1.0f)) continue;
+        const glm::ivec3 cell = glm::min(glm::ivec3(c * static_cast<float>(kCells)), glm::ivec3(kCells - 1));
+        const std::size_t k = (static_cast<std::size_t>(cell.z) * kCells + cell.y) * kCells + cell.x;
+        ++count[k], sum[k] += glm::dvec3(c);
+    }
+    const std::size_t best = static_cast<std::size_t>(std::max_element(count.begin(), count.end()) - count.begin());
+    return count[best] ? glm::vec3(sum[best] / static_cast<double>(count[best])) : glm::vec3(0.5f);
+}
+
+CameraPath pathCameras(Path path, Projection projection, const Scene& scene) {
+    CameraPath p;
+    for (int s = 1; s <= kPathStops; ++s) p.stops.push_back(s * kPathFrames / kPathStops - 1);
+    const Camera overview;
+    if (path == Path::Orbit) {
+        for (int i = 0; i < kPathFrames; ++i) {
+            Camera c = overview;
+            c.projection = projection;
+            c.azimuth += 2.0f * static_cast<float>(i);
+            p.cameras.push_back(c);
+        }
+        return p;
+    }
+    if (path != Path::Fly) return p;
+    // Fly: the camera looks at the densest point from the overview's direction, 1.8 units away (outside
+    // the box from anywhere inside it: its diagonal is 1.73), and closes in along its view while turning
+    // 90 degrees about the vertical, passes through the point at 80% of the path and ends 0.25 beyond it
+    // (the point then behind the eye). The eye: the point less the view direction times the remaining way.
+    const glm::vec3 densest = densestPoint(scene);
+    constexpr float kStart = 1.8f, kEnd = -0.25f, kLook = 0.1f;
+    for (int i = 0; i < kPathFrames; ++i) {
+        const float s = static_cast<float>(i) / static_cast<float>(kPathFrames - 1);
+        Camera c = overview;
+        c.projection = Projection::Perspective;
+        c.azimuth = overview.azimuth + 90.0f * s;
+        c.elevation = overview.elevation * (1.0f - s);
+        const float way = kStart + (kEnd - kStart) * s;
+        const glm::vec3 eye = densest - c.forward() * way;
+        c.distance = kLook;
+        c.target = eye + c.forward() * kLook;
+        p.cameras.push_back(c);
+    }
+    return p;
+}
+
 std::string Figures::json() const {
     nlohmann::ordered_json j;
     j["n"] = n;
@@ -98,6 +166,13 @@ std::string Figures::json() const {
     j["shared_stacks"] = sharedStacks;
     j["nav_planes"] = navPlanes;
     j["bytes_per_glyph"] = bytesPerGlyph;
+    j["path"] = pathName(path);
+    j["projection"] = projectionName(projection);
+    if (path != Path::Overview) {
+        j["nav_ms_p50"] = navMsP50, j["nav_ms_p95"] = navMsP95, j["nav_ms_max"] = navMsMax;
+        j["hd_ms_p50"] = hdMsP50, j["hd_ms_p95"] = hdMsP95, j["hd_ms_max"] = hdMsMax;
+        j["settle_ms_max"] = settleMsMax;
+    }
     return j.dump();
 }
 
@@ -126,6 +201,11 @@ std::optional<Figures> Figures::fromJson(const std::string& line) {
     f.sharedStacks = j.value("shared_stacks", std::size_t{0});
     f.navPlanes = j.value("nav_planes", 0.0);
     f.bytesPerGlyph = j.value("bytes_per_glyph", 0.0);
+    f.path = pathNamed(j.value("path", std::string("overview"))).value_or(Path::Overview);
+    f.projection = j.value("projection", std::string()) == "perspective" ? Projection::Perspective : Projection::Orthographic;
+    f.navMsP50 = j.value("nav_ms_p50", -1.0), f.navMsP95 = j.value("nav_ms_p95", -1.0), f.navMsMax = j.value("nav_ms_max", -1.0);
+    f.hdMsP50 = j.value("hd_ms_p50", -1.0), f.hdMsP95 = j.value("hd_ms_p95", -1.0), f.hdMsMax = j.value("hd_ms_max", -1.0);
+    f.settleMsMax = j.value("settle_ms_max", -1.0);
     return f;
 }
 
@@ -137,6 +217,8 @@ public:
     virtual ~Drawer() = default;
     virtual void draw(const FrameList& frame) = 0;
     virtual std::string renderer() const = 0;
+    /// The picture of the frame drawn last (not timed).
+    virtual RgbaImage picture(const FrameList& frame) = 0;
 };
 
 class CpuDrawer final : public Drawer {
@@ -147,6 +229,7 @@ public:
         vol::draw(frame, target_, image_);
     }
     std::string renderer() const override { return fmt::format("CPU renderer ({})", cpuName()); }
+    RgbaImage picture(const FrameList&) override { return image_; }
 
 private:
     CpuTarget target_;
@@ -168,6 +251,7 @@ public:
         glFinish();
     }
     std::string renderer() const override { return "OpenGL: " + context_->info().renderer; }
+    RgbaImage picture(const FrameList& frame) override { return gl::renderGl(*renderer_, frame); }
 
 private:
     std::unique_ptr<gl::EglContext> context_;
@@ -176,29 +260,82 @@ private:
 };
 #endif
 
+
+std::unique_ptr<Drawer> makeDrawer(Backend backend, int width, int height) {
+    if (backend == Backend::Cpu) return std::make_unique<CpuDrawer>(width, height);
+#ifdef VOL_HAVE_GL
+    return std::make_unique<GlDrawer>(width, height);
+#else
+    throw std::runtime_error("this volumetrics was built without OpenGL");
+#endif
+}
+
+double millis(Clock::time_point since) { return 1000.0 * seconds(since); }
+
+// A path's figures: navigating along it (resting at each stop until HD shows), then HD along it.
+void measurePath(Figures& f, Drawer& drawer, Scene& scene, GlyphResources& res, const Options& o) {
+    const CameraPath path = pathCameras(o.path, o.projection, scene);
+    f.projection = path.cameras.front().projection;
+    FrameList frame;
+    auto draw = [&](const Camera& c, RenderMode mode) {
+        const auto t0 = Clock::now();
+        buildFrameList(frame, scene, c, res, o.width, o.height, {.mode = mode});
+        drawer.draw(frame);
+        return millis(t0);
+    };
+    draw(path.cameras.front(), RenderMode::Navigation);  // the axis stacks the first frames need (not timed)
+    std::vector<double> nav, hd, settle;
+    std::size_t mostSliced = 0;
+    auto countLevels = [&] {
+        if (frame.counts.stacks + frame.counts.volumes < mostSliced && mostSliced > 0) return;
+        mostSliced = frame.counts.stacks + frame.counts.volumes;
+        f.impostors = frame.counts.impostors, f.stacks = frame.counts.stacks, f.volumes = frame.counts.volumes, f.culled = frame.counts.culled;
+    };
+    for (std::size_t i = 0; i < path.cameras.size(); ++i) {
+        nav.push_back(draw(path.cameras[i], RenderMode::Navigation));
+        if (std::find(path.stops.begin(), path.stops.end(), static_cast<int>(i)) != path.stops.end()) {
+            settle.push_back(draw(path.cameras[i], RenderMode::HighDetail));
+            countLevels();
+            if (!o.stopPictures.empty()) writePng(framePath(o.stopPictures, static_cast<int>(settle.size() - 1), kPathStops), drawer.picture(frame));
+        }
+    }
+    for (const Camera& c : path.cameras) {
+        hd.push_back(draw(c, RenderMode::HighDetail));
+        countLevels();
+    }
+    f.navMsP50 = percentile(nav, 0.5), f.navMsP95 = percentile(nav, 0.95), f.navMsMax = percentile(nav, 1.0);
+    f.hdMsP50 = percentile(hd, 0.5), f.hdMsP95 = percentile(hd, 0.95), f.hdMsMax = percentile(hd, 1.0);
+    f.settleMsMax = percentile(settle, 1.0);
+    f.hdFps = 1000.0 / f.hdMsP50, f.hdOrbitFps = f.hdFps, f.navFps = 1000.0 / f.navMsP50;
+    f.sharedStacks = res.sliceStackCount();
+}
+
 }  // namespace
 
 Figures measure(Backend backend, std::size_t n, const Options& o) {
     if (!o.type) throw std::runtime_error("bench: no glyph type");
-    std::unique_ptr<Drawer> drawer;
-    if (backend == Backend::Cpu) drawer = std::make_unique<CpuDrawer>(o.width, o.height);
-#ifdef VOL_HAVE_GL
-    else drawer = std::make_unique<GlDrawer>(o.width, o.height);
-#else
-    else throw std::runtime_error("this volumetrics was built without OpenGL");
-#endif
+    const std::unique_ptr<Drawer> drawer = makeDrawer(backend, o.width, o.height);
     Figures f;
     f.n = n;
     f.backend = backend;
     f.renderer = drawer->renderer();
+    f.path = o.path;
+    f.projection = o.projection;
     const int W = o.width, H = o.height;
     auto t0 = Clock::now();
     Scene scene = makeProtocolScene(*o.type, n);
     if (!o.lod) scene.prefs.lod.impostorPixels = 0, scene.prefs.lod.nearSpacing = 0;
     f.glyphSize = scene.prefs.glyphSize;
     GlyphResources res(scene.prefs.resolution, scene.prefs.templateLevels);
+    if (o.path != Path::Overview) {
+        f.bytesPerGlyph = static_cast<double>(res.table(scene).bytesPerGlyph() + sizeof(GlyphInstance));
+        measurePath(f, *drawer, scene, res, o);
+        f.peakMib = peakRssMiB();
+        return f;
+    }
     FrameList frame;
-    const Camera cam;
+    Camera cam;
+    cam.projection = o.projection;
     auto hd = [&](const Camera& c) {
         buildFrameList(frame, scene, c, res, W, H, {.mode = RenderMode::HighDetail});
         drawer->draw(frame);

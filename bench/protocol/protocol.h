@@ -23,11 +23,25 @@
 //                  machine a steadier figure than the frame rate (on an idle one with T threads the
 //                  frame takes at least hd_cpu_ms / T)
 // A frame ends with an 8-bit RGBA image in memory (CPU) or in an RGBA8 target (OpenGL, after glFinish).
+//
+// The paths (DESIGN 8, `--path`): `overview` is the protocol above. `orbit` and `fly` follow a camera
+// path of kPathFrames frames twice, once navigating and once in HD, and time every frame:
+//   orbit  the overview's camera orbiting 2 degrees a frame
+//   fly    perspective from outside the data's box into its densest region and through it, turning
+//          90 degrees on the way (pathCameras())
+// Both rest at five stops (every kPathFrames / 5 frames): at each, after navigating there, the first
+// HD frame is the settle time (what a user waits for HD when the camera stops). Figures:
+//   nav_ms_p50/p95/max   navigation frames along the path
+//   hd_ms_p50/p95/max    HD frames along the path (the camera moving: each reslices what it needs)
+//   settle_ms_max        the longest settle of the five stops
+//   impostors, stacks, volumes, culled: of the HD frame with the most glyphs drawn from slices
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "vol/glyphs/glyph_type.h"
+#include "vol/scene/camera.h"
 #include "vol/scene/scene.h"
 
 namespace vol::bench {
@@ -60,13 +74,37 @@ Scene makeProtocolScene(const GlyphType& type, std::size_t n);
 enum class Backend { Cpu, Gl };
 const char* backendName(Backend b);
 
+enum class Path { Overview, Orbit, Fly };
+const char* pathName(Path p);
+std::optional<Path> pathNamed(const std::string& name);
+const char* projectionName(Projection p);
+
+/// Frames of the orbit and fly paths, and the stops on them.
+inline constexpr int kPathFrames = 60;
+inline constexpr int kPathStops = 5;
+struct CameraPath {
+    std::vector<Camera> cameras;  // one per frame
+    std::vector<int> stops;       // frame indices where the camera rests until HD shows
+};
+/// The point the fly path goes through: the mean of the glyph centres in the fullest cell of an 8^3
+/// grid over the unit cube (the first such cell on a tie).
+glm::vec3 densestPoint(const Scene& scene);
+/// The cameras of a path (orbit, fly) for a scene, with the projection asked (fly: perspective).
+CameraPath pathCameras(Path path, Projection projection, const Scene& scene);
+
 struct Options {
     const GlyphType* type = nullptr;
     int width = 640, height = 480;
     int frames = 5;
     bool unshared = false;  // also time slicing every glyph on its own (the seed's method), N <= 1000
     bool lod = true;        // false: every glyph from its slice stack (no impostors, no added planes)
+    Path path = Path::Overview;
+    Projection projection = Projection::Orthographic;
+    std::string stopPictures;  // orbit, fly: the HD picture at each stop to framePath(this, stop, kPathStops); empty: none
 };
+
+/// p (0..1) of a set of values, by nearest rank (p95 of 60 frames: the 57th smallest); 0 when empty.
+double percentile(std::vector<double> values, double p);
 
 struct Figures {
     std::size_t n = 0;
@@ -79,6 +117,10 @@ struct Figures {
     double navPlanes = 0;                                          // mean planes per sliced glyph navigating
     std::size_t sharedStacks = 0;                                  // distinct HD stacks
     double bytesPerGlyph = 0;                                      // the glyph table and the instances, per glyph
+    Path path = Path::Overview;
+    Projection projection = Projection::Orthographic;
+    // orbit, fly: frame times along the path, milliseconds (< 0: not measured)
+    double navMsP50 = -1, navMsP95 = -1, navMsMax = -1, hdMsP50 = -1, hdMsP95 = -1, hdMsMax = -1, settleMsMax = -1;
     std::string renderer;
     std::string json() const;
     static std::optional<Figures> fromJson(const std::string& line);
