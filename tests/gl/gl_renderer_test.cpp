@@ -20,6 +20,7 @@
 #include "vol/scene/walls.h"
 #include "vol/render_gl/egl_context.h"
 #include "vol/render_gl/gl_renderer.h"
+#include "vol/render_gl/detail/residency.h"
 #include "support/paths.h"
 
 namespace vol {
@@ -103,6 +104,26 @@ protected:
 gl::EglContext* GlRenderer::context_ = nullptr;
 gl::Renderer* GlRenderer::renderer_ = nullptr;
 std::string GlRenderer::why_;
+
+// A frame of more volume draws in distinct directions than the proxies kept: every proxy the frame
+// asked for stays valid until the frame is drawn (they were forgotten half-way through such a frame, its
+// earlier draws left pointing at freed meshes: the fly bench crashed), and the next frame starts afresh.
+TEST_F(GlRenderer, VolumeProxiesLiveUntilTheNextFrame) {
+    gl::detail::Residency residency;
+    const std::size_t count = gl::detail::Residency::kMaxProxies + 200;
+    const gl::detail::GpuProxy* first = nullptr;
+    int firstPlanes = 0;
+    for (std::size_t i = 0; i < count; ++i) {
+        const float a = 0.0003f * static_cast<float>(i);
+        const gl::detail::GpuProxy& p = residency.proxy(glm::normalize(glm::vec3(std::sin(a), 0.3f, std::cos(a))), 16);
+        if (!first) first = &p, firstPlanes = p.planes;
+    }
+    EXPECT_EQ(residency.proxyCount(), count) << "proxies were forgotten during a frame";
+    EXPECT_GT(firstPlanes, 0);
+    EXPECT_EQ(&residency.proxy(glm::normalize(glm::vec3(0.0f, 0.3f, 1.0f)), 16), first) << "the frame's first proxy was made again";
+    residency.beginFrame();
+    EXPECT_EQ(residency.proxyCount(), 0u) << "the next frame keeps more than kMaxProxies";
+}
 
 TEST_F(GlRenderer, ContextIsOpenGl43Core) {
     const gl::ContextInfo& info = context_->info();

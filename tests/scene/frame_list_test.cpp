@@ -210,6 +210,75 @@ TEST(FrameList, GlyphsOfOneShapeAndPoseShareOneImpostorAndOneStack) {
     EXPECT_EQ(res.generation(), generation);
 }
 
+// In perspective every glyph sees its own view: stacks are sliced for views snapped as finely as the
+// glyph's size needs (GlyphResources::stackDirectionSteps), so that neighbours share them and a camera
+// turning by a degree finds most of them made (at 64 steps, 400 glyphs made 230-odd stacks).
+TEST(FrameList, PerspectiveNeighboursAndConsecutiveFramesShareStacks) {
+    Scene s = test::twoSphereScene("cross", 400, 4, {"shape=0.3", "size=0.5"});
+    s.prefs.glyphSize = 0.04f;
+    Camera cam;
+    cam.projection = Projection::Perspective;
+    GlyphResources res(s.prefs.resolution, s.prefs.templateLevels);
+    FrameList f = buildFrameList(s, cam, res, kW, kH);
+    ASSERT_EQ(f.counts.stacks, 400u);
+    const std::set<const SliceStack*> distinct(f.stacks.begin(), f.stacks.end());
+    EXPECT_LE(distinct.size(), 12u) << "400 glyphs of one template in a 40-degree view";
+    const std::size_t made = res.sliceStackCount();
+    cam.azimuth += 1.0f;
+    f = buildFrameList(s, cam, res, kW, kH);
+    EXPECT_LE(res.sliceStackCount() - made, made / 2) << "a degree's turn resliced most of the view";
+    // Each stack is sliced within the error its glyph's size allows of the glyph's own view.
+    for (const FrameItem& it : f.items) {
+        const GlyphTable& t = res.table(s);
+        const GlyphPlace& g = t.places[it.glyph];
+        const glm::vec3 view = glm::normalize(glm::transpose(t.rotations[g.rotation]) * glm::normalize(g.centre - cam.eye()));
+        const float steps = GlyphResources::stackDirectionSteps(2.0f * it.scale * supportExtent(view), s.prefs.slicing.planes);
+        EXPECT_GT(glm::dot(view, f.stacks[it.resource]->direction), std::cos(0.87f / steps)) << "glyph " << it.glyph;
+    }
+}
+
+TEST(FrameList, StackDirectionStepsFollowTheGlyphsPlaneSpacing) {
+    EXPECT_EQ(GlyphResources::stackDirectionSteps(20.0f, 16), GlyphResources::kMinStackSteps);
+    EXPECT_EQ(GlyphResources::stackDirectionSteps(40.0f * 16.0f / 1.74f, 16), 64.0f) << "40 px between planes";
+    EXPECT_EQ(GlyphResources::stackDirectionSteps(1e9f, 16), GlyphResources::kHdDirectionSteps);
+    float last = 0.0f;
+    for (float extent = 1.0f; extent < 2000.0f; extent *= 1.3f) {
+        const float steps = GlyphResources::stackDirectionSteps(extent, 16);
+        EXPECT_GE(steps, last);
+        // The planes' edges move by at most half a pixel (or the finest steps are used).
+        const float spacing = extent / 16.0f;
+        EXPECT_TRUE(spacing * std::tan(0.87f / steps) <= 0.5f + 1e-4f || steps == GlyphResources::kHdDirectionSteps) << extent;
+        last = steps;
+    }
+}
+
+// What is held of the shared HD stacks follows what is drawn: over its budget, the stacks the frame
+// before did not draw are dropped (a fly-through held every view it had seen: 2.6 GB at 1000 glyphs).
+TEST(FrameList, HdStacksHeldStayWithinTheirBudget) {
+    Scene s = test::twoSphereScene("hourglass", 300);
+    Camera cam;
+    cam.projection = Projection::Perspective;
+    cam.distance = 1.5f;
+    GlyphResources res(s.prefs.resolution, s.prefs.templateLevels);
+    const std::size_t budget = std::size_t{2} << 20;
+    res.setHdStackBudget(budget);
+    std::size_t before = 0, made = 0, stacks = res.sliceStackCount();
+    FrameList f;
+    for (int frame = 0; frame < 24; ++frame) {
+        cam.azimuth += 4.0f;
+        const auto generation = res.generation();
+        buildFrameList(f, s, cam, res, kW, kH);
+        std::size_t drawn = 0;
+        for (const SliceStack* st : std::set<const SliceStack*>(f.stacks.begin(), f.stacks.end())) drawn += st->bytes();
+        EXPECT_LE(res.hdStackBytes(), budget + before + drawn) << "frame " << frame;
+        if (res.sliceStackCount() < stacks) EXPECT_NE(res.generation(), generation) << "stacks dropped without a new generation";
+        stacks = res.sliceStackCount();
+        before = drawn;
+        made += drawn;
+    }
+    EXPECT_GT(made, 6 * budget) << "the frames drew too little to test the budget";
+}
+
 // A frame list built again in place (the viewer's and the benchmark's way) holds the items a fresh
 // one would, whatever the frame before held; a frame refused half-way (the memory budget) holds none.
 TEST(FrameList, AFrameBuiltInPlaceHoldsOnlyItsOwnItems) {

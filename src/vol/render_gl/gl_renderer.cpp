@@ -273,6 +273,7 @@ void Renderer::draw(const FrameList& f, const Viewport& target, const GlDrawOpti
             im.resources = f.resources;
             im.generation = f.generation;
         }
+        im.residency.beginFrame();
         im.uploadPalettes(*f.table);
         const GlyphTable& table = *f.table;
 

@@ -339,6 +339,14 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
         return ortho ? poseDir[g.rotation] : glm::normalize(glm::transpose(t.rotations[g.rotation]) * (g.centre - eye));
     };
 
+    // The direction an HD stack is sliced for: the glyph's view, snapped as finely as its size on screen
+    // needs (GlyphResources::stackDirectionSteps), so that neighbours and consecutive frames share it.
+    const int hdPlanes = prefs.slicing.planes;
+    auto stackDirection = [&](const Candidate& c, const GlyphPlace& g) {
+        const glm::vec3 view = glyphDirection(g);
+        return GlyphResources::hdDirection(view, GlyphResources::stackDirectionSteps(2.0f * c.scale * supportExtent(view), hdPlanes));
+    };
+
     // Orthographic impostors: one slot per (shape, pose, size), looked up in a table (filled in phase 3).
     const std::size_t denseSize = t.shapes.size() * t.rotations.size() * kImpostorSizes.size();
     const bool useDense = ortho && denseSize <= (std::size_t{1} << 16);
@@ -480,7 +488,7 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
             if (c.kind != DrawKind::Stack) continue;
             const GlyphPlace& g = t.places[c.glyph];
             if (hd) {
-                const glm::vec3 dir = GlyphResources::hdDirection(glyphDirection(g));
+                const glm::vec3 dir = stackDirection(c, g);
                 if (o.shareSlices) {
                     const StackId id{g.shape, GlyphResources::directionKey(dir, GlyphResources::kHdDirectionSteps)};
                     if (!counted.try_emplace(id, 0).second || res.findHdStack(t.shapes[g.shape], dir, stackSettings)) continue;
@@ -638,7 +646,7 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
             StackId id{g.shape, {0, 0, 0}};
             glm::vec3 dir(0.0f);
             if (hd) {
-                dir = GlyphResources::hdDirection(glyphDirection(g));
+                dir = stackDirection(c, g);
                 id.dir = GlyphResources::directionKey(dir, GlyphResources::kHdDirectionSteps);
             } else {
                 id.dir = {static_cast<std::int16_t>(c.axis & 3), static_cast<std::int16_t>(c.level), 0};

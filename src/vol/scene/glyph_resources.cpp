@@ -112,6 +112,13 @@ std::array<std::int16_t, 3> GlyphResources::directionKey(const glm::vec3& d, flo
             static_cast<std::int16_t>(std::lround(d.z * steps))};
 }
 
+float GlyphResources::stackDirectionSteps(float extentPixels, int planes) {
+    const float wanted = 1.74f * extentPixels / static_cast<float>(std::max(planes, 1));  // 0.87 / (0.5 px / spacing)
+    float steps = kMinStackSteps;
+    while (steps < kHdDirectionSteps && steps < wanted) steps *= 2.0f;
+    return steps;
+}
+
 glm::vec3 GlyphResources::keyDirection(const std::array<std::int16_t, 3>& k) { return glm::normalize(glm::vec3(k[0], k[1], k[2])); }
 
 GlyphResources::GlyphResources(int resolution, int templateLevels) : templates_(resolution, templateLevels) { newGeneration(); }
@@ -253,11 +260,14 @@ const SliceStack* GlyphResources::findHdStack(const TemplateKey& key, const glm:
     if (!sameSettings(settings, hdSettings_)) {
         if (!hdStacks_.empty()) newGeneration();
         hdStacks_.clear();
+        hdStackBytes_ = 0;
         hdSettings_ = settings;
     }
     const auto dk = directionKey(direction, kHdDirectionSteps);
     auto it = hdStacks_.find(HdKey{key, dk[0], dk[1], dk[2]});
-    return it == hdStacks_.end() ? nullptr : it->second.get();
+    if (it == hdStacks_.end()) return nullptr;
+    it->second.usedInFrame = frame_;
+    return it->second.stack.get();
 }
 
 const SliceStack* GlyphResources::findAxisStack(const TemplateSlices& t, int axis, int level, const SliceSettings& settings) {
@@ -302,7 +312,10 @@ void GlyphResources::makeStacks(std::span<StackJob> jobs, const SliceSettings& s
                 made[j];
         } else {
             const auto dk = directionKey(job.direction, kHdDirectionSteps);
-            hdStacks_[HdKey{job.glyph->glyph->key, dk[0], dk[1], dk[2]}] = made[j];
+            HeldStack& held = hdStacks_[HdKey{job.glyph->glyph->key, dk[0], dk[1], dk[2]}];
+            if (held.stack) hdStackBytes_ -= held.stack->bytes();
+            held = {made[j], frame_};
+            hdStackBytes_ += made[j]->bytes();
         }
     }
 }
@@ -319,6 +332,17 @@ constexpr std::size_t kImpostorBudget = std::size_t{256} << 20;  // beyond it, t
 
 void GlyphResources::beginFrame() {
     std::lock_guard lock(mutex_);
+    ++frame_;
+    if (hdStackBytes_ > hdStackBudget_) {
+        // The stacks the last frame did not draw go (their addresses may be reused: a new generation).
+        const std::size_t before = hdStacks_.size();
+        std::erase_if(hdStacks_, [&](const auto& kv) {
+            if (kv.second.usedInFrame + 1 >= frame_) return false;
+            hdStackBytes_ -= kv.second.stack->bytes();
+            return true;
+        });
+        if (hdStacks_.size() != before) newGeneration();
+    }
     if (impostorBytes_ <= kImpostorBudget) return;
     impostors_.clear();
     impostorBytes_ = 0;
@@ -392,7 +416,7 @@ int GlyphResources::navigationLevel(float side, const ScenePreferences& prefs) {
 
 std::size_t GlyphResources::sliceBytes() const {
     std::size_t b = 0;
-    for (const auto& [k, s] : hdStacks_) b += s->bytes();
+    b += hdStackBytes_;
     for (const auto& s : unsharedStacks_) b += s->bytes();
     for (const auto& [k, t] : slices_)
         for (const auto& level : t.axisStacks)
@@ -404,6 +428,7 @@ std::size_t GlyphResources::sliceBytes() const {
 void GlyphResources::clearSlices() {
     newGeneration();
     hdStacks_.clear();
+    hdStackBytes_ = 0;
     unsharedStacks_.clear();
 }
 

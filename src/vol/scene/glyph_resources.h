@@ -140,7 +140,17 @@ public:
     /// HD stacks are shared per 1/kHdDirectionSteps of view direction: the direction a glyph-frame view
     /// direction is sliced for.
     static constexpr float kHdDirectionSteps = 64.0f;
-    static glm::vec3 hdDirection(const glm::vec3& view) { return keyDirection(directionKey(view, kHdDirectionSteps)); }
+    static glm::vec3 hdDirection(const glm::vec3& view, float steps = kHdDirectionSteps) { return keyDirection(directionKey(view, steps)); }
+    /// The direction steps an HD stack is sliced at for a glyph whose depth extent is `extentPixels` on
+    /// screen with `planes` planes: a stack sliced for a direction up to 0.87 / steps radians off the view
+    /// shows its planes' edges shifted by spacing x tan(error) pixels, kept under half a pixel. A power of
+    /// two from kMinStackSteps to kHdDirectionSteps: glyphs of a template whose views fall in one cell
+    /// share a stack, neighbours in perspective and consecutive frames of a moving camera alike. The light
+    /// at the viewer baked into the texels is then up to 6 degrees off; measured against 128-plane
+    /// stacks of the exact views (1000 glyphs, perspective), 8 steps are as close as 64 (21.2 against
+    /// 21.1 levels on average: the 16 planes, not the direction, make the difference).
+    static float stackDirectionSteps(float extentPixels, int planes);
+    static constexpr float kMinStackSteps = 8.0f;
     /// A direction snapped to a lattice of `steps` per unit (the key of shared slices and impostors).
     static std::array<std::int16_t, 3> directionKey(const glm::vec3& d, float steps);
     static glm::vec3 keyDirection(const std::array<std::int16_t, 3>& key);
@@ -154,6 +164,11 @@ public:
     static int navigationPlanes(const ScenePreferences& prefs, int level) { return std::max(1, prefs.navigation.planes >> level); }
 
     std::size_t sliceStackCount() const { return hdStacks_.size() + unsharedStacks_.size(); }
+    /// Bytes of the shared HD stacks held. Beyond kHdStackBudget, beginFrame() drops those the frame
+    /// before did not draw: what is held follows what is drawn, not every view the camera has seen.
+    std::size_t hdStackBytes() const { return hdStackBytes_; }
+    static constexpr std::size_t kHdStackBudget = std::size_t{384} << 20;
+    void setHdStackBudget(std::size_t bytes) { hdStackBudget_ = bytes; }
     /// Bytes of the templates (their reduced forms) and their shading volumes held.
     std::size_t templateBytes() const;
     /// What the same templates would hold as d^3 label volumes with every shading brick stored.
@@ -171,7 +186,13 @@ private:
     TemplateCache templates_;
     mutable std::mutex mutex_;
     std::map<TemplateKey, TemplateSlices> slices_;
-    std::map<HdKey, std::shared_ptr<const SliceStack>> hdStacks_;
+    struct HeldStack {
+        std::shared_ptr<const SliceStack> stack;
+        std::uint64_t usedInFrame = 0;
+    };
+    std::map<HdKey, HeldStack> hdStacks_;
+    std::size_t hdStackBytes_ = 0, hdStackBudget_ = kHdStackBudget;
+    std::uint64_t frame_ = 0;  // beginFrame() calls
     std::vector<std::shared_ptr<const SliceStack>> unsharedStacks_;
     std::map<ImpostorKey, std::shared_ptr<const Impostor>> impostors_;
     std::size_t impostorBytes_ = 0;

@@ -186,11 +186,14 @@ const GpuVolume& Residency::volume(const ShadingVolume& volume, std::size_t& upl
     return volumes_.emplace(&volume, g).first->second;
 }
 
+void Residency::beginFrame() {
+    if (proxies_.size() > kMaxProxies) proxies_.clear();
+}
+
 // Volume draws: view-aligned proxy polygons, cut by the core (GL never recomputes geometry).
 const GpuProxy& Residency::proxy(const glm::vec3& n, int planes) {
     const auto key = std::make_tuple(n.x, n.y, n.z, planes);
     if (auto it = proxies_.find(key); it != proxies_.end()) return it->second;
-    if (proxies_.size() > 4096) proxies_.clear();  // a fly-through sees ever new directions
     GpuProxy g;
     int kept = 0;
     for (float t : volumePlaneOffsets(n, planes)) {

@@ -85,7 +85,13 @@ public:
     /// The uploaded form of a stack, uploading it on first use (`uploaded` counts uploads).
     const GpuStack& stack(const SliceStack& st, std::size_t& uploaded);
     const GpuVolume& volume(const ShadingVolume& v, std::size_t& uploaded);
+    /// The proxy polygons of a volume draw, made on first use; valid until the next beginFrame().
     const GpuProxy& proxy(const glm::vec3& direction, int planes);
+    std::size_t proxyCount() const { return proxies_.size(); }
+    /// Called before a frame's draws are gathered: forgets the proxies when more than kMaxProxies are
+    /// held (a fly-through sees ever new directions). Never during a frame: its draws point at them.
+    void beginFrame();
+    static constexpr std::size_t kMaxProxies = 4096;
     /// Where an impostor lies in the impostor array: a layer and the texel origin of its tile (layers
     /// of kImpostorSizes.back() texels hold one impostor of that size or several smaller ones).
     struct ImpostorSlot {
