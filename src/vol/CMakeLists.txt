@@ -42,7 +42,7 @@ target_link_libraries(vol_slicing PUBLIC vol_volume glm::glm TBB::tbb PRIVATE vo
 add_library(vol::slicing ALIAS vol_slicing)
 
 add_library(vol_scene STATIC scene/camera.cpp scene/stereo.cpp scene/scene.cpp scene/glyph_resources.cpp scene/overlay.cpp scene/picking.cpp
-                              scene/impostor.cpp scene/depth_sort.cpp scene/frame_list.cpp scene/text.cpp scene/ticks.cpp
+                              scene/impostor.cpp scene/depth_sort.cpp scene/frame_list.cpp scene/frame_interleave.cpp scene/text.cpp scene/ticks.cpp
                               scene/sprites.cpp scene/guides.cpp scene/plot_overlay.cpp scene/plot_scene.cpp
                               scene/clusters.cpp scene/walls.cpp scene/kd_split.cpp)
 # Text for axes and legends: FreeType (Debian libfreetype-dev) and DejaVu Sans (fonts-dejavu-core).
