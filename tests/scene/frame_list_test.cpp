@@ -271,7 +271,9 @@ TEST(FrameList, HdStacksHeldStayWithinTheirBudget) {
         std::size_t drawn = 0;
         for (const SliceStack* st : std::set<const SliceStack*>(f.stacks.begin(), f.stacks.end())) drawn += st->bytes();
         EXPECT_LE(res.hdStackBytes(), budget + before + drawn) << "frame " << frame;
-        if (res.sliceStackCount() < stacks) EXPECT_NE(res.generation(), generation) << "stacks dropped without a new generation";
+        if (res.sliceStackCount() < stacks) {
+            EXPECT_NE(res.generation(), generation) << "stacks dropped without a new generation";
+        }
         stacks = res.sliceStackCount();
         before = drawn;
         made += drawn;

@@ -90,6 +90,7 @@ void drawFrame(const FrameList& frame, CpuTarget& target, RgbaImage* image, bool
         std::vector<PolygonSetup> setups;
         std::vector<Span> spans;
         std::vector<Binned> binned;
+        std::vector<SliceBox> sliceBoxes;  // per item: an interleaved volume item's plane on screen
     };
     thread_local Work work;
     std::vector<std::uint32_t>&slicedOf = work.slicedOf, &firstItem = work.firstItem, &start = work.start, &fill = work.fill;
@@ -97,6 +98,7 @@ void drawFrame(const FrameList& frame, CpuTarget& target, RgbaImage* image, bool
     std::vector<Binned>& binned = work.binned;
     std::vector<std::uint32_t>& polygonFirst = work.polygonFirst;
     std::vector<PolygonSetup>& setups = work.setups;
+    std::vector<SliceBox>& sliceBoxes = work.sliceBoxes;
     slicedOf.assign(n, UINT32_MAX);
     polygonFirst.resize(n);
     firstItem.clear();
@@ -137,22 +139,31 @@ void drawFrame(const FrameList& frame, CpuTarget& target, RgbaImage* image, bool
     // frame's memory as seen from one band).
     const int bands = (frame.height + kBand - 1) / kBand;
     spans.resize(n);
+    sliceBoxes.resize(n);
     const std::size_t chunks = std::max<std::size_t>(1, std::min<std::size_t>(64, n / 16384));
     const std::size_t chunkItems = (n + chunks - 1) / chunks;
     const auto bandCount = static_cast<std::size_t>(bands);
     fill.assign(chunks * bandCount, 0);  // per chunk and band: its count, then where it writes next
+    const FrameContext& context = c;
     auto column = [](float v) { return static_cast<std::int16_t>(v > -32768.0f ? (v < 32767.0f ? v : 32767.0f) : -32768.0f); };  // NaN: far left
     tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
         std::uint32_t* count = &fill[c * bandCount];
         for (std::size_t i = c * chunkItems; i < std::min(n, (c + 1) * chunkItems); ++i) {
             const FrameItem& it = frame.items[i];
             float top = it.y - it.radius, bottom = it.y + it.radius;
+            Span& sp = spans[i];
+            sp.x0 = column(std::floor(it.x - it.radius)), sp.x1 = column(std::ceil(it.x + it.radius));
             if (slicedOf[i] != UINT32_MAX) {
                 const SlicedGlyph& g = glyphs[slicedOf[i]];
                 top = static_cast<float>(g.y0), bottom = static_cast<float>(g.y1);
+                if (it.kind == DrawKind::Volume && it.slice != FrameItem::kWhole) {
+                    // One plane of an interleaved volume: only the bands and columns its polygon covers.
+                    const SliceBox& b = sliceBoxes[i] = volumeSliceBox(context, it, g);
+                    top = static_cast<float>(b.y0), bottom = static_cast<float>(b.y1);
+                    if (b.x1 < b.x0) top = 1.0f, bottom = -1.0f;
+                    sp.x0 = column(static_cast<float>(b.x0)), sp.x1 = column(static_cast<float>(b.x1));
+                }
             }
-            Span& sp = spans[i];
-            sp.x0 = column(std::floor(it.x - it.radius)), sp.x1 = column(std::ceil(it.x + it.radius));
             if (!(bottom >= 0.0f) || !(top < static_cast<float>(frame.height))) {
                 sp.firstBand = 1, sp.lastBand = 0;  // none
                 continue;
@@ -204,7 +215,9 @@ void drawFrame(const FrameList& frame, CpuTarget& target, RgbaImage* image, bool
             switch (it.kind) {
                 case DrawKind::Impostor: drawImpostor(c, it, band); break;
                 case DrawKind::Stack: drawStack(c, it, glyphs[slicedOf[i]], setUp ? &setups[polygonFirst[i]] : nullptr, band); break;
-                case DrawKind::Volume: drawVolume(c, it, glyphs[slicedOf[i]], band); break;
+                case DrawKind::Volume:
+                    drawVolume(c, it, glyphs[slicedOf[i]], band, it.slice != FrameItem::kWhole ? &sliceBoxes[i] : nullptr);
+                    break;
             }
         }
         glm::vec4* dst = &target.pixels[static_cast<std::size_t>(band.rowBegin) * frame.width];

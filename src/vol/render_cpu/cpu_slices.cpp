@@ -286,9 +286,29 @@ void drawStack(const FrameContext& c, const FrameItem& item, const SlicedGlyph& 
     }
 }
 
-void drawVolume(const FrameContext& c, const FrameItem& item, const SlicedGlyph& g, const Band& band) {
-    const int x0 = std::max(0, g.x0), x1 = std::min(band.width - 1, g.x1);
-    const int y0 = std::max(band.rowBegin, g.y0), y1 = std::min(band.rowEnd - 1, g.y1);
+SliceBox volumeSliceBox(const FrameContext& c, const FrameItem& item, const SlicedGlyph& g) {
+    SliceBox b;
+    if (item.slice >= g.planes.size()) return b;
+    const VolumeDraw& vd = c.frame->volumes[item.resource];
+    const SlicePolygon p = cutCube(vd.direction, g.planes[item.slice]);
+    if (p.count < 3) return b;
+    float x0 = 1e30f, y0 = 1e30f, x1 = -1e30f, y1 = -1e30f;
+    for (int k = 0; k < p.count; ++k) {
+        const glm::vec3 s = c.projector.project(g.placement.toWorld(p.vertices[static_cast<std::size_t>(k)]));
+        x0 = std::min(x0, s.x), y0 = std::min(y0, s.y), x1 = std::max(x1, s.x), y1 = std::max(y1, s.y);
+    }
+    if (!(x0 <= x1 && y0 <= y1)) return b;  // NaN
+    // A pixel is drawn where its centre (x + 0.5) lies in the polygon: one pixel of margin either way.
+    auto clampTo = [](float v, int lo, int hi) { return static_cast<int>(std::clamp(v, static_cast<float>(lo), static_cast<float>(hi))); };
+    b.x0 = clampTo(std::floor(x0) - 1.0f, g.x0, g.x1), b.x1 = clampTo(std::ceil(x1) + 1.0f, g.x0, g.x1);
+    b.y0 = clampTo(std::floor(y0) - 1.0f, g.y0, g.y1), b.y1 = clampTo(std::ceil(y1) + 1.0f, g.y0, g.y1);
+    return b;
+}
+
+void drawVolume(const FrameContext& c, const FrameItem& item, const SlicedGlyph& g, const Band& band, const SliceBox* box) {
+    int x0 = std::max(0, g.x0), x1 = std::min(band.width - 1, g.x1);
+    int y0 = std::max(band.rowBegin, g.y0), y1 = std::min(band.rowEnd - 1, g.y1);
+    if (box) x0 = std::max(x0, box->x0), x1 = std::min(x1, box->x1), y0 = std::max(y0, box->y0), y1 = std::min(y1, box->y1);
     if (x0 > x1 || y0 > y1 || g.planes.empty()) return;
     const VolumeDraw& vd = c.frame->volumes[item.resource];
     const ShadingVolume& vol = *vd.volume;
@@ -306,6 +326,7 @@ void drawVolume(const FrameContext& c, const FrameItem& item, const SlicedGlyph&
     // them (the same sum as one by one; not where the colour depends on the point: clipping, texture,
     // depth grading).
     const bool runs = k == 1 && !g.clipped && !textured && vd.shading != Shading::DepthGrading;
+    const bool onePlane = item.slice != FrameItem::kWhole && k == 1;  // an interleaved item, one sample
     // Voxel coordinates (>= 0 inside the volume: truncation is the floor there).
     auto inside = [fd](const glm::vec3& v) { return v.x >= 0.0f && v.y >= 0.0f && v.z >= 0.0f && v.x < fd && v.y < fd && v.z < fd; };
     for (int y = y0; y <= y1; ++y) {
@@ -317,21 +338,25 @@ void drawVolume(const FrameContext& c, const FrameItem& item, const SlicedGlyph&
             const glm::vec3 r = g.ray.direction(static_cast<float>(x), static_cast<float>(y));
             const float nr = glm::dot(n, r);
             if (std::abs(nr) < 1e-12f) continue;
-            // The ray inside the cube, as a range of plane offsets.
-            float s0 = -1e30f, s1 = 1e30f;
-            for (int a = 0; a < 3; ++a) {
-                if (std::abs(r[a]) < 1e-12f) {
-                    if (o[a] < -1.0f || o[a] > 1.0f) s0 = 1e30f;
-                    continue;
-                }
-                float ta = (-1.0f - o[a]) / r[a], tb = (1.0f - o[a]) / r[a];
-                if (ta > tb) std::swap(ta, tb);
-                s0 = std::max(s0, ta), s1 = std::min(s1, tb);
-            }
-            if (s0 > s1) continue;
             const float no = glm::dot(n, o);
-            float tNear = no + nr * s0, tFar = no + nr * s1;
-            if (tNear > tFar) std::swap(tNear, tFar);
+            float tNear = -1e30f, tFar = 1e30f;
+            if (!onePlane) {
+                // The ray inside the cube, as a range of plane offsets (one plane with one sample: its
+                // sample lies in the volume or not, which the sample's own test says).
+                float s0 = -1e30f, s1 = 1e30f;
+                for (int a = 0; a < 3; ++a) {
+                    if (std::abs(r[a]) < 1e-12f) {
+                        if (o[a] < -1.0f || o[a] > 1.0f) s0 = 1e30f;
+                        continue;
+                    }
+                    float ta = (-1.0f - o[a]) / r[a], tb = (1.0f - o[a]) / r[a];
+                    if (ta > tb) std::swap(ta, tb);
+                    s0 = std::max(s0, ta), s1 = std::min(s1, tb);
+                }
+                if (s0 > s1) continue;
+                tNear = no + nr * s0, tFar = no + nr * s1;
+                if (tNear > tFar) std::swap(tNear, tFar);
+            }
             // Planes are back to front, offsets descending; walk from the front (the smallest offset),
             // under what the band holds, until the pixel is opaque. An interleaved item draws one plane.
             // The first plane at or beyond the ray's entry is found by bisection, not walked to.

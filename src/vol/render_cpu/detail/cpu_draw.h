@@ -100,7 +100,14 @@ void setupPolygons(const FrameContext& c, const FrameItem& item, const SlicedGly
 
 // Draws one item under what a band holds. setups: the item's polygon setups, or null (set up per band).
 void drawStack(const FrameContext& c, const FrameItem& item, const SlicedGlyph& g, const PolygonSetup* setups, const Band& band);
-void drawVolume(const FrameContext& c, const FrameItem& item, const SlicedGlyph& g, const Band& band);
+/// Pixel bounds (inclusive) of what an interleaved volume item (one plane) can cover: its plane's polygon
+/// projected, within the glyph's box. x1 < x0: nothing.
+struct SliceBox {
+    int x0 = 0, y0 = 0, x1 = -1, y1 = -1;
+};
+SliceBox volumeSliceBox(const FrameContext& c, const FrameItem& item, const SlicedGlyph& g);
+/// A volume item; an interleaved one (one plane) only within `box` (volumeSliceBox).
+void drawVolume(const FrameContext& c, const FrameItem& item, const SlicedGlyph& g, const Band& band, const SliceBox* box = nullptr);
 void drawImpostor(const FrameContext& c, const FrameItem& item, const Band& band);
 void drawLines(const FrameContext& c);
 void drawSprites(const FrameContext& c, int rowBegin, int rowEnd);  // rows rowBegin..rowEnd-1 (cpu_overlay.cpp)
