@@ -332,6 +332,13 @@ void drawVolume(const FrameContext& c, const FrameItem& item, const SlicedGlyph&
     for (int y = y0; y <= y1; ++y) {
         glm::vec4* row = band.row(y);
         for (int x = x0; x <= x1; ++x) {
+            if (x == x0 || x % kTile == 0) {  // a tile opaque in every row of the band: stepped over
+                const int tile = x / kTile;
+                if (band.opaque[tile] >= band.tilePixels(tile)) {
+                    x = (tile + 1) * kTile - 1;
+                    continue;
+                }
+            }
             glm::vec4& dst = row[x];
             if (dst.a >= kOpaque) continue;
             const glm::vec3 o = g.ray.origin(static_cast<float>(x), static_cast<float>(y));
