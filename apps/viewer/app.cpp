@@ -573,6 +573,7 @@ void App::handleViewMouse(const Rect& view) {
                            ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight | ImGuiButtonFlags_MouseButtonMiddle);
     remember("view");
     const bool hovered = ImGui::IsItemHovered(), active = ImGui::IsItemActive();
+    viewHeld_ = active;
     if (active && ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {  // orbit
         camera_.azimuth -= 0.4f * io.MouseDelta.x;
         camera_.elevation = std::clamp(camera_.elevation + 0.4f * io.MouseDelta.y, -89.0f, 89.0f);
@@ -613,7 +614,7 @@ void App::updateView(const Rect& view) {
         viewDirty_ = true;
         if (first) camera_ = homeCamera();
     }
-    const bool moving = time_ - lastMotion_ < stillSeconds_;
+    const bool moving = time_ - lastMotion_ < (viewHeld_ ? stillSeconds_ : std::min(stillSeconds_, kRestAfterRelease));
     RenderMode want = shownMode_;
     if (holdNavigation_) want = RenderMode::Navigation;
     else if (moving && navWhileMoving_) want = RenderMode::Navigation;
@@ -1017,6 +1018,7 @@ void App::drawPreferencesPanel() {
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("the CPU renderer draws the moving view at half its size, shown enlarged (HD at rest is full size)");
     ImGui::SliderFloat("rest before HD (s)", &edit_.stillSeconds, 0.05f, 2.0f);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("While a mouse button is held on the view; once it is released, HD follows %.1f s after the camera stops", App::kRestAfterRelease);
     // Levels of detail (DESIGN 10): impostors far, more planes near.
     ImGui::SliderFloat("impostors below (px)", &p.lod.impostorPixels, 0.0f, 64.0f, "%.0f");
     remember("pref:impostor-pixels");

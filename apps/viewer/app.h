@@ -290,7 +290,11 @@ private:
     bool navWhileMoving_ = true, hdWhenStopped_ = true, holdNavigation_ = false;
     bool halfNavigation_ = true;
     bool gpuSlicing_ = false;  // HD by hardware slicing (template volumes sampled in the shader)
-    float stillSeconds_ = 0.35f;  // how long the camera must rest before the HD reslice
+    float stillSeconds_ = 0.35f;  // how long the camera must rest before the HD reslice, a button held on the view
+    // Released (or moved by the wheel, keys or a script): HD follows after this rest, or stillSeconds_
+    // if shorter. A user holding the button may go on dragging; one who let go has stopped.
+    static constexpr float kRestAfterRelease = 0.1f;
+    bool viewHeld_ = false;       // a mouse button is held on the 3D view
     bool soundOn_ = true, sonarOn_ = true;
     audio::SoundSettings tone_;
     StereoSettings stereo_;

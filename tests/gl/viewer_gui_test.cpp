@@ -201,6 +201,14 @@ TEST(ViewerScreenshots, AScreenshotThatCannotBeWrittenIsSaidAndTheViewerGoesOn) 
     std::filesystem::remove_all(dir);
 }
 
+// A camera at rest with the button still held may be a pause in a drag: HD waits the preference's rest
+// (0.35 s). Once the button is released the user has stopped: HD follows 0.1 s after the last motion (at
+// 30 simulated frames a second, within 5 frames of the release; it waited the full rest before).
+TEST_F(ViewerGui, HighDetailFollowsAReleasedDragAtOnce) {
+    EXPECT_EQ(run("drag-view 300 300 380 330\nwait 5\nexpect-mode hd\n"), 0);
+    EXPECT_EQ(run("wheel 2\nwait 5\nexpect-mode hd\n"), 0);
+}
+
 TEST_F(ViewerGui, DraggingNavigatesThenHighDetailReturns) {
     App& app = viewer_->app();
     const float azimuth = app.camera().azimuth;
@@ -208,8 +216,9 @@ TEST_F(ViewerGui, DraggingNavigatesThenHighDetailReturns) {
     EXPECT_EQ(run("stats\ndrag-view 300 300 380 330\nexpect-mode nav\nstats\nwait-hd\nexpect-mode hd\n"), 0);
     const std::string stats = testing::internal::GetCapturedStdout();
     EXPECT_NE(app.camera().azimuth, azimuth);
-    // `stats` reports the views the drag showed (navigating), counted since the stats before it
-    const auto second = stats.find("stats: navigation");
+    // `stats` reports the views the drag showed (navigating), counted since the stats before it (the
+    // mode it names is the one shown when it is printed: HD may follow the released drag by then)
+    const auto second = stats.find("stats: ", stats.find("stats: ") + 1);
     ASSERT_NE(second, std::string::npos) << stats;
     const std::string line = stats.substr(second, stats.find('\n', second) - second);
     std::smatch m;
