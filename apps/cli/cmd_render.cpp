@@ -24,6 +24,7 @@
 #include "vol/base/output_path.h"
 #include "vol/base/progress.h"
 #include "vol/base/text.h"
+#include "vol/backend/backend.h"
 #include "vol/io/png.h"
 #include "vol/scene/stereo.h"
 #include "vol/render_cpu/cpu_renderer.h"
@@ -194,50 +195,37 @@ void addRenderCommand(CLI::App& app) {
                                              o->scene.width, o->scene.height));
         }
         GlyphResources resources(b.scene.prefs.resolution, b.scene.prefs.templateLevels);
-#ifdef VOL_HAVE_GL
-        std::unique_ptr<gl::EglContext> context;
-        std::unique_ptr<gl::Renderer> renderer;
+        // The backend by name (backend/backend.h); auto: OpenGL where a context starts, else the CPU renderer.
+        std::unique_ptr<FrameBackend> drawer;
         if (o->backend != "cpu") {
             std::string why;
-            context = gl::EglContext::create(&why);
-            // the environment, not the input: exit status 4
-            if (!context && o->backend == "gl") throw std::runtime_error("--backend gl: no OpenGL 4.3 context: " + why);
-            if (!context) note("render: no OpenGL context ({}); using the CPU renderer\n", why);
-            if (context) renderer = std::make_unique<gl::Renderer>();
+            if (!findBackend("gl")) {
+                if (o->backend == "gl") throw InputError("--backend gl: this volumetrics was built without OpenGL (VOL_BUILD_GL=OFF)");
+            } else if (!(drawer = makeBackend("gl", o->scene.width, o->scene.height, why))) {
+                // the environment, not the input: exit status 4
+                if (o->backend == "gl") throw std::runtime_error("--backend gl: no OpenGL 4.3 context: " + why);
+                note("render: no OpenGL context ({}); using the CPU renderer\n", why);
+            }
         }
-#else
-        if (o->backend == "gl") throw InputError("--backend gl: this volumetrics was built without OpenGL (VOL_BUILD_GL=OFF)");
-#endif
+        if (!drawer) {
+            std::string why;
+            drawer = makeBackend("cpu", o->scene.width, o->scene.height, why);
+        }
+        FrameList frame;
         for (int f = 0; f < o->orbit; ++f) {
             const Camera cam = b.cameraAt(360.0f * static_cast<float>(f) / static_cast<float>(o->orbit), o->scene.width, o->scene.height);
             openClusters(b.scene, cam, o->scene.width, o->scene.height);  // cluster glyphs open as the camera nears them
-            std::string backend = "cpu";
-            const FrameList* drawn = nullptr;
-            FrameList cpuFrame;
-            auto renderView = [&](const Camera& view) {  // one picture; `drawn` is its frame list
-                RgbaImage img;
+            auto renderView = [&](const Camera& view) {  // one picture, of `frame`
                 PhaseProgress progress(o->orbit > 1 ? fmt::format("frame {} of {}: drawing {} glyphs", f + 1, o->orbit, b.scene.glyphs.size())
                                                     : fmt::format("drawing {} glyphs", b.scene.glyphs.size()),
                                        "stacks sliced");
                 auto onProgress = [&progress](std::size_t d, std::size_t t) { progress(d, t); };
-#ifdef VOL_HAVE_GL
-                if (renderer) {
-                    gl::GlRenderOptions ro{.mode = b.mode, .hardwareSlicing = o->gpuSlicing, .grid = true, .progress = onProgress};
-                    img = gl::renderGl(*renderer, b.scene, view, resources, o->scene.width, o->scene.height, ro);
-                    backend = "gl: " + context->info().renderer;
-                    drawn = &renderer->lastFrameList();
-                }
-#endif
-                if (img.pixels.empty()) {
-                    // The target first, so that the frame list's estimates (slice stacks) count it as held.
-                    CpuTarget target(o->scene.width, o->scene.height);
-                    FrameOptions fo{.mode = b.mode, .grid = true, .progress = onProgress};
-                    buildFrameList(cpuFrame, b.scene, view, resources, o->scene.width, o->scene.height, fo);
-                    draw(cpuFrame, target, img);
-                    drawn = &cpuFrame;
-                }
-                return img;
+                const FrameOptions fo{.mode = b.mode, .volumeSlicing = o->gpuSlicing && drawer->slicesVolumes(), .grid = true, .progress = onProgress};
+                buildFrameList(frame, b.scene, view, resources, o->scene.width, o->scene.height, fo);
+                return drawer->render(frame);
             };
+            const std::string backend = drawer->tag();
+            const FrameList* drawn = &frame;
             // the phase of each picture ends before anything else is printed
             const RgbaImage img = stereo ? composeStereo(renderView(stereoEye(cam, -1, pair)), renderView(stereoEye(cam, +1, pair)), pair.mode)
                                          : renderView(cam);

@@ -16,14 +16,8 @@
 #include "vol/io/png.h"
 #include "vol/data/two_sphere.h"
 #include "vol/mapping/glyph_instance.h"
-#include "vol/render_cpu/cpu_renderer.h"
+#include "vol/backend/backend.h"
 #include "vol/scene/frame_list.h"
-#ifdef VOL_HAVE_GL
-#include <epoxy/gl.h>
-
-#include "vol/render_gl/egl_context.h"
-#include "vol/render_gl/gl_renderer.h"
-#endif
 
 namespace vol::bench {
 
@@ -211,69 +205,17 @@ std::optional<Figures> Figures::fromJson(const std::string& line) {
 
 namespace {
 
-// One backend's frame: the frame list drawn into its target and finished.
-class Drawer {
-public:
-    virtual ~Drawer() = default;
-    virtual void draw(const FrameList& frame) = 0;
-    virtual std::string renderer() const = 0;
-    /// The picture of the frame drawn last (not timed).
-    virtual RgbaImage picture(const FrameList& frame) = 0;
-};
-
-class CpuDrawer final : public Drawer {
-public:
-    CpuDrawer(int w, int h) : target_(w, h), image_(w, h) {}
-    void draw(const FrameList& frame) override {
-        target_.clear();
-        vol::draw(frame, target_, image_);
-    }
-    std::string renderer() const override { return fmt::format("CPU renderer ({})", cpuName()); }
-    RgbaImage picture(const FrameList&) override { return image_; }
-
-private:
-    CpuTarget target_;
-    RgbaImage image_;
-};
-
-#ifdef VOL_HAVE_GL
-class GlDrawer final : public Drawer {
-public:
-    GlDrawer(int w, int h) {
-        std::string why;
-        context_ = gl::EglContext::create(&why);
-        if (!context_) throw std::runtime_error("no OpenGL 4.3 context: " + why);
-        renderer_ = std::make_unique<gl::Renderer>();
-        target_ = std::make_unique<gl::RenderTarget>(w, h, gl::TargetFormat::Unorm8);
-    }
-    void draw(const FrameList& frame) override {
-        renderer_->draw(frame, target_->viewport());
-        glFinish();
-    }
-    std::string renderer() const override { return "OpenGL: " + context_->info().renderer; }
-    RgbaImage picture(const FrameList& frame) override { return gl::renderGl(*renderer_, frame); }
-
-private:
-    std::unique_ptr<gl::EglContext> context_;
-    std::unique_ptr<gl::Renderer> renderer_;
-    std::unique_ptr<gl::RenderTarget> target_;
-};
-#endif
-
-
-std::unique_ptr<Drawer> makeDrawer(Backend backend, int width, int height) {
-    if (backend == Backend::Cpu) return std::make_unique<CpuDrawer>(width, height);
-#ifdef VOL_HAVE_GL
-    return std::make_unique<GlDrawer>(width, height);
-#else
-    throw std::runtime_error("this volumetrics was built without OpenGL");
-#endif
+std::unique_ptr<FrameBackend> makeDrawer(Backend backend, int width, int height) {
+    std::string why;
+    auto drawer = makeBackend(backendName(backend), width, height, why);
+    if (!drawer) throw std::runtime_error(backend == Backend::Gl ? "no OpenGL 4.3 context: " + why : why);
+    return drawer;
 }
 
 double millis(Clock::time_point since) { return 1000.0 * seconds(since); }
 
 // A path's figures: navigating along it (resting at each stop until HD shows), then HD along it.
-void measurePath(Figures& f, Drawer& drawer, Scene& scene, GlyphResources& res, const Options& o) {
+void measurePath(Figures& f, FrameBackend& drawer, Scene& scene, GlyphResources& res, const Options& o) {
     const CameraPath path = pathCameras(o.path, o.projection, scene);
     f.projection = path.cameras.front().projection;
     FrameList frame;
@@ -296,7 +238,7 @@ void measurePath(Figures& f, Drawer& drawer, Scene& scene, GlyphResources& res, 
         if (std::find(path.stops.begin(), path.stops.end(), static_cast<int>(i)) != path.stops.end()) {
             settle.push_back(draw(path.cameras[i], RenderMode::HighDetail));
             countLevels();
-            if (!o.stopPictures.empty()) writePng(framePath(o.stopPictures, static_cast<int>(settle.size() - 1), kPathStops), drawer.picture(frame));
+            if (!o.stopPictures.empty()) writePng(framePath(o.stopPictures, static_cast<int>(settle.size() - 1), kPathStops), drawer.render(frame));
         }
     }
     for (const Camera& c : path.cameras) {
@@ -314,11 +256,11 @@ void measurePath(Figures& f, Drawer& drawer, Scene& scene, GlyphResources& res, 
 
 Figures measure(Backend backend, std::size_t n, const Options& o) {
     if (!o.type) throw std::runtime_error("bench: no glyph type");
-    const std::unique_ptr<Drawer> drawer = makeDrawer(backend, o.width, o.height);
+    const std::unique_ptr<FrameBackend> drawer = makeDrawer(backend, o.width, o.height);
     Figures f;
     f.n = n;
     f.backend = backend;
-    f.renderer = drawer->renderer();
+    f.renderer = drawer->title();
     f.path = o.path;
     f.projection = o.projection;
     const int W = o.width, H = o.height;

@@ -59,6 +59,15 @@ if(VOL_BUILD_GL)
   add_subdirectory(render_gl)
 endif()
 
+# Backends by name (backend/backend.h): the CPU renderer, and OpenGL where it is built.
+add_library(vol_backend STATIC backend/registry.cpp backend/cpu_backend.cpp)
+target_link_libraries(vol_backend PUBLIC vol_render_cpu PRIVATE vol_warnings)
+if(TARGET vol_render_gl)
+  target_link_libraries(vol_backend PUBLIC vol_render_gl)
+  target_compile_definitions(vol_backend PRIVATE VOL_HAVE_GL)
+endif()
+add_library(vol::backend ALIAS vol_backend)
+
 # 3D sound (DESIGN 2, the sound feature): tones through OpenAL Soft (Debian libopenal-dev).
 find_package(OpenAL REQUIRED)
 add_library(vol_audio STATIC audio/tone.cpp audio/spatial.cpp audio/openal_output.cpp audio/wav.cpp)

@@ -1,0 +1,55 @@
+#pragma once
+// Drawing backends by name (DESIGN 10, STYLE: ImGui's small backends): every backend draws the same
+// frame list (scene/frame_list.h) into a target of its own and gives the picture back. The commands
+// choose one by name from this registry ("cpu", "gl" where built with OpenGL, and any a program or test
+// registers), so that backend names and build options are spoken of here and in the backends alone.
+#include <functional>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "vol/base/image.h"
+#include "vol/scene/frame_list.h"
+
+namespace vol {
+
+class FrameBackend {
+public:
+    virtual ~FrameBackend() = default;
+    /// The registry's name ("cpu", "gl").
+    virtual std::string_view name() const = 0;
+    /// What draws, for tables: "CPU renderer (AMD EPYC)", "OpenGL: llvmpipe (LLVM 15.0.6, 256 bits)".
+    virtual std::string title() const = 0;
+    /// The same, short, for one line of output: "cpu", "gl: llvmpipe (LLVM 15.0.6, 256 bits)".
+    virtual std::string tag() const = 0;
+    /// Whether the backend samples volumes in its shaders (FrameOptions::volumeSlicing asked of it).
+    virtual bool slicesVolumes() const { return false; }
+    /// Draws a frame list into the backend's target (of the size it was made with), finished: what a
+    /// frame costs, for benchmarks.
+    virtual void draw(const FrameList& frame) = 0;
+    /// Draws a frame list and reads its picture back (8-bit RGBA, opaque).
+    virtual RgbaImage render(const FrameList& frame) = 0;
+};
+
+struct BackendEntry {
+    std::string name;
+    std::string description;  // for --help and messages
+    /// A backend drawing width x height pictures; nullptr with `why` set where it cannot start here (no
+    /// OpenGL context). @throws std::runtime_error on other failures
+    std::function<std::unique_ptr<FrameBackend>(int width, int height, std::string& why)> make;
+};
+
+/// The backends this program has, built in ones first.
+const std::vector<BackendEntry>& backends();
+/// The entry of a name, or nullptr.
+const BackendEntry* findBackend(std::string_view name);
+/// "cpu, gl": the names, for messages.
+std::string backendNames();
+/// Adds a backend (a program's own, or a test's); a name given twice replaces the first.
+void registerBackend(BackendEntry entry);
+/// The backend of a name drawing width x height pictures; nullptr with `why` set when the name is
+/// unknown or the backend cannot start here.
+std::unique_ptr<FrameBackend> makeBackend(std::string_view name, int width, int height, std::string& why);
+
+}  // namespace vol

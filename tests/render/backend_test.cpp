@@ -1,0 +1,90 @@
+// Backends by name (backend/backend.h): the built-in ones are listed, a backend of a test's own plugs in
+// through the registry alone and draws the frame lists the scene builds, and the CPU backend draws the
+// CPU renderer's picture.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "scene/scene_test_util.h"
+#include "vol/backend/backend.h"
+#include "vol/render_cpu/software_renderer.h"
+
+namespace vol {
+namespace {
+
+// Draws nothing; counts what it was given.
+class CountingBackend final : public FrameBackend {
+public:
+    CountingBackend(int w, int h, std::size_t& frames, FrameCounts& last) : w_(w), h_(h), frames_(frames), last_(last) {}
+    std::string_view name() const override { return "count"; }
+    std::string title() const override { return "counting backend"; }
+    std::string tag() const override { return "count"; }
+    void draw(const FrameList& frame) override {
+        ++frames_;
+        last_ = {};
+        for (const FrameItem& it : frame.items) {
+            if (it.kind == DrawKind::Impostor) ++last_.impostors;
+            else if (it.kind == DrawKind::Stack) ++last_.stacks;
+            else ++last_.volumes;
+        }
+    }
+    RgbaImage render(const FrameList& frame) override {
+        draw(frame);
+        return RgbaImage(w_, h_);
+    }
+
+private:
+    int w_, h_;
+    std::size_t& frames_;
+    FrameCounts& last_;
+};
+
+TEST(Backends, TheBuiltInOnesAreListedByName) {
+    ASSERT_NE(findBackend("cpu"), nullptr);
+    EXPECT_NE(backendNames().find("cpu"), std::string::npos);
+    std::string why;
+    EXPECT_EQ(makeBackend("no-such-backend", 64, 64, why), nullptr);
+    EXPECT_NE(why.find("no-such-backend"), std::string::npos) << why;
+    EXPECT_NE(why.find("cpu"), std::string::npos) << "the message lists the backends: " << why;
+}
+
+TEST(Backends, ABackendOfItsOwnPlugsInThroughTheRegistryAlone) {
+    std::size_t frames = 0;
+    FrameCounts last;
+    registerBackend({"count", "counts the items of each frame", [&](int w, int h, std::string&) -> std::unique_ptr<FrameBackend> {
+                         return std::make_unique<CountingBackend>(w, h, frames, last);
+                     }});
+    EXPECT_NE(backendNames().find("count"), std::string::npos);
+    std::string why;
+    const auto backend = makeBackend("count", 320, 240, why);
+    ASSERT_NE(backend, nullptr) << why;
+    Scene s = test::twoSphereScene("cross", 200);
+    GlyphResources res(s.prefs.resolution, s.prefs.templateLevels);
+    const FrameList f = buildFrameList(s, Camera{}, res, 320, 240);
+    const RgbaImage img = backend->render(f);
+    EXPECT_EQ(frames, 1u);
+    EXPECT_EQ(img.width, 320);
+    EXPECT_EQ(img.height, 240);
+    EXPECT_EQ(last.impostors, f.counts.impostors);
+    EXPECT_EQ(last.stacks, f.counts.stacks);
+    EXPECT_EQ(last.impostors + last.stacks + last.volumes, f.items.size());
+    EXPECT_GT(f.items.size(), 0u);
+}
+
+TEST(Backends, TheCpuBackendDrawsTheCpuRenderersPicture) {
+    Scene s = test::twoSphereScene("hourglass", 100);
+    GlyphResources a(s.prefs.resolution, s.prefs.templateLevels), b(s.prefs.resolution, s.prefs.templateLevels);
+    const RgbaImage expected = renderCpu(s, Camera{}, a, 200, 150, {.mode = RenderMode::HighDetail});
+    std::string why;
+    const auto cpu = makeBackend("cpu", 200, 150, why);
+    ASSERT_NE(cpu, nullptr) << why;
+    EXPECT_EQ(cpu->name(), "cpu");
+    const FrameList f = buildFrameList(s, Camera{}, b, 200, 150, {.mode = RenderMode::HighDetail});
+    const RgbaImage actual = cpu->render(f);
+    ASSERT_EQ(actual.pixels.size(), expected.pixels.size());
+    EXPECT_TRUE(actual.pixels == expected.pixels) << "the CPU backend's picture is not the CPU renderer's";
+    EXPECT_TRUE(std::any_of(actual.pixels.begin(), actual.pixels.end(), [](auto p) { return p != decltype(p){}; }));
+}
+
+}  // namespace
+}  // namespace vol
