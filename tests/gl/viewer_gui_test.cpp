@@ -568,19 +568,22 @@ TEST(ViewerAsync, AGlyphTypeChangedWhileAViewIsBuiltNeitherWaitsNorEndsOnTheOldS
     settle();
     ASSERT_EQ(app.viewMode(), RenderMode::HighDetail);
     const RgbaImage crosses = app.viewImage();
-    app.setGlyphType(typeNamed("diamond"));
-    for (int i = 0; i < 20000 && !app.viewBusy(); ++i) viewer.frame();  // the diamonds' view on its way
-    ASSERT_TRUE(app.viewBusy());
+    // The hourglasses' view on its way (many templates at resolution 256: seconds under a sanitizer; the
+    // diamonds' few were made within the GUI frame that asked for them, so that their view was over
+    // before the change could land during it)
     app.setGlyphType(typeNamed("hourglass"));
+    for (int i = 0; i < 20000 && !app.viewBusy(); ++i) viewer.frame();
+    ASSERT_TRUE(app.viewBusy());
+    app.setGlyphType(typeNamed("diamond"));
     EXPECT_TRUE(app.viewBusy()) << "the change waited for the view being built";
     settle();
     ASSERT_EQ(app.viewMode(), RenderMode::HighDetail);
-    ASSERT_EQ(app.scene().type, &typeNamed("hourglass"));
+    ASSERT_EQ(app.scene().type, &typeNamed("diamond"));
     const RgbaImage view = app.viewImage();
     GlyphResources fresh(app.scene().prefs.resolution, app.scene().prefs.templateLevels);
     const RgbaImage expected = renderCpu(app.scene(), app.camera(), fresh, view.width, view.height, {.mode = RenderMode::HighDetail});
     EXPECT_LT(changedPercent(view, expected), 1.0);
-    EXPECT_GT(changedPercent(view, crosses), 5.0);  // the shapes did change
+    EXPECT_GT(changedPercent(view, crosses), 1.5);  // the shapes did change (diamonds against crosses: 2.7% of the pixels)
 }
 
 // A view whose slices would pass the memory budget is said over the last picture, not thrown: on the
