@@ -733,7 +733,7 @@ void App::drawPreview(RenderMode mode) {
     // The last frame's GUI sampled this texture; on Mesa llvmpipe, drawing into it again before that work
     // has finished can leave the previous picture in place (seen while the preview turns), so finish first.
     glFinish();
-    renderer_->draw(*one, cam, *previewResources_, *preview_, {.mode = mode, .hardwareSlicing = gpuSlicing_, .grid = false, .opaque = true});
+    renderer_->draw(*one, cam, *previewResources_, *preview_, {.frame = {.mode = mode, .volumeSlicing = gpuSlicing_, .grid = false}, .opaque = true});
 }
 
 void App::turnPreview(float azimuth, float elevation) {

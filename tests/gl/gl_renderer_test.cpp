@@ -86,7 +86,7 @@ protected:
         const RgbaImage expected =
             renderCpu(scene, camera, cpuResources, width, height, {.mode = mode, .grid = grid, .volumeSlicing = hardware});
         const RgbaImage actual =
-            gl::renderGl(*renderer_, scene, camera, glResources, width, height, {.mode = mode, .hardwareSlicing = hardware, .grid = grid});
+            gl::renderGl(*renderer_, scene, camera, glResources, width, height, {.frame = {.mode = mode, .volumeSlicing = hardware, .grid = grid}});
         const test::ImageDifference d = test::compareImages(actual, expected, tolerance);
         std::cout << "[ compare  ] " << name << ": " << d.differingPercent << "% of pixels differ by more than "
                   << tolerance.pixelDelta << ", mean delta " << d.meanDelta << ", max " << d.maxDelta << ", "
@@ -291,7 +291,7 @@ TEST_F(GlRenderer, GlyphFileTypesMatchCpu) {
     GlyphResources cpuResources(quadrics.scene.prefs.resolution, quadrics.scene.prefs.templateLevels);
     GlyphResources glResources(arrows.scene.prefs.resolution, arrows.scene.prefs.templateLevels);
     const RgbaImage cpu = renderCpu(quadrics.scene, Camera{}, cpuResources, 640, 480, {.mode = RenderMode::HighDetail, .grid = false});
-    const RgbaImage gl = gl::renderGl(*renderer_, arrows.scene, Camera{}, glResources, 640, 480, {.mode = RenderMode::HighDetail, .grid = false});
+    const RgbaImage gl = gl::renderGl(*renderer_, arrows.scene, Camera{}, glResources, 640, 480, {.frame = {.mode = RenderMode::HighDetail, .grid = false}});
     EXPECT_FALSE(test::compareImages(gl, cpu, kGlyphTolerance).within(kGlyphTolerance));
 }
 
@@ -330,7 +330,7 @@ TEST_F(GlRenderer, HardwareSlicingMatchesCpu) {
         const RgbaImage reference = renderCpu(t.scene, Camera{}, a, 640, 480, {.grid = false});
         Camera turned;
         turned.azimuth += 4.0f;
-        const RgbaImage moved = gl::renderGl(*renderer_, t.scene, turned, b, 640, 480, {.hardwareSlicing = true, .grid = false});
+        const RgbaImage moved = gl::renderGl(*renderer_, t.scene, turned, b, 640, 480, {.frame = {.volumeSlicing = true, .grid = false}});
         EXPECT_FALSE(test::compareImages(moved, reference, kHardwareTolerance).within(kHardwareTolerance));
     }
     EXPECT_TRUE(compare("hourglass_hardware", t.scene, Camera{}, RenderMode::HighDetail, true, false, kHardwareTolerance, true)
@@ -354,7 +354,7 @@ TEST_F(GlRenderer, DifferentSceneDoesNotMatch) {
         const RgbaImage reference = renderCpu(t.scene, Camera{}, a, 640, 480, {.grid = grid});
         auto rejects = [&](const char* what, const Scene& scene, const Camera& camera, RenderMode mode) {
             GlyphResources r(scene.prefs.resolution, scene.prefs.templateLevels);
-            const RgbaImage image = gl::renderGl(*renderer_, scene, camera, r, 640, 480, {.mode = mode, .grid = grid});
+            const RgbaImage image = gl::renderGl(*renderer_, scene, camera, r, 640, 480, {.frame = {.mode = mode, .grid = grid}});
             const test::ImageDifference d = test::compareImages(image, reference, tolerance);
             std::cout << "[ negative ] " << what << (grid ? "" : " (no grid)") << ": " << d.differingPercent
                       << "% differ by more than " << tolerance.pixelDelta << ", mean " << d.meanDelta << "\n";
@@ -379,9 +379,9 @@ TEST_F(GlRenderer, SubsetsCompositeToTheWhole) {
     GlyphResources r(t.scene.prefs.resolution, t.scene.prefs.templateLevels);
     const std::vector<std::size_t> order = backToFront(t.scene, cam);
     const std::vector<std::size_t> back(order.begin(), order.begin() + 20), front(order.begin() + 20, order.end());
-    const RgbaImage whole = gl::renderGl(*renderer_, t.scene, cam, r, 320, 240, {.grid = false}, false);
-    const RgbaImage b = gl::renderGl(*renderer_, t.scene, cam, r, 320, 240, {.grid = false, .subset = back}, false);
-    const RgbaImage f = gl::renderGl(*renderer_, t.scene, cam, r, 320, 240, {.grid = false, .subset = front}, false);
+    const RgbaImage whole = gl::renderGl(*renderer_, t.scene, cam, r, 320, 240, {.frame = {.grid = false}}, false);
+    const RgbaImage b = gl::renderGl(*renderer_, t.scene, cam, r, 320, 240, {.frame = {.grid = false, .subset = back}}, false);
+    const RgbaImage f = gl::renderGl(*renderer_, t.scene, cam, r, 320, 240, {.frame = {.grid = false, .subset = front}}, false);
     RgbaImage composite(320, 240);
     for (std::size_t i = 0; i < composite.pixels.size(); i += 4)
         for (int c = 0; c < 4; ++c)
@@ -402,7 +402,7 @@ TEST_F(GlRenderer, ClippedPartsComposeToTheWhole) {
     cam.azimuth = 35.0f;
     cam.elevation = 20.0f;
     GlyphResources r(t.scene.prefs.resolution, t.scene.prefs.templateLevels);
-    const RgbaImage whole = gl::renderGl(*renderer_, t.scene, cam, r, 320, 240, {.grid = false}, true);
+    const RgbaImage whole = gl::renderGl(*renderer_, t.scene, cam, r, 320, 240, {.frame = {.grid = false}}, true);
     for (bool clipped : {true, false}) {
         const KdSplit split = splitScene(t.scene, r, 3);
         std::size_t members = 0;

@@ -207,14 +207,7 @@ void Renderer::setLargeFrameBytes(std::size_t bytes) { impl_->streams.setLargeFr
 
 void Renderer::draw(const Scene& scene, const Camera& camera, GlyphResources& resources, const Viewport& target,
                     const GlRenderOptions& options) {
-    FrameOptions fo;
-    fo.mode = options.mode;
-    fo.shareSlices = options.shareSlices;
-    fo.volumeSlicing = options.hardwareSlicing;
-    fo.grid = options.grid;
-    fo.subset = options.subset;
-    fo.progress = options.progress;
-    buildFrameList(frame_, scene, camera, resources, target.width, target.height, fo);
+    buildFrameList(frame_, scene, camera, resources, target.width, target.height, options.frame);
     draw(frame_, target, {.clear = options.clear, .opaque = options.opaque, .overlay = options.overlay});
     stats_.prepareSeconds = frame_.buildSeconds;
 }

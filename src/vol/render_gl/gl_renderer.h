@@ -45,18 +45,14 @@ struct GlDrawOptions {
     std::span<const OverlayLine> overlay; // drawn last, over everything
 };
 
-/// Building the frame list and drawing it, in one call.
+/// Building the frame list and drawing it, in one call: the frame list's own options (FrameOptions;
+/// volumeSlicing: every sliced glyph sampled from its template volume in the shader, DESIGN 5, seed
+/// 10.2.2) and how it is drawn.
 struct GlRenderOptions {
-    RenderMode mode = RenderMode::HighDetail;
-    bool shareSlices = true;              // slices per (template, pose, view), not per glyph
-    bool hardwareSlicing = false;         // HD: every sliced glyph sampled from its template volume in the shader
-                                          // (DESIGN 5, seed 10.2.2) instead of uploaded CPU slices
-    bool grid = true;                     // grid, axes and labels, under the glyphs (as the CPU renderer)
+    FrameOptions frame;
     bool clear = true;
     bool opaque = false;
-    std::span<const std::size_t> subset;  // glyph indices to draw; empty = all
     std::span<const OverlayLine> overlay;
-    Progress progress;                    // slicing progress
 };
 
 // ---- statistics ----
