@@ -195,22 +195,20 @@ void addRenderCommand(CLI::App& app) {
                                              o->scene.width, o->scene.height));
         }
         GlyphResources resources(b.scene.prefs.resolution, b.scene.prefs.templateLevels);
-        // The backend by name (backend/backend.h); auto: OpenGL where a context starts, else the CPU renderer.
+        // The backend by name (backend/backend.h); auto: OpenGL where it runs on a GPU (or, with
+        // --gpu-slicing, wherever a context starts), else the CPU renderer.
         std::unique_ptr<FrameBackend> drawer;
-        if (o->backend != "cpu") {
-            std::string why;
-            if (!findBackend("gl")) {
-                if (o->backend == "gl") throw InputError("--backend gl: this volumetrics was built without OpenGL (VOL_BUILD_GL=OFF)");
-            } else if (!(drawer = makeBackend("gl", o->scene.width, o->scene.height, why))) {
-                // the environment, not the input: exit status 4
-                if (o->backend == "gl") throw std::runtime_error("--backend gl: no OpenGL 4.3 context: " + why);
-                note("render: no OpenGL context ({}); using the CPU renderer\n", why);
-            }
+        std::string why;
+        if (o->backend == "auto") {
+            drawer = makeAutoBackend(o->scene.width, o->scene.height, o->gpuSlicing, why);
+            if (drawer && drawer->name() == "cpu" && !why.empty()) note("render: {}; using the CPU renderer\n", why);
+        } else if (o->backend == "gl" && !findBackend("gl")) {
+            throw InputError("--backend gl: this volumetrics was built without OpenGL (VOL_BUILD_GL=OFF)");
+        } else {
+            drawer = makeBackend(o->backend, o->scene.width, o->scene.height, why);
         }
-        if (!drawer) {
-            std::string why;
-            drawer = makeBackend("cpu", o->scene.width, o->scene.height, why);
-        }
+        // the environment, not the input: exit status 4
+        if (!drawer) throw std::runtime_error(fmt::format("--backend {}: {}", o->backend, o->backend == "gl" ? "no OpenGL 4.3 context: " + why : why));
         FrameList frame;
         for (int f = 0; f < o->orbit; ++f) {
             const Camera cam = b.cameraAt(360.0f * static_cast<float>(f) / static_cast<float>(o->orbit), o->scene.width, o->scene.height);

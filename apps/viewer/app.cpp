@@ -1,5 +1,7 @@
 #include "app.h"
 
+#include "vol/backend/backend.h"
+
 #include <epoxy/gl.h>
 #include <fmt/format.h>
 #include <imgui.h>
@@ -103,7 +105,7 @@ App::App(const ViewerOptions& options)
     preview_ = std::make_unique<gl::RenderTarget>(kPreviewSize, kPreviewSize, gl::TargetFormat::Float32);
     projectionPref_ = camera_.projection == Projection::Orthographic ? 0 : 1;
     glRenderer_ = gl::currentRenderer();
-    const bool cpu = options.backend == "cpu" || (options.backend != "gl" && softwareRenderer(glRenderer_));
+    const bool cpu = options.backend == "cpu" || (options.backend != "gl" && softwareRasterizer(glRenderer_));
     asyncData_ = options.asyncView.value_or(!options.headless);
     view3d_ = std::make_unique<ViewRenderer>(cpu, asyncData_, scene_.prefs.resolution, scene_.prefs.templateLevels);
     pickResources_ = std::make_unique<GlyphResources>(scene_.prefs.resolution, scene_.prefs.templateLevels);

@@ -17,13 +17,6 @@ using Clock = std::chrono::steady_clock;
 double ms(Clock::time_point since) { return std::chrono::duration<double, std::milli>(Clock::now() - since).count(); }
 }  // namespace
 
-bool softwareRenderer(const std::string& glRenderer) {
-    std::string s = glRenderer;
-    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    for (const char* name : {"llvmpipe", "softpipe", "swrast", "software rasterizer", "swiftshader"})
-        if (s.find(name) != std::string::npos) return true;
-    return false;
-}
 
 ViewRenderer::ViewRenderer(bool cpu, bool async, int resolution, int templateLevels)
     : cpu_(cpu),

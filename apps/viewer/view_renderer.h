@@ -28,7 +28,6 @@ namespace vol::viewer {
 enum class ViewBackend { Auto, Cpu, Gl };
 
 /// Whether an OpenGL renderer string names a software rasterizer.
-bool softwareRenderer(const std::string& glRenderer);
 
 struct ViewRequest {
     std::shared_ptr<const Scene> scene;

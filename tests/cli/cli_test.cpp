@@ -229,3 +229,36 @@ TEST(Cli, BadFlagsAreErrors) {
     EXPECT_NE(run("volume --templates -n 10 --map bogus=X").status, 0);
     EXPECT_NE(run("").status, 0);  // a subcommand is required
 }
+
+namespace vol {
+namespace {
+
+// `render --backend auto` takes OpenGL where it runs on a GPU and the CPU renderer where OpenGL is a
+// software rasterizer (slower here), saying so; with --gpu-slicing, OpenGL wherever a context starts.
+// What this machine's OpenGL is, `--backend gl` says.
+TEST(Cli, RenderAutoTakesTheCpuRendererOverASoftwareRasterizer) {
+    test::TempDir dir;
+    const auto out = dir.file("a.png").string();
+    const test::CliRun gl = test::runCli("render -n 20 --backend gl -o " + test::shellQuote(out));
+    if (gl.status != 0) GTEST_SKIP() << "no OpenGL here: " << gl.output;
+    const std::size_t at = gl.output.find(", gl: ");
+    ASSERT_NE(at, std::string::npos) << gl.output;
+    std::string renderer = gl.output.substr(at + 6);
+    for (char& c : renderer) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    const bool software = renderer.find("llvmpipe") != std::string::npos || renderer.find("softpipe") != std::string::npos ||
+                          renderer.find("swrast") != std::string::npos;
+    const test::CliRun a = test::runCli("render -n 20 --backend auto -o " + test::shellQuote(out));
+    ASSERT_EQ(a.status, 0) << a.output;
+    if (software) {
+        EXPECT_NE(a.output.find("HD, cpu)"), std::string::npos) << a.output;
+        EXPECT_NE(a.output.find("is a software rasterizer, slower than the CPU renderer; using the CPU renderer"), std::string::npos) << a.output;
+    } else {
+        EXPECT_NE(a.output.find(", gl: "), std::string::npos) << a.output;
+    }
+    const test::CliRun sliced = test::runCli("render -n 20 --backend auto --gpu-slicing -o " + test::shellQuote(out));
+    ASSERT_EQ(sliced.status, 0) << sliced.output;
+    EXPECT_NE(sliced.output.find(", gl: "), std::string::npos) << "--gpu-slicing asks for OpenGL's shaders: " << sliced.output;
+}
+
+}  // namespace
+}  // namespace vol

@@ -3,6 +3,7 @@
 // frame list (scene/frame_list.h) into a target of its own and gives the picture back. The commands
 // choose one by name from this registry ("cpu", "gl" where built with OpenGL, and any a program or test
 // registers), so that backend names and build options are spoken of here and in the backends alone.
+#include <cctype>
 #include <functional>
 #include <memory>
 #include <string>
@@ -25,6 +26,9 @@ public:
     virtual std::string tag() const = 0;
     /// Whether the backend samples volumes in its shaders (FrameOptions::volumeSlicing asked of it).
     virtual bool slicesVolumes() const { return false; }
+    /// Whether it runs on the processor as a software rasterizer (OpenGL on Mesa llvmpipe): slower than
+    /// the CPU renderer, which `auto` then prefers.
+    virtual bool emulated() const { return false; }
     /// Draws a frame list into the backend's target (of the size it was made with), finished: what a
     /// frame costs, for benchmarks.
     virtual void draw(const FrameList& frame) = 0;
@@ -51,5 +55,17 @@ void registerBackend(BackendEntry entry);
 /// The backend of a name drawing width x height pictures; nullptr with `why` set when the name is
 /// unknown or the backend cannot start here.
 std::unique_ptr<FrameBackend> makeBackend(std::string_view name, int width, int height, std::string& why);
+/// `auto`: the first backend other than cpu that starts here and is not emulated (or, with
+/// `shaderSlicing`, the first that samples volumes in its shaders, emulated or not), else cpu; `why`
+/// says why cpu was taken when another was there.
+std::unique_ptr<FrameBackend> makeAutoBackend(int width, int height, bool shaderSlicing, std::string& why);
+/// Whether an OpenGL renderer string names a software rasterizer (llvmpipe, softpipe, swrast, ...).
+inline bool softwareRasterizer(std::string_view glRenderer) {
+    std::string s(glRenderer);
+    for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    for (const char* name : {"llvmpipe", "softpipe", "swrast", "software rasterizer", "swiftshader"})
+        if (s.find(name) != std::string::npos) return true;
+    return false;
+}
 
 }  // namespace vol

@@ -66,4 +66,22 @@ std::unique_ptr<FrameBackend> makeBackend(std::string_view name, int width, int 
     return e->make(width, height, why);
 }
 
+std::unique_ptr<FrameBackend> makeAutoBackend(int width, int height, bool shaderSlicing, std::string& why) {
+    std::vector<std::string> others;
+    for (const BackendEntry& e : backends())
+        if (e.name != "cpu") others.push_back(e.name);
+    for (const std::string& name : others) {
+        std::string failed;
+        auto b = makeBackend(name, width, height, failed);
+        if (!b) {
+            why += (why.empty() ? "" : "; ") + name + ": " + failed;
+            continue;
+        }
+        if (shaderSlicing ? b->slicesVolumes() : !b->emulated()) return b;
+        why += (why.empty() ? "" : "; ") + b->tag() + (b->emulated() ? " is a software rasterizer, slower than the CPU renderer" : " does not slice volumes in shaders");
+    }
+    return makeBackend("cpu", width, height, why);
+}
+
+
 }  // namespace vol

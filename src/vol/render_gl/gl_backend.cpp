@@ -19,6 +19,7 @@ public:
     std::string title() const override { return "OpenGL: " + context_->info().renderer; }
     std::string tag() const override { return "gl: " + context_->info().renderer; }
     bool slicesVolumes() const override { return true; }
+    bool emulated() const override { return softwareRasterizer(context_->info().renderer); }
     void draw(const FrameList& frame) override {
         renderer_->draw(frame, target_->viewport());
         glFinish();
