@@ -7,7 +7,6 @@
 #include <chrono>
 #include <ctime>
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
@@ -43,13 +42,7 @@ double peakRssMiB() {
     return static_cast<double>(u.ru_maxrss) / 1024.0;
 }
 
-std::string cpuName() {
-    std::ifstream in("/proc/cpuinfo");
-    std::string line;
-    while (std::getline(in, line))
-        if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
-    return "unknown CPU";
-}
+std::string cpuName() { return processorName(); }
 
 float protocolGlyphSize(std::size_t n) {
     if (n <= 1000) return 0.04f;
@@ -229,7 +222,7 @@ void measurePath(Figures& f, FrameBackend& drawer, Scene& scene, GlyphResources&
     std::vector<double> nav, hd, settle;
     std::size_t mostSliced = 0;
     auto countLevels = [&] {
-        if (frame.counts.stacks + frame.counts.volumes < mostSliced && mostSliced > 0) return;
+        if (frame.counts.stacks + frame.counts.volumes < mostSliced) return;
         mostSliced = frame.counts.stacks + frame.counts.volumes;
         f.impostors = frame.counts.impostors, f.stacks = frame.counts.stacks, f.volumes = frame.counts.volumes, f.culled = frame.counts.culled;
     };

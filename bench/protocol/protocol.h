@@ -64,7 +64,7 @@ struct VtkReference {
 inline constexpr VtkReference kVtkReference[] = {{1000, 4.2}, {5000, 0.75}};
 
 double peakRssMiB();
-std::string cpuName();
+std::string cpuName();  // backend/backend.h's processorName()
 
 /// The protocol's glyph size for N glyphs: 0.04 up to 1000, then 0.04 (1000 / N)^(1/3).
 float protocolGlyphSize(std::size_t n);

@@ -59,6 +59,8 @@ std::unique_ptr<FrameBackend> makeBackend(std::string_view name, int width, int 
 /// `shaderSlicing`, the first that samples volumes in its shaders, emulated or not), else cpu; `why`
 /// says why cpu was taken when another was there.
 std::unique_ptr<FrameBackend> makeAutoBackend(int width, int height, bool shaderSlicing, std::string& why);
+/// The processor's model name (/proc/cpuinfo), for figures: "AMD EPYC"; "unknown CPU" where not found.
+std::string processorName();
 /// Whether an OpenGL renderer string names a software rasterizer (llvmpipe, softpipe, swrast, ...).
 inline bool softwareRasterizer(std::string_view glRenderer) {
     std::string s(glRenderer);

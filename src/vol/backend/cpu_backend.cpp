@@ -6,9 +6,7 @@
 
 namespace vol {
 
-namespace {
-
-std::string cpuModel() {
+std::string processorName() {
     std::ifstream in("/proc/cpuinfo");
     std::string line;
     while (std::getline(in, line))
@@ -16,11 +14,13 @@ std::string cpuModel() {
     return "unknown CPU";
 }
 
+namespace {
+
 class CpuBackend final : public FrameBackend {
 public:
     CpuBackend(int w, int h) : target_(w, h), image_(w, h) {}
     std::string_view name() const override { return "cpu"; }
-    std::string title() const override { return "CPU renderer (" + cpuModel() + ")"; }
+    std::string title() const override { return "CPU renderer (" + processorName() + ")"; }
     std::string tag() const override { return "cpu"; }
     void draw(const FrameList& frame) override {
         target_.clear();

@@ -206,13 +206,10 @@ private:
     FrameItem slicedItem(const Candidate& c);
 };
 
-// The level of detail of a visible glyph whose cube is `side` pixels wide.
+// The level of detail of a visible glyph whose cube is `side` pixels wide, too large for an impostor
+// (cull() makes those).
 void FrameBuilder::chooseLevel(Candidate& c, const GlyphPlace& g, float side) const {
-    if (lod.impostorPixels > 0.0f && side < lod.impostorPixels) {
-        c.kind = DrawKind::Impostor;
-        c.level = sizeIndex(impostorSizeFor(side));
-        c.dense = static_cast<std::uint32_t>((static_cast<std::size_t>(g.shape) * t.rotations.size() + g.rotation) * kImpostorSizes.size() + c.level);
-    } else if (hd) {
+    if (hd) {
         const glm::vec3 dir = glyphDirection(g);
         const float extent = side * supportExtent(dir);  // the glyph's depth extent, pixels
         const int planes = prefs.slicing.planes;
@@ -250,8 +247,8 @@ void FrameBuilder::cull() {
     const glm::vec3 e = eye, forward = fwd, r = right, u = up;
     const float width = W, height = H, orthoPixels = 0.5f * H / cam.halfHeight(), perspective = cam.perspectiveScale();
     const float shiftX = cam.screenShift * 0.5f * H, shiftY = cam.screenShiftY * 0.5f * H;
-    const bool orthographic = ortho, impostorsOnly = lod.impostorPixels > 0.0f && !o.clip;
-    const float impostorPixels = lod.impostorPixels;
+    const bool orthographic = ortho;
+    const float impostorPixels = lod.impostorPixels;  // 0: none
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 8192), [&](const tbb::blocked_range<std::size_t>& range) {
         for (std::size_t i = range.begin(); i != range.end(); ++i) {
             const auto gi = static_cast<std::uint32_t>(subset ? subset[i] : i);
@@ -285,16 +282,16 @@ void FrameBuilder::cull() {
             }
             visible[i] = 1;
             const float side = 2.0f * g.halfSize * ppu;  // the glyph's cube, pixels
-            if (impostorsOnly && side < impostorPixels) {  // the common far case, without a call
+            if (side < impostorPixels) {  // far: an impostor (the common case, without a call)
+                if (o.clip && !o.clip->contains(g.centre)) {
+                    visible[i] = 0;  // another box's to draw
+                    continue;
+                }
                 c.kind = DrawKind::Impostor;
                 c.level = sizeIndex(impostorSizeFor(side));
                 c.dense = static_cast<std::uint32_t>((static_cast<std::size_t>(g.shape) * t.rotations.size() + g.rotation) * kImpostorSizes.size() + c.level);
             } else {
                 chooseLevel(c, g, side);
-                if (o.clip && c.kind == DrawKind::Impostor && !o.clip->contains(g.centre)) {
-                    visible[i] = 0;  // another box's to draw
-                    continue;
-                }
             }
             keys[i] = orderedBits(-(orthographic ? depth : glm::length(rel)));
             cand[i] = c;
