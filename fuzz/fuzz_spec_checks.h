@@ -18,7 +18,7 @@
 #include "vol/data/scale.h"
 #include "vol/data/time.h"
 #include "vol/io/head_tracking.h"
-#include "vol/scene/walls.h"
+#include "vol/scene/camera/walls.h"
 
 namespace vol::fuzz {
 

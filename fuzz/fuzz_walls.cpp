@@ -1,4 +1,4 @@
-// libFuzzer target: parseDisplayConfig (display walls in JSON, src/vol/scene/walls.h) over arbitrary
+// libFuzzer target: parseDisplayConfig (display walls in JSON, src/vol/scene/camera/walls.h) over arbitrary
 // bytes (fuzz_spec_checks.h). Bad input must end in vol::InputError naming the file, never a crash, a
 // hang or another exception; a configuration that parses gives every wall a camera that sees its centre.
 #include <cstddef>

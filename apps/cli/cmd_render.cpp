@@ -26,10 +26,10 @@
 #include "vol/base/text.h"
 #include "vol/backend/backend.h"
 #include "vol/io/png.h"
-#include "vol/scene/stereo.h"
+#include "vol/scene/camera/stereo.h"
 #include "vol/render_cpu/cpu_renderer.h"
 #include "vol/render_cpu/software_renderer.h"
-#include "vol/scene/clusters.h"
+#include "vol/scene/cluster/clusters.h"
 #include "vol/scene/picking.h"
 #ifdef VOL_HAVE_MPI
 #include "vol/dist/icet_compositor.h"

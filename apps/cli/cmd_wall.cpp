@@ -1,4 +1,4 @@
-// `volumetrics wall`: one picture per display wall (scene/walls.h), each through the off-axis frustum
+// `volumetrics wall`: one picture per display wall (scene/camera/walls.h), each through the off-axis frustum
 // of the wall as the head sees it, so that the walls of a CAVE join without a seam. Under mpirun each
 // rank draws its walls (wall i on rank i mod K): rank 0 reads the head position of each frame (from
 // --head, a file or a UDP stream) and broadcasts it, and every rank waits for the others (a barrier,
@@ -21,9 +21,9 @@
 #include "vol/io/head_tracking.h"
 #include "vol/io/png.h"
 #include "vol/render_cpu/cpu_renderer.h"
-#include "vol/scene/clusters.h"
-#include "vol/scene/frame_list.h"
-#include "vol/scene/walls.h"
+#include "vol/scene/cluster/clusters.h"
+#include "vol/scene/frame/frame_list.h"
+#include "vol/scene/camera/walls.h"
 #ifdef VOL_HAVE_MPI
 #include "vol/dist/session.h"
 #endif

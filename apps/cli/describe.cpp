@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "vol/base/text.h"
-#include "vol/scene/clusters.h"
+#include "vol/scene/cluster/clusters.h"
 
 namespace vol::cli {
 

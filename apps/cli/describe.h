@@ -6,7 +6,7 @@
 #include <string>
 
 #include "scene_options.h"
-#include "vol/scene/frame_list.h"
+#include "vol/scene/frame/frame_list.h"
 
 namespace vol::cli {
 

@@ -52,7 +52,7 @@ CLI::Option* addCompositeOption(CLI::App& cmd, std::string& value);
 void requireMpiFor(const CLI::Option* option);
 
 #ifdef VOL_HAVE_MPI
-/// Sort-last rendering across the ranks: each frame splits the glyphs (scene/kd_split.h), draws this
+/// Sort-last rendering across the ranks: each frame splits the glyphs (scene/frame/kd_split.h), draws this
 /// rank's part (CPU renderer, or OpenGL when given one with its context current), composites with IceT
 /// front to back to rank 0, which draws the overlay (CPU renderer).
 class SortLastRenderer {

@@ -7,7 +7,7 @@
 #include "vol/base/progress.h"
 #include "vol/base/text.h"
 #include "vol/mapping/glyph_instance.h"
-#include "vol/scene/plot_overlay.h"
+#include "vol/scene/overlay/plot_overlay.h"
 #include "vol/scene/plot_scene.h"
 #include "vol/base/standard_streams.h"
 

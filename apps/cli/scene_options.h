@@ -10,10 +10,10 @@
 #include "vol/data/normalize.h"
 #include "vol/data/scale.h"
 #include "vol/mapping/instances.h"
-#include "vol/scene/camera.h"
-#include "vol/scene/guides.h"
+#include "vol/scene/camera/camera.h"
+#include "vol/scene/overlay/guides.h"
 #include "vol/scene/scene.h"
-#include "vol/scene/stereo.h"
+#include "vol/scene/camera/stereo.h"
 
 namespace vol::cli {
 
@@ -55,7 +55,7 @@ struct SceneOptions {
     // Finding records (DESIGN 11)
     std::string where;                      // --where EXPR (data/filter.h): records not matching are not drawn; "" = all
     std::string highlight;                  // --highlight EXPR: matching records highlighted, the rest dimmed; "" = none
-    // Cluster glyphs (scene/clusters.h)
+    // Cluster glyphs (scene/cluster/clusters.h)
     std::string cluster;                    // --cluster k-means:K[:DIMS] | COLUMN; "" = none
     std::uint64_t clusterSeed = 1;          // --cluster-seed
 };

@@ -19,7 +19,7 @@
 #include "vol/io/png.h"
 #include "vol/mapping/glyph_instance.h"
 #include "vol/render_cpu/software_renderer.h"
-#include "vol/scene/plot_overlay.h"
+#include "vol/scene/overlay/plot_overlay.h"
 #include "vol/scene/plot_scene.h"
 
 namespace vol::viewer {

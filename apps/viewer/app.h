@@ -20,7 +20,7 @@
 #include "vol/mapping/mapping.h"
 #include "vol/render_gl/gl_renderer.h"
 #include "vol/render_gl/render_target.h"
-#include "vol/scene/glyph_resources.h"
+#include "vol/scene/frame/glyph_resources.h"
 #include "vol/scene/picking.h"
 
 namespace vol::viewer {

@@ -15,7 +15,7 @@
 #include "vol/base/error.h"
 #include "vol/base/text.h"
 #include "vol/data/filter.h"
-#include "vol/scene/ticks.h"
+#include "vol/scene/overlay/ticks.h"
 
 namespace vol::viewer {
 

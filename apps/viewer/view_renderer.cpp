@@ -1,7 +1,7 @@
 #include "view_renderer.h"
 
 #include "vol/render_cpu/software_renderer.h"
-#include "vol/scene/plot_overlay.h"
+#include "vol/scene/overlay/plot_overlay.h"
 
 #include <epoxy/gl.h>
 

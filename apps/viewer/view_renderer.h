@@ -20,8 +20,8 @@
 
 #include "vol/render_cpu/cpu_renderer.h"
 #include "vol/render_gl/gl_renderer.h"
-#include "vol/scene/frame_list.h"
-#include "vol/scene/stereo.h"
+#include "vol/scene/frame/frame_list.h"
+#include "vol/scene/camera/stereo.h"
 
 namespace vol::viewer {
 

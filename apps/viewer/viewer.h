@@ -13,10 +13,10 @@
 #include "vol/data/source.h"
 #include "vol/mapping/instances.h"
 #include "vol/mapping/mapping.h"
-#include "vol/scene/camera.h"
-#include "vol/scene/clusters.h"
+#include "vol/scene/camera/camera.h"
+#include "vol/scene/cluster/clusters.h"
 #include "vol/scene/scene.h"
-#include "vol/scene/stereo.h"
+#include "vol/scene/camera/stereo.h"
 
 namespace vol::viewer {
 
@@ -32,10 +32,10 @@ struct ViewerOptions {
     std::vector<std::uint8_t> keep;           // --where: per record of `table`, 0 = not drawn (counted); empty: all
     std::vector<std::uint8_t> highlight;      // --highlight: per record of `table`, 1 = highlighted, the rest dimmed; empty: none
     std::string whereText, highlightText;     // the expressions, for the account of records and the legend
-    std::optional<ClusterSpec> cluster;       // --cluster: records grouped into cluster glyphs (scene/clusters.h)
+    std::optional<ClusterSpec> cluster;       // --cluster: records grouped into cluster glyphs (scene/cluster/clusters.h)
     Camera camera;
-    StereoSettings stereo;               // the 3D view as a stereo pair (scene/stereo.h; the eyes in perspective)
-    bool frameCamera = true;             // the home camera is `camera` framed to the 3D view (its zoom multiplies; scene/plot_overlay.h)
+    StereoSettings stereo;               // the 3D view as a stereo pair (scene/camera/stereo.h; the eyes in perspective)
+    bool frameCamera = true;             // the home camera is `camera` framed to the 3D view (its zoom multiplies; scene/overlay/plot_overlay.h)
     int width = 1280, height = 800;      // window size
     std::string script;                  // a script file of synthesized input and checks (script.h)
     std::string screenshotDir = ".";     // where the screenshot key writes

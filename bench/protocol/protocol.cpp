@@ -16,7 +16,7 @@
 #include "vol/data/two_sphere.h"
 #include "vol/mapping/glyph_instance.h"
 #include "vol/backend/backend.h"
-#include "vol/scene/frame_list.h"
+#include "vol/scene/frame/frame_list.h"
 
 namespace vol::bench {
 

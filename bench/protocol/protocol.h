@@ -41,7 +41,7 @@
 #include <vector>
 
 #include "vol/glyphs/glyph_type.h"
-#include "vol/scene/camera.h"
+#include "vol/scene/camera/camera.h"
 #include "vol/scene/scene.h"
 
 namespace vol::bench {

@@ -41,10 +41,10 @@ add_library(vol_slicing STATIC slicing/slice_plane.cpp slicing/shading_volume.cp
 target_link_libraries(vol_slicing PUBLIC vol_volume glm::glm TBB::tbb PRIVATE vol_warnings)
 add_library(vol::slicing ALIAS vol_slicing)
 
-add_library(vol_scene STATIC scene/camera.cpp scene/stereo.cpp scene/scene.cpp scene/glyph_resources.cpp scene/overlay.cpp scene/picking.cpp
-                              scene/impostor.cpp scene/depth_sort.cpp scene/frame_list.cpp scene/frame_interleave.cpp scene/text.cpp scene/ticks.cpp
-                              scene/sprites.cpp scene/guides.cpp scene/plot_overlay.cpp scene/plot_scene.cpp
-                              scene/clusters.cpp scene/walls.cpp scene/kd_split.cpp)
+add_library(vol_scene STATIC scene/camera/camera.cpp scene/camera/stereo.cpp scene/scene.cpp scene/frame/glyph_resources.cpp scene/overlay/overlay.cpp scene/picking.cpp
+                              scene/frame/impostor.cpp scene/frame/depth_sort.cpp scene/frame/frame_list.cpp scene/frame/frame_interleave.cpp scene/overlay/text.cpp scene/overlay/ticks.cpp
+                              scene/overlay/sprites.cpp scene/overlay/guides.cpp scene/overlay/plot_overlay.cpp scene/plot_scene.cpp
+                              scene/cluster/clusters.cpp scene/camera/walls.cpp scene/frame/kd_split.cpp)
 # Text for axes and legends: FreeType (Debian libfreetype-dev) and DejaVu Sans (fonts-dejavu-core).
 find_package(Freetype REQUIRED)
 target_link_libraries(vol_scene PUBLIC vol_mapping vol_slicing PRIVATE Freetype::Freetype nlohmann_json::nlohmann_json vol_warnings)

@@ -12,7 +12,7 @@
 #include "vol/audio/tone.h"
 #include "vol/audio/wav.h"
 #include "vol/base/error.h"
-#include "vol/scene/camera.h"
+#include "vol/scene/camera/camera.h"
 #include "support/paths.h"
 
 namespace vol {

@@ -1,4 +1,4 @@
-// Cluster glyphs (scene/clusters.h): generated data with known clusters is grouped back into them;
+// Cluster glyphs (scene/cluster/clusters.h): generated data with known clusters is grouped back into them;
 // each group's glyph sits at its members' mean and holds their cubes; from afar the members are not
 // drawn (the picture is that of the cluster glyphs alone), from inside a cluster glyph its members
 // show and its shell does not; picking a cluster glyph names the group.
@@ -14,10 +14,10 @@
 #include "vol/base/error.h"
 #include "vol/data/csv_reader.h"
 #include "vol/render_cpu/cpu_renderer.h"
-#include "vol/scene/clusters.h"
-#include "vol/scene/frame_list.h"
+#include "vol/scene/cluster/clusters.h"
+#include "vol/scene/frame/frame_list.h"
 #include "vol/scene/picking.h"
-#include "vol/scene/plot_overlay.h"
+#include "vol/scene/overlay/plot_overlay.h"
 #include "vol/scene/plot_scene.h"
 
 namespace {

@@ -1,4 +1,4 @@
-// Sort-last rendering (scene/kd_split.h, render_cpu/sort_last.h): the k-d boxes tile space, hold about
+// Sort-last rendering (scene/frame/kd_split.h, render_cpu/sort_last.h): the k-d boxes tile space, hold about
 // equal shares of the glyphs and are ordered front to back for any eye; the parts' pictures, each cut
 // to its box and composited in that order, equal the picture of the whole, glyphs that straddle the
 // split planes included.

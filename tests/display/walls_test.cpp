@@ -1,4 +1,4 @@
-// Display walls (scene/walls.h): each wall's frustum passes through its corners as the head sees them;
+// Display walls (scene/camera/walls.h): each wall's frustum passes through its corners as the head sees them;
 // a glyph crossing the seam between two walls at right angles continues on the same pixel rows, with
 // no gap and no doubling; two coplanar walls side by side equal one wide wall's picture.
 #include <gtest/gtest.h>
@@ -8,8 +8,8 @@
 
 #include "vol/base/error.h"
 #include "vol/render_cpu/cpu_renderer.h"
-#include "vol/scene/frame_list.h"
-#include "vol/scene/walls.h"
+#include "vol/scene/frame/frame_list.h"
+#include "vol/scene/camera/walls.h"
 
 namespace vol {
 namespace {

@@ -16,8 +16,8 @@
 #include "vol/mapping/mapping.h"
 #include "vol/render_cpu/software_renderer.h"
 #include "vol/render_cpu/sort_last.h"
-#include "vol/scene/stereo.h"
-#include "vol/scene/walls.h"
+#include "vol/scene/camera/stereo.h"
+#include "vol/scene/camera/walls.h"
 #include "vol/render_gl/egl_context.h"
 #include "vol/render_gl/gl_renderer.h"
 #include "vol/render_gl/detail/residency.h"
@@ -246,7 +246,7 @@ TEST_F(GlRenderer, StereoEyesMatchCpu) {
     EXPECT_FALSE(test::compareImages(left, right, kTolerance).within(kTolerance));
 }
 
-// A wall's off-axis frustum (both image shifts, scene/walls.h) draws the same in both renderers.
+// A wall's off-axis frustum (both image shifts, scene/camera/walls.h) draws the same in both renderers.
 TEST_F(GlRenderer, WallFrustaMatchCpu) {
     TestScene t = makeScene(200, "hourglass");
     const DisplayConfig c = parseDisplayConfig(R"({"walls": [

@@ -12,7 +12,7 @@
 #include "vol/render_cpu/cpu_renderer.h"
 #include "vol/render_gl/egl_context.h"
 #include "vol/render_gl/gl_renderer.h"
-#include "vol/scene/plot_overlay.h"
+#include "vol/scene/overlay/plot_overlay.h"
 #include "vol/scene/plot_scene.h"
 #include "support/paths.h"
 

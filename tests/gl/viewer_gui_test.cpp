@@ -30,7 +30,7 @@
 #include "vol/render_gl/egl_context.h"
 #include "vol/render_cpu/software_renderer.h"
 #include "vol/scene/picking.h"
-#include "vol/scene/stereo.h"
+#include "vol/scene/camera/stereo.h"
 #include "support/paths.h"
 
 namespace vol::viewer {

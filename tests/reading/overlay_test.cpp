@@ -7,9 +7,9 @@
 
 #include "reading_test_util.h"
 #include "vol/render_cpu/cpu_renderer.h"
-#include "vol/scene/plot_overlay.h"
+#include "vol/scene/overlay/plot_overlay.h"
 #include "vol/scene/plot_scene.h"
-#include "vol/scene/text.h"
+#include "vol/scene/overlay/text.h"
 
 namespace vol {
 namespace {

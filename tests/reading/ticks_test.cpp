@@ -5,7 +5,7 @@
 
 #include "reading_test_util.h"
 #include "vol/data/time.h"
-#include "vol/scene/ticks.h"
+#include "vol/scene/overlay/ticks.h"
 
 namespace vol {
 namespace {

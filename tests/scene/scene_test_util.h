@@ -8,7 +8,7 @@
 #include "vol/data/two_sphere.h"
 #include "vol/mapping/glyph_instance.h"
 #include "vol/mapping/mapping.h"
-#include "vol/scene/camera.h"
+#include "vol/scene/camera/camera.h"
 #include "vol/scene/scene.h"
 
 namespace vol::test {

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "vol/audio/tone.h"
-#include "vol/scene/camera.h"
+#include "vol/scene/camera/camera.h"
 #include "vol/scene/scene.h"
 
 namespace vol::audio {

@@ -1,6 +1,6 @@
 #pragma once
 // Drawing backends by name (DESIGN 10, STYLE: ImGui's small backends): every backend draws the same
-// frame list (scene/frame_list.h) into a target of its own and gives the picture back. The commands
+// frame list (scene/frame/frame_list.h) into a target of its own and gives the picture back. The commands
 // choose one by name from this registry ("cpu", "gl" where built with OpenGL, and any a program or test
 // registers), so that backend names and build options are spoken of here and in the backends alone.
 #include <cctype>
@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "vol/base/image.h"
-#include "vol/scene/frame_list.h"
+#include "vol/scene/frame/frame_list.h"
 
 namespace vol {
 

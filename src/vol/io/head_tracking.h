@@ -1,5 +1,5 @@
 #pragma once
-// Head positions for display walls (scene/walls.h), in room coordinates, from a file or a UDP stream.
+// Head positions for display walls (scene/camera/walls.h), in room coordinates, from a file or a UDP stream.
 //
 // The format, the same for both: one position a line (or a datagram), "X Y Z" or "X,Y,Z", three
 // finite numbers within +-1000 room units; in a file, blank lines and lines starting with '#' are

@@ -9,7 +9,7 @@
 
 namespace vol {
 
-/// The record of a glyph that stands for no single record (a cluster glyph, scene/clusters.h).
+/// The record of a glyph that stands for no single record (a cluster glyph, scene/cluster/clusters.h).
 inline constexpr std::uint32_t kNoRecord = UINT32_MAX;
 
 struct GlyphInstance {

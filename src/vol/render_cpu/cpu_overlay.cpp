@@ -1,5 +1,5 @@
 // The CPU backend's sprites: each premultiplied RGBA8 texel "over" the pixel it covers, last, over
-// the glyphs (scene/sprites.h).
+// the glyphs (scene/overlay/sprites.h).
 #include <tbb/parallel_for.h>
 
 #include <algorithm>

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "vol/base/image.h"
-#include "vol/scene/frame_list.h"
+#include "vol/scene/frame/frame_list.h"
 
 namespace vol {
 

@@ -1,6 +1,6 @@
 #pragma once
 // The CPU reference renderer in one call (DESIGN 6): builds the frame list of a scene
-// (scene/frame_list.h) and draws it with the CPU backend (render_cpu/cpu_renderer.h) into an 8-bit
+// (scene/frame/frame_list.h) and draws it with the CPU backend (render_cpu/cpu_renderer.h) into an 8-bit
 // image: a white grid on the xy, xz and yz planes and labelled axes on black, glyphs composited back
 // to front with premultiplied "over".
 #include <cstdint>
@@ -8,9 +8,9 @@
 
 #include "vol/base/image.h"
 #include "vol/render_cpu/cpu_renderer.h"
-#include "vol/scene/camera.h"
-#include "vol/scene/frame_list.h"
-#include "vol/scene/glyph_resources.h"
+#include "vol/scene/camera/camera.h"
+#include "vol/scene/frame/frame_list.h"
+#include "vol/scene/frame/glyph_resources.h"
 #include "vol/scene/scene.h"
 
 namespace vol {

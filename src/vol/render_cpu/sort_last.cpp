@@ -4,7 +4,7 @@
 #include <tbb/parallel_for.h>
 
 #include "vol/base/assert.h"
-#include "vol/scene/plot_overlay.h"
+#include "vol/scene/overlay/plot_overlay.h"
 
 namespace vol {
 

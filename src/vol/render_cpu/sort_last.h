@@ -1,14 +1,14 @@
 #pragma once
 // Sort-last rendering with the CPU backend (DESIGN 12): the scene's glyphs split among K parts by a
-// k-d split (scene/kd_split.h); each part is drawn into premultiplied RGBA, clipped to its box; the
+// k-d split (scene/frame/kd_split.h); each part is drawn into premultiplied RGBA, clipped to its box; the
 // parts' pictures, composited front to back in the split's visibility order, are the picture of the
 // whole; the overlay (labels, legend) is drawn over the composite. The compositing itself is the
 // caller's: IceT across MPI ranks (dist/), or compositeUnder() here in one process (tests).
 #include <span>
 
 #include "vol/render_cpu/cpu_renderer.h"
-#include "vol/scene/frame_list.h"
-#include "vol/scene/kd_split.h"
+#include "vol/scene/frame/frame_list.h"
+#include "vol/scene/frame/kd_split.h"
 
 namespace vol {
 

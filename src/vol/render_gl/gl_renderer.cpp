@@ -523,7 +523,7 @@ glm::mat4 viewProjection(const Camera& camera, int width, int height) {
         rw = glm::vec4(fwd, -glm::dot(eye, fwd));
     }
     rx += rw * (camera.screenShift * aspect);  // a stereo eye's shifted frustum (Camera::project adds it to x)
-    ry += rw * camera.screenShiftY;            // a wall's frustum (scene/walls.h)
+    ry += rw * camera.screenShiftY;            // a wall's frustum (scene/camera/walls.h)
     glm::mat4 m;  // glm is column-major: m[column][row]
     for (int c = 0; c < 4; ++c) m[c] = glm::vec4(rx[c], ry[c], rz[c], rw[c]);
     return m;

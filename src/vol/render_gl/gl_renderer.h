@@ -24,9 +24,9 @@
 
 #include "vol/base/image.h"
 #include "vol/render_gl/render_target.h"
-#include "vol/scene/camera.h"
-#include "vol/scene/frame_list.h"
-#include "vol/scene/glyph_resources.h"
+#include "vol/scene/camera/camera.h"
+#include "vol/scene/frame/frame_list.h"
+#include "vol/scene/frame/glyph_resources.h"
 #include "vol/scene/scene.h"
 
 namespace vol::gl {

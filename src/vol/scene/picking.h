@@ -5,8 +5,8 @@
 #include <glm/vec2.hpp>
 #include <optional>
 
-#include "vol/scene/camera.h"
-#include "vol/scene/glyph_resources.h"
+#include "vol/scene/camera/camera.h"
+#include "vol/scene/frame/glyph_resources.h"
 #include "vol/scene/scene.h"
 
 namespace vol {

@@ -13,8 +13,8 @@
 #include "vol/data/normalize.h"
 #include "vol/data/scale.h"
 #include "vol/mapping/instances.h"
-#include "vol/scene/clusters.h"
-#include "vol/scene/guides.h"
+#include "vol/scene/cluster/clusters.h"
+#include "vol/scene/overlay/guides.h"
 #include "vol/scene/scene.h"
 
 namespace vol {
@@ -27,7 +27,7 @@ struct PlotOptions {
     std::span<const std::uint8_t> highlight;  // per record, 1 = highlighted (the others dimmed); empty = none
     std::string highlightText;                // what the legend says the highlight is
     std::string filterText;                   // what the notes say the filter is
-    const ClusterSpec* cluster = nullptr;     // group the records into cluster glyphs (scene/clusters.h); null: none
+    const ClusterSpec* cluster = nullptr;     // group the records into cluster glyphs (scene/cluster/clusters.h); null: none
 };
 
 /// What a plot scene was made from: the transforms and normalized values of the columns, and what

@@ -83,9 +83,9 @@ struct Scene {
     const GlyphType* type = nullptr;
     std::vector<GlyphInstance> glyphs;
     ScenePreferences prefs;
-    std::shared_ptr<const PlotGuides> guides;  // axis titles, ticks and the legend (scene/guides.h); null: plain X, Y, Z axes
+    std::shared_ptr<const PlotGuides> guides;  // axis titles, ticks and the legend (scene/overlay/guides.h); null: plain X, Y, Z axes
     std::vector<std::uint8_t> marks;           // GlyphMark bits per glyph; empty: none
-    std::shared_ptr<const ClusterSet> clusters;  // the groups of the cluster glyphs (scene/clusters.h); null: none
+    std::shared_ptr<const ClusterSet> clusters;  // the groups of the cluster glyphs (scene/cluster/clusters.h); null: none
 };
 
 /// Where one glyph sits: world = centre + halfSize * rotation * g for glyph point g in [-1,1]^3.

@@ -5,7 +5,7 @@
 #include <glm/geometric.hpp>
 
 #include "vol/base/assert.h"
-#include "vol/scene/frame_list.h"
+#include "vol/scene/frame/frame_list.h"
 #include "vol/scene/shading.h"
 #include "vol/slicing/slice_plane.h"
 

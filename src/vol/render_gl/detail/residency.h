@@ -16,7 +16,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "vol/scene/impostor.h"
+#include "vol/scene/frame/impostor.h"
 #include "vol/slicing/shading_volume.h"
 #include "vol/slicing/slicer.h"
 

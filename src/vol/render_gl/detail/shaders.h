@@ -8,7 +8,7 @@
 // fragment block, and per-fragment work is what bounds its frame rate.
 #include <string>
 
-#include "vol/scene/impostor.h"
+#include "vol/scene/frame/impostor.h"
 #include "vol/scene/shading_source.h"
 
 namespace vol::gl::detail {

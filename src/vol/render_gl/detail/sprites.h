@@ -1,12 +1,12 @@
 #pragma once
-// The OpenGL backend's sprites (scene/sprites.h): every sprite of a frame in one draw, six vertices
+// The OpenGL backend's sprites (scene/overlay/sprites.h): every sprite of a frame in one draw, six vertices
 // each made by the vertex shader from a record (no vertex buffer, no instancing), the fragment shader
 // reading the sprite's texel at its whole-pixel position, so the pixels are the CPU backend's.
 #include <epoxy/gl.h>
 
 #include <cstdint>
 
-#include "vol/scene/sprites.h"
+#include "vol/scene/overlay/sprites.h"
 
 namespace vol::gl::detail {
 
