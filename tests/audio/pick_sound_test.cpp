@@ -8,7 +8,7 @@
 #include <fstream>
 
 #include "audio/signal.h"
-#include "robustness/cli_runner.h"
+#include "support/process.h"
 #include "vol/audio/tone.h"
 #include "vol/audio/wav.h"
 #include "vol/base/error.h"

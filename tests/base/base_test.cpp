@@ -11,6 +11,8 @@
 #include <fstream>
 #include <string>
 
+#include "support/errors.h"
+#include "support/temp_dir.h"
 #include "vol/base/atomic_file.h"
 #include "vol/base/error.h"
 #include "vol/base/image.h"
@@ -23,37 +25,11 @@
 namespace vol {
 namespace {
 
-std::string messageOf(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "(no InputError thrown)";
-}
+using test::messageOf;
 
-class TempDir {
-public:
-    TempDir() {
-        std::string t = (std::filesystem::temp_directory_path() / "vol-base-XXXXXX").string();
-        path_ = mkdtemp(t.data());
-    }
-    ~TempDir() { std::filesystem::remove_all(path_); }
-    std::string operator/(const std::string& n) const { return (path_ / n).string(); }
-    std::string file(const std::string& n, const std::string& content) const {
-        std::ofstream(path_ / n, std::ios::binary) << content;
-        return (path_ / n).string();
-    }
-    const std::filesystem::path& path() const { return path_; }
+using test::TempDir;
 
-private:
-    std::filesystem::path path_;
-};
-
-std::string readText(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using test::readFile;
 
 TEST(Validate, FiniteNumbersInRange) {
     const NumberRule zoom = rules::kZoom;
@@ -232,7 +208,7 @@ TEST(OutputPath, AReplacedFileKeepsItsModeAndALinkIsWrittenThrough) {
     std::filesystem::create_symlink("sub/target.png", dir / "link.png");
     writeBytesAtomically(dir / "link.png", std::string_view("through"));
     EXPECT_TRUE(std::filesystem::is_symlink(dir / "link.png"));
-    EXPECT_EQ(readText(target), "through");
+    EXPECT_EQ(readFile(target), "through");
     for (const auto& e : std::filesystem::directory_iterator(dir / "sub")) EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos);
     EXPECT_EQ(resolvedOutputPath(dir / "link.png"), std::filesystem::canonical(target));
     EXPECT_EQ(resolvedOutputPath(priv), priv);
@@ -240,7 +216,7 @@ TEST(OutputPath, AReplacedFileKeepsItsModeAndALinkIsWrittenThrough) {
     const std::string readOnly = dir.file("ro.png", "old");
     ASSERT_EQ(chmod(readOnly.c_str(), 0444), 0);
     writeBytesAtomically(readOnly, std::string_view("new"));
-    EXPECT_EQ(readText(readOnly), "new");
+    EXPECT_EQ(readFile(readOnly), "new");
     ASSERT_EQ(stat(readOnly.c_str(), &st), 0);
     EXPECT_EQ(st.st_mode & 0777, 0444u);
 }
@@ -259,7 +235,7 @@ TEST(OutputPath, AnSqliteDatabasesCompanionFilesAreInputsToo) {
     std::filesystem::create_directory_symlink(dir.path(), dir / "alias");
     EXPECT_NE(messageOf([&] { checkOutputPath(dir / "alias/d.db-wal"); }).find("wal file"), std::string::npos);
     EXPECT_THROW(writeBytesAtomically(db + "-wal", std::string_view("png")), InputError);
-    EXPECT_EQ(readText(db + "-wal"), "wal");
+    EXPECT_EQ(readFile(db + "-wal"), "wal");
     EXPECT_NO_THROW(checkOutputPath(db + "-other"));
     // through a link to the database: SQLite keeps its files beside the file itself
     clearRegisteredInputs();

@@ -12,7 +12,7 @@
 #include "protocol.h"
 #include "scene/scene_test_util.h"
 #include "support/cli_run.h"
-#include "support/core_test_util.h"
+#include "support/temp_dir.h"
 
 namespace vol {
 namespace {

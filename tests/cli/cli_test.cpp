@@ -11,7 +11,7 @@
 #include <string>
 
 #include "support/cli_run.h"
-#include "support/core_test_util.h"
+#include "support/temp_dir.h"
 #include "vol/io/png.h"
 #include "support/paths.h"
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "robustness/cli_runner.h"
+#include "support/process.h"
 
 using ::testing::HasSubstr;
 using ::testing::Not;

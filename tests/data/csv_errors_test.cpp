@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "support/core_test_util.h"
+#include "support/temp_dir.h"
 #include "vol/base/error.h"
 #include "vol/data/csv_reader.h"
 

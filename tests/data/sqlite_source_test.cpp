@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "support/core_test_util.h"
+#include "support/temp_dir.h"
 #include "vol/base/error.h"
 #include "vol/data/source.h"
 #include "vol/data/sqlite_source.h"

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "support/core_test_util.h"
+#include "support/temp_dir.h"
 #include "vol/base/error.h"
 #include "vol/data/column_builder.h"
 #include "vol/data/csv_reader.h"

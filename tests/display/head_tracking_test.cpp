@@ -11,7 +11,7 @@
 #include <cmath>
 #include <string>
 
-#include "support/core_test_util.h"
+#include "support/temp_dir.h"
 #include "vol/base/error.h"
 #include "vol/io/head_tracking.h"
 

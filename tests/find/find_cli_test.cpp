@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "robustness/cli_runner.h"
+#include "support/process.h"
 #include "vol/base/image.h"
 #include "vol/io/png.h"
 

@@ -22,7 +22,7 @@
 #include "viewer.h"
 #include <sqlite3.h>
 
-#include "support/core_test_util.h"
+#include "support/temp_dir.h"
 #include "vol/audio/spatial.h"
 #include "vol/base/error.h"
 #include "vol/base/limits.h"

@@ -5,7 +5,7 @@
 #include <cstring>
 #include <filesystem>
 
-#include "support/core_test_util.h"
+#include "support/temp_dir.h"
 #include "vol/base/error.h"
 #include "vol/io/png.h"
 

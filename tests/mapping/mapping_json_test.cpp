@@ -2,7 +2,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "support/core_test_util.h"
+#include "support/temp_dir.h"
 #include "vol/base/error.h"
 #include "vol/data/two_sphere.h"
 #include "vol/mapping/mapping.h"

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <string>
 
-#include "robustness/cli_runner.h"
+#include "support/process.h"
 #include "vol/base/error.h"
 #include "vol/data/csv_reader.h"
 #include "vol/data/source.h"

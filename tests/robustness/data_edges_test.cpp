@@ -7,7 +7,8 @@
 #include <cmath>
 #include <string>
 
-#include "robustness/cli_runner.h"
+#include "support/errors.h"
+#include "support/process.h"
 #include "robustness/sqlite_fixture.h"
 #include "vol/base/error.h"
 #include "vol/data/csv_reader.h"
@@ -24,14 +25,7 @@ using test::TempDir;
 
 void expectInputError(const CliResult& r, const std::string& expected) { test::expectInputRefused(r, expected, 2048); }
 
-std::string messageOf(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "(no InputError thrown)";
-}
+using test::messageOf;
 
 TEST(NumericEdges, AColumnSpanningTheWholeDoubleRangeNormalizes) {
     // max - min is past the largest double: every value used to become NaN (missing)

@@ -17,7 +17,7 @@
 #include <thread>
 #include <vector>
 
-#include "robustness/cli_runner.h"
+#include "support/process.h"
 #include "robustness/sqlite_fixture.h"
 
 namespace vol {

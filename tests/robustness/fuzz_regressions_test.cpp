@@ -14,7 +14,7 @@
 #include "fuzz_checks.h"  // fuzz/: the same calls and invariants as the fuzz targets
 #include "fuzz_glyph_file_checks.h"
 #include "fuzz_spec_checks.h"
-#include "robustness/cli_runner.h"
+#include "support/process.h"
 #include "vol/base/error.h"
 #include "vol/data/csv_reader.h"
 #include "vol/data/normalize.h"

@@ -12,7 +12,7 @@
 #include <string>
 #include <thread>
 
-#include "robustness/cli_runner.h"
+#include "support/process.h"
 #include "robustness/sqlite_fixture.h"
 
 namespace vol {

@@ -10,7 +10,8 @@
 #include <string>
 #include <thread>
 
-#include "robustness/cli_runner.h"
+#include "support/errors.h"
+#include "support/process.h"
 #include "vol/base/error.h"
 #include "vol/base/limits.h"
 #include "vol/data/csv_reader.h"
@@ -22,14 +23,7 @@ namespace {
 
 using test::runCli;
 
-std::string messageOf(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "(no InputError thrown)";
-}
+using test::messageOf;
 
 class Postgres : public ::testing::Test {
 protected:

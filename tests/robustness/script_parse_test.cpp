@@ -9,8 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "support/errors.h"
 #include "fuzz_script_checks.h"
-#include "robustness/cli_runner.h"
+#include "support/process.h"
 #include "script_parse.h"
 #include "vol/base/error.h"
 #include "support/paths.h"
@@ -18,13 +19,8 @@
 namespace vol::viewer {
 namespace {
 
-std::string messageOf(const std::string& text) {
-    try {
-        parseScript(text, "t.script");
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "(no InputError thrown)";
+std::string scriptError(const std::string& text) {
+    return test::messageOf([&] { parseScript(text, "t.script"); });
 }
 
 TEST(ScriptParse, NumbersAreReadAndChecked) {
@@ -75,19 +71,19 @@ TEST(ScriptParse, EveryBadNumberNamesTheLineCommandAndArgument) {
     };
     for (const Case& c : cases) {
         SCOPED_TRACE(c.line);
-        const std::string m = messageOf("wait 1\n" + c.line + "\n");
+        const std::string m = scriptError("wait 1\n" + c.line + "\n");
         EXPECT_NE(m.find(c.expected), std::string::npos) << m;
     }
 }
 
 TEST(ScriptParse, MessagesStayShort) {
     // a 1 MB word: the message quotes its start and its size
-    const std::string m = messageOf("camera " + std::string(1u << 20, '7') + " 1 1\n");
+    const std::string m = scriptError("camera " + std::string(1u << 20, '7') + " 1 1\n");
     EXPECT_NE(m.find("t.script:1: camera: AZ: expected a finite number"), std::string::npos) << m.substr(0, 300);
     EXPECT_NE(m.find("(1048576 bytes)"), std::string::npos) << m.substr(0, 300);
     EXPECT_LT(m.size(), 300u);
-    EXPECT_EQ(messageOf("\x01\x02\n"), "t.script:1: unknown command \"\\x01\\x02\"");
-    EXPECT_NE(messageOf("type caf\xE9\n").find("t.script:1: invalid UTF-8 (byte 9 of the line is 0xE9)"), std::string::npos);
+    EXPECT_EQ(scriptError("\x01\x02\n"), "t.script:1: unknown command \"\\x01\\x02\"");
+    EXPECT_NE(scriptError("type caf\xE9\n").find("t.script:1: invalid UTF-8 (byte 9 of the line is 0xE9)"), std::string::npos);
 }
 
 std::vector<std::filesystem::path> inputs() {

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <string>
 
-#include "robustness/cli_runner.h"
+#include "support/process.h"
 
 namespace vol::test {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "robustness/cli_runner.h"
+#include "support/process.h"
 
 namespace vol {
 namespace {

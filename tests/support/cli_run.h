@@ -1,11 +1,10 @@
 #pragma once
-// Runs the volumetrics command line as a separate process: its exit status and what it printed.
-#include <sys/wait.h>
-
-#include <cstdio>
+// Runs a volumetrics command line through sh: its exit status and what it printed (stderr with
+// stdout). The process runner is support/process.h's.
 #include <filesystem>
 #include <string>
 #include "support/paths.h"
+#include "support/process.h"
 
 namespace vol::test {
 
@@ -30,18 +29,14 @@ inline std::string shellQuote(const std::string& s) {
     return q + "'";
 }
 
-/// A command line for sh, stderr with stdout.
+/// A command line for sh, stderr with stdout (a run past 15 minutes is killed and reads as status -1).
 inline CliRun runShell(const std::string& command) {
-    CliRun r;
-    const std::string cmd = command + " 2>&1";
-    std::FILE* p = ::popen(cmd.c_str(), "r");
-    if (!p) return r;
-    char buf[4096];
-    std::size_t n = 0;
-    while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
-    const int st = ::pclose(p);
-    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-    return r;
+    CliOptions o;
+    o.program = "/bin/sh";
+    o.mergeStderr = true;
+    o.timeoutSeconds = 900;
+    const CliResult r = runCli({"-c", command}, o);
+    return {r.signal || r.timedOut ? -1 : r.exitCode, r.out};
 }
 
 /// `volumetrics ARGS` (ARGS as sh reads them), stderr with stdout.

@@ -1,8 +1,9 @@
 #pragma once
-// Runs the built volumetrics executable as a child process for CLI-level robustness tests:
-// captures stdout and stderr, enforces a wall-clock limit (a hang is a failure, not a stuck test)
-// and reports the child's peak memory. It can also feed the child's stdin, add to its environment,
-// run it as an unprivileged user, give it a terminal for stderr, and signal it after a delay.
+// The tests' one process runner: runs a program (the built volumetrics executable, or sh for a command
+// line) as a child process, captures stdout and stderr, enforces a wall-clock limit (a hang is a
+// failure, not a stuck test) and reports the child's peak memory. It can also feed the child's stdin,
+// add to its environment, run it as an unprivileged user, give it a terminal for stderr, merge stderr
+// into stdout, and signal it after a delay.
 #include <fcntl.h>
 #include <grp.h>
 #include <pty.h>
@@ -25,6 +26,7 @@
 
 #include <gtest/gtest.h>
 #include "support/paths.h"
+#include "support/temp_dir.h"
 
 namespace vol::test {
 
@@ -61,6 +63,8 @@ struct CliOptions {
     bool closeStdout = false;        // the child starts with standard output closed
     bool closeStderr = false;        // ... standard error closed (nothing of it is captured)
     long long fileSizeLimit = -1;    // RLIMIT_FSIZE in bytes (ulimit -f), -1: unchanged
+    bool mergeStderr = false;        // stderr goes to the stdout pipe (out holds both, in order; err stays empty)
+    std::string program;             // the executable, "" for volumetricsBinary()
 };
 
 inline CliResult runCli(const std::vector<std::string>& args, const CliOptions& o) {
@@ -81,7 +85,7 @@ inline CliResult runCli(const std::vector<std::string>& args, const CliOptions& 
     if (pid == 0) {
         if (o.feedStdin) dup2(inPipe[0], 0);
         dup2(outPipe[1], 1);
-        dup2(o.stderrOnTerminal ? ptySlave : errPipe[1], 2);
+        dup2(o.stderrOnTerminal ? ptySlave : o.mergeStderr ? outPipe[1] : errPipe[1], 2);
         for (int fd : {outPipe[0], outPipe[1], errPipe[0], errPipe[1], inPipe[0], inPipe[1], ptyMaster, ptySlave})
             if (fd > 2) close(fd);
         if (!o.stdoutFile.empty()) {
@@ -100,7 +104,7 @@ inline CliResult runCli(const std::vector<std::string>& args, const CliOptions& 
             std::perror("setuid nobody");
             _exit(126);
         }
-        const std::string bin = volumetricsBinary();
+        const std::string bin = o.program.empty() ? volumetricsBinary() : o.program;
         std::vector<char*> argv;
         argv.push_back(const_cast<char*>(bin.c_str()));
         for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
@@ -203,41 +207,6 @@ inline std::thread writeFifoWhenRead(const std::string& fifo, std::string data, 
         }
         ::close(fd);
     });
-}
-
-/// A fresh, empty directory for one test's files (removed by the destructor).
-class TempDir {
-public:
-    explicit TempDir(const std::string& tag) {
-        std::string tmpl = (std::filesystem::temp_directory_path() / ("vol-" + tag + "-XXXXXX")).string();
-        path_ = mkdtemp(tmpl.data());
-    }
-    ~TempDir() {
-        std::error_code ec;
-        std::filesystem::remove_all(path_, ec);
-    }
-    const std::filesystem::path& path() const { return path_; }
-    std::string file(const std::string& name, const std::string& content) const {
-        const std::filesystem::path p = path_ / name;
-        std::ofstream(p, std::ios::binary) << content;
-        return p.string();
-    }
-    std::string operator/(const std::string& name) const { return (path_ / name).string(); }
-
-private:
-    std::filesystem::path path_;
-};
-
-inline std::string readFile(const std::filesystem::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-/// No temporary or partial output left beside an output file that must not exist.
-inline std::vector<std::string> filesIn(const std::filesystem::path& dir) {
-    std::vector<std::string> names;
-    for (const auto& e : std::filesystem::directory_iterator(dir)) names.push_back(e.path().filename().string());
-    return names;
 }
 
 }  // namespace vol::test
