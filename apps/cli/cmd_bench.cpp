@@ -152,20 +152,89 @@ void benchSortLast(dist::Session& session, const std::vector<std::size_t>& count
 
 std::string fps(double v) { return v >= 100 ? fmt::format("{:.0f}", v) : v >= 10 ? fmt::format("{:.1f}", v) : fmt::format("{:.2f}", v); }
 
+struct BenchOptions {
+    std::vector<std::size_t> counts{50, 250, 500, 1000, 10000, 100000, 1000000};
+    std::string backend = "all";
+    std::string glyph = "hourglass";
+    int frames = 5;
+    int width = 640, height = 480;
+    bool json = false, unshared = false, noLod = false;
+    std::string composite = "float";
+    std::string path = "overview", projection = "orthographic", stopPictures;
+};
+
+// What the table's figures are of: the machine, the protocol's settings, the path.
+void printIntro(const BenchOptions& o, const bench::Options& opts) {
+    fmt::print("Volumetrics bench: {} ({} hardware threads)\n", bench::cpuName(), std::thread::hardware_concurrency());
+    fmt::print("window {}x{}, volumes 128^3, 16 planes, 128x128 slice textures, 2sphere data, {} glyph, default mapping "
+               "(seed table H.1), {} frames per figure, levels of detail {}\n",
+               o.width, o.height, opts.type->name(), o.frames, o.noLod ? "off" : "on");
+    if (opts.path != bench::Path::Overview)
+        fmt::print("path {}, {}: {} frames navigating, then in HD; {} stops where HD settles\n", o.path,
+                   bench::projectionName(opts.projection), bench::kPathFrames, bench::kPathStops);
+}
+
+// One row of the table (and its header before the first): path figures, or the overview protocol's.
+void printFigures(const bench::Figures& fig, std::size_t n, bench::Path path, bool& header) {
+    const bench::Figures* f = &fig;
+    if (path != bench::Path::Overview) {
+        if (!header) {
+            header = true;
+            fmt::print("\n{}\n", f->renderer);
+            fmt::print("{:>8} | {:>8} {:>8} {:>8} | {:>8} {:>8} {:>8} | {:>9} | {:>9} {:>7} {:>7} {:>7} | {:>8}\n", "N", "nav p50", "nav p95",
+                       "nav max", "HD p50", "HD p95", "HD max", "settle", "impostors", "stacks", "volumes", "culled", "peak MiB");
+        }
+        fmt::print("{:>8} | {:>8.1f} {:>8.1f} {:>8.1f} | {:>8.1f} {:>8.1f} {:>8.1f} | {:>9.1f} | {:>9} {:>7} {:>7} {:>7} | {:>8.0f}\n", n, f->navMsP50,
+                   f->navMsP95, f->navMsMax, f->hdMsP50, f->hdMsP95, f->hdMsMax, f->settleMsMax, f->impostors, f->stacks, f->volumes,
+                   f->culled, f->peakMib);
+        return;
+    }
+    if (!header) {
+        header = true;
+        fmt::print("\n{}\n", f->renderer);
+        fmt::print("{:>8} | {:>7} {:>8} {:>7} | {:>7} {:>8} {:>8} {:>8} {:>9} {:>8} | {:>8} {:>8} | {:>9} {:>7} {:>7} {:>8} | {:>8} {:>7}\n", "N",
+                   "seed HD", "seed nav", "seed s", "size", "HD fps", "HD orbit", "nav fps", "reslice s", "first s", "HD cpu", "nav cpu",
+                   "impostors", "stacks", "volumes", "nav pl.", "peak MiB", "B/glyph");
+    }
+    const bench::SeedPerformance* seed = bench::seedPerformance(n);
+    auto seedCol = [&](double bench::SeedPerformance::*m) { return seed ? fmt::format("{:.2f}", seed->*m) : std::string("-"); };
+    fmt::print("{:>8} | {:>7} {:>8} {:>7} | {:>7.4f} {:>8} {:>8} {:>8} {:>9.4f} {:>8.2f} | {:>8.1f} {:>8.1f} | {:>9} {:>7} {:>7} {:>8.1f} | {:>8.0f} {:>7.0f}\n", n,
+               seedCol(&bench::SeedPerformance::hdFps), seedCol(&bench::SeedPerformance::navFps),
+               seedCol(&bench::SeedPerformance::resliceS), f->glyphSize, fps(f->hdFps), fps(f->hdOrbitFps), fps(f->navFps),
+               f->resliceS, f->firstFrameS, f->hdCpuMs, f->navCpuMs, f->impostors, f->stacks, f->volumes, f->navPlanes, f->peakMib, f->bytesPerGlyph);
+    if (f->unsharedS >= 0)
+        fmt::print("{:>8}   every glyph sliced on its own (the seed's method): {:.3f} s the first time, {:.3f} s again "
+                   "({:.2f} ms a glyph)\n", "", f->unsharedFirstS, f->unsharedS, 1000.0 * f->unsharedS / static_cast<double>(n));
+}
+
+// The overview protocol's ratios measured in this run (CPU / OpenGL, against VTK's reference), and what the columns mean.
+void printRatios(const std::vector<std::size_t>& counts, const std::map<std::pair<std::size_t, int>, bench::Figures>& results) {
+    // Ratios measured in this run.
+    fmt::print("\n");
+    for (std::size_t n : counts) {
+        const auto cpu = results.find({n, static_cast<int>(bench::Backend::Cpu)});
+        const auto gl = results.find({n, static_cast<int>(bench::Backend::Gl)});
+        if (cpu != results.end() && gl != results.end())
+            fmt::print("N = {}: CPU / OpenGL frame rate, HD {:.2f}x, navigation {:.2f}x\n", n, cpu->second.hdFps / gl->second.hdFps,
+                       cpu->second.navFps / gl->second.navFps);
+        for (const bench::VtkReference& v : bench::kVtkReference)
+            if (v.n == n)
+                for (const auto& [key, f] : results)
+                    if (key.first == n)
+                        fmt::print("N = {}: {} HD {:.1f}x VTK 9.1's ray-cast mapper ({} fps for {} small volumes, measured once on a "
+                                   "2-core machine)\n", n, bench::backendName(f.backend), f.hdFps / v.fps, v.fps, v.n);
+    }
+    fmt::print("\nHD fps: still camera, everything resident (the seed's HD figure); HD orbit: 2 degrees a frame, each frame reslices;\n"
+               "nav fps: navigation, orbiting; reslice s: what a new view needs; first s: from nothing to the first image;\n"
+               "HD cpu, nav cpu: processor ms (all threads) per frame, steadier than frame rates on a shared machine;\n"
+               "impostors/stacks/volumes: glyphs at each level of detail in HD; nav pl.: mean planes of the navigation stacks;\n"
+               "B/glyph: the glyph instance and its drawing table. Seed: 2 x P4 Xeon 2.4 GHz, GeForce 4, 2004.\n");
+}
+
 }  // namespace
 
 void addBenchCommand(CLI::App& app) {
-    struct Options {
-        std::vector<std::size_t> counts{50, 250, 500, 1000, 10000, 100000, 1000000};
-        std::string backend = "all";
-        std::string glyph = "hourglass";
-        int frames = 5;
-        int width = 640, height = 480;
-        bool json = false, unshared = false, noLod = false;
-        std::string composite = "float";
-        std::string path = "overview", projection = "orthographic", stopPictures;
-    };
-    auto o = std::make_shared<Options>();
+    auto o = std::make_shared<BenchOptions>();
     CLI::App* cmd = app.add_subcommand("bench", "The seed's performance test (appendix H.2: 640x480, 128^3 volumes, 16 planes, 128x128 "
                                                 "slice textures, 2sphere) on the CPU and OpenGL backends");
     cmd->add_option("-n,--records", o->counts, "Glyph counts (above 1000 the glyph size shrinks as 0.04 (1000/N)^(1/3))")->capture_default_str()
@@ -219,15 +288,7 @@ void addBenchCommand(CLI::App& app) {
         const bench::Options opts{.type = type, .width = o->width, .height = o->height, .frames = o->frames, .unshared = o->unshared, .lod = !o->noLod,
                                   .path = path, .projection = path == bench::Path::Fly ? Projection::Perspective : proj,
                                   .stopPictures = o->stopPictures};
-        if (!o->json) {
-            fmt::print("Volumetrics bench: {} ({} hardware threads)\n", bench::cpuName(), std::thread::hardware_concurrency());
-            fmt::print("window {}x{}, volumes 128^3, 16 planes, 128x128 slice textures, 2sphere data, {} glyph, default mapping "
-                       "(seed table H.1), {} frames per figure, levels of detail {}\n",
-                       o->width, o->height, type->name(), o->frames, o->noLod ? "off" : "on");
-            if (path != bench::Path::Overview)
-                fmt::print("path {}, {}: {} frames navigating, then in HD; {} stops where HD settles\n", o->path,
-                           bench::projectionName(opts.projection), bench::kPathFrames, bench::kPathStops);
-        }
+        if (!o->json) printIntro(*o, opts);
         std::map<std::pair<std::size_t, int>, bench::Figures> results;
         std::size_t failed = 0;
         for (bench::Backend b : backends) {
@@ -246,35 +307,7 @@ void addBenchCommand(CLI::App& app) {
                     std::fflush(stdout);
                     continue;
                 }
-                if (path != bench::Path::Overview) {
-                    if (!header) {
-                        header = true;
-                        fmt::print("\n{}\n", f->renderer);
-                        fmt::print("{:>8} | {:>8} {:>8} {:>8} | {:>8} {:>8} {:>8} | {:>9} | {:>9} {:>7} {:>7} {:>7} | {:>8}\n", "N", "nav p50", "nav p95",
-                                   "nav max", "HD p50", "HD p95", "HD max", "settle", "impostors", "stacks", "volumes", "culled", "peak MiB");
-                    }
-                    fmt::print("{:>8} | {:>8.1f} {:>8.1f} {:>8.1f} | {:>8.1f} {:>8.1f} {:>8.1f} | {:>9.1f} | {:>9} {:>7} {:>7} {:>7} | {:>8.0f}\n", n, f->navMsP50,
-                               f->navMsP95, f->navMsMax, f->hdMsP50, f->hdMsP95, f->hdMsMax, f->settleMsMax, f->impostors, f->stacks, f->volumes,
-                               f->culled, f->peakMib);
-                    std::fflush(stdout);
-                    continue;
-                }
-                if (!header) {
-                    header = true;
-                    fmt::print("\n{}\n", f->renderer);
-                    fmt::print("{:>8} | {:>7} {:>8} {:>7} | {:>7} {:>8} {:>8} {:>8} {:>9} {:>8} | {:>8} {:>8} | {:>9} {:>7} {:>7} {:>8} | {:>8} {:>7}\n", "N",
-                               "seed HD", "seed nav", "seed s", "size", "HD fps", "HD orbit", "nav fps", "reslice s", "first s", "HD cpu", "nav cpu",
-                               "impostors", "stacks", "volumes", "nav pl.", "peak MiB", "B/glyph");
-                }
-                const bench::SeedPerformance* seed = bench::seedPerformance(n);
-                auto seedCol = [&](double bench::SeedPerformance::*m) { return seed ? fmt::format("{:.2f}", seed->*m) : std::string("-"); };
-                fmt::print("{:>8} | {:>7} {:>8} {:>7} | {:>7.4f} {:>8} {:>8} {:>8} {:>9.4f} {:>8.2f} | {:>8.1f} {:>8.1f} | {:>9} {:>7} {:>7} {:>8.1f} | {:>8.0f} {:>7.0f}\n", n,
-                           seedCol(&bench::SeedPerformance::hdFps), seedCol(&bench::SeedPerformance::navFps),
-                           seedCol(&bench::SeedPerformance::resliceS), f->glyphSize, fps(f->hdFps), fps(f->hdOrbitFps), fps(f->navFps),
-                           f->resliceS, f->firstFrameS, f->hdCpuMs, f->navCpuMs, f->impostors, f->stacks, f->volumes, f->navPlanes, f->peakMib, f->bytesPerGlyph);
-                if (f->unsharedS >= 0)
-                    fmt::print("{:>8}   every glyph sliced on its own (the seed's method): {:.3f} s the first time, {:.3f} s again "
-                               "({:.2f} ms a glyph)\n", "", f->unsharedFirstS, f->unsharedS, 1000.0 * f->unsharedS / static_cast<double>(n));
+                printFigures(*f, n, path, header);
                 std::fflush(stdout);
             }
         }
@@ -287,26 +320,7 @@ void addBenchCommand(CLI::App& app) {
                        "stop; impostors/stacks/volumes/culled: the HD frame with the most sliced glyphs.\n");
             return;
         }
-        // Ratios measured in this run.
-        fmt::print("\n");
-        for (std::size_t n : o->counts) {
-            const auto cpu = results.find({n, static_cast<int>(bench::Backend::Cpu)});
-            const auto gl = results.find({n, static_cast<int>(bench::Backend::Gl)});
-            if (cpu != results.end() && gl != results.end())
-                fmt::print("N = {}: CPU / OpenGL frame rate, HD {:.2f}x, navigation {:.2f}x\n", n, cpu->second.hdFps / gl->second.hdFps,
-                           cpu->second.navFps / gl->second.navFps);
-            for (const bench::VtkReference& v : bench::kVtkReference)
-                if (v.n == n)
-                    for (const auto& [key, f] : results)
-                        if (key.first == n)
-                            fmt::print("N = {}: {} HD {:.1f}x VTK 9.1's ray-cast mapper ({} fps for {} small volumes, measured once on a "
-                                       "2-core machine)\n", n, bench::backendName(f.backend), f.hdFps / v.fps, v.fps, v.n);
-        }
-        fmt::print("\nHD fps: still camera, everything resident (the seed's HD figure); HD orbit: 2 degrees a frame, each frame reslices;\n"
-                   "nav fps: navigation, orbiting; reslice s: what a new view needs; first s: from nothing to the first image;\n"
-                   "HD cpu, nav cpu: processor ms (all threads) per frame, steadier than frame rates on a shared machine;\n"
-                   "impostors/stacks/volumes: glyphs at each level of detail in HD; nav pl.: mean planes of the navigation stacks;\n"
-                   "B/glyph: the glyph instance and its drawing table. Seed: 2 x P4 Xeon 2.4 GHz, GeForce 4, 2004.\n");
+        printRatios(o->counts, results);
     });
 }
 

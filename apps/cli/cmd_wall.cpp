@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstring>
 #include <memory>
 #include <optional>
 
@@ -24,33 +23,10 @@
 #include "vol/scene/cluster/clusters.h"
 #include "vol/scene/frame/frame_list.h"
 #include "vol/scene/camera/walls.h"
-#ifdef VOL_HAVE_MPI
-#include "vol/dist/session.h"
-#endif
 
 namespace vol::cli {
 
 namespace {
-
-// Rank 0's value (a head position, a frame count), on every rank.
-template <class T>
-T fromRoot(T value) {
-#ifdef VOL_HAVE_MPI
-    if (dist::Session* s = mpiSession()) {
-        std::vector<char> bytes(sizeof value);
-        std::memcpy(bytes.data(), &value, sizeof value);
-        s->broadcast(bytes);
-        std::memcpy(&value, bytes.data(), sizeof value);
-    }
-#endif
-    return value;
-}
-
-void frameLock() {
-#ifdef VOL_HAVE_MPI
-    if (dist::Session* s = mpiSession()) s->barrier();
-#endif
-}
 
 RgbaImage drawWall(BuiltScene& b, GlyphResources& resources, const Camera& cam, const Wall& w, PhaseProgress& progress) {
     openClusters(b.scene, cam, w.width, w.height);
@@ -62,20 +38,151 @@ RgbaImage drawWall(BuiltScene& b, GlyphResources& resources, const Camera& cam, 
     return image;
 }
 
+struct WallOptions {
+    SceneOptions scene;
+    std::string config;
+    std::string prefix = "wall";
+    std::vector<float> head;
+    std::string headFile;
+    int headUdp = -1;
+    int frames = 1;
+    double headWait = 10.0;
+};
+
+// What a wall command reads before drawing.
+struct WallInputs {
+    DisplayConfig config;
+    std::optional<BuiltScene> built;
+    std::vector<glm::vec3> heads;  // rank 0's, from --head-file
+    std::unique_ptr<UdpHeadReceiver> receiver;
+    int frames = 1;
+};
+
+// The walls, the scene, the heads (a file's, rank 0's) and the UDP receiver (rank 0's); the pictures'
+// memory checked. An input error on any rank stops them all.
+WallInputs readWallInputs(const WallOptions& o, bool udp) {
+    const int rank = mpiRank(), ranks = mpiSize();
+    WallInputs in;
+    in.frames = o.frames;
+    together([&] {  // an input error on any rank stops them all
+        in.config = readDisplayConfig(o.config);
+        for (const Wall& w : in.config.walls) {
+            const long long eyes = in.config.stereo.mode == StereoMode::SideBySide || in.config.stereo.mode == StereoMode::TopBottom ? 2 : 1;
+            if (eyes * w.width * w.height > kMaxImagePixels)
+                throw InputError(fmt::format("{}: wall {}: {}x{} pixels{}, larger than 64 megapixels", o.config, w.name, w.width, w.height,
+                                             eyes == 2 ? " per eye" : ""));
+        }
+        // Every head the walls are drawn for sees each wall from the front (on or behind a wall's
+        // plane there is no frustum: the picture would show nothing of the data).
+        auto facing = [&](const glm::vec3& h, const std::string& where) {
+            if (const Wall* w = wallNotFacing(in.config, h))
+                throw InputError(fmt::format("{}: the head {:g},{:g},{:g} is on or behind wall {}{}; expected a head in front of every wall",
+                                             where, h.x, h.y, h.z, shownText(w->name, 64),
+                                             in.config.stereo.mode != StereoMode::Off ? " (either eye)" : ""));
+        };
+        if (!o.head.empty()) facing(glm::vec3(o.head[0], o.head[1], o.head[2]), "--head");
+        if (!o.headFile.empty()) {
+            if (rank == 0) in.heads = readHeadFile(o.headFile);
+            for (std::size_t k = 0; k < in.heads.size(); ++k) facing(in.heads[k], fmt::format("{}: position {}", shownText(o.headFile, 256), k + 1));
+            in.frames = static_cast<int>(in.heads.size());
+        }
+        if (rank == 0 && udp) {
+            in.receiver = std::make_unique<UdpHeadReceiver>(o.headUdp);
+            note("wall: listening for head positions on UDP port {}\n", in.receiver->port());
+        }
+        in.built.emplace(buildScene(o.scene));
+        refuseUnmappedScales(*in.built, o.scene);
+        // This rank's walls are all drawn before any is written (the frame lock): each one's picture
+        // (both eyes' and the pair's in stereo) held at once, and one float target at a time.
+        double held = 0, target = 0;
+        std::size_t walls = 0;
+        for (std::size_t i = 0; i < in.config.walls.size(); ++i) {
+            if (static_cast<int>(i % static_cast<std::size_t>(ranks)) != rank) continue;
+            const double pixels = static_cast<double>(in.config.walls[i].width) * in.config.walls[i].height;
+            held += heldPictureBytes(pixels, in.config.stereo.mode);
+            target = std::max(target, pixels * (kCpuPictureBytes - 4.0));
+            ++walls;
+        }
+        requirePictureMemory(held + target, fmt::format("the pictures of {} wall{}{}", walls, walls == 1 ? "" : "s",
+                                                        ranks > 1 ? " on this rank" : ""));
+    });
+    return in;
+}
+
+// Every frame: the head (rank 0's, broadcast), this rank's walls drawn, the frame lock, the walls written.
+void drawWallFrames(const WallOptions& o, WallInputs& in) {
+    const int rank = mpiRank(), ranks = mpiSize();
+    const int frames = in.frames;
+    const DisplayConfig& config = in.config;
+    BuiltScene& b = *in.built;
+    auto mine = [&](std::size_t wall) { return static_cast<int>(wall % static_cast<std::size_t>(ranks)) == rank; };
+    auto outPath = [&](const Wall& w, int f) { return framePath(fmt::format("{}-{}.png", o.prefix, w.name), f, frames).string(); };
+    together([&] {
+        for (std::size_t i = 0; i < config.walls.size(); ++i)
+            if (mine(i))
+                for (int f = 0; f < frames; ++f) checkOutputPath(outPath(config.walls[i], f), "-o");
+    });
+    if (rank == 0) {
+        reportRecords(b, "wall");
+        if (ranks > static_cast<int>(config.walls.size()))
+            note("wall: {} ranks for {} walls: ranks {} to {} have no wall\n", ranks, config.walls.size(), config.walls.size(), ranks - 1);
+    }
+    b.scene.prefs.legend = false;  // a legend on every wall would repeat; the axes and grid stay in the room
+    GlyphResources resources(b.scene.prefs.resolution, b.scene.prefs.templateLevels);
+    const glm::vec3 configured = o.head.empty() ? config.head : glm::vec3(o.head[0], o.head[1], o.head[2]);
+    const bool stereo = config.stereo.mode != StereoMode::Off;
+    std::size_t behind = 0;  // UDP positions on or behind a wall, not used
+    glm::vec3 lastTracked = configured;
+    for (int f = 0; f < frames; ++f) {
+        glm::vec3 at = in.receiver ? lastTracked : configured;
+        if (rank == 0 && !in.heads.empty()) at = in.heads[static_cast<std::size_t>(f)];
+        if (rank == 0 && in.receiver) {
+            const auto p = in.receiver->newest(f == 0 ? static_cast<int>(o.headWait * 1000.0) : 0);
+            if (!p && f == 0) {
+                note("wall: no head position on UDP port {} within {:g} s; the configuration's until one comes\n", in.receiver->port(),
+                           o.headWait);
+            }
+            if (p && !wallNotFacing(config, *p)) at = *p;
+            else if (p) ++behind;  // a tracker's sample behind a wall: the last good head stays
+        }
+        lastTracked = at;
+        at = fromRoot(at);
+        const auto start = std::chrono::steady_clock::now();
+        std::vector<std::pair<std::string, RgbaImage>> drawn;
+        for (std::size_t i = 0; i < config.walls.size(); ++i) {
+            if (!mine(i)) continue;
+            const Wall& w = config.walls[i];
+            PhaseProgress progress(fmt::format("wall {}: drawing {} glyphs", w.name, b.scene.glyphs.size()), "stacks sliced");
+            RgbaImage img = stereo ? composeStereo(drawWall(b, resources, wallCamera(config, w, wallEye(config, at, -1)), w, progress),
+                                                   drawWall(b, resources, wallCamera(config, w, wallEye(config, at, +1)), w, progress),
+                                                   config.stereo.mode)
+                                   : drawWall(b, resources, wallCamera(config, w, at), w, progress);
+            drawn.emplace_back(w.name, std::move(img));
+        }
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        frameLock();  // every wall's frame is ready: all are shown (written) together
+        for (std::size_t k = 0, i = 0; i < config.walls.size(); ++i) {
+            if (!mine(i)) continue;
+            const std::string path = outPath(config.walls[i], f);
+            writePng(path, drawn[k].second);
+            note("wrote {} (wall {}, {}x{}, {} glyphs, head {:g},{:g},{:g}{}{}, {:.2f} s)\n", shownText(path, 256), shownText(config.walls[i].name, 64),
+                       drawn[k].second.width, drawn[k].second.height, b.scene.glyphs.size(), at.x, at.y, at.z,
+                       stereo ? fmt::format(", stereo {}", stereoModeName(config.stereo.mode)) : std::string(),
+                       ranks > 1 ? fmt::format(", rank {}", rank) : std::string(), seconds);
+            ++k;
+        }
+    }
+    if (behind > 0)
+        note("wall: {} frame{} had a head position on or behind a wall and kept the last one in front of them all\n", behind,
+             behind == 1 ? "" : "s");
+    if (in.receiver && in.receiver->ignored() > 0)
+        note("wall: {} of {} UDP datagrams were not head positions (expected \"X Y Z\")\n", in.receiver->ignored(), in.receiver->received());
+}
+
 }  // namespace
 
 void addWallCommand(CLI::App& app) {
-    struct Options {
-        SceneOptions scene;
-        std::string config;
-        std::string prefix = "wall";
-        std::vector<float> head;
-        std::string headFile;
-        int headUdp = -1;
-        int frames = 1;
-        double headWait = 10.0;
-    };
-    auto o = std::make_shared<Options>();
+    auto o = std::make_shared<WallOptions>();
     CLI::App* cmd = app.add_subcommand(
         "wall", "Render the scene on display walls (a CAVE): one PNG per wall of a configuration file, each through the frustum of the "
                 "wall as the head sees it (CPU renderer); under mpirun, one rank per wall with the head broadcast and frames locked");
@@ -109,121 +216,10 @@ void addWallCommand(CLI::App& app) {
     wait->needs(udp);
     cmd->callback([o, udp, cmd] {
         refuseIgnoredSceneFlags(*cmd, o->scene, SceneUse::Picture);
-        const int rank = mpiRank(), ranks = mpiSize();
         if (o->frames > 1 && udp->count() == 0) throw InputError("--frames: goes with --head-udp (a head file has a frame per line)");
-        std::optional<DisplayConfig> configRead;
-        std::optional<BuiltScene> built;
-        std::vector<glm::vec3> heads;  // rank 0's
-        std::unique_ptr<UdpHeadReceiver> receiver;
-        int frames = o->frames;
-        together([&] {  // an input error on any rank stops them all
-            configRead.emplace(readDisplayConfig(o->config));
-            for (const Wall& w : configRead->walls) {
-                const long long eyes = configRead->stereo.mode == StereoMode::SideBySide || configRead->stereo.mode == StereoMode::TopBottom ? 2 : 1;
-                if (eyes * w.width * w.height > kMaxImagePixels)
-                    throw InputError(fmt::format("{}: wall {}: {}x{} pixels{}, larger than 64 megapixels", o->config, w.name, w.width, w.height,
-                                                 eyes == 2 ? " per eye" : ""));
-            }
-            // Every head the walls are drawn for sees each wall from the front (on or behind a wall's
-            // plane there is no frustum: the picture would show nothing of the data).
-            auto facing = [&](const glm::vec3& h, const std::string& where) {
-                if (const Wall* w = wallNotFacing(*configRead, h))
-                    throw InputError(fmt::format("{}: the head {:g},{:g},{:g} is on or behind wall {}{}; expected a head in front of every wall",
-                                                 where, h.x, h.y, h.z, shownText(w->name, 64),
-                                                 configRead->stereo.mode != StereoMode::Off ? " (either eye)" : ""));
-            };
-            if (!o->head.empty()) facing(glm::vec3(o->head[0], o->head[1], o->head[2]), "--head");
-            if (!o->headFile.empty()) {
-                if (rank == 0) heads = readHeadFile(o->headFile);
-                for (std::size_t k = 0; k < heads.size(); ++k) facing(heads[k], fmt::format("{}: position {}", shownText(o->headFile, 256), k + 1));
-                frames = static_cast<int>(heads.size());
-            }
-            if (rank == 0 && udp->count() > 0) {
-                receiver = std::make_unique<UdpHeadReceiver>(o->headUdp);
-                note("wall: listening for head positions on UDP port {}\n", receiver->port());
-            }
-            built.emplace(buildScene(o->scene));
-            refuseUnmappedScales(*built, o->scene);
-            // This rank's walls are all drawn before any is written (the frame lock): each one's picture
-            // (both eyes' and the pair's in stereo) held at once, and one float target at a time.
-            double held = 0, target = 0;
-            std::size_t walls = 0;
-            for (std::size_t i = 0; i < configRead->walls.size(); ++i) {
-                if (static_cast<int>(i % static_cast<std::size_t>(ranks)) != rank) continue;
-                const double pixels = static_cast<double>(configRead->walls[i].width) * configRead->walls[i].height;
-                held += heldPictureBytes(pixels, configRead->stereo.mode);
-                target = std::max(target, pixels * (kCpuPictureBytes - 4.0));
-                ++walls;
-            }
-            requirePictureMemory(held + target, fmt::format("the pictures of {} wall{}{}", walls, walls == 1 ? "" : "s",
-                                                            ranks > 1 ? " on this rank" : ""));
-        });
-        // the frame count is rank 0's (it read the file)
-        frames = fromRoot(frames);
-        const DisplayConfig& config = *configRead;
-        BuiltScene& b = *built;
-        auto mine = [&](std::size_t wall) { return static_cast<int>(wall % static_cast<std::size_t>(ranks)) == rank; };
-        auto outPath = [&](const Wall& w, int f) { return framePath(fmt::format("{}-{}.png", o->prefix, w.name), f, frames).string(); };
-        together([&] {
-            for (std::size_t i = 0; i < config.walls.size(); ++i)
-                if (mine(i))
-                    for (int f = 0; f < frames; ++f) checkOutputPath(outPath(config.walls[i], f), "-o");
-        });
-        if (rank == 0) {
-            reportRecords(b, "wall");
-            if (ranks > static_cast<int>(config.walls.size()))
-                note("wall: {} ranks for {} walls: ranks {} to {} have no wall\n", ranks, config.walls.size(), config.walls.size(), ranks - 1);
-        }
-        b.scene.prefs.legend = false;  // a legend on every wall would repeat; the axes and grid stay in the room
-        GlyphResources resources(b.scene.prefs.resolution, b.scene.prefs.templateLevels);
-        const glm::vec3 configured = o->head.empty() ? config.head : glm::vec3(o->head[0], o->head[1], o->head[2]);
-        const bool stereo = config.stereo.mode != StereoMode::Off;
-        std::size_t behind = 0;  // UDP positions on or behind a wall, not used
-        glm::vec3 lastTracked = configured;
-        for (int f = 0; f < frames; ++f) {
-            glm::vec3 at = receiver ? lastTracked : configured;
-            if (rank == 0 && !heads.empty()) at = heads[static_cast<std::size_t>(f)];
-            if (rank == 0 && receiver) {
-                const auto p = receiver->newest(f == 0 ? static_cast<int>(o->headWait * 1000.0) : 0);
-                if (!p && f == 0) {
-                    note("wall: no head position on UDP port {} within {:g} s; the configuration's until one comes\n", receiver->port(),
-                               o->headWait);
-                }
-                if (p && !wallNotFacing(config, *p)) at = *p;
-                else if (p) ++behind;  // a tracker's sample behind a wall: the last good head stays
-            }
-            lastTracked = at;
-            at = fromRoot(at);
-            const auto start = std::chrono::steady_clock::now();
-            std::vector<std::pair<std::string, RgbaImage>> drawn;
-            for (std::size_t i = 0; i < config.walls.size(); ++i) {
-                if (!mine(i)) continue;
-                const Wall& w = config.walls[i];
-                PhaseProgress progress(fmt::format("wall {}: drawing {} glyphs", w.name, b.scene.glyphs.size()), "stacks sliced");
-                RgbaImage img = stereo ? composeStereo(drawWall(b, resources, wallCamera(config, w, wallEye(config, at, -1)), w, progress),
-                                                       drawWall(b, resources, wallCamera(config, w, wallEye(config, at, +1)), w, progress),
-                                                       config.stereo.mode)
-                                       : drawWall(b, resources, wallCamera(config, w, at), w, progress);
-                drawn.emplace_back(w.name, std::move(img));
-            }
-            const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-            frameLock();  // every wall's frame is ready: all are shown (written) together
-            for (std::size_t k = 0, i = 0; i < config.walls.size(); ++i) {
-                if (!mine(i)) continue;
-                const std::string path = outPath(config.walls[i], f);
-                writePng(path, drawn[k].second);
-                note("wrote {} (wall {}, {}x{}, {} glyphs, head {:g},{:g},{:g}{}{}, {:.2f} s)\n", shownText(path, 256), shownText(config.walls[i].name, 64),
-                           drawn[k].second.width, drawn[k].second.height, b.scene.glyphs.size(), at.x, at.y, at.z,
-                           stereo ? fmt::format(", stereo {}", stereoModeName(config.stereo.mode)) : std::string(),
-                           ranks > 1 ? fmt::format(", rank {}", rank) : std::string(), seconds);
-                ++k;
-            }
-        }
-        if (behind > 0)
-            note("wall: {} frame{} had a head position on or behind a wall and kept the last one in front of them all\n", behind,
-                 behind == 1 ? "" : "s");
-        if (receiver && receiver->ignored() > 0)
-            note("wall: {} of {} UDP datagrams were not head positions (expected \"X Y Z\")\n", receiver->ignored(), receiver->received());
+        WallInputs in = readWallInputs(*o, udp->count() > 0);
+        in.frames = fromRoot(in.frames);  // rank 0's (it read the file)
+        drawWallFrames(*o, in);
     });
 }
 

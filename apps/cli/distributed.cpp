@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
+#include <vector>
 #include <new>
 
 #include "vol/base/error.h"
@@ -31,6 +33,22 @@ dist::Session* mpiSession() { return nullptr; }
 int mpiRank() { return 0; }
 int mpiSize() { return 1; }
 #endif
+
+void broadcastFromRoot([[maybe_unused]] void* data, [[maybe_unused]] std::size_t bytes) {
+#ifdef VOL_HAVE_MPI
+    if (dist::Session* s = mpiSession()) {
+        std::vector<char> buffer(static_cast<const char*>(data), static_cast<const char*>(data) + bytes);
+        s->broadcast(buffer);
+        std::memcpy(data, buffer.data(), bytes);
+    }
+#endif
+}
+
+void frameLock() {
+#ifdef VOL_HAVE_MPI
+    if (dist::Session* s = mpiSession()) s->barrier();
+#endif
+}
 
 int exitCodeOf(const std::exception_ptr& e) {
     try {

@@ -3,6 +3,7 @@
 // k-d part of the glyphs, IceT compositing to rank 0, which writes); wall gives each rank its walls.
 // Without an MPI launcher (or built without MPI) every command runs as one process.
 #include <CLI/CLI.hpp>
+#include <cstddef>
 #include <exception>
 #include <functional>
 #include <memory>
@@ -42,6 +43,17 @@ int exitCodeOf(const std::exception_ptr& e);
 /// Runs `f` on every rank; when it throws on any, the lowest such rank rethrows its exception (and
 /// prints it), the others throw PeerFailed. Without MPI, just runs `f`. A collective under MPI.
 void together(const std::function<void()>& f);
+
+/// Rank 0's bytes on every rank (a broadcast; nothing without MPI). A collective under MPI.
+void broadcastFromRoot(void* data, std::size_t bytes);
+/// Rank 0's value (a head position, a frame count) on every rank.
+template <class T>
+T fromRoot(T value) {
+    broadcastFromRoot(&value, sizeof value);
+    return value;
+}
+/// Waits until every rank has come here (a barrier; nothing without MPI).
+void frameLock();
 
 /// Refuses to run a command with more than one rank: `command` runs in one process.
 void requireOneProcess(const std::string& command);
