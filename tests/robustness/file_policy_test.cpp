@@ -122,6 +122,25 @@ TEST(OutputPolicy, AnSqliteDatabasesWalFileIsNotAnOutput) {
     sqlite3_close(h);
 }
 
+// Reading a WAL database that no connection holds leaves its folder as it was: SQLite made -shm and
+// -wal files beside it (and left them) even for a read-only connection.
+TEST(InputPolicy, ReadingAClosedWalDatabaseAddsNoFilesBesideIt) {
+    TempDir dir("walread");
+    const std::string db = dir / "w b?#%.db";  // URI characters in the name
+    sqlite3* h = nullptr;
+    ASSERT_EQ(sqlite3_open(db.c_str(), &h), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(h, "PRAGMA journal_mode = WAL; CREATE TABLE t (x REAL, y REAL, z REAL); INSERT INTO t VALUES (1, 2, 3), (2, 3, 4);",
+                           nullptr, nullptr, nullptr), SQLITE_OK);
+    sqlite3_close(h);
+    ASSERT_EQ(test::filesIn(dir.path()), std::vector<std::string>{"w b?#%.db"});
+    const std::string before = test::readFile(db);
+    const CliResult info = runCli({"info", "--data", db, "--table", "t"});
+    EXPECT_EQ(info.exitCode, 0) << info.describe();
+    EXPECT_NE(info.out.find("rows: 2"), std::string::npos) << info.describe();
+    EXPECT_EQ(test::filesIn(dir.path()), std::vector<std::string>{"w b?#%.db"});
+    EXPECT_EQ(test::readFile(db), before);
+}
+
 TEST(OutputPolicy, NonRegularTargetsAreRefusedNotReplaced) {
     TempDir dir("kinds");
     ASSERT_EQ(mkfifo((dir / "fifo.png").c_str(), 0600), 0);

@@ -5,6 +5,7 @@
 #include <sqlite3.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -71,6 +72,26 @@ std::vector<std::string> listTables(sqlite3* db, const std::string& where) {
     return names;
 }
 
+// The database as an SQLite URI, read-only. Reading leaves its folder as it was: a database that no
+// connection holds (no -shm file) and whose changes are all in it (no -wal file, or an empty one) is
+// opened immutable, so that SQLite makes no -shm and -wal beside a WAL database (it did, and left
+// them). One that a connection holds, or with changes still in its WAL, is read through SQLite's
+// shared index as any reader would.
+std::string databaseUri(const std::string& path) {
+    std::string uri = "file:";
+    for (unsigned char c : path) {
+        if (std::isalnum(c) || c == '/' || c == '.' || c == '_' || c == '-' || c == '~') uri += static_cast<char>(c);
+        else uri += fmt::format("%{:02X}", c);
+    }
+    uri += "?mode=ro";
+    std::error_code ec;
+    const bool held = std::filesystem::exists(path + "-shm", ec);
+    ec.clear();
+    const auto walBytes = std::filesystem::file_size(path + "-wal", ec);
+    if (!held && (ec || walBytes == 0)) uri += "&immutable=1";
+    return uri;
+}
+
 }  // namespace
 
 bool looksLikeSqlite(const std::filesystem::path& path) {
@@ -97,7 +118,7 @@ Table readSqlite(const std::filesystem::path& path, const SqliteRequest& request
         registerInputCompanions(path.string(), {"-wal", "-shm", "-journal"}, "an SQLite database");
     }
     sqlite3* raw = nullptr;
-    int rc = sqlite3_open_v2(path.c_str(), &raw, SQLITE_OPEN_READONLY, nullptr);
+    int rc = sqlite3_open_v2(databaseUri(where).c_str(), &raw, SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, nullptr);
     Db db(raw, &sqlite3_close);
     if (rc != SQLITE_OK)
         throw InputError(fmt::format("{}: cannot open as SQLite: {}", where, raw ? sqlite3_errmsg(raw) : "out of memory"));
