@@ -15,6 +15,7 @@
 #include "scene_options.h"
 #include "distributed.h"
 #include "protocol.h"
+#include "vol/backend/backend.h"
 #include "vol/base/error.h"
 #include "vol/base/output_path.h"
 #include "vol/base/standard_streams.h"
@@ -29,7 +30,7 @@ namespace vol::cli {
 namespace {
 
 // Runs one measurement in a child process; its figures come back as a JSON line through a pipe.
-std::optional<bench::Figures> measureInChild(bench::Backend backend, std::size_t n, const bench::Options& options, std::string& error) {
+std::optional<bench::Figures> measureInChild(const std::string& backend, std::size_t n, const bench::Options& options, std::string& error) {
     int fds[2];
     if (pipe(fds) != 0) {
         error = "pipe failed";
@@ -207,22 +208,26 @@ void printFigures(const bench::Figures& fig, std::size_t n, bench::Path path, bo
                    "({:.2f} ms a glyph)\n", "", f->unsharedFirstS, f->unsharedS, 1000.0 * f->unsharedS / static_cast<double>(n));
 }
 
-// The overview protocol's ratios measured in this run (CPU / OpenGL, against VTK's reference), and what the columns mean.
-void printRatios(const std::vector<std::size_t>& counts, const std::map<std::pair<std::size_t, int>, bench::Figures>& results) {
+// The overview protocol's ratios measured in this run (between the backends, against VTK's reference), and what the columns mean.
+void printRatios(const std::vector<std::size_t>& counts, const std::map<std::pair<std::size_t, std::size_t>, bench::Figures>& results) {
     // Ratios measured in this run.
     fmt::print("\n");
     for (std::size_t n : counts) {
-        const auto cpu = results.find({n, static_cast<int>(bench::Backend::Cpu)});
-        const auto gl = results.find({n, static_cast<int>(bench::Backend::Gl)});
-        if (cpu != results.end() && gl != results.end())
-            fmt::print("N = {}: CPU / OpenGL frame rate, HD {:.2f}x, navigation {:.2f}x\n", n, cpu->second.hdFps / gl->second.hdFps,
-                       cpu->second.navFps / gl->second.navFps);
+        // the first backend measured against each other one
+        const bench::Figures* first = nullptr;
+        for (const auto& [key, f] : results) {
+            if (key.first != n) continue;
+            if (!first) first = &f;
+            else
+                fmt::print("N = {}: {} / {} frame rate, HD {:.2f}x, navigation {:.2f}x\n", n, first->backend, f.backend, first->hdFps / f.hdFps,
+                           first->navFps / f.navFps);
+        }
         for (const bench::VtkReference& v : bench::kVtkReference)
             if (v.n == n)
                 for (const auto& [key, f] : results)
                     if (key.first == n)
                         fmt::print("N = {}: {} HD {:.1f}x VTK 9.1's ray-cast mapper ({} fps for {} small volumes, measured once on a "
-                                   "2-core machine)\n", n, bench::backendName(f.backend), f.hdFps / v.fps, v.fps, v.n);
+                                   "2-core machine)\n", n, f.backend, f.hdFps / v.fps, v.fps, v.n);
     }
     fmt::print("\nHD fps: still camera, everything resident (the seed's HD figure); HD orbit: 2 degrees a frame, each frame reslices;\n"
                "nav fps: navigation, orbiting; reslice s: what a new view needs; first s: from nothing to the first image;\n"
@@ -239,7 +244,9 @@ void addBenchCommand(CLI::App& app) {
                                                 "slice textures, 2sphere) on the CPU and OpenGL backends");
     cmd->add_option("-n,--records", o->counts, "Glyph counts (above 1000 the glyph size shrinks as 0.04 (1000/N)^(1/3))")->capture_default_str()
         ->check(wholeNumber(kMaxTwoSphereRecords));
-    cmd->add_option("--backend", o->backend, "cpu, gl or all")->capture_default_str()->check(oneOf({"cpu", "gl", "all"}));
+    std::vector<std::string> names{"all"};
+    for (const BackendEntry& e : backends()) names.push_back(e.name);
+    cmd->add_option("--backend", o->backend, backendNames() + " or all")->capture_default_str()->check(oneOf(names));
     cmd->add_option("--glyph", o->glyph, "Glyph type")->capture_default_str();
     cmd->add_option("--frames", o->frames, "Frames averaged per figure")->capture_default_str()->check(numberIn({1, 1000, true}));
     cmd->add_option("--width", o->width, "Image width")->capture_default_str()->check(numberIn({16, 8192, true}));
@@ -264,7 +271,7 @@ void addBenchCommand(CLI::App& app) {
         if (stops->count() > 0) {
             if (path == bench::Path::Overview) throw InputError("--stop-pictures: the overview path has no stops; add --path orbit or --path fly");
             if (o->counts.size() != 1 || o->backend == "all")
-                throw InputError("--stop-pictures: one glyph count (-n N) and one backend (--backend cpu or gl), so that the pictures are of one measurement");
+                throw InputError("--stop-pictures: one glyph count (-n N) and one backend (--backend " + backendNames() + "), so that the pictures are of one measurement");
             for (int k = 0; k < bench::kPathStops; ++k) checkOutputPath(framePath(o->stopPictures, k, bench::kPathStops), "--stop-pictures");
         }
         for (std::size_t n : o->counts)
@@ -273,35 +280,37 @@ void addBenchCommand(CLI::App& app) {
         if (!type) throw InputError(fmt::format("--glyph {}: unknown glyph type; glyph types: {}", o->glyph, glyphTypeNames()));
 #ifdef VOL_HAVE_MPI
         if (dist::Session* session = mpiSession()) {
-            if (o->backend == "gl") throw InputError("--backend gl: under mpirun the bench draws sort-last with the CPU renderer; leave --backend out");
+            if (o->backend != "all" && o->backend != "cpu")
+                throw InputError(fmt::format("--backend {}: under mpirun the bench draws sort-last with the CPU renderer; leave --backend out", o->backend));
             if (o->unshared || o->noLod) throw InputError("--unshared, --no-lod: single-process measurements; run the bench without mpirun for them");
             if (path != bench::Path::Overview || proj != Projection::Orthographic)
                 throw InputError("--path, --projection: single-process measurements; run the bench without mpirun for them");
             return benchSortLast(*session, o->counts, *type, o->frames, o->width, o->height, o->json, o->composite == "rgba8");
         }
 #endif
-        std::vector<bench::Backend> backends;
-        if (o->backend != "gl") backends.push_back(bench::Backend::Cpu);
-        if (o->backend != "cpu") backends.push_back(bench::Backend::Gl);
+        std::vector<std::string> chosen;  // in the registry's order
+        for (const BackendEntry& e : backends())
+            if (o->backend == "all" || o->backend == e.name) chosen.push_back(e.name);
         requirePictureMemory(static_cast<double>(o->width) * o->height * kGlPictureBytes,
                              fmt::format("a picture of {}x{} pixels", o->width, o->height));
         const bench::Options opts{.type = type, .width = o->width, .height = o->height, .frames = o->frames, .unshared = o->unshared, .lod = !o->noLod,
                                   .path = path, .projection = path == bench::Path::Fly ? Projection::Perspective : proj,
                                   .stopPictures = o->stopPictures};
         if (!o->json) printIntro(*o, opts);
-        std::map<std::pair<std::size_t, int>, bench::Figures> results;
+        std::map<std::pair<std::size_t, std::size_t>, bench::Figures> results;
         std::size_t failed = 0;
-        for (bench::Backend b : backends) {
+        for (std::size_t bi = 0; bi < chosen.size(); ++bi) {
+            const std::string& b = chosen[bi];
             bool header = false;
             for (std::size_t n : o->counts) {
                 std::string error;
                 const auto f = measureInChild(b, n, opts, error);
                 if (!f) {
-                    note("bench: {} N = {}: {}\n", bench::backendName(b), n, error);
+                    note("bench: {} N = {}: {}\n", b, n, error);
                     ++failed;
                     continue;
                 }
-                results[{n, static_cast<int>(b)}] = *f;
+                results[{n, bi}] = *f;
                 if (o->json) {
                     fmt::print("{}\n", f->json());
                     std::fflush(stdout);
@@ -313,7 +322,7 @@ void addBenchCommand(CLI::App& app) {
         }
         // The figures that came are printed; the status says that some did not.
         if (failed > 0)
-            throw std::runtime_error(fmt::format("{} of {} measurements failed (said above)", failed, backends.size() * o->counts.size()));
+            throw std::runtime_error(fmt::format("{} of {} measurements failed (said above)", failed, chosen.size() * o->counts.size()));
         if (o->json) return;
         if (path != bench::Path::Overview) {
             fmt::print("\nmilliseconds per frame (build and draw) along the path: p50, p95, max; settle: the longest first HD frame at a\n"

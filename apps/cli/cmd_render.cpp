@@ -208,7 +208,7 @@ void addRenderCommand(CLI::App& app) {
             drawer = makeBackend(o->backend, o->scene.width, o->scene.height, why);
         }
         // the environment, not the input: exit status 4
-        if (!drawer) throw std::runtime_error(fmt::format("--backend {}: {}", o->backend, o->backend == "gl" ? "no OpenGL 4.3 context: " + why : why));
+        if (!drawer) throw std::runtime_error(fmt::format("--backend {}: {}", o->backend, why));
         FrameList frame;
         for (int f = 0; f < o->orbit; ++f) {
             const Camera cam = b.cameraAt(360.0f * static_cast<float>(f) / static_cast<float>(o->orbit), o->scene.width, o->scene.height);

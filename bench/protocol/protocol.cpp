@@ -61,8 +61,6 @@ Scene makeProtocolScene(const GlyphType& type, std::size_t n) {
     return scene;
 }
 
-const char* backendName(Backend b) { return b == Backend::Cpu ? "cpu" : "gl"; }
-
 const char* pathName(Path p) { return p == Path::Overview ? "overview" : p == Path::Orbit ? "orbit" : "fly"; }
 std::optional<Path> pathNamed(const std::string& name) {
     for (Path p : {Path::Overview, Path::Orbit, Path::Fly})
@@ -131,7 +129,7 @@ CameraPath pathCameras(Path path, Projection projection, const Scene& scene) {
 std::string Figures::json() const {
     nlohmann::ordered_json j;
     j["n"] = n;
-    j["backend"] = backendName(backend);
+    j["backend"] = backend;
     j["glyph_size"] = glyphSize;
     j["hd_fps"] = hdFps;
     j["nav_fps"] = navFps;
@@ -168,7 +166,7 @@ std::optional<Figures> Figures::fromJson(const std::string& line) {
     if (j.is_discarded() || !j.is_object() || !j.contains("n")) return std::nullopt;
     Figures f;
     f.n = j.value("n", std::size_t{0});
-    f.backend = j.value("backend", std::string("cpu")) == "gl" ? Backend::Gl : Backend::Cpu;
+    f.backend = j.value("backend", std::string("cpu"));
     f.glyphSize = j.value("glyph_size", 0.0f);
     f.hdFps = j.value("hd_fps", 0.0);
     f.navFps = j.value("nav_fps", 0.0);
@@ -198,10 +196,10 @@ std::optional<Figures> Figures::fromJson(const std::string& line) {
 
 namespace {
 
-std::unique_ptr<FrameBackend> makeDrawer(Backend backend, int width, int height) {
+std::unique_ptr<FrameBackend> makeDrawer(const std::string& backend, int width, int height) {
     std::string why;
-    auto drawer = makeBackend(backendName(backend), width, height, why);
-    if (!drawer) throw std::runtime_error(backend == Backend::Gl ? "no OpenGL 4.3 context: " + why : why);
+    auto drawer = makeBackend(backend, width, height, why);
+    if (!drawer) throw std::runtime_error(why);
     return drawer;
 }
 
@@ -247,7 +245,7 @@ void measurePath(Figures& f, FrameBackend& drawer, Scene& scene, GlyphResources&
 
 }  // namespace
 
-Figures measure(Backend backend, std::size_t n, const Options& o) {
+Figures measure(const std::string& backend, std::size_t n, const Options& o) {
     if (!o.type) throw std::runtime_error("bench: no glyph type");
     const std::unique_ptr<FrameBackend> drawer = makeDrawer(backend, o.width, o.height);
     Figures f;

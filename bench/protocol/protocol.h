@@ -71,8 +71,6 @@ float protocolGlyphSize(std::size_t n);
 /// The protocol scene for N glyphs of a type.
 Scene makeProtocolScene(const GlyphType& type, std::size_t n);
 
-enum class Backend { Cpu, Gl };
-const char* backendName(Backend b);
 
 enum class Path { Overview, Orbit, Fly };
 const char* pathName(Path p);
@@ -108,7 +106,7 @@ double percentile(std::vector<double> values, double p);
 
 struct Figures {
     std::size_t n = 0;
-    Backend backend = Backend::Cpu;
+    std::string backend = "cpu";  // the registry's name (backend/backend.h)
     float glyphSize = 0;
     double firstFrameS = 0, resliceS = 0, hdFps = 0, hdOrbitFps = 0, navFps = 0, peakMib = 0;
     double hdCpuMs = 0, navCpuMs = 0;
@@ -127,6 +125,6 @@ struct Figures {
 };
 
 /// Runs one measurement in this process. @throws std::runtime_error (e.g. no OpenGL context).
-Figures measure(Backend backend, std::size_t n, const Options& options);
+Figures measure(const std::string& backend, std::size_t n, const Options& options);
 
 }  // namespace vol::bench

@@ -38,7 +38,10 @@ namespace detail {
 BackendEntry glBackendEntry() {
     return {"gl", "OpenGL 4.3 through EGL (headless)", [](int w, int h, std::string& why) -> std::unique_ptr<FrameBackend> {
                 auto context = gl::EglContext::create(&why);
-                if (!context) return nullptr;
+                if (!context) {
+                    why = "no OpenGL 4.3 context: " + why;
+                    return nullptr;
+                }
                 return std::make_unique<GlBackend>(std::move(context), w, h);
             }};
 }
