@@ -139,6 +139,7 @@ void addRenderCommand(CLI::App& app) {
         std::string describe;
         StereoFlags stereo;
         std::string composite = "float";
+        std::string exportPath;
     };
     auto o = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("render", "Render the scene headless to PNG (CPU software renderer or OpenGL)");
@@ -155,7 +156,8 @@ void addRenderCommand(CLI::App& app) {
                     "drawn and not drawn by reason, the camera); with --orbit, one per frame (NAME_000.json ...)");
     addStereoOptions(*cmd, o->stereo);
     CLI::Option* composite = addCompositeOption(*cmd, o->composite);
-    cmd->callback([o, composite, cmd] {
+    CLI::Option* exporting = addExportRecordsOption(*cmd, o->exportPath);
+    cmd->callback([o, composite, exporting, cmd] {
         requireMpiFor(composite);
         refuseIgnoredSceneFlags(*cmd, o->scene, SceneUse::Picture);
         if (o->gpuSlicing && o->backend == "cpu") throw InputError("--gpu-slicing: samples the volumes in OpenGL's shaders, and --backend is cpu; leave it out");
@@ -175,6 +177,10 @@ void addRenderCommand(CLI::App& app) {
             if (std::filesystem::path(o->describe) == std::filesystem::path(o->out))
                 throw InputError(fmt::format("--describe {}: the same file as --out", o->describe));
         }
+        if (exporting->count() > 0 && mpiSize() > 1) throw InputError("--export-records: writes the records in one process; run it without mpirun");
+        for (const std::string& other : {o->out, o->describe})
+            if (!o->exportPath.empty() && std::filesystem::path(o->exportPath) == std::filesystem::path(other))
+                throw InputError(fmt::format("--export-records {}: the same file as {}", o->exportPath, other == o->out ? "--out" : "--describe"));
 #ifdef VOL_HAVE_MPI
         if (dist::Session* session = mpiSession()) return renderSortLast(*session, o->scene, o->out, o->orbit, pair, o->stereo.mode,
                                                                          o->backend, o->gpuSlicing, o->describe, o->composite == "rgba8");
@@ -184,7 +190,9 @@ void addRenderCommand(CLI::App& app) {
         // Every output is checked once the inputs are open: none may replace an input or a non-file.
         for (int f = 0; f < o->orbit; ++f) checkOutputPath(framePath(o->out, f, o->orbit), "-o");
         for (int f = 0; f < o->orbit && !o->describe.empty(); ++f) checkOutputPath(framePath(o->describe, f, o->orbit, ".json"), "--describe");
+        if (!o->exportPath.empty()) checkExportRecordsPath(o->exportPath);
         reportRecords(b, "render");
+        exportRecords(b, o->exportPath, "render");
         {
             // Each view's target and picture, and a pair's composed picture, before any is made.
             // one view's target (and its picture) at a time, and the pictures held: the eyes' and the pair's
@@ -274,14 +282,28 @@ void printCluster(const ClusterGroup& group, const BuiltScene& b, std::string_vi
     fmt::print("{}\n", j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace));
 }
 
+// A record's values as JSON, as the text output shows them: numbers as numbers, categories and dates
+// as their text ("1971-01-01"), missing values null.
+nlohmann::ordered_json recordValues(const Table& table, std::size_t record) {
+    nlohmann::ordered_json values = nlohmann::ordered_json::object();
+    for (const Column& c : table.columns()) {
+        if (c.isMissing(record)) values[c.name] = nullptr;
+        else if (c.kind == ColumnKind::Nominal || c.kind == ColumnKind::Time) values[c.name] = c.rawText(record);
+        else values[c.name] = c.values[record];
+    }
+    return values;
+}
+
 // `pick --record N`: where record N is seen.
-void pickRecord(const SceneOptions& options, std::size_t record, bool json, const std::string& sound) {
+void pickRecord(const SceneOptions& options, std::size_t record, bool json, const std::string& sound, const std::string& exportPath) {
     if (!sound.empty()) throw InputError("--sound: goes with --at (the tone of the glyph at a pixel), not with --record");
     BuiltScene b = buildScene(options);
     refuseUnmappedScales(b, options);
+    if (!exportPath.empty()) checkExportRecordsPath(exportPath);
     if (record >= b.table.rows())
         throw InputError(fmt::format("--record {}: no such record; {} has {} (0 to {})", record, b.table.source(), b.table.rows(),
                                      b.table.rows() - 1));
+    exportRecords(b, exportPath, "pick");
     const auto glyph = b.glyphOf(record);
     std::optional<GlyphLocation> loc;
     openClusters(b.scene, b.camera, options.width, options.height);
@@ -313,23 +335,25 @@ void pickRecord(const SceneOptions& options, std::size_t record, bool json, cons
         const std::string why =
             reason.empty() ? "" : ", \"reason\": " + nlohmann::json(reason).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
         const std::string byCluster = hiddenByCluster ? ", \"hidden_by_cluster\": " + nlohmann::json(hiddenByCluster->label).dump() : "";
-        fmt::print("{{\"record\": {}, \"px\": {}, \"depth\": {}, \"visible\": {}, \"hidden_by\": {}{}{}}}\n", record, px, depth,
-                   loc && loc->visible, hiddenBy >= 0 ? std::to_string(hiddenBy) : "null", byCluster, why);
+        const std::string values = recordValues(b.table, record).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+        fmt::print("{{\"record\": {}, \"px\": {}, \"depth\": {}, \"visible\": {}, \"hidden_by\": {}{}{}, \"values\": {}}}\n", record, px, depth,
+                   loc && loc->visible, hiddenBy >= 0 ? std::to_string(hiddenBy) : "null", byCluster, why, values);
         return;
     }
-    if (!glyph) {
+    auto printValues = [&] {
+        for (const Column& c : b.table.columns())
+            fmt::print("  {} = {}\n", shownText(c.name, 200), c.isMissing(record) ? std::string("(missing)") : shownText(c.rawText(record), 200));
+    };
+    if (!glyph || loc->behind) {
         fmt::print("record {}: {}\n", record, reason);
-        return;
-    }
-    if (loc->behind) {
-        fmt::print("record {}: {}\n", record, reason);
-        return;
+        return printValues();
     }
     const std::string where = fmt::format("pixel {},{} (depth {:.4f})", static_cast<long>(loc->px.x), static_cast<long>(loc->px.y), loc->depth);
     if (loc->visible) fmt::print("record {}: visible at {}\n", record, where);
     else if (hiddenBy >= 0) fmt::print("record {}: hidden at {} behind record {}\n", record, where, hiddenBy);
     else if (hiddenByCluster) fmt::print("record {}: hidden at {} behind the glyph of {}\n", record, where, shownText(hiddenByCluster->label, 200));
     else fmt::print("record {}: not visible at {}: {}\n", record, where, reason);
+    printValues();
 }
 
 }  // namespace
@@ -342,6 +366,7 @@ void addPickCommand(CLI::App& app) {
         bool json = false;
         std::string sound;
         std::string timbre = "organ";
+        std::string exportPath;
     };
     auto o = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("pick", "Print the record drawn at an image pixel (same scene flags as render)");
@@ -359,10 +384,11 @@ void addPickCommand(CLI::App& app) {
                                          "Write the picked glyph's tone (its sound feature's pitch, heard from where it is drawn) to FILE.wav: "
                                          "stereo, 16-bit, 44100 Hz, mixed by OpenAL Soft's loopback device");
     cmd->add_option("--timbre", o->timbre, "Timbre of the tone written by --sound: " + audio::timbreNames())->capture_default_str()->needs(sound);
+    addExportRecordsOption(*cmd, o->exportPath);
     cmd->callback([o, record, cmd] {
         refuseIgnoredSceneFlags(*cmd, o->scene, SceneUse::Picture);
         requireOneProcess("pick");
-        if (record->count() > 0) return pickRecord(o->scene, o->record, o->json, o->sound);
+        if (record->count() > 0) return pickRecord(o->scene, o->record, o->json, o->sound, o->exportPath);
         if (o->at.empty()) throw InputError("pick: give --at PX,PY (a pixel) or --record N (a record)");
         if (o->at[0] >= o->scene.width || o->at[1] >= o->scene.height)
             throw InputError(fmt::format("--at {},{}: outside the {}x{} image (--width, --height)", o->at[0], o->at[1], o->scene.width,
@@ -377,6 +403,11 @@ void addPickCommand(CLI::App& app) {
         }
         BuiltScene b = buildScene(o->scene);
         refuseUnmappedScales(b, o->scene);
+        if (!o->exportPath.empty()) {
+            if (o->exportPath == o->sound) throw InputError(fmt::format("--export-records {}: the same file as --sound", o->exportPath));
+            checkExportRecordsPath(o->exportPath);
+        }
+        exportRecords(b, o->exportPath, "pick");
         GlyphResources resources(b.scene.prefs.resolution, b.scene.prefs.templateLevels);
         openClusters(b.scene, b.camera, o->scene.width, o->scene.height);
         const float px = o->at[0] + 0.5f, py = o->at[1] + 0.5f;
@@ -416,13 +447,7 @@ void addPickCommand(CLI::App& app) {
             if (voice)
                 j["sound"] = {{"file", o->sound}, {"hz", voice->hz}, {"timbre", o->timbre},
                               {"direction", {voice->direction.x, voice->direction.y, voice->direction.z}}};
-            nlohmann::ordered_json values = nlohmann::ordered_json::object();
-            for (const Column& c : b.table.columns()) {
-                if (c.isMissing(hit->record)) values[c.name] = nullptr;
-                else if (c.kind == ColumnKind::Nominal) values[c.name] = c.rawText(hit->record);
-                else values[c.name] = c.values[hit->record];
-            }
-            j["values"] = values;
+            j["values"] = recordValues(b.table, hit->record);
             j["mapping"] = mapping;
             // Text that is not UTF-8 cannot reach here (the sources refuse it); should it ever, it is replaced, not fatal.
             fmt::print("{}\n", j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace));

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include "vol/base/error.h"
+#include "vol/base/output_path.h"
+#include "vol/data/csv_writer.h"
 #include "vol/base/limits.h"
 #include "vol/base/progress.h"
 #include "vol/base/text.h"
@@ -12,6 +14,8 @@
 #include "vol/base/standard_streams.h"
 
 #include <algorithm>
+#include <cctype>
+#include <filesystem>
 #include <cmath>
 
 namespace vol::cli {
@@ -289,6 +293,37 @@ void reportRecords(const BuiltScene& b, const char* command) {
         note("{}: drawn {} although missing: {}\n", command, r.missing == MissingMode::Shelf ? "on a shelf or at a default" : "at a default, ringed",
                    what);
     }
+}
+
+CLI::Option* addExportRecordsOption(CLI::App& cmd, std::string& path) {
+    return cmd.add_option("--export-records", path,
+                          "FILE.csv: write the records --where selects (all without it, within --limit), every column of the source "
+                          "as it gave them (.tsv: tab-separated)")
+        ->check(nonEmpty("an output file name"));
+}
+
+void checkExportRecordsPath(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (ext != ".csv" && ext != ".tsv")
+        throw InputError(fmt::format("--export-records {}: expected a file name ending in .csv or .tsv", shownText(path, 256)));
+    checkOutputPath(path, "--export-records");
+}
+
+std::vector<std::size_t> selectedRecords(const BuiltScene& b) {
+    const std::size_t n = b.limit > 0 ? std::min(b.limit, b.table.rows()) : b.table.rows();
+    std::vector<std::size_t> rows;
+    for (std::size_t r = 0; r < n; ++r)
+        if (b.keep.empty() || b.keep[r]) rows.push_back(r);
+    return rows;
+}
+
+void exportRecords(const BuiltScene& b, const std::string& path, const char* command) {
+    if (path.empty()) return;
+    const std::vector<std::size_t> rows = selectedRecords(b);
+    writeCsvRows(path, b.table, rows);
+    note("{}: wrote {} ({} of {} records{}, {} columns)\n", command, shownText(path, 256), rows.size(), b.table.rows(),
+         b.where.empty() ? "" : fmt::format(" where {}", shownText(b.where, 200)), b.table.columnCount());
 }
 
 }  // namespace vol::cli

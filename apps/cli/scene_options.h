@@ -115,6 +115,16 @@ void refuseIgnoredSceneFlags(const CLI::App& cmd, const SceneOptions& o, SceneUs
 /// nor is grouped by --cluster.
 void refuseUnmappedScales(const BuiltScene& b, const SceneOptions& o);
 
+/// --export-records FILE.csv (render, pick): the records --where selects (all without it), within
+/// --limit, written with every column of the source.
+CLI::Option* addExportRecordsOption(CLI::App& cmd, std::string& path);
+/// Refuses an export file that is not .csv or .tsv; checks it as an output (never an input, never a non-file).
+void checkExportRecordsPath(const std::string& path);
+/// The records --where selects, in source order.
+std::vector<std::size_t> selectedRecords(const BuiltScene& b);
+/// Writes them (when `path` is not empty) and says so on stderr, prefixed with the command's name.
+void exportRecords(const BuiltScene& b, const std::string& path, const char* command);
+
 /// "6 of 398 records not drawn: Horsepower missing (6)" on stderr when records were left out or
 /// drawn at a default, prefixed with the command's name.
 void reportRecords(const BuiltScene& b, const char* command);

@@ -282,5 +282,73 @@ TEST(FindRecords, TheViewerTakesWhereAndHighlight) {
     EXPECT_EQ(w.exitCode, 1) << "the check of 9 glyphs fails: only the 3 Alder records are drawn\n" << w.describe();
 }
 
+// What --where selects, exported with every column of the source as it gave them: the matching rows in
+// source order (record 7, with no power, is unknown, not matching), the same from render and pick.
+TEST(FindRecords, ExportRecordsWritesTheRowsWhereSelects) {
+    TempDir dir("find-export");
+    const std::string data = dir.file("cars.csv", kCars);
+    const std::string where = "Make == 'Alder' or \"Power (kW)\" > 140";
+    const CliResult r = runCli(with(with({"render"}, carScene(data)), {"--where", where, "-o", dir / "w.png", "--export-records", dir / "sel.csv"}));
+    ASSERT_EQ(r.exitCode, 0) << r.describe();
+    EXPECT_EQ(test::readFile(dir / "sel.csv"),
+              "Power (kW),Consumption,Weight,Make,Price\n"
+              "46,5.6,919,Alder,3550\n"
+              "230,14.2,2550,Castell,90750\n"
+              "120,8.8,1500,Alder,18000\n"
+              "150,10.4,1700,Elkin,30000\n"
+              "71,6.1,1010,Alder,5200\n"
+              "180,12.9,1900,Dunmore,45000\n");
+    EXPECT_NE(r.err.find("render: wrote"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("(6 of 10 records where Make == 'Alder'"), std::string::npos) << r.err;
+    const CliResult p = runCli(with(with({"pick"}, carScene(data)), {"--where", "Price > 40000", "--record", "9", "--export-records", dir / "p.tsv"}));
+    ASSERT_EQ(p.exitCode, 0) << p.describe();
+    EXPECT_EQ(test::readFile(dir / "p.tsv"), "Power (kW)\tConsumption\tWeight\tMake\tPrice\n230\t14.2\t2550\tCastell\t90750\n"
+                                             "180\t12.9\t1900\tDunmore\t45000\n");
+    // without --where: every record within --limit, the missing values empty
+    const CliResult all = runCli(with(with({"render"}, carScene(data)), {"--limit", "9", "-o", dir / "a.png", "--export-records", dir / "all.csv"}));
+    ASSERT_EQ(all.exitCode, 0) << all.describe();
+    const std::string text = test::readFile(dir / "all.csv");
+    EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 10) << text;
+    EXPECT_NE(text.find("\n,7.7,1300,Castell,11000\n64,,1100,Elkin,6100\n"), std::string::npos) << text;
+}
+
+TEST(FindRecords, ExportRecordsRefusesWhatItCannotWrite) {
+    TempDir dir("find-export-errors");
+    const std::string data = dir.file("cars.csv", kCars);
+    auto render = [&](const std::vector<std::string>& extra) { return runCli(with(with({"render"}, carScene(data)), extra)); };
+    expectInputError(render({"-o", dir / "x.png", "--export-records", dir / "sel.json"}), "expected a file name ending in .csv or .tsv");
+    expectInputError(render({"-o", dir / "x.png", "--export-records", data}), "--export-records");
+    EXPECT_EQ(test::readFile(data), kCars) << "the input is never replaced";
+    std::filesystem::create_directory(dir / "d.csv");
+    expectInputError(render({"-o", dir / "x.png", "--export-records", dir / "d.csv"}), "--export-records");
+    expectInputError(render({"-o", dir / "same.csv", "--export-records", dir / "same.csv"}), "the same file as --out");
+    EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));
+}
+
+// Dates in pick's JSON as the text output and the source give them, not as epoch seconds; pick --record
+// gives the record's values too.
+TEST(FindRecords, PickGivesValuesAndDatesAsText) {
+    TempDir dir("find-dates");
+    const std::string data = dir.file("d.csv", "X,Y,Z,When,Kind\n0.5,0.5,0.5,1971-01-01,a\n0,0,0,1999-12-31,b\n1,1,1,2000-06-01,b\n");
+    const std::vector<std::string> scene = {"--data", data, "--glyph", "diamond", "--map", "x=X", "--map", "y=Y", "--map", "z=Z", "--map", "shape=0",
+                                            "--azimuth", "0", "--elevation", "0", "--target", "0.5,0.5,0.5", "--glyph-size", "0.3"};
+    const CliResult at = runCli(with(with({"pick"}, scene), {"--at", "320,240", "--json"}));
+    ASSERT_EQ(at.exitCode, 0) << at.describe();
+    const nlohmann::json j = jsonOf(at);
+    ASSERT_TRUE(j["hit"].get<bool>()) << at.out;
+    EXPECT_EQ(j["values"]["When"], "1971-01-01") << at.out;
+    EXPECT_EQ(j["values"]["Kind"], "a");
+    EXPECT_EQ(j["values"]["X"], 0.5);
+    const CliResult rec = runCli(with(with({"pick"}, scene), {"--record", "1", "--json"}));
+    ASSERT_EQ(rec.exitCode, 0) << rec.describe();
+    const nlohmann::json k = jsonOf(rec);
+    EXPECT_EQ(k["record"], 1);
+    EXPECT_EQ(k["values"]["When"], "1999-12-31") << rec.out;
+    EXPECT_EQ(k["values"]["Kind"], "b");
+    const CliResult text = runCli(with(with({"pick"}, scene), {"--record", "2"}));
+    ASSERT_EQ(text.exitCode, 0) << text.describe();
+    EXPECT_NE(text.out.find("  When = 2000-06-01\n"), std::string::npos) << text.out;
+}
+
 }  // namespace
 }  // namespace vol

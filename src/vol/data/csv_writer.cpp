@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <stdexcept>
 #include <string>
 
 #include "vol/base/atomic_file.h"
@@ -28,7 +29,8 @@ void appendField(std::string& out, const std::string& field, bool onlyField) {
 }
 }  // namespace
 
-std::string formatCsv(const Table& table, char delimiter) {
+namespace {
+std::string formatHeader(const Table& table, char delimiter) {
     std::string out;
     const bool one = table.columnCount() == 1;
     for (std::size_t c = 0; c < table.columnCount(); ++c) {
@@ -36,14 +38,35 @@ std::string formatCsv(const Table& table, char delimiter) {
         appendField(out, table.column(c).name, one);
     }
     out += '\n';
-    for (std::size_t r = 0; r < table.rows(); ++r) {
-        for (std::size_t c = 0; c < table.columnCount(); ++c) {
-            if (c) out += delimiter;
-            appendField(out, table.column(c).rawText(r), one);
-        }
-        out += '\n';
+    return out;
+}
+void appendRow(std::string& out, const Table& table, std::size_t r, char delimiter) {
+    const bool one = table.columnCount() == 1;
+    for (std::size_t c = 0; c < table.columnCount(); ++c) {
+        if (c) out += delimiter;
+        appendField(out, table.column(c).rawText(r), one);
+    }
+    out += '\n';
+}
+}  // namespace
+
+std::string formatCsv(const Table& table, char delimiter) {
+    std::string out = formatHeader(table, delimiter);
+    for (std::size_t r = 0; r < table.rows(); ++r) appendRow(out, table, r, delimiter);
+    return out;
+}
+
+std::string formatCsvRows(const Table& table, std::span<const std::size_t> rows, char delimiter) {
+    std::string out = formatHeader(table, delimiter);
+    for (std::size_t r : rows) {
+        if (r >= table.rows()) throw std::out_of_range(fmt::format("formatCsvRows: row {} of a table of {}", r, table.rows()));
+        appendRow(out, table, r, delimiter);
     }
     return out;
+}
+
+void writeCsvRows(const std::filesystem::path& path, const Table& table, std::span<const std::size_t> rows) {
+    writeBytesAtomically(path, formatCsvRows(table, rows, path.extension() == ".tsv" ? '\t' : ','));
 }
 
 void writeCsv(const std::filesystem::path& path, const Table& table) {

@@ -1,5 +1,7 @@
 #pragma once
+#include <cstddef>
 #include <filesystem>
+#include <span>
 #include <string>
 
 #include "vol/data/table.h"
@@ -12,5 +14,11 @@ void writeCsv(const std::filesystem::path& path, const Table& table);
 
 /// The CSV text writeCsv writes; parseCsv reads it back to an equal table.
 std::string formatCsv(const Table& table, char delimiter = ',');
+
+/// The same for some of the rows (indices into the table, written in the order given): the header and
+/// those rows, each value as the source gave it (dates as dates, categories as their text).
+std::string formatCsvRows(const Table& table, std::span<const std::size_t> rows, char delimiter = ',');
+/// Writes formatCsvRows atomically (.tsv: tab-separated).
+void writeCsvRows(const std::filesystem::path& path, const Table& table, std::span<const std::size_t> rows);
 
 }  // namespace vol
