@@ -91,17 +91,37 @@ std::vector<ScriptCommand> parseScript(std::string_view text, const std::string&
         std::string_view line = text.substr(pos, end - pos);
         pos = end + 1;
         ++lineNumber;
-        if (const auto hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
         ScriptCommand c{lineNumber, {}, {}};
+        const auto at = [&](std::string_view what) { return fmt::format("{}:{}: {}", where, lineNumber, what); };
+        // Words are separated by blanks; a word in double quotes may hold blanks (click "dim:Beak Length (mm)"),
+        // \" and \\ standing for a quote and a backslash in it.
+        // An unquoted # starts a comment.
+        std::size_t codeEnd = line.size();
         for (std::size_t i = 0; i < line.size();) {
             while (i < line.size() && isBlank(line[i])) ++i;
-            const std::size_t start = i;
-            while (i < line.size() && !isBlank(line[i])) ++i;
-            if (i > start) c.words.emplace_back(line.substr(start, i - start));
+            if (i < line.size() && line[i] == '#') codeEnd = i;
+            if (i >= codeEnd) break;
+            if (line[i] != '"') {
+                const std::size_t start = i;
+                while (i < line.size() && !isBlank(line[i]) && line[i] != '#') ++i;
+                c.words.emplace_back(line.substr(start, i - start));
+                if (i < line.size() && line[i] == '#') codeEnd = i;
+                continue;
+            }
+            const std::size_t open = i++;
+            std::string w;
+            for (; i < line.size() && line[i] != '"'; ++i) {
+                if (line[i] == '\\' && i + 1 < line.size() && (line[i + 1] == '"' || line[i + 1] == '\\')) ++i;
+                w += line[i];
+            }
+            if (i >= line.size()) throw InputError(at(fmt::format("the quote at column {} is not closed", open + 1)));
+            ++i;  // the closing quote
+            if (i < line.size() && !isBlank(line[i]) && line[i] != '#')
+                throw InputError(at(fmt::format("expected a blank after the quoted word ending at column {}", i)));
+            c.words.push_back(std::move(w));
         }
         if (c.words.empty()) continue;
-        const auto at = [&](std::string_view what) { return fmt::format("{}:{}: {}", where, lineNumber, what); };
-        if (const std::string bad = describeInvalidUtf8(line, "line"); !bad.empty()) throw InputError(at(bad));
+        if (const std::string bad = describeInvalidUtf8(line.substr(0, codeEnd), "line"); !bad.empty()) throw InputError(at(bad));
         const auto it = syntax().find(c.words[0]);
         if (it == syntax().end()) throw InputError(at(fmt::format("unknown command {}", quotedText(c.words[0]))));
         const std::string& command = it->first;

@@ -41,6 +41,22 @@ TEST(ScriptParse, NumbersAreReadAndChecked) {
     EXPECT_EQ(commands[5].words, (std::vector<std::string>{"type", "hello", "world"}));
 }
 
+// Names with blanks (a column "Beak Length (mm)") in double quotes; \" and \\ inside them; # inside
+// quotes is text, outside a comment.
+TEST(ScriptParse, QuotedWordsHoldBlanks) {
+    const auto commands = parseScript("click \"dim:Beak Length (mm)\"  # the column\n"
+                                      "type \"say \\\"#1\\\" \\\\ done\" x\n"
+                                      "expect-mapping colour1 \"Flipper Length\"#comment\n",
+                                      "q.script");
+    ASSERT_EQ(commands.size(), 3u);
+    EXPECT_EQ(commands[0].words, (std::vector<std::string>{"click", "dim:Beak Length (mm)"}));
+    EXPECT_EQ(commands[1].words, (std::vector<std::string>{"type", "say \"#1\" \\ done", "x"}));
+    EXPECT_EQ(commands[2].words, (std::vector<std::string>{"expect-mapping", "colour1", "Flipper Length"}));
+    EXPECT_EQ(scriptError("wait 1\nclick \"dim:Beak\n"), "t.script:2: the quote at column 7 is not closed");
+    EXPECT_EQ(scriptError("click \"dim:a\"b\n"), "t.script:1: expected a blank after the quoted word ending at column 13");
+    EXPECT_EQ(parseScript("wait 1 # caf\xE9\n", "c.script").size(), 1u) << "a comment is not checked as text";
+}
+
 TEST(ScriptParse, EveryBadNumberNamesTheLineCommandAndArgument) {
     struct Case {
         std::string line, expected;
