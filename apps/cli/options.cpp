@@ -99,7 +99,11 @@ void addLimitOptions(CLI::App& cmd) {
            fmt::format("Refuse a source (file, table or query) with more rows than this (default {})", kDefaultMaxRows))
         ->group(g)
         ->check(wholeNumber(1ull << 40))
-        ->check(CLI::Validator([](std::string& v) { return v == "0" ? std::string("expected at least 1") : std::string(); }, ""));
+        ->check(CLI::Validator(
+            [](std::string& v) {
+                return v == "0" ? fmt::format("expected at least 1 (there is no unlimited setting; the default is {})", kDefaultMaxRows) : std::string();
+            },
+            ""));
 }
 
 void addSourceOptions(CLI::App& cmd, SourceSpec& spec) {

@@ -266,6 +266,12 @@ TEST(FlagErrors, ExitTwoNotCliElevensCodes) {
     }
 }
 
+// A limit that has no "off" says so, with its default, when asked to be 0.
+TEST(FlagErrors, MaxRowsZeroNamesTheDefault) {
+    const CliResult r = runCli({"info", "--max-rows", "0"}, 20.0);
+    test::expectInputRefused(r, "--max-rows: expected at least 1 (there is no unlimited setting; the default is 10000000)");
+}
+
 TEST(FlagErrors, WholeNumbersRefuseASignInsteadOfWrappingAround) {
     TempDir dir("wrap");
     const std::vector<std::vector<std::string>> cases = {
