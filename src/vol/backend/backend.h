@@ -44,9 +44,9 @@ struct BackendEntry {
     std::function<std::unique_ptr<FrameBackend>(int width, int height, std::string& why)> make;
 };
 
-/// The backends this program has, built in ones first.
-const std::vector<BackendEntry>& backends();
-/// The entry of a name, or nullptr.
+/// The backends this program has, built in ones first (a copy: another thread may register one meanwhile).
+std::vector<BackendEntry> backends();
+/// The entry of a name, or nullptr (it stays where it is while others register; one registered again under its name changes it).
 const BackendEntry* findBackend(std::string_view name);
 /// "cpu, gl": the names, for messages.
 std::string backendNames();

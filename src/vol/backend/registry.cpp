@@ -1,5 +1,6 @@
 #include "vol/backend/backend.h"
 
+#include <deque>
 #include <mutex>
 
 namespace vol {
@@ -16,9 +17,10 @@ std::mutex& registryMutex() {
     static std::mutex m;
     return m;
 }
-std::vector<BackendEntry>& entries() {
-    static std::vector<BackendEntry> list = [] {
-        std::vector<BackendEntry> l{detail::cpuBackendEntry()};
+// A deque: registering one more leaves the entries findBackend gave out where they are.
+std::deque<BackendEntry>& entries() {
+    static std::deque<BackendEntry> list = [] {
+        std::deque<BackendEntry> l{detail::cpuBackendEntry()};
 #ifdef VOL_HAVE_GL
         l.push_back(detail::glBackendEntry());
 #endif
@@ -28,9 +30,9 @@ std::vector<BackendEntry>& entries() {
 }
 }  // namespace
 
-const std::vector<BackendEntry>& backends() {
+std::vector<BackendEntry> backends() {
     std::lock_guard lock(registryMutex());
-    return entries();
+    return {entries().begin(), entries().end()};
 }
 
 const BackendEntry* findBackend(std::string_view name) {
@@ -58,12 +60,17 @@ void registerBackend(BackendEntry entry) {
 }
 
 std::unique_ptr<FrameBackend> makeBackend(std::string_view name, int width, int height, std::string& why) {
-    const BackendEntry* e = findBackend(name);
-    if (!e) {
+    std::function<std::unique_ptr<FrameBackend>(int, int, std::string&)> make;
+    {
+        std::lock_guard lock(registryMutex());
+        for (const BackendEntry& e : entries())
+            if (e.name == name) make = e.make;
+    }
+    if (!make) {
         why = "no backend named " + std::string(name) + " in this volumetrics (backends: " + backendNames() + ")";
         return nullptr;
     }
-    return e->make(width, height, why);
+    return make(width, height, why);
 }
 
 std::unique_ptr<FrameBackend> makeAutoBackend(int width, int height, bool shaderSlicing, std::string& why) {
