@@ -178,9 +178,6 @@ void addRenderCommand(CLI::App& app) {
                 throw InputError(fmt::format("--describe {}: the same file as --out", o->describe));
         }
         if (exporting->count() > 0 && mpiSize() > 1) throw InputError("--export-records: writes the records in one process; run it without mpirun");
-        for (const std::string& other : {o->out, o->describe})
-            if (!o->exportPath.empty() && std::filesystem::path(o->exportPath) == std::filesystem::path(other))
-                throw InputError(fmt::format("--export-records {}: the same file as {}", o->exportPath, other == o->out ? "--out" : "--describe"));
 #ifdef VOL_HAVE_MPI
         if (dist::Session* session = mpiSession()) return renderSortLast(*session, o->scene, o->out, o->orbit, pair, o->stereo.mode,
                                                                          o->backend, o->gpuSlicing, o->describe, o->composite == "rgba8");
@@ -189,6 +186,7 @@ void addRenderCommand(CLI::App& app) {
         refuseUnmappedScales(b, o->scene);
         // Every output is checked once the inputs are open: none may replace an input or a non-file.
         for (int f = 0; f < o->orbit; ++f) checkOutputPath(framePath(o->out, f, o->orbit), "-o");
+        checkOutputFormat(o->out, "-o", ".png", "render writes PNG pictures");
         for (int f = 0; f < o->orbit && !o->describe.empty(); ++f) checkOutputPath(framePath(o->describe, f, o->orbit, ".json"), "--describe");
         if (!o->exportPath.empty()) checkExportRecordsPath(o->exportPath);
         reportRecords(b, "render");
@@ -403,10 +401,7 @@ void addPickCommand(CLI::App& app) {
         }
         BuiltScene b = buildScene(o->scene);
         refuseUnmappedScales(b, o->scene);
-        if (!o->exportPath.empty()) {
-            if (o->exportPath == o->sound) throw InputError(fmt::format("--export-records {}: the same file as --sound", o->exportPath));
-            checkExportRecordsPath(o->exportPath);
-        }
+        if (!o->exportPath.empty()) checkExportRecordsPath(o->exportPath);  // .csv: never the same file as --sound (.wav)
         exportRecords(b, o->exportPath, "pick");
         GlyphResources resources(b.scene.prefs.resolution, b.scene.prefs.templateLevels);
         openClusters(b.scene, b.camera, o->scene.width, o->scene.height);

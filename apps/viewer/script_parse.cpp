@@ -155,8 +155,11 @@ std::vector<ScriptCommand> parseScript(std::string_view text, const std::string&
 
 void checkScriptOutputs(const std::vector<ScriptCommand>& commands, const std::string& name) {
     for (const ScriptCommand& c : commands)
-        if ((c.words[0] == "screenshot" || c.words[0] == "screenshot-view" || c.words[0] == "save-mapping") && c.words.size() > 1)
-            checkOutputPath(c.words[1], fmt::format("{}:{}: {}", shownText(name, 256), c.line, c.words[0]));
+        if ((c.words[0] == "screenshot" || c.words[0] == "screenshot-view" || c.words[0] == "save-mapping") && c.words.size() > 1) {
+            const std::string where = fmt::format("{}:{}: {}", shownText(name, 256), c.line, c.words[0]);
+            checkOutputPath(c.words[1], where);
+            if (c.words[0] != "save-mapping") checkOutputFormat(c.words[1], where, ".png", "a screenshot is a PNG picture");
+        }
 }
 
 }  // namespace vol::viewer

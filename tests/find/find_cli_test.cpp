@@ -321,7 +321,7 @@ TEST(FindRecords, ExportRecordsRefusesWhatItCannotWrite) {
     EXPECT_EQ(test::readFile(data), kCars) << "the input is never replaced";
     std::filesystem::create_directory(dir / "d.csv");
     expectInputError(render({"-o", dir / "x.png", "--export-records", dir / "d.csv"}), "--export-records");
-    expectInputError(render({"-o", dir / "same.csv", "--export-records", dir / "same.csv"}), "the same file as --out");
+    expectInputError(render({"-o", dir / "same.csv", "--export-records", dir / "same.csv"}), "-o " + (dir / "same.csv") + ": the name says CSV");
     EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));
 }
 

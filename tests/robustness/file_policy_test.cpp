@@ -141,6 +141,24 @@ TEST(InputPolicy, ReadingAClosedWalDatabaseAddsNoFilesBesideIt) {
     EXPECT_EQ(test::readFile(db), before);
 }
 
+// A picture is written under a name that says PNG (or none): -o picture.svg wrote PNG bytes under it.
+TEST(OutputPolicy, APictureNamedForAnotherFormatIsRefused) {
+    TempDir dir("format");
+    for (const char* name : {"picture.svg", "picture.pdf", "film.mp4", "p.jpg"}) {
+        SCOPED_TRACE(name);
+        const CliResult r = runCli({"render", "-n", "5", "-o", dir / name, "--width", "40", "--height", "30", "-d", "8"});
+        expectInputError(r, "render writes PNG pictures; expected a name ending in .png");
+        EXPECT_FALSE(std::filesystem::exists(dir / name));
+    }
+    const CliResult svg = runCli({"render", "-n", "5", "-o", dir / "picture.svg", "--width", "40", "--height", "30", "-d", "8"});
+    EXPECT_NE(svg.err.find(": the name says SVG, and render writes PNG pictures"), std::string::npos) << svg.describe();
+    for (const char* name : {"upper.PNG", "plain"}) {
+        const CliResult ok = runCli({"render", "-n", "5", "-o", dir / name, "--width", "40", "--height", "30", "-d", "8"});
+        EXPECT_EQ(ok.exitCode, 0) << name << "\n" << ok.describe();
+        EXPECT_EQ(test::readFile(dir / name).substr(1, 3), "PNG") << name;
+    }
+}
+
 TEST(OutputPolicy, NonRegularTargetsAreRefusedNotReplaced) {
     TempDir dir("kinds");
     ASSERT_EQ(mkfifo((dir / "fifo.png").c_str(), 0600), 0);

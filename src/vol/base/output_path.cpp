@@ -71,6 +71,16 @@ std::filesystem::path resolvedOutputPath(const std::filesystem::path& path) {
     return ec ? path : target;
 }
 
+void checkOutputFormat(const std::filesystem::path& path, std::string_view flag, std::string_view ext, std::string_view what) {
+    std::string have = path.extension().string();
+    for (char& c : have) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (have.empty() || have == ext) return;
+    std::string named = have.substr(1);
+    for (char& c : named) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    throw InputError(fmt::format("{}{}{}: the name says {}, and {}; expected a name ending in {}", flag, flag.empty() ? "" : " ",
+                                 shownText(path.string(), 256), shownText(named, 32), what, ext));
+}
+
 std::filesystem::path framePath(const std::filesystem::path& out, int frame, int frames, std::string_view ext) {
     if (frames <= 1) return out;
     int digits = 3;

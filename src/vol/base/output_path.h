@@ -23,6 +23,12 @@ namespace vol {
 /// directory that does not exist.
 void checkOutputPath(const std::filesystem::path& path, std::string_view flag = {});
 
+/// @throws InputError "FLAG PATH: ..." when the name's extension says another format than the one
+/// written (`ext`, lower case with its dot: ".png"): a picture named .svg would hold PNG bytes. A name
+/// without an extension is taken (frames get the extension added, framePath).
+/// `what` says what is written ("render writes PNG pictures").
+void checkOutputFormat(const std::filesystem::path& path, std::string_view flag, std::string_view ext, std::string_view what);
+
 /// Where a write to `path` lands: the file a symbolic link names (so the link stays a link and its
 /// target gets the new contents), else the path itself.
 std::filesystem::path resolvedOutputPath(const std::filesystem::path& path);
