@@ -47,9 +47,9 @@ std::string formatValue(double v) {
     return fmt::format("{:.3f}", v);
 }
 
-// The 12 edges of a glyph's cube in the world.
-std::vector<gl::OverlayLine> boxLines(const Placement& p, const glm::vec4& colour) {
-    std::vector<gl::OverlayLine> out;
+// The 12 edges of a glyph's cube in the world, drawn over the glyphs.
+std::vector<LineSegment> boxLines(const Placement& p, const glm::vec3& colour) {
+    std::vector<LineSegment> out;
     for (int a = 0; a < 3; ++a)
         for (int i = 0; i < 4; ++i) {
             glm::vec3 u(0), v(0);
@@ -57,7 +57,7 @@ std::vector<gl::OverlayLine> boxLines(const Placement& p, const glm::vec4& colou
             u[a] = -1.1f, v[a] = 1.1f;
             u[b] = v[b] = (i & 1) ? 1.1f : -1.1f;
             u[c] = v[c] = (i & 2) ? 1.1f : -1.1f;
-            out.push_back({p.toWorld(u), p.toWorld(v), colour});
+            out.push_back({.a = p.toWorld(u), .b = p.toWorld(v), .intensity = 1.0f, .alpha = 1.0f, .colour = colour, .over = true});
         }
     return out;
 }
@@ -659,7 +659,7 @@ void App::renderView(RenderMode mode) {
     r.options = {.mode = mode, .volumeSlicing = gpuSlicing_, .grid = true};
     r.navigationScale = halfNavigation_ ? 2 : 1;
     r.stereo = stereo_;
-    if (selected_) r.overlay = boxLines(placeGlyph(scene_.glyphs[*selected_], scene_.prefs), glm::vec4(1.0f, 1.0f, 0.2f, 1.0f));
+    if (selected_) r.selection = boxLines(placeGlyph(scene_.glyphs[*selected_], scene_.prefs), glm::vec3(1.0f, 1.0f, 0.2f));
     if (view3d_->cpu() && !scene_.glyphs.empty()) {
         auto one = std::make_shared<Scene>();
         previewScene(*one, r.previewCamera);

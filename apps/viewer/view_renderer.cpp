@@ -122,6 +122,7 @@ void ViewRenderer::buildFrame(ViewRequest& request) {
         for (std::size_t i = 3; i < image_.pixels.size(); i += 4) image_.pixels[i] = 255;
     } else if (scale == 1 || !request.options.grid) {
         buildFrameList(frame_, *request.scene, request.camera, *resources_, w, h, request.options);
+        frame_.lines.insert(frame_.lines.end(), request.selection.begin(), request.selection.end());
     } else {
         // Smaller: the overlay made at the view's own size (its labels and legend are drawn over the
         // enlarged picture, below), its world-space lines drawn with the glyphs, under them.
@@ -131,6 +132,7 @@ void ViewRenderer::buildFrame(ViewRequest& request) {
         glyphsOnly.grid = false;
         buildFrameList(frame_, *request.scene, request.camera, *resources_, w, h, glyphsOnly);
         frame_.lines = labels_.lines;
+        frame_.lines.insert(frame_.lines.end(), request.selection.begin(), request.selection.end());
     }
     result_ = {};
     result_.mode = request.options.mode;
@@ -187,16 +189,8 @@ bool ViewRenderer::present(gl::Renderer& renderer, gl::RenderTarget& view) {
     bool shownNow = error_.empty() && building_.width == view.width() && building_.height == view.height();
     if (shownNow) {
         const auto t0 = Clock::now();
-        if (cpu_ || building_.stereo.mode != StereoMode::Off) {
-            uploadImage(image_, view.texture(), upload_);
-            if (!building_.overlay.empty() && building_.stereo.mode == StereoMode::Off) {  // the selection box, over the picture
-                FrameList lines;
-                lines.camera = building_.camera, lines.width = view.width(), lines.height = view.height();
-                renderer.draw(lines, view.viewport(), {.clear = false, .overlay = building_.overlay});
-            }
-        } else {
-            renderer.draw(frame_, view.viewport(), {.clear = true, .opaque = true, .overlay = building_.overlay});
-        }
+        if (cpu_ || building_.stereo.mode != StereoMode::Off) uploadImage(image_, view.texture(), upload_);
+        else renderer.draw(frame_, view.viewport(), {.clear = true, .opaque = true});
         glFinish();
         result_.drawMs += ms(t0);
         shown_ = result_;

@@ -25,18 +25,14 @@
 
 namespace vol::viewer {
 
-enum class ViewBackend { Auto, Cpu, Gl };
-
-/// Whether an OpenGL renderer string names a software rasterizer.
-
 struct ViewRequest {
     std::shared_ptr<const Scene> scene;
     Camera camera;
     int width = 0, height = 0;
     FrameOptions options;                  // mode, volume slicing, grid (no subset, no progress)
-    std::vector<gl::OverlayLine> overlay;  // drawn over the glyphs (the selection box)
+    std::vector<LineSegment> selection;    // the selection box: lines of the frame list, over the glyphs
     bool newView = false;                  // HD of a new view: the old view's HD stacks are dropped first
-    StereoSettings stereo;                 // a pair (drawn by the CPU renderer whatever the backend; no overlay)
+    StereoSettings stereo;                 // a pair (drawn by the CPU renderer whatever the backend; no selection box)
     int navigationScale = 1;               // the CPU renderer draws a navigation view at 1/scale of the size, enlarged
     // The CPU renderer also draws the selection preview after the view (the glyph's templates are the
     // view's: made once, off the GUI thread), in the view's mode, previewSize pixels square.

@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "reading/reading_test_util.h"
+#include "render/coloured_lines.h"
 #include "support/image_compare.h"
 #include "vol/render_cpu/cpu_renderer.h"
 #include "vol/render_gl/egl_context.h"
@@ -121,6 +122,15 @@ TEST_F(GlOverlay, AMovedLabelFailsTheTolerance) {
     frame.sprites.finish();
     const RgbaImage gl = gl::renderGl(*renderer_, frame);
     EXPECT_FALSE(test::compareImages(gl, cpu, kSprites).within(kSprites));
+}
+
+// A frame list's coloured lines, as the CPU backend draws them: a red one under the sprites, a green
+// one over them (the viewer's selection box).
+TEST_F(GlOverlay, FrameListLinesAreDrawnInTheirColourUnderOrOverEverything) {
+    FrameList frame;
+    frame.width = 240, frame.height = 200;
+    const test::LineProbes probes = test::addColouredLines(frame);
+    test::expectColouredLines(gl::renderGl(*renderer_, frame), probes);
 }
 
 }  // namespace

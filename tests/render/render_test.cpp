@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "render/coloured_lines.h"
 #include "render/render_helpers.h"
 #include "support/image_compare.h"
 #include "vol/io/png.h"
@@ -206,6 +207,24 @@ TEST(CpuRenderer, BandByBandPictureIsThePictureAfterDrawing) {
         EXPECT_EQ(banded.pixels, after.pixels) << (opaque ? "opaque" : "premultiplied");
         EXPECT_EQ(a.pixels, b.pixels);
         EXPECT_GT(coveredPixels(banded), 1000u);
+    }
+}
+
+// A frame list's lines carry their colour: a red line under the glyphs and sprites, a green one over
+// them all (the viewer's selection box), with a glyph in the frame (the bands' path) and without.
+TEST(CpuRenderer, FrameListLinesAreDrawnInTheirColourUnderOrOverEverything) {
+    const Scene s = singleGlyph("hourglass", 0.5f, 0.1f);
+    GlyphResources res(s.prefs.resolution, s.prefs.templateLevels);
+    for (const bool glyphs : {true, false}) {
+        FrameList frame = buildFrameList(s, Camera{}, res, 240, 200, {.mode = RenderMode::HighDetail, .grid = false});
+        if (!glyphs) frame.items.clear();
+        ASSERT_EQ(frame.empty(), !glyphs);
+        const test::LineProbes probes = test::addColouredLines(frame);
+        CpuTarget target(240, 200);
+        RgbaImage banded;
+        draw(frame, target, banded, true);
+        test::expectColouredLines(banded, probes);
+        EXPECT_EQ(banded.pixels, target.image(true).pixels);
     }
 }
 

@@ -65,10 +65,11 @@ void drawFrame(const FrameList& frame, CpuTarget& target, RgbaImage* image, bool
         c.gradeLight[k] = shading::depthGradeLight(static_cast<float>(i));
         c.unlit[k] = 1.0f;
     }
-    drawLines(c);
+    drawLines(c, false, 0, frame.height);
     const std::size_t n = frame.items.size();
     if (n == 0) {
         drawSprites(c, 0, frame.height);
+        drawLines(c, true, 0, frame.height);
         if (image) target.image(*image, opaqueImage);
         return;
     }
@@ -223,6 +224,7 @@ void drawFrame(const FrameList& frame, CpuTarget& target, RgbaImage* image, bool
         glm::vec4* dst = &target.pixels[static_cast<std::size_t>(band.rowBegin) * frame.width];
         for (std::size_t p = 0; p < buffer.size(); ++p) dst[p] = buffer[p] + dst[p] * (1.0f - buffer[p].a);
         drawSprites(c, band.rowBegin, band.rowEnd);  // labels, legend and marks, over the glyphs
+        drawLines(c, true, band.rowBegin, band.rowEnd);  // a selection box, over them all
         if (image) {
             const std::size_t firstPixel = static_cast<std::size_t>(band.rowBegin) * frame.width;
             toBytes(target, *image, firstPixel, firstPixel + buffer.size(), opaqueImage);

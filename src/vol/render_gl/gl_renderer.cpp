@@ -208,7 +208,7 @@ void Renderer::setLargeFrameBytes(std::size_t bytes) { impl_->streams.setLargeFr
 void Renderer::draw(const Scene& scene, const Camera& camera, GlyphResources& resources, const Viewport& target,
                     const GlRenderOptions& options) {
     buildFrameList(frame_, scene, camera, resources, target.width, target.height, options.frame);
-    draw(frame_, target, {.clear = options.clear, .opaque = options.opaque, .overlay = options.overlay});
+    draw(frame_, target, {.clear = options.clear, .opaque = options.opaque});
     stats_.prepareSeconds = frame_.buildSeconds;
 }
 
@@ -251,12 +251,15 @@ void Renderer::draw(const FrameList& f, const Viewport& target, const GlDrawOpti
         glClearColor(0, 0, 0, options.opaque ? 1.0f : 0.0f);
         glClear(GL_COLOR_BUFFER_BIT);
     }
-    if (!f.lines.empty()) {  // under the glyphs, as the CPU backend draws them
+    // The frame's lines, under the glyphs or over everything, as the CPU backend draws them.
+    auto drawLines = [&](bool over) {
         std::vector<float> v;
         v.reserve(f.lines.size() * 14);
-        for (const LineSegment& l : f.lines) addLine(v, l.a, l.b, glm::vec4(glm::vec3(l.intensity * l.alpha), l.alpha));
-        im.drawLines(v, vp);
-    }
+        for (const LineSegment& l : f.lines)
+            if (l.over == over) addLine(v, l.a, l.b, l.premultiplied());
+        if (!v.empty()) im.drawLines(v, vp);
+    };
+    drawLines(false);
 
     if (!f.items.empty() && f.table) {
         auto t0 = Clock::now();
@@ -480,14 +483,10 @@ void Renderer::draw(const FrameList& f, const Viewport& target, const GlDrawOpti
         stats_.drawSeconds = since(t0);
         stats_.glyphs = f.counts.glyphs - f.counts.culled;
     }
-    clipPlanes(false);  // the sprites, the overlay and whatever the caller draws next are not cut
+    clipPlanes(false);  // the sprites, the lines over them and whatever the caller draws next are not cut
 
     im.sprites.draw(f.sprites, target.width, target.height);
-    if (!options.overlay.empty()) {
-        std::vector<float> v;
-        for (const OverlayLine& l : options.overlay) addLine(v, l.a, l.b, glm::vec4(glm::vec3(l.colour) * l.colour.a, l.colour.a));
-        im.drawLines(v, vp);
-    }
+    drawLines(true);
     stats_.residentStacks = im.residency.residentStacks();
     stats_.textureBytes = im.residency.textureBytes();
     glUseProgram(0);

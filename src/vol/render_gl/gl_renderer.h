@@ -33,16 +33,9 @@ namespace vol::gl {
 
 // ---- options ----
 
-/// A coloured line drawn over the glyphs (a highlight box, a pick marker).
-struct OverlayLine {
-    glm::vec3 a{0}, b{0};   // world space
-    glm::vec4 colour{1};    // straight alpha
-};
-
 struct GlDrawOptions {
     bool clear = true;                    // clear the viewport to black first
     bool opaque = false;                  // clear to alpha 1 (a window's view); false keeps premultiplied alpha
-    std::span<const OverlayLine> overlay; // drawn last, over everything
 };
 
 /// Building the frame list and drawing it, in one call: the frame list's own options (FrameOptions;
@@ -52,7 +45,6 @@ struct GlRenderOptions {
     FrameOptions frame;
     bool clear = true;
     bool opaque = false;
-    std::span<const OverlayLine> overlay;
 };
 
 // ---- statistics ----

@@ -109,7 +109,8 @@ SliceBox volumeSliceBox(const FrameContext& c, const FrameItem& item, const Slic
 /// A volume item; an interleaved one (one plane) only within `box` (volumeSliceBox).
 void drawVolume(const FrameContext& c, const FrameItem& item, const SlicedGlyph& g, const Band& band, const SliceBox* box = nullptr);
 void drawImpostor(const FrameContext& c, const FrameItem& item, const Band& band);
-void drawLines(const FrameContext& c);
+/// The frame's lines under the glyphs (over false) or over everything (over true), in rows rowBegin..rowEnd-1.
+void drawLines(const FrameContext& c, bool over, int rowBegin, int rowEnd);
 void drawSprites(const FrameContext& c, int rowBegin, int rowEnd);  // rows rowBegin..rowEnd-1 (cpu_overlay.cpp)
 
 }  // namespace vol::cpu

@@ -3,16 +3,24 @@
 // cube, the X, Y, Z axes, and their labels drawn as strokes. Plain line segments in world space, so
 // the CPU and OpenGL renderers draw the same thing.
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 #include <vector>
 
 #include "vol/scene/camera/camera.h"
 
 namespace vol {
 
+/// A line of a frame list, in RGBA: `colour` at `intensity` (white by default: the grid's grey), with
+/// `alpha` (straight). Under the glyphs, or over everything (the glyphs and the sprites) when `over`.
 struct LineSegment {
     glm::vec3 a, b;     // world space
-    float intensity;    // white at this intensity
+    float intensity;    // the colour at this intensity
     float alpha;
+    glm::vec3 colour{1.0f};
+    bool over = false;  // drawn last (a selection box), not first
+
+    /// The line's colour as drawn: premultiplied RGBA.
+    glm::vec4 premultiplied() const { return {colour * intensity * alpha, alpha}; }
 };
 
 /// Grid (5 divisions per plane) and axes, in world space.
