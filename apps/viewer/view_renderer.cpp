@@ -122,7 +122,6 @@ void ViewRenderer::buildFrame(ViewRequest& request) {
         for (std::size_t i = 3; i < image_.pixels.size(); i += 4) image_.pixels[i] = 255;
     } else if (scale == 1 || !request.options.grid) {
         buildFrameList(frame_, *request.scene, request.camera, *resources_, w, h, request.options);
-        frame_.lines.insert(frame_.lines.end(), request.selection.begin(), request.selection.end());
     } else {
         // Smaller: the overlay made at the view's own size (its labels and legend are drawn over the
         // enlarged picture, below), its world-space lines drawn with the glyphs, under them.
@@ -132,8 +131,10 @@ void ViewRenderer::buildFrame(ViewRequest& request) {
         glyphsOnly.grid = false;
         buildFrameList(frame_, *request.scene, request.camera, *resources_, w, h, glyphsOnly);
         frame_.lines = labels_.lines;
-        frame_.lines.insert(frame_.lines.end(), request.selection.begin(), request.selection.end());
     }
+    // The selection box, over everything: lines of the frame list (of one drawn smaller, enlarged, it
+    // would be blocky: then it goes over the enlarged picture, below).
+    if (!stereo && scale == 1) frame_.lines.insert(frame_.lines.end(), request.selection.begin(), request.selection.end());
     result_ = {};
     result_.mode = request.options.mode;
     result_.camera = request.camera;
@@ -153,6 +154,7 @@ void ViewRenderer::buildFrame(ViewRequest& request) {
             draw(frame_, target_, small_, true);
             resizeNearest(small_, request.width, request.height, image_);
             if (request.options.grid) drawSprites(labels_.sprites, image_);
+            drawLines(request.selection, request.camera, image_);
         }
         result_.drawMs = ms(t1);
     }

@@ -228,6 +228,35 @@ TEST(CpuRenderer, FrameListLinesAreDrawnInTheirColourUnderOrOverEverything) {
     }
 }
 
+// Lines blended over an 8-bit picture (the viewer's selection box over an enlarged navigation view)
+// are the lines draw() blends over its float target, within a level of rounding.
+TEST(CpuRenderer, LinesOverAPictureMatchLinesOverTheTarget) {
+    FrameList frame;
+    frame.width = 160, frame.height = 120;
+    frame.lines.push_back({.a = {0.0f, 0.2f, 0.5f}, .b = {1.0f, 0.8f, 0.5f}, .intensity = 0.8f, .alpha = 0.6f, .colour = {1.0f, 0.2f, 0.1f}});
+    frame.lines.push_back({.a = {0.2f, 0.0f, 0.3f}, .b = {0.8f, 1.0f, 0.7f}, .intensity = 1.0f, .alpha = 1.0f, .colour = {0.1f, 1.0f, 0.3f},
+                           .over = true});
+    CpuTarget target(160, 120);
+    RgbaImage picture(160, 120);
+    for (int y = 0; y < 120; ++y)  // the same opaque background in both
+        for (int x = 0; x < 160; ++x) {
+            const glm::vec4 c(static_cast<float>(x) / 159.0f, 0.3f, static_cast<float>(y) / 119.0f, 1.0f);
+            target.pixels[static_cast<std::size_t>(y) * 160 + x] = c;
+            for (int k = 0; k < 4; ++k) picture.at(x, y)[k] = static_cast<std::uint8_t>(c[k] * 255.0f + 0.5f);
+        }
+    const RgbaImage background = picture;
+    draw(frame, target);
+    drawLines(frame.lines, frame.camera, picture);
+    const RgbaImage expected = target.image(true);
+    int worst = 0, changed = 0;
+    for (std::size_t i = 0; i < expected.pixels.size(); ++i) {
+        worst = std::max(worst, std::abs(static_cast<int>(expected.pixels[i]) - static_cast<int>(picture.pixels[i])));
+        changed += std::abs(static_cast<int>(picture.pixels[i]) - static_cast<int>(background.pixels[i])) > 8;
+    }
+    EXPECT_LE(worst, 1);
+    EXPECT_GT(changed, 100);  // the lines' channels that changed
+}
+
 // Sprites blended over an 8-bit picture (the viewer's labels over an enlarged navigation view) are the
 // sprites draw() blends over its float target, within a level of rounding.
 TEST(CpuRenderer, SpritesOverAPictureMatchSpritesOverTheTarget) {

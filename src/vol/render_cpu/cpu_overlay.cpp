@@ -1,8 +1,10 @@
-// The CPU backend's sprites: each premultiplied RGBA8 texel "over" the pixel it covers, last, over
-// the glyphs (scene/overlay/sprites.h).
+// The CPU backend's overlay: the frame list's lines (each pixel a line crosses, "over" it in the line's
+// colour: under the glyphs, or last) and its sprites (each premultiplied RGBA8 texel "over" the pixel it
+// covers, last, over the glyphs; scene/overlay/sprites.h).
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "vol/render_cpu/detail/cpu_draw.h"
 
@@ -32,7 +34,37 @@ void forSpriteTexels(const SpriteLayer& layer, int width, int height, int rowBeg
     }
 }
 
+// The pixels of a line in rows rowBegin..rowEnd-1 of a width x height picture: a DDA, one sample per
+// pixel step (a pixel may come twice).
+template <class Blend>
+void forLinePixels(const LineSegment& l, const Projector& projector, int width, int height, int rowBegin, int rowEnd, Blend&& blend) {
+    const glm::vec3 a = projector.project(l.a), b = projector.project(l.b);
+    const float len = std::max(std::abs(b.x - a.x), std::abs(b.y - a.y));
+    if (!(len < 1e6f)) return;  // behind a perspective eye, or not finite
+    const int steps = std::max(1, static_cast<int>(std::ceil(len)));
+    const int y0 = std::max(0, rowBegin), y1 = std::min(height, rowEnd);
+    for (int i = 0; i <= steps; ++i) {
+        const float t = static_cast<float>(i) / steps;
+        const int x = static_cast<int>(std::floor(a.x + (b.x - a.x) * t));
+        const int y = static_cast<int>(std::floor(a.y + (b.y - a.y) * t));
+        if (x < 0 || y < y0 || x >= width || y >= y1) continue;
+        blend(x, y);
+    }
+}
+
 }  // namespace
+
+void drawLines(const FrameContext& c, bool over, int rowBegin, int rowEnd) {
+    CpuTarget& f = *c.target;
+    for (const LineSegment& l : c.frame->lines) {
+        if (l.over != over) continue;
+        const glm::vec4 src = l.premultiplied();
+        forLinePixels(l, c.projector, f.width, f.height, rowBegin, rowEnd, [&](int x, int y) {
+            glm::vec4& d = f.pixels[static_cast<std::size_t>(y) * f.width + x];
+            d = src + d * (1.0f - l.alpha);
+        });
+    }
+}
 
 void drawSprites(const FrameContext& c, int rowBegin, int rowEnd) {
     CpuTarget& f = *c.target;
@@ -43,6 +75,19 @@ void drawSprites(const FrameContext& c, int rowBegin, int rowEnd) {
 }  // namespace vol::cpu
 
 namespace vol {
+
+void drawLines(std::span<const LineSegment> lines, const Camera& camera, RgbaImage& image) {
+    // The same "over" as on a float target, each pixel read from and rounded back to 8 bits.
+    const Projector projector = camera.projector(image.width, image.height);
+    for (const LineSegment& l : lines) {
+        const glm::vec4 src = l.premultiplied();
+        cpu::forLinePixels(l, projector, image.width, image.height, 0, image.height, [&](int x, int y) {
+            std::uint8_t* p = image.at(x, y);
+            const glm::vec4 d = src + glm::vec4(p[0], p[1], p[2], p[3]) * (1.0f / 255.0f) * (1.0f - l.alpha);
+            for (int k = 0; k < 4; ++k) p[k] = static_cast<std::uint8_t>(std::clamp(d[k], 0.0f, 1.0f) * 255.0f + 0.5f);
+        });
+    }
+}
 
 void drawSprites(const SpriteLayer& layer, RgbaImage& image) {
     // The same "over" as on a float target, each pixel read from and rounded back to 8 bits; bands of

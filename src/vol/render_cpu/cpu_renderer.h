@@ -5,6 +5,7 @@
 // splatted texel by texel; the lines first. Deterministic and headless; parallel over bands of rows
 // (oneTBB), each band drawing its items in order.
 #include <glm/vec4.hpp>
+#include <span>
 #include <vector>
 
 #include "vol/base/image.h"
@@ -37,6 +38,10 @@ void draw(const FrameList& frame, CpuTarget& target);
 /// Blends a frame's sprites (labels, legend, marks) over an 8-bit picture (straight colour over black,
 /// or premultiplied): "over", as draw() blends them over its target, rounded to 8 bits.
 void drawSprites(const SpriteLayer& layer, RgbaImage& image);
+/// Blends lines (world space, seen by `camera` at the picture's size) over an 8-bit picture as draw()
+/// blends a frame's lines over its target, rounded to 8 bits (the viewer's selection box over an
+/// enlarged navigation view).
+void drawLines(std::span<const LineSegment> lines, const Camera& camera, RgbaImage& image);
 /// The same, and the picture in 8 bits as target.image(image, opaque) would then give it, each band of
 /// rows converted as soon as it is drawn (while it is in cache) instead of in a pass of its own.
 void draw(const FrameList& frame, CpuTarget& target, RgbaImage& image, bool opaque = true);

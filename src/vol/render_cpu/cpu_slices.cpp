@@ -1,6 +1,6 @@
 // The CPU backend's sliced items: stacks (polygon by polygon, each pixel sampling the slice texture)
 // and volume draws (each pixel sampling the template volume on every plane, front to back: the same
-// sum as back to front), and the frame's lines (under them, or over everything).
+// sum as back to front).
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -444,26 +444,6 @@ void drawVolume(const FrameContext& c, const FrameItem& item, const SlicedGlyph&
                 band.under(x, dst, sh::litColour(g.colour[m], light) * alpha, alpha);
                 if (dst.a >= kOpaque) break;
             }
-        }
-    }
-}
-
-void drawLines(const FrameContext& c, bool over, int rowBegin, int rowEnd) {
-    CpuTarget& f = *c.target;
-    for (const LineSegment& l : c.frame->lines) {
-        if (l.over != over) continue;
-        const glm::vec3 a = c.projector.project(l.a), b = c.projector.project(l.b);
-        const float len = std::max(std::abs(b.x - a.x), std::abs(b.y - a.y));
-        if (!(len < 1e6f)) continue;  // behind a perspective eye, or not finite
-        const int steps = std::max(1, static_cast<int>(std::ceil(len)));
-        const glm::vec4 src = l.premultiplied();
-        for (int i = 0; i <= steps; ++i) {  // DDA, one sample per pixel step
-            const float t = static_cast<float>(i) / steps;
-            const int x = static_cast<int>(std::floor(a.x + (b.x - a.x) * t));
-            const int y = static_cast<int>(std::floor(a.y + (b.y - a.y) * t));
-            if (x < 0 || y < std::max(0, rowBegin) || x >= f.width || y >= std::min(f.height, rowEnd)) continue;
-            glm::vec4& d = f.pixels[static_cast<std::size_t>(y) * f.width + x];
-            d = src + d * (1.0f - l.alpha);
         }
     }
 }

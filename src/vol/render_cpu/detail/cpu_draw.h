@@ -109,7 +109,7 @@ SliceBox volumeSliceBox(const FrameContext& c, const FrameItem& item, const Slic
 /// A volume item; an interleaved one (one plane) only within `box` (volumeSliceBox).
 void drawVolume(const FrameContext& c, const FrameItem& item, const SlicedGlyph& g, const Band& band, const SliceBox* box = nullptr);
 void drawImpostor(const FrameContext& c, const FrameItem& item, const Band& band);
-/// The frame's lines under the glyphs (over false) or over everything (over true), in rows rowBegin..rowEnd-1.
+/// The frame's lines under the glyphs (over false) or over everything (over true), in rows rowBegin..rowEnd-1 (cpu_overlay.cpp).
 void drawLines(const FrameContext& c, bool over, int rowBegin, int rowEnd);
 void drawSprites(const FrameContext& c, int rowBegin, int rowEnd);  // rows rowBegin..rowEnd-1 (cpu_overlay.cpp)
 
