@@ -132,6 +132,9 @@ void ViewRenderer::buildFrame(ViewRequest& request) {
         buildFrameList(frame_, *request.scene, request.camera, *resources_, w, h, glyphsOnly);
         frame_.lines = labels_.lines;
     }
+    // The selection box, over everything: lines of the frame list (of one drawn smaller, enlarged, it
+    // would be blocky: then it goes over the enlarged picture, below).
+    if (!stereo && scale == 1) frame_.lines.insert(frame_.lines.end(), request.selection.begin(), request.selection.end());
     result_ = {};
     result_.mode = request.options.mode;
     result_.camera = request.camera;
@@ -151,6 +154,7 @@ void ViewRenderer::buildFrame(ViewRequest& request) {
             draw(frame_, target_, small_, true);
             resizeNearest(small_, request.width, request.height, image_);
             if (request.options.grid) drawSprites(labels_.sprites, image_);
+            drawLines(request.selection, request.camera, image_);
         }
         result_.drawMs = ms(t1);
     }
@@ -187,16 +191,8 @@ bool ViewRenderer::present(gl::Renderer& renderer, gl::RenderTarget& view) {
     bool shownNow = error_.empty() && building_.width == view.width() && building_.height == view.height();
     if (shownNow) {
         const auto t0 = Clock::now();
-        if (cpu_ || building_.stereo.mode != StereoMode::Off) {
-            uploadImage(image_, view.texture(), upload_);
-            if (!building_.overlay.empty() && building_.stereo.mode == StereoMode::Off) {  // the selection box, over the picture
-                FrameList lines;
-                lines.camera = building_.camera, lines.width = view.width(), lines.height = view.height();
-                renderer.draw(lines, view.viewport(), {.clear = false, .overlay = building_.overlay});
-            }
-        } else {
-            renderer.draw(frame_, view.viewport(), {.clear = true, .opaque = true, .overlay = building_.overlay});
-        }
+        if (cpu_ || building_.stereo.mode != StereoMode::Off) uploadImage(image_, view.texture(), upload_);
+        else renderer.draw(frame_, view.viewport(), {.clear = true, .opaque = true});
         glFinish();
         result_.drawMs += ms(t0);
         shown_ = result_;
