@@ -131,6 +131,26 @@ TEST_F(ViewerGui, ClickingDimensionThenFeatureRemapsLive) {
     EXPECT_EQ(app.scene().glyphs[0][Feature::HeadColour2], before[index(Feature::HeadColour2)]);
 }
 
+// A nominal dimension onto a colour feature settles like any other remap: the colour's categories are
+// derived from the mapping, not edited settings, so the applied settings equal the edited ones (they
+// did not: the view was rebuilt 5-7 times a second for good, "changes wait for Run", no HD).
+TEST_F(ViewerGui, ColouringByACategorySettles) {
+    EXPECT_EQ(run("click dim:Kind\n"
+                  "click feature:sand_colour1\n"
+                  "expect-mapping sand_colour1 Kind\n"
+                  "expect-applied sand_colour1 Kind\n"
+                  "wait 3\n"
+                  "expect-pending no\n"
+                  "wait-hd\n"
+                  "expect-mode hd\n"
+                  "wait 30\n"
+                  "expect-pending no\n"
+                  "expect-mode hd\n"),
+              0);
+    EXPECT_FALSE(viewer_->app().pending());
+    EXPECT_GT(viewer_->app().scene().prefs.colours.categories[index(Feature::SandColour1)], 0) << "Kind's categories pick the colours";
+}
+
 TEST_F(ViewerGui, ClickingAGlyphShowsItsRecord) {
     App& app = viewer_->app();
     const std::optional<std::size_t> target = visibleGlyph(app);
