@@ -13,6 +13,7 @@
 #include "selection.h"
 #include "view_state.h"
 #include "vol/data/normalize.h"
+#include "vol/data/time.h"
 
 namespace vol::viewer {
 
@@ -33,6 +34,25 @@ ImU32 dimensionColour(std::size_t column) {
 std::string formatValue(double v) {
     if (std::abs(v) >= 1e5 || (v != 0 && std::abs(v) < 1e-3)) return fmt::format("{:.3g}", v);
     return fmt::format("{:.3f}", v);
+}
+
+// A number in at most four significant digits: 38.6, 3450, 0.1183, 1.2e+05.
+std::string shortValue(double v) { return std::abs(v) >= 1e4 && std::abs(v) < 1e6 ? fmt::format("{:.0f}", v) : fmt::format("{:.4g}", v); }
+
+// What a dimension holds, in its own units, short: "3 classes" (categories), "1971..2004", "0.1183..0.8829".
+std::string columnSummary(const Column& col) {
+    const auto range = col.range();
+    if (col.kind == ColumnKind::Nominal) return fmt::format("{} class{}", col.categories.size(), col.categories.size() == 1 ? "" : "es");
+    if (!range) return "all missing";
+    if (col.kind == ColumnKind::Time) {
+        // years when the span is years, else the unit the values need
+        const TimeUnit unit = range->second - range->first > 365.25 * 86400.0 ? TimeUnit::Year
+                              : std::max(timeUnitOf(range->first), timeUnitOf(range->second)) > TimeUnit::Day ? TimeUnit::Minute
+                                                                                                              : TimeUnit::Day;
+        return formatDateTime(range->first, unit) + ".." + formatDateTime(range->second, unit);
+    }
+    if (col.kind == ColumnKind::Ordinal) return fmt::format("{:g}..{:g}", range->first, range->second);
+    return shortValue(range->first) + ".." + shortValue(range->second);
 }
 
 }  // namespace
@@ -66,9 +86,16 @@ void MappingPanel::draw(App& app, WidgetMap& widgets) {
     float featureWidth = 115.0f;
     for (const FeatureSpec& s : features)
         featureWidth = std::max(featureWidth, ImGui::CalcTextSize(std::string(featureName(s.feature)).c_str()).x + 2.0f * ImGui::GetStyle().FramePadding.x);
+    // Dimension buttons as wide as the longest name needs (up to what leaves the histogram and a short
+    // range beside them), so that names are read whole; a longer one is cut and its tooltip has it all.
+    constexpr float kDimensionsWidth = 262.0f, kHistogramWidth = 40.0f, kSummaryWidth = 66.0f;
+    const float pad = 2.0f * ImGui::GetStyle().FramePadding.x, gap = ImGui::GetStyle().ItemSpacing.x;
+    float dimWidth = 64.0f;
+    for (const Column& col : table.columns()) dimWidth = std::max(dimWidth, ImGui::CalcTextSize(col.name.c_str()).x + pad);
+    dimWidth = std::min(dimWidth, kDimensionsWidth - kHistogramWidth - kSummaryWidth - 2.0f * gap);
     ImGui::PushStyleVar(ImGuiStyleVar_CellPadding, ImVec2(4, 1));  // tight rows: the preview stays in sight at 800 px high
     if (ImGui::BeginTable("mapping", 3, ImGuiTableFlags_SizingFixedFit)) {
-        ImGui::TableSetupColumn("dimensions", ImGuiTableColumnFlags_WidthFixed, 262.0f);
+        ImGui::TableSetupColumn("dimensions", ImGuiTableColumnFlags_WidthFixed, kDimensionsWidth);
         ImGui::TableSetupColumn("gap", ImGuiTableColumnFlags_WidthFixed, 30.0f);
         ImGui::TableSetupColumn("features", ImGuiTableColumnFlags_WidthFixed, featureWidth + 5.0f);
         for (std::size_t r = 0; r < rows; ++r) {
@@ -79,20 +106,26 @@ void MappingPanel::draw(App& app, WidgetMap& widgets) {
                 ImGui::PushID(static_cast<int>(r));
                 const bool chosen = r == chosen_;
                 if (chosen) ImGui::PushStyleColor(ImGuiCol_Button, ImVec4(0.85f, 0.55f, 0.10f, 1.0f));
-                if (ImGui::Button(col.name.c_str(), ImVec2(64, 0))) chosen_ = r;
+                if (ImGui::Button(col.name.c_str(), ImVec2(dimWidth, 0))) chosen_ = r;
                 if (chosen) ImGui::PopStyleColor();
                 widgets.remember("dim:" + col.name);
                 const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
-                const auto range = col.range();
-                const std::string lo = range ? formatValue(range->first) : "-", hi = range ? formatValue(range->second) : "-";
-                if (ImGui::IsItemHovered())
-                    ImGui::SetTooltip("%s: %s, %zu missing, range %s .. %s\nclick, then click a feature to map it", col.name.c_str(),
-                                      std::string(kindName(col.kind)).c_str(), col.missingCount(), lo.c_str(), hi.c_str());
+                const std::string summary = columnSummary(col);
+                if (ImGui::IsItemHovered()) {
+                    std::string values = summary;
+                    if (col.kind == ColumnKind::Nominal) {
+                        values += ":";
+                        for (std::size_t k = 0; k < col.categories.size() && k < 24; ++k) values += (k ? ", " : " ") + col.categories[k];
+                        if (col.categories.size() > 24) values += fmt::format(", ... {} more", col.categories.size() - 24);
+                    }
+                    ImGui::SetTooltip("%s: %s, %zu missing, %s\nclick, then click a feature to map it", col.name.c_str(),
+                                      std::string(kindName(col.kind)).c_str(), col.missingCount(), values.c_str());
+                }
                 ImGui::SameLine();
                 ImGui::PlotHistogram("##h", histograms_[r].data(), static_cast<int>(histograms_[r].size()), 0, nullptr, 0.0f, 1.0f,
-                                     ImVec2(72, ImGui::GetFrameHeight()));
+                                     ImVec2(kHistogramWidth, ImGui::GetFrameHeight()));
                 ImGui::SameLine();
-                ImGui::TextDisabled("%c %s..%s", std::string(kindName(col.kind))[0], lo.c_str(), hi.c_str());
+                ImGui::TextDisabled("%s", summary.c_str());
                 dimRects[r] = {a.x, a.y, b.x, b.y};
                 ImGui::PopID();
             }

@@ -5,6 +5,7 @@
 // chosen on hover, pick and while flying (headless, so silent: counted, not heard).
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <imgui.h>
 #include <chrono>
 
 #include <cstring>
@@ -190,6 +191,31 @@ TEST_F(ViewerGui, ScreenshotIsNotBlank) {
 // A screenshot that cannot be written (its folder gone since the start, a full disk) is said in the status
 // bar and the Run panel, and the viewer goes on; in a script it is a failed check, not the end. (The key
 // with a missing folder ended the viewer, exit 2 in mid-use.)
+// Every dimension's name is read whole in its button (up to the width that leaves its histogram and
+// range beside it), categories and dates are said as such, and a script clicks a name with blanks.
+TEST(ViewerNames, DimensionButtonsFitTheirNames) {
+    std::string why;
+    if (!gl::eglAvailable(&why)) GTEST_SKIP() << "no EGL display / OpenGL 4.3 core context: " << why;
+    test::TempDir dir("viewer-names");
+    const std::string csv = dir.file("p.csv",
+                                     "Beak Length (mm),Flipper Length (mm),Body Mass (g),Species,Observed\n"
+                                     "39.1,181,3750,Adelie,2007-11-11\n46.5,195,4150,Chinstrap,2008-03-02\n"
+                                     "50.0,220,5700,Gentoo,2009-07-15\n38.6,190,3450,Adelie,2007-12-01\n");
+    ViewerOptions o;
+    o.source.data = csv;
+    o.width = 1280;
+    o.height = 800;
+    HeadlessViewer viewer(o);
+    ASSERT_EQ(viewer.runScript("wait 2\n"), 0);
+    for (const char* name : {"Beak Length (mm)", "Flipper Length (mm)", "Body Mass (g)", "Species", "Observed"}) {
+        SCOPED_TRACE(name);
+        const auto r = viewer.app().widget(std::string("dim:") + name);
+        ASSERT_TRUE(r);
+        EXPECT_GE(r->x1 - r->x0, ImGui::CalcTextSize(name).x) << "the button shows the whole name";
+    }
+    EXPECT_EQ(viewer.runScript("click \"dim:Flipper Length (mm)\"\nclick feature:size\nexpect-mapping size \"Flipper Length (mm)\"\nwait 2\n"), 0);
+}
+
 TEST(ViewerScreenshots, AScreenshotThatCannotBeWrittenIsSaidAndTheViewerGoesOn) {
     std::string why;
     if (!gl::eglAvailable(&why)) GTEST_SKIP() << "no EGL display / OpenGL 4.3 core context: " << why;
