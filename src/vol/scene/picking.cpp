@@ -143,4 +143,26 @@ GlyphLocation locateGlyph(const Scene& scene, const Camera& camera, GlyphResourc
     return loc;
 }
 
+std::vector<std::size_t> glyphsInPolygon(const Scene& scene, const Camera& camera, int width, int height,
+                                         std::span<const glm::vec2> polygon) {
+    std::vector<std::size_t> inside;
+    if (polygon.size() < 3 || width <= 0 || height <= 0) return inside;
+    glm::vec2 lo = polygon[0], hi = polygon[0];
+    for (const glm::vec2& p : polygon) lo = glm::min(lo, p), hi = glm::max(hi, p);
+    const Projector proj = camera.projector(width, height);
+    const bool perspective = camera.projection == Projection::Perspective;
+    for (std::size_t g = 0; g < scene.glyphs.size(); ++g) {
+        const glm::vec3 q = proj.project(placeGlyph(scene.glyphs[g], scene.prefs).centre);
+        if ((perspective && q.z <= 0.0f) || !(q.x >= lo.x && q.x <= hi.x && q.y >= lo.y && q.y <= hi.y)) continue;
+        // even-odd: a ray to the right crosses the edges an odd number of times
+        bool in = false;
+        for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
+            const glm::vec2 a = polygon[i], b = polygon[j];
+            if ((a.y > q.y) != (b.y > q.y) && q.x < a.x + (q.y - a.y) * (b.x - a.x) / (b.y - a.y)) in = !in;
+        }
+        if (in) inside.push_back(g);
+    }
+    return inside;
+}
+
 }  // namespace vol

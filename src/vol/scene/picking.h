@@ -4,6 +4,8 @@
 // a record on screen (`pick --record`) asks it where a glyph wins.
 #include <glm/vec2.hpp>
 #include <optional>
+#include <span>
+#include <vector>
 
 #include "vol/scene/camera/camera.h"
 #include "vol/scene/frame/glyph_resources.h"
@@ -43,5 +45,11 @@ struct GlyphLocation {
 /// other glyph's voxel lies in front, and hidden behind `front` when at every pixel it covers one does.
 GlyphLocation locateGlyph(const Scene& scene, const Camera& camera, GlyphResources& resources, std::size_t glyph, int width,
                           int height);
+
+/// Selecting by region (a box or a lasso in the view): the glyphs whose centres project inside a closed
+/// polygon of image points (pixels, top left origin; the even-odd rule; a box is its four corners),
+/// hidden ones included, none behind a perspective camera; in scene order. Fewer than 3 points: none.
+std::vector<std::size_t> glyphsInPolygon(const Scene& scene, const Camera& camera, int width, int height,
+                                         std::span<const glm::vec2> polygon);
 
 }  // namespace vol
