@@ -30,7 +30,7 @@ namespace vol::viewer {
 // Key codes: GLFW's (printable keys are their upper-case ASCII code), as the GLFW ImGui backend
 // fills io.KeysDown; the headless loop and scripts use the same numbers.
 namespace key {
-inline constexpr int Space = 32, A = 'A', D = 'D', E = 'E', H = 'H', N = 'N', P = 'P', Q = 'Q', R = 'R', S = 'S',
+inline constexpr int Space = 32, A = 'A', B = 'B', D = 'D', E = 'E', H = 'H', N = 'N', P = 'P', Q = 'Q', R = 'R', S = 'S',
                      V = 'V', W = 'W', Y = 'Y', Z = 'Z', Escape = 256, Right = 262, Left = 263, Down = 264, Up = 265,
                      Home = 268, F1 = 290, F12 = 301;
 }
@@ -168,6 +168,19 @@ public:
     /// the rest and flies the camera to the matches. A bad expression changes nothing and sets findError().
     void find(const std::string& expression);
     void clearFind();
+    /// Selecting by region: the records whose glyph centres fall in the box between two points of the
+    /// view (pixels, top left origin), hidden ones included, become the selection (Replace), join it
+    /// (Add, Shift) or leave it (Remove, Ctrl). The selection is drawn as the highlight (the rest dimmed);
+    /// returns how many records it holds.
+    enum class SelectMode { Replace, Add, Remove };
+    std::size_t selectInBox(float x0, float y0, float x1, float y1, SelectMode mode);
+    /// The records selected (highlighted), in source order.
+    std::vector<std::size_t> selectedRecords() const;
+    /// Writes them with every column of the source (data/csv_writer) to FILE.csv or .tsv; "" when
+    /// written, else why not (an input, a directory, another extension, nothing selected).
+    std::string exportSelection(const std::string& path);
+    bool boxSelecting() const { return boxSelect_; }
+    void setBoxSelecting(bool on) { boxSelect_ = on; }
     /// Turns nothing, moves the target to the centre of the drawn matches and zooms so that they fill about
     /// half the view (never out beyond the framed home view, never in more than 20 times).
     void flyToHighlighted();
@@ -236,6 +249,7 @@ private:
     double time_ = 0, frameMs_ = 0;
     std::chrono::steady_clock::time_point lastFrame_ = std::chrono::steady_clock::now();
     bool help_ = false, quit_ = false;
+    bool boxSelect_ = false;  // B: a left drag in the view selects instead of orbiting
     std::string message_;
     bool messageIsError_ = false;
     std::optional<std::filesystem::path> screenshotRequest_;

@@ -76,6 +76,9 @@ void App::drawViewWindow(const Rect& view, const Camera& before) {
         // Legend of the mode, top right of the view.
         const bool hd = view_.mode() == RenderMode::HighDetail;
         const std::string tag = hd ? "HD" : "NAVIGATION";
+        if (boxSelect_)  // top left, clear of the legend: a drag selects
+            ImGui::GetWindowDrawList()->AddText(ImVec2(view.x0 + 12, view.y0 + 8), IM_COL32(255, 220, 60, 255),
+                                                "BOX SELECT (B): drag to select, Shift adds, Ctrl removes");
         ImGui::GetWindowDrawList()->AddText(ImVec2(view.x1 - 12 - ImGui::CalcTextSize(tag.c_str()).x, view.y0 + 8),
                                             hd ? IM_COL32(120, 255, 120, 255) : IM_COL32(255, 200, 80, 255), tag.c_str());
         // A view that could not be made (the memory budget): why, over the last picture.
@@ -110,6 +113,7 @@ void App::handleKeys(float dt) {
     if (down(key::Down)) camera_.elevation = std::max(-89.0f, camera_.elevation - 60.0f * dt);
     if (ImGui::IsKeyPressed(key::R, false)) view_.reslice();
     if (ImGui::IsKeyPressed(key::N, false)) view_.holdNavigation(!view_.holdingNavigation());
+    if (ImGui::IsKeyPressed(key::B, false)) boxSelect_ = !boxSelect_;
     if (ImGui::IsKeyPressed(key::V, false)) {
         camera_.projection = camera_.projection == Projection::Orthographic ? Projection::Perspective : Projection::Orthographic;
         preferencesPanel_.followCamera(camera_);
@@ -128,7 +132,20 @@ void App::handleViewMouse(const Rect& view) {
     widgets_.remember("view");
     const bool hovered = ImGui::IsItemHovered(), active = ImGui::IsItemActive();
     view_.setHeld(active);
-    if (active && ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {  // orbit
+    // Box selection (B): a left drag draws a box; on release the records whose glyph centres fall in it
+    // are selected (Shift adds them, Ctrl removes them), hidden ones included.
+    if (boxSelect_ && active && ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
+        const ImVec2 a = io.MouseClickedPos[0], b = io.MousePos;
+        ImDrawList* d = ImGui::GetWindowDrawList();
+        d->AddRectFilled(ImVec2(std::min(a.x, b.x), std::min(a.y, b.y)), ImVec2(std::max(a.x, b.x), std::max(a.y, b.y)), IM_COL32(255, 220, 60, 40));
+        d->AddRect(ImVec2(std::min(a.x, b.x), std::min(a.y, b.y)), ImVec2(std::max(a.x, b.x), std::max(a.y, b.y)), IM_COL32(255, 220, 60, 255));
+    }
+    if (boxSelect_ && hovered && ImGui::IsMouseReleased(ImGuiMouseButton_Left) && io.MouseDragMaxDistanceSqr[0] >= 16.0f) {
+        const ImVec2 a = io.MouseClickedPos[0], b = io.MousePos;
+        const SelectMode mode = io.KeyCtrl ? SelectMode::Remove : io.KeyShift ? SelectMode::Add : SelectMode::Replace;
+        selectInBox(a.x - view.x0, a.y - view.y0, b.x - view.x0, b.y - view.y0, mode);
+    }
+    if (!boxSelect_ && active && ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {  // orbit
         camera_.azimuth -= 0.4f * io.MouseDelta.x;
         camera_.elevation = std::clamp(camera_.elevation + 0.4f * io.MouseDelta.y, -89.0f, 89.0f);
     }

@@ -9,12 +9,17 @@
 #include <imgui_stdlib.h>
 
 #include <algorithm>
+#include <cctype>
+#include <filesystem>
 #include <cmath>
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 #include "app.h"
 #include "vol/base/error.h"
+#include "vol/base/output_path.h"
+#include "vol/data/csv_writer.h"
+#include "vol/scene/picking.h"
 #include "vol/base/text.h"
 #include "vol/data/filter.h"
 #include "vol/scene/overlay/ticks.h"
@@ -153,6 +158,13 @@ bool FindFilter::find(const Table& table, const std::string& expression, ViewerO
     return true;
 }
 
+void FindFilter::select(std::vector<std::uint8_t> perRecord, std::string text, ViewerOptions& options) {
+    findError_.clear();
+    foundCount_ = static_cast<std::size_t>(std::count(perRecord.begin(), perRecord.end(), std::uint8_t{1}));
+    options.highlight = std::move(perRecord);
+    options.highlightText = std::move(text);
+}
+
 bool FindFilter::clearFind(ViewerOptions& options) {
     findError_.clear();
     foundCount_ = 0;
@@ -180,11 +192,24 @@ void FindFilter::draw(App& app, const ViewerOptions& options, WidgetMap& widgets
     if (!findError_.empty()) {
         errorText(findError_);
     } else if (!options.highlightText.empty()) {
-        ImGui::Text("%zu of %zu records match, highlighted", foundCount_, app.table().rows());
+        ImGui::Text("%zu of %zu records %s, highlighted", foundCount_, app.table().rows(),
+                    options.highlightText == kBoxSelection ? "selected" : "match");
         ImGui::SameLine();
         if (ImGui::SmallButton("fly to them")) app.flyToHighlighted();
         widgets.remember("button:fly-to-found");
+        // The highlighted records to a file, every column of the source.
+        ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - 130.0f);
+        ImGui::InputText("##export", &exportPath_);
+        widgets.remember("field:export");
+        ImGui::SameLine();
+        if (ImGui::Button("Export selection")) {
+            const std::string why = app.exportSelection(exportPath_);
+            exportFailed_ = !why.empty();
+            exportMessage_ = exportFailed_ ? why : fmt::format("wrote {} ({} records)", exportPath_, foundCount_);
+        }
+        widgets.remember("button:export-selection");
     }
+    if (!exportMessage_.empty()) exportFailed_ ? errorText(exportMessage_) : ImGui::TextDisabled("%s", exportMessage_.c_str());
     // Cluster glyphs.
     ImGui::Separator();
     ImGui::TextDisabled("clusters: k-means:K[:DIMS] or a column; each group one glyph");
@@ -279,6 +304,44 @@ void App::find(const std::string& expression) {
     if (!filter_.find(table_, expression, options_)) return;
     rebuildInstances();
     flyToHighlighted();
+}
+
+std::size_t App::selectInBox(float x0, float y0, float x1, float y1, SelectMode mode) {
+    const float lx = std::min(x0, x1), hx = std::max(x0, x1), ly = std::min(y0, y1), hy = std::max(y0, y1);
+    const std::vector<glm::vec2> box = {{lx, ly}, {hx, ly}, {hx, hy}, {lx, hy}};
+    std::vector<std::uint8_t> chosen = options_.highlight.size() == table_.rows() && options_.highlightText == kBoxSelection
+                                           ? options_.highlight : std::vector<std::uint8_t>(table_.rows(), 0);
+    if (mode == SelectMode::Replace) std::fill(chosen.begin(), chosen.end(), std::uint8_t{0});
+    for (std::size_t g : glyphsInPolygon(scene_, camera_, view_.width(), view_.height(), box)) {
+        const std::uint32_t r = scene_.glyphs[g].record;
+        if (r < chosen.size()) chosen[r] = mode == SelectMode::Remove ? 0 : 1;
+    }
+    filter_.select(std::move(chosen), kBoxSelection, options_);
+    rebuildInstances();
+    return filter_.found();
+}
+
+std::vector<std::size_t> App::selectedRecords() const {
+    std::vector<std::size_t> rows;
+    if (options_.highlight.size() != table_.rows()) return rows;
+    for (std::size_t r = 0; r < options_.highlight.size(); ++r)
+        if (options_.highlight[r]) rows.push_back(r);
+    return rows;
+}
+
+std::string App::exportSelection(const std::string& path) {
+    const std::vector<std::size_t> rows = selectedRecords();
+    if (rows.empty()) return "nothing is selected: find records, or select them with a box (B and a drag in the view)";
+    std::string ext = std::filesystem::path(path).extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    try {
+        if (ext != ".csv" && ext != ".tsv") throw InputError(fmt::format("{}: expected a file name ending in .csv or .tsv", shownText(path, 256)));
+        checkOutputPath(path, "export");
+        writeCsvRows(path, table_, rows);
+    } catch (const std::exception& e) {
+        return e.what();
+    }
+    return "";
 }
 
 void App::clearFind() {

@@ -14,6 +14,10 @@ namespace vol::viewer {
 
 class App;
 
+/// What a selection made in the view is called where a find's expression would be (the legend's
+/// highlight entry, the panel).
+inline constexpr const char* kBoxSelection = "box selection";
+
 /// An expression of the filter language evaluated again on another table: per record of it; empty, with
 /// `text` cleared and a note, where it names columns the table lacks ("" stays empty).
 std::vector<std::uint8_t> evaluateAgain(std::string& text, const Table& next, const char* what, std::vector<std::string>& notes);
@@ -46,6 +50,9 @@ public:
     void filter(const Table& table, ViewerOptions& options);
     /// Highlights the records where `expression` holds, into `options`; false (findError) for a bad one.
     bool find(const Table& table, const std::string& expression, ViewerOptions& options);
+    /// A selection made in the view (a box): per record, 1 where selected, highlighted as a find's
+    /// matches are, with `text` saying what it is.
+    void select(std::vector<std::uint8_t> perRecord, std::string text, ViewerOptions& options);
     /// No highlight; true when there was one.
     bool clearFind(ViewerOptions& options);
     void setClusterError(std::string e) { clusterError_ = std::move(e); }
@@ -70,6 +77,9 @@ private:
     std::string findError_;
     std::string clusterText_, clusterError_;  // the cluster field and why its grouping could not be made
     std::size_t foundCount_ = 0;
+    std::string exportPath_ = "selection.csv";  // the export field
+    std::string exportMessage_;                 // what the last export did
+    bool exportFailed_ = false;
 };
 
 }  // namespace vol::viewer

@@ -444,6 +444,68 @@ TEST_F(ViewerGui, PreviewTurnsWithTheMouse) {
     EXPECT_LT(changedPercent(before, app.previewImage()), 0.5);
 }
 
+// Box selection: B, then a left drag selects the records whose glyph centres fall in the box (hidden
+// ones included), instead of orbiting; Shift adds, Ctrl removes; the selection is highlighted, counted,
+// and exported with every column of the source.
+TEST_F(ViewerGui, ABoxSelectsTheRecordsInItAndTheyExport) {
+    App& app = viewer_->app();
+    const auto view = app.widget("view");
+    ASSERT_TRUE(view);
+    const float w = view->x1 - view->x0, h = view->y1 - view->y0;
+    // what the box must hold, by the test's own projection of every glyph centre
+    auto inBox = [&](float x0, float y0, float x1, float y1) {
+        std::vector<std::size_t> records;
+        for (const GlyphInstance& g : app.scene().glyphs) {
+            const glm::vec3 p = app.camera().project(placeGlyph(g, app.scene().prefs).centre, static_cast<int>(w), static_cast<int>(h));
+            if (p.x >= x0 && p.x <= x1 && p.y >= y0 && p.y <= y1) records.push_back(g.record);
+        }
+        std::sort(records.begin(), records.end());
+        return records;
+    };
+    const float ax = 0.30f * w, ay = 0.25f * h, bx = 0.60f * w, by = 0.70f * h;
+    const std::vector<std::size_t> want = inBox(ax, ay, bx, by);
+    ASSERT_GT(want.size(), 10u);
+    ASSERT_LT(want.size(), app.scene().glyphs.size());
+    const float azimuth = app.camera().azimuth;
+    EXPECT_EQ(run(fmt::format("key B\nwait 1\ndrag-view {} {} {} {}\nwait 2\n", ax, ay, bx, by)), 0);
+    EXPECT_TRUE(app.boxSelecting());
+    EXPECT_EQ(app.camera().azimuth, azimuth) << "in box select a drag does not orbit";
+    EXPECT_EQ(app.selectedRecords(), want);
+    EXPECT_EQ(app.foundCount(), want.size());
+    std::size_t highlighted = 0;
+    for (std::uint8_t m : app.scene().marks) highlighted += (m & kMarkHighlighted) != 0;
+    EXPECT_EQ(highlighted, want.size()) << "the selection is drawn highlighted";
+    // Shift adds a second box, Ctrl takes the first away again
+    const std::vector<std::size_t> second = inBox(0.15f * w, 0.20f * h, 0.45f * w, 0.60f * h);
+    ASSERT_FALSE(second.empty());
+    ASSERT_FALSE(std::includes(want.begin(), want.end(), second.begin(), second.end())) << "the second box adds records";
+    std::vector<std::size_t> both = want;
+    both.insert(both.end(), second.begin(), second.end());
+    std::sort(both.begin(), both.end());
+    both.erase(std::unique(both.begin(), both.end()), both.end());
+    EXPECT_EQ(app.selectInBox(0.15f * w, 0.20f * h, 0.45f * w, 0.60f * h, App::SelectMode::Add), both.size());
+    EXPECT_EQ(app.selectedRecords(), both);
+    std::vector<std::size_t> rest;
+    std::set_difference(both.begin(), both.end(), want.begin(), want.end(), std::back_inserter(rest));
+    app.selectInBox(ax, ay, bx, by, App::SelectMode::Remove);
+    EXPECT_EQ(app.selectedRecords(), rest);
+    // export: the source's rows of the selection, every column
+    app.selectInBox(ax, ay, bx, by, App::SelectMode::Replace);
+    test::TempDir dir("box-export");
+    EXPECT_EQ(app.exportSelection((dir.path() / "sel.csv").string()), "");
+    const std::string csv = test::readFile(dir.path() / "sel.csv");
+    EXPECT_EQ(static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n')), want.size() + 1) << csv.substr(0, 300);
+    EXPECT_EQ(csv.substr(0, csv.find('\n')), "X,Y,Z,W,Trend,Radius,Kind");
+    const Column& x = app.table().column(0);
+    EXPECT_NE(csv.find("\n" + x.rawText(want.front()) + ","), std::string::npos);
+    EXPECT_NE(app.exportSelection((dir.path() / "sel.png").string()).find("expected a file name ending in .csv or .tsv"), std::string::npos);
+    EXPECT_NE(app.exportSelection(dir.path().string()).find("export"), std::string::npos);
+    // B again: dragging orbits
+    EXPECT_EQ(run(fmt::format("key B\nwait 1\ndrag-view {} {} {} {}\nwait 2\n", ax, ay, bx, ay)), 0);
+    EXPECT_FALSE(app.boxSelecting());
+    EXPECT_NE(app.camera().azimuth, azimuth);
+}
+
 TEST_F(ViewerGui, HelpOverlayListsKeysAndMouse) {
     App& app = viewer_->app();
     EXPECT_FALSE(app.widget("help"));
