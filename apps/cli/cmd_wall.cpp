@@ -45,6 +45,7 @@ struct WallOptions {
     std::vector<float> head;
     std::string headFile;
     int headUdp = -1;
+    std::string headUdpAddress = kLoopbackAddress;
     int frames = 1;
     double headWait = 10.0;
 };
@@ -87,8 +88,9 @@ WallInputs readWallInputs(const WallOptions& o, bool udp) {
             in.frames = static_cast<int>(in.heads.size());
         }
         if (rank == 0 && udp) {
-            in.receiver = std::make_unique<UdpHeadReceiver>(o.headUdp);
-            note("wall: listening for head positions on UDP port {}\n", in.receiver->port());
+            in.receiver = std::make_unique<UdpHeadReceiver>(o.headUdp, o.headUdpAddress);
+            note("wall: listening for head positions on UDP port {} of {}{}\n", in.receiver->port(), in.receiver->address(),
+                 in.receiver->address() == kLoopbackAddress ? " (this machine only; --head-udp-address for a tracker elsewhere)" : "");
         }
         in.built.emplace(buildScene(o.scene));
         refuseUnmappedScales(*in.built, o.scene);
@@ -206,6 +208,11 @@ void addWallCommand(CLI::App& app) {
                             ->check(nonEmpty("a head position file"));
     CLI::Option* udp = cmd->add_option("--head-udp", o->headUdp, "PORT: head positions from a tracker, UDP datagrams \"X Y Z\"; each frame takes the newest")
                            ->check(numberIn({0, 65535, true}));
+    cmd->add_option("--head-udp-address", o->headUdpAddress,
+                    "With --head-udp: the IPv4 address to listen on (default 127.0.0.1, this machine only; 0.0.0.0 every interface)")
+        ->capture_default_str()
+        ->needs(udp)
+        ->check(nonEmpty("an IPv4 address"));
     cmd->add_option("--frames", o->frames, "With --head-udp: frames to draw")->capture_default_str()->check(numberIn({1, 100000, true}));
     CLI::Option* wait = cmd->add_option("--head-wait", o->headWait, "With --head-udp: seconds to wait for the first position")
                             ->capture_default_str()

@@ -3,12 +3,14 @@
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
+#include <ifaddrs.h>
 #include <unistd.h>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "support/temp_dir.h"
@@ -65,12 +67,12 @@ TEST(HeadTracking, AFileHoldsAtMostTheFrameLimit) {
     }
 }
 
-void send(int port, const std::string& text) {
+void send(int port, const std::string& text, in_addr to = in_addr{htonl(INADDR_LOOPBACK)}) {
     const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
     ASSERT_GE(fd, 0);
     sockaddr_in a{};
     a.sin_family = AF_INET;
-    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    a.sin_addr = to;
     a.sin_port = htons(static_cast<std::uint16_t>(port));
     EXPECT_EQ(::sendto(fd, text.data(), text.size(), 0, reinterpret_cast<const sockaddr*>(&a), sizeof a), static_cast<ssize_t>(text.size()));
     ::close(fd);
@@ -96,6 +98,41 @@ TEST(HeadTracking, UdpTakesTheNewestPositionAndCountsTheRest) {
     EXPECT_EQ(*r.newest(0), glm::vec3(1, 1, 1));
     // the port is taken now
     EXPECT_THROW(UdpHeadReceiver{r.port()}, InputError);
+}
+
+// The receiver listens on the loopback address unless told otherwise: a datagram to another address of
+// this machine (as one from the network would come) is not taken; on 0.0.0.0 it is.
+TEST(HeadTracking, UdpListensOnTheLoopbackAddressUnlessToldOtherwise) {
+    UdpHeadReceiver local(0);
+    EXPECT_EQ(local.address(), "127.0.0.1");
+    send(local.port(), "0.1 0.2 0.3");
+    EXPECT_TRUE(local.newest(2000).has_value());
+    try {
+        UdpHeadReceiver{0, "localhost"};
+        FAIL() << "a name, not an address";
+    } catch (const InputError& e) {
+        EXPECT_THAT(e.what(), HasSubstr("UDP address localhost: expected an IPv4 address such as 127.0.0.1"));
+    }
+    EXPECT_THROW((UdpHeadReceiver{0, "300.1.1.1"}), InputError);
+    // another address of this machine, when it has one
+    std::optional<in_addr> other;
+    ifaddrs* list = nullptr;
+    if (::getifaddrs(&list) == 0) {
+        for (ifaddrs* i = list; i && !other; i = i->ifa_next)
+            if (i->ifa_addr && i->ifa_addr->sa_family == AF_INET) {
+                const in_addr a = reinterpret_cast<const sockaddr_in*>(i->ifa_addr)->sin_addr;
+                if ((ntohl(a.s_addr) >> 24) != 127) other = a;
+            }
+        ::freeifaddrs(list);
+    }
+    if (!other) GTEST_SKIP() << "no address but the loopback one to send to";
+    UdpHeadReceiver loopbackOnly(0);
+    send(loopbackOnly.port(), "0.4 0.5 0.6", *other);
+    EXPECT_FALSE(loopbackOnly.newest(300).has_value()) << "a datagram to another address reached the loopback-only receiver";
+    UdpHeadReceiver every(0, "0.0.0.0");
+    EXPECT_EQ(every.address(), "0.0.0.0");
+    send(every.port(), "0.4 0.5 0.6", *other);
+    EXPECT_TRUE(every.newest(2000).has_value());
 }
 
 }  // namespace

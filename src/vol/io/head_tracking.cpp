@@ -72,22 +72,28 @@ std::vector<glm::vec3> readHeadFile(const std::string& path) {
     return frames;
 }
 
-UdpHeadReceiver::UdpHeadReceiver(int port) {
+UdpHeadReceiver::UdpHeadReceiver(int port, const std::string& address) {
     if (port < 0 || port > 65535) throw InputError(fmt::format("UDP port {}: expected 0 to 65535", port));
+    in_addr ip{};
+    if (::inet_pton(AF_INET, address.c_str(), &ip) != 1)
+        throw InputError(fmt::format("UDP address {}: expected an IPv4 address such as 127.0.0.1 (this machine only) or 0.0.0.0 (every interface)",
+                                     shownText(address, 64)));
     fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
     if (fd_ < 0) throw InputError(fmt::format("UDP port {}: cannot make a socket: {}", port, std::strerror(errno)));
     sockaddr_in a{};
     a.sin_family = AF_INET;
-    a.sin_addr.s_addr = htonl(INADDR_ANY);
+    a.sin_addr = ip;
     a.sin_port = htons(static_cast<std::uint16_t>(port));
     if (::bind(fd_, reinterpret_cast<const sockaddr*>(&a), sizeof a) != 0) {
         const int e = errno;
         ::close(fd_);
-        throw InputError(fmt::format("UDP port {}: cannot listen: {}", port, std::strerror(e)));
+        throw InputError(fmt::format("UDP port {} on {}: cannot listen: {}", port, address, std::strerror(e)));
     }
     socklen_t len = sizeof a;
     ::getsockname(fd_, reinterpret_cast<sockaddr*>(&a), &len);
     port_ = ntohs(a.sin_port);
+    char text[INET_ADDRSTRLEN] = {};
+    address_ = ::inet_ntop(AF_INET, &a.sin_addr, text, sizeof text) ? text : address;
 }
 
 UdpHeadReceiver::~UdpHeadReceiver() {

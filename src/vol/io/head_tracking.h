@@ -24,16 +24,22 @@ std::optional<glm::vec3> parseHeadPosition(std::string_view text);
 /// A file of positions, one frame each. @throws InputError naming the file and line.
 std::vector<glm::vec3> readHeadFile(const std::string& path);
 
-/// Receives head positions as UDP datagrams on a port (every interface).
+/// Receives head positions as UDP datagrams on a port of one address: the loopback one unless told
+/// otherwise, so that nobody off this machine can move the picture ("0.0.0.0": every interface).
+inline constexpr const char* kLoopbackAddress = "127.0.0.1";
 class UdpHeadReceiver {
 public:
-    /// Binds the port (0: any free one, see port()). @throws InputError when it cannot (taken, not allowed).
-    explicit UdpHeadReceiver(int port);
+    /// Binds the port (0: any free one, see port()) on an IPv4 address ("127.0.0.1", "0.0.0.0", an
+    /// interface's). @throws InputError when the address is not one, or the port cannot be had (taken,
+    /// not allowed, not this machine's address).
+    explicit UdpHeadReceiver(int port, const std::string& address = kLoopbackAddress);
     ~UdpHeadReceiver();
     UdpHeadReceiver(const UdpHeadReceiver&) = delete;
     UdpHeadReceiver& operator=(const UdpHeadReceiver&) = delete;
 
     int port() const { return port_; }
+    /// The address it listens on, as bound ("127.0.0.1").
+    const std::string& address() const { return address_; }
     /// Takes every datagram waiting; when none has brought a position yet, waits up to `waitMs` for one.
     /// @returns the newest position received so far, or nullopt when none has come.
     std::optional<glm::vec3> newest(int waitMs);
@@ -44,6 +50,7 @@ public:
 private:
     void drain();
     int fd_ = -1, port_ = 0;
+    std::string address_;
     std::optional<glm::vec3> newest_;
     std::size_t ignored_ = 0, received_ = 0;
 };
