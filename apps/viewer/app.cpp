@@ -90,6 +90,7 @@ void App::loadTable() {
         table_ = openSource(spec);
     }
     mappingPanel_.setTable(table_);
+    linked_.setTable(table_);
     selection_.select(std::nullopt);  // rows are new
     filter_.reset(table_, options_);
 }

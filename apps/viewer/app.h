@@ -7,11 +7,13 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "data_panel.h"
 #include "find_panel.h"
+#include "linked_views.h"
 #include "panels.h"
 #include "preview.h"
 #include "selection.h"
@@ -174,6 +176,12 @@ public:
     /// returns how many records it holds.
     enum class SelectMode { Replace, Add, Remove };
     std::size_t selectInBox(float x0, float y0, float x1, float y1, SelectMode mode);
+    /// The same for records chosen in any view (the linked views' brushes): they become, join or leave
+    /// the selection; returns how many it holds.
+    std::size_t selectRecords(std::span<const std::size_t> records, SelectMode mode);
+    /// Per record of the table, 1 where selected (highlighted); empty when nothing is.
+    const std::vector<std::uint8_t>& selectionMask() const { return options_.highlight; }
+    LinkedViews& linkedViews() { return linked_; }
     /// The records selected (highlighted), in source order.
     std::vector<std::size_t> selectedRecords() const;
     /// Writes them with every column of the source (data/csv_writer) to FILE.csv or .tsv; "" when
@@ -245,6 +253,7 @@ private:
     RunPanel runPanel_;
     DataPanel data_;
     FindFilter filter_;
+    LinkedViews linked_;  // the scatter and histograms brushing the one selection
     std::string glRenderer_;  // the OpenGL renderer's name (the status bar)
     double time_ = 0, frameMs_ = 0;
     std::chrono::steady_clock::time_point lastFrame_ = std::chrono::steady_clock::now();

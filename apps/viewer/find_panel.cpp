@@ -309,13 +309,17 @@ void App::find(const std::string& expression) {
 std::size_t App::selectInBox(float x0, float y0, float x1, float y1, SelectMode mode) {
     const float lx = std::min(x0, x1), hx = std::max(x0, x1), ly = std::min(y0, y1), hy = std::max(y0, y1);
     const std::vector<glm::vec2> box = {{lx, ly}, {hx, ly}, {hx, hy}, {lx, hy}};
-    std::vector<std::uint8_t> chosen = options_.highlight.size() == table_.rows() && options_.highlightText == kBoxSelection
-                                           ? options_.highlight : std::vector<std::uint8_t>(table_.rows(), 0);
+    std::vector<std::size_t> records;
+    for (std::size_t g : glyphsInPolygon(scene_, camera_, view_.width(), view_.height(), box)) records.push_back(scene_.glyphs[g].record);
+    return selectRecords(records, mode);
+}
+
+std::size_t App::selectRecords(std::span<const std::size_t> records, SelectMode mode) {
+    // a find's matches are a selection too: Shift and Ctrl change them
+    std::vector<std::uint8_t> chosen = options_.highlight.size() == table_.rows() ? options_.highlight : std::vector<std::uint8_t>(table_.rows(), 0);
     if (mode == SelectMode::Replace) std::fill(chosen.begin(), chosen.end(), std::uint8_t{0});
-    for (std::size_t g : glyphsInPolygon(scene_, camera_, view_.width(), view_.height(), box)) {
-        const std::uint32_t r = scene_.glyphs[g].record;
+    for (std::size_t r : records)
         if (r < chosen.size()) chosen[r] = mode == SelectMode::Remove ? 0 : 1;
-    }
     filter_.select(std::move(chosen), kBoxSelection, options_);
     rebuildInstances();
     return filter_.found();

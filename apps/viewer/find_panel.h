@@ -14,9 +14,9 @@ namespace vol::viewer {
 
 class App;
 
-/// What a selection made in the view is called where a find's expression would be (the legend's
+/// What a selection made in a view (a box, a brush) is called where a find's expression would be (the legend's
 /// highlight entry, the panel).
-inline constexpr const char* kBoxSelection = "box selection";
+inline constexpr const char* kBoxSelection = "selection";
 
 /// An expression of the filter language evaluated again on another table: per record of it; empty, with
 /// `text` cleared and a note, where it names columns the table lacks ("" stays empty).

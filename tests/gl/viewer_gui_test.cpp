@@ -506,6 +506,59 @@ TEST_F(ViewerGui, ABoxSelectsTheRecordsInItAndTheyExport) {
     EXPECT_NE(app.camera().azimuth, azimuth);
 }
 
+// Linked views: a box dragged in the scatter selects the records whose points are in it, in the 3D view
+// too (highlighted); a bar of a category's histogram selects its records (Shift adds); the 3D view's
+// box selection shows in the scatter's mask, the one selection all views share.
+TEST_F(ViewerGui, LinkedViewsBrushTheOneSelection) {
+    App& app = viewer_->app();
+    EXPECT_EQ(run("click header:data\nclick header:glyphs\nclick header:selection\nclick header:linked\nwait 2\n"), 0);
+    const auto scatter = app.widget("linked:scatter");
+    ASSERT_TRUE(scatter);
+    LinkedViews& linked = app.linkedViews();
+    const Table& t = app.table();
+    EXPECT_EQ(t.column(linked.xColumn()).name, "X");
+    EXPECT_EQ(t.column(linked.yColumn()).name, "Y");
+    // a drag from the scatter's centre to 40% right, 30% up: the box of values [0.5, 0.9] x [0.5, 0.8]
+    const float w = scatter->x1 - scatter->x0, h = scatter->y1 - scatter->y0;
+    EXPECT_EQ(run(fmt::format("drag linked:scatter {} {}\nwait 2\n", 0.4f * w, -0.3f * h)), 0);
+    const std::vector<std::size_t> want = linked.inScatterBox(0.5f, 0.5f, 0.9f, 0.8f);
+    ASSERT_GT(want.size(), 5u);
+    const NormalizedTable n(t);
+    for (std::size_t r : want) {
+        EXPECT_GE(n.value(linked.xColumn(), r), 0.5f - 0.01f);
+        EXPECT_LE(n.value(linked.yColumn(), r), 0.8f + 0.01f);
+    }
+    const std::vector<std::size_t> got = app.selectedRecords();
+    // the box's edges come from pixels: a record on an edge may fall either way
+    std::vector<std::size_t> common;
+    std::set_intersection(got.begin(), got.end(), want.begin(), want.end(), std::back_inserter(common));
+    EXPECT_GE(common.size() + 2, std::max(got.size(), want.size())) << got.size() << " selected, " << want.size() << " in the box";
+    std::size_t highlighted = 0;
+    for (std::uint8_t m : app.scene().marks) highlighted += (m & kMarkHighlighted) != 0;
+    EXPECT_EQ(highlighted, got.size()) << "the 3D view shows the scatter's selection";
+    // a category's bar: exactly its records; Shift adds another's
+    const std::size_t kind = *t.find("Kind");
+    ASSERT_EQ(linked.bars(t, kind), static_cast<int>(t.column(kind).categories.size()));
+    const std::vector<std::size_t> first = linked.inBar(t, kind, 0), second = linked.inBar(t, kind, 1);
+    for (std::size_t r : first) EXPECT_EQ(t.column(kind).values[r], 0.0);
+    app.selectRecords(first, App::SelectMode::Replace);
+    EXPECT_EQ(app.selectedRecords(), first);
+    app.selectRecords(second, App::SelectMode::Add);
+    EXPECT_EQ(app.selectedRecords().size(), first.size() + second.size());
+    // only the records the 3D view draws count
+    std::vector<std::uint8_t> drawn(t.rows(), 0);
+    drawn[first.front()] = 1;
+    EXPECT_EQ(linked.inBar(t, kind, 0, drawn), std::vector<std::size_t>{first.front()});
+    // the 3D view's box selection is the mask the linked views draw
+    const auto view = app.widget("view");
+    ASSERT_TRUE(view);
+    app.selectInBox(0, 0, view->x1 - view->x0, view->y1 - view->y0, App::SelectMode::Replace);
+    std::size_t inMask = 0;
+    for (std::uint8_t m : app.selectionMask()) inMask += m;
+    EXPECT_EQ(inMask, app.selectedRecords().size());
+    EXPECT_EQ(run("wait 2\n"), 0);
+}
+
 TEST_F(ViewerGui, HelpOverlayListsKeysAndMouse) {
     App& app = viewer_->app();
     EXPECT_FALSE(app.widget("help"));
