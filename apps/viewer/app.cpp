@@ -32,6 +32,7 @@ std::vector<std::string> helpLines() {
     return {"left drag: orbit the view",
             "right or middle drag: pan",
             "B: box select; then a left drag selects the records in the box (Shift adds, Ctrl removes)",
+            "L: lasso select; then a left drag selects the records in the path drawn",
             "wheel: dolly (zoom)",
             "click a glyph: pick it (its record, its tone)",
             "pointer over a glyph: its tone (sound feature mapped)",

@@ -32,7 +32,7 @@ namespace vol::viewer {
 // Key codes: GLFW's (printable keys are their upper-case ASCII code), as the GLFW ImGui backend
 // fills io.KeysDown; the headless loop and scripts use the same numbers.
 namespace key {
-inline constexpr int Space = 32, A = 'A', B = 'B', D = 'D', E = 'E', H = 'H', N = 'N', P = 'P', Q = 'Q', R = 'R', S = 'S',
+inline constexpr int Space = 32, A = 'A', B = 'B', D = 'D', E = 'E', H = 'H', L = 'L', N = 'N', P = 'P', Q = 'Q', R = 'R', S = 'S',
                      V = 'V', W = 'W', Y = 'Y', Z = 'Z', Escape = 256, Right = 262, Left = 263, Down = 264, Up = 265,
                      Home = 268, F1 = 290, F12 = 301;
 }
@@ -187,7 +187,10 @@ public:
     /// Writes them with every column of the source (data/csv_writer) to FILE.csv or .tsv; "" when
     /// written, else why not (an input, a directory, another extension, nothing selected).
     std::string exportSelection(const std::string& path);
+    /// The same in a closed polygon of view pixels (a lasso).
+    std::size_t selectInPolygon(std::span<const glm::vec2> polygon, SelectMode mode);
     bool boxSelecting() const { return boxSelect_; }
+    bool lassoSelecting() const { return lassoSelect_; }
     void setBoxSelecting(bool on) { boxSelect_ = on; }
     /// Turns nothing, moves the target to the centre of the drawn matches and zooms so that they fill about
     /// half the view (never out beyond the framed home view, never in more than 20 times).
@@ -258,7 +261,9 @@ private:
     double time_ = 0, frameMs_ = 0;
     std::chrono::steady_clock::time_point lastFrame_ = std::chrono::steady_clock::now();
     bool help_ = false, quit_ = false;
-    bool boxSelect_ = false;  // B: a left drag in the view selects instead of orbiting
+    bool boxSelect_ = false;    // B: a left drag in the view selects in a box instead of orbiting
+    bool lassoSelect_ = false;  // L: ... in the drag's path
+    std::vector<glm::vec2> lasso_;  // the path being drawn, view pixels
     std::string message_;
     bool messageIsError_ = false;
     std::optional<std::filesystem::path> screenshotRequest_;

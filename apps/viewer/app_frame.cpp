@@ -76,9 +76,10 @@ void App::drawViewWindow(const Rect& view, const Camera& before) {
         // Legend of the mode, top right of the view.
         const bool hd = view_.mode() == RenderMode::HighDetail;
         const std::string tag = hd ? "HD" : "NAVIGATION";
-        if (boxSelect_)  // top left, clear of the legend: a drag selects
+        if (boxSelect_ || lassoSelect_)  // top left, clear of the legend: a drag selects
             ImGui::GetWindowDrawList()->AddText(ImVec2(view.x0 + 12, view.y0 + 8), IM_COL32(255, 220, 60, 255),
-                                                "BOX SELECT (B): drag to select, Shift adds, Ctrl removes");
+                                                boxSelect_ ? "BOX SELECT (B): drag to select, Shift adds, Ctrl removes"
+                                                           : "LASSO SELECT (L): draw round the glyphs, Shift adds, Ctrl removes");
         ImGui::GetWindowDrawList()->AddText(ImVec2(view.x1 - 12 - ImGui::CalcTextSize(tag.c_str()).x, view.y0 + 8),
                                             hd ? IM_COL32(120, 255, 120, 255) : IM_COL32(255, 200, 80, 255), tag.c_str());
         // A view that could not be made (the memory budget): why, over the last picture.
@@ -113,7 +114,8 @@ void App::handleKeys(float dt) {
     if (down(key::Down)) camera_.elevation = std::max(-89.0f, camera_.elevation - 60.0f * dt);
     if (ImGui::IsKeyPressed(key::R, false)) view_.reslice();
     if (ImGui::IsKeyPressed(key::N, false)) view_.holdNavigation(!view_.holdingNavigation());
-    if (ImGui::IsKeyPressed(key::B, false)) boxSelect_ = !boxSelect_;
+    if (ImGui::IsKeyPressed(key::B, false)) boxSelect_ = !boxSelect_, lassoSelect_ = false;
+    if (ImGui::IsKeyPressed(key::L, false)) lassoSelect_ = !lassoSelect_, boxSelect_ = false;
     if (ImGui::IsKeyPressed(key::V, false)) {
         camera_.projection = camera_.projection == Projection::Orthographic ? Projection::Perspective : Projection::Orthographic;
         preferencesPanel_.followCamera(camera_);
@@ -145,7 +147,21 @@ void App::handleViewMouse(const Rect& view) {
         const SelectMode mode = io.KeyCtrl ? SelectMode::Remove : io.KeyShift ? SelectMode::Add : SelectMode::Replace;
         selectInBox(a.x - view.x0, a.y - view.y0, b.x - view.x0, b.y - view.y0, mode);
     }
-    if (!boxSelect_ && active && ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {  // orbit
+    // Lasso selection (L): the drag's path, closed, selects the same way.
+    if (lassoSelect_ && active && ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
+        const glm::vec2 at(io.MousePos.x - view.x0, io.MousePos.y - view.y0);
+        if (lasso_.empty()) lasso_.emplace_back(io.MouseClickedPos[0].x - view.x0, io.MouseClickedPos[0].y - view.y0);
+        if (glm::distance(lasso_.back(), at) >= 2.0f && lasso_.size() < 4096) lasso_.push_back(at);
+        std::vector<ImVec2> path;
+        for (const glm::vec2& p : lasso_) path.emplace_back(view.x0 + p.x, view.y0 + p.y);
+        ImGui::GetWindowDrawList()->AddPolyline(path.data(), static_cast<int>(path.size()), IM_COL32(255, 220, 60, 255), ImDrawFlags_Closed, 1.5f);
+    }
+    if (lassoSelect_ && hovered && ImGui::IsMouseReleased(ImGuiMouseButton_Left) && lasso_.size() >= 3) {
+        const SelectMode mode = io.KeyCtrl ? SelectMode::Remove : io.KeyShift ? SelectMode::Add : SelectMode::Replace;
+        selectInPolygon(lasso_, mode);
+    }
+    if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) lasso_.clear();
+    if (!boxSelect_ && !lassoSelect_ && active && ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {  // orbit
         camera_.azimuth -= 0.4f * io.MouseDelta.x;
         camera_.elevation = std::clamp(camera_.elevation + 0.4f * io.MouseDelta.y, -89.0f, 89.0f);
     }

@@ -314,6 +314,12 @@ std::size_t App::selectInBox(float x0, float y0, float x1, float y1, SelectMode 
     return selectRecords(records, mode);
 }
 
+std::size_t App::selectInPolygon(std::span<const glm::vec2> polygon, SelectMode mode) {
+    std::vector<std::size_t> records;
+    for (std::size_t g : glyphsInPolygon(scene_, camera_, view_.width(), view_.height(), polygon)) records.push_back(scene_.glyphs[g].record);
+    return selectRecords(records, mode);
+}
+
 std::size_t App::selectRecords(std::span<const std::size_t> records, SelectMode mode) {
     // a find's matches are a selection too: Shift and Ctrl change them
     std::vector<std::uint8_t> chosen = options_.highlight.size() == table_.rows() ? options_.highlight : std::vector<std::uint8_t>(table_.rows(), 0);

@@ -17,7 +17,7 @@ namespace {
 const std::map<std::string, int>& keyNames() {
     static const std::map<std::string, int> k = {
         {"R", key::R},       {"N", key::N},         {"P", key::P},         {"V", key::V},       {"H", key::H},
-        {"W", key::W},       {"A", key::A},  {"B", key::B},       {"S", key::S},         {"D", key::D},       {"Q", key::Q},
+        {"W", key::W},       {"A", key::A},  {"B", key::B},  {"L", key::L},       {"S", key::S},         {"D", key::D},       {"Q", key::Q},
         {"E", key::E},       {"Left", key::Left},   {"Right", key::Right}, {"Up", key::Up},     {"Down", key::Down},
         {"Home", key::Home}, {"F12", key::F12},     {"Space", key::Space}, {"Escape", key::Escape}, {"Y", key::Y},
         {"Z", key::Z},       {"F1", key::F1}};

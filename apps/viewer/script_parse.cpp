@@ -76,7 +76,7 @@ bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' ||
 }  // namespace
 
 const std::vector<std::string>& scriptKeyNames() {
-    static const std::vector<std::string> k = {"R", "N", "P", "V", "H", "W", "A", "B", "S", "D", "Q", "E", "Left", "Right", "Up", "Down",
+    static const std::vector<std::string> k = {"R", "N", "P", "V", "H", "W", "A", "B", "L", "S", "D", "Q", "E", "Left", "Right", "Up", "Down",
                                                "Home", "F12", "Space", "Escape", "Y", "Z", "F1"};
     return k;
 }

@@ -509,6 +509,31 @@ TEST_F(ViewerGui, ABoxSelectsTheRecordsInItAndTheyExport) {
 // Linked views: a box dragged in the scatter selects the records whose points are in it, in the 3D view
 // too (highlighted); a bar of a category's histogram selects its records (Shift adds); the 3D view's
 // box selection shows in the scatter's mask, the one selection all views share.
+// Lasso selection (L): a drag draws a path instead of orbiting, and the records inside the closed path
+// are selected; B and L take turns.
+TEST_F(ViewerGui, ALassoSelectsTheRecordsInsideItsPath) {
+    App& app = viewer_->app();
+    const float azimuth = app.camera().azimuth;
+    EXPECT_EQ(run("key L\nwait 1\ndrag-view 200 200 400 300\nwait 2\n"), 0);
+    EXPECT_TRUE(app.lassoSelecting());
+    EXPECT_FALSE(app.boxSelecting());
+    EXPECT_EQ(app.camera().azimuth, azimuth) << "in lasso select a drag does not orbit";
+    const auto view = app.widget("view");
+    ASSERT_TRUE(view);
+    const float w = view->x1 - view->x0, h = view->y1 - view->y0;
+    const std::vector<glm::vec2> triangle = {{0.5f * w, 0.1f * h}, {0.9f * w, 0.9f * h}, {0.1f * w, 0.9f * h}};
+    std::vector<std::size_t> want;
+    for (std::size_t g : glyphsInPolygon(app.scene(), app.camera(), static_cast<int>(w), static_cast<int>(h), triangle))
+        want.push_back(app.scene().glyphs[g].record);
+    std::sort(want.begin(), want.end());
+    ASSERT_FALSE(want.empty());
+    EXPECT_EQ(app.selectInPolygon(triangle, App::SelectMode::Replace), want.size());
+    EXPECT_EQ(app.selectedRecords(), want);
+    EXPECT_EQ(run("key B\nwait 1\n"), 0);
+    EXPECT_TRUE(app.boxSelecting());
+    EXPECT_FALSE(app.lassoSelecting());
+}
+
 TEST_F(ViewerGui, LinkedViewsBrushTheOneSelection) {
     App& app = viewer_->app();
     EXPECT_EQ(run("click header:data\nclick header:glyphs\nclick header:selection\nclick header:linked\nwait 2\n"), 0);
