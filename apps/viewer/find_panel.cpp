@@ -158,9 +158,29 @@ bool FindFilter::find(const Table& table, const std::string& expression, ViewerO
     return true;
 }
 
+std::optional<std::string> selectionExpression(std::span<const std::uint8_t> selected) {
+    std::string expr;
+    std::size_t runs = 0;
+    for (std::size_t r = 0; r < selected.size(); ++r) {
+        if (!selected[r]) continue;
+        std::size_t end = r;
+        while (end + 1 < selected.size() && selected[end + 1]) ++end;
+        if (++runs > kMaxFilterComparisons) return std::nullopt;
+        expr += (expr.empty() ? "" : " or ") + (end == r ? fmt::format("@row == {}", r) : fmt::format("@row in {}..{}", r, end));
+        if (expr.size() > kMaxFilterBytes) return std::nullopt;
+        r = end;
+    }
+    if (expr.empty()) return std::nullopt;
+    return expr;
+}
+
 void FindFilter::select(std::vector<std::uint8_t> perRecord, std::string text, ViewerOptions& options) {
     findError_.clear();
     foundCount_ = static_cast<std::size_t>(std::count(perRecord.begin(), perRecord.end(), std::uint8_t{1}));
+    // the selection as an expression in the find field, where the language can hold it
+    const std::optional<std::string> expr = selectionExpression(perRecord);
+    findText_ = expr ? *expr : std::string();
+    selectionUnwritten_ = !expr && foundCount_ > 0;
     options.highlight = std::move(perRecord);
     options.highlightText = std::move(text);
 }
@@ -194,6 +214,8 @@ void FindFilter::draw(App& app, const ViewerOptions& options, WidgetMap& widgets
     } else if (!options.highlightText.empty()) {
         ImGui::Text("%zu of %zu records %s, highlighted", foundCount_, app.table().rows(),
                     options.highlightText == kBoxSelection ? "selected" : "match");
+        if (options.highlightText == kBoxSelection && selectionUnwritten_)
+            ImGui::TextDisabled("(too scattered to write as an expression: Export selection writes it)");
         ImGui::SameLine();
         if (ImGui::SmallButton("fly to them")) app.flyToHighlighted();
         widgets.remember("button:fly-to-found");

@@ -4,6 +4,8 @@
 // --where. Both speak the expression language of --where and --highlight (data/filter.h). What it
 // decides goes into the viewer's options (keep, whereText, highlight), from which the scene is made.
 #include <cstdint>
+#include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -21,6 +23,11 @@ inline constexpr const char* kBoxSelection = "selection";
 /// An expression of the filter language evaluated again on another table: per record of it; empty, with
 /// `text` cleared and a note, where it names columns the table lacks ("" stays empty).
 std::vector<std::uint8_t> evaluateAgain(std::string& text, const Table& next, const char* what, std::vector<std::string>& notes);
+
+/// A selection (per record, 1 where selected) as an expression of the filter language: its runs of
+/// rows, "@row in 3..7 or @row == 12"; nullopt when it has none or too many runs for the language's
+/// limits (kMaxFilterComparisons, kMaxFilterBytes).
+std::optional<std::string> selectionExpression(std::span<const std::uint8_t> selected);
 
 class FindFilter {
 public:
@@ -77,6 +84,7 @@ private:
     std::string findError_;
     std::string clusterText_, clusterError_;  // the cluster field and why its grouping could not be made
     std::size_t foundCount_ = 0;
+    bool selectionUnwritten_ = false;           // a selection with more runs than an expression may hold
     std::string exportPath_ = "selection.csv";  // the export field
     std::string exportMessage_;                 // what the last export did
     bool exportFailed_ = false;

@@ -247,5 +247,18 @@ TEST(Filter, MatchesAgreesWithEvaluate) {
     EXPECT_EQ(f.text(), "Make == 'Elkin' or Price in 0..6000");
 }
 
+// @row names the record's row (0 first): ranges and comparisons of it pick records by position, as a
+// selection written as an expression does; it is never missing; an unknown @name is refused.
+TEST(Filter, RowPicksRecordsByPosition) {
+    EXPECT_EQ(matching(cars(), "@row == 3"), (Rows{3}));
+    EXPECT_EQ(matching(cars(), "@row in 2..4 or @row == 9"), (Rows{2, 3, 4, 9}));
+    EXPECT_EQ(matching(cars(), "@ROW < 2 and Make == 'Alder'"), (Rows{0}));
+    EXPECT_EQ(matching(cars(), "not @row >= 1"), (Rows{0}));
+    EXPECT_EQ(matching(cars(), "@row in 6..8 and \"Power (kW)\" > 0"), (Rows{6, 8})) << "row 7 misses its power";
+    EXPECT_EQ(matching(cars(), "@row > Doors"), (Rows{5, 6, 7, 8, 9})) << "against a column: doors 3 5 5 4 5 3 5 5 4 5";
+    EXPECT_NE(errorOf(cars(), "@rows == 1").find("unknown @rows: the one name with @ is @row"), std::string::npos);
+    EXPECT_NE(errorOf(cars(), "@row == 'x'").find("holds numbers"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace vol

@@ -26,6 +26,7 @@
 #include "support/temp_dir.h"
 #include "vol/audio/spatial.h"
 #include "vol/base/error.h"
+#include "vol/data/filter.h"
 #include "vol/base/limits.h"
 #include "vol/io/png.h"
 #include "vol/render_gl/egl_context.h"
@@ -532,6 +533,30 @@ TEST_F(ViewerGui, ALassoSelectsTheRecordsInsideItsPath) {
     EXPECT_EQ(run("key B\nwait 1\n"), 0);
     EXPECT_TRUE(app.boxSelecting());
     EXPECT_FALSE(app.lassoSelecting());
+}
+
+// A selection is written as an expression of the filter language (its runs of rows, @row), which finds
+// the same records again; one too scattered for the language's limits is not written.
+TEST_F(ViewerGui, ASelectionIsAnExpressionThatFindsItAgain) {
+    EXPECT_EQ(selectionExpression(std::vector<std::uint8_t>{0, 1, 1, 1, 0, 1, 0, 0, 1, 1}), "@row in 1..3 or @row == 5 or @row in 8..9");
+    EXPECT_FALSE(selectionExpression(std::vector<std::uint8_t>{0, 0}));
+    std::vector<std::uint8_t> scattered(2 * kMaxFilterComparisons + 4, 0);
+    for (std::size_t r = 0; r < scattered.size(); r += 2) scattered[r] = 1;
+    EXPECT_FALSE(selectionExpression(scattered)) << "more runs than comparisons allowed";
+    App& app = viewer_->app();
+    const auto view = app.widget("view");
+    ASSERT_TRUE(view);
+    const float w = view->x1 - view->x0, h = view->y1 - view->y0;
+    app.selectInBox(0.3f * w, 0.25f * h, 0.6f * w, 0.7f * h, App::SelectMode::Replace);
+    const std::vector<std::size_t> chosen = app.selectedRecords();
+    ASSERT_FALSE(chosen.empty());
+    const auto expr = selectionExpression(app.selectionMask());
+    ASSERT_TRUE(expr);
+    app.clearFind();
+    EXPECT_TRUE(app.selectedRecords().empty());
+    app.find(*expr);
+    EXPECT_EQ(app.findError(), "");
+    EXPECT_EQ(app.selectedRecords(), chosen);
 }
 
 TEST_F(ViewerGui, LinkedViewsBrushTheOneSelection) {

@@ -15,7 +15,10 @@ namespace vol {
 
 namespace {
 
-enum class Tok : std::uint8_t { Name, String, Number, Op, LParen, RParen, DotDot, And, Or, Not, In, End };
+// @row: the record's row number (0 first), a column of whole numbers that is never missing.
+constexpr std::size_t kRowColumn = SIZE_MAX;
+
+enum class Tok : std::uint8_t { Name, Row, String, Number, Op, LParen, RParen, DotDot, And, Or, Not, In, End };
 
 struct Token {
     Tok kind = Tok::End;
@@ -170,6 +173,12 @@ private:
                 if (ec != std::errc() || end != text_.data() + j || !std::isfinite(v))
                     error(i, fmt::format("the number {} is out of range", shownText(text_.substr(i, j - i), 32)));
                 t.kind = Tok::Number, t.number = v, t.length = j - i;
+            } else if (c == '@') {
+                std::size_t j = i + 1;
+                while (j < n && nameChar(static_cast<unsigned char>(text_[j])) && text_[j] != '.') ++j;
+                if (!keyword(text_.substr(i + 1, j - i - 1), "row"))
+                    error(i, fmt::format("unknown {}: the one name with @ is @row (the record's row, 0 first)", shownText(text_.substr(i, j - i), 32)));
+                t.kind = Tok::Row, t.length = j - i, t.text = "@row";
             } else if (nameStart(static_cast<unsigned char>(c))) {
                 std::size_t j = i;
                 while (j < n && nameChar(static_cast<unsigned char>(text_[j]))) {
@@ -264,6 +273,9 @@ private:
             case Tok::String:
                 o.kind = Operand::Kind::Text, o.text = t.text;
                 break;
+            case Tok::Row:
+                o.kind = Operand::Kind::Column, o.column = kRowColumn;
+                break;
             case Tok::Name: {
                 o.kind = Operand::Kind::Column;
                 const auto c = table_.find(t.text);
@@ -290,7 +302,15 @@ private:
                                      quotedText(t.text), hint, shownText(names, 300)));
     }
 
-    const Column& col(std::size_t c) const { return table_.column(c); }
+    const Column& col(std::size_t c) const {
+        static const Column rowColumn = [] {
+            Column r;
+            r.name = "@row";
+            r.kind = ColumnKind::Ordinal;
+            return r;
+        }();
+        return c == kRowColumn ? rowColumn : table_.column(c);
+    }
 
     std::string columnKindText(const Column& c) const {
         return c.kind == ColumnKind::Nominal ? "text" : c.kind == ColumnKind::Time ? "dates" : "numbers";
@@ -430,20 +450,29 @@ RecordFilter::Truth RecordFilter::eval(const Table& table, std::uint32_t node, s
         case Node::Kind::Compare:
         case Node::Kind::Range: break;
     }
-    if (n.column >= table.columnCount() || (n.againstColumn && n.other >= table.columnCount())) return Truth::Unknown;
-    const Column& c = table.column(n.column);
-    if (row >= c.size() || c.isMissing(row)) return Truth::Unknown;
-    const double v = c.values[row];
+    // a column's value at the row (@row: the row itself), nullopt when missing
+    auto valueOf = [&](std::size_t column) -> std::optional<double> {
+        if (column == kRowColumn) return static_cast<double>(row);
+        if (column >= table.columnCount()) return std::nullopt;
+        const Column& c = table.column(column);
+        if (row >= c.size() || c.isMissing(row)) return std::nullopt;
+        return c.values[row];
+    };
+    const std::optional<double> value = valueOf(n.column);
+    if (!value) return Truth::Unknown;
+    const double v = *value;
     bool result = false;
     if (n.againstColumn) {
-        const Column& o = table.column(n.other);
-        if (row >= o.size() || o.isMissing(row)) return Truth::Unknown;
+        const std::optional<double> other = valueOf(n.other);
+        if (!other) return Truth::Unknown;
         if (n.textual) {
+            const Column& c = table.column(n.column);
+            const Column& o = table.column(n.other);
             const auto i = static_cast<std::size_t>(v), j = static_cast<std::size_t>(o.values[row]);
             if (i >= c.categories.size() || j >= o.categories.size()) return Truth::Unknown;
             result = compare(c.categories[i], n.op, o.categories[j]);
         } else {
-            result = compare(v, n.op, o.values[row]);
+            result = compare(v, n.op, *other);
         }
     } else if (n.textual) {
         const auto k = static_cast<std::size_t>(v);

@@ -8,7 +8,7 @@
 //   not        := "not" not | "(" expr ")" | comparison
 //   comparison := operand OP operand | operand "in" literal ".." literal
 //   OP         := < <= > >= == != =  (= is ==)
-//   operand    := column | literal
+//   operand    := column | literal | @row   (the record's row in the source, 0 first; never missing)
 //   column     := NAME ([A-Za-z_][A-Za-z0-9_.]*, not a keyword) | "double quoted" | `back quoted`
 //                 (a quote inside is doubled: "say ""hi""")
 //   literal    := number (an optional sign, digits, a fraction, an exponent) | 'single quoted string'
