@@ -9,6 +9,8 @@
 #include "commands.h"
 #include "vol/base/text.h"
 #include "vol/data/time.h"
+#include "vol/glyphs/glyph_type.h"
+#include "vol/mapping/mapping.h"
 
 namespace vol::cli {
 
@@ -67,6 +69,12 @@ void printInfo(const Table& t) {
         fmt::print("  {:<{}}  {:<12}  {:<{}}  {:>8}  {}\n", shorten(c.name), w, kindName(c.kind), ranges[i], rw, c.missingCount(),
                    describeCategories(c));
     }
+    // what render and view draw when no --map is given (the default glyph type's default mapping)
+    const GlyphType* type = findGlyphType(kDefaultGlyphType);
+    if (!type || t.columnCount() == 0) return;
+    const std::vector<std::string> mapping = describeMapping(defaultMapping(*type, t), t);
+    fmt::print("default mapping ({} glyph; --map FEATURE=COLUMN changes it):{}\n", type->name(), mapping.empty() ? " none" : "");
+    for (const std::string& line : mapping) fmt::print("  {}\n", line);
 }
 
 }  // namespace

@@ -40,9 +40,12 @@ void addSourceOptions(CLI::App& cmd, SourceSpec& spec);
 /// openSource, with a progress line on a terminal while it runs (vol/base/progress.h).
 Table loadSource(const SourceSpec& spec);
 
+/// The glyph type render, pick and view draw without --glyph.
+inline constexpr const char* kDefaultGlyphType = "hourglass";
+
 /// --glyph, --map (repeatable), --mapping FILE
 struct MappingOptions {
-    std::string glyph = "hourglass";
+    std::string glyph = kDefaultGlyphType;
     std::vector<std::string> assignments;
     std::string file;
     std::vector<std::string> glyphFiles;  // --glyph-file: glyph types loaded once the command line is parsed

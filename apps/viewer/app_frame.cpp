@@ -231,7 +231,6 @@ void App::drawSidebar() {
     if (header("Glyph types", "glyphs", true)) mappingPanel_.drawGlyphTypes(*this, widgets_);
     if (header("Selection and preview", "selection", true)) drawSelectionPanel(preview_, selection_, camera_, widgets_);
     if (header("Find and filter", "find", false)) filter_.draw(*this, options_, widgets_);
-    if (header("Linked views", "linked", false)) linked_.draw(*this, widgets_);
     if (header("Legend", "legend", false)) drawLegendPanel(applied_.mapping, scene_.prefs, table_, applied_.tone);
     if (header("Preferences", "preferences", false))
         preferencesPanel_.draw(history_.edit(), camera_, isGenerator(options_.source.data), sound_,
@@ -241,6 +240,7 @@ void App::drawSidebar() {
         if (asked.resetCamera) camera_ = homeCamera();
         if (asked.screenshot) nextScreenshot();
     }
+    if (header("Linked views", "linked", false)) linked_.draw(*this, widgets_);  // last: the panels above keep their places
     ImGui::End();
 }
 

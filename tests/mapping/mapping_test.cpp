@@ -101,6 +101,37 @@ TEST(DefaultMapping, OtherTablesUseTheFirstFourNumericColumns) {
     expectDefault(m, Feature::Colour1);
 }
 
+// Defaults that read on a table never seen: an identifier (a run of whole numbers, names all distinct)
+// drives nothing, a date is no shape, and a nominal column of a few categories colours the glyphs.
+TEST(DefaultMapping, LeavesIdentifiersOutKeepsDatesOffShapeAndColoursByGroup) {
+    std::string csv = "id,name,Species,Sold,Length,Width,Mass,Depth\n";
+    const char* species[] = {"Adelie", "Chinstrap", "Gentoo"};
+    for (int r = 0; r < 30; ++r)
+        csv += std::to_string(30 - r) + ",bird" + std::to_string(r) + "," + species[r % 3] + ",20" + std::to_string(10 + r % 10) + "-06-01," +
+               std::to_string(40 + r) + ".5," + std::to_string(15 + r % 7) + ".25," + std::to_string(3000 + 37 * r) + "," + std::to_string(r % 5) + ".5\n";
+    const Table t = vol::parseCsv(csv, "birds.csv");
+    EXPECT_TRUE(vol::looksLikeIdentifier(t.column(*t.find("id"))));
+    EXPECT_TRUE(vol::looksLikeIdentifier(t.column(*t.find("name"))));
+    EXPECT_FALSE(vol::looksLikeIdentifier(t.column(*t.find("Species"))));
+    EXPECT_FALSE(vol::looksLikeIdentifier(t.column(*t.find("Mass")))) << "distinct, but not a run of whole numbers";
+    const Mapping d = vol::defaultMapping(glyph("diamond"), t);
+    expectDimension(d, Feature::X, t, "Sold");  // positions may be dates
+    expectDimension(d, Feature::Y, t, "Length");
+    expectDimension(d, Feature::Z, t, "Width");
+    expectDimension(d, Feature::Shape, t, "Mass");
+    expectDimension(d, Feature::Colour1, t, "Species");
+    const Mapping h = vol::defaultMapping(glyph("hourglass"), t);
+    expectDimension(h, Feature::SandColour1, t, "Species");
+    expectDimension(h, Feature::HeadColour1, t, "Species");
+    // a date is never the shape: with the dates fourth, shape takes the next column
+    const Table dated = vol::parseCsv("a,b,c,When,e\n1,2,3,2001-01-01,5\n2,3,4,2002-01-01,6\n", "d.csv");
+    expectDimension(vol::defaultMapping(glyph("diamond"), dated), Feature::Shape, dated, "e");
+    // more categories than a palette tells apart: no colour by group
+    std::string many = "x,y,z,Kind\n";
+    for (int r = 0; r < 40; ++r) many += std::to_string(r % 7) + ".5,1.5,2.5,k" + std::to_string(r % 13) + "\n";
+    expectDefault(vol::defaultMapping(glyph("diamond"), vol::parseCsv(many, "m.csv")), Feature::Colour1);
+}
+
 namespace {
 // A CSV table of 20 rows whose columns miss the given numbers of values (the first rows of each).
 Table withMissing(const std::vector<std::pair<std::string, int>>& columns) {

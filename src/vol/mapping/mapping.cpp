@@ -4,6 +4,8 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <optional>
+#include <cmath>
 #include <charconv>
 #include <fstream>
 #include <map>
@@ -102,19 +104,53 @@ Mapping defaultMapping(const GlyphType& type, const Table& table) {
     // value at all is never chosen. Ties keep the table's order.
     std::vector<std::size_t> numeric;
     std::vector<std::size_t> missing(table.columnCount(), 0);
+    std::optional<std::size_t> groups;  // the first nominal column with a few categories
     for (std::size_t c = 0; c < table.columnCount(); ++c) {
         const Column& col = table.column(c);
         missing[c] = col.missingCount();
-        if (col.kind != ColumnKind::Nominal && missing[c] < col.size()) numeric.push_back(c);
+        if (missing[c] >= col.size() || looksLikeIdentifier(col)) continue;
+        if (col.kind != ColumnKind::Nominal) numeric.push_back(c);
+        else if (!groups && col.categories.size() >= 2 && col.categories.size() <= kDefaultColourCategories) groups = c;
     }
     const auto rank = [&](std::size_t c) {
         const bool few = static_cast<double>(missing[c]) <= kFewMissing * static_cast<double>(table.rows());
         return few ? std::size_t{0} : missing[c];
     };
     std::stable_sort(numeric.begin(), numeric.end(), [&](std::size_t a, std::size_t b) { return rank(a) < rank(b); });
-    const Feature order[] = {Feature::X, Feature::Y, Feature::Z, Feature::Shape};
-    for (std::size_t n = 0; n < numeric.size() && n < 4; ++n) bindIf(order[n], numeric[n]);
+    const Feature order[] = {Feature::X, Feature::Y, Feature::Z};
+    for (std::size_t n = 0; n < numeric.size() && n < 3; ++n) bindIf(order[n], numeric[n]);
+    // shape: the next column that is not a date (a morph read off a date says little)
+    for (std::size_t n = 3; n < numeric.size(); ++n)
+        if (table.column(numeric[n]).kind != ColumnKind::Time) {
+            bindIf(Feature::Shape, numeric[n]);
+            break;
+        }
+    if (groups) {
+        bindIf(Feature::Colour1, groups);
+        bindIf(Feature::SandColour1, groups);
+        bindIf(Feature::HeadColour1, groups);
+    }
     return m;
+}
+
+bool looksLikeIdentifier(const Column& column) {
+    const std::size_t present = column.size() - column.missingCount();
+    if (present < 2) return false;
+    if (column.kind == ColumnKind::Nominal) return column.categories.size() == present;
+    // numbers: a run of at least kIdentifierRun whole numbers (fewer may well be a measurement)
+    if (column.kind == ColumnKind::Time || present < kIdentifierRun) return false;
+    const auto range = column.range();
+    if (!range || range->second - range->first + 1.0 != static_cast<double>(present)) return false;
+    std::vector<std::uint8_t> seen(present, 0);
+    for (std::size_t r = 0; r < column.size(); ++r) {
+        if (column.isMissing(r)) continue;
+        const double v = column.values[r];
+        if (v != std::floor(v)) return false;
+        std::uint8_t& s = seen[static_cast<std::size_t>(v - range->first)];
+        if (s) return false;
+        s = 1;
+    }
+    return true;
 }
 
 Mapping applyAssignments(Mapping m, const Table& table, std::span<const std::string> assignments) {

@@ -44,11 +44,21 @@ private:
 
 /// The mapping of the seed's table H.1 where the table has X, Y, Z and W: x=X, y=Y, z=Z, shape=W,
 /// sand height=Z, sand colours X and Y, head colour X, foot colour Y (cross and diamond: colours X, Y).
-/// Other tables: the first three numeric (not nominal) columns drive x, y, z and the fourth shape,
-/// preferring columns with few missing values: those missing at most kFewMissing of their values
-/// in table order, then the others by how many they miss; a column with no values is left out.
+/// Other tables: the first three numeric (not nominal) columns drive x, y, z and the next one that is
+/// not a time column drives shape, preferring columns with few missing values: those missing at most
+/// kFewMissing of their values in table order, then the others by how many they miss; a column with
+/// no values, or one that looks like an identifier (looksLikeIdentifier), is left out. The first
+/// nominal column of 2 to kDefaultColourCategories categories drives the glyph's main colour
+/// (colour1; the hourglass's sand_colour1 and head_colour1), so that its groups read apart.
 inline constexpr double kFewMissing = 0.05;
+inline constexpr std::size_t kDefaultColourCategories = 12;
 Mapping defaultMapping(const GlyphType& type, const Table& table);
+
+/// A column that names records rather than measuring them: text with a different value in every
+/// record, or at least kIdentifierRun whole numbers that are every value of a run (1, 2, ..., N in any
+/// order), each once.
+inline constexpr std::size_t kIdentifierRun = 10;
+bool looksLikeIdentifier(const Column& column);
 
 /// Applies "feature=target" assignments on top of base. target: a dimension name, a constant in
 /// [0,1], or "none" to unmap. @throws InputError for an unknown feature or dimension (listing the
