@@ -37,8 +37,14 @@ foreach(lib base data volume glyphs mapping io)
 endforeach()
 
 find_package(glm REQUIRED)
+# The texel pipeline under the slicer and every renderer (slicing/shading/): the shared C++/GLSL
+# formulas, the slab sampler, the byte layouts of palettes and impostor texels, the ray/cube test.
+add_library(vol_shading STATIC slicing/shading/shading_tables.cpp)
+target_link_libraries(vol_shading PUBLIC vol_base glm::glm PRIVATE vol_warnings)
+add_library(vol::shading ALIAS vol_shading)
+
 add_library(vol_slicing STATIC slicing/slice_plane.cpp slicing/shading_volume.cpp slicing/slicer.cpp)
-target_link_libraries(vol_slicing PUBLIC vol_volume glm::glm TBB::tbb PRIVATE vol_warnings)
+target_link_libraries(vol_slicing PUBLIC vol_volume vol_shading glm::glm TBB::tbb PRIVATE vol_warnings)
 add_library(vol::slicing ALIAS vol_slicing)
 
 add_library(vol_scene STATIC scene/camera/camera.cpp scene/camera/stereo.cpp scene/scene.cpp scene/frame/glyph_resources.cpp scene/overlay/overlay.cpp scene/picking.cpp

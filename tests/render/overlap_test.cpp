@@ -9,7 +9,8 @@
 
 #include "render/render_helpers.h"
 #include "support/image_compare.h"
-#include "vol/scene/shading.h"
+#include "vol/slicing/shading/shading.h"
+#include "vol/slicing/shading/ray_cube.h"
 #include "vol/slicing/slice_plane.h"
 #include "support/paths.h"
 

@@ -14,7 +14,7 @@
 
 #include "support/image_compare.h"
 #include "render/render_helpers.h"
-#include "vol/scene/shading.h"
+#include "vol/slicing/shading/shading.h"
 #include "support/paths.h"
 
 namespace vol {

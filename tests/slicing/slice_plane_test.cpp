@@ -1,4 +1,5 @@
 #include "vol/slicing/slice_plane.h"
+#include "vol/slicing/shading/ray_cube.h"
 
 #include <gtest/gtest.h>
 

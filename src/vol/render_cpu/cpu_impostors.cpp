@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "vol/render_cpu/detail/cpu_draw.h"
-#include "vol/scene/shading.h"
+#include "vol/slicing/shading/shading.h"
 
 namespace vol::cpu {
 

@@ -8,7 +8,7 @@
 #include <unordered_map>
 
 #include "vol/render_cpu/detail/cpu_draw.h"
-#include "vol/scene/shading.h"
+#include "vol/slicing/shading/shading.h"
 
 namespace vol {
 

@@ -8,7 +8,7 @@
 #include <glm/vec2.hpp>
 
 #include "vol/render_cpu/detail/cpu_draw.h"
-#include "vol/scene/shading.h"
+#include "vol/slicing/shading/shading.h"
 #include "vol/slicing/slice_plane.h"
 
 namespace vol::cpu {

@@ -1,6 +1,6 @@
 #pragma once
 // The OpenGL 4.3 core backend of the frame list (DESIGN 6, 10): draws a FrameList the way the CPU
-// backend does (render_cpu/cpu_renderer.h), with the same formulas (scene/shading_formulas.inc,
+// backend does (render_cpu/cpu_renderer.h), with the same formulas (slicing/shading/shading_formulas.inc,
 // compiled as GLSL). The core makes every slice, impostor and proxy plane; this layer uploads and
 // draws them:
 // - stack items: each distinct SliceStack is uploaded once as layers of a 2D texture array of

@@ -1,5 +1,6 @@
 #include "vol/scene/picking.h"
 
+#include "vol/slicing/shading/ray_cube.h"
 #include "vol/slicing/slice_plane.h"
 
 #include <algorithm>

@@ -44,7 +44,7 @@ struct LevelOfDetail {
     bool operator==(const LevelOfDetail&) const = default;
 };
 
-/// The texture feature's pattern (scene/shading_formulas.inc: patternDarkness).
+/// The texture feature's pattern (slicing/shading/shading_formulas.inc: patternDarkness).
 enum class TexturePattern : std::uint8_t { Noise, Stripes, Dots };
 std::string_view texturePatternName(TexturePattern p);
 /// "noise", "stripes" or "dots"; nullopt otherwise.

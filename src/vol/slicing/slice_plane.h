@@ -29,22 +29,6 @@ struct SlicePolygon {
 /// Intersects the plane n.p = t with the cube and fits the texture rectangle.
 SlicePolygon cutCube(const glm::vec3& n, float t);
 
-/// Clips the ray o + t r (any length of r) to the glyph cube [-1,1]^3 (the slab test): narrows
-/// [t0, t1] to the part inside and returns whether any is left. A ray parallel to a face and outside
-/// or on it misses.
-inline bool clipRayToCube(const glm::vec3& o, const glm::vec3& r, float& t0, float& t1) {
-    for (int a = 0; a < 3; ++a) {
-        if (r[a] > -1e-12f && r[a] < 1e-12f) {
-            if (o[a] <= -1.0f || o[a] >= 1.0f) return false;
-            continue;
-        }
-        float ta = (-1.0f - o[a]) / r[a], tb = (1.0f - o[a]) / r[a];
-        if (ta > tb) std::swap(ta, tb);
-        t0 = ta > t0 ? ta : t0, t1 = tb < t1 ? tb : t1;
-    }
-    return t0 < t1;
-}
-
 /// Centre of texel (x, y) of an s x s texture on the polygon: the seed's eq 10.9 with v_x = axisX / (2s),
 /// v_y = axisY / (2s) and 1-based pixel numbers x + 1, y + 1.
 glm::vec3 texelCentre(const SlicePolygon& p, int x, int y, int s);

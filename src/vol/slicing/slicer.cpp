@@ -10,25 +10,21 @@
 #include <vector>
 
 #include "vol/base/assert.h"
+#include "vol/slicing/shading/ray_cube.h"
+#include "vol/slicing/shading/shading.h"
+#include "vol/slicing/shading/shading_tables.h"
+#include "vol/slicing/shading/slab_sampler.h"
 
 namespace vol {
 
 namespace {
 
-constexpr std::uint8_t toByte(float v) { return static_cast<std::uint8_t>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f); }
+namespace sh = vol::shading;
 
 // The range [x0, x1) of texels x >= 0 whose centre p + x * dx lies strictly inside [-1,1]^3 on every axis.
 void insideRange(const glm::vec3& p, const glm::vec3& dx, int s, int& x0, int& x1) {
     float lo = 0.0f, hi = static_cast<float>(s);
-    for (int a = 0; a < 3; ++a) {
-        if (dx[a] == 0.0f) {
-            if (p[a] <= -1.0f || p[a] >= 1.0f) lo = hi;
-            continue;
-        }
-        float ta = (-1.0f - p[a]) / dx[a], tb = (1.0f - p[a]) / dx[a];
-        if (ta > tb) std::swap(ta, tb);
-        lo = std::max(lo, ta), hi = std::min(hi, tb);
-    }
+    if (!clipRayToCube(p, dx, lo, hi)) lo = hi;
     x0 = std::clamp(static_cast<int>(std::ceil(lo)), 0, s);
     x1 = std::clamp(static_cast<int>(std::ceil(hi)), x0, s);
 }
@@ -64,9 +60,14 @@ TexelBounds fillPolygon(const ShadingVolume& vol, const SlicePolygon& poly, cons
     const int k = std::max(1, st.slabSamples);
     // Slab samples from the plane towards the viewer, up to (not including) the next plane.
     const glm::vec3 slabStep = -n * (spacing / static_cast<float>(k));
-    const std::uint8_t grade = toByte((static_cast<float>(planeIndex) + 1.0f) / static_cast<float>(planeCount));
+    const int shading = shadingCode(st.shading);
+    const float grade = sh::depthGrade(static_cast<float>(planeIndex), static_cast<float>(planeCount));
+    auto intensity = [&](std::uint16_t voxel) {
+        return static_cast<std::uint8_t>(sh::storedIntensity(shading, static_cast<float>(lambert[voxel >> 8]), grade));
+    };
+    auto sampler = sh::slabSampler([&vol](const glm::ivec3& v) -> std::uint32_t { return vol.voxel(vol.brickIndex(v.x, v.y, v.z)); });
     // Voxel coordinates advance by dx * scale per texel: work in voxel units directly.
-    const glm::vec3 vdx = dx * scale, vslab = slabStep * scale;
+    const glm::vec3 vdx = dx * scale;
     // Fast path without slab samples: the texels inside the cube step through the volume in 32.32
     // fixed point, each index read through per-axis tables of brick offsets (no bounds checks: the
     // row is clipped to the cube first; the tables clamp the one-voxel rounding margin).
@@ -96,40 +97,22 @@ TexelBounds fillPolygon(const ShadingVolume& vol, const SlicePolygon& poly, cons
                 SliceTexel& texel = row[x];
                 texel.material = label;
                 texel.coverage = 255;
-                texel.intensity = st.shading == Shading::Lambert ? lambert[voxel >> 8]
-                                  : st.shading == Shading::DepthGrading ? grade
-                                                                        : std::uint8_t{255};
+                texel.intensity = intensity(voxel);
             }
             if (firstOccupied >= 0) bounds.addRun(y, firstOccupied, lastOccupied);
             continue;
         }
         // Slab samples leave the plane: check every sample.
-        const glm::vec3 v0 = (p + 1.0f) * scale;
         int firstOccupied = -1, lastOccupied = -1;
         for (int x = 0; x < s; ++x) {
-            const glm::vec3 v = v0 + vdx * static_cast<float>(x);  // not accumulated: no drift along the row
-            SliceTexel& texel = row[x];
-            int occupied = 0;
-            std::uint8_t frontNormal = 0;
-            glm::vec3 q = v;
-            for (int m = 0; m < k; ++m, q += vslab) {
-                if (q.x < 0.0f || q.y < 0.0f || q.z < 0.0f) continue;
-                const int i = static_cast<int>(q.x), j = static_cast<int>(q.y), kk = static_cast<int>(q.z);
-                if (i >= d || j >= d || kk >= d) continue;
-                const std::uint16_t voxel = vol.voxel(vol.brickIndex(i, j, kk));
-                const std::uint8_t label = static_cast<std::uint8_t>(voxel & 0xFF);
-                if (label == 0) continue;
-                ++occupied;
-                texel.material = label;  // the front-most occupied sample wins
-                frontNormal = static_cast<std::uint8_t>(voxel >> 8);
-            }
-            if (occupied == 0) continue;
+            const glm::uvec2 slab = sampler.sampleSlab(p + dx * static_cast<float>(x), slabStep, k, d);
+            if (slab.y == 0) continue;
             if (firstOccupied < 0) firstOccupied = x;
             lastOccupied = x;
-            texel.coverage = occupied == k ? 255 : toByte(static_cast<float>(occupied) / static_cast<float>(k));
-            texel.intensity = st.shading == Shading::Lambert ? lambert[frontNormal]
-                              : st.shading == Shading::DepthGrading ? grade
-                                                                    : std::uint8_t{255};
+            SliceTexel& texel = row[x];
+            texel.material = static_cast<std::uint8_t>(slab.x & 0xFF);  // the front-most occupied sample
+            texel.coverage = static_cast<int>(slab.y) == k ? 255 : static_cast<std::uint8_t>(sh::toByte(static_cast<float>(slab.y) / static_cast<float>(k)));
+            texel.intensity = intensity(static_cast<std::uint16_t>(slab.x));
         }
         if (firstOccupied >= 0) bounds.addRun(y, firstOccupied, lastOccupied);
     }
@@ -156,11 +139,8 @@ SliceStack sliceVolume(const ShadingVolume& vol, const glm::vec3& dir, const Sli
     }
     const std::size_t perPolygon = static_cast<std::size_t>(st.textureSize) * st.textureSize;
     stack.texels.resize(stack.polygons.size() * perPolygon);
-    // Lambert intensity per normal code: n . V with the light at the viewer (V = -n); a voxel deep
-    // inside a part without a propagated normal faces the viewer (a cut face).
-    std::array<std::uint8_t, 256> lambert{};
-    lambert[0] = 255;
-    for (int c = 1; c < 256; ++c) lambert[c] = toByte(glm::dot(normalTable()[c], -n));
+    // Lambert intensity per normal code: n . V with the light at the viewer (V = -n).
+    const std::array<std::uint8_t, 256> lambert = sh::lambertBytes(normalTable(), n);
     const BrickTables tables(vol);
     stack.occupied.resize(stack.polygons.size());
     stack.footprints.resize(stack.polygons.size());

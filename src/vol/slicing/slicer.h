@@ -8,16 +8,12 @@
 #include <utility>
 #include <vector>
 
+#include "vol/slicing/shading/shading_mode.h"
+#include "vol/slicing/shading/texel_layout.h"
 #include "vol/slicing/shading_volume.h"
 #include "vol/slicing/slice_plane.h"
 
 namespace vol {
-
-enum class Shading : std::uint8_t {
-    None,          // intensity 1 (navigation stacks, seed 13.3.2)
-    DepthGrading,  // plane depth grading s = n / N (seed 10.3.1): nearer planes brighter
-    Lambert,       // light at the viewer: intensity = max(0, normal . toViewer) (seed 10.3.2)
-};
 
 struct SliceSettings {
     int planes = 16;          // I: planes per glyph
@@ -25,14 +21,6 @@ struct SliceSettings {
     Shading shading = Shading::Lambert;
     int slabSamples = 1;      // k: samples per texel across the slab up to the next plane (eq 10.10); 1 = off
     bool operator==(const SliceSettings&) const = default;
-};
-
-/// One texel: what the volume holds there, not a colour. Trivial, so that a stack's texel array is
-/// allocated without a separate zeroing pass (the slicer writes every texel); use SliceTexel{} for zero.
-struct SliceTexel {
-    std::uint8_t material;   // label, 0 = empty
-    std::uint8_t intensity;  // shading term in [0,1] as 0..255 (Lambert: n.V; depth grading: (i+1)/I)
-    std::uint8_t coverage;   // fraction of the slab's samples that are occupied, 0..255
 };
 
 /// An allocator that default-initializes (leaves trivial values unset) instead of zeroing.

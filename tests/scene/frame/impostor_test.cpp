@@ -6,7 +6,7 @@
 
 #include "vol/glyphs/glyph_type.h"
 #include "vol/scene/frame/impostor.h"
-#include "vol/scene/shading.h"
+#include "vol/slicing/shading/shading.h"
 
 namespace vol {
 namespace {

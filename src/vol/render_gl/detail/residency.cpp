@@ -6,7 +6,7 @@
 
 #include "vol/base/assert.h"
 #include "vol/scene/frame/frame_list.h"
-#include "vol/scene/shading.h"
+#include "vol/slicing/shading/shading.h"
 #include "vol/slicing/slice_plane.h"
 
 namespace vol::gl::detail {

@@ -1,6 +1,6 @@
 #pragma once
 // GLSL 4.30 sources of the OpenGL backend. The shading and compositing formulas are not written
-// here: every glyph shader is compiled with scene/shading_formulas.inc (the same text the CPU
+// here: every glyph shader is compiled with slicing/shading/shading_formulas.inc (the same text the CPU
 // renderer compiles as C++) in front of it, so the two backends apply one set of formulas.
 //
 // Programs are compiled in variants (glyphDefines(), impostorDefines()): what a frame needs is chosen
@@ -9,7 +9,7 @@
 #include <string>
 
 #include "vol/scene/frame/impostor.h"
-#include "vol/scene/shading_source.h"
+#include "vol/slicing/shading/shading_source.h"
 
 namespace vol::gl::detail {
 

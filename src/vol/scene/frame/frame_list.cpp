@@ -15,7 +15,7 @@
 #include "vol/scene/frame/depth_sort.h"
 #include "vol/scene/frame/frame_interleave.h"
 #include "vol/scene/overlay/plot_overlay.h"
-#include "vol/scene/shading.h"
+#include "vol/slicing/shading/shading.h"
 #include "vol/slicing/slice_plane.h"
 
 namespace vol {

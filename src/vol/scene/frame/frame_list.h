@@ -4,7 +4,7 @@
 // (culled to the view) in compositing order, back to front, each with its level of detail and what
 // to draw it from, plus the lines drawn under the glyphs. A backend implements
 // draw(const FrameList&, target) and nothing else; the shading formulas it applies are
-// scene/shading.h's (the GLSL is the same text).
+// slicing/shading/shading.h's (the GLSL is the same text).
 //
 // Levels of detail (ScenePreferences::lod), chosen per glyph from its size on screen:
 // - Impostor: far; one image per (template, pose, quantized view), drawn as one screen-aligned square.

@@ -6,7 +6,9 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 
-#include "vol/scene/shading.h"
+#include "vol/slicing/shading/shading.h"
+#include "vol/slicing/shading/shading_tables.h"
+#include "vol/slicing/shading/ray_cube.h"
 #include "vol/slicing/slice_plane.h"
 
 namespace vol {
@@ -39,9 +41,8 @@ Impostor makeImpostor(const ShadingVolume& volume, const glm::vec3& direction, c
     std::array<float, 3> stepAlpha{};
     for (int k = 0; k < 3; ++k)
         stepAlpha[static_cast<std::size_t>(k)] = shading::slabAlpha(shading::log2Transmittance(shading::impostorShadingOpacity(k)), step / shading::referenceSpacing());
-    std::array<std::uint8_t, 256> lambert{};
-    lambert[0] = 255;
-    for (int c = 1; c < 256; ++c) lambert[c] = static_cast<std::uint8_t>(shading::toByte(shading::lambertIntensity(normalTable()[c], im.direction)));
+    const std::array<std::uint8_t, 256> lambert = shading::lambertBytes(normalTable(), im.direction);
+    const int code = shadingCode(shading);
     const glm::vec3 n = im.direction;
     tbb::parallel_for(0, size, [&](int y) {
         for (int x = 0; x < size; ++x) {
@@ -85,9 +86,7 @@ Impostor makeImpostor(const ShadingVolume& volume, const glm::vec3& direction, c
                 if (m == 0) continue;
                 const auto q = static_cast<std::size_t>(slot);
                 samples[q] += 1.0f;
-                const float intensity = shading == Shading::Lambert        ? static_cast<float>(lambert[voxel >> 8])
-                                        : shading == Shading::DepthGrading ? shading::toByte((L - t) / (2.0f * L))
-                                                                           : 255.0f;
+                const float intensity = shading::storedIntensity(code, static_cast<float>(lambert[voxel >> 8]), (L - t) / (2.0f * L));
                 for (std::size_t k = 0; k < 3; ++k) {
                     const float w = transmit[q][k] * stepAlpha[k];
                     weighted[q][k] += w * intensity;

@@ -17,19 +17,6 @@
 
 namespace vol {
 
-/// What the ray through one impostor texel meets, front to back.
-struct ImpostorTexel {
-    static constexpr int kMaxSegments = 3;
-    /// Thickness unit: a segment of thickness byte t is t / kThicknessScale reference spacings
-    /// (shading::referenceSpacing()) thick, which is its opacity exponent.
-    static constexpr float kThicknessScale = 8.0f;
-    std::uint8_t segments = 0;                             // 0 (empty) .. kMaxSegments
-    std::array<std::uint8_t, kMaxSegments> material{};     // label of each segment
-    std::array<std::uint8_t, kMaxSegments> thickness{};    // reference spacings * kThicknessScale, at most 255
-    /// Shading intensity 0..255 of each segment at the opacities impostorShadingOpacity(0..2) (scene/shading.h).
-    std::array<std::array<std::uint8_t, 3>, kMaxSegments> intensity{};
-};
-
 struct Impostor {
     int size = 0;             // s: texels per side
     float extent = 0;         // E: the image spans [-E, E]^2 glyph units about the glyph's centre

@@ -11,7 +11,7 @@
 #include "vol/mapping/mapping.h"
 #include "vol/scene/overlay/guides.h"
 #include "vol/scene/frame/impostor.h"
-#include "vol/scene/shading.h"
+#include "vol/slicing/shading/shading.h"
 #include "vol/scene/overlay/text.h"
 #include "vol/slicing/slice_plane.h"
 

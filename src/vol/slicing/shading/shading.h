@@ -1,13 +1,16 @@
 #pragma once
-// The shading and compositing formulas (scene/shading_formulas.inc) as C++: the same text the OpenGL
-// renderer compiles as GLSL (scene/shading_source.h), so that the CPU and GPU paths cannot drift.
+// The shading and compositing formulas (shading_formulas.inc) and the byte layouts' decoders
+// (texel_layout.inc) as C++: the same text the OpenGL renderer compiles as GLSL (shading_source.h), so
+// that the CPU and GPU paths cannot drift.
 #include <cmath>
 #include <cstdint>
 #include <glm/common.hpp>
 #include <glm/exponential.hpp>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 namespace vol::shading {
 
@@ -16,7 +19,8 @@ using uint = std::uint32_t;
 
 #define VOL_SHADER_FN inline
 #define VOL_SHADER_SOURCE(...) __VA_ARGS__
-#include "vol/scene/shading_formulas.inc"
+#include "vol/slicing/shading/shading_formulas.inc"
+#include "vol/slicing/shading/texel_layout.inc"
 #undef VOL_SHADER_SOURCE
 #undef VOL_SHADER_FN
 

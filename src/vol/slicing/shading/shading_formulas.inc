@@ -1,6 +1,6 @@
 // The shading and compositing formulas of every renderer, in one place (DESIGN 10). This file is
-// both C++ and GLSL 4.30: scene/shading.h compiles it as C++ (glm types, `inline` functions) for the
-// CPU renderer, the slicer and the impostor builder; scene/shading_source.h turns the same text into
+// both C++ and GLSL 4.30: slicing/shading/shading.h compiles it as C++ (glm types, `inline` functions) for the
+// CPU renderer, the slicer and the impostor builder; slicing/shading/shading_source.h turns the same text into
 // a string that the OpenGL renderer prepends to its fragment shaders. So it may use only what both
 // languages share: float/int/uint scalars, vec3/ivec3 without swizzles, the functions exp2, log2, pow,
 // min, max, clamp, floor, dot, cos and sin, and float literals with an f suffix. Comments must be // lines and
@@ -42,6 +42,26 @@ VOL_SHADER_FN float lambertLight(float ambient, float intensityByte, float specu
 
 // Light of a depth-graded texel.
 VOL_SHADER_FN float depthGradeLight(float intensityByte) { return 0.35f + 0.65f * (intensityByte / 255.0f); }
+
+// The specular term (intensity / 255)^m of a stored intensity byte (renderers hold it as a table of 256).
+VOL_SHADER_FN float specularTerm(float intensityByte, float exponent) { return pow(intensityByte / 255.0f, exponent); }
+
+// The shading switch, by shading code (slicing/shading/shading_mode.h: 0 none, 1 depth grading,
+// 2 Lambert). What a texel stores as its intensity byte: Lambert the front sample's byte
+// lambertByte (toByte(lambertIntensity)), depth grading the grade in [0,1] as a byte, none 255.
+VOL_SHADER_FN float storedIntensity(int shading, float lambertByte, float grade) {
+    if (shading == 2) return lambertByte;
+    if (shading == 1) return toByte(grade);
+    return 255.0f;
+}
+// The specular weight that applies under a shading: Lambert's alone has a specular term.
+VOL_SHADER_FN float shadingSpecular(int shading, float specularWeight) { return shading == 2 ? specularWeight : 0.0f; }
+// And the light of a stored intensity byte under it.
+VOL_SHADER_FN float texelLight(int shading, float ambient, float intensityByte, float specularWeight, float specularTerm) {
+    if (shading == 2) return lambertLight(ambient, intensityByte, specularWeight, specularTerm);
+    if (shading == 1) return depthGradeLight(intensityByte);
+    return 1.0f;
+}
 
 // The texture feature's procedural pattern: a hash of the cell a glyph point falls in, in [0,1].
 VOL_SHADER_FN float cellHash(ivec3 c) {
@@ -101,6 +121,16 @@ VOL_SHADER_FN float meanTextureFactor(float texture, int pattern) { return 1.0f 
 VOL_SHADER_FN float impostorShadingOpacity(int k) { return k == 0 ? 0.15f : k == 1 ? 0.5f : 1.0f; }
 VOL_SHADER_FN float impostorShadingPosition(float opacity) {
     return opacity <= 0.15f ? 0.0f : opacity <= 0.5f ? (opacity - 0.15f) / 0.35f : 1.0f + (min(opacity, 1.0f) - 0.5f) / 0.5f;
+}
+// The lower of the two stored shadings a material of this opacity reads (0 or 1; the upper is the next).
+VOL_SHADER_FN int impostorShadingLow(float opacity) { return int(min(1.0f, floor(impostorShadingPosition(opacity)))); }
+// The weight of the upper one.
+VOL_SHADER_FN float impostorShadingBlend(float opacity) { return impostorShadingPosition(opacity) - float(impostorShadingLow(opacity)); }
+// The light of an impostor segment from the lights of its lower and upper stored shadings.
+VOL_SHADER_FN float impostorLight(float lowLight, float highLight, float blend) { return lowLight * (1.0f - blend) + highLight * blend; }
+// A segment's opacity: `thickness` is its thickness byte, thicknessScale bytes per reference spacing.
+VOL_SHADER_FN float impostorSegmentAlpha(float opacity, float thickness, float thicknessScale) {
+    return slabAlpha(log2Transmittance(opacity), thickness / thicknessScale);
 }
 
 // Colour of a lit texel: the palette colour times the light, clipped.
