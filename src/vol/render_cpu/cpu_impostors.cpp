@@ -6,6 +6,7 @@
 
 #include "vol/render_cpu/detail/cpu_draw.h"
 #include "vol/slicing/shading/shading.h"
+#include "vol/slicing/shading/texel_layout.h"
 
 namespace vol::cpu {
 
@@ -21,7 +22,7 @@ const std::array<std::array<float, 256>, 256>& alphaTable() {
         for (int a = 0; a < 256; ++a)
             for (int k = 0; k < 256; ++k)
                 (*t)[static_cast<std::size_t>(a)][static_cast<std::size_t>(k)] =
-                    a == 0 ? 0.0f : sh::slabAlpha(sh::log2Transmittance(static_cast<float>(a) / 255.0f), static_cast<float>(k) / ImpostorTexel::kThicknessScale);
+                    a == 0 ? 0.0f : sh::impostorSegmentAlpha(static_cast<float>(a) / 255.0f, static_cast<float>(k), ImpostorTexel::kThicknessScale);
         return t;
     }();
     return *table;
@@ -47,12 +48,10 @@ void drawImpostor(const FrameContext& c, const FrameItem& item, const Band& band
     // The palette is read when the first visible texel needs it: most impostors of a dense frame are
     // hidden, and the palettes of a million glyphs are read in depth order, at random.
     const PackedPalette* packed = nullptr;
-    const bool lambert = im.shading == Shading::Lambert;
+    const int shading = shadingCode(im.shading);
     float specular = 0.0f, texture = 0.0f, textureFactor = 1.0f;
     std::uint32_t texturedMask = 0;
-    const std::array<float, 256>& lightBase = im.shading == Shading::Lambert ? c.lambertLight
-                                              : im.shading == Shading::DepthGrading ? c.gradeLight
-                                                                                    : c.unlit;
+    const std::array<float, 256>& lightBase = c.light[static_cast<std::size_t>(shading)];
     // The glyph's materials, decoded when first met (most impostors of a dense frame are hidden):
     // colour (times the texture's mean brightness) and the row of the opacity table for its opacity.
     struct Material {
@@ -80,25 +79,24 @@ void drawImpostor(const FrameContext& c, const FrameItem& item, const Band& band
                 if (!((decoded >> m) & 1u)) {
                     if (!packed) {
                         packed = &f.table->palettes[item.glyph];
-                        specular = lambert && f.mode == RenderMode::HighDetail ? channel((*packed)[0], 0) : 0.0f;
-                        texture = channel((*packed)[0], 1);
+                        const sh::PaletteParams params = sh::decodePaletteParams((*packed)[0]);
+                        specular = f.mode == RenderMode::HighDetail ? sh::shadingSpecular(shading, params.specular) : 0.0f;
+                        texture = params.texture;
                         texturedMask = texture > 0.0f ? f.table->texturedMask : 0u;
                         textureFactor = sh::meanTextureFactor(texture, static_cast<int>(f.table->texturePattern));
                     }
                     decoded |= 1u << m;
                     const std::uint32_t rgba = (*packed)[m];
                     const float k = ((texturedMask >> m) & 1u) ? textureFactor : 1.0f;
-                    const float at = sh::impostorShadingPosition(channel(rgba, 3));
-                    const auto k0 = static_cast<std::size_t>(std::min(1.0f, std::floor(at)));
-                    material[m] = {glm::vec3(channel(rgba, 0), channel(rgba, 1), channel(rgba, 2)) * k, alphas[rgba >> 24].data(), k0, k0 + 1,
-                                   at - static_cast<float>(k0)};
+                    const glm::vec4 c4 = sh::unpackRgba(rgba);
+                    const auto k0 = static_cast<std::size_t>(sh::impostorShadingLow(c4.a));
+                    material[m] = {glm::vec3(c4.r, c4.g, c4.b) * k, alphas[rgba >> 24].data(), k0, k0 + 1, sh::impostorShadingBlend(c4.a)};
                 }
                 const Material& mat = material[m];
                 const float alpha = mat.alpha[tex.thickness[static_cast<std::size_t>(s)]];
                 const auto& intensities = tex.intensity[static_cast<std::size_t>(s)];
                 const std::size_t i0 = intensities[mat.shading0], i1 = intensities[mat.shading1];
-                const float light = (lightBase[i0] + specular * c.specular[i0]) * (1.0f - mat.blend) +
-                                    (lightBase[i1] + specular * c.specular[i1]) * mat.blend;
+                const float light = sh::impostorLight(lightBase[i0] + specular * c.specular[i0], lightBase[i1] + specular * c.specular[i1], mat.blend);
                 band.under(x, dst, sh::litColour(mat.colour, light) * alpha, alpha);
             }
         }

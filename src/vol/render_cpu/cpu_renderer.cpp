@@ -58,13 +58,8 @@ void drawFrame(const FrameList& frame, CpuTarget& target, RgbaImage* image, bool
     c.target = &target;
     c.worldRay = cameraRays(frame.camera, frame.width, frame.height);
     c.projector = frame.camera.projector(frame.width, frame.height);
-    for (int i = 0; i < 256; ++i) {
-        const auto k = static_cast<std::size_t>(i);
-        c.specular[k] = std::pow(static_cast<float>(i) / 255.0f, frame.specularExponent);
-        c.lambertLight[k] = shading::lambertLight(frame.ambient, static_cast<float>(i), 0.0f, 0.0f);
-        c.gradeLight[k] = shading::depthGradeLight(static_cast<float>(i));
-        c.unlit[k] = 1.0f;
-    }
+    c.specular = shading::specularTable(frame.specularExponent);
+    c.light = shading::lightTables(frame.ambient);
     drawLines(c);
     const std::size_t n = frame.items.size();
     if (n == 0) {

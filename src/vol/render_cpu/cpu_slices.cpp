@@ -8,7 +8,10 @@
 #include <glm/vec2.hpp>
 
 #include "vol/render_cpu/detail/cpu_draw.h"
+#include "vol/slicing/shading/ray_cube.h"
 #include "vol/slicing/shading/shading.h"
+#include "vol/slicing/shading/slab_sampler.h"
+#include "vol/slicing/shading/texel_layout.h"
 #include "vol/slicing/slice_plane.h"
 
 namespace vol::cpu {
@@ -41,13 +44,6 @@ namespace {
 AffineRay toGlyph(const AffineRay& w, const Placement& p) {
     return {p.toGlyph(w.o0), p.directionToGlyph(w.ox), p.directionToGlyph(w.oy),
             p.directionToGlyph(w.r0), p.directionToGlyph(w.rx), p.directionToGlyph(w.ry)};
-}
-
-// The light of a texel with stored intensity byte i.
-inline float texelLight(Shading shading, float ambient, float specular, const std::array<float, 256>& specTable, int i) {
-    if (shading == Shading::Lambert) return sh::lambertLight(ambient, static_cast<float>(i), specular, specTable[static_cast<std::size_t>(i)]);
-    if (shading == Shading::DepthGrading) return sh::depthGradeLight(static_cast<float>(i));
-    return 1.0f;
 }
 
 // The pixels of polygon `pi` and the texel each samples, once a frame (bands read it): the screen
@@ -151,8 +147,9 @@ void drawPolygonRows(const FrameContext& c, const SlicedGlyph& g, const SliceSta
     const float sf = static_cast<float>(s);
     const SliceTexel* texels = &st.texel(pi, 0, 0);
     // The light of an intensity byte (texelLight) as the frame's table plus the specular term.
-    const std::array<float, 256>& lightTable = st.shading == Shading::Lambert ? c.lambertLight : st.shading == Shading::DepthGrading ? c.gradeLight : c.unlit;
-    const float specular = st.shading == Shading::Lambert ? g.specular : 0.0f;
+    const int shading = shadingCode(st.shading);
+    const std::array<float, 256>& lightTable = c.light[static_cast<std::size_t>(shading)];
+    const float specular = sh::shadingSpecular(shading, g.specular);
     const bool textured = g.texture > 0.0f && g.texturedMask != 0;
     auto texelIndex = [&](float u) { return u > 0.0f ? (u < sf ? static_cast<int>(u) : s - 1) : 0; };  // NaN: 0
     for (int y = y0; y <= y1; ++y) {
@@ -222,10 +219,7 @@ SlicedGlyph prepareSliced(const FrameContext& c, const FrameItem& item) {
         const VolumeDraw& v = f.volumes[item.resource];
         g.alphaExponent = volumeAlphaExponent(v.direction, v.planes);
         g.planes = volumePlaneOffsets(v.direction, v.planes);
-        g.lambert[0] = 255;
-        for (int code = 1; code < 256; ++code)
-            g.lambert[static_cast<std::size_t>(code)] =
-                static_cast<std::uint8_t>(sh::toByte(sh::lambertIntensity(normalTable()[static_cast<std::size_t>(code)], v.direction)));
+        g.lambert = sh::lambertBytes(normalTable(), v.direction);
     }
     for (int m = 1; m <= kMaxMaterials; ++m) {
         g.colour[m] = {channel(packed[m], 0), channel(packed[m], 1), channel(packed[m], 2)};
@@ -233,9 +227,10 @@ SlicedGlyph prepareSliced(const FrameContext& c, const FrameItem& item) {
         g.log2Transmit[m] = sh::log2Transmittance(g.opacity[m]);
         g.sliceAlpha[m] = g.opacity[m] > 0.0f ? sh::slabAlpha(g.log2Transmit[m], g.alphaExponent) : 0.0f;
     }
-    g.specular = f.mode == RenderMode::HighDetail ? channel(packed[0], 0) : 0.0f;
-    g.texture = channel(packed[0], 1);
-    g.textureOrientation = channel(packed[0], 2);
+    const sh::PaletteParams params = sh::decodePaletteParams(packed[0]);
+    g.specular = f.mode == RenderMode::HighDetail ? params.specular : 0.0f;
+    g.texture = params.texture;
+    g.textureOrientation = params.textureOrientation;
     g.texturePattern = static_cast<int>(f.table->texturePattern);
     g.texturedMask = f.table->texturedMask;
     float minX = 1e30f, maxX = -1e30f, minY = 1e30f, maxY = -1e30f;
@@ -320,6 +315,8 @@ void drawVolume(const FrameContext& c, const FrameItem& item, const SlicedGlyph&
     const int planes = static_cast<int>(g.planes.size());
     const float inverseSpacing = planes > 1 ? 1.0f / (g.planes[0] - g.planes[1]) : 0.0f;  // planes are evenly spaced
     const float ambient = c.frame->ambient;
+    const int shading = shadingCode(vd.shading);
+    auto sampler = sh::slabSampler([&vol](const glm::ivec3& v) -> std::uint32_t { return vol.voxel(vol.brickIndex(v.x, v.y, v.z)); });
     const bool textured = g.texture > 0.0f && g.texturedMask != 0;
     // With one sample a plane (k = 1) the planes whose samples stay in an empty brick are stepped over,
     // and those whose samples stay in one voxel are composited at once, as one slab as thick as all of
@@ -351,16 +348,7 @@ void drawVolume(const FrameContext& c, const FrameItem& item, const SlicedGlyph&
                 // The ray inside the cube, as a range of plane offsets (one plane with one sample: its
                 // sample lies in the volume or not, which the sample's own test says).
                 float s0 = -1e30f, s1 = 1e30f;
-                for (int a = 0; a < 3; ++a) {
-                    if (std::abs(r[a]) < 1e-12f) {
-                        if (o[a] < -1.0f || o[a] > 1.0f) s0 = 1e30f;
-                        continue;
-                    }
-                    float ta = (-1.0f - o[a]) / r[a], tb = (1.0f - o[a]) / r[a];
-                    if (ta > tb) std::swap(ta, tb);
-                    s0 = std::max(s0, ta), s1 = std::min(s1, tb);
-                }
-                if (s0 > s1) continue;
+                if (!clipRayToCube(o, r, s0, s1)) continue;
                 tNear = no + nr * s0, tFar = no + nr * s1;
                 if (tNear > tFar) std::swap(tNear, tFar);
             }
@@ -420,26 +408,19 @@ void drawVolume(const FrameContext& c, const FrameItem& item, const SlicedGlyph&
                         i = j;
                     }
                 } else {
-                    for (int m = 0; m < k; ++m, q += slabStep) {
-                        const glm::vec3 v = (q + 1.0f) * scale;
-                        if (!inside(v)) continue;
-                        const std::uint16_t w = vol.voxel(vol.brickIndex(static_cast<int>(v.x), static_cast<int>(v.y), static_cast<int>(v.z)));
-                        if ((w & 0xFF) == 0) continue;
-                        ++occupied;
-                        voxel = w;  // the front-most occupied sample wins
-                    }
-                    if (occupied == 0) continue;
+                    const glm::uvec2 slab = sampler.sampleSlab(q, slabStep, k, d);
+                    if (slab.y == 0) continue;
+                    voxel = static_cast<std::uint16_t>(slab.x);  // the front-most occupied sample
+                    occupied = static_cast<int>(slab.y);
                 }
                 const int m = voxel & 0xFF;
                 const float coverage = occupied == k ? 1.0f : sh::toByte(static_cast<float>(occupied) / static_cast<float>(k)) / 255.0f;
                 float alpha = occupied == k ? g.sliceAlpha[m] : sh::coveredSlabAlpha(g.opacity[m], coverage, g.alphaExponent);
                 if (alpha <= 0.0f) continue;
                 if (run > 1) alpha = sh::slabAlpha(g.log2Transmit[m], g.alphaExponent * static_cast<float>(run));
-                int intensity = 255;
-                if (vd.shading == Shading::Lambert) intensity = g.lambert[voxel >> 8];
-                else if (vd.shading == Shading::DepthGrading)
-                    intensity = static_cast<int>(sh::toByte(sh::depthGrade(static_cast<float>(i), static_cast<float>(planes))));
-                float light = texelLight(vd.shading, ambient, g.specular, c.specular, intensity);
+                const auto intensity = static_cast<std::size_t>(
+                    sh::storedIntensity(shading, static_cast<float>(g.lambert[voxel >> 8]), sh::depthGrade(static_cast<float>(i), static_cast<float>(planes))));
+                float light = sh::texelLight(shading, ambient, static_cast<float>(intensity), g.specular, c.specular[intensity]);
                 if (textured && ((g.texturedMask >> m) & 1u)) light *= sh::textureFactor(g.texture, g.textureOrientation, g.texturePattern, o + r * ((t - no) * invNr));
                 band.under(x, dst, sh::litColour(g.colour[m], light) * alpha, alpha);
                 if (dst.a >= kOpaque) break;

@@ -7,6 +7,7 @@
 #include <glm/vec4.hpp>
 
 #include "vol/render_cpu/cpu_renderer.h"
+#include "vol/slicing/shading/shading_tables.h"
 
 namespace vol::cpu {
 
@@ -54,9 +55,8 @@ struct FrameContext {
     CpuTarget* target = nullptr;
     AffineRay worldRay;
     Projector projector;                 // the frame's camera at the target's size
-    std::array<float, 256> specular{};  // (i / 255)^m
-    // The light of an intensity byte without the specular term, per shading.
-    std::array<float, 256> lambertLight{}, gradeLight{}, unlit{};
+    shading::ByteTable specular{};       // (i / 255)^m
+    std::array<shading::ByteTable, 3> light{};  // the light of an intensity byte without the specular term, per shading code
 };
 
 // Per glyph drawn from slices (stack or volume items): its palette and its rays, in its own frame.

@@ -14,6 +14,7 @@
 #include "vol/glyphs/template_cache.h"
 #include "vol/scene/camera/camera.h"
 #include "vol/scene/frame/impostor.h"
+#include "vol/slicing/shading/texel_layout.h"
 #include "vol/scene/scene.h"
 
 namespace vol {
@@ -28,16 +29,13 @@ struct TemplateSlices {
 /// Progress callback: (done, total) units of work.
 using Progress = std::function<void(std::size_t, std::size_t)>;
 
-/// A palette packed as RGBA8 (straight alpha), index = material. Entry 0 (the empty material, never
-/// drawn) holds the glyph's specular weight (byte 0), texture value (byte 1) and texture orientation (byte 2).
-using PackedPalette = std::array<std::uint32_t, kMaxMaterials + 1>;
-
-constexpr std::uint32_t packRgba(float r, float g, float b, float a) {
-    auto q = [](float v) { return static_cast<std::uint32_t>((v >= 1.0f ? 1.0f : v > 0.0f ? v : 0.0f) * 255.0f + 0.5f); };
-    return q(r) | q(g) << 8 | q(b) << 16 | q(a) << 24;
-}
-constexpr float channel(std::uint32_t rgba, int c) { return static_cast<float>((rgba >> (8 * c)) & 0xFF) / 255.0f; }
-PackedPalette packPalette(const Palette& palette, float specular, float texture, float textureOrientation);
+/// A palette packed as RGBA8 (straight alpha), index = material; entry 0 (the empty material, never
+/// drawn) holds the glyph's shading parameters (slicing/shading/texel_layout.inc).
+using PackedPalette = shading::PaletteTexels;
+static_assert(kMaxMaterials + 1 == shading::kPaletteTexels);
+using shading::channel;
+using shading::packRgba;
+PackedPalette packPalette(const Palette& palette, const shading::PaletteParams& params);
 Palette unpackPalette(const PackedPalette& packed);
 
 /// Where one glyph sits and what it is drawn from, compactly (24 bytes): the per-glyph data of a

@@ -365,7 +365,8 @@ std::vector<std::uint32_t> sampleGlyph(const Scene& scene, GlyphResources& res, 
     const Shading shading = p.slicing.shading;
     const Impostor im = makeImpostor(*ts.shading, dir, upHint, size, shading);
     const Palette palette = samplePalette(type, gi, p.colours);
-    const float specular = shading == Shading::Lambert ? gi[Feature::Specular] : 0.0f;
+    const int code = shadingCode(shading);
+    const float specular = sh::shadingSpecular(code, gi[Feature::Specular]);
     const float texture = gi[Feature::Texture];
     std::vector<std::uint32_t> out(static_cast<std::size_t>(box) * box, 0u);
     const int off = (box - size) / 2;
@@ -377,17 +378,13 @@ std::vector<std::uint32_t> sampleGlyph(const Scene& scene, GlyphResources& res, 
                 const auto u = static_cast<std::size_t>(s);
                 const Rgba& c = palette[tex.material[u]];
                 if (c.a <= 0.0f) continue;
-                const float alpha = sh::slabAlpha(sh::log2Transmittance(c.a), static_cast<float>(tex.thickness[u]) / ImpostorTexel::kThicknessScale);
-                const float at = sh::impostorShadingPosition(c.a);
-                const auto k0 = static_cast<std::size_t>(std::min(1.0f, std::floor(at)));
-                const float blend = at - static_cast<float>(k0);
+                const float alpha = sh::impostorSegmentAlpha(c.a, static_cast<float>(tex.thickness[u]), ImpostorTexel::kThicknessScale);
+                const auto k0 = static_cast<std::size_t>(sh::impostorShadingLow(c.a));
                 auto light = [&](std::uint8_t i) {
                     const float fi = static_cast<float>(i);
-                    if (shading == Shading::Lambert) return sh::lambertLight(p.ambient, fi, specular, std::pow(fi / 255.0f, p.specularExponent));
-                    if (shading == Shading::DepthGrading) return sh::depthGradeLight(fi);
-                    return 1.0f;
+                    return sh::texelLight(code, p.ambient, fi, specular, sh::specularTerm(fi, p.specularExponent));
                 };
-                const float l = light(tex.intensity[u][k0]) * (1.0f - blend) + light(tex.intensity[u][k0 + 1]) * blend;
+                const float l = sh::impostorLight(light(tex.intensity[u][k0]), light(tex.intensity[u][k0 + 1]), sh::impostorShadingBlend(c.a));
                 const float k = texture > 0.0f && type.textured(tex.material[u]) ? sh::meanTextureFactor(texture, static_cast<int>(p.texturePattern)) : 1.0f;
                 const glm::vec3 lit = sh::litColour(glm::vec3(c.r, c.g, c.b) * k, l) * alpha;
                 const float w = 1.0f - dst.a;
