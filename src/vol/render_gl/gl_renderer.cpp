@@ -16,6 +16,8 @@
 #include "vol/render_gl/detail/residency.h"
 #include "vol/render_gl/detail/sprites.h"
 #include "vol/render_gl/detail/streams.h"
+#include "vol/slicing/shading/shading_tables.h"
+#include "vol/slicing/shading/texel_layout.h"
 
 namespace vol::gl {
 
@@ -24,7 +26,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-constexpr int kPaletteTexels = kMaxMaterials + 1;  // per glyph in uPalettes (a PackedPalette)
+using shading::kPaletteTexels;  // per glyph in uPalettes (a PackedPalette)
 
 // A vertex of a frame: every item's triangles are written out in world space each frame, in draw
 // order. (llvmpipe pays tens of microseconds per instance of an instanced draw, which at 1000 glyphs
@@ -358,21 +360,20 @@ void Renderer::draw(const FrameList& f, const Viewport& target, const GlDrawOpti
         // The program variants this frame needs (shaders.h); the full vertex layout only where it is read.
         const bool hd = f.mode == RenderMode::HighDetail;
         const bool textured = table.texturedMask != 0 && table.anyTexture;
-        auto shadingOf = [](Shading s) { return s == Shading::Lambert ? 2 : s == Shading::DepthGrading ? 1 : 0; };
         detail::GlyphVariant stackVariant;
         if (firstStack) {
-            stackVariant.shading = shadingOf(firstStack->shading);
+            stackVariant.shading = shadingCode(firstStack->shading);
             stackVariant.coverage = firstStack->slabSamples > 1;
         }
         stackVariant.specular = hd && stackVariant.shading == 2 && table.anySpecular;
         stackVariant.textured = textured;
         detail::GlyphVariant volumeVariant;
         volumeVariant.hardware = true;
-        volumeVariant.shading = shadingOf(volumeShading);
+        volumeVariant.shading = shadingCode(volumeShading);
         volumeVariant.specular = hd && volumeVariant.shading == 2 && table.anySpecular;
         volumeVariant.textured = textured;
         detail::ImpostorVariant impostorVariant;
-        if (firstImpostor) impostorVariant.shading = shadingOf(firstImpostor->shading);
+        if (firstImpostor) impostorVariant.shading = shadingCode(firstImpostor->shading);
         impostorVariant.specular = hd && impostorVariant.shading == 2 && table.anySpecular;
         impostorVariant.textured = textured;
         const bool fullStackLayout = stackVariant.textured;
@@ -424,8 +425,7 @@ void Renderer::draw(const FrameList& f, const Viewport& target, const GlDrawOpti
 
         // 3. The runs, in order.
         t0 = Clock::now();
-        float specular[256];
-        for (int i = 0; i < 256; ++i) specular[i] = std::pow(static_cast<float>(i) / 255.0f, f.specularExponent);
+        const shading::ByteTable specular = shading::specularTable(f.specularExponent);
         glActiveTexture(GL_TEXTURE1);
         glBindTexture(GL_TEXTURE_BUFFER, im.paletteTexture);
         glActiveTexture(GL_TEXTURE2);
@@ -443,7 +443,7 @@ void Renderer::draw(const FrameList& f, const Viewport& target, const GlDrawOpti
                     glUseProgram(p.id);
                     glUniform2f(p.viewport, static_cast<float>(target.width), static_cast<float>(target.height));
                     glUniform1f(p.ambient, f.ambient);
-                    if (impostorVariant.specular) glUniform1fv(p.specular, 256, specular);
+                    if (impostorVariant.specular) glUniform1fv(p.specular, 256, specular.data());
                     glUniform1ui(p.texturedMask, table.texturedMask);
                     glUniform1i(p.texturePattern, static_cast<GLint>(table.texturePattern));
                     glBindVertexArray(im.emptyVao);
@@ -454,7 +454,7 @@ void Renderer::draw(const FrameList& f, const Viewport& target, const GlDrawOpti
                     glUseProgram(p.id);
                     glUniformMatrix4fv(p.viewProj, 1, GL_FALSE, &vp[0][0]);
                     glUniform1f(p.ambient, f.ambient);
-                    if ((volume ? volumeVariant : stackVariant).specular) glUniform1fv(p.specular, 256, specular);
+                    if ((volume ? volumeVariant : stackVariant).specular) glUniform1fv(p.specular, 256, specular.data());
                     glUniform1ui(p.texturedMask, table.texturedMask);
                     glUniform1i(p.texturePattern, static_cast<GLint>(table.texturePattern));
                     glUniform1i(p.slabSamples, volumeSlab);

@@ -71,7 +71,7 @@ const GlyphProgram& Programs::glyph(const GlyphVariant& v) {
     if (auto it = glyph_.find(v.key()); it != glyph_.end()) return it->second;
     const std::string defines = glyphDefines(v);
     GlyphProgram p;
-    p.id = linkProgram("#version 430 core\n" + defines + kGlyphVertex, fragmentHeader(defines) + kGlyphFragment, "glyph");
+    p.id = linkProgram("#version 430 core\n" + defines + kGlyphVertex, fragmentHeader(defines) + glyphFragment(v), "glyph");
     p.viewProj = glGetUniformLocation(p.id, "uViewProj");
     p.textureSize = glGetUniformLocation(p.id, "uTextureSize");
     p.ambient = glGetUniformLocation(p.id, "uAmbient");

@@ -7,6 +7,7 @@
 #include "vol/base/assert.h"
 #include "vol/scene/frame/frame_list.h"
 #include "vol/slicing/shading/shading.h"
+#include "vol/slicing/shading/texel_layout.h"
 #include "vol/slicing/slice_plane.h"
 
 namespace vol::gl::detail {
@@ -227,22 +228,11 @@ Residency::ImpostorSlot Residency::impostor(const Impostor& im, std::size_t& upl
     }
     const int index = perRow * perRow - tilesLeft_[cls]--;
     const ImpostorSlot slot{nextTile_[cls].layer, (index % perRow) * tile, (index / perRow) * tile};
-    // r: segments | material i << (2 + 3 i) | thickness 0 << 11 | thickness 1 << 19; g: thickness 2 | the
-    // shading bytes of segment 0 << 8; b, a: those of segments 1 and 2 (shaders.h).
+    // Four words per texel: the impostor texel layout (slicing/shading/texel_layout.inc).
     std::vector<std::uint32_t> texels(static_cast<std::size_t>(im.size) * im.size * 4);
     for (std::size_t i = 0; i < im.texels.size(); ++i) {
-        const ImpostorTexel& t = im.texels[i];
-        std::uint32_t r = t.segments;
-        for (int s = 0; s < t.segments; ++s) r |= static_cast<std::uint32_t>(t.material[static_cast<std::size_t>(s)]) << (2 + 3 * s);
-        r |= static_cast<std::uint32_t>(t.thickness[0]) << 11 | static_cast<std::uint32_t>(t.thickness[1]) << 19;
-        auto shading = [&](int s) {
-            const auto& v = t.intensity[static_cast<std::size_t>(s)];
-            return static_cast<std::uint32_t>(v[0]) | static_cast<std::uint32_t>(v[1]) << 8 | static_cast<std::uint32_t>(v[2]) << 16;
-        };
-        texels[i * 4] = r;
-        texels[i * 4 + 1] = t.thickness[2] | shading(0) << 8;
-        texels[i * 4 + 2] = shading(1);
-        texels[i * 4 + 3] = shading(2);
+        const std::array<std::uint32_t, 4> words = shading::encodeImpostorTexel(im.texels[i]);
+        std::copy(words.begin(), words.end(), texels.begin() + static_cast<std::ptrdiff_t>(i * 4));
     }
     glBindTexture(GL_TEXTURE_2D_ARRAY, p.texture);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);

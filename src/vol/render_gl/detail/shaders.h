@@ -1,7 +1,8 @@
 #pragma once
-// GLSL 4.30 sources of the OpenGL backend. The shading and compositing formulas are not written
-// here: every glyph shader is compiled with slicing/shading/shading_formulas.inc (the same text the CPU
-// renderer compiles as C++) in front of it, so the two backends apply one set of formulas.
+// GLSL 4.30 sources of the OpenGL backend. The shading and compositing formulas, the byte layouts'
+// decoders and the slab sampler are not written here: every glyph shader is compiled with
+// slicing/shading's shared texts (the same text the CPU renderer compiles as C++) in front of it, so
+// the two backends apply one set of formulas.
 //
 // Programs are compiled in variants (glyphDefines(), impostorDefines()): what a frame needs is chosen
 // by #if rather than by branching on uniforms, because llvmpipe runs both sides of a branch for every
@@ -38,6 +39,9 @@ inline std::string define(const char* name, int value) { return std::string("#de
 inline std::string fragmentHeader(const std::string& defines) {
     return "#version 430 core\n" + defines + shading::kGlslPrelude + shading::kGlslFormulas + "\n";
 }
+
+/// The slab sampler of hardware slicing (slab_sampler.inc), after fragmentHeader() and kGlyphVolumeFetch.
+inline std::string slabSampler() { return std::string(shading::kGlslSlabSampler) + "\n"; }
 
 inline std::string glyphDefines(const GlyphVariant& v) {
     return define("HARDWARE", v.hardware) + define("SHADING", v.shading) + define("SPECULAR", v.specular) +
@@ -106,11 +110,10 @@ void main() {
 )";
 
 // After fragmentHeader(glyphDefines()).
-inline constexpr const char* kGlyphFragment = R"(
+inline constexpr const char* kGlyphFragmentInputs = R"(
 uniform usampler2DArray uSlices;  // the texture pool: CPU slices (r material, g intensity, b coverage)
                                   // or, hardware slicing, template volumes (r label, g normal code; layer = z)
-uniform samplerBuffer uPalettes;  // 8 RGBA8 texels per glyph from vPalette: texel m > 0 is material m (straight alpha);
-                                  // texel 0 (the empty material, never drawn) holds (specular weight, texture, texture orientation, 0)
+uniform samplerBuffer uPalettes;  // the palette texels of slicing/shading/texel_layout.inc, per glyph from vPalette
 uniform int uTextureSize;         // s, or the volume resolution d
 uniform float uAmbient;
 uniform float uSpecular[256];     // (i / 255)^m, as the CPU renderer's table
@@ -137,33 +140,29 @@ in vec3 vGlyph;
 out vec4 fragColour;
 
 #if HARDWARE
+// The slab sampler's voxel read: a template volume's texel (r label, g normal code).
+uint slabVoxel(ivec3 v) {
+    uvec4 t = texelFetch(uSlices, ivec3(v.x, v.y, vLayerBase + v.z), 0);
+    return t.r | (t.g << 8u);
+}
+#endif
+)";
+
+// After kGlyphFragmentInputs and, hardware slicing, the slab sampler (glyphFragment()).
+inline constexpr const char* kGlyphFragmentMain = R"(
+#if HARDWARE
 // What slicer.cpp's fillPolygon() stores for a texel, computed at this fragment (the CPU backend's
-// drawVolume() computes the same).
+// drawVolume() computes the same): the slab sampler (slab_sampler.inc, which follows this text) and
+// the shading switch.
 uvec4 sliceVolume() {
-    int d = uTextureSize;
-    float scale = 0.5 * float(d);
     int k = max(1, uSlabSamples);
     vec3 step = -vDirection * (vAlphaExponent * referenceSpacing() / float(k));  // towards the viewer, up to the next plane
-    vec3 q = vGlyph;
-    int occupied = 0;
-    uint label = 0u, code = 0u;
-    for (int m = 0; m < k; ++m, q += step) {
-        ivec3 v = ivec3(floor((q + 1.0) * scale));
-        if (any(lessThan(v, ivec3(0))) || any(greaterThanEqual(v, ivec3(d)))) continue;
-        uvec4 t = texelFetch(uSlices, ivec3(v.x, v.y, vLayerBase + v.z), 0);
-        if (t.r == 0u) continue;
-        ++occupied;
-        label = t.r;  // the front-most occupied sample wins
-        code = t.g;
-    }
-    if (occupied == 0) return uvec4(0u);
-    float intensity = 255.0;
-#if SHADING == 1
-    intensity = toByte(depthGrade(float(vPlane), float(vPlanes)));
-#elif SHADING == 2
-    if (code != 0u) intensity = toByte(lambertIntensity(uNormals[code], vDirection));
-#endif
-    return uvec4(label, uint(intensity), uint(toByte(float(occupied) / float(k))), 0u);
+    uvec2 slab = sampleSlab(vGlyph, step, k, uTextureSize);
+    if (slab.y == 0u) return uvec4(0u);
+    uint code = slab.x >> 8u;
+    float lambert = code != 0u ? toByte(lambertIntensity(uNormals[code], vDirection)) : 255.0;
+    float intensity = storedIntensity(SHADING, lambert, depthGrade(float(vPlane), float(vPlanes)));
+    return uvec4(slab.x & 255u, uint(intensity), uint(toByte(float(slab.y) / float(k))), 0u);
 }
 #endif
 
@@ -184,25 +183,26 @@ void main() {
 #else
     float alpha = slabAlpha(log2Transmittance(c.a), vAlphaExponent);
 #endif
-    float light = 1.0;
 #if SPECULAR || TEXTURED
     vec4 params = texelFetch(uPalettes, base);
 #endif
-#if SHADING == 2
 #if SPECULAR
-    light = lambertLight(uAmbient, float(t.g), params.x, uSpecular[t.g]);
+    float light = texelLight(SHADING, uAmbient, float(t.g), paletteSpecular(params), uSpecular[t.g]);
 #else
-    light = lambertLight(uAmbient, float(t.g), 0.0, 0.0);
-#endif
-#elif SHADING == 1
-    light = depthGradeLight(float(t.g));
+    float light = texelLight(SHADING, uAmbient, float(t.g), 0.0, 0.0);
 #endif
 #if TEXTURED
-    if (params.y > 0.0 && ((uTexturedMask >> m) & 1u) != 0u) light *= textureFactor(params.y, params.z, uTexturePattern, vGlyph);
+    float texture = paletteTexture(params);
+    if (texture > 0.0 && ((uTexturedMask >> m) & 1u) != 0u) light *= textureFactor(texture, paletteTextureOrientation(params), uTexturePattern, vGlyph);
 #endif
     fragColour = vec4(litColour(c.rgb, light) * alpha, alpha);
 }
 )";
+
+/// A glyph program's fragment shader after fragmentHeader(): inputs, the slab sampler where it slices, main.
+inline std::string glyphFragment(const GlyphVariant& v) {
+    return std::string(kGlyphFragmentInputs) + (v.hardware ? slabSampler() : std::string()) + kGlyphFragmentMain;
+}
 
 // After "#version 430 core". Vertex pulling: six vertices (two triangles) per impostor record.
 inline constexpr const char* kImpostorVertex = R"(
@@ -239,7 +239,7 @@ void main() {
 
 // After fragmentHeader(impostorDefines()).
 inline constexpr const char* kImpostorFragment = R"(
-uniform usampler2DArray uImpostors;  // RGBA32UI, packed as residency.cpp's Residency::impostor() writes it
+uniform usampler2DArray uImpostors;  // RGBA32UI, the impostor texel layout of slicing/shading/texel_layout.inc
 uniform samplerBuffer uPalettes;
 uniform float uAmbient;
 uniform float uSpecular[256];
@@ -254,16 +254,10 @@ out vec4 fragColour;
 
 // The light of one stored shading byte.
 float lightOf(uint i, float specular) {
-#if SHADING == 2
 #if SPECULAR
-    return lambertLight(uAmbient, float(i), specular, uSpecular[i]);
+    return texelLight(SHADING, uAmbient, float(i), specular, uSpecular[i]);
 #else
-    return lambertLight(uAmbient, float(i), 0.0, 0.0);
-#endif
-#elif SHADING == 1
-    return depthGradeLight(float(i));
-#else
-    return 1.0;
+    return texelLight(SHADING, uAmbient, float(i), 0.0, 0.0);
 #endif
 }
 
@@ -271,27 +265,24 @@ void main() {
     ivec2 tc = ivec2(floor(vTexel));
     if (any(lessThan(tc, ivec2(0))) || any(greaterThanEqual(tc, ivec2(vSize)))) discard;
     uvec4 t = texelFetch(uImpostors, ivec3(vOrigin + tc, vLayer), 0);
-    int segments = int(t.r & 3u);
+    int segments = impostorSegments(t);
     if (segments == 0) discard;
-    uint thickness[3] = uint[3]((t.r >> 11) & 255u, (t.r >> 19) & 255u, t.g & 255u);
-    uint shadings[3] = uint[3](t.g >> 8, t.b, t.a);
     int base = int(vPalette);
     vec4 params = texelFetch(uPalettes, base);
-    float specular = params.x;
+    float specular = paletteSpecular(params);
     vec3 sum = vec3(0.0);
     float covered = 0.0;
     for (int s = segments - 1; s >= 0; --s) {
-        uint m = (t.r >> uint(2 + 3 * s)) & 7u;
+        uint m = impostorMaterial(t, s);
         vec4 c = texelFetch(uPalettes, base + int(m));
-        float alpha = slabAlpha(log2Transmittance(c.a), float(thickness[s]) / THICKNESS_SCALE);
+        float alpha = impostorSegmentAlpha(c.a, float(impostorThickness(t, s)), THICKNESS_SCALE);
         if (alpha <= 0.0) continue;
-        float at = impostorShadingPosition(c.a);
-        uint k0 = uint(min(1.0, floor(at)));
-        float blend = at - float(k0);
-        float light = lightOf((shadings[s] >> (8u * k0)) & 255u, specular) * (1.0 - blend) +
-                      lightOf((shadings[s] >> (8u * (k0 + 1u))) & 255u, specular) * blend;
+        int k0 = impostorShadingLow(c.a);
+        float light = impostorLight(lightOf(impostorShading(t, s, k0), specular), lightOf(impostorShading(t, s, k0 + 1), specular),
+                                    impostorShadingBlend(c.a));
 #if TEXTURED
-        if (params.y > 0.0 && ((uTexturedMask >> m) & 1u) != 0u) light *= meanTextureFactor(params.y, uTexturePattern);
+        float texture = paletteTexture(params);
+        if (texture > 0.0 && ((uTexturedMask >> m) & 1u) != 0u) light *= meanTextureFactor(texture, uTexturePattern);
 #endif
         sum = litColour(c.rgb, light) * alpha + sum * (1.0 - alpha);
         covered = alpha + covered * (1.0 - alpha);
