@@ -54,33 +54,17 @@ const NormalCodec& codec() {
     return c;
 }
 
-}  // namespace
+// The box each part occupies.
+struct Box {
+    int lo[3] = {1 << 30, 1 << 30, 1 << 30}, hi[3] = {-1, -1, -1};
+    bool empty() const { return hi[0] < lo[0]; }
+};
 
-const std::array<glm::vec3, 256>& normalTable() { return codec().table; }
-
-std::uint8_t encodeNormal(const glm::vec3& n) {
-    const float m = std::max({std::abs(n.x), std::abs(n.y), std::abs(n.z)});
-    if (m <= 0.0f) return 0;
-    const glm::vec3 p = n / m;  // on the cube surface: its grid cell points the same way
-    auto cell = [](float v) { return std::clamp(static_cast<int>((v + 1.0f) * 0.5f * kGrid), 0, kGrid - 1); };
-    return codec().grid[(cell(p.z) * kGrid + cell(p.y)) * kGrid + cell(p.x)];
-}
-
-ShadingVolume::ShadingVolume(const LabelVolume& labels, bool share) : d_(labels.dim()) {
+// Per label: the box its voxels occupy.
+std::array<Box, 256> partBoxes(const LabelVolume& labels, std::uint8_t maxLabel) {
     const int d = labels.dim();
-    const std::size_t n = labels.voxelCount();
-    std::vector<std::uint8_t> normals_(n, 0);  // linear layout while building
     const std::uint8_t* lab = labels.data().data();
-    std::uint8_t maxLabel = 0;
-    for (std::size_t v = 0; v < n; ++v) maxLabel = std::max(maxLabel, lab[v]);
-    const std::size_t sx = 1, sy = static_cast<std::size_t>(d), sz = static_cast<std::size_t>(d) * d;
     auto idx = [d](int i, int j, int k) { return static_cast<std::size_t>(i) + static_cast<std::size_t>(d) * (j + static_cast<std::size_t>(d) * k); };
-    // The box each part occupies, and two voxels around it: the gradient of a part's voxels reads the
-    // smoothed occupancy one voxel out, which reads the occupancy one voxel further.
-    struct Box {
-        int lo[3] = {1 << 30, 1 << 30, 1 << 30}, hi[3] = {-1, -1, -1};
-        bool empty() const { return hi[0] < lo[0]; }
-    };
     std::array<Box, 256> boxes;
     {
         std::vector<std::array<Box, 256>> perSlice(static_cast<std::size_t>(d));
@@ -101,6 +85,20 @@ ShadingVolume::ShadingVolume(const LabelVolume& labels, bool share) : d_(labels.
                     boxes[static_cast<std::size_t>(m)].lo[q] = std::min(boxes[static_cast<std::size_t>(m)].lo[q], b[static_cast<std::size_t>(m)].lo[q]),
                     boxes[static_cast<std::size_t>(m)].hi[q] = std::max(boxes[static_cast<std::size_t>(m)].hi[q], b[static_cast<std::size_t>(m)].hi[q]);
     }
+    return boxes;
+}
+
+// The normal code of every surface voxel of every part (linear layout): the gradient of the part's
+// smoothed occupancy, read in the part's box and two voxels around it (the gradient of a part's
+// voxels reads the smoothed occupancy one voxel out, which reads the occupancy one voxel further).
+std::vector<std::uint8_t> surfaceNormals(const LabelVolume& labels, const std::array<Box, 256>& boxes, std::uint8_t maxLabel) {
+    const int d = labels.dim();
+    const std::size_t n = labels.voxelCount();
+    const std::uint8_t* lab = labels.data().data();
+    const std::size_t sx = 1, sy = static_cast<std::size_t>(d), sz = static_cast<std::size_t>(d) * d;
+    auto idx = [d](int i, int j, int k) { return static_cast<std::size_t>(i) + static_cast<std::size_t>(d) * (j + static_cast<std::size_t>(d) * k); };
+    std::vector<std::uint8_t> normals_(n, 0);
+
     // Smooths src along one axis with [1 2 1] (zero outside the volume) into dst, inside a box: whole
     // row segments at a time, so that the compiler vectorizes the sums. Outside the box dst is left as
     // it was (never read for this part).
@@ -159,13 +157,21 @@ ShadingVolume::ShadingVolume(const LabelVolume& labels, bool share) : d_(labels.
                 }
         });
     }
-    // Voxels deep inside a part have no gradient. A slice that cuts the part shows them, so they
-    // take the normal of the nearest surface of the same part (a few 6-neighbour propagation sweeps);
-    // otherwise each cut face would show as a bright band between shaded ones.
-    // Layer by layer from the surface voxels: layer L + 1 is every unset voxel of a part next to a set
-    // one of the same part, and takes the normal of its first such neighbour in the order -a, +a, -b,
-    // +b, -c, +c (what a sweep over the whole volume per layer would give, at the cost of the voxels
-    // reached only).
+    return normals_;
+}
+
+// Voxels deep inside a part have no gradient. A slice that cuts the part shows them, so they
+// take the normal of the nearest surface of the same part (a few 6-neighbour propagation sweeps);
+// otherwise each cut face would show as a bright band between shaded ones.
+// Layer by layer from the surface voxels: layer L + 1 is every unset voxel of a part next to a set
+// one of the same part, and takes the normal of its first such neighbour in the order -a, +a, -b,
+// +b, -c, +c (what a sweep over the whole volume per layer would give, at the cost of the voxels
+// reached only).
+void propagateNormals(const LabelVolume& labels, std::vector<std::uint8_t>& normals_) {
+    const int d = labels.dim();
+    const std::size_t n = labels.voxelCount();
+    const std::uint8_t* lab = labels.data().data();
+    const std::size_t sx = 1, sy = static_cast<std::size_t>(d), sz = static_cast<std::size_t>(d) * d;
     const int layers = std::max(2, d / 8);
     std::vector<std::uint32_t> frontier, next;
     std::vector<std::uint8_t> queued(n, 0);
@@ -200,6 +206,29 @@ ShadingVolume::ShadingVolume(const LabelVolume& labels, bool share) : d_(labels.
         for (std::size_t e = 0; e < next.size(); ++e) normals_[next[e]] = code[e];
         frontier.swap(next);
     }
+}
+
+}  // namespace
+
+const std::array<glm::vec3, 256>& normalTable() { return codec().table; }
+
+std::uint8_t encodeNormal(const glm::vec3& n) {
+    const float m = std::max({std::abs(n.x), std::abs(n.y), std::abs(n.z)});
+    if (m <= 0.0f) return 0;
+    const glm::vec3 p = n / m;  // on the cube surface: its grid cell points the same way
+    auto cell = [](float v) { return std::clamp(static_cast<int>((v + 1.0f) * 0.5f * kGrid), 0, kGrid - 1); };
+    return codec().grid[(cell(p.z) * kGrid + cell(p.y)) * kGrid + cell(p.x)];
+}
+
+ShadingVolume::ShadingVolume(const LabelVolume& labels, bool share) : d_(labels.dim()) {
+    const int d = labels.dim();
+    const std::size_t n = labels.voxelCount();
+    const std::uint8_t* lab = labels.data().data();
+    std::uint8_t maxLabel = 0;
+    for (std::size_t v = 0; v < n; ++v) maxLabel = std::max(maxLabel, lab[v]);
+    auto idx = [d](int i, int j, int k) { return static_cast<std::size_t>(i) + static_cast<std::size_t>(d) * (j + static_cast<std::size_t>(d) * k); };
+    std::vector<std::uint8_t> normals_ = surfaceNormals(labels, partBoxes(labels, maxLabel), maxLabel);
+    propagateNormals(labels, normals_);
     bricks_ = static_cast<std::size_t>((d + 3) / 4);
     const std::size_t count = bricks_ * bricks_ * bricks_;
     std::vector<std::uint16_t> dense(count * 64, 0);
