@@ -50,9 +50,30 @@ namespace {
 constexpr int kBand = 8;  // rows per band: the unit of parallel work
 constexpr std::size_t kMaxPolygonSetups = std::size_t{1} << 19;  // about 70 MB of set-up polygons a frame
 
-void drawFrame(const FrameList& frame, CpuTarget& target, RgbaImage* image, bool opaqueImage) {
-    using namespace cpu;
-    if (target.width != frame.width || target.height != frame.height) target.resize(frame.width, frame.height);
+using namespace cpu;
+
+// Glyphs drawn from slices get their palettes and rays once (impostors need neither); the items of
+// one interleaved glyph (one per slice) share them.
+struct Binned {
+    std::uint32_t item;
+    std::int16_t x0, x1;
+};
+struct Span {  // an item's bands (first > last: none) and columns
+    std::uint16_t firstBand, lastBand;
+    std::int16_t x0, x1;
+};
+// The per-item working arrays of a frame: they stay allocated from frame to frame (drawFrame keeps one
+// per thread).
+struct Work {
+    std::vector<std::uint32_t> slicedOf, firstItem, start, fill, polygonFirst;
+    std::vector<PolygonSetup> setups;
+    std::vector<Span> spans;
+    std::vector<Binned> binned;
+    std::vector<SliceBox> sliceBoxes;  // per item: an interleaved volume item's plane on screen
+    bool setUp = false;                // setups hold every stack polygon's
+};
+
+FrameContext frameContext(const FrameList& frame, CpuTarget& target) {
     FrameContext c;
     c.frame = &frame;
     c.target = &target;
@@ -60,40 +81,16 @@ void drawFrame(const FrameList& frame, CpuTarget& target, RgbaImage* image, bool
     c.projector = frame.camera.projector(frame.width, frame.height);
     c.specular = shading::specularTable(frame.specularExponent);
     c.light = shading::lightTables(frame.ambient);
-    drawLines(c);
-    const std::size_t n = frame.items.size();
-    if (n == 0) {
-        drawSprites(c, 0, frame.height);
-        if (image) target.image(*image, opaqueImage);
-        return;
-    }
+    return c;
+}
 
-    // Glyphs drawn from slices get their palettes and rays once (impostors need neither); the items of
-    // one interleaved glyph (one per slice) share them.
-    // The per-item working arrays stay allocated from frame to frame: this thread's, through references,
-    // so that the parallel bodies below, run on any thread, use them.
-    struct Binned {
-        std::uint32_t item;
-        std::int16_t x0, x1;
-    };
-    struct Span {  // an item's bands (first > last: none) and columns
-        std::uint16_t firstBand, lastBand;
-        std::int16_t x0, x1;
-    };
-    struct Work {
-        std::vector<std::uint32_t> slicedOf, firstItem, start, fill, polygonFirst;
-        std::vector<PolygonSetup> setups;
-        std::vector<Span> spans;
-        std::vector<Binned> binned;
-        std::vector<SliceBox> sliceBoxes;  // per item: an interleaved volume item's plane on screen
-    };
-    thread_local Work work;
-    std::vector<std::uint32_t>&slicedOf = work.slicedOf, &firstItem = work.firstItem, &start = work.start, &fill = work.fill;
-    std::vector<Span>& spans = work.spans;
-    std::vector<Binned>& binned = work.binned;
-    std::vector<std::uint32_t>& polygonFirst = work.polygonFirst;
+// The sliced glyphs of the frame (work.slicedOf per item) and, within a bound, their stack polygons set
+// up (work.setups from polygonFirst per item).
+std::vector<SlicedGlyph> prepareGlyphs(const FrameContext& c, Work& work) {
+    const FrameList& frame = *c.frame;
+    const std::size_t n = frame.items.size();
+    std::vector<std::uint32_t>&slicedOf = work.slicedOf, &firstItem = work.firstItem, &polygonFirst = work.polygonFirst;
     std::vector<PolygonSetup>& setups = work.setups;
-    std::vector<SliceBox>& sliceBoxes = work.sliceBoxes;
     slicedOf.assign(n, UINT32_MAX);
     polygonFirst.resize(n);
     firstItem.clear();
@@ -118,28 +115,36 @@ void drawFrame(const FrameList& frame, CpuTarget& target, RgbaImage* image, bool
     tbb::parallel_for(std::size_t{0}, firstItem.size(), [&](std::size_t k) { glyphs[k] = prepareSliced(c, frame.items[firstItem[k]]); });
     // Each stack polygon's pixels and texel mapping once, not once per band it crosses; beyond a bound
     // (a crowd of stacks drawn with no impostors) the bands set up their polygons themselves.
-    const bool setUp = polygons <= kMaxPolygonSetups;
+    const bool setUp = work.setUp = polygons <= kMaxPolygonSetups;
     setups.resize(setUp ? polygons : 0);
     if (setUp)
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const tbb::blocked_range<std::size_t>& r) {
             for (std::size_t i = r.begin(); i != r.end(); ++i)
                 if (frame.items[i].kind == DrawKind::Stack) setupPolygons(c, frame.items[i], glyphs[slicedOf[i]], &setups[polygonFirst[i]]);
         });
+    return glyphs;
+}
 
+// The items of each band of rows, in compositing order (work.binned from work.start per band).
+void binItems(const FrameContext& context, const std::vector<SlicedGlyph>& glyphs, Work& work, int bands) {
+    const FrameList& frame = *context.frame;
+    const std::size_t n = frame.items.size();
+    std::vector<std::uint32_t>&slicedOf = work.slicedOf, &start = work.start, &fill = work.fill;
+    std::vector<Span>& spans = work.spans;
+    std::vector<Binned>& binned = work.binned;
+    std::vector<SliceBox>& sliceBoxes = work.sliceBoxes;
     // Items into bands of rows, in compositing order, chunk by chunk of items in parallel: each chunk
     // finds its items' rows and columns and counts them per band, then writes them from where, in each
     // band, the chunks before it end (every band's list stays in compositing order). With each binned
     // item, the columns its bounding circle spans: the band's test of what is hidden reads one compact
     // list, and only the items it draws are read (they lie in depth order, scattered across the
     // frame's memory as seen from one band).
-    const int bands = (frame.height + kBand - 1) / kBand;
     spans.resize(n);
     sliceBoxes.resize(n);
     const std::size_t chunks = std::max<std::size_t>(1, std::min<std::size_t>(64, n / 16384));
     const std::size_t chunkItems = (n + chunks - 1) / chunks;
     const auto bandCount = static_cast<std::size_t>(bands);
     fill.assign(chunks * bandCount, 0);  // per chunk and band: its count, then where it writes next
-    const FrameContext& context = c;
     auto column = [](float v) { return static_cast<std::int16_t>(v > -32768.0f ? (v < 32767.0f ? v : 32767.0f) : -32768.0f); };  // NaN: far left
     tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
         std::uint32_t* count = &fill[c * bandCount];
@@ -189,7 +194,17 @@ void drawFrame(const FrameList& frame, CpuTarget& target, RgbaImage* image, bool
         }
     });
 
-    // Each band front to back into a buffer of its own, then over what the target holds.
+}
+
+// Each band front to back into a buffer of its own, then over what the target holds.
+void drawBands(const FrameContext& c, const std::vector<SlicedGlyph>& glyphs, const Work& work, int bands, RgbaImage* image, bool opaqueImage) {
+    const FrameList& frame = *c.frame;
+    CpuTarget& target = *c.target;
+    const std::vector<std::uint32_t>&slicedOf = work.slicedOf, &start = work.start, &polygonFirst = work.polygonFirst;
+    const std::vector<Binned>& binned = work.binned;
+    const std::vector<SliceBox>& sliceBoxes = work.sliceBoxes;
+    const std::vector<PolygonSetup>& setups = work.setups;
+    const bool setUp = work.setUp;
     tbb::parallel_for(0, bands, [&](int b) {
         thread_local std::vector<glm::vec4> buffer;
         thread_local std::vector<std::uint16_t> opaque;
@@ -223,6 +238,24 @@ void drawFrame(const FrameList& frame, CpuTarget& target, RgbaImage* image, bool
             toBytes(target, *image, firstPixel, firstPixel + buffer.size(), opaqueImage);
         }
     });
+}
+
+void drawFrame(const FrameList& frame, CpuTarget& target, RgbaImage* image, bool opaqueImage) {
+    if (target.width != frame.width || target.height != frame.height) target.resize(frame.width, frame.height);
+    const FrameContext c = frameContext(frame, target);
+    drawLines(c);
+    if (frame.items.empty()) {
+        drawSprites(c, 0, frame.height);
+        if (image) target.image(*image, opaqueImage);
+        return;
+    }
+    // This thread's working arrays, through a reference, so that the parallel bodies, run on any
+    // thread, use them.
+    thread_local Work work;
+    const std::vector<SlicedGlyph> glyphs = prepareGlyphs(c, work);
+    const int bands = (frame.height + kBand - 1) / kBand;
+    binItems(c, glyphs, work, bands);
+    drawBands(c, glyphs, work, bands, image, opaqueImage);
 }
 
 }  // namespace
