@@ -93,6 +93,76 @@ void addLine(std::vector<float>& v, const glm::vec3& a, const glm::vec3& b, cons
     }
 }
 
+// What each item writes, where, and the runs of items one draw call draws.
+struct FramePlan {
+    std::vector<MeshDraw> stackDraws, volumeDraws;
+    std::vector<ImpostorRecord> records;
+    std::vector<Run> runs;
+    std::size_t stackVertices = 0, stackIndices = 0, volumeVertices = 0, volumeIndices = 0;
+    const SliceStack* firstStack = nullptr;
+    const Impostor* firstImpostor = nullptr;
+    Shading volumeShading = Shading::None;
+    int volumeSlab = 1;
+};
+
+// The program variants a frame needs (shaders.h).
+struct FrameVariants {
+    detail::GlyphVariant stack, volume;
+    detail::ImpostorVariant impostor;
+};
+
+// Sort-last (FrameList::clip): the box's finite faces as clip planes on the sliced items (impostors
+// were left to the box holding their centre by the frame list); an infinite face keeps everything.
+std::array<glm::vec4, 6> clipPlanesOf(const FrameList& f) {
+    std::array<glm::vec4, 6> clip;
+    clip.fill(glm::vec4(0, 0, 0, 1));
+    if (f.clip)
+        for (int a = 0; a < 3; ++a) {
+            glm::vec3 n(0.0f);
+            n[a] = 1.0f;
+            if (std::isfinite(f.clip->lo[a])) clip[static_cast<std::size_t>(2 * a)] = glm::vec4(n, -f.clip->lo[a]);       // x >= lo
+            // x < hi, as the box is half open (ClipBox::contains): the plane one float below hi
+            if (std::isfinite(f.clip->hi[a]))
+                clip[static_cast<std::size_t>(2 * a + 1)] = glm::vec4(-n, std::nextafter(f.clip->hi[a], -ClipBox::kInf));
+        }
+    return clip;
+}
+
+// Only the glyph programs write gl_ClipDistance: the planes are on while their runs draw, off otherwise.
+void setClipPlanes(bool on) {
+    for (int i = 0; i < 6; ++i) {
+        if (on) glEnable(GL_CLIP_DISTANCE0 + i);
+        else glDisable(GL_CLIP_DISTANCE0 + i);
+    }
+}
+
+FrameVariants frameVariants(const FrameList& f, const FramePlan& plan) {
+    const GlyphTable& table = *f.table;
+    const SliceStack* firstStack = plan.firstStack;
+    const Impostor* firstImpostor = plan.firstImpostor;
+    const Shading volumeShading = plan.volumeShading;
+    const bool hd = f.mode == RenderMode::HighDetail;
+    const bool textured = table.texturedMask != 0 && table.anyTexture;
+    detail::GlyphVariant stackVariant;
+    if (firstStack) {
+        stackVariant.shading = shadingCode(firstStack->shading);
+        stackVariant.coverage = firstStack->slabSamples > 1;
+    }
+    stackVariant.specular = hd && stackVariant.shading == 2 && table.anySpecular;
+    stackVariant.textured = textured;
+    detail::GlyphVariant volumeVariant;
+    volumeVariant.hardware = true;
+    volumeVariant.shading = shadingCode(volumeShading);
+    volumeVariant.specular = hd && volumeVariant.shading == 2 && table.anySpecular;
+    volumeVariant.textured = textured;
+    detail::ImpostorVariant impostorVariant;
+    if (firstImpostor) impostorVariant.shading = shadingCode(firstImpostor->shading);
+    impostorVariant.specular = hd && impostorVariant.shading == 2 && table.anySpecular;
+    impostorVariant.textured = textured;
+
+    return {stackVariant, volumeVariant, impostorVariant};
+}
+
 }  // namespace
 
 struct Renderer::Impl {
@@ -184,103 +254,11 @@ struct Renderer::Impl {
         glBindVertexBuffer(0, buffer, 0, static_cast<GLsizei>(full ? sizeof(FrameVertex) : sizeof(CompactVertex)));
     }
 
-    void drawLines(const std::vector<float>& vertices, const glm::mat4& vp) {
-        if (vertices.empty()) return;
-        // A fresh buffer each time (small): rewriting one an earlier frame reads would wait for it.
-        const GLuint buffer = lineRing[static_cast<std::size_t>(lineIndex)];
-        lineIndex = (lineIndex + 1) % static_cast<int>(lineRing.size());
-        glBindBuffer(GL_ARRAY_BUFFER, buffer);
-        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)), vertices.data(), GL_STREAM_DRAW);
-        glUseProgram(programs.line().id);
-        glUniformMatrix4fv(programs.line().viewProj, 1, GL_FALSE, &vp[0][0]);
-        glBindVertexArray(lineVao);
-        glBindVertexBuffer(0, buffer, 0, 7 * sizeof(float));
-        glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(vertices.size() / 7));
-        glBindVertexArray(0);
-    }
-};
-
-Renderer::Renderer() : impl_(std::make_unique<Impl>()) {}
-Renderer::~Renderer() = default;
-
-void Renderer::releaseTextures() { impl_->residency.release(); }
-
-void Renderer::setLargeFrameBytes(std::size_t bytes) { impl_->streams.setLargeFrameBytes(bytes); }
-
-void Renderer::draw(const Scene& scene, const Camera& camera, GlyphResources& resources, const Viewport& target,
-                    const GlRenderOptions& options) {
-    buildFrameList(frame_, scene, camera, resources, target.width, target.height, options.frame);
-    draw(frame_, target, {.clear = options.clear, .opaque = options.opaque, .overlay = options.overlay});
-    stats_.prepareSeconds = frame_.buildSeconds;
-}
-
-void Renderer::draw(const FrameList& f, const Viewport& target, const GlDrawOptions& options) {
-    Impl& im = *impl_;
-    stats_ = {};
-    stats_.prepareSeconds = f.buildSeconds;
-    const glm::mat4 vp = viewProjection(f.camera, target.width, target.height);
-    // Sort-last (FrameList::clip): the box's finite faces as clip planes on the sliced items (impostors
-    // were left to the box holding their centre by the frame list); an infinite face keeps everything.
-    std::array<glm::vec4, 6> clip;
-    clip.fill(glm::vec4(0, 0, 0, 1));
-    if (f.clip)
-        for (int a = 0; a < 3; ++a) {
-            glm::vec3 n(0.0f);
-            n[a] = 1.0f;
-            if (std::isfinite(f.clip->lo[a])) clip[static_cast<std::size_t>(2 * a)] = glm::vec4(n, -f.clip->lo[a]);       // x >= lo
-            // x < hi, as the box is half open (ClipBox::contains): the plane one float below hi
-            if (std::isfinite(f.clip->hi[a]))
-                clip[static_cast<std::size_t>(2 * a + 1)] = glm::vec4(-n, std::nextafter(f.clip->hi[a], -ClipBox::kInf));
-        }
-    // Only the glyph programs write gl_ClipDistance: the planes are on while their runs draw, off otherwise.
-    auto clipPlanes = [&](bool on) {
-        for (int i = 0; i < 6; ++i) {
-            if (on) glEnable(GL_CLIP_DISTANCE0 + i);
-            else glDisable(GL_CLIP_DISTANCE0 + i);
-        }
-    };
-    clipPlanes(false);
-
-    glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
-    glViewport(0, 0, target.width, target.height);
-    glDisable(GL_DEPTH_TEST);
-    glDisable(GL_CULL_FACE);
-    glDisable(GL_SCISSOR_TEST);
-    glEnable(GL_BLEND);
-    glBlendEquation(GL_FUNC_ADD);
-    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied "over"
-    if (options.clear) {
-        glClearColor(0, 0, 0, options.opaque ? 1.0f : 0.0f);
-        glClear(GL_COLOR_BUFFER_BIT);
-    }
-    if (!f.lines.empty()) {  // under the glyphs, as the CPU backend draws them
-        std::vector<float> v;
-        v.reserve(f.lines.size() * 14);
-        for (const LineSegment& l : f.lines) addLine(v, l.a, l.b, glm::vec4(glm::vec3(l.intensity * l.alpha), l.alpha));
-        im.drawLines(v, vp);
-    }
-
-    if (!f.items.empty() && f.table) {
-        auto t0 = Clock::now();
-        if (f.resources != im.resources || f.generation != im.generation || im.residency.textureBytes() > budget_) {
-            // Addresses may have been reused, or over budget: start afresh (keeping the storage unless over budget).
-            im.residency.release(im.residency.textureBytes() <= budget_, budget_);
-            im.resources = f.resources;
-            im.generation = f.generation;
-        }
-        im.residency.beginFrame();
-        im.uploadPalettes(*f.table);
-        const GlyphTable& table = *f.table;
-
-        // 1. What each item writes, where, and the runs of items one draw call draws.
-        std::vector<MeshDraw> stackDraws, volumeDraws;
-        std::vector<ImpostorRecord> records;
-        std::vector<Run> runs;
-        std::size_t stackVertices = 0, stackIndices = 0, volumeVertices = 0, volumeIndices = 0;
-        const SliceStack* firstStack = nullptr;
-        const Impostor* firstImpostor = nullptr;
-        Shading volumeShading = Shading::None;
-        int volumeSlab = 1;
+    FramePlan planFrame(const FrameList& f, std::size_t& uploads) {
+        Impl& im = *this;
+        FramePlan plan;
+        auto& [stackDraws, volumeDraws, records, runs, stackVertices, stackIndices, volumeVertices, volumeIndices, firstStack, firstImpostor,
+               volumeShading, volumeSlab] = plan;
         auto extend = [&](DrawKind kind, std::size_t pool, std::size_t first, std::size_t count) {
             if (runs.empty() || runs.back().kind != kind || (kind != DrawKind::Impostor && runs.back().pool != pool))
                 runs.push_back({kind, pool, first, 0});
@@ -291,7 +269,7 @@ void Renderer::draw(const FrameList& f, const Viewport& target, const GlDrawOpti
             if (it.kind == DrawKind::Impostor) {
                 const Impostor& imp = *f.impostors[it.resource];
                 if (!firstImpostor) firstImpostor = &imp;
-                const auto slot = im.residency.impostor(imp, stats_.uploads);
+                const auto slot = im.residency.impostor(imp, uploads);
                 const float half = imp.extent * it.scale;
                 records.push_back({{it.x, it.y}, half, static_cast<float>(imp.size) / (2.0f * half), slot.layer, palette, imp.size,
                                    slot.x | slot.y << 16});
@@ -304,7 +282,7 @@ void Renderer::draw(const FrameList& f, const Viewport& target, const GlDrawOpti
             if (it.kind == DrawKind::Stack) {
                 const SliceStack& st = *f.stacks[it.resource];
                 if (!firstStack) firstStack = &st;
-                const detail::GpuStack& g = im.residency.stack(st, stats_.uploads);
+                const detail::GpuStack& g = im.residency.stack(st, uploads);
                 d.mesh = &g.mesh;
                 pool = g.pool;
                 d.layerBase = g.layerBase;
@@ -329,7 +307,7 @@ void Renderer::draw(const FrameList& f, const Viewport& target, const GlDrawOpti
                 const VolumeDraw& vd = f.volumes[it.resource];
                 volumeShading = vd.shading;
                 volumeSlab = vd.slabSamples;
-                const detail::GpuVolume& gv = im.residency.volume(*vd.volume, stats_.uploads);
+                const detail::GpuVolume& gv = im.residency.volume(*vd.volume, uploads);
                 const detail::GpuProxy& p = im.residency.proxy(vd.direction, vd.planes);
                 if (p.mesh.forward.empty()) continue;
                 d.mesh = &p.mesh;
@@ -357,32 +335,18 @@ void Renderer::draw(const FrameList& f, const Viewport& target, const GlDrawOpti
             }
         }
 
-        // The program variants this frame needs (shaders.h); the full vertex layout only where it is read.
-        const bool hd = f.mode == RenderMode::HighDetail;
-        const bool textured = table.texturedMask != 0 && table.anyTexture;
-        detail::GlyphVariant stackVariant;
-        if (firstStack) {
-            stackVariant.shading = shadingCode(firstStack->shading);
-            stackVariant.coverage = firstStack->slabSamples > 1;
-        }
-        stackVariant.specular = hd && stackVariant.shading == 2 && table.anySpecular;
-        stackVariant.textured = textured;
-        detail::GlyphVariant volumeVariant;
-        volumeVariant.hardware = true;
-        volumeVariant.shading = shadingCode(volumeShading);
-        volumeVariant.specular = hd && volumeVariant.shading == 2 && table.anySpecular;
-        volumeVariant.textured = textured;
-        detail::ImpostorVariant impostorVariant;
-        if (firstImpostor) impostorVariant.shading = shadingCode(firstImpostor->shading);
-        impostorVariant.specular = hd && impostorVariant.shading == 2 && table.anySpecular;
-        impostorVariant.textured = textured;
-        const bool fullStackLayout = stackVariant.textured;
+        return plan;
+    }
 
-        // 2. The frame's buffers, written in parallel.
+    // The frame's buffers, written in parallel.
+    detail::StreamSet& writeBuffers(const FrameList& f, const FramePlan& plan, bool fullStackLayout) {
+        const GlyphTable& table = *f.table;
+        const auto& [stackDraws, volumeDraws, records, runs, stackVertices, stackIndices, volumeVertices, volumeIndices, firstStack,
+                     firstImpostor, volumeShading, volumeSlab] = plan;
         const std::size_t stackStride = fullStackLayout ? sizeof(FrameVertex) : sizeof(CompactVertex);
         const std::size_t frameBytes = stackVertices * stackStride + volumeVertices * sizeof(FrameVertex) +
                                        (stackIndices + volumeIndices) * sizeof(GLuint) + records.size() * sizeof(ImpostorRecord);
-        detail::StreamSet& set = im.streams.begin(frameBytes);
+        detail::StreamSet& set = streams.begin(frameBytes);
         auto writeMeshes = [&](const std::vector<MeshDraw>& draws, detail::MappedBuffer& vb, detail::MappedBuffer& ib, std::size_t vertexCount,
                                std::size_t indexCount, bool full, bool hardware) {
             auto* vertices = static_cast<unsigned char*>(vb.map(vertexCount * (full ? sizeof(FrameVertex) : sizeof(CompactVertex))));
@@ -421,10 +385,18 @@ void Renderer::draw(const FrameList& f, const Viewport& target, const GlDrawOpti
             std::memcpy(out, records.data(), records.size() * sizeof(ImpostorRecord));
             set.impostors.unmap();
         }
-        stats_.uploadSeconds = since(t0);
+        return set;
+    }
 
-        // 3. The runs, in order.
-        t0 = Clock::now();
+    // The runs, in order.
+    void drawRuns(const FrameList& f, const FramePlan& plan, const FrameVariants& variants, detail::StreamSet& set, const Viewport& target,
+                  const glm::mat4& vp, const std::array<glm::vec4, 6>& clip, bool fullStackLayout, FrameStats& stats) {
+        Impl& im = *this;
+        const GlyphTable& table = *f.table;
+        const std::vector<Run>& runs = plan.runs;
+        const int volumeSlab = plan.volumeSlab;
+        const detail::GlyphVariant &stackVariant = variants.stack, &volumeVariant = variants.volume;
+        const detail::ImpostorVariant& impostorVariant = variants.impostor;
         const shading::ByteTable specular = shading::specularTable(f.specularExponent);
         glActiveTexture(GL_TEXTURE1);
         glBindTexture(GL_TEXTURE_BUFFER, im.paletteTexture);
@@ -437,7 +409,7 @@ void Renderer::draw(const FrameList& f, const Viewport& target, const GlDrawOpti
             if (!any || run.kind != bound) {
                 any = true;
                 bound = run.kind;
-                clipPlanes(run.kind != DrawKind::Impostor && f.clip.has_value());
+                setClipPlanes(run.kind != DrawKind::Impostor && f.clip.has_value());
                 if (run.kind == DrawKind::Impostor) {
                     const detail::ImpostorProgram& p = im.programs.impostor(impostorVariant);
                     glUseProgram(p.id);
@@ -473,14 +445,95 @@ void Renderer::draw(const FrameList& f, const Viewport& target, const GlDrawOpti
                 glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(run.count), GL_UNSIGNED_INT,
                                reinterpret_cast<void*>(run.first * sizeof(GLuint)));
             }
-            ++stats_.drawCalls;
+            ++stats.drawCalls;
         }
+    }
+
+    // The glyphs of a frame: plan, variants, buffers, runs.
+    void drawItems(const FrameList& f, const Viewport& target, const glm::mat4& vp, const std::array<glm::vec4, 6>& clip, std::size_t budget,
+                   FrameStats& stats) {
+        Impl& im = *this;
+        auto t0 = Clock::now();
+        if (f.resources != im.resources || f.generation != im.generation || im.residency.textureBytes() > budget) {
+            // Addresses may have been reused, or over budget: start afresh (keeping the storage unless over budget).
+            im.residency.release(im.residency.textureBytes() <= budget, budget);
+            im.resources = f.resources;
+            im.generation = f.generation;
+        }
+        im.residency.beginFrame();
+        im.uploadPalettes(*f.table);
+        FramePlan frame = planFrame(f, stats.uploads);
+        const FrameVariants variants = frameVariants(f, frame);
+        const bool fullStackLayout = variants.stack.textured;  // the full vertex layout only where it is read
+        detail::StreamSet& set = writeBuffers(f, frame, fullStackLayout);
+        stats.uploadSeconds = since(t0);
+        t0 = Clock::now();
+        drawRuns(f, frame, variants, set, target, vp, clip, fullStackLayout, stats);
         glBindVertexArray(0);
         detail::Streams::end(set);
-        stats_.drawSeconds = since(t0);
-        stats_.glyphs = f.counts.glyphs - f.counts.culled;
+        stats.drawSeconds = since(t0);
+        stats.glyphs = f.counts.glyphs - f.counts.culled;
     }
-    clipPlanes(false);  // the sprites, the overlay and whatever the caller draws next are not cut
+
+    void drawLines(const std::vector<float>& vertices, const glm::mat4& vp) {
+        if (vertices.empty()) return;
+        // A fresh buffer each time (small): rewriting one an earlier frame reads would wait for it.
+        const GLuint buffer = lineRing[static_cast<std::size_t>(lineIndex)];
+        lineIndex = (lineIndex + 1) % static_cast<int>(lineRing.size());
+        glBindBuffer(GL_ARRAY_BUFFER, buffer);
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)), vertices.data(), GL_STREAM_DRAW);
+        glUseProgram(programs.line().id);
+        glUniformMatrix4fv(programs.line().viewProj, 1, GL_FALSE, &vp[0][0]);
+        glBindVertexArray(lineVao);
+        glBindVertexBuffer(0, buffer, 0, 7 * sizeof(float));
+        glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(vertices.size() / 7));
+        glBindVertexArray(0);
+    }
+};
+
+Renderer::Renderer() : impl_(std::make_unique<Impl>()) {}
+Renderer::~Renderer() = default;
+
+void Renderer::releaseTextures() { impl_->residency.release(); }
+
+void Renderer::setLargeFrameBytes(std::size_t bytes) { impl_->streams.setLargeFrameBytes(bytes); }
+
+void Renderer::draw(const Scene& scene, const Camera& camera, GlyphResources& resources, const Viewport& target,
+                    const GlRenderOptions& options) {
+    buildFrameList(frame_, scene, camera, resources, target.width, target.height, options.frame);
+    draw(frame_, target, {.clear = options.clear, .opaque = options.opaque, .overlay = options.overlay});
+    stats_.prepareSeconds = frame_.buildSeconds;
+}
+
+void Renderer::draw(const FrameList& f, const Viewport& target, const GlDrawOptions& options) {
+    Impl& im = *impl_;
+    stats_ = {};
+    stats_.prepareSeconds = f.buildSeconds;
+    const glm::mat4 vp = viewProjection(f.camera, target.width, target.height);
+    const std::array<glm::vec4, 6> clip = clipPlanesOf(f);
+    setClipPlanes(false);
+
+    glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
+    glViewport(0, 0, target.width, target.height);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_SCISSOR_TEST);
+    glEnable(GL_BLEND);
+    glBlendEquation(GL_FUNC_ADD);
+    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied "over"
+    if (options.clear) {
+        glClearColor(0, 0, 0, options.opaque ? 1.0f : 0.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+    }
+    if (!f.lines.empty()) {  // under the glyphs, as the CPU backend draws them
+        std::vector<float> v;
+        v.reserve(f.lines.size() * 14);
+        for (const LineSegment& l : f.lines) addLine(v, l.a, l.b, glm::vec4(glm::vec3(l.intensity * l.alpha), l.alpha));
+        im.drawLines(v, vp);
+    }
+
+    if (!f.items.empty() && f.table) im.drawItems(f, target, vp, clip, budget_, stats_);
+    setClipPlanes(false);  // the sprites, the overlay and whatever the caller draws next are not cut
 
     im.sprites.draw(f.sprites, target.width, target.height);
     if (!options.overlay.empty()) {

@@ -10,7 +10,7 @@
 // - volume items: the template volume is uploaded as d layers (label, normal code) and sampled by the
 //   fragment shader on the core's view-aligned proxy polygons (hardware slicing, seed 10.2.2);
 // - impostor items: one record each (no vertices: the vertex shader makes the square), their texels
-//   in one RGBA16UI array;
+//   in one RGBA32UI array;
 // items are drawn in the frame's order, premultiplied "over"; the glyph's palette, opacity and
 // shading are applied in the fragment shader.
 // A Renderer needs a current OpenGL 4.3 core context (gl::EglContext, or a window's) and must be used
