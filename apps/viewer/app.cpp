@@ -720,7 +720,7 @@ void App::drawPreview(RenderMode mode) {
         // Turned by the mouse: drawn by the renderer the 3D view uses (the faster here; on llvmpipe the GL
         // renderer's HD preview cost more than the GUI's whole frame), in a window off the GUI thread (the
         // first turn makes the glyph's templates, a second at resolution 256).
-        const CpuRenderOptions options{.mode = mode, .grid = false};
+        const CpuRenderOptions options{.frame = {.mode = mode, .grid = false}};
         std::shared_ptr<GlyphResources> resources = previewResources_;
         auto draw = [one, cam, options, resources] { return renderCpu(*one, cam, *resources, kPreviewSize, kPreviewSize, options); };
         previewJobIssue_ = ++previewIssued_;

@@ -156,7 +156,7 @@ void ViewRenderer::buildFrame(ViewRequest& request) {
     }
     if (cpu_ && request.previewScene && request.previewSize > 0) {
         result_.preview = renderCpu(*request.previewScene, request.previewCamera, *previewResources_, request.previewSize,
-                                    request.previewSize, {.mode = request.options.mode, .grid = false});
+                                    request.previewSize, {.frame = {.mode = request.options.mode, .grid = false}});
         result_.previewStamp = request.previewStamp;
         result_.previewIssue = request.previewIssue;
     }

@@ -84,7 +84,7 @@ protected:
         GlyphResources cpuResources(scene.prefs.resolution, scene.prefs.templateLevels);
         GlyphResources glResources(scene.prefs.resolution, scene.prefs.templateLevels);
         const RgbaImage expected =
-            renderCpu(scene, camera, cpuResources, width, height, {.mode = mode, .grid = grid, .volumeSlicing = hardware});
+            renderCpu(scene, camera, cpuResources, width, height, {.frame = {.mode = mode, .volumeSlicing = hardware, .grid = grid}});
         const RgbaImage actual =
             gl::renderGl(*renderer_, scene, camera, glResources, width, height, {.frame = {.mode = mode, .volumeSlicing = hardware, .grid = grid}});
         const test::ImageDifference d = test::compareImages(actual, expected, tolerance);
@@ -290,7 +290,7 @@ TEST_F(GlRenderer, GlyphFileTypesMatchCpu) {
     TestScene arrows = makeScene(60, "arrow"), quadrics = makeScene(60, "superquadric");
     GlyphResources cpuResources(quadrics.scene.prefs.resolution, quadrics.scene.prefs.templateLevels);
     GlyphResources glResources(arrows.scene.prefs.resolution, arrows.scene.prefs.templateLevels);
-    const RgbaImage cpu = renderCpu(quadrics.scene, Camera{}, cpuResources, 640, 480, {.mode = RenderMode::HighDetail, .grid = false});
+    const RgbaImage cpu = renderCpu(quadrics.scene, Camera{}, cpuResources, 640, 480, {.frame = {.mode = RenderMode::HighDetail, .grid = false}});
     const RgbaImage gl = gl::renderGl(*renderer_, arrows.scene, Camera{}, glResources, 640, 480, {.frame = {.mode = RenderMode::HighDetail, .grid = false}});
     EXPECT_FALSE(test::compareImages(gl, cpu, kGlyphTolerance).within(kGlyphTolerance));
 }
@@ -327,7 +327,7 @@ TEST_F(GlRenderer, HardwareSlicingMatchesCpu) {
     TestScene t = makeScene(50, "hourglass");
     {  // and it can fail: a slightly turned view does not pass
         GlyphResources a(t.scene.prefs.resolution, t.scene.prefs.templateLevels), b(t.scene.prefs.resolution, t.scene.prefs.templateLevels);
-        const RgbaImage reference = renderCpu(t.scene, Camera{}, a, 640, 480, {.grid = false});
+        const RgbaImage reference = renderCpu(t.scene, Camera{}, a, 640, 480, {.frame = {.grid = false}});
         Camera turned;
         turned.azimuth += 4.0f;
         const RgbaImage moved = gl::renderGl(*renderer_, t.scene, turned, b, 640, 480, {.frame = {.volumeSlicing = true, .grid = false}});
@@ -351,7 +351,7 @@ TEST_F(GlRenderer, DifferentSceneDoesNotMatch) {
     for (bool grid : {true, false}) {
         const test::ImageTolerance& tolerance = grid ? kTolerance : kGlyphTolerance;
         GlyphResources a(t.scene.prefs.resolution, t.scene.prefs.templateLevels);
-        const RgbaImage reference = renderCpu(t.scene, Camera{}, a, 640, 480, {.grid = grid});
+        const RgbaImage reference = renderCpu(t.scene, Camera{}, a, 640, 480, {.frame = {.grid = grid}});
         auto rejects = [&](const char* what, const Scene& scene, const Camera& camera, RenderMode mode) {
             GlyphResources r(scene.prefs.resolution, scene.prefs.templateLevels);
             const RgbaImage image = gl::renderGl(*renderer_, scene, camera, r, 640, 480, {.frame = {.mode = mode, .grid = grid}});

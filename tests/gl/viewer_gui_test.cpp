@@ -581,7 +581,7 @@ TEST(ViewerAsync, AGlyphTypeChangedWhileAViewIsBuiltNeitherWaitsNorEndsOnTheOldS
     ASSERT_EQ(app.scene().type, &typeNamed("diamond"));
     const RgbaImage view = app.viewImage();
     GlyphResources fresh(app.scene().prefs.resolution, app.scene().prefs.templateLevels);
-    const RgbaImage expected = renderCpu(app.scene(), app.camera(), fresh, view.width, view.height, {.mode = RenderMode::HighDetail});
+    const RgbaImage expected = renderCpu(app.scene(), app.camera(), fresh, view.width, view.height, {.frame = {.mode = RenderMode::HighDetail}});
     EXPECT_LT(changedPercent(view, expected), 1.0);
     EXPECT_GT(changedPercent(view, crosses), 1.5);  // the shapes did change (diamonds against crosses: 2.7% of the pixels)
 }
@@ -842,7 +842,7 @@ TEST_F(ViewerGui, StereoViewsShowBothEyes) {
         RgbaImage eyes[2];
         for (int e = 0; e < 2; ++e) {
             GlyphResources res(app.scene().prefs.resolution, app.scene().prefs.templateLevels);
-            eyes[e] = renderCpu(app.scene(), stereoEye(app.camera(), e == 0 ? -1 : 1, s.stereo), res, w, h, {.mode = RenderMode::HighDetail});
+            eyes[e] = renderCpu(app.scene(), stereoEye(app.camera(), e == 0 ? -1 : 1, s.stereo), res, w, h, {.frame = {.mode = RenderMode::HighDetail}});
         }
         RgbaImage expected = composeStereo(eyes[0], eyes[1], mode);
         if (expected.width != view.width) {  // side by side, an odd width: the last column stays black

@@ -74,7 +74,7 @@ TEST(Backends, ABackendOfItsOwnPlugsInThroughTheRegistryAlone) {
 TEST(Backends, TheCpuBackendDrawsTheCpuRenderersPicture) {
     Scene s = test::twoSphereScene("hourglass", 100);
     GlyphResources a(s.prefs.resolution, s.prefs.templateLevels), b(s.prefs.resolution, s.prefs.templateLevels);
-    const RgbaImage expected = renderCpu(s, Camera{}, a, 200, 150, {.mode = RenderMode::HighDetail});
+    const RgbaImage expected = renderCpu(s, Camera{}, a, 200, 150, {.frame = {.mode = RenderMode::HighDetail}});
     std::string why;
     const auto cpu = makeBackend("cpu", 200, 150, why);
     ASSERT_NE(cpu, nullptr) << why;

@@ -22,7 +22,7 @@ template <class Adjust>
 RgbaImage renderWith(Scene s, const Camera& cam, int w, int h, Adjust adjust, RenderMode mode = RenderMode::HighDetail) {
     adjust(s.prefs);
     GlyphResources res(s.prefs.resolution, s.prefs.templateLevels);
-    return renderCpu(s, cam, res, w, h, {.mode = mode, .grid = false});
+    return renderCpu(s, cam, res, w, h, {.frame = {.mode = mode, .grid = false}});
 }
 
 void stacksOnly(ScenePreferences& p) { p.lod.impostorPixels = 0, p.lod.nearSpacing = 0; }

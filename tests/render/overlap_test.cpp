@@ -97,8 +97,8 @@ void check(const char* name, ScenePreferences prefs, double maxMean) {
     const RgbaImage truth = reference(s, cam, res);
     const FrameList f = buildFrameList(s, cam, res, kW, kH);
     EXPECT_EQ(f.counts.interleaved, 2u) << name;
-    const RgbaImage together = renderCpu(s, cam, res, kW, kH, {.grid = false});
-    const RgbaImage apart = renderCpu(s, cam, res, kW, kH, {.grid = false, .interleaveOverlaps = false});
+    const RgbaImage together = renderCpu(s, cam, res, kW, kH, {.frame = {.grid = false}});
+    const RgbaImage apart = renderCpu(s, cam, res, kW, kH, {.frame = {.grid = false, .interleaveOverlaps = false}});
     const test::LitDifference t = test::compareLit(together, truth), a = test::compareLit(apart, truth);
     std::printf("[ overlap ] %s: slice by slice mean %.2f (%.1f%% > 24); glyph by glyph mean %.2f (%.1f%% > 24)\n", name, t.mean,
                 t.overPercent, a.mean, a.overPercent);

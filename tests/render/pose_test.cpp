@@ -46,7 +46,7 @@ Scene row(const char* type, std::initializer_list<std::pair<Feature, float>> val
 RgbaImage draw(const Scene& s) {
     GlyphResources res(s.prefs.resolution, s.prefs.templateLevels);
     Camera cam;  // the default view: azimuth 35, elevation 25
-    return renderCpu(s, cam, res, kW, kH, {.mode = RenderMode::HighDetail, .grid = false});
+    return renderCpu(s, cam, res, kW, kH, {.frame = {.mode = RenderMode::HighDetail, .grid = false}});
 }
 
 // "Visibly different": more than 5% of the glyph pixels differ by more than 24 levels in a channel.

@@ -51,13 +51,13 @@ Scene seedScene(const char* glyph) {
 TEST(ReferenceImage, HourglassesTableH1HighDetail) {
     const Scene s = seedScene("hourglass");
     GlyphResources res(s.prefs.resolution, s.prefs.templateLevels);
-    checkAgainstReference("h1_hourglass_hd", renderCpu(s, Camera{}, res, 320, 240, {.mode = RenderMode::HighDetail}));
+    checkAgainstReference("h1_hourglass_hd", renderCpu(s, Camera{}, res, 320, 240, {.frame = {.mode = RenderMode::HighDetail}}));
 }
 
 TEST(ReferenceImage, HourglassesTableH1Navigation) {
     const Scene s = seedScene("hourglass");
     GlyphResources res(s.prefs.resolution, s.prefs.templateLevels);
-    checkAgainstReference("h1_hourglass_nav", renderCpu(s, Camera{}, res, 320, 240, {.mode = RenderMode::Navigation}));
+    checkAgainstReference("h1_hourglass_nav", renderCpu(s, Camera{}, res, 320, 240, {.frame = {.mode = RenderMode::Navigation}}));
 }
 
 TEST(ReferenceImage, CrossesPerspectiveDepthGrading) {

@@ -47,7 +47,7 @@ TEST(CpuRenderer, CylinderSeenAlongBHasADiscSilhouette) {
     Camera cam;
     cam.elevation = 90.0f;  // looking straight down the b axis
     GlyphResources res(s.prefs.resolution, s.prefs.templateLevels);
-    const RgbaImage img = renderCpu(s, cam, res, kW, kH, {.grid = false});
+    const RgbaImage img = renderCpu(s, cam, res, kW, kH, {.frame = {.grid = false}});
     const double r = 0.3 * pixelsPerUnit(cam);
     const double expected = std::numbers::pi * r * r;
     // Tolerance 3%: the silhouette's edge pixels (about 2 pi r of them) may go either way.
@@ -60,7 +60,7 @@ TEST(CpuRenderer, DiamondSeenFromTheSideHasARhombusSilhouette) {
     cam.azimuth = 0.0f;
     cam.elevation = 0.0f;
     GlyphResources res(s.prefs.resolution, s.prefs.templateLevels);
-    const RgbaImage img = renderCpu(s, cam, res, kW, kH, {.grid = false});
+    const RgbaImage img = renderCpu(s, cam, res, kW, kH, {.frame = {.grid = false}});
     const double r = 0.3 * pixelsPerUnit(cam);
     const double expected = 2.0 * r * r;  // |x| + |y| <= 1 has area 2
     EXPECT_NEAR(static_cast<double>(coveredPixels(img)), expected, 0.04 * expected);
@@ -82,7 +82,7 @@ TEST(CpuRenderer, NearerOfTwoOverlappingGlyphsDominates) {
         Camera cam;
         cam.azimuth = 0.0f, cam.elevation = 0.0f;  // eye on +z: larger z is nearer
         GlyphResources res(s.prefs.resolution, s.prefs.templateLevels);
-        const RgbaImage img = renderCpu(s, cam, res, kW, kH, {.grid = false});
+        const RgbaImage img = renderCpu(s, cam, res, kW, kH, {.frame = {.grid = false}});
         const std::uint8_t* p = img.at(kW / 2, kH / 2);
         if (!swap) EXPECT_GT(p[0], p[2] + 60) << "orange glyph in front";
         else EXPECT_GT(p[2], p[0] + 60) << "blue glyph in front";
@@ -93,8 +93,8 @@ TEST(CpuRenderer, NavigationModeDrawsTheSameGlyphs) {
     Scene s = singleGlyph("hourglass", 0.5f, 0.3f);
     Camera cam;
     GlyphResources res(s.prefs.resolution, s.prefs.templateLevels);
-    const RgbaImage hd = renderCpu(s, cam, res, kW, kH, {.mode = RenderMode::HighDetail, .grid = false});
-    const RgbaImage nav = renderCpu(s, cam, res, kW, kH, {.mode = RenderMode::Navigation, .grid = false});
+    const RgbaImage hd = renderCpu(s, cam, res, kW, kH, {.frame = {.mode = RenderMode::HighDetail, .grid = false}});
+    const RgbaImage nav = renderCpu(s, cam, res, kW, kH, {.frame = {.mode = RenderMode::Navigation, .grid = false}});
     const double a = static_cast<double>(coveredPixels(hd)), b = static_cast<double>(coveredPixels(nav));
     EXPECT_GT(a, 1000);
     EXPECT_NEAR(b, a, 0.1 * a);  // same silhouette within 10% (axis stacks are not view-aligned)
@@ -110,8 +110,8 @@ TEST(CpuRenderer, SharedAndUnsharedSlicesGiveTheSameImage) {
     s.prefs.lod.impostorPixels = 0;  // slices, not impostors
     Camera cam;
     GlyphResources a(s.prefs.resolution, s.prefs.templateLevels), b(s.prefs.resolution, s.prefs.templateLevels);
-    const RgbaImage shared = renderCpu(s, cam, a, 320, 240, {.shareSlices = true});
-    const RgbaImage unshared = renderCpu(s, cam, b, 320, 240, {.shareSlices = false});
+    const RgbaImage shared = renderCpu(s, cam, a, 320, 240, {.frame = {.shareSlices = true}});
+    const RgbaImage unshared = renderCpu(s, cam, b, 320, 240, {.frame = {.shareSlices = false}});
     EXPECT_EQ(shared.pixels, unshared.pixels);
     EXPECT_LT(a.sliceStackCount(), 40u);
     EXPECT_EQ(b.sliceStackCount(), 40u);
@@ -133,8 +133,8 @@ TEST(CpuRenderer, StackPixelsSampleWhereTheirRaysCrossThePlanes) {
         cam.azimuth = 35.0f, cam.elevation = 20.0f;
         cam.zoom = projection == Projection::Orthographic ? 2.0f : 1.6f;
         GlyphResources res(s.prefs.resolution, s.prefs.templateLevels);
-        const RgbaImage stacks = renderCpu(s, cam, res, 400, 400, {.mode = RenderMode::HighDetail, .grid = false});
-        const RgbaImage rays = renderCpu(s, cam, res, 400, 400, {.mode = RenderMode::HighDetail, .grid = false, .volumeSlicing = true});
+        const RgbaImage stacks = renderCpu(s, cam, res, 400, 400, {.frame = {.mode = RenderMode::HighDetail, .grid = false}});
+        const RgbaImage rays = renderCpu(s, cam, res, 400, 400, {.frame = {.mode = RenderMode::HighDetail, .volumeSlicing = true, .grid = false}});
         const test::LitDifference d = test::compareLit(stacks, rays);
         std::printf("[ stack vs rays ] %s: %zu lit, mean %.2f, %.2f%% > 24\n", projection == Projection::Orthographic ? "orthographic" : "perspective",
                     d.lit, d.mean, d.overPercent);

@@ -4,15 +4,7 @@ namespace vol {
 
 RgbaImage renderCpu(const Scene& scene, const Camera& camera, GlyphResources& resources, int width, int height,
                     const CpuRenderOptions& options) {
-    FrameOptions fo;
-    fo.mode = options.mode;
-    fo.shareSlices = options.shareSlices;
-    fo.volumeSlicing = options.volumeSlicing;
-    fo.grid = options.grid;
-    fo.subset = options.subset;
-    fo.progress = options.progress;
-    fo.interleaveOverlaps = options.interleaveOverlaps;
-    const FrameList frame = buildFrameList(scene, camera, resources, width, height, fo);
+    const FrameList frame = buildFrameList(scene, camera, resources, width, height, options.frame);
     CpuTarget target(width, height);
     RgbaImage image;
     draw(frame, target, image, options.opaqueBackground);

@@ -4,7 +4,6 @@
 // image: a white grid on the xy, xz and yz planes and labelled axes on black, glyphs composited back
 // to front with premultiplied "over".
 #include <cstdint>
-#include <span>
 
 #include "vol/base/image.h"
 #include "vol/render_cpu/cpu_renderer.h"
@@ -16,14 +15,8 @@
 namespace vol {
 
 struct CpuRenderOptions {
-    RenderMode mode = RenderMode::HighDetail;
-    bool shareSlices = true;                // slices per (template, pose, view), not per glyph
-    bool grid = true;                       // grid, axes and labels (a sort-last rank other than the first leaves them out)
+    FrameOptions frame;                     // what the frame list holds (mode, shared slices, grid, subset, progress, ...)
     bool opaqueBackground = true;           // black behind everything; false keeps premultiplied alpha for compositing
-    std::span<const std::size_t> subset;    // glyph indices to draw; empty = all
-    Progress progress;                      // slicing progress
-    bool volumeSlicing = false;             // HD: sample template volumes at draw time (as GL's hardware slicing)
-    bool interleaveOverlaps = true;         // glyphs whose cubes overlap composited slice by slice
 };
 
 /// Renders the scene into a width x height RGBA image (8 bits; premultiplied when not opaque).
