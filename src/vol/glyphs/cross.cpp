@@ -8,11 +8,10 @@ namespace vol {
 
 namespace {
 constexpr double kThird = 1.0 / 3.0;
-constexpr FeatureSpec kFeatures[] = {
+constexpr auto kFeatures = withAppearance(std::to_array<FeatureSpec>({
     {Feature::X, 0.5f},      {Feature::Y, 0.5f},       {Feature::Z, 0.5f},
     {Feature::Size, 0.5f},   {Feature::Pose, 0.0f},    {Feature::Heading, 0.0f}, {Feature::Spin, 0.0f}, {Feature::Shape, 0.5f},
-    {Feature::Colour1, 0.5f}, {Feature::Colour2, 0.0f}, {Feature::Transparency, 0.0f},
-    {Feature::Texture, 0.0f}, {Feature::TextureOrientation, 0.0f}, {Feature::Specular, 0.3f}, {Feature::Sound, 0.0f}};
+    {Feature::Colour1, 0.5f}, {Feature::Colour2, 0.0f}}));
 constexpr std::string_view kMaterials[] = {"cube", "bulge"};
 
 bool inCube(double p, double q) { return std::abs(p) <= kThird && std::abs(q) <= kThird; }

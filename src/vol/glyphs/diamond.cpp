@@ -5,11 +5,10 @@
 namespace vol {
 
 namespace {
-constexpr FeatureSpec kFeatures[] = {
+constexpr auto kFeatures = withAppearance(std::to_array<FeatureSpec>({
     {Feature::X, 0.5f},      {Feature::Y, 0.5f},       {Feature::Z, 0.5f},
     {Feature::Size, 0.5f},   {Feature::Pose, 0.0f},    {Feature::Heading, 0.0f}, {Feature::Spin, 0.0f}, {Feature::Shape, 0.5f},
-    {Feature::Colour1, 0.5f}, {Feature::Colour2, 0.0f}, {Feature::Transparency, 0.0f},
-    {Feature::Texture, 0.0f}, {Feature::TextureOrientation, 0.0f}, {Feature::Specular, 0.3f}, {Feature::Sound, 0.0f}};
+    {Feature::Colour1, 0.5f}, {Feature::Colour2, 0.0f}}));
 constexpr std::string_view kMaterials[] = {"body"};
 }  // namespace
 

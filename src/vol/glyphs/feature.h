@@ -48,4 +48,28 @@ struct FeatureSpec {
 /// The feature values of one glyph, indexed by Feature. Features a type does not use are ignored.
 using FeatureValues = std::array<float, kFeatureCount>;
 
+/// The features every glyph type accepts after its own (its look and sound), with their defaults.
+inline constexpr std::array<FeatureSpec, 5> kAppearanceFeatures = {{
+    {Feature::Transparency, 0.0f}, {Feature::Texture, 0.0f}, {Feature::TextureOrientation, 0.0f}, {Feature::Specular, 0.3f}, {Feature::Sound, 0.0f}}};
+
+/// A type's own features followed by kAppearanceFeatures.
+template <std::size_t N>
+constexpr std::array<FeatureSpec, N + kAppearanceFeatures.size()> withAppearance(const std::array<FeatureSpec, N>& own) {
+    std::array<FeatureSpec, N + kAppearanceFeatures.size()> out{};
+    for (std::size_t i = 0; i < N; ++i) out[i] = own[i];
+    for (std::size_t i = 0; i < kAppearanceFeatures.size(); ++i) out[N + i] = kAppearanceFeatures[i];
+    return out;
+}
+
+/// The features whose values a glyph's palette carries in its texel 0, by byte (slicing/shading/texel_layout.inc
+/// decodes them: paletteSpecular reads byte 0, and so on); byte 3 is free.
+inline constexpr std::array<Feature, 3> kPaletteParamFeatures = {Feature::Specular, Feature::Texture, Feature::TextureOrientation};
+
+/// The palette texel 0 values of a glyph, by byte (kPaletteParamFeatures; 0 where no feature is).
+constexpr std::array<float, 4> paletteParamValues(const FeatureValues& values) {
+    std::array<float, 4> out{};
+    for (std::size_t i = 0; i < kPaletteParamFeatures.size(); ++i) out[i] = values[index(kPaletteParamFeatures[i])];
+    return out;
+}
+
 }  // namespace vol

@@ -48,8 +48,7 @@ FileGlyph::FileGlyph(FileGlyphSpec spec) : spec_(std::move(spec)) {
     if (shape) features_.push_back({Feature::Shape, 0.5f});
     if (sand) features_.push_back({Feature::SandHeight, 0.5f});
     for (Feature f : colours) features_.push_back({f, colourDefault(f)});  // std::set: in Feature order
-    features_.insert(features_.end(), {{Feature::Transparency, 0.0f}, {Feature::Texture, 0.0f},
-                                       {Feature::TextureOrientation, 0.0f}, {Feature::Specular, 0.3f}, {Feature::Sound, 0.0f}});
+    features_.insert(features_.end(), kAppearanceFeatures.begin(), kAppearanceFeatures.end());
 }
 
 LabelVolume FileGlyph::voxelize(const ShapeParams& params, int d) const {

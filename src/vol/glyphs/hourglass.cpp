@@ -5,14 +5,13 @@
 namespace vol {
 
 namespace {
-constexpr FeatureSpec kFeatures[] = {
+constexpr auto kFeatures = withAppearance(std::to_array<FeatureSpec>({
     {Feature::X, 0.5f},           {Feature::Y, 0.5f},           {Feature::Z, 0.5f},
     {Feature::Size, 0.5f},        {Feature::Pose, 0.0f},        {Feature::Heading, 0.0f},     {Feature::Spin, 0.0f},
     {Feature::Shape, 0.5f},
     {Feature::SandHeight, 0.5f},  {Feature::SandColour1, 0.5f}, {Feature::SandColour2, 0.0f},
     {Feature::HeadColour1, 0.5f}, {Feature::HeadColour2, 0.0f}, {Feature::FootColour1, 0.5f},
-    {Feature::FootColour2, 0.0f}, {Feature::Transparency, 0.0f}, {Feature::Texture, 0.0f},
-    {Feature::TextureOrientation, 0.0f}, {Feature::Specular, 0.3f},    {Feature::Sound, 0.0f}};
+    {Feature::FootColour2, 0.0f}}));
 constexpr std::string_view kMaterials[] = {"glass", "sand", "head", "foot"};
 }  // namespace
 

@@ -49,6 +49,7 @@ void drawImpostor(const FrameContext& c, const FrameItem& item, const Band& band
     // hidden, and the palettes of a million glyphs are read in depth order, at random.
     const PackedPalette* packed = nullptr;
     const int shading = shadingCode(im.shading);
+    glm::vec4 params(0.0f);  // palette texel 0
     float specular = 0.0f, texture = 0.0f, textureFactor = 1.0f;
     std::uint32_t texturedMask = 0;
     const std::array<float, 256>& lightBase = c.light[static_cast<std::size_t>(shading)];
@@ -79,9 +80,9 @@ void drawImpostor(const FrameContext& c, const FrameItem& item, const Band& band
                 if (!((decoded >> m) & 1u)) {
                     if (!packed) {
                         packed = &f.table->palettes[item.glyph];
-                        const sh::PaletteParams params = sh::decodePaletteParams((*packed)[0]);
-                        specular = f.mode == RenderMode::HighDetail ? sh::shadingSpecular(shading, params.specular) : 0.0f;
-                        texture = params.texture;
+                        params = sh::decodePaletteParams((*packed)[0]);
+                        specular = f.mode == RenderMode::HighDetail ? sh::shadingSpecular(shading, sh::paletteSpecular(params)) : 0.0f;
+                        texture = sh::paletteTexture(params);
                         texturedMask = texture > 0.0f ? f.table->texturedMask : 0u;
                         textureFactor = sh::meanTextureFactor(texture, static_cast<int>(f.table->texturePattern));
                     }
@@ -97,7 +98,7 @@ void drawImpostor(const FrameContext& c, const FrameItem& item, const Band& band
                 const auto& intensities = tex.intensity[static_cast<std::size_t>(s)];
                 const std::size_t i0 = intensities[mat.shading0], i1 = intensities[mat.shading1];
                 const float light = sh::impostorLight(lightBase[i0] + specular * c.specular[i0], lightBase[i1] + specular * c.specular[i1], mat.blend);
-                band.under(x, dst, sh::litColour(mat.colour, light) * alpha, alpha);
+                band.under(x, dst, sh::litColour(mat.colour, sh::glyphLight(params, light)) * alpha, alpha);
             }
         }
     }

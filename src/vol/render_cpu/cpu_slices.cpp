@@ -186,7 +186,7 @@ void drawPolygonRows(const FrameContext& c, const SlicedGlyph& g, const SliceSta
             if (t.coverage != 255 && m != 0) alpha = sh::coveredSlabAlpha(g.opacity[m], t.coverage / 255.0f, g.alphaExponent);
             float light = lightTable[t.intensity] + specular * c.specular[t.intensity];
             if (kPoint && textured && ((g.texturedMask >> m) & 1u)) light *= sh::textureFactor(g.texture, g.textureOrientation, g.texturePattern, p);
-            band.under(x, dst, sh::litColour(g.colour[m], light) * alpha, alpha);
+            band.under(x, dst, sh::litColour(g.colour[m], sh::glyphLight(g.params, light)) * alpha, alpha);
         }
     }
 }
@@ -227,10 +227,10 @@ SlicedGlyph prepareSliced(const FrameContext& c, const FrameItem& item) {
         g.log2Transmit[m] = sh::log2Transmittance(g.opacity[m]);
         g.sliceAlpha[m] = g.opacity[m] > 0.0f ? sh::slabAlpha(g.log2Transmit[m], g.alphaExponent) : 0.0f;
     }
-    const sh::PaletteParams params = sh::decodePaletteParams(packed[0]);
-    g.specular = f.mode == RenderMode::HighDetail ? params.specular : 0.0f;
-    g.texture = params.texture;
-    g.textureOrientation = params.textureOrientation;
+    g.params = sh::decodePaletteParams(packed[0]);
+    g.specular = f.mode == RenderMode::HighDetail ? sh::paletteSpecular(g.params) : 0.0f;
+    g.texture = sh::paletteTexture(g.params);
+    g.textureOrientation = sh::paletteTextureOrientation(g.params);
     g.texturePattern = static_cast<int>(f.table->texturePattern);
     g.texturedMask = f.table->texturedMask;
     float minX = 1e30f, maxX = -1e30f, minY = 1e30f, maxY = -1e30f;
@@ -422,7 +422,7 @@ void drawVolume(const FrameContext& c, const FrameItem& item, const SlicedGlyph&
                     sh::storedIntensity(shading, static_cast<float>(g.lambert[voxel >> 8]), sh::depthGrade(static_cast<float>(i), static_cast<float>(planes))));
                 float light = sh::texelLight(shading, ambient, static_cast<float>(intensity), g.specular, c.specular[intensity]);
                 if (textured && ((g.texturedMask >> m) & 1u)) light *= sh::textureFactor(g.texture, g.textureOrientation, g.texturePattern, o + r * ((t - no) * invNr));
-                band.under(x, dst, sh::litColour(g.colour[m], light) * alpha, alpha);
+                band.under(x, dst, sh::litColour(g.colour[m], sh::glyphLight(g.params, light)) * alpha, alpha);
                 if (dst.a >= kOpaque) break;
             }
         }

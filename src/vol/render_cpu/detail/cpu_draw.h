@@ -68,6 +68,7 @@ struct SlicedGlyph {
     std::array<float, kMaxMaterials + 1> log2Transmit{};
     std::array<float, kMaxMaterials + 1> sliceAlpha{}; // at the stack's spacing (stack items)
     float alphaExponent = 1;
+    glm::vec4 params{0.0f};                            // palette texel 0 (slicing/shading/texel_layout.inc)
     float specular = 0, texture = 0, textureOrientation = 0;
     int texturePattern = 0;                            // TexturePattern
     std::uint32_t texturedMask = 0;

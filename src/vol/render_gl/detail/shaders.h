@@ -183,9 +183,7 @@ void main() {
 #else
     float alpha = slabAlpha(log2Transmittance(c.a), vAlphaExponent);
 #endif
-#if SPECULAR || TEXTURED
-    vec4 params = texelFetch(uPalettes, base);
-#endif
+    vec4 params = texelFetch(uPalettes, base);  // read where a formula reads it (SPECULAR, TEXTURED, glyphLight)
 #if SPECULAR
     float light = texelLight(SHADING, uAmbient, float(t.g), paletteSpecular(params), uSpecular[t.g]);
 #else
@@ -195,7 +193,7 @@ void main() {
     float texture = paletteTexture(params);
     if (texture > 0.0 && ((uTexturedMask >> m) & 1u) != 0u) light *= textureFactor(texture, paletteTextureOrientation(params), uTexturePattern, vGlyph);
 #endif
-    fragColour = vec4(litColour(c.rgb, light) * alpha, alpha);
+    fragColour = vec4(litColour(c.rgb, glyphLight(params, light)) * alpha, alpha);
 }
 )";
 
@@ -284,7 +282,7 @@ void main() {
         float texture = paletteTexture(params);
         if (texture > 0.0 && ((uTexturedMask >> m) & 1u) != 0u) light *= meanTextureFactor(texture, uTexturePattern);
 #endif
-        sum = litColour(c.rgb, light) * alpha + sum * (1.0 - alpha);
+        sum = litColour(c.rgb, glyphLight(params, light)) * alpha + sum * (1.0 - alpha);
         covered = alpha + covered * (1.0 - alpha);
     }
     fragColour = vec4(sum, covered);

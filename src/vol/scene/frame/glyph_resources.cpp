@@ -93,7 +93,7 @@ struct MatBitsHash {
 };
 }  // namespace
 
-PackedPalette packPalette(const Palette& p, const shading::PaletteParams& params) {
+PackedPalette packPalette(const Palette& p, const std::array<float, 4>& params) {
     PackedPalette out{};
     out[0] = shading::encodePaletteParams(params);
     for (int m = 1; m <= kMaxMaterials; ++m) out[m] = packRgba(p[m].r, p[m].g, p[m].b, p[m].a);
@@ -220,8 +220,7 @@ const GlyphTable& GlyphResources::table(const Scene& scene) {
             if (g < scene.marks.size() && (scene.marks[g] & kMarkDimmed)) palette = dimmed(palette);
             if (gi.opacity < 1.0f)
                 for (Rgba& c : palette) c.a *= std::max(gi.opacity, 0.0f);
-            t.palettes[g] = packPalette(palette, {.specular = gi[Feature::Specular], .texture = gi[Feature::Texture],
-                                                       .textureOrientation = gi[Feature::TextureOrientation]});
+            t.palettes[g] = packPalette(palette, paletteParamValues(gi.values));
         }
     });
     // The distinct poses and shapes (most glyphs share a few: try the last one first).

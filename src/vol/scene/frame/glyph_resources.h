@@ -35,7 +35,7 @@ using PackedPalette = shading::PaletteTexels;
 static_assert(kMaxMaterials + 1 == shading::kPaletteTexels);
 using shading::channel;
 using shading::packRgba;
-PackedPalette packPalette(const Palette& palette, const shading::PaletteParams& params);
+PackedPalette packPalette(const Palette& palette, const std::array<float, 4>& params);
 Palette unpackPalette(const PackedPalette& packed);
 
 /// Where one glyph sits and what it is drawn from, compactly (24 bytes): the per-glyph data of a

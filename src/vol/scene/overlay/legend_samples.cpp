@@ -97,6 +97,8 @@ std::vector<std::uint32_t> sampleGlyph(const Scene& scene, GlyphResources& res, 
     const int code = shadingCode(shading);
     const float specular = sh::shadingSpecular(code, gi[Feature::Specular]);
     const float texture = gi[Feature::Texture];
+    const std::array<float, 4> p4 = paletteParamValues(gi.values);
+    const glm::vec4 params(p4[0], p4[1], p4[2], p4[3]);  // palette texel 0, unrounded
     std::vector<std::uint32_t> out(static_cast<std::size_t>(box) * box, 0u);
     const int off = (box - size) / 2;
     for (int y = 0; y < size; ++y)
@@ -115,7 +117,7 @@ std::vector<std::uint32_t> sampleGlyph(const Scene& scene, GlyphResources& res, 
                 };
                 const float l = sh::impostorLight(light(tex.intensity[u][k0]), light(tex.intensity[u][k0 + 1]), sh::impostorShadingBlend(c.a));
                 const float k = texture > 0.0f && type.textured(tex.material[u]) ? sh::meanTextureFactor(texture, static_cast<int>(p.texturePattern)) : 1.0f;
-                const glm::vec3 lit = sh::litColour(glm::vec3(c.r, c.g, c.b) * k, l) * alpha;
+                const glm::vec3 lit = sh::litColour(glm::vec3(c.r, c.g, c.b) * k, sh::glyphLight(params, l)) * alpha;
                 const float w = 1.0f - dst.a;
                 dst += glm::vec4(lit * w, alpha * w);
             }

@@ -4,7 +4,8 @@
 // a string that the OpenGL renderer prepends to its fragment shaders. So it may use only what both
 // languages share: float/int/uint scalars, vec3/ivec3 without swizzles, the functions exp2, log2, pow,
 // min, max, clamp, floor, dot, cos and sin, and float literals with an f suffix. Comments must be // lines and
-// there may be no preprocessor lines inside the macro call.
+// there may be no preprocessor lines inside the macro call; VOL_SHADER_UNUSED(x) marks a parameter a
+// formula does not read. The decoders of texel_layout.inc come before it.
 VOL_SHADER_SOURCE(
 
 // Opacity is calibrated for 16 planes across the cube: a slab of this thickness (glyph units) has
@@ -131,6 +132,14 @@ VOL_SHADER_FN float impostorLight(float lowLight, float highLight, float blend) 
 // A segment's opacity: `thickness` is its thickness byte, thicknessScale bytes per reference spacing.
 VOL_SHADER_FN float impostorSegmentAlpha(float opacity, float thickness, float thicknessScale) {
     return slabAlpha(log2Transmittance(opacity), thickness / thicknessScale);
+}
+
+// The light of a glyph's texel with the glyph's own shading parameters applied (params: its palette
+// texel 0, texel_layout.inc): every renderer and the legend's samples pass each texel's light through
+// it, so that a parameter that scales a glyph's light is written here alone. None does yet.
+VOL_SHADER_FN float glyphLight(vec4 params, float light) {
+    VOL_SHADER_UNUSED(params);
+    return light;
 }
 
 // Colour of a lit texel: the palette colour times the light, clipped.

@@ -4,11 +4,11 @@
 namespace vol::shading {
 
 #define VOL_SHADER_SOURCE(...) #__VA_ARGS__
-/// The formulas and the layouts' decoders as GLSL: prepend kGlslPrelude first (it defines VOL_SHADER_FN).
+/// The layouts' decoders and the formulas as GLSL: prepend kGlslPrelude first (it defines VOL_SHADER_FN).
 inline constexpr const char* kGlslFormulas =
-#include "vol/slicing/shading/shading_formulas.inc"
-    "\n"
 #include "vol/slicing/shading/texel_layout.inc"
+    "\n"
+#include "vol/slicing/shading/shading_formulas.inc"
     ;
 /// The slab sampler (slab_sampler.inc): after the formulas and a definition of uint slabVoxel(ivec3).
 inline constexpr const char* kGlslSlabSampler =
@@ -16,6 +16,6 @@ inline constexpr const char* kGlslSlabSampler =
     ;
 #undef VOL_SHADER_SOURCE
 
-inline constexpr const char* kGlslPrelude = "#define VOL_SHADER_FN\n";
+inline constexpr const char* kGlslPrelude = "#define VOL_SHADER_FN\n#define VOL_SHADER_UNUSED(x)\n";
 
 }  // namespace vol::shading

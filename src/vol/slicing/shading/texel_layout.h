@@ -47,15 +47,11 @@ constexpr float channel(std::uint32_t rgba, int c) { return static_cast<float>((
 /// The texel as the GLSL reads it (a unorm vec4).
 inline glm::vec4 unpackRgba(std::uint32_t rgba) { return {channel(rgba, 0), channel(rgba, 1), channel(rgba, 2), channel(rgba, 3)}; }
 
-/// The parameters of a glyph palette's texel 0 (paletteSpecular and the other decoders of texel_layout.inc).
-struct PaletteParams {
-    float specular = 0, texture = 0, textureOrientation = 0;
-};
-constexpr std::uint32_t encodePaletteParams(const PaletteParams& p) { return packRgba(p.specular, p.texture, p.textureOrientation, 0.0f); }
-inline PaletteParams decodePaletteParams(std::uint32_t texel0) {
-    const glm::vec4 v = unpackRgba(texel0);
-    return {paletteSpecular(v), paletteTexture(v), paletteTextureOrientation(v)};
-}
+/// A glyph palette's texel 0 from its shading parameters, one per byte (the glyph layer's
+/// kPaletteParamFeatures say which feature each is; texel_layout.inc decodes them).
+constexpr std::uint32_t encodePaletteParams(const std::array<float, 4>& params) { return packRgba(params[0], params[1], params[2], params[3]); }
+/// Texel 0 as the decoders of texel_layout.inc take it (paletteSpecular(decodePaletteParams(t)), ...).
+inline glm::vec4 decodePaletteParams(std::uint32_t texel0) { return unpackRgba(texel0); }
 
 /// An impostor texel as the four words texel_layout.inc decodes.
 inline std::array<std::uint32_t, 4> encodeImpostorTexel(const ImpostorTexel& t) {
