@@ -148,16 +148,16 @@ FrameVariants frameVariants(const FrameList& f, const FramePlan& plan) {
         stackVariant.shading = shadingCode(firstStack->shading);
         stackVariant.coverage = firstStack->slabSamples > 1;
     }
-    stackVariant.specular = hd && stackVariant.shading == 2 && table.anySpecular;
+    stackVariant.specular = hd && shading::shadingSpecular(stackVariant.shading, 1.0f) > 0.0f && table.anySpecular;
     stackVariant.textured = textured;
     detail::GlyphVariant volumeVariant;
     volumeVariant.hardware = true;
     volumeVariant.shading = shadingCode(volumeShading);
-    volumeVariant.specular = hd && volumeVariant.shading == 2 && table.anySpecular;
+    volumeVariant.specular = hd && shading::shadingSpecular(volumeVariant.shading, 1.0f) > 0.0f && table.anySpecular;
     volumeVariant.textured = textured;
     detail::ImpostorVariant impostorVariant;
     if (firstImpostor) impostorVariant.shading = shadingCode(firstImpostor->shading);
-    impostorVariant.specular = hd && impostorVariant.shading == 2 && table.anySpecular;
+    impostorVariant.specular = hd && shading::shadingSpecular(impostorVariant.shading, 1.0f) > 0.0f && table.anySpecular;
     impostorVariant.textured = textured;
 
     return {stackVariant, volumeVariant, impostorVariant};
