@@ -37,13 +37,19 @@ foreach(lib base data volume glyphs mapping io)
 endforeach()
 
 find_package(glm REQUIRED)
+# The texel pipeline under the slicer and every renderer (slicing/shading/): the shared C++/GLSL
+# formulas, the slab sampler, the byte layouts of palettes and impostor texels, the ray/cube test.
+add_library(vol_shading STATIC slicing/shading/shading_tables.cpp)
+target_link_libraries(vol_shading PUBLIC vol_base glm::glm PRIVATE vol_warnings)
+add_library(vol::shading ALIAS vol_shading)
+
 add_library(vol_slicing STATIC slicing/slice_plane.cpp slicing/shading_volume.cpp slicing/slicer.cpp)
-target_link_libraries(vol_slicing PUBLIC vol_volume glm::glm TBB::tbb PRIVATE vol_warnings)
+target_link_libraries(vol_slicing PUBLIC vol_volume vol_shading glm::glm TBB::tbb PRIVATE vol_warnings)
 add_library(vol::slicing ALIAS vol_slicing)
 
 add_library(vol_scene STATIC scene/camera/camera.cpp scene/camera/stereo.cpp scene/scene.cpp scene/frame/glyph_resources.cpp scene/overlay/overlay.cpp scene/picking.cpp
                               scene/frame/impostor.cpp scene/frame/depth_sort.cpp scene/frame/frame_list.cpp scene/frame/frame_items.cpp scene/frame/frame_interleave.cpp scene/overlay/text.cpp scene/overlay/ticks.cpp
-                              scene/overlay/sprites.cpp scene/overlay/guides.cpp scene/overlay/plot_overlay.cpp scene/plot_scene.cpp
+                              scene/overlay/sprites.cpp scene/overlay/guides.cpp scene/overlay/plot_overlay.cpp scene/overlay/legend_samples.cpp scene/overlay/plot_axes.cpp scene/plot_scene.cpp
                               scene/cluster/clusters.cpp scene/camera/walls.cpp scene/frame/kd_split.cpp)
 # Text for axes and legends: FreeType (Debian libfreetype-dev) and DejaVu Sans (fonts-dejavu-core).
 find_package(Freetype REQUIRED)

@@ -13,7 +13,7 @@
 #include <numeric>
 
 #include "vol/scene/overlay/plot_overlay.h"
-#include "vol/scene/shading.h"
+#include "vol/slicing/shading/shading.h"
 
 namespace vol::frame_detail {
 
