@@ -91,7 +91,15 @@ std::array<Box, 256> partBoxes(const LabelVolume& labels, std::uint8_t maxLabel)
 // The normal code of every surface voxel of every part (linear layout): the gradient of the part's
 // smoothed occupancy, read in the part's box and two voxels around it (the gradient of a part's
 // voxels reads the smoothed occupancy one voxel out, which reads the occupancy one voxel further).
-std::vector<std::uint8_t> surfaceNormals(const LabelVolume& labels, const std::array<Box, 256>& boxes, std::uint8_t maxLabel) {
+// The working volumes of the steps below, made once for the whole construction and alive until its end
+// (each step freeing and making its own cost a quarter more time in page faults and zeroing).
+struct Scratch {
+    explicit Scratch(std::size_t n) : occ(n), a(n), syz(n), sxz(n), sx(n), sxy(n), queued(n, 0) {}
+    std::vector<std::uint8_t> occ, a, syz, sxz, sx, sxy;  // occupancy and its smoothings (surfaceNormals)
+    std::vector<std::uint8_t> queued;                     // voxels reached (propagateNormals)
+};
+
+std::vector<std::uint8_t> surfaceNormals(const LabelVolume& labels, const std::array<Box, 256>& boxes, std::uint8_t maxLabel, Scratch& scratch) {
     const int d = labels.dim();
     const std::size_t n = labels.voxelCount();
     const std::uint8_t* lab = labels.data().data();
@@ -127,7 +135,7 @@ std::vector<std::uint8_t> surfaceNormals(const LabelVolume& labels, const std::a
             }
         });
     };
-    std::vector<std::uint8_t> occ(n), a(n), syz(n), sxz(n), sx_(n), sxy(n);
+    std::vector<std::uint8_t>&occ = scratch.occ, &a = scratch.a, &syz = scratch.syz, &sxz = scratch.sxz, &sx_ = scratch.sx, &sxy = scratch.sxy;
     for (std::uint8_t m = 1; m <= maxLabel; ++m) {
         const Box& part = boxes[m];
         if (part.empty()) continue;
@@ -167,14 +175,14 @@ std::vector<std::uint8_t> surfaceNormals(const LabelVolume& labels, const std::a
 // one of the same part, and takes the normal of its first such neighbour in the order -a, +a, -b,
 // +b, -c, +c (what a sweep over the whole volume per layer would give, at the cost of the voxels
 // reached only).
-void propagateNormals(const LabelVolume& labels, std::vector<std::uint8_t>& normals_) {
+void propagateNormals(const LabelVolume& labels, std::vector<std::uint8_t>& normals_, Scratch& scratch) {
     const int d = labels.dim();
     const std::size_t n = labels.voxelCount();
     const std::uint8_t* lab = labels.data().data();
     const std::size_t sx = 1, sy = static_cast<std::size_t>(d), sz = static_cast<std::size_t>(d) * d;
     const int layers = std::max(2, d / 8);
     std::vector<std::uint32_t> frontier, next;
-    std::vector<std::uint8_t> queued(n, 0);
+    std::vector<std::uint8_t>& queued = scratch.queued;
     for (std::size_t v = 0; v < n; ++v)
         if (normals_[v] != 0) frontier.push_back(static_cast<std::uint32_t>(v));
     auto neighbours = [&](std::size_t at, std::size_t out[6]) {
@@ -227,8 +235,9 @@ ShadingVolume::ShadingVolume(const LabelVolume& labels, bool share) : d_(labels.
     std::uint8_t maxLabel = 0;
     for (std::size_t v = 0; v < n; ++v) maxLabel = std::max(maxLabel, lab[v]);
     auto idx = [d](int i, int j, int k) { return static_cast<std::size_t>(i) + static_cast<std::size_t>(d) * (j + static_cast<std::size_t>(d) * k); };
-    std::vector<std::uint8_t> normals_ = surfaceNormals(labels, partBoxes(labels, maxLabel), maxLabel);
-    propagateNormals(labels, normals_);
+    Scratch scratch(n);
+    std::vector<std::uint8_t> normals_ = surfaceNormals(labels, partBoxes(labels, maxLabel), maxLabel, scratch);
+    propagateNormals(labels, normals_, scratch);
     bricks_ = static_cast<std::size_t>((d + 3) / 4);
     const std::size_t count = bricks_ * bricks_ * bricks_;
     std::vector<std::uint16_t> dense(count * 64, 0);
