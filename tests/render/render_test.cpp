@@ -228,6 +228,17 @@ TEST(CpuRenderer, FrameListLinesAreDrawnInTheirColourUnderOrOverEverything) {
     }
 }
 
+// An 8-bit picture drawn over against the same drawn into the float target: the largest channel
+// difference, and how many channels the drawing changed from the background (by more than 8).
+std::pair<int, int> againstTarget(const RgbaImage& expected, const RgbaImage& picture, const RgbaImage& background) {
+    int worst = 0, changed = 0;
+    for (std::size_t i = 0; i < expected.pixels.size(); ++i) {
+        worst = std::max(worst, std::abs(static_cast<int>(expected.pixels[i]) - static_cast<int>(picture.pixels[i])));
+        changed += std::abs(static_cast<int>(picture.pixels[i]) - static_cast<int>(background.pixels[i])) > 8;
+    }
+    return {worst, changed};
+}
+
 // Lines blended over an 8-bit picture (the viewer's selection box over an enlarged navigation view)
 // are the lines draw() blends over its float target, within a level of rounding.
 TEST(CpuRenderer, LinesOverAPictureMatchLinesOverTheTarget) {
@@ -247,12 +258,7 @@ TEST(CpuRenderer, LinesOverAPictureMatchLinesOverTheTarget) {
     const RgbaImage background = picture;
     draw(frame, target);
     drawLines(frame.lines, frame.camera, picture);
-    const RgbaImage expected = target.image(true);
-    int worst = 0, changed = 0;
-    for (std::size_t i = 0; i < expected.pixels.size(); ++i) {
-        worst = std::max(worst, std::abs(static_cast<int>(expected.pixels[i]) - static_cast<int>(picture.pixels[i])));
-        changed += std::abs(static_cast<int>(picture.pixels[i]) - static_cast<int>(background.pixels[i])) > 8;
-    }
+    const auto [worst, changed] = againstTarget(target.image(true), picture, background);
     EXPECT_LE(worst, 1);
     EXPECT_GT(changed, 100);  // the lines' channels that changed
 }
@@ -277,12 +283,7 @@ TEST(CpuRenderer, SpritesOverAPictureMatchSpritesOverTheTarget) {
     const RgbaImage background = picture;
     draw(frame, target);
     drawSprites(frame.sprites, picture);
-    const RgbaImage expected = target.image(true);
-    int worst = 0, changed = 0;
-    for (std::size_t i = 0; i < expected.pixels.size(); ++i) {
-        worst = std::max(worst, std::abs(static_cast<int>(expected.pixels[i]) - static_cast<int>(picture.pixels[i])));
-        changed += std::abs(static_cast<int>(picture.pixels[i]) - static_cast<int>(background.pixels[i])) > 8;
-    }
+    const auto [worst, changed] = againstTarget(target.image(true), picture, background);
     EXPECT_LE(worst, 1);
     EXPECT_GT(changed, 5000);  // the sprites' channels that changed
 }
