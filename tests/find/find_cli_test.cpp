@@ -155,6 +155,26 @@ TEST(FindRecords, HighlightBrightensTheMatchesAndDimsTheRest) {
     EXPECT_TRUE(entry) << l["legend"].dump(2);
 }
 
+// The highlight's legend entry starts with its count, so that the legend's width cuts a long
+// expression, never the count ("highlighted: Make == 'Alder' or ... (3 rec" was cut before it).
+TEST(FindRecords, TheHighlightEntryShowsItsCountFirst) {
+    TempDir dir("find-legend-count");
+    const std::string data = dir.file("cars.csv", kCars);
+    const std::string expr = "Make == 'Alder' or Make == 'Elkin' or \"Power (kW)\" in 100..200 or Price > 40000";
+    const CliResult r = runCli(with(with({"render"}, carScene(data)), {"--highlight", expr, "-o", dir / "h.png", "--describe", dir / "h.json"}));
+    ASSERT_EQ(r.exitCode, 0) << r.describe();
+    const nlohmann::json d = nlohmann::json::parse(test::readFile(dir / "h.json"));
+    const int count = d["records"]["highlighted"]["count"].get<int>();
+    ASSERT_GT(count, 1);
+    bool found = false;
+    for (const auto& e : d["legend"])
+        if (e.contains("mark") && e["mark"] == "highlight") {
+            found = true;
+            EXPECT_EQ(e["text"].get<std::string>().rfind(std::to_string(count) + " records: Make == 'Alder' or", 0), 0u) << e.dump();
+        }
+    EXPECT_TRUE(found) << d["legend"].dump(2);
+}
+
 TEST(FindRecords, PickRecordAgreesWithPickAt) {
     TempDir dir("find-pick");
     const std::string data = dir.file("cars.csv", kCars);

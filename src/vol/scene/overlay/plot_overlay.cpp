@@ -27,6 +27,12 @@ using namespace vol::plot;
 
 // ---- legend ----
 
+// The highlight's legend entry: its count first, so that a long expression cut to the legend's width
+// never takes the count with it ("432 records: Price > 4000 and ...").
+std::string highlightEntryText(const RecordAccount& r) {
+    return fmt::format("{}: {}", plural(r.highlighted, "record", "records"), r.highlight);
+}
+
 int legendWidth(const PlotGuides& g, const Font& font, const Metrics& m, int W) {
     const bool any = !g.legend.empty() || !g.records.highlight.empty() || g.records.marked > 0;
     if (!any) return 0;
@@ -238,7 +244,7 @@ void drawLegend(FrameList& f, const Scene& scene, GlyphResources& res, const Plo
         y += m.line;
     };
     if (!g.records.highlight.empty())
-        markEntry(kHighlightRing, fmt::format("{}: {}", g.records.highlight, plural(g.records.highlighted, "record", "records")), "highlight");
+        markEntry(kHighlightRing, highlightEntryText(g.records), "highlight");
     if (g.records.marked > 0) markEntry(kDefaultedRing, fmt::format("at a default: {} (missing)", g.records.marked), "missing");
 }
 
