@@ -799,6 +799,71 @@ TEST(ViewerAsync, AGlyphTypeChangedWhileAViewIsBuiltNeitherWaitsNorEndsOnTheOldS
 
 // A view whose slices would pass the memory budget is said over the last picture, not thrown: on the
 // windowed viewer's worker the exception ended the program. The next view that fits clears it.
+// Every kind of dimension (quantitative, ordinal, nominal, time) onto every feature of every glyph
+// type settles: nothing waits for Run and the view reaches HD within 60 GUI frames (2 s at 30 frames a
+// second); a nominal dimension on a colour did not (it rebuilt the view for good).
+TEST(ViewerRemap, EveryKindOfDimensionOnEveryFeatureSettles) {
+    std::string why;
+    if (!gl::eglAvailable(&why)) GTEST_SKIP() << "no EGL display / OpenGL 4.3 core context: " << why;
+    test::TempDir dir("remap-walk");
+    std::string csv = "X,Y,Z,Amount,Rank,Kind,When\n";
+    const char* kinds[] = {"alpha", "beta", "gamma", "delta"};
+    for (int r = 0; r < 40; ++r)
+        csv += fmt::format("{},{},{},{}.25,{},{},20{:02d}-0{}-15\n", (r * 7 % 40) / 40.0, (r * 13 % 40) / 40.0, (r * 17 % 40) / 40.0, r * 3 % 29, r % 5,
+                           kinds[r % 4], 10 + r % 12, 1 + r % 9);
+    ViewerOptions o;
+    o.source.data = dir.file("k.csv", csv);
+    o.prefs.resolution = 24;  // small templates: the walk is about settling, not detail
+    o.width = 1280, o.height = 800;
+    HeadlessViewer viewer(o);
+    App& app = viewer.app();
+    ASSERT_EQ(viewer.runScript("wait 2\n"), 0);
+    const Table& t = app.table();
+    int remaps = 0;
+    for (const char* column : {"Amount", "Rank", "Kind", "When"}) {
+        const ColumnKind kind = t.column(*t.find(column)).kind;
+        SCOPED_TRACE(std::string(column) + " (" + std::string(kindName(kind)) + ")");
+        for (const GlyphType* type : glyphTypes()) {
+            if (type->name() != "cross" && type->name() != "diamond" && type->name() != "hourglass") continue;
+            app.setGlyphType(*type);
+            for (const FeatureSpec& f : type->features()) {
+                SCOPED_TRACE(std::string(type->name()) + " " + std::string(featureName(f.feature)));
+                Mapping m = app.mapping();
+                m.bind(f.feature, {.kind = Binding::Kind::Dimension, .column = *t.find(column)});
+                app.setMapping(m);
+                ++remaps;
+                int frames = 0;
+                while (frames < 60 && (app.pending() || app.viewMode() != RenderMode::HighDetail || !app.viewSettled())) viewer.frame(), ++frames;
+                EXPECT_FALSE(app.pending()) << "waits for Run";
+                EXPECT_EQ(app.viewMode(), RenderMode::HighDetail) << "no HD after " << frames << " frames";
+                EXPECT_TRUE(app.viewSettled()) << "the view is still being rebuilt after " << frames << " frames";
+            }
+        }
+    }
+    EXPECT_GE(remaps, 4 * 3 * 15) << "four kinds onto every feature of three types";
+}
+
+// Brushing a 2D range in the scatter selects the records that the equivalent --where selects.
+TEST_F(ViewerGui, BrushingARangeSelectsWhatTheEquivalentWhereSelects) {
+    App& app = viewer_->app();
+    LinkedViews& linked = app.linkedViews();
+    const Table& t = app.table();
+    const Column &x = t.column(linked.xColumn()), &y = t.column(linked.yColumn());
+    const auto rx = x.range(), ry = y.range();
+    ASSERT_TRUE(rx && ry);
+    const float x0 = 0.2f, x1 = 0.7f, y0 = 0.35f, y1 = 0.9f;  // on [0, 1], as the scatter's axes
+    auto data = [](const std::pair<double, double>& r, float u) { return r.first + static_cast<double>(u) * (r.second - r.first); };
+    const std::string where = fmt::format("{} in {:.17g}..{:.17g} and {} in {:.17g}..{:.17g}", x.name, data(*rx, x0), data(*rx, x1), y.name,
+                                          data(*ry, y0), data(*ry, y1));
+    const std::vector<std::uint8_t> keep = RecordFilter::parse(where, t).evaluate(t);
+    std::vector<std::size_t> want;
+    for (std::size_t r = 0; r < keep.size(); ++r)
+        if (keep[r]) want.push_back(r);
+    ASSERT_GT(want.size(), 5u);
+    app.selectRecords(linked.inScatterBox(x0, y0, x1, y1), App::SelectMode::Replace);
+    EXPECT_EQ(app.selectedRecords(), want) << where;
+}
+
 TEST(ViewerAsync, AViewOverTheMemoryBudgetIsSaidNotThrown) {
     std::string why;
     if (!gl::eglAvailable(&why)) GTEST_SKIP() << "no EGL display / OpenGL 4.3 core context: " << why;
