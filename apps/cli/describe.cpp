@@ -1,8 +1,10 @@
 #include "describe.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "vol/base/text.h"
+#include "vol/data/time.h"
 #include "vol/scene/cluster/clusters.h"
 
 namespace vol::cli {
@@ -16,10 +18,21 @@ nlohmann::ordered_json point(const glm::vec2& p) {
 
 nlohmann::ordered_json value(double v) { return std::isnan(v) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(v); }
 
-nlohmann::ordered_json ticks(const std::vector<PlacedTick>& ticks) {
+// A time column's ticks also give their value as ISO text ("date": "2001-01-01"), as the text output
+// and pick --json write dates; "value" stays the seconds since 1970 it encodes.
+nlohmann::ordered_json ticks(const std::vector<PlacedTick>& ticks, bool time = false) {
     nlohmann::ordered_json out = nlohmann::ordered_json::array();
-    for (const PlacedTick& t : ticks) out.push_back({{"value", value(t.value)}, {"label", t.label}, {"px", point(t.px)}, {"label_px", point(t.labelPx)}});
+    for (const PlacedTick& t : ticks) {
+        nlohmann::ordered_json tick = {{"value", value(t.value)}, {"label", t.label}, {"px", point(t.px)}, {"label_px", point(t.labelPx)}};
+        if (time && std::isfinite(t.value)) tick["date"] = formatDateTime(t.value, std::max(TimeUnit::Day, timeUnitOf(t.value)));
+        out.push_back(std::move(tick));
+    }
     return out;
+}
+
+bool timeColumn(const Table& table, const std::string& name) {
+    const auto c = table.find(name);
+    return c && table.column(*c).kind == ColumnKind::Time;
 }
 
 }  // namespace
@@ -39,7 +52,7 @@ nlohmann::ordered_json describeFrame(const FrameList& f, const BuiltScene& b, co
                         {"from", point(a.from)},
                         {"to", point(a.to)},
                         {"title_px", point(a.titlePx)},
-                        {"ticks", ticks(a.ticks)}});
+                        {"ticks", ticks(a.ticks, a.kind == kindName(ColumnKind::Time))}});
     }
     j["axes"] = axes;
     nlohmann::ordered_json legend = nlohmann::ordered_json::array();
@@ -49,7 +62,7 @@ nlohmann::ordered_json describeFrame(const FrameList& f, const BuiltScene& b, co
             entry = {{"mark", e.kind}, {"text", e.dimension}, {"box", {e.x, e.y, e.width, e.height}}};
         } else {
             entry = {{"feature", std::string(featureName(e.feature))}, {"dimension", e.dimension}, {"kind", e.kind},
-                     {"box", {e.x, e.y, e.width, e.height}}, {"entries", ticks(e.ticks)}};
+                     {"box", {e.x, e.y, e.width, e.height}}, {"entries", ticks(e.ticks, timeColumn(b.table, e.dimension))}};
             if (e.hiddenCategories) entry["more_categories"] = e.hiddenCategories;
         }
         legend.push_back(entry);

@@ -370,5 +370,35 @@ TEST(FindRecords, PickGivesValuesAndDatesAsText) {
     EXPECT_NE(text.out.find("  When = 2000-06-01\n"), std::string::npos) << text.out;
 }
 
+// --describe gives a time column's ticks as dates too ("date": ISO text, as pick --json and the text
+// output write them), the axis's and the legend's; other columns' ticks have none.
+TEST(FindRecords, DescribeGivesTimeTicksAsDates) {
+    TempDir dir("find-describe-dates");
+    const std::string data = dir.file("t.csv", "X,Y,When\n1,2,2001-01-01\n2,3,2003-06-01\n3,1,2005-01-01\n");
+    const CliResult r = runCli({"render", "--data", data, "--glyph", "diamond", "--map", "x=X", "--map", "y=Y", "--map", "z=When", "--map",
+                                "colour1=When", "-o", dir / "t.png", "--describe", dir / "t.json"});
+    ASSERT_EQ(r.exitCode, 0) << r.describe();
+    const nlohmann::json d = nlohmann::json::parse(test::readFile(dir / "t.json"));
+    int dates = 0;
+    for (const auto& a : d["axes"])
+        for (const auto& t : a["ticks"]) {
+            if (a["dimension"] != "When") {
+                EXPECT_FALSE(t.contains("date")) << t.dump();
+                continue;
+            }
+            ASSERT_TRUE(t.contains("date")) << t.dump();
+            const std::string date = t["date"];
+            EXPECT_EQ(date.substr(0, 4), t["label"].get<std::string>().substr(0, 4)) << t.dump();
+            EXPECT_EQ(date.size(), 10u) << date;
+            ++dates;
+        }
+    EXPECT_GE(dates, 2);
+    bool legendDates = false;
+    for (const auto& e : d["legend"])
+        if (e.contains("dimension") && e["dimension"] == "When")
+            for (const auto& t : e["entries"]) legendDates = legendDates || t.contains("date");
+    EXPECT_TRUE(legendDates) << d["legend"].dump(2);
+}
+
 }  // namespace
 }  // namespace vol
