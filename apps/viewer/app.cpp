@@ -35,7 +35,7 @@ std::vector<std::string> helpLines() {
             "L: lasso select; then a left drag selects the records in the path drawn",
             "wheel: dolly (zoom)",
             "click a glyph: pick it (its record, its tone)",
-            "pointer over a glyph: its tone (sound feature mapped)",
+            "pointer over a glyph: its tone (sound feature mapped); resting there, its record's values",
             "drag the preview: turn its glyph (right-click: face the view again)",
             "W A S D Q E: fly (sonar: the tones of the nearest glyphs)",
             "arrows: orbit",

@@ -92,6 +92,9 @@ public:
     std::size_t voicesPlayed() const { return sound_.voicesPlayed(); }
     const std::vector<audio::Voice>& lastVoices() const { return sound_.lastVoices(); }
     std::optional<std::size_t> hoveredGlyph() const { return sound_.hovered(); }
+    /// What the tooltip beside the resting pointer says of the glyph under it: its record and values
+    /// ("" over the background or a cluster glyph).
+    std::string hoverText() const;
     const std::string& audioStatus() const { return sound_.status(); }
     const Scene& scene() const { return scene_; }
     Camera& camera() { return camera_; }
@@ -261,6 +264,9 @@ private:
     double time_ = 0, frameMs_ = 0;
     std::chrono::steady_clock::time_point lastFrame_ = std::chrono::steady_clock::now();
     bool help_ = false, quit_ = false;
+    static constexpr double kHoverRest = 0.3;  // seconds the pointer rests on a glyph before its values show
+    double pointerRestSince_ = 0;  // when the pointer last moved over the view
+    bool restPicked_ = false;      // the glyph under the resting pointer was picked
     bool boxSelect_ = false;    // B: a left drag in the view selects in a box instead of orbiting
     bool lassoSelect_ = false;  // L: ... in the drag's path
     std::vector<glm::vec2> lasso_;  // the path being drawn, view pixels

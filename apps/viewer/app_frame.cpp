@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "app.h"
+#include "vol/base/text.h"
 #include "vol/scene/overlay/plot_overlay.h"
 
 namespace vol::viewer {
@@ -176,12 +177,38 @@ void App::handleViewMouse(const Rect& view) {
     // A click without a drag picks the glyph under the mouse (seed 13.3.1).
     if (hovered && ImGui::IsMouseReleased(ImGuiMouseButton_Left) && io.MouseDragMaxDistanceSqr[0] < 16.0f)
         selectAt(io.MousePos.x - view.x0 + 0.5f, io.MousePos.y - view.y0 + 0.5f);
-    // The pointer resting on a glyph (not dragging): its tone, once per glyph entered (no picking while
-    // there is no tone to play).
-    if (hovered && !active && soundMapped() && (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f))
+    // The pointer on a glyph (not dragging): its tone, once per glyph entered, picked as it moves while a
+    // tone is mapped; and, once the pointer has rested kHoverRest seconds, its record's values beside it
+    // (one pick per rest, not one per frame).
+    const bool moving = io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f;
+    if (moving || !hovered || active) pointerRestSince_ = time_, restPicked_ = false;
+    if (hovered && !active && soundMapped() && moving)
         hoverAt(io.MousePos.x - view.x0 + 0.5f, io.MousePos.y - view.y0 + 0.5f);
     else if (!hovered)
         sound_.hover(std::nullopt);
+    if (hovered && !active && !restPicked_ && time_ - pointerRestSince_ >= kHoverRest) {
+        restPicked_ = true;
+        hoverAt(io.MousePos.x - view.x0 + 0.5f, io.MousePos.y - view.y0 + 0.5f);
+    }
+    if (hovered && !active && restPicked_ && sound_.hovered()) {
+        const std::string text = hoverText();
+        if (!text.empty()) ImGui::SetTooltip("%s", text.c_str());
+    }
+}
+
+std::string App::hoverText() const {
+    const std::optional<std::size_t> g = sound_.hovered();
+    if (!g || *g >= scene_.glyphs.size()) return "";
+    const std::size_t record = scene_.glyphs[*g].record;
+    if (record >= table_.rows()) return "";  // a cluster glyph stands for many: its account is a click away
+    std::string text = fmt::format("record {}", record);
+    constexpr std::size_t kShown = 16;  // a tooltip, not a table: the rest is a click away
+    for (std::size_t c = 0; c < table_.columnCount() && c < kShown; ++c) {
+        const Column& col = table_.column(c);
+        text += fmt::format("\n{} = {}", shownText(col.name, 60), col.isMissing(record) ? std::string("(missing)") : shownText(col.rawText(record), 60));
+    }
+    if (table_.columnCount() > kShown) text += fmt::format("\n... {} more columns (click for all)", table_.columnCount() - kShown);
+    return text;
 }
 
 Camera App::homeCamera() const {

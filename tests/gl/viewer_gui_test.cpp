@@ -625,6 +625,27 @@ TEST_F(ViewerGui, HelpOverlayListsKeysAndMouse) {
     EXPECT_FALSE(app.widget("help"));
 }
 
+// The pointer resting on a glyph shows its record's values beside it (after 0.3 s, one pick per rest),
+// with no tone mapped; nothing over the background.
+TEST_F(ViewerGui, ThePointerRestingOnAGlyphShowsItsValues) {
+    App& app = viewer_->app();
+    const std::optional<std::size_t> a = visibleGlyph(app);
+    ASSERT_TRUE(a);
+    EXPECT_EQ(run(fmt::format("hover-glyph {}\nwait 1\n", *a)), 0);
+    EXPECT_FALSE(app.hoveredGlyph()) << "not before the pointer has rested";
+    EXPECT_EQ(run(fmt::format("hover-glyph {}\nwait 12\n", *a)), 0);
+    ASSERT_EQ(app.hoveredGlyph(), a);
+    const std::size_t record = app.scene().glyphs[*a].record;
+    const std::string text = app.hoverText();
+    EXPECT_EQ(text.rfind(fmt::format("record {}\n", record), 0), 0u) << text;
+    const Column& trend = app.table().column(*app.table().find("Trend"));
+    EXPECT_NE(text.find("Trend = " + trend.rawText(record)), std::string::npos) << text;
+    EXPECT_NE(text.find("Kind = "), std::string::npos) << text;
+    EXPECT_EQ(app.voicesPlayed(), 0u) << "no tone is mapped";
+    EXPECT_EQ(run("click-view 5 5\nwait 12\n"), 0);
+    EXPECT_EQ(app.hoverText(), "") << "the background has no values";
+}
+
 TEST_F(ViewerGui, TonesOnHoverPickAndWhileFlying) {
     App& app = viewer_->app();
     EXPECT_NE(app.audioStatus().find("silent"), std::string::npos) << app.audioStatus();  // headless: no device
