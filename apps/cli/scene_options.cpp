@@ -302,13 +302,7 @@ CLI::Option* addExportRecordsOption(CLI::App& cmd, std::string& path) {
         ->check(nonEmpty("an output file name"));
 }
 
-void checkExportRecordsPath(const std::string& path) {
-    std::string ext = std::filesystem::path(path).extension().string();
-    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (ext != ".csv" && ext != ".tsv")
-        throw InputError(fmt::format("--export-records {}: expected a file name ending in .csv or .tsv", shownText(path, 256)));
-    checkOutputPath(path, "--export-records");
-}
+void checkExportRecordsPath(const std::string& path) { checkCsvOutputPath(path, "--export-records"); }
 
 std::vector<std::size_t> selectedRecords(const BuiltScene& b) {
     const std::size_t n = b.limit > 0 ? std::min(b.limit, b.table.rows()) : b.table.rows();

@@ -364,11 +364,8 @@ std::vector<std::size_t> App::selectedRecords() const {
 std::string App::exportSelection(const std::string& path) {
     const std::vector<std::size_t> rows = selectedRecords();
     if (rows.empty()) return "nothing is selected: find records, or select them with a box (B and a drag in the view)";
-    std::string ext = std::filesystem::path(path).extension().string();
-    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     try {
-        if (ext != ".csv" && ext != ".tsv") throw InputError(fmt::format("{}: expected a file name ending in .csv or .tsv", shownText(path, 256)));
-        checkOutputPath(path, "export");
+        checkCsvOutputPath(path, "export");
         writeCsvRows(path, table_, rows);
     } catch (const std::exception& e) {
         return e.what();

@@ -62,13 +62,16 @@ int LinkedViews::bars(const Table& table, std::size_t column) const {
     return c.kind == ColumnKind::Nominal ? static_cast<int>(std::max<std::size_t>(1, c.categories.size())) : kBins;
 }
 
+int LinkedViews::barOf(const Column& c, std::size_t column, std::size_t r) const {
+    return c.kind == ColumnKind::Nominal ? static_cast<int>(c.values[r]) : std::min(kBins - 1, static_cast<int>(values_[column][r] * kBins));
+}
+
 std::vector<std::size_t> LinkedViews::inBar(const Table& table, std::size_t column, int bar, std::span<const std::uint8_t> drawn) const {
     std::vector<std::size_t> rows;
     const Column& c = table.column(column);
     for (std::size_t r = 0; r < c.size(); ++r) {
         if (c.isMissing(r) || (!drawn.empty() && !drawn[r])) continue;
-        const int b = c.kind == ColumnKind::Nominal ? static_cast<int>(c.values[r])
-                                                    : std::min(kBins - 1, static_cast<int>(values_[column][r] * kBins));
+        const int b = barOf(c, column, r);
         if (b == bar) rows.push_back(r);
     }
     return rows;
@@ -177,7 +180,7 @@ void LinkedViews::drawHistogram(App& app, std::size_t column, std::span<const st
     std::vector<std::size_t> all(static_cast<std::size_t>(n), 0), chosen(all.size(), 0);
     for (std::size_t r = 0; r < col.size(); ++r) {
         if (col.isMissing(r) || !drawn_[r]) continue;
-        const int b = col.kind == ColumnKind::Nominal ? static_cast<int>(col.values[r]) : std::min(n - 1, static_cast<int>(values_[column][r] * n));
+        const int b = barOf(col, column, r);
         if (b < 0 || b >= n) continue;
         ++all[static_cast<std::size_t>(b)];
         if (!selected.empty() && selected[r]) ++chosen[static_cast<std::size_t>(b)];

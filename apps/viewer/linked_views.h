@@ -45,6 +45,9 @@ private:
     void drawScatter(App& app, std::span<const std::uint8_t> selected, WidgetMap& widgets);
     void drawHistogram(App& app, std::size_t column, std::span<const std::uint8_t> selected, WidgetMap& widgets);
 
+    /// The bar of a present value of row r of `column` (its category; else its bin of kBins).
+    int barOf(const Column& c, std::size_t column, std::size_t r) const;
+
     std::vector<std::uint8_t> drawn_;  // this frame's: per record, 1 where the 3D view draws it
 
     std::vector<std::vector<float>> values_;  // per column, per record, on [0, 1]; NaN missing

@@ -2,10 +2,14 @@
 
 #include <fmt/format.h>
 
+#include <cctype>
 #include <stdexcept>
 #include <string>
 
 #include "vol/base/atomic_file.h"
+#include "vol/base/error.h"
+#include "vol/base/output_path.h"
+#include "vol/base/text.h"
 
 namespace vol {
 
@@ -63,6 +67,14 @@ std::string formatCsvRows(const Table& table, std::span<const std::size_t> rows,
         appendRow(out, table, r, delimiter);
     }
     return out;
+}
+
+void checkCsvOutputPath(const std::filesystem::path& path, std::string_view flag) {
+    std::string ext = path.extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (ext != ".csv" && ext != ".tsv")
+        throw InputError(fmt::format("{}{}{}: expected a file name ending in .csv or .tsv", flag, flag.empty() ? "" : " ", shownText(path.string(), 256)));
+    checkOutputPath(path, flag);
 }
 
 void writeCsvRows(const std::filesystem::path& path, const Table& table, std::span<const std::size_t> rows) {
