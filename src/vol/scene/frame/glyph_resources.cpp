@@ -100,6 +100,13 @@ PackedPalette packPalette(const Palette& p, const std::array<float, 4>& params) 
     return out;
 }
 
+std::uint32_t texturedMaterials(const GlyphType& type) {
+    std::uint32_t mask = 0;
+    for (int m = 0; m <= kMaxMaterials; ++m)
+        if (type.textured(static_cast<std::uint8_t>(m))) mask |= 1u << m;
+    return mask;
+}
+
 Palette unpackPalette(const PackedPalette& packed) {
     Palette p{};
     for (int m = 1; m <= kMaxMaterials; ++m)
@@ -250,8 +257,7 @@ const GlyphTable& GlyphResources::table(const Scene& scene) {
         t.anySpecular = t.anySpecular || gi[Feature::Specular] > 0.0f;
         t.anyTexture = t.anyTexture || gi[Feature::Texture] > 0.0f;
     }
-    for (int m = 0; m <= kMaxMaterials; ++m)
-        if (type.textured(static_cast<std::uint8_t>(m))) t.texturedMask |= 1u << m;
+    t.texturedMask = texturedMaterials(type);
     table_ = std::move(t);
     return table_;
 }

@@ -37,6 +37,8 @@ using shading::channel;
 using shading::packRgba;
 PackedPalette packPalette(const Palette& palette, const std::array<float, 4>& params);
 Palette unpackPalette(const PackedPalette& packed);
+/// Bit m set where the texture feature modulates material m of the type.
+std::uint32_t texturedMaterials(const GlyphType& type);
 
 /// Where one glyph sits and what it is drawn from, compactly (24 bytes): the per-glyph data of a
 /// frame (DESIGN 10: no per-glyph heap objects).

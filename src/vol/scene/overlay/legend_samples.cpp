@@ -9,6 +9,7 @@
 
 #include "vol/mapping/mapping.h"
 #include "vol/scene/frame/impostor.h"
+#include "vol/scene/frame/impostor_compositor.h"
 #include "vol/scene/overlay/sprites.h"
 #include "vol/slicing/shading/shading.h"
 #include "vol/slicing/slice_plane.h"
@@ -93,36 +94,21 @@ std::vector<std::uint32_t> sampleGlyph(const Scene& scene, GlyphResources& res, 
     const int size = std::clamp(static_cast<int>(std::lround(2.0f * extent * perUnit)), 4, box);
     const Shading shading = p.slicing.shading;
     const Impostor im = makeImpostor(*ts.shading, dir, upHint, size, shading);
-    const Palette palette = samplePalette(type, gi, p.colours);
+    // Composited as the CPU renderer composites an impostor item, with the sample's own palette.
+    const PackedPalette palette = packPalette(samplePalette(type, gi, p.colours), paletteParamValues(gi.values));
     const int code = shadingCode(shading);
-    const float specular = sh::shadingSpecular(code, gi[Feature::Specular]);
-    const float texture = gi[Feature::Texture];
-    const std::array<float, 4> p4 = paletteParamValues(gi.values);
-    const glm::vec4 params(p4[0], p4[1], p4[2], p4[3]);  // palette texel 0, unrounded
+    const sh::ByteTable light = sh::lightTables(p.ambient)[static_cast<std::size_t>(code)], specular = sh::specularTable(p.specularExponent);
+    ImpostorCompositor compositor(palette, texturedMaterials(type), static_cast<int>(p.texturePattern), code, true, light, specular);
     std::vector<std::uint32_t> out(static_cast<std::size_t>(box) * box, 0u);
     const int off = (box - size) / 2;
     for (int y = 0; y < size; ++y)
         for (int x = 0; x < size; ++x) {
-            const ImpostorTexel& tex = im.texel(x, y);
             glm::vec4 dst(0.0f);
-            for (int s = 0; s < tex.segments; ++s) {
-                const auto u = static_cast<std::size_t>(s);
-                const Rgba& c = palette[tex.material[u]];
-                if (c.a <= 0.0f) continue;
-                const float alpha = sh::impostorSegmentAlpha(c.a, static_cast<float>(tex.thickness[u]), ImpostorTexel::kThicknessScale);
-                const auto k0 = static_cast<std::size_t>(sh::impostorShadingLow(c.a));
-                auto light = [&](std::uint8_t i) {
-                    const float fi = static_cast<float>(i);
-                    return sh::texelLight(code, p.ambient, fi, specular, sh::specularTerm(fi, p.specularExponent));
-                };
-                const float l = sh::impostorLight(light(tex.intensity[u][k0]), light(tex.intensity[u][k0 + 1]), sh::impostorShadingBlend(c.a));
-                const float k = texture > 0.0f && type.textured(tex.material[u]) ? sh::meanTextureFactor(texture, static_cast<int>(p.texturePattern)) : 1.0f;
-                const glm::vec3 lit = sh::litColour(glm::vec3(c.r, c.g, c.b) * k, sh::glyphLight(params, l)) * alpha;
+            compositor.composite(im.texel(x, y), [&](const glm::vec3& premultiplied, float alpha) {
                 const float w = 1.0f - dst.a;
-                dst += glm::vec4(lit * w, alpha * w);
-            }
-            auto q = [](float v) { return static_cast<std::uint32_t>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f); };
-            out[static_cast<std::size_t>(y + off) * box + (x + off)] = q(dst.r) | q(dst.g) << 8 | q(dst.b) << 16 | q(dst.a) << 24;
+                dst += glm::vec4(premultiplied * w, alpha * w);
+            });
+            out[static_cast<std::size_t>(y + off) * box + (x + off)] = sh::packRgba(dst.r, dst.g, dst.b, dst.a);
         }
     return out;
 }
