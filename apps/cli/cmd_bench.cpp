@@ -100,7 +100,9 @@ void benchSortLast(dist::Session& session, const std::vector<std::size_t>& count
                    "threads on rank 0's machine)\n{:>8} | {:>8} {:>8} {:>8} {:>8} | {:>8} {:>8} {:>8} | {:>9} {:>9}\n",
                    session.size(), dist::IceTCompositor::version(), rgba8 ? "8-bit" : "float", width, height, type.name(), bench::cpuName(), std::thread::hardware_concurrency(),
                    "N", "HD 1st s", "HD s", "draw s", "IceT s", "nav s", "draw s", "IceT s", "max MiB", "straddle");
-    SortLastRenderer renderer(session, nullptr, rgba8);
+    std::string why;
+    const std::unique_ptr<FrameBackend> cpu = makeBackend(kReferenceBackend, width, height, why);
+    SortLastRenderer renderer(session, *cpu, rgba8);
     for (std::size_t n : counts) {
         const Scene scene = bench::makeProtocolScene(type, n);
         GlyphResources resources(scene.prefs.resolution, scene.prefs.templateLevels);
@@ -280,7 +282,7 @@ void addBenchCommand(CLI::App& app) {
         if (!type) throw InputError(fmt::format("--glyph {}: unknown glyph type; glyph types: {}", o->glyph, glyphTypeNames()));
 #ifdef VOL_HAVE_MPI
         if (dist::Session* session = mpiSession()) {
-            if (o->backend != "all" && o->backend != "cpu")
+            if (o->backend != "all" && o->backend != kReferenceBackend)
                 throw InputError(fmt::format("--backend {}: under mpirun the bench draws sort-last with the CPU renderer; leave --backend out", o->backend));
             if (o->unshared || o->noLod) throw InputError("--unshared, --no-lod: single-process measurements; run the bench without mpirun for them");
             if (path != bench::Path::Overview || proj != Projection::Orthographic)
@@ -291,7 +293,7 @@ void addBenchCommand(CLI::App& app) {
         std::vector<std::string> chosen;  // in the registry's order
         for (const BackendEntry& e : backends())
             if (o->backend == "all" || o->backend == e.name) chosen.push_back(e.name);
-        requirePictureMemory(static_cast<double>(o->width) * o->height * kGlPictureBytes,
+        requirePictureMemory(static_cast<double>(o->width) * o->height * pictureBytesPerPixel(kAutoBackend),
                              fmt::format("a picture of {}x{} pixels", o->width, o->height));
         const bench::Options opts{.type = type, .width = o->width, .height = o->height, .frames = o->frames, .unshared = o->unshared, .lod = !o->noLod,
                                   .path = path, .projection = path == bench::Path::Fly ? Projection::Perspective : proj,

@@ -35,10 +35,6 @@
 #include "vol/dist/icet_compositor.h"
 #include "vol/dist/session.h"
 #endif
-#ifdef VOL_HAVE_GL
-#include "vol/render_gl/egl_context.h"
-#include "vol/render_gl/gl_renderer.h"
-#endif
 
 namespace vol::cli {
 
@@ -48,9 +44,11 @@ namespace {
 // `mpirun -np K volumetrics render`: sort-last across the ranks, rank 0 writes (DESIGN 12).
 void renderSortLast(dist::Session& session, const SceneOptions& options, const std::string& out, int orbit, const StereoSettings& pair,
                     const std::string& stereoName, const std::string& backend, bool gpuSlicing, const std::string& describe, bool rgba8) {
-#ifndef VOL_HAVE_GL
-    if (backend == "gl") throw InputError("--backend gl: this volumetrics was built without OpenGL (VOL_BUILD_GL=OFF)");
-#endif
+    if (backend != kAutoBackend && !findBackend(backend)) {
+        std::string why;
+        makeBackend(backend, options.width, options.height, why);
+        throw InputError(fmt::format("--backend {}: {}", backend, why));
+    }
     if (!describe.empty())
         throw InputError("--describe: under mpirun the glyphs are split among the ranks and no rank holds the whole frame; run without mpirun to describe it");
     std::optional<BuiltScene> built;
@@ -59,7 +57,7 @@ void renderSortLast(dist::Session& session, const SceneOptions& options, const s
         refuseUnmappedScales(*built, options);
         // each rank's float part and picture, and on rank 0 the composite's pictures
         const double pixels = static_cast<double>(options.width) * options.height;
-        requirePictureMemory(pixels * (kCpuPictureBytes - 4.0) + heldPictureBytes(pixels, pair.mode),
+        requirePictureMemory(pixels * (pictureBytesPerPixel(kReferenceBackend) - 4.0) + heldPictureBytes(pixels, pair.mode),
                              fmt::format("a picture of {}x{} pixels", options.width, options.height));
         if (session.root())
             for (int f = 0; f < orbit; ++f) checkOutputPath(framePath(out, f, orbit), "-o");
@@ -67,33 +65,31 @@ void renderSortLast(dist::Session& session, const SceneOptions& options, const s
     BuiltScene& b = *built;
     if (session.root()) reportRecords(b, "render");
     GlyphResources resources(b.scene.prefs.resolution, b.scene.prefs.templateLevels);
-    std::string drawnBy = "CPU renderer";
-#ifdef VOL_HAVE_GL
-    // Each rank its own context (on a cluster, its node's GPU); all ranks use OpenGL or none does.
-    std::unique_ptr<gl::EglContext> context;
-    std::unique_ptr<gl::Renderer> glRenderer;
-    if (backend != "cpu") {
+    // Each rank its own backend (on a cluster, its node's GPU); all ranks use the one asked for or the
+    // CPU renderer: auto takes another where every rank starts it (OpenGL, with its own context).
+    std::unique_ptr<FrameBackend> drawer;
+    if (backend != kReferenceBackend) {
         std::string why;
-        context = gl::EglContext::create(&why);
-        const bool everywhere = session.allOk(context != nullptr);
-        if (!everywhere && backend == "gl")
+        drawer = backend == kAutoBackend ? makeAutoBackend(options.width, options.height, gpuSlicing, why)
+                                         : makeBackend(backend, options.width, options.height, why);
+        if (drawer && drawer->name() == kReferenceBackend) drawer.reset();
+        const bool everywhere = session.allOk(drawer != nullptr);
+        if (!everywhere && backend != kAutoBackend)
             together([&] {
-                if (!context) throw std::runtime_error("--backend gl: no OpenGL 4.3 context: " + why);
+                if (!drawer) throw std::runtime_error(fmt::format("--backend {}: {}", backend, why));
             });
-        if (everywhere) {
-            glRenderer = std::make_unique<gl::Renderer>();
-            drawnBy = "gl: " + context->info().renderer;
-        } else {
-            context.reset();
-            if (session.root()) note("render: no OpenGL context on every rank; the ranks draw with the CPU renderer\n");
+        if (!everywhere) {
+            drawer.reset();
+            if (session.root()) note("render: the ranks could not all start a backend other than the CPU renderer; they draw with it\n");
         }
     }
-    SortLastRenderer renderer(session, glRenderer.get(), rgba8);
-    const bool gl = glRenderer != nullptr;  // --gpu-slicing is OpenGL's, as in one process
-#else
-    const bool gl = false;
-    SortLastRenderer renderer(session, nullptr, rgba8);
-#endif
+    if (!drawer) {
+        std::string why;
+        drawer = makeBackend(kReferenceBackend, options.width, options.height, why);
+    }
+    const std::string drawnBy = drawer->tag();
+    SortLastRenderer renderer(session, *drawer, rgba8);
+    const bool gl = drawer->slicesVolumes();  // --gpu-slicing asks for it, as in one process
     const bool stereo = pair.mode != StereoMode::Off;
     for (int f = 0; f < orbit; ++f) {
         const Camera cam = b.cameraAt(360.0f * static_cast<float>(f) / static_cast<float>(orbit), options.width, options.height);
@@ -134,7 +130,7 @@ void addRenderCommand(CLI::App& app) {
         SceneOptions scene;
         std::string out = "volumetrics.png";
         int orbit = 1;
-        std::string backend = "cpu";
+        std::string backend{kReferenceBackend};
         bool gpuSlicing = false;
         std::string describe;
         StereoFlags stereo;
@@ -148,8 +144,7 @@ void addRenderCommand(CLI::App& app) {
         ->capture_default_str()
         ->check(nonEmpty("an output file name"));
     cmd->add_option("--orbit", o->orbit, "Write K frames orbiting the data")->capture_default_str()->check(numberIn({1, 3600, true}));
-    cmd->add_option("--backend", o->backend, "cpu (the software reference), gl (OpenGL through headless EGL) or auto (gl when an EGL context can be made)")
-        ->capture_default_str()->check(oneOf({"cpu", "gl", "auto"}));
+    cmd->add_option("--backend", o->backend, backendHelp())->capture_default_str()->check(oneOf(backendChoices()));
     cmd->add_flag("--gpu-slicing", o->gpuSlicing, "OpenGL HD: sample the template volumes in the shader (hardware slicing) instead of uploading CPU slices");
     cmd->add_option("--describe", o->describe,
                     "Write FILE.json: what the picture shows (axes with their ticks' values, labels and pixels, legend entries, records "
@@ -160,7 +155,7 @@ void addRenderCommand(CLI::App& app) {
     cmd->callback([o, composite, exporting, cmd] {
         requireMpiFor(composite);
         refuseIgnoredSceneFlags(*cmd, o->scene, SceneUse::Picture);
-        if (o->gpuSlicing && o->backend == "cpu") throw InputError("--gpu-slicing: samples the volumes in OpenGL's shaders, and --backend is cpu; leave it out");
+        if (o->gpuSlicing && o->backend == kReferenceBackend) throw InputError("--gpu-slicing: samples the volumes in OpenGL's shaders, and --backend is cpu; leave it out");
         const StereoSettings pair = o->stereo.resolved();
         const bool stereo = pair.mode != StereoMode::Off;
         if (stereo && !o->describe.empty())
@@ -195,7 +190,7 @@ void addRenderCommand(CLI::App& app) {
             // Each view's target and picture, and a pair's composed picture, before any is made.
             // one view's target (and its picture) at a time, and the pictures held: the eyes' and the pair's
             const double pixels = static_cast<double>(o->scene.width) * o->scene.height;
-            const double perView = pixels * (o->backend == "cpu" ? kCpuPictureBytes : kGlPictureBytes);
+            const double perView = pixels * pictureBytesPerPixel(o->backend);
             requirePictureMemory(perView - pixels * 4.0 + heldPictureBytes(pixels, pair.mode),
                                  fmt::format("{} picture{} of {}x{} pixels", stereo ? "a stereo pair of" : "a", stereo ? "s" : "",
                                              o->scene.width, o->scene.height));
@@ -205,13 +200,13 @@ void addRenderCommand(CLI::App& app) {
         // --gpu-slicing, wherever a context starts), else the CPU renderer.
         std::unique_ptr<FrameBackend> drawer;
         std::string why;
-        if (o->backend == "auto") {
+        if (o->backend == kAutoBackend) {
             drawer = makeAutoBackend(o->scene.width, o->scene.height, o->gpuSlicing, why);
-            if (drawer && drawer->name() == "cpu" && !why.empty()) note("render: {}; using the CPU renderer\n", why);
-        } else if (o->backend == "gl" && !findBackend("gl")) {
-            throw InputError("--backend gl: this volumetrics was built without OpenGL (VOL_BUILD_GL=OFF)");
+            if (drawer && drawer->name() == kReferenceBackend && !why.empty()) note("render: {}; using the CPU renderer\n", why);
         } else {
             drawer = makeBackend(o->backend, o->scene.width, o->scene.height, why);
+            // a backend this build left out is the command's mistake, one that cannot start the environment's
+            if (!drawer && !findBackend(o->backend)) throw InputError(fmt::format("--backend {}: {}", o->backend, why));
         }
         // the environment, not the input: exit status 4
         if (!drawer) throw std::runtime_error(fmt::format("--backend {}: {}", o->backend, why));

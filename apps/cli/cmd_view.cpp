@@ -5,6 +5,7 @@
 
 #include "distributed.h"
 #include "scene_options.h"
+#include "vol/backend/backend.h"
 #include "viewer.h"
 #include "vol/base/error.h"
 #include "vol/base/output_path.h"
@@ -41,7 +42,7 @@ void addViewCommand(CLI::App& app) {
         if (shots->count() > 0) checkOutputDirectory(o->view.screenshotDir, "--screenshot-dir");
         BuiltScene b = buildScene(o->scene);  // checks the data, mapping and flags before any window opens
         // The 3D view's target and picture, the picture shown while the next is built, and the window's.
-        requirePictureMemory(static_cast<double>(o->scene.width) * o->scene.height * (kCpuPictureBytes + 3 * 4.0),
+        requirePictureMemory(static_cast<double>(o->scene.width) * o->scene.height * (pictureBytesPerPixel(kReferenceBackend) + 3 * 4.0),
                              fmt::format("a view of {}x{} pixels", o->scene.width, o->scene.height));
         viewer::ViewerOptions v = o->view;
         v.source = o->scene.source;

@@ -12,6 +12,7 @@
 
 #include "distributed.h"
 #include "scene_options.h"
+#include "vol/backend/backend.h"
 #include "vol/base/error.h"
 #include "vol/base/standard_streams.h"
 #include "vol/base/output_path.h"
@@ -102,7 +103,7 @@ WallInputs readWallInputs(const WallOptions& o, bool udp) {
             if (static_cast<int>(i % static_cast<std::size_t>(ranks)) != rank) continue;
             const double pixels = static_cast<double>(in.config.walls[i].width) * in.config.walls[i].height;
             held += heldPictureBytes(pixels, in.config.stereo.mode);
-            target = std::max(target, pixels * (kCpuPictureBytes - 4.0));
+            target = std::max(target, pixels * (pictureBytesPerPixel(kReferenceBackend) - 4.0));
             ++walls;
         }
         requirePictureMemory(held + target, fmt::format("the pictures of {} wall{}{}", walls, walls == 1 ? "" : "s",

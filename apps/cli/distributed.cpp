@@ -11,16 +11,14 @@
 #include <vector>
 #include <new>
 
+#include "vol/base/assert.h"
 #include "vol/base/error.h"
 #include "vol/base/text.h"
 #ifdef VOL_HAVE_MPI
 #include "vol/dist/icet_compositor.h"
 #include "vol/dist/session.h"
 #endif
-#ifdef VOL_HAVE_GL
-#include "vol/render_gl/gl_renderer.h"
-#include "vol/render_gl/render_target.h"
-#endif
+#include "vol/backend/backend.h"
 
 namespace vol::cli {
 
@@ -117,8 +115,8 @@ void requireMpiFor(const CLI::Option* option) {
 
 #ifdef VOL_HAVE_MPI
 
-SortLastRenderer::SortLastRenderer(dist::Session& session, gl::Renderer* gl, bool rgba8)
-    : session_(session), gl_(gl),
+SortLastRenderer::SortLastRenderer(dist::Session& session, FrameBackend& backend, bool rgba8)
+    : session_(session), backend_(backend),
       compositor_(std::make_unique<dist::IceTCompositor>(session, rgba8 ? dist::CompositeFormat::Rgba8 : dist::CompositeFormat::Float)) {}
 
 SortLastRenderer::~SortLastRenderer() = default;
@@ -138,16 +136,9 @@ RgbaImage SortLastRenderer::render(const Scene& scene, const Camera& camera, Gly
     const KdSplit& split = *split_;
     timing_.splitS = since(start);
     const auto drawStart = Clock::now();
-#ifdef VOL_HAVE_GL
-    if (gl_) {
-        buildPartFrame(frame_, scene, camera, resources, width, height, split, session_.rank(), options);
-        if (!glTarget_ || glTarget_->width() != width || glTarget_->height() != height) glTarget_ = std::make_unique<gl::RenderTarget>(width, height);
-        gl_->draw(frame_, glTarget_->viewport());
-        part_.width = width, part_.height = height;
-        glTarget_->readFloat(part_.pixels);
-    }
-#endif
-    if (!gl_) drawPart(scene, camera, resources, width, height, split, session_.rank(), options, part_);
+    buildPartFrame(frame_, scene, camera, resources, width, height, split, session_.rank(), options);
+    backend_.renderPremultiplied(frame_, part_);
+    VOL_ASSERT(part_.width == width && part_.height == height, "SortLastRenderer: the backend draws pictures of another size");
     timing_.drawS = since(drawStart);
     timing_.glyphs = split.members[static_cast<std::size_t>(session_.rank())].size();
     timing_.straddling = split.straddling;

@@ -17,10 +17,9 @@ namespace vol::dist {
 class Session;
 class IceTCompositor;
 }  // namespace vol::dist
-namespace vol::gl {
-class Renderer;
-class RenderTarget;
-}  // namespace vol::gl
+namespace vol {
+class FrameBackend;
+}  // namespace vol
 
 namespace vol::cli {
 
@@ -65,12 +64,13 @@ void requireMpiFor(const CLI::Option* option);
 
 #ifdef VOL_HAVE_MPI
 /// Sort-last rendering across the ranks: each frame splits the glyphs (scene/frame/kd_split.h), draws this
-/// rank's part (CPU renderer, or OpenGL when given one with its context current), composites with IceT
+/// rank's part with a backend of the registry (backend/backend.h: its renderPremultiplied), composites with IceT
 /// front to back to rank 0, which draws the overlay (CPU renderer).
 class SortLastRenderer {
 public:
-    /// rgba8: the parts travel as 8-bit RGBA (dist::CompositeFormat::Rgba8), else float.
-    SortLastRenderer(dist::Session& session, gl::Renderer* gl = nullptr, bool rgba8 = false);
+    /// backend: draws this rank's parts, at the pictures' size; rgba8: the parts travel as 8-bit RGBA
+    /// (dist::CompositeFormat::Rgba8), else float.
+    SortLastRenderer(dist::Session& session, FrameBackend& backend, bool rgba8 = false);
     ~SortLastRenderer();
 
     struct Timing {
@@ -85,10 +85,7 @@ public:
 
 private:
     dist::Session& session_;
-    gl::Renderer* gl_ = nullptr;
-#ifdef VOL_HAVE_GL
-    std::unique_ptr<gl::RenderTarget> glTarget_;
-#endif
+    FrameBackend& backend_;
     FrameList frame_;
     std::unique_ptr<dist::IceTCompositor> compositor_;
     CpuTarget part_, composite_;

@@ -20,11 +20,6 @@ namespace vol::cli {
 /// The largest image a command draws (64 megapixels).
 inline constexpr long long kMaxImagePixels = 64ll * 1024 * 1024;
 
-/// Memory a picture holds while it is drawn, per pixel (measured with /usr/bin/time on a 5000x5000
-/// render): the CPU renderer's float RGBA target and the 8-bit picture, about 20 bytes; OpenGL's
-/// framebuffer, its read-back and the picture, about 40 (Mesa).
-inline constexpr double kCpuPictureBytes = 20.0, kGlPictureBytes = 40.0;
-
 /// @throws InputError (--memory-budget) when `pictures` (what a command holds at once: eyes, walls,
 /// a composed pair), with what the process holds already, would pass the memory budget. Called before
 /// the first picture is allocated, once the data is in memory.

@@ -20,10 +20,11 @@ namespace vol::viewer {
 
 namespace {
 
-// The 3D view's backend: the CPU renderer or OpenGL as asked, else (auto) the CPU renderer where OpenGL
-// is a software rasterizer.
+// The 3D view's renderer: the CPU renderer (the registry's, its picture shown as a texture) or the
+// window's own OpenGL context (not the registry's gl backend, which makes a headless context of its
+// own) as asked, else (auto) the CPU renderer where OpenGL is a software rasterizer.
 bool drawsOnCpu(const ViewerOptions& options) {
-    return options.backend == "cpu" || (options.backend != "gl" && softwareRasterizer(gl::currentRenderer()));
+    return options.backend == kReferenceBackend || (options.backend == kAutoBackend && softwareRasterizer(gl::currentRenderer()));
 }
 
 }  // namespace

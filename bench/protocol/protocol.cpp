@@ -166,7 +166,7 @@ std::optional<Figures> Figures::fromJson(const std::string& line) {
     if (j.is_discarded() || !j.is_object() || !j.contains("n")) return std::nullopt;
     Figures f;
     f.n = j.value("n", std::size_t{0});
-    f.backend = j.value("backend", std::string("cpu"));
+    f.backend = j.value("backend", std::string(kReferenceBackend));
     f.glyphSize = j.value("glyph_size", 0.0f);
     f.hdFps = j.value("hd_fps", 0.0);
     f.navFps = j.value("nav_fps", 0.0);

@@ -40,6 +40,7 @@
 #include <string>
 #include <vector>
 
+#include "vol/backend/backend.h"
 #include "vol/glyphs/glyph_type.h"
 #include "vol/scene/camera/camera.h"
 #include "vol/scene/scene.h"
@@ -106,7 +107,7 @@ double percentile(std::vector<double> values, double p);
 
 struct Figures {
     std::size_t n = 0;
-    std::string backend = "cpu";  // the registry's name (backend/backend.h)
+    std::string backend{kReferenceBackend};  // the registry's name (backend/backend.h)
     float glyphSize = 0;
     double firstFrameS = 0, resliceS = 0, hdFps = 0, hdOrbitFps = 0, navFps = 0, peakMib = 0;
     double hdCpuMs = 0, navCpuMs = 0;

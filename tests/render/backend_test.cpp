@@ -32,6 +32,10 @@ public:
         draw(frame);
         return RgbaImage(w_, h_);
     }
+    void renderPremultiplied(const FrameList& frame, CpuTarget& out) override {
+        draw(frame);
+        out.resize(w_, h_);
+    }
 
 private:
     int w_, h_;
@@ -69,6 +73,36 @@ TEST(Backends, ABackendOfItsOwnPlugsInThroughTheRegistryAlone) {
     EXPECT_EQ(last.stacks, f.counts.stacks);
     EXPECT_EQ(last.impostors + last.stacks + last.volumes, f.items.size());
     EXPECT_GT(f.items.size(), 0u);
+}
+
+TEST(Backends, TheFlagTakesEveryRegisteredNameAndAuto) {
+    registerBackend({"count-choices", "a backend of a test", [](int, int, std::string&) -> std::unique_ptr<FrameBackend> { return nullptr; }, 64.0});
+    const std::vector<std::string> choices = backendChoices();
+    for (const BackendEntry& e : backends()) EXPECT_NE(std::find(choices.begin(), choices.end(), e.name), choices.end()) << e.name;
+    EXPECT_NE(std::find(choices.begin(), choices.end(), std::string(kAutoBackend)), choices.end());
+    EXPECT_NE(backendHelp().find("count-choices (a backend of a test)"), std::string::npos) << backendHelp();
+    // the memory estimate: a backend's own, the largest for auto, none for a name it does not know
+    EXPECT_EQ(pictureBytesPerPixel("count-choices"), 64.0);
+    EXPECT_GE(pictureBytesPerPixel(kAutoBackend), 64.0);
+    EXPECT_EQ(pictureBytesPerPixel("no-such-backend"), 0.0);
+}
+
+TEST(Backends, ThePremultipliedPictureIsTheTargetTheCpuRendererDraws) {
+    Scene s = test::twoSphereScene("diamond", 120);
+    GlyphResources res(s.prefs.resolution, s.prefs.templateLevels);
+    const FrameList f = buildFrameList(s, Camera{}, res, 160, 120);
+    std::string why;
+    const auto backend = makeBackend(kReferenceBackend, 160, 120, why);
+    ASSERT_NE(backend, nullptr) << why;
+    CpuTarget part(7, 3), reference(160, 120);  // of another size: resized, drawn over transparent black
+    std::fill(part.pixels.begin(), part.pixels.end(), glm::vec4(1.0f));
+    backend->renderPremultiplied(f, part);
+    draw(f, reference);
+    ASSERT_EQ(part.width, 160);
+    ASSERT_EQ(part.height, 120);
+    EXPECT_EQ(part.pixels, reference.pixels);
+    EXPECT_TRUE(std::any_of(part.pixels.begin(), part.pixels.end(), [](const glm::vec4& p) { return p.a > 0.0f && p.a < 1.0f; }))
+        << "a part keeps its coverage for compositing";
 }
 
 TEST(Backends, TheCpuBackendDrawsTheCpuRenderersPicture) {

@@ -11,9 +11,15 @@
 #include <vector>
 
 #include "vol/base/image.h"
+#include "vol/render_cpu/cpu_renderer.h"
 #include "vol/scene/frame/frame_list.h"
 
 namespace vol {
+
+/// The CPU renderer's name: the backend every build has, taken where no other starts.
+inline constexpr std::string_view kReferenceBackend = "cpu";
+/// The name that asks for makeAutoBackend().
+inline constexpr std::string_view kAutoBackend = "auto";
 
 class FrameBackend {
 public:
@@ -34,6 +40,9 @@ public:
     virtual void draw(const FrameList& frame) = 0;
     /// Draws a frame list and reads its picture back (8-bit RGBA, opaque).
     virtual RgbaImage render(const FrameList& frame) = 0;
+    /// Draws a frame list over transparent black and reads it back as premultiplied float RGBA (what
+    /// sort-last rendering composites); `out` is resized to the backend's size.
+    virtual void renderPremultiplied(const FrameList& frame, CpuTarget& out) = 0;
 };
 
 struct BackendEntry {
@@ -42,6 +51,11 @@ struct BackendEntry {
     /// A backend drawing width x height pictures; nullptr with `why` set where it cannot start here (no
     /// OpenGL context). @throws std::runtime_error on other failures
     std::function<std::unique_ptr<FrameBackend>(int width, int height, std::string& why)> make;
+    /// Memory per pixel of one picture it draws (its target and the picture read back), for the
+    /// estimate made before it starts (measured with /usr/bin/time on a 5000x5000 render: the CPU
+    /// renderer's float target and 8-bit picture, about 20 bytes; OpenGL's framebuffers, read-back and
+    /// picture, about 40 on Mesa).
+    double pictureBytesPerPixel = 20.0;
 };
 
 /// The backends this program has, built in ones first (a copy: another thread may register one meanwhile).
@@ -50,10 +64,18 @@ std::vector<BackendEntry> backends();
 const BackendEntry* findBackend(std::string_view name);
 /// "cpu, gl": the names, for messages.
 std::string backendNames();
+/// The names a --backend flag takes: every registered backend's, those this build left out (makeBackend
+/// says why), and kAutoBackend.
+std::vector<std::string> backendChoices();
+/// The --backend flag's help: every choice with its description.
+std::string backendHelp();
+/// pictureBytesPerPixel of a backend, of the largest for kAutoBackend; 0 for an unknown name.
+double pictureBytesPerPixel(std::string_view name);
 /// Adds a backend (a program's own, or a test's); a name given twice replaces the first.
 void registerBackend(BackendEntry entry);
 /// The backend of a name drawing width x height pictures; nullptr with `why` set when the name is
-/// unknown or the backend cannot start here.
+/// unknown (or names a backend this build left out: findBackend is then nullptr too) or the backend
+/// cannot start here.
 std::unique_ptr<FrameBackend> makeBackend(std::string_view name, int width, int height, std::string& why);
 /// `auto`: the first backend other than cpu that starts here and is not emulated (or, with
 /// `shaderSlicing`, the first that samples volumes in its shaders, emulated or not), else cpu; `why`

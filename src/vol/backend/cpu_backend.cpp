@@ -19,7 +19,7 @@ namespace {
 class CpuBackend final : public FrameBackend {
 public:
     CpuBackend(int w, int h) : target_(w, h), image_(w, h) {}
-    std::string_view name() const override { return "cpu"; }
+    std::string_view name() const override { return kReferenceBackend; }
     std::string title() const override { return "CPU renderer (" + processorName() + ")"; }
     std::string tag() const override { return "cpu"; }
     void draw(const FrameList& frame) override {
@@ -29,6 +29,10 @@ public:
     RgbaImage render(const FrameList& frame) override {
         draw(frame);
         return image_;
+    }
+    void renderPremultiplied(const FrameList& frame, CpuTarget& out) override {
+        out.resize(target_.width, target_.height);
+        vol::draw(frame, out);
     }
 
 private:
@@ -40,8 +44,9 @@ private:
 
 namespace detail {
 BackendEntry cpuBackendEntry() {
-    return {"cpu", "the CPU renderer (the deterministic reference)",
-            [](int w, int h, std::string&) -> std::unique_ptr<FrameBackend> { return std::make_unique<CpuBackend>(w, h); }};
+    return {std::string(kReferenceBackend), "the CPU renderer (the deterministic reference)",
+            [](int w, int h, std::string&) -> std::unique_ptr<FrameBackend> { return std::make_unique<CpuBackend>(w, h); },
+            20.0};  // the float target and the 8-bit picture
 }
 }  // namespace detail
 

@@ -25,11 +25,18 @@ public:
         glFinish();
     }
     RgbaImage render(const FrameList& frame) override { return gl::renderGl(*renderer_, frame); }
+    void renderPremultiplied(const FrameList& frame, CpuTarget& out) override {
+        if (!floatTarget_) floatTarget_ = std::make_unique<gl::RenderTarget>(target_->width(), target_->height(), gl::TargetFormat::Float32);
+        renderer_->draw(frame, floatTarget_->viewport());
+        out.width = floatTarget_->width(), out.height = floatTarget_->height();
+        floatTarget_->readFloat(out.pixels);
+    }
 
 private:
     std::unique_ptr<gl::EglContext> context_;
     std::unique_ptr<gl::Renderer> renderer_;
     std::unique_ptr<gl::RenderTarget> target_;
+    std::unique_ptr<gl::RenderTarget> floatTarget_;  // made when sort-last rendering first asks for a part
 };
 
 }  // namespace
@@ -43,7 +50,8 @@ BackendEntry glBackendEntry() {
                     return nullptr;
                 }
                 return std::make_unique<GlBackend>(std::move(context), w, h);
-            }};
+            },
+            40.0};  // the targets, 8-bit and float, and the pictures read back
 }
 }  // namespace detail
 
