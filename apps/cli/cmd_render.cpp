@@ -72,15 +72,15 @@ void renderSortLast(dist::Session& session, const SceneOptions& options, const s
         std::string why;
         drawer = backend == kAutoBackend ? makeAutoBackend(options.width, options.height, gpuSlicing, why)
                                          : makeBackend(backend, options.width, options.height, why);
-        if (drawer && drawer->name() == kReferenceBackend) drawer.reset();
-        const bool everywhere = session.allOk(drawer != nullptr);
+        if (drawer && drawer->name() == kReferenceBackend) drawer.reset();  // auto chose the CPU renderer
+        const bool everywhere = session.allOk(drawer != nullptr), nowhere = session.allOk(drawer == nullptr);
         if (!everywhere && backend != kAutoBackend)
             together([&] {
                 if (!drawer) throw std::runtime_error(fmt::format("--backend {}: {}", backend, why));
             });
         if (!everywhere) {
+            if (session.root() && !nowhere) note("render: {} did not start on every rank; the ranks draw with the CPU renderer\n", drawer ? drawer->tag() : "a backend");
             drawer.reset();
-            if (session.root()) note("render: the ranks could not all start a backend other than the CPU renderer; they draw with it\n");
         }
     }
     if (!drawer) {

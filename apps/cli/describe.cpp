@@ -61,7 +61,7 @@ nlohmann::ordered_json describeFrame(const FrameList& f, const BuiltScene& b, co
         if (e.kind == "highlight" || e.kind == "missing") {
             entry = {{"mark", e.kind}, {"text", e.dimension}, {"box", {e.x, e.y, e.width, e.height}}};
         } else {
-            entry = {{"feature", std::string(featureName(e.feature))}, {"dimension", e.dimension}, {"kind", e.kind},
+            entry = {{"feature", std::string(featureName(e.feature))}, {"dimension", e.dimension}, {"title", e.title}, {"scale", e.scale}, {"kind", e.kind},
                      {"box", {e.x, e.y, e.width, e.height}}, {"entries", ticks(e.ticks, timeColumn(b.table, e.dimension))}};
             if (e.hiddenCategories) entry["more_categories"] = e.hiddenCategories;
         }

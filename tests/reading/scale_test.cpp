@@ -8,6 +8,8 @@
 #include "vol/base/error.h"
 #include "vol/data/scale.h"
 #include "vol/data/time.h"
+#include "vol/glyphs/glyph_type.h"
+#include "vol/scene/overlay/guides.h"
 
 namespace vol {
 namespace {
@@ -151,6 +153,39 @@ TEST(ColumnTransform, ARangeWiderThanTheLargestDoubleKeepsEveryValue) {
     // a range on one sign only stays exact
     const Column small = test::numberColumn("s", {-3.0, -1.0});
     EXPECT_DOUBLE_EQ(ColumnTransform(small, {}).toUnit(-2.0), 0.5);
+}
+
+// The ends of a log or square-root scale come back as themselves (pow(10, log10(hi)) rounds past hi,
+// where toUnit has no t), and a legend on such a scale places every tick: the ramp's top end had no
+// position (drawn at the picture's left edge, `px: null` in --describe), and the middle sample of a
+// log scale of 1..901,540 was rounded to 0 at the linear span's precision.
+TEST(ColumnTransform, ALegendOnALogScalePlacesEveryTick) {
+    const Column pop = test::numberColumn("pop", {1.0, 37.5, 950.2, 901540.3000000009});
+    for (ScaleKind k : {ScaleKind::Log, ScaleKind::Sqrt, ScaleKind::Linear}) {
+        const ColumnTransform t(pop, {.kind = k});
+        EXPECT_EQ(t.fromUnit(1.0), 901540.3000000009);
+        EXPECT_EQ(t.fromUnit(0.0), 1.0);
+        EXPECT_EQ(t.toUnit(t.fromUnit(1.0)), 1.0);
+    }
+    const Table table("pop.csv", {test::numberColumn("a", {0, 1, 2, 3}), pop});
+    Mapping m(*findGlyphType("cross"));
+    m.bind(Feature::Colour1, {.kind = Binding::Kind::Dimension, .column = 1});
+    m.bind(Feature::Shape, {.kind = Binding::Kind::Dimension, .column = 1});
+    const std::vector<ColumnTransform> transforms{ColumnTransform(table.column(0), {}), ColumnTransform(pop, {.kind = ScaleKind::Log})};
+    const PlotGuides g = makeGuides(m, table, transforms);
+    ASSERT_EQ(g.legend.size(), 2u);
+    for (const LegendEntry& e : g.legend) {
+        ASSERT_GE(e.ticks.size(), 2u) << featureLabel(e.feature);
+        for (const Tick& k : e.ticks) {
+            EXPECT_TRUE(k.position >= 0.0f && k.position <= 1.0f) << featureLabel(e.feature) << " " << k.label << " at " << k.position;
+            EXPECT_GE(k.value, 1.0) << featureLabel(e.feature) << " " << k.label;
+        }
+        EXPECT_EQ(e.ticks.back().label, e.feature == Feature::Colour1 ? "901,540" : e.ticks.back().label);
+    }
+    const LegendEntry& shape = g.legend[0].feature == Feature::Shape ? g.legend[0] : g.legend[1];
+    ASSERT_EQ(shape.ticks.size(), 3u);
+    EXPECT_EQ(shape.ticks[1].label, "950");  // the geometric middle, 949.5, at two significant digits
+    EXPECT_EQ(legendTitle(shape), "shape: pop (log scale)");  // the scale named where the values are read
 }
 
 }  // namespace

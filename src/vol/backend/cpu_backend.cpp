@@ -44,7 +44,7 @@ private:
 
 namespace detail {
 BackendEntry cpuBackendEntry() {
-    return {std::string(kReferenceBackend), "the CPU renderer (the deterministic reference)",
+    return {std::string(kReferenceBackend), "the CPU renderer, the deterministic reference",
             [](int w, int h, std::string&) -> std::unique_ptr<FrameBackend> { return std::make_unique<CpuBackend>(w, h); },
             20.0};  // the float target and the 8-bit picture
 }

@@ -106,10 +106,11 @@ double ColumnTransform::fromUnit(double t) const {
     if (invert_) t = 1.0 - t;
     if (constant()) return lo_;
     const double f = (1.0 - t) * flo_ + t * fhi_;  // no width that could overflow
+    // in the range: pow(10, log10(hi)) may round past hi, where toUnit has no t
     switch (kind_) {
-        case ScaleKind::Linear: return f;
-        case ScaleKind::Log: return std::pow(10.0, f);
-        case ScaleKind::Sqrt: return f * f;
+        case ScaleKind::Linear: return std::clamp(f, lo_, hi_);
+        case ScaleKind::Log: return std::clamp(std::pow(10.0, f), lo_, hi_);
+        case ScaleKind::Sqrt: return std::clamp(f * f, lo_, hi_);
         case ScaleKind::Rank: {
             if (sorted_.empty()) return lo_;
             const double r = std::clamp(f, 0.0, static_cast<double>(sorted_.size() - 1));

@@ -43,7 +43,7 @@ private:
 
 namespace detail {
 BackendEntry glBackendEntry() {
-    return {"gl", "OpenGL 4.3 through EGL (headless)", [](int w, int h, std::string& why) -> std::unique_ptr<FrameBackend> {
+    return {"gl", "OpenGL 4.3 through headless EGL", [](int w, int h, std::string& why) -> std::unique_ptr<FrameBackend> {
                 auto context = gl::EglContext::create(&why);
                 if (!context) {
                     why = "no OpenGL 4.3 context: " + why;

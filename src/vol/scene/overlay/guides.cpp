@@ -17,6 +17,12 @@ std::string_view legendKindName(LegendKind kind) {
     return "?";
 }
 
+std::string legendTitle(const LegendEntry& e) {
+    std::string title = featureLabel(e.feature) + ": " + e.dimension;
+    if (e.scale != ScaleKind::Linear) title += fmt::format(" ({} scale)", scaleName(e.scale));
+    return title;
+}
+
 std::string featureLabel(Feature f) {
     std::string s(featureName(f));
     for (char& c : s)
@@ -65,8 +71,14 @@ std::vector<Tick> samples(const Column& column, const ColumnTransform& t, int co
         std::string label;
         if (column.kind == ColumnKind::Time) label = formatValue(column, v);
         else if (column.kind == ColumnKind::Ordinal) v = std::round(v), label = formatValue(column, v);
-        else {
-            if (i != 0 && i != count - 1) v = std::round(v / step) * step;
+        else if (i != 0 && i != count - 1) {
+            // a value between the ends at two significant digits: of the span on a linear scale, of
+            // itself on the others (the middle of a log scale of 1..900,000 is about 950, not 0)
+            const double own = v != 0.0 ? std::pow(10.0, std::floor(std::log10(std::abs(v))) - 1) : step;
+            const double k = t.kind() == ScaleKind::Linear ? step : own;
+            v = std::round(v / k) * k;
+            label = formatTickNumber(v, k);
+        } else {
             label = formatTickNumber(v, step);
         }
         out.push_back({v, label, static_cast<float>(t.toUnit(v))});

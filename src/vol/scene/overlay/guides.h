@@ -89,6 +89,8 @@ RecordAccount accountRecords(const InstanceReport& report, const Table& table, c
 
 /// "sand colour 1", "x", "transparency": a feature as a legend writes it.
 std::string featureLabel(Feature feature);
+/// A legend entry's title: "colour 1: Price", "colour 1: Population (log scale)".
+std::string legendTitle(const LegendEntry& entry);
 /// Whether a feature's legend shows sample glyphs (shape, size, pose, ...), not a ramp or tones.
 bool showsSamples(Feature feature);
 bool isColourFeature(Feature feature);

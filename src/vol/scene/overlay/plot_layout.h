@@ -32,6 +32,8 @@ struct PlacedAxis {
 struct PlacedLegend {
     Feature feature = Feature::Colour1;
     std::string dimension;
+    std::string title;       // as drawn (legendTitle: the feature, the dimension, a scale other than linear)
+    std::string scale;       // linear, log, sqrt, rank
     std::string kind;        // ramp, swatches, samples, tones
     int x = 0, y = 0, width = 0, height = 0;  // the entry's box
     std::vector<PlacedTick> ticks;

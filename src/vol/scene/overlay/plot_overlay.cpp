@@ -37,7 +37,7 @@ int legendWidth(const PlotGuides& g, const Font& font, const Metrics& m, int W) 
     const bool any = !g.legend.empty() || !g.records.highlight.empty() || g.records.marked > 0;
     if (!any) return 0;
     int w = 11 * m.text;
-    for (const LegendEntry& e : g.legend) w = std::max(w, font.width(featureLabel(e.feature) + ": " + e.dimension, m.text));
+    for (const LegendEntry& e : g.legend) w = std::max(w, font.width(legendTitle(e), m.text));
     return std::clamp(w, 11 * m.text, std::max(11 * m.text, W * 30 / 100));
 }
 
@@ -123,11 +123,13 @@ void drawLegend(FrameList& f, const Scene& scene, GlyphResources& res, const Plo
         pe.feature = e.feature;
         pe.dimension = e.dimension;
         pe.kind = std::string(legendKindName(e.legend));
+        pe.title = legendTitle(e);
+        pe.scale = std::string(scaleName(e.scale));
         pe.x = x0, pe.y = y, pe.width = legendW;
         const int needed = e.legend == LegendKind::Samples ? 3 * m.line + 3 * m.text : 3 * m.line;
         if (y + needed > bottom) break;  // no room: the rest is counted below
         ++shown;
-        drawText(L, font, fitText(font, featureLabel(e.feature) + ": " + e.dimension, m.text, legendW), m.text, x0, y, kText);
+        drawText(L, font, fitText(font, pe.title, m.text, legendW), m.text, x0, y, kText);
         y += m.line + 2;
         switch (e.legend) {
             case LegendKind::Ramp: {
