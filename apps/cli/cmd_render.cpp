@@ -380,6 +380,7 @@ void addPickCommand(CLI::App& app) {
     addExportRecordsOption(*cmd, o->exportPath);
     cmd->callback([o, record, cmd] {
         refuseIgnoredSceneFlags(*cmd, o->scene, SceneUse::Picture);
+        if (!o->scene.label.empty()) throw InputError("--label: labels glyphs in a picture, and pick writes none; leave it out");
         requireOneProcess("pick");
         if (record->count() > 0) return pickRecord(o->scene, o->record, o->json, o->sound, o->exportPath);
         if (o->at.empty()) throw InputError("pick: give --at PX,PY (a pixel) or --record N (a record)");

@@ -56,6 +56,7 @@ void addViewCommand(CLI::App& app) {
         v.highlight = std::move(b.highlighted);
         v.whereText = shownText(b.where, 48);
         v.highlightText = shownText(b.highlight, 48);
+        v.label = o->scene.label;
         if (!o->scene.cluster.empty()) {
             v.cluster = parseClusterSpec(o->scene.cluster);
             v.cluster->seed = o->scene.clusterSeed;

@@ -42,6 +42,7 @@ nlohmann::ordered_json describeFrame(const FrameList& f, const BuiltScene& b, co
     j["image"] = {{"file", image}, {"width", f.width}, {"height", f.height}};
     j["source"] = b.table.source();
     j["glyph"] = std::string(b.scene.type->name());
+    j["glyph_size"] = b.scene.prefs.glyphSize;
     nlohmann::ordered_json axes = nlohmann::ordered_json::array();
     for (const PlacedAxis& a : f.layout.axesPlaced) {
         axes.push_back({{"axis", std::string(featureName(a.feature))},
@@ -68,6 +69,14 @@ nlohmann::ordered_json describeFrame(const FrameList& f, const BuiltScene& b, co
         legend.push_back(entry);
     }
     j["legend"] = legend;
+    if (b.scene.guides && !b.scene.guides->labels.empty()) {
+        nlohmann::ordered_json labels = nlohmann::ordered_json::array();
+        for (const PlacedLabel& l : f.layout.labels) {
+            const std::uint32_t record = l.glyph < b.scene.glyphs.size() ? b.scene.glyphs[l.glyph].record : kNoRecord;
+            labels.push_back({{"record", record}, {"text", l.text}, {"px", point(l.px)}});
+        }
+        j["labels"] = {{"dimension", b.scene.guides->labelDimension}, {"drawn", labels}, {"left_out", f.layout.labelsLeftOut}};
+    }
     const InstanceReport& r = b.report;
     nlohmann::ordered_json notDrawn = nlohmann::ordered_json::object(), outside = nlohmann::ordered_json::object(),
                            drawnMissing = nlohmann::ordered_json::object();

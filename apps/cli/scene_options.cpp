@@ -1,6 +1,7 @@
 #include "scene_options.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "vol/base/error.h"
 #include "vol/base/output_path.h"
@@ -56,7 +57,10 @@ void addSceneOptions(CLI::App& cmd, SceneOptions& o) {
     cmd.add_option("--texture-pattern", o.texturePattern, "The texture feature's pattern: noise, stripes or dots")->group(g)->capture_default_str()
         ->check(oneOf({"noise", "stripes", "dots"}));
     cmd.add_option("--slab", o.prefs.slicing.slabSamples, "Samples per texel across each slab (1 = off)")->group(g)->capture_default_str()->check(numberIn({1, 64, true}));
-    cmd.add_option("--glyph-size", o.prefs.glyphSize, "Half-extent of a glyph of size 0.5, in units of the plot")->group(g)->capture_default_str()->check(numberIn(rules::kGlyphSize));
+    o.autoGlyphSize = true;  // until --glyph-size is given
+    cmd.add_option("--glyph-size", o.prefs.glyphSize, "Half-extent of a glyph of size 0.5, in units of the plot; without it 0.04 up to 1000 glyphs, "
+                   "0.04 (1000/N)^(1/3) for more, so that N glyphs fill as much of the plot as 1000 do")
+        ->group(g)->check(numberIn(rules::kGlyphSize))->each([&o](const std::string&) { o.autoGlyphSize = false; });
     cmd.add_option("--colour-map,--color-map", o.colourMode,
                    "auto (two hues per part on the seed's 2sphere columns X, Y, Z, W; viridis otherwise), hues or viridis (its low end "
                    "lifted to stay visible on black); a nominal dimension always picks categorical colours")
@@ -72,6 +76,8 @@ void addSceneOptions(CLI::App& cmd, SceneOptions& o) {
                    "A record missing a mapped value: skip (not drawn, counted), default (drawn at the feature's default, ringed) or "
                    "shelf (a missing position on a shelf just outside its axis)")
         ->group(r)->capture_default_str()->check(oneOf({"skip", "default", "shelf"}));
+    cmd.add_option("--label", o.label, "COLUMN: write its value beside each highlighted glyph (every glyph without --highlight; "
+                   "nearest first, none covering another)")->group(r);
     cmd.add_option("--scale", o.scales, "COLUMN=linear|log|sqrt|rank: the scale of a dimension (repeatable; names may hold spaces)")->group(r);
     cmd.add_option("--invert", o.inverted, "COLUMN: high values low (repeatable)")->group(r);
     cmd.add_option("--range", o.ranges, "COLUMN=LO,HI: the values mapped to the ends (dates on a time column); values outside are not drawn")
@@ -208,6 +214,7 @@ BuiltScene buildScene(const SceneOptions& o) {
     PhaseProgress progress(fmt::format("placing {} glyphs", drawn));
     Scene scene;
     scene.prefs = o.prefs;
+    if (o.autoGlyphSize) scene.prefs.glyphSize = defaultGlyphSize(drawn);
     if (o.noLod) scene.prefs.lod.impostorPixels = 0, scene.prefs.lod.nearSpacing = 0;
     scene.prefs.texturePattern = parseTexturePattern(o.texturePattern).value_or(TexturePattern::Noise);
     scene.prefs.slicing.shading = o.shading == "depth" ? Shading::DepthGrading : o.shading == "none" ? Shading::None : Shading::Lambert;
@@ -221,10 +228,16 @@ BuiltScene buildScene(const SceneOptions& o) {
     std::vector<std::uint8_t> keep, highlighted;
     if (!o.where.empty()) keep = RecordFilter::parse(o.where, table, "--where").evaluate(table);
     if (!o.highlight.empty()) highlighted = RecordFilter::parse(o.highlight, table, "--highlight").evaluate(table);
+    std::optional<std::size_t> label;
+    if (!o.label.empty()) {
+        label = table.find(o.label);
+        if (!label) throw InputError(fmt::format("--label {}: no column {} in {}; columns: {}", shownText(o.label), quotedText(o.label),
+                                                 shownText(table.source(), 256), shownText(fmt::format("{}", fmt::join(table.columnNames(), ", ")), 300)));
+    }
     PlotData plot = makePlotScene(scene, mapping, table,
                                   {.missing = *missing, .limit = o.limit, .scales = scales, .keep = keep, .highlight = highlighted,
                                    .highlightText = shownText(o.highlight, 48), .filterText = shownText(o.where, 48),
-                                   .cluster = cluster ? &*cluster : nullptr});
+                                   .cluster = cluster ? &*cluster : nullptr, .labelColumn = label});
     if (plot.report.total == 0) throw InputError(fmt::format("{}: no records to draw", table.source()));
     BuiltScene b{std::move(table), std::move(plot.normalized), std::move(mapping), std::move(scene), o.camera,
                  o.mode == "nav" ? RenderMode::Navigation : RenderMode::HighDetail};

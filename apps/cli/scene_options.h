@@ -33,6 +33,7 @@ struct SceneOptions {
     std::size_t limit = 0;  // first N records of a file; 0 = all
     MappingOptions mapping;
     ScenePreferences prefs;
+    bool autoGlyphSize = false;  // prefs.glyphSize from the number of glyphs (defaultGlyphSize): the CLI's choice until --glyph-size is given
     std::string shading = "lambert";
     std::string texturePattern = "noise";
     std::string colourMode = "auto";
@@ -50,6 +51,7 @@ struct SceneOptions {
     // Finding records (DESIGN 11)
     std::string where;                      // --where EXPR (data/filter.h): records not matching are not drawn; "" = all
     std::string highlight;                  // --highlight EXPR: matching records highlighted, the rest dimmed; "" = none
+    std::string label;                      // --label COLUMN: its values beside the highlighted glyphs (all without a highlight); "" = none
     // Cluster glyphs (scene/cluster/clusters.h)
     std::string cluster;                    // --cluster k-means:K[:DIMS] | COLUMN; "" = none
     std::uint64_t clusterSeed = 1;          // --cluster-seed

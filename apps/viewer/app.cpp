@@ -108,7 +108,8 @@ void App::rebuildInstances() {
     const std::span<const std::uint8_t> keep = perRecord(options_.keep), highlight = perRecord(options_.highlight);
     PlotOptions plot{.missing = options_.missing, .limit = generated ? 0 : applied_.records, .scales = scales, .keep = keep,
                      .highlight = highlight, .highlightText = options_.highlightText, .filterText = options_.whereText,
-                     .cluster = options_.cluster ? &*options_.cluster : nullptr};
+                     .cluster = options_.cluster ? &*options_.cluster : nullptr,
+                     .labelColumn = options_.label.empty() ? std::nullopt : table_.find(options_.label)};
     try {
         makePlotScene(scene_, applied_.mapping, table_, plot);
     } catch (const InputError& e) {

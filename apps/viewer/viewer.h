@@ -33,6 +33,7 @@ struct ViewerOptions {
     std::vector<std::uint8_t> highlight;      // --highlight: per record of `table`, 1 = highlighted, the rest dimmed; empty: none
     std::string whereText, highlightText;     // the expressions, for the account of records and the legend
     std::optional<ClusterSpec> cluster;       // --cluster: records grouped into cluster glyphs (scene/cluster/clusters.h)
+    std::string label;                        // --label: the column whose values label the highlighted (selected) glyphs; "" = none
     Camera camera;
     StereoSettings stereo;               // the 3D view as a stereo pair (scene/camera/stereo.h; the eyes in perspective)
     bool frameCamera = true;             // the home camera is `camera` framed to the 3D view (its zoom multiplies; scene/overlay/plot_overlay.h)

@@ -44,10 +44,7 @@ double peakRssMiB() {
 
 std::string cpuName() { return processorName(); }
 
-float protocolGlyphSize(std::size_t n) {
-    if (n <= 1000) return 0.04f;
-    return 0.04f * static_cast<float>(std::cbrt(1000.0 / static_cast<double>(n)));
-}
+float protocolGlyphSize(std::size_t n) { return defaultGlyphSize(n); }
 
 Scene makeProtocolScene(const GlyphType& type, std::size_t n) {
     const Table table = generateTwoSphere({.records = n, .seed = 1});

@@ -400,5 +400,62 @@ TEST(FindRecords, DescribeGivesTimeTicksAsDates) {
     EXPECT_TRUE(legendDates) << d["legend"].dump(2);
 }
 
+// --label COLUMN writes the column's value beside each highlighted glyph (every glyph without a
+// highlight): the labels --describe lists are those records' values, inside the picture, left of the
+// legend, none over another; the picture has more text than without them.
+TEST(FindRecords, LabelsNameTheHighlightedGlyphs) {
+    TempDir dir("labels");
+    const std::string data = dir.file("cars.csv", kCars);
+    auto labelsOf = [&](const std::vector<std::string>& extra) {
+        const CliResult r = runCli(with(with({"render"}, carScene(data)), with(extra, {"-o", dir / "l.png", "--describe", dir / "l.json"})));
+        EXPECT_EQ(r.exitCode, 0) << r.describe();
+        return nlohmann::json::parse(test::readFile(dir / "l.json"));
+    };
+    const char* makes[] = {"Alder", "Elkin", "Castell", "Alder", "Dunmore", "Elkin", "Alder", "Castell", "Elkin", "Dunmore"};
+    for (const bool highlight : {true, false}) {
+        const nlohmann::json d = labelsOf(highlight ? std::vector<std::string>{"--label", "Make", "--highlight", "Make == 'Elkin'"}
+                                                    : std::vector<std::string>{"--label", "Make"});
+        ASSERT_TRUE(d.contains("labels")) << d.dump(2);
+        const nlohmann::json& drawn = d["labels"]["drawn"];
+        EXPECT_EQ(d["labels"]["dimension"], "Make");
+        // record 7 misses its power (x) and is not drawn: 9 glyphs, 3 of them Elkin
+        EXPECT_EQ(drawn.size() + d["labels"]["left_out"].get<std::size_t>(), highlight ? 3u : 9u) << d["labels"].dump(2);
+        EXPECT_GE(drawn.size(), highlight ? 2u : 4u) << d["labels"].dump(2);  // most, where the glyphs bunch in a 320x240 picture
+        const double legendLeft = d["legend"][0]["box"][0].get<double>();
+        for (const nlohmann::json& l : drawn) {
+            const std::size_t record = l["record"];
+            ASSERT_LT(record, 10u);
+            EXPECT_EQ(l["text"], makes[record]);
+            if (highlight) EXPECT_EQ(l["text"], "Elkin");
+            const double x = l["px"][0], y = l["px"][1];
+            EXPECT_TRUE(x > 0 && x < legendLeft && y > 0 && y < 240) << l.dump();
+        }
+    }
+    const nlohmann::json none = labelsOf({});
+    EXPECT_FALSE(none.contains("labels"));
+    const CliResult bad = runCli(with(with({"render"}, carScene(data)), {"--label", "Colour", "-o", dir / "b.png"}));
+    expectInputError(bad, "--label Colour: no column \"Colour\"");
+    const CliResult pick = runCli(with(with({"pick"}, carScene(data)), {"--label", "Make", "--at", "10,10"}));
+    expectInputError(pick, "--label: labels glyphs in a picture, and pick writes none");
+}
+
+// A first picture of many records: glyphs shrink as 0.04 (1000/N)^(1/3) above 1000 (so 8000 glyphs fill
+// as much of the plot as 1000), unless --glyph-size says otherwise.
+TEST(FindRecords, TheDefaultGlyphSizeFollowsTheNumberOfGlyphs) {
+    TempDir dir("glyph-size");
+    auto sizeOf = [&](std::vector<std::string> args) {
+        args.insert(args.begin(), "render");
+        for (const std::string& a : std::vector<std::string>{"--width", "64", "--height", "48", "-o", dir / "s.png", "--describe", dir / "s.json"})
+            args.push_back(a);
+        const CliResult r = runCli(args);
+        EXPECT_EQ(r.exitCode, 0) << r.describe();
+        return nlohmann::json::parse(test::readFile(dir / "s.json"))["glyph_size"].get<double>();
+    };
+    EXPECT_NEAR(sizeOf({"-n", "400"}), 0.04, 1e-6);
+    EXPECT_NEAR(sizeOf({"-n", "8000"}), 0.02, 1e-6);
+    EXPECT_NEAR(sizeOf({"-n", "8000", "--glyph-size", "0.05"}), 0.05, 1e-6);
+    EXPECT_NEAR(sizeOf({"-n", "400", "--glyph-size", "0.04"}), 0.04, 1e-6);
+}
+
 }  // namespace
 }  // namespace vol

@@ -2,10 +2,12 @@
 // the account of records, text drawn with FreeType, and a camera that frames the plot clear of the legend.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <fmt/format.h>
 
 #include <algorithm>
 
 #include "reading_test_util.h"
+#include "vol/data/column_builder.h"
 #include "vol/render_cpu/cpu_renderer.h"
 #include "vol/scene/overlay/plot_overlay.h"
 #include "vol/scene/plot_scene.h"
@@ -271,6 +273,38 @@ TEST(PlotOverlay, HeadingLegendSamplesLean) {
                 differs(samples[1], samples[2]));
     EXPECT_GT(differs(samples[0], samples[1]), 20.0);
     EXPECT_GT(differs(samples[1], samples[2]), 20.0);
+}
+
+// A nominal colour lists up to 24 categories by name, in two columns beyond 12, before "N more"; each
+// swatch inside the legend's column and none on another (a 12-category legend showed 9 and "3 more").
+TEST(PlotOverlay, ALegendListsUpTo24CategoriesInColumns) {
+    for (int n : {12, 20, 24, 30}) {
+        ColumnBuilder x("x"), kind("Species");
+        for (int r = 0; r < 3 * n; ++r) {
+            x.addNumber(r);
+            kind.addText(fmt::format("Species {:02}", r % n));
+        }
+        Table table("s.csv", {std::move(x).finish(), std::move(kind).finish()});
+        Scene scene;
+        const std::vector<std::string> map{"x=x", "colour1=Species"};
+        makePlotScene(scene, applyAssignments(Mapping(*findGlyphType("cross")), table, map), table);
+        GlyphResources res(scene.prefs.resolution, scene.prefs.templateLevels);
+        const FrameList f = frameOf(scene, res, frameCamera(Camera{}, scene, kW, kH));
+        const auto it = std::find_if(f.layout.entries.begin(), f.layout.entries.end(), [](const PlacedLegend& e) { return e.kind == "swatches"; });
+        ASSERT_NE(it, f.layout.entries.end()) << n;
+        const std::size_t listed = std::min(n, 24) - (n > 24 ? 1 : 0);
+        EXPECT_EQ(it->ticks.size(), listed) << n;
+        EXPECT_EQ(it->hiddenCategories, static_cast<std::size_t>(n) - listed) << n;
+        for (std::size_t a = 0; a < it->ticks.size(); ++a) {
+            const PlacedTick& t = it->ticks[a];
+            EXPECT_EQ(t.label, fmt::format("Species {:02}", a)) << "in order, by name";
+            EXPECT_TRUE(t.px.x >= it->x && t.px.x <= it->x + it->width && t.px.y >= it->y && t.px.y <= it->y + it->height)
+                << n << ": " << t.label << " outside its entry";
+            for (std::size_t b = 0; b < a; ++b)
+                EXPECT_FALSE(std::abs(t.px.x - it->ticks[b].px.x) < 4 && std::abs(t.px.y - it->ticks[b].px.y) < 4) << t.label << " on " << it->ticks[b].label;
+        }
+        EXPECT_LE(it->y + it->height, kH) << n;
+    }
 }
 
 TEST(Text, FreeTypeRastersTextAndCutsItShort) {

@@ -50,6 +50,16 @@ PlotData makePlotScene(Scene& scene, const Mapping& mapping, const Table& table,
         guides->records.highlight = o.highlightText.empty() ? std::string("highlighted") : o.highlightText;
         guides->records.highlighted = highlighted;
     }
+    if (o.labelColumn && *o.labelColumn < table.columnCount()) {
+        const Column& c = table.column(*o.labelColumn);
+        guides->labelDimension = c.name;
+        guides->labels.assign(scene.glyphs.size(), std::string());
+        for (std::size_t g = 0; g < scene.glyphs.size(); ++g) {
+            const std::uint32_t r = scene.glyphs[g].record;
+            if (r >= c.size() || (!o.highlight.empty() && !(r < o.highlight.size() && o.highlight[r]))) continue;
+            guides->labels[g] = c.isMissing(r) ? std::string("(missing)") : c.rawText(r);
+        }
+    }
     if (o.missing == MissingMode::Shelf)
         for (auto& a : guides->axes)
             if (a && inst.report.missing[a->column] > 0) a->shelf = true;

@@ -6,6 +6,7 @@
 // their scenes with it.
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -28,6 +29,9 @@ struct PlotOptions {
     std::string highlightText;                // what the legend says the highlight is
     std::string filterText;                   // what the notes say the filter is
     const ClusterSpec* cluster = nullptr;     // group the records into cluster glyphs (scene/cluster/clusters.h); null: none
+    /// A column whose values label the highlighted glyphs (all of them without a highlight) in the
+    /// picture (--label); none: no labels.
+    std::optional<std::size_t> labelColumn;
 };
 
 /// What a plot scene was made from: the transforms and normalized values of the columns, and what

@@ -6,6 +6,11 @@
 
 namespace vol {
 
+float defaultGlyphSize(std::size_t glyphs) {
+    if (glyphs <= 1000) return 0.04f;
+    return 0.04f * static_cast<float>(std::cbrt(1000.0 / static_cast<double>(glyphs)));
+}
+
 std::string_view texturePatternName(TexturePattern p) {
     switch (p) {
         case TexturePattern::Noise: return "noise";

@@ -50,6 +50,10 @@ std::string_view texturePatternName(TexturePattern p);
 /// "noise", "stripes" or "dots"; nullopt otherwise.
 std::optional<TexturePattern> parseTexturePattern(std::string_view name);
 
+/// The glyph size a plot of N glyphs gets by default: 0.04 up to 1000, then 0.04 (1000 / N)^(1/3), so
+/// that N glyphs fill as much of the plot as 1000 do (the performance protocol's rule, DESIGN 8).
+float defaultGlyphSize(std::size_t glyphs);
+
 struct ScenePreferences {
     float glyphSize = 0.04f;     // half-extent of a glyph of size feature 0.5, in world units (unit cube)
     int resolution = 64;         // d: template volume resolution

@@ -72,6 +72,10 @@ struct PlotGuides {
     std::array<std::optional<AxisGuide>, 3> axes;  // x, y, z; empty where no dimension drives the position
     std::vector<LegendEntry> legend;               // in feature order
     RecordAccount records;
+    /// Text labels (--label COLUMN): per glyph, its record's value of the column, "" for none; empty
+    /// when no column labels the glyphs.
+    std::vector<std::string> labels;
+    std::string labelDimension;
 
     /// Sample-glyph images of the legend, made once per (feature, value, size, preferences) by the
     /// overlay (scene/overlay/plot_overlay.cpp) and kept here.

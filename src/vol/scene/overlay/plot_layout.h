@@ -40,10 +40,19 @@ struct PlacedLegend {
     std::size_t hiddenCategories = 0;  // swatches that did not fit ("… N more")
 };
 
+/// A glyph's text label (--label), where it was drawn.
+struct PlacedLabel {
+    std::size_t glyph = 0;
+    std::string text;
+    glm::vec2 px{0.0f};  // the text's centre
+};
+
 struct PlotLayout {
     bool axes = false, legend = false;  // whether each was drawn
     std::vector<PlacedAxis> axesPlaced;
     std::vector<PlacedLegend> entries;
+    std::vector<PlacedLabel> labels;    // drawn, nearest glyph first; a label that would cover another is left out
+    std::size_t labelsLeftOut = 0;      // glyphs with a label that was not drawn (no room, off the picture)
     std::vector<std::string> notes;     // lines of text under the plot (records not drawn, marks)
     int legendX = 0, legendWidth = 0;   // the legend's column (0 width: none)
     void clear() { *this = {}; }

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <optional>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
@@ -26,6 +27,10 @@ namespace sh = vol::shading;
 using namespace vol::plot;
 
 // ---- legend ----
+
+// A nominal colour's legend: at most this many categories by name (the rest counted), a column's worth
+// before a second column, whose names need at least this many text heights across.
+constexpr int kMaxSwatches = 24, kSwatchesPerColumn = 12, kMinSwatchColumn = 5;
 
 // The highlight's legend entry: its count first, so that a long expression cut to the legend's width
 // never takes the count with it ("432 records: Price > 4000 and ...").
@@ -166,26 +171,34 @@ void drawLegend(FrameList& f, const Scene& scene, GlyphResources& res, const Plo
                 break;
             }
             case LegendKind::Swatches: {
-                const int rows = std::max(1, std::min<int>(static_cast<int>(e.ticks.size()), (bottom - y - m.line) / m.line));
-                const int maxRows = std::min(rows, 10);
-                const bool cut = static_cast<int>(e.ticks.size()) > maxRows;
-                const int listed = cut ? maxRows - 1 : maxRows;
+                // Up to kMaxSwatches categories by name, in two columns when there are more than a
+                // column's worth or more than the rows left, before "N more"; column by column.
+                const int n = static_cast<int>(e.ticks.size());
+                const int fit = std::max(1, (bottom - y - m.line) / m.line);
+                const int columns = (n > kSwatchesPerColumn || n > fit) && legendW >= 2 * kMinSwatchColumn * m.text ? 2 : 1;
+                const int capacity = std::min(kMaxSwatches, fit * columns);
+                const bool cut = n > capacity;
+                const int listed = cut ? capacity - 1 : n;
+                const int rows = std::max(1, (listed + (cut ? 1 : 0) + columns - 1) / columns);
+                const int gap = m.text / 2, columnW = columns == 2 ? (legendW - gap) / 2 : legendW;
+                const int s = m.text - 2;
+                auto slot = [&](int i) { return std::pair{x0 + (i / rows) * (columnW + gap), y + (i % rows) * m.line}; };
                 for (int i = 0; i < listed; ++i) {
                     const Tick& t = e.ticks[static_cast<std::size_t>(i)];
+                    const auto [sx, sy] = slot(i);
                     const Rgb c = legend::rampColour(g, *scene.type, cs, e.feature, t.position);
-                    const int s = m.text - 2;
-                    L.addRect(x0, y + (m.line - s) / 2, s, s, {c.r, c.g, c.b, 1.0f});
-                    const std::string name = fitText(font, t.label, m.text, legendW - s - 4);
-                    drawText(L, font, name, m.text, x0 + s + 4, y, kDimText);
-                    pe.ticks.push_back({t.value, t.label, {static_cast<float>(x0) + 0.5f * s, static_cast<float>(y) + 0.5f * m.line},
-                                        {static_cast<float>(x0 + s + 4) + 0.5f * font.width(name, m.text), static_cast<float>(y) + 0.5f * m.line}});
-                    y += m.line;
+                    L.addRect(sx, sy + (m.line - s) / 2, s, s, {c.r, c.g, c.b, 1.0f});
+                    const std::string name = fitText(font, t.label, m.text, columnW - s - 4);
+                    drawText(L, font, name, m.text, sx + s + 4, sy, kDimText);
+                    pe.ticks.push_back({t.value, t.label, {static_cast<float>(sx) + 0.5f * s, static_cast<float>(sy) + 0.5f * m.line},
+                                        {static_cast<float>(sx + s + 4) + 0.5f * font.width(name, m.text), static_cast<float>(sy) + 0.5f * m.line}});
                 }
                 if (cut) {
                     pe.hiddenCategories = e.ticks.size() - static_cast<std::size_t>(listed);
-                    drawText(L, font, fmt::format("\u2026 {} more", pe.hiddenCategories), m.text, x0, y, kDimText);
-                    y += m.line;
+                    const auto [sx, sy] = slot(listed);
+                    drawText(L, font, fitText(font, fmt::format("\u2026 {} more", pe.hiddenCategories), m.text, columnW), m.text, sx, sy, kDimText);
                 }
+                y += rows * m.line;
                 break;
             }
             case LegendKind::Samples: {
@@ -269,6 +282,56 @@ void drawMarks(FrameList& f, const Scene& scene) {
     }
 }
 
+// Text labels beside the labelled glyphs (--label), nearest first, each clear of the labels before it,
+// of the legend's column and of the picture's edges; at most kMaxLabels.
+constexpr std::size_t kMaxLabels = 300;
+
+void drawLabels(FrameList& f, const Scene& scene, const Font& font, const Metrics& m) {
+    const std::vector<std::string>& labels = scene.guides->labels;
+    const Camera& cam = f.camera;
+    struct Candidate {
+        std::size_t glyph;
+        glm::vec3 s;
+        float r;
+    };
+    std::vector<Candidate> candidates;
+    std::size_t labelled = 0;
+    const std::size_t n = std::min(labels.size(), scene.glyphs.size());
+    for (std::size_t i = 0; i < n; ++i) {
+        if (labels[i].empty() || !(scene.glyphs[i].opacity > 0.0f)) continue;
+        ++labelled;
+        const Placement p = placeGlyph(scene.glyphs[i], scene.prefs);
+        const glm::vec3 s = cam.project(p.centre, f.width, f.height);
+        if (!(s.z > 0.0f) && cam.projection == Projection::Perspective) continue;
+        if (s.x < 0 || s.y < 0 || s.x > static_cast<float>(f.width) || s.y > static_cast<float>(f.height)) continue;
+        candidates.push_back({i, s, std::max(4.0f, 1.45f * p.halfSize * cam.pixelsPerUnit(s.z, f.height))});
+    }
+    std::stable_sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) { return a.s.z < b.s.z; });
+    const float right = static_cast<float>(f.layout.legendWidth > 0 ? f.layout.legendX - m.pad / 2 : f.width);
+    std::vector<Box> kept;
+    for (const Candidate& c : candidates) {
+        if (kept.size() >= kMaxLabels) break;
+        const Text t = measure(font, fitText(font, labels[c.glyph], m.text, 12 * m.text), m.text);
+        // right of the glyph, else left of it, above it or below it: the first place clear of the rest
+        const float w = 0.5f * static_cast<float>(t.width), h = 0.5f * static_cast<float>(t.height), d = c.r + 2.0f;
+        const glm::vec2 places[] = {{c.s.x + d + w, c.s.y}, {c.s.x - d - w, c.s.y}, {c.s.x, c.s.y - d - h}, {c.s.x, c.s.y + d + h}};
+        std::optional<Box> placed;
+        for (const glm::vec2& at : places) {
+            const Box b = boxAt(at, t);
+            if (b.x0 < 0 || b.y0 < 0 || b.x1 > right || b.y1 > static_cast<float>(f.height)) continue;
+            if (std::any_of(kept.begin(), kept.end(), [&](const Box& k) { return k.overlaps(b, 1.0f); })) continue;
+            placed = b;
+            break;
+        }
+        if (!placed) continue;
+        const Box b = *placed;
+        kept.push_back(b);
+        drawText(f.sprites, font, t.text, m.text, static_cast<int>(b.x0), static_cast<int>(b.y0), kText);
+        f.layout.labels.push_back({c.glyph, t.text, {0.5f * (b.x0 + b.x1), 0.5f * (b.y0 + b.y1)}});
+    }
+    f.layout.labelsLeftOut = labelled - f.layout.labels.size();
+}
+
 // The plain overlay of a scene without guides: the grid, the X, Y, Z axes and their stroked letters.
 void plainOverlay(FrameList& f) {
     f.lines = gridAndAxes();
@@ -342,6 +405,7 @@ void buildOverlay(FrameList& f, const Scene& scene, GlyphResources& res) {
             y += m.line;
         }
     }
+    if (!g.labels.empty()) drawLabels(f, scene, font, m);
     f.sprites.finish();
 }
 
