@@ -7,6 +7,8 @@ option(VOL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer"
 option(VOL_FUZZ "Build the libFuzzer targets under fuzz/ (clang; preset fuzz)" OFF)
 option(VOL_BUILD_GL "Build the OpenGL renderer (libepoxy, EGL) and the render --backend gl" ON)
 option(VOL_WITH_MPI "Distributed rendering (sort-last with IceT, walls on MPI ranks): on when OpenMPI and IceT are found" ON)
+option(VOL_WITH_CAIRO "SVG and PDF pictures through Cairo (libcairo2-dev): on when found" ON)
+option(VOL_WITH_LIBAV "MP4 films through libavcodec, libavformat and libswscale (libavcodec-dev, libavformat-dev, libswscale-dev): on when found" ON)
 option(VOL_BUILD_VIEWER "Build the interactive viewer, volumetrics view (GLFW, Dear ImGui); needs VOL_BUILD_GL" ON)
 include(CMakeDependentOption)
 option(VOL_IMAGE_TESTS "Build the image and performance-shaped tests (pictures against references and the renderers against each other); the sanitizer build leaves them out and keeps every test that feeds input" ON)

@@ -1,5 +1,5 @@
 add_executable(volumetrics main.cpp options.cpp scene_options.cpp cmd_info.cpp cmd_generate.cpp cmd_volume.cpp cmd_render.cpp cmd_bench.cpp cmd_wall.cpp describe.cpp distributed.cpp)
-target_link_libraries(volumetrics PRIVATE vol_large_allocations vol_render_cpu vol_backend vol_bench_protocol vol_audio vol_io CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(volumetrics PRIVATE vol_large_allocations vol_render_cpu vol_backend vol_bench_protocol vol_audio vol_io vol_export CLI11::CLI11 nlohmann_json::nlohmann_json
                                           vol_warnings)
 if(TARGET vol_render_gl)
   target_link_libraries(volumetrics PRIVATE vol_render_gl)

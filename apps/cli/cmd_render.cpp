@@ -25,6 +25,7 @@
 #include "vol/base/progress.h"
 #include "vol/base/text.h"
 #include "vol/backend/backend.h"
+#include "vol/export/picture_output.h"
 #include "vol/io/png.h"
 #include "vol/scene/camera/stereo.h"
 #include "vol/render_cpu/cpu_renderer.h"
@@ -140,14 +141,19 @@ void addRenderCommand(CLI::App& app) {
         StereoFlags stereo;
         std::string composite = "float";
         std::string exportPath;
+        int fps = 30;
     };
     auto o = std::make_shared<Options>();
-    CLI::App* cmd = app.add_subcommand("render", "Render the scene headless to PNG (CPU software renderer or OpenGL)");
+    CLI::App* cmd = app.add_subcommand("render", "Render the scene headless to a picture (PNG, SVG, PDF) or a film (MP4), on the CPU or with OpenGL");
     addSceneOptions(*cmd, o->scene);
-    cmd->add_option("-o,--out", o->out, "Output PNG (with --orbit K: NAME_000.png ..., numbered to sort in frame order)")
+    cmd->add_option("-o,--out", o->out,
+                    "Output picture; the extension chooses the format: .png, .svg or .pdf (axes, ticks, titles and legend as vector lines and "
+                    "text over the glyphs as an image), .mp4 (a film: with --orbit K, K frames; H.264 where FFmpeg has libx264). With --orbit K "
+                    "and a picture: NAME_000.png ..., numbered to sort in frame order")
         ->capture_default_str()
         ->check(nonEmpty("an output file name"));
     cmd->add_option("--orbit", o->orbit, "Write K frames orbiting the data")->capture_default_str()->check(numberIn({1, 3600, true}));
+    CLI::Option* fps = cmd->add_option("--fps", o->fps, "Frames a second of an .mp4 film")->capture_default_str()->check(numberIn({1, 240, true}));
     cmd->add_option("--backend", o->backend, "cpu (the software reference), gl (OpenGL through headless EGL) or auto (gl when an EGL context can be made)")
         ->capture_default_str()->check(oneOf({"cpu", "gl", "auto"}));
     cmd->add_flag("--gpu-slicing", o->gpuSlicing, "OpenGL HD: sample the template volumes in the shader (hardware slicing) instead of uploading CPU slices");
@@ -157,12 +163,19 @@ void addRenderCommand(CLI::App& app) {
     addStereoOptions(*cmd, o->stereo);
     CLI::Option* composite = addCompositeOption(*cmd, o->composite);
     CLI::Option* exporting = addExportRecordsOption(*cmd, o->exportPath);
-    cmd->callback([o, composite, exporting, cmd] {
+    cmd->callback([o, composite, exporting, fps, cmd] {
         requireMpiFor(composite);
+        // the format -o names (refused below, once the inputs are open, when it names none render writes)
+        const std::optional<PictureFormat> named = formatNamed(o->out);
+        if (fps->count() > 0 && named && !isFilm(*named))
+            throw InputError(fmt::format("--fps: the frame rate of a film, and -o {} is a {} picture; leave --fps out or name an .mp4", shownText(o->out, 256),
+                                         formatName(*named)));
         refuseIgnoredSceneFlags(*cmd, o->scene, SceneUse::Picture);
         if (o->gpuSlicing && o->backend == "cpu") throw InputError("--gpu-slicing: samples the volumes in OpenGL's shaders, and --backend is cpu; leave it out");
         const StereoSettings pair = o->stereo.resolved();
         const bool stereo = pair.mode != StereoMode::Off;
+        if (stereo && named && isVector(*named))
+            throw InputError(fmt::format("--stereo: a pair of views is written as PNG or MP4, and -o {} says {}", shownText(o->out, 256), formatName(*named)));
         if (stereo && !o->describe.empty())
             throw InputError("--describe describes one view and --stereo draws two: leave one of them out");
         if (stereo) o->scene.perspective = true;  // an orthographic view has no parallax
@@ -178,6 +191,9 @@ void addRenderCommand(CLI::App& app) {
                 throw InputError(fmt::format("--describe {}: the same file as --out", o->describe));
         }
         if (exporting->count() > 0 && mpiSize() > 1) throw InputError("--export-records: writes the records in one process; run it without mpirun");
+        if (mpiSize() > 1 && named != PictureFormat::Png)
+            throw InputError(fmt::format("-o {}: under mpirun, render writes PNG pictures; run it without mpirun for {}", shownText(o->out, 256),
+                                         named ? formatName(*named) : "others"));
 #ifdef VOL_HAVE_MPI
         if (dist::Session* session = mpiSession()) return renderSortLast(*session, o->scene, o->out, o->orbit, pair, o->stereo.mode,
                                                                          o->backend, o->gpuSlicing, o->describe, o->composite == "rgba8");
@@ -185,8 +201,11 @@ void addRenderCommand(CLI::App& app) {
         BuiltScene b = buildScene(o->scene);  // every input is checked before EGL starts
         refuseUnmappedScales(b, o->scene);
         // Every output is checked once the inputs are open: none may replace an input or a non-file.
-        for (int f = 0; f < o->orbit; ++f) checkOutputPath(framePath(o->out, f, o->orbit), "-o");
-        checkOutputFormat(o->out, "-o", ".png", "render writes PNG pictures");
+        const bool film = named && isFilm(*named);
+        for (int f = 0; f < (film ? 1 : o->orbit); ++f)
+            checkOutputPath(film ? std::filesystem::path(o->out) : framePath(o->out, f, o->orbit, named ? formatExtension(*named) : ".png"), "-o");
+        const PictureFormat format = pictureFormatOf(o->out, "-o");
+        PictureOutput output(o->out, format, o->orbit, o->fps);
         for (int f = 0; f < o->orbit && !o->describe.empty(); ++f) checkOutputPath(framePath(o->describe, f, o->orbit, ".json"), "--describe");
         if (!o->exportPath.empty()) checkExportRecordsPath(o->exportPath);
         reportRecords(b, "render");
@@ -216,6 +235,7 @@ void addRenderCommand(CLI::App& app) {
         // the environment, not the input: exit status 4
         if (!drawer) throw std::runtime_error(fmt::format("--backend {}: {}", o->backend, why));
         FrameList frame;
+        std::optional<VectorOverlay> overlay;  // SVG, PDF: the frame's overlay, drawn as vectors over its glyph layer
         for (int f = 0; f < o->orbit; ++f) {
             const Camera cam = b.cameraAt(360.0f * static_cast<float>(f) / static_cast<float>(o->orbit), o->scene.width, o->scene.height);
             openClusters(b.scene, cam, o->scene.width, o->scene.height);  // cluster glyphs open as the camera nears them
@@ -226,26 +246,31 @@ void addRenderCommand(CLI::App& app) {
                 auto onProgress = [&progress](std::size_t d, std::size_t t) { progress(d, t); };
                 const FrameOptions fo{.mode = b.mode, .volumeSlicing = o->gpuSlicing && drawer->slicesVolumes(), .grid = true, .progress = onProgress};
                 buildFrameList(frame, b.scene, view, resources, o->scene.width, o->scene.height, fo);
-                return drawer->render(frame);
+                if (!output.vector()) return drawer->render(frame);
+                overlay = takeOverlay(frame);
+                return drawer->renderLayer(frame);
             };
             const std::string backend = drawer->tag();
             const FrameList* drawn = &frame;
             // the phase of each picture ends before anything else is printed
             const RgbaImage img = stereo ? composeStereo(renderView(stereoEye(cam, -1, pair)), renderView(stereoEye(cam, +1, pair)), pair.mode)
                                          : renderView(cam);
-            const std::string path = framePath(o->out, f, o->orbit).string();
+            const std::string path = output.pathOf(f).string();
             {
-                PhaseProgress writing(fmt::format("writing {}", path));
-                writePng(path, img);
+                PhaseProgress writing(isFilm(format) ? fmt::format("encoding frame {} of {} into {}", f + 1, o->orbit, path) : fmt::format("writing {}", path));
+                if (overlay) output.addVector(f, img, *overlay);
+                else output.add(f, img);
             }
             if (!o->describe.empty()) {
                 const std::string json = framePath(o->describe, f, o->orbit, ".json").string();
                 const std::string text = describeFrame(*drawn, b, path).dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
                 writeBytesAtomically(json, std::span<const char>(text.data(), text.size()));
             }
-            note("wrote {} ({} {} glyphs, {}x{}, {}, {}{})\n", shownText(path, 256), b.scene.glyphs.size(), b.scene.type->name(),
-                       img.width, img.height, b.mode == RenderMode::Navigation ? "navigation" : "HD", backend,
-                       stereo ? fmt::format(", stereo {}", o->stereo.mode) : std::string());
+            if (isFilm(format) && f + 1 < o->orbit) continue;
+            if (isFilm(format)) output.finish();
+            note("wrote {} ({}{} {} glyphs, {}x{}, {}, {}{})\n", shownText(path, 256), isFilm(format) ? output.filmDetails() + "; " : "",
+                 b.scene.glyphs.size(), b.scene.type->name(), img.width, img.height, b.mode == RenderMode::Navigation ? "navigation" : "HD", backend,
+                 stereo ? fmt::format(", stereo {}", o->stereo.mode) : std::string());
         }
     });
 }

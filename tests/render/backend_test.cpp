@@ -32,6 +32,7 @@ public:
         draw(frame);
         return RgbaImage(w_, h_);
     }
+    RgbaImage renderLayer(const FrameList& frame) override { return render(frame); }
 
 private:
     int w_, h_;

@@ -141,21 +141,29 @@ TEST(InputPolicy, ReadingAClosedWalDatabaseAddsNoFilesBesideIt) {
     EXPECT_EQ(test::readFile(db), before);
 }
 
-// A picture is written under a name that says PNG (or none): -o picture.svg wrote PNG bytes under it.
+// The extension chooses the format (PNG, SVG, PDF, MP4): -o picture.svg wrote PNG bytes under it. A
+// name without an extension, or with one render cannot write, is refused, and nothing is written.
 TEST(OutputPolicy, APictureNamedForAnotherFormatIsRefused) {
     TempDir dir("format");
-    for (const char* name : {"picture.svg", "picture.pdf", "film.mp4", "p.jpg"}) {
+    for (const char* name : {"p.jpg", "picture.tiff", "plain", "p.png.txt"}) {
         SCOPED_TRACE(name);
         const CliResult r = runCli({"render", "-n", "5", "-o", dir / name, "--width", "40", "--height", "30", "-d", "8"});
-        expectInputError(r, "render writes PNG pictures; expected a name ending in .png");
-        EXPECT_FALSE(std::filesystem::exists(dir / name));
+        expectInputError(r, "render writes PNG, SVG and PDF pictures and MP4 films; expected a name ending in .png, .svg, .pdf or .mp4");
+        EXPECT_NE(r.err.find("-o " + (dir / name)), std::string::npos) << r.describe();
+        EXPECT_TRUE(test::filesIn(dir.path()).empty()) << name;
     }
-    const CliResult svg = runCli({"render", "-n", "5", "-o", dir / "picture.svg", "--width", "40", "--height", "30", "-d", "8"});
-    EXPECT_NE(svg.err.find(": the name says SVG, and render writes PNG pictures"), std::string::npos) << svg.describe();
-    for (const char* name : {"upper.PNG", "plain"}) {
-        const CliResult ok = runCli({"render", "-n", "5", "-o", dir / name, "--width", "40", "--height", "30", "-d", "8"});
-        EXPECT_EQ(ok.exitCode, 0) << name << "\n" << ok.describe();
-        EXPECT_EQ(test::readFile(dir / name).substr(1, 3), "PNG") << name;
+    const CliResult jpg = runCli({"render", "-n", "5", "-o", dir / "p.jpg", "--width", "40", "--height", "30", "-d", "8"});
+    EXPECT_NE(jpg.err.find(": the name says JPG, and render writes"), std::string::npos) << jpg.describe();
+    const CliResult bare = runCli({"render", "-n", "5", "-o", dir / "plain", "--width", "40", "--height", "30", "-d", "8"});
+    EXPECT_NE(bare.err.find(": the name has no extension, and render writes"), std::string::npos) << bare.describe();
+    struct Case {
+        const char* name;
+        std::string magic;  // the file's first bytes
+    };
+    for (const Case& c : {Case{"upper.PNG", "\x89PNG"}, Case{"upper.SVG", "<?xml"}, Case{"upper.Pdf", "%PDF"}}) {
+        const CliResult ok = runCli({"render", "-n", "5", "-o", dir / c.name, "--width", "40", "--height", "30", "-d", "8"});
+        EXPECT_EQ(ok.exitCode, 0) << c.name << "\n" << ok.describe();
+        EXPECT_EQ(test::readFile(dir / c.name).substr(0, c.magic.size()), c.magic) << c.name;
     }
 }
 
@@ -202,7 +210,7 @@ TEST(OutputPolicy, OrbitFramesAreSafeAndSortInFrameOrder) {
     TempDir dir("orbit");
     // 1001 frames need four digits; names must sort as the frames run (0999 before 1000)
     std::filesystem::create_directory(dir / "out.d");
-    const CliResult r = runCli({"render", "-n", "3", "-o", dir / "out.d/frame", "--orbit", "1001", "--width", "8", "--height", "8",
+    const CliResult r = runCli({"render", "-n", "3", "-o", dir / "out.d/frame.png", "--orbit", "1001", "--width", "8", "--height", "8",
                                 "-d", "8", "--planes", "1", "--texture", "4", "--no-grid"},
                                240.0);
     ASSERT_EQ(r.exitCode, 0) << r.describe();

@@ -34,6 +34,9 @@ public:
     virtual void draw(const FrameList& frame) = 0;
     /// Draws a frame list and reads its picture back (8-bit RGBA, opaque).
     virtual RgbaImage render(const FrameList& frame) = 0;
+    /// The same as drawn over a transparent target: premultiplied 8-bit RGBA, alpha kept (the glyph
+    /// layer of a vector picture, export/vector_picture.h, which puts the lines under it).
+    virtual RgbaImage renderLayer(const FrameList& frame) = 0;
 };
 
 struct BackendEntry {

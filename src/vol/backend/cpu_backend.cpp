@@ -30,6 +30,11 @@ public:
         draw(frame);
         return image_;
     }
+    RgbaImage renderLayer(const FrameList& frame) override {
+        target_.clear();
+        vol::draw(frame, target_, image_, false);
+        return image_;
+    }
 
 private:
     CpuTarget target_;  // made first: a frame list built after it counts it as held (its memory estimates)

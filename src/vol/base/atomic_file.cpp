@@ -27,42 +27,46 @@ mode_t newFileMode() {
 }
 }  // namespace
 
-void writeFileAtomically(const std::filesystem::path& requested,
-                         const std::function<void(const std::filesystem::path& tmpPath)>& write) {
+AtomicFile::AtomicFile(const std::filesystem::path& requested) {
     checkOutputPath(requested);
     // Through a symbolic link to its target, beside which the temporary is made (same file system).
-    const std::filesystem::path path = resolvedOutputPath(requested);
+    path_ = resolvedOutputPath(requested);
     // A fresh name no one else holds (mkstemp: O_CREAT | O_EXCL, so never a link someone planted).
-    std::string name = path.string() + ".tmp-XXXXXX";
+    std::string name = path_.string() + ".tmp-XXXXXX";
     const int fd = ::mkstemp(name.data());
-    if (fd < 0) throw InputError(fmt::format("{}: cannot write: {}", path.string(), std::strerror(errno)));
+    if (fd < 0) throw InputError(fmt::format("{}: cannot write: {}", path_.string(), std::strerror(errno)));
     // Writable while it is written; a file replaced keeps its permissions (a private file stays private,
     // a read-only one read-only), given to the temporary just before the rename; a new file gets 0666
     // less the umask.
     ::fchmod(fd, newFileMode() | S_IWUSR);
     ::close(fd);
+    tmp_ = name;
+    slot_ = rememberTemporaryFile(name);  // removed if a signal ends the process meanwhile
+}
+
+AtomicFile::~AtomicFile() {
+    if (done_) return;
+    ::unlink(tmp_.c_str());
+    forgetTemporaryFile(slot_);
+}
+
+void AtomicFile::commit() {
+    if (done_) return;
     struct stat old {};
-    const mode_t mode = ::stat(path.c_str(), &old) == 0 ? static_cast<mode_t>(old.st_mode & 0777) : newFileMode();
-    const std::filesystem::path tmp = name;
-    const int slot = rememberTemporaryFile(name);  // removed if a signal ends the process meanwhile
-    const auto discard = [&] {
-        ::unlink(name.c_str());
-        forgetTemporaryFile(slot);
-    };
-    try {
-        write(tmp);
-        checkOutputPath(path);  // again: the target may have changed while the output was made
-        if (::chmod(tmp.c_str(), mode) != 0) throw WriteError(fmt::format("{}: cannot write: {}", path.string(), std::strerror(errno)));
-    } catch (...) {
-        discard();
-        throw;
-    }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-        const int err = errno;
-        discard();
-        throw InputError(fmt::format("{}: cannot write: {}", path.string(), std::strerror(err)));
-    }
-    forgetTemporaryFile(slot);
+    const mode_t mode = ::stat(path_.c_str(), &old) == 0 ? static_cast<mode_t>(old.st_mode & 0777) : newFileMode();
+    checkOutputPath(path_);  // again: the target may have changed while the output was made
+    if (::chmod(tmp_.c_str(), mode) != 0) throw WriteError(fmt::format("{}: cannot write: {}", path_.string(), std::strerror(errno)));
+    if (std::rename(tmp_.c_str(), path_.c_str()) != 0)
+        throw InputError(fmt::format("{}: cannot write: {}", path_.string(), std::strerror(errno)));
+    forgetTemporaryFile(slot_);
+    done_ = true;
+}
+
+void writeFileAtomically(const std::filesystem::path& requested,
+                         const std::function<void(const std::filesystem::path& tmpPath)>& write) {
+    AtomicFile file(requested);
+    write(file.temporary());
+    file.commit();
 }
 
 void writeStream(const std::filesystem::path& tmp, const std::filesystem::path& path, const std::function<bool(std::FILE*)>& write) {

@@ -10,6 +10,29 @@
 
 namespace vol {
 
+/// A file written under a fresh temporary name beside its target, for a writer that lives across
+/// calls (a film recorded frame by frame): commit() renames it over the target once complete; unless
+/// committed, the destructor removes it (a signal ending the process removes it too).
+class AtomicFile {
+public:
+    /// @throws InputError when the output policy refuses the path or the directory is not writable.
+    explicit AtomicFile(const std::filesystem::path& path);
+    ~AtomicFile();
+    AtomicFile(const AtomicFile&) = delete;
+    AtomicFile& operator=(const AtomicFile&) = delete;
+
+    /// Where to write.
+    const std::filesystem::path& temporary() const { return tmp_; }
+    /// Checks the target again (it may have changed meanwhile) and renames the temporary over it.
+    /// @throws InputError, WriteError; the temporary is then removed.
+    void commit();
+
+private:
+    std::filesystem::path path_, tmp_;
+    int slot_ = -1;
+    bool done_ = false;
+};
+
 /// Calls write(tmpPath) to produce the file under a temporary name, then renames it to path.
 /// @throws InputError when the output policy refuses the path, the directory is not writable or the
 ///         rename fails; the temporary is removed.

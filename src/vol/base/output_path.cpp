@@ -72,13 +72,24 @@ std::filesystem::path resolvedOutputPath(const std::filesystem::path& path) {
 }
 
 void checkOutputFormat(const std::filesystem::path& path, std::string_view flag, std::string_view ext, std::string_view what) {
+    checkOutputFormat(path, flag, std::span<const std::string_view>(&ext, 1), what, true);
+}
+
+std::size_t checkOutputFormat(const std::filesystem::path& path, std::string_view flag, std::span<const std::string_view> extensions,
+                              std::string_view what, bool bareName) {
     std::string have = path.extension().string();
     for (char& c : have) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (have.empty() || have == ext) return;
+    if (have.empty() && bareName) return 0;
+    for (std::size_t i = 0; i < extensions.size(); ++i)
+        if (have == extensions[i]) return i;
+    std::string expected;
+    for (std::size_t i = 0; i < extensions.size(); ++i)
+        expected += fmt::format("{}{}", i == 0 ? "" : i + 1 == extensions.size() ? " or " : ", ", extensions[i]);
+    const std::string where = fmt::format("{}{}{}", flag, flag.empty() ? "" : " ", shownText(path.string(), 256));
+    if (have.empty()) throw InputError(fmt::format("{}: the name has no extension, and {}; expected a name ending in {}", where, what, expected));
     std::string named = have.substr(1);
     for (char& c : named) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-    throw InputError(fmt::format("{}{}{}: the name says {}, and {}; expected a name ending in {}", flag, flag.empty() ? "" : " ",
-                                 shownText(path.string(), 256), shownText(named, 32), what, ext));
+    throw InputError(fmt::format("{}: the name says {}, and {}; expected a name ending in {}", where, shownText(named, 32), what, expected));
 }
 
 std::filesystem::path framePath(const std::filesystem::path& out, int frame, int frames, std::string_view ext) {

@@ -13,6 +13,7 @@
 // Commands check their outputs before the work starts (so a refusal costs nothing), and the atomic
 // writer checks again just before the rename.
 #include <filesystem>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -28,6 +29,14 @@ void checkOutputPath(const std::filesystem::path& path, std::string_view flag = 
 /// without an extension is taken (frames get the extension added, framePath).
 /// `what` says what is written ("render writes PNG pictures").
 void checkOutputFormat(const std::filesystem::path& path, std::string_view flag, std::string_view ext, std::string_view what);
+
+/// The same for an output that the extension chooses among several formats: the index in `extensions`
+/// (lower case, with their dots: {".png", ".svg"}) of the name's extension, whatever its case.
+/// @throws InputError "FLAG PATH: the name says JPG, and WHAT; expected a name ending in .png or .svg"
+/// for another extension; a name without one is taken as the first format when `bareName`, else
+/// refused ("the name has no extension, and WHAT; ...").
+std::size_t checkOutputFormat(const std::filesystem::path& path, std::string_view flag, std::span<const std::string_view> extensions,
+                              std::string_view what, bool bareName);
 
 /// Where a write to `path` lands: the file a symbolic link names (so the link stays a link and its
 /// target gets the new contents), else the path itself.

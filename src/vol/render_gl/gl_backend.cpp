@@ -25,6 +25,7 @@ public:
         glFinish();
     }
     RgbaImage render(const FrameList& frame) override { return gl::renderGl(*renderer_, frame); }
+    RgbaImage renderLayer(const FrameList& frame) override { return gl::renderGl(*renderer_, frame, false); }
 
 private:
     std::unique_ptr<gl::EglContext> context_;

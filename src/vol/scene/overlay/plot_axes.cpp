@@ -28,7 +28,7 @@ Box boxAt(glm::vec2 centre, const Text& t) {
 
 void drawText(SpriteLayer& layer, const Font& font, const std::string& s, int size, int x, int y, const Rgba& colour) {
     if (s.empty()) return;
-    layer.addText(font.render(s, size), x, y, colour);
+    layer.addText(font.render(s, size), x, y, colour, s, size);
 }
 
 // ---- axes ----

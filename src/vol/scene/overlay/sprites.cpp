@@ -18,15 +18,17 @@ void SpriteLayer::addImage(int x, int y, int width, int height, std::span<const 
     texels.insert(texels.end(), premultiplied.begin(), premultiplied.begin() + static_cast<std::ptrdiff_t>(width) * height);
 }
 
-void SpriteLayer::addText(const AlphaBitmap& text, int x, int y, const Rgba& colour) {
+void SpriteLayer::addText(const AlphaBitmap& text, int x, int y, const Rgba& colour, std::string_view utf8, int pixels) {
     if (text.width <= 0 || text.height <= 0) return;
-    sprites.push_back({x, y, text.width, text.height, static_cast<std::uint32_t>(texels.size())});
+    sprites.push_back({x, y, text.width, text.height, static_cast<std::uint32_t>(texels.size()), SpriteKind::Text,
+                       static_cast<std::uint32_t>(texts.size())});
+    texts.push_back({std::string(utf8), pixels, colour, text.origin, text.baseline});
     for (std::uint8_t a : text.alpha) texels.push_back(premultipliedTexel({colour.r, colour.g, colour.b, colour.a * static_cast<float>(a) / 255.0f}));
 }
 
 void SpriteLayer::addRect(int x, int y, int width, int height, const Rgba& colour) {
     if (width <= 0 || height <= 0) return;
-    sprites.push_back({x, y, width, height, static_cast<std::uint32_t>(texels.size())});
+    sprites.push_back({x, y, width, height, static_cast<std::uint32_t>(texels.size()), SpriteKind::Rect});
     texels.insert(texels.end(), static_cast<std::size_t>(width) * height, premultipliedTexel(colour));
 }
 

@@ -224,6 +224,7 @@ AlphaBitmap Font::render(std::string_view utf8, int pixels) const {
     out.width = maxX - minX;
     out.height = asc + desc;
     out.baseline = asc;
+    out.origin = -minX;
     out.alpha.assign(static_cast<std::size_t>(std::max(0, out.width)) * out.height, 0);
     for (const Placed& p : placed) {
         const CachedGlyph& g = *p.glyph;

@@ -14,6 +14,7 @@ namespace vol {
 struct AlphaBitmap {
     int width = 0, height = 0;
     int baseline = 0;                // rows from the top to the baseline
+    int origin = 0;                  // columns from the left to where the pen starts (a first glyph's negative bearing)
     std::vector<std::uint8_t> alpha; // width * height
 
     std::uint8_t at(int x, int y) const { return alpha[static_cast<std::size_t>(y) * width + x]; }
