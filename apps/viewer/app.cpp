@@ -79,7 +79,16 @@ App::App(const ViewerOptions& options)
     sound_.open(options.headless);
 }
 
-App::~App() = default;
+App::~App() {
+    // Quitting while recording keeps what was recorded.
+    if (recorder_.recording()) {
+        try {
+            std::fprintf(stderr, "%s\n", recorder_.stop().c_str());
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "volumetrics: the recording was not written: %s\n", e.what());
+        }
+    }
+}
 
 void App::loadTable() {
     SourceSpec spec = options_.source;
@@ -286,7 +295,7 @@ void App::sonar(const Camera& before) {
 // ---- screenshots ----
 
 bool App::busy() const {
-    return view_.busy(time_, applied_) || readingData() || previewBusy() || screenshotRequest_ ||
+    return view_.busy(time_, applied_) || readingData() || previewBusy() || screenshotRequest_ || recorder_.recording() ||
            sound_.sounding(time_) ||  // delayed sonar tones start from frame()
            ImGui::IsAnyMouseDown();
 }
@@ -299,6 +308,46 @@ std::optional<std::filesystem::path> App::takeScreenshotRequest() {
 
 void App::nextScreenshot() {
     screenshotRequest_ = std::filesystem::path(options_.screenshotDir) / fmt::format("volumetrics-{:03d}.png", screenshotCount_++);
+}
+
+// ---- recording ----
+
+std::string App::startRecording(const std::filesystem::path& path, const std::string& where) {
+    try {
+        recorder_.start(path, where);
+        report("recording " + shownText(path.string(), 200), false);
+        return {};
+    } catch (const std::exception& e) {
+        report("not recording: " + shownText(e.what(), 400), true);
+        return message_;
+    }
+}
+
+std::string App::stopRecording() {
+    try {
+        report(recorder_.stop(), false);
+        return {};
+    } catch (const std::exception& e) {
+        report("the recording was not written: " + shownText(e.what(), 400), true);
+        return message_;
+    }
+}
+
+void App::toggleRecording() {
+    if (recorder_.recording()) {
+        stopRecording();
+        return;
+    }
+    startRecording(std::filesystem::path(options_.screenshotDir) / fmt::format("volumetrics-{:03d}.mp4", recordingCount_++), "Record");
+}
+
+void App::recordFrame() {
+    if (!recorder_.recording()) return;
+    try {
+        recorder_.add(view_.image(), time_);
+    } catch (const std::exception& e) {
+        report("the recording stopped and was not written: " + shownText(e.what(), 400), true);
+    }
 }
 
 std::string App::saveScreenshot(const std::filesystem::path& path, const RgbaImage& image) {

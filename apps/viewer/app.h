@@ -16,6 +16,7 @@
 #include "linked_views.h"
 #include "panels.h"
 #include "preview.h"
+#include "recorder.h"
 #include "selection.h"
 #include "settings.h"
 #include "sound.h"
@@ -58,6 +59,13 @@ public:
     /// Writes a screenshot the loop took. A failure (the folder gone, the disk full) is said in the status
     /// bar and the Run panel, and the viewer goes on; returns the error, "" when written.
     std::string saveScreenshot(const std::filesystem::path& path, const RgbaImage& image);
+    /// Records the 3D view into an MP4 film (recorder.h) until stopRecording(); `where` names the request
+    /// in messages. Returns the error ("" when started), also said in the status bar.
+    std::string startRecording(const std::filesystem::path& path, const std::string& where = "record");
+    /// Finishes the film; returns the error, "" when written (said in the Run panel).
+    std::string stopRecording();
+    bool recording() const { return recorder_.recording(); }
+    int recordedFrames() const { return recorder_.frames(); }
     /// What the status bar says of the last action that failed ("" when none).
     std::string statusAlert() const { return messageIsError_ ? message_ : std::string(); }
     /// The last action's result, shown in the Run panel (an error also in the status bar).
@@ -239,6 +247,8 @@ private:
     bool soundMapped() const;
     void sonar(const Camera& before);
     void nextScreenshot();  // asks for the next numbered screenshot in --screenshot-dir
+    void toggleRecording();  // the Record button: a numbered film in --screenshot-dir, or its end
+    void recordFrame();      // the view's picture into the film being recorded
 
     ViewerOptions options_;
     Table table_;
@@ -274,6 +284,8 @@ private:
     bool messageIsError_ = false;
     std::optional<std::filesystem::path> screenshotRequest_;
     int screenshotCount_ = 0;
+    Recorder recorder_;
+    int recordingCount_ = 0;
 };
 
 }  // namespace vol::viewer

@@ -41,6 +41,7 @@ void App::frame() {
     if (!ImGui::IsAnyItemActive()) history_.commit();
 
     drawViewWindow(view, before);
+    recordFrame();
     sonar(before);
     sound_.update();
     drawStatusBar();
@@ -266,6 +267,7 @@ void App::drawSidebar() {
         const RunActions asked = runPanel_.draw(*this, view_, widgets_);
         if (asked.resetCamera) camera_ = homeCamera();
         if (asked.screenshot) nextScreenshot();
+        if (asked.record) toggleRecording();
     }
     if (header("Linked views", "linked", false)) linked_.draw(*this, widgets_);  // last: the panels above keep their places
     ImGui::End();

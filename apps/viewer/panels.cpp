@@ -249,6 +249,11 @@ RunActions RunPanel::draw(App& app, ViewState& view, WidgetMap& widgets) {
     ImGui::SameLine();
     if (ImGui::Button("Screenshot (P)")) asked.screenshot = true;
     widgets.remember("button:screenshot");
+    ImGui::SameLine();
+    if (ImGui::Button(app.recording() ? fmt::format("Stop recording ({} frames)###record", app.recordedFrames()).c_str() : "Record###record"))
+        asked.record = true;
+    widgets.remember("button:record");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("record the 3D view into an MP4 film (30 frames a second) in the screenshot folder; again to stop");
     ImGui::SetNextItemWidth(220);
     ImGui::InputText("##mappingpath", &mappingPath_);
     widgets.remember("input:mapping-path");

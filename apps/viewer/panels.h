@@ -51,7 +51,7 @@ private:
 
 /// What the Run panel asks of the viewer beyond the view's modes and the mapping file.
 struct RunActions {
-    bool resetCamera = false, screenshot = false;
+    bool resetCamera = false, screenshot = false, record = false;
 };
 
 /// "Run": reslice, hold navigation, orbit, reset the camera, a screenshot, the mapping file.

@@ -238,6 +238,11 @@ void ScriptPlayer::afterFrame(App& app, const RgbaImage& window) {
         if (picture.pixels.empty()) fail(cmd == "screenshot" ? "no window image" : "no view image");
         else if (const std::string failed = app.saveScreenshot(c.words[1], picture); !failed.empty()) fail(failed);
         next();
+    } else if (cmd == "record") {
+        // like a screenshot: a film that cannot be started or written is a failed check; the script goes on
+        const std::string failed = c.words[1] == "start" ? app.startRecording(c.words[2], "record start") : app.stopRecording();
+        if (!failed.empty()) fail(failed);
+        next();
     } else if (cmd == "mark") {
         marked_ = app.viewImage();
         next();

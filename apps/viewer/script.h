@@ -17,6 +17,7 @@
 //                                held; Ctrl+NAME with Ctrl held (Ctrl+Z undo, Ctrl+Y redo)
 //   camera AZ EL ZOOM            set the camera
 //   screenshot PATH              the whole window after this frame; screenshot-view PATH: the 3D view
+//   record start PATH.mp4 | record stop   record the 3D view into an MP4 film (a frame each 1/30 s of GUI time)
 //   mark                         remember the 3D view image
 //   expect-view-changed | expect-view-same   against the marked image
 //   expect-mapping FEATURE DIMENSION|none    the mapping the panels show; expect-applied: the one drawn

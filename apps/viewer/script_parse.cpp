@@ -4,6 +4,7 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -51,6 +52,7 @@ const std::map<std::string, Syntax, std::less<>>& syntax() {
         {"camera", {{number("AZ", kAzimuth), number("EL", kElevation), number("ZOOM", kZoom)}, 3}},
         {"screenshot", {{word("PATH")}, 1}},
         {"screenshot-view", {{word("PATH")}, 1}},
+        {"record", {{word("ACTION", {"start", "stop"}), word("PATH")}, 1}},
         {"mark", {{}, 0}},
         {"expect-view-changed", {{}, 0}},
         {"expect-view-same", {{}, 0}},
@@ -159,6 +161,15 @@ void checkScriptOutputs(const std::vector<ScriptCommand>& commands, const std::s
             const std::string where = fmt::format("{}:{}: {}", shownText(name, 256), c.line, c.words[0]);
             checkOutputPath(c.words[1], where);
             if (c.words[0] != "save-mapping") checkOutputFormat(c.words[1], where, ".png", "a screenshot is a PNG picture");
+        } else if (c.words[0] == "record") {
+            const std::string where = fmt::format("{}:{}: record {}", shownText(name, 256), c.line, c.words[1]);
+            if (c.words[1] == "stop" && c.words.size() > 2) throw InputError(where + ": takes no file (record start FILE.mp4 names it)");
+            if (c.words[1] == "start" && c.words.size() < 3) throw InputError(where + ": expected FILE.mp4, the film to record into");
+            if (c.words[1] == "start") {
+                constexpr std::array<std::string_view, 1> mp4{".mp4"};
+                checkOutputFormat(c.words[2], where, mp4, "a recording is an MP4 film", false);
+                checkOutputPath(c.words[2], where);
+            }
         }
 }
 
