@@ -12,6 +12,7 @@ packages=(
   libfreetype-dev fonts-dejavu-core
   libglm-dev libepoxy-dev libegl-dev libegl1 libegl-mesa0 libgl1-mesa-dri libglfw3-dev libimgui-dev xvfb xauth
   libopenmpi-dev openmpi-bin paraview-dev
+  libcairo2-dev libavcodec-dev libavformat-dev libswscale-dev librsvg2-bin poppler-utils ffmpeg
 )
 if [ "${1:-}" = fuzz ]; then packages+=(clang-14 libclang-rt-14-dev); fi
 missing=()
