@@ -36,6 +36,7 @@ public:
         draw(frame);
         out.resize(w_, h_);
     }
+    RgbaImage renderLayer(const FrameList& frame) override { return render(frame); }
 
 private:
     int w_, h_;

@@ -43,6 +43,9 @@ public:
     /// Draws a frame list over transparent black and reads it back as premultiplied float RGBA (what
     /// sort-last rendering composites); `out` is resized to the backend's size.
     virtual void renderPremultiplied(const FrameList& frame, CpuTarget& out) = 0;
+    /// The same as drawn over a transparent target: premultiplied 8-bit RGBA, alpha kept (the glyph
+    /// layer of a vector picture, export/vector_picture.h, which puts the lines under it).
+    virtual RgbaImage renderLayer(const FrameList& frame) = 0;
 };
 
 struct BackendEntry {

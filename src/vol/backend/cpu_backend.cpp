@@ -34,6 +34,11 @@ public:
         out.resize(target_.width, target_.height);
         vol::draw(frame, out);
     }
+    RgbaImage renderLayer(const FrameList& frame) override {
+        target_.clear();
+        vol::draw(frame, target_, image_, false);
+        return image_;
+    }
 
 private:
     CpuTarget target_;  // made first: a frame list built after it counts it as held (its memory estimates)

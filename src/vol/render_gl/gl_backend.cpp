@@ -31,6 +31,7 @@ public:
         out.width = floatTarget_->width(), out.height = floatTarget_->height();
         floatTarget_->readFloat(out.pixels);
     }
+    RgbaImage renderLayer(const FrameList& frame) override { return gl::renderGl(*renderer_, frame, false); }
 
 private:
     std::unique_ptr<gl::EglContext> context_;
