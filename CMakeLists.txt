@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.25)
 project(volumetrics VERSION 0.1.0 LANGUAGES CXX)
+include(GNUInstallDirs)
 
 option(VOL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(VOL_BUILD_BENCH "Build the Google Benchmark programs" ON)
@@ -10,6 +11,7 @@ option(VOL_WITH_MPI "Distributed rendering (sort-last with IceT, walls on MPI ra
 option(VOL_BUILD_VIEWER "Build the interactive viewer, volumetrics view (GLFW, Dear ImGui); needs VOL_BUILD_GL" ON)
 include(CMakeDependentOption)
 option(VOL_IMAGE_TESTS "Build the image and performance-shaped tests (pictures against references and the renderers against each other); the sanitizer build leaves them out and keeps every test that feeds input" ON)
+option(VOL_BUILD_PYTHON "Build the Python module volumetrics (pybind11, numpy, pandas): on when pybind11 and Python 3's development files are found; the sanitizer preset leaves it out" ON)
 cmake_dependent_option(VOL_BUILD_GL_TESTS "Build the OpenGL tests (ctest label gl)" ON "VOL_BUILD_TESTS;VOL_BUILD_GL" OFF)
 
 # A compiler cache where one is installed. base_dir makes the paths in each command relative to the
@@ -52,6 +54,26 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
+# The Python module (python/): Debian's pybind11 and the system's Python 3 (/usr/bin/python3, whose
+# numpy and pandas come from apt; a python3 earlier on PATH, such as pyenv's, does not see them).
+if(VOL_BUILD_PYTHON)
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for and tested with")
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG QUIET)
+  if(Python3_FOUND AND pybind11_FOUND)
+    message(STATUS "Python module: on (Python ${Python3_VERSION}, pybind11 ${pybind11_VERSION})")
+    # The module is a shared object linking the static libraries: they are compiled position-independent
+    # (-fno-semantic-interposition keeps calls between their functions as direct as in an executable).
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+    target_compile_options(vol_warnings INTERFACE -fno-semantic-interposition)
+  else()
+    message(STATUS "Python module: off (needs pybind11-dev and python3-dev: scripts/bootstrap.sh installs them)")
+    set(VOL_BUILD_PYTHON OFF)
+  endif()
+endif()
+
 add_subdirectory(src/vol)
 add_subdirectory(bench/protocol)
 if(VOL_BUILD_VIEWER AND VOL_BUILD_GL)
@@ -61,6 +83,10 @@ add_subdirectory(apps/cli)
 if(VOL_FUZZ)
   add_subdirectory(fuzz)
 endif()
+if(VOL_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+include(cmake/install.cmake)
 
 if(VOL_BUILD_TESTS)
   enable_testing()

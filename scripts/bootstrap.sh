@@ -12,6 +12,7 @@ packages=(
   libfreetype-dev fonts-dejavu-core
   libglm-dev libepoxy-dev libegl-dev libegl1 libegl-mesa0 libgl1-mesa-dri libglfw3-dev libimgui-dev xvfb xauth
   libopenmpi-dev openmpi-bin paraview-dev
+  pybind11-dev python3-dev python3-numpy python3-pandas python3-pytest jupyter-nbconvert python3-ipykernel
 )
 if [ "${1:-}" = fuzz ]; then packages+=(clang-14 libclang-rt-14-dev); fi
 missing=()

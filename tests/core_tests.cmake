@@ -8,7 +8,7 @@ vol_add_test(vol_large_allocation_tests
 vol_add_test(vol_data_tests
   SOURCES data/csv_reader_test.cpp data/csv_errors_test.cpp data/csv_blocks_test.cpp data/csv_writer_test.cpp
           data/sqlite_source_test.cpp
-          data/normalize_test.cpp data/two_sphere_test.cpp data/types_test.cpp
+          data/normalize_test.cpp data/two_sphere_test.cpp data/types_test.cpp data/memory_columns_test.cpp
   LIBS vol_data SQLite::SQLite3 GTest::gmock)
 
 vol_add_test(vol_volume_tests

@@ -138,6 +138,9 @@ StereoSettings StereoFlags::resolved() const {
 void refuseIgnoredSceneFlags(const CLI::App& cmd, const SceneOptions& o, SceneUse use) {
     auto given = [&](const char* flag) { return flagGiven(cmd, flag); };
     auto refuse = [](const std::string& flag, const std::string& why) { throw InputError(fmt::format("{}: {}; leave it out", flag, why)); };
+    if (o.table)
+        for (const char* flag : {"--data", "--table", "--query", "--records", "--seed", "--kind", "--max-rows"})
+            if (given(flag)) refuse(flag, "reads a source, and the table is given (" + shownText(o.table->source(), 200) + ")");
     if (!o.source.data.empty())
         for (const char* flag : {"--records", "--seed"})
             if (given(flag)) refuse(flag, "sizes and seeds the 2sphere generator, and the data come from --data " + shownText(o.source.data, 200));
@@ -197,7 +200,7 @@ BuiltScene buildScene(const SceneOptions& o) {
         throw InputError(fmt::format("--width {} --height {}: image larger than 64 megapixels", o.width, o.height));
     const auto missing = parseMissingMode(o.missing);
     if (!missing) throw InputError(fmt::format("--missing {}: expected skip, default or shelf", o.missing));
-    Table table = loadSource(o.source);
+    Table table = o.table ? *o.table : loadSource(o.source);  // a copy shares the columns' numbers (data/column_values.h)
     Mapping mapping = resolveMapping(o.mapping, table);
     const std::vector<ColumnScale> scales = resolveScales(table, o.scales, o.inverted, o.ranges);
     const std::size_t drawn = o.limit > 0 ? std::min(o.limit, table.rows()) : table.rows();

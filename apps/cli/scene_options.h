@@ -35,6 +35,7 @@ double heldPictureBytes(double pixels, StereoMode stereo);
 
 struct SceneOptions {
     SourceSpec source{.records = 50};
+    std::shared_ptr<const Table> table;  // a table already in memory (the Python module's) instead of the source flags
     std::size_t limit = 0;  // first N records of a file; 0 = all
     MappingOptions mapping;
     ScenePreferences prefs;
@@ -108,7 +109,8 @@ enum class SceneUse { Picture, Viewer };
 /// Refuses the scene flags given on the command line that the command would ignore (README: "Empty
 /// values and ignored flags"): the generator's -n and --seed with --data; --cluster-seed without
 /// k-means; and for a picture (render, pick, wall) --fov without a perspective, the stereo settings
-/// without --stereo, the HD slicing flags in navigation mode and the navigation flags in HD. Called
+/// without --stereo, the HD slicing flags in navigation mode and the navigation flags in HD; the
+/// source flags when the table is given in memory (SceneOptions::table). Called
 /// before any work. @throws InputError naming the flag.
 void refuseIgnoredSceneFlags(const CLI::App& cmd, const SceneOptions& o, SceneUse use);
 /// For a picture: refuses a --scale, --invert or --range of a column that neither drives a feature

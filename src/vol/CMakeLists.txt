@@ -5,7 +5,7 @@ set(VOL_SRC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 add_library(vol_base STATIC base/error.cpp base/atomic_file.cpp base/text.cpp base/validate.cpp base/limits.cpp
                             base/input_file.cpp base/output_path.cpp base/interrupt.cpp base/progress.cpp
                             base/standard_streams.cpp base/json_document.cpp)
-target_include_directories(vol_base PUBLIC ${VOL_SRC})
+target_include_directories(vol_base PUBLIC $<BUILD_INTERFACE:${VOL_SRC}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(vol_base PUBLIC fmt::fmt Threads::Threads nlohmann_json::nlohmann_json PRIVATE vol_warnings)
 # operator new for the executables: large blocks on transparent huge pages (base/large_allocations.cpp).
 add_library(vol_large_allocations OBJECT base/large_allocations.cpp)
@@ -13,7 +13,7 @@ target_link_libraries(vol_large_allocations PRIVATE vol_warnings)
 
 add_library(vol_data STATIC data/table.cpp data/column_builder.cpp data/csv_reader.cpp data/sqlite_source.cpp
                             data/normalize.cpp data/two_sphere.cpp data/source.cpp data/csv_writer.cpp
-                            data/time.cpp data/scale.cpp data/filter.cpp data/kmeans.cpp)
+                            data/time.cpp data/scale.cpp data/filter.cpp data/kmeans.cpp data/memory_columns.cpp)
 target_sources(vol_data PRIVATE data/postgres_source.cpp)
 target_link_libraries(vol_data PUBLIC vol_base PRIVATE SQLite::SQLite3 TBB::tbb vol_warnings)
 target_link_libraries(vol_data PRIVATE PostgreSQL::PostgreSQL)

@@ -8,6 +8,8 @@
 #include <string_view>
 #include <vector>
 
+#include "vol/data/column_values.h"
+
 namespace vol {
 
 enum class ColumnKind : std::uint8_t {
@@ -23,7 +25,7 @@ std::string_view kindName(ColumnKind kind);
 struct Column {
     std::string name;
     ColumnKind kind = ColumnKind::Quantitative;
-    std::vector<double> values;           // the number; Nominal: the category code; Time: seconds since 1970 (UTC); NaN where missing
+    ColumnValues values;                  // the number; Nominal: the category code; Time: seconds since 1970 (UTC); NaN where missing
     std::vector<std::uint8_t> missing;    // 1 where the value is missing
     std::vector<std::string> categories;  // Nominal only: category texts, sorted, code = index
 
