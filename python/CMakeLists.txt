@@ -3,7 +3,7 @@
 set(VOL_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING "Where the Python package is installed, under the prefix")
 set(VOL_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/volumetrics)
 
-pybind11_add_module(vol_python_core MODULE src/module.cpp src/table_py.cpp src/picture_py.cpp src/commands_py.cpp)
+pybind11_add_module(vol_python_core MODULE NO_EXTRAS src/module.cpp src/table_py.cpp src/picture_py.cpp src/commands_py.cpp)
 set_target_properties(vol_python_core PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${VOL_PYTHON_PACKAGE_DIR})
 target_link_libraries(vol_python_core PRIVATE vol_cli vol_io vol_warnings)
 

@@ -1,6 +1,7 @@
 // volumetrics._core.Picture: a rendered picture, as numpy (H x W x 4 uint8, no copy) or a PNG file.
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 
 #include <fmt/format.h>
 
@@ -29,7 +30,7 @@ void bindPicture(py::module_& m) {
             "The pixels as a read-only numpy array of shape (height, width, 4), dtype uint8 (RGBA), without a copy")
         .def(
             "save",
-            [](const RgbaImage& self, const std::string& path) {
+            [](const RgbaImage& self, const std::filesystem::path& path) {
                 checkOutputFormat(path, "save", ".png", "save writes PNG pictures");
                 checkOutputPath(path, "save");
                 py::gil_scoped_release unlocked;

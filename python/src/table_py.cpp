@@ -58,9 +58,25 @@ Column makeColumn(const py::tuple& spec, const std::string& where) {
 }
 
 std::shared_ptr<Table> fromColumns(const std::string& source, const py::list& specs) {
-    std::vector<Column> columns;
-    columns.reserve(specs.size());
-    for (const py::handle& s : specs) columns.push_back(makeColumn(s.cast<py::tuple>(), source));
+    std::vector<Column> columns(specs.size());
+    // the numbers of every column scanned together (numberColumns: tiles of rows across the columns)
+    std::vector<std::pair<std::string, ColumnValues>> numbers;
+    std::vector<std::size_t> numberAt;
+    for (std::size_t i = 0; i < specs.size(); ++i) {
+        const py::tuple spec = specs[i].cast<py::tuple>();
+        if (spec.size() >= 3 && spec[0].cast<std::string>() == "number") {
+            const std::string name = spec[1].cast<std::string>();
+            numbers.emplace_back(name, borrowDoubles(spec[2].cast<py::array>(), name));
+            numberAt.push_back(i);
+        } else {
+            columns[i] = makeColumn(spec, source);
+        }
+    }
+    {
+        py::gil_scoped_release unlocked;  // the scan reads memory only
+        std::vector<Column> made = numberColumns(std::move(numbers), source);
+        for (std::size_t k = 0; k < made.size(); ++k) columns[numberAt[k]] = std::move(made[k]);
+    }
     for (std::size_t c = 1; c < columns.size(); ++c)
         if (columns[c].size() != columns[0].size())
             throw InputError(fmt::format("{}: column {} has {} rows and column {} has {}", source, quotedText(columns[c].name), columns[c].size(),

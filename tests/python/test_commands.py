@@ -5,7 +5,7 @@ import pytest
 
 import volumetrics as vm
 
-MAPPING = {"x": "Price", "y": "Power", "z": "Weight", "colour1": "Make"}
+MAPPING = {"x": "Price", "y": "Power", "z": "Weight", "sand_colour1": "Make"}
 
 
 @pytest.fixture()

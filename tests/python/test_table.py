@@ -17,7 +17,8 @@ def test_float64_columns_are_borrowed_not_copied(cars):
     for name in ["Price", "Power", "Weight"]:
         assert t._borrowed(name)
         assert t._address(name) == address(cars[name].to_numpy())
-    assert not t._borrowed("Cylinders")  # integers become float64: a copy
+    # integers become float64: a copy, which the table holds
+    assert t._address("Cylinders") != address(cars["Cylinders"].to_numpy())
 
 
 def test_a_dataframe_over_a_2d_array_is_borrowed_with_its_stride():

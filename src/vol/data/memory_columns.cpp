@@ -21,35 +21,75 @@ namespace {
 
 }  // namespace
 
-Column numberColumn(std::string name, ColumnValues values, std::string_view where) {
-    Column c;
-    const std::size_t n = values.size();
-    c.missing.resize(n);
-    // The ordinal rule of column_builder: whole numbers, and the distinct ones while there are few.
-    bool integers = true;
-    std::size_t present = 0;
-    double levels[kOrdinalMaxLevels + 1];
-    std::size_t levelCount = 0;
-    auto it = values.begin();
-    for (std::size_t i = 0; i < n; ++i, ++it) {
-        const double v = *it;
-        if (v != v) {
-            c.missing[i] = 1;
-            continue;
-        }
-        if (!std::isfinite(v)) refuse(where, name, i, fmt::format("expected a finite number or NaN (missing), got {}", v));
-        ++present;
-        if (!integers) continue;
-        if (v != std::floor(v)) {
-            integers = false;
-        } else if (levelCount <= kOrdinalMaxLevels && std::find(levels, levels + levelCount, v) == levels + levelCount) {
-            levels[levelCount++] = v;
+namespace {
+
+// numberColumn's rule over rows given piece by piece (rows in order): the missing flags, and the
+// ordinal rule of column_builder (whole numbers, and the distinct ones while there are few).
+class NumberScan {
+public:
+    NumberScan(std::string name, ColumnValues values) : values_(std::move(values)), name_(std::move(name)) { missing_.resize(values_.size()); }
+    std::size_t rows() const { return values_.size(); }
+
+    void add(std::size_t from, std::size_t to, std::string_view where) {
+        auto it = values_.begin() + static_cast<std::ptrdiff_t>(from);
+        for (std::size_t i = from; i < to; ++i, ++it) {
+            const double v = *it;
+            if (v != v) {
+                missing_[i] = 1;
+                continue;
+            }
+            if (!std::isfinite(v)) refuse(where, name_, i, fmt::format("expected a finite number or NaN (missing), got {}", v));
+            ++present_;
+            if (!integers_) continue;
+            if (v != std::floor(v)) integers_ = false;
+            else if (levelCount_ <= kOrdinalMaxLevels && std::find(levels_, levels_ + levelCount_, v) == levels_ + levelCount_) levels_[levelCount_++] = v;
         }
     }
-    c.name = std::move(name);
-    c.kind = present > 0 && integers && isOrdinalLevels(levelCount, present) ? ColumnKind::Ordinal : ColumnKind::Quantitative;
-    c.values = std::move(values);
-    return c;
+
+    Column finish() && {
+        Column c;
+        c.name = std::move(name_);
+        c.kind = present_ > 0 && integers_ && isOrdinalLevels(levelCount_, present_) ? ColumnKind::Ordinal : ColumnKind::Quantitative;
+        c.values = std::move(values_);
+        c.missing = std::move(missing_);
+        return c;
+    }
+
+private:
+    ColumnValues values_;
+    std::string name_;
+    std::vector<std::uint8_t> missing_;
+    bool integers_ = true;
+    std::size_t present_ = 0;
+    double levels_[kOrdinalMaxLevels + 1];
+    std::size_t levelCount_ = 0;
+};
+
+}  // namespace
+
+Column numberColumn(std::string name, ColumnValues values, std::string_view where) {
+    NumberScan scan(std::move(name), std::move(values));
+    const std::size_t n = scan.rows();
+    scan.add(0, n, where);
+    return std::move(scan).finish();
+}
+
+std::vector<Column> numberColumns(std::vector<std::pair<std::string, ColumnValues>> columns, std::string_view where) {
+    std::vector<NumberScan> scans;
+    std::size_t rows = 0;
+    for (auto& [name, values] : columns) {
+        rows = std::max(rows, values.size());
+        scans.emplace_back(std::move(name), std::move(values));
+    }
+    // Tiles of rows across every column: the columns of a row-major block (a DataFrame over a 2D
+    // array) then read each cache line of a tile from the cache, not memory, once per column.
+    constexpr std::size_t kTileRows = 2048;
+    for (std::size_t from = 0; from < rows; from += kTileRows)
+        for (NumberScan& s : scans) s.add(std::min(from, s.rows()), std::min(from + kTileRows, s.rows()), where);
+    std::vector<Column> out;
+    out.reserve(scans.size());
+    for (NumberScan& s : scans) out.push_back(std::move(s).finish());
+    return out;
 }
 
 Column timeColumn(std::string name, ColumnValues seconds, std::string_view where) {

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "vol/data/table.h"
@@ -16,6 +17,10 @@ namespace vol {
 /// numbers of kOrdinalMinLevels..kOrdinalMaxLevels levels with enough values per level (isOrdinalLevels).
 /// @throws InputError naming `where`, the column and the row of an infinite value.
 Column numberColumn(std::string name, ColumnValues values, std::string_view where);
+
+/// numberColumn of each (name, values), scanned in tiles of rows across the columns (fast for the
+/// strided columns of one row-major block).
+std::vector<Column> numberColumns(std::vector<std::pair<std::string, ColumnValues>> columns, std::string_view where);
 
 /// A Time column of seconds since 1970-01-01 UTC, NaN where missing.
 /// @throws InputError for a time outside the years 1 to 9999 (or infinite), naming the row.
