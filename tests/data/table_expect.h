@@ -22,9 +22,10 @@ inline void expectSameTable(const Table& a, const Table& b) {
         EXPECT_EQ(x.categories, y.categories);
         EXPECT_EQ(x.missing, y.missing);
         ASSERT_EQ(x.values.size(), y.values.size());
-        for (std::size_t r = 0; r < x.values.size(); ++r)
-            EXPECT_EQ(0, std::memcmp(&x.values[r], &y.values[r], sizeof(double)))
-                << "row " << r << ": " << x.values[r] << " vs " << y.values[r];
+        for (std::size_t r = 0; r < x.values.size(); ++r) {
+            const double a = x.values[r], b = y.values[r];  // the bits: NaN where missing, -0 and 0 apart
+            EXPECT_EQ(0, std::memcmp(&a, &b, sizeof(double))) << "row " << r << ": " << a << " vs " << b;
+        }
     }
 }
 

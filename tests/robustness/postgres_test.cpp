@@ -42,7 +42,7 @@ protected:
     Table table(const std::string& name) const { return readPostgres(url_, {.table = name, .query = {}}); }
     Table query(const std::string& sql) const { return readPostgres(url_, {.table = {}, .query = sql}); }
     double count(const std::string& tableSql) const {
-        return query("SELECT count(*) AS n FROM " + tableSql).column(0).values.at(0);
+        return query("SELECT count(*) AS n FROM " + tableSql).column(0).values.front();
     }
     void expectNoPassword(const std::string& text) const {
         EXPECT_EQ(text.find(password_), std::string::npos) << "the password leaked into: " << text;
@@ -342,7 +342,7 @@ double activeWith(const std::string& url, const std::string& marker) {
                               .query = "SELECT count(*) AS n FROM pg_stat_activity WHERE state = 'active' AND pid <> pg_backend_pid() "
                                        "AND position('" + marker + "' in query) > 0"})
         .column(0)
-        .values.at(0);
+        .values.front();
 }
 
 // Polls until no statement with the marker runs on the server; returns the seconds that took (or -1).
