@@ -11,6 +11,8 @@ if(VOL_BUILD_PYTHON)
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
     set_tests_properties(Python.${name} PROPERTIES LABELS python TIMEOUT 300 ENVIRONMENT "${VOL_PYTHON_ENV}")
   endforeach()
+  # its timing (a 10^6 x 20 DataFrame made a table in at most 0.3 s) alone on the machine
+  set_tests_properties(Python.test_memory PROPERTIES RUN_SERIAL TRUE)
   find_program(VOL_NBCONVERT jupyter-nbconvert)
   if(VOL_NBCONVERT)
     set(nb ${CMAKE_CURRENT_BINARY_DIR}/notebook)

@@ -23,7 +23,7 @@ def test_a_million_rows_of_twenty_columns_without_a_copy():
     frame_mib = rows * cols * 8 / 2**20  # 152.6 MiB of float64
     before, peak_before = resident_mib(), peak_mib()
     best = None
-    for _ in range(3):  # the best of three: other work may share the machine
+    for _ in range(5):  # the best of five: other work may share the machine
         start = time.perf_counter()
         t = vm.table(df)
         seconds = time.perf_counter() - start
