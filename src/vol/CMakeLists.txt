@@ -56,7 +56,7 @@ find_package(Freetype REQUIRED)
 target_link_libraries(vol_scene PUBLIC vol_mapping vol_slicing PRIVATE Freetype::Freetype nlohmann_json::nlohmann_json vol_warnings)
 add_library(vol::scene ALIAS vol_scene)
 
-add_library(vol_render_cpu STATIC render_cpu/software_renderer.cpp render_cpu/cpu_renderer.cpp render_cpu/cpu_slices.cpp
+add_library(vol_render_cpu STATIC render_cpu/software_renderer.cpp render_cpu/cpu_renderer.cpp render_cpu/cpu_slices.cpp render_cpu/cpu_volumes.cpp
                                   render_cpu/cpu_impostors.cpp render_cpu/cpu_overlay.cpp render_cpu/sort_last.cpp)
 target_link_libraries(vol_render_cpu PUBLIC vol_scene PRIVATE vol_warnings)
 add_library(vol::render_cpu ALIAS vol_render_cpu)

@@ -1,0 +1,149 @@
+#pragma once
+// Internals of the CPU backend: a volume item's planes along one pixel's ray, front to back (the
+// planes lie back to front, offsets descending, so front to back is plane index descending). One
+// step samples a plane and composites it under the pixel, stepping over the planes whose samples stay
+// in an empty brick, and, where allowed, compositing at once the planes whose samples stay in one
+// voxel (one slab as thick as all of them: the same sum as one by one). Used by a volume item drawn
+// whole (drawVolume) and by interleaved volume items drawn together, ray by ray (drawVolumeRun).
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <glm/geometric.hpp>
+
+#include "vol/render_cpu/detail/cpu_draw.h"
+#include "vol/slicing/shading/ray_cube.h"
+#include "vol/slicing/shading/shading.h"
+#include "vol/slicing/shading/slab_sampler.h"
+
+namespace vol::cpu {
+
+// What every ray of one volume item shares.
+struct VolumeMarch {
+    const FrameContext* c = nullptr;
+    const SlicedGlyph* g = nullptr;
+    const ShadingVolume* vol = nullptr;
+    glm::vec3 n{0, 0, 1};
+    int d = 1, k = 1, planes = 0, shading = 0;
+    float fd = 1, scale = 0.5f, inverseSpacing = 0, ambient = 0;
+    glm::vec3 slabStep{0};
+    bool textured = false, runs = false, depthGraded = false;
+
+    VolumeMarch() = default;
+    VolumeMarch(const FrameContext& context, const VolumeDraw& vd, const SlicedGlyph& glyph)
+        : c(&context), g(&glyph), vol(vd.volume), n(vd.direction), d(vd.volume->dim()), k(std::max(1, vd.slabSamples)),
+          planes(static_cast<int>(glyph.planes.size())), shading(shadingCode(vd.shading)) {
+        fd = static_cast<float>(d), scale = 0.5f * fd;
+        slabStep = -n * (g->alphaExponent * shading::referenceSpacing() / static_cast<float>(k));
+        inverseSpacing = planes > 1 ? 1.0f / (g->planes[0] - g->planes[1]) : 0.0f;  // planes are evenly spaced
+        ambient = context.frame->ambient;
+        textured = g->texture > 0.0f && g->texturedMask != 0;
+        depthGraded = vd.shading == Shading::DepthGrading;
+        // Runs of planes in one voxel composited at once: not where the colour depends on the point
+        // (clipping, texture, depth grading), nor with slabs of several samples.
+        runs = k == 1 && !g->clipped && !textured && !depthGraded;
+    }
+
+    // One pixel's ray in the glyph frame, and the part of it inside the cube as plane offsets.
+    struct Ray {
+        glm::vec3 o{0}, r{0}, dv{0}, inverse{0};
+        float no = 0, invNr = 0, tNear = -1e30f, tFar = 1e30f;
+    };
+
+    /// Sets up the ray through pixel (x, y); clip: narrowed to the cube (false: a single plane's sample,
+    /// which tests itself). False where the ray misses the cube or runs along the planes.
+    bool setUp(Ray& ray, int x, int y, bool clip) const {
+        ray.o = g->ray.origin(static_cast<float>(x), static_cast<float>(y));
+        ray.r = g->ray.direction(static_cast<float>(x), static_cast<float>(y));
+        const float nr = glm::dot(n, ray.r);
+        if (std::abs(nr) < 1e-12f) return false;
+        ray.no = glm::dot(n, ray.o);
+        ray.tNear = -1e30f, ray.tFar = 1e30f;
+        if (clip) {
+            float s0 = -1e30f, s1 = 1e30f;
+            if (!clipRayToCube(ray.o, ray.r, s0, s1)) return false;
+            ray.tNear = ray.no + nr * s0, ray.tFar = ray.no + nr * s1;
+            if (ray.tNear > ray.tFar) std::swap(ray.tNear, ray.tFar);
+        }
+        ray.invNr = 1.0f / nr;
+        ray.dv = ray.r * (ray.invNr * scale);  // voxel coordinates per unit of plane offset
+        ray.inverse = glm::vec3(ray.dv.x != 0.0f ? 1.0f / ray.dv.x : 0.0f, ray.dv.y != 0.0f ? 1.0f / ray.dv.y : 0.0f,
+                                ray.dv.z != 0.0f ? 1.0f / ray.dv.z : 0.0f);
+        return true;
+    }
+
+    /// The front-most plane at or beyond the ray's entry (by bisection); -1: none.
+    int firstPlane(const Ray& ray) const {
+        return static_cast<int>(std::upper_bound(g->planes.begin(), g->planes.end(), ray.tNear - 1e-4f, std::greater<float>()) - g->planes.begin()) - 1;
+    }
+
+    // The plane offset where the ray, at offset t and voxel coordinates v, leaves the cell of 2^shift
+    // voxels holding it (less a margin: a plane just past the edge is sampled, not skipped).
+    float leave(const Ray& ray, float t, const glm::vec3& v, int shift) const {
+        float exit = 1e30f;
+        const float size = static_cast<float>(1 << shift);
+        for (int a = 0; a < 3; ++a) {
+            const float lo = static_cast<float>((static_cast<int>(v[a]) >> shift) << shift);
+            if (ray.dv[a] > 0.0f) exit = std::min(exit, t + (lo + size - v[a]) * ray.inverse[a]);
+            else if (ray.dv[a] < 0.0f) exit = std::min(exit, t + (lo - v[a]) * ray.inverse[a]);
+        }
+        return exit - 1e-4f;
+    }
+    // From plane i, the last plane before `exit` (at least `last`; the next step is the first at or
+    // beyond it): a guess from the even spacing, corrected against the offsets.
+    int skipTo(int i, float exit, int last) const {
+        const std::vector<float>& p = g->planes;
+        const float ahead = (exit - p[static_cast<std::size_t>(i)]) * inverseSpacing;
+        int j = std::max(last, i - (ahead > 0.0f ? static_cast<int>(std::min(ahead, 1e6f)) : 0));
+        while (j - 1 >= last && p[static_cast<std::size_t>(j - 1)] < exit) --j;
+        while (j < i && p[static_cast<std::size_t>(j)] >= exit) ++j;
+        return j;
+    }
+
+    /// Plane i of the ray composited under dst; returns the next plane to step to (below `last`: none
+    /// left). A run of planes in one voxel reaches no lower than runLast (>= last).
+    int step(const Ray& ray, int i, int last, int runLast, const Band& band, int x, glm::vec4& dst) const {
+        const SlicedGlyph& gl = *g;
+        const float t = gl.planes[static_cast<std::size_t>(i)];
+        if (t < ray.tNear - 1e-4f) return i - 1;
+        if (t > ray.tFar + 1e-4f) return last - 1;
+        const glm::vec3 q = ray.o + ray.r * ((t - ray.no) * ray.invNr);
+        if (!gl.keeps(q)) return i - 1;
+        int occupied = 0, run = 1;
+        std::uint16_t voxel = 0;
+        if (k == 1) {
+            const glm::vec3 v = (q + 1.0f) * scale;
+            if (!(v.x >= 0.0f && v.y >= 0.0f && v.z >= 0.0f && v.x < fd && v.y < fd && v.z < fd)) return i - 1;
+            const int vi = static_cast<int>(v.x), vj = static_cast<int>(v.y), vk = static_cast<int>(v.z);
+            if (vol->emptyBrick(vi >> 2, vj >> 2, vk >> 2)) return skipTo(i, leave(ray, t, v, 2), last) - 1;
+            voxel = vol->voxel(vol->brickIndex(vi, vj, vk));
+            if ((voxel & 0xFF) == 0) return i - 1;
+            occupied = 1;
+            if (runs && runLast < i) {
+                const int j = skipTo(i, std::min(leave(ray, t, v, 0), ray.tFar + 1e-4f), runLast);
+                run += i - j;
+                i = j;
+            }
+        } else {
+            auto sampler = shading::slabSampler([this](const glm::ivec3& p) -> std::uint32_t { return vol->voxel(vol->brickIndex(p.x, p.y, p.z)); });
+            const glm::uvec2 slab = sampler.sampleSlab(q, slabStep, k, d);
+            if (slab.y == 0) return i - 1;
+            voxel = static_cast<std::uint16_t>(slab.x);  // the front-most occupied sample
+            occupied = static_cast<int>(slab.y);
+        }
+        namespace sh = vol::shading;
+        const int m = voxel & 0xFF;
+        const float coverage = occupied == k ? 1.0f : sh::toByte(static_cast<float>(occupied) / static_cast<float>(k)) / 255.0f;
+        float alpha = occupied == k ? gl.sliceAlpha[m] : sh::coveredSlabAlpha(gl.opacity[m], coverage, gl.alphaExponent);
+        if (alpha <= 0.0f) return i - 1;
+        if (run > 1) alpha = sh::slabAlpha(gl.log2Transmit[m], gl.alphaExponent * static_cast<float>(run));
+        const auto intensity = static_cast<std::size_t>(
+            sh::storedIntensity(shading, static_cast<float>(gl.lambert[voxel >> 8]), sh::depthGrade(static_cast<float>(i), static_cast<float>(planes))));
+        float light = sh::texelLight(shading, ambient, static_cast<float>(intensity), gl.specular, c->specular[intensity]);
+        if (textured && ((gl.texturedMask >> m) & 1u)) light *= sh::textureFactor(gl.texture, gl.textureOrientation, gl.texturePattern, q);
+        band.under(x, dst, sh::litColour(gl.colour[m], sh::glyphLight(gl.params, light)) * alpha, alpha);
+        return i - 1;
+    }
+};
+
+}  // namespace vol::cpu
