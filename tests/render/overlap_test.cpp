@@ -125,5 +125,47 @@ TEST(Overlap, IntersectingNearGlyphsLookLikeOneVolume) {
     check("near", ScenePreferences{}, 2.0);  // the default level of detail: planes about a pixel apart
 }
 
+// A crowd of hourglasses seen from inside it in perspective: near glyphs whose cubes intersect, so that
+// their planes are interleaved items that follow one another. Drawn together ray by ray (the
+// default) they give the picture that drawing them one by one gives.
+TEST(Overlap, InterleavedNearGlyphsDrawnRayByRayAsOneByOne) {
+    Scene s;
+    s.type = findGlyphType("hourglass");
+    std::uint32_t seed = 12345u;
+    auto next = [&seed] { return (seed = seed * 1664525u + 1013904223u) / 4294967296.0f; };
+    for (int i = 0; i < 60; ++i) {
+        GlyphInstance g = test::defaultGlyph(*s.type, {0.4f + 0.2f * next(), 0.4f + 0.2f * next(), 0.4f + 0.2f * next()});
+        g.values[index(Feature::Transparency)] = 0.5f * next();
+        g.values[index(Feature::Shape)] = next();
+        s.glyphs.push_back(g);
+    }
+    s.prefs.glyphSize = 0.08f;
+    s.prefs.grid = false;
+    Camera cam;
+    cam.projection = Projection::Perspective;
+    cam.distance = 0.35f;
+    cam.azimuth = 20.0f;
+    GlyphResources res(s.prefs.resolution, s.prefs.templateLevels);
+    const FrameList f = buildFrameList(s, cam, res, kW, kH);
+    EXPECT_GE(f.counts.volumes, 10u);
+    EXPECT_GE(f.counts.interleaved, 10u);
+    const RgbaImage runs = renderCpu(s, cam, res, kW, kH, {.frame = {.grid = false}});
+    const RgbaImage oneByOne = renderCpu(s, cam, res, kW, kH, {.frame = {.grid = false}, .draw = {.volumeRuns = false}});
+    int worst = 0;
+    std::size_t lit = 0, off = 0;
+    for (int y = 0; y < kH; ++y)
+        for (int x = 0; x < kW; ++x) {
+            int d = 0;
+            for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(static_cast<int>(runs.at(x, y)[c]) - static_cast<int>(oneByOne.at(x, y)[c])));
+            worst = std::max(worst, d);
+            lit += oneByOne.at(x, y)[0] + oneByOne.at(x, y)[1] + oneByOne.at(x, y)[2] > 0;
+            off += d > 1;
+        }
+    std::printf("[ overlap ] ray by ray against one by one: largest difference %d, %zu of %zu lit pixels off by more than 1\n", worst, off, lit);
+    EXPECT_GT(lit, static_cast<std::size_t>(kW * kH / 4));
+    EXPECT_LE(worst, 3);  // a voxel's planes composited at once: float rounding
+    EXPECT_LE(off, lit / 1000);
+}
+
 }  // namespace
 }  // namespace vol

@@ -197,7 +197,8 @@ void binItems(const FrameContext& context, const std::vector<SlicedGlyph>& glyph
 }
 
 // Each band front to back into a buffer of its own, then over what the target holds.
-void drawBands(const FrameContext& c, const std::vector<SlicedGlyph>& glyphs, const Work& work, int bands, RgbaImage* image, bool opaqueImage) {
+void drawBands(const FrameContext& c, const std::vector<SlicedGlyph>& glyphs, const Work& work, int bands, RgbaImage* image, bool opaqueImage,
+               bool volumeRuns) {
     const FrameList& frame = *c.frame;
     CpuTarget& target = *c.target;
     const std::vector<std::uint32_t>&slicedOf = work.slicedOf, &start = work.start, &polygonFirst = work.polygonFirst;
@@ -215,10 +216,31 @@ void drawBands(const FrameContext& c, const std::vector<SlicedGlyph>& glyphs, co
         band.pixels = buffer.data();
         band.opaque = opaque.data();
         const std::uint32_t first = start[static_cast<std::size_t>(b)];
+        thread_local std::vector<RunEntry> run;
+        auto interleavedVolume = [&](std::uint32_t k) {
+            const FrameItem& it = frame.items[binned[k].item];
+            return it.kind == DrawKind::Volume && it.slice != FrameItem::kWhole;
+        };
+        std::uint32_t oneByOne = UINT32_MAX;  // a run drawn one by one reaches down to this position
         for (std::uint32_t k = start[static_cast<std::size_t>(b) + 1]; k-- > first;) {
             // The items lie scattered in memory as seen from a band: asked for a few ahead.
             if (k >= first + 8) __builtin_prefetch(&frame.items[binned[k - 8].item]);
             const Binned& e = binned[k];
+            if (volumeRuns && (oneByOne == UINT32_MAX || k < oneByOne) && interleavedVolume(k) && k > first && interleavedVolume(k - 1)) {
+                // Interleaved volume items one after another (intersecting near glyphs): drawn together,
+                // ray by ray, where their planes come in plane order; otherwise one by one below.
+                run.clear();
+                std::uint32_t end = k + 1;
+                while (end > first && interleavedVolume(end - 1)) {
+                    --end;
+                    run.push_back({binned[end].item, slicedOf[binned[end].item], static_cast<std::int64_t>(end)});
+                }
+                if (drawVolumeRun(c, glyphs, run, sliceBoxes, band)) {
+                    k = end;
+                    continue;
+                }
+                oneByOne = end;
+            }
             if (band.hidden(e.x0, e.x1)) continue;
             const std::uint32_t i = e.item;
             const FrameItem& it = frame.items[i];
@@ -241,7 +263,7 @@ void drawBands(const FrameContext& c, const std::vector<SlicedGlyph>& glyphs, co
     });
 }
 
-void drawFrame(const FrameList& frame, CpuTarget& target, RgbaImage* image, bool opaqueImage) {
+void drawFrame(const FrameList& frame, CpuTarget& target, RgbaImage* image, bool opaqueImage, bool volumeRuns = true) {
     if (target.width != frame.width || target.height != frame.height) target.resize(frame.width, frame.height);
     const FrameContext c = frameContext(frame, target);
     drawLines(c, false, 0, frame.height);
@@ -257,16 +279,16 @@ void drawFrame(const FrameList& frame, CpuTarget& target, RgbaImage* image, bool
     const std::vector<SlicedGlyph> glyphs = prepareGlyphs(c, work);
     const int bands = (frame.height + kBand - 1) / kBand;
     binItems(c, glyphs, work, bands);
-    drawBands(c, glyphs, work, bands, image, opaqueImage);
+    drawBands(c, glyphs, work, bands, image, opaqueImage, volumeRuns);
 }
 
 }  // namespace
 
 void draw(const FrameList& frame, CpuTarget& target) { drawFrame(frame, target, nullptr, true); }
 
-void draw(const FrameList& frame, CpuTarget& target, RgbaImage& image, bool opaque) {
+void draw(const FrameList& frame, CpuTarget& target, RgbaImage& image, bool opaque, const CpuDrawOptions& options) {
     if (image.width != frame.width || image.height != frame.height) image = RgbaImage(frame.width, frame.height);
-    drawFrame(frame, target, &image, opaque);
+    drawFrame(frame, target, &image, opaque, options.volumeRuns);
 }
 
 }  // namespace vol

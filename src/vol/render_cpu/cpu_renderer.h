@@ -1,7 +1,8 @@
 #pragma once
 // The CPU backend of the frame list (DESIGN 6, 10): the reference renderer. It composites a
 // FrameList's items back to front into a premultiplied RGBA float target: slice stacks polygon by
-// polygon, volume draws sampled plane by plane per pixel (front to back, the same sum), impostors
+// polygon, volume draws sampled plane by plane per pixel (front to back, the same sum; interleaved ones
+// merged ray by ray), impostors
 // splatted texel by texel; the lines first. Deterministic and headless; parallel over bands of rows
 // (oneTBB), each band drawing its items in order.
 #include <glm/vec4.hpp>
@@ -42,8 +43,16 @@ void drawSprites(const SpriteLayer& layer, RgbaImage& image);
 /// blends a frame's lines over its target, rounded to 8 bits (the viewer's selection box over an
 /// enlarged navigation view).
 void drawLines(std::span<const LineSegment> lines, const Camera& camera, RgbaImage& image);
+/// How the CPU backend draws (the defaults are what every caller wants; the others are references
+/// that tests check the defaults against).
+struct CpuDrawOptions {
+    // Interleaved volume items (intersecting near glyphs, one item per plane) that follow one another in
+    // a band's order drawn together, ray by ray: each glyph stepping over its empty bricks and voxels,
+    // each pixel stopping once opaque. The same order as one by one (false), a fraction of the time.
+    bool volumeRuns = true;
+};
 /// The same, and the picture in 8 bits as target.image(image, opaque) would then give it, each band of
 /// rows converted as soon as it is drawn (while it is in cache) instead of in a pass of its own.
-void draw(const FrameList& frame, CpuTarget& target, RgbaImage& image, bool opaque = true);
+void draw(const FrameList& frame, CpuTarget& target, RgbaImage& image, bool opaque = true, const CpuDrawOptions& options = {});
 
 }  // namespace vol

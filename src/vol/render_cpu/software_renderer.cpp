@@ -7,7 +7,7 @@ RgbaImage renderCpu(const Scene& scene, const Camera& camera, GlyphResources& re
     const FrameList frame = buildFrameList(scene, camera, resources, width, height, options.frame);
     CpuTarget target(width, height);
     RgbaImage image;
-    draw(frame, target, image, options.opaqueBackground);
+    draw(frame, target, image, options.opaqueBackground, options.draw);
     return image;
 }
 

@@ -17,6 +17,7 @@ namespace vol {
 struct CpuRenderOptions {
     FrameOptions frame;                     // what the frame list holds (mode, shared slices, grid, subset, progress, ...)
     bool opaqueBackground = true;           // black behind everything; false keeps premultiplied alpha for compositing
+    CpuDrawOptions draw;                    // how the backend draws (cpu_renderer.h)
 };
 
 /// Renders the scene into a width x height RGBA image (8 bits; premultiplied when not opaque).

@@ -1,6 +1,8 @@
 #pragma once
 // Internals of the CPU backend: what each kind of frame item needs to be drawn into a band of rows.
 #include <array>
+#include <cstdint>
+#include <span>
 #include <vector>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -109,6 +111,18 @@ struct SliceBox {
 SliceBox volumeSliceBox(const FrameContext& c, const FrameItem& item, const SlicedGlyph& g);
 /// A volume item; an interleaved one (one plane) only within `box` (volumeSliceBox).
 void drawVolume(const FrameContext& c, const FrameItem& item, const SlicedGlyph& g, const Band& band, const SliceBox* box = nullptr);
+/// One item of a run of interleaved volume items that follow one another in a band's order (front to
+/// back): the frame item, its sliced glyph (prepareSliced's index) and its position in the band's list.
+struct RunEntry {
+    std::uint32_t item = 0, sliced = 0;
+    std::int64_t position = 0;
+};
+/// Draws a run of interleaved volume items (one plane each) ray by ray: at each pixel, the planes of
+/// the run's glyphs in the run's order, each glyph marched over its empty bricks, until the pixel is
+/// opaque; the same sum as drawing the items one by one. `boxes`: per frame item, its plane's pixels
+/// (volumeSliceBox). False (nothing drawn) where a glyph's planes are not in plane order front to back.
+bool drawVolumeRun(const FrameContext& c, const std::vector<SlicedGlyph>& glyphs, std::span<const RunEntry> run,
+                   const std::vector<SliceBox>& boxes, const Band& band);
 void drawImpostor(const FrameContext& c, const FrameItem& item, const Band& band);
 /// The frame's lines under the glyphs (over false) or over everything (over true), in rows rowBegin..rowEnd-1 (cpu_overlay.cpp).
 void drawLines(const FrameContext& c, bool over, int rowBegin, int rowEnd);

@@ -2,7 +2,7 @@
 // Internals of the CPU backend: a volume item's planes along one pixel's ray, front to back (the
 // planes lie back to front, offsets descending, so front to back is plane index descending). One
 // step samples a plane and composites it under the pixel, stepping over the planes whose samples stay
-// in an empty brick, and, where allowed, compositing at once the planes whose samples stay in one
+// in an empty brick or voxel, and, where allowed, compositing at once the planes whose samples stay in one
 // voxel (one slab as thick as all of them: the same sum as one by one). Used by a volume item drawn
 // whole (drawVolume) and by interleaved volume items drawn together, ray by ray (drawVolumeRun).
 #include <algorithm>
@@ -117,7 +117,7 @@ struct VolumeMarch {
             const int vi = static_cast<int>(v.x), vj = static_cast<int>(v.y), vk = static_cast<int>(v.z);
             if (vol->emptyBrick(vi >> 2, vj >> 2, vk >> 2)) return skipTo(i, leave(ray, t, v, 2), last) - 1;
             voxel = vol->voxel(vol->brickIndex(vi, vj, vk));
-            if ((voxel & 0xFF) == 0) return i - 1;
+            if ((voxel & 0xFF) == 0) return skipTo(i, leave(ray, t, v, 0), last) - 1;  // the voxel's other planes too
             occupied = 1;
             if (runs && runLast < i) {
                 const int j = skipTo(i, std::min(leave(ray, t, v, 0), ray.tFar + 1e-4f), runLast);
