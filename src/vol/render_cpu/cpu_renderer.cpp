@@ -71,6 +71,7 @@ struct Work {
     std::vector<Binned> binned;
     std::vector<SliceBox> sliceBoxes;  // per item: an interleaved volume item's plane on screen
     bool setUp = false;                // setups hold every stack polygon's
+    bool interleavedVolumes = false;   // some volume item is one plane of an interleaved glyph
 };
 
 FrameContext frameContext(const FrameList& frame, CpuTarget& target) {
@@ -94,6 +95,7 @@ std::vector<SlicedGlyph> prepareGlyphs(const FrameContext& c, Work& work) {
     slicedOf.assign(n, UINT32_MAX);
     polygonFirst.resize(n);
     firstItem.clear();
+    work.interleavedVolumes = false;
     std::unordered_map<std::uint64_t, std::uint32_t> interleaved;
     std::size_t polygons = 0;
     for (std::size_t i = 0; i < n; ++i) {
@@ -102,6 +104,7 @@ std::vector<SlicedGlyph> prepareGlyphs(const FrameContext& c, Work& work) {
         polygonFirst[i] = static_cast<std::uint32_t>(std::min<std::size_t>(polygons, UINT32_MAX));
         polygons += polygonCount(c, it);
         if (it.slice != FrameItem::kWhole) {
+            work.interleavedVolumes |= it.kind == DrawKind::Volume;
             const std::uint64_t key = static_cast<std::uint64_t>(it.glyph) << 32 | it.resource << 1 | (it.kind == DrawKind::Volume ? 1u : 0u);
             auto [at, added] = interleaved.try_emplace(key, static_cast<std::uint32_t>(firstItem.size()));
             if (added) firstItem.push_back(static_cast<std::uint32_t>(i));
@@ -221,12 +224,13 @@ void drawBands(const FrameContext& c, const std::vector<SlicedGlyph>& glyphs, co
             const FrameItem& it = frame.items[binned[k].item];
             return it.kind == DrawKind::Volume && it.slice != FrameItem::kWhole;
         };
+        const bool runs = volumeRuns && work.interleavedVolumes;
         std::uint32_t oneByOne = UINT32_MAX;  // a run drawn one by one reaches down to this position
         for (std::uint32_t k = start[static_cast<std::size_t>(b) + 1]; k-- > first;) {
             // The items lie scattered in memory as seen from a band: asked for a few ahead.
             if (k >= first + 8) __builtin_prefetch(&frame.items[binned[k - 8].item]);
             const Binned& e = binned[k];
-            if (volumeRuns && (oneByOne == UINT32_MAX || k < oneByOne) && interleavedVolume(k) && k > first && interleavedVolume(k - 1)) {
+            if (runs && (oneByOne == UINT32_MAX || k < oneByOne) && interleavedVolume(k) && k > first && interleavedVolume(k - 1)) {
                 // Interleaved volume items one after another (intersecting near glyphs): drawn together,
                 // ray by ray, where their planes come in plane order; otherwise one by one below.
                 run.clear();
