@@ -65,6 +65,7 @@ nlohmann::ordered_json describeFrame(const FrameList& f, const BuiltScene& b, co
             entry = {{"feature", std::string(featureName(e.feature))}, {"dimension", e.dimension}, {"title", e.title}, {"scale", e.scale}, {"kind", e.kind},
                      {"box", {e.x, e.y, e.width, e.height}}, {"entries", ticks(e.ticks, timeColumn(b.table, e.dimension))}};
             if (e.hiddenCategories) entry["more_categories"] = e.hiddenCategories;
+            if (!e.mixedWith.empty()) entry["mixed_with"] = e.mixedWith;  // rows: that feature low, middle, high
         }
         legend.push_back(entry);
     }

@@ -306,6 +306,7 @@ void App::drawRunBar() {
     if (pendingNow) ImGui::TextColored(ImVec4(1.0f, 0.6f, 0.3f, 1.0f), "changes wait for Run");
     else ImGui::TextDisabled(history_.live() ? "changes show at once" : "nothing to run");
     ImGui::EndGroup();
+    filter_.drawQuickFind(*this, widgets_);  // find without unfolding the panels
 }
 
 void App::drawStatusBar() {

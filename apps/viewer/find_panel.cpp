@@ -194,6 +194,19 @@ bool FindFilter::clearFind(ViewerOptions& options) {
     return true;
 }
 
+void FindFilter::drawQuickFind(App& app, WidgetMap& widgets) {
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - 50.0f);
+    const bool enter = ImGui::InputTextWithHint("##quick-find", "find: Price > 4000 and Make == 'Alder'", &findText_, ImGuiInputTextFlags_EnterReturnsTrue);
+    widgets.remember("field:quick-find");
+    if (ImGui::IsItemHovered()) {
+        if (!findError_.empty()) ImGui::SetTooltip("%s", findError_.c_str());
+        else ImGui::SetTooltip("highlight the records where an expression holds (Find and filter has more); %zu found", foundCount_);
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Find##quick") || enter) app.find(findText_);
+    widgets.remember("button:quick-find");
+}
+
 void FindFilter::draw(App& app, const ViewerOptions& options, WidgetMap& widgets) {
     // The search.
     ImGui::TextDisabled("find: an expression, e.g. Price > 4000 and Make == 'Alder'");

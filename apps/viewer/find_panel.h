@@ -72,6 +72,9 @@ public:
 
     /// The panel: its actions go through the app (find, setClusters, setBrush...).
     void draw(App& app, const ViewerOptions& options, WidgetMap& widgets);
+    /// The search in the run bar, always in sight (the panel's field and this one are one text): a
+    /// field and a Find button; the count or the error beside it as a tooltip.
+    void drawQuickFind(App& app, WidgetMap& widgets);
 
 private:
     void drawRanges(App& app, WidgetMap& widgets);

@@ -985,6 +985,21 @@ TEST(ViewerAsync, TheGuiRunsWhileDataIsRead) {
 // flies to them; a range per dimension brushes the records outside it away, with counts.
 constexpr const char* kOpenFindPanel = "click header:data\nwait 2\nclick header:find\nwait 2\n";  // the mapping panel folded
 
+// The search is in the run bar too, in sight with every panel as it is (Find and filter folded, the
+// mapping panel open): the same matches as the panel's field.
+TEST_F(ViewerGui, FindIsReachableWithoutUnfoldingAPanel) {
+    App& app = viewer_->app();
+    const Column& radius = app.table().column(*app.table().find("Radius"));
+    const auto range = radius.range();
+    const double threshold = range->first + 0.7 * (range->second - range->first);
+    std::size_t expected = 0;
+    for (double v : radius.values) expected += v > threshold;
+    ASSERT_GT(expected, 0u);
+    EXPECT_EQ(run(fmt::format("click field:quick-find\ntype Radius > {}\nclick button:quick-find\nwait 3\n", threshold)), 0);
+    EXPECT_EQ(app.findError(), "");
+    EXPECT_EQ(app.foundCount(), expected);
+}
+
 TEST_F(ViewerGui, FindHighlightsTheMatchesAndFliesToThem) {
     App& app = viewer_->app();
     const Camera before = app.camera();

@@ -9,6 +9,7 @@
 #include "reading_test_util.h"
 #include "vol/data/column_builder.h"
 #include "vol/render_cpu/cpu_renderer.h"
+#include "vol/scene/overlay/legend_samples.h"
 #include "vol/scene/overlay/plot_overlay.h"
 #include "vol/scene/plot_scene.h"
 #include "vol/scene/overlay/text.h"
@@ -273,6 +274,42 @@ TEST(PlotOverlay, HeadingLegendSamplesLean) {
                 differs(samples[1], samples[2]));
     EXPECT_GT(differs(samples[0], samples[1]), 20.0);
     EXPECT_GT(differs(samples[1], samples[2]), 20.0);
+}
+
+// colour2 lightens what colour1 gives: with both driven, colour2's ramp shows the mix the picture shows,
+// in three rows (colour1 low, middle, high), not colour1's low end alone; --describe says mixed_with.
+TEST(PlotOverlay, ASecondColoursRampShowsItMixedWithTheFirst) {
+    Plot p({"x=Power (kW)", "y=Consumption", "z=Weight", "colour1=Price", "colour2=Weight"}, "cross");
+    GlyphResources res(p.scene.prefs.resolution, p.scene.prefs.templateLevels);
+    const FrameList f = frameOf(p.scene, res, frameCamera(Camera{}, p.scene, kW, kH));
+    const PlacedLegend* c1 = nullptr;
+    const PlacedLegend* c2 = nullptr;
+    for (const PlacedLegend& e : f.layout.entries) {
+        if (e.feature == Feature::Colour1) c1 = &e;
+        if (e.feature == Feature::Colour2) c2 = &e;
+    }
+    ASSERT_TRUE(c1 && c2);
+    EXPECT_EQ(c1->mixedWith, "");
+    EXPECT_EQ(c2->mixedWith, "colour1");
+    ASSERT_FALSE(c2->ticks.empty());
+    CpuTarget target(kW, kH);
+    draw(f, target);
+    const RgbaImage img = target.image();
+    // the ramp's rows at its low end: colour1 low, middle and high, each as the palette mixes them
+    const int band = std::max(6, overlayTextPixels(kH) * 3 / 4);
+    const int x = c2->x + 2, yMid = static_cast<int>(c2->ticks.front().px.y);
+    const ColourSettings& cs = p.scene.prefs.colours;
+    for (int k = 0; k < 3; ++k) {
+        const int y = yMid + (k - 1) * band;
+        const Rgb want = legend::mixedColour(*p.scene.type, cs, Feature::Colour2, (2.0f + 0.5f) / static_cast<float>(c2->width), 0.5f * static_cast<float>(k));
+        const std::uint8_t* px = &img.pixels[(static_cast<std::size_t>(y) * kW + x) * 4];
+        EXPECT_NEAR(px[0], want.r * 255.0f, 3.0f) << "row " << k;
+        EXPECT_NEAR(px[1], want.g * 255.0f, 3.0f) << "row " << k;
+        EXPECT_NEAR(px[2], want.b * 255.0f, 3.0f) << "row " << k;
+    }
+    const std::uint8_t* top = &img.pixels[(static_cast<std::size_t>(yMid - band) * kW + x) * 4];
+    const std::uint8_t* bottom = &img.pixels[(static_cast<std::size_t>(yMid + band) * kW + x) * 4];
+    EXPECT_GT(std::abs(top[0] - bottom[0]) + std::abs(top[1] - bottom[1]) + std::abs(top[2] - bottom[2]), 60) << "the rows differ as colour1 does";
 }
 
 // A nominal colour lists up to 24 categories by name, in two columns beyond 12, before "N more"; each

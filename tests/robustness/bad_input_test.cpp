@@ -223,10 +223,11 @@ TEST(BadArguments, TemplatesBeyondTheMemoryBudget) {
         expectInputError(r, "lower the volume resolution (-d) or the template levels (--levels)");
         EXPECT_LT(r.seconds, 30.0);
     }
-    // At this size the glyphs are drawn from their full templates (a far glyph's impostor needs only a coarse one).
+    // At this size the glyphs are drawn from their full templates (a far glyph's impostor needs only a coarse one);
+    // the glyph size given, as 100,000 glyphs would otherwise be drawn smaller (defaultGlyphSize).
     TempDir dir("templates");
-    const CliResult r = runCli({"render", "-n", "100000", "-d", "256", "--levels", "1024", "--map", "shape=X", "--width", "1600",
-                                "--height", "1200", "-o", dir / "never.png"});
+    const CliResult r = runCli({"render", "-n", "100000", "-d", "256", "--levels", "1024", "--map", "shape=X", "--glyph-size", "0.04", "--width",
+                                "1600", "--height", "1200", "-o", dir / "never.png"});
     expectInputError(r, "GiB, more than the 4 GiB allowed");
     EXPECT_TRUE(test::filesIn(dir.path()).empty());
 }

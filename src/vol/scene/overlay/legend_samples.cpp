@@ -51,6 +51,22 @@ Rgb rampColour(const PlotGuides& g, const GlyphType& type, const ColourSettings&
     return isFirst(f) ? partColour(f, other, v, cs) : partColour(other, f, v, cs);
 }
 
+std::optional<Feature> drivenFirstColour(const PlotGuides& g, Feature f) {
+    const Feature first = partner(f);
+    if (isFirst(f) || first == f) return std::nullopt;
+    if (std::none_of(g.legend.begin(), g.legend.end(), [&](const LegendEntry& e) { return e.feature == first; })) return std::nullopt;
+    return first;
+}
+
+Rgb mixedColour(const GlyphType& type, const ColourSettings& cs, Feature f, float t, float firstT) {
+    FeatureValues v{};
+    for (const FeatureSpec& s : type.features()) v[index(s.feature)] = s.defaultValue;
+    const Feature first = partner(f);
+    v[index(first)] = firstT;
+    v[index(f)] = t;
+    return partColour(first, f, v, cs);
+}
+
 namespace {
 
 // What a legend sample stands for: the glyph with one feature at t and the others where a mapping of

@@ -38,6 +38,7 @@ struct PlacedLegend {
     int x = 0, y = 0, width = 0, height = 0;  // the entry's box
     std::vector<PlacedTick> ticks;
     std::size_t hiddenCategories = 0;  // swatches that did not fit ("… N more")
+    std::string mixedWith;             // a ramp of a second colour drawn mixed with its first (rows: the first low, middle, high)
 };
 
 /// A glyph's text label (--label), where it was drawn.

@@ -131,19 +131,24 @@ void drawLegend(FrameList& f, const Scene& scene, GlyphResources& res, const Plo
         pe.title = legendTitle(e);
         pe.scale = std::string(scaleName(e.scale));
         pe.x = x0, pe.y = y, pe.width = legendW;
-        const int needed = e.legend == LegendKind::Samples ? 3 * m.line + 3 * m.text : 3 * m.line;
+        // a second colour whose first is driven too: its ramp mixed with the first's low, middle and high values, as the picture mixes them
+        const std::optional<Feature> mixedWith = e.legend == LegendKind::Ramp ? legend::drivenFirstColour(g, e.feature) : std::nullopt;
+        const int needed = e.legend == LegendKind::Samples ? 3 * m.line + 3 * m.text : mixedWith ? 5 * m.line : 3 * m.line;
         if (y + needed > bottom) break;  // no room: the rest is counted below
         ++shown;
         drawText(L, font, fitText(font, pe.title, m.text, legendW), m.text, x0, y, kText);
         y += m.line + 2;
         switch (e.legend) {
             case LegendKind::Ramp: {
-                const int bar = std::max(6, m.text * 3 / 4);
+                const int band = std::max(6, m.text * 3 / 4), bands = mixedWith ? 3 : 1, bar = band * bands;
                 std::vector<std::uint32_t> ramp(static_cast<std::size_t>(legendW) * bar);
                 for (int x = 0; x < legendW; ++x) {
                     const float t = (static_cast<float>(x) + 0.5f) / static_cast<float>(legendW);
-                    const Rgb c = legend::rampColour(g, *scene.type, cs, e.feature, t);
-                    for (int r = 0; r < bar; ++r) ramp[static_cast<std::size_t>(r) * legendW + x] = premultipliedTexel({c.r, c.g, c.b, 1.0f});
+                    for (int k = 0; k < bands; ++k) {
+                        const Rgb c = mixedWith ? legend::mixedColour(*scene.type, cs, e.feature, t, static_cast<float>(k) / 2.0f)
+                                                : legend::rampColour(g, *scene.type, cs, e.feature, t);
+                        for (int r = k * band; r < (k + 1) * band; ++r) ramp[static_cast<std::size_t>(r) * legendW + x] = premultipliedTexel({c.r, c.g, c.b, 1.0f});
+                    }
                 }
                 L.addImage(x0, y, legendW, bar, ramp);
                 const int ty = y + bar;
@@ -168,6 +173,12 @@ void drawLegend(FrameList& f, const Scene& scene, GlyphResources& res, const Plo
                 }
                 std::sort(pe.ticks.begin(), pe.ticks.end(), [](const PlacedTick& a, const PlacedTick& b) { return a.px.x < b.px.x; });
                 y = ty + 3 + m.line;
+                if (mixedWith) {
+                    pe.mixedWith = std::string(featureName(*mixedWith));
+                    drawText(L, font, fitText(font, fmt::format("rows: {} low, middle, high", featureLabel(*mixedWith)), m.text, legendW), m.text, x0, y,
+                             kDimText);
+                    y += m.line;
+                }
                 break;
             }
             case LegendKind::Swatches: {
