@@ -175,9 +175,19 @@ void drawLegend(FrameList& f, const Scene& scene, GlyphResources& res, const Plo
                 y = ty + 3 + m.line;
                 if (mixedWith) {
                     pe.mixedWith = std::string(featureName(*mixedWith));
-                    drawText(L, font, fitText(font, fmt::format("rows: {} low, middle, high", featureLabel(*mixedWith)), m.text, legendW), m.text, x0, y,
-                             kDimText);
-                    y += m.line;
+                    // the rows' meaning, in as many lines as the legend's width needs
+                    std::string line;
+                    auto flush = [&] {
+                        drawText(L, font, fitText(font, line, m.text, legendW), m.text, x0, y, kDimText);
+                        y += m.line;
+                        line.clear();
+                    };
+                    for (const std::string& word : {std::string("rows:"), featureLabel(*mixedWith), std::string("low,"), std::string("middle,"), std::string("high")}) {
+                        const std::string longer = line.empty() ? word : line + " " + word;
+                        if (!line.empty() && font.width(longer, m.text) > legendW) flush();
+                        line = line.empty() ? word : line + " " + word;
+                    }
+                    flush();
                 }
                 break;
             }
