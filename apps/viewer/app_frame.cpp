@@ -305,8 +305,9 @@ void App::drawRunBar() {
     widgets_.remember("button:help");
     if (pendingNow) ImGui::TextColored(ImVec4(1.0f, 0.6f, 0.3f, 1.0f), "changes wait for Run");
     else ImGui::TextDisabled(history_.live() ? "changes show at once" : "nothing to run");
+    ImGui::SameLine();
+    filter_.drawQuickFind(*this, widgets_);  // find without unfolding the panels, on the bar's second line
     ImGui::EndGroup();
-    filter_.drawQuickFind(*this, widgets_);  // find without unfolding the panels
 }
 
 void App::drawStatusBar() {

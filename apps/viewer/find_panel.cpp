@@ -196,7 +196,7 @@ bool FindFilter::clearFind(ViewerOptions& options) {
 
 void FindFilter::drawQuickFind(App& app, WidgetMap& widgets) {
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - 50.0f);
-    const bool enter = ImGui::InputTextWithHint("##quick-find", "find: Price > 4000 and Make == 'Alder'", &findText_, ImGuiInputTextFlags_EnterReturnsTrue);
+    const bool enter = ImGui::InputTextWithHint("##quick-find", "find: Price > 4000", &findText_, ImGuiInputTextFlags_EnterReturnsTrue);
     widgets.remember("field:quick-find");
     if (ImGui::IsItemHovered()) {
         if (!findError_.empty()) ImGui::SetTooltip("%s", findError_.c_str());
