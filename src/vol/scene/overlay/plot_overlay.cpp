@@ -113,6 +113,96 @@ std::vector<std::string> notes(const PlotGuides& g, const Font& font, const Metr
     return out;
 }
 
+// A ramp entry's bar (three rows where it is mixed with its first colour), its thinned labels and the
+// rows' note, from y on.
+void drawRamp(SpriteLayer& L, const Font& font, const Metrics& m, const PlotGuides& g, const Scene& scene, const LegendEntry& e,
+              std::optional<Feature> mixedWith, int x0, int legendW, int& y, PlacedLegend& pe) {
+    const ColourSettings& cs = scene.prefs.colours;
+        const int band = std::max(6, m.text * 3 / 4), bands = mixedWith ? 3 : 1, bar = band * bands;
+        std::vector<std::uint32_t> ramp(static_cast<std::size_t>(legendW) * bar);
+        for (int x = 0; x < legendW; ++x) {
+            const float t = (static_cast<float>(x) + 0.5f) / static_cast<float>(legendW);
+            for (int k = 0; k < bands; ++k) {
+                const Rgb c = mixedWith ? legend::mixedColour(*scene.type, cs, e.feature, t, static_cast<float>(k) / 2.0f)
+                                        : legend::rampColour(g, *scene.type, cs, e.feature, t);
+                for (int r = k * band; r < (k + 1) * band; ++r) ramp[static_cast<std::size_t>(r) * legendW + x] = premultipliedTexel({c.r, c.g, c.b, 1.0f});
+            }
+        }
+        L.addImage(x0, y, legendW, bar, ramp);
+        const int ty = y + bar;
+        // Labels under the ramp, thinned; the ends always.
+        std::vector<Box> kept;
+        std::vector<std::size_t> order;
+        if (!e.ticks.empty()) order.push_back(0);
+        if (e.ticks.size() > 1) order.push_back(e.ticks.size() - 1);
+        for (std::size_t i = 1; i + 1 < e.ticks.size(); ++i) order.push_back(i);
+        for (std::size_t i : order) {
+            const Tick& t = e.ticks[i];
+            const float tx = static_cast<float>(x0) + t.position * static_cast<float>(legendW - 1);
+            Text label = measure(font, t.label, m.text);
+            float cx = std::clamp(tx, static_cast<float>(x0) + 0.5f * static_cast<float>(label.width),
+                                  static_cast<float>(x0 + legendW) - 0.5f * static_cast<float>(label.width));
+            const Box b = boxAt({cx, static_cast<float>(ty + 3) + 0.5f * static_cast<float>(label.height)}, label);
+            if (std::any_of(kept.begin(), kept.end(), [&](const Box& k) { return k.overlaps(b, 0.4f * static_cast<float>(m.text)); })) continue;
+            kept.push_back(b);
+            L.addRect(static_cast<int>(std::lround(tx)), ty, 1, 3, kText);
+            drawText(L, font, label.text, m.text, static_cast<int>(b.x0), static_cast<int>(b.y0), kDimText);
+            pe.ticks.push_back({t.value, t.label, {tx, static_cast<float>(y) + 0.5f * static_cast<float>(bar)}, {cx, 0.5f * (b.y0 + b.y1)}});
+        }
+        std::sort(pe.ticks.begin(), pe.ticks.end(), [](const PlacedTick& a, const PlacedTick& b) { return a.px.x < b.px.x; });
+        y = ty + 3 + m.line;
+        if (mixedWith) {
+            pe.mixedWith = std::string(featureName(*mixedWith));
+            // the rows' meaning, in as many lines as the legend's width needs
+            std::string line;
+            auto flush = [&] {
+                drawText(L, font, fitText(font, line, m.text, legendW), m.text, x0, y, kDimText);
+                y += m.line;
+                line.clear();
+            };
+            for (const std::string& word : {std::string("rows:"), featureLabel(*mixedWith), std::string("low,"), std::string("middle,"), std::string("high")}) {
+                const std::string longer = line.empty() ? word : line + " " + word;
+                if (!line.empty() && font.width(longer, m.text) > legendW) flush();
+                line = line.empty() ? word : line + " " + word;
+            }
+            flush();
+        }
+}
+
+// A nominal colour's swatches and names, from y on, down to `bottom`.
+void drawSwatches(SpriteLayer& L, const Font& font, const Metrics& m, const PlotGuides& g, const Scene& scene, const LegendEntry& e, int x0,
+                  int legendW, int bottom, int& y, PlacedLegend& pe) {
+    const ColourSettings& cs = scene.prefs.colours;
+        // Up to kMaxSwatches categories by name, in two columns when there are more than a
+        // column's worth or more than the rows left, before "N more"; column by column.
+        const int n = static_cast<int>(e.ticks.size());
+        const int fit = std::max(1, (bottom - y - m.line) / m.line);
+        const int columns = (n > kSwatchesPerColumn || n > fit) && legendW >= 2 * kMinSwatchColumn * m.text ? 2 : 1;
+        const int capacity = std::min(kMaxSwatches, fit * columns);
+        const bool cut = n > capacity;
+        const int listed = cut ? capacity - 1 : n;
+        const int rows = std::max(1, (listed + (cut ? 1 : 0) + columns - 1) / columns);
+        const int gap = m.text / 2, columnW = columns == 2 ? (legendW - gap) / 2 : legendW;
+        const int s = m.text - 2;
+        auto slot = [&](int i) { return std::pair{x0 + (i / rows) * (columnW + gap), y + (i % rows) * m.line}; };
+        for (int i = 0; i < listed; ++i) {
+            const Tick& t = e.ticks[static_cast<std::size_t>(i)];
+            const auto [sx, sy] = slot(i);
+            const Rgb c = legend::rampColour(g, *scene.type, cs, e.feature, t.position);
+            L.addRect(sx, sy + (m.line - s) / 2, s, s, {c.r, c.g, c.b, 1.0f});
+            const std::string name = fitText(font, t.label, m.text, columnW - s - 4);
+            drawText(L, font, name, m.text, sx + s + 4, sy, kDimText);
+            pe.ticks.push_back({t.value, t.label, {static_cast<float>(sx) + 0.5f * s, static_cast<float>(sy) + 0.5f * m.line},
+                                {static_cast<float>(sx + s + 4) + 0.5f * font.width(name, m.text), static_cast<float>(sy) + 0.5f * m.line}});
+        }
+        if (cut) {
+            pe.hiddenCategories = e.ticks.size() - static_cast<std::size_t>(listed);
+            const auto [sx, sy] = slot(listed);
+            drawText(L, font, fitText(font, fmt::format("\u2026 {} more", pe.hiddenCategories), m.text, columnW), m.text, sx, sy, kDimText);
+        }
+        y += rows * m.line;
+}
+
 void drawLegend(FrameList& f, const Scene& scene, GlyphResources& res, const PlotGuides& g, const Font& font, const Metrics& m, int legendW) {
     SpriteLayer& L = f.sprites;
     const int W = f.width, H = f.height;
@@ -120,7 +210,6 @@ void drawLegend(FrameList& f, const Scene& scene, GlyphResources& res, const Plo
     f.layout.legendX = x0;
     f.layout.legendWidth = legendW;
     int y = m.pad;
-    const ColourSettings& cs = scene.prefs.colours;
     const int bottom = H - m.pad;
     std::size_t shown = 0;
     for (const LegendEntry& e : g.legend) {
@@ -140,86 +229,11 @@ void drawLegend(FrameList& f, const Scene& scene, GlyphResources& res, const Plo
         y += m.line + 2;
         switch (e.legend) {
             case LegendKind::Ramp: {
-                const int band = std::max(6, m.text * 3 / 4), bands = mixedWith ? 3 : 1, bar = band * bands;
-                std::vector<std::uint32_t> ramp(static_cast<std::size_t>(legendW) * bar);
-                for (int x = 0; x < legendW; ++x) {
-                    const float t = (static_cast<float>(x) + 0.5f) / static_cast<float>(legendW);
-                    for (int k = 0; k < bands; ++k) {
-                        const Rgb c = mixedWith ? legend::mixedColour(*scene.type, cs, e.feature, t, static_cast<float>(k) / 2.0f)
-                                                : legend::rampColour(g, *scene.type, cs, e.feature, t);
-                        for (int r = k * band; r < (k + 1) * band; ++r) ramp[static_cast<std::size_t>(r) * legendW + x] = premultipliedTexel({c.r, c.g, c.b, 1.0f});
-                    }
-                }
-                L.addImage(x0, y, legendW, bar, ramp);
-                const int ty = y + bar;
-                // Labels under the ramp, thinned; the ends always.
-                std::vector<Box> kept;
-                std::vector<std::size_t> order;
-                if (!e.ticks.empty()) order.push_back(0);
-                if (e.ticks.size() > 1) order.push_back(e.ticks.size() - 1);
-                for (std::size_t i = 1; i + 1 < e.ticks.size(); ++i) order.push_back(i);
-                for (std::size_t i : order) {
-                    const Tick& t = e.ticks[i];
-                    const float tx = static_cast<float>(x0) + t.position * static_cast<float>(legendW - 1);
-                    Text label = measure(font, t.label, m.text);
-                    float cx = std::clamp(tx, static_cast<float>(x0) + 0.5f * static_cast<float>(label.width),
-                                          static_cast<float>(x0 + legendW) - 0.5f * static_cast<float>(label.width));
-                    const Box b = boxAt({cx, static_cast<float>(ty + 3) + 0.5f * static_cast<float>(label.height)}, label);
-                    if (std::any_of(kept.begin(), kept.end(), [&](const Box& k) { return k.overlaps(b, 0.4f * static_cast<float>(m.text)); })) continue;
-                    kept.push_back(b);
-                    L.addRect(static_cast<int>(std::lround(tx)), ty, 1, 3, kText);
-                    drawText(L, font, label.text, m.text, static_cast<int>(b.x0), static_cast<int>(b.y0), kDimText);
-                    pe.ticks.push_back({t.value, t.label, {tx, static_cast<float>(y) + 0.5f * static_cast<float>(bar)}, {cx, 0.5f * (b.y0 + b.y1)}});
-                }
-                std::sort(pe.ticks.begin(), pe.ticks.end(), [](const PlacedTick& a, const PlacedTick& b) { return a.px.x < b.px.x; });
-                y = ty + 3 + m.line;
-                if (mixedWith) {
-                    pe.mixedWith = std::string(featureName(*mixedWith));
-                    // the rows' meaning, in as many lines as the legend's width needs
-                    std::string line;
-                    auto flush = [&] {
-                        drawText(L, font, fitText(font, line, m.text, legendW), m.text, x0, y, kDimText);
-                        y += m.line;
-                        line.clear();
-                    };
-                    for (const std::string& word : {std::string("rows:"), featureLabel(*mixedWith), std::string("low,"), std::string("middle,"), std::string("high")}) {
-                        const std::string longer = line.empty() ? word : line + " " + word;
-                        if (!line.empty() && font.width(longer, m.text) > legendW) flush();
-                        line = line.empty() ? word : line + " " + word;
-                    }
-                    flush();
-                }
+                drawRamp(L, font, m, g, scene, e, mixedWith, x0, legendW, y, pe);
                 break;
             }
             case LegendKind::Swatches: {
-                // Up to kMaxSwatches categories by name, in two columns when there are more than a
-                // column's worth or more than the rows left, before "N more"; column by column.
-                const int n = static_cast<int>(e.ticks.size());
-                const int fit = std::max(1, (bottom - y - m.line) / m.line);
-                const int columns = (n > kSwatchesPerColumn || n > fit) && legendW >= 2 * kMinSwatchColumn * m.text ? 2 : 1;
-                const int capacity = std::min(kMaxSwatches, fit * columns);
-                const bool cut = n > capacity;
-                const int listed = cut ? capacity - 1 : n;
-                const int rows = std::max(1, (listed + (cut ? 1 : 0) + columns - 1) / columns);
-                const int gap = m.text / 2, columnW = columns == 2 ? (legendW - gap) / 2 : legendW;
-                const int s = m.text - 2;
-                auto slot = [&](int i) { return std::pair{x0 + (i / rows) * (columnW + gap), y + (i % rows) * m.line}; };
-                for (int i = 0; i < listed; ++i) {
-                    const Tick& t = e.ticks[static_cast<std::size_t>(i)];
-                    const auto [sx, sy] = slot(i);
-                    const Rgb c = legend::rampColour(g, *scene.type, cs, e.feature, t.position);
-                    L.addRect(sx, sy + (m.line - s) / 2, s, s, {c.r, c.g, c.b, 1.0f});
-                    const std::string name = fitText(font, t.label, m.text, columnW - s - 4);
-                    drawText(L, font, name, m.text, sx + s + 4, sy, kDimText);
-                    pe.ticks.push_back({t.value, t.label, {static_cast<float>(sx) + 0.5f * s, static_cast<float>(sy) + 0.5f * m.line},
-                                        {static_cast<float>(sx + s + 4) + 0.5f * font.width(name, m.text), static_cast<float>(sy) + 0.5f * m.line}});
-                }
-                if (cut) {
-                    pe.hiddenCategories = e.ticks.size() - static_cast<std::size_t>(listed);
-                    const auto [sx, sy] = slot(listed);
-                    drawText(L, font, fitText(font, fmt::format("\u2026 {} more", pe.hiddenCategories), m.text, columnW), m.text, sx, sy, kDimText);
-                }
-                y += rows * m.line;
+                drawSwatches(L, font, m, g, scene, e, x0, legendW, bottom, y, pe);
                 break;
             }
             case LegendKind::Samples: {
