@@ -987,13 +987,19 @@ constexpr const char* kOpenFindPanel = "click header:data\nwait 2\nclick header:
 
 // The search is in the run bar too, in sight with every panel as it is (Find and filter folded, the
 // mapping panel open): the same matches as the panel's field.
-TEST_F(ViewerGui, FindIsReachableWithoutUnfoldingAPanel) {
-    App& app = viewer_->app();
+// A threshold at `fraction` of the Radius column's range, and how many records lie above it.
+std::pair<double, std::size_t> radiusAbove(const App& app, double fraction) {
     const Column& radius = app.table().column(*app.table().find("Radius"));
     const auto range = radius.range();
-    const double threshold = range->first + 0.7 * (range->second - range->first);
-    std::size_t expected = 0;
-    for (double v : radius.values) expected += v > threshold;
+    const double threshold = range->first + fraction * (range->second - range->first);
+    std::size_t above = 0;
+    for (double v : radius.values) above += v > threshold;
+    return {threshold, above};
+}
+
+TEST_F(ViewerGui, FindIsReachableWithoutUnfoldingAPanel) {
+    App& app = viewer_->app();
+    const auto [threshold, expected] = radiusAbove(app, 0.7);
     ASSERT_GT(expected, 0u);
     EXPECT_EQ(run(fmt::format("click field:quick-find\ntype Radius > {}\nclick button:quick-find\nwait 3\n", threshold)), 0);
     EXPECT_EQ(app.findError(), "");
@@ -1004,10 +1010,7 @@ TEST_F(ViewerGui, FindHighlightsTheMatchesAndFliesToThem) {
     App& app = viewer_->app();
     const Camera before = app.camera();
     const Column& radius = app.table().column(*app.table().find("Radius"));
-    const auto range = radius.range();
-    const double threshold = range->first + 0.85 * (range->second - range->first);
-    std::size_t expected = 0;
-    for (double v : radius.values) expected += v > threshold;
+    const auto [threshold, expected] = radiusAbove(app, 0.85);
     ASSERT_GT(expected, 0u);
     ASSERT_LT(expected, 100u);
     EXPECT_EQ(run(fmt::format("{}click field:find\ntype Radius > {}\nclick button:find\nwait-hd\n", kOpenFindPanel, threshold)), 0);
