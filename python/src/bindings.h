@@ -13,5 +13,7 @@ void bindCommands(pybind11::module_& m); // render, describe, pick, info, load, 
 /// Held while a command runs: the resource limits and glyph types the flags set are the process's,
 /// so commands from several Python threads take turns (each with the GIL released meanwhile).
 std::mutex& commandMutex();
+/// commandMutex() taken, waited for without the GIL (another command may hold it while drawing).
+std::unique_lock<std::mutex> lockCommands();
 
 }  // namespace vol::python

@@ -61,11 +61,7 @@ struct Rendered {
 };
 
 Rendered renderCommand(std::shared_ptr<Table> table, const std::vector<std::string>& args, bool describe) {
-    std::unique_lock lock(commandMutex(), std::defer_lock);
-    {
-        py::gil_scoped_release unlocked;
-        lock.lock();
-    }
+    const std::unique_lock lock = lockCommands();
     cli::RenderOptions o;
     Parsed parsed("render", [&](CLI::App& cmd) { cli::addRenderOptions(cmd, o); });
     parsed.parse("render", args);
@@ -91,11 +87,7 @@ Rendered renderCommand(std::shared_ptr<Table> table, const std::vector<std::stri
 }
 
 std::string pickCommand(std::shared_ptr<Table> table, const std::vector<std::string>& args) {
-    std::unique_lock lock(commandMutex(), std::defer_lock);
-    {
-        py::gil_scoped_release unlocked;
-        lock.lock();
-    }
+    const std::unique_lock lock = lockCommands();
     cli::PickOptions o;
     Parsed parsed("pick", [&](CLI::App& cmd) { cli::addPickOptions(cmd, o); });
     parsed.parse("pick", args);
@@ -107,11 +99,7 @@ std::string pickCommand(std::shared_ptr<Table> table, const std::vector<std::str
 }
 
 std::shared_ptr<Table> loadCommand(const std::vector<std::string>& args) {
-    std::unique_lock lock(commandMutex(), std::defer_lock);
-    {
-        py::gil_scoped_release unlocked;
-        lock.lock();
-    }
+    const std::unique_lock lock = lockCommands();
     SourceSpec spec;
     Parsed parsed("load", [&](CLI::App& cmd) { cli::addSourceOptions(cmd, spec); });
     parsed.parse("load", args);

@@ -16,6 +16,13 @@ std::mutex& commandMutex() {
     return mutex;
 }
 
+std::unique_lock<std::mutex> lockCommands() {
+    std::unique_lock lock(commandMutex(), std::defer_lock);
+    py::gil_scoped_release unlocked;
+    lock.lock();
+    return lock;
+}
+
 }  // namespace vol::python
 
 PYBIND11_MODULE(_core, m) {

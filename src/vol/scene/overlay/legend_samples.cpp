@@ -42,9 +42,17 @@ bool isFirst(Feature f) {
 
 // The colour a part shows at value t of a colour feature: its partner at the type's default, or at 0
 // when a dimension drives the partner too (each ramp shows its own feature alone).
-Rgb rampColour(const PlotGuides& g, const GlyphType& type, const ColourSettings& cs, Feature f, float t) {
+namespace {
+// Every feature of the type at its default.
+FeatureValues defaultValues(const GlyphType& type) {
     FeatureValues v{};
     for (const FeatureSpec& s : type.features()) v[index(s.feature)] = s.defaultValue;
+    return v;
+}
+}  // namespace
+
+Rgb rampColour(const PlotGuides& g, const GlyphType& type, const ColourSettings& cs, Feature f, float t) {
+    FeatureValues v = defaultValues(type);
     const Feature other = partner(f);
     if (std::any_of(g.legend.begin(), g.legend.end(), [&](const LegendEntry& e) { return e.feature == other; })) v[index(other)] = 0.0f;
     v[index(f)] = t;
@@ -59,8 +67,7 @@ std::optional<Feature> drivenFirstColour(const PlotGuides& g, Feature f) {
 }
 
 Rgb mixedColour(const GlyphType& type, const ColourSettings& cs, Feature f, float t, float firstT) {
-    FeatureValues v{};
-    for (const FeatureSpec& s : type.features()) v[index(s.feature)] = s.defaultValue;
+    FeatureValues v = defaultValues(type);
     const Feature first = partner(f);
     v[index(first)] = firstT;
     v[index(f)] = t;
