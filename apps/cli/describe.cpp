@@ -60,7 +60,7 @@ nlohmann::ordered_json describeFrame(const FrameList& f, const BuiltScene& b, co
     for (const PlacedLegend& e : f.layout.entries) {
         nlohmann::ordered_json entry;
         if (e.kind == "highlight" || e.kind == "missing") {
-            entry = {{"mark", e.kind}, {"text", e.dimension}, {"box", {e.x, e.y, e.width, e.height}}};
+            entry = {{"mark", e.kind}, {"text", e.dimension}, {"drawn", e.title}, {"box", {e.x, e.y, e.width, e.height}}};
         } else {
             entry = {{"feature", std::string(featureName(e.feature))}, {"dimension", e.dimension}, {"title", e.title}, {"scale", e.scale}, {"kind", e.kind},
                      {"box", {e.x, e.y, e.width, e.height}}, {"entries", ticks(e.ticks, timeColumn(b.table, e.dimension))}};

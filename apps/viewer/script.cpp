@@ -14,6 +14,8 @@ namespace vol::viewer {
 
 namespace {
 
+constexpr int kPathFrames = 3;  // frames per segment of a drag-path
+
 const std::map<std::string, int>& keyNames() {
     static const std::map<std::string, int> k = {
         {"R", key::R},       {"N", key::N},         {"P", key::P},         {"V", key::V},       {"H", key::H},
@@ -123,6 +125,24 @@ void ScriptPlayer::beforeFrame(App& app, ImGuiIO& io) {
             } else {
                 down_[button] = false;
             }
+        } else if (cmd == "drag-path") {
+            // a left drag through the points, kPathFrames frames a segment (a lasso's path)
+            const auto view = app.widget("view");
+            const int points = static_cast<int>(c.words.size() - 1) / 2;
+            auto point = [&](int i) { return ImVec2(view->x0 + number(1 + 2 * i), view->y0 + number(2 + 2 * i)); };
+            if (!view) {
+                if (step_ == 0) fail("no 3D view");
+            } else if (step_ == 0) {
+                mouse_ = point(0);
+            } else if (step_ == 1) {
+                down_[0] = true;
+            } else if (const int k = step_ - 2; k < (points - 1) * kPathFrames) {
+                const ImVec2 a = point(k / kPathFrames), b = point(k / kPathFrames + 1);
+                const float t = static_cast<float>(k % kPathFrames + 1) / kPathFrames;
+                mouse_ = ImVec2(a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t);
+            } else {
+                down_[0] = false;
+            }
         } else if (cmd == "drag") {
             if (step_ == 0) {
                 const auto r = app.widget(c.words[1]);
@@ -131,6 +151,7 @@ void ScriptPlayer::beforeFrame(App& app, ImGuiIO& io) {
                     next();
                 } else {
                     from_ = ImVec2(r->cx(), r->cy());
+                    if (c.words.size() > 5) from_ = ImVec2(from_.x + number(4), from_.y + number(5));  // from an offset of the centre
                     to_ = ImVec2(from_.x + number(2), from_.y + number(3));
                     mouse_ = from_;
                 }
@@ -213,6 +234,8 @@ void ScriptPlayer::afterFrame(App& app, const RgbaImage& window) {
         if (step >= 2) next();
     } else if (cmd == "drag-view" || cmd == "drag") {
         if (step >= 12) next();
+    } else if (cmd == "drag-path") {
+        if (step >= 2 + (static_cast<int>(c.words.size() - 1) / 2 - 1) * kPathFrames || !app.widget("view")) next();
     } else if (cmd == "hover-glyph") {
         if (step >= 2) next();
     } else if (cmd == "wheel") {

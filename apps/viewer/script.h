@@ -10,7 +10,9 @@
 //   click-view X Y               a left click at pixel (X, Y) of the 3D view
 //   click-glyph I                a left click on the projected centre of glyph I (scene order)
 //   drag-view X0 Y0 X1 Y1 [left|right]  a drag in the view (left orbits, right pans), over 10 frames
-//   drag ID DX DY                a left drag from the centre of a widget (e.g. preview) by (DX, DY), over 10 frames
+//   drag ID DX DY [FX FY]        a left drag from the centre of a widget (e.g. preview), or from (FX, FY) off
+//                                its centre, by (DX, DY), over 10 frames
+//   drag-path X0 Y0 X1 Y1 X2 Y2 ...  a left drag in the view through the points (3 frames a segment; a lasso)
 //   hover-glyph I                the pointer onto the projected centre of glyph I (no click)
 //   wheel N                      the mouse wheel over the view, N notches
 //   key NAME [FRAMES]            a key (R, N, P, V, H, W, A, S, D, Q, E, Y, Z, F1, Left, Right, Up, Down, Home, F12)

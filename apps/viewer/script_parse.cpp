@@ -45,7 +45,8 @@ const std::map<std::string, Syntax, std::less<>>& syntax() {
         {"click-view", {{number("X", kPixel), number("Y", kPixel)}, 2}},
         {"click-glyph", {{number("I", kIndex)}, 1}},
         {"drag-view", {{number("X0", kPixel), number("Y0", kPixel), number("X1", kPixel), number("Y1", kPixel), word("BUTTON", {"left", "right"})}, 4}},
-        {"drag", {{word("ID"), number("DX", kOffset), number("DY", kOffset)}, 3}},
+        {"drag", {{word("ID"), number("DX", kOffset), number("DY", kOffset), number("FROMX", kOffset), number("FROMY", kOffset)}, 3}},
+        {"drag-path", {{number("X0", kPixel), number("Y0", kPixel), number("X1", kPixel), number("Y1", kPixel), number("X2", kPixel), number("Y2", kPixel)}, 6, true}},
         {"hover-glyph", {{number("I", kIndex)}, 1}},
         {"wheel", {{number("N", kWheel)}, 1}},
         {"key", {{word("NAME", scriptKeyNames()), number("FRAMES", kFrames)}, 1}},
@@ -148,6 +149,16 @@ std::vector<ScriptCommand> parseScript(std::string_view text, const std::string&
                        !arg.choices.empty() && std::find(arg.choices.begin(), arg.choices.end(), chosen) == arg.choices.end()) {
                 throw InputError(at(fmt::format("{}: {}: unknown {} {}; expected one of {}", command, arg.name,
                                                 command == "key" ? "key" : "value", quotedText(w), fmt::join(arg.choices, ", "))));
+            }
+        }
+        if (command == "drag-path") {  // further points, X Y each, as the first three
+            if (args % 2 != 0) throw InputError(at(fmt::format("drag-path takes X Y pairs, got {} numbers", args)));
+            if (args > 2 * kMaxPathPoints) throw InputError(at(fmt::format("drag-path takes at most {} points, got {}", kMaxPathPoints, args / 2)));
+            for (std::size_t a = sx.args.size(); a < args; ++a) {
+                std::string why;
+                const auto v = parseNumber(c.words[a + 1], rules::kPixel, &why);
+                if (!v) throw InputError(at(fmt::format("drag-path: {}{}: {}", a % 2 == 0 ? "X" : "Y", a / 2, why)));
+                c.numbers[a + 1] = *v;
             }
         }
         commands.push_back(std::move(c));

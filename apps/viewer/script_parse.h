@@ -4,11 +4,15 @@
 // is not finite or not in its range (the same rules as the command-line flags, vol/base/validate.h)
 // are refused with the script's name, the line, the command and the argument. No OpenGL or ImGui
 // here, so the parser is fuzzed on its own (fuzz/fuzz_view_script.cpp).
+#include <cstddef>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace vol::viewer {
+
+/// The most points a drag-path command takes.
+inline constexpr std::size_t kMaxPathPoints = 256;
 
 struct ScriptCommand {
     int line = 0;                     // 1-based line in the script

@@ -129,6 +129,7 @@ void ViewRenderer::buildFrame(ViewRequest& request) {
         buildOverlay(labels_, *request.scene, *resources_);
         FrameOptions glyphsOnly = request.options;
         glyphsOnly.grid = false;
+        glyphsOnly.glyphRight = glyphAreaRight(*request.scene, request.width, request.height) * w / request.width;  // the legend's edge, scaled down
         buildFrameList(frame_, *request.scene, request.camera, *resources_, w, h, glyphsOnly);
         frame_.lines = labels_.lines;
     }

@@ -171,6 +171,9 @@ TEST(FindRecords, TheHighlightEntryShowsItsCountFirst) {
         if (e.contains("mark") && e["mark"] == "highlight") {
             found = true;
             EXPECT_EQ(e["text"].get<std::string>().rfind(std::to_string(count) + " records: Make == 'Alder' or", 0), 0u) << e.dump();
+            // drawn in lines beneath one another rather than cut at the legend's width
+            EXPECT_EQ(e["drawn"].get<std::string>().rfind(std::to_string(count) + " records: Make == 'Alder' or Make == 'Elkin'", 0), 0u) << e.dump();
+            EXPECT_GE(e["box"][3].get<int>(), 2 * 12) << "two lines or more";
         }
     EXPECT_TRUE(found) << d["legend"].dump(2);
 }
@@ -426,7 +429,9 @@ TEST(FindRecords, LabelsNameTheHighlightedGlyphs) {
             const std::size_t record = l["record"];
             ASSERT_LT(record, 10u);
             EXPECT_EQ(l["text"], makes[record]);
-            if (highlight) EXPECT_EQ(l["text"], "Elkin");
+            if (highlight) {
+                EXPECT_EQ(l["text"], "Elkin");
+            }
             const double x = l["px"][0], y = l["px"][1];
             EXPECT_TRUE(x > 0 && x < legendLeft && y > 0 && y < 240) << l.dump();
         }

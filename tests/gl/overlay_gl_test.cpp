@@ -3,6 +3,7 @@
 // Skips when no EGL display exists.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -88,6 +89,35 @@ TEST_F(GlOverlay, AxesTicksAndLegendAgreeWithTheCpuRenderer) {
         const std::string name = mode == MissingMode::Skip ? "overlay_frame" : "overlay_frame_default";
         EXPECT_TRUE(check(name, gl, cpu, kFrame).within(kFrame));
     }
+}
+
+// Zoomed in so that glyphs reach the legend's column, both backends cut them at its edge: the frames
+// agree, and in the column GL draws nothing of a glyph (the overlay's pixels alone, as without glyphs).
+TEST_F(GlOverlay, BothBackendsKeepGlyphsOutOfTheLegendsColumn) {
+    CarPlot p;
+    Camera cam = frameCamera(Camera{}, p.scene, 640, 480);
+    cam.zoom *= 2.5f;
+    cam.target -= 0.5f * cam.right();  // the plot moved right, under where the legend is
+    GlyphResources a(p.scene.prefs.resolution, p.scene.prefs.templateLevels), b(p.scene.prefs.resolution, p.scene.prefs.templateLevels);
+    FrameList frame = buildFrameList(p.scene, cam, a, 640, 480);
+    ASSERT_LT(frame.glyphRight, 600);
+    CpuTarget t(640, 480);
+    draw(frame, t);
+    const RgbaImage cpu = t.image();
+    const RgbaImage gl = gl::renderGl(*renderer_, p.scene, cam, b, 640, 480);
+    EXPECT_TRUE(check("overlay_legend_cut", gl, cpu, kFrame).within(kFrame));
+    frame.items.clear();
+    const RgbaImage overlayOnly = gl::renderGl(*renderer_, frame);
+    FrameList uncut = buildFrameList(p.scene, cam, b, 640, 480, {.glyphRight = 640});
+    const RgbaImage glUncut = gl::renderGl(*renderer_, uncut);
+    int cutDiffers = 0, uncutDiffers = 0;
+    for (int y = 0; y < 480; ++y)
+        for (int x = frame.glyphRight; x < 640; ++x) {
+            cutDiffers += !std::equal(gl.at(x, y), gl.at(x, y) + 4, overlayOnly.at(x, y));
+            uncutDiffers += !std::equal(glUncut.at(x, y), glUncut.at(x, y) + 4, overlayOnly.at(x, y));
+        }
+    EXPECT_EQ(cutDiffers, 0);
+    EXPECT_GT(uncutDiffers, 200) << "the glyphs do reach the column uncut";
 }
 
 TEST_F(GlOverlay, SpritesAreTheSamePixels) {

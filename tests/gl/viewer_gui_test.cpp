@@ -530,6 +530,30 @@ TEST_F(ViewerGui, ALassoSelectsTheRecordsInsideItsPath) {
     ASSERT_FALSE(want.empty());
     EXPECT_EQ(app.selectInPolygon(triangle, App::SelectMode::Replace), want.size());
     EXPECT_EQ(app.selectedRecords(), want);
+    // drawn with the mouse: a drag along a path (a quadrilateral), against the test's own projection of
+    // every glyph centre and its own inside test (same side of each edge of the convex path)
+    const std::vector<glm::vec2> path = {{0.25f * w, 0.2f * h}, {0.7f * w, 0.3f * h}, {0.6f * w, 0.8f * h}, {0.2f * w, 0.6f * h}};
+    const float azimuthBefore = app.camera().azimuth;
+    std::vector<std::size_t> inPath;
+    for (const GlyphInstance& g : app.scene().glyphs) {
+        const glm::vec3 p = app.camera().project(placeGlyph(g, app.scene().prefs).centre, static_cast<int>(w), static_cast<int>(h));
+        bool inside = true;
+        for (std::size_t i = 0; i < path.size(); ++i) {
+            const glm::vec2 a = path[i], b = path[(i + 1) % path.size()];
+            inside = inside && (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x) > 0.0f;
+        }
+        if (inside) inPath.push_back(g.record);
+    }
+    std::sort(inPath.begin(), inPath.end());
+    ASSERT_GT(inPath.size(), 5u);
+    ASSERT_NE(inPath, want);
+    EXPECT_EQ(run(fmt::format("drag-path {} {} {} {} {} {} {} {}\nwait 2\n", path[0].x, path[0].y, path[1].x, path[1].y,
+                              path[2].x, path[2].y, path[3].x, path[3].y)),
+              0);
+    EXPECT_TRUE(app.lassoSelecting());
+    EXPECT_EQ(app.camera().azimuth, azimuthBefore) << "a lasso drag does not orbit";
+    EXPECT_EQ(app.selectedRecords(), inPath);
+    EXPECT_EQ(app.foundCount(), inPath.size());
     EXPECT_EQ(run("key B\nwait 1\n"), 0);
     EXPECT_TRUE(app.boxSelecting());
     EXPECT_FALSE(app.lassoSelecting());

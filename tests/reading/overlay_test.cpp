@@ -11,6 +11,7 @@
 #include "vol/render_cpu/cpu_renderer.h"
 #include "vol/scene/overlay/legend_samples.h"
 #include "vol/scene/overlay/plot_overlay.h"
+#include "vol/scene/picking.h"
 #include "vol/scene/plot_scene.h"
 #include "vol/scene/overlay/text.h"
 
@@ -341,6 +342,74 @@ TEST(PlotOverlay, ALegendListsUpTo24CategoriesInColumns) {
                 EXPECT_FALSE(std::abs(t.px.x - it->ticks[b].px.x) < 4 && std::abs(t.px.y - it->ticks[b].px.y) < 4) << t.label << " on " << it->ticks[b].label;
         }
         EXPECT_LE(it->y + it->height, kH) << n;
+    }
+}
+
+// The legend never covers a glyph: zoomed in, glyphs reach the legend's column, and there nothing of
+// them is drawn (the picture there is the overlay's alone) nor picked; left of it they are drawn.
+TEST(PlotOverlay, TheLegendNeverCoversAGlyph) {
+    Plot p(kMap);
+    GlyphResources res(p.scene.prefs.resolution, p.scene.prefs.templateLevels);
+    Camera cam = frameCamera(Camera{}, p.scene, kW, kH);
+    cam.zoom *= 2.5f;
+    cam.target -= 0.5f * cam.right();  // the plot moved right, under where the legend is
+    const int right = glyphAreaRight(p.scene, kW, kH);
+    ASSERT_LT(right, kW - 60) << "a legend column";
+    auto picture = [&](std::optional<int> glyphRight, bool glyphs) {
+        FrameList f = buildFrameList(p.scene, cam, res, kW, kH, {.glyphRight = glyphRight});
+        if (!glyphs) f.items.clear();
+        CpuTarget target;
+        RgbaImage image;
+        draw(f, target, image);
+        return std::pair{image, f.layout.legendX};
+    };
+    const auto [cut, legendX] = picture(std::nullopt, true);
+    const RgbaImage overlayOnly = picture(std::nullopt, false).first, uncut = picture(kW, true).first;
+    EXPECT_LT(right, legendX);
+    auto differing = [&](const RgbaImage& a, const RgbaImage& b, int x0, int x1) {
+        int n = 0;
+        for (int y = 0; y < kH; ++y)
+            for (int x = x0; x < x1; ++x) n += !std::equal(a.at(x, y), a.at(x, y) + 4, b.at(x, y));
+        return n;
+    };
+    EXPECT_EQ(differing(cut, overlayOnly, right, kW), 0) << "nothing of a glyph in the legend's column";
+    EXPECT_GT(differing(uncut, overlayOnly, right, kW), 200) << "zoomed in, glyphs reach the legend's column (the case the cut is for)";
+    EXPECT_GT(differing(cut, overlayOnly, 0, right), 300) << "glyphs drawn left of it";
+    // a pixel where an uncut picture shows a glyph in the legend's column: nothing is picked there
+    int tried = 0;
+    for (int y = 0; y < kH && tried < 20; y += 3)
+        for (int x = right; x < kW && tried < 20; x += 3)
+            if (!std::equal(uncut.at(x, y), uncut.at(x, y) + 4, overlayOnly.at(x, y))) {
+                ++tried;
+                EXPECT_FALSE(pick(p.scene, cam, res, x + 0.5f, y + 0.5f, kW, kH)) << x << "," << y;
+            }
+    EXPECT_GT(tried, 0);
+}
+
+// A sample legend's labels never run into each other (the size legend of the car plot at 640x480
+// read "47,00090,750": the middle label and the last, pushed left of the column's edge, touched).
+TEST(PlotOverlay, SampleLabelsLeaveRoomBetweenThem) {
+    for (const int width : {640, 480, 1280}) {
+        Plot p(kMap);
+        GlyphResources res(p.scene.prefs.resolution, p.scene.prefs.templateLevels);
+        const FrameList f = buildFrameList(p.scene, frameCamera(Camera{}, p.scene, width, kH), res, width, kH);
+        int checked = 0;
+        for (const PlacedLegend& e : f.layout.entries) {
+            if (e.kind != "samples") continue;
+            for (std::size_t i = 0; i < e.ticks.size(); ++i) {
+                const PlacedTick& a = e.ticks[i];
+                ASSERT_GT(a.labelWidth, 0) << e.title;
+                EXPECT_GE(a.labelPx.x - 0.5f * a.labelWidth, e.x - 0.5f) << e.title;
+                EXPECT_LE(a.labelPx.x + 0.5f * a.labelWidth, e.x + e.width + 0.5f) << e.title;
+                if (i + 1 < e.ticks.size()) {
+                    const PlacedTick& b = e.ticks[i + 1];
+                    EXPECT_GE((b.labelPx.x - 0.5f * b.labelWidth) - (a.labelPx.x + 0.5f * a.labelWidth), 2.0f)
+                        << width << ": " << e.title << ": " << a.label << " runs into " << b.label;
+                    ++checked;
+                }
+            }
+        }
+        EXPECT_GE(checked, 4) << "size and shape, three samples each";
     }
 }
 

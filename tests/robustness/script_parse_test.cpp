@@ -82,6 +82,11 @@ TEST(ScriptParse, EveryBadNumberNamesTheLineCommandAndArgument) {
         {"drag-view 1 2 3 4 middle", "drag-view: BUTTON: unknown value \"middle\""},
         {"camera 1 2", "camera takes 3 argument(s), got 2"},
         {"drag-view 1 2 3", "drag-view takes 4 to 5 argument(s), got 3"},
+        {"drag-path 1 2 3 4", "drag-path takes 6 or more argument(s), got 4"},
+        {"drag-path 1 2 3 4 5 6 7", "drag-path takes X Y pairs, got 7 numbers"},
+        {"drag-path 1 2 3 4 5 6 7 nan", "drag-path: Y3: expected a finite number in [0, 16384]"},
+        {"drag-path 1 2 3 4 5 -6", "drag-path: Y2:"},
+        {"drag preview 1 2 nan 0", "drag: FROMX:"},
         {"type", "type takes 1 or more argument(s), got 0"},
         {"frobnicate 1", "t.script:2: unknown command \"frobnicate\""},
     };
@@ -90,6 +95,16 @@ TEST(ScriptParse, EveryBadNumberNamesTheLineCommandAndArgument) {
         const std::string m = scriptError("wait 1\n" + c.line + "\n");
         EXPECT_NE(m.find(c.expected), std::string::npos) << m;
     }
+}
+
+TEST(ScriptParse, ADragPathTakesItsPoints) {
+    const auto c = parseScript("drag-path 1 2 3 4 5 6 7.5 8\n", "s.script");
+    ASSERT_EQ(c.size(), 1u);
+    EXPECT_EQ(c[0].numbers[7], 7.5);
+    EXPECT_EQ(c[0].numbers[8], 8.0);
+    std::string many = "drag-path";
+    for (std::size_t i = 0; i <= kMaxPathPoints; ++i) many += " 1 2";
+    EXPECT_NE(scriptError(many + "\n").find("at most 256 points"), std::string::npos);
 }
 
 TEST(ScriptParse, MessagesStayShort) {

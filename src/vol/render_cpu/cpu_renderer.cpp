@@ -199,6 +199,16 @@ void binItems(const FrameContext& context, const std::vector<SlicedGlyph>& glyph
 
 }
 
+// Columns x >= right of a band made opaque before any item is drawn, so that nothing is drawn there
+// (items wholly beyond are skipped as hidden); the band's pixels there are not composited.
+void maskColumns(Band& band, int right) {
+    for (int y = band.rowBegin; y < band.rowEnd; ++y)
+        std::fill(band.row(y) + right, band.row(y) + band.width, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+    const int rows = band.rowEnd - band.rowBegin;
+    for (int t = right / kTile; t * kTile < band.width; ++t)
+        band.opaque[t] = static_cast<std::uint16_t>(rows * (std::min(band.width, (t + 1) * kTile) - std::max(right, t * kTile)));
+}
+
 // Each band front to back into a buffer of its own, then over what the target holds.
 void drawBands(const FrameContext& c, const std::vector<SlicedGlyph>& glyphs, const Work& work, int bands, RgbaImage* image, bool opaqueImage,
                bool volumeRuns) {
@@ -218,6 +228,8 @@ void drawBands(const FrameContext& c, const std::vector<SlicedGlyph>& glyphs, co
         opaque.assign(static_cast<std::size_t>((band.width + kTile - 1) / kTile), 0);
         band.pixels = buffer.data();
         band.opaque = opaque.data();
+        const int right = std::clamp(frame.glyphRight, 0, band.width);  // beyond: the legend's column, no glyph drawn
+        if (right < band.width) maskColumns(band, right);
         const std::uint32_t first = start[static_cast<std::size_t>(b)];
         thread_local std::vector<RunEntry> run;
         auto interleavedVolume = [&](std::uint32_t k) {
@@ -257,7 +269,12 @@ void drawBands(const FrameContext& c, const std::vector<SlicedGlyph>& glyphs, co
             }
         }
         glm::vec4* dst = &target.pixels[static_cast<std::size_t>(band.rowBegin) * frame.width];
-        for (std::size_t p = 0; p < buffer.size(); ++p) dst[p] = buffer[p] + dst[p] * (1.0f - buffer[p].a);
+        if (right == band.width) {
+            for (std::size_t p = 0; p < buffer.size(); ++p) dst[p] = buffer[p] + dst[p] * (1.0f - buffer[p].a);
+        } else {
+            for (std::size_t row = 0, p = 0; row < static_cast<std::size_t>(band.rowEnd - band.rowBegin); ++row, p += band.width)
+                for (int x = 0; x < right; ++x) dst[p + x] = buffer[p + x] + dst[p + x] * (1.0f - buffer[p + x].a);
+        }
         drawSprites(c, band.rowBegin, band.rowEnd);  // labels, legend and marks, over the glyphs
         drawLines(c, true, band.rowBegin, band.rowEnd);  // a selection box, over them all
         if (image) {

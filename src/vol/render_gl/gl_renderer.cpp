@@ -535,7 +535,15 @@ void Renderer::draw(const FrameList& f, const Viewport& target, const GlDrawOpti
     };
     drawLines(false);
 
-    if (!f.items.empty() && f.table) im.drawItems(f, target, vp, clip, budget_, stats_);
+    if (!f.items.empty() && f.table) {
+        const bool cut = f.glyphRight < target.width;  // the legend's column: no glyph drawn there
+        if (cut) {
+            glEnable(GL_SCISSOR_TEST);
+            glScissor(0, 0, std::max(0, f.glyphRight), target.height);
+        }
+        im.drawItems(f, target, vp, clip, budget_, stats_);
+        glDisable(GL_SCISSOR_TEST);
+    }
     setClipPlanes(false);  // the sprites, the lines over them and whatever the caller draws next are not cut
 
     im.sprites.draw(f.sprites, target.width, target.height);

@@ -1,5 +1,7 @@
 #include "vol/scene/picking.h"
 
+#include "vol/scene/overlay/plot_overlay.h"
+
 #include "vol/slicing/shading/ray_cube.h"
 #include "vol/slicing/slice_plane.h"
 
@@ -56,6 +58,7 @@ ScreenBox screenBox(const Placement& pl, const Camera& camera, int width, int he
 std::optional<PickHit> pick(const Scene& scene, const Camera& camera, GlyphResources& resources, float px, float py,
                             int width, int height) {
     if (!scene.type) return std::nullopt;
+    if (px >= static_cast<float>(glyphAreaRight(scene, width, height))) return std::nullopt;  // the legend's column: no glyph drawn there
     const Ray ray = camera.ray(px, py, width, height);
     std::optional<PickHit> best;
     for (std::size_t gi = 0; gi < scene.glyphs.size(); ++gi) {
@@ -82,7 +85,7 @@ GlyphLocation locateGlyph(const Scene& scene, const Camera& camera, GlyphResourc
     const ScreenBox box = screenBox(target, camera, width, height);
     // The pixels (their centres) the glyph's cube covers inside the image.
     const int x0 = std::max(0, static_cast<int>(std::ceil(box.x0 - 0.5f))), y0 = std::max(0, static_cast<int>(std::ceil(box.y0 - 0.5f)));
-    const int x1 = std::min(width - 1, static_cast<int>(std::floor(box.x1 - 0.5f))),
+    const int x1 = std::min(glyphAreaRight(scene, width, height) - 1, static_cast<int>(std::floor(box.x1 - 0.5f))),
               y1 = std::min(height - 1, static_cast<int>(std::floor(box.y1 - 0.5f)));
     if (box.x1 < box.x0 || x1 < x0 || y1 < y0) return loc;  // off-screen
     loc.onScreen = true;

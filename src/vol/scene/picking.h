@@ -22,7 +22,8 @@ struct PickHit {
 };
 
 /// The glyph seen at image point (px, py) (pixels, top left origin), or nullopt on the background.
-/// A voxel counts when its palette opacity is above 0.
+/// A voxel counts when its palette opacity is above 0. Nothing is seen in the legend's column
+/// (glyphAreaRight(): glyphs are not drawn there).
 std::optional<PickHit> pick(const Scene& scene, const Camera& camera, GlyphResources& resources, float px, float py,
                             int width, int height);
 

@@ -95,7 +95,7 @@ void FrameBuilder::cull() {
     const GlyphPlace* const places = t.places.data();
     const std::size_t* const subset = o.subset.empty() ? nullptr : o.subset.data();
     const glm::vec3 e = eye, forward = fwd, r = right, u = up;
-    const float width = W, height = H, orthoPixels = 0.5f * H / cam.halfHeight(), perspective = cam.perspectiveScale();
+    const float width = W, glyphRight = static_cast<float>(f.glyphRight), height = H, orthoPixels = 0.5f * H / cam.halfHeight(), perspective = cam.perspectiveScale();
     const float shiftX = cam.screenShift * 0.5f * H, shiftY = cam.screenShiftY * 0.5f * H;
     const bool orthographic = ortho;
     const float impostorPixels = lod.impostorPixels;  // 0: none
@@ -126,7 +126,7 @@ void FrameBuilder::cull() {
             c.y = 0.5f * height - glm::dot(rel, u) * ppu - shiftY;
             c.radius = sphere * ppu * grow;
             c.scale = g.halfSize * ppu;
-            if (!(c.x + c.radius >= 0.0f && c.x - c.radius <= width && c.y + c.radius >= 0.0f && c.y - c.radius <= height)) {
+            if (!(c.x + c.radius >= 0.0f && c.x - c.radius <= glyphRight && c.y + c.radius >= 0.0f && c.y - c.radius <= height)) {
                 visible[i] = 0;  // NaN positions too
                 continue;
             }
@@ -278,6 +278,7 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
     f.volumes.clear();
     f.impostors.clear();
     f.clip = o.clip;
+    f.glyphRight = std::clamp(o.glyphRight ? *o.glyphRight : glyphAreaRight(scene, width, height), 0, std::max(0, width));
     f.lines.clear();
     f.sprites.clear();
     f.layout.clear();

@@ -46,6 +46,9 @@ struct FrameOptions {
     // Sort-last (scene/frame/kd_split.h): draw only what lies inside this box; sliced glyphs crossing it are cut
     // at its faces, impostors (far glyphs, a few pixels) are drawn by the box that holds their centre.
     std::optional<ClipBox> clip;
+    // Glyphs are drawn in the columns left of this (pixels; the legend's column lies beyond it); unset:
+    // glyphAreaRight() of the scene at this size (a picture drawn smaller and enlarged passes the scaled edge).
+    std::optional<int> glyphRight;
     Progress progress;                   // slicing progress
 };
 
@@ -102,6 +105,7 @@ struct FrameList {
     std::vector<VolumeDraw> volumes;
     std::vector<const Impostor*> impostors;
     std::optional<ClipBox> clip;         // FrameOptions::clip: what is drawn of the sliced items (every backend cuts them)
+    int glyphRight = 0;                  // glyphs are drawn in columns [0, glyphRight) only (every backend cuts them there)
     std::vector<LineSegment> lines;      // drawn first, under the glyphs
     SpriteLayer sprites;                 // drawn last, over the glyphs: labels, legend, marks (scene/overlay/plot_overlay.h)
     PlotLayout layout;                   // where the axes, ticks and legend were drawn

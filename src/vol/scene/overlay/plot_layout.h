@@ -16,6 +16,7 @@ struct PlacedTick {
     std::string label;
     glm::vec2 px{0};         // where the tick meets its axis (legend: its point on the ramp, swatch or sample)
     glm::vec2 labelPx{0};    // the centre of its label
+    int labelWidth = 0;      // the label's width as drawn, pixels (legend samples; 0: not recorded)
 };
 
 struct PlacedAxis {

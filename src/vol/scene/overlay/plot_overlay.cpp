@@ -240,20 +240,24 @@ void drawLegend(FrameList& f, const Scene& scene, GlyphResources& res, const Plo
                 const int n = static_cast<int>(e.ticks.size());
                 const int box = std::max(8, std::min((legendW - 2 * 4) / 3, 3 * m.text));
                 const int stride = n > 1 ? (legendW - box) / (n - 1) : 0;
+                auto sampleX = [&](int i) { return n > 1 ? x0 + i * stride : x0 + (legendW - box) / 2; };
                 for (int i = 0; i < n; ++i) {
                     const Tick& t = e.ticks[static_cast<std::size_t>(i)];
-                    const int bx = n > 1 ? x0 + i * stride : x0 + (legendW - box) / 2;
+                    const int bx = sampleX(i), centre = bx + box / 2;
                     L.addImage(bx, y, box, box, legend::cachedSample(g, scene, res, e.feature, t.position, box));
-                    // beside its neighbours: a long number in three digits and k or M (47,150 as 47.2k)
+                    // its label between the midpoints to its neighbours' samples, so that labels never run into
+                    // each other; a long number in three digits and k or M (47,150 as 47.2k)
+                    const int left = i == 0 ? x0 : (sampleX(i - 1) + bx) / 2 + box / 2 + 2;
+                    const int right = i == n - 1 ? x0 + legendW : (bx + sampleX(i + 1)) / 2 + box / 2 - 2;
                     std::string text = t.label;
-                    if (font.width(text, m.text) > std::max(box, stride - 4) && e.kind != ColumnKind::Nominal && e.kind != ColumnKind::Time)
+                    if (font.width(text, m.text) > right - left && e.kind != ColumnKind::Nominal && e.kind != ColumnKind::Time)
                         text = compactNumber(t.value);
-                    const std::string label = fitText(font, text, m.text, std::max(box, stride - 4));
+                    const std::string label = fitText(font, text, m.text, std::max(1, right - left));
                     const int lw = font.width(label, m.text);
-                    const int lx = std::clamp(bx + box / 2 - lw / 2, x0, x0 + legendW - lw);
+                    const int lx = std::clamp(centre - lw / 2, left, std::max(left, right - lw));
                     drawText(L, font, label, m.text, lx, y + box + 1, kDimText);
                     pe.ticks.push_back({t.value, t.label, {static_cast<float>(bx) + 0.5f * box, static_cast<float>(y) + 0.5f * box},
-                                        {static_cast<float>(lx) + 0.5f * lw, static_cast<float>(y + box + 1) + 0.5f * m.line}});
+                                        {static_cast<float>(lx) + 0.5f * lw, static_cast<float>(y + box + 1) + 0.5f * m.line}, lw});
                 }
                 y += box + 1 + m.line;
                 break;
@@ -279,19 +283,24 @@ void drawLegend(FrameList& f, const Scene& scene, GlyphResources& res, const Plo
         y += m.line;
     }
     // The marks' meanings.
+    // (in up to three lines: a highlight's count and expression are read whole, not cut after the count)
     auto markEntry = [&](const Rgba& colour, const std::string& text, const char* kind) {
         if (y + m.line > bottom) return;
         int side = 0;
         const std::vector<std::uint32_t> r = legend::ring(0.5f * static_cast<float>(m.text) - 1.0f, colour, side);
         L.addImage(x0, y + (m.line - side) / 2, side, side, r);
-        const std::string s = fitText(font, text, m.text, legendW - side - 4);
-        drawText(L, font, s, m.text, x0 + side + 4, y, kDimText);
+        const int lines = std::clamp((bottom - y) / m.line, 1, 3);
         PlacedLegend pe;
         pe.kind = kind;
         pe.dimension = text;
-        pe.x = x0, pe.y = y, pe.width = legendW, pe.height = m.line;
+        pe.x = x0, pe.y = y, pe.width = legendW;
+        for (const std::string& s : wrapText(font, text, m.text, legendW - side - 4, lines)) {
+            drawText(L, font, s, m.text, x0 + side + 4, y, kDimText);
+            pe.title += (pe.title.empty() ? "" : " ") + s;
+            y += m.line;
+        }
+        pe.height = y - pe.y;
         f.layout.entries.push_back(std::move(pe));
-        y += m.line;
     };
     if (!g.records.highlight.empty())
         markEntry(kHighlightRing, highlightEntryText(g.records), "highlight");
@@ -390,6 +399,16 @@ OverlayMargins overlayMargins(const Scene& scene, int width, int height) {
         o.bottom += static_cast<int>(notes(*scene.guides, font, m, width, lw).size()) * m.line + m.text / 2;
     }
     return o;
+}
+
+int glyphAreaRight(const Scene& scene, int width, int height) {
+    if (!scene.guides || !scene.type || !scene.prefs.legend) return width;
+    const Font& font = Font::standard();
+    const Metrics m = metrics(font, height);
+    const int lw = legendWidth(*scene.guides, font, m, width);
+    const int right = width - m.pad - lw - m.pad / 2;
+    // an image too small for the legend's column beside the plot (under twice its width): not cut
+    return lw > 0 && right >= width / 2 ? right : width;
 }
 
 void buildOverlay(FrameList& f, const Scene& scene, GlyphResources& res) {

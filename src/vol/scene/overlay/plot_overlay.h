@@ -23,6 +23,12 @@ int overlayTextPixels(int height);
 /// The margins the overlay of this scene needs in a width x height image.
 OverlayMargins overlayMargins(const Scene& scene, int width, int height);
 
+/// The columns glyphs are drawn in, [0, the value): the legend's column and the gap before it lie
+/// beyond (the legend never covers a glyph); the width when the scene draws no legend, or when the
+/// legend's column would take more than half the image (a thumbnail: the legend is drawn over it). Both backends
+/// cut the glyphs there, and picking does not see beyond it.
+int glyphAreaRight(const Scene& scene, int width, int height);
+
 /// Writes the overlay into the frame (lines, sprites, layout), replacing what they held. Needs
 /// frame.camera, width and height set. Plain labelled axes when the scene has no guides.
 void buildOverlay(FrameList& frame, const Scene& scene, GlyphResources& resources);

@@ -245,4 +245,31 @@ AlphaBitmap Font::render(std::string_view utf8, int pixels) const {
 
 std::string fitText(const Font& font, std::string_view utf8, int size, int pixels) { return font.fit(utf8, size, pixels); }
 
+std::vector<std::string> wrapText(const Font& font, std::string_view utf8, int size, int pixels, int maxLines) {
+    std::vector<std::string> lines;
+    std::string_view rest = utf8;
+    while (!rest.empty() && static_cast<int>(lines.size()) < maxLines) {
+        rest.remove_prefix(std::min(rest.size(), rest.find_first_not_of(' ')));
+        if (rest.empty()) break;
+        if (static_cast<int>(lines.size()) == maxLines - 1 || font.width(rest, size) <= pixels) {  // the last line: the rest, cut
+            lines.push_back(fitText(font, rest, size, pixels));
+            break;
+        }
+        // the longest run of whole words that fits
+        std::size_t end = 0;
+        for (std::size_t blank = rest.find(' '); blank != std::string_view::npos; blank = rest.find(' ', blank + 1)) {
+            if (font.width(rest.substr(0, blank), size) > pixels) break;
+            end = blank;
+        }
+        if (end == 0) {  // one word wider than a line
+            lines.push_back(fitText(font, rest.substr(0, rest.find(' ')), size, pixels));
+            rest.remove_prefix(std::min(rest.size(), rest.find(' ')));
+        } else {
+            lines.emplace_back(rest.substr(0, end));
+            rest.remove_prefix(end);
+        }
+    }
+    return lines;
+}
+
 }  // namespace vol

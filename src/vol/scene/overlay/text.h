@@ -65,5 +65,8 @@ char32_t nextCodePoint(std::string_view text, std::size_t& i);
 void appendUtf8(std::string& out, char32_t codePoint);
 /// The text cut to at most `pixels` wide, ending in "…" when cut (whole code points): font.fit().
 std::string fitText(const Font& font, std::string_view utf8, int size, int pixels);
+/// The text in at most `maxLines` lines of at most `pixels` wide, broken at blanks (a word wider than a
+/// line is cut there); the last line ends in "…" when the text does not fit.
+std::vector<std::string> wrapText(const Font& font, std::string_view utf8, int size, int pixels, int maxLines);
 
 }  // namespace vol
