@@ -21,7 +21,7 @@ endfunction()
 
 # Each group of tests lives in its own file (so that groups can be worked on independently).
 foreach(group core_tests robustness_tests scene_tests render_tests gl_tests audio_tests reading_tests find_tests cluster_tests glyph_file_tests
-              display_tests bench_tests export_tests install_tests python_tests)
+              display_tests bench_tests export_tests install_tests python_tests motion_tests)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${group}.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${group}.cmake)
   endif()

@@ -31,6 +31,7 @@
 #include "vol/render_cpu/cpu_renderer.h"
 #include "vol/render_cpu/software_renderer.h"
 #include "vol/scene/cluster/clusters.h"
+#include "vol/scene/motion.h"
 #include "vol/scene/picking.h"
 #ifdef VOL_HAVE_MPI
 #include "vol/dist/icet_compositor.h"
@@ -38,6 +39,20 @@
 #endif
 
 namespace vol::cli {
+
+namespace {
+
+// --animate: the camera stays where the whole animation is framed, and the frames are its steps.
+int animationFrames(BuiltScene& b, int stepFrames) {
+    b.userCamera = b.camera;
+    b.framed = false;
+    const double frames = static_cast<double>(b.animation->steps()) * stepFrames;
+    if (frames > 1e6) throw InputError(fmt::format("--animate {}: {} steps of {} frames, more than a million frames; give --animate-bins N",
+                                                   shownText(b.animation->columnName()), b.animation->steps(), stepFrames));
+    return static_cast<int>(frames);
+}
+
+}  // namespace
 
 #ifdef VOL_HAVE_MPI
 namespace {
@@ -130,14 +145,24 @@ void addRenderCommand(CLI::App& app) {
     struct Options {
         RenderOptions render;
         std::string composite = "float";
+        int stepFrames = 1;  // --step-frames: film frames each animation step is held
     };
     auto o = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("render", "Render the scene headless to a picture (PNG, SVG, PDF) or a film (MP4), on the CPU or with OpenGL");
     addRenderOptions(*cmd, o->render);
     CLI::Option* composite = addCompositeOption(*cmd, o->composite);
+    addAnimationOptions(*cmd, o->render.scene.animation);
+    cmd->add_option("--step-frames", o->stepFrames, "N (with --animate): frames each step is shown (a film's steps at --fps / N a second)")
+        ->group("Time in motion")->capture_default_str()->check(numberIn({1, 1000, true}));
     cmd->callback([o, composite, cmd] {
         requireMpiFor(composite);
         RenderOptions& r = o->render;
+        checkAnimationFlags(r.scene.animation, *cmd);
+        const bool animated = !r.scene.animation.column.empty();
+        if (!animated && flagGiven(*cmd, "--step-frames")) throw InputError("--step-frames: the frames of an animation step; give --animate COLUMN too");
+        if (animated && flagGiven(*cmd, "--orbit"))
+            throw InputError("--orbit: --animate gives the frames (one per step); leave one of them out");
+        if (animated && mpiSize() > 1) throw InputError("--animate: draws its steps in one process; run it without mpirun");
         const StereoSettings pair = checkRenderFlags(*cmd, r);
         const bool stereo = pair.mode != StereoMode::Off;
         const std::optional<PictureFormat> named = formatNamed(r.out);
@@ -151,13 +176,14 @@ void addRenderCommand(CLI::App& app) {
 #endif
         BuiltScene b = buildScene(r.scene);  // every input is checked before EGL starts
         refuseUnmappedScales(b, r.scene);
+        const int frames = animated ? animationFrames(b, o->stepFrames) : r.orbit;
         // Every output is checked once the inputs are open: none may replace an input or a non-file.
         const bool film = named && isFilm(*named);
-        for (int f = 0; f < (film ? 1 : r.orbit); ++f)
-            checkOutputPath(film ? std::filesystem::path(r.out) : framePath(r.out, f, r.orbit, named ? formatExtension(*named) : ".png"), "-o");
+        for (int f = 0; f < (film ? 1 : frames); ++f)
+            checkOutputPath(film ? std::filesystem::path(r.out) : framePath(r.out, f, frames, named ? formatExtension(*named) : ".png"), "-o");
         const PictureFormat format = pictureFormatOf(r.out, "-o");
-        PictureOutput output(r.out, format, r.orbit, r.fps);
-        for (int f = 0; f < r.orbit && !r.describe.empty(); ++f) checkOutputPath(framePath(r.describe, f, r.orbit, ".json"), "--describe");
+        PictureOutput output(r.out, format, frames, r.fps);
+        for (int f = 0; f < frames && !r.describe.empty(); ++f) checkOutputPath(framePath(r.describe, f, frames, ".json"), "--describe");
         if (!r.exportPath.empty()) checkExportRecordsPath(r.exportPath);
         reportRecords(b, "render");
         exportRecords(b, r.exportPath, "render");
@@ -166,24 +192,37 @@ void addRenderCommand(CLI::App& app) {
         std::unique_ptr<FrameBackend> drawer = makeRenderBackend(r);
         FrameList frame;
         std::optional<VectorOverlay> overlay;  // SVG, PDF: the frame's overlay, drawn as vectors over its glyph layer
-        for (int f = 0; f < r.orbit; ++f) {
-            const RgbaImage img = renderFrame(b, r, pair, *drawer, resources, f, frame, output.vector() ? &overlay : nullptr);
+        const bool moving = movesOnItsOwn(b.mapping) && frames > 1;
+        std::vector<GlyphInstance> still;  // the glyphs where they rest, when they move on their own
+        for (int f = 0; f < frames; ++f) {
+            if (animated && f % o->stepFrames == 0) {
+                showAnimationStep(b, r.scene, static_cast<std::size_t>(f / o->stepFrames));
+                still.clear();
+            }
+            if (moving) {
+                if (still.empty()) still = b.scene.glyphs;
+                moveGlyphs(still, b.scene.glyphs, b.scene.prefs, static_cast<double>(f) / r.fps);
+            }
+            const RgbaImage img = renderFrame(b, r, pair, *drawer, resources, animated ? 0 : f, frame, output.vector() ? &overlay : nullptr);
             const std::string path = output.pathOf(f).string();
             {
-                PhaseProgress writing(isFilm(format) ? fmt::format("encoding frame {} of {} into {}", f + 1, r.orbit, path) : fmt::format("writing {}", path));
+                PhaseProgress writing(isFilm(format) ? fmt::format("encoding frame {} of {} into {}", f + 1, frames, path) : fmt::format("writing {}", path));
                 if (overlay) output.addVector(f, img, *overlay);
                 else output.add(f, img);
             }
             if (!r.describe.empty()) {
-                const std::string json = framePath(r.describe, f, r.orbit, ".json").string();
+                const std::string json = framePath(r.describe, f, frames, ".json").string();
                 const std::string text = describeFrame(frame, b, path).dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
                 writeBytesAtomically(json, std::span<const char>(text.data(), text.size()));
             }
-            if (isFilm(format) && f + 1 < r.orbit) continue;
+            if (isFilm(format) && f + 1 < frames) continue;
             if (isFilm(format)) output.finish();
-            note("wrote {} ({}{} {} glyphs, {}x{}, {}, {}{})\n", shownText(path, 256), isFilm(format) ? output.filmDetails() + "; " : "",
+            note("wrote {} ({}{} {} glyphs, {}x{}, {}, {}{}{})\n", shownText(path, 256), isFilm(format) ? output.filmDetails() + "; " : "",
                  b.scene.glyphs.size(), b.scene.type->name(), img.width, img.height, b.mode == RenderMode::Navigation ? "navigation" : "HD",
-                 drawer->tag(), stereo ? fmt::format(", stereo {}", r.stereo.mode) : std::string());
+                 drawer->tag(), stereo ? fmt::format(", stereo {}", r.stereo.mode) : std::string(),
+                 animated ? fmt::format(", {} steps of {}{}", b.animation->steps(), shownText(b.animation->columnName()),
+                                        isFilm(format) ? "" : fmt::format(": this one {}", b.animation->valueText(*b.step)))
+                          : std::string());
         }
     });
 }

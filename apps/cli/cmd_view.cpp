@@ -35,8 +35,10 @@ void addViewCommand(CLI::App& app) {
                     "The 3D view's renderer: auto (the CPU renderer where OpenGL is a software rasterizer, else OpenGL), cpu or gl")
         ->capture_default_str()->check(oneOf({"auto", "cpu", "gl"}));
     addStereoOptions(*cmd, o->stereo);
+    addAnimationOptions(*cmd, o->scene.animation);
     cmd->callback([o, cmd, shots] {
         requireOneProcess("view");
+        checkAnimationFlags(o->scene.animation, *cmd);
         refuseIgnoredSceneFlags(*cmd, o->scene, SceneUse::Viewer);
         // A folder named is checked at start; the default (the working folder) is said when a screenshot fails.
         if (shots->count() > 0) checkOutputDirectory(o->view.screenshotDir, "--screenshot-dir");
@@ -57,6 +59,7 @@ void addViewCommand(CLI::App& app) {
         v.whereText = shownText(b.where, 48);
         v.highlightText = shownText(b.highlight, 48);
         v.label = o->scene.label;
+        v.animation = o->scene.animation;
         if (!o->scene.cluster.empty()) {
             v.cluster = parseClusterSpec(o->scene.cluster);
             v.cluster->seed = o->scene.clusterSeed;

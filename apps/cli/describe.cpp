@@ -35,6 +35,29 @@ bool timeColumn(const Table& table, const std::string& name) {
     return c && table.column(*c).kind == ColumnKind::Time;
 }
 
+// --animate: the step shown, its value and how many records it draws; with --track each identity's
+// record and where its glyph's centre is drawn.
+nlohmann::ordered_json describeStep(const FrameList& f, const BuiltScene& b) {
+    const Animation& a = *b.animation;
+    const std::size_t k = *b.step;
+    const auto kept = static_cast<std::size_t>(std::count(b.keep.begin(), b.keep.end(), std::uint8_t{1}));
+    nlohmann::ordered_json j = {{"column", a.columnName()}, {"step", k},       {"steps", a.steps()},
+                                {"value", a.value(k)},      {"value_text", a.valueText(k)}, {"binned", a.binned()},
+                                {"records", kept},          {"expression", a.stepExpression(k)}};
+    if (!a.tracked()) return j;
+    const Column& id = b.table.column(a.trackColumn());
+    const Projector p = f.camera.projector(f.width, f.height);
+    nlohmann::ordered_json tracks = nlohmann::ordered_json::array();
+    for (const GlyphInstance& g : b.scene.glyphs) {
+        if (g.record == kNoRecord) continue;
+        const glm::vec3 px = p.project(glm::vec3(g[Feature::X], g[Feature::Y], g[Feature::Z]));
+        tracks.push_back({{"id", id.rawText(g.record)}, {"record", g.record}, {"px", point(glm::vec2(px.x, px.y))}});
+    }
+    j["track"] = id.name;
+    j["tracks"] = tracks;
+    return j;
+}
+
 }  // namespace
 
 nlohmann::ordered_json describeFrame(const FrameList& f, const BuiltScene& b, const std::string& image) {
@@ -110,6 +133,7 @@ nlohmann::ordered_json describeFrame(const FrameList& f, const BuiltScene& b, co
         records["in_closed_clusters"] = inClosed;  // of "drawn": shown as their cluster's glyph, not one by one
     }
     j["records"] = records;
+    if (b.animation && b.step) j["animation"] = describeStep(f, b);
     j["notes"] = f.layout.notes;
     const Camera& c = f.camera;
     j["camera"] = {{"projection", c.projection == Projection::Orthographic ? "orthographic" : "perspective"},

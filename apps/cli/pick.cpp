@@ -26,12 +26,25 @@ namespace vol::cli {
 namespace {
 
 // `pick --at` on a cluster glyph: the group it stands for.
-void printCluster(std::string& out, const ClusterGroup& group, const BuiltScene& b, std::string_view material, bool json) {
+// --sound FILE.wav: the voice rendered through OpenAL Soft's loopback device, as the viewer would play it.
+void writeTone(const std::string& path, const audio::Voice& voice, const audio::SoundSettings& settings) {
+    std::vector<std::int16_t> samples;
+    try {
+        samples = audio::renderVoices(std::span(&voice, 1), settings, 44100);
+    } catch (const std::runtime_error& e) {
+        throw InputError(fmt::format("--sound {}: {}", shownText(path, 256), e.what()));
+    }
+    audio::writeWav(path, {.channels = 2, .sampleRate = 44100, .samples = std::move(samples)});
+}
+
+void printCluster(std::string& out, const ClusterGroup& group, const BuiltScene& b, std::string_view material, bool json,
+                  const std::optional<audio::Voice>& voice, const std::string& soundFile, const std::string& timbre) {
     const GroupSummary s = summarizeGroup(group, b.scene, b.table);
     if (!json) {
         out += fmt::format("{} ({} of the {} glyph; {})\n", describeGroup(s).front(), material, b.scene.type->name(), b.scene.clusters->method);
         const std::vector<std::string> lines = describeGroup(s);
         for (std::size_t i = 1; i < lines.size(); ++i) out += fmt::format("{}\n", lines[i]);
+        if (voice) out += fmt::format("  tone: {:.1f} Hz (its records' mean sound value), gain {:.2f} ({} records)\n", voice->hz, voice->gain, s.count);
         return;
     }
     nlohmann::ordered_json j;
@@ -50,6 +63,9 @@ void printCluster(std::string& out, const ClusterGroup& group, const BuiltScene&
         columns[c.name] = e;
     }
     j["columns"] = columns;
+    if (voice)
+        j["sound"] = {{"file", soundFile}, {"hz", voice->hz}, {"gain", voice->gain}, {"timbre", timbre},
+                      {"direction", {voice->direction.x, voice->direction.y, voice->direction.z}}};
     out += fmt::format("{}\n", j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace));
 }
 
@@ -186,22 +202,23 @@ std::string runPick(const CLI::App& cmd, const PickOptions& o) {
         return out;
     }
     if (const ClusterGroup* group = b.scene.clusters ? b.scene.clusters->groupOfShell(hit->glyph) : nullptr) {
-        if (!o.sound.empty()) throw InputError(fmt::format("--sound {}: the glyph at pixel {},{} is a cluster's, which has no tone of its own",
-                                                            o.sound, o.at[0], o.at[1]));
-        printCluster(out, *group, b, b.scene.type->materials()[hit->material - 1], o.json);
+        // A cluster's tone: its records' mean pitch, as loud as it is large (audio/spatial.h, clusterVoice).
+        std::optional<audio::Voice> voice;
+        if (!o.sound.empty()) {
+            const audio::SoundSettings settings{.timbre = *timbre};
+            voice = audio::clusterVoice(b.scene, *group, b.camera, o.scene.width, o.scene.height, settings);
+            writeTone(o.sound, *voice, settings);
+            note("wrote {} ({}: {} records, {:.1f} Hz, gain {:.2f}, {})\n", shownText(o.sound, 256), shownText(group->label, 200),
+                 group->members.size(), voice->hz, voice->gain, o.timbre);
+        }
+        printCluster(out, *group, b, b.scene.type->materials()[hit->material - 1], o.json, voice, o.sound, o.timbre);
         return out;
     }
     std::optional<audio::Voice> voice;
     if (!o.sound.empty()) {
         const audio::SoundSettings settings{.timbre = *timbre};
         voice = audio::glyphVoice(b.scene, hit->glyph, b.camera, o.scene.width, o.scene.height, settings);
-        std::vector<std::int16_t> samples;
-        try {
-            samples = audio::renderVoices(std::span(&*voice, 1), settings, 44100);
-        } catch (const std::runtime_error& e) {
-            throw InputError(fmt::format("--sound {}: {}", shownText(o.sound, 256), e.what()));
-        }
-        audio::writeWav(o.sound, {.channels = 2, .sampleRate = 44100, .samples = std::move(samples)});
+        writeTone(o.sound, *voice, settings);
         note("wrote {} (record {}: {:.1f} Hz, {}, heard from ({:.2f}, {:.2f}, {:.2f}))\n", shownText(o.sound, 256), hit->record,
                    voice->hz, o.timbre, voice->direction.x, voice->direction.y, voice->direction.z);
     }

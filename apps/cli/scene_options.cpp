@@ -201,6 +201,30 @@ void requirePictureMemory(double bytes, const std::string& pictures) {
     requireWithinMemoryBudget(bytes, pictures, "lower --width and --height (or raise --memory-budget)");
 }
 
+namespace {
+
+// The plot scene of the records `keep` holds (all when empty), as buildScene and each animation step make it.
+PlotData plotRecords(Scene& scene, const Mapping& mapping, const Table& table, const SceneOptions& o, std::span<const ColumnScale> scales,
+                     MissingMode missing, std::span<const std::uint8_t> keep, std::span<const std::uint8_t> highlighted, const std::string& where) {
+    std::optional<ClusterSpec> cluster;
+    if (!o.cluster.empty()) {
+        cluster = parseClusterSpec(o.cluster);
+        cluster->seed = o.clusterSeed;
+    }
+    std::optional<std::size_t> label;
+    if (!o.label.empty()) {
+        label = table.find(o.label);
+        if (!label) throw InputError(fmt::format("--label {}: no column {} in {}; columns: {}", shownText(o.label), quotedText(o.label),
+                                                 shownText(table.source(), 256), shownText(fmt::format("{}", fmt::join(table.columnNames(), ", ")), 300)));
+    }
+    return makePlotScene(scene, mapping, table,
+                         {.missing = missing, .limit = o.limit, .scales = scales, .keep = keep, .highlight = highlighted,
+                          .highlightText = shownText(o.highlight, 48), .filterText = shownText(where, 48),
+                          .cluster = cluster ? &*cluster : nullptr, .labelColumn = label});
+}
+
+}  // namespace
+
 BuiltScene buildScene(const SceneOptions& o) {
     if (static_cast<long long>(o.width) * o.height > kMaxImagePixels)
         throw InputError(fmt::format("--width {} --height {}: image larger than 64 megapixels", o.width, o.height));
@@ -223,24 +247,12 @@ BuiltScene buildScene(const SceneOptions& o) {
     scene.prefs.slicing.shading = o.shading == "depth" ? Shading::DepthGrading : o.shading == "none" ? Shading::None : Shading::Lambert;
     const bool hues = o.colourMode == "hues" || (o.colourMode == "auto" && seedColumns(table));
     scene.prefs.colours.mode = hues ? ColourMode::Hues : ColourMode::Viridis;
-    std::optional<ClusterSpec> cluster;
-    if (!o.cluster.empty()) {
-        cluster = parseClusterSpec(o.cluster);
-        cluster->seed = o.clusterSeed;
-    }
     std::vector<std::uint8_t> keep, highlighted;
     if (!o.where.empty()) keep = RecordFilter::parse(o.where, table, "--where").evaluate(table);
     if (!o.highlight.empty()) highlighted = RecordFilter::parse(o.highlight, table, "--highlight").evaluate(table);
-    std::optional<std::size_t> label;
-    if (!o.label.empty()) {
-        label = table.find(o.label);
-        if (!label) throw InputError(fmt::format("--label {}: no column {} in {}; columns: {}", shownText(o.label), quotedText(o.label),
-                                                 shownText(table.source(), 256), shownText(fmt::format("{}", fmt::join(table.columnNames(), ", ")), 300)));
-    }
-    PlotData plot = makePlotScene(scene, mapping, table,
-                                  {.missing = *missing, .limit = o.limit, .scales = scales, .keep = keep, .highlight = highlighted,
-                                   .highlightText = shownText(o.highlight, 48), .filterText = shownText(o.where, 48),
-                                   .cluster = cluster ? &*cluster : nullptr, .labelColumn = label});
+    std::optional<Animation> animation;
+    if (!o.animation.column.empty()) animation = Animation::make(table, o.animation);
+    PlotData plot = plotRecords(scene, mapping, table, o, scales, *missing, keep, highlighted, o.where);
     if (plot.report.total == 0) throw InputError(fmt::format("{}: no records to draw", table.source()));
     BuiltScene b{std::move(table), std::move(plot.normalized), std::move(mapping), std::move(scene), o.camera,
                  o.mode == "nav" ? RenderMode::Navigation : RenderMode::HighDetail};
@@ -252,8 +264,11 @@ BuiltScene buildScene(const SceneOptions& o) {
     b.limit = o.limit;
     b.where = o.where;
     b.highlight = o.highlight;
+    b.whereKeep = keep;
+    b.whereText = o.where;
     b.keep = std::move(keep);
     b.highlighted = std::move(highlighted);
+    b.animation = std::move(animation);
     b.userCamera = o.camera;
     b.userCamera.projection = o.perspective ? Projection::Perspective : Projection::Orthographic;
     b.framed = o.target.empty();
@@ -334,6 +349,46 @@ void exportRecords(const BuiltScene& b, const std::string& path, const char* com
     writeCsvRows(path, b.table, rows);
     note("{}: wrote {} ({} of {} records{}, {} columns)\n", command, shownText(path, 256), rows.size(), b.table.rows(),
          b.where.empty() ? "" : fmt::format(" where {}", shownText(b.where, 200)), b.table.columnCount());
+}
+
+}  // namespace vol::cli
+
+namespace vol::cli {
+
+void addAnimationOptions(CLI::App& cmd, AnimationSpec& a) {
+    auto* g = "Time in motion";
+    cmd.add_option("--animate", a.column,
+                   "COLUMN (time or ordinal): step through its values in order; step k draws the records whose value is at most the "
+                   "step's (records appear). render: one frame per step (an .mp4 film, or NAME_000.png ...)")
+        ->group(g)->check(nonEmpty("a column name"));
+    cmd.add_option("--track", a.track,
+                   "ID (with --animate): an identity column; each identity is drawn once per step, at its record of the latest value up "
+                   "to the step's (it moves)")
+        ->group(g)->check(nonEmpty("a column name"));
+    cmd.add_option("--animate-bins", a.bins, "N (with --animate): N equal steps over the column's range instead of one per distinct value")
+        ->group(g)->check(numberIn({1, static_cast<double>(kMaxAnimationSteps), true}));
+}
+
+void checkAnimationFlags(const AnimationSpec& a, const CLI::App& cmd) {
+    if (!a.column.empty()) return;
+    if (flagGiven(cmd, "--track"))
+        throw InputError(fmt::format("--track {}: moves the records of an animation; give --animate COLUMN (a time or ordinal column) too",
+                                     shownText(a.track)));
+    if (flagGiven(cmd, "--animate-bins")) throw InputError("--animate-bins: the steps of an animation; give --animate COLUMN too");
+}
+
+void showAnimationStep(BuiltScene& b, const SceneOptions& o, std::size_t k) {
+    const Animation& a = *b.animation;
+    b.keep = a.keep(b.table, k, b.whereKeep);
+    b.where = b.whereText.empty() ? a.stepExpression(k) : fmt::format("({}) and {}", b.whereText, a.stepExpression(k));
+    std::string said = b.whereText.empty() ? a.stepText(k) : fmt::format("({}) and {}", b.whereText, a.stepText(k));
+    if (a.tracked()) said += fmt::format(", the latest of each {}", b.table.column(a.trackColumn()).name);
+    PlotData plot = plotRecords(b.scene, b.mapping, b.table, o, b.scales, b.missing, b.keep, b.highlighted, said);
+    b.transforms = std::move(plot.transforms);
+    b.normalized = std::move(plot.normalized);
+    b.report = std::move(plot.report);
+    b.records = std::move(plot.records);
+    b.step = k;
 }
 
 }  // namespace vol::cli

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "commands.h"
+#include "vol/data/animation.h"
 #include "vol/data/filter.h"
 #include "vol/data/normalize.h"
 #include "vol/data/scale.h"
@@ -56,6 +57,8 @@ struct SceneOptions {
     // Cluster glyphs (scene/cluster/clusters.h)
     std::string cluster;                    // --cluster k-means:K[:DIMS] | COLUMN; "" = none
     std::uint64_t clusterSeed = 1;          // --cluster-seed
+    // Time in motion (data/animation.h): render and view only (addAnimationOptions)
+    AnimationSpec animation;                // --animate COLUMN, --track ID, --animate-bins N; column "" = none
 };
 
 void addSceneOptions(CLI::App& cmd, SceneOptions& o);
@@ -87,6 +90,10 @@ struct BuiltScene {
     std::string where, highlight;        // the expressions, empty when not given
     std::vector<std::uint8_t> keep;      // --where: per record, 1 where it matches; empty without --where
     std::vector<std::uint8_t> highlighted;  // --highlight: per record, 1 where it matches; empty without it
+    std::optional<Animation> animation;     // --animate; the scene shows every step at once until showAnimationStep
+    std::vector<std::uint8_t> whereKeep;    // --where alone (keep is it AND the step's records once a step is shown)
+    std::string whereText;                  // --where alone
+    std::optional<std::size_t> step;        // the animation step shown (showAnimationStep); none: all records
 
     /// The camera of a frame turned `azimuth` degrees from the first.
     Camera cameraAt(float azimuth, int width, int height) const;
@@ -99,6 +106,15 @@ struct BuiltScene {
 
 /// Loads the source, resolves the mapping, makes the instances and the guides. @throws InputError.
 BuiltScene buildScene(const SceneOptions& o);
+
+/// --animate COLUMN, --track ID, --animate-bins N (render and view).
+void addAnimationOptions(CLI::App& cmd, AnimationSpec& a);
+/// --track or --animate-bins without --animate. @throws InputError naming the flag.
+void checkAnimationFlags(const AnimationSpec& a, const CLI::App& cmd);
+/// The scene of animation step k: the records of the step (data/animation.h) among those --where keeps,
+/// placed again; the camera, scales and guides stay. `where` and the account say the step's expression.
+/// @pre b.animation
+void showAnimationStep(BuiltScene& b, const SceneOptions& o, std::size_t k);
 
 /// What a command does with the scene flags: the viewer switches projection and mode itself and maps
 /// columns later, so it takes flags a picture would ignore.

@@ -21,6 +21,6 @@ target_link_libraries(vol_viewer_script PUBLIC vol_base PRIVATE vol_warnings)
 
 add_library(vol_viewer STATIC
     app.cpp app_frame.cpp settings.cpp widgets.cpp view_state.cpp view_renderer.cpp preview.cpp selection.cpp sound.cpp
-    panels.cpp preferences_panel.cpp recorder.cpp data_panel.cpp find_panel.cpp linked_views.cpp script.cpp headless.cpp run_glfw.cpp)
+    panels.cpp preferences_panel.cpp time_panel.cpp recorder.cpp data_panel.cpp find_panel.cpp linked_views.cpp script.cpp headless.cpp run_glfw.cpp)
 target_include_directories(vol_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vol_viewer PUBLIC vol_render_gl vol_render_cpu vol_backend vol_audio vol_io vol_export vol_imgui_backends vol_viewer_script PRIVATE vol_warnings)

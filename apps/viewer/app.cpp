@@ -14,6 +14,7 @@
 #include "vol/io/png.h"
 #include "vol/mapping/glyph_instance.h"
 #include "vol/scene/overlay/plot_overlay.h"
+#include "vol/scene/motion.h"
 #include "vol/scene/plot_scene.h"
 
 namespace vol::viewer {
@@ -104,6 +105,7 @@ void App::loadTable() {
     linked_.setTable(table_);
     selection_.select(std::nullopt);  // rows are new
     filter_.reset(table_, options_);
+    player_.reset(table_, options_.animation);
 }
 
 void App::rebuildInstances() {
@@ -114,9 +116,22 @@ void App::rebuildInstances() {
     auto perRecord = [this](const std::vector<std::uint8_t>& v) {
         return v.size() == table_.rows() ? std::span<const std::uint8_t>(v) : std::span<const std::uint8_t>();
     };
-    const std::span<const std::uint8_t> keep = perRecord(options_.keep), highlight = perRecord(options_.highlight);
+    std::span<const std::uint8_t> keep = perRecord(options_.keep);
+    const std::span<const std::uint8_t> highlight = perRecord(options_.highlight);
+    std::string filterText = options_.whereText;
+    std::vector<std::uint8_t> stepKeep;  // --animate: the step's records among those kept
+    if (player_.active()) {
+        const Animation& a = player_.animation();
+        stepKeep = a.keep(table_, player_.step(), keep);
+        keep = stepKeep;
+        filterText = filterText.empty() ? a.stepText(player_.step()) : fmt::format("{} and {}", filterText, a.stepText(player_.step()));
+        if (a.tracked()) filterText += fmt::format(", the latest of each {}", table_.column(a.trackColumn()).name);
+        stepRecords_ = static_cast<std::size_t>(std::count(stepKeep.begin(), stepKeep.end(), std::uint8_t{1}));
+    } else {
+        stepRecords_ = keep.empty() ? table_.rows() : static_cast<std::size_t>(std::count(keep.begin(), keep.end(), std::uint8_t{1}));
+    }
     PlotOptions plot{.missing = options_.missing, .limit = generated ? 0 : applied_.records, .scales = scales, .keep = keep,
-                     .highlight = highlight, .highlightText = options_.highlightText, .filterText = options_.whereText,
+                     .highlight = highlight, .highlightText = options_.highlightText, .filterText = shownText(filterText, 48),
                      .cluster = options_.cluster ? &*options_.cluster : nullptr,
                      .labelColumn = options_.label.empty() ? std::nullopt : table_.find(options_.label)};
     try {
@@ -129,9 +144,22 @@ void App::rebuildInstances() {
         plot.cluster = nullptr;
         makePlotScene(scene_, applied_.mapping, table_, plot);
     }
+    still_ = scene_.glyphs;
+    moveGlyphs();
     selection_.keepWithin(scene_.glyphs.size());
     markSceneChanged();
     describeSelection();
+}
+
+void App::showStep(std::size_t k) {
+    if (player_.show(k, time_)) rebuildInstances();
+}
+
+bool App::moving() const { return movesOnItsOwn(applied_.mapping); }
+
+void App::moveGlyphs() {
+    if (!moving() || still_.size() != scene_.glyphs.size()) return;
+    vol::moveGlyphs(still_, scene_.glyphs, scene_.prefs, time_);
 }
 
 void App::markSceneChanged() { view_.sceneChanged(); }
@@ -274,7 +302,13 @@ void App::selectAt(float x, float y) {
     describeSelection();
     view_.redraw();
     if (const auto glyph = selection_.glyph(); glyph && soundMapped())
-        sound_.play({audio::glyphVoice(scene_, *glyph, v.camera, w, h, applied_.tone)}, applied_.tone, time_);
+        sound_.play({voiceOf(*glyph, v)}, applied_.tone, time_);
+}
+
+audio::Voice App::voiceOf(std::size_t glyph, const ViewPoint& v) const {
+    if (const ClusterGroup* group = scene_.clusters ? scene_.clusters->groupOfShell(glyph) : nullptr)
+        return audio::clusterVoice(scene_, *group, v.camera, v.width, v.height, applied_.tone);
+    return audio::glyphVoice(scene_, glyph, v.camera, v.width, v.height, applied_.tone);
 }
 
 void App::hoverAt(float x, float y) {
@@ -282,13 +316,17 @@ void App::hoverAt(float x, float y) {
     const int w = v.width, h = v.height;
     const auto hit = pick(scene_, v.camera, *pickResources_, v.x, v.y, w, h);
     if (!sound_.hover(hit ? std::optional(hit->glyph) : std::nullopt)) return;
-    if (const auto glyph = sound_.hovered(); glyph && soundMapped())
-        sound_.play({audio::glyphVoice(scene_, *glyph, v.camera, w, h, applied_.tone)}, applied_.tone, time_);
+    if (const auto glyph = sound_.hovered(); glyph && soundMapped()) sound_.play({voiceOf(*glyph, v)}, applied_.tone, time_);
 }
 
 bool App::soundMapped() const { return applied_.sound && applied_.mapping.binding(Feature::Sound).kind != Binding::Kind::Default; }
 
 void App::sonar(const Camera& before) {
+    // The density sonar: whenever the camera moves (turns included), the records ahead as a pitch.
+    const bool moved = camera_.azimuth != before.azimuth || camera_.elevation != before.elevation || camera_.zoom != before.zoom ||
+                       camera_.target != before.target || camera_.distance != before.distance;
+    if (applied_.sound && applied_.densitySonar && moved)
+        if (const auto ahead = sound_.density(scene_, camera_, applied_.tone, time_)) densityAhead_ = ahead;
     // Flying (the eye moved, not just turned).
     if (!applied_.sonar || !soundMapped() || !view_.hasTarget() || camera_.target == before.target) return;
     sound_.sonar(scene_, camera_, view_.width(), view_.height(), applied_.tone, time_);
@@ -299,6 +337,7 @@ void App::sonar(const Camera& before) {
 bool App::busy() const {
     return view_.busy(time_, applied_) || readingData() || previewBusy() || screenshotRequest_ || recorder_.recording() ||
            sound_.sounding(time_) ||  // delayed sonar tones start from frame()
+           player_.playing() || moving() ||  // the animation's steps, glyphs that move on their own
            ImGui::IsAnyMouseDown();
 }
 

@@ -20,6 +20,7 @@
 #include "selection.h"
 #include "settings.h"
 #include "sound.h"
+#include "time_panel.h"
 #include "view_state.h"
 #include "viewer.h"
 #include "widgets.h"
@@ -100,6 +101,8 @@ public:
     std::size_t voicesPlayed() const { return sound_.voicesPlayed(); }
     const std::vector<audio::Voice>& lastVoices() const { return sound_.lastVoices(); }
     std::optional<std::size_t> hoveredGlyph() const { return sound_.hovered(); }
+    /// The density sonar's last count of records ahead (audio::recordsAhead); nullopt before its first tone.
+    std::optional<std::size_t> densityAhead() const { return densityAhead_; }
     /// What the tooltip beside the resting pointer says of the glyph under it: its record and values
     /// ("" over the background or a cluster glyph).
     std::string hoverText() const;
@@ -220,8 +223,20 @@ public:
     /// The records inside every active range and passing --where: those drawn (before missing values).
     std::size_t keptCount() const { return filter_.kept(); }
 
+    // ---- time in motion (data/animation.h): the Time panel ----
+    /// The player of --animate (inactive without it).
+    const TimePlayer& timePlayer() const { return player_; }
+    /// Shows animation step k (the scrubber); playing goes on from there.
+    void showStep(std::size_t k);
+    void playAnimation(bool on) { player_.play(on, time_); }
+    /// The records step k draws (before missing values; data/animation.h); all kept records without an animation.
+    std::size_t stepRecords() const { return stepRecords_; }
+    /// Whether glyphs move on their own (the vibration feature mapped, scene/motion.h).
+    bool moving() const;
+
 private:
     void loadTable();
+    void moveGlyphs();  // the vibrating glyphs to where they are at this frame's time
     void rebuildInstances();
     void markSceneChanged();
     void handleKeys(float dt);
@@ -245,6 +260,7 @@ private:
     void changeResources(const Settings& before, bool newType);  // after apply(): the templates and slices that changed
     void editChanged();  // after the edited settings changed: applied at once when live
     bool soundMapped() const;
+    audio::Voice voiceOf(std::size_t glyph, const ViewPoint& v) const;  // a record's tone, or a cluster glyph's (its records' mean, as loud as it is large)
     void sonar(const Camera& before);
     void nextScreenshot();  // asks for the next numbered screenshot in --screenshot-dir
     void toggleRecording();  // the Record button: a numbered film in --screenshot-dir, or its end
@@ -270,6 +286,10 @@ private:
     DataPanel data_;
     FindFilter filter_;
     LinkedViews linked_;  // the scatter and histograms brushing the one selection
+    TimePlayer player_;   // --animate: the step shown, playing or not
+    std::vector<GlyphInstance> still_;  // the scene's glyphs where they rest (those that vibrate move about them)
+    std::size_t stepRecords_ = 0;
+    std::optional<std::size_t> densityAhead_;
     std::string glRenderer_;  // the OpenGL renderer's name (the status bar)
     double time_ = 0, frameMs_ = 0;
     std::chrono::steady_clock::time_point lastFrame_ = std::chrono::steady_clock::now();

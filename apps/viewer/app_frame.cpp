@@ -34,6 +34,8 @@ void App::frame() {
     if (!io.WantCaptureKeyboard) handleKeys(dt);
     if (view_.orbiting()) camera_.azimuth += 30.0f * dt;
 
+    if (player_.advance(time_)) rebuildInstances();  // the animation's next step
+    else if (moving()) moveGlyphs(), markSceneChanged();
     drawSidebar();
     // Edits in the panels apply at once while live remap is on; a finished one (no slider held) goes
     // into the undo history.
@@ -253,6 +255,8 @@ void App::drawSidebar() {
         return shown;
     };
     drawRunBar();
+    if ((player_.active() || !player_.error().empty()) && header("Time", "time", true))
+        if (player_.draw(time_, widgets_)) rebuildInstances();
     if (header("Data source", "source", false))
         if (const auto spec = data_.draw(table_, options_.source, applied_.records, widgets_)) beginOpen(*spec);
     if (header("Data and features", "data", true)) mappingPanel_.draw(*this, widgets_);

@@ -92,6 +92,10 @@ void PreferencesPanel::drawSound(Settings& edit, const Sound& sound, bool soundU
     ImGui::SameLine();
     ImGui::Checkbox("sonar while flying", &edit.sonar);
     widgets.remember("pref:sonar");
+    ImGui::Checkbox("density sonar", &edit.densitySonar);
+    widgets.remember("pref:density-sonar");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("as the camera moves: a tone whose pitch rises with the records within 15 degrees ahead (lowest: none, highest: all)");
     int timbre = static_cast<int>(edit.tone.timbre);
     std::string items;
     for (audio::Timbre t : audio::kTimbres) items += std::string(audio::timbreName(t)) + '\0';

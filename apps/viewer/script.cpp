@@ -183,6 +183,31 @@ void ScriptPlayer::beforeFrame(App& app, ImGuiIO& io) {
     io.KeyCtrl = ctrl_;
 }
 
+void ScriptPlayer::timeCommand(App& app, const Command& c) {
+    const std::string& cmd = c.words[0];
+    if (!app.timePlayer().active()) return fail(cmd + ": no animation (give --animate COLUMN)");
+    const auto k = static_cast<std::size_t>(number(1));
+    if (cmd == "scrub") return app.showStep(k);  // the Time panel's scrubber set to a step
+    if (app.timePlayer().step() != k)
+        fail(fmt::format("the animation shows step {} ({} records), expected step {}", app.timePlayer().step(), app.stepRecords(), c.words[1]));
+}
+
+void ScriptPlayer::printStats(App& app, std::chrono::steady_clock::time_point now) {
+    const double seconds = std::chrono::duration<double>(now - statsSince_).count();
+    const RgbaImage view = app.viewImage();
+    const TimePlayer& t = app.timePlayer();
+    const std::string step =
+        t.active() ? fmt::format(" | step {} of {}: {} records", t.step(), t.animation().steps(), app.stepRecords()) : std::string();
+    std::printf("stats: %s | %zu glyphs%s | view %dx%d | %llu 3D views in %.2f s (%.1f a second) | build and draw %.1f ms a view | "
+                "%llu GUI frames, the longest %.1f ms | %s\n",
+                app.viewMode() == RenderMode::HighDetail ? "HD" : "navigation", app.scene().glyphs.size(), step.c_str(), view.width, view.height,
+                static_cast<unsigned long long>(statsViews_), seconds, seconds > 0 ? static_cast<double>(statsViews_) / seconds : 0.0,
+                statsTimed_ ? statsMs_ / static_cast<double>(statsTimed_) : 0.0, static_cast<unsigned long long>(statsFrames_),
+                statsLongestMs_, app.cpuView() ? "CPU renderer" : "OpenGL");
+    std::fflush(stdout);
+    statsSince_ = now, statsViews_ = 0, statsMs_ = 0, statsTimed_ = 0, statsFrames_ = 0, statsLongestMs_ = 0;
+}
+
 void ScriptPlayer::afterFrame(App& app, const RgbaImage& window) {
     if (done()) return;
     // The 3D views shown since the last `stats`, and their build and draw times.
@@ -286,6 +311,9 @@ void ScriptPlayer::afterFrame(App& app, const RgbaImage& window) {
         if (app.scene().glyphs.size() != static_cast<std::size_t>(number(1)))
             fail(fmt::format("{} glyphs, expected {}", app.scene().glyphs.size(), c.words[1]));
         next();
+    } else if (cmd == "scrub" || cmd == "expect-step") {
+        timeCommand(app, c);
+        next();
     } else if (cmd == "expect-not-blank") {
         const RgbaImage& img = window.pixels.empty() ? lastWindow_ : window;
         std::size_t lit = 0;
@@ -314,16 +342,7 @@ void ScriptPlayer::afterFrame(App& app, const RgbaImage& window) {
         }
         next();
     } else if (cmd == "stats") {
-        const double seconds = std::chrono::duration<double>(now - statsSince_).count();
-        const RgbaImage view = app.viewImage();
-        std::printf("stats: %s | %zu glyphs | view %dx%d | %llu 3D views in %.2f s (%.1f a second) | build and draw %.1f ms a view | "
-                    "%llu GUI frames, the longest %.1f ms | %s\n",
-                    app.viewMode() == RenderMode::HighDetail ? "HD" : "navigation", app.scene().glyphs.size(), view.width, view.height,
-                    static_cast<unsigned long long>(statsViews_), seconds, seconds > 0 ? static_cast<double>(statsViews_) / seconds : 0.0,
-                    statsTimed_ ? statsMs_ / static_cast<double>(statsTimed_) : 0.0, static_cast<unsigned long long>(statsFrames_),
-                    statsLongestMs_, app.cpuView() ? "CPU renderer" : "OpenGL");
-        std::fflush(stdout);
-        statsSince_ = now, statsViews_ = 0, statsMs_ = 0, statsTimed_ = 0, statsFrames_ = 0, statsLongestMs_ = 0;
+        printStats(app, now);
         next();
     } else if (cmd == "quit") {
         current_ = commands_.size();

@@ -62,6 +62,8 @@ private:
     void fail(const std::string& what);
     void next();
     float number(std::size_t i) const;
+    void timeCommand(App& app, const Command& c);  // scrub, expect-step (the Time panel)
+    void printStats(App& app, std::chrono::steady_clock::time_point now);  // `stats`: one line on standard output
 
     std::string name_;
     std::vector<Command> commands_;

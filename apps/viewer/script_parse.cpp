@@ -67,6 +67,8 @@ const std::map<std::string, Syntax, std::less<>>& syntax() {
         {"save-mapping", {{word("PATH")}, 1}},
         {"load-mapping", {{word("PATH")}, 1}},
         {"type", {{word("TEXT")}, 1, true}},
+        {"scrub", {{number("STEP", kIndex)}, 1}},
+        {"expect-step", {{number("STEP", kIndex)}, 1}},
         {"stats", {{}, 0}},
         {"quit", {{}, 0}},
     };

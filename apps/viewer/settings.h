@@ -23,6 +23,7 @@ struct Settings {
     float stillSeconds = 0.35f;  // how long the camera must rest before the HD reslice
     bool sound = true;           // tones on hover and pick, when the sound feature is mapped
     bool sonar = true;           // while flying, the nearest glyphs' tones
+    bool densitySonar = false;   // as the camera moves, a tone whose pitch says how many records lie ahead (audio/spatial.h)
     audio::SoundSettings tone;
     StereoSettings stereo;       // the 3D view as a stereo pair (off: one view)
     bool operator==(const Settings&) const = default;

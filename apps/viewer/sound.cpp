@@ -38,6 +38,16 @@ void Sound::sonar(const Scene& scene, const Camera& camera, int width, int heigh
     play(audio::sonarVoices(scene, camera, width, height, tone, 3, 0.3f, 0.15f), tone, now);
 }
 
+std::optional<std::size_t> Sound::density(const Scene& scene, const Camera& camera, const audio::SoundSettings& tone, double now) {
+    if (now - lastDensity_ < 0.3) return std::nullopt;
+    lastDensity_ = now;
+    std::size_t records = 0;
+    for (const GlyphInstance& g : scene.glyphs) records += g.record != kNoRecord;
+    const std::size_t ahead = audio::recordsAhead(scene, camera);
+    play({audio::densityVoice(ahead, records, tone)}, tone, now);
+    return ahead;
+}
+
 bool Sound::hover(std::optional<std::size_t> glyph) {
     if (glyph == hovered_) return false;
     hovered_ = glyph;

@@ -24,6 +24,9 @@ public:
     /// Flying: every 0.6 s the three glyphs nearest the listening point, one after another, each heard
     /// from where it is and quieter the farther it is.
     void sonar(const Scene& scene, const Camera& camera, int width, int height, const audio::SoundSettings& tone, double now);
+    /// The density sonar: at most every 0.3 s while the camera moves, the tone of the records ahead
+    /// (audio::densityVoice); returns how many lie ahead (audio::recordsAhead), or nullopt when not due.
+    std::optional<std::size_t> density(const Scene& scene, const Camera& camera, const audio::SoundSettings& tone, double now);
     /// The glyph under the pointer: true when it changed (its tone is then due).
     bool hover(std::optional<std::size_t> glyph);
     /// Whether a tone may still be sounding at `now` (delayed sonar tones start from a frame).
@@ -43,7 +46,7 @@ private:
     std::size_t voicesPlayed_ = 0;
     std::vector<audio::Voice> lastVoices_;
     std::optional<std::size_t> hovered_;
-    double lastSonar_ = -10, voicesUntil_ = -1;
+    double lastSonar_ = -10, voicesUntil_ = -1, lastDensity_ = -10;
 };
 
 }  // namespace vol::viewer

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "vol/base/image.h"
+#include "vol/data/animation.h"
 #include "vol/data/scale.h"
 #include "vol/data/source.h"
 #include "vol/mapping/instances.h"
@@ -34,6 +35,7 @@ struct ViewerOptions {
     std::string whereText, highlightText;     // the expressions, for the account of records and the legend
     std::optional<ClusterSpec> cluster;       // --cluster: records grouped into cluster glyphs (scene/cluster/clusters.h)
     std::string label;                        // --label: the column whose values label the highlighted (selected) glyphs; "" = none
+    AnimationSpec animation;                  // --animate, --track, --animate-bins (data/animation.h); column "" = none
     Camera camera;
     StereoSettings stereo;               // the 3D view as a stereo pair (scene/camera/stereo.h; the eyes in perspective)
     bool frameCamera = true;             // the home camera is `camera` framed to the 3D view (its zoom multiplies; scene/overlay/plot_overlay.h)

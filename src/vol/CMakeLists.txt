@@ -13,7 +13,7 @@ target_link_libraries(vol_large_allocations PRIVATE vol_warnings)
 
 add_library(vol_data STATIC data/table.cpp data/column_builder.cpp data/csv_reader.cpp data/sqlite_source.cpp
                             data/normalize.cpp data/two_sphere.cpp data/source.cpp data/csv_writer.cpp
-                            data/time.cpp data/scale.cpp data/filter.cpp data/kmeans.cpp data/memory_columns.cpp)
+                            data/time.cpp data/scale.cpp data/filter.cpp data/animation.cpp data/kmeans.cpp data/memory_columns.cpp)
 target_sources(vol_data PRIVATE data/postgres_source.cpp)
 target_link_libraries(vol_data PUBLIC vol_base PRIVATE SQLite::SQLite3 TBB::tbb vol_warnings)
 target_link_libraries(vol_data PRIVATE PostgreSQL::PostgreSQL)
@@ -49,7 +49,7 @@ add_library(vol::slicing ALIAS vol_slicing)
 
 add_library(vol_scene STATIC scene/camera/camera.cpp scene/camera/stereo.cpp scene/scene.cpp scene/frame/glyph_resources.cpp scene/overlay/overlay.cpp scene/picking.cpp
                               scene/frame/impostor.cpp scene/frame/impostor_compositor.cpp scene/frame/depth_sort.cpp scene/frame/frame_list.cpp scene/frame/frame_items.cpp scene/frame/frame_interleave.cpp scene/overlay/text.cpp scene/overlay/ticks.cpp
-                              scene/overlay/sprites.cpp scene/overlay/guides.cpp scene/overlay/plot_overlay.cpp scene/overlay/legend_samples.cpp scene/overlay/plot_axes.cpp scene/plot_scene.cpp
+                              scene/overlay/sprites.cpp scene/overlay/guides.cpp scene/overlay/plot_overlay.cpp scene/overlay/legend_samples.cpp scene/overlay/plot_axes.cpp scene/plot_scene.cpp scene/motion.cpp
                               scene/cluster/clusters.cpp scene/camera/walls.cpp scene/frame/kd_split.cpp)
 # Text for axes and legends: FreeType (Debian libfreetype-dev) and DejaVu Sans (fonts-dejavu-core).
 find_package(Freetype REQUIRED)

@@ -157,6 +157,61 @@ TEST(Spatial, GlyphVoiceAndSonar) {
     EXPECT_LT(voices[0].hz, voices[2].hz);
 }
 
+TEST(Spatial, AClusterSoundsAtItsRecordsMeanAsLoudAsItIsLarge) {
+    Scene s = soundScene();  // five glyphs, sound 0, 0.25, ..., 1
+    const std::size_t n = s.glyphs.size();
+    GlyphInstance shell = s.glyphs[0];
+    shell.record = kNoRecord;
+    shell.values[index(Feature::Sound)] = 0.9f;  // not what the tone is made from
+    s.glyphs.push_back(shell);
+    s.glyphs.push_back(shell);
+    auto set = std::make_shared<ClusterSet>();
+    set->groups = {{.shell = static_cast<std::uint32_t>(n), .members = {0, 1, 2, 3}, .label = "big"},
+                   {.shell = static_cast<std::uint32_t>(n + 1), .members = {4}, .label = "one"}};
+    s.clusters = set;
+    Camera cam;
+    cam.azimuth = 0, cam.elevation = 0;
+    const SoundSettings settings;
+    const Voice big = clusterVoice(s, set->groups[0], cam, 640, 480, settings);
+    EXPECT_FLOAT_EQ(big.hz, toneFrequency(0.375f, settings));  // (0 + 0.25 + 0.5 + 0.75) / 4
+    EXPECT_FLOAT_EQ(big.gain, 1.0f);                          // the largest group
+    const Voice one = clusterVoice(s, set->groups[1], cam, 640, 480, settings);
+    EXPECT_FLOAT_EQ(one.hz, toneFrequency(1.0f, settings));
+    EXPECT_NEAR(one.gain, 0.3 + 0.7 * std::log(2.0) / std::log(5.0), 1e-6);
+    // the formula: louder with more records, full at the largest
+    EXPECT_LT(clusterGain(1, 100), clusterGain(10, 100));
+    EXPECT_LT(clusterGain(10, 100), clusterGain(100, 100));
+    EXPECT_FLOAT_EQ(clusterGain(100, 100), 1.0f);
+    EXPECT_FLOAT_EQ(clusterGain(1, 1), 1.0f);
+}
+
+TEST(Spatial, DensityAheadCountsTheRecordsInTheCone) {
+    Scene s;
+    s.type = findGlyphType("cross");
+    auto at = [&](float x, float y, float z, std::uint32_t record) {
+        GlyphInstance g;
+        g.record = record;
+        g.values[index(Feature::X)] = x, g.values[index(Feature::Y)] = y, g.values[index(Feature::Z)] = z;
+        s.glyphs.push_back(g);
+    };
+    Camera cam;  // looking along -z at (0.5, 0.5, 0.5) from 3 away
+    cam.azimuth = 0, cam.elevation = 0;
+    ASSERT_NEAR(cam.forward().z, -1.0f, 1e-5);
+    const glm::vec3 eye = cam.eye();
+    at(0.5f, 0.5f, 0.5f, 0);                                                   // on the axis
+    at(0.5f + 0.2f * std::tan(0.2f), 0.5f, eye.z - 0.2f, 1);                   // 0.2 ahead, 11.5 degrees off: inside
+    at(0.5f + 0.2f * std::tan(0.35f), 0.5f, eye.z - 0.2f, 2);                  // 20 degrees off: outside
+    at(0.5f, 0.5f, eye.z + 1.0f, 3);                                           // behind the eye
+    at(0.5f, 0.5f, 0.2f, kNoRecord);                                           // a cluster glyph: not a record
+    EXPECT_EQ(recordsAhead(s, cam), 2u);
+    EXPECT_EQ(recordsAhead(s, cam, 25.0f), 3u);
+    const SoundSettings settings;
+    EXPECT_FLOAT_EQ(densityVoice(0, 4, settings).hz, settings.lowHz);
+    EXPECT_FLOAT_EQ(densityVoice(4, 4, settings).hz, toneFrequency(1.0f, settings));
+    EXPECT_LT(densityVoice(1, 4, settings).hz, densityVoice(2, 4, settings).hz);
+    EXPECT_FLOAT_EQ(densityVoice(0, 0, settings).hz, settings.lowHz);
+}
+
 TEST(Loopback, LeftVoiceIsLouderOnTheLeft) {
     const SoundSettings s{.timbre = Timbre::Sine};
     const glm::vec3 dirs[] = {glm::normalize(glm::vec3(-1, 0, -1)), {0, 0, -1}, glm::normalize(glm::vec3(1, 0, -1))};

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "audio/signal.h"
 #include "support/process.h"
@@ -146,6 +147,41 @@ TEST_F(PickSound, BadFlagsAndNothingPicked) {
     EXPECT_NE(r.out.find("nothing at pixel"), std::string::npos) << r.out;
     EXPECT_NE(r.err.find("no sound written"), std::string::npos) << r.err;
     EXPECT_FALSE(std::filesystem::exists(none));
+}
+
+// A cluster glyph's tone (pick --sound on it): the pitch of its records' mean sound value, the gain of
+// its size against the largest group's, in the JSON and the WAV.
+TEST(PickClusterSound, TheRecordsMeanPitchAndALoudnessForTheirCount) {
+    const auto data = outputDir() / "groups.csv";
+    {
+        std::ofstream f(data);
+        f << "X,Y,Z,S,G\n0.45,0.5,0.5,0.2,a\n0.5,0.5,0.5,0.4,a\n0.55,0.5,0.5,0.6,a\n0.1,0.1,0.5,0.9,b\n0.2,0.1,0.5,1.0,b\n";
+    }
+    Camera cam;
+    cam.azimuth = 0, cam.elevation = 0;
+    auto pickAt = [&](glm::vec3 at, const std::filesystem::path& wav) {
+        const glm::vec3 p = cam.project(at, 640, 480);
+        return test::runCli({"pick", "--data", data.string(), "--glyph", "diamond", "--map", "x=X", "--map", "y=Y", "--map", "z=Z", "--map",
+                             "sound=S", "--range", "X=0,1", "--range", "Y=0,1", "--range", "Z=0,1", "--range", "S=0,1", "--cluster", "G",
+                             "--azimuth", "0", "--elevation", "0", "--target", "0.5,0.5,0.5", "--at",
+                             fmt::format("{},{}", static_cast<int>(p.x), static_cast<int>(p.y)), "--sound", wav.string(), "--json"});
+    };
+    const auto wavA = outputDir() / "cluster_a.wav", wavB = outputDir() / "cluster_b.wav";
+    const test::CliResult a = pickAt({0.5f, 0.5f, 0.5f}, wavA);
+    ASSERT_EQ(a.exitCode, 0) << a.describe();
+    const nlohmann::json ja = nlohmann::json::parse(a.out);
+    EXPECT_EQ(ja["cluster"], "G = a") << a.out;
+    EXPECT_NEAR(ja["sound"]["hz"].get<double>(), audio::toneFrequency(0.4f, {}), 1e-3) << a.out;
+    EXPECT_NEAR(ja["sound"]["gain"].get<double>(), 1.0, 1e-6);
+    const Heard heard = listen(wavA);
+    EXPECT_NEAR(heard.pitch, audio::toneFrequency(0.4f, {}), 0.02 * audio::toneFrequency(0.4f, {}));
+    const test::CliResult b = pickAt({0.15f, 0.1f, 0.5f}, wavB);
+    ASSERT_EQ(b.exitCode, 0) << b.describe();
+    const nlohmann::json jb = nlohmann::json::parse(b.out);
+    EXPECT_EQ(jb["cluster"], "G = b") << b.out;
+    EXPECT_NEAR(jb["sound"]["hz"].get<double>(), audio::toneFrequency(0.95f, {}), 1e-3);
+    EXPECT_NEAR(jb["sound"]["gain"].get<double>(), 0.3 + 0.7 * std::log(3.0) / std::log(4.0), 1e-5);
+    EXPECT_TRUE(std::filesystem::exists(wavB));
 }
 
 }  // namespace

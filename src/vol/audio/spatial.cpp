@@ -35,6 +35,42 @@ Voice glyphVoice(const Scene& scene, std::size_t glyph, const Camera& camera, in
     return {toneFrequency(g[Feature::Sound], settings), listenerDirection(camera, centreOf(g), width, height), 1.0f, 0.0f};
 }
 
+float clusterGain(std::size_t members, std::size_t largest) {
+    if (largest <= 1) return 1.0f;
+    const double n = static_cast<double>(std::min(members, largest));
+    return static_cast<float>(0.3 + 0.7 * std::log1p(n) / std::log1p(static_cast<double>(largest)));
+}
+
+Voice clusterVoice(const Scene& scene, const ClusterGroup& group, const Camera& camera, int width, int height, const SoundSettings& settings) {
+    double sum = 0;
+    for (std::uint32_t m : group.members) sum += scene.glyphs.at(m)[Feature::Sound];
+    const float mean = group.members.empty() ? scene.glyphs.at(group.shell)[Feature::Sound]
+                                             : static_cast<float>(sum / static_cast<double>(group.members.size()));
+    std::size_t largest = 0;
+    if (scene.clusters)
+        for (const ClusterGroup& g : scene.clusters->groups) largest = std::max(largest, g.members.size());
+    return {toneFrequency(mean, settings), listenerDirection(camera, centreOf(scene.glyphs.at(group.shell)), width, height),
+            clusterGain(group.members.size(), std::max(largest, group.members.size())), 0.0f};
+}
+
+std::size_t recordsAhead(const Scene& scene, const Camera& camera, float halfAngleDegrees) {
+    const glm::vec3 eye = camera.eye(), forward = camera.forward();
+    const float cosLimit = std::cos(halfAngleDegrees * 3.14159265358979f / 180.0f);
+    std::size_t n = 0;
+    for (const GlyphInstance& g : scene.glyphs) {
+        if (g.record == kNoRecord) continue;
+        const glm::vec3 rel = centreOf(g) - eye;
+        const float along = glm::dot(rel, forward), len = glm::length(rel);
+        n += along > 0.0f && along >= cosLimit * len;
+    }
+    return n;
+}
+
+Voice densityVoice(std::size_t ahead, std::size_t total, const SoundSettings& settings) {
+    const double v = total == 0 ? 0.0 : std::log1p(static_cast<double>(std::min(ahead, total))) / std::log1p(static_cast<double>(total));
+    return {toneFrequency(static_cast<float>(v), settings), glm::vec3(0, 0, -1), 1.0f, 0.0f};
+}
+
 std::vector<std::size_t> nearestGlyphs(const Scene& scene, const Camera& camera, std::size_t count, float radius) {
     const glm::vec3 at = listeningPoint(camera);
     std::vector<std::pair<float, std::size_t>> near;

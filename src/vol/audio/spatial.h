@@ -7,6 +7,7 @@
 
 #include "vol/audio/tone.h"
 #include "vol/scene/camera/camera.h"
+#include "vol/scene/cluster/clusters.h"
 #include "vol/scene/scene.h"
 
 namespace vol::audio {
@@ -30,6 +31,24 @@ glm::vec3 listenerDirection(const Camera& camera, const glm::vec3& world, int wi
 /// the pointer is on, or the picked one).
 Voice glyphVoice(const Scene& scene, std::size_t glyph, const Camera& camera, int width, int height,
                  const SoundSettings& settings);
+
+/// A cluster glyph's loudness, from how many records it holds against the largest group's:
+/// 0.3 + 0.7 ln(1 + n) / ln(1 + largest) (the largest full, a group of one quietest; 1 when largest <= 1).
+float clusterGain(std::size_t members, std::size_t largest);
+/// The tone of a cluster glyph (scene/cluster/clusters.h): the pitch of its records' mean sound value
+/// (toneFrequency of the mean of the members' values), the loudness of clusterGain against the scene's
+/// largest group, heard from the cluster glyph's centre.
+Voice clusterVoice(const Scene& scene, const ClusterGroup& group, const Camera& camera, int width, int height, const SoundSettings& settings);
+
+/// The density sonar's cone: records whose centre lies within this many degrees of the view's axis,
+/// seen from the eye (Camera::eye(), in either projection), in front of it.
+inline constexpr float kDensityConeDegrees = 15.0f;
+/// How many records lie in the cone ahead of the camera (every record glyph, hidden ones in closed
+/// clusters included; cluster glyphs themselves not).
+std::size_t recordsAhead(const Scene& scene, const Camera& camera, float halfAngleDegrees = kDensityConeDegrees);
+/// The density sonar's tone for `ahead` of `total` records: the pitch of v = ln(1 + ahead) / ln(1 + total)
+/// (0 for none ahead: the lowest note; all of them: the highest), heard straight ahead.
+Voice densityVoice(std::size_t ahead, std::size_t total, const SoundSettings& settings);
 
 /// Sonar (heard while flying): the `count` glyphs nearest to the listening point (the eye of a
 /// perspective camera, the target of an orthographic one) within `radius`, nearest first.

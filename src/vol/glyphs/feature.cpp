@@ -6,7 +6,7 @@ namespace {
 constexpr std::array<std::string_view, kFeatureCount> kNames = {
     "x", "y", "z", "size", "pose", "heading", "spin", "shape", "sand_height", "colour1", "colour2",
     "sand_colour1", "sand_colour2", "head_colour1", "head_colour2", "foot_colour1", "foot_colour2",
-    "transparency", "texture", "texture_orientation", "specular", "sound"};
+    "transparency", "texture", "texture_orientation", "specular", "sound", "vibration"};
 }
 
 std::string_view featureName(Feature f) { return kNames[index(f)]; }

@@ -23,6 +23,7 @@ enum class Feature : std::uint8_t {
     TextureOrientation, // turn of the pattern about the glyph's depth axis: 0 across the up axis .. 1 along it (90 degrees)
     Specular,           // specular weight of the Lambert model
     Sound,              // pitch of the glyph's tone (vol/audio), spatialized at its position
+    Vibration,          // a self-moving glyph (seed 2.2.1): it vibrates up and down at v * kVibrationHz (scene/motion.h); 0 = still
     Count
 };
 
@@ -49,8 +50,12 @@ struct FeatureSpec {
 using FeatureValues = std::array<float, kFeatureCount>;
 
 /// The features every glyph type accepts after its own (its look and sound), with their defaults.
-inline constexpr std::array<FeatureSpec, 5> kAppearanceFeatures = {{
-    {Feature::Transparency, 0.0f}, {Feature::Texture, 0.0f}, {Feature::TextureOrientation, 0.0f}, {Feature::Specular, 0.3f}, {Feature::Sound, 0.0f}}};
+inline constexpr std::array<FeatureSpec, 6> kAppearanceFeatures = {{{Feature::Transparency, 0.0f},
+                                                                   {Feature::Texture, 0.0f},
+                                                                   {Feature::TextureOrientation, 0.0f},
+                                                                   {Feature::Specular, 0.3f},
+                                                                   {Feature::Sound, 0.0f},
+                                                                   {Feature::Vibration, 0.0f}}};
 
 /// A type's own features followed by kAppearanceFeatures.
 template <std::size_t N>

@@ -33,7 +33,8 @@ std::string featureLabel(Feature f) {
 
 bool isColourFeature(Feature f) { return f >= Feature::Colour1 && f <= Feature::FootColour2; }
 
-bool showsSamples(Feature f) { return f != Feature::X && f != Feature::Y && f != Feature::Z && !isColourFeature(f) && f != Feature::Sound; }
+bool showsSamples(Feature f) { return f != Feature::X && f != Feature::Y && f != Feature::Z && !isColourFeature(f) && f != Feature::Sound &&
+                                    f != Feature::Vibration; }
 
 namespace {
 
@@ -126,7 +127,7 @@ PlotGuides makeGuides(const Mapping& mapping, const Table& table, std::span<cons
                         e.ticks.push_back(k);
                 std::sort(e.ticks.begin(), e.ticks.end(), [](const Tick& a, const Tick& b2) { return a.position < b2.position; });
             }
-        } else if (s.feature == Feature::Sound) {
+        } else if (s.feature == Feature::Sound || s.feature == Feature::Vibration) {
             e.legend = LegendKind::Tones;
             e.ticks = samples(c, t, 2);
         } else {

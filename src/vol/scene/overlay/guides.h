@@ -35,7 +35,7 @@ enum class LegendKind : std::uint8_t {
     Ramp,      // a colour ramp from the low to the high end of the dimension, nice values along it
     Swatches,  // one colour per category (a nominal dimension)
     Samples,   // sample glyphs at low, middle and high values (shape, size, sand, pose, transparency, ...)
-    Tones,     // the sound feature: the pitch at the low and high ends
+    Tones,     // the sound feature: the pitch at the low and high ends; vibration: its rate at both ends
 };
 std::string_view legendKindName(LegendKind kind);
 

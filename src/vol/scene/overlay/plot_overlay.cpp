@@ -1,4 +1,5 @@
 #include "vol/scene/overlay/plot_overlay.h"
+#include "vol/scene/motion.h"
 
 #include <fmt/format.h>
 
@@ -260,7 +261,8 @@ void drawLegend(FrameList& f, const Scene& scene, GlyphResources& res, const Plo
             }
             case LegendKind::Tones: {
                 for (std::size_t i = 0; i < e.ticks.size(); ++i) {
-                    const std::string s = fitText(font, fmt::format("{} pitch: {}", i == 0 ? "low" : "high", e.ticks[i].label), m.text, legendW);
+                    const std::string s = fitText(font, e.feature == Feature::Vibration ? fmt::format("{}: {:.2g} cycles/s", e.ticks[i].label, e.ticks[i].position * kVibrationHz)
+                                                                   : fmt::format("{} pitch: {}", i == 0 ? "low" : "high", e.ticks[i].label), m.text, legendW);
                     drawText(L, font, s, m.text, x0, y, kDimText);
                     pe.ticks.push_back({e.ticks[i].value, e.ticks[i].label, {static_cast<float>(x0), static_cast<float>(y) + 0.5f * m.line},
                                         {static_cast<float>(x0) + 0.5f * font.width(s, m.text), static_cast<float>(y) + 0.5f * m.line}});
