@@ -9,6 +9,7 @@
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -16,6 +17,7 @@
 #include <random>
 #include <string>
 
+#include "vol/data/animation.h"
 #include "vol/data/csv_reader.h"
 #include "vol/data/kmeans.h"
 #include "vol/data/normalize.h"
@@ -234,6 +236,30 @@ BENCHMARK_CAPTURE(BM_SliceTemplate, cross_shared, "cross", true)->Arg(128)->Unit
 BENCHMARK_CAPTURE(BM_SliceTemplate, cross_dense, "cross", false)->Arg(128)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_SliceTemplate, diamond_shared, "diamond", true)->Arg(128)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_SliceTemplate, diamond_dense, "diamond", false)->Arg(128)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// One step of --animate (data/animation.h): the records up to the step's day among N records (20 days,
+// N / 20 identities, each once a day), and with --track the latest record of each identity. What the
+// viewer's Time panel adds to placing the step's glyphs, on the GUI thread.
+void BM_AnimationStep(benchmark::State& state) {
+    const std::size_t n = static_cast<std::size_t>(state.range(0));
+    const bool track = state.range(1) != 0;
+    std::vector<double> day(n), id(n);
+    for (std::size_t i = 0; i < n; ++i) day[i] = 1704067200.0 + 86400.0 * static_cast<double>(i / (n / 20)), id[i] = static_cast<double>(i % (n / 20));
+    std::vector<vol::Column> columns(2);
+    columns[0] = {.name = "Day", .kind = vol::ColumnKind::Time, .values = day, .missing = std::vector<std::uint8_t>(n, 0)};
+    columns[1] = {.name = "Id", .kind = vol::ColumnKind::Quantitative, .values = id, .missing = std::vector<std::uint8_t>(n, 0)};
+    const vol::Table table("bench", std::move(columns));
+    const vol::Animation a = vol::Animation::make(table, {.column = "Day", .track = track ? "Id" : ""});
+    std::size_t k = 0, kept = 0;
+    for (auto _ : state) {
+        const std::vector<std::uint8_t> keep = a.keep(table, 10 + (k++ % 10));
+        kept = static_cast<std::size_t>(std::count(keep.begin(), keep.end(), std::uint8_t{1}));
+        benchmark::DoNotOptimize(kept);
+    }
+    state.counters["records"] = static_cast<double>(n);
+    state.counters["kept"] = static_cast<double>(kept);
+}
+BENCHMARK(BM_AnimationStep)->Args({1'000'000, 0})->Args({1'000'000, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK(BM_KMeans)->Args({1'000'000, 16})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
