@@ -9,7 +9,7 @@ endif()
 
 # The viewer's GUI, headless: EGL plus synthesized Dear ImGui input (no X server needed).
 if(VOL_BUILD_GL_TESTS AND TARGET vol_viewer)
-  vol_add_test(vol_viewer_tests SOURCES gl/viewer_gui_test.cpp LIBS vol_viewer SQLite::SQLite3 LABELS gl)
+  vol_add_test(vol_viewer_tests SOURCES gl/viewer_gui_test.cpp gl/viewer_remote_test.cpp LIBS vol_viewer SQLite::SQLite3 LABELS gl)
   # The windowed path (GLFW + GLX) under a virtual X server, when xvfb-run is installed (Debian: xvfb).
   find_program(VOL_XVFB_RUN xvfb-run)
   if(VOL_XVFB_RUN)

@@ -7,6 +7,8 @@
 #include "scene_options.h"
 #include "vol/backend/backend.h"
 #include "viewer.h"
+#include "remote_protocol.h"
+#include "vol/io/line_link.h"
 #include "vol/base/error.h"
 #include "vol/base/output_path.h"
 #include "vol/base/text.h"
@@ -18,6 +20,7 @@ void addViewCommand(CLI::App& app) {
         SceneOptions scene;
         viewer::ViewerOptions view;
         StereoFlags stereo;
+        std::string tokenFile;
     };
     auto o = std::make_shared<Options>();
     o->scene.source.records = 1000;
@@ -35,11 +38,30 @@ void addViewCommand(CLI::App& app) {
                     "The 3D view's renderer: auto (the CPU renderer where OpenGL is a software rasterizer, else OpenGL), cpu or gl")
         ->capture_default_str()->check(oneOf({"auto", "cpu", "gl"}));
     addStereoOptions(*cmd, o->stereo);
-    cmd->callback([o, cmd, shots] {
+    // Remote control (apps/viewer/remote_protocol.h; docs/viewer.md): the token never on the command line.
+    cmd->add_option("--listen", o->view.listenPort, "Listen for a driving viewer's commands (JSON lines) on this TCP port (0: any free port)")
+        ->check(numberIn({0, 65535, true}));
+    CLI::Option* listenAddress = cmd->add_option("--listen-address", o->view.listenAddress,
+                                                 "The address --listen binds: 127.0.0.1 (this machine only, the default) or another; "
+                                                 "off the loopback address a token is required")
+                                     ->capture_default_str();
+    cmd->add_option("--remote", o->view.remote, "Drive the viewer listening at HOST:PORT: its mapping, camera and selection follow this one's")
+        ->check(nonEmpty("HOST:PORT"));
+    cmd->add_option("--token-file", o->tokenFile,
+                    "The shared secret of --listen or --remote: the first line of this file (else the environment variable VOLUMETRICS_TOKEN)")
+        ->check(nonEmpty("a token file"));
+    cmd->callback([o, cmd, shots, listenAddress] {
         requireOneProcess("view");
         refuseIgnoredSceneFlags(*cmd, o->scene, SceneUse::Viewer);
         // A folder named is checked at start; the default (the working folder) is said when a screenshot fails.
         if (shots->count() > 0) checkOutputDirectory(o->view.screenshotDir, "--screenshot-dir");
+        if (listenAddress->count() > 0 && o->view.listenPort < 0) throw InputError("--listen-address: needs --listen PORT");
+        if (!o->view.remote.empty()) parseHostPort(o->view.remote, "--remote");
+        o->view.token = viewer::readToken(o->tokenFile);
+        if (o->view.listenPort >= 0 && o->view.token.empty() && !isLoopbackAddress(o->view.listenAddress))
+            throw InputError(fmt::format("--listen-address {}: off the loopback address a token is required (--token-file FILE or the "
+                                         "environment variable VOLUMETRICS_TOKEN)",
+                                         shownText(o->view.listenAddress, 64)));
         BuiltScene b = buildScene(o->scene);  // checks the data, mapping and flags before any window opens
         // The 3D view's target and picture, the picture shown while the next is built, and the window's.
         requirePictureMemory(static_cast<double>(o->scene.width) * o->scene.height * (pictureBytesPerPixel(kReferenceBackend) + 3 * 4.0),

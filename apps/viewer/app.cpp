@@ -1,4 +1,5 @@
 #include "app.h"
+#include "remote_link.h"
 
 #include <fmt/format.h>
 #include <imgui.h>
@@ -78,6 +79,7 @@ App::App(const ViewerOptions& options)
     history_.restart(applied_);
     rebuildInstances();
     sound_.open(options.headless);
+    if (options.listenPort >= 0 || !options.remote.empty()) remote_ = std::make_unique<RemoteLink>(options);
 }
 
 App::~App() {

@@ -30,6 +30,8 @@
 
 namespace vol::viewer {
 
+class RemoteLink;
+
 // Key codes: GLFW's (printable keys are their upper-case ASCII code), as the GLFW ImGui backend
 // fills io.KeysDown; the headless loop and scripts use the same numbers.
 namespace key {
@@ -106,6 +108,11 @@ public:
     const std::string& audioStatus() const { return sound_.status(); }
     const Scene& scene() const { return scene_; }
     Camera& camera() { return camera_; }
+    const Camera& camera() const { return camera_; }
+    /// The selection as an expression of the filter language (a find's, or a box selection's rows); "" when none.
+    std::string selectionText() const;
+    /// The remote control (--listen, --remote), or nullptr.
+    const RemoteLink* remote() const { return remote_.get(); }
     RenderMode viewMode() const { return view_.mode(); }
     std::optional<std::size_t> selectedGlyph() const { return selection_.glyph(); }
     /// The detail text of the selected glyph ("" when none): record, raw values, mapping.
@@ -286,6 +293,7 @@ private:
     int screenshotCount_ = 0;
     Recorder recorder_;
     int recordingCount_ = 0;
+    std::unique_ptr<RemoteLink> remote_;  // polled each frame (never waits on the network)
 };
 
 }  // namespace vol::viewer

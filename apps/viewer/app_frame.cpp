@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "app.h"
+#include "remote_link.h"
 #include "vol/base/text.h"
 #include "vol/scene/overlay/plot_overlay.h"
 
@@ -31,6 +32,7 @@ void App::frame() {
 
     const Rect view{kSidebarWidth, 0, std::max(kSidebarWidth + 16, io.DisplaySize.x), std::max(16.0f, io.DisplaySize.y - kStatusHeight)};
     const Camera before = camera_;
+    if (remote_) remote_->frame(*this);  // a driving viewer's commands, or the driven one's state
     if (!io.WantCaptureKeyboard) handleKeys(dt);
     if (view_.orbiting()) camera_.azimuth += 30.0f * dt;
 
@@ -336,6 +338,10 @@ void App::drawStatusBar() {
                 frameMs_ > 0 ? 1000.0 / frameMs_ : 0.0, static_cast<double>(shown.templateBytes) * mib,
                 static_cast<double>(shown.unsharedTemplateBytes) * mib, view_.cpu() ? "CPU renderer" : "OpenGL", glRenderer_.c_str(),
                 tone.c_str());
+    if (remote_) {
+        ImGui::SameLine();
+        ImGui::Text("| %s", remote_->status().c_str());
+    }
     ImGui::End();
     ImGui::PopStyleVar();
 }

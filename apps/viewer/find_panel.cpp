@@ -386,6 +386,12 @@ std::string App::exportSelection(const std::string& path) {
     return "";
 }
 
+std::string App::selectionText() const {
+    if (options_.highlight.size() != table_.rows()) return {};
+    if (!options_.highlightText.empty() && options_.highlightText != kBoxSelection) return options_.highlightText;
+    return selectionExpression(options_.highlight).value_or(std::string());
+}
+
 void App::clearFind() {
     if (filter_.clearFind(options_)) rebuildInstances();
 }

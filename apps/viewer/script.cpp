@@ -1,6 +1,9 @@
 #include "script.h"
 
+#include "remote_link.h"
+
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <cstdio>
@@ -8,6 +11,7 @@
 #include <set>
 
 #include "vol/base/error.h"
+#include "vol/base/validate.h"
 #include "vol/io/png.h"
 
 namespace vol::viewer {
@@ -313,6 +317,42 @@ void ScriptPlayer::afterFrame(App& app, const RgbaImage& window) {
             fail(e.what());
         }
         next();
+    } else if (cmd == "map" || cmd == "select") {
+        // the remote protocol's commands, parsed and done by the same code (remote_link.h)
+        nlohmann::json j{{"command", cmd}};
+        if (cmd == "select") {
+            j["expression"] = rest();
+        } else if (c.words[2] == "none") {
+            j = {{"command", "unmap"}, {"feature", c.words[1]}};
+        } else {
+            j["feature"] = c.words[1];
+            if (parseNumber(c.words[2], rules::kUnit)) j["value"] = std::stod(c.words[2]);
+            else j["dimension"] = c.words[2];
+        }
+        try {
+            if (const std::string failed = applyViewCommand(app, parseCommandLine(j.dump(), app.table())); !failed.empty()) fail(failed);
+        } catch (const InputError& e) {
+            fail(e.what());
+        }
+        next();
+    } else if (cmd == "expect-camera") {
+        const Camera& cam = app.camera();
+        if (std::abs(cam.azimuth - number(1)) > 0.01f || std::abs(cam.elevation - number(2)) > 0.01f || std::abs(cam.zoom - number(3)) > 0.01f)
+            fail(fmt::format("the camera is at azimuth {} elevation {} zoom {}, expected {} {} {}", cam.azimuth, cam.elevation, cam.zoom,
+                             c.words[1], c.words[2], c.words[3]));
+        next();
+    } else if (cmd == "wait-remote") {
+        if (step == 0) waitSince_ = now;
+        const RemoteLink* link = app.remote();
+        if (!link) {
+            fail("no remote link (--listen or --remote)");
+            next();
+        } else if (c.words[1] == "connected" ? link->inStep() : link->peerLeft()) {
+            next();
+        } else if (std::chrono::duration<double>(now - waitSince_).count() > 60.0) {
+            fail(fmt::format("the remote link was not {} within 60 s", c.words[1]));
+            next();
+        }
     } else if (cmd == "stats") {
         const double seconds = std::chrono::duration<double>(now - statsSince_).count();
         const RgbaImage view = app.viewImage();

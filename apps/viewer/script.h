@@ -25,6 +25,11 @@
 //   expect-selected RECORD|cluster|none    expect-detail TEXT...
 //   expect-mode hd|nav           expect-glyphs N     expect-not-blank (the last window screenshot)
 //   save-mapping PATH | load-mapping PATH    type TEXT into the focused text field
+//   map FEATURE DIMENSION|none|VALUE    as a remote peer's map / unmap (remote_protocol.h)
+//   select [EXPRESSION...]       as a remote peer's select: the find's expression; none clears
+//   expect-camera AZ EL ZOOM     the camera (within 0.01)
+//   wait-remote connected|closed frames until the remote link is in step (a driver has taken the
+//                                listener's state; a listener has a peer), or the peer has gone; at most 60 s
 //   stats                        print (stdout) the 3D views shown since the last stats, how many a
 //                                second, their mean build and draw time, the mode and the renderer
 //   quit
@@ -76,7 +81,7 @@ private:
     RgbaImage marked_;
     RgbaImage lastWindow_;
     bool statsStarted_ = false;
-    std::chrono::steady_clock::time_point statsSince_, lastFrame_;
+    std::chrono::steady_clock::time_point statsSince_, lastFrame_, waitSince_;
     std::uint64_t lastDraws_ = 0, statsViews_ = 0, statsTimed_ = 0, statsFrames_ = 0;
     double statsMs_ = 0, statsLongestMs_ = 0;
 };

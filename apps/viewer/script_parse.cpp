@@ -67,6 +67,10 @@ const std::map<std::string, Syntax, std::less<>>& syntax() {
         {"save-mapping", {{word("PATH")}, 1}},
         {"load-mapping", {{word("PATH")}, 1}},
         {"type", {{word("TEXT")}, 1, true}},
+        {"map", {{word("FEATURE"), word("DIMENSION")}, 2}},
+        {"select", {{word("EXPRESSION")}, 0, true}},
+        {"expect-camera", {{number("AZ", kAzimuth), number("EL", kElevation), number("ZOOM", kZoom)}, 3}},
+        {"wait-remote", {{word("EVENT", {"connected", "closed"})}, 1}},
         {"stats", {{}, 0}},
         {"quit", {{}, 0}},
     };

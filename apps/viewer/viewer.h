@@ -44,6 +44,11 @@ struct ViewerOptions {
     int frames = 0;                      // headless without a script: frames to run (0 = 1)
     std::string backend = "auto";        // the 3D view's renderer: auto (the CPU renderer on a software OpenGL), cpu or gl
     std::optional<bool> asyncView;       // build frames off the GUI thread (default: with a window, not headless)
+    // Remote control (remote_protocol.h): listen for a driving viewer's commands, and/or drive another.
+    int listenPort = -1;                      // --listen PORT (0: any free port); -1: not listening
+    std::string listenAddress = "127.0.0.1";  // --listen-address
+    std::string remote;                       // --remote HOST:PORT: this viewer drives that one
+    std::string token;                        // the shared secret (--token-file or VOLUMETRICS_TOKEN); "" = none
 };
 
 /// Opens the window and runs until it is closed (or the script ends). Returns the process exit code:

@@ -29,7 +29,7 @@ target_link_libraries(vol_glyphs PUBLIC vol_volume TBB::tbb PRIVATE nlohmann_jso
 add_library(vol_mapping STATIC mapping/mapping.cpp mapping/glyph_instance.cpp mapping/instances.cpp)
 target_link_libraries(vol_mapping PUBLIC vol_data vol_glyphs PRIVATE nlohmann_json::nlohmann_json vol_warnings)
 
-add_library(vol_io STATIC io/png.cpp io/head_tracking.cpp)
+add_library(vol_io STATIC io/png.cpp io/head_tracking.cpp io/line_link.cpp)
 target_link_libraries(vol_io PUBLIC vol_base PRIVATE PNG::PNG vol_warnings)
 
 foreach(lib base data volume glyphs mapping io)
