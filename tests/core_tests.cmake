@@ -25,7 +25,7 @@ vol_add_test(vol_mapping_tests
   LIBS vol_mapping GTest::gmock)
 
 vol_add_test(vol_io_tests
-  SOURCES io/png_test.cpp
+  SOURCES io/png_test.cpp io/line_link_test.cpp
   LIBS vol_io GTest::gmock)
 
 # Runs the volumetrics executable as a child process, so it must be built first.

@@ -10,6 +10,11 @@ endif()
 # The viewer's GUI, headless: EGL plus synthesized Dear ImGui input (no X server needed).
 if(VOL_BUILD_GL_TESTS AND TARGET vol_viewer)
   vol_add_test(vol_viewer_tests SOURCES gl/viewer_gui_test.cpp gl/viewer_remote_test.cpp LIBS vol_viewer SQLite::SQLite3 LABELS gl)
+  # Two viewers over loopback, one driving the other (docs/viewer.md, Remote control).
+  add_test(NAME viewer_remote_two_viewers
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/gl/remote/remote_two_viewers.sh $<TARGET_FILE:volumetrics>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/gl/remote ${CMAKE_BINARY_DIR}/test-output/remote)
+  set_tests_properties(viewer_remote_two_viewers PROPERTIES LABELS gl TIMEOUT 180)
   # The windowed path (GLFW + GLX) under a virtual X server, when xvfb-run is installed (Debian: xvfb).
   find_program(VOL_XVFB_RUN xvfb-run)
   if(VOL_XVFB_RUN)

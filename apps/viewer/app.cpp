@@ -58,6 +58,7 @@ App::App(const ViewerOptions& options)
       applied_{.mapping = Mapping(*glyphTypes().front()), .prefs = options.prefs, .stereo = options.stereo},
       history_(applied_),
       camera_(options.camera),
+      previousCamera_(options.camera),
       async_(options.asyncView.value_or(!options.headless)),
       view_(drawsOnCpu(options), async_, options.prefs.resolution, options.prefs.templateLevels),
       pickResources_(std::make_unique<GlyphResources>(options.prefs.resolution, options.prefs.templateLevels)),

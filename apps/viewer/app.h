@@ -264,6 +264,7 @@ private:
     SettingsHistory history_;  // what the panels edit, and its undo history
     std::map<const GlyphType*, Mapping> typeMappings_;  // per glyph type, its mapping when the user left it
     Camera camera_;
+    Camera previousCamera_;  // as the last frame left it: a change between frames (a script, a peer) moves the view too
     bool async_ = false;  // the view built, the data read and the turned preview drawn off the GUI thread
     ViewState view_;
     std::unique_ptr<GlyphResources> pickResources_;

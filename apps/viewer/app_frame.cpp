@@ -31,7 +31,7 @@ void App::frame() {
     finishOpen();  // a source read since the last frame
 
     const Rect view{kSidebarWidth, 0, std::max(kSidebarWidth + 16, io.DisplaySize.x), std::max(16.0f, io.DisplaySize.y - kStatusHeight)};
-    const Camera before = camera_;
+    const Camera before = previousCamera_;
     if (remote_) remote_->frame(*this);  // a driving viewer's commands, or the driven one's state
     if (!io.WantCaptureKeyboard) handleKeys(dt);
     if (view_.orbiting()) camera_.azimuth += 30.0f * dt;
@@ -49,6 +49,7 @@ void App::frame() {
     drawStatusBar();
     if (help_) drawHelp(kSidebarWidth, help_, widgets_);
     widgets_.endFrame();
+    previousCamera_ = camera_;
 }
 
 // The 3D view: an image of the view framebuffer, with an invisible button taking the mouse.

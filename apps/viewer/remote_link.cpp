@@ -126,17 +126,20 @@ void RemoteLink::frame(App& app) {
         else sent_.reset();
     }
     if (driver_) {
-        if (const auto state = driver_->poll()) {
-            const std::string error = applyState(app, *state);
-            if (!error.empty() && error != stateError_) log("remote: the listener's state was not all taken: " + error);
-            stateError_ = error;
-            synced_ = currentState(app);
-        } else if (synced_ && driver_->connected()) {
+        // This viewer's changes since the last frame go first: a state the listener sent before it took
+        // them (its ack older than their seq) is then passed over instead of undoing them.
+        if (synced_ && driver_->connected()) {
             const SharedState now = currentState(app);
             if (!(now == *synced_)) {
                 for (const std::string& line : commandsFor(*synced_, now)) driver_->send(line);
                 synced_ = now;
             }
+        }
+        if (const auto state = driver_->poll()) {
+            const std::string error = applyState(app, *state);
+            if (!error.empty() && error != stateError_) log("remote: the listener's state was not all taken: " + error);
+            stateError_ = error;
+            synced_ = currentState(app);
         }
         if (!driver_->connected()) synced_.reset();  // after a reconnection, the listener's state first
     }

@@ -337,9 +337,11 @@ void ScriptPlayer::afterFrame(App& app, const RgbaImage& window) {
         next();
     } else if (cmd == "expect-camera") {
         const Camera& cam = app.camera();
-        if (std::abs(cam.azimuth - number(1)) > 0.01f || std::abs(cam.elevation - number(2)) > 0.01f || std::abs(cam.zoom - number(3)) > 0.01f)
-            fail(fmt::format("the camera is at azimuth {} elevation {} zoom {}, expected {} {} {}", cam.azimuth, cam.elevation, cam.zoom,
-                             c.words[1], c.words[2], c.words[3]));
+        const bool zoom = c.words.size() > 3;
+        if (std::abs(cam.azimuth - number(1)) > 0.01f || std::abs(cam.elevation - number(2)) > 0.01f ||
+            (zoom && std::abs(cam.zoom - number(3)) > 0.01f))
+            fail(fmt::format("the camera is at azimuth {} elevation {} zoom {}, expected {} {}{}", cam.azimuth, cam.elevation, cam.zoom,
+                             c.words[1], c.words[2], zoom ? " " + c.words[3] : std::string()));
         next();
     } else if (cmd == "wait-remote") {
         if (step == 0) waitSince_ = now;

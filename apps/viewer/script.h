@@ -27,7 +27,7 @@
 //   save-mapping PATH | load-mapping PATH    type TEXT into the focused text field
 //   map FEATURE DIMENSION|none|VALUE    as a remote peer's map / unmap (remote_protocol.h)
 //   select [EXPRESSION...]       as a remote peer's select: the find's expression; none clears
-//   expect-camera AZ EL ZOOM     the camera (within 0.01)
+//   expect-camera AZ EL [ZOOM]   the camera (within 0.01)
 //   wait-remote connected|closed frames until the remote link is in step (a driver has taken the
 //                                listener's state; a listener has a peer), or the peer has gone; at most 60 s
 //   stats                        print (stdout) the 3D views shown since the last stats, how many a

@@ -69,7 +69,7 @@ const std::map<std::string, Syntax, std::less<>>& syntax() {
         {"type", {{word("TEXT")}, 1, true}},
         {"map", {{word("FEATURE"), word("DIMENSION")}, 2}},
         {"select", {{word("EXPRESSION")}, 0, true}},
-        {"expect-camera", {{number("AZ", kAzimuth), number("EL", kElevation), number("ZOOM", kZoom)}, 3}},
+        {"expect-camera", {{number("AZ", kAzimuth), number("EL", kElevation), number("ZOOM", kZoom)}, 2}},
         {"wait-remote", {{word("EVENT", {"connected", "closed"})}, 1}},
         {"stats", {{}, 0}},
         {"quit", {{}, 0}},
