@@ -1,5 +1,5 @@
 # Displays: walls of a CAVE through off-axis frusta (scene/camera/walls.h) and the wall command.
-vol_add_test(vol_display_tests SOURCES display/walls_test.cpp display/wall_cli_test.cpp display/sort_last_test.cpp display/head_tracking_test.cpp LIBS vol_render_cpu vol_io GTest::gmock)
+vol_add_test(vol_display_tests SOURCES display/walls_test.cpp display/walls_orientation_test.cpp display/wall_cli_test.cpp display/sort_last_test.cpp display/head_tracking_test.cpp LIBS vol_render_cpu vol_io GTest::gmock)
 add_dependencies(vol_display_tests volumetrics)
 # Under mpirun: sort-last render on 1, 2 and 4 ranks and walls on several (only when built with MPI and IceT).
 if(TARGET vol_dist)

@@ -187,6 +187,57 @@ void ScriptPlayer::beforeFrame(App& app, ImGuiIO& io) {
     io.KeyCtrl = ctrl_;
 }
 
+// The commands a remote peer shares (remote_link.h), and the remote link's waits; true when done.
+bool ScriptPlayer::remoteCommand(App& app, const Command& c, int step, std::chrono::steady_clock::time_point now) {
+    const std::string& cmd = c.words[0];
+    auto rest = [&] {
+        std::string s;
+        for (std::size_t i = 1; i < c.words.size(); ++i) s += (i > 1 ? " " : "") + c.words[i];
+        return s;
+    };
+    if (cmd == "map" || cmd == "select") {
+        // the remote protocol's commands, parsed and done by the same code (remote_link.h)
+        nlohmann::json j{{"command", cmd}};
+        if (cmd == "select") {
+            j["expression"] = rest();
+        } else if (c.words[2] == "none") {
+            j = {{"command", "unmap"}, {"feature", c.words[1]}};
+        } else {
+            j["feature"] = c.words[1];
+            if (parseNumber(c.words[2], rules::kUnit)) j["value"] = std::stod(c.words[2]);
+            else j["dimension"] = c.words[2];
+        }
+        try {
+            if (const std::string failed = applyViewCommand(app, parseCommandLine(j.dump(), app.table())); !failed.empty()) fail(failed);
+        } catch (const InputError& e) {
+            fail(e.what());
+        }
+        return true;
+    } else if (cmd == "expect-camera") {
+        const Camera& cam = app.camera();
+        const bool zoom = c.words.size() > 3;
+        if (std::abs(cam.azimuth - number(1)) > 0.01f || std::abs(cam.elevation - number(2)) > 0.01f ||
+            (zoom && std::abs(cam.zoom - number(3)) > 0.01f))
+            fail(fmt::format("the camera is at azimuth {} elevation {} zoom {}, expected {} {}{}", cam.azimuth, cam.elevation, cam.zoom,
+                             c.words[1], c.words[2], zoom ? " " + c.words[3] : std::string()));
+        return true;
+    } else if (cmd == "wait-remote") {
+        if (step == 0) waitSince_ = now;
+        const RemoteLink* link = app.remote();
+        if (!link) {
+            fail("no remote link (--listen or --remote)");
+            return true;
+        } else if (c.words[1] == "connected" ? link->inStep() : link->peerLeft()) {
+            return true;
+        } else if (std::chrono::duration<double>(now - waitSince_).count() > 60.0) {
+            fail(fmt::format("the remote link was not {} within 60 s", c.words[1]));
+            return true;
+        }
+        return false;  // a frame more
+    }
+    return true;
+}
+
 void ScriptPlayer::afterFrame(App& app, const RgbaImage& window) {
     if (done()) return;
     // The 3D views shown since the last `stats`, and their build and draw times.
@@ -317,44 +368,8 @@ void ScriptPlayer::afterFrame(App& app, const RgbaImage& window) {
             fail(e.what());
         }
         next();
-    } else if (cmd == "map" || cmd == "select") {
-        // the remote protocol's commands, parsed and done by the same code (remote_link.h)
-        nlohmann::json j{{"command", cmd}};
-        if (cmd == "select") {
-            j["expression"] = rest();
-        } else if (c.words[2] == "none") {
-            j = {{"command", "unmap"}, {"feature", c.words[1]}};
-        } else {
-            j["feature"] = c.words[1];
-            if (parseNumber(c.words[2], rules::kUnit)) j["value"] = std::stod(c.words[2]);
-            else j["dimension"] = c.words[2];
-        }
-        try {
-            if (const std::string failed = applyViewCommand(app, parseCommandLine(j.dump(), app.table())); !failed.empty()) fail(failed);
-        } catch (const InputError& e) {
-            fail(e.what());
-        }
-        next();
-    } else if (cmd == "expect-camera") {
-        const Camera& cam = app.camera();
-        const bool zoom = c.words.size() > 3;
-        if (std::abs(cam.azimuth - number(1)) > 0.01f || std::abs(cam.elevation - number(2)) > 0.01f ||
-            (zoom && std::abs(cam.zoom - number(3)) > 0.01f))
-            fail(fmt::format("the camera is at azimuth {} elevation {} zoom {}, expected {} {}{}", cam.azimuth, cam.elevation, cam.zoom,
-                             c.words[1], c.words[2], zoom ? " " + c.words[3] : std::string()));
-        next();
-    } else if (cmd == "wait-remote") {
-        if (step == 0) waitSince_ = now;
-        const RemoteLink* link = app.remote();
-        if (!link) {
-            fail("no remote link (--listen or --remote)");
-            next();
-        } else if (c.words[1] == "connected" ? link->inStep() : link->peerLeft()) {
-            next();
-        } else if (std::chrono::duration<double>(now - waitSince_).count() > 60.0) {
-            fail(fmt::format("the remote link was not {} within 60 s", c.words[1]));
-            next();
-        }
+    } else if (cmd == "map" || cmd == "select" || cmd == "expect-camera" || cmd == "wait-remote") {
+        if (remoteCommand(app, c, step, now)) next();
     } else if (cmd == "stats") {
         const double seconds = std::chrono::duration<double>(now - statsSince_).count();
         const RgbaImage view = app.viewImage();

@@ -65,6 +65,7 @@ public:
 private:
     using Command = ScriptCommand;
     void fail(const std::string& what);
+    bool remoteCommand(App& app, const Command& c, int step, std::chrono::steady_clock::time_point now);
     void next();
     float number(std::size_t i) const;
 

@@ -192,7 +192,7 @@ TEST(Walls, BadConfigurationsNameTheField) {
     fails(R"({"walls": [{)" + wall + "}]}", "missing \"pixels\"");
     fails(R"({"walls": [{)" + wall + R"(, "pixels": [100, 50]}]})", "not square");
     fails(R"({"walls": [{)" + wall + R"(, "pixels": [0, 50]}]})", "pixels: expected [width, height]");
-    fails(R"({"walls": [{"lower_left": [-1, -1, -1], "lower_right": [1, -1, -1], "upper_left": [-1, 1, -0.5], "pixels": [10, 10]}]})", "not vertical");
+    fails(R"({"walls": [{"lower_left": [-1, -1, -1], "lower_right": [1, -1, -1], "upper_left": [-0.5, 1, -1], "pixels": [10, 10]}]})", "not a rectangle");
     fails(R"({"walls": [{"lower_left": [1, -1, -1], "lower_right": [-1, -1, -1], "upper_left": [1, 1, -1], "pixels": [10, 10]}]})", "behind the wall");
     fails(R"({"walls": [{"lower_left": [-1, -1, -1], "lower_right": [1e400, -1, -1], "upper_left": [-1, 1, -1], "pixels": [10, 10]}]})", "");
     fails(R"({"walls": [{"lower_left": [-1, -1, -1], "lower_right": [1, -1, -1], "upper_left": [-1, 1, -1], "pixels": [10, 10], "nmae": "x"}]})",

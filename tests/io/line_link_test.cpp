@@ -75,7 +75,7 @@ TEST(LineLink, OneClientAtATime) {
     ASSERT_TRUE(server.connected());
     LineClient second("127.0.0.1", server.port());
     std::vector<LineEvent> told;
-    const auto got = pump(server, second, [&](const auto& g) { return count(g, LineEvent::Kind::Refused) >= 1 && !told.empty(); }, &told);
+    const auto got = pump(server, second, [&](const auto& g) { return count(g, LineEvent::Kind::Refused) >= 1 && count(told, LineEvent::Kind::Line) >= 1; }, &told);
     EXPECT_EQ(count(got, LineEvent::Kind::Refused), 1u);
     bool busy = false;
     for (const LineEvent& e : told) busy = busy || e.text.find("another client") != std::string::npos;

@@ -18,7 +18,10 @@ glm::vec3 Camera::forward() const {
 
 glm::vec3 Camera::right() const {
     const float az = azimuth * kDeg;
-    return glm::vec3(std::cos(az), 0.0f, -std::sin(az));
+    const glm::vec3 level(std::cos(az), 0.0f, -std::sin(az));  // horizontal: no roll
+    if (roll == 0.0f) return level;
+    const glm::vec3 up = glm::cross(level, forward());
+    return std::cos(roll * kDeg) * level + std::sin(roll * kDeg) * up;
 }
 
 glm::vec3 Camera::up() const { return glm::cross(right(), forward()); }

@@ -49,6 +49,9 @@ struct Camera {
     // The image shifted up by screenShiftY half image heights: with screenShift, any off-axis frustum
     // whose image plane is perpendicular to forward() (a wall of a CAVE seen from the head, scene/camera/walls.h).
     float screenShiftY = 0.0f;
+    // The image turned about forward() by this many degrees (right() towards up()): the up of a display
+    // wall that is neither vertical nor level with the room's x axis (a tilted wall; scene/camera/walls.h).
+    float roll = 0.0f;
 
     glm::vec3 forward() const;  // unit, from the eye towards the target
     glm::vec3 right() const;

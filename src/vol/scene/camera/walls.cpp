@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <glm/geometric.hpp>
@@ -122,8 +123,6 @@ DisplayConfig parseDisplayConfig(std::string_view text, const std::string& file)
         const float w0 = glm::length(x), h0 = glm::length(y);
         if (!(w0 > 1e-6f) || !(h0 > 1e-6f)) fail(file, where, "the corners are not apart: the wall has no width or height");
         if (std::abs(glm::dot(x, y)) > 1e-3f * w0 * h0) fail(file, where, "not a rectangle: lower_right - lower_left is not at right angles to upper_left - lower_left");
-        if (std::abs(y.x) > 1e-3f * h0 || std::abs(y.z) > 1e-3f * h0 || !(y.y > 0.0f))
-            fail(file, where, "not vertical: upper_left must lie straight above lower_left (room y up)");
         const float aspect = w0 / h0, pixels = static_cast<float>(wall.width) / static_cast<float>(wall.height);
         if (std::abs(aspect / pixels - 1.0f) > 0.01f)
             fail(file, where + ".pixels", fmt::format("{}x{} pixels are not square on a {:g} x {:g} wall (aspect {:.4f}, pixels {:.4f})", wall.width,
@@ -173,10 +172,25 @@ Camera wallCamera(const DisplayConfig& config, const Wall& wall, const glm::vec3
     const float distance = std::max(1e-6f, glm::dot(head - ll, normal));  // head to the wall's plane
     Camera c;
     c.projection = Projection::Perspective;
-    // forward = -normal, horizontal (walls are vertical): azimuth only (Camera::forward, right).
     constexpr float kDeg = 180.0f / std::numbers::pi_v<float>;
-    c.azimuth = std::atan2(normal.x, normal.z) * kDeg;
-    c.elevation = 0.0f;
+    const glm::vec3 yRoom = glm::normalize(wall.upperLeft - wall.lowerLeft), xRoom = glm::normalize(wall.lowerRight - wall.lowerLeft);
+    if (std::abs(yRoom.x) <= 1e-3f && std::abs(yRoom.z) <= 1e-3f) {
+        // A vertical wall: forward = -normal is horizontal, the azimuth alone turns to it (Camera::forward, right).
+        c.azimuth = std::atan2(normal.x, normal.z) * kDeg;
+        c.elevation = 0.0f;
+    } else if (std::abs(xRoom.y) <= 1e-3f && std::abs(normal.y) >= 1.0f - 1e-6f) {
+        // A floor (normal up: looked at from above) or a ceiling: straight down or up, the azimuth
+        // turning the camera's level right() onto the wall's lower edge (its up then is the wall's side).
+        c.azimuth = std::atan2(-x.z, x.x) * kDeg;
+        c.elevation = normal.y > 0.0f ? 90.0f : -90.0f;
+    } else {
+        // Any other orientation: forward = -normal, and the image turned about it until right() runs
+        // along the wall's lower edge (up() then along its left edge).
+        c.azimuth = std::atan2(normal.x, normal.z) * kDeg;
+        c.elevation = std::asin(std::clamp(normal.y, -1.0f, 1.0f)) * kDeg;
+        const Camera level = c;
+        c.roll = std::atan2(glm::dot(x, level.up()), glm::dot(x, level.right())) * kDeg;
+    }
     c.zoom = 1.0f;
     c.fovY = 2.0f * std::atan(0.5f * height / distance) * kDeg;
     c.distance = distance;

@@ -12,8 +12,9 @@
 //    "stereo": {"mode": "side-by-side", "eye_separation": 0.065, "right": [1, 0, 0]}}  // optional: a pair per wall
 // With stereo each wall is drawn twice, from each eye (the head -+ half the separation along `right`,
 // room units), each through the wall's own off-axis frustum: the wall is the focal plane.
-// Walls are vertical (their upper-left corner straight above the lower-left one, room y up) and
-// rectangular; lower-right lies to the right of lower-left as the head sees the wall; their pixels are
+// Walls are rectangles of any orientation: vertical ones, a floor or a ceiling (a 6-sided CAVE), or
+// tilted; lower-right lies to the right of lower-left as the head sees the wall, and the image's up runs
+// from lower-left to upper-left (the wall's own edges, whatever the room's up); their pixels are
 // square (the pixel size has the wall's aspect ratio, within 1%).
 #include <glm/vec3.hpp>
 #include <string>
