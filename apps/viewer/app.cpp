@@ -1,4 +1,5 @@
 #include "app.h"
+#include "remote_link.h"
 
 #include <fmt/format.h>
 #include <imgui.h>
@@ -58,6 +59,7 @@ App::App(const ViewerOptions& options)
       applied_{.mapping = Mapping(*glyphTypes().front()), .prefs = options.prefs, .stereo = options.stereo},
       history_(applied_),
       camera_(options.camera),
+      previousCamera_(options.camera),
       async_(options.asyncView.value_or(!options.headless)),
       view_(drawsOnCpu(options), async_, options.prefs.resolution, options.prefs.templateLevels),
       pickResources_(std::make_unique<GlyphResources>(options.prefs.resolution, options.prefs.templateLevels)),
@@ -79,6 +81,7 @@ App::App(const ViewerOptions& options)
     history_.restart(applied_);
     rebuildInstances();
     sound_.open(options.headless);
+    if (options.listenPort >= 0 || !options.remote.empty()) remote_ = std::make_unique<RemoteLink>(options);
 }
 
 App::~App() {

@@ -31,6 +31,8 @@
 
 namespace vol::viewer {
 
+class RemoteLink;
+
 // Key codes: GLFW's (printable keys are their upper-case ASCII code), as the GLFW ImGui backend
 // fills io.KeysDown; the headless loop and scripts use the same numbers.
 namespace key {
@@ -109,6 +111,11 @@ public:
     const std::string& audioStatus() const { return sound_.status(); }
     const Scene& scene() const { return scene_; }
     Camera& camera() { return camera_; }
+    const Camera& camera() const { return camera_; }
+    /// The selection as an expression of the filter language (a find's, or a box selection's rows); "" when none.
+    std::string selectionText() const;
+    /// The remote control (--listen, --remote), or nullptr.
+    const RemoteLink* remote() const { return remote_.get(); }
     RenderMode viewMode() const { return view_.mode(); }
     std::optional<std::size_t> selectedGlyph() const { return selection_.glyph(); }
     /// The detail text of the selected glyph ("" when none): record, raw values, mapping.
@@ -273,6 +280,7 @@ private:
     SettingsHistory history_;  // what the panels edit, and its undo history
     std::map<const GlyphType*, Mapping> typeMappings_;  // per glyph type, its mapping when the user left it
     Camera camera_;
+    Camera previousCamera_;  // as the last frame left it: a change between frames (a script, a peer) moves the view too
     bool async_ = false;  // the view built, the data read and the turned preview drawn off the GUI thread
     ViewState view_;
     std::unique_ptr<GlyphResources> pickResources_;
@@ -306,6 +314,7 @@ private:
     int screenshotCount_ = 0;
     Recorder recorder_;
     int recordingCount_ = 0;
+    std::unique_ptr<RemoteLink> remote_;  // polled each frame (never waits on the network)
 };
 
 }  // namespace vol::viewer

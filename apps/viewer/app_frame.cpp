@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "app.h"
+#include "remote_link.h"
 #include "vol/base/text.h"
 #include "vol/scene/overlay/plot_overlay.h"
 
@@ -30,7 +31,8 @@ void App::frame() {
     finishOpen();  // a source read since the last frame
 
     const Rect view{kSidebarWidth, 0, std::max(kSidebarWidth + 16, io.DisplaySize.x), std::max(16.0f, io.DisplaySize.y - kStatusHeight)};
-    const Camera before = camera_;
+    const Camera before = previousCamera_;
+    if (remote_) remote_->frame(*this);  // a driving viewer's commands, or the driven one's state
     if (!io.WantCaptureKeyboard) handleKeys(dt);
     if (view_.orbiting()) camera_.azimuth += 30.0f * dt;
 
@@ -49,6 +51,7 @@ void App::frame() {
     drawStatusBar();
     if (help_) drawHelp(kSidebarWidth, help_, widgets_);
     widgets_.endFrame();
+    previousCamera_ = camera_;
 }
 
 // The 3D view: an image of the view framebuffer, with an invisible button taking the mouse.
@@ -340,6 +343,10 @@ void App::drawStatusBar() {
                 frameMs_ > 0 ? 1000.0 / frameMs_ : 0.0, static_cast<double>(shown.templateBytes) * mib,
                 static_cast<double>(shown.unsharedTemplateBytes) * mib, view_.cpu() ? "CPU renderer" : "OpenGL", glRenderer_.c_str(),
                 tone.c_str());
+    if (remote_) {
+        ImGui::SameLine();
+        ImGui::Text("| %s", remote_->status().c_str());
+    }
     ImGui::End();
     ImGui::PopStyleVar();
 }

@@ -70,6 +70,10 @@ const std::map<std::string, Syntax, std::less<>>& syntax() {
         {"type", {{word("TEXT")}, 1, true}},
         {"scrub", {{number("STEP", kIndex)}, 1}},
         {"expect-step", {{number("STEP", kIndex)}, 1}},
+        {"map", {{word("FEATURE"), word("DIMENSION")}, 2}},
+        {"select", {{word("EXPRESSION")}, 0, true}},
+        {"expect-camera", {{number("AZ", kAzimuth), number("EL", kElevation), number("ZOOM", kZoom)}, 2}},
+        {"wait-remote", {{word("EVENT", {"connected", "closed"})}, 1}},
         {"stats", {{}, 0}},
         {"quit", {{}, 0}},
     };
