@@ -153,7 +153,7 @@ RgbaImage SortLastRenderer::render(const Scene& scene, const Camera& camera, Gly
     if (session_.root()) {
         const auto overlayStart = Clock::now();
         if (options.grid) drawOverlay(scene, camera, resources, composite_);
-        image = composite_.image();
+        image = composite_.imageOver(backdropOf(scene.prefs).colour);  // over the picture's background
         timing_.overlayS = since(overlayStart);
     }
     timing_.frameS = since(start);

@@ -72,6 +72,13 @@ void addSceneOptions(CLI::App& cmd, SceneOptions& o) {
     auto* r = "Reading the picture";
     cmd.add_flag("!--no-axes", o.prefs.axes, "Leave out the axis titles, ticks and tick labels")->group(r);
     cmd.add_flag("!--no-legend", o.prefs.legend, "Leave out the legend, the count of records and the rings around marked glyphs")->group(r);
+    cmd.add_option("--background", o.background,
+                   "The picture's background: black, white or grey; the legend, axes and text follow it, and the glyphs get a rim of "
+                   "the opposite colour (--rim)")
+        ->group(r)->capture_default_str()->check(oneOf({"black", "white", "grey", "gray"}));
+    cmd.add_option("--rim", o.rim,
+                   "A thin outline around the glyphs in the background's opposite colour: auto (on a white or grey background), on or off")
+        ->group(r)->capture_default_str()->check(oneOf({"auto", "on", "off"}));
     cmd.add_option("--missing", o.missing,
                    "A record missing a mapped value: skip (not drawn, counted), default (drawn at the feature's default, ringed) or "
                    "shelf (a missing position on a shelf just outside its axis)")
@@ -220,6 +227,8 @@ BuiltScene buildScene(const SceneOptions& o) {
     if (o.autoGlyphSize) scene.prefs.glyphSize = defaultGlyphSize(drawn);
     if (o.noLod) scene.prefs.lod.impostorPixels = 0, scene.prefs.lod.nearSpacing = 0;
     scene.prefs.texturePattern = parseTexturePattern(o.texturePattern).value_or(TexturePattern::Noise);
+    scene.prefs.background = parseBackground(o.background).value_or(Background::Black);
+    scene.prefs.rim = parseRim(o.rim).value_or(Rim::Auto);
     scene.prefs.slicing.shading = o.shading == "depth" ? Shading::DepthGrading : o.shading == "none" ? Shading::None : Shading::Lambert;
     const bool hues = o.colourMode == "hues" || (o.colourMode == "auto" && seedColumns(table));
     scene.prefs.colours.mode = hues ? ColourMode::Hues : ColourMode::Viridis;

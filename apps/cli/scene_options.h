@@ -38,6 +38,8 @@ struct SceneOptions {
     std::string shading = "lambert";
     std::string texturePattern = "noise";
     std::string colourMode = "auto";
+    std::string background = "black";       // --background black|white|grey
+    std::string rim = "auto";               // --rim auto|on|off
     Camera camera;
     bool perspective = false;
     std::vector<float> target;

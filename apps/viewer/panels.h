@@ -46,6 +46,7 @@ public:
 
 private:
     void drawSound(Settings& edit, const Sound& sound, bool soundUnmapped, WidgetMap& widgets);
+    void drawPicture(ScenePreferences& prefs, WidgetMap& widgets);  // background and rim
     int projection_ = 0;
 };
 

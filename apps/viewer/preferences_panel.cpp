@@ -82,6 +82,7 @@ void PreferencesPanel::draw(Settings& edit, Camera& camera, bool generated, cons
     ImGui::SliderFloat("LOD pixels per plane", &p.navigationLod.pixelsPerPlane, 1.0f, 8.0f, "%.1f");
     ImGui::SliderInt("LOD min planes", &p.navigationLod.minPlanes, 1, 64);
     drawSound(edit, sound, soundUnmapped, widgets);
+    drawPicture(p, widgets);
 }
 
 void PreferencesPanel::drawSound(Settings& edit, const Sound& sound, bool soundUnmapped, WidgetMap& widgets) {
@@ -104,6 +105,20 @@ void PreferencesPanel::drawSound(Settings& edit, const Sound& sound, bool soundU
     ImGui::TextDisabled("the sound feature sets the pitch; tones come from where the glyph is");
     ImGui::TextWrapped("%s", sound.status().c_str());
     if (soundUnmapped) ImGui::TextDisabled("map the sound feature to hear tones");
+}
+
+// Last in the panel, so that the widgets above stay where scripts and tests find them.
+void PreferencesPanel::drawPicture(ScenePreferences& p, WidgetMap& widgets) {
+    ImGui::Separator();
+    ImGui::TextUnformatted("Picture");
+    int background = static_cast<int>(p.background);
+    if (ImGui::Combo("background", &background, "black\0white\0grey\0")) p.background = static_cast<Background>(background);
+    widgets.remember("pref:background");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("the 3D view's background; the legend, axes and text follow it");
+    int rim = static_cast<int>(p.rim);
+    if (ImGui::Combo("glyph rim", &rim, "auto (not on black)\0on\0off\0")) p.rim = static_cast<Rim>(rim);
+    widgets.remember("pref:rim");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("a thin outline around the glyphs in the background's opposite colour (seed 2.2.1)");
 }
 
 }  // namespace vol::viewer

@@ -148,6 +148,25 @@ TEST_F(GlRenderer, HourglassGlyphsAloneMatchCpuClosely) {
     }
 }
 
+// A white or grey background with the glyph rim (scene/overlay/backdrop.h): the same rim from the same
+// formula, the same background, within the tolerances of a black picture.
+TEST_F(GlRenderer, BackgroundsAndRimMatchCpu) {
+    TestScene t = makeScene(50, "hourglass");
+    // On white the grid is black: its rasterization differences (the same 0.4% of pixels as on black) have
+    // 2.8 times the contrast of the grey lines on black, which lifts the mean delta from 0.2-0.36 to 0.62.
+    constexpr test::ImageTolerance kBlackGridOnWhite{.pixelDelta = 24, .maxDifferingPercent = 1.0, .maxMeanDelta = 0.9};
+    for (Background b : {Background::White, Background::Grey}) {
+        t.scene.prefs.background = b;
+        const std::string name = "hourglass_" + std::string(backgroundName(b));
+        const test::ImageTolerance& withGrid = b == Background::White ? kBlackGridOnWhite : kTolerance;
+        EXPECT_TRUE(compare(name, t.scene, Camera{}, RenderMode::HighDetail, true, true, withGrid).within(withGrid));
+        EXPECT_TRUE(compare(name + "_nogrid", t.scene, Camera{}, RenderMode::HighDetail, true, false, kGlyphTolerance).within(kGlyphTolerance));
+    }
+    t.scene.prefs.background = Background::Black;
+    t.scene.prefs.rim = Rim::On;
+    EXPECT_TRUE(compare("hourglass_black_rim", t.scene, Camera{}, RenderMode::Navigation, true, false, kGlyphTolerance).within(kGlyphTolerance));
+}
+
 TEST_F(GlRenderer, HourglassNavigationMatchesCpu) {
     TestScene t = makeScene(50, "hourglass");
     const auto d = compare("hourglass_nav", t.scene, Camera{}, RenderMode::Navigation, true);

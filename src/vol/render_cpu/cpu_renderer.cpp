@@ -14,18 +14,27 @@ namespace vol {
 
 namespace {
 
-// Pixels begin..end of the target into the image's bytes (the same indices).
-void toBytes(const CpuTarget& target, RgbaImage& out, std::size_t begin, std::size_t end, bool opaque) {
+// Pixels begin..end of the target into the image's bytes (the same indices); opaque over `background`
+// where one is given (null: black).
+void toBytes(const CpuTarget& target, RgbaImage& out, std::size_t begin, std::size_t end, bool opaque,
+             const glm::vec3* background = nullptr) {
     // Restricted pointers: stores through a byte pointer would otherwise reload the source's.
     const float* __restrict in = reinterpret_cast<const float*>(target.pixels.data()) + 4 * begin;
     std::uint8_t* __restrict bytes = out.pixels.data() + 4 * begin;
     const std::size_t count = 4 * (end - begin);
-    for (std::size_t j = 0; j != count; ++j) {
-        float v = in[j];
+    auto toByte = [](float v) {
         v = v > 0.0f ? v : 0.0f;  // NaN: 0
         v = v < 1.0f ? v : 1.0f;
-        bytes[j] = static_cast<std::uint8_t>(static_cast<int>(v * 255.0f + 0.5f));
+        return static_cast<std::uint8_t>(static_cast<int>(v * 255.0f + 0.5f));
+    };
+    if (opaque && background) {
+        for (std::size_t j = 0; j != count; j += 4) {
+            const glm::vec3 c = shading::overBackground(glm::vec3(in[j], in[j + 1], in[j + 2]), in[j + 3], *background);
+            bytes[j] = toByte(c.r), bytes[j + 1] = toByte(c.g), bytes[j + 2] = toByte(c.b), bytes[j + 3] = 255;
+        }
+        return;
     }
+    for (std::size_t j = 0; j != count; ++j) bytes[j] = toByte(in[j]);
     if (opaque)  // alpha 255: over black the premultiplied colour is the colour
         for (std::size_t j = 3; j < count; j += 4) bytes[j] = 255;
 }
@@ -37,6 +46,15 @@ void CpuTarget::image(RgbaImage& out, bool opaque) const {
     if (pixels.empty()) return;
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pixels.size(), 16384),
                       [&](const tbb::blocked_range<std::size_t>& r) { toBytes(*this, out, r.begin(), r.end(), opaque); });
+}
+
+RgbaImage CpuTarget::imageOver(const glm::vec3& background) const {
+    RgbaImage out(width, height);
+    if (pixels.empty()) return out;
+    const glm::vec3* over = background == glm::vec3(0.0f) ? nullptr : &background;
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pixels.size(), 16384),
+                      [&](const tbb::blocked_range<std::size_t>& r) { toBytes(*this, out, r.begin(), r.end(), true, over); });
+    return out;
 }
 
 RgbaImage CpuTarget::image(bool opaque) const {
@@ -199,8 +217,16 @@ void binItems(const FrameContext& context, const std::vector<SlicedGlyph>& glyph
 
 }
 
+// What drawBands does with each band once its items are drawn.
+struct BandOutput {
+    RgbaImage* image = nullptr;                // converted to 8 bits here, band by band
+    bool opaque = true;
+    const glm::vec3* background = nullptr;     // opaque images over it (null: black)
+    std::vector<glm::vec4>* glyphs = nullptr;  // a rim: the bands' glyphs kept here, the rest done by finishRim
+};
+
 // Each band front to back into a buffer of its own, then over what the target holds.
-void drawBands(const FrameContext& c, const std::vector<SlicedGlyph>& glyphs, const Work& work, int bands, RgbaImage* image, bool opaqueImage,
+void drawBands(const FrameContext& c, const std::vector<SlicedGlyph>& glyphs, const Work& work, int bands, const BandOutput& out,
                bool volumeRuns) {
     const FrameList& frame = *c.frame;
     CpuTarget& target = *c.target;
@@ -256,34 +282,57 @@ void drawBands(const FrameContext& c, const std::vector<SlicedGlyph>& glyphs, co
                     break;
             }
         }
-        glm::vec4* dst = &target.pixels[static_cast<std::size_t>(band.rowBegin) * frame.width];
+        const std::size_t firstPixel = static_cast<std::size_t>(band.rowBegin) * frame.width;
+        if (out.glyphs) {  // the rim needs the neighbouring bands' glyphs: finishRim composites them
+            std::copy(buffer.begin(), buffer.end(), out.glyphs->begin() + static_cast<std::ptrdiff_t>(firstPixel));
+            return;
+        }
+        glm::vec4* dst = &target.pixels[firstPixel];
         for (std::size_t p = 0; p < buffer.size(); ++p) dst[p] = buffer[p] + dst[p] * (1.0f - buffer[p].a);
         drawSprites(c, band.rowBegin, band.rowEnd);  // labels, legend and marks, over the glyphs
         drawLines(c, true, band.rowBegin, band.rowEnd);  // a selection box, over them all
-        if (image) {
-            const std::size_t firstPixel = static_cast<std::size_t>(band.rowBegin) * frame.width;
-            toBytes(target, *image, firstPixel, firstPixel + buffer.size(), opaqueImage);
-        }
+        if (out.image) toBytes(target, *out.image, firstPixel, firstPixel + buffer.size(), out.opaque, out.background);
+    });
+}
+
+// A frame with a rim, once every band's glyphs are in out.glyphs: band by band, the glyphs over their rim
+// over the target, then the sprites and the lines over them, then the 8 bits.
+void finishRim(const FrameContext& c, int bands, const BandOutput& out) {
+    const FrameList& frame = *c.frame;
+    tbb::parallel_for(0, bands, [&](int b) {
+        const int r0 = b * kBand, r1 = std::min(frame.height, r0 + kBand);
+        composeRim(c, *out.glyphs, r0, r1);
+        drawSprites(c, r0, r1);
+        drawLines(c, true, r0, r1);
+        const std::size_t firstPixel = static_cast<std::size_t>(r0) * frame.width;
+        if (out.image) toBytes(*c.target, *out.image, firstPixel, static_cast<std::size_t>(r1) * frame.width, out.opaque, out.background);
     });
 }
 
 void drawFrame(const FrameList& frame, CpuTarget& target, RgbaImage* image, bool opaqueImage, bool volumeRuns = true) {
     if (target.width != frame.width || target.height != frame.height) target.resize(frame.width, frame.height);
     const FrameContext c = frameContext(frame, target);
+    BandOutput out{.image = image, .opaque = opaqueImage, .background = frame.backdrop.black() ? nullptr : &frame.backdrop.colour};
     drawLines(c, false, 0, frame.height);
     if (frame.items.empty()) {
         drawSprites(c, 0, frame.height);
         drawLines(c, true, 0, frame.height);
-        if (image) target.image(*image, opaqueImage);
+        if (image) toBytes(target, *image, 0, target.pixels.size(), opaqueImage, out.background);
         return;
     }
     // This thread's working arrays, through a reference, so that the parallel bodies, run on any
     // thread, use them.
     thread_local Work work;
+    thread_local std::vector<glm::vec4> rimGlyphs;
     const std::vector<SlicedGlyph> glyphs = prepareGlyphs(c, work);
     const int bands = (frame.height + kBand - 1) / kBand;
     binItems(c, glyphs, work, bands);
-    drawBands(c, glyphs, work, bands, image, opaqueImage, volumeRuns);
+    if (frame.backdrop.rim) {
+        rimGlyphs.resize(target.pixels.size());
+        out.glyphs = &rimGlyphs;
+    }
+    drawBands(c, glyphs, work, bands, out, volumeRuns);
+    if (out.glyphs) finishRim(c, bands, out);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 // merged ray by ray), impostors
 // splatted texel by texel; the lines first. Deterministic and headless; parallel over bands of rows
 // (oneTBB), each band drawing its items in order.
+#include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 #include <span>
 #include <vector>
@@ -31,6 +32,8 @@ struct CpuTarget {
     RgbaImage image(bool opaque = true) const;
     /// The same into an existing image (resized), without allocating when its size matches.
     void image(RgbaImage& out, bool opaque = true) const;
+    /// Opaque over a background colour (scene/overlay/backdrop.h; black: image()).
+    RgbaImage imageOver(const glm::vec3& background) const;
 };
 
 /// Draws the frame over what the target holds (premultiplied "over"). The target must have the

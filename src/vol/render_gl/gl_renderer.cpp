@@ -14,6 +14,7 @@
 
 #include "vol/render_gl/detail/programs.h"
 #include "vol/render_gl/detail/residency.h"
+#include "vol/render_gl/detail/rim.h"
 #include "vol/render_gl/detail/sprites.h"
 #include "vol/render_gl/detail/streams.h"
 #include "vol/slicing/shading/shading_tables.h"
@@ -170,6 +171,7 @@ struct Renderer::Impl {
     detail::Residency residency;
     detail::Streams streams;
     detail::SpriteDrawer sprites;  // labels, legend and marks over the glyphs
+    std::unique_ptr<detail::RimPass> rim;  // made by the first frame with a rim
     GLuint paletteBuffer = 0, paletteTexture = 0, glyphVao = 0, lineVao = 0, emptyVao = 0;
     std::array<GLuint, 3> lineRing{};
     int lineIndex = 0;
@@ -521,8 +523,9 @@ void Renderer::draw(const FrameList& f, const Viewport& target, const GlDrawOpti
     glEnable(GL_BLEND);
     glBlendEquation(GL_FUNC_ADD);
     glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied "over"
-    if (options.clear) {
-        glClearColor(0, 0, 0, options.opaque ? 1.0f : 0.0f);
+    if (options.clear) {  // opaque: the picture over its background (scene/overlay/backdrop.h)
+        const glm::vec3 bg = options.opaque ? f.backdrop.colour : glm::vec3(0.0f);
+        glClearColor(bg.r, bg.g, bg.b, options.opaque ? 1.0f : 0.0f);
         glClear(GL_COLOR_BUFFER_BIT);
     }
     // The frame's lines, under the glyphs or over everything, as the CPU backend draws them.
@@ -535,8 +538,11 @@ void Renderer::draw(const FrameList& f, const Viewport& target, const GlDrawOpti
     };
     drawLines(false);
 
-    if (!f.items.empty() && f.table) im.drawItems(f, target, vp, clip, budget_, stats_);
-    setClipPlanes(false);  // the sprites, the lines over them and whatever the caller draws next are not cut
+    const bool rim = f.backdrop.rim && !f.items.empty() && f.table;  // the glyphs into a layer of their own first
+    if (rim && !im.rim) im.rim = std::make_unique<detail::RimPass>();
+    if (!f.items.empty() && f.table) im.drawItems(f, rim ? im.rim->layer(target.width, target.height) : target, vp, clip, budget_, stats_);
+    setClipPlanes(false);
+    if (rim) im.rim->compose(target, f.backdrop.rimColour);  // the sprites, the lines over them and whatever the caller draws next are not cut
 
     im.sprites.draw(f.sprites, target.width, target.height);
     drawLines(true);
@@ -549,13 +555,15 @@ void Renderer::draw(const FrameList& f, const Viewport& target, const GlDrawOpti
 RgbaImage renderGl(Renderer& renderer, const Scene& scene, const Camera& camera, GlyphResources& resources, int width,
                    int height, const GlRenderOptions& options, bool opaque) {
     RenderTarget target(width, height, TargetFormat::Float32);
-    renderer.draw(scene, camera, resources, target, options);
+    GlRenderOptions o = options;
+    o.opaque = o.opaque || opaque;  // cleared to the background (black: the same colours as transparent)
+    renderer.draw(scene, camera, resources, target, o);
     return target.read(opaque);
 }
 
 RgbaImage renderGl(Renderer& renderer, const FrameList& frame, bool opaque) {
     RenderTarget target(frame.width, frame.height, TargetFormat::Float32);
-    renderer.draw(frame, target.viewport());
+    renderer.draw(frame, target.viewport(), {.opaque = opaque});
     return target.read(opaque);
 }
 

@@ -26,6 +26,37 @@ std::optional<TexturePattern> parseTexturePattern(std::string_view name) {
     return std::nullopt;
 }
 
+std::string_view backgroundName(Background b) {
+    switch (b) {
+        case Background::Black: return "black";
+        case Background::White: return "white";
+        case Background::Grey: return "grey";
+    }
+    return "black";
+}
+
+std::optional<Background> parseBackground(std::string_view name) {
+    if (name == "gray") return Background::Grey;
+    for (Background b : {Background::Black, Background::White, Background::Grey})
+        if (backgroundName(b) == name) return b;
+    return std::nullopt;
+}
+
+std::string_view rimName(Rim r) {
+    switch (r) {
+        case Rim::Auto: return "auto";
+        case Rim::On: return "on";
+        case Rim::Off: return "off";
+    }
+    return "auto";
+}
+
+std::optional<Rim> parseRim(std::string_view name) {
+    for (Rim r : {Rim::Auto, Rim::On, Rim::Off})
+        if (rimName(r) == name) return r;
+    return std::nullopt;
+}
+
 int poseLevel(float pose, int levels) {
     if (!(pose >= 0.0f)) pose = 0.0f;
     return static_cast<int>(std::lround(std::min(pose, 1.0f) * static_cast<float>(std::max(levels, 2) - 1)));

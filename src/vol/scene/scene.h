@@ -50,6 +50,18 @@ std::string_view texturePatternName(TexturePattern p);
 /// "noise", "stripes" or "dots"; nullopt otherwise.
 std::optional<TexturePattern> parseTexturePattern(std::string_view name);
 
+/// The picture's background (seed 2.2.1); the legend, axes and text follow it (scene/overlay/backdrop.h).
+enum class Background : std::uint8_t { Black, White, Grey };
+std::string_view backgroundName(Background b);
+/// "black", "white" or "grey" ("gray" too); nullopt otherwise.
+std::optional<Background> parseBackground(std::string_view name);
+/// The glyph rim, a thin outline of the background's opposite colour where a glyph's coverage falls off
+/// (seed 2.2.1: black on white or the reverse). Auto: drawn on a white or grey background, not on black.
+enum class Rim : std::uint8_t { Auto, On, Off };
+std::string_view rimName(Rim r);
+/// "auto", "on" or "off"; nullopt otherwise.
+std::optional<Rim> parseRim(std::string_view name);
+
 /// The glyph size a plot of N glyphs gets by default: 0.04 up to 1000, then 0.04 (1000 / N)^(1/3), so
 /// that N glyphs fill as much of the plot as 1000 do (the performance protocol's rule, DESIGN 8).
 float defaultGlyphSize(std::size_t glyphs);
@@ -70,6 +82,8 @@ struct ScenePreferences {
     bool grid = true;            // white grid on the xy, xz, yz planes and labelled axes
     bool axes = true;            // with guides: axis titles, ticks and their labels (DESIGN 11)
     bool legend = true;          // with guides: the legend, the account of records, marks around glyphs
+    Background background = Background::Black;
+    Rim rim = Rim::Auto;
     bool operator==(const ScenePreferences&) const = default;
 };
 

@@ -127,5 +127,8 @@ void drawImpostor(const FrameContext& c, const FrameItem& item, const Band& band
 /// The frame's lines under the glyphs (over false) or over everything (over true), in rows rowBegin..rowEnd-1 (cpu_overlay.cpp).
 void drawLines(const FrameContext& c, bool over, int rowBegin, int rowEnd);
 void drawSprites(const FrameContext& c, int rowBegin, int rowEnd);  // rows rowBegin..rowEnd-1 (cpu_overlay.cpp)
+/// The glyphs' layer (premultiplied, the frame's size) over its rim over the target, rows rowBegin..rowEnd-1
+/// (the frame's backdrop has a rim; cpu_backdrop.cpp).
+void composeRim(const FrameContext& c, const std::vector<glm::vec4>& glyphs, int rowBegin, int rowEnd);
 
 }  // namespace vol::cpu

@@ -278,6 +278,7 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
     f.volumes.clear();
     f.impostors.clear();
     f.clip = o.clip;
+    f.backdrop = backdropOf(scene.prefs);
     f.lines.clear();
     f.sprites.clear();
     f.layout.clear();

@@ -21,6 +21,7 @@
 #include "vol/scene/camera/camera.h"
 #include "vol/scene/frame/glyph_resources.h"
 #include "vol/scene/frame/kd_split.h"
+#include "vol/scene/overlay/backdrop.h"
 #include "vol/scene/overlay/overlay.h"
 #include "vol/scene/overlay/plot_layout.h"
 #include "vol/scene/overlay/sprites.h"
@@ -103,6 +104,7 @@ struct FrameList {
     std::vector<const Impostor*> impostors;
     std::optional<ClipBox> clip;         // FrameOptions::clip: what is drawn of the sliced items (every backend cuts them)
     std::vector<LineSegment> lines;      // drawn first, under the glyphs
+    Backdrop backdrop;                   // the background behind the picture and the glyph rim (scene/overlay/backdrop.h)
     SpriteLayer sprites;                 // drawn last, over the glyphs: labels, legend, marks (scene/overlay/plot_overlay.h)
     PlotLayout layout;                   // where the axes, ticks and legend were drawn
     FrameCounts counts;

@@ -15,8 +15,6 @@
 
 namespace vol::plot {
 
-inline constexpr Rgba kText{0.92f, 0.92f, 0.92f, 1.0f};
-inline constexpr Rgba kDimText{0.62f, 0.62f, 0.62f, 1.0f};
 inline constexpr Rgba kDefaultedRing{1.0f, 0.55f, 0.1f, 1.0f};
 inline constexpr Rgba kHighlightRing{1.0f, 1.0f, 0.3f, 1.0f};
 inline constexpr float kGridIntensity = 0.35f, kGridAlpha = 0.6f;

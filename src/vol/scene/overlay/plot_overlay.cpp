@@ -10,6 +10,7 @@
 
 #include "vol/base/text.h"
 #include "vol/mapping/mapping.h"
+#include "vol/scene/overlay/backdrop.h"
 #include "vol/scene/overlay/guides.h"
 #include "vol/scene/overlay/legend_samples.h"
 #include "vol/scene/overlay/plot_axes.h"
@@ -25,6 +26,10 @@ namespace {
 namespace sh = vol::shading;
 
 using namespace vol::plot;
+
+// The overlay's text colours on the scene's background (scene/overlay/backdrop.h).
+Rgba textInk(const Scene& scene) { return overlayInk(scene.prefs.background).text; }
+Rgba dimInk(const Scene& scene) { return overlayInk(scene.prefs.background).dimText; }
 
 // ---- legend ----
 
@@ -145,8 +150,8 @@ void drawRamp(SpriteLayer& L, const Font& font, const Metrics& m, const PlotGuid
             const Box b = boxAt({cx, static_cast<float>(ty + 3) + 0.5f * static_cast<float>(label.height)}, label);
             if (std::any_of(kept.begin(), kept.end(), [&](const Box& k) { return k.overlaps(b, 0.4f * static_cast<float>(m.text)); })) continue;
             kept.push_back(b);
-            L.addRect(static_cast<int>(std::lround(tx)), ty, 1, 3, kText);
-            drawText(L, font, label.text, m.text, static_cast<int>(b.x0), static_cast<int>(b.y0), kDimText);
+            L.addRect(static_cast<int>(std::lround(tx)), ty, 1, 3, textInk(scene));
+            drawText(L, font, label.text, m.text, static_cast<int>(b.x0), static_cast<int>(b.y0), dimInk(scene));
             pe.ticks.push_back({t.value, t.label, {tx, static_cast<float>(y) + 0.5f * static_cast<float>(bar)}, {cx, 0.5f * (b.y0 + b.y1)}});
         }
         std::sort(pe.ticks.begin(), pe.ticks.end(), [](const PlacedTick& a, const PlacedTick& b) { return a.px.x < b.px.x; });
@@ -156,7 +161,7 @@ void drawRamp(SpriteLayer& L, const Font& font, const Metrics& m, const PlotGuid
             // the rows' meaning, in as many lines as the legend's width needs
             std::string line;
             auto flush = [&] {
-                drawText(L, font, fitText(font, line, m.text, legendW), m.text, x0, y, kDimText);
+                drawText(L, font, fitText(font, line, m.text, legendW), m.text, x0, y, dimInk(scene));
                 y += m.line;
                 line.clear();
             };
@@ -191,14 +196,14 @@ void drawSwatches(SpriteLayer& L, const Font& font, const Metrics& m, const Plot
             const Rgb c = legend::rampColour(g, *scene.type, cs, e.feature, t.position);
             L.addRect(sx, sy + (m.line - s) / 2, s, s, {c.r, c.g, c.b, 1.0f});
             const std::string name = fitText(font, t.label, m.text, columnW - s - 4);
-            drawText(L, font, name, m.text, sx + s + 4, sy, kDimText);
+            drawText(L, font, name, m.text, sx + s + 4, sy, dimInk(scene));
             pe.ticks.push_back({t.value, t.label, {static_cast<float>(sx) + 0.5f * s, static_cast<float>(sy) + 0.5f * m.line},
                                 {static_cast<float>(sx + s + 4) + 0.5f * font.width(name, m.text), static_cast<float>(sy) + 0.5f * m.line}});
         }
         if (cut) {
             pe.hiddenCategories = e.ticks.size() - static_cast<std::size_t>(listed);
             const auto [sx, sy] = slot(listed);
-            drawText(L, font, fitText(font, fmt::format("\u2026 {} more", pe.hiddenCategories), m.text, columnW), m.text, sx, sy, kDimText);
+            drawText(L, font, fitText(font, fmt::format("\u2026 {} more", pe.hiddenCategories), m.text, columnW), m.text, sx, sy, dimInk(scene));
         }
         y += rows * m.line;
 }
@@ -225,7 +230,7 @@ void drawLegend(FrameList& f, const Scene& scene, GlyphResources& res, const Plo
         const int needed = e.legend == LegendKind::Samples ? 3 * m.line + 3 * m.text : mixedWith ? 5 * m.line : 3 * m.line;
         if (y + needed > bottom) break;  // no room: the rest is counted below
         ++shown;
-        drawText(L, font, fitText(font, pe.title, m.text, legendW), m.text, x0, y, kText);
+        drawText(L, font, fitText(font, pe.title, m.text, legendW), m.text, x0, y, textInk(scene));
         y += m.line + 2;
         switch (e.legend) {
             case LegendKind::Ramp: {
@@ -251,7 +256,7 @@ void drawLegend(FrameList& f, const Scene& scene, GlyphResources& res, const Plo
                     const std::string label = fitText(font, text, m.text, std::max(box, stride - 4));
                     const int lw = font.width(label, m.text);
                     const int lx = std::clamp(bx + box / 2 - lw / 2, x0, x0 + legendW - lw);
-                    drawText(L, font, label, m.text, lx, y + box + 1, kDimText);
+                    drawText(L, font, label, m.text, lx, y + box + 1, dimInk(scene));
                     pe.ticks.push_back({t.value, t.label, {static_cast<float>(bx) + 0.5f * box, static_cast<float>(y) + 0.5f * box},
                                         {static_cast<float>(lx) + 0.5f * lw, static_cast<float>(y + box + 1) + 0.5f * m.line}});
                 }
@@ -261,7 +266,7 @@ void drawLegend(FrameList& f, const Scene& scene, GlyphResources& res, const Plo
             case LegendKind::Tones: {
                 for (std::size_t i = 0; i < e.ticks.size(); ++i) {
                     const std::string s = fitText(font, fmt::format("{} pitch: {}", i == 0 ? "low" : "high", e.ticks[i].label), m.text, legendW);
-                    drawText(L, font, s, m.text, x0, y, kDimText);
+                    drawText(L, font, s, m.text, x0, y, dimInk(scene));
                     pe.ticks.push_back({e.ticks[i].value, e.ticks[i].label, {static_cast<float>(x0), static_cast<float>(y) + 0.5f * m.line},
                                         {static_cast<float>(x0) + 0.5f * font.width(s, m.text), static_cast<float>(y) + 0.5f * m.line}});
                     y += m.line;
@@ -275,7 +280,7 @@ void drawLegend(FrameList& f, const Scene& scene, GlyphResources& res, const Plo
     }
     if (shown < g.legend.size()) {
         drawText(L, font, fitText(font, fmt::format("\u2026 {} more legend entries (taller image)", g.legend.size() - shown), m.text, legendW), m.text, x0,
-                 std::min(y, bottom - m.line), kDimText);
+                 std::min(y, bottom - m.line), dimInk(scene));
         y += m.line;
     }
     // The marks' meanings.
@@ -285,7 +290,7 @@ void drawLegend(FrameList& f, const Scene& scene, GlyphResources& res, const Plo
         const std::vector<std::uint32_t> r = legend::ring(0.5f * static_cast<float>(m.text) - 1.0f, colour, side);
         L.addImage(x0, y + (m.line - side) / 2, side, side, r);
         const std::string s = fitText(font, text, m.text, legendW - side - 4);
-        drawText(L, font, s, m.text, x0 + side + 4, y, kDimText);
+        drawText(L, font, s, m.text, x0 + side + 4, y, dimInk(scene));
         PlacedLegend pe;
         pe.kind = kind;
         pe.dimension = text;
@@ -361,7 +366,7 @@ void drawLabels(FrameList& f, const Scene& scene, const Font& font, const Metric
         if (!placed) continue;
         const Box b = *placed;
         kept.push_back(b);
-        drawText(f.sprites, font, t.text, m.text, static_cast<int>(b.x0), static_cast<int>(b.y0), kText);
+        drawText(f.sprites, font, t.text, m.text, static_cast<int>(b.x0), static_cast<int>(b.y0), textInk(scene));
         f.layout.labels.push_back({c.glyph, t.text, {0.5f * (b.x0 + b.x1), 0.5f * (b.y0 + b.y1)}});
     }
     f.layout.labelsLeftOut = labelled - f.layout.labels.size();
@@ -392,7 +397,9 @@ OverlayMargins overlayMargins(const Scene& scene, int width, int height) {
     return o;
 }
 
-void buildOverlay(FrameList& f, const Scene& scene, GlyphResources& res) {
+namespace {
+
+void drawOverlay(FrameList& f, const Scene& scene, GlyphResources& res) {
     f.lines.clear();
     f.sprites.clear();
     f.layout.clear();
@@ -421,11 +428,11 @@ void buildOverlay(FrameList& f, const Scene& scene, GlyphResources& res) {
             pa.titlePx = a.titleCentre;
             for (std::size_t i = 0; i < a.ticks.size(); ++i) {
                 const Box b = boxAt(a.centre[i], a.labels[i]);
-                drawText(f.sprites, font, a.labels[i].text, m.text, static_cast<int>(b.x0), static_cast<int>(b.y0), std::isnan(a.ticks[i].value) ? kDimText : kText);
+                drawText(f.sprites, font, a.labels[i].text, m.text, static_cast<int>(b.x0), static_cast<int>(b.y0), std::isnan(a.ticks[i].value) ? dimInk(scene) : textInk(scene));
                 pa.ticks.push_back({a.ticks[i].value, a.ticks[i].label, a.anchor[i], a.centre[i]});
             }
             const Box t = boxAt(a.titleCentre, a.title);
-            drawText(f.sprites, font, a.title.text, m.text, static_cast<int>(t.x0), static_cast<int>(t.y0), kText);
+            drawText(f.sprites, font, a.title.text, m.text, static_cast<int>(t.x0), static_cast<int>(t.y0), textInk(scene));
             f.layout.axesPlaced.push_back(std::move(pa));
         }
     }
@@ -436,12 +443,23 @@ void buildOverlay(FrameList& f, const Scene& scene, GlyphResources& res) {
         f.layout.notes = notes(g, font, m, W, lw);
         int y = H - m.pad - static_cast<int>(f.layout.notes.size()) * m.line;
         for (const std::string& line : f.layout.notes) {
-            drawText(f.sprites, font, line, m.text, m.pad, y, kDimText);
+            drawText(f.sprites, font, line, m.text, m.pad, y, dimInk(scene));
             y += m.line;
         }
     }
     if (!g.labels.empty()) drawLabels(f, scene, font, m);
     f.sprites.finish();
+}
+
+}  // namespace
+
+void buildOverlay(FrameList& f, const Scene& scene, GlyphResources& res) {
+    drawOverlay(f, scene, res);
+    // The grid and axis lines, drawn in white by default, in the background's ink.
+    const glm::vec3 ink = overlayInk(scene.prefs.background).line;
+    if (ink != glm::vec3(1.0f))
+        for (LineSegment& l : f.lines)
+            if (!l.over && l.colour == glm::vec3(1.0f)) l.colour = ink;
 }
 
 Camera frameCamera(const Camera& camera, const Scene& scene, int W, int H) {

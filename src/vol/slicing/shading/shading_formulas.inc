@@ -145,4 +145,14 @@ VOL_SHADER_FN float glyphLight(vec4 params, float light) {
 // Colour of a lit texel: the palette colour times the light, clipped.
 VOL_SHADER_FN vec3 litColour(vec3 colour, float light) { return min(colour * light, vec3(1.0f)); }
 
+// The glyph rim (seed 2.2.1: a dark outline on a light background, a light one on a dark): a pixel whose
+// glyphs' accumulated coverage is `alpha` while the largest of its eight neighbours' is `around` gets
+// this share of the rim colour under its glyphs, so the rim lies where a glyph's coverage falls off
+// against what is behind it, one pixel wide, and not inside a glyph of even coverage.
+VOL_SHADER_FN float rimCoverage(float alpha, float around) { return clamp(around - alpha, 0.0f, 1.0f); }
+
+// The picture's opaque colour over its background: premultiplied colour plus the background where the
+// picture lets it through.
+VOL_SHADER_FN vec3 overBackground(vec3 premultiplied, float alpha, vec3 background) { return premultiplied + background * (1.0f - alpha); }
+
 )
