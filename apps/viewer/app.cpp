@@ -37,7 +37,7 @@ std::vector<std::string> helpLines() {
             "wheel: dolly (zoom)",
             "click a glyph: pick it (its record, its tone)",
             "pointer over a glyph: its tone (sound feature mapped); resting there, its record's values",
-            "drag the preview: turn its glyph (right-click: face the view again)",
+            "drag the preview: turn its glyph (wheel: zoom; right or Shift drag: move; right-click: face the view again)",
             "W A S D Q E: fly (sonar: the tones of the nearest glyphs)",
             "arrows: orbit",
             "R: reslice HD",

@@ -91,6 +91,9 @@ public:
     RgbaImage previewImage() const { return preview_.image(); }
     float previewAzimuth() const { return preview_.azimuth(); }
     float previewElevation() const { return preview_.elevation(); }
+    float previewZoom() const { return preview_.zoom(); }
+    float previewPanX() const { return preview_.panX(); }
+    float previewPanY() const { return preview_.panY(); }
     /// Turns the preview's glyph by these degrees (dragging the preview; a right-click turns it back).
     void turnPreview(float azimuth, float elevation) { preview_.turn(azimuth, elevation, camera_.elevation); }
     /// The preview turned by the mouse being drawn off the GUI thread (the CPU renderer, in a window).

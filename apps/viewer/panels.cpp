@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <imgui.h>
+#include <imgui_internal.h>
 #include <imgui_stdlib.h>
 
 #include <algorithm>
@@ -183,17 +184,27 @@ void MappingPanel::drawGlyphTypes(App& app, WidgetMap& widgets) {
 void drawSelectionPanel(PreviewGlyph& preview, const Selection& selection, const Camera& camera, WidgetMap& widgets) {
     ImGui::Image(textureId(preview.texture()), ImVec2(kPreviewSize, kPreviewSize), ImVec2(0, 1), ImVec2(1, 0));
     widgets.remember("preview");
-    // Dragging on the preview turns its glyph (seed 12.6: the chosen glyph can be rotated); a right-click
-    // faces it like the main view again.
+    // Dragging on the preview turns its glyph (seed 12.6: the chosen glyph can be rotated), the wheel zooms
+    // it, a right or Shift drag moves it; a right-click faces it like the main view again, unzoomed.
     const ImVec2 pmin = ImGui::GetItemRectMin(), pmax = ImGui::GetItemRectMax();
     ImGui::SetCursorScreenPos(pmin);
     ImGui::InvisibleButton("preview-drag", ImVec2(pmax.x - pmin.x, pmax.y - pmin.y),
                            ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("drag: turn the glyph; right-click: face the main view");
     const ImGuiIO& io = ImGui::GetIO();
-    if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left) && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0))
-        preview.turn(-0.6f * io.MouseDelta.x, 0.6f * io.MouseDelta.y, camera.elevation);
-    if (ImGui::IsItemClicked(ImGuiMouseButton_Right)) preview.turn(-preview.azimuth(), -preview.elevation(), camera.elevation);
+    if (ImGui::IsItemHovered()) {
+        ImGui::SetItemUsingMouseWheel();  // the wheel zooms the preview, not the panel
+        ImGui::SetTooltip("drag: turn the glyph; wheel: zoom; right or Shift drag: move it; right-click: face the main view");
+        if (io.MouseWheel != 0.0f) preview.zoomBy(std::pow(1.25f, io.MouseWheel));
+        if (ImGui::IsMouseReleased(ImGuiMouseButton_Right) && io.MouseDragMaxDistanceSqr[ImGuiMouseButton_Right] < 9.0f)
+            preview.reset(camera.elevation);
+    }
+    const bool moved = io.MouseDelta.x != 0 || io.MouseDelta.y != 0;
+    if (ImGui::IsItemActive() && moved) {
+        if (ImGui::IsMouseDragging(ImGuiMouseButton_Right) || (io.KeyShift && ImGui::IsMouseDragging(ImGuiMouseButton_Left)))
+            preview.pan(io.MouseDelta.x, io.MouseDelta.y);
+        else if (ImGui::IsMouseDragging(ImGuiMouseButton_Left))
+            preview.turn(-0.6f * io.MouseDelta.x, 0.6f * io.MouseDelta.y, camera.elevation);
+    }
     ImGui::SameLine();
     ImGui::BeginGroup();
     if (selection.detail().empty())

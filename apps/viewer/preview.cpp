@@ -24,6 +24,28 @@ void PreviewGlyph::turn(float azimuth, float elevation, float cameraElevation) {
     ++stamp_;
 }
 
+void PreviewGlyph::zoomBy(float factor) {
+    if (!(factor > 0.0f) || !std::isfinite(factor)) return;
+    zoom_ = std::clamp(zoom_ * factor, kMinPreviewZoom, kMaxPreviewZoom);
+    dirty_ = true;
+    ++stamp_;
+}
+
+void PreviewGlyph::pan(float dx, float dy) {
+    if (!std::isfinite(dx) || !std::isfinite(dy)) return;
+    // Stored at zoom 1, so that a zoom keeps the glyph's point under the preview's centre.
+    const float limit = static_cast<float>(kPreviewSize);
+    panX_ = std::clamp(panX_ + dx / zoom_, -limit, limit);
+    panY_ = std::clamp(panY_ + dy / zoom_, -limit, limit);
+    dirty_ = true;
+    ++stamp_;
+}
+
+void PreviewGlyph::reset(float cameraElevation) {
+    turn(-azimuth_, -elevation_, cameraElevation);
+    zoom_ = 1, panX_ = panY_ = 0;
+}
+
 void PreviewGlyph::sceneOf(const Scene& scene, std::optional<std::size_t> selected, const Camera& main, Scene& one, Camera& cam) const {
     // One glyph with the current mapping, filling the preview, seen like the main view.
     one.type = scene.type;
@@ -38,6 +60,10 @@ void PreviewGlyph::sceneOf(const Scene& scene, std::optional<std::size_t> select
     cam.projection = Projection::Orthographic;
     cam.azimuth += azimuth_;  // turned by dragging the preview
     cam.elevation = std::clamp(cam.elevation + elevation_, -89.0f, 89.0f);
+    // Moved by a right drag (the target the other way, in the preview's plane at zoom 1), zoomed by the wheel.
+    const float worldPerPixel = 1.0f / cam.pixelsPerUnit(cam.distance, kPreviewSize);
+    cam.target += worldPerPixel * (-panX_ * cam.right() + panY_ * cam.up());
+    cam.zoom *= zoom_;
 }
 
 void PreviewGlyph::request(ViewRequest& r, const Scene& scene, std::optional<std::size_t> selected, const Camera& main) {

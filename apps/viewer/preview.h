@@ -1,6 +1,7 @@
 #pragma once
 // The selection panel's preview (seed 12.6: the chosen glyph can be rotated): one glyph with the current
-// mapping, filling a small square, seen like the main view and turned by dragging. OpenGL draws it with
+// mapping, filling a small square, seen like the main view, turned by dragging, zoomed by the wheel and
+// moved by a right or Shift drag. OpenGL draws it with
 // the view; the CPU renderer's view worker draws it with the view, and a turn by the mouse is drawn off
 // the GUI thread. Every picture asked for is numbered: an earlier one never covers a later.
 #include <cstdint>
@@ -17,6 +18,7 @@
 namespace vol::viewer {
 
 inline constexpr int kPreviewSize = 180;
+inline constexpr float kMinPreviewZoom = 0.5f, kMaxPreviewZoom = 8.0f;
 
 class PreviewGlyph {
 public:
@@ -28,8 +30,17 @@ public:
     RgbaImage image() const { return target_->read(true); }
     float azimuth() const { return azimuth_; }
     float elevation() const { return elevation_; }
+    float zoom() const { return zoom_; }
+    float panX() const { return panX_; }
+    float panY() const { return panY_; }
     /// Turns the glyph by these degrees against the main camera (whose elevation is `cameraElevation`).
     void turn(float azimuth, float elevation, float cameraElevation);
+    /// Zooms the preview in (factor > 1) or out, kMinPreviewZoom..kMaxPreviewZoom times the glyph filling it.
+    void zoomBy(float factor);
+    /// Moves the glyph by this many of the preview's pixels (right, down), at most the preview's size off centre.
+    void pan(float dx, float dy);
+    /// Faces the main view again, unzoomed and centred.
+    void reset(float cameraElevation);
     /// A turned picture being drawn off the GUI thread.
     bool busy() const { return job_.valid(); }
     /// Turned, or its resources replaced: to be drawn again.
@@ -57,6 +68,8 @@ private:
     std::shared_ptr<GlyphResources> resources_;  // shared with the job while it draws
     std::vector<std::uint8_t> upload_;           // a CPU-drawn picture on its way to the texture
     float azimuth_ = 0, elevation_ = 0;          // the turn against the main camera
+    float zoom_ = 1;                             // times the glyph filling the preview
+    float panX_ = 0, panY_ = 0;                  // the glyph's offset, the preview's pixels at zoom 1 (right, down)
     bool dirty_ = false;
     std::uint64_t stamp_ = 0;  // turns by the mouse (a view asked for before one brings an old preview)
     std::uint64_t issued_ = 0, shownIssue_ = 0;  // pictures asked for; the one shown

@@ -124,6 +124,10 @@ void ScriptPlayer::beforeFrame(App& app, ImGuiIO& io) {
                 down_[button] = false;
             }
         } else if (cmd == "drag") {
+            // left (the default), right, or shift: the left button with Shift held
+            const std::string how = c.words.size() > 4 ? c.words[4] : "left";
+            const int button = how == "right" ? 1 : 0;
+            shift_ = how == "shift" && step_ >= 1 && step_ <= 11;
             if (step_ == 0) {
                 const auto r = app.widget(c.words[1]);
                 if (!r) {
@@ -135,12 +139,12 @@ void ScriptPlayer::beforeFrame(App& app, ImGuiIO& io) {
                     mouse_ = from_;
                 }
             } else if (step_ == 1) {
-                down_[0] = true;
+                down_[button] = true;
             } else if (step_ <= 11) {
                 const float t = static_cast<float>(step_ - 1) / 10.0f;
                 mouse_ = ImVec2(from_.x + (to_.x - from_.x) * t, from_.y + (to_.y - from_.y) * t);
             } else {
-                down_[0] = false;
+                down_[button] = false;
             }
         } else if (cmd == "hover-glyph") {
             if (step_ == 0) {
@@ -155,7 +159,14 @@ void ScriptPlayer::beforeFrame(App& app, ImGuiIO& io) {
             }
         } else if (cmd == "wheel") {
             if (step_ == 0) {
-                if (const auto view = app.widget("view")) mouse_ = ImVec2(view->cx(), view->cy());
+                // over the view, or over the widget named (e.g. the preview, which it zooms)
+                const std::string over = c.words.size() > 2 ? c.words[2] : "view";
+                if (const auto r = app.widget(over)) {
+                    mouse_ = ImVec2(r->cx(), r->cy());
+                } else {
+                    fail(fmt::format("no widget \"{}\" in the last frame", over));
+                    next();
+                }
             } else if (step_ == 1) {
                 wheel_ = number(1);
             }
@@ -181,6 +192,7 @@ void ScriptPlayer::beforeFrame(App& app, ImGuiIO& io) {
     io.MouseWheel += wheel_;
     for (const auto& [name, k] : keyNames()) io.KeysDown[k] = std::find(keys_.begin(), keys_.end(), k) != keys_.end();
     io.KeyCtrl = ctrl_;
+    io.KeyShift = shift_;
 }
 
 void ScriptPlayer::afterFrame(App& app, const RgbaImage& window) {

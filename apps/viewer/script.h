@@ -73,6 +73,7 @@ private:
     float wheel_ = 0;
     std::vector<int> keys_;
     bool ctrl_ = false;
+    bool shift_ = false;  // Shift held (a drag with "shift")
     RgbaImage marked_;
     RgbaImage lastWindow_;
     bool statsStarted_ = false;

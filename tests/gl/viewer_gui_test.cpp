@@ -445,6 +445,34 @@ TEST_F(ViewerGui, PreviewTurnsWithTheMouse) {
     EXPECT_LT(changedPercent(before, app.previewImage()), 0.5);
 }
 
+// The preview zooms with the wheel over it and moves with a right or Shift drag, as well as turning
+// (seed 12.6); the main view stays as it was, and a right-click brings the preview back.
+TEST_F(ViewerGui, PreviewZoomsAndPansWithTheMouse) {
+    App& app = viewer_->app();
+    const RgbaImage before = app.previewImage();
+    const float zoom = app.camera().zoom;
+    EXPECT_EQ(run("mark\nwheel 3 preview\nwait 2\nexpect-view-same\n"), 0);
+    EXPECT_GT(app.previewZoom(), 1.5f);
+    EXPECT_EQ(app.camera().zoom, zoom);  // the wheel over the preview is not the view's
+    const RgbaImage zoomed = app.previewImage();
+    EXPECT_GT(changedPercent(before, zoomed), 2.0);
+    EXPECT_GT(litAndColours(zoomed).first, litAndColours(before).first);  // nearer: the glyph covers more of the preview
+    EXPECT_EQ(run("drag preview 40 0 right\nwait 2\n"), 0);
+    EXPECT_GT(app.previewPanX(), 5.0f);
+    EXPECT_EQ(app.previewAzimuth(), 0.0f);  // moved, not turned
+    const RgbaImage moved = app.previewImage();
+    EXPECT_GT(changedPercent(zoomed, moved), 2.0);
+    EXPECT_EQ(run("drag preview 0 30 shift\nwait 2\n"), 0);
+    EXPECT_GT(app.previewPanY(), 3.0f);
+    EXPECT_EQ(app.previewElevation(), 0.0f);
+    EXPECT_EQ(run("rightclick preview\nwait 2\n"), 0);
+    EXPECT_EQ(app.previewZoom(), 1.0f);
+    EXPECT_EQ(app.previewPanX(), 0.0f);
+    EXPECT_LT(changedPercent(before, app.previewImage()), 0.5);
+    // A wheel over a widget that is not there is a failed check.
+    EXPECT_EQ(run("wheel 1 nothing-here\n"), 1);
+}
+
 // Box selection: B, then a left drag selects the records whose glyph centres fall in the box (hidden
 // ones included), instead of orbiting; Shift adds, Ctrl removes; the selection is highlighted, counted,
 // and exported with every column of the source.
