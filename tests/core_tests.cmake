@@ -21,7 +21,7 @@ vol_add_test(vol_glyphs_tests
   LIBS vol_glyphs GTest::gmock)
 
 vol_add_test(vol_mapping_tests
-  SOURCES mapping/mapping_test.cpp mapping/mapping_json_test.cpp mapping/glyph_instance_test.cpp
+  SOURCES mapping/mapping_test.cpp mapping/mapping_json_test.cpp mapping/glyph_instance_test.cpp mapping/suggest_test.cpp
   LIBS vol_mapping GTest::gmock)
 
 vol_add_test(vol_io_tests

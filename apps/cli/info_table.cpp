@@ -12,6 +12,9 @@
 #include "vol/data/time.h"
 #include "vol/glyphs/glyph_type.h"
 #include "vol/mapping/mapping.h"
+#include "vol/mapping/suggest.h"
+
+#include <nlohmann/json.hpp>
 
 namespace vol::cli {
 
@@ -81,5 +84,64 @@ std::string infoText(const Table& t) {
     return out;
 }
 
+
+namespace {
+
+std::string featuresOf(const FeatureProposal& p) {
+    std::vector<std::string> names;
+    for (Feature f : p.features) names.emplace_back(featureName(f));
+    return fmt::format("{}", fmt::join(names, ", "));
+}
+
+}  // namespace
+
+std::string suggestionText(const Table& t, const GlyphType& type) {
+    const MappingSuggestion s = suggestMapping(type, t);
+    std::string out = fmt::format("suggested mapping ({} glyph): the strongest features for the most telling dimensions\n", type.name());
+    out += "dimensions, most telling first (score = spread x share present):\n";
+    for (const DimensionRank& d : s.dimensions) {
+        const std::string name = shorten(t.column(d.column).name);
+        if (d.leftOut.empty())
+            out += fmt::format("  {:.2f}  {} (spread {:.2f}, {} distinct, {:.0f}% missing)\n", d.score, name, d.spread, d.distinct, 100.0 * d.missingShare);
+        else out += fmt::format("     -  {}: left out, {}\n", name, d.leftOut);
+    }
+    for (const std::string& line : s.passedOver) out += fmt::format("     -  {}\n", shownText(line, 200));
+    out += "features, strongest first:\n";
+    std::string flags;
+    for (const FeatureProposal& p : s.proposals) {
+        const std::string dim = shorten(t.column(p.column).name);
+        out += fmt::format("  {} <- {}: {}\n", featuresOf(p), dim, p.reason);
+        for (Feature f : p.features) flags += fmt::format(" --map \"{}={}\"", featureName(f), t.column(p.column).name);
+    }
+    if (s.proposals.empty()) out += "  none (no column suits a feature)\n";
+    else out += fmt::format("to draw it: volumetrics render --glyph {}{}\n", type.name(), shownText(flags, 2000));
+    return out;
+}
+
+std::string suggestionJson(const Table& t, const GlyphType& type) {
+    const MappingSuggestion s = suggestMapping(type, t);
+    nlohmann::ordered_json j;
+    j["glyph"] = std::string(type.name());
+    nlohmann::ordered_json dims = nlohmann::ordered_json::array();
+    for (const DimensionRank& d : s.dimensions) {
+        nlohmann::ordered_json e = {{"name", t.column(d.column).name}, {"kind", std::string(kindName(t.column(d.column).kind))},
+                                    {"score", d.score}, {"spread", d.spread}, {"distinct", d.distinct}, {"missing_share", d.missingShare}};
+        if (!d.leftOut.empty()) e["left_out"] = d.leftOut;
+        dims.push_back(std::move(e));
+    }
+    j["dimensions"] = std::move(dims);
+    j["passed_over"] = s.passedOver;
+    nlohmann::ordered_json features = nlohmann::ordered_json::array();
+    nlohmann::ordered_json map = nlohmann::ordered_json::array();
+    for (const FeatureProposal& p : s.proposals) {
+        for (Feature f : p.features) {
+            features.push_back({{"feature", std::string(featureName(f))}, {"dimension", t.column(p.column).name}, {"reason", p.reason}});
+            map.push_back(fmt::format("{}={}", featureName(f), t.column(p.column).name));
+        }
+    }
+    j["features"] = std::move(features);
+    j["map"] = std::move(map);
+    return j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
+}
 
 }  // namespace vol::cli

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "vol/data/table.h"
+#include "vol/glyphs/glyph_type.h"
 
 namespace vol::cli {
 
@@ -12,5 +13,9 @@ std::string describeRange(const Column& c);
 std::string describeCategories(const Column& c);
 /// What info prints: source, rows, columns, the table of columns and the default mapping.
 std::string infoText(const Table& t);
+/// `info --suggest`: the dimensions ranked, the features by strength with the dimension each is given and
+/// why (mapping/suggest.h), and the --map flags that draw it; as JSON for --json.
+std::string suggestionText(const Table& t, const GlyphType& type);
+std::string suggestionJson(const Table& t, const GlyphType& type);
 
 }  // namespace vol::cli

@@ -1,5 +1,7 @@
 #include "app.h"
 
+#include "vol/mapping/suggest.h"
+
 #include <fmt/format.h>
 #include <imgui.h>
 
@@ -170,6 +172,23 @@ void App::setGlyphType(const GlyphType& type) {
 void App::setMapping(Mapping m) {
     history_.edit().mapping = std::move(m);
     editChanged();
+}
+
+void App::suggestMapping() {
+    const MappingSuggestion s = vol::suggestMapping(mapping().type(), table_);
+    suggestedReasons_.clear();
+    for (const FeatureProposal& p : s.proposals) {
+        std::string features;
+        for (Feature f : p.features) features += (features.empty() ? "" : ", ") + std::string(featureName(f));
+        suggestedReasons_.push_back(features + " <- " + table_.column(p.column).name + ": " + p.reason);
+    }
+    for (const std::string& line : s.passedOver) suggestedReasons_.push_back("passed over: " + line);
+    suggested_ = s.mapping;
+    setMapping(s.mapping);
+}
+
+std::vector<std::string> App::suggestionReasons() const {
+    return suggested_ && *suggested_ == mapping() ? suggestedReasons_ : std::vector<std::string>{};
 }
 
 void App::setSettings(const Settings& s) {

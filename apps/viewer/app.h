@@ -145,6 +145,11 @@ public:
     /// user last left them on this type (its default mapping the first time).
     void setGlyphType(const GlyphType& type);
     void setMapping(Mapping m);
+    /// Applies the suggested mapping for the glyph type (mapping/suggest.h: the strongest features for the
+    /// most telling dimensions), as the mapping panel's Suggest button does.
+    void suggestMapping();
+    /// Its lines of reasons, while the mapping is the one suggested; empty otherwise.
+    std::vector<std::string> suggestionReasons() const;
     /// Edits the panel settings (applied at once while live remap is on).
     void setSettings(const Settings& s);
     void undo();
@@ -257,7 +262,9 @@ private:
     Table table_;
     Scene scene_;
     Settings applied_;         // what the 3D view draws
-    SettingsHistory history_;  // what the panels edit, and its undo history
+    SettingsHistory history_;
+    std::optional<Mapping> suggested_;           // the last suggestion applied
+    std::vector<std::string> suggestedReasons_;  // and its reasons  // what the panels edit, and its undo history
     std::map<const GlyphType*, Mapping> typeMappings_;  // per glyph type, its mapping when the user left it
     Camera camera_;
     bool async_ = false;  // the view built, the data read and the turned preview drawn off the GUI thread

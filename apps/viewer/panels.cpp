@@ -177,6 +177,13 @@ void MappingPanel::drawGlyphTypes(App& app, WidgetMap& widgets) {
     ImGui::NewLine();
     if (ImGui::Button("Default mapping")) app.setMapping(defaultMapping(app.mapping().type(), app.table()));
     widgets.remember("button:default-mapping");
+    ImGui::SameLine();
+    if (ImGui::Button("Suggest")) app.suggestMapping();
+    widgets.remember("button:suggest");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("the strongest features (position > colour > size > shape > texture) for the most telling dimensions "
+                          "(spread, distinct values, missing share; near-duplicates passed over)");
+    for (const std::string& line : app.suggestionReasons()) ImGui::TextWrapped("%s", line.c_str());
 }
 
 // ---- selection and preview, legend ----

@@ -26,7 +26,7 @@ add_library(vol_glyphs STATIC glyphs/feature.cpp glyphs/palette.cpp glyphs/glyph
                               glyphs/implicit_shape.cpp glyphs/file_glyph.cpp glyphs/glyph_file.cpp)
 target_link_libraries(vol_glyphs PUBLIC vol_volume TBB::tbb PRIVATE nlohmann_json::nlohmann_json vol_warnings)
 
-add_library(vol_mapping STATIC mapping/mapping.cpp mapping/glyph_instance.cpp mapping/instances.cpp)
+add_library(vol_mapping STATIC mapping/mapping.cpp mapping/suggest.cpp mapping/glyph_instance.cpp mapping/instances.cpp)
 target_link_libraries(vol_mapping PUBLIC vol_data vol_glyphs PRIVATE nlohmann_json::nlohmann_json vol_warnings)
 
 add_library(vol_io STATIC io/png.cpp io/head_tracking.cpp)

@@ -137,3 +137,33 @@ TEST_F(TypesCli, PickShowsTheValueOfAKindOverriddenColumnAsWritten) {
     EXPECT_EQ(pickCode({}), 7.0);
     EXPECT_EQ(pickCode({"--kind", "code=nominal"}), "007");
 }
+
+// info --suggest: the proposal with a line of reasons per feature and the flags that draw it; --json the
+// same as JSON; --json or --glyph without --suggest, or an unknown glyph, is refused.
+TEST_F(TypesCli, InfoSuggestsAMappingWithReasons) {
+    std::string text = "id,when,a,twice_a,b,c,group\n";
+    for (int i = 1; i <= 30; ++i)
+        text += std::to_string(i) + ",2001-01-" + std::to_string(10 + i % 18) + "," + std::to_string((i * 37 % 31) / 2.0) + "," +
+                std::to_string(2 * (i * 37 % 31) + 1) + "," + std::to_string(i * 13 % 17) + "," + std::to_string(i % 7 + i % 5) + "," +
+                (i % 2 ? "g" : "h") + "\n";
+    const std::string csv = write("s.csv", text);
+    const CliResult r = runCli({"info", csv, "--suggest"});
+    ASSERT_EQ(r.exitCode, 0) << r.describe();
+    EXPECT_THAT(r.out, HasSubstr("id: left out, an identifier"));
+    EXPECT_THAT(r.out, HasSubstr("a near-duplicate of"));
+    EXPECT_THAT(r.out, HasSubstr("sand_colour1, head_colour1 <- group: colour"));
+    EXPECT_THAT(r.out, HasSubstr("to draw it: volumetrics render --glyph hourglass --map \"x="));
+    const CliResult j = runCli({"info", csv, "--suggest", "--json", "--glyph", "cross"});
+    ASSERT_EQ(j.exitCode, 0) << j.describe();
+    const nlohmann::json doc = nlohmann::json::parse(j.out);
+    EXPECT_EQ(doc["glyph"], "cross");
+    ASSERT_GE(doc["features"].size(), 5u);
+    EXPECT_EQ(doc["features"][0]["feature"], "x");
+    for (const auto& f : doc["features"]) {
+        EXPECT_NE(f["dimension"], "id");
+        if (f["feature"] == "shape") EXPECT_NE(f["dimension"], "when");
+        EXPECT_FALSE(f["reason"].get<std::string>().empty());
+    }
+    expectFlagError(runCli({"info", csv, "--json"}), "info --json: only with --suggest");
+    expectFlagError(runCli({"info", csv, "--suggest", "--glyph", "teapot"}), "unknown glyph type");
+}

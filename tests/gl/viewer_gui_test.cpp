@@ -24,6 +24,7 @@
 #include <sqlite3.h>
 
 #include "support/temp_dir.h"
+#include "vol/mapping/suggest.h"
 #include "vol/audio/spatial.h"
 #include "vol/base/error.h"
 #include "vol/data/filter.h"
@@ -471,6 +472,23 @@ TEST_F(ViewerGui, PreviewZoomsAndPansWithTheMouse) {
     EXPECT_LT(changedPercent(before, app.previewImage()), 0.5);
     // A wheel over a widget that is not there is a failed check.
     EXPECT_EQ(run("wheel 1 nothing-here\n"), 1);
+}
+
+// The mapping panel's Suggest button applies the suggested mapping (mapping/suggest.h) through the live
+// remap path, the view shows it, and the panel gives its reasons while the mapping is the one suggested.
+TEST_F(ViewerGui, SuggestButtonAppliesTheSuggestedMapping) {
+    App& app = viewer_->app();
+    const MappingSuggestion s = suggestMapping(app.mapping().type(), app.table());
+    ASSERT_NE(s.mapping, app.mapping());  // 2sphere opens on the seed's table H.1, not on the suggestion
+    auto dim = [&](Feature f) { return app.table().column(s.mapping.binding(f).column).name; };
+    EXPECT_EQ(run("mark\nclick button:suggest\nwait-hd\nexpect-view-changed\n"
+                  "expect-mapping x " + dim(Feature::X) + "\nexpect-applied x " + dim(Feature::X) + "\n"
+                  "expect-applied sand_colour1 " + dim(Feature::SandColour1) + "\nexpect-applied shape " + dim(Feature::Shape) + "\n"),
+              0);
+    EXPECT_EQ(app.mapping(), s.mapping);
+    EXPECT_EQ(app.suggestionReasons().size(), s.proposals.size() + s.passedOver.size());
+    EXPECT_EQ(run("rightclick feature:x\nwait 2\n"), 0);  // changed since: its reasons no longer shown
+    EXPECT_TRUE(app.suggestionReasons().empty());
 }
 
 // Box selection: B, then a left drag selects the records whose glyph centres fall in the box (hidden

@@ -108,9 +108,9 @@ Mapping defaultMapping(const GlyphType& type, const Table& table) {
     for (std::size_t c = 0; c < table.columnCount(); ++c) {
         const Column& col = table.column(c);
         missing[c] = col.missingCount();
-        if (missing[c] >= col.size() || looksLikeIdentifier(col)) continue;
+        if (!usableDimension(col)) continue;
         if (col.kind != ColumnKind::Nominal) numeric.push_back(c);
-        else if (!groups && col.categories.size() >= 2 && col.categories.size() <= kDefaultColourCategories) groups = c;
+        else if (!groups && colourGroups(col)) groups = c;
     }
     const auto rank = [&](std::size_t c) {
         const bool few = static_cast<double>(missing[c]) <= kFewMissing * static_cast<double>(table.rows());
@@ -121,7 +121,7 @@ Mapping defaultMapping(const GlyphType& type, const Table& table) {
     for (std::size_t n = 0; n < numeric.size() && n < 3; ++n) bindIf(order[n], numeric[n]);
     // shape: the next column that is not a date (a morph read off a date says little)
     for (std::size_t n = 3; n < numeric.size(); ++n)
-        if (table.column(numeric[n]).kind != ColumnKind::Time) {
+        if (fitsShape(table.column(numeric[n]))) {
             bindIf(Feature::Shape, numeric[n]);
             break;
         }
@@ -131,6 +131,14 @@ Mapping defaultMapping(const GlyphType& type, const Table& table) {
         bindIf(Feature::HeadColour1, groups);
     }
     return m;
+}
+
+bool usableDimension(const Column& column) { return column.missingCount() < column.size() && !looksLikeIdentifier(column); }
+
+bool fitsShape(const Column& column) { return usableDimension(column) && column.kind != ColumnKind::Time; }
+
+bool colourGroups(const Column& column) {
+    return column.kind == ColumnKind::Nominal && column.categories.size() >= 2 && column.categories.size() <= kDefaultColourCategories;
 }
 
 bool looksLikeIdentifier(const Column& column) {

@@ -54,6 +54,15 @@ inline constexpr double kFewMissing = 0.05;
 inline constexpr std::size_t kDefaultColourCategories = 12;
 Mapping defaultMapping(const GlyphType& type, const Table& table);
 
+// The rules of the default mapping that keep a column off a feature, shared with the suggestion
+// (mapping/suggest.h), so that both keep them alike:
+/// A column any feature may take: it has values and does not look like an identifier.
+bool usableDimension(const Column& column);
+/// A usable column that may drive shape: not a time column (a morph read off a date says little).
+bool fitsShape(const Column& column);
+/// A nominal column whose groups a colour reads apart: 2 to kDefaultColourCategories categories.
+bool colourGroups(const Column& column);
+
 /// A column that names records rather than measuring them: text with a different value in every
 /// record, or at least kIdentifierRun whole numbers that are every value of a run (1, 2, ..., N in any
 /// order), each once.
