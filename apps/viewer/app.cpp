@@ -1,6 +1,8 @@
 #include "app.h"
 #include "remote_link.h"
 
+#include "vol/mapping/suggest.h"
+
 #include <fmt/format.h>
 #include <imgui.h>
 
@@ -39,7 +41,7 @@ std::vector<std::string> helpLines() {
             "wheel: dolly (zoom)",
             "click a glyph: pick it (its record, its tone)",
             "pointer over a glyph: its tone (sound feature mapped); resting there, its record's values",
-            "drag the preview: turn its glyph (right-click: face the view again)",
+            "drag the preview: turn its glyph (wheel: zoom; right or Shift drag: move; right-click: face the view again)",
             "W A S D Q E: fly (sonar: the tones of the nearest glyphs)",
             "arrows: orbit",
             "R: reslice HD",
@@ -201,6 +203,23 @@ void App::setGlyphType(const GlyphType& type) {
 void App::setMapping(Mapping m) {
     history_.edit().mapping = std::move(m);
     editChanged();
+}
+
+void App::suggestMapping() {
+    const MappingSuggestion s = vol::suggestMapping(mapping().type(), table_);
+    suggestedReasons_.clear();
+    for (const FeatureProposal& p : s.proposals) {
+        std::string features;
+        for (Feature f : p.features) features += (features.empty() ? "" : ", ") + std::string(featureName(f));
+        suggestedReasons_.push_back(features + " <- " + table_.column(p.column).name + ": " + p.reason);
+    }
+    for (const std::string& line : s.passedOver) suggestedReasons_.push_back("passed over: " + line);
+    suggested_ = s.mapping;
+    setMapping(s.mapping);
+}
+
+std::vector<std::string> App::suggestionReasons() const {
+    return suggested_ && *suggested_ == mapping() ? suggestedReasons_ : std::vector<std::string>{};
 }
 
 void App::setSettings(const Settings& s) {

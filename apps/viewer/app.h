@@ -94,6 +94,9 @@ public:
     RgbaImage previewImage() const { return preview_.image(); }
     float previewAzimuth() const { return preview_.azimuth(); }
     float previewElevation() const { return preview_.elevation(); }
+    float previewZoom() const { return preview_.zoom(); }
+    float previewPanX() const { return preview_.panX(); }
+    float previewPanY() const { return preview_.panY(); }
     /// Turns the preview's glyph by these degrees (dragging the preview; a right-click turns it back).
     void turnPreview(float azimuth, float elevation) { preview_.turn(azimuth, elevation, camera_.elevation); }
     /// The preview turned by the mouse being drawn off the GUI thread (the CPU renderer, in a window).
@@ -152,6 +155,11 @@ public:
     /// user last left them on this type (its default mapping the first time).
     void setGlyphType(const GlyphType& type);
     void setMapping(Mapping m);
+    /// Applies the suggested mapping for the glyph type (mapping/suggest.h: the strongest features for the
+    /// most telling dimensions), as the mapping panel's Suggest button does.
+    void suggestMapping();
+    /// Its lines of reasons, while the mapping is the one suggested; empty otherwise.
+    std::vector<std::string> suggestionReasons() const;
     /// Edits the panel settings (applied at once while live remap is on).
     void setSettings(const Settings& s);
     void undo();
@@ -277,7 +285,9 @@ private:
     Table table_;
     Scene scene_;
     Settings applied_;         // what the 3D view draws
-    SettingsHistory history_;  // what the panels edit, and its undo history
+    SettingsHistory history_;
+    std::optional<Mapping> suggested_;           // the last suggestion applied
+    std::vector<std::string> suggestedReasons_;  // and its reasons  // what the panels edit, and its undo history
     std::map<const GlyphType*, Mapping> typeMappings_;  // per glyph type, its mapping when the user left it
     Camera camera_;
     Camera previousCamera_;  // as the last frame left it: a change between frames (a script, a peer) moves the view too

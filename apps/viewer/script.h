@@ -10,11 +10,11 @@
 //   click-view X Y               a left click at pixel (X, Y) of the 3D view
 //   click-glyph I                a left click on the projected centre of glyph I (scene order)
 //   drag-view X0 Y0 X1 Y1 [left|right]  a drag in the view (left orbits, right pans), over 10 frames
-//   drag ID DX DY [FX FY]        a left drag from the centre of a widget (e.g. preview), or from (FX, FY) off
-//                                its centre, by (DX, DY), over 10 frames
+//   drag ID DX DY [left|right|shift] [FX FY]  a drag from the centre of a widget (e.g. preview), or from
+//                                (FX, FY) off its centre, by (DX, DY), over 10 frames (shift: left with Shift)
 //   drag-path X0 Y0 X1 Y1 X2 Y2 ...  a left drag in the view through the points (3 frames a segment; a lasso)
 //   hover-glyph I                the pointer onto the projected centre of glyph I (no click)
-//   wheel N                      the mouse wheel over the view, N notches
+//   wheel N [ID]                 the mouse wheel over the view (or over widget ID, e.g. preview), N notches
 //   key NAME [FRAMES]            a key (R, N, P, V, H, W, A, S, D, Q, E, Y, Z, F1, Left, Right, Up, Down, Home, F12)
 //                                held; Ctrl+NAME with Ctrl held (Ctrl+Z undo, Ctrl+Y redo)
 //   camera AZ EL ZOOM            set the camera
@@ -83,6 +83,7 @@ private:
     float wheel_ = 0;
     std::vector<int> keys_;
     bool ctrl_ = false;
+    bool shift_ = false;  // Shift held (a drag with "shift")
     RgbaImage marked_;
     RgbaImage lastWindow_;
     bool statsStarted_ = false;

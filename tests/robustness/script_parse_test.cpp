@@ -86,7 +86,7 @@ TEST(ScriptParse, EveryBadNumberNamesTheLineCommandAndArgument) {
         {"drag-path 1 2 3 4 5 6 7", "drag-path takes X Y pairs, got 7 numbers"},
         {"drag-path 1 2 3 4 5 6 7 nan", "drag-path: Y3: expected a finite number in [0, 16384]"},
         {"drag-path 1 2 3 4 5 -6", "drag-path: Y2:"},
-        {"drag preview 1 2 nan 0", "drag: FROMX:"},
+        {"drag preview 1 2 left nan 0", "drag: FROMX:"},
         {"type", "type takes 1 or more argument(s), got 0"},
         {"frobnicate 1", "t.script:2: unknown command \"frobnicate\""},
     };

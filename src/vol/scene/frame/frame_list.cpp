@@ -279,6 +279,7 @@ void buildFrameList(FrameList& f, const Scene& scene, const Camera& cam, GlyphRe
     f.impostors.clear();
     f.clip = o.clip;
     f.glyphRight = std::clamp(o.glyphRight ? *o.glyphRight : glyphAreaRight(scene, width, height), 0, std::max(0, width));
+    f.backdrop = backdropOf(scene.prefs);
     f.lines.clear();
     f.sprites.clear();
     f.layout.clear();

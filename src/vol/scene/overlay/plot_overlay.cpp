@@ -11,6 +11,7 @@
 
 #include "vol/base/text.h"
 #include "vol/mapping/mapping.h"
+#include "vol/scene/overlay/backdrop.h"
 #include "vol/scene/overlay/guides.h"
 #include "vol/scene/overlay/legend_samples.h"
 #include "vol/scene/overlay/plot_axes.h"
@@ -26,6 +27,10 @@ namespace {
 namespace sh = vol::shading;
 
 using namespace vol::plot;
+
+// The overlay's text colours on the scene's background (scene/overlay/backdrop.h).
+Rgba textInk(const Scene& scene) { return overlayInk(scene.prefs.background).text; }
+Rgba dimInk(const Scene& scene) { return overlayInk(scene.prefs.background).dimText; }
 
 // ---- legend ----
 
@@ -146,8 +151,8 @@ void drawRamp(SpriteLayer& L, const Font& font, const Metrics& m, const PlotGuid
             const Box b = boxAt({cx, static_cast<float>(ty + 3) + 0.5f * static_cast<float>(label.height)}, label);
             if (std::any_of(kept.begin(), kept.end(), [&](const Box& k) { return k.overlaps(b, 0.4f * static_cast<float>(m.text)); })) continue;
             kept.push_back(b);
-            L.addRect(static_cast<int>(std::lround(tx)), ty, 1, 3, kText);
-            drawText(L, font, label.text, m.text, static_cast<int>(b.x0), static_cast<int>(b.y0), kDimText);
+            L.addRect(static_cast<int>(std::lround(tx)), ty, 1, 3, textInk(scene));
+            drawText(L, font, label.text, m.text, static_cast<int>(b.x0), static_cast<int>(b.y0), dimInk(scene));
             pe.ticks.push_back({t.value, t.label, {tx, static_cast<float>(y) + 0.5f * static_cast<float>(bar)}, {cx, 0.5f * (b.y0 + b.y1)}});
         }
         std::sort(pe.ticks.begin(), pe.ticks.end(), [](const PlacedTick& a, const PlacedTick& b) { return a.px.x < b.px.x; });
@@ -157,7 +162,7 @@ void drawRamp(SpriteLayer& L, const Font& font, const Metrics& m, const PlotGuid
             // the rows' meaning, in as many lines as the legend's width needs
             std::string line;
             auto flush = [&] {
-                drawText(L, font, fitText(font, line, m.text, legendW), m.text, x0, y, kDimText);
+                drawText(L, font, fitText(font, line, m.text, legendW), m.text, x0, y, dimInk(scene));
                 y += m.line;
                 line.clear();
             };
@@ -192,14 +197,14 @@ void drawSwatches(SpriteLayer& L, const Font& font, const Metrics& m, const Plot
             const Rgb c = legend::rampColour(g, *scene.type, cs, e.feature, t.position);
             L.addRect(sx, sy + (m.line - s) / 2, s, s, {c.r, c.g, c.b, 1.0f});
             const std::string name = fitText(font, t.label, m.text, columnW - s - 4);
-            drawText(L, font, name, m.text, sx + s + 4, sy, kDimText);
+            drawText(L, font, name, m.text, sx + s + 4, sy, dimInk(scene));
             pe.ticks.push_back({t.value, t.label, {static_cast<float>(sx) + 0.5f * s, static_cast<float>(sy) + 0.5f * m.line},
                                 {static_cast<float>(sx + s + 4) + 0.5f * font.width(name, m.text), static_cast<float>(sy) + 0.5f * m.line}});
         }
         if (cut) {
             pe.hiddenCategories = e.ticks.size() - static_cast<std::size_t>(listed);
             const auto [sx, sy] = slot(listed);
-            drawText(L, font, fitText(font, fmt::format("\u2026 {} more", pe.hiddenCategories), m.text, columnW), m.text, sx, sy, kDimText);
+            drawText(L, font, fitText(font, fmt::format("\u2026 {} more", pe.hiddenCategories), m.text, columnW), m.text, sx, sy, dimInk(scene));
         }
         y += rows * m.line;
 }
@@ -226,7 +231,7 @@ void drawLegend(FrameList& f, const Scene& scene, GlyphResources& res, const Plo
         const int needed = e.legend == LegendKind::Samples ? 3 * m.line + 3 * m.text : mixedWith ? 5 * m.line : 3 * m.line;
         if (y + needed > bottom) break;  // no room: the rest is counted below
         ++shown;
-        drawText(L, font, fitText(font, pe.title, m.text, legendW), m.text, x0, y, kText);
+        drawText(L, font, fitText(font, pe.title, m.text, legendW), m.text, x0, y, textInk(scene));
         y += m.line + 2;
         switch (e.legend) {
             case LegendKind::Ramp: {
@@ -256,7 +261,7 @@ void drawLegend(FrameList& f, const Scene& scene, GlyphResources& res, const Plo
                     const std::string label = fitText(font, text, m.text, std::max(1, right - left));
                     const int lw = font.width(label, m.text);
                     const int lx = std::clamp(centre - lw / 2, left, std::max(left, right - lw));
-                    drawText(L, font, label, m.text, lx, y + box + 1, kDimText);
+                    drawText(L, font, label, m.text, lx, y + box + 1, dimInk(scene));
                     pe.ticks.push_back({t.value, t.label, {static_cast<float>(bx) + 0.5f * box, static_cast<float>(y) + 0.5f * box},
                                         {static_cast<float>(lx) + 0.5f * lw, static_cast<float>(y + box + 1) + 0.5f * m.line}, lw});
                 }
@@ -267,7 +272,7 @@ void drawLegend(FrameList& f, const Scene& scene, GlyphResources& res, const Plo
                 for (std::size_t i = 0; i < e.ticks.size(); ++i) {
                     const std::string s = fitText(font, e.feature == Feature::Vibration ? fmt::format("{}: {:.2g} cycles/s", e.ticks[i].label, e.ticks[i].position * kVibrationHz)
                                                                    : fmt::format("{} pitch: {}", i == 0 ? "low" : "high", e.ticks[i].label), m.text, legendW);
-                    drawText(L, font, s, m.text, x0, y, kDimText);
+                    drawText(L, font, s, m.text, x0, y, dimInk(scene));
                     pe.ticks.push_back({e.ticks[i].value, e.ticks[i].label, {static_cast<float>(x0), static_cast<float>(y) + 0.5f * m.line},
                                         {static_cast<float>(x0) + 0.5f * font.width(s, m.text), static_cast<float>(y) + 0.5f * m.line}});
                     y += m.line;
@@ -281,7 +286,7 @@ void drawLegend(FrameList& f, const Scene& scene, GlyphResources& res, const Plo
     }
     if (shown < g.legend.size()) {
         drawText(L, font, fitText(font, fmt::format("\u2026 {} more legend entries (taller image)", g.legend.size() - shown), m.text, legendW), m.text, x0,
-                 std::min(y, bottom - m.line), kDimText);
+                 std::min(y, bottom - m.line), dimInk(scene));
         y += m.line;
     }
     // The marks' meanings.
@@ -297,7 +302,7 @@ void drawLegend(FrameList& f, const Scene& scene, GlyphResources& res, const Plo
         pe.dimension = text;
         pe.x = x0, pe.y = y, pe.width = legendW;
         for (const std::string& s : wrapText(font, text, m.text, legendW - side - 4, lines)) {
-            drawText(L, font, s, m.text, x0 + side + 4, y, kDimText);
+            drawText(L, font, s, m.text, x0 + side + 4, y, dimInk(scene));
             pe.title += (pe.title.empty() ? "" : " ") + s;
             y += m.line;
         }
@@ -372,7 +377,7 @@ void drawLabels(FrameList& f, const Scene& scene, const Font& font, const Metric
         if (!placed) continue;
         const Box b = *placed;
         kept.push_back(b);
-        drawText(f.sprites, font, t.text, m.text, static_cast<int>(b.x0), static_cast<int>(b.y0), kText);
+        drawText(f.sprites, font, t.text, m.text, static_cast<int>(b.x0), static_cast<int>(b.y0), textInk(scene));
         f.layout.labels.push_back({c.glyph, t.text, {0.5f * (b.x0 + b.x1), 0.5f * (b.y0 + b.y1)}});
     }
     f.layout.labelsLeftOut = labelled - f.layout.labels.size();
@@ -413,7 +418,9 @@ int glyphAreaRight(const Scene& scene, int width, int height) {
     return lw > 0 && right >= width / 2 ? right : width;
 }
 
-void buildOverlay(FrameList& f, const Scene& scene, GlyphResources& res) {
+namespace {
+
+void drawOverlay(FrameList& f, const Scene& scene, GlyphResources& res) {
     f.lines.clear();
     f.sprites.clear();
     f.layout.clear();
@@ -442,11 +449,11 @@ void buildOverlay(FrameList& f, const Scene& scene, GlyphResources& res) {
             pa.titlePx = a.titleCentre;
             for (std::size_t i = 0; i < a.ticks.size(); ++i) {
                 const Box b = boxAt(a.centre[i], a.labels[i]);
-                drawText(f.sprites, font, a.labels[i].text, m.text, static_cast<int>(b.x0), static_cast<int>(b.y0), std::isnan(a.ticks[i].value) ? kDimText : kText);
+                drawText(f.sprites, font, a.labels[i].text, m.text, static_cast<int>(b.x0), static_cast<int>(b.y0), std::isnan(a.ticks[i].value) ? dimInk(scene) : textInk(scene));
                 pa.ticks.push_back({a.ticks[i].value, a.ticks[i].label, a.anchor[i], a.centre[i]});
             }
             const Box t = boxAt(a.titleCentre, a.title);
-            drawText(f.sprites, font, a.title.text, m.text, static_cast<int>(t.x0), static_cast<int>(t.y0), kText);
+            drawText(f.sprites, font, a.title.text, m.text, static_cast<int>(t.x0), static_cast<int>(t.y0), textInk(scene));
             f.layout.axesPlaced.push_back(std::move(pa));
         }
     }
@@ -457,12 +464,23 @@ void buildOverlay(FrameList& f, const Scene& scene, GlyphResources& res) {
         f.layout.notes = notes(g, font, m, W, lw);
         int y = H - m.pad - static_cast<int>(f.layout.notes.size()) * m.line;
         for (const std::string& line : f.layout.notes) {
-            drawText(f.sprites, font, line, m.text, m.pad, y, kDimText);
+            drawText(f.sprites, font, line, m.text, m.pad, y, dimInk(scene));
             y += m.line;
         }
     }
     if (!g.labels.empty()) drawLabels(f, scene, font, m);
     f.sprites.finish();
+}
+
+}  // namespace
+
+void buildOverlay(FrameList& f, const Scene& scene, GlyphResources& res) {
+    drawOverlay(f, scene, res);
+    // The grid and axis lines, drawn in white by default, in the background's ink.
+    const glm::vec3 ink = overlayInk(scene.prefs.background).line;
+    if (ink != glm::vec3(1.0f))
+        for (LineSegment& l : f.lines)
+            if (!l.over && l.colour == glm::vec3(1.0f)) l.colour = ink;
 }
 
 Camera frameCamera(const Camera& camera, const Scene& scene, int W, int H) {
