@@ -156,6 +156,15 @@ void App::rebuildInstances() {
     describeSelection();
 }
 
+void App::rehighlight() {
+    PlotOptions plot{.highlight = options_.highlight.size() == table_.rows() ? std::span<const std::uint8_t>(options_.highlight) : std::span<const std::uint8_t>(),
+                     .highlightText = options_.highlightText,
+                     .labelColumn = options_.label.empty() ? std::nullopt : table_.find(options_.label)};
+    if (!rehighlightPlotScene(scene_, table_, plot)) return rebuildInstances();
+    markSceneChanged();
+    describeSelection();
+}
+
 void App::showStep(std::size_t k) {
     if (player_.show(k, time_)) rebuildInstances();
 }

@@ -253,6 +253,7 @@ private:
     void loadTable();
     void moveGlyphs();  // the vibrating glyphs to where they are at this frame's time
     void rebuildInstances();
+    void rehighlight();  // the highlight alone changed: marks and legend made again, the glyphs kept (else rebuildInstances)
     void markSceneChanged();
     void handleKeys(float dt);
     void handleViewMouse(const Rect& view);

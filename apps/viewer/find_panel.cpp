@@ -337,7 +337,7 @@ void App::clearBrushes() {
 
 void App::find(const std::string& expression) {
     if (!filter_.find(table_, expression, options_)) return;
-    rebuildInstances();
+    rehighlight();
     flyToHighlighted();
 }
 
@@ -362,7 +362,7 @@ std::size_t App::selectRecords(std::span<const std::size_t> records, SelectMode 
     for (std::size_t r : records)
         if (r < chosen.size()) chosen[r] = mode == SelectMode::Remove ? 0 : 1;
     filter_.select(std::move(chosen), kBoxSelection, options_);
-    rebuildInstances();
+    rehighlight();
     return filter_.found();
 }
 
@@ -393,7 +393,7 @@ std::string App::selectionText() const {
 }
 
 void App::clearFind() {
-    if (filter_.clearFind(options_)) rebuildInstances();
+    if (filter_.clearFind(options_)) rehighlight();
 }
 
 void App::flyToHighlighted() {

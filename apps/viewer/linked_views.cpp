@@ -43,6 +43,9 @@ void LinkedViews::setTable(const Table& table) {
     std::vector<std::size_t> numbers;
     for (std::size_t c = 0; c < table.columnCount(); ++c)
         if (numeric(table.column(c))) numbers.push_back(c);
+    titles_.clear();
+    for (std::size_t c = 0; c < table.columnCount(); ++c) titles_.push_back(axisTitle(table.column(c)));  // a range is a pass over the column
+    counts_.clear(), countedDrawn_.clear(), countedSelected_.clear();
     x_ = numbers.size() > 0 ? numbers[0] : 0;
     y_ = numbers.size() > 1 ? numbers[1] : std::min<std::size_t>(1, table.columnCount() - 1);
 }
@@ -77,6 +80,13 @@ std::vector<std::size_t> LinkedViews::inBar(const Table& table, std::size_t colu
     return rows;
 }
 
+// (counts_ is dropped in draw() when the selection or what the 3D view draws changes)
+const LinkedViews::Counts& LinkedViews::counts(std::array<std::size_t, 4> key, const std::function<void(Counts&)>& make) {
+    auto [it, fresh] = counts_.try_emplace(key);
+    if (fresh) make(it->second);
+    return it->second;
+}
+
 void LinkedViews::draw(App& app, WidgetMap& widgets) {
     const Table& table = app.table();
     if (table.columnCount() == 0 || values_.size() != table.columnCount()) return;
@@ -86,9 +96,15 @@ void LinkedViews::draw(App& app, WidgetMap& widgets) {
     drawn_.assign(table.rows(), 0);
     for (const GlyphInstance& g : app.scene().glyphs)
         if (g.record < drawn_.size()) drawn_[g.record] = 1;
-    std::size_t count = 0, drawnCount = 0;
-    for (std::size_t r = 0; r < drawn_.size(); ++r) drawnCount += drawn_[r], count += !selected.empty() && selected[r] && drawn_[r];
-    ImGui::Text("%zu of %zu records selected", count, drawnCount);
+    if (drawn_ != countedDrawn_ || !std::equal(selected.begin(), selected.end(), countedSelected_.begin(), countedSelected_.end())) {
+        counts_.clear();
+        countedDrawn_ = drawn_;
+        countedSelected_.assign(selected.begin(), selected.end());
+        selectedCount_ = drawnCount_ = 0;
+        for (std::size_t r = 0; r < drawn_.size(); ++r)
+            drawnCount_ += drawn_[r], selectedCount_ += !selected.empty() && selected[r] && drawn_[r];
+    }
+    ImGui::Text("%zu of %zu records selected", selectedCount_, drawnCount_);
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
     ImGui::TextWrapped("drag a box in the scatter or click a bar; Shift adds, Ctrl removes");
     ImGui::PopStyleColor();
@@ -128,20 +144,23 @@ void LinkedViews::drawScatter(App& app, std::span<const std::uint8_t> selected, 
     // brightness grows with its count); a cell with a selected record is drawn selected, over the rest.
     constexpr float kCell = 2.0f;
     const int cols = std::max(1, static_cast<int>(w / kCell)), rows = std::max(1, static_cast<int>(h / kCell));
-    std::vector<std::uint32_t> all(static_cast<std::size_t>(cols) * rows, 0), chosen(all.size(), 0);
-    const std::vector<float>&xs = values_[x_], &ys = values_[y_];
-    std::size_t missing = 0;
-    for (std::size_t r = 0; r < xs.size(); ++r) {
-        if (!drawn_[r]) continue;
-        if (!(xs[r] == xs[r]) || !(ys[r] == ys[r])) {
-            ++missing;
-            continue;
+    const Counts& bins = counts({x_, y_, static_cast<std::size_t>(cols), static_cast<std::size_t>(rows)}, [&](Counts& k) {
+        k.all.assign(static_cast<std::size_t>(cols) * rows, 0), k.chosen.assign(k.all.size(), 0);
+        const std::vector<float>&xs = values_[x_], &ys = values_[y_];
+        for (std::size_t r = 0; r < xs.size(); ++r) {
+            if (!drawn_[r]) continue;
+            if (!(xs[r] == xs[r]) || !(ys[r] == ys[r])) {
+                ++k.missing;
+                continue;
+            }
+            const int cx = std::min(cols - 1, static_cast<int>(xs[r] * cols)), cy = std::min(rows - 1, static_cast<int>((1.0f - ys[r]) * rows));
+            const std::size_t cell = static_cast<std::size_t>(cy) * cols + cx;
+            ++k.all[cell];
+            if (!selected.empty() && selected[r]) ++k.chosen[cell];
         }
-        const int cx = std::min(cols - 1, static_cast<int>(xs[r] * cols)), cy = std::min(rows - 1, static_cast<int>((1.0f - ys[r]) * rows));
-        const std::size_t k = static_cast<std::size_t>(cy) * cols + cx;
-        ++all[k];
-        if (!selected.empty() && selected[r]) ++chosen[k];
-    }
+    });
+    const std::vector<std::uint32_t>&all = bins.all, &chosen = bins.chosen;
+    const std::size_t missing = bins.missing;
     for (int pass = 0; pass < 2; ++pass)
         for (std::size_t k = 0; k < all.size(); ++k) {
             const bool sel = chosen[k] > 0;
@@ -151,7 +170,7 @@ void LinkedViews::drawScatter(App& app, std::span<const std::uint8_t> selected, 
             const float x = p0.x + static_cast<float>(k % cols) * kCell, y = p0.y + static_cast<float>(k / cols) * kCell;
             d->AddRectFilled(ImVec2(x, y), ImVec2(x + kCell, y + kCell), ImGui::ColorConvertFloat4ToU32(ImVec4(c.x, c.y, c.z, strength)));
         }
-    const std::string xTitle = "x: " + axisTitle(table.column(x_)), yTitle = "y: " + axisTitle(table.column(y_));
+    const std::string xTitle = "x: " + titles_[x_], yTitle = "y: " + titles_[y_];
     d->AddText(ImVec2(p1.x - ImGui::CalcTextSize(xTitle.c_str()).x - 4, p1.y - ImGui::GetFontSize() - 2), IM_COL32(200, 200, 200, 255), xTitle.c_str());
     d->AddText(ImVec2(p0.x + 4, p0.y + 2), IM_COL32(200, 200, 200, 255), yTitle.c_str());
     if (missing > 0) {
@@ -177,16 +196,19 @@ void LinkedViews::drawHistogram(App& app, std::size_t column, std::span<const st
     const Table& table = app.table();
     const Column& col = table.column(column);
     const int n = bars(table, column);
-    std::vector<std::size_t> all(static_cast<std::size_t>(n), 0), chosen(all.size(), 0);
-    for (std::size_t r = 0; r < col.size(); ++r) {
-        if (col.isMissing(r) || !drawn_[r]) continue;
-        const int b = barOf(col, column, r);
-        if (b < 0 || b >= n) continue;
-        ++all[static_cast<std::size_t>(b)];
-        if (!selected.empty() && selected[r]) ++chosen[static_cast<std::size_t>(b)];
-    }
+    const Counts& counted = counts({column, SIZE_MAX, static_cast<std::size_t>(n), 0}, [&](Counts& k) {
+        k.all.assign(static_cast<std::size_t>(n), 0), k.chosen.assign(k.all.size(), 0);
+        for (std::size_t r = 0; r < col.size(); ++r) {
+            if (col.isMissing(r) || !drawn_[r]) continue;
+            const int b = barOf(col, column, r);
+            if (b < 0 || b >= n) continue;
+            ++k.all[static_cast<std::size_t>(b)];
+            if (!selected.empty() && selected[r]) ++k.chosen[static_cast<std::size_t>(b)];
+        }
+    });
+    const std::vector<std::uint32_t>&all = counted.all, &chosen = counted.chosen;
     const std::size_t peak = std::max<std::size_t>(1, *std::max_element(all.begin(), all.end()));
-    ImGui::TextUnformatted(col.kind == ColumnKind::Nominal ? col.name.c_str() : axisTitle(col).c_str());
+    ImGui::TextUnformatted(col.kind == ColumnKind::Nominal ? col.name.c_str() : titles_[column].c_str());
     const float w = std::min(ImGui::GetContentRegionAvail().x, 440.0f), h = 44.0f;
     const ImVec2 p0 = ImGui::GetCursorScreenPos();
     ImGui::PushID(static_cast<int>(column));

@@ -6,6 +6,8 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
+#include <map>
 #include <span>
 #include <string>
 #include <vector>
@@ -49,6 +51,19 @@ private:
     int barOf(const Column& c, std::size_t column, std::size_t r) const;
 
     std::vector<std::uint8_t> drawn_;  // this frame's: per record, 1 where the 3D view draws it
+
+    // The views' counts, made again only when what the 3D view draws or the selection changes (at 10^5
+    // records, counting every frame took the GUI frame's time): per scatter (x, y, columns, rows) or
+    // histogram (column), the records per cell or bar, and those selected.
+    struct Counts {
+        std::vector<std::uint32_t> all, chosen;
+        std::size_t missing = 0;
+    };
+    const Counts& counts(std::array<std::size_t, 4> key, const std::function<void(Counts&)>& make);  // made once per key
+    std::map<std::array<std::size_t, 4>, Counts> counts_;
+    std::vector<std::uint8_t> countedDrawn_, countedSelected_;  // what counts_ was made from
+    std::size_t selectedCount_ = 0, drawnCount_ = 0;
+    std::vector<std::string> titles_;  // per column: axisTitle()
 
     std::vector<std::vector<float>> values_;  // per column, per record, on [0, 1]; NaN missing
     std::size_t x_ = 0, y_ = 1;

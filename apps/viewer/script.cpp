@@ -74,6 +74,7 @@ std::string ScriptPlayer::windowPath() const {
 
 void ScriptPlayer::beforeFrame(App& app, ImGuiIO& io) {
     wheel_ = 0;
+    shift_ = false;  // held only by a drag with "shift"
     if (!done()) {
         const Command& c = commands_[current_];
         const std::string& cmd = c.words[0];
@@ -151,7 +152,7 @@ void ScriptPlayer::beforeFrame(App& app, ImGuiIO& io) {
             // left (the default), right, or shift: the left button with Shift held
             const std::string how = c.words.size() > 4 ? c.words[4] : "left";
             const int button = how == "right" ? 1 : 0;
-            shift_ = how == "shift" && step_ >= 1 && step_ <= 11;
+            shift_ = how == "shift" && step_ >= 1 && step_ <= 12;  // through the release, where a selection takes it
             if (step_ == 0) {
                 const auto r = app.widget(c.words[1]);
                 if (!r) {

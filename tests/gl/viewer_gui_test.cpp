@@ -656,15 +656,22 @@ TEST_F(ViewerGui, LinkedViewsBrushTheOneSelection) {
     std::size_t highlighted = 0;
     for (std::uint8_t m : app.scene().marks) highlighted += (m & kMarkHighlighted) != 0;
     EXPECT_EQ(highlighted, got.size()) << "the 3D view shows the scatter's selection";
+    // a second box with Shift held adds its records: from 40% left, 30% down of the centre, [0.1, 0.4] x [0.2, 0.5]
+    EXPECT_EQ(run(fmt::format("drag linked:scatter {} {} shift {} {}\nwait 2\n", 0.3f * w, -0.3f * h, -0.4f * w, 0.3f * h)), 0);
+    const std::vector<std::size_t> second = linked.inScatterBox(0.1f, 0.2f, 0.4f, 0.5f), both = app.selectedRecords();
+    ASSERT_GT(second.size(), 5u);
+    EXPECT_TRUE(std::includes(both.begin(), both.end(), got.begin(), got.end())) << "Shift adds: the first box's records stay";
+    EXPECT_GE(both.size() + 4, got.size() + second.size());
+    EXPECT_LE(both.size(), got.size() + second.size() + 4);
     // a category's bar: exactly its records; Shift adds another's
     const std::size_t kind = *t.find("Kind");
     ASSERT_EQ(linked.bars(t, kind), static_cast<int>(t.column(kind).categories.size()));
-    const std::vector<std::size_t> first = linked.inBar(t, kind, 0), second = linked.inBar(t, kind, 1);
+    const std::vector<std::size_t> first = linked.inBar(t, kind, 0), other = linked.inBar(t, kind, 1);
     for (std::size_t r : first) EXPECT_EQ(t.column(kind).values[r], 0.0);
     app.selectRecords(first, App::SelectMode::Replace);
     EXPECT_EQ(app.selectedRecords(), first);
-    app.selectRecords(second, App::SelectMode::Add);
-    EXPECT_EQ(app.selectedRecords().size(), first.size() + second.size());
+    app.selectRecords(other, App::SelectMode::Add);
+    EXPECT_EQ(app.selectedRecords().size(), first.size() + other.size());
     // only the records the 3D view draws count
     std::vector<std::uint8_t> drawn(t.rows(), 0);
     drawn[first.front()] = 1;

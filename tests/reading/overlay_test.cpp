@@ -413,6 +413,41 @@ TEST(PlotOverlay, SampleLabelsLeaveRoomBetweenThem) {
     }
 }
 
+// A selection in the viewer changes the highlight alone: the scene's marks, the legend's account and
+// the labels made again without making the glyphs again are what making the scene gives.
+TEST(PlotScene, RehighlightingGivesWhatMakingTheSceneAgainGives) {
+    const Table table = test::carTable();
+    const Mapping m = applyAssignments(Mapping(*findGlyphType("diamond")), table, kMap);
+    std::vector<std::uint8_t> mask(table.rows(), 0);
+    mask[1] = mask[3] = mask[6] = 1;
+    const std::optional<std::size_t> make = table.find("Make");
+    Scene made, again;
+    makePlotScene(made, m, table, {.missing = MissingMode::Default, .highlight = mask, .highlightText = "three", .labelColumn = make});
+    makePlotScene(again, m, table, {.missing = MissingMode::Default, .labelColumn = make});
+    const std::vector<GlyphInstance> glyphs = again.glyphs;
+    ASSERT_TRUE(rehighlightPlotScene(again, table, {.highlight = mask, .highlightText = "three", .labelColumn = make}));
+    EXPECT_EQ(again.marks, made.marks);
+    EXPECT_EQ(again.guides->records.highlight, "three");
+    EXPECT_EQ(again.guides->records.highlighted, made.guides->records.highlighted);
+    EXPECT_EQ(again.guides->labels, made.guides->labels);
+    EXPECT_EQ(again.glyphs.size(), glyphs.size());
+    std::size_t defaulted = 0;
+    for (std::uint8_t k : made.marks) defaulted += (k & kMarkDefaulted) != 0;
+    ASSERT_GT(defaulted, 0u) << "missing values at a default: their marks stay";
+    // the highlight taken away: no glyph highlighted or dimmed, the defaulted marks kept, every label back
+    ASSERT_TRUE(rehighlightPlotScene(again, table, {.labelColumn = make}));
+    Scene plain;
+    makePlotScene(plain, m, table, {.missing = MissingMode::Default, .labelColumn = make});
+    for (std::size_t g = 0; g < again.marks.size(); ++g) EXPECT_EQ(again.marks[g], plain.marks.empty() ? 0 : plain.marks[g]) << g;
+    EXPECT_EQ(again.guides->records.highlight, "");
+    EXPECT_EQ(again.guides->labels, plain.guides->labels);
+    // cluster glyphs: made again instead
+    const ClusterSpec spec = parseClusterSpec("k-means:2");
+    Scene clustered;
+    makePlotScene(clustered, m, table, {.missing = MissingMode::Default, .cluster = &spec});
+    EXPECT_FALSE(rehighlightPlotScene(clustered, table, {.highlight = mask}));
+}
+
 TEST(Text, FreeTypeRastersTextAndCutsItShort) {
     const Font& font = Font::standard();
     const AlphaBitmap a = font.render("Power (kW)", 12);

@@ -6,6 +6,44 @@
 
 namespace vol {
 
+namespace {
+
+// The highlight's marks on the glyphs (kMarkHighlighted, the others kMarkDimmed; other marks kept);
+// returns how many are highlighted.
+std::size_t markHighlight(Scene& scene, std::span<const std::uint8_t> highlight) {
+    for (std::uint8_t& m : scene.marks) m &= static_cast<std::uint8_t>(~(kMarkHighlighted | kMarkDimmed));
+    if (highlight.empty()) return 0;
+    if (scene.marks.empty()) scene.marks.assign(scene.glyphs.size(), 0);
+    std::size_t highlighted = 0;
+    for (std::size_t g = 0; g < scene.glyphs.size(); ++g) {
+        const std::uint32_t r = scene.glyphs[g].record;
+        const bool on = r < highlight.size() && highlight[r];
+        highlighted += on;
+        scene.marks[g] |= on ? kMarkHighlighted : kMarkDimmed;
+    }
+    return highlighted;
+}
+
+// What the guides say of the highlight (the legend's entry) and the labels it chooses.
+void accountHighlight(PlotGuides& guides, const Scene& scene, const Table& table, const PlotOptions& o, std::size_t highlighted) {
+    guides.records.highlight = o.highlight.empty() ? std::string() : o.highlightText.empty() ? std::string("highlighted") : o.highlightText;
+    guides.records.highlighted = o.highlight.empty() ? 0 : highlighted;
+    guides.labels.clear();
+    guides.labelDimension.clear();
+    if (o.labelColumn && *o.labelColumn < table.columnCount()) {
+        const Column& c = table.column(*o.labelColumn);
+        guides.labelDimension = c.name;
+        guides.labels.assign(scene.glyphs.size(), std::string());
+        for (std::size_t g = 0; g < scene.glyphs.size(); ++g) {
+            const std::uint32_t r = scene.glyphs[g].record;
+            if (r >= c.size() || (!o.highlight.empty() && !(r < o.highlight.size() && o.highlight[r]))) continue;
+            guides.labels[g] = c.isMissing(r) ? std::string("(missing)") : c.rawText(r);
+        }
+    }
+}
+
+}  // namespace
+
 PlotData makePlotScene(Scene& scene, const Mapping& mapping, const Table& table, const PlotOptions& o) {
     PlotData d;
     d.transforms.reserve(table.columnCount());
@@ -33,33 +71,13 @@ PlotData makePlotScene(Scene& scene, const Mapping& mapping, const Table& table,
         scene.marks[g] |= bits;
     };
     for (std::uint32_t g : inst.report.marked) mark(g, kMarkDefaulted);
-    std::size_t highlighted = 0;
-    if (!o.highlight.empty())
-        for (std::size_t g = 0; g < scene.glyphs.size(); ++g) {
-            const std::uint32_t r = scene.glyphs[g].record;
-            const bool on = r < o.highlight.size() && o.highlight[r];
-            highlighted += on;
-            mark(g, on ? kMarkHighlighted : kMarkDimmed);
-        }
+    const std::size_t highlighted = markHighlight(scene, o.highlight);
     auto guides = std::make_shared<PlotGuides>(makeGuides(mapping, table, d.transforms));
     guides->records = accountRecords(inst.report, table, mapping, o.missing);
     if (!o.filterText.empty())
         for (auto& [reason, n] : guides->records.notDrawn)
             if (reason == "filtered out by --where") reason = "not matching " + o.filterText;
-    if (!o.highlight.empty()) {
-        guides->records.highlight = o.highlightText.empty() ? std::string("highlighted") : o.highlightText;
-        guides->records.highlighted = highlighted;
-    }
-    if (o.labelColumn && *o.labelColumn < table.columnCount()) {
-        const Column& c = table.column(*o.labelColumn);
-        guides->labelDimension = c.name;
-        guides->labels.assign(scene.glyphs.size(), std::string());
-        for (std::size_t g = 0; g < scene.glyphs.size(); ++g) {
-            const std::uint32_t r = scene.glyphs[g].record;
-            if (r >= c.size() || (!o.highlight.empty() && !(r < o.highlight.size() && o.highlight[r]))) continue;
-            guides->labels[g] = c.isMissing(r) ? std::string("(missing)") : c.rawText(r);
-        }
-    }
+    accountHighlight(*guides, scene, table, o, highlighted);
     if (o.missing == MissingMode::Shelf)
         for (auto& a : guides->axes)
             if (a && inst.report.missing[a->column] > 0) a->shelf = true;
@@ -74,6 +92,17 @@ PlotData makePlotScene(Scene& scene, const Mapping& mapping, const Table& table,
     scene.guides = std::move(guides);
     d.report = std::move(inst.report);
     return d;
+}
+
+bool rehighlightPlotScene(Scene& scene, const Table& table, const PlotOptions& o) {
+    if (!scene.guides || scene.clusters) return false;
+    if (!o.highlight.empty() && o.highlight.size() != table.rows()) return false;
+    const std::size_t highlighted = markHighlight(scene, o.highlight);
+    // a copy: a view being built elsewhere may hold the guides it was given
+    auto guides = std::make_shared<PlotGuides>(*scene.guides);
+    accountHighlight(*guides, scene, table, o, highlighted);
+    scene.guides = std::move(guides);
+    return true;
 }
 
 }  // namespace vol

@@ -47,4 +47,11 @@ struct PlotData {
 /// preferences. @throws InputError when a scale cannot apply (data/scale.h).
 PlotData makePlotScene(Scene& scene, const Mapping& mapping, const Table& table, const PlotOptions& options = {});
 
+/// The highlight of a scene makePlotScene made changed, and nothing else (`o` as it was but for
+/// highlight, highlightText and labelColumn): the glyphs' marks, the legend's highlight entry and the
+/// labels made again, the glyphs kept (a selection over 10^5 records in the viewer: a fraction of a
+/// millisecond against making the scene). False, and the scene unchanged, where it cannot be done so
+/// (cluster glyphs, a highlight of another table): make the scene again.
+bool rehighlightPlotScene(Scene& scene, const Table& table, const PlotOptions& o);
+
 }  // namespace vol
