@@ -9,7 +9,7 @@ endif()
 
 # The viewer's GUI, headless: EGL plus synthesized Dear ImGui input (no X server needed).
 if(VOL_BUILD_GL_TESTS AND TARGET vol_viewer)
-  vol_add_test(vol_viewer_tests SOURCES gl/viewer_gui_test.cpp gl/viewer_remote_test.cpp LIBS vol_viewer SQLite::SQLite3 LABELS gl)
+  vol_add_test(vol_viewer_tests SOURCES gl/viewer_gui_test.cpp gl/viewer_remote_test.cpp gl/viewer_panels_test.cpp LIBS vol_viewer SQLite::SQLite3 LABELS gl)
   vol_add_test(vol_viewer_motion_tests SOURCES gl/viewer_motion_test.cpp LIBS vol_viewer LABELS gl)
   # Two viewers over loopback, one driving the other (docs/viewer.md, Remote control).
   add_test(NAME viewer_remote_two_viewers
@@ -26,6 +26,6 @@ if(VOL_BUILD_GL_TESTS AND TARGET vol_viewer)
     # Mesa's GLX driver, loaded and unloaded by GLFW, leaves 112 bytes behind in a module LeakSanitizer can
     # no longer name; leak checking is off for this test only (the headless viewer tests keep it on).
     set_tests_properties(viewer_glfw_under_xvfb PROPERTIES LABELS gl TIMEOUT 300
-                         ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:halt_on_error=1:abort_on_error=1")
+                         ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:halt_on_error=1:abort_on_error=1;XDG_CONFIG_HOME=${CMAKE_BINARY_DIR}/test-output/xvfb-config")
   endif()
 endif()

@@ -12,7 +12,7 @@ target_include_directories(robustness_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
 add_dependencies(robustness_tests volumetrics)
 if(TARGET vol_viewer_script)
   # The viewer script parser on its own, and the CLI cases that run `volumetrics view`.
-  target_sources(robustness_tests PRIVATE robustness/script_parse_test.cpp)
+  target_sources(robustness_tests PRIVATE robustness/script_parse_test.cpp robustness/panel_layout_test.cpp)
   target_link_libraries(robustness_tests PRIVATE vol_viewer_script)
   target_compile_definitions(robustness_tests PRIVATE VOL_TEST_HAVE_VIEWER)
 endif()

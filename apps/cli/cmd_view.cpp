@@ -7,6 +7,7 @@
 #include "scene_options.h"
 #include "vol/backend/backend.h"
 #include "viewer.h"
+#include "panel_layout.h"
 #include "remote_protocol.h"
 #include "vol/io/line_link.h"
 #include "vol/base/error.h"
@@ -51,7 +52,11 @@ void addViewCommand(CLI::App& app) {
     cmd->add_option("--token-file", o->tokenFile,
                     "The shared secret of --listen or --remote: the first line of this file (else the environment variable VOLUMETRICS_TOKEN)")
         ->check(nonEmpty("a token file"));
-    cmd->callback([o, cmd, shots, listenAddress] {
+    CLI::Option* layout = cmd->add_option("--layout", o->view.layoutFile,
+                                          "Where the panels' layout (docked, floating, hidden; the sidebar's side) is read at start and kept; "
+                                          "default with a window: $XDG_CONFIG_HOME/volumetrics/panels.layout (~/.config/...), headless: none")
+                              ->check(nonEmpty("a layout file"));
+    cmd->callback([o, cmd, shots, listenAddress, layout] {
         requireOneProcess("view");
         checkAnimationFlags(o->scene.animation, *cmd);
         refuseIgnoredSceneFlags(*cmd, o->scene, SceneUse::Viewer);
@@ -59,6 +64,8 @@ void addViewCommand(CLI::App& app) {
         if (shots->count() > 0) checkOutputDirectory(o->view.screenshotDir, "--screenshot-dir");
         if (listenAddress->count() > 0 && o->view.listenPort < 0) throw InputError("--listen-address: needs --listen PORT");
         if (!o->view.remote.empty()) parseHostPort(o->view.remote, "--remote");
+        if (layout->count() > 0) checkOutputPath(o->view.layoutFile, "--layout");  // kept there: never an input, a folder or a device
+        else if (!o->view.headless) o->view.layoutFile = viewer::defaultLayoutPath().string();
         o->view.token = viewer::readToken(o->tokenFile);
         if (o->view.listenPort >= 0 && o->view.token.empty() && !isLoopbackAddress(o->view.listenAddress))
             throw InputError(fmt::format("--listen-address {}: off the loopback address a token is required (--token-file FILE or the "

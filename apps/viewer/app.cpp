@@ -79,12 +79,14 @@ App::App(const ViewerOptions& options)
     if (const Binding& shape = applied_.mapping.binding(Feature::Shape); shape.kind == Binding::Kind::Dimension) mappingPanel_.choose(shape.column);
     preferencesPanel_.followCamera(camera_);
     history_.restart(applied_);
+    loadLayoutFile();
     rebuildInstances();
     sound_.open(options.headless);
     if (options.listenPort >= 0 || !options.remote.empty()) remote_ = std::make_unique<RemoteLink>(options);
 }
 
 App::~App() {
+    if (layoutDirty_) saveLayoutFile();
     // Quitting while recording keeps what was recorded.
     if (recorder_.recording()) {
         try {

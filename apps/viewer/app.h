@@ -14,6 +14,7 @@
 #include "data_panel.h"
 #include "find_panel.h"
 #include "linked_views.h"
+#include "panel_layout.h"
 #include "panels.h"
 #include "preview.h"
 #include "recorder.h"
@@ -241,6 +242,16 @@ public:
     /// Whether glyphs move on their own (the vibration feature mapped, scene/motion.h).
     bool moving() const;
 
+    // ---- movable panels (panel_layout.h): docked left or right, floating, hidden; remembered in --layout ----
+    const PanelLayout& panelLayout() const { return layout_; }
+    /// Changes where a panel lies (the Panels menu, a header's float button or drag, a script) and
+    /// writes the layout file when there is one. A floating panel goes to (x, y) when given.
+    void setPanelPlace(PanelId id, PanelPlace place, std::optional<std::pair<float, float>> at = std::nullopt);
+    void setSidebarRight(bool right);
+    void resetPanels();
+    /// Where the 3D view lies in the window this frame (what the docked columns leave).
+    Rect viewRect() const { return frameLayout_.view; }
+
 private:
     void loadTable();
     void moveGlyphs();  // the vibrating glyphs to where they are at this frame's time
@@ -248,7 +259,16 @@ private:
     void markSceneChanged();
     void handleKeys(float dt);
     void handleViewMouse(const Rect& view);
-    void drawSidebar();
+    void drawPanels();                 // the columns, the floating panels (panel_windows.cpp)
+    void drawColumn(PanelPlace side);  // one docked column: the Run bar in the sidebar's, then its panels in their order
+    void drawPanelBody(PanelId id);
+    bool drawDockedHeader(PanelId id);
+    void drawFloatingPanel(PanelId id);
+    void drawPanelsMenu();
+    bool panelPresent(PanelId id) const;
+    void layoutChanged();  // written to the layout file once no mouse button is down
+    void saveLayoutFile();
+    void loadLayoutFile();
     void drawRunBar();
     void drawViewWindow(const Rect& view, const Camera& before);
     struct ViewPoint {
@@ -315,6 +335,11 @@ private:
     Recorder recorder_;
     int recordingCount_ = 0;
     std::unique_ptr<RemoteLink> remote_;  // polled each frame (never waits on the network)
+    PanelLayout layout_;
+    PanelFrame frameLayout_;
+    std::array<bool, kPanelCount> placePanel_{};  // a floating panel to be put where the layout says, next frame
+    std::array<bool, kPanelCount> panelMoving_{}; // a floating panel being dragged (snapped when let go)
+    bool layoutDirty_ = false;
 };
 
 }  // namespace vol::viewer

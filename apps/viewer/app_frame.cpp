@@ -14,7 +14,6 @@ namespace vol::viewer {
 
 namespace {
 
-constexpr float kSidebarWidth = 470.0f;
 constexpr float kStatusHeight = 26.0f;
 
 }  // namespace
@@ -30,7 +29,10 @@ void App::frame() {
     widgets_.beginFrame();
     finishOpen();  // a source read since the last frame
 
-    const Rect view{kSidebarWidth, 0, std::max(kSidebarWidth + 16, io.DisplaySize.x), std::max(16.0f, io.DisplaySize.y - kStatusHeight)};
+    std::array<bool, kPanelCount> present{};
+    for (std::size_t i = 0; i < kPanelCount; ++i) present[i] = panelPresent(static_cast<PanelId>(i));
+    frameLayout_ = layout_.arrange(io.DisplaySize.x, io.DisplaySize.y, kStatusHeight, present);
+    const Rect view = frameLayout_.view;  // what the docked panels leave
     const Camera before = previousCamera_;
     if (remote_) remote_->frame(*this);  // a driving viewer's commands, or the driven one's state
     if (!io.WantCaptureKeyboard) handleKeys(dt);
@@ -38,7 +40,7 @@ void App::frame() {
 
     if (player_.advance(time_)) rebuildInstances();  // the animation's next step
     else if (moving()) moveGlyphs(), markSceneChanged();
-    drawSidebar();
+    drawPanels();
     // Edits in the panels apply at once while live remap is on; a finished one (no slider held) goes
     // into the undo history.
     editChanged();
@@ -49,8 +51,9 @@ void App::frame() {
     sonar(before);
     sound_.update();
     drawStatusBar();
-    if (help_) drawHelp(kSidebarWidth, help_, widgets_);
+    if (help_) drawHelp(view.x0, help_, widgets_);
     widgets_.endFrame();
+    if (layoutDirty_ && !ImGui::IsAnyMouseDown()) saveLayoutFile();  // a drag finished, a menu choice: kept for the next run
     previousCamera_ = camera_;
 }
 
@@ -244,42 +247,6 @@ void App::updateView(const Rect& view) {
     else preview_.show(view_.shown());
 }
 
-// ---- panels ----
-
-void App::drawSidebar() {
-    ImGuiIO& io = ImGui::GetIO();
-    ImGui::SetNextWindowPos(ImVec2(0, 0));
-    ImGui::SetNextWindowSize(ImVec2(kSidebarWidth, io.DisplaySize.y - kStatusHeight));
-    ImGui::Begin("Volumetrics", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-                                             ImGuiWindowFlags_NoSavedSettings);
-    auto header = [&](const char* name, const char* id, bool open) {
-        const bool shown = ImGui::CollapsingHeader(name, open ? ImGuiTreeNodeFlags_DefaultOpen : 0);
-        widgets_.remember(std::string("header:") + id);
-        return shown;
-    };
-    drawRunBar();
-    if ((player_.active() || !player_.error().empty()) && header("Time", "time", true))
-        if (player_.draw(time_, widgets_)) rebuildInstances();
-    if (header("Data source", "source", false))
-        if (const auto spec = data_.draw(table_, options_.source, applied_.records, widgets_)) beginOpen(*spec);
-    if (header("Data and features", "data", true)) mappingPanel_.draw(*this, widgets_);
-    if (header("Glyph types", "glyphs", true)) mappingPanel_.drawGlyphTypes(*this, widgets_);
-    if (header("Selection and preview", "selection", true)) drawSelectionPanel(preview_, selection_, camera_, widgets_);
-    if (header("Find and filter", "find", false)) filter_.draw(*this, options_, widgets_);
-    if (header("Legend", "legend", false)) drawLegendPanel(applied_.mapping, scene_.prefs, table_, applied_.tone);
-    if (header("Preferences", "preferences", false))
-        preferencesPanel_.draw(history_.edit(), camera_, isGenerator(options_.source.data), sound_,
-                               applied_.mapping.binding(Feature::Sound).kind == Binding::Kind::Default, widgets_);
-    if (header("Run", "run", true)) {
-        const RunActions asked = runPanel_.draw(*this, view_, widgets_);
-        if (asked.resetCamera) camera_ = homeCamera();
-        if (asked.screenshot) nextScreenshot();
-        if (asked.record) toggleRecording();
-    }
-    if (header("Linked views", "linked", false)) linked_.draw(*this, widgets_);  // last: the panels above keep their places
-    ImGui::End();
-}
-
 // The run bar (seed 12.6.1: the Run button, strong and larger than the others), always in sight.
 void App::drawRunBar() {
     const bool pendingNow = pending();
@@ -310,6 +277,8 @@ void App::drawRunBar() {
     ImGui::SameLine();
     if (ImGui::Button("Help (F1)")) help_ = !help_;
     widgets_.remember("button:help");
+    ImGui::SameLine();
+    drawPanelsMenu();
     if (pendingNow) ImGui::TextColored(ImVec4(1.0f, 0.6f, 0.3f, 1.0f), "changes wait for Run");
     else ImGui::TextDisabled(history_.live() ? "changes show at once" : "nothing to run");
     ImGui::SameLine();

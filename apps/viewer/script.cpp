@@ -217,6 +217,27 @@ void ScriptPlayer::timeCommand(App& app, const Command& c) {
         fail(fmt::format("the animation shows step {} ({} records), expected step {}", app.timePlayer().step(), app.stepRecords(), c.words[1]));
 }
 
+// panel NAME float|dock|left|right|hide|show [X Y], panel sidebar left|right, expect-panel NAME PLACE.
+void ScriptPlayer::panelCommand(App& app, const Command& c) {
+    const std::string& action = c.words[2];
+    if (c.words[1] == "sidebar") {
+        if (action != "left" && action != "right") return fail("panel sidebar: expected left or right, got " + action);
+        return app.setSidebarRight(action == "right");
+    }
+    const PanelId id = *parsePanel(c.words[1]);  // one of the names: checked by parseScript
+    if (c.words[0] == "expect-panel") {
+        const std::string_view got = placeName(app.panelLayout()[id].place);
+        if (got != action) fail(fmt::format("panel {} is {}, expected {}", c.words[1], got, action));
+        return;
+    }
+    if (c.words.size() == 4 || (c.words.size() > 3 && action != "float")) return fail("panel: only float takes a place, X and Y both");
+    if (action == "float") app.setPanelPlace(id, PanelPlace::Floating, c.words.size() > 3 ? std::optional(std::pair{number(3), number(4)}) : std::nullopt);
+    else if (action == "dock") app.setPanelPlace(id, app.panelLayout().sidebarPlace());
+    else if (action == "left" || action == "right") app.setPanelPlace(id, action == "left" ? PanelPlace::Left : PanelPlace::Right);
+    else if (action == "hide") app.setPanelPlace(id, PanelPlace::Hidden);
+    else app.setPanelPlace(id, app.panelLayout()[id].place == PanelPlace::Hidden ? app.panelLayout()[id].restore : app.panelLayout()[id].place);
+}
+
 void ScriptPlayer::printStats(App& app, std::chrono::steady_clock::time_point now) {
     const double seconds = std::chrono::duration<double>(now - statsSince_).count();
     const RgbaImage view = app.viewImage();
@@ -421,6 +442,9 @@ void ScriptPlayer::afterFrame(App& app, const RgbaImage& window) {
         next();
     } else if (cmd == "map" || cmd == "select" || cmd == "expect-camera" || cmd == "wait-remote") {
         if (remoteCommand(app, c, step, now)) next();
+    } else if (cmd == "panel" || cmd == "expect-panel") {
+        panelCommand(app, c);
+        next();
     } else if (cmd == "stats") {
         printStats(app, now);
         next();

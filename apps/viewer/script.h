@@ -71,6 +71,7 @@ private:
     void next();
     float number(std::size_t i) const;
     void timeCommand(App& app, const Command& c);  // scrub, expect-step (the Time panel)
+    void panelCommand(App& app, const Command& c);  // panel, expect-panel (panel_layout.h)
     void printStats(App& app, std::chrono::steady_clock::time_point now);  // `stats`: one line on standard output
 
     std::string name_;

@@ -10,6 +10,7 @@
 #include <map>
 #include <optional>
 
+#include "panel_layout.h"
 #include "vol/base/error.h"
 #include "vol/base/output_path.h"
 #include "vol/base/text.h"
@@ -34,6 +35,13 @@ struct Syntax {
 
 Argument number(const char* name, const NumberRule& rule) { return {name, rule, {}}; }
 Argument word(const char* name, std::vector<std::string> choices = {}) { return {name, std::nullopt, std::move(choices)}; }
+
+std::vector<std::string> panelNames(bool sidebar) {
+    std::vector<std::string> names;
+    for (std::size_t i = 0; i < kPanelCount; ++i) names.emplace_back(panelKey(static_cast<PanelId>(i)));
+    if (sidebar) names.emplace_back("sidebar");
+    return names;
+}
 
 const std::map<std::string, Syntax, std::less<>>& syntax() {
     using namespace vol::rules;
@@ -74,6 +82,8 @@ const std::map<std::string, Syntax, std::less<>>& syntax() {
         {"select", {{word("EXPRESSION")}, 0, true}},
         {"expect-camera", {{number("AZ", kAzimuth), number("EL", kElevation), number("ZOOM", kZoom)}, 2}},
         {"wait-remote", {{word("EVENT", {"connected", "closed"})}, 1}},
+        {"panel", {{word("NAME", panelNames(true)), word("ACTION", {"float", "dock", "left", "right", "hide", "show"}), number("X", kOffset), number("Y", kOffset)}, 2}},
+        {"expect-panel", {{word("NAME", panelNames(false)), word("PLACE", {"left", "right", "float", "hidden"})}, 2}},
         {"stats", {{}, 0}},
         {"quit", {{}, 0}},
     };

@@ -51,6 +51,7 @@ struct ViewerOptions {
     std::string listenAddress = "127.0.0.1";  // --listen-address
     std::string remote;                       // --remote HOST:PORT: this viewer drives that one
     std::string token;                        // the shared secret (--token-file or VOLUMETRICS_TOKEN); "" = none
+    std::string layoutFile;                   // --layout: where the panels' layout is read at start and kept; "" = none
 };
 
 /// Opens the window and runs until it is closed (or the script ends). Returns the process exit code:

@@ -18,6 +18,8 @@ class WidgetMap {
 public:
     /// Where the widget just drawn (ImGui's last item) lies, under `id`, in the frame being built.
     void remember(const std::string& id);
+    /// A region that is no ImGui item (a window's title bar), under `id`.
+    void rememberRect(const std::string& id, const Rect& r) { next_[id] = r; }
     /// Where a widget was drawn in the last frame.
     std::optional<Rect> find(const std::string& id) const;
     void beginFrame() { next_.clear(); }
