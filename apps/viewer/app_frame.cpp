@@ -1,6 +1,7 @@
 // The viewer's frame: input, the sidebar of panels, the 3D view's window and the status bar.
 #include <fmt/format.h>
 #include <imgui.h>
+#include <imgui_internal.h>  // BringWindowToDisplayBack: the view under the floating panels
 
 #include <algorithm>
 #include <cmath>
@@ -67,6 +68,7 @@ void App::drawViewWindow(const Rect& view, const Camera& before) {
     ImGui::Begin("3D view", nullptr,
                  ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoBringToFrontOnFocus |
                      ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoBackground);
+    ImGui::BringWindowToDisplayBack(ImGui::GetCurrentWindow());  // a floating panel over the view takes the mouse
     handleViewMouse(view);
     const bool moved = camera_.azimuth != before.azimuth || camera_.elevation != before.elevation || camera_.zoom != before.zoom ||
                        camera_.distance != before.distance || camera_.target != before.target ||

@@ -5,6 +5,7 @@
 // docking: the columns are plain windows placed by the layout.
 #include <fmt/format.h>
 #include <imgui.h>
+#include <imgui_internal.h>  // BringWindowToDisplayBack: the columns under the floating panels
 
 #include <algorithm>
 #include <iostream>
@@ -44,6 +45,7 @@ void App::drawColumn(PanelPlace side) {
     const char* name = sidebar ? "Volumetrics" : side == PanelPlace::Left ? "Volumetrics (left)" : "Volumetrics (right)";
     ImGui::Begin(name, nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
                                     (frameLayout_.strip && sidebar ? ImGuiWindowFlags_NoTitleBar : 0));
+    ImGui::BringWindowToDisplayBack(ImGui::GetCurrentWindow());  // the floating panels stay over the columns
     if (sidebar) drawRunBar();
     for (const PanelId id : kOrder)
         if (layout_[id].place == side && panelPresent(id) && drawDockedHeader(id)) drawPanelBody(id);
@@ -81,6 +83,7 @@ void App::drawFloatingPanel(PanelId id) {
         ImGui::SetNextWindowSize(ImVec2(s.w, s.h), ImGuiCond_Always);
         placePanel_[i] = false;
     }
+    ImGui::SetNextWindowBgAlpha(1.0f);  // opaque: the view's picture not read through it
     bool open = true;
     const std::string title = fmt::format("{}###panel-{}", panelTitle(id), panelKey(id));
     ImGui::Begin(title.c_str(), &open, ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings);

@@ -123,6 +123,8 @@ TEST(ViewerPanels, TheLayoutSurvivesARestart) {
     EXPECT_GE(app.widget("button:run")->x0, 1280.0f - PanelLayout::kColumnWidth);
     EXPECT_EQ(app.viewRect().x0, 0.0f);
     EXPECT_FALSE(app.widget("header:legend"));
+    // Floating over the 3D view from the first frame, the panel (not the view) takes the clicks.
+    EXPECT_EQ(second.runScript("click dim:Radius\nclick feature:head_colour2\nexpect-mapping head_colour2 Radius\n"), 0);
 }
 
 TEST(ViewerPanels, ACorruptLayoutFileIsRefusedAndTheDefaultUsed) {
