@@ -288,9 +288,9 @@ App::ViewPoint App::viewPoint(float x, float y) const {
     Camera centre = camera_;
     centre.projection = Projection::Perspective;
     int w = 0, h = 0;
-    stereoEyeSize(stereo.mode, v.width, v.height, w, h);
+    stereoViewEyes(stereo.mode, scene_, v.width, v.height, w, h);  // the legend's column beyond the eyes
     int eye = 0;
-    if (stereo.mode == StereoMode::SideBySide && x >= static_cast<float>(w)) eye = 1, v.x -= static_cast<float>(w);
+    if (stereo.mode == StereoMode::SideBySide && x >= static_cast<float>(w)) eye = 1, v.x -= static_cast<float>(w);  // (the legend: off the picture)
     else if (stereo.mode == StereoMode::SideBySide) eye = -1;
     if (stereo.mode == StereoMode::TopBottom && y >= static_cast<float>(h)) eye = 1, v.y -= static_cast<float>(h);
     else if (stereo.mode == StereoMode::TopBottom) eye = -1;

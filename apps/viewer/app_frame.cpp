@@ -227,9 +227,10 @@ Camera App::homeCamera() const {
     const StereoMode stereo = applied_.stereo.mode;
     if (stereo != StereoMode::Off) c.projection = Projection::Perspective;  // a pair is seen in perspective
     if (!options_.frameCamera || !view_.hasTarget()) return c;
-    int w = 0, h = 0;  // framed for one eye's picture
-    stereoEyeSize(stereo, view_.width(), view_.height(), w, h);
-    return frameCamera(c, scene_, w, h);
+    int w = 0, h = 0;  // framed for one eye's picture (side by side, top and bottom: the legend beside the pair)
+    stereoViewEyes(stereo, scene_, view_.width(), view_.height(), w, h);
+    const bool split = stereo == StereoMode::SideBySide || stereo == StereoMode::TopBottom;
+    return frameCamera(c, scene_, w, h, split ? OverlayPart::Plot : OverlayPart::All);
 }
 
 void App::updateView(const Rect& view) {

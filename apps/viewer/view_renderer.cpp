@@ -92,6 +92,50 @@ void ViewRenderer::build(ViewRequest& request) {
     }
 }
 
+void stereoViewEyes(StereoMode mode, const Scene& scene, int width, int height, int& eyeWidth, int& eyeHeight) {
+    if (mode != StereoMode::SideBySide && mode != StereoMode::TopBottom) return stereoEyeSize(mode, width, height, eyeWidth, eyeHeight);
+    const int plot = glyphAreaRight(scene, width, height);  // the legend's column beyond, drawn once
+    stereoEyeSize(mode, plot, height, eyeWidth, eyeHeight);
+}
+
+// Each eye built and drawn in turn (a frame list lives until the next build), then the two in one
+// picture of the view's size; the eyes see in perspective. Side by side and top and bottom, each eye
+// draws the plot's overlay from its own camera (grid, axes, ticks) and the legend is drawn once over
+// the pair, in its column right of both eyes.
+void ViewRenderer::buildStereo(ViewRequest& request) {
+    Camera centre = request.camera;
+    centre.projection = Projection::Perspective;
+    const StereoMode mode = request.stereo.mode;
+    const bool split = mode == StereoMode::SideBySide || mode == StereoMode::TopBottom;
+    int eyeW = 0, eyeH = 0;
+    stereoViewEyes(mode, *request.scene, request.width, request.height, eyeW, eyeH);
+    FrameOptions eyeOptions = request.options;
+    if (split) eyeOptions.grid = false, eyeOptions.glyphRight = eyeW;  // no legend column in an eye
+    RgbaImage eyes[2];
+    for (int e = 0; e < 2; ++e) {
+        const Camera eye = stereoEye(centre, e == 0 ? -1 : 1, request.stereo);
+        buildFrameList(frame_, *request.scene, eye, *resources_, eyeW, eyeH, eyeOptions);
+        if (split && request.options.grid) {
+            labels_.camera = eye, labels_.width = eyeW, labels_.height = eyeH;
+            buildOverlay(labels_, *request.scene, *resources_, OverlayPart::Plot);
+            frame_.lines = labels_.lines;
+            frame_.sprites = labels_.sprites;
+        }
+        target_.resize(eyeW, eyeH);
+        draw(frame_, target_, eyes[e], true);
+    }
+    const RgbaImage pair = composeStereo(eyes[0], eyes[1], mode);
+    image_ = RgbaImage(request.width, request.height);  // an odd size leaves a black last column or row
+    for (int y = 0; y < std::min(pair.height, image_.height); ++y)
+        std::copy_n(pair.at(0, y), static_cast<std::size_t>(std::min(pair.width, image_.width)) * 4, image_.at(0, y));
+    for (std::size_t i = 3; i < image_.pixels.size(); i += 4) image_.pixels[i] = 255;
+    if (split && request.options.grid) {  // the legend and notes, once, at the view's size
+        labels_.camera = centre, labels_.width = request.width, labels_.height = request.height;
+        buildOverlay(labels_, *request.scene, *resources_, OverlayPart::Legend);
+        drawSprites(labels_.sprites, image_);
+    }
+}
+
 void ViewRenderer::buildFrame(ViewRequest& request) {
     const auto t0 = Clock::now();
     if (request.newView) resources_->clearSlices();
@@ -103,23 +147,7 @@ void ViewRenderer::buildFrame(ViewRequest& request) {
     const int scale = cpu_ && !stereo && request.options.mode == RenderMode::Navigation ? std::clamp(request.navigationScale, 1, 4) : 1;
     const int w = std::max(1, request.width / scale), h = std::max(1, request.height / scale);
     if (stereo) {
-        // Each eye built and drawn in turn (a frame list lives until the next build), then the two in one
-        // picture of the view's size; the eyes see in perspective.
-        Camera centre = request.camera;
-        centre.projection = Projection::Perspective;
-        int eyeW = 0, eyeH = 0;
-        stereoEyeSize(request.stereo.mode, request.width, request.height, eyeW, eyeH);
-        RgbaImage eyes[2];
-        for (int e = 0; e < 2; ++e) {
-            buildFrameList(frame_, *request.scene, stereoEye(centre, e == 0 ? -1 : 1, request.stereo), *resources_, eyeW, eyeH, request.options);
-            target_.resize(eyeW, eyeH);
-            draw(frame_, target_, eyes[e], true);
-        }
-        const RgbaImage pair = composeStereo(eyes[0], eyes[1], request.stereo.mode);
-        image_ = RgbaImage(request.width, request.height);  // an odd size leaves a black last column or row
-        for (int y = 0; y < std::min(pair.height, image_.height); ++y)
-            std::copy_n(pair.at(0, y), static_cast<std::size_t>(std::min(pair.width, image_.width)) * 4, image_.at(0, y));
-        for (std::size_t i = 3; i < image_.pixels.size(); i += 4) image_.pixels[i] = 255;
+        buildStereo(request);
     } else if (scale == 1 || !request.options.grid) {
         buildFrameList(frame_, *request.scene, request.camera, *resources_, w, h, request.options);
     } else {

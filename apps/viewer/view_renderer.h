@@ -25,6 +25,12 @@
 
 namespace vol::viewer {
 
+/// Each eye's picture in the viewer's stereo pair of a width x height view: side by side, the two eyes
+/// share the columns left of the legend (glyphAreaRight), each at the view's full height; top and
+/// bottom, those columns at half the height each; the legend and notes are drawn once, at the view's
+/// size, beside them. Anaglyph: the whole view.
+void stereoViewEyes(StereoMode mode, const Scene& scene, int width, int height, int& eyeWidth, int& eyeHeight);
+
 struct ViewRequest {
     std::shared_ptr<const Scene> scene;
     Camera camera;
@@ -94,6 +100,7 @@ private:
     void run();
     void build(ViewRequest& request);  // on the worker (or the caller when not async); never throws
     void buildFrame(ViewRequest& request);
+    void buildStereo(ViewRequest& request);  // a pair: the eyes, then the legend once
     void waitIdle(std::unique_lock<std::mutex>& lock);
     // What changes in the resources before the next build, the strongest asked for since the last one.
     struct ResourceChange {

@@ -1177,19 +1177,15 @@ TEST_F(ViewerGui, StereoViewsShowBothEyes) {
         EXPECT_EQ(app.camera().projection, Projection::Perspective);
         const RgbaImage view = app.viewImage();
         int w = 0, h = 0;
-        stereoEyeSize(mode, view.width, view.height, w, h);
+        stereoViewEyes(mode, app.scene(), view.width, view.height, w, h);
         RgbaImage eyes[2];
         for (int e = 0; e < 2; ++e) {
             GlyphResources res(app.scene().prefs.resolution, app.scene().prefs.templateLevels);
             eyes[e] = renderCpu(app.scene(), stereoEye(app.camera(), e == 0 ? -1 : 1, s.stereo), res, w, h, {.frame = {.mode = RenderMode::HighDetail}});
         }
-        RgbaImage expected = composeStereo(eyes[0], eyes[1], mode);
-        if (expected.width != view.width) {  // side by side, an odd width: the last column stays black
-            RgbaImage padded(view.width, view.height);
-            for (int y = 0; y < view.height; ++y) std::copy_n(expected.at(0, y), static_cast<std::size_t>(expected.width) * 4, padded.at(0, y));
-            expected = padded;
-        }
-        EXPECT_LT(changedPercent(view, expected), 1.0);
+        // Anaglyph: the two eyes' whole pictures in one (side by side, each eye's plot with one legend
+        // beside the pair: ViewerStereo in viewer_panels_test.cpp).
+        if (mode == StereoMode::Anaglyph) EXPECT_LT(changedPercent(view, composeStereo(eyes[0], eyes[1], mode)), 1.0);
         EXPECT_GT(changedPercent(eyes[0], eyes[1]), 1.0);  // the eyes differ: parallax
         EXPECT_GT(changedPercent(view, mono), 5.0);
         // A click picks what the eye's picture shows there (side by side: the right half is the right eye).

@@ -1,20 +1,26 @@
 // Movable panels in the viewer (apps/viewer/panel_windows.cpp), headless: a panel floated and moved
 // keeps its widgets clickable at their new place; hidden, its widgets are gone and the 3D view grows;
 // a floating panel let go near an edge docks there; the layout survives a restart through the layout
-// file, and a corrupt one is refused with a message, the default used.
+// file, and a corrupt one is refused with a message, the default used. And the stereo pair side by side:
+// each eye half the plot at full height, one legend.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 
 #include "app.h"
 #include "support/temp_dir.h"
+#include "view_renderer.h"
 #include "viewer.h"
 #include "vol/render_gl/egl_context.h"
+#include "vol/scene/overlay/plot_overlay.h"
 
 namespace vol::viewer {
 namespace {
@@ -139,6 +145,87 @@ TEST(ViewerPanels, ACorruptLayoutFileIsRefusedAndTheDefaultUsed) {
     EXPECT_NE(app.statusAlert().find("default panel layout"), std::string::npos);
     EXPECT_EQ(app.viewRect().x0, PanelLayout::kColumnWidth);
     EXPECT_EQ(readAll(file), bad);  // left as it was, not written over
+}
+
+
+// The box round the glyphs' colours (saturated pixels: not the grey axes, ticks and notes) in columns
+// [x0, x1) of a picture; nullopt when none.
+std::optional<Rect> glyphBox(const RgbaImage& img, int x0, int x1) {
+    std::optional<Rect> box;
+    for (int y = 0; y < img.height; ++y)
+        for (int x = std::max(0, x0); x < std::min(x1, img.width); ++x) {
+            const std::uint8_t* p = img.at(x, y);
+            if (std::max({p[0], p[1], p[2]}) - std::min({p[0], p[1], p[2]}) < 80) continue;
+            const auto fx = static_cast<float>(x), fy = static_cast<float>(y);
+            if (!box) box = Rect{fx, fy, fx + 1, fy + 1};
+            box->x0 = std::min(box->x0, fx), box->y0 = std::min(box->y0, fy), box->x1 = std::max(box->x1, fx + 1), box->y1 = std::max(box->y1, fy + 1);
+        }
+    return box;
+}
+
+RgbaImage viewOf(ViewerOptions o) {
+    HeadlessViewer viewer(o);
+    EXPECT_EQ(viewer.runScript("wait-hd\n"), 0);
+    return viewer.app().viewImage();
+}
+
+// Side by side, each eye has half the columns left of the legend at the view's full height (not a
+// half view with a legend of its own): its glyphs as large as those of a mono view of the eye's size
+// with the legend elsewhere; the legend is drawn once, beside the pair, as the mono view of the whole
+// size draws it.
+TEST(ViewerStereo, SideBySideEyesHaveHalfThePlotAtFullHeightAndOneLegend) {
+    SKIP_WITHOUT_EGL();
+    ViewerOptions o = panelViewer();
+    o.source.records = 200;
+    o.stereo = {.mode = StereoMode::SideBySide};
+    RgbaImage pair;
+    int eyeW = 0, eyeH = 0, plot = 0;
+    {
+        HeadlessViewer stereo(o);  // one headless viewer at a time (EGL and ImGui per thread)
+        App& app = stereo.app();
+        ASSERT_EQ(stereo.runScript("wait-hd\n"), 0);
+        pair = app.viewImage();
+        stereoViewEyes(StereoMode::SideBySide, app.scene(), pair.width, pair.height, eyeW, eyeH);
+        plot = glyphAreaRight(app.scene(), pair.width, pair.height);
+    }
+    const int W = pair.width, H = pair.height;
+    EXPECT_EQ(eyeH, H);
+    EXPECT_EQ(eyeW, plot / 2);
+    ASSERT_LT(plot, W);  // the scene has a legend
+    // A mono view of one eye's size, the legend off (the pair's is beside it), in perspective.
+    ViewerOptions m = panelViewer();
+    m.source.records = 200;
+    m.prefs.legend = false;
+    m.camera.projection = Projection::Perspective;
+    m.width = static_cast<int>(PanelLayout::kColumnWidth) + eyeW;
+    const RgbaImage mono = viewOf(m);
+    ASSERT_EQ(mono.width, eyeW);
+    const auto want = glyphBox(mono, 0, mono.width);
+    ASSERT_TRUE(want);
+    for (int e = 0; e < 2; ++e) {
+        SCOPED_TRACE(e == 0 ? "left eye" : "right eye");
+        const auto got = glyphBox(pair, e * eyeW, (e + 1) * eyeW);
+        ASSERT_TRUE(got);
+        EXPECT_NEAR(got->y1 - got->y0, want->y1 - want->y0, 0.1f * (want->y1 - want->y0));
+        EXPECT_NEAR(got->x1 - got->x0, want->x1 - want->x0, 0.15f * (want->x1 - want->x0));
+        EXPECT_GT(got->x1 - got->x0, 0.3f * static_cast<float>(eyeW));  // not shrunk to a thumbnail
+    }
+    // The legend, once: the pair's columns right of the eyes are the mono view's legend column.
+    ViewerOptions full = panelViewer();
+    full.source.records = 200;
+    full.camera.projection = Projection::Perspective;
+    const RgbaImage whole = viewOf(full);
+    ASSERT_EQ(whole.width, W);
+    RgbaImage legendPair(W - plot, H), legendMono(W - plot, H);
+    for (int y = 0; y < H; ++y) {
+        std::copy_n(pair.at(plot, y), static_cast<std::size_t>(W - plot) * 4, legendPair.at(0, y));
+        std::copy_n(whole.at(plot, y), static_cast<std::size_t>(W - plot) * 4, legendMono.at(0, y));
+    }
+    const auto legendColours = glyphBox(legendPair, 0, W - plot);
+    ASSERT_TRUE(legendColours);  // its ramps are there
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < legendPair.pixels.size(); ++i) differ += std::abs(legendPair.pixels[i] - legendMono.pixels[i]) > 8;
+    EXPECT_LT(static_cast<double>(differ) / static_cast<double>(legendPair.pixels.size()), 0.01);
 }
 
 }  // namespace

@@ -389,13 +389,13 @@ void plainOverlay(FrameList& f) {
 
 int overlayTextPixels(int height) { return std::clamp(6 + height / 80, 9, 24); }
 
-OverlayMargins overlayMargins(const Scene& scene, int width, int height) {
+OverlayMargins overlayMargins(const Scene& scene, int width, int height, OverlayPart part) {
     OverlayMargins o;
     if (!scene.guides) return o;
     const Font& font = Font::standard();
     const Metrics m = metrics(font, height);
     o.left = o.top = o.right = o.bottom = m.pad;
-    if (scene.prefs.legend) {
+    if (scene.prefs.legend && part != OverlayPart::Plot) {
         const int lw = legendWidth(*scene.guides, font, m, width);
         if (lw > 0) o.right += lw + m.pad;
         o.bottom += static_cast<int>(notes(*scene.guides, font, m, width, lw).size()) * m.line + m.text / 2;
@@ -413,23 +413,24 @@ int glyphAreaRight(const Scene& scene, int width, int height) {
     return lw > 0 && right >= width / 2 ? right : width;
 }
 
-void buildOverlay(FrameList& f, const Scene& scene, GlyphResources& res) {
+void buildOverlay(FrameList& f, const Scene& scene, GlyphResources& res, OverlayPart part) {
     f.lines.clear();
     f.sprites.clear();
     f.layout.clear();
     if (!scene.guides || !scene.type) {
-        if (scene.prefs.grid) plainOverlay(f);
+        if (scene.prefs.grid && part != OverlayPart::Legend) plainOverlay(f);
         return;
     }
     const PlotGuides& g = *scene.guides;
     const Font& font = Font::standard();
     const Metrics m = metrics(font, f.height);
     const int W = f.width, H = f.height;
+    const bool plot = part != OverlayPart::Legend, legend = scene.prefs.legend && part != OverlayPart::Plot;
     std::vector<AxisPlan> plans;
-    if (scene.prefs.axes) plans = planAxes(g, f.camera, W, H, font, m);
-    axisLines(f.lines, g, plans, f.camera, scene.prefs.grid);
-    if (scene.prefs.legend) drawMarks(f, scene);
-    if (scene.prefs.axes) {
+    if (scene.prefs.axes && plot) plans = planAxes(g, f.camera, W, H, font, m);
+    if (plot) axisLines(f.lines, g, plans, f.camera, scene.prefs.grid);
+    if (scene.prefs.legend && plot) drawMarks(f, scene);
+    if (scene.prefs.axes && plot) {
         f.layout.axes = true;
         for (const AxisPlan& a : plans) {
             PlacedAxis pa;
@@ -450,7 +451,7 @@ void buildOverlay(FrameList& f, const Scene& scene, GlyphResources& res) {
             f.layout.axesPlaced.push_back(std::move(pa));
         }
     }
-    if (scene.prefs.legend) {
+    if (legend) {
         f.layout.legend = true;
         const int lw = legendWidth(g, font, m, W);
         if (lw > 0) drawLegend(f, scene, res, g, font, m, lw);
@@ -461,14 +462,14 @@ void buildOverlay(FrameList& f, const Scene& scene, GlyphResources& res) {
             y += m.line;
         }
     }
-    if (!g.labels.empty()) drawLabels(f, scene, font, m);
+    if (!g.labels.empty() && plot) drawLabels(f, scene, font, m);
     f.sprites.finish();
 }
 
-Camera frameCamera(const Camera& camera, const Scene& scene, int W, int H) {
+Camera frameCamera(const Camera& camera, const Scene& scene, int W, int H, OverlayPart part) {
     Camera cam = camera;
     const float userZoom = camera.zoom;
-    const OverlayMargins margins = overlayMargins(scene, W, H);
+    const OverlayMargins margins = overlayMargins(scene, W, H, part);
     // The plot's box: the unit cube, a shelf below 0 on axes that have one, half a glyph around.
     glm::vec3 lo(0.0f), hi(1.0f);
     if (scene.guides)

@@ -17,11 +17,16 @@ struct OverlayMargins {
     int left = 0, right = 0, top = 0, bottom = 0;
 };
 
+/// Which of the overlay to build: all of it; the plot's part, seen from a camera (grid, axes, ticks,
+/// marks round glyphs, labels); or the image's part (the legend's column and the notes under the plot),
+/// drawn once over a stereo pair whose eyes show the plot (docs/viewer.md).
+enum class OverlayPart : unsigned char { All, Plot, Legend };
+
 /// The text size of an image's overlay, pixels: 6 + height / 80 (12 at 480 rows), 9..24.
 int overlayTextPixels(int height);
 
-/// The margins the overlay of this scene needs in a width x height image.
-OverlayMargins overlayMargins(const Scene& scene, int width, int height);
+/// The margins the overlay of this scene needs in a width x height image (Plot: none for the legend).
+OverlayMargins overlayMargins(const Scene& scene, int width, int height, OverlayPart part = OverlayPart::All);
 
 /// The columns glyphs are drawn in, [0, the value): the legend's column and the gap before it lie
 /// beyond (the legend never covers a glyph); the width when the scene draws no legend, or when the
@@ -31,12 +36,12 @@ int glyphAreaRight(const Scene& scene, int width, int height);
 
 /// Writes the overlay into the frame (lines, sprites, layout), replacing what they held. Needs
 /// frame.camera, width and height set. Plain labelled axes when the scene has no guides.
-void buildOverlay(FrameList& frame, const Scene& scene, GlyphResources& resources);
+void buildOverlay(FrameList& frame, const Scene& scene, GlyphResources& resources, OverlayPart part = OverlayPart::All);
 
 /// The camera with its target and zoom chosen so the plot's cube (x, y, z in [0,1], with a shelf where
 /// missing positions lie), its tick labels and titles fill the image inside the legend's column and
 /// the notes; the camera's azimuth, elevation, projection and field of view are kept, and its zoom
-/// multiplies the framed one (1 = framed).
-Camera frameCamera(const Camera& camera, const Scene& scene, int width, int height);
+/// multiplies the framed one (1 = framed). Plot: framed as if the legend were elsewhere (a stereo eye).
+Camera frameCamera(const Camera& camera, const Scene& scene, int width, int height, OverlayPart part = OverlayPart::All);
 
 }  // namespace vol
