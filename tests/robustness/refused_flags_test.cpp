@@ -186,6 +186,16 @@ TEST(RefusedFlags, TheViewersScreenshotFolderIsCheckedAtTheStart) {
         EXPECT_EQ(r.err.find("wait"), std::string::npos) << "the script ran first\n" << r.describe();
     }
 }
+
+// The panels' layout file is kept where --layout says: a folder or a device is refused at the start.
+TEST(RefusedFlags, TheViewersLayoutFileIsCheckedAtTheStart) {
+    TempDir dir("flags");
+    for (const auto& [path, says] : std::vector<std::pair<std::string, std::string>>{
+             {dir.path().string(), "is a directory"}, {"/dev/null", "is a character device"}}) {
+        const CliResult r = runCli({"view", "--headless", "--frames", "1", "-n", "10", "--layout", path});
+        expectRefused(r, "--layout " + path + ": " + says);
+    }
+}
 #endif
 
 }  // namespace

@@ -97,6 +97,18 @@ TEST(ScriptParse, EveryBadNumberNamesTheLineCommandAndArgument) {
     }
 }
 
+TEST(ScriptParse, PanelCommandsNameAPanelAndAnAction) {
+    const auto commands = parseScript("panel data float 700 80\npanel legend hide\npanel sidebar right\nexpect-panel find hidden\n", "p.script");
+    ASSERT_EQ(commands.size(), 4u);
+    EXPECT_EQ(commands[0].numbers.at(3), 700.0);
+    const std::string bad = scriptError("panel nosuch hide\n");
+    EXPECT_NE(bad.find("t.script:1"), std::string::npos) << bad;
+    EXPECT_NE(bad.find("linked"), std::string::npos) << bad;  // the panels are listed
+    EXPECT_NE(scriptError("panel data fly\n").find("hide"), std::string::npos);
+    EXPECT_NE(scriptError("expect-panel sidebar left\n").find("t.script:1"), std::string::npos);
+    EXPECT_NE(scriptError("panel data float 1e9 0\n").find("t.script:1"), std::string::npos);
+}
+
 TEST(ScriptParse, ADragPathTakesItsPoints) {
     const auto c = parseScript("drag-path 1 2 3 4 5 6 7.5 8\n", "s.script");
     ASSERT_EQ(c.size(), 1u);
