@@ -81,12 +81,14 @@ App::App(const ViewerOptions& options)
     if (const Binding& shape = applied_.mapping.binding(Feature::Shape); shape.kind == Binding::Kind::Dimension) mappingPanel_.choose(shape.column);
     preferencesPanel_.followCamera(camera_);
     history_.restart(applied_);
+    loadLayoutFile();
     rebuildInstances();
     sound_.open(options.headless);
     if (options.listenPort >= 0 || !options.remote.empty()) remote_ = std::make_unique<RemoteLink>(options);
 }
 
 App::~App() {
+    if (layoutDirty_) saveLayoutFile();
     // Quitting while recording keeps what was recorded.
     if (recorder_.recording()) {
         try {
@@ -314,9 +316,9 @@ App::ViewPoint App::viewPoint(float x, float y) const {
     Camera centre = camera_;
     centre.projection = Projection::Perspective;
     int w = 0, h = 0;
-    stereoEyeSize(stereo.mode, v.width, v.height, w, h);
+    stereoViewEyes(stereo.mode, scene_, v.width, v.height, w, h);  // the legend's column beyond the eyes
     int eye = 0;
-    if (stereo.mode == StereoMode::SideBySide && x >= static_cast<float>(w)) eye = 1, v.x -= static_cast<float>(w);
+    if (stereo.mode == StereoMode::SideBySide && x >= static_cast<float>(w)) eye = 1, v.x -= static_cast<float>(w);  // (the legend: off the picture)
     else if (stereo.mode == StereoMode::SideBySide) eye = -1;
     if (stereo.mode == StereoMode::TopBottom && y >= static_cast<float>(h)) eye = 1, v.y -= static_cast<float>(h);
     else if (stereo.mode == StereoMode::TopBottom) eye = -1;

@@ -1,6 +1,7 @@
 // The viewer's frame: input, the sidebar of panels, the 3D view's window and the status bar.
 #include <fmt/format.h>
 #include <imgui.h>
+#include <imgui_internal.h>  // BringWindowToDisplayBack: the view under the floating panels
 
 #include <algorithm>
 #include <cmath>
@@ -14,7 +15,6 @@ namespace vol::viewer {
 
 namespace {
 
-constexpr float kSidebarWidth = 470.0f;
 constexpr float kStatusHeight = 26.0f;
 
 }  // namespace
@@ -30,7 +30,10 @@ void App::frame() {
     widgets_.beginFrame();
     finishOpen();  // a source read since the last frame
 
-    const Rect view{kSidebarWidth, 0, std::max(kSidebarWidth + 16, io.DisplaySize.x), std::max(16.0f, io.DisplaySize.y - kStatusHeight)};
+    std::array<bool, kPanelCount> present{};
+    for (std::size_t i = 0; i < kPanelCount; ++i) present[i] = panelPresent(static_cast<PanelId>(i));
+    frameLayout_ = layout_.arrange(io.DisplaySize.x, io.DisplaySize.y, kStatusHeight, present);
+    const Rect view = frameLayout_.view;  // what the docked panels leave
     const Camera before = previousCamera_;
     if (remote_) remote_->frame(*this);  // a driving viewer's commands, or the driven one's state
     if (!io.WantCaptureKeyboard) handleKeys(dt);
@@ -38,7 +41,7 @@ void App::frame() {
 
     if (player_.advance(time_)) rebuildInstances();  // the animation's next step
     else if (moving()) moveGlyphs(), markSceneChanged();
-    drawSidebar();
+    drawPanels();
     // Edits in the panels apply at once while live remap is on; a finished one (no slider held) goes
     // into the undo history.
     editChanged();
@@ -49,8 +52,9 @@ void App::frame() {
     sonar(before);
     sound_.update();
     drawStatusBar();
-    if (help_) drawHelp(kSidebarWidth, help_, widgets_);
+    if (help_) drawHelp(view.x0, help_, widgets_);
     widgets_.endFrame();
+    if (layoutDirty_ && !ImGui::IsAnyMouseDown()) saveLayoutFile();  // a drag finished, a menu choice: kept for the next run
     previousCamera_ = camera_;
 }
 
@@ -64,6 +68,7 @@ void App::drawViewWindow(const Rect& view, const Camera& before) {
     ImGui::Begin("3D view", nullptr,
                  ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoBringToFrontOnFocus |
                      ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoBackground);
+    ImGui::BringWindowToDisplayBack(ImGui::GetCurrentWindow());  // a floating panel over the view takes the mouse
     handleViewMouse(view);
     const bool moved = camera_.azimuth != before.azimuth || camera_.elevation != before.elevation || camera_.zoom != before.zoom ||
                        camera_.distance != before.distance || camera_.target != before.target ||
@@ -222,9 +227,10 @@ Camera App::homeCamera() const {
     const StereoMode stereo = applied_.stereo.mode;
     if (stereo != StereoMode::Off) c.projection = Projection::Perspective;  // a pair is seen in perspective
     if (!options_.frameCamera || !view_.hasTarget()) return c;
-    int w = 0, h = 0;  // framed for one eye's picture
-    stereoEyeSize(stereo, view_.width(), view_.height(), w, h);
-    return frameCamera(c, scene_, w, h);
+    int w = 0, h = 0;  // framed for one eye's picture (side by side, top and bottom: the legend beside the pair)
+    stereoViewEyes(stereo, scene_, view_.width(), view_.height(), w, h);
+    const bool split = stereo == StereoMode::SideBySide || stereo == StereoMode::TopBottom;
+    return frameCamera(c, scene_, w, h, split ? OverlayPart::Plot : OverlayPart::All);
 }
 
 void App::updateView(const Rect& view) {
@@ -242,42 +248,6 @@ void App::updateView(const Rect& view) {
     // renderer's worker, here by OpenGL.
     if (!view_.cpu()) preview_.draw(view_.mode(), scene_, selection_.glyph(), camera_, false, async_, view_.renderer(), applied_.gpuSlicing);
     else preview_.show(view_.shown());
-}
-
-// ---- panels ----
-
-void App::drawSidebar() {
-    ImGuiIO& io = ImGui::GetIO();
-    ImGui::SetNextWindowPos(ImVec2(0, 0));
-    ImGui::SetNextWindowSize(ImVec2(kSidebarWidth, io.DisplaySize.y - kStatusHeight));
-    ImGui::Begin("Volumetrics", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-                                             ImGuiWindowFlags_NoSavedSettings);
-    auto header = [&](const char* name, const char* id, bool open) {
-        const bool shown = ImGui::CollapsingHeader(name, open ? ImGuiTreeNodeFlags_DefaultOpen : 0);
-        widgets_.remember(std::string("header:") + id);
-        return shown;
-    };
-    drawRunBar();
-    if ((player_.active() || !player_.error().empty()) && header("Time", "time", true))
-        if (player_.draw(time_, widgets_)) rebuildInstances();
-    if (header("Data source", "source", false))
-        if (const auto spec = data_.draw(table_, options_.source, applied_.records, widgets_)) beginOpen(*spec);
-    if (header("Data and features", "data", true)) mappingPanel_.draw(*this, widgets_);
-    if (header("Glyph types", "glyphs", true)) mappingPanel_.drawGlyphTypes(*this, widgets_);
-    if (header("Selection and preview", "selection", true)) drawSelectionPanel(preview_, selection_, camera_, widgets_);
-    if (header("Find and filter", "find", false)) filter_.draw(*this, options_, widgets_);
-    if (header("Legend", "legend", false)) drawLegendPanel(applied_.mapping, scene_.prefs, table_, applied_.tone);
-    if (header("Preferences", "preferences", false))
-        preferencesPanel_.draw(history_.edit(), camera_, isGenerator(options_.source.data), sound_,
-                               applied_.mapping.binding(Feature::Sound).kind == Binding::Kind::Default, widgets_);
-    if (header("Run", "run", true)) {
-        const RunActions asked = runPanel_.draw(*this, view_, widgets_);
-        if (asked.resetCamera) camera_ = homeCamera();
-        if (asked.screenshot) nextScreenshot();
-        if (asked.record) toggleRecording();
-    }
-    if (header("Linked views", "linked", false)) linked_.draw(*this, widgets_);  // last: the panels above keep their places
-    ImGui::End();
 }
 
 // The run bar (seed 12.6.1: the Run button, strong and larger than the others), always in sight.
@@ -310,6 +280,8 @@ void App::drawRunBar() {
     ImGui::SameLine();
     if (ImGui::Button("Help (F1)")) help_ = !help_;
     widgets_.remember("button:help");
+    ImGui::SameLine();
+    drawPanelsMenu();
     if (pendingNow) ImGui::TextColored(ImVec4(1.0f, 0.6f, 0.3f, 1.0f), "changes wait for Run");
     else ImGui::TextDisabled(history_.live() ? "changes show at once" : "nothing to run");
     ImGui::SameLine();
