@@ -16,18 +16,12 @@
 #include "vol/audio/spatial.h"
 #include "vol/render_gl/egl_context.h"
 #include "vol/scene/motion.h"
+#include "motion/trips.h"
 
 namespace vol::viewer {
 namespace {
 
-const char* kTrips =
-    "Day,Id,X,Y,Speed,Weight\n"
-    "2024-01-01,a,0.1,0.1,1,3\n"
-    "2024-01-01,b,0.9,0.2,2,4\n"
-    "2024-01-02,a,0.3,0.4,3,5\n"
-    "2024-01-03,a,0.6,0.7,4,1\n"
-    "2024-01-03,b,0.5,0.9,5,2\n"
-    "2024-01-03,c,0.2,0.5,1,6\n";
+using vol::test::kTrips;
 
 bool eglMissing(std::string& why) { return !gl::eglAvailable(&why); }
 

@@ -12,6 +12,7 @@
 #include "support/process.h"
 #include "vol/base/image.h"
 #include "vol/io/png.h"
+#include "motion/trips.h"
 
 namespace vol {
 namespace {
@@ -19,15 +20,8 @@ namespace {
 using test::CliResult;
 using test::runCli;
 using test::TempDir;
+using test::kTrips;
 
-const char* kTrips =
-    "Day,Id,X,Y,Speed,Weight\n"
-    "2024-01-01,a,0.1,0.1,1,3\n"
-    "2024-01-01,b,0.9,0.2,2,4\n"
-    "2024-01-02,a,0.3,0.4,3,5\n"
-    "2024-01-03,a,0.6,0.7,4,1\n"
-    "2024-01-03,b,0.5,0.9,5,2\n"
-    "2024-01-03,c,0.2,0.5,1,6\n";
 
 std::vector<std::string> scene(const std::string& data, std::vector<std::string> more) {
     std::vector<std::string> a = {"render", "--data", data, "--glyph", "cross", "--map", "x=X", "--map", "y=Y", "--map", "z=0.5",
