@@ -35,7 +35,7 @@ TEST(Picking, ReturnsTheRecordAtItsPixelAndNothingOnTheBackground) {
 // Selecting by region: exactly the glyphs whose projected centres fall inside, a box or a lasso, hidden
 // ones included (the test's own projection decides, glyph by glyph), none behind a perspective camera.
 TEST(Picking, GlyphsInAPolygonAreThoseWhoseCentresFallInside) {
-    const Scene s = test::twoSphereScene("diamond", 400);
+    const Scene s = test::twoSphereScene("diamond", 1000);
     Camera cam;
     const int w = 640, h = 480;
     auto centre = [&](std::size_t g) { return glm::vec2(cam.project(placeGlyph(s.glyphs[g], s.prefs).centre, w, h)); };
