@@ -361,6 +361,10 @@ std::size_t App::selectRecords(std::span<const std::size_t> records, SelectMode 
     if (mode == SelectMode::Replace) std::fill(chosen.begin(), chosen.end(), std::uint8_t{0});
     for (std::size_t r : records)
         if (r < chosen.size()) chosen[r] = mode == SelectMode::Remove ? 0 : 1;
+    if (std::find(chosen.begin(), chosen.end(), std::uint8_t{1}) == chosen.end()) {  // nothing selected: no highlight, nothing dimmed
+        if (filter_.clearFind(options_)) rehighlight();
+        return 0;
+    }
     filter_.select(std::move(chosen), kBoxSelection, options_);
     rehighlight();
     return filter_.found();

@@ -547,6 +547,12 @@ TEST_F(ViewerGui, ABoxSelectsTheRecordsInItAndTheyExport) {
     EXPECT_NE(csv.find("\n" + x.rawText(want.front()) + ","), std::string::npos);
     EXPECT_NE(app.exportSelection((dir.path() / "sel.png").string()).find("expected a file name ending in .csv or .tsv"), std::string::npos);
     EXPECT_NE(app.exportSelection(dir.path().string()).find("export"), std::string::npos);
+    // a box round nothing selects nothing: no glyph dimmed, no legend entry ("0 records: selection")
+    ASSERT_TRUE(inBox(0, 0, 3, 3).empty());
+    EXPECT_EQ(app.selectInBox(0, 0, 3, 3, App::SelectMode::Replace), 0u);
+    EXPECT_TRUE(app.selectedRecords().empty());
+    for (std::uint8_t m : app.scene().marks) EXPECT_EQ(m & (kMarkHighlighted | kMarkDimmed), 0);
+    EXPECT_EQ(app.scene().guides->records.highlight, "");
     // B again: dragging orbits
     EXPECT_EQ(run(fmt::format("key B\nwait 1\ndrag-view {} {} {} {}\nwait 2\n", ax, ay, bx, ay)), 0);
     EXPECT_FALSE(app.boxSelecting());
