@@ -4,10 +4,6 @@
 #include "vol/scene/overlay/plot_overlay.h"
 
 #include <epoxy/gl.h>
-#include <sys/resource.h>
-#include <tbb/task_arena.h>
-#include <tbb/task_scheduler_observer.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
@@ -22,35 +18,12 @@ double ms(Clock::time_point since) { return std::chrono::duration<double, std::m
 }  // namespace
 
 
-// The worker's builds run in an arena of their own whose threads are lowered in priority (nice 10) while
-// they work in it: on two cores the background build took both from the GUI thread and the software
-// rasterizer drawing the window (a brush over 10^5 records: GUI frames of 50-57 ms while the HD view was
-// built). The build still has every core the GUI does not use. A thread leaving the arena is put back
-// where the system allows (raising a priority may need a right the user lacks: it then stays lower).
-struct ViewRenderer::BackgroundArena {
-    static constexpr int kNice = 10;
-    struct Lowered : tbb::task_scheduler_observer {
-        explicit Lowered(tbb::task_arena& a) : tbb::task_scheduler_observer(a) { observe(true); }
-        ~Lowered() override { observe(false); }
-        void on_scheduler_entry(bool) override { ::setpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()), kNice); }
-        void on_scheduler_exit(bool) override { ::setpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()), 0); }
-    };
-    tbb::task_arena arena;
-    Lowered lowered{arena};
-};
-
 ViewRenderer::ViewRenderer(bool cpu, bool async, int resolution, int templateLevels)
     : cpu_(cpu),
       async_(async),
       resources_(std::make_unique<GlyphResources>(resolution, templateLevels)),
       previewResources_(std::make_unique<GlyphResources>(resolution, templateLevels)) {
-    if (async_) {
-        arena_ = std::make_unique<BackgroundArena>();
-        worker_ = std::thread([this] {
-            ::setpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()), BackgroundArena::kNice);  // this thread only
-            run();
-        });
-    }
+    if (async_) worker_ = std::thread([this] { run(); });
 }
 
 ViewRenderer::~ViewRenderer() {
@@ -92,10 +65,8 @@ void ViewRenderer::run() {
         const ResourceChange c = std::exchange(change_, {});
         const std::uint64_t generation = generation_;
         lock.unlock();
-        arena_->arena.execute([&] {
-            applyChange(c);
-            build(request);
-        });
+        applyChange(c);
+        build(request);
         lock.lock();
         // Until the GUI thread presents it; dropped when the resources changed meanwhile (it shows what
         // was there before the change).

@@ -133,8 +133,6 @@ private:
     std::uint64_t generation_ = 0;  // resource changes asked for; a build from an older one is dropped
     bool quit_ = false;
     std::atomic<std::size_t> done_{0}, total_{0};
-    struct BackgroundArena;  // where the worker's builds run, below the GUI thread's priority
-    std::unique_ptr<BackgroundArena> arena_;
     std::thread worker_;
 };
 
