@@ -147,6 +147,8 @@ public:
     /// the mode it asked for (scripts wait for this before comparing pictures).
     bool viewSettled() const { return view_.settled(); }
     std::string mappingJson() const { return mappingToJson(applied_.mapping, table_); }
+    /// What the mapping panel says of the chosen dimension (categories with counts, dates as dates).
+    const std::string& chosenDimensionDetail() const { return mappingPanel_.chosenDetail(); }
 
     // ---- actions (the GUI calls these; so can scripts and tests) ----
     void chooseDimension(std::size_t column) { mappingPanel_.choose(column); }

@@ -132,7 +132,6 @@ void LinkedViews::draw(App& app, WidgetMap& widgets) {
 }
 
 void LinkedViews::drawScatter(App& app, std::span<const std::uint8_t> selected, WidgetMap& widgets) {
-    const Table& table = app.table();
     const float w = std::min(ImGui::GetContentRegionAvail().x, 440.0f), h = 220.0f;
     const ImVec2 p0 = ImGui::GetCursorScreenPos(), p1(p0.x + w, p0.y + h);
     ImGui::InvisibleButton("scatter", ImVec2(w, h));
@@ -229,8 +228,9 @@ void LinkedViews::drawHistogram(App& app, std::size_t column, std::span<const st
         const std::string what = col.kind == ColumnKind::Nominal && static_cast<std::size_t>(hovered) < col.categories.size()
                                      ? col.categories[static_cast<std::size_t>(hovered)]
                                      : fmt::format("bar {} of {}", hovered + 1, n);
-        ImGui::SetTooltip("%s: %s\n%zu records, %zu selected", col.name.c_str(), what.c_str(), all[static_cast<std::size_t>(hovered)],
-                          chosen[static_cast<std::size_t>(hovered)]);
+        ImGui::SetTooltip("%s: %s\n%zu records, %zu selected", col.name.c_str(), what.c_str(),
+                          static_cast<std::size_t>(all[static_cast<std::size_t>(hovered)]),
+                          static_cast<std::size_t>(chosen[static_cast<std::size_t>(hovered)]));
         if (ImGui::IsMouseReleased(ImGuiMouseButton_Left)) app.selectRecords(inBar(table, column, hovered, drawn_), modeOfKeys());
     }
 }

@@ -10,6 +10,7 @@
 #include <map>
 
 #include "app.h"
+#include "column_text.h"
 #include "preview.h"
 #include "selection.h"
 #include "view_state.h"
@@ -21,6 +22,15 @@ namespace vol::viewer {
 namespace {
 
 ImTextureID textureId(unsigned texture) { return reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(texture)); }
+
+// A tooltip that wraps at about 60 characters (a category list can be long).
+void wrappedTooltip(const std::string& text) {
+    ImGui::BeginTooltip();
+    ImGui::PushTextWrapPos(ImGui::GetFontSize() * 30.0f);
+    ImGui::TextUnformatted(text.c_str());
+    ImGui::PopTextWrapPos();
+    ImGui::EndTooltip();
+}
 
 ImU32 colourOf(const Rgb& c, float alpha = 1.0f) { return ImGui::GetColorU32(ImVec4(c.r, c.g, c.b, alpha)); }
 
@@ -35,25 +45,6 @@ ImU32 dimensionColour(std::size_t column) {
 std::string formatValue(double v) {
     if (std::abs(v) >= 1e5 || (v != 0 && std::abs(v) < 1e-3)) return fmt::format("{:.3g}", v);
     return fmt::format("{:.3f}", v);
-}
-
-// A number in at most four significant digits: 38.6, 3450, 0.1183, 1.2e+05.
-std::string shortValue(double v) { return std::abs(v) >= 1e4 && std::abs(v) < 1e6 ? fmt::format("{:.0f}", v) : fmt::format("{:.4g}", v); }
-
-// What a dimension holds, in its own units, short: "3 classes" (categories), "1971..2004", "0.1183..0.8829".
-std::string columnSummary(const Column& col) {
-    const auto range = col.range();
-    if (col.kind == ColumnKind::Nominal) return fmt::format("{} class{}", col.categories.size(), col.categories.size() == 1 ? "" : "es");
-    if (!range) return "all missing";
-    if (col.kind == ColumnKind::Time) {
-        // years when the span is years, else the unit the values need
-        const TimeUnit unit = range->second - range->first > 365.25 * 86400.0 ? TimeUnit::Year
-                              : std::max(timeUnitOf(range->first), timeUnitOf(range->second)) > TimeUnit::Day ? TimeUnit::Minute
-                                                                                                              : TimeUnit::Day;
-        return formatDateTime(range->first, unit) + ".." + formatDateTime(range->second, unit);
-    }
-    if (col.kind == ColumnKind::Ordinal) return fmt::format("{:g}..{:g}", range->first, range->second);
-    return shortValue(range->first) + ".." + shortValue(range->second);
 }
 
 }  // namespace
@@ -112,16 +103,7 @@ void MappingPanel::draw(App& app, WidgetMap& widgets) {
                 widgets.remember("dim:" + col.name);
                 const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
                 const std::string summary = columnSummary(col);
-                if (ImGui::IsItemHovered()) {
-                    std::string values = summary;
-                    if (col.kind == ColumnKind::Nominal) {
-                        values += ":";
-                        for (std::size_t k = 0; k < col.categories.size() && k < 24; ++k) values += (k ? ", " : " ") + col.categories[k];
-                        if (col.categories.size() > 24) values += fmt::format(", ... {} more", col.categories.size() - 24);
-                    }
-                    ImGui::SetTooltip("%s: %s, %zu missing, %s\nclick, then click a feature to map it", col.name.c_str(),
-                                      std::string(kindName(col.kind)).c_str(), col.missingCount(), values.c_str());
-                }
+                if (ImGui::IsItemHovered()) wrappedTooltip(columnDetail(col) + "\nclick, then click a feature to map it");
                 ImGui::SameLine();
                 ImGui::PlotHistogram("##h", histograms_[r].data(), static_cast<int>(histograms_[r].size()), 0, nullptr, 0.0f, 1.0f,
                                      ImVec2(kHistogramWidth, ImGui::GetFrameHeight()));
@@ -155,6 +137,12 @@ void MappingPanel::draw(App& app, WidgetMap& widgets) {
         ImGui::EndTable();
     }
     ImGui::PopStyleVar();
+    // The chosen dimension in full: its whole name, categories by name with their counts, dates as dates.
+    if (chosen_ < table.columnCount()) {
+        chosenDetail_ = columnDetail(table.column(chosen_));
+        ImGui::TextWrapped("%s", chosenDetail_.c_str());
+        widgets.remember("dim-detail");
+    }
     // A line from each dimension to the features it drives (DESIGN 7).
     ImDrawList* dl = ImGui::GetWindowDrawList();
     for (const auto& [f, fr] : featureRects) {

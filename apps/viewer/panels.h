@@ -28,12 +28,15 @@ public:
     void setTable(const Table& table);
     std::size_t chosen() const { return chosen_; }
     void choose(std::size_t column) { chosen_ = column; }
+    /// What the panel last said of the chosen dimension (columnDetail), "" before the first frame.
+    const std::string& chosenDetail() const { return chosenDetail_; }
     void draw(App& app, WidgetMap& widgets);
     void drawGlyphTypes(App& app, WidgetMap& widgets);
 
 private:
     std::vector<std::array<float, 24>> histograms_;  // per column, normalized counts
     std::size_t chosen_ = 0;
+    std::string chosenDetail_;
 };
 
 /// "Preferences": every control edits the panels' settings (applied at once while live remap is on,

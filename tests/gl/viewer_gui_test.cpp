@@ -18,6 +18,7 @@
 #include <set>
 #include <string>
 
+#include "column_text.h"
 #include "app.h"
 #include "script.h"
 #include "viewer.h"
@@ -216,6 +217,20 @@ TEST(ViewerNames, DimensionButtonsFitTheirNames) {
         EXPECT_GE(r->x1 - r->x0, ImGui::CalcTextSize(name).x) << "the button shows the whole name";
     }
     EXPECT_EQ(viewer.runScript("click \"dim:Flipper Length (mm)\"\nclick feature:size\nexpect-mapping size \"Flipper Length (mm)\"\nwait 2\n"), 0);
+    // Categories by name with their counts, dates as dates, beside the button and under the table.
+    const Table& t = viewer.app().table();
+    EXPECT_EQ(columnSummary(t.column(3)), "3 classes");
+    EXPECT_EQ(columnDetail(t.column(3)), "Species: nominal, 0 missing; Adelie 2, Chinstrap 1, Gentoo 1");
+    EXPECT_EQ(columnSummary(t.column(4)), "2007..2009");
+    EXPECT_EQ(columnDetail(t.column(4)), "Observed: time, 0 missing; 2007-11-11..2009-07-15");
+    EXPECT_EQ(columnDetail(t.column(3), 2), "Species: nominal, 0 missing; Adelie 2, Chinstrap 1, ... 1 more");
+    EXPECT_EQ(viewer.runScript("click dim:Species\nwait 1\n"), 0);
+    EXPECT_EQ(viewer.app().chosenDimensionDetail(), columnDetail(t.column(3))) << "the chosen dimension is said in full";
+    const auto detail = viewer.app().widget("dim-detail");
+    ASSERT_TRUE(detail);
+    EXPECT_GT(detail->y1 - detail->y0, 5.0f);
+    EXPECT_EQ(viewer.runScript("click dim:Observed\nwait 1\n"), 0);
+    EXPECT_NE(viewer.app().chosenDimensionDetail().find("2007-11-11..2009-07-15"), std::string::npos);
 }
 
 TEST(ViewerScreenshots, AScreenshotThatCannotBeWrittenIsSaidAndTheViewerGoesOn) {
@@ -1244,7 +1259,9 @@ TEST_F(ViewerGui, StereoViewsShowBothEyes) {
         }
         // Anaglyph: the two eyes' whole pictures in one (side by side, each eye's plot with one legend
         // beside the pair: ViewerStereo in viewer_panels_test.cpp).
-        if (mode == StereoMode::Anaglyph) EXPECT_LT(changedPercent(view, composeStereo(eyes[0], eyes[1], mode)), 1.0);
+        if (mode == StereoMode::Anaglyph) {
+            EXPECT_LT(changedPercent(view, composeStereo(eyes[0], eyes[1], mode)), 1.0);
+        }
         EXPECT_GT(changedPercent(eyes[0], eyes[1]), 1.0);  // the eyes differ: parallax
         EXPECT_GT(changedPercent(view, mono), 5.0);
         // A click picks what the eye's picture shows there (side by side: the right half is the right eye).
