@@ -31,6 +31,6 @@ target_link_libraries(vol_viewer_remote PUBLIC vol_mapping vol_scene vol_io PRIV
 
 add_library(vol_viewer STATIC
     app.cpp app_frame.cpp settings.cpp widgets.cpp view_state.cpp view_renderer.cpp preview.cpp selection.cpp sound.cpp
-    panels.cpp column_text.cpp preferences_panel.cpp time_panel.cpp recorder.cpp data_panel.cpp find_panel.cpp linked_views.cpp panel_windows.cpp script.cpp headless.cpp run_glfw.cpp remote_link.cpp)
+    panels.cpp column_text.cpp frame_pacer.cpp preferences_panel.cpp time_panel.cpp recorder.cpp data_panel.cpp find_panel.cpp linked_views.cpp panel_windows.cpp script.cpp headless.cpp run_glfw.cpp remote_link.cpp)
 target_include_directories(vol_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vol_viewer PUBLIC vol_render_gl vol_render_cpu vol_backend vol_audio vol_io vol_export vol_imgui_backends vol_viewer_script vol_viewer_remote vol_viewer_layout PRIVATE nlohmann_json::nlohmann_json vol_warnings)

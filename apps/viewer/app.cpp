@@ -374,6 +374,8 @@ bool App::busy() const {
            ImGui::IsAnyMouseDown();
 }
 
+bool App::panelHoldsMouse() const { return ImGui::IsAnyMouseDown() && ImGui::IsAnyItemActive() && !view_.held(); }
+
 std::optional<std::filesystem::path> App::takeScreenshotRequest() {
     auto r = screenshotRequest_;
     screenshotRequest_.reset();

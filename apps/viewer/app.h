@@ -57,6 +57,8 @@ public:
     bool quitRequested() const { return quit_; }
     /// Whether frames should keep coming (motion, a pending HD reslice, orbiting); else the loop may wait for events.
     bool busy() const;
+    /// A mouse button is held on a panel's widget (a brush in the linked views, a slider), not on the 3D view.
+    bool panelHoldsMouse() const;
     /// A screenshot asked for this frame (key P / F12, the Run panel, a script): where to write the window.
     std::optional<std::filesystem::path> takeScreenshotRequest();
     void requestScreenshot(const std::filesystem::path& path) { screenshotRequest_ = path; }

@@ -32,6 +32,21 @@ void wrappedTooltip(const std::string& text) {
     ImGui::EndTooltip();
 }
 
+// The text cut to fit `width` pixels, with "..." where it was cut (at a UTF-8 character's start).
+std::string fitText(const std::string& text, float width) {
+    if (ImGui::CalcTextSize(text.c_str()).x <= width) return text;
+    auto cut = [&](std::size_t n) {
+        while (n > 0 && (static_cast<unsigned char>(text[n]) & 0xC0) == 0x80) --n;
+        return text.substr(0, n) + "...";
+    };
+    std::size_t lo = 0, hi = text.size();  // cut(lo) fits (or lo is 0), cut(hi) does not
+    while (hi - lo > 1) {
+        const std::size_t mid = (lo + hi) / 2;
+        (ImGui::CalcTextSize(cut(mid).c_str()).x <= width ? lo : hi) = mid;
+    }
+    return cut(lo);
+}
+
 ImU32 colourOf(const Rgb& c, float alpha = 1.0f) { return ImGui::GetColorU32(ImVec4(c.r, c.g, c.b, alpha)); }
 
 // A stable colour per dimension, for the mapping lines.
@@ -68,7 +83,18 @@ void MappingPanel::setTable(const Table& table) {
 void MappingPanel::draw(App& app, WidgetMap& widgets) {
     const Table& table = app.table();
     const Mapping& mapping = app.mapping();
-    ImGui::TextDisabled("click a dimension, then a feature; right-click a feature unmaps it");
+    // The chosen dimension in full (its whole name, categories by name with their counts, dates as dates) on
+    // one line, cut with "..." where it is longer and then whole in its tooltip.
+    constexpr const char* kHint = "click a dimension, then a feature; right-click a feature unmaps it";
+    if (chosen_ < table.columnCount()) {
+        chosenDetail_ = columnDetail(table.column(chosen_));
+        const std::string line = fitText(chosenDetail_, ImGui::GetContentRegionAvail().x);
+        ImGui::TextUnformatted(line.c_str());
+        widgets.remember("dim-detail");
+        if (ImGui::IsItemHovered()) wrappedTooltip(chosenDetail_ + "\n" + kHint);
+    } else {
+        ImGui::TextDisabled("%s", kHint);
+    }
     const GlyphType& type = mapping.type();
     const auto features = type.features();
     const std::size_t rows = std::max(table.columnCount(), features.size());
@@ -137,12 +163,6 @@ void MappingPanel::draw(App& app, WidgetMap& widgets) {
         ImGui::EndTable();
     }
     ImGui::PopStyleVar();
-    // The chosen dimension in full: its whole name, categories by name with their counts, dates as dates.
-    if (chosen_ < table.columnCount()) {
-        chosenDetail_ = columnDetail(table.column(chosen_));
-        ImGui::TextWrapped("%s", chosenDetail_.c_str());
-        widgets.remember("dim-detail");
-    }
     // A line from each dimension to the features it drives (DESIGN 7).
     ImDrawList* dl = ImGui::GetWindowDrawList();
     for (const auto& [f, fr] : featureRects) {

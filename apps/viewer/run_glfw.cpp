@@ -8,9 +8,13 @@
 #include <imgui_impl_opengl3.h>
 
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 
+#include <tbb/global_control.h>
+
 #include "app.h"
+#include "frame_pacer.h"
 #include "script.h"
 #include "viewer.h"
 #include "vol/base/error.h"
@@ -77,10 +81,25 @@ int runViewer(const ViewerOptions& options) {
     int exitCode = 0;
     {
         App app(options);
+        FramePacer pacer;
+        std::optional<tbb::global_control> panelDrag;
         while (!glfwWindowShouldClose(window) && !app.quitRequested()) {
             if (player || app.busy()) glfwPollEvents();
             else glfwWaitEventsTimeout(0.1);  // idle: no need to redraw 30 times a second on a CPU renderer
-            app.waitForView(1.0 / 30.0);      // a view on its way: shown in this frame rather than the next
+            // A view on its way is shown in this frame rather than the next, in what the frame's own work
+            // leaves of 1/30 s (frame_pacer.h), and not at all while a panel holds the mouse: a GUI frame never
+            // waits on a build beyond that (it waited a whole 1/30 s on top of its work: 50-57 ms frames while
+            // brushing 10^5 records).
+            const bool panelHeld = app.panelHoldsMouse();
+            if (const double room = pacer.room(FramePacer::Clock::now()); room > 0.001 && !panelHeld) app.waitForView(room);
+            pacer.started(FramePacer::Clock::now());
+            // While a panel holds the mouse (a brush in the linked views, a slider), the 3D view's builds
+            // that it causes run on one core, the other left to the GUI and its software rasterizer.
+            if (panelHeld) {
+                if (!panelDrag) panelDrag.emplace(tbb::global_control::max_allowed_parallelism, 1);
+            } else {
+                panelDrag.reset();
+            }
             ImGui_ImplOpenGL3_NewFrame();
             ImGui_ImplGlfw_NewFrame();
             if (player) player->beforeFrame(app, io);
@@ -109,6 +128,7 @@ int runViewer(const ViewerOptions& options) {
                 if (player->done()) break;
             }
             glfwSwapBuffers(window);
+            pacer.shown(FramePacer::Clock::now());
         }
         if (player && player->failures() > 0) {
             std::fprintf(stderr, "volumetrics view: %d script check(s) failed\n", player->failures());

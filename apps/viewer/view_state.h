@@ -56,6 +56,7 @@ public:
     void moved(double time) { lastMotion_ = time; }
     /// A mouse button is held on the view.
     void setHeld(bool held) { held_ = held; }
+    bool held() const { return held_; }
     void resetResources(int resolution, int templateLevels) { worker_->resetResources(resolution, templateLevels); }
     void clearResources(bool slicesOnly) { worker_->clearResources(slicesOnly); }
 

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +17,7 @@
 #include <string>
 
 #include "app.h"
+#include "frame_pacer.h"
 #include "support/temp_dir.h"
 #include "view_renderer.h"
 #include "viewer.h"
@@ -230,3 +232,35 @@ TEST(ViewerStereo, SideBySideEyesHaveHalfThePlotAtFullHeightAndOneLegend) {
 
 }  // namespace
 }  // namespace vol::viewer
+
+// The windowed loop's wait for a view on its way fills only what a frame's own work leaves of 1/30 s:
+// frames of 10 ms work leave about 23 ms; one frame of 30 ms among the last eight leaves nothing, so a
+// frame that shows a new view (dearer) is not stretched past the period by the wait before it.
+TEST(FramePacing, TheWaitForAViewFillsOnlyWhatTheFramesWorkLeaves) {
+    using namespace std::chrono_literals;
+    vol::viewer::FramePacer pacer(1.0 / 30.0);
+    auto t = vol::viewer::FramePacer::Clock::time_point{} + 1s;
+    EXPECT_EQ(pacer.room(t), 0.0) << "no frame measured yet";
+    for (int i = 0; i < 8; ++i) {
+        pacer.started(t);
+        t += 10ms;
+        pacer.shown(t);
+    }
+    EXPECT_NEAR(pacer.room(t), 1.0 / 30.0 - 0.010, 1e-6);
+    EXPECT_NEAR(pacer.room(t + 5ms), 1.0 / 30.0 - 0.015, 1e-6) << "the time since the last frame counts";
+    pacer.started(t);
+    t += 30ms;
+    pacer.shown(t);
+    EXPECT_NEAR(pacer.room(t), 1.0 / 30.0 - 0.030, 1e-6);
+    EXPECT_EQ(pacer.room(t + 4ms), 0.0);
+    for (int i = 0; i < 7; ++i) {
+        pacer.started(t);
+        t += 10ms;
+        pacer.shown(t);
+        EXPECT_NEAR(pacer.room(t), 1.0 / 30.0 - 0.030, 1e-6) << "the dear frame is remembered for eight frames";
+    }
+    pacer.started(t);
+    t += 10ms;
+    pacer.shown(t);
+    EXPECT_NEAR(pacer.room(t), 1.0 / 30.0 - 0.010, 1e-6);
+}
