@@ -30,6 +30,8 @@ const std::map<std::string, int>& keyNames() {
     return k;
 }
 
+}  // namespace
+
 double changedPercent(const RgbaImage& a, const RgbaImage& b) {
     if (a.width != b.width || a.height != b.height || a.pixels.empty()) return 100.0;
     std::size_t changed = 0;
@@ -41,8 +43,6 @@ double changedPercent(const RgbaImage& a, const RgbaImage& b) {
             }
     return 100.0 * static_cast<double>(changed) / static_cast<double>(a.pixels.size() / 4);
 }
-
-}  // namespace
 
 ScriptPlayer::ScriptPlayer(const std::string& text, const std::string& name) : name_(name), commands_(parseScript(text, name)) {}
 
@@ -59,6 +59,17 @@ void ScriptPlayer::next() {
 
 float ScriptPlayer::number(std::size_t i) const {
     return static_cast<float>(commands_[current_].numbers.at(i));  // checked by parseScript: finite and in range
+}
+
+void ScriptPlayer::dragStep(int button) {
+    if (step_ == 1) {
+        down_[button] = true;
+    } else if (step_ <= 11) {
+        const float t = static_cast<float>(step_ - 1) / 10.0f;
+        mouse_ = ImVec2(from_.x + (to_.x - from_.x) * t, from_.y + (to_.y - from_.y) * t);
+    } else {
+        down_[button] = false;
+    }
 }
 
 bool ScriptPlayer::wantsWindow() const {
@@ -122,13 +133,8 @@ void ScriptPlayer::beforeFrame(App& app, ImGuiIO& io) {
                     to_ = ImVec2(view->x0 + number(3), view->y0 + number(4));
                     mouse_ = from_;
                 }
-            } else if (step_ == 1) {
-                down_[button] = true;
-            } else if (step_ <= 11) {
-                const float t = static_cast<float>(step_ - 1) / 10.0f;
-                mouse_ = ImVec2(from_.x + (to_.x - from_.x) * t, from_.y + (to_.y - from_.y) * t);
             } else {
-                down_[button] = false;
+                dragStep(button);
             }
         } else if (cmd == "drag-path") {
             // a left drag through the points, kPathFrames frames a segment (a lasso's path)
@@ -164,13 +170,8 @@ void ScriptPlayer::beforeFrame(App& app, ImGuiIO& io) {
                     to_ = ImVec2(from_.x + number(2), from_.y + number(3));
                     mouse_ = from_;
                 }
-            } else if (step_ == 1) {
-                down_[button] = true;
-            } else if (step_ <= 11) {
-                const float t = static_cast<float>(step_ - 1) / 10.0f;
-                mouse_ = ImVec2(from_.x + (to_.x - from_.x) * t, from_.y + (to_.y - from_.y) * t);
             } else {
-                down_[button] = false;
+                dragStep(button);
             }
         } else if (cmd == "hover-glyph") {
             if (step_ == 0) {

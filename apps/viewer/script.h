@@ -47,6 +47,10 @@
 
 namespace vol::viewer {
 
+/// Share of pixels (in %) whose colour differs by more than 8 levels in a channel; 100 when the sizes
+/// differ or the pictures are empty (expect-view-changed, expect-view-same, and the viewer's tests).
+double changedPercent(const RgbaImage& a, const RgbaImage& b);
+
 class ScriptPlayer {
 public:
     /// Parses and checks the script (script_parse.h). @throws InputError naming the line of an unknown
@@ -70,6 +74,7 @@ private:
     bool remoteCommand(App& app, const Command& c, int step, std::chrono::steady_clock::time_point now);
     void next();
     float number(std::size_t i) const;
+    void dragStep(int button);  // a drag's steps after the first: press, 10 moves from from_ to to_, release
     void timeCommand(App& app, const Command& c);  // scrub, expect-step (the Time panel)
     void panelCommand(App& app, const Command& c);  // panel, expect-panel (panel_layout.h)
     void printStats(App& app, std::chrono::steady_clock::time_point now);  // `stats`: one line on standard output

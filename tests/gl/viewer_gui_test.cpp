@@ -57,18 +57,6 @@ std::pair<double, std::size_t> litAndColours(const RgbaImage& img) {
     return {img.pixels.empty() ? 0.0 : 100.0 * static_cast<double>(lit) / static_cast<double>(img.pixels.size() / 4), colours.size()};
 }
 
-// Share of pixels (of the larger image) whose colour differs by more than 8 levels in a channel.
-double changedPercent(const RgbaImage& a, const RgbaImage& b) {
-    if (a.width != b.width || a.height != b.height || a.pixels.empty()) return 100.0;
-    std::size_t changed = 0;
-    for (std::size_t i = 0; i < a.pixels.size(); i += 4)
-        for (int c = 0; c < 3; ++c)
-            if (std::abs(a.pixels[i + c] - b.pixels[i + c]) > 8) {
-                ++changed;
-                break;
-            }
-    return 100.0 * static_cast<double>(changed) / static_cast<double>(a.pixels.size() / 4);
-}
 
 // A glyph whose own centre is not hidden behind another one (so a click or the pointer there finds it).
 std::optional<std::size_t> visibleGlyph(App& app, std::size_t skip = SIZE_MAX) {
