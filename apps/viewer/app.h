@@ -150,6 +150,8 @@ public:
     bool viewSettled() const { return view_.settled(); }
     std::string mappingJson() const { return mappingToJson(applied_.mapping, table_); }
     /// What the mapping panel says of the chosen dimension (categories with counts, dates as dates).
+    /// Build and draw time of the last HD frame of a new view direction (-1 before one).
+    double resliceMilliseconds() const { return view_.resliceMilliseconds(); }
     const std::string& chosenDimensionDetail() const { return mappingPanel_.chosenDetail(); }
 
     // ---- actions (the GUI calls these; so can scripts and tests) ----

@@ -60,6 +60,7 @@ void PreferencesPanel::draw(Settings& edit, Camera& camera, bool generated, cons
     ImGui::Checkbox("HD by GPU slicing (template volumes in the shader)", &edit.gpuSlicing);
     widgets.remember("pref:gpu-slicing");
     ImGui::Checkbox("navigation mode while moving", &edit.navWhileMoving);
+    widgets.remember("pref:nav-while-moving");
     ImGui::Checkbox("HD when motion stops", &edit.hdWhenStopped);
     ImGui::Checkbox("navigate at half resolution", &edit.halfNavigation);
     widgets.remember("pref:half-navigation");
@@ -69,6 +70,11 @@ void PreferencesPanel::draw(Settings& edit, Camera& camera, bool generated, cons
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("While a mouse button is held on the view; once it is released, HD follows %.1f s after the camera stops",
                           ViewState::kRestAfterRelease);
+    ImGui::Checkbox("HD while moving where it keeps up", &edit.hdWhileMovingFits);
+    widgets.remember("pref:hd-while-moving");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("while the camera moves, HD instead of navigation as long as an HD frame of a new view takes at most "
+                          "%.0f ms to build and draw", edit.hdMovingBudgetMs);
     // Levels of detail (DESIGN 10): impostors far, more planes near.
     ImGui::SliderFloat("impostors below (px)", &p.lod.impostorPixels, 0.0f, 64.0f, "%.0f");
     widgets.remember("pref:impostor-pixels");

@@ -19,6 +19,10 @@ struct Settings {
     std::size_t records = 0;  // 2sphere: records generated; a file: the first N (0 = all)
     bool gpuSlicing = false;  // HD by hardware slicing (template volumes sampled in the shader)
     bool navWhileMoving = true, hdWhenStopped = true;
+    // While moving, HD instead of navigation when the last HD frame of a new view direction (resliced and
+    // drawn) took at most hdMovingBudgetMs: HD stays on while the camera moves where it keeps up.
+    bool hdWhileMovingFits = false;
+    float hdMovingBudgetMs = 33.0f;
     bool halfNavigation = true;  // the CPU renderer draws navigation views at half the view's size (shown enlarged)
     float stillSeconds = 0.35f;  // how long the camera must rest before the HD reslice
     bool sound = true;           // tones on hover and pick, when the sound feature is mapped

@@ -167,6 +167,7 @@ void ViewRenderer::buildFrame(ViewRequest& request) {
     result_ = {};
     result_.mode = request.options.mode;
     result_.camera = request.camera;
+    result_.newView = request.newView;
     result_.counts = frame_.counts;  // stereo: the right eye's
     result_.buildMs = ms(t0);        // stereo: building and drawing both eyes
     result_.sliceMs = frame_.sliceSeconds * 1000.0;

@@ -55,6 +55,7 @@ struct ViewResult {
     Camera camera;
     FrameCounts counts;
     double buildMs = 0, drawMs = 0, sliceMs = 0;  // frame list (of which making slices and impostors), drawing
+    bool newView = false;                         // an HD frame of a new view direction (resliced)
     std::size_t templateBytes = 0, unsharedTemplateBytes = 0;  // GlyphResources: held, and without reduced forms and shared bricks
     RgbaImage preview;                                         // the request's preview, where it asked for one
     std::uint64_t previewStamp = 0, previewIssue = 0;          // and its previewStamp and previewIssue

@@ -38,7 +38,8 @@ bool ViewState::resize(int width, int height) {
 RenderMode ViewState::wanted(double time, const Settings& applied) const {
     const bool moving = time - lastMotion_ < (held_ ? applied.stillSeconds : std::min(applied.stillSeconds, kRestAfterRelease));
     if (hold_) return RenderMode::Navigation;
-    if (moving && applied.navWhileMoving) return RenderMode::Navigation;
+    const bool hdKeepsUp = applied.hdWhileMovingFits && resliceMs_ >= 0 && resliceMs_ <= applied.hdMovingBudgetMs;
+    if (moving && applied.navWhileMoving && !hdKeepsUp) return RenderMode::Navigation;
     if (hdRequested_) return RenderMode::HighDetail;
     if (shown_ == RenderMode::Navigation && applied.hdWhenStopped) return RenderMode::HighDetail;  // motion stopped
     return shown_;
@@ -92,6 +93,7 @@ bool ViewState::present() {
     const ViewResult& shown = worker_->shown();
     ms_ = shown.buildMs + shown.drawMs;
     sliceMs_ = shown.sliceMs;
+    if (shown.mode == RenderMode::HighDetail && shown.newView) resliceMs_ = ms_;
     shown_ = shown.mode;
     ++draws_;
     return true;

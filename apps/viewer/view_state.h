@@ -84,6 +84,8 @@ public:
     RgbaImage image() const { return target_ ? target_->read(true) : RgbaImage{}; }
     std::uint64_t draws() const { return draws_; }
     double milliseconds() const { return ms_; }
+    /// Build and draw time of the last HD frame of a new view direction shown (-1 before one).
+    double resliceMilliseconds() const { return resliceMs_; }
     double sliceMilliseconds() const { return sliceMs_; }
 
 private:
@@ -99,7 +101,7 @@ private:
     RenderMode shown_ = RenderMode::Navigation, requested_ = RenderMode::Navigation;
     double lastMotion_ = -1;
     std::uint64_t draws_ = 0;
-    double ms_ = 0, sliceMs_ = 0;
+    double ms_ = 0, sliceMs_ = 0, resliceMs_ = -1;
 };
 
 }  // namespace vol::viewer

@@ -252,6 +252,24 @@ TEST(ViewerScreenshots, AScreenshotThatCannotBeWrittenIsSaidAndTheViewerGoesOn) 
     std::filesystem::remove_all(dir);
 }
 
+// "HD while moving where it keeps up": while the camera turns, HD frames instead of navigation as long as
+// the last HD frame of a new view direction took at most the budget; over it, navigation as before.
+TEST_F(ViewerGui, HighDetailStaysOnWhileMovingWhereItKeepsUp) {
+    App& app = viewer_->app();
+    const std::string turn = "wait-hd\ncamera 30 25 1\nwait 1\ncamera 32 25 1\nwait 1\ncamera 34 25 1\n";
+    EXPECT_EQ(run(turn + "expect-mode nav\n"), 0) << "off by default: navigation while moving";
+    Settings s = app.settings();
+    s.hdWhileMovingFits = true;
+    s.hdMovingBudgetMs = 1e6f;  // any HD frame keeps up
+    app.setSettings(s);
+    EXPECT_EQ(run(turn + "expect-mode hd\ncamera 36 25 1\nexpect-mode hd\n"), 0);
+    EXPECT_GE(app.resliceMilliseconds(), 0.0);
+    s.hdMovingBudgetMs = 0.0f;  // no HD frame keeps up
+    app.setSettings(s);
+    EXPECT_EQ(run(turn + "expect-mode nav\n"), 0);
+    EXPECT_EQ(run("wait-hd\nexpect-mode hd\n"), 0);
+}
+
 // A camera at rest with the button still held may be a pause in a drag: HD waits the preference's rest
 // (0.35 s). Once the button is released the user has stopped: HD follows 0.1 s after the last motion (at
 // 30 simulated frames a second, within 5 frames of the release; it waited the full rest before).
