@@ -50,7 +50,7 @@ add_library(vol::slicing ALIAS vol_slicing)
 add_library(vol_scene STATIC scene/camera/camera.cpp scene/camera/stereo.cpp scene/scene.cpp scene/frame/glyph_resources.cpp scene/overlay/overlay.cpp scene/picking.cpp
                               scene/frame/impostor.cpp scene/frame/impostor_compositor.cpp scene/frame/depth_sort.cpp scene/frame/frame_list.cpp scene/frame/frame_items.cpp scene/frame/frame_interleave.cpp scene/overlay/text.cpp scene/overlay/ticks.cpp
                               scene/overlay/sprites.cpp scene/overlay/backdrop.cpp scene/overlay/guides.cpp scene/overlay/plot_overlay.cpp scene/overlay/legend_samples.cpp scene/overlay/plot_axes.cpp scene/plot_scene.cpp scene/motion.cpp
-                              scene/cluster/clusters.cpp scene/camera/walls.cpp scene/frame/kd_split.cpp)
+                              scene/cluster/clusters.cpp scene/camera/walls.cpp scene/camera/navigation.cpp scene/frame/kd_split.cpp)
 # Text for axes and legends: FreeType (Debian libfreetype-dev) and DejaVu Sans (fonts-dejavu-core).
 find_package(Freetype REQUIRED)
 target_link_libraries(vol_scene PUBLIC vol_mapping vol_slicing PRIVATE Freetype::Freetype nlohmann_json::nlohmann_json vol_warnings)
