@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include <memory>
+#include <optional>
 
 #include "distributed.h"
 #include "scene_options.h"
@@ -9,6 +10,7 @@
 #include "viewer.h"
 #include "panel_layout.h"
 #include "remote_protocol.h"
+#include "view_walls.h"
 #include "vol/io/line_link.h"
 #include "vol/base/error.h"
 #include "vol/base/output_path.h"
@@ -22,6 +24,7 @@ void addViewCommand(CLI::App& app) {
         viewer::ViewerOptions view;
         StereoFlags stereo;
         std::string tokenFile;
+        std::string walls, wallFrames;  // --walls CONFIG, --wall-frames DIR
     };
     auto o = std::make_shared<Options>();
     o->scene.source.records = 1000;
@@ -56,8 +59,21 @@ void addViewCommand(CLI::App& app) {
                                           "Where the panels' layout (docked, floating, hidden; the sidebar's side) is read at start and kept; "
                                           "default with a window: $XDG_CONFIG_HOME/volumetrics/panels.layout (~/.config/...), headless: none")
                               ->check(nonEmpty("a layout file"));
-    cmd->callback([o, cmd, shots, listenAddress, layout] {
-        requireOneProcess("view");
+    // The CAVE's master under mpirun (view_walls.h; docs/viewer.md, "Display walls").
+    CLI::Option* walls = cmd->add_option("--walls", o->walls,
+                                         "CONFIG.json: under mpirun, drive display walls (a CAVE): rank 0 runs the viewer, the other ranks "
+                                         "draw the configuration's walls from its mapping, selection and camera (the world's navigation) each frame")
+                             ->check(nonEmpty("a display configuration file"));
+    cmd->add_option("--wall-frames", o->wallFrames,
+                    "DIR: with --walls, each frame's wall pictures (DIR/NAME-FFFFF.png) and the state they show (DIR/state-FFFFF.json, "
+                    "for `wall --state`)")
+        ->needs(walls)
+        ->check(nonEmpty("a folder"));
+    cmd->callback([o, cmd, shots, listenAddress, layout, walls] {
+        const bool cave = walls->count() > 0;
+        if (!cave) requireOneProcess("view");
+        if (cave && o->stereo.mode != "off")
+            throw InputError("--stereo: with --walls the configuration's \"stereo\" makes each wall a pair (the viewer's own view stays one)");
         checkAnimationFlags(o->scene.animation, *cmd);
         refuseIgnoredSceneFlags(*cmd, o->scene, SceneUse::Viewer);
         // A folder named is checked at start; the default (the working folder) is said when a screenshot fails.
@@ -71,10 +87,29 @@ void addViewCommand(CLI::App& app) {
             throw InputError(fmt::format("--listen-address {}: off the loopback address a token is required (--token-file FILE or the "
                                          "environment variable VOLUMETRICS_TOKEN)",
                                          shownText(o->view.listenAddress, 64)));
-        BuiltScene b = buildScene(o->scene);  // checks the data, mapping and flags before any window opens
-        // The 3D view's target and picture, the picture shown while the next is built, and the window's.
-        requirePictureMemory(static_cast<double>(o->scene.width) * o->scene.height * (pictureBytesPerPixel(kReferenceBackend) + 3 * 4.0),
-                             fmt::format("a view of {}x{} pixels", o->scene.width, o->scene.height));
+        std::optional<BuiltScene> built;
+        auto build = [&] {
+            built.emplace(buildScene(o->scene));  // checks the data, mapping and flags before any window opens
+            // The 3D view's target and picture, the picture shown while the next is built, and the window's.
+            if (mpiRank() == 0)
+                requirePictureMemory(static_cast<double>(o->scene.width) * o->scene.height * (pictureBytesPerPixel(kReferenceBackend) + 3 * 4.0),
+                                     fmt::format("a view of {}x{} pixels", o->scene.width, o->scene.height));
+        };
+        std::optional<ViewWalls> cavePart;
+        if (cave) {
+            cavePart.emplace(o->walls, o->wallFrames);
+            together([&] {  // an input error on any rank stops them all
+                cavePart->prepare();
+                build();
+            });
+            if (mpiRank() != 0) {
+                if (const int rc = cavePart->follow(o->scene, *built); rc != 0) throw CLI::RuntimeError(rc);
+                return;
+            }
+        } else {
+            build();
+        }
+        BuiltScene& b = *built;
         viewer::ViewerOptions v = o->view;
         v.source = o->scene.source;
         v.limit = o->scene.limit;
@@ -100,7 +135,7 @@ void addViewCommand(CLI::App& app) {
         v.stereo = o->stereo.resolved();
         // An InputError (a bad script, an unreadable mapping) exits 2; any other failure, such as no
         // window system or OpenGL context, reaches main as what it is and exits 4.
-        const int rc = viewer::runViewer(v);
+        const int rc = cavePart ? cavePart->lead(std::move(v)) : viewer::runViewer(v);
         if (rc != 0) throw CLI::RuntimeError(rc);
     });
 }

@@ -12,6 +12,10 @@
 
 #include "distributed.h"
 #include "scene_options.h"
+#include "wall_draw.h"
+#ifdef VOL_HAVE_VIEWER
+#include "wall_state.h"
+#endif
 #include "vol/backend/backend.h"
 #include "vol/base/error.h"
 #include "vol/base/standard_streams.h"
@@ -20,24 +24,11 @@
 #include "vol/base/text.h"
 #include "vol/io/head_tracking.h"
 #include "vol/io/png.h"
-#include "vol/render_cpu/cpu_renderer.h"
-#include "vol/scene/cluster/clusters.h"
-#include "vol/scene/frame/frame_list.h"
 #include "vol/scene/camera/walls.h"
 
 namespace vol::cli {
 
 namespace {
-
-RgbaImage drawWall(BuiltScene& b, GlyphResources& resources, const Camera& cam, const Wall& w, PhaseProgress& progress) {
-    openClusters(b.scene, cam, w.width, w.height);
-    CpuTarget target(w.width, w.height);  // first, so that the frame list's estimates count it as held
-    FrameOptions fo{.mode = b.mode, .grid = b.scene.prefs.grid, .progress = [&progress](std::size_t d, std::size_t t) { progress(d, t); }};
-    const FrameList frame = buildFrameList(b.scene, cam, resources, w.width, w.height, fo);
-    RgbaImage image;
-    draw(frame, target, image);
-    return image;
-}
 
 struct WallOptions {
     SceneOptions scene;
@@ -49,6 +40,7 @@ struct WallOptions {
     std::string headUdpAddress = kLoopbackAddress;
     int frames = 1;
     double headWait = 10.0;
+    std::string state;  // --state FILE.json: a viewer's state (the walls of `view --walls`)
 };
 
 // What a wall command reads before drawing.
@@ -58,7 +50,25 @@ struct WallInputs {
     std::vector<glm::vec3> heads;  // rank 0's, from --head-file
     std::unique_ptr<UdpHeadReceiver> receiver;
     int frames = 1;
+    Navigation navigation;  // --state's (none without)
+    std::optional<glm::vec3> stateHead;  // --state's head, unless --head is given
 };
+
+// --state FILE.json (a viewer's state, as `view --walls --wall-frames` writes it each frame): its mapping,
+// selection and preferences on the scene, its navigation, its head unless --head is given.
+void readStateInto([[maybe_unused]] const WallOptions& o, [[maybe_unused]] WallInputs& in) {
+#ifdef VOL_HAVE_VIEWER
+    const WallState s = readWallState(o.state);
+    applyWallState(*in.built, o.scene, s, "--state " + shownText(o.state, 256));
+    in.navigation = navigationOf(s);
+    if (o.head.empty()) {
+        checkHeadFacesWalls(in.config, s.head, fmt::format("--state {}: head", shownText(o.state, 256)));
+        in.stateHead = s.head;
+    }
+#else
+    throw InputError("--state: this build has no viewer, whose state it reads");
+#endif
+}
 
 // The walls, the scene, the heads (a file's, rank 0's) and the UDP receiver (rank 0's); the pictures'
 // memory checked. An input error on any rank stops them all.
@@ -68,20 +78,8 @@ WallInputs readWallInputs(const WallOptions& o, bool udp) {
     in.frames = o.frames;
     together([&] {  // an input error on any rank stops them all
         in.config = readDisplayConfig(o.config);
-        for (const Wall& w : in.config.walls) {
-            const long long eyes = in.config.stereo.mode == StereoMode::SideBySide || in.config.stereo.mode == StereoMode::TopBottom ? 2 : 1;
-            if (eyes * w.width * w.height > kMaxImagePixels)
-                throw InputError(fmt::format("{}: wall {}: {}x{} pixels{}, larger than 64 megapixels", o.config, w.name, w.width, w.height,
-                                             eyes == 2 ? " per eye" : ""));
-        }
-        // Every head the walls are drawn for sees each wall from the front (on or behind a wall's
-        // plane there is no frustum: the picture would show nothing of the data).
-        auto facing = [&](const glm::vec3& h, const std::string& where) {
-            if (const Wall* w = wallNotFacing(in.config, h))
-                throw InputError(fmt::format("{}: the head {:g},{:g},{:g} is on or behind wall {}{}; expected a head in front of every wall",
-                                             where, h.x, h.y, h.z, shownText(w->name, 64),
-                                             in.config.stereo.mode != StereoMode::Off ? " (either eye)" : ""));
-        };
+        checkWallSizes(in.config, o.config);
+        auto facing = [&](const glm::vec3& h, const std::string& where) { checkHeadFacesWalls(in.config, h, where); };
         if (!o.head.empty()) facing(glm::vec3(o.head[0], o.head[1], o.head[2]), "--head");
         if (!o.headFile.empty()) {
             if (rank == 0) in.heads = readHeadFile(o.headFile);
@@ -95,6 +93,7 @@ WallInputs readWallInputs(const WallOptions& o, bool udp) {
         }
         in.built.emplace(buildScene(o.scene));
         refuseUnmappedScales(*in.built, o.scene);
+        if (!o.state.empty()) readStateInto(o, in);
         // This rank's walls are all drawn before any is written (the frame lock): each one's picture
         // (both eyes' and the pair's in stereo) held at once, and one float target at a time.
         double held = 0, target = 0;
@@ -132,7 +131,7 @@ void drawWallFrames(const WallOptions& o, WallInputs& in) {
     }
     b.scene.prefs.legend = false;  // a legend on every wall would repeat; the axes and grid stay in the room
     GlyphResources resources(b.scene.prefs.resolution, b.scene.prefs.templateLevels);
-    const glm::vec3 configured = o.head.empty() ? config.head : glm::vec3(o.head[0], o.head[1], o.head[2]);
+    const glm::vec3 configured = !o.head.empty() ? glm::vec3(o.head[0], o.head[1], o.head[2]) : in.stateHead.value_or(config.head);
     const bool stereo = config.stereo.mode != StereoMode::Off;
     std::size_t behind = 0;  // UDP positions on or behind a wall, not used
     glm::vec3 lastTracked = configured;
@@ -155,12 +154,8 @@ void drawWallFrames(const WallOptions& o, WallInputs& in) {
         for (std::size_t i = 0; i < config.walls.size(); ++i) {
             if (!mine(i)) continue;
             const Wall& w = config.walls[i];
-            PhaseProgress progress(fmt::format("wall {}: drawing {} glyphs", w.name, b.scene.glyphs.size()), "stacks sliced");
-            RgbaImage img = stereo ? composeStereo(drawWall(b, resources, wallCamera(config, w, wallEye(config, at, -1)), w, progress),
-                                                   drawWall(b, resources, wallCamera(config, w, wallEye(config, at, +1)), w, progress),
-                                                   config.stereo.mode)
-                                   : drawWall(b, resources, wallCamera(config, w, at), w, progress);
-            drawn.emplace_back(w.name, std::move(img));
+            drawn.emplace_back(w.name, drawWallPicture(b, resources, config, w, at, in.navigation,
+                                                       fmt::format("wall {}: drawing {} glyphs", w.name, b.scene.glyphs.size())));
         }
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         frameLock();  // every wall's frame is ready: all are shown (written) together
@@ -218,6 +213,10 @@ void addWallCommand(CLI::App& app) {
     CLI::Option* wait = cmd->add_option("--head-wait", o->headWait, "With --head-udp: seconds to wait for the first position")
                             ->capture_default_str()
                             ->check(numberIn({0.0, 3600.0}));
+    cmd->add_option("--state", o->state,
+                    "FILE.json: draw the state of a viewer driving the walls (its mapping, selection, preferences and camera as the "
+                    "world's navigation), as `view --walls CONFIG --wall-frames DIR` writes it each frame (docs/viewer.md)")
+        ->check(nonEmpty("a state file"));
     head->excludes(file)->excludes(udp);
     file->excludes(head)->excludes(udp);
     udp->excludes(head)->excludes(file);

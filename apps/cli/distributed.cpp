@@ -42,6 +42,12 @@ void broadcastFromRoot([[maybe_unused]] void* data, [[maybe_unused]] std::size_t
 #endif
 }
 
+void broadcastText([[maybe_unused]] std::string& text) {
+#ifdef VOL_HAVE_MPI
+    if (dist::Session* s = mpiSession()) s->broadcast(text);
+#endif
+}
+
 void frameLock() {
 #ifdef VOL_HAVE_MPI
     if (dist::Session* s = mpiSession()) s->barrier();

@@ -51,6 +51,8 @@ T fromRoot(T value) {
     broadcastFromRoot(&value, sizeof value);
     return value;
 }
+/// Rank 0's text on every rank (a broadcast; nothing without MPI). A collective under MPI.
+void broadcastText(std::string& text);
 /// Waits until every rank has come here (a barrier; nothing without MPI).
 void frameLock();
 

@@ -400,4 +400,14 @@ void showAnimationStep(BuiltScene& b, const SceneOptions& o, std::size_t k) {
     b.step = k;
 }
 
+void replotScene(BuiltScene& b, const SceneOptions& o) {
+    SceneOptions with = o;
+    with.highlight = b.highlight;
+    PlotData plot = plotRecords(b.scene, b.mapping, b.table, with, b.scales, b.missing, b.keep, b.highlighted, b.where);
+    b.transforms = std::move(plot.transforms);
+    b.normalized = std::move(plot.normalized);
+    b.report = std::move(plot.report);
+    b.records = std::move(plot.records);
+}
+
 }  // namespace vol::cli

@@ -109,6 +109,10 @@ struct BuiltScene {
 /// Loads the source, resolves the mapping, makes the instances and the guides. @throws InputError.
 BuiltScene buildScene(const SceneOptions& o);
 
+/// The scene placed again from the built scene's mapping, kept records, highlight (b.highlighted, said as
+/// b.highlight) and preferences, after a change of any: the camera, scales and source stay. @throws InputError.
+void replotScene(BuiltScene& b, const SceneOptions& o);
+
 /// --animate COLUMN, --track ID, --animate-bins N (render and view).
 void addAnimationOptions(CLI::App& cmd, AnimationSpec& a);
 /// --track or --animate-bins without --animate. @throws InputError naming the flag.

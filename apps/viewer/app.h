@@ -116,6 +116,9 @@ public:
     const Scene& scene() const { return scene_; }
     Camera& camera() { return camera_; }
     const Camera& camera() const { return camera_; }
+    /// The home view (the options' camera, framed to the 3D view when asked): a display wall's navigation
+    /// is the camera's change from it (scene/camera/navigation.h).
+    Camera home() const { return homeCamera(); }
     /// The selection as an expression of the filter language (a find's, or a box selection's rows); "" when none.
     std::string selectionText() const;
     /// The remote control (--listen, --remote), or nullptr.

@@ -56,6 +56,7 @@ void App::frame() {
     widgets_.endFrame();
     if (layoutDirty_ && !ImGui::IsAnyMouseDown()) saveLayoutFile();  // a drag finished, a menu choice: kept for the next run
     previousCamera_ = camera_;
+    if (options_.onFrame && !options_.onFrame(*this)) quit_ = true;  // the walls' ranks failed: the viewer ends
 }
 
 // The 3D view: an image of the view framebuffer, with an invisible button taking the mouse.

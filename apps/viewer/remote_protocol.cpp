@@ -75,7 +75,30 @@ void parseCamera(const json& doc, ViewCommand& c) {
     }
 }
 
+// The state's fields, as stateToJson writes them. @throws json::exception for a missing or mistyped field.
+SharedState stateFromJson(const json& s) {
+    SharedState st;
+    st.mapping = s.at("mapping").dump();
+    const json& cam = s.at("camera");
+    st.azimuth = cam.at("azimuth").get<float>(), st.elevation = cam.at("elevation").get<float>(), st.zoom = cam.at("zoom").get<float>();
+    const json& t = cam.at("target");
+    st.target = glm::vec3(t.at(0).get<float>(), t.at(1).get<float>(), t.at(2).get<float>());
+    st.projection = cam.at("projection").get<std::string>() == "perspective" ? Projection::Perspective : Projection::Orthographic;
+    st.selection = s.at("selection").get<std::string>();
+    return st;
+}
+
 }  // namespace
+
+SharedState parseState(std::string_view text, const std::string& where) {
+    const json doc = json::parse(text, nullptr, false);
+    if (doc.is_discarded() || !doc.is_object()) throw InputError(fmt::format("{}: expected a JSON object {{\"mapping\": ..., \"camera\": ..., \"selection\": ...}}", where));
+    try {
+        return stateFromJson(doc);
+    } catch (const json::exception& x) {
+        throw InputError(fmt::format("{}: not a viewer state ({})", where, shownText(x.what(), 200)));
+    }
+}
 
 std::string stateToJson(const SharedState& s) {
     json mapping = json::parse(s.mapping, nullptr, false);
@@ -264,17 +287,8 @@ std::optional<SharedState> RemoteDriver::poll() {
         }
         if (!doc.contains("state") || !doc["state"].is_object()) continue;
         if (doc.value("ack", std::uint64_t{0}) < seq_) continue;  // a change of ours is on its way: this state predates it
-        const json& s = doc["state"];
         try {
-            SharedState st;
-            st.mapping = s.at("mapping").dump();
-            const json& cam = s.at("camera");
-            st.azimuth = cam.at("azimuth").get<float>(), st.elevation = cam.at("elevation").get<float>(), st.zoom = cam.at("zoom").get<float>();
-            const json& t = cam.at("target");
-            st.target = glm::vec3(t.at(0).get<float>(), t.at(1).get<float>(), t.at(2).get<float>());
-            st.projection = cam.at("projection").get<std::string>() == "perspective" ? Projection::Perspective : Projection::Orthographic;
-            st.selection = s.at("selection").get<std::string>();
-            newest = std::move(st);
+            newest = stateFromJson(doc["state"]);
         } catch (const json::exception& x) {
             log_(fmt::format("remote {}: a state line not understood: {}", client_.name(), x.what()));
         }

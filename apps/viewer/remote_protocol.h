@@ -49,6 +49,9 @@ struct SharedState {
 
 /// {"mapping": {...}, "camera": {...}, "selection": "..."} as one line (no newline).
 std::string stateToJson(const SharedState& state);
+/// The state stateToJson wrote (the remote protocol's states, a display wall's broadcast). The mapping is
+/// kept as text, unchecked. @throws InputError naming `where` for text that is not such an object.
+SharedState parseState(std::string_view json, const std::string& where);
 
 /// A command a peer sent, checked: names resolved on the table, numbers in their ranges.
 struct ViewCommand {

@@ -3,6 +3,7 @@
 // runViewer() opens the window; HeadlessViewer runs the same App on an EGL context with no window,
 // its input synthesized (tests, screenshots for the docs).
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -20,6 +21,8 @@
 #include "vol/scene/camera/stereo.h"
 
 namespace vol::viewer {
+
+class App;
 
 struct ViewerOptions {
     SourceSpec source{.records = 1000};  // what to load (the 2sphere generator by default)
@@ -52,14 +55,15 @@ struct ViewerOptions {
     std::string remote;                       // --remote HOST:PORT: this viewer drives that one
     std::string token;                        // the shared secret (--token-file or VOLUMETRICS_TOKEN); "" = none
     std::string layoutFile;                   // --layout: where the panels' layout is read at start and kept; "" = none
+    // Called at the end of every frame (a display wall's master broadcasting the state, apps/cli/view_walls.h);
+    // false ends the viewer as closing its window does.
+    std::function<bool(const App&)> onFrame;
 };
 
 /// Opens the window and runs until it is closed (or the script ends). Returns the process exit code:
 /// 0, or 1 when a script check failed. @throws InputError for bad data or mapping; std::runtime_error
 /// when no window or OpenGL context can be made.
 int runViewer(const ViewerOptions& options);
-
-class App;
 
 /// The viewer without a window: an EGL context, an offscreen framebuffer as the window, and ImGui
 /// input set by the caller or a script. One per thread.
