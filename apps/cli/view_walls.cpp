@@ -88,14 +88,15 @@ private:
 
 void ViewWalls::prepare() {
     const int ranks = mpiSize();
-    if (ranks < 2)
-        throw InputError(fmt::format("--walls {}: runs under mpirun with 2 ranks or more (rank 0 the viewer, the others the walls), "
-                                     "not {}; e.g. mpirun -np 3 volumetrics view --walls {}",
-                                     shownText(configPath_, 256), ranks == 1 && mpiSession() ? "1 rank" : "one process", shownText(configPath_, 256)));
     config_ = readDisplayConfig(configPath_);
     checkWallSizes(config_, configPath_);
     checkHeadFacesWalls(config_, config_.head, fmt::format("--walls {}", shownText(configPath_, 256)));
     if (!framesDir_.empty()) checkOutputDirectory(framesDir_, "--wall-frames");
+    if (ranks < 2)
+        throw InputError(fmt::format("--walls {}: runs under mpirun with 2 ranks or more (rank 0 the viewer, the others the walls), "
+                                     "not {}; e.g. mpirun -np {} volumetrics view --walls {}",
+                                     shownText(configPath_, 256), ranks == 1 && mpiSession() ? "1 rank" : "one process",
+                                     config_.walls.size() + 1, shownText(configPath_, 256)));
     // This rank's walls are all held at once (the frame lock), and one float target at a time.
     double held = 0, target = 0;
     for (std::size_t i = 0; i < config_.walls.size(); ++i) {

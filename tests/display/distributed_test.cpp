@@ -12,6 +12,7 @@
 #include "support/image_compare.h"
 #include "vol/io/png.h"
 #include "support/paths.h"
+#include "mpi_run.h"
 
 using ::testing::HasSubstr;
 using vol::test::runCli;
@@ -22,14 +23,7 @@ namespace {
 
 std::filesystem::path outDir() { return test::testOutputDir("mpi"); }
 
-// `mpirun -np K volumetrics ARGS` on this machine (as root too: the test machines run as root). Under
-// AddressSanitizer the ranks keep every check but the leak check: OpenMPI leaves its plugins'
-// allocations at MPI_Finalize (unloaded, so no suppression can name them).
-test::CliRun runMpi(int ranks, const std::string& args) {
-    return test::runShell(fmt::format("env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ASAN_OPTIONS=\"${{ASAN_OPTIONS:-}}:detect_leaks=0\" "
-                                      "{} --oversubscribe -np {} {} {}",
-                                      shellQuote(VOL_MPIEXEC), ranks, shellQuote(test::kCli), args));
-}
+using test::runMpi;
 
 // The GL-vs-CPU tolerance of the renderer tests (tests/gl/gl_renderer_test.cpp kTolerance).
 constexpr test::ImageTolerance kTolerance{.pixelDelta = 24, .maxDifferingPercent = 1.0, .maxMeanDelta = 0.6};
