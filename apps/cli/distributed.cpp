@@ -103,7 +103,7 @@ void together(const std::function<void()>& f) {
 void requireOneProcess(const std::string& command) {
     if (mpiSize() > 1)
         throw InputError(fmt::format("{}: runs in one process, not on {} MPI ranks (run it without mpirun; under mpirun, render, bench and "
-                                     "wall draw across the ranks)",
+                                     "wall draw across the ranks, and view --walls CONFIG drives display walls)",
                                      command, mpiSize()));
 }
 
