@@ -42,6 +42,12 @@ void broadcastFromRoot([[maybe_unused]] void* data, [[maybe_unused]] std::size_t
 #endif
 }
 
+void broadcastText([[maybe_unused]] std::string& text) {
+#ifdef VOL_HAVE_MPI
+    if (dist::Session* s = mpiSession()) s->broadcast(text);
+#endif
+}
+
 void frameLock() {
 #ifdef VOL_HAVE_MPI
     if (dist::Session* s = mpiSession()) s->barrier();
@@ -97,7 +103,7 @@ void together(const std::function<void()>& f) {
 void requireOneProcess(const std::string& command) {
     if (mpiSize() > 1)
         throw InputError(fmt::format("{}: runs in one process, not on {} MPI ranks (run it without mpirun; under mpirun, render, bench and "
-                                     "wall draw across the ranks)",
+                                     "wall draw across the ranks, and view --walls CONFIG drives display walls)",
                                      command, mpiSize()));
 }
 
