@@ -355,11 +355,14 @@ void App::hoverAt(float x, float y) {
 bool App::soundMapped() const { return applied_.sound && applied_.mapping.binding(Feature::Sound).kind != Binding::Kind::Default; }
 
 void App::sonar(const Camera& before) {
-    // The density sonar: whenever the camera moves (turns included), the records ahead as a pitch.
+    // The density sonar: whenever the camera moves (turns included), the records ahead as a pitch or a click rate.
     const bool moved = camera_.azimuth != before.azimuth || camera_.elevation != before.elevation || camera_.zoom != before.zoom ||
                        camera_.target != before.target || camera_.distance != before.distance;
-    if (applied_.sound && applied_.densitySonar && moved)
-        if (const auto ahead = sound_.density(scene_, camera_, applied_.tone, time_)) densityAhead_ = ahead;
+    if (applied_.sound && applied_.densitySonar) {
+        if (moved)
+            if (const auto ahead = sound_.density(scene_, camera_, applied_.tone, applied_.densitySonarMode, time_)) densityAhead_ = ahead;
+        if (applied_.densitySonarMode == audio::SonarMode::Rate) sound_.clicks(applied_.tone, time_);
+    }
     // Flying (the eye moved, not just turned).
     if (!applied_.sonar || !soundMapped() || !view_.hasTarget() || camera_.target == before.target) return;
     sound_.sonar(scene_, camera_, view_.width(), view_.height(), applied_.tone, time_);

@@ -109,6 +109,9 @@ public:
     std::optional<std::size_t> hoveredGlyph() const { return sound_.hovered(); }
     /// The density sonar's last count of records ahead (audio::recordsAhead); nullopt before its first tone.
     std::optional<std::size_t> densityAhead() const { return densityAhead_; }
+    /// The density sonar's rate mode: the click rate it keeps (0: silent) and the clicks played.
+    float densityClickRate() const { return sound_.clickRate(); }
+    std::size_t densityClicks() const { return sound_.clicksPlayed(); }
     /// What the tooltip beside the resting pointer says of the glyph under it: its record and values
     /// ("" over the background or a cluster glyph).
     std::string hoverText() const;

@@ -97,6 +97,16 @@ void PreferencesPanel::drawSound(Settings& edit, const Sound& sound, bool soundU
     widgets.remember("pref:density-sonar");
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("as the camera moves: a tone whose pitch rises with the records within 15 degrees ahead (lowest: none, highest: all)");
+    ImGui::SameLine();
+    int mode = static_cast<int>(edit.densitySonarMode);
+    ImGui::RadioButton("pitch", &mode, static_cast<int>(audio::SonarMode::Pitch));
+    widgets.remember("pref:density-pitch");
+    ImGui::SameLine();
+    ImGui::RadioButton("rate", &mode, static_cast<int>(audio::SonarMode::Rate));
+    widgets.remember("pref:density-rate");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("as the camera moves: clicks, 1 to 20 a second, faster with more records within 15 degrees ahead (none ahead: silence)");
+    edit.densitySonarMode = static_cast<audio::SonarMode>(mode);
     int timbre = static_cast<int>(edit.tone.timbre);
     std::string items;
     for (audio::Timbre t : audio::kTimbres) items += std::string(audio::timbreName(t)) + '\0';

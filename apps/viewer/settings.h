@@ -24,6 +24,7 @@ struct Settings {
     bool sound = true;           // tones on hover and pick, when the sound feature is mapped
     bool sonar = true;           // while flying, the nearest glyphs' tones
     bool densitySonar = false;   // as the camera moves, a tone whose pitch says how many records lie ahead (audio/spatial.h)
+    audio::SonarMode densitySonarMode = audio::SonarMode::Pitch;  // or as a click rate
     audio::SoundSettings tone;
     StereoSettings stereo;       // the 3D view as a stereo pair (off: one view)
     bool operator==(const Settings&) const = default;

@@ -38,14 +38,27 @@ void Sound::sonar(const Scene& scene, const Camera& camera, int width, int heigh
     play(audio::sonarVoices(scene, camera, width, height, tone, 3, 0.3f, 0.15f), tone, now);
 }
 
-std::optional<std::size_t> Sound::density(const Scene& scene, const Camera& camera, const audio::SoundSettings& tone, double now) {
+std::optional<std::size_t> Sound::density(const Scene& scene, const Camera& camera, const audio::SoundSettings& tone,
+                                          audio::SonarMode mode, double now) {
+    lastMove_ = now;
     if (now - lastDensity_ < 0.3) return std::nullopt;
     lastDensity_ = now;
     std::size_t records = 0;
     for (const GlyphInstance& g : scene.glyphs) records += g.record != kNoRecord;
     const std::size_t ahead = audio::recordsAhead(scene, camera);
-    play({audio::densityVoice(ahead, records, tone)}, tone, now);
+    if (mode == audio::SonarMode::Pitch) play({audio::densityVoice(ahead, records, tone)}, tone, now);
+    else clickRate_ = audio::densityClickRate(ahead, records);
     return ahead;
+}
+
+void Sound::clicks(const audio::SoundSettings& tone, double now) {
+    if (clickRate_ <= 0.0f || now - lastMove_ > kClicksAfterMove) return;
+    const double period = 1.0 / clickRate_;
+    if (nextClick_ < now - period) nextClick_ = now;  // starting again: the first click at once
+    if (now < nextClick_) return;
+    nextClick_ += period;  // kept in phase: frames slower than the rate still average it
+    ++clicksPlayed_;
+    play({audio::densityClick(tone)}, audio::clickSettings(tone), now);
 }
 
 bool Sound::hover(std::optional<std::size_t> glyph) {

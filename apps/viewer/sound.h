@@ -24,9 +24,17 @@ public:
     /// Flying: every 0.6 s the three glyphs nearest the listening point, one after another, each heard
     /// from where it is and quieter the farther it is.
     void sonar(const Scene& scene, const Camera& camera, int width, int height, const audio::SoundSettings& tone, double now);
-    /// The density sonar: at most every 0.3 s while the camera moves, the tone of the records ahead
-    /// (audio::densityVoice); returns how many lie ahead (audio::recordsAhead), or nullopt when not due.
-    std::optional<std::size_t> density(const Scene& scene, const Camera& camera, const audio::SoundSettings& tone, double now);
+    /// The density sonar, called as the camera moves: at most every 0.3 s it counts the records ahead
+    /// (audio::recordsAhead) and returns the count (nullopt when not due). Pitch mode plays their tone
+    /// (audio::densityVoice); rate mode sets the click rate (audio::densityClickRate) that clicks() keeps.
+    std::optional<std::size_t> density(const Scene& scene, const Camera& camera, const audio::SoundSettings& tone,
+                                       audio::SonarMode mode, double now);
+    /// Rate mode, each frame: a click (audio::densityClick) whenever one is due at the current rate, for as
+    /// long as the camera moved within the last kClicksAfterMove seconds.
+    void clicks(const audio::SoundSettings& tone, double now);
+    static constexpr double kClicksAfterMove = 0.6;
+    float clickRate() const { return clickRate_; }
+    std::size_t clicksPlayed() const { return clicksPlayed_; }
     /// The glyph under the pointer: true when it changed (its tone is then due).
     bool hover(std::optional<std::size_t> glyph);
     /// Whether a tone may still be sounding at `now` (delayed sonar tones start from a frame).
@@ -47,6 +55,9 @@ private:
     std::vector<audio::Voice> lastVoices_;
     std::optional<std::size_t> hovered_;
     double lastSonar_ = -10, voicesUntil_ = -1, lastDensity_ = -10;
+    float clickRate_ = 0.0f;
+    double lastMove_ = -10, nextClick_ = -10;
+    std::size_t clicksPlayed_ = 0;
 };
 
 }  // namespace vol::viewer

@@ -212,6 +212,26 @@ TEST(Spatial, DensityAheadCountsTheRecordsInTheCone) {
     EXPECT_FLOAT_EQ(densityVoice(0, 0, settings).hz, settings.lowHz);
 }
 
+TEST(Spatial, TheDensitySonarsRateModeClicksFasterWithMoreRecordsAhead) {
+    EXPECT_EQ(densityClickRate(0, 100), 0.0f);  // none ahead: silence
+    EXPECT_EQ(densityClickRate(5, 0), 0.0f);
+    EXPECT_FLOAT_EQ(densityClickRate(100, 100), kMaxClickRate);
+    EXPECT_FLOAT_EQ(densityClickRate(1000, 100), kMaxClickRate);
+    float last = 0.0f;
+    for (std::size_t ahead : {1u, 2u, 5u, 20u, 60u, 99u}) {
+        const float r = densityClickRate(ahead, 100);
+        EXPECT_GT(r, last) << ahead;
+        EXPECT_GE(r, kMinClickRate);
+        last = r;
+    }
+    EXPECT_FLOAT_EQ(densityClickRate(9, 99), kMinClickRate + (kMaxClickRate - kMinClickRate) * 0.5f);  // ln 10 / ln 100
+    const SoundSettings settings;
+    const Voice click = densityClick(settings);
+    EXPECT_FLOAT_EQ(click.hz, toneFrequency(1.0f, settings));
+    EXPECT_FLOAT_EQ(clickSettings(settings).seconds, kClickSeconds);
+    EXPECT_EQ(synthesizeTone(click.hz, clickSettings(settings), 48000).size(), static_cast<std::size_t>(kClickSeconds * 48000 + 0.5f));
+}
+
 TEST(Loopback, LeftVoiceIsLouderOnTheLeft) {
     const SoundSettings s{.timbre = Timbre::Sine};
     const glm::vec3 dirs[] = {glm::normalize(glm::vec3(-1, 0, -1)), {0, 0, -1}, glm::normalize(glm::vec3(1, 0, -1))};

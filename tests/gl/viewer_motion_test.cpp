@@ -168,5 +168,49 @@ TEST(ViewerSound, TheDensitySonarCountsTheRecordsAheadAsTheCameraMoves) {
     EXPECT_FLOAT_EQ(app.lastVoices().at(0).hz, app.appliedSettings().tone.lowHz);
 }
 
+TEST(ViewerSound, TheDensitySonarsRateModeClicksFasterWithMoreRecordsAhead) {
+    std::string why;
+    if (eglMissing(why)) GTEST_SKIP() << "no EGL display / OpenGL 4.3 core context: " << why;
+    ViewerOptions o;
+    o.source.records = 300;
+    o.width = 960;
+    o.height = 1600;  // tall: the sound preferences inside the window
+    HeadlessViewer viewer(o);
+    App& app = viewer.app();
+    ASSERT_EQ(viewer.runScript("wait-hd\n"), 0);
+    EXPECT_EQ(app.settings().densitySonarMode, audio::SonarMode::Pitch);  // pitch unless asked
+    // the panels above folded, so that the sound preferences are inside the window
+    ASSERT_EQ(viewer.runScript("click header:data\nwait 2\nclick header:glyphs\nwait 2\nclick header:selection\nwait 2\n"
+                               "click header:preferences\nwait 2\nclick pref:density-sonar\nwait 2\nclick pref:density-rate\nwait 2\n"),
+              0);
+    ASSERT_TRUE(app.settings().densitySonar);
+    ASSERT_TRUE(app.appliedSettings().densitySonar);
+    ASSERT_EQ(app.appliedSettings().densitySonarMode, audio::SonarMode::Rate);
+    const std::size_t voices = app.voicesPlayed();
+    // The camera turns for 2 s (60 frames of simulated time): clicks at the rate of the records ahead.
+    ASSERT_EQ(viewer.runScript("key Right 60\n"), 0);
+    ASSERT_TRUE(app.densityAhead());
+    EXPECT_GT(*app.densityAhead(), 0u);  // the home view looks at the data
+    const float rate = app.densityClickRate();
+    EXPECT_FLOAT_EQ(rate, audio::densityClickRate(*app.densityAhead(), 300));
+    const std::size_t clicks = app.densityClicks();
+    EXPECT_NEAR(static_cast<double>(clicks), 2.0 * rate, 0.25 * 2.0 * rate + 2.0);
+    EXPECT_EQ(app.voicesPlayed(), voices + clicks);  // clicks only: no pitch tones
+    EXPECT_FLOAT_EQ(app.lastVoices().at(0).hz, audio::densityClick(app.appliedSettings().tone).hz);
+    // Still: the clicks stop.
+    ASSERT_EQ(viewer.runScript("wait 30\n"), 0);
+    const std::size_t still = app.densityClicks();
+    ASSERT_EQ(viewer.runScript("wait 30\n"), 0);
+    EXPECT_EQ(app.densityClicks(), still);
+    // Looking away from the data: nothing ahead, no clicks.
+    app.camera().target = glm::vec3(0.5f) + (app.camera().distance + 3.0f) * app.camera().forward();
+    ASSERT_EQ(viewer.runScript("key Right 30\n"), 0);
+    EXPECT_EQ(*app.densityAhead(), 0u);
+    EXPECT_EQ(app.densityClickRate(), 0.0f);
+    const std::size_t away = app.densityClicks();
+    ASSERT_EQ(viewer.runScript("key Right 30\n"), 0);
+    EXPECT_EQ(app.densityClicks(), away);
+}
+
 }  // namespace
 }  // namespace vol::viewer

@@ -71,6 +71,20 @@ Voice densityVoice(std::size_t ahead, std::size_t total, const SoundSettings& se
     return {toneFrequency(static_cast<float>(v), settings), glm::vec3(0, 0, -1), 1.0f, 0.0f};
 }
 
+float densityClickRate(std::size_t ahead, std::size_t total) {
+    if (ahead == 0 || total == 0) return 0.0f;
+    const double v = std::log1p(static_cast<double>(std::min(ahead, total))) / std::log1p(static_cast<double>(total));
+    return static_cast<float>(kMinClickRate + (kMaxClickRate - kMinClickRate) * v);
+}
+
+Voice densityClick(const SoundSettings& settings) { return {toneFrequency(1.0f, settings), glm::vec3(0, 0, -1), 1.0f, 0.0f}; }
+
+SoundSettings clickSettings(const SoundSettings& settings) {
+    SoundSettings s = settings;
+    s.seconds = kClickSeconds;
+    return s;
+}
+
 std::vector<std::size_t> nearestGlyphs(const Scene& scene, const Camera& camera, std::size_t count, float radius) {
     const glm::vec3 at = listeningPoint(camera);
     std::vector<std::pair<float, std::size_t>> near;

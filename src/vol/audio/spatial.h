@@ -2,6 +2,7 @@
 // Where a glyph's tone is heard: its position relative to the camera, as a direction in the
 // listener's frame (OpenAL's: x right, y up, -z ahead), and how loud.
 #include <cstddef>
+#include <cstdint>
 #include <glm/vec3.hpp>
 #include <vector>
 
@@ -49,6 +50,18 @@ std::size_t recordsAhead(const Scene& scene, const Camera& camera, float halfAng
 /// The density sonar's tone for `ahead` of `total` records: the pitch of v = ln(1 + ahead) / ln(1 + total)
 /// (0 for none ahead: the lowest note; all of them: the highest), heard straight ahead.
 Voice densityVoice(std::size_t ahead, std::size_t total, const SoundSettings& settings);
+
+/// How the density sonar says the records ahead: by a tone's pitch (densityVoice) or by a click rate.
+enum class SonarMode : std::uint8_t { Pitch, Rate };
+/// Rate mode: clicks per second for `ahead` of `total` records, kMinClickRate + (kMaxClickRate -
+/// kMinClickRate) v with densityVoice's v = ln(1 + ahead) / ln(1 + total); none ahead: 0 (silence).
+inline constexpr float kMinClickRate = 1.0f, kMaxClickRate = 20.0f;
+float densityClickRate(std::size_t ahead, std::size_t total);
+/// One click of the rate mode: a tone of kClickSeconds at the range's highest note (toneFrequency(1)),
+/// heard straight ahead; `clickSettings` gives the settings to play it with (the tone's length).
+inline constexpr float kClickSeconds = 0.03f;
+Voice densityClick(const SoundSettings& settings);
+SoundSettings clickSettings(const SoundSettings& settings);
 
 /// Sonar (heard while flying): the `count` glyphs nearest to the listening point (the eye of a
 /// perspective camera, the target of an orthographic one) within `radius`, nearest first.
