@@ -105,6 +105,10 @@ void addSceneOptions(CLI::App& cmd, SceneOptions& o) {
                    "their extent; the records show inside it when it fills the view or the camera is inside it")
         ->group(cl)->check(nonEmpty("k-means:K or a column name"));
     cmd.add_option("--cluster-seed", o.clusterSeed, "Seed of the k-means++ initialization")->group(cl)->capture_default_str()->check(wholeNumber());
+    cmd.add_option("--auto-cluster", o.prefs.autoCluster,
+                   "GLYPHS_PER_PIXEL: group the records by the cells of a grid over their extent and draw a cell as one cluster glyph "
+                   "while its records would be denser on screen than this (the far part of the view); nearer, it opens (off by default)")
+        ->group(cl)->type_name("GLYPHS_PER_PIXEL")->check(numberIn(rules::kGlyphsPerPixel));
     auto* c = "Camera";
     cmd.add_option("--azimuth", o.camera.azimuth, "Degrees about the vertical axis")->group(c)->capture_default_str()->check(numberIn(rules::kAzimuth));
     cmd.add_option("--elevation", o.camera.elevation, "Degrees above the xz plane")->group(c)->capture_default_str()->check(numberIn(rules::kElevation));
@@ -237,6 +241,9 @@ BuiltScene buildScene(const SceneOptions& o) {
         throw InputError(fmt::format("--width {} --height {}: image larger than 64 megapixels", o.width, o.height));
     const auto missing = parseMissingMode(o.missing);
     if (!missing) throw InputError(fmt::format("--missing {}: expected skip, default or shelf", o.missing));
+    if (o.prefs.autoCluster > 0.0f && !o.cluster.empty())
+        throw InputError(fmt::format("--auto-cluster: groups far regions by itself, and --cluster {} groups the records; give one of them",
+                                     shownText(o.cluster, 64)));
     Table table = o.table ? *o.table : loadSource(o.source);  // a copy shares the columns' numbers (data/column_values.h)
     Mapping mapping = resolveMapping(o.mapping, table);
     const std::vector<ColumnScale> scales = resolveScales(table, o.scales, o.inverted, o.ranges);

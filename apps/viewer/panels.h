@@ -46,8 +46,9 @@ public:
 
 private:
     void drawSound(Settings& edit, const Sound& sound, bool soundUnmapped, WidgetMap& widgets);
-    void drawPicture(ScenePreferences& prefs, WidgetMap& widgets);  // background and rim
+    void drawPicture(ScenePreferences& prefs, WidgetMap& widgets);  // background, rim, clustering far regions
     int projection_ = 0;
+    float autoClusterGlyphsPerPixel_ = 0.5f;  // automatic clustering's threshold, kept while it is off
 };
 
 /// What the Run panel asks of the viewer beyond the view's modes and the mapping file.

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "panels.h"
+#include "vol/base/validate.h"
 #include "sound.h"
 #include "view_state.h"
 
@@ -133,6 +134,20 @@ void PreferencesPanel::drawPicture(ScenePreferences& p, WidgetMap& widgets) {
     if (ImGui::Combo("glyph rim", &rim, "auto (not on black)\0on\0off\0")) p.rim = static_cast<Rim>(rim);
     widgets.remember("pref:rim");
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("a thin outline around the glyphs in the background's opposite colour (seed 2.2.1)");
+    // Automatic clustering of far regions (scene/cluster/clusters.h): off by default; the threshold kept while off.
+    bool autoCluster = p.autoCluster > 0.0f;
+    if (autoCluster) autoClusterGlyphsPerPixel_ = p.autoCluster;
+    if (ImGui::Checkbox("cluster far regions", &autoCluster)) p.autoCluster = autoCluster ? autoClusterGlyphsPerPixel_ : 0.0f;
+    widgets.remember("pref:auto-cluster");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("regions of a grid over the data drawn as one cluster glyph each while their records would be denser on screen than "
+                          "the glyphs per pixel below (the far part of the view); nearer, they open (not with the Find panel's clusters)");
+    ImGui::BeginDisabled(!autoCluster);
+    if (ImGui::SliderFloat("glyphs per pixel", &autoClusterGlyphsPerPixel_, static_cast<float>(rules::kGlyphsPerPixel.lo), 10.0f, "%.3g",
+                           ImGuiSliderFlags_Logarithmic) && autoCluster)
+        p.autoCluster = autoClusterGlyphsPerPixel_;
+    widgets.remember("pref:auto-cluster-density");
+    ImGui::EndDisabled();
 }
 
 }  // namespace vol::viewer

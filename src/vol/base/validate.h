@@ -36,6 +36,7 @@ inline constexpr NumberRule kPlanePixels{0.25, 64.0};       // pixels between a 
 inline constexpr NumberRule kWheel{-100.0, 100.0};          // mouse wheel notches
 inline constexpr NumberRule kFrames{1.0, 100000.0, true};   // frames to wait or hold a key
 inline constexpr NumberRule kIndex{0.0, 1e9, true};         // a glyph or record index
+inline constexpr NumberRule kGlyphsPerPixel{0.001, 1000.0};  // automatic clustering's density on screen
 }  // namespace rules
 
 /// "a finite number in [0.01, 1000]" or "a whole number in 1..100000".

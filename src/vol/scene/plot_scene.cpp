@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <optional>
 
 namespace vol {
 
@@ -82,11 +83,18 @@ PlotData makePlotScene(Scene& scene, const Mapping& mapping, const Table& table,
         for (auto& a : guides->axes)
             if (a && inst.report.missing[a->column] > 0) a->shelf = true;
     scene.clusters.reset();
-    if (o.cluster) {
-        addClusterGlyphs(scene, *o.cluster, mapping, table, *d.normalized);
+    // Groups asked for, else the automatic clustering of far regions where the preference is on.
+    const std::optional<ClusterSpec> automatic =
+        !o.cluster && scene.prefs.autoCluster > 0.0f ? std::optional(autoClusterSpec(scene.prefs.autoCluster)) : std::nullopt;
+    if (const ClusterSpec* spec = o.cluster ? o.cluster : automatic ? &*automatic : nullptr) {
+        addClusterGlyphs(scene, *spec, mapping, table, *d.normalized);
         const ClusterSet& c = *scene.clusters;
-        guides->records.clusters = fmt::format("{} cluster glyphs ({}) show their records' means; zoom into one to see them",
-                                               c.groups.size(), c.method);
+        if (c.glyphsPerPixel > 0.0f)  // each view says how many it closes (openClusters)
+            guides->records.clusters = fmt::format("clustered over {:g} glyphs/pixel: {} regions, a {} x {} x {} grid",
+                                                   c.glyphsPerPixel, c.groups.size(), c.gridCells, c.gridCells, c.gridCells);
+        else
+            guides->records.clusters = fmt::format("{} cluster glyphs ({}) show their records' means; zoom into one to see them",
+                                                   c.groups.size(), c.method);
         if (c.unclustered) guides->records.clusters += fmt::format("; {} not in a cluster (a clustered value missing)", c.unclustered);
     }
     scene.guides = std::move(guides);

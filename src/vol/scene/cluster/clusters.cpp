@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <glm/geometric.hpp>
 
@@ -14,6 +15,7 @@
 #include "vol/base/text.h"
 #include "vol/data/kmeans.h"
 #include "vol/data/time.h"
+#include "vol/scene/overlay/guides.h"
 
 namespace vol {
 
@@ -53,7 +55,147 @@ float groupValue(const std::vector<GlyphInstance>& glyphs, std::span<const std::
     return static_cast<float>(s / static_cast<double>(members.size()));
 }
 
+// Each glyph's group (UINT32_MAX: none) and the groups' labels, by one method.
+struct Grouping {
+    std::vector<std::uint32_t> groupOf;
+    std::vector<std::string> labels;
+};
+
+void groupByColumn(Grouping& out, ClusterSet& set, const Scene& scene, const ClusterSpec& spec, const Table& table) {
+    const std::size_t n = scene.glyphs.size();
+    std::vector<std::uint32_t>& groupOf = out.groupOf;
+    std::vector<std::string>& labels = out.labels;
+    const std::size_t c = columnOf(table, spec.dimensions.at(0));
+    const Column& col = table.column(c);
+    set.columns = {c};
+    set.method = fmt::format("by {}", col.name);
+    std::map<double, std::uint32_t> codes;  // value -> a row holding it, then its group, in value order
+    for (std::size_t g = 0; g < n; ++g) {
+        const std::uint32_t r = scene.glyphs[g].record;
+        if (r >= col.size() || col.isMissing(r)) continue;
+        codes.try_emplace(col.values[r], r);
+        if (codes.size() > kMaxColumnGroups)
+            throw InputError(fmt::format("--cluster {}: the column has more than {} distinct values; group it with k-means:K:{} instead",
+                                         doubleQuotedName(col.name), kMaxColumnGroups, col.name));
+    }
+    std::uint32_t next = 0;
+    for (auto& [value, code] : codes) {
+        labels.push_back(fmt::format("{} = {}", col.name, shownText(col.rawText(code), 80)));
+        code = next++;
+    }
+    for (std::size_t g = 0; g < n; ++g) {
+        const std::uint32_t r = scene.glyphs[g].record;
+        if (r < col.size() && !col.isMissing(r)) groupOf[g] = codes.at(col.values[r]);
+    }
+}
+
+void groupByKMeans(Grouping& out, ClusterSet& set, const Scene& scene, const ClusterSpec& spec, const Mapping& mapping, const Table& table,
+                   const NormalizedTable& normalized) {
+    const std::size_t n = scene.glyphs.size();
+    std::vector<std::uint32_t>& groupOf = out.groupOf;
+    std::vector<std::string>& labels = out.labels;
+    std::vector<std::size_t> cols;
+    if (spec.dimensions.empty()) {
+        for (Feature f : {Feature::X, Feature::Y, Feature::Z}) {
+            const Binding& b = mapping.binding(f);
+            if (b.kind == Binding::Kind::Dimension && std::find(cols.begin(), cols.end(), b.column) == cols.end()) cols.push_back(b.column);
+        }
+        if (cols.empty())
+            throw InputError("--cluster k-means: no dimension drives x, y or z; name the dimensions to cluster: k-means:K:DIM,DIM");
+    } else {
+        for (const std::string& d : spec.dimensions) cols.push_back(columnOf(table, d));
+    }
+    std::vector<std::string> names;
+    for (std::size_t c : cols) {
+        if (table.column(c).kind == ColumnKind::Nominal)
+            throw InputError(fmt::format("--cluster k-means: {} is nominal (categories have no mean); group by it with --cluster {}",
+                                         doubleQuotedName(table.column(c).name), table.column(c).name));
+        names.push_back(table.column(c).name);
+    }
+    set.columns = cols;
+    // The points: each glyph's normalized values (the scales the axes show), when none is missing.
+    const int dims = static_cast<int>(cols.size());
+    std::vector<std::uint32_t> clustered;
+    std::vector<float> points;
+    for (std::size_t g = 0; g < n; ++g) {
+        const std::uint32_t r = scene.glyphs[g].record;
+        bool ok = r < normalized.rows();
+        for (std::size_t i = 0; ok && i < cols.size(); ++i) ok = std::isfinite(normalized.value(cols[i], r));
+        if (!ok) continue;
+        clustered.push_back(static_cast<std::uint32_t>(g));
+        for (std::size_t c : cols) points.push_back(normalized.value(c, r));
+    }
+    if (static_cast<std::size_t>(spec.k) > clustered.size())
+        throw InputError(fmt::format("--cluster k-means:{}: more clusters than the {} drawn with {} present", spec.k,
+                                     plural(clustered.size(), "record", "records"), fmt::join(names, ", ")));
+    const double work = static_cast<double>(spec.k) * static_cast<double>(clustered.size()) * dims;
+    if (work > kMaxKMeansWork)
+        throw InputError(fmt::format("--cluster k-means:{}: {} records x {} dimensions x {} clusters is too much work (more than 2^30 "
+                                     "distance terms an iteration); use fewer clusters, fewer records (--limit) or group by a column",
+                                     spec.k, clustered.size(), dims, spec.k));
+    set.method = fmt::format("k-means++ (K = {}, seed {}) on {}", spec.k, spec.seed, fmt::join(names, ", "));
+    if (!clustered.empty()) {
+        const KMeansResult km = kmeans(points, dims, {.k = spec.k, .seed = spec.seed});
+        set.iterations = km.iterations;
+        for (std::size_t i = 0; i < clustered.size(); ++i) groupOf[clustered[i]] = km.assignment[i];
+        for (int c = 0; c < spec.k; ++c) labels.push_back(fmt::format("cluster {}", c + 1));
+    }
+}
+
+// Automatic: the cells of a world grid over the glyphs' centres, G cells per axis.
+void groupByGrid(Grouping& out, ClusterSet& set, const Scene& scene, const ClusterSpec& spec) {
+    const std::size_t n = scene.glyphs.size();
+    const int cells = autoClusterGridCells(n);
+    set.gridCells = cells;
+    set.glyphsPerPixel = spec.glyphsPerPixel;
+    set.method = fmt::format("automatic: far regions over {:g} glyphs per pixel, a {} x {} x {} grid", spec.glyphsPerPixel, cells, cells, cells);
+    std::vector<glm::vec3> centres(n);
+    glm::vec3 lo(std::numeric_limits<float>::max()), hi(std::numeric_limits<float>::lowest());
+    for (std::size_t g = 0; g < n; ++g) {
+        centres[g] = placeGlyph(scene.glyphs[g], scene.prefs).centre;
+        if (!std::isfinite(centres[g].x + centres[g].y + centres[g].z)) continue;
+        lo = glm::min(lo, centres[g]), hi = glm::max(hi, centres[g]);
+    }
+    const glm::vec3 span = glm::max(hi - lo, glm::vec3(1e-6f));
+    std::map<std::uint32_t, std::uint32_t> cellGroup;  // cell index -> group, in cell order
+    std::vector<std::uint32_t> cellOf(n, UINT32_MAX);
+    for (std::size_t g = 0; g < n; ++g) {
+        const glm::vec3 c = centres[g];
+        if (!std::isfinite(c.x + c.y + c.z)) continue;
+        glm::ivec3 i;
+        for (int a = 0; a < 3; ++a) i[a] = std::clamp(static_cast<int>((c[a] - lo[a]) / span[a] * static_cast<float>(cells)), 0, cells - 1);
+        cellOf[g] = static_cast<std::uint32_t>((i.z * cells + i.y) * cells + i.x);
+        ++cellGroup[cellOf[g]];  // counts first
+    }
+    for (auto& [cell, count] : cellGroup) {
+        if (count < 2) {  // a record alone in its cell stays a record
+            count = UINT32_MAX;
+            continue;
+        }
+        const int x = static_cast<int>(cell) % cells, y = static_cast<int>(cell) / cells % cells, z = static_cast<int>(cell) / cells / cells;
+        count = static_cast<std::uint32_t>(out.labels.size());
+        out.labels.push_back(fmt::format("region ({}, {}, {}) of the {} x {} x {} grid", x + 1, y + 1, z + 1, cells, cells, cells));
+    }
+    for (std::size_t g = 0; g < n; ++g) {
+        if (cellOf[g] == UINT32_MAX) continue;
+        out.groupOf[g] = cellGroup.at(cellOf[g]);
+        set.alone += out.groupOf[g] == UINT32_MAX;
+    }
+}
+
 }  // namespace
+
+int autoClusterGridCells(std::size_t records) {
+    const double c = std::round(std::cbrt(static_cast<double>(records) / kRecordsPerGridCell));
+    return static_cast<int>(std::clamp(c, 2.0, static_cast<double>(kMaxGridCells)));
+}
+
+ClusterSpec autoClusterSpec(float glyphsPerPixel) {
+    ClusterSpec spec;
+    spec.method = ClusterSpec::Method::Grid;
+    spec.glyphsPerPixel = glyphsPerPixel;
+    return spec;
+}
 
 ClusterSpec parseClusterSpec(std::string_view text) {
     ClusterSpec spec;
@@ -86,86 +228,18 @@ void addClusterGlyphs(Scene& scene, const ClusterSpec& spec, const Mapping& mapp
                       const NormalizedTable& normalized) {
     auto set = std::make_shared<ClusterSet>();
     const std::size_t n = scene.glyphs.size();
-    std::vector<std::uint32_t> groupOf(n, UINT32_MAX);
-    std::vector<std::string> labels;
-
-    if (spec.method == ClusterSpec::Method::Column) {
-        const std::size_t c = columnOf(table, spec.dimensions.at(0));
-        const Column& col = table.column(c);
-        set->columns = {c};
-        set->method = fmt::format("by {}", col.name);
-        std::map<double, std::uint32_t> codes;  // value -> a row holding it, then its group, in value order
-        for (std::size_t g = 0; g < n; ++g) {
-            const std::uint32_t r = scene.glyphs[g].record;
-            if (r >= col.size() || col.isMissing(r)) continue;
-            codes.try_emplace(col.values[r], r);
-            if (codes.size() > kMaxColumnGroups)
-                throw InputError(fmt::format("--cluster {}: the column has more than {} distinct values; group it with k-means:K:{} instead",
-                                             doubleQuotedName(col.name), kMaxColumnGroups, col.name));
-        }
-        std::uint32_t next = 0;
-        for (auto& [value, code] : codes) {
-            labels.push_back(fmt::format("{} = {}", col.name, shownText(col.rawText(code), 80)));
-            code = next++;
-        }
-        for (std::size_t g = 0; g < n; ++g) {
-            const std::uint32_t r = scene.glyphs[g].record;
-            if (r < col.size() && !col.isMissing(r)) groupOf[g] = codes.at(col.values[r]);
-        }
-    } else {
-        std::vector<std::size_t> cols;
-        if (spec.dimensions.empty()) {
-            for (Feature f : {Feature::X, Feature::Y, Feature::Z}) {
-                const Binding& b = mapping.binding(f);
-                if (b.kind == Binding::Kind::Dimension && std::find(cols.begin(), cols.end(), b.column) == cols.end()) cols.push_back(b.column);
-            }
-            if (cols.empty())
-                throw InputError("--cluster k-means: no dimension drives x, y or z; name the dimensions to cluster: k-means:K:DIM,DIM");
-        } else {
-            for (const std::string& d : spec.dimensions) cols.push_back(columnOf(table, d));
-        }
-        std::vector<std::string> names;
-        for (std::size_t c : cols) {
-            if (table.column(c).kind == ColumnKind::Nominal)
-                throw InputError(fmt::format("--cluster k-means: {} is nominal (categories have no mean); group by it with --cluster {}",
-                                             doubleQuotedName(table.column(c).name), table.column(c).name));
-            names.push_back(table.column(c).name);
-        }
-        set->columns = cols;
-        // The points: each glyph's normalized values (the scales the axes show), when none is missing.
-        const int dims = static_cast<int>(cols.size());
-        std::vector<std::uint32_t> clustered;
-        std::vector<float> points;
-        for (std::size_t g = 0; g < n; ++g) {
-            const std::uint32_t r = scene.glyphs[g].record;
-            bool ok = r < normalized.rows();
-            for (std::size_t i = 0; ok && i < cols.size(); ++i) ok = std::isfinite(normalized.value(cols[i], r));
-            if (!ok) continue;
-            clustered.push_back(static_cast<std::uint32_t>(g));
-            for (std::size_t c : cols) points.push_back(normalized.value(c, r));
-        }
-        if (static_cast<std::size_t>(spec.k) > clustered.size())
-            throw InputError(fmt::format("--cluster k-means:{}: more clusters than the {} drawn with {} present", spec.k,
-                                         plural(clustered.size(), "record", "records"), fmt::join(names, ", ")));
-        const double work = static_cast<double>(spec.k) * static_cast<double>(clustered.size()) * dims;
-        if (work > kMaxKMeansWork)
-            throw InputError(fmt::format("--cluster k-means:{}: {} records x {} dimensions x {} clusters is too much work (more than 2^30 "
-                                         "distance terms an iteration); use fewer clusters, fewer records (--limit) or group by a column",
-                                         spec.k, clustered.size(), dims, spec.k));
-        set->method = fmt::format("k-means++ (K = {}, seed {}) on {}", spec.k, spec.seed, fmt::join(names, ", "));
-        if (!clustered.empty()) {
-            const KMeansResult km = kmeans(points, dims, {.k = spec.k, .seed = spec.seed});
-            set->iterations = km.iterations;
-            for (std::size_t i = 0; i < clustered.size(); ++i) groupOf[clustered[i]] = km.assignment[i];
-            for (int c = 0; c < spec.k; ++c) labels.push_back(fmt::format("cluster {}", c + 1));
-        }
-    }
+    Grouping grouping{std::vector<std::uint32_t>(n, UINT32_MAX), {}};
+    if (spec.method == ClusterSpec::Method::Column) groupByColumn(grouping, *set, scene, spec, table);
+    else if (spec.method == ClusterSpec::Method::KMeans) groupByKMeans(grouping, *set, scene, spec, mapping, table, normalized);
+    else groupByGrid(grouping, *set, scene, spec);
+    const std::vector<std::uint32_t>& groupOf = grouping.groupOf;
+    const std::vector<std::string>& labels = grouping.labels;
 
     // The groups, with their members in glyph order; empty ones dropped; by decreasing size.
     std::vector<ClusterGroup> groups(labels.size());
     for (std::size_t g = 0; g < n; ++g)
         if (groupOf[g] != UINT32_MAX) groups[groupOf[g]].members.push_back(static_cast<std::uint32_t>(g));
-        else ++set->unclustered;
+        else if (spec.method != ClusterSpec::Method::Grid) ++set->unclustered;  // automatic: alone in its cell
     for (std::size_t i = 0; i < groups.size(); ++i) groups[i].label = labels[i];
     std::erase_if(groups, [](const ClusterGroup& c) { return c.members.empty(); });
     std::stable_sort(groups.begin(), groups.end(), [](const ClusterGroup& a, const ClusterGroup& b) { return a.members.size() > b.members.size(); });
@@ -218,13 +292,48 @@ float clusterOpenness(const Placement& shell, const Camera& camera, int width, i
     return std::round(8.0f * t * t * (3.0f - 2.0f * t)) / 8.0f;  // smooth, in eighths
 }
 
+float autoClusterOpenness(const Placement& shell, std::size_t members, float glyphsPerPixel, const Camera& camera, int width, int height) {
+    constexpr float kSqrt3 = 1.7320508f;
+    const bool perspective = camera.projection == Projection::Perspective;
+    if (perspective && glm::length(camera.eye() - shell.centre) <= shell.halfSize * kSqrt3) return 1.0f;
+    const glm::vec3 s = camera.project(shell.centre, width, height);
+    if (perspective && !(s.z > 0.0f)) return 0.0f;
+    const float side = 2.0f * shell.halfSize * camera.pixelsPerUnit(s.z, height);
+    const float density = static_cast<float>(members) / std::max(1.0f, side * side);
+    if (!std::isfinite(density) || !(glyphsPerPixel > 0.0f)) return 0.0f;
+    const float t = std::clamp(glyphsPerPixel / density - 1.0f, 0.0f, 1.0f);  // 0 at the threshold, 1 at half of it
+    return std::round(8.0f * t * t * (3.0f - 2.0f * t)) / 8.0f;
+}
+
+namespace {
+
+// The account under the picture of automatic clustering, for the view the opacities were set for.
+void accountAutoClusters(Scene& scene) {
+    const ClusterSet& set = *scene.clusters;
+    if (!scene.guides) return;
+    std::size_t closed = 0, hidden = 0;
+    for (const ClusterGroup& grp : set.groups)
+        if (grp.shell < scene.glyphs.size() && scene.glyphs[grp.shell].opacity >= 1.0f) ++closed, hidden += grp.members.size();
+    std::string text = fmt::format("clustered over {:g} glyphs/pixel: {} of {} regions closed here, holding {}, opening nearer",
+                                   set.glyphsPerPixel, closed, set.groups.size(), plural(hidden, "record", "records"));
+    if (text == scene.guides->records.clusters) return;
+    auto guides = std::make_shared<PlotGuides>(*scene.guides);  // a copy: a view being built may hold the old one
+    guides->records.clusters = std::move(text);
+    scene.guides = std::move(guides);
+}
+
+}  // namespace
+
 bool openClusters(Scene& scene, const Camera& camera, int width, int height) {
     if (!scene.clusters) return false;
+    const ClusterSet& set = *scene.clusters;
     bool changed = false;
-    for (const ClusterGroup& grp : scene.clusters->groups) {
+    for (const ClusterGroup& grp : set.groups) {
         if (grp.shell >= scene.glyphs.size()) continue;
         GlyphInstance& shell = scene.glyphs[grp.shell];
-        const float open = clusterOpenness(placeGlyph(shell, scene.prefs), camera, width, height);
+        const Placement at = placeGlyph(shell, scene.prefs);
+        const float open = set.glyphsPerPixel > 0.0f ? autoClusterOpenness(at, grp.members.size(), set.glyphsPerPixel, camera, width, height)
+                                                     : clusterOpenness(at, camera, width, height);
         changed = changed || shell.opacity != 1.0f - open;
         shell.opacity = 1.0f - open;
         for (std::uint32_t m : grp.members) {
@@ -232,6 +341,7 @@ bool openClusters(Scene& scene, const Camera& camera, int width, int height) {
             scene.glyphs[m].opacity = open;
         }
     }
+    if (set.glyphsPerPixel > 0.0f) accountAutoClusters(scene);
     return changed;
 }
 

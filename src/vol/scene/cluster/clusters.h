@@ -6,6 +6,11 @@
 // glyph is closed and its members are not drawn; as it comes to fill the view, or the camera enters
 // it, its shell fades and its members appear inside it (clusterOpenness). Records a grouping cannot
 // place (missing a clustered value) are drawn as they are, always.
+// Automatic clustering of far regions (seed 15: "far regions are clustered"; ScenePreferences::autoCluster):
+// the records are grouped by the cells of a world grid over their extent, and a cell's cluster glyph is
+// closed while its records would be drawn denser than a set number of glyphs per pixel on screen
+// (autoClusterOpenness): the far part of a perspective view, a dense region from afar; as the camera
+// nears, each opens.
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -29,13 +34,23 @@ inline constexpr int kMaxClusters = 4096;
 /// about a second here, and there are at most 100 iterations): beyond it, an input error, not a hang.
 inline constexpr double kMaxKMeansWork = 1073741824.0;
 
+/// Automatic clustering: the most grid cells per axis, and the records per occupied cell the grid aims at.
+inline constexpr int kMaxGridCells = 32;
+inline constexpr double kRecordsPerGridCell = 8.0;
+/// The grid's cells per axis for n records: round(cbrt(n / kRecordsPerGridCell)) within [2, kMaxGridCells].
+int autoClusterGridCells(std::size_t records);
+
 struct ClusterSpec {
-    enum class Method : std::uint8_t { KMeans, Column };
+    enum class Method : std::uint8_t { KMeans, Column, Grid };
     Method method = Method::KMeans;
     int k = 0;                            // KMeans: the number of clusters
     std::vector<std::string> dimensions;  // KMeans: the dimensions clustered (empty: those driving x, y, z); Column: the one
     std::uint64_t seed = 1;               // KMeans: the k-means++ seed
+    float glyphsPerPixel = 0.0f;          // Grid: a cell's glyph closes where its records exceed this many per pixel
 };
+
+/// The automatic clustering of far regions above `glyphsPerPixel` (> 0).
+ClusterSpec autoClusterSpec(float glyphsPerPixel);
 
 /// Parses "k-means:K", "k-means:K:DIM,DIM,..." or "COLUMN" (the --cluster flag).
 /// @throws InputError naming the flag and what was expected.
@@ -54,6 +69,9 @@ struct ClusterSet {
     std::size_t firstShell = 0;          // the cluster glyphs are the scene's glyphs from here on
     std::size_t unclustered = 0;         // glyphs in no group (a clustered value missing): drawn always
     int iterations = 0;                  // k-means: Lloyd iterations run
+    float glyphsPerPixel = 0.0f;         // automatic (Grid): closed above this density on screen; 0: by size (clusterOpenness)
+    int gridCells = 0;                   // automatic: the grid's cells per axis
+    std::size_t alone = 0;               // automatic: glyphs alone in their cell (no group; drawn always)
 
     /// The group whose cluster glyph glyph `g` is, or nullptr.
     const ClusterGroup* groupOfShell(std::size_t g) const {
@@ -72,7 +90,15 @@ void addClusterGlyphs(Scene& scene, const ClusterSpec& spec, const Mapping& mapp
 /// the image's shorter side, 1 when it spans all of it or the camera is inside it (perspective).
 float clusterOpenness(const Placement& shell, const Camera& camera, int width, int height);
 
-/// Sets the opacity of every cluster glyph (1 - openness) and of its members (openness) for a view.
+/// How open an automatic cluster glyph holding `members` records looks, in eighths: 1 when the camera
+/// is inside its cube (perspective); else from its density on screen d = members / (the cube's side in
+/// pixels)^2 against the threshold: 0 (closed) for d >= glyphsPerPixel, 1 for d <= glyphsPerPixel / 2,
+/// smooth between; behind a perspective camera 0.
+float autoClusterOpenness(const Placement& shell, std::size_t members, float glyphsPerPixel, const Camera& camera, int width, int height);
+
+/// Sets the opacity of every cluster glyph (1 - openness) and of its members (openness) for a view
+/// (automatic clusters by autoClusterOpenness, the others by clusterOpenness); for automatic ones the
+/// account under the picture (PlotGuides) says how many regions this view closes.
 /// Returns whether any opacity changed.
 bool openClusters(Scene& scene, const Camera& camera, int width, int height);
 
