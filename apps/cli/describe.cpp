@@ -130,6 +130,8 @@ nlohmann::ordered_json describeFrame(const FrameList& f, const BuiltScene& b, co
             groups.push_back({{"label", g.label}, {"records", g.members.size()}, {"openness", std::round(static_cast<double>(open) * 1e3) / 1e3}});
         }
         j["clusters"] = {{"method", b.scene.clusters->method}, {"groups", groups}, {"unclustered", b.scene.clusters->unclustered}};
+        if (const ClusterSet& c = *b.scene.clusters; c.glyphsPerPixel > 0.0f)  // --auto-cluster: the far regions, by a grid
+            j["clusters"]["automatic"] = {{"glyphs_per_pixel", c.glyphsPerPixel}, {"grid_cells", c.gridCells}, {"alone", c.alone}};
         records["in_closed_clusters"] = inClosed;  // of "drawn": shown as their cluster's glyph, not one by one
     }
     j["records"] = records;

@@ -188,6 +188,12 @@ TEST(AutoClusterCli, RenderSaysWhatItClosedAndTheFlagIsChecked) {
     const auto j = nlohmann::json::parse(in);
     ASSERT_TRUE(j.contains("clusters")) << j.dump(1);
     EXPECT_THAT(j["clusters"]["method"].get<std::string>(), HasSubstr("automatic: far regions over 0.002 glyphs per pixel"));
+    ASSERT_TRUE(j["clusters"].contains("automatic")) << j["clusters"].dump();
+    EXPECT_FLOAT_EQ(j["clusters"]["automatic"]["glyphs_per_pixel"].get<float>(), 0.002f);
+    EXPECT_EQ(j["clusters"]["automatic"]["grid_cells"], 7);  // cbrt(3000 / 8) = 7.2
+    std::size_t members = 0;
+    for (const auto& g : j["clusters"]["groups"]) members += g["records"].get<std::size_t>();
+    EXPECT_EQ(members + j["clusters"]["automatic"]["alone"].get<std::size_t>(), 3000u);
     const std::size_t inClosed = j["records"]["in_closed_clusters"].get<std::size_t>();
     EXPECT_GT(inClosed, 0u);
     EXPECT_LT(inClosed, 3000u);
