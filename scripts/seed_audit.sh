@@ -43,6 +43,7 @@ row texture $R --glyph cross --map texture=W --map texture_orientation=X --textu
 row transparency $R --map transparency=W -o s.png
 row specular $R --glyph cross --map specular=W -o s.png
 row rim $R --background white --rim auto -o s.png
+row top-right $R --glyph cross --map texture=X --map specular=Y --top-right -o s.png
 row viewpoint $R --azimuth 120 --elevation 40 --zoom 2 --perspective -o s.png
 has distance-lod "impostor" $V bench -n 1000 --backend cpu --frames 1 --width 320 --height 240
 json clusters '"method"' $R --cluster k-means:2 --describe d.json -o s.png
@@ -57,6 +58,10 @@ has cave6 "wrote wall-floor.png" $V wall -n 50 --config "$(realpath docs/display
 has head-tracking "head 0.3,0,0.2" $V wall -n 50 --config "$(realpath docs/displays/cave3.json)" --head 0.3,0,0.2 -o cave
 if command -v mpirun >/dev/null; then
     has mpi-sort-last "sort-last on 2 ranks" mpirun --allow-run-as-root --oversubscribe -np 2 $V render -n 50 --width 160 --height 120 -o m.png
+    printf 'wait 1\nkey Right 3\nwait 1\n' > "$T/walls.script"
+    mkdir -p "$T/walls"
+    has mpi-view-walls "frames drawn on the walls" mpirun --allow-run-as-root --oversubscribe -np 3 $V view --walls "$(realpath docs/displays/cave3.json)" \
+        --wall-frames "$T/walls" --headless --script "$T/walls.script" -n 50
 fi
 row source-csv $V info --data "$(realpath docs/examples/used_cars.csv)"
 # 7 requirements; 12.6 GUI (the viewer, headless)

@@ -79,6 +79,10 @@ void addSceneOptions(CLI::App& cmd, SceneOptions& o) {
     cmd.add_option("--rim", o.rim,
                    "A thin outline around the glyphs in the background's opposite colour: auto (on a white or grey background), on or off")
         ->group(r)->capture_default_str()->check(oneOf({"auto", "on", "off"}));
+    cmd.add_flag("--top-right", o.prefs.topRight,
+                 "The seed's top-right rule: a small glyph (an impostor) shows its texture and specular only in its top-right quarter on "
+                 "screen, its plain colour elsewhere (larger glyphs, and the features that colour whole parts, as without)")
+        ->group(r);
     cmd.add_option("--missing", o.missing,
                    "A record missing a mapped value: skip (not drawn, counted), default (drawn at the feature's default, ringed) or "
                    "shelf (a missing position on a shelf just outside its axis)")

@@ -80,12 +80,13 @@ std::optional<Shading> parseShadingName(std::string_view s) {
 
 WallPreferences wallPreferencesOf(const ScenePreferences& p) {
     return {.glyphSize = p.glyphSize, .grid = p.grid, .axes = p.axes, .background = p.background, .rim = p.rim, .ambient = p.ambient,
-            .specularExponent = p.specularExponent, .texture = p.texturePattern, .shading = p.slicing.shading};
+            .specularExponent = p.specularExponent, .texture = p.texturePattern, .shading = p.slicing.shading,
+            .topRight = p.topRight};
 }
 
 void applyWallPreferences(ScenePreferences& p, const WallPreferences& w) {
     p.glyphSize = w.glyphSize, p.grid = w.grid, p.axes = w.axes, p.background = w.background, p.rim = w.rim, p.ambient = w.ambient;
-    p.specularExponent = w.specularExponent, p.texturePattern = w.texture, p.slicing.shading = w.shading;
+    p.specularExponent = w.specularExponent, p.texturePattern = w.texture, p.slicing.shading = w.shading, p.topRight = w.topRight;
 }
 
 bool WallState::samePicture(const WallState& o) const {
@@ -102,7 +103,7 @@ std::string wallStateToJson(const WallState& s) {
              {"head", vec(s.head)},
              {"preferences", {{"glyph_size", p.glyphSize}, {"grid", p.grid}, {"axes", p.axes}, {"background", backgroundName(p.background)},
                               {"rim", rimName(p.rim)}, {"ambient", p.ambient}, {"specular_exponent", p.specularExponent},
-                              {"texture", texturePatternName(p.texture)}, {"shading", shadingName(p.shading)}}}};
+                              {"texture", texturePatternName(p.texture)}, {"shading", shadingName(p.shading)}, {"top_right", p.topRight}}}};
     return doc.dump();
 }
 
@@ -132,6 +133,7 @@ WallState parseWallState(std::string_view text, const std::string& where) {
     s.prefs.specularExponent = p.number("specular_exponent", {1.0, 1000.0});
     s.prefs.texture = named<TexturePattern>(p, "texture", parseTexturePattern, "noise, stripes or dots");
     s.prefs.shading = named<Shading>(p, "shading", parseShadingName, "lambert, depth or none");
+    s.prefs.topRight = p.flag("top_right");
     return s;
 }
 

@@ -29,6 +29,7 @@ struct WallPreferences {
     float ambient = 0.3f, specularExponent = 16.0f;
     TexturePattern texture = TexturePattern::Noise;
     Shading shading = Shading::Lambert;
+    bool topRight = false;
     bool operator==(const WallPreferences&) const = default;
 };
 WallPreferences wallPreferencesOf(const ScenePreferences& p);

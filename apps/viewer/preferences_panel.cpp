@@ -140,6 +140,10 @@ void PreferencesPanel::drawPicture(ScenePreferences& p, WidgetMap& widgets) {
     if (ImGui::Combo("glyph rim", &rim, "auto (not on black)\0on\0off\0")) p.rim = static_cast<Rim>(rim);
     widgets.remember("pref:rim");
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("a thin outline around the glyphs in the background's opposite colour (seed 2.2.1)");
+    ImGui::Checkbox("texture and specular at the top right", &p.topRight);
+    widgets.remember("pref:top-right");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("seed 2.2.1: a small glyph (an impostor) shows its texture and specular only in its top-right quarter on screen");
     // Automatic clustering of far regions (scene/cluster/clusters.h): off by default; the threshold kept while off.
     bool autoCluster = p.autoCluster > 0.0f;
     if (autoCluster) autoClusterGlyphsPerPixel_ = p.autoCluster;

@@ -187,6 +187,23 @@ TEST_F(GlRenderer, ImpostorsMatchCpu) {
     }
 }
 
+// The seed's top-right rule (--top-right): impostors show texture and specular only in their top-right
+// quarter, in GL as on the CPU (the same topRightWeight); the pictures with and without it differ.
+TEST_F(GlRenderer, TheTopRightRuleMatchesCpu) {
+    TestScene t = makeScene(120, "cross", {"specular=Y", "texture=Trend"});
+    t.scene.prefs.glyphSize = 0.03f;  // 15 px: impostors of several texels a quarter
+    t.scene.prefs.lod.impostorPixels = 1000;
+    t.scene.prefs.topRight = true;
+    const auto d = compare("top_right", t.scene, Camera{}, RenderMode::HighDetail, true, false, kGlyphTolerance);
+    EXPECT_TRUE(d.within(kGlyphTolerance));
+    Scene without = t.scene;
+    without.prefs.topRight = false;
+    GlyphResources a(t.scene.prefs.resolution, t.scene.prefs.templateLevels), b(t.scene.prefs.resolution, t.scene.prefs.templateLevels);
+    const RgbaImage on = gl::renderGl(*renderer_, t.scene, Camera{}, a, 640, 480, {.frame = {.mode = RenderMode::HighDetail, .grid = false}});
+    const RgbaImage off = gl::renderGl(*renderer_, without, Camera{}, b, 640, 480, {.frame = {.mode = RenderMode::HighDetail, .grid = false}});
+    EXPECT_GT(test::compareImages(on, off, kGlyphTolerance).differingPercent, 0.5);
+}
+
 // Near glyphs sliced from their volumes with many planes, beside stacks and impostors: a perspective
 // eye inside the data.
 TEST_F(GlRenderer, EveryLevelOfDetailInOneFrameMatchesCpu) {

@@ -45,7 +45,8 @@ void drawImpostor(const FrameContext& c, const FrameItem& item, const Band& band
             if (!compositor)
                 compositor.emplace(f.table->palettes[item.glyph], f.table->texturedMask, static_cast<int>(f.table->texturePattern), shading,
                                    f.mode == RenderMode::HighDetail, c.light[static_cast<std::size_t>(shading)], c.specular);
-            compositor->composite(tex, [&](const glm::vec3& premultiplied, float alpha) { band.under(x, dst, premultiplied, alpha); });
+            const float features = shading::topRightWeight(f.table->topRight ? 1 : 0, static_cast<float>(tx), static_cast<float>(ty), static_cast<float>(im.size));
+            compositor->composite(tex, features, [&](const glm::vec3& premultiplied, float alpha) { band.under(x, dst, premultiplied, alpha); });
         }
     }
 }

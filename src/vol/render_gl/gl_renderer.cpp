@@ -420,6 +420,7 @@ struct Renderer::Impl {
                     if (impostorVariant.specular) glUniform1fv(p.specular, 256, specular.data());
                     glUniform1ui(p.texturedMask, table.texturedMask);
                     glUniform1i(p.texturePattern, static_cast<GLint>(table.texturePattern));
+                    glUniform1i(p.topRight, table.topRight ? 1 : 0);
                     glBindVertexArray(im.emptyVao);
                     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, set.impostors.id);
                 } else {

@@ -84,6 +84,7 @@ struct ScenePreferences {
     bool legend = true;          // with guides: the legend, the account of records, marks around glyphs
     Background background = Background::Black;
     Rim rim = Rim::Auto;
+    bool topRight = false;       // the seed's top-right rule: impostors' texture and specular only in their top-right quarter (shading_formulas.inc)
     float autoCluster = 0.0f;    // > 0: far regions denser on screen than this many glyphs per pixel become cluster glyphs (scene/cluster/clusters.h)
     bool operator==(const ScenePreferences&) const = default;
 };

@@ -98,6 +98,7 @@ const ImpostorProgram& Programs::impostor(const ImpostorVariant& v) {
     p.specular = glGetUniformLocation(p.id, "uSpecular");
     p.texturedMask = glGetUniformLocation(p.id, "uTexturedMask");
     p.texturePattern = glGetUniformLocation(p.id, "uTexturePattern");
+    p.topRight = glGetUniformLocation(p.id, "uTopRight");
     glUseProgram(p.id);
     glUniform1i(glGetUniformLocation(p.id, "uImpostors"), 2);
     glUniform1i(glGetUniformLocation(p.id, "uPalettes"), 1);

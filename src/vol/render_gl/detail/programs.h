@@ -21,7 +21,7 @@ struct GlyphProgram {
 
 struct ImpostorProgram {
     GLuint id = 0;
-    GLint viewport = -1, ambient = -1, specular = -1, texturedMask = -1, texturePattern = -1;
+    GLint viewport = -1, ambient = -1, specular = -1, texturedMask = -1, texturePattern = -1, topRight = -1;
 };
 
 struct LineProgram {

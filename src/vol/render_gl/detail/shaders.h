@@ -243,6 +243,7 @@ uniform float uAmbient;
 uniform float uSpecular[256];
 uniform uint uTexturedMask;
 uniform int uTexturePattern;
+uniform int uTopRight;  // the seed's top-right rule (topRightWeight)
 
 in vec2 vTexel;
 flat in int vLayer, vSize;
@@ -267,7 +268,8 @@ void main() {
     if (segments == 0) discard;
     int base = int(vPalette);
     vec4 params = texelFetch(uPalettes, base);
-    float specular = paletteSpecular(params);
+    float features = topRightWeight(uTopRight, float(tc.x), float(tc.y), float(vSize));
+    float specular = paletteSpecular(params) * features;
     vec3 sum = vec3(0.0);
     float covered = 0.0;
     for (int s = segments - 1; s >= 0; --s) {
@@ -280,7 +282,7 @@ void main() {
                                     impostorShadingBlend(c.a));
 #if TEXTURED
         float texture = paletteTexture(params);
-        if (texture > 0.0 && ((uTexturedMask >> m) & 1u) != 0u) light *= meanTextureFactor(texture, uTexturePattern);
+        if (texture > 0.0 && ((uTexturedMask >> m) & 1u) != 0u) light *= mix(1.0, meanTextureFactor(texture, uTexturePattern), features);
 #endif
         sum = litColour(c.rgb, glyphLight(params, light)) * alpha + sum * (1.0 - alpha);
         covered = alpha + covered * (1.0 - alpha);

@@ -197,6 +197,7 @@ const GlyphTable& GlyphResources::table(const Scene& scene) {
     h = hashValue(h, p.colours.quantizeSteps);
     h = hashValue(h, p.colours.glassOpacity);
     h = hashValue(h, p.texturePattern);
+    h = hashValue(h, p.topRight);
     h = hashBytes(h, p.colours.hues.data(), sizeof p.colours.hues);
     h = hashBytes(h, p.colours.categories.data(), sizeof p.colours.categories);
     h = hashBytes(h, scene.marks.data(), scene.marks.size());
@@ -204,6 +205,7 @@ const GlyphTable& GlyphResources::table(const Scene& scene) {
     GlyphTable t;
     t.hash = h;
     t.texturePattern = p.texturePattern;
+    t.topRight = p.topRight;
     const std::size_t n = scene.glyphs.size();
     t.places.resize(n);
     t.palettes.resize(n);

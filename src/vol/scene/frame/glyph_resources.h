@@ -58,6 +58,7 @@ struct GlyphTable {
     std::uint32_t texturedMask = 0;        // bit m: the texture feature modulates material m
     TexturePattern texturePattern = TexturePattern::Noise;
     bool anySpecular = false, anyTexture = false;
+    bool topRight = false;                 // the seed's top-right rule for impostors' texture and specular (ScenePreferences)
     std::uint64_t hash = 0;                // of what it was made from
 
     Placement placement(std::size_t glyph) const {

@@ -33,7 +33,8 @@ void ImpostorCompositor::decode(unsigned m) {
     const float k = ((texturedMask_ >> m) & 1u) ? textureFactor_ : 1.0f;
     const glm::vec4 c = sh::unpackRgba(rgba);
     const auto k0 = static_cast<std::size_t>(sh::impostorShadingLow(c.a));
-    material_[m] = {glm::vec3(c.r, c.g, c.b) * k, impostorAlphaTable()[rgba >> 24].data(), k0, k0 + 1, sh::impostorShadingBlend(c.a)};
+    const glm::vec3 plain(c.r, c.g, c.b);
+    material_[m] = {plain * k, plain, k, impostorAlphaTable()[rgba >> 24].data(), k0, k0 + 1, sh::impostorShadingBlend(c.a)};
 }
 
 }  // namespace vol

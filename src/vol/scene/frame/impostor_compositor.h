@@ -26,16 +26,19 @@ public:
     ImpostorCompositor(const PackedPalette& palette, std::uint32_t texturedMask, int texturePattern, int shading, bool highDetail,
                        const shading::ByteTable& light, const shading::ByteTable& specularTerm);
 
-    /// Calls under(premultiplied colour, alpha) for each segment of the texel, front to back.
+    /// Calls under(premultiplied colour, alpha) for each segment of the texel, front to back. features:
+    /// the weight of the surface features (texture, specular) there, topRightWeight() (1: all of them).
     template <class Under>
-    void composite(const ImpostorTexel& tex, Under&& under) {
+    void composite(const ImpostorTexel& tex, float features, Under&& under) {
+        const float specular = specular_ * features;
         for (int s = 0; s < tex.segments; ++s) {
             const auto u = static_cast<std::size_t>(s);
             const Material& mat = material(tex.material[u]);
             const float alpha = mat.alpha[tex.thickness[u]];
             const std::size_t i0 = tex.intensity[u][mat.shading0], i1 = tex.intensity[u][mat.shading1];
-            const float light = shading::impostorLight(light_[i0] + specular_ * specularTerm_[i0], light_[i1] + specular_ * specularTerm_[i1], mat.blend);
-            under(shading::litColour(mat.colour, shading::glyphLight(params_, light)) * alpha, alpha);
+            const float light = shading::impostorLight(light_[i0] + specular * specularTerm_[i0], light_[i1] + specular * specularTerm_[i1], mat.blend);
+            const glm::vec3 colour = features == 1.0f ? mat.colour : mat.plain * (1.0f + (mat.texture - 1.0f) * features);
+            under(shading::litColour(colour, shading::glyphLight(params_, light)) * alpha, alpha);
         }
     }
 
@@ -44,7 +47,8 @@ private:
     // texture's mean brightness), its row of the opacity table, the two stored shading opacities
     // nearest its own and the weight of the second.
     struct Material {
-        glm::vec3 colour;
+        glm::vec3 colour, plain;  // with the texture's mean brightness, without
+        float texture;            // that brightness factor (1 where the texture does not modulate it)
         const float* alpha;
         std::size_t shading0, shading1;
         float blend;

@@ -127,7 +127,7 @@ std::vector<std::uint32_t> sampleGlyph(const Scene& scene, GlyphResources& res, 
     for (int y = 0; y < size; ++y)
         for (int x = 0; x < size; ++x) {
             glm::vec4 dst(0.0f);
-            compositor.composite(im.texel(x, y), [&](const glm::vec3& premultiplied, float alpha) {
+            compositor.composite(im.texel(x, y), 1.0f, [&](const glm::vec3& premultiplied, float alpha) {
                 const float w = 1.0f - dst.a;
                 dst += glm::vec4(premultiplied * w, alpha * w);
             });

@@ -115,6 +115,14 @@ VOL_SHADER_FN float textureFactor(float texture, float orientation, int pattern,
 // drawn with.
 VOL_SHADER_FN float meanTextureFactor(float texture, int pattern) { return 1.0f - patternAmplitude(pattern) * texture * patternMeanDarkness(pattern); }
 
+// The seed's top-right rule (2.2.1: "the projected features should mainly be placed on the top right of
+// the objects"): with it on (on = 1), a small glyph's surface features (texture, specular) weigh 1 in its
+// top-right quarter on screen and 0 elsewhere, where it shows its plain colour. (tx, ty): an impostor
+// texel, row 0 at the top; size: texels a side.
+VOL_SHADER_FN float topRightWeight(int on, float tx, float ty, float size) {
+    return on == 0 || (2.0f * tx >= size && 2.0f * ty < size) ? 1.0f : 0.0f;
+}
+
 // An impostor segment holds its shading for three opacities (per reference spacing): 0.15, 0.5 and 1,
 // each the mean of its samples' intensities weighted by what each contributes to the composite at
 // that opacity (at 1, the front sample alone). A material of opacity a reads them at this position in
