@@ -184,12 +184,13 @@ void printFigures(const bench::Figures& fig, std::size_t n, bench::Path path, bo
         if (!header) {
             header = true;
             fmt::print("\n{}\n", f->renderer);
-            fmt::print("{:>8} | {:>8} {:>8} {:>8} | {:>8} {:>8} {:>8} | {:>9} | {:>9} {:>7} {:>7} {:>7} | {:>8}\n", "N", "nav p50", "nav p95",
-                       "nav max", "HD p50", "HD p95", "HD max", "settle", "impostors", "stacks", "volumes", "culled", "peak MiB");
+            fmt::print("{:>8} | {:>8} {:>8} {:>8} | {:>8} {:>8} {:>8} | {:>9} | {:>8} {:>8} | {:>9} {:>7} {:>7} {:>7} | {:>8}\n", "N", "nav p50",
+                       "nav p95", "nav max", "HD p50", "HD p95", "HD max", "settle", "HD cpu", "nav cpu", "impostors", "stacks", "volumes",
+                       "culled", "peak MiB");
         }
-        fmt::print("{:>8} | {:>8.1f} {:>8.1f} {:>8.1f} | {:>8.1f} {:>8.1f} {:>8.1f} | {:>9.1f} | {:>9} {:>7} {:>7} {:>7} | {:>8.0f}\n", n, f->navMsP50,
-                   f->navMsP95, f->navMsMax, f->hdMsP50, f->hdMsP95, f->hdMsMax, f->settleMsMax, f->impostors, f->stacks, f->volumes,
-                   f->culled, f->peakMib);
+        fmt::print("{:>8} | {:>8.1f} {:>8.1f} {:>8.1f} | {:>8.1f} {:>8.1f} {:>8.1f} | {:>9.1f} | {:>8.1f} {:>8.1f} | {:>9} {:>7} {:>7} {:>7} | {:>8.0f}\n",
+                   n, f->navMsP50, f->navMsP95, f->navMsMax, f->hdMsP50, f->hdMsP95, f->hdMsMax, f->settleMsMax, f->hdCpuMs, f->navCpuMs,
+                   f->impostors, f->stacks, f->volumes, f->culled, f->peakMib);
         return;
     }
     if (!header) {
@@ -328,7 +329,8 @@ void addBenchCommand(CLI::App& app) {
         if (o->json) return;
         if (path != bench::Path::Overview) {
             fmt::print("\nmilliseconds per frame (build and draw) along the path: p50, p95, max; settle: the longest first HD frame at a\n"
-                       "stop; impostors/stacks/volumes/culled: the HD frame with the most sliced glyphs.\n");
+                       "stop; HD cpu, nav cpu: processor time (all threads) per frame along the path, ms; impostors/stacks/volumes/culled: the\n"
+                       "HD frame with the most sliced glyphs.\n");
             return;
         }
         printRatios(o->counts, results);

@@ -221,18 +221,24 @@ void measurePath(Figures& f, FrameBackend& drawer, Scene& scene, GlyphResources&
         mostSliced = frame.counts.stacks + frame.counts.volumes;
         f.impostors = frame.counts.impostors, f.stacks = frame.counts.stacks, f.volumes = frame.counts.volumes, f.culled = frame.counts.culled;
     };
+    double navCpu = 0;  // processor time of the navigation frames (not the settles)
     for (std::size_t i = 0; i < path.cameras.size(); ++i) {
+        const double c0 = processSeconds();
         nav.push_back(draw(path.cameras[i], RenderMode::Navigation));
+        navCpu += processSeconds() - c0;
         if (std::find(path.stops.begin(), path.stops.end(), static_cast<int>(i)) != path.stops.end()) {
             settle.push_back(draw(path.cameras[i], RenderMode::HighDetail));
             countLevels();
             if (!o.stopPictures.empty()) writePng(framePath(o.stopPictures, static_cast<int>(settle.size() - 1), kPathStops), drawer.render(frame));
         }
     }
+    const double hdCpu0 = processSeconds();
     for (const Camera& c : path.cameras) {
         hd.push_back(draw(c, RenderMode::HighDetail));
         countLevels();
     }
+    const double frames = static_cast<double>(path.cameras.size());
+    f.hdCpuMs = 1000.0 * (processSeconds() - hdCpu0) / frames, f.navCpuMs = 1000.0 * navCpu / frames;
     f.navMsP50 = percentile(nav, 0.5), f.navMsP95 = percentile(nav, 0.95), f.navMsMax = percentile(nav, 1.0);
     f.hdMsP50 = percentile(hd, 0.5), f.hdMsP95 = percentile(hd, 0.95), f.hdMsMax = percentile(hd, 1.0);
     f.settleMsMax = percentile(settle, 1.0);

@@ -34,6 +34,7 @@
 //   nav_ms_p50/p95/max   navigation frames along the path
 //   hd_ms_p50/p95/max    HD frames along the path (the camera moving: each reslices what it needs)
 //   settle_ms_max        the longest settle of the five stops
+//   hd_cpu_ms, nav_cpu_ms  processor time (all threads) per HD and navigation frame along the path
 //   impostors, stacks, volumes, culled: of the HD frame with the most glyphs drawn from slices
 #include <cstddef>
 #include <optional>
