@@ -265,5 +265,47 @@ TEST(ShadingVolume, SharedBricksReadAndSliceAsEveryBrickStored) {
         }
 }
 
+// How far empty space reaches round each brick (what a ray may step over at once) is each brick's
+// Chebyshev distance to the nearest brick with material, counted by brute force here: so that the cube
+// of 2r - 1 bricks round it holds no material and one brick r away does (or the volume ends).
+TEST(ShadingVolume, EmptyReachIsTheDistanceToTheNearestBrickWithMaterial) {
+    auto check = [](const LabelVolume& labels) {
+        const ShadingVolume vol(labels);
+        const int n = (labels.dim() + 3) / 4;
+        std::vector<glm::ivec3> full;
+        for (int k = 0; k < n; ++k)
+            for (int j = 0; j < n; ++j)
+                for (int i = 0; i < n; ++i) {
+                    bool any = false;
+                    for (int z = 4 * k; z < std::min(labels.dim(), 4 * k + 4); ++z)
+                        for (int y = 4 * j; y < std::min(labels.dim(), 4 * j + 4); ++y)
+                            for (int x = 4 * i; x < std::min(labels.dim(), 4 * i + 4); ++x) any |= labels.at(x, y, z) != 0;
+                    EXPECT_EQ(vol.emptyBrick(i, j, k), !any);
+                    if (any) full.emplace_back(i, j, k);
+                }
+        int reached = 0;
+        for (int k = 0; k < n; ++k)
+            for (int j = 0; j < n; ++j)
+                for (int i = 0; i < n; ++i) {
+                    int nearest = n;
+                    for (const glm::ivec3& f : full) nearest = std::min(nearest, std::max({std::abs(f.x - i), std::abs(f.y - j), std::abs(f.z - k)}));
+                    if (vol.emptyReach(i, j, k) != nearest) {
+                        ADD_FAILURE() << "brick " << i << "," << j << "," << k << ": reach " << vol.emptyReach(i, j, k) << ", nearest " << nearest;
+                        return -1;
+                    }
+                    reached = std::max(reached, nearest);
+                }
+        return reached;
+    };
+    for (const char* type : {"cross", "diamond", "hourglass"}) {
+        SCOPED_TRACE(type);
+        EXPECT_GE(check(findGlyphType(type)->voxelize({.shape = 0.6f, .sand = 0.4f}, 64)), 2);  // reaches beyond one brick
+    }
+    LabelVolume one(30);  // one voxel of material, bricks cut at the volume's edge
+    one.set(29, 2, 17, 1);
+    EXPECT_EQ(check(one), 7);
+    EXPECT_EQ(check(LabelVolume(16)), 4);  // nothing: the side
+}
+
 }  // namespace
 }  // namespace vol

@@ -254,7 +254,7 @@ ShadingVolume::ShadingVolume(const LabelVolume& labels, bool share) : d_(labels.
     // voxels outside a d that is not a multiple of 4. A table of brick offsets leads to them.
     if (!share) {
         voxels_ = std::move(dense);
-        findEmptyBricks();
+        findEmptyReach();
         return;
     }
     std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> seen;
@@ -275,15 +275,41 @@ ShadingVolume::ShadingVolume(const LabelVolume& labels, bool share) : d_(labels.
         offsets_[b] = at;
     }
     voxels_.shrink_to_fit();
-    findEmptyBricks();
+    findEmptyReach();
 }
 
-void ShadingVolume::findEmptyBricks() {
-    emptyBricks_.assign(offsets_.size(), 0);
+// Each brick's Chebyshev distance to the nearest brick with material, capped at the side: three passes,
+// one per axis, each taking along its lines the least of max(distance along the line, distance so far)
+// (separable, as the L-infinity distance is the largest of the per-axis ones), searched outwards only as
+// far as the best found.
+void ShadingVolume::findEmptyReach() {
+    const int n = static_cast<int>(bricks_);
+    const int far = std::min(255, n);
+    std::vector<int> reach(offsets_.size()), line(static_cast<std::size_t>(n));
     for (std::size_t b = 0; b < offsets_.size(); ++b) {
         const std::uint16_t* brick = voxels_.data() + offsets_[b];
-        emptyBricks_[b] = std::all_of(brick, brick + 64, [](std::uint16_t v) { return (v & 0xFF) == 0; }) ? 1 : 0;
+        reach[b] = std::all_of(brick, brick + 64, [](std::uint16_t v) { return (v & 0xFF) == 0; }) ? far : 0;
     }
+    const std::size_t stride[3] = {1, bricks_, bricks_ * bricks_};
+    for (int axis = 0; axis < 3; ++axis) {
+        const std::size_t step = stride[axis], across0 = stride[(axis + 1) % 3], across1 = stride[(axis + 2) % 3];
+        for (int u = 0; u < n; ++u)
+            for (int v = 0; v < n; ++v) {
+                const std::size_t base = static_cast<std::size_t>(u) * across0 + static_cast<std::size_t>(v) * across1;
+                auto at = [&](int q) { return reach[base + static_cast<std::size_t>(q) * step]; };
+                for (int p = 0; p < n; ++p) {
+                    int best = at(p);  // outwards from p: a brick d away gives no less than d
+                    for (int d = 1; d < best; ++d) {
+                        if (p - d >= 0) best = std::min(best, std::max(d, at(p - d)));
+                        if (p + d < n) best = std::min(best, std::max(d, at(p + d)));
+                    }
+                    line[static_cast<std::size_t>(p)] = best;
+                }
+                for (int p = 0; p < n; ++p) reach[base + static_cast<std::size_t>(p) * step] = line[static_cast<std::size_t>(p)];
+            }
+    }
+    emptyReach_.resize(reach.size());
+    for (std::size_t b = 0; b < reach.size(); ++b) emptyReach_[b] = static_cast<std::uint8_t>(reach[b]);
 }
 
 ShadingVolume::ShadingVolume(const std::shared_ptr<const LabelVolume>& labels) : ShadingVolume(*labels) {}

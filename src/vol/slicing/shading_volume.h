@@ -55,8 +55,14 @@ public:
     std::size_t storedBricks() const { return voxels_.size() / 64; }
     /// Whether the brick of voxels 4 bi..4 bi + 3 along i (and likewise j, k) holds no material: a ray
     /// may step over it.
-    bool emptyBrick(int bi, int bj, int bk) const {
-        return emptyBricks_[(static_cast<std::size_t>(bk) * bricks_ + static_cast<std::size_t>(bj)) * bricks_ + static_cast<std::size_t>(bi)] != 0;
+    bool emptyBrick(int bi, int bj, int bk) const { return emptyReach(bi, bj, bk) > 0; }
+    /// How far empty space reaches round a brick, in bricks: 0 where the brick holds material; r > 0
+    /// where every brick within r - 1 of it along each axis (the cube of 2r - 1 bricks on a side
+    /// centred on it, cut to the volume) is empty: a ray may step over that whole cube at once. The
+    /// Chebyshev distance to the nearest brick with material (the volume's side in bricks, at most 255,
+    /// where none has any).
+    int emptyReach(int bi, int bj, int bk) const {
+        return emptyReach_[(static_cast<std::size_t>(bk) * bricks_ + static_cast<std::size_t>(bj)) * bricks_ + static_cast<std::size_t>(bi)];
     }
     std::size_t bricks() const { return offsets_.size(); }
 
@@ -65,9 +71,9 @@ private:
     std::size_t bricks_ = 0;               // bricks per axis: ceil(d / 4)
     std::vector<std::uint32_t> offsets_;   // per brick: where its 64 voxels start in voxels_
     std::vector<std::uint16_t> voxels_;    // the distinct bricks, 64 entries each
-    std::vector<std::uint8_t> emptyBricks_;  // per brick: 1 when its 64 labels are 0
+    std::vector<std::uint8_t> emptyReach_;   // per brick: emptyReach()
 
-    void findEmptyBricks();
+    void findEmptyReach();
 };
 
 }  // namespace vol

@@ -2,8 +2,10 @@
 // Internals of the CPU backend: a volume item's planes along one pixel's ray, front to back (the
 // planes lie back to front, offsets descending, so front to back is plane index descending). One
 // step samples a plane and composites it under the pixel, stepping over the planes whose samples stay
-// in an empty brick or voxel, and, where allowed, compositing at once the planes whose samples stay in one
-// voxel (one slab as thick as all of them: the same sum as one by one). Used by a volume item drawn
+// in an empty voxel or in the cube of empty bricks round the sample's (ShadingVolume::emptyReach: most
+// of a near glyph's cube is empty, crossed in a few steps, not one per brick), and, where allowed,
+// compositing at once the planes whose samples stay in one voxel (one slab as thick as all of them: the
+// same sum as one by one). Used by a volume item drawn
 // whole (drawVolume) and by interleaved volume items drawn together, ray by ray (drawVolumeRun).
 #include <algorithm>
 #include <cmath>
@@ -89,6 +91,16 @@ struct VolumeMarch {
         }
         return exit - 1e-4f;
     }
+    // The same for the cube of empty bricks round brick b reaching r bricks (ShadingVolume::emptyReach):
+    // voxels 4 (b - r + 1) to 4 (b + r) along each axis.
+    float leaveEmpty(const Ray& ray, float t, const glm::vec3& v, const glm::ivec3& b, int r) const {
+        float exit = 1e30f;
+        for (int a = 0; a < 3; ++a) {
+            if (ray.dv[a] > 0.0f) exit = std::min(exit, t + (static_cast<float>(4 * (b[a] + r)) - v[a]) * ray.inverse[a]);
+            else if (ray.dv[a] < 0.0f) exit = std::min(exit, t + (static_cast<float>(4 * (b[a] - r + 1)) - v[a]) * ray.inverse[a]);
+        }
+        return exit - 1e-4f;
+    }
     // From plane i, the last plane before `exit` (at least `last`; the next step is the first at or
     // beyond it): a guess from the even spacing, corrected against the offsets.
     int skipTo(int i, float exit, int last) const {
@@ -115,7 +127,8 @@ struct VolumeMarch {
             const glm::vec3 v = (q + 1.0f) * scale;
             if (!(v.x >= 0.0f && v.y >= 0.0f && v.z >= 0.0f && v.x < fd && v.y < fd && v.z < fd)) return i - 1;
             const int vi = static_cast<int>(v.x), vj = static_cast<int>(v.y), vk = static_cast<int>(v.z);
-            if (vol->emptyBrick(vi >> 2, vj >> 2, vk >> 2)) return skipTo(i, leave(ray, t, v, 2), last) - 1;
+            const glm::ivec3 brick(vi >> 2, vj >> 2, vk >> 2);
+            if (const int reach = vol->emptyReach(brick.x, brick.y, brick.z)) return skipTo(i, leaveEmpty(ray, t, v, brick, reach), last) - 1;
             voxel = vol->voxel(vol->brickIndex(vi, vj, vk));
             if ((voxel & 0xFF) == 0) return skipTo(i, leave(ray, t, v, 0), last) - 1;  // the voxel's other planes too
             occupied = 1;
