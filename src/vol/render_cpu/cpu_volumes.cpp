@@ -168,22 +168,77 @@ void binRunTiles(const Band& band, RunWork& w) {
     }
 }
 
+// The merge's order as a binary heap on position (the largest first): a pixel met by many glyphs
+// costs log(glyphs) per change of glyph, not a walk along a sorted list. Positions of different glyphs
+// differ (each is one item's place in the band's list), so the heap's order is the sorted list's.
+struct MergeHeap {
+    std::vector<Next>& h;
+    static bool before(const Next& a, const Next& b) { return a.position > b.position; }
+    void clear() { h.clear(); }
+    bool empty() const { return h.empty(); }
+    const Next& top() const { return h.front(); }
+    /// The second largest position, or -1 with one entry.
+    std::int64_t second() const {
+        if (h.size() < 2) return -1;
+        return h.size() < 3 ? h[1].position : std::max(h[1].position, h[2].position);
+    }
+    void push(const Next& e) {
+        h.push_back(e);
+        std::size_t at = h.size() - 1;
+        while (at > 0) {
+            const std::size_t up = (at - 1) / 2;
+            if (!before(h[at], h[up])) break;
+            std::swap(h[at], h[up]), at = up;
+        }
+    }
+    /// The top's position lowered to p: moved down to its place.
+    void lowerTop(std::int64_t p) {
+        h.front().position = p;
+        siftDown();
+    }
+    void pop() {
+        h.front() = h.back();
+        h.pop_back();
+        if (!h.empty()) siftDown();
+    }
+
+private:
+    void siftDown() {
+        const std::size_t n = h.size();
+        std::size_t at = 0;
+        for (;;) {
+            const std::size_t l = 2 * at + 1, r = l + 1;
+            std::size_t best = at;
+            if (l < n && before(h[l], h[best])) best = l;
+            if (r < n && before(h[r], h[best])) best = r;
+            if (best == at) return;
+            std::swap(h[at], h[best]), at = best;
+        }
+    }
+};
+
+// The lowest plane from i down whose position lies beyond `bound` (the planes a glyph draws before
+// another's come): its positions fall as its planes go back, so a bisection finds it.
+int lastBefore(const RunWork& w, const RunGlyph& rg, int i, std::int64_t bound) {
+    const auto begin = w.positions.begin() + static_cast<std::ptrdiff_t>(rg.first + static_cast<std::size_t>(rg.front - i));
+    const auto end = w.positions.begin() + static_cast<std::ptrdiff_t>(rg.first + static_cast<std::size_t>(rg.front - rg.back + 1));
+    const auto beyond = std::partition_point(begin, end, [bound](std::int64_t p) { return p > bound; });
+    return i - static_cast<int>(beyond - begin) + 1;
+}
+
 // One pixel: the planes of the run's glyphs its ray meets, in the band's order (position descending),
-// merged: the glyph whose next plane comes first steps on until another's comes before its own (planes
-// of one voxel at once only with no other glyph's between). A glyph joins when the merge reaches its
-// front-most plane; the pixel stops once opaque.
+// merged: the glyph whose next plane comes first steps on until another's comes before its own, and
+// composites at once the planes of one voxel that come before the other's. A glyph joins when the merge
+// reaches its front-most plane; the pixel stops once opaque.
 void drawRunPixel(RunWork& w, const std::uint32_t* candidates, std::size_t count, const Band& band, int x, int y, glm::vec4& dst) {
     std::vector<Active>& active = w.active;
-    std::vector<Next>& order = w.order;
+    MergeHeap order{w.order};
     active.clear(), order.clear();
     std::size_t next = 0;
     auto positionOf = [&](const RunGlyph& rg, int plane) { return w.positions[rg.first + static_cast<std::size_t>(rg.front - plane)]; };
     auto frontOf = [&](std::size_t k) { return w.positions[w.glyphs[candidates[k]].first]; };
-    auto sink = [&](std::size_t at) {  // order[at] moved back to its place (descending positions)
-        while (at + 1 < order.size() && order[at + 1].position > order[at].position) std::swap(order[at], order[at + 1]), ++at;
-    };
     for (;;) {
-        while (next < count && (order.empty() || frontOf(next) > order.front().position)) {
+        while (next < count && (order.empty() || frontOf(next) > order.top().position)) {
             const RunGlyph& rg = w.glyphs[candidates[next++]];
             if (x < rg.x0 || x > rg.x1 || y < rg.y0 || y > rg.y1) continue;
             Active a;
@@ -192,25 +247,26 @@ void drawRunPixel(RunWork& w, const std::uint32_t* candidates, std::size_t count
             if (a.plane < rg.back) continue;
             a.glyph = static_cast<std::uint32_t>(&rg - w.glyphs.data());
             active.push_back(a);
-            order.insert(order.begin(), Next{positionOf(rg, a.plane), static_cast<std::uint32_t>(active.size() - 1)});
-            sink(0);
+            order.push(Next{positionOf(rg, a.plane), static_cast<std::uint32_t>(active.size() - 1)});
         }
         if (order.empty()) return;
-        Active& top = active[order.front().slot];
+        Active& top = active[order.top().slot];
         const RunGlyph& rg = w.glyphs[top.glyph];
-        std::int64_t bound = order.size() > 1 ? order[1].position : -1;
+        std::int64_t bound = order.second();
         if (next < count) bound = std::max(bound, frontOf(next));
         const bool alone = bound < 0;
         int i = top.plane;
+        // Its planes before the next glyph's: runs of one voxel's planes reach no further back.
+        const int runLast = alone ? rg.back : rg.march.runs ? lastBefore(w, rg, i, bound) : i;
         while (i >= rg.back && (alone || positionOf(rg, i) > bound)) {
-            i = rg.march.step(top.ray, i, rg.back, alone ? rg.back : i, band, x, dst);
+            i = rg.march.step(top.ray, i, rg.back, runLast, band, x, dst);
             if (dst.a >= kOpaque) return;
         }
         if (i < rg.back) {
-            order.erase(order.begin());
+            order.pop();
         } else {
-            top.plane = i, order.front().position = positionOf(rg, i);
-            sink(0);
+            top.plane = i;
+            order.lowerTop(positionOf(rg, i));
         }
     }
 }
