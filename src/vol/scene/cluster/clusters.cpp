@@ -279,30 +279,44 @@ void addClusterGlyphs(Scene& scene, const ClusterSpec& spec, const Mapping& mapp
     scene.clusters = std::move(set);
 }
 
-float clusterOpenness(const Placement& shell, const Camera& camera, int width, int height) {
+namespace {
+
+// A cluster shell as the camera sees it: the eye inside it (perspective), behind the eye, or its side on
+// screen in pixels.
+struct ShellOnScreen {
+    bool inside = false, behind = false;
+    float side = 0.0f;
+};
+
+ShellOnScreen shellOnScreen(const Placement& shell, const Camera& camera, int width, int height) {
     constexpr float kSqrt3 = 1.7320508f;
     const bool perspective = camera.projection == Projection::Perspective;
-    if (perspective && glm::length(camera.eye() - shell.centre) <= shell.halfSize * kSqrt3) return 1.0f;
+    if (perspective && glm::length(camera.eye() - shell.centre) <= shell.halfSize * kSqrt3) return {.inside = true};
     const glm::vec3 s = camera.project(shell.centre, width, height);
-    if (perspective && !(s.z > 0.0f)) return 0.0f;
-    const float side = 2.0f * shell.halfSize * camera.pixelsPerUnit(s.z, height);
-    const float f = side / static_cast<float>(std::max(1, std::min(width, height)));
+    if (perspective && !(s.z > 0.0f)) return {.behind = true};
+    return {.side = 2.0f * shell.halfSize * camera.pixelsPerUnit(s.z, height)};
+}
+
+float smoothEighths(float t) { return std::round(8.0f * t * t * (3.0f - 2.0f * t)) / 8.0f; }
+
+}  // namespace
+
+float clusterOpenness(const Placement& shell, const Camera& camera, int width, int height) {
+    const ShellOnScreen on = shellOnScreen(shell, camera, width, height);
+    if (on.inside) return 1.0f;
+    if (on.behind) return 0.0f;
+    const float f = on.side / static_cast<float>(std::max(1, std::min(width, height)));
     if (!std::isfinite(f)) return 0.0f;
-    const float t = std::clamp((f - 0.5f) / 0.5f, 0.0f, 1.0f);
-    return std::round(8.0f * t * t * (3.0f - 2.0f * t)) / 8.0f;  // smooth, in eighths
+    return smoothEighths(std::clamp((f - 0.5f) / 0.5f, 0.0f, 1.0f));
 }
 
 float autoClusterOpenness(const Placement& shell, std::size_t members, float glyphsPerPixel, const Camera& camera, int width, int height) {
-    constexpr float kSqrt3 = 1.7320508f;
-    const bool perspective = camera.projection == Projection::Perspective;
-    if (perspective && glm::length(camera.eye() - shell.centre) <= shell.halfSize * kSqrt3) return 1.0f;
-    const glm::vec3 s = camera.project(shell.centre, width, height);
-    if (perspective && !(s.z > 0.0f)) return 0.0f;
-    const float side = 2.0f * shell.halfSize * camera.pixelsPerUnit(s.z, height);
-    const float density = static_cast<float>(members) / std::max(1.0f, side * side);
+    const ShellOnScreen on = shellOnScreen(shell, camera, width, height);
+    if (on.inside) return 1.0f;
+    if (on.behind) return 0.0f;
+    const float density = static_cast<float>(members) / std::max(1.0f, on.side * on.side);
     if (!std::isfinite(density) || !(glyphsPerPixel > 0.0f)) return 0.0f;
-    const float t = std::clamp(glyphsPerPixel / density - 1.0f, 0.0f, 1.0f);  // 0 at the threshold, 1 at half of it
-    return std::round(8.0f * t * t * (3.0f - 2.0f * t)) / 8.0f;
+    return smoothEighths(std::clamp(glyphsPerPixel / density - 1.0f, 0.0f, 1.0f));  // 0 at the threshold, 1 at half of it
 }
 
 namespace {
