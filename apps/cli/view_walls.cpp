@@ -148,7 +148,7 @@ int ViewWalls::follow(const SceneOptions& options, BuiltScene& b) {
         WallState s;
         together([&] {
             s = parseWallState(text, "view --walls: rank 0's state");
-            if (!last || !(last->view.mapping == s.view.mapping && last->view.selection == s.view.selection && last->prefs == s.prefs)) {
+            if (!last || !last->sameScene(s)) {
                 applyWallState(b, options, s, "view --walls");
                 resources = std::make_unique<GlyphResources>(b.scene.prefs.resolution, b.scene.prefs.templateLevels);
                 last.reset();

@@ -89,6 +89,10 @@ void applyWallPreferences(ScenePreferences& p, const WallPreferences& w) {
     p.specularExponent = w.specularExponent, p.texturePattern = w.texture, p.slicing.shading = w.shading, p.topRight = w.topRight;
 }
 
+bool WallState::sameScene(const WallState& o) const {
+    return view.mapping == o.view.mapping && view.selection == o.view.selection && prefs == o.prefs;
+}
+
 bool WallState::samePicture(const WallState& o) const {
     return view == o.view && home.azimuth == o.home.azimuth && home.elevation == o.home.elevation && home.roll == o.home.roll &&
            home.zoom == o.home.zoom && home.target == o.home.target && head == o.head && prefs == o.prefs;

@@ -43,6 +43,8 @@ struct WallState {
     WallPreferences prefs;
     /// The same picture: everything but the frame number.
     bool samePicture(const WallState& o) const;
+    /// The same scene to draw (mapping, selection, preferences): only the camera, the head or the frame differ.
+    bool sameScene(const WallState& o) const;
 };
 
 std::string wallStateToJson(const WallState& s);
