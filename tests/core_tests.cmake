@@ -17,7 +17,7 @@ vol_add_test(vol_volume_tests
 
 vol_add_test(vol_glyphs_tests
   SOURCES glyphs/cross_test.cpp glyphs/diamond_test.cpp glyphs/hourglass_test.cpp glyphs/reduced_form_exact_test.cpp
-          glyphs/template_cache_test.cpp
+          glyphs/template_cache_test.cpp glyphs/formula_test.cpp
   LIBS vol_glyphs GTest::gmock)
 
 vol_add_test(vol_mapping_tests

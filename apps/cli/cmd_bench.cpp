@@ -161,7 +161,7 @@ struct BenchOptions {
     std::string glyph = "hourglass";
     int frames = 5;
     int width = 640, height = 480;
-    bool json = false, unshared = false, noLod = false;
+    bool json = false, unshared = false, noLod = false, nearFormula = false;
     std::string composite = "float";
     std::string path = "overview", projection = "orthographic", stopPictures;
 };
@@ -172,7 +172,9 @@ void printIntro(const BenchOptions& o, const bench::Options& opts) {
     fmt::print("window {}x{}, volumes 128^3, 16 planes, 128x128 slice textures, 2sphere data, {} glyph, default mapping "
                "(seed table H.1), {} frames per figure, levels of detail {}\n",
                o.width, o.height, opts.type->name(), o.frames, o.noLod ? "off" : "on");
-    if (opts.path != bench::Path::Overview)
+    if (opts.path == bench::Path::Closeup)
+        fmt::print("path closeup, {}: one glyph, default preferences (64^3 volumes), {}x{}\n", bench::projectionName(opts.projection), o.width, o.height);
+    else if (opts.path != bench::Path::Overview)
         fmt::print("path {}, {}: {} frames navigating, then in HD; {} stops where HD settles\n", o.path,
                    bench::projectionName(opts.projection), bench::kPathFrames, bench::kPathStops);
 }
@@ -180,6 +182,17 @@ void printIntro(const BenchOptions& o, const bench::Options& opts) {
 // One row of the table (and its header before the first): path figures, or the overview protocol's.
 void printFigures(const bench::Figures& fig, std::size_t n, bench::Path path, bool& header) {
     const bench::Figures* f = &fig;
+    if (path == bench::Path::Closeup) {
+        if (!header) {
+            header = true;
+            fmt::print("\n{}\n", f->renderer);
+            fmt::print("{:>8} | {:>8} {:>8} | {:>8} {:>8} | {:>8} {:>8} {:>8} | {:>7} | {:>8}\n", "glyph px", "levels", "> 24 (%)", "voxels",
+                       "> 24 (%)", "HD p50", "HD p95", "HD max", "volumes", "peak MiB");
+        }
+        fmt::print("{:>8} | {:>8.2f} {:>8.2f} | {:>8.2f} {:>8.2f} | {:>8.1f} {:>8.1f} {:>8.1f} | {:>7} | {:>8.0f}\n", f->closeupPixels, f->closeupLevels,
+                   f->closeupOverPercent, f->closeupVoxelLevels, f->closeupVoxelOverPercent, f->hdMsP50, f->hdMsP95, f->hdMsMax, f->volumes, f->peakMib);
+        return;
+    }
     if (path != bench::Path::Overview) {
         if (!header) {
             header = true;
@@ -257,25 +270,36 @@ void addBenchCommand(CLI::App& app) {
     cmd->add_flag("--json", o->json, "Print one JSON object per (N, backend) instead of the table");
     cmd->add_flag("--unshared", o->unshared, "Also time slicing every glyph on its own (the seed's method; N <= 1000)");
     cmd->add_flag("--no-lod", o->noLod, "Every glyph from its slice stack: no impostors, no added planes");
+    cmd->add_flag("--near-formula", o->nearFormula, "Near glyphs from their type's formula instead of their template's voxels (CPU renderer)");
     cmd->add_option("--path", o->path, "overview (the seed's protocol), orbit (2 degrees a frame) or fly (perspective, into the densest "
-                                       "region and through it); orbit and fly time every frame (DESIGN 8)")
-        ->capture_default_str()->check(oneOf({"overview", "orbit", "fly"}));
+                                       "region and through it); orbit and fly time every frame (DESIGN 8); closeup: one glyph filling 300 px of "
+                                       "500x500 against a reference sampled finely from its formula, and its frames turning")
+        ->capture_default_str()->check(oneOf({"overview", "orbit", "fly", "closeup"}));
     CLI::Option* projection = cmd->add_option("--projection", o->projection, "orthographic or perspective (overview and orbit; fly is perspective)")
                                   ->capture_default_str()->check(oneOf({"orthographic", "perspective"}));
     CLI::Option* stops = cmd->add_option("--stop-pictures", o->stopPictures, "orbit, fly: write the HD picture at each stop to NAME_000.png ... "
-                                                                         "NAME_004.png (one N and one backend)");
+                                                                         "NAME_004.png (one N and one backend); closeup: NAME_000.png the first view, NAME_001.png and NAME_002.png its references");
     CLI::Option* composite = addCompositeOption(*cmd, o->composite);
-    cmd->callback([o, composite, projection, stops] {
+    CLI::Option* width = cmd->get_option("--width");
+    CLI::Option* height = cmd->get_option("--height");
+    cmd->callback([o, composite, projection, stops, width, height] {
         requireMpiFor(composite);
         const bench::Path path = *bench::pathNamed(o->path);
         const Projection proj = o->projection == "perspective" ? Projection::Perspective : Projection::Orthographic;
+        if (path == bench::Path::Closeup) {  // one glyph, 500x500 unless asked otherwise
+            o->counts = {1};
+            if (width->count() == 0) o->width = 500;
+            if (height->count() == 0) o->height = 500;
+        }
         if (path == bench::Path::Fly && projection->count() > 0 && proj != Projection::Perspective)
             throw InputError("--projection orthographic: the fly path is perspective (it goes inside the data); leave --projection out");
         if (stops->count() > 0) {
-            if (path == bench::Path::Overview) throw InputError("--stop-pictures: the overview path has no stops; add --path orbit or --path fly");
+            if (path == bench::Path::Overview)
+                throw InputError(fmt::format("--stop-pictures: the {} path has no stops; add --path orbit or --path fly", o->path));
             if (o->counts.size() != 1 || o->backend == "all")
                 throw InputError("--stop-pictures: one glyph count (-n N) and one backend (--backend " + backendNames() + "), so that the pictures are of one measurement");
-            for (int k = 0; k < bench::kPathStops; ++k) checkOutputPath(framePath(o->stopPictures, k, bench::kPathStops), "--stop-pictures");
+            const int pictures = path == bench::Path::Closeup ? 3 : bench::kPathStops;
+            for (int k = 0; k < pictures; ++k) checkOutputPath(framePath(o->stopPictures, k, pictures), "--stop-pictures");
         }
         for (std::size_t n : o->counts)
             if (n == 0) throw InputError("-n 0: expected a glyph count of at least 1");
@@ -297,6 +321,7 @@ void addBenchCommand(CLI::App& app) {
         requirePictureMemory(static_cast<double>(o->width) * o->height * pictureBytesPerPixel(kAutoBackend),
                              fmt::format("a picture of {}x{} pixels", o->width, o->height));
         const bench::Options opts{.type = type, .width = o->width, .height = o->height, .frames = o->frames, .unshared = o->unshared, .lod = !o->noLod,
+                                  .nearFormula = o->nearFormula,
                                   .path = path, .projection = path == bench::Path::Fly ? Projection::Perspective : proj,
                                   .stopPictures = o->stopPictures};
         if (!o->json) printIntro(*o, opts);
@@ -327,6 +352,13 @@ void addBenchCommand(CLI::App& app) {
         if (failed > 0)
             throw std::runtime_error(fmt::format("{} of {} measurements failed (said above)", failed, chosen.size() * o->counts.size()));
         if (o->json) return;
+        if (path == bench::Path::Closeup) {
+            fmt::print("\nglyph px: the larger side of the glyph's lit box; levels: mean largest channel difference over lit pixels against\n"
+                       "the glyph sampled from its formula by planes 0.25 px apart (three views 20 degrees apart); voxels: against the\n"
+                       "template voxelized at 512^3 and sliced 0.5 px apart; > 24: lit pixels more than 24 levels off; HD: ms per frame\n"
+                       "(build and draw), the camera turning 2 degrees a frame.\n");
+            return;
+        }
         if (path != bench::Path::Overview) {
             fmt::print("\nmilliseconds per frame (build and draw) along the path: p50, p95, max; settle: the longest first HD frame at a\n"
                        "stop; HD cpu, nav cpu: processor time (all threads) per frame along the path, ms; impostors/stacks/volumes/culled: the\n"

@@ -84,6 +84,11 @@ void PreferencesPanel::draw(Settings& edit, Camera& camera, bool generated, cons
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("HD: a glyph whose planes would lie farther apart on screen is sliced with more (0: never)");
     ImGui::SliderFloat("near plane spacing (px)", &p.lod.planePixels, 0.5f, 8.0f, "%.1f");
     ImGui::SliderInt("near max planes", &p.lod.maxPlanes, 16, 1024);
+    ImGui::Checkbox("near glyphs from the formula", &p.lod.nearFormula);
+    widgets.remember("pref:near-formula");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("HD: a near glyph's samples from its type's formula, smooth at any size (off: the template's voxels, whose steps show close "
+                          "up); the CPU renderer (OpenGL draws the voxels)");
     // Navigation level of detail (DESIGN 5): fewer planes for glyphs small on screen.
     ImGui::Checkbox("navigation LOD", &p.navigationLod.enabled);
     ImGui::SliderFloat("LOD pixels per plane", &p.navigationLod.pixelsPerPlane, 1.0f, 8.0f, "%.1f");

@@ -1,5 +1,7 @@
 #include "protocol.h"
 
+#include "closeup.h"
+
 #include <fmt/format.h>
 #include <sys/resource.h>
 
@@ -58,9 +60,9 @@ Scene makeProtocolScene(const GlyphType& type, std::size_t n) {
     return scene;
 }
 
-const char* pathName(Path p) { return p == Path::Overview ? "overview" : p == Path::Orbit ? "orbit" : "fly"; }
+const char* pathName(Path p) { return p == Path::Overview ? "overview" : p == Path::Orbit ? "orbit" : p == Path::Fly ? "fly" : "closeup"; }
 std::optional<Path> pathNamed(const std::string& name) {
-    for (Path p : {Path::Overview, Path::Orbit, Path::Fly})
+    for (Path p : {Path::Overview, Path::Orbit, Path::Fly, Path::Closeup})
         if (name == pathName(p)) return p;
     return std::nullopt;
 }
@@ -155,6 +157,8 @@ std::string Figures::json() const {
         j["hd_ms_p50"] = hdMsP50, j["hd_ms_p95"] = hdMsP95, j["hd_ms_max"] = hdMsMax;
         j["settle_ms_max"] = settleMsMax;
     }
+    if (path == Path::Closeup) j["closeup_levels"] = closeupLevels, j["closeup_over24_pct"] = closeupOverPercent, j["closeup_pixels"] = closeupPixels;
+    if (path == Path::Closeup) j["closeup_voxel_levels"] = closeupVoxelLevels, j["closeup_voxel_over24_pct"] = closeupVoxelOverPercent;
     return j.dump();
 }
 
@@ -188,6 +192,9 @@ std::optional<Figures> Figures::fromJson(const std::string& line) {
     f.navMsP50 = j.value("nav_ms_p50", -1.0), f.navMsP95 = j.value("nav_ms_p95", -1.0), f.navMsMax = j.value("nav_ms_max", -1.0);
     f.hdMsP50 = j.value("hd_ms_p50", -1.0), f.hdMsP95 = j.value("hd_ms_p95", -1.0), f.hdMsMax = j.value("hd_ms_max", -1.0);
     f.settleMsMax = j.value("settle_ms_max", -1.0);
+    f.closeupLevels = j.value("closeup_levels", -1.0), f.closeupOverPercent = j.value("closeup_over24_pct", -1.0);
+    f.closeupPixels = j.value("closeup_pixels", 0);
+    f.closeupVoxelLevels = j.value("closeup_voxel_levels", -1.0), f.closeupVoxelOverPercent = j.value("closeup_voxel_over24_pct", -1.0);
     return f;
 }
 
@@ -258,9 +265,15 @@ Figures measure(const std::string& backend, std::size_t n, const Options& o) {
     f.path = o.path;
     f.projection = o.projection;
     const int W = o.width, H = o.height;
+    if (o.path == Path::Closeup) {
+        measureCloseup(f, *drawer, o);
+        f.peakMib = peakRssMiB();
+        return f;
+    }
     auto t0 = Clock::now();
     Scene scene = makeProtocolScene(*o.type, n);
     if (!o.lod) scene.prefs.lod.impostorPixels = 0, scene.prefs.lod.nearSpacing = 0;
+    scene.prefs.lod.nearFormula = o.nearFormula;
     f.glyphSize = scene.prefs.glyphSize;
     GlyphResources res(scene.prefs.resolution, scene.prefs.templateLevels);
     if (o.path != Path::Overview) {

@@ -36,6 +36,8 @@
 //   settle_ms_max        the longest settle of the five stops
 //   hd_cpu_ms, nav_cpu_ms  processor time (all threads) per HD and navigation frame along the path
 //   impostors, stacks, volumes, culled: of the HD frame with the most glyphs drawn from slices
+// `closeup` is one glyph filling about 300 px of a 500x500 view against a reference sampled finely
+// from its formula (closeup.h: closeup_levels, closeup_over24_pct, closeup_pixels, hd_ms_*).
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -74,7 +76,7 @@ float protocolGlyphSize(std::size_t n);
 Scene makeProtocolScene(const GlyphType& type, std::size_t n);
 
 
-enum class Path { Overview, Orbit, Fly };
+enum class Path { Overview, Orbit, Fly, Closeup };
 const char* pathName(Path p);
 std::optional<Path> pathNamed(const std::string& name);
 const char* projectionName(Projection p);
@@ -98,6 +100,7 @@ struct Options {
     int frames = 5;
     bool unshared = false;  // also time slicing every glyph on its own (the seed's method), N <= 1000
     bool lod = true;        // false: every glyph from its slice stack (no impostors, no added planes)
+    bool nearFormula = false;  // true: near glyphs from their type's formula (LevelOfDetail::nearFormula)
     Path path = Path::Overview;
     Projection projection = Projection::Orthographic;
     std::string stopPictures;  // orbit, fly: the HD picture at each stop to framePath(this, stop, kPathStops); empty: none
@@ -121,6 +124,9 @@ struct Figures {
     Projection projection = Projection::Orthographic;
     // orbit, fly: frame times along the path, milliseconds (< 0: not measured)
     double navMsP50 = -1, navMsP95 = -1, navMsMax = -1, hdMsP50 = -1, hdMsP95 = -1, hdMsMax = -1, settleMsMax = -1;
+    // closeup: against the fine reference (closeup.h)
+    double closeupLevels = -1, closeupOverPercent = -1, closeupVoxelLevels = -1, closeupVoxelOverPercent = -1;
+    int closeupPixels = 0;
     std::string renderer;
     std::string json() const;
     static std::optional<Figures> fromJson(const std::string& line);

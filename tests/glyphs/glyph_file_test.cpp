@@ -68,6 +68,7 @@ TEST(GlyphFile, ParsesTheExamples) {
     EXPECT_FALSE(sq.accepts(Feature::SandHeight));
     EXPECT_TRUE(sq.accepts(Feature::Colour1));
     EXPECT_FALSE(sq.accepts(Feature::HeadColour1));
+    EXPECT_FALSE(sq.sampledFromFormula());  // its near glyphs are drawn from voxels
 
     const FileGlyph arrow = example("arrow.json");
     EXPECT_EQ(arrow.name(), "arrow");

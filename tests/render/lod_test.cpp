@@ -95,6 +95,31 @@ TEST(LevelOfDetail, ACloseUpLooksSolid) {
     EXPECT_GT(b.overPercent, 10.0);
 }
 
+// Near glyphs from the formula (LevelOfDetail::nearFormula): a cross, a diamond and an hourglass
+// filling about 200 px of a 300x300 image, the other preferences at their defaults, against the same glyph sampled from
+// its formula by planes 0.25 px apart: within 4 levels on average over lit pixels, at most 4% of them
+// more than 24 apart (measured 2.3 / 2.8% for the cross, under 1.0 / 0.8% for the others; the bench's
+// close-up asks 3% at 300 px). The template's voxels (64^3, 3 px a voxel) show their terraces and fail it
+// (10-19 levels, 10-27%).
+TEST(LevelOfDetail, ACloseUpFollowsTheFormulaNotTheVoxels) {
+    for (const char* name : {"cross", "diamond", "hourglass"}) {
+        Scene s = test::singleGlyphScene(name, 0.1f);
+        Camera cam;
+        cam.zoom = 11.0f;
+        const RgbaImage near = renderWith(s, cam, 300, 300, [](ScenePreferences& p) { p.lod.nearFormula = true; });
+        const RgbaImage voxels = renderWith(s, cam, 300, 300, [](ScenePreferences& p) { p.lod.nearFormula = false; });
+        const RgbaImage reference = renderWith(s, cam, 300, 300, [](ScenePreferences& p) { p.lod.nearFormula = true, p.lod.planePixels = 0.25f, p.lod.maxPlanes = 4096; });
+        const test::LitDifference d = test::compareLit(near, reference), v = test::compareLit(voxels, reference);
+        std::printf("[ lod ] %s close-up: formula mean %.2f, %.1f%% > 24; voxels mean %.2f, %.1f%% > 24\n", name, d.mean, d.overPercent, v.mean, v.overPercent);
+        if (std::getenv("VOL_LOD_TEST_IMAGES"))
+            test::writeComparison(std::filesystem::path(vol::test::binaryDir()) / "image-diffs", std::string("formula_") + name, near, reference);
+        EXPECT_GT(d.lit, 20000u) << name;
+        EXPECT_LE(d.mean, 4.0) << name;
+        EXPECT_LE(d.overPercent, 4.0) << name;
+        EXPECT_TRUE(v.mean > 4.0 || v.overPercent > 4.0) << name;
+    }
+}
+
 // Where stacks give way to more planes (the HD stack's planes 2.5 px apart), the glyph drawn with
 // added planes matches dense slicing at least as well as the stack it replaces.
 TEST(LevelOfDetail, AddedPlanesMatchSlicingWhereTheyStart) {

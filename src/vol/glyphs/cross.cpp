@@ -15,13 +15,30 @@ constexpr auto kFeatures = withAppearance(std::to_array<FeatureSpec>({
 constexpr std::string_view kMaterials[] = {"cube", "bulge"};
 
 bool inCube(double p, double q) { return std::abs(p) <= kThird && std::abs(q) <= kThird; }
+// The solid: the AND of the three plane images (seed C.4).
+double wholeField(double a, double b, double c, double v) {
+    return std::max({CrossGlyph::maskField(a, b, v), CrossGlyph::maskField(a, c, v), CrossGlyph::maskField(b, c, v)});
+}
 }  // namespace
 
-bool CrossGlyph::mask(double p, double q, double v) {
+double CrossGlyph::maskField(double p, double q, double v) {
     p = std::abs(p);
     q = std::abs(q);
     auto f = [v](double t) { return kThird + v * (2.0 / 3.0 - 6.0 * t * t); };  // seed C.4 in glyph units
-    return (p <= kThird && q <= kThird) || (p <= kThird && q <= f(p)) || (q <= kThird && p <= f(q));
+    // inside: (p <= 1/3 and q <= 1/3) or (p <= 1/3 and q <= f(p)) or (q <= 1/3 and p <= f(q))
+    return std::min({std::max(p - kThird, q - kThird), std::max(p - kThird, q - f(p)), std::max(q - kThird, p - f(q))});
+}
+
+double CrossGlyph::cubeField(double a, double b, double c) { return std::max({std::abs(a), std::abs(b), std::abs(c)}) - kThird; }
+
+std::uint8_t CrossGlyph::materialAt(const ShapeParams& params, double a, double b, double c) const {
+    if (wholeField(a, b, c, params.shape) > 0.0) return 0;
+    return cubeField(a, b, c) <= 0.0 ? 1 : 2;
+}
+
+double CrossGlyph::regionField(std::uint8_t material, const ShapeParams& params, double a, double b, double c) const {
+    if (material == 1) return cubeField(a, b, c);
+    return std::max(wholeField(a, b, c, params.shape), -cubeField(a, b, c));  // the bulges: the solid outside the cube
 }
 
 std::span<const FeatureSpec> CrossGlyph::features() const { return kFeatures; }
@@ -29,17 +46,13 @@ std::span<const std::string_view> CrossGlyph::materials() const { return kMateri
 
 LabelVolume CrossGlyph::voxelize(const ShapeParams& params, int d) const {
     LabelVolume vol(d);
-    const double v = params.shape;
     tbb::parallel_for(0, d, [&](int k) {
         const double c = voxelCentre(k, d);
         for (int j = 0; j < d; ++j) {
             const double b = voxelCentre(j, d);
             for (int i = 0; i < d; ++i) {
                 const double a = voxelCentre(i, d);
-                // seed C.4: the AND of the three plane images
-                if (!(mask(a, b, v) && mask(a, c, v) && mask(b, c, v))) continue;
-                const bool cube = std::abs(a) <= kThird && std::abs(b) <= kThird && std::abs(c) <= kThird;
-                vol.set(i, j, k, cube ? 1 : 2);
+                vol.set(i, j, k, materialAt(params, a, b, c));
             }
         }
     });

@@ -18,8 +18,17 @@ public:
     ReducedForm reduce(const ShapeParams& params, int d) const override;
     Palette palette(const FeatureValues& values, const ColourSettings& settings) const override;
 
-    /// The 2D mask: true inside.
-    static bool mask(double p, double q, double v);
+    /// The 2D mask: true inside (maskField <= 0).
+    static bool mask(double p, double q, double v) { return maskField(p, q, v) <= 0.0; }
+    /// The mask as a field, <= 0 inside: the least of its three parts' (the square, the bulges along
+    /// p and along q), each the larger of its two bounds' excess.
+    static double maskField(double p, double q, double v);
+    /// The cube's field: <= 0 where |a|, |b|, |c| <= 1/3.
+    static double cubeField(double a, double b, double c);
+
+    bool sampledFromFormula() const override { return true; }
+    std::uint8_t materialAt(const ShapeParams& params, double a, double b, double c) const override;
+    double regionField(std::uint8_t material, const ShapeParams& params, double a, double b, double c) const override;
 };
 
 }  // namespace vol

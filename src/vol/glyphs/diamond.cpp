@@ -1,5 +1,6 @@
 #include "vol/glyphs/diamond.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace vol {
@@ -16,9 +17,13 @@ std::span<const FeatureSpec> DiamondGlyph::features() const { return kFeatures; 
 std::span<const std::string_view> DiamondGlyph::materials() const { return kMaterials; }
 
 std::uint8_t DiamondGlyph::profile(double rho2, double b, const ShapeParams& params) const {
+    return profileField(1, rho2, b, params) <= 0.0 ? 1 : 0;
+}
+
+double DiamondGlyph::profileField(std::uint8_t, double rho2, double b, const ShapeParams& params) const {
     const double v = params.shape;
     const double top = 1.0 - std::abs(b);  // >= 0 for every voxel centre
-    return rho2 <= 1.0 && v * v * rho2 <= top * top ? 1 : 0;
+    return std::max(rho2 - 1.0, v * v * rho2 - top * top);  // inside: rho^2 <= 1 and v^2 rho^2 <= top^2
 }
 
 Palette DiamondGlyph::palette(const FeatureValues& values, const ColourSettings& settings) const {

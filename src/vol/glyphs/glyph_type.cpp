@@ -16,6 +16,9 @@ float GlyphType::defaultValue(Feature f) const {
     return 0.0f;
 }
 
+std::uint8_t GlyphType::materialAt(const ShapeParams&, double, double, double) const { return 0; }
+double GlyphType::regionField(std::uint8_t, const ShapeParams&, double, double, double) const { return 1.0; }
+
 ShapeParams GlyphType::shapeOf(const FeatureValues& values) const {
     ShapeParams p;
     if (accepts(Feature::Shape)) p.shape = values[index(Feature::Shape)];

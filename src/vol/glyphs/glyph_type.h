@@ -44,6 +44,16 @@ public:
     /// Whether the texture feature's pattern modulates this material (default: every material).
     virtual bool textured(std::uint8_t material) const { return material != 0; }
 
+    /// Whether the type's formula can be sampled at any point (materialAt, regionField): near glyphs
+    /// are then drawn from it instead of their voxels. Types without (files of shapes) draw voxels.
+    virtual bool sampledFromFormula() const { return false; }
+    /// The material at a point (a, b, c) of the glyph's cube, from the formula that voxelize() samples
+    /// at voxel centres: the same label at every voxel centre.
+    virtual std::uint8_t materialAt(const ShapeParams& params, double a, double b, double c) const;
+    /// A field of material m's region: <= 0 inside, > 0 outside, its gradient pointing outward where
+    /// the region's boundary is (the near level's normals). Far from the boundary only its sign counts.
+    virtual double regionField(std::uint8_t material, const ShapeParams& params, double a, double b, double c) const;
+
     bool accepts(Feature f) const;
     /// The default constant of a feature this type accepts (0 for others).
     float defaultValue(Feature f) const;
@@ -60,6 +70,14 @@ public:
     ReducedForm reduce(const ShapeParams& params, int d) const final;
     /// Label at squared radius rho2 = a^2 + c^2 and height b, both in glyph units.
     virtual std::uint8_t profile(double rho2, double b, const ShapeParams& params) const = 0;
+    /// regionField of a material in the same terms.
+    virtual double profileField(std::uint8_t material, double rho2, double b, const ShapeParams& params) const = 0;
+
+    bool sampledFromFormula() const final { return true; }
+    std::uint8_t materialAt(const ShapeParams& params, double a, double b, double c) const final { return profile(a * a + c * c, b, params); }
+    double regionField(std::uint8_t material, const ShapeParams& params, double a, double b, double c) const final {
+        return profileField(material, a * a + c * c, b, params);
+    }
 };
 
 /// The registered glyph types, in a stable order: the built-in ones, then those registered at run time.

@@ -34,13 +34,17 @@ struct NavigationLod {
 /// Level of detail in both directions (DESIGN 10), from the size of a glyph's cube on screen:
 /// - far: below impostorPixels, an impostor (the glyph composited once per template, pose and view);
 /// - near (HD): when the HD stack's planes would lie more than nearSpacing pixels apart, the glyph is
-///   sliced from its template volume with planes planePixels apart on screen, up to maxPlanes;
+///   sliced from its template volume with planes planePixels apart on screen, up to maxPlanes; with
+///   nearFormula, each sample is taken from the glyph type's formula where it has one (materials and
+///   normals as smooth as the shape at any size), not from the template's voxels (the CPU renderer;
+///   OpenGL draws the voxels);
 /// - in between: the HD stack (slicing.planes) or, navigating, the navigation ladder (NavigationLod).
 struct LevelOfDetail {
     float impostorPixels = 12.0f;  // 0: never draw impostors
     float nearSpacing = 2.5f;      // 0: never add planes
     float planePixels = 1.0f;
     int maxPlanes = 512;
+    bool nearFormula = false;
     bool operator==(const LevelOfDetail&) const = default;
 };
 

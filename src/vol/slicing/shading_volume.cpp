@@ -255,6 +255,7 @@ ShadingVolume::ShadingVolume(const LabelVolume& labels, bool share) : d_(labels.
     if (!share) {
         voxels_ = std::move(dense);
         findEmptyReach();
+        findNearMaterial(labels);
         return;
     }
     std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> seen;
@@ -276,6 +277,40 @@ ShadingVolume::ShadingVolume(const LabelVolume& labels, bool share) : d_(labels.
     }
     voxels_.shrink_to_fit();
     findEmptyReach();
+    findNearMaterial(labels);
+}
+
+// Occupancy as bits, rows along i, dilated by one voxel along each axis in turn (the 3x3x3 cube).
+void ShadingVolume::findNearMaterial(const LabelVolume& labels) {
+    const int d = d_;
+    const std::size_t rows = static_cast<std::size_t>(d) * static_cast<std::size_t>(d);
+    words_ = static_cast<std::size_t>((d + 63) / 64);
+    std::vector<std::uint64_t> bits(rows * words_, 0);
+    const std::uint8_t* lab = labels.data().data();
+    for (std::size_t r = 0; r < rows; ++r)
+        for (int i = 0; i < d; ++i)
+            if (lab[r * static_cast<std::size_t>(d) + static_cast<std::size_t>(i)] != 0) bits[r * words_ + static_cast<std::size_t>(i >> 6)] |= std::uint64_t{1} << (i & 63);
+    near_.assign(bits.size(), 0);
+    for (std::size_t r = 0; r < rows; ++r)  // along i, across word edges
+        for (std::size_t w = 0; w < words_; ++w) {
+            const std::uint64_t b = bits[r * words_ + w];
+            const std::uint64_t before = w > 0 ? bits[r * words_ + w - 1] >> 63 : 0, after = w + 1 < words_ ? bits[r * words_ + w + 1] << 63 : 0;
+            near_[r * words_ + w] = b | (b << 1) | before | (b >> 1) | after;
+        }
+    const std::size_t ud = static_cast<std::size_t>(d);
+    for (std::size_t stride : {words_, words_ * ud}) {  // along j, then k
+        bits = near_;
+        for (std::size_t k = 0; k < ud; ++k)
+            for (std::size_t j = 0; j < ud; ++j) {
+                const std::size_t at = (k * ud + j) * words_, line = stride == words_ ? j : k;
+                for (std::size_t w = 0; w < words_; ++w) {
+                    std::uint64_t v = bits[at + w];
+                    if (line > 0) v |= bits[at + w - stride];
+                    if (line + 1 < ud) v |= bits[at + w + stride];
+                    near_[at + w] = v;
+                }
+            }
+    }
 }
 
 // Each brick's Chebyshev distance to the nearest brick with material, capped at the side: three passes,

@@ -48,7 +48,9 @@ public:
     std::uint8_t label(int i, int j, int k) const { return static_cast<std::uint8_t>(voxels_[brickIndex(i, j, k)] & 0xFF); }
     std::uint8_t normalCode(int i, int j, int k) const { return static_cast<std::uint8_t>(voxels_[brickIndex(i, j, k)] >> 8); }
     glm::vec3 normal(int i, int j, int k) const { return normalTable()[normalCode(i, j, k)]; }
-    std::size_t bytes() const { return voxels_.size() * sizeof(std::uint16_t) + offsets_.size() * sizeof(std::uint32_t); }
+    std::size_t bytes() const {
+        return voxels_.size() * sizeof(std::uint16_t) + offsets_.size() * sizeof(std::uint32_t) + near_.size() * sizeof(std::uint64_t);
+    }
     /// What the same voxels would hold without sharing bricks (every brick stored).
     std::size_t denseBytes() const { return offsets_.size() * 64 * sizeof(std::uint16_t); }
     /// Bricks stored (distinct), of all bricks.
@@ -65,6 +67,12 @@ public:
         return emptyReach_[(static_cast<std::size_t>(bk) * bricks_ + static_cast<std::size_t>(bj)) * bricks_ + static_cast<std::size_t>(bi)];
     }
     std::size_t bricks() const { return offsets_.size(); }
+    /// Whether voxel (i, j, k) or one of its 26 neighbours holds material: where a surface sampled
+    /// finer than the voxels (a near glyph drawn from its formula) may pass. Elsewhere it may not.
+    bool nearMaterial(int i, int j, int k) const {
+        const std::size_t row = static_cast<std::size_t>(k) * static_cast<std::size_t>(d_) + static_cast<std::size_t>(j);
+        return (near_[row * words_ + static_cast<std::size_t>(i >> 6)] >> (i & 63)) & 1u;
+    }
 
 private:
     int d_ = 0;
@@ -72,8 +80,11 @@ private:
     std::vector<std::uint32_t> offsets_;   // per brick: where its 64 voxels start in voxels_
     std::vector<std::uint16_t> voxels_;    // the distinct bricks, 64 entries each
     std::vector<std::uint8_t> emptyReach_;   // per brick: emptyReach()
+    std::size_t words_ = 0;                  // 64-bit words per row of nearMaterial
+    std::vector<std::uint64_t> near_;        // nearMaterial, a bit per voxel, rows along i
 
     void findEmptyReach();
+    void findNearMaterial(const LabelVolume& labels);
 };
 
 }  // namespace vol

@@ -5,7 +5,11 @@
 // in an empty voxel or in the cube of empty bricks round the sample's (ShadingVolume::emptyReach: most
 // of a near glyph's cube is empty, crossed in a few steps, not one per brick), and, where allowed,
 // compositing at once the planes whose samples stay in one voxel (one slab as thick as all of them: the
-// same sum as one by one). Used by a volume item drawn
+// same sum as one by one). A volume item with a formula (VolumeDraw::formula) samples its glyph type's
+// formula at each plane instead of the voxels (materials and normals as smooth as the shape), stepping
+// over the empty bricks whose neighbours are empty too and the voxels with no material among their 26
+// neighbours (the formula's surface may reach up to a voxel beyond the voxels that hold it), and taking
+// the voxel's material inside a material (a voxel of normal code 0). Used by a volume item drawn
 // whole (drawVolume) and by interleaved volume items drawn together, ray by ray (drawVolumeRun).
 #include <algorithm>
 #include <cmath>
@@ -30,6 +34,10 @@ struct VolumeMarch {
     float fd = 1, scale = 0.5f, inverseSpacing = 0, ambient = 0;
     glm::vec3 slabStep{0};
     bool textured = false, runs = false, depthGraded = false;
+    const GlyphType* type = nullptr;  // sampled from its formula (VolumeDraw::formula); null: the voxels
+    bool interiorRuns = false;        // formula: runs of planes inside a material's uniform voxels
+    ShapeParams params;
+    float surfaceReach = 0;           // formula: within this of its region's boundary a sample has a normal
 
     VolumeMarch() = default;
     VolumeMarch(const FrameContext& context, const VolumeDraw& vd, const SlicedGlyph& glyph)
@@ -44,6 +52,24 @@ struct VolumeMarch {
         // Runs of planes in one voxel composited at once: not where the colour depends on the point
         // (clipping, texture, depth grading), nor with slabs of several samples.
         runs = k == 1 && !g->clipped && !textured && !depthGraded;
+        if (vd.formula && k == 1) {
+            type = vd.formula->key.type, params = vd.formula->params, interiorRuns = runs, runs = false;
+            // A voxel of the template, as its normals reach (26 neighbours not all alike), or one plane
+            // spacing where that is more: the first sample inside a material is on its surface.
+            surfaceReach = std::max(2.0f / fd, planes > 1 ? glyph.planes[0] - glyph.planes[1] : 0.0f);
+        }
+    }
+
+    /// The intensity byte of a formula sample of material m at q: Lambert of its region's outward
+    /// normal (the field's gradient) near the boundary, 255 deeper inside (ShadingVolume's normal code 0).
+    float formulaLambert(std::uint8_t m, const glm::vec3& q) const {
+        const double a = q.x, b = q.y, c = q.z, h = 1e-4;
+        auto field = [&](double x, double y, double z) { return type->regionField(m, params, x, y, z); };
+        const double f0 = field(a, b, c);
+        const glm::dvec3 grad(field(a + h, b, c) - f0, field(a, b + h, c) - f0, field(a, b, c + h) - f0);  // forward differences
+        const double len = glm::length(grad) / h;
+        if (!(len > 1e-9) || -f0 / len > static_cast<double>(surfaceReach)) return 255.0f;
+        return shading::toByte(shading::lambertIntensity(glm::vec3(glm::normalize(grad)), n));
     }
 
     // One pixel's ray in the glyph frame, and the part of it inside the cube as plane offsets.
@@ -123,7 +149,31 @@ struct VolumeMarch {
         if (!gl.keeps(q)) return i - 1;
         int occupied = 0, run = 1;
         std::uint16_t voxel = 0;
-        if (k == 1) {
+        float lambertByte = 0;
+        if (type) {
+            const glm::vec3 v = (q + 1.0f) * scale;
+            if (!(v.x >= 0.0f && v.y >= 0.0f && v.z >= 0.0f && v.x < fd && v.y < fd && v.z < fd)) return i - 1;
+            const glm::ivec3 brick(static_cast<int>(v.x) >> 2, static_cast<int>(v.y) >> 2, static_cast<int>(v.z) >> 2);
+            if (const int reach = vol->emptyReach(brick.x, brick.y, brick.z); reach > 1) return skipTo(i, leaveEmpty(ray, t, v, brick, reach - 1), last) - 1;
+            const int vi = static_cast<int>(v.x), vj = static_cast<int>(v.y), vk = static_cast<int>(v.z);
+            if (!vol->nearMaterial(vi, vj, vk)) return skipTo(i, leave(ray, t, v, 0), last) - 1;  // no surface in this voxel
+            const std::uint16_t inside = vol->voxel(vol->brickIndex(vi, vj, vk));
+            if ((inside & 0xFF) != 0 && (inside >> 8) == 0) {
+                // A voxel whose 26 neighbours hold its material (normal code 0): no surface near, the
+                // formula's material is the voxel's; its planes composited at once where allowed.
+                voxel = inside, occupied = 1, lambertByte = 255.0f;
+                if (interiorRuns && runLast < i) {
+                    const int j = skipTo(i, std::min(leave(ray, t, v, 0), ray.tFar + 1e-4f), runLast);
+                    run += i - j;
+                    i = j;
+                }
+                return composite(i, voxel, occupied, run, lambertByte, q, band, x, dst);
+            }
+            const std::uint8_t m = type->materialAt(params, q.x, q.y, q.z);
+            if (m == 0) return i - 1;
+            voxel = m, occupied = 1;
+            lambertByte = formulaLambert(m, q);
+        } else if (k == 1) {
             const glm::vec3 v = (q + 1.0f) * scale;
             if (!(v.x >= 0.0f && v.y >= 0.0f && v.z >= 0.0f && v.x < fd && v.y < fd && v.z < fd)) return i - 1;
             const int vi = static_cast<int>(v.x), vj = static_cast<int>(v.y), vk = static_cast<int>(v.z);
@@ -144,6 +194,14 @@ struct VolumeMarch {
             voxel = static_cast<std::uint16_t>(slab.x);  // the front-most occupied sample
             occupied = static_cast<int>(slab.y);
         }
+        if (!type) lambertByte = static_cast<float>(gl.lambert[voxel >> 8]);
+        return composite(i, voxel, occupied, run, lambertByte, q, band, x, dst);
+    }
+
+    // A sample of material voxel & 0xFF (covering `occupied` of the slab's k samples, or a run of `run`
+    // planes) with this intensity byte, composited under dst; returns the next plane.
+    int composite(int i, std::uint16_t voxel, int occupied, int run, float lambertByte, const glm::vec3& q, const Band& band, int x, glm::vec4& dst) const {
+        const SlicedGlyph& gl = *g;
         namespace sh = vol::shading;
         const int m = voxel & 0xFF;
         const float coverage = occupied == k ? 1.0f : sh::toByte(static_cast<float>(occupied) / static_cast<float>(k)) / 255.0f;
@@ -151,7 +209,7 @@ struct VolumeMarch {
         if (alpha <= 0.0f) return i - 1;
         if (run > 1) alpha = sh::slabAlpha(gl.log2Transmit[m], gl.alphaExponent * static_cast<float>(run));
         const auto intensity = static_cast<std::size_t>(
-            sh::storedIntensity(shading, static_cast<float>(gl.lambert[voxel >> 8]), sh::depthGrade(static_cast<float>(i), static_cast<float>(planes))));
+            sh::storedIntensity(shading, lambertByte, sh::depthGrade(static_cast<float>(i), static_cast<float>(planes))));
         float light = sh::texelLight(shading, ambient, static_cast<float>(intensity), gl.specular, c->specular[intensity]);
         if (textured && ((gl.texturedMask >> m) & 1u)) light *= sh::textureFactor(gl.texture, gl.textureOrientation, gl.texturePattern, q);
         band.under(x, dst, sh::litColour(gl.colour[m], sh::glyphLight(gl.params, light)) * alpha, alpha);

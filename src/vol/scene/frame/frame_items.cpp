@@ -126,7 +126,11 @@ FrameItem FrameBuilder::slicedItem(const Candidate& c) {
     if (c.kind == DrawKind::Volume) {
         const glm::vec3 dir = GlyphResources::hdDirection(glyphDirection(g));
         item.resource = static_cast<std::uint32_t>(f.volumes.size());
-        f.volumes.push_back({res.templateAt(t.shapes[g.shape]).shading.get(), dir, c.level, std::max(1, prefs.slicing.slabSamples), prefs.slicing.shading});
+        const TemplateSlices& ts = res.templateAt(t.shapes[g.shape]);
+        const int slab = std::max(1, prefs.slicing.slabSamples);
+        // Added planes (not the shader's slicing of every glyph) sample the formula where the type has one.
+        const bool formula = prefs.lod.nearFormula && slab == 1 && c.level > prefs.slicing.planes && ts.glyph->key.type->sampledFromFormula();
+        f.volumes.push_back({ts.shading.get(), dir, c.level, slab, prefs.slicing.shading, formula ? ts.glyph.get() : nullptr});
         ++f.counts.volumes;
         return item;
     }

@@ -69,13 +69,16 @@ struct FrameItem {
 };
 
 /// A glyph sliced from its template volume at draw time: `planes` view-aligned planes
-/// (volumePlaneOffsets()), each texel computed as the slicer computes it.
+/// (volumePlaneOffsets()), each texel computed as the slicer computes it; with `formula`, each sample
+/// from the template's type's formula instead (GlyphType::materialAt, regionField: the near level of
+/// LevelOfDetail::nearFormula), the volume still telling where empty space is.
 struct VolumeDraw {
     const ShadingVolume* volume = nullptr;
     glm::vec3 direction{0, 0, 1};  // unit view direction in the glyph frame
     int planes = 16;
     int slabSamples = 1;
     Shading shading = Shading::Lambert;
+    const GlyphTemplate* formula = nullptr;
 };
 
 /// The kept plane offsets of a volume draw, back to front (the planes that cut the cube).
