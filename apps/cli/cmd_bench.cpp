@@ -270,7 +270,7 @@ void addBenchCommand(CLI::App& app) {
     cmd->add_flag("--json", o->json, "Print one JSON object per (N, backend) instead of the table");
     cmd->add_flag("--unshared", o->unshared, "Also time slicing every glyph on its own (the seed's method; N <= 1000)");
     cmd->add_flag("--no-lod", o->noLod, "Every glyph from its slice stack: no impostors, no added planes");
-    cmd->add_flag("--near-formula", o->nearFormula, "Near glyphs from their type's formula instead of their template's voxels (CPU renderer)");
+    cmd->add_flag("--near-formula", o->nearFormula, "Near glyphs from their type's formula instead of their template's voxels");
     cmd->add_option("--path", o->path, "overview (the seed's protocol), orbit (2 degrees a frame) or fly (perspective, into the densest "
                                        "region and through it); orbit and fly time every frame (DESIGN 8); closeup: one glyph filling 300 px of "
                                        "500x500 against a reference sampled finely from its formula, and its frames turning")

@@ -51,7 +51,7 @@ void addSceneOptions(CLI::App& cmd, SceneOptions& o) {
         ->check(numberIn({1, 4096, true}));
     cmd.add_flag("--near-formula", o.prefs.lod.nearFormula,
                  "Near: sample the glyph type's formula (cross, diamond, hourglass: smooth at any size) instead of the template's voxels, "
-                 "whose steps show close up (the CPU renderer; OpenGL draws the voxels)")
+                 "whose steps show close up")
         ->group(lod);
     cmd.add_flag("--no-lod", o.noLod, "Every glyph from its slice stack (the same as --impostor-pixels 0 --near-spacing 0)")->group(lod);
     cmd.add_option("--levels", o.prefs.templateLevels, "Template levels per shape parameter")->group(g)->capture_default_str()->check(numberIn({2, 1024, true}));

@@ -88,7 +88,7 @@ void PreferencesPanel::draw(Settings& edit, Camera& camera, bool generated, cons
     widgets.remember("pref:near-formula");
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("HD: a near glyph's samples from its type's formula, smooth at any size (off: the template's voxels, whose steps show close "
-                          "up); the CPU renderer (OpenGL draws the voxels)");
+                          "up)");
     // Navigation level of detail (DESIGN 5): fewer planes for glyphs small on screen.
     ImGui::Checkbox("navigation LOD", &p.navigationLod.enabled);
     ImGui::SliderFloat("LOD pixels per plane", &p.navigationLod.pixelsPerPlane, 1.0f, 8.0f, "%.1f");

@@ -8,6 +8,7 @@
 #include <set>
 #include <string>
 
+#include "scene/scene_test_util.h"
 #include "support/image_compare.h"
 #include "vol/data/normalize.h"
 #include "vol/data/source.h"
@@ -202,6 +203,27 @@ TEST_F(GlRenderer, TheTopRightRuleMatchesCpu) {
     const RgbaImage on = gl::renderGl(*renderer_, t.scene, Camera{}, a, 640, 480, {.frame = {.mode = RenderMode::HighDetail, .grid = false}});
     const RgbaImage off = gl::renderGl(*renderer_, without, Camera{}, b, 640, 480, {.frame = {.mode = RenderMode::HighDetail, .grid = false}});
     EXPECT_GT(test::compareImages(on, off, kGlyphTolerance).differingPercent, 0.5);
+}
+
+// Near glyphs from the formula (LevelOfDetail::nearFormula): a close-up of each type draws the same
+// in GL (glyphs/glyph_formulas.inc compiled as GLSL, in float) as on the CPU (in double), and differs
+// from its voxels.
+TEST_F(GlRenderer, NearGlyphsFromTheFormulaMatchCpu) {
+    for (const char* name : {"cross", "diamond", "hourglass"}) {
+        Scene s = test::singleGlyphScene(name, 0.1f);
+        s.prefs.lod.nearFormula = true;
+        Camera cam;
+        cam.zoom = 8.0f;
+        const auto d = compare(std::string("formula_") + name, s, cam, RenderMode::HighDetail, true, false, kHardwareTolerance);
+        EXPECT_TRUE(d.within(kHardwareTolerance)) << name;
+        EXPECT_GT(d.nonBlackPercent, 10.0) << name;
+        Scene voxels = s;
+        voxels.prefs.lod.nearFormula = false;
+        GlyphResources a(s.prefs.resolution, s.prefs.templateLevels), b(s.prefs.resolution, s.prefs.templateLevels);
+        const RgbaImage on = gl::renderGl(*renderer_, s, cam, a, 640, 480, {.frame = {.mode = RenderMode::HighDetail, .grid = false}});
+        const RgbaImage off = gl::renderGl(*renderer_, voxels, cam, b, 640, 480, {.frame = {.mode = RenderMode::HighDetail, .grid = false}});
+        EXPECT_GT(test::compareImages(on, off, kTolerance).differingPercent, 1.0) << name;
+    }
 }
 
 // Near glyphs sliced from their volumes with many planes, beside stacks and impostors: a perspective

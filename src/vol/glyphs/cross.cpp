@@ -1,5 +1,7 @@
 #include "vol/glyphs/cross.h"
 
+#include "vol/glyphs/glyph_formulas.h"
+
 #include <tbb/parallel_for.h>
 
 #include <cmath>
@@ -15,30 +17,15 @@ constexpr auto kFeatures = withAppearance(std::to_array<FeatureSpec>({
 constexpr std::string_view kMaterials[] = {"cube", "bulge"};
 
 bool inCube(double p, double q) { return std::abs(p) <= kThird && std::abs(q) <= kThird; }
-// The solid: the AND of the three plane images (seed C.4).
-double wholeField(double a, double b, double c, double v) {
-    return std::max({CrossGlyph::maskField(a, b, v), CrossGlyph::maskField(a, c, v), CrossGlyph::maskField(b, c, v)});
-}
 }  // namespace
 
-double CrossGlyph::maskField(double p, double q, double v) {
-    p = std::abs(p);
-    q = std::abs(q);
-    auto f = [v](double t) { return kThird + v * (2.0 / 3.0 - 6.0 * t * t); };  // seed C.4 in glyph units
-    // inside: (p <= 1/3 and q <= 1/3) or (p <= 1/3 and q <= f(p)) or (q <= 1/3 and p <= f(q))
-    return std::min({std::max(p - kThird, q - kThird), std::max(p - kThird, q - f(p)), std::max(q - kThird, p - f(q))});
-}
-
-double CrossGlyph::cubeField(double a, double b, double c) { return std::max({std::abs(a), std::abs(b), std::abs(c)}) - kThird; }
-
+double CrossGlyph::maskField(double p, double q, double v) { return formula::crossMaskField(p, q, v); }
+double CrossGlyph::cubeField(double a, double b, double c) { return formula::crossCubeField(a, b, c); }
 std::uint8_t CrossGlyph::materialAt(const ShapeParams& params, double a, double b, double c) const {
-    if (wholeField(a, b, c, params.shape) > 0.0) return 0;
-    return cubeField(a, b, c) <= 0.0 ? 1 : 2;
+    return static_cast<std::uint8_t>(formula::crossMaterial(a, b, c, params.shape));
 }
-
 double CrossGlyph::regionField(std::uint8_t material, const ShapeParams& params, double a, double b, double c) const {
-    if (material == 1) return cubeField(a, b, c);
-    return std::max(wholeField(a, b, c, params.shape), -cubeField(a, b, c));  // the bulges: the solid outside the cube
+    return formula::crossRegionField(material, a, b, c, params.shape);
 }
 
 std::span<const FeatureSpec> CrossGlyph::features() const { return kFeatures; }

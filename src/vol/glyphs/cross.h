@@ -27,6 +27,7 @@ public:
     static double cubeField(double a, double b, double c);
 
     bool sampledFromFormula() const override { return true; }
+    int formula() const override { return 1; }
     std::uint8_t materialAt(const ShapeParams& params, double a, double b, double c) const override;
     double regionField(std::uint8_t material, const ShapeParams& params, double a, double b, double c) const override;
 };

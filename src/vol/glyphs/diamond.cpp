@@ -1,5 +1,7 @@
 #include "vol/glyphs/diamond.h"
 
+#include "vol/glyphs/glyph_formulas.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -21,9 +23,7 @@ std::uint8_t DiamondGlyph::profile(double rho2, double b, const ShapeParams& par
 }
 
 double DiamondGlyph::profileField(std::uint8_t, double rho2, double b, const ShapeParams& params) const {
-    const double v = params.shape;
-    const double top = 1.0 - std::abs(b);  // >= 0 for every voxel centre
-    return std::max(rho2 - 1.0, v * v * rho2 - top * top);  // inside: rho^2 <= 1 and v^2 rho^2 <= top^2
+    return formula::diamondField(rho2, b, params.shape);
 }
 
 Palette DiamondGlyph::palette(const FeatureValues& values, const ColourSettings& settings) const {

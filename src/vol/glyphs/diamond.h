@@ -14,6 +14,7 @@ public:
     std::span<const std::string_view> materials() const override;
     std::uint8_t profile(double rho2, double b, const ShapeParams& params) const override;
     double profileField(std::uint8_t material, double rho2, double b, const ShapeParams& params) const override;
+    int formula() const override { return 2; }
     Palette palette(const FeatureValues& values, const ColourSettings& settings) const override;
 };
 

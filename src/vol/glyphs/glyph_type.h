@@ -53,6 +53,9 @@ public:
     /// A field of material m's region: <= 0 inside, > 0 outside, its gradient pointing outward where
     /// the region's boundary is (the near level's normals). Far from the boundary only its sign counts.
     virtual double regionField(std::uint8_t material, const ShapeParams& params, double a, double b, double c) const;
+    /// The number of the type's formula in glyphs/glyph_formulas.inc (formulaMaterial: 1 cross, 2 diamond,
+    /// 3 hourglass), for renderers that compile those formulas (OpenGL); 0: none there.
+    virtual int formula() const { return 0; }
 
     bool accepts(Feature f) const;
     /// The default constant of a feature this type accepts (0 for others).

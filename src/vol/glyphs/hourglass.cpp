@@ -1,5 +1,7 @@
 #include "vol/glyphs/hourglass.h"
 
+#include "vol/glyphs/glyph_formulas.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -19,54 +21,12 @@ constexpr std::string_view kMaterials[] = {"glass", "sand", "head", "foot"};
 std::span<const FeatureSpec> HourglassGlyph::features() const { return kFeatures; }
 std::span<const std::string_view> HourglassGlyph::materials() const { return kMaterials; }
 
-namespace {
-// The parts of the profile (seed C.9-C.13) as fields, each <= 0 inside its bound.
-struct Parts {
-    double cap;    // head or foot: 7/8 <= |b| <= 1 within the rounded rim
-    double span;   // |b| <= R
-    double outer;  // within the glass's outer radius
-    double inner;  // within its inner radius (1 where the wall closes the inside)
-    double sand;   // below the sand's top
-};
-Parts parts(double rho2, double b, const ShapeParams& params) {
-    using H = HourglassGlyph;
-    const double ab = std::abs(b);
-    Parts p{};
-    const double e = ab - H::kR;
-    const double rim = H::kWall * H::kWall - e * e;  // < 0: beyond the rim's rounding
-    p.cap = std::max(0.875 - ab, ab - 1.0);
-    if (rim < 0.0) p.cap = std::max(p.cap, 1.0);
-    else {
-        const double r = H::kR + std::sqrt(rim);
-        p.cap = std::max(p.cap, rho2 - r * r);
-    }
-    p.span = ab - H::kR;
-    const double outer = H::glassRadius(b, params.shape);
-    p.outer = rho2 - outer * outer;
-    const double inner = outer - H::kWall;
-    p.inner = inner <= 0.0 ? 1.0 : rho2 - inner * inner;
-    p.sand = b - H::sandTop(params.sand);
-    return p;
-}
-}  // namespace
-
 std::uint8_t HourglassGlyph::profile(double rho2, double b, const ShapeParams& params) const {
-    const Parts p = parts(rho2, b, params);
-    if (p.cap <= 0.0) return b > 0 ? Head : Foot;
-    if (p.span > 0.0 || p.outer > 0.0) return Empty;
-    if (p.inner > 0.0) return Glass;
-    return p.sand <= 0.0 ? Sand : Empty;
+    return static_cast<std::uint8_t>(formula::hourglassMaterial(rho2, b, params.shape, params.sand));
 }
 
 double HourglassGlyph::profileField(std::uint8_t material, double rho2, double b, const ShapeParams& params) const {
-    const Parts p = parts(rho2, b, params);
-    switch (material) {
-    case Head: return std::max(p.cap, -b);
-    case Foot: return std::max(p.cap, b);
-    case Glass: return std::max({-p.cap, p.span, p.outer, -p.inner});
-    case Sand: return std::max({-p.cap, p.span, p.outer, p.inner, p.sand});
-    default: return 1.0;
-    }
+    return formula::hourglassRegionField(material, rho2, b, params.shape, params.sand);
 }
 
 Palette HourglassGlyph::palette(const FeatureValues& values, const ColourSettings& settings) const {

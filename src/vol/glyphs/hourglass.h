@@ -1,4 +1,5 @@
 #pragma once
+#include "vol/glyphs/glyph_formulas.h"
 #include "vol/glyphs/glyph_type.h"
 
 namespace vol {
@@ -11,10 +12,10 @@ namespace vol {
 /// Materials: 1 glass, 2 sand, 3 head, 4 foot.
 class HourglassGlyph final : public RevolutionGlyph {
 public:
-    static constexpr double kR = 15.0 / 16.0;
-    static constexpr double kWall = 1.0 / 16.0;
-    static constexpr double kOpening = 1.0 / 16.0;             // inner radius of the waist at v = 1
-    static constexpr double kDepth = kR - kWall - kOpening;    // how far the waist moves in at v = 1: 13/16
+    static constexpr double kR = formula::kHourglassR;
+    static constexpr double kWall = formula::kHourglassWall;
+    static constexpr double kDepth = formula::kHourglassDepth;  // how far the waist moves in at v = 1: 13/16
+    static constexpr double kOpening = kR - kWall - kDepth;     // inner radius of the waist at v = 1: 1/16
     enum Material : std::uint8_t { Empty = 0, Glass = 1, Sand = 2, Head = 3, Foot = 4 };
 
     std::string_view name() const override { return "hourglass"; }
@@ -26,8 +27,9 @@ public:
     Palette palette(const FeatureValues& values, const ColourSettings& settings) const override;
     bool textured(std::uint8_t material) const override { return material == Sand; }  // seed 9.2.3
 
-    static double glassRadius(double b, double v) { return kR - kDepth * v * (1.0 - (b / kR) * (b / kR)); }
-    static double sandTop(double s) { return -45.0 / 64.0 + (90.0 / 64.0) * s; }
+    static double glassRadius(double b, double v) { return formula::hourglassGlassRadius(b, v); }
+    static double sandTop(double s) { return formula::hourglassSandTop(s); }
+    int formula() const override { return 3; }
 };
 
 }  // namespace vol

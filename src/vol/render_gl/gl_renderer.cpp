@@ -43,6 +43,7 @@ struct FrameVertex {
     float alphaExponent;  // plane spacing / reference spacing
     std::int32_t planes;  // volume draws: planes of the proxy
     std::int32_t layerBase;  // volume draws: first layer of the template volume
+    glm::vec4 formula;    // volume draws: the glyph formula (0: the voxels), shape, sand, reach (VolumeDraw::formula)
 };
 
 struct CompactVertex {
@@ -52,7 +53,7 @@ struct CompactVertex {
     std::uint32_t palette;
     float alphaExponent;
 };
-static_assert(sizeof(CompactVertex) == 32 && sizeof(FrameVertex) == 64);
+static_assert(sizeof(CompactVertex) == 32 && sizeof(FrameVertex) == 80);
 
 // The impostor shader's record (std430).
 struct ImpostorRecord {
@@ -78,6 +79,7 @@ struct MeshDraw {
     float alphaExponent = 1;
     glm::vec3 direction{0};
     int planes = 0;
+    glm::vec4 formula{0.0f};
 };
 
 // A run of consecutive items drawn by one draw call.
@@ -245,13 +247,14 @@ struct Renderer::Impl {
             attribute(6, 1, GL_FLOAT, false, offsetof(FrameVertex, alphaExponent));
             attribute(7, 1, GL_INT, true, offsetof(FrameVertex, planes));
             attribute(8, 1, GL_INT, true, offsetof(FrameVertex, layerBase));
+            attribute(9, 4, GL_FLOAT, false, offsetof(FrameVertex, formula));
         } else {
             attribute(0, 3, GL_FLOAT, false, offsetof(CompactVertex, world));
             attribute(3, 2, GL_FLOAT, false, offsetof(CompactVertex, texel));
             attribute(4, 1, GL_INT, true, offsetof(CompactVertex, layer));
             attribute(5, 1, GL_UNSIGNED_INT, true, offsetof(CompactVertex, palette));
             attribute(6, 1, GL_FLOAT, false, offsetof(CompactVertex, alphaExponent));
-            for (GLuint unused : {1u, 2u, 7u, 8u}) glDisableVertexAttribArray(unused);
+            for (GLuint unused : {1u, 2u, 7u, 8u, 9u}) glDisableVertexAttribArray(unused);
         }
         glBindVertexBuffer(0, buffer, 0, static_cast<GLsizei>(full ? sizeof(FrameVertex) : sizeof(CompactVertex)));
     }
@@ -318,6 +321,8 @@ struct Renderer::Impl {
                 d.alphaExponent = p.alphaExponent;
                 d.direction = vd.direction;
                 d.planes = p.planes;
+                if (vd.formula && vd.formula->key.type->formula() > 0)
+                    d.formula = {static_cast<float>(vd.formula->key.type->formula()), vd.formula->params.shape, vd.formula->params.sand, formulaSurfaceReach(vd)};
                 if (it.slice == FrameItem::kWhole) {
                     d.indices = p.mesh.forward.data();
                     d.indexCount = p.mesh.forward.size();
@@ -364,7 +369,7 @@ struct Renderer::Impl {
                             auto* out = reinterpret_cast<FrameVertex*>(vertices) + d.firstVertex;
                             for (std::size_t k = d.vertexBegin; k < d.vertexEnd; ++k)
                                 *out++ = {pl.toWorld(v[k].local), v[k].local, d.direction, v[k].texel,
-                                          hardware ? v[k].polygon : d.layerBase + v[k].polygon, palette, d.alphaExponent, d.planes, d.layerBase};
+                                          hardware ? v[k].polygon : d.layerBase + v[k].polygon, palette, d.alphaExponent, d.planes, d.layerBase, d.formula};
                         } else {
                             auto* out = reinterpret_cast<CompactVertex*>(vertices) + d.firstVertex;
                             for (std::size_t k = d.vertexBegin; k < d.vertexEnd; ++k)

@@ -36,8 +36,7 @@ struct NavigationLod {
 /// - near (HD): when the HD stack's planes would lie more than nearSpacing pixels apart, the glyph is
 ///   sliced from its template volume with planes planePixels apart on screen, up to maxPlanes; with
 ///   nearFormula, each sample is taken from the glyph type's formula where it has one (materials and
-///   normals as smooth as the shape at any size), not from the template's voxels (the CPU renderer;
-///   OpenGL draws the voxels);
+///   normals as smooth as the shape at any size), not from the template's voxels;
 /// - in between: the HD stack (slicing.planes) or, navigating, the navigation ladder (NavigationLod).
 struct LevelOfDetail {
     float impostorPixels = 12.0f;  // 0: never draw impostors

@@ -17,6 +17,7 @@
 #include <functional>
 #include <glm/geometric.hpp>
 
+#include "vol/glyphs/glyph_formulas.h"
 #include "vol/render_cpu/detail/cpu_draw.h"
 #include "vol/slicing/shading/ray_cube.h"
 #include "vol/slicing/shading/shading.h"
@@ -54,22 +55,18 @@ struct VolumeMarch {
         runs = k == 1 && !g->clipped && !textured && !depthGraded;
         if (vd.formula && k == 1) {
             type = vd.formula->key.type, params = vd.formula->params, interiorRuns = runs, runs = false;
-            // A voxel of the template, as its normals reach (26 neighbours not all alike), or one plane
-            // spacing where that is more: the first sample inside a material is on its surface.
-            surfaceReach = std::max(2.0f / fd, planes > 1 ? glyph.planes[0] - glyph.planes[1] : 0.0f);
+            surfaceReach = formulaSurfaceReach(vd);
         }
     }
 
     /// The intensity byte of a formula sample of material m at q: Lambert of its region's outward
     /// normal (the field's gradient) near the boundary, 255 deeper inside (ShadingVolume's normal code 0).
     float formulaLambert(std::uint8_t m, const glm::vec3& q) const {
-        const double a = q.x, b = q.y, c = q.z, h = 1e-4;
+        const double a = q.x, b = q.y, c = q.z, h = formula::kFieldStep;
         auto field = [&](double x, double y, double z) { return type->regionField(m, params, x, y, z); };
         const double f0 = field(a, b, c);
-        const glm::dvec3 grad(field(a + h, b, c) - f0, field(a, b + h, c) - f0, field(a, b, c + h) - f0);  // forward differences
-        const double len = glm::length(grad) / h;
-        if (!(len > 1e-9) || -f0 / len > static_cast<double>(surfaceReach)) return 255.0f;
-        return shading::toByte(shading::lambertIntensity(glm::vec3(glm::normalize(grad)), n));
+        const double cosine = formula::fieldLambert(f0, field(a + h, b, c), field(a, b + h, c), field(a, b, c + h), h, surfaceReach, n.x, n.y, n.z);
+        return cosine > 1.5 ? 255.0f : shading::toByte(static_cast<float>(cosine));
     }
 
     // One pixel's ray in the glyph frame, and the part of it inside the cube as plane offsets.

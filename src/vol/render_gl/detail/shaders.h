@@ -7,6 +7,7 @@
 // Programs are compiled in variants (glyphDefines(), impostorDefines()): what a frame needs is chosen
 // by #if rather than by branching on uniforms, because llvmpipe runs both sides of a branch for every
 // fragment block, and per-fragment work is what bounds its frame rate.
+#include "vol/glyphs/glyph_formulas.h"
 #include <string>
 
 #include "vol/scene/frame/impostor.h"
@@ -40,8 +41,11 @@ inline std::string fragmentHeader(const std::string& defines) {
     return "#version 430 core\n" + defines + shading::kGlslPrelude + shading::kGlslFormulas + "\n";
 }
 
-/// The slab sampler of hardware slicing (slab_sampler.inc), after fragmentHeader() and kGlyphVolumeFetch.
-inline std::string slabSampler() { return std::string(shading::kGlslSlabSampler) + "\n"; }
+/// The slab sampler of hardware slicing (slab_sampler.inc), after fragmentHeader() and kGlyphVolumeFetch,
+/// and the glyph formulas (glyphs/glyph_formulas.inc) that near glyphs are sampled from.
+inline std::string slabSampler() {
+    return std::string(shading::kGlslSlabSampler) + "\n" + formula::kGlslGlyphPrelude + formula::kGlslGlyphFormulas + "\n";
+}
 
 inline std::string glyphDefines(const GlyphVariant& v) {
     return define("HARDWARE", v.hardware) + define("SHADING", v.shading) + define("SPECULAR", v.specular) +
@@ -64,6 +68,7 @@ layout(location = 5) in uint aPalette;     // the glyph's first texel in uPalett
 layout(location = 6) in float aAlphaExponent;  // stack spacing / reference spacing
 layout(location = 7) in int aPlanes;       // hardware slicing: planes of the proxy stack
 layout(location = 8) in int aLayerBase;    // hardware slicing: first layer of the template volume
+layout(location = 9) in vec4 aFormula;     // hardware slicing: the glyph formula (0: the voxels), shape, sand, reach (VolumeDraw::formula)
 
 uniform mat4 uViewProj;
 uniform vec4 uClip[6];  // sort-last: the box's faces, kept where dot(plane, (world, 1)) >= 0 (FrameList::clip)
@@ -74,6 +79,7 @@ flat out float vAlphaExponent;
 out vec3 vGlyph;
 flat out vec3 vDirection;
 flat out int vPlane, vPlanes, vLayerBase;
+flat out vec4 vFormula;
 #else
 out vec2 vTexel;
 flat out int vLayer;
@@ -99,6 +105,7 @@ void main() {
     vPlane = aLayer;
     vPlanes = aPlanes;
     vLayerBase = aLayerBase;
+    vFormula = aFormula;
 #else
     vTexel = aTexel;
     vLayer = aLayer;
@@ -130,6 +137,7 @@ flat in float vAlphaExponent;
 in vec3 vGlyph;
 flat in vec3 vDirection;
 flat in int vPlane, vPlanes, vLayerBase;
+flat in vec4 vFormula;
 #else
 in vec2 vTexel;
 flat in int vLayer;
@@ -154,7 +162,33 @@ inline constexpr const char* kGlyphFragmentMain = R"(
 // What slicer.cpp's fillPolygon() stores for a texel, computed at this fragment (the CPU backend's
 // drawVolume() computes the same): the slab sampler (slab_sampler.inc, which follows this text) and
 // the shading switch.
+// A near glyph sampled from its formula (the CPU backend's VolumeMarch does the same): inside a
+// voxel of normal code 0 the voxel's material lit fully, else the formula's material, lit by its
+// region's field.
+uvec4 sliceFormula() {
+    int formula = int(vFormula.x + 0.5);
+    int d = uTextureSize;
+    vec3 v = (vGlyph + 1.0) * (0.5 * float(d));
+    if (v.x < 0.0 || v.y < 0.0 || v.z < 0.0 || v.x >= float(d) || v.y >= float(d) || v.z >= float(d)) return uvec4(0u);
+    uint inside = slabVoxel(ivec3(v));
+    uint m = inside & 255u;
+    float lambert = 255.0;
+    if (m == 0u || (inside >> 8u) != 0u) {
+        float a = vGlyph.x, b = vGlyph.y, c = vGlyph.z, shape = vFormula.y, sand = vFormula.z, h = kFieldStep;
+        int fm = formulaMaterial(formula, a, b, c, shape, sand);
+        if (fm == 0) return uvec4(0u);
+        m = uint(fm);
+        float cosine = fieldLambert(formulaRegionField(formula, fm, a, b, c, shape, sand), formulaRegionField(formula, fm, a + h, b, c, shape, sand),
+                                    formulaRegionField(formula, fm, a, b + h, c, shape, sand), formulaRegionField(formula, fm, a, b, c + h, shape, sand), h,
+                                    vFormula.w, vDirection.x, vDirection.y, vDirection.z);
+        lambert = cosine > 1.5 ? 255.0 : toByte(cosine);
+    }
+    float intensity = storedIntensity(SHADING, lambert, depthGrade(float(vPlane), float(vPlanes)));
+    return uvec4(m, uint(intensity), 255u, 0u);
+}
+
 uvec4 sliceVolume() {
+    if (vFormula.x > 0.5) return sliceFormula();
     int k = max(1, uSlabSamples);
     vec3 step = -vDirection * (vAlphaExponent * referenceSpacing() / float(k));  // towards the viewer, up to the next plane
     uvec2 slab = sampleSlab(vGlyph, step, k, uTextureSize);

@@ -128,8 +128,10 @@ FrameItem FrameBuilder::slicedItem(const Candidate& c) {
         item.resource = static_cast<std::uint32_t>(f.volumes.size());
         const TemplateSlices& ts = res.templateAt(t.shapes[g.shape]);
         const int slab = std::max(1, prefs.slicing.slabSamples);
-        // Added planes (not the shader's slicing of every glyph) sample the formula where the type has one.
-        const bool formula = prefs.lod.nearFormula && slab == 1 && c.level > prefs.slicing.planes && ts.glyph->key.type->sampledFromFormula();
+        // Added planes (not the shader's slicing of every glyph) sample the formula where the type has one
+        // and a voxel would cover more than a pixel (smaller, the voxels show no steps).
+        const bool formula = prefs.lod.nearFormula && slab == 1 && c.level > prefs.slicing.planes && ts.glyph->key.type->sampledFromFormula() &&
+                             2.0f * c.scale > static_cast<float>(ts.glyph->dim());
         f.volumes.push_back({ts.shading.get(), dir, c.level, slab, prefs.slicing.shading, formula ? ts.glyph.get() : nullptr});
         ++f.counts.volumes;
         return item;

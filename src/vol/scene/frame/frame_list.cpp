@@ -26,6 +26,10 @@ std::vector<float> volumePlaneOffsets(const glm::vec3& n, int planes) {
     return kept;
 }
 
+float formulaSurfaceReach(const VolumeDraw& v) {
+    return std::max(2.0f / static_cast<float>(v.volume->dim()), 2.0f * supportExtent(v.direction) / static_cast<float>(std::max(1, v.planes)));
+}
+
 float volumeAlphaExponent(const glm::vec3& n, int planes) {
     return 2.0f * supportExtent(n) / static_cast<float>(planes) / shading::referenceSpacing();
 }

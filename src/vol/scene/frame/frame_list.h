@@ -81,6 +81,10 @@ struct VolumeDraw {
     const GlyphTemplate* formula = nullptr;
 };
 
+/// A formula item's reach of the normals: a sample more than this inside its region (glyph units) is
+/// lit fully, as a voxel of normal code 0 is. A voxel of the template (its normals reach as far), or
+/// one plane spacing where that is more, so that the first sample inside a material is on its surface.
+float formulaSurfaceReach(const VolumeDraw& v);
 /// The kept plane offsets of a volume draw, back to front (the planes that cut the cube).
 std::vector<float> volumePlaneOffsets(const glm::vec3& direction, int planes);
 /// The opacity exponent of a volume draw's planes (spacing / reference spacing).
