@@ -16,8 +16,7 @@
 namespace vol::bench {
 
 namespace {
-constexpr int kCloseupPixels = 300;
-constexpr int kReferenceResolution = 512;
+constexpr float kCloseupShare = 0.6f;  // of the view's smaller side: 300 px of 500x500
 constexpr int kTurnFrames = 20;
 constexpr float kViewStep = 20.0f;  // degrees between the views compared
 }  // namespace
@@ -74,20 +73,23 @@ void measureCloseup(Figures& f, FrameBackend& drawer, const Options& o) {
         buildFrameList(frame, s, c, res, o.width, o.height, {.mode = RenderMode::HighDetail, .grid = false});
         return b.render(frame);
     };
-    // The zoom at which the glyph's lit box is about kCloseupPixels wide (two corrections).
+    // The zoom at which the glyph's lit box is about kCloseupShare of the view (two corrections).
+    const float wanted = kCloseupShare * static_cast<float>(std::min(o.width, o.height));
     Camera cam;
     cam.projection = o.projection;
     GlyphResources res(scene.prefs.resolution, scene.prefs.templateLevels);
     for (int i = 0; i < 2; ++i) {
         const int extent = litExtent(picture(*cpu, scene, cam, res));
         if (extent == 0) throw std::runtime_error("close-up: the glyph draws no pixel");
-        cam.zoom *= static_cast<float>(kCloseupPixels) / static_cast<float>(extent);
+        cam.zoom *= wanted / static_cast<float>(extent);
     }
     // The references: the formula sampled by planes 0.25 px apart (the near level's own planes are 1 px
     // apart); the template voxelized at 512^3 and sliced 0.5 px apart.
     Scene fine = scene, voxels = scene;
     fine.prefs.lod.nearFormula = true, fine.prefs.lod.planePixels = 0.25f, fine.prefs.lod.maxPlanes = 4096;
-    voxels.prefs.resolution = kReferenceResolution;
+    // At least 1.7 voxels a pixel: 512^3 for 300 px.
+    voxels.prefs.resolution = 64;
+    while (voxels.prefs.resolution < 512 && static_cast<float>(voxels.prefs.resolution) < 1.7f * wanted) voxels.prefs.resolution *= 2;
     voxels.prefs.lod.planePixels = 0.5f, voxels.prefs.lod.maxPlanes = 4096, voxels.prefs.lod.nearFormula = false;
     GlyphResources fineRes(fine.prefs.resolution, fine.prefs.templateLevels), voxelRes(voxels.prefs.resolution, voxels.prefs.templateLevels);
     double levels = 0, over = 0, voxelLevels = 0, voxelOver = 0;

@@ -9,6 +9,7 @@
 #include <numeric>
 #include <sstream>
 
+#include "closeup.h"
 #include "protocol.h"
 #include "scene/scene_test_util.h"
 #include "support/cli_run.h"
@@ -115,6 +116,51 @@ TEST(BenchCli, PathFlagsThatCannotHoldAreRefused) {
     EXPECT_NE(r.output.find("one backend"), std::string::npos) << r.output;
     r = test::runCli("bench -n 50 --path sideways");
     EXPECT_EQ(r.status, 2) << r.output;
+}
+
+}  // namespace
+}  // namespace vol
+
+namespace vol {
+namespace {
+
+// The close-up's comparison: over the pixels lit in either picture, the largest channel difference.
+TEST(BenchProtocol, TheCloseupComparesThePixelsLitInEither) {
+    RgbaImage a(4, 3), b(4, 3);
+    auto px = [](RgbaImage& im, int x, int y) { return &im.pixels[(static_cast<std::size_t>(y) * 4 + x) * 4]; };
+    px(a, 1, 1)[0] = 100, px(b, 1, 1)[0] = 70;  // 30 apart
+    px(a, 2, 1)[1] = 10;                         // 10 apart, lit in one
+    px(b, 3, 2)[2] = 5, px(a, 3, 2)[2] = 5;      // the same
+    const bench::PictureDifference d = bench::litDifference(a, b);
+    EXPECT_EQ(d.lit, 3u);
+    EXPECT_NEAR(d.mean, 40.0 / 3.0, 1e-9);
+    EXPECT_NEAR(d.overPercent, 100.0 / 3.0, 1e-9);
+    EXPECT_EQ(bench::litExtent(a), 3);  // x 1..3
+    EXPECT_EQ(bench::litExtent(RgbaImage(5, 5)), 0);
+}
+
+// `bench --path closeup`: one glyph, its figures against both references, the formula far closer
+// than the voxels; the pictures it writes; one backend and one glyph count only for the pictures.
+TEST(BenchCli, TheCloseupPathPrintsItsFiguresAndWritesItsPictures) {
+    test::TempDir dir;
+    const std::string out = (dir.path() / "cu.png").string();
+    test::CliRun r = test::runCli("bench --path closeup --glyph diamond --backend cpu --near-formula --json --width 160 --height 160 --stop-pictures " + out);
+    ASSERT_EQ(r.status, 0) << r.output;
+    const auto f = bench::Figures::fromJson(r.output.substr(r.output.find('{')));
+    ASSERT_TRUE(f) << r.output;
+    EXPECT_EQ(f->path, bench::Path::Closeup);
+    EXPECT_NEAR(f->closeupPixels, 96, 6);
+    EXPECT_GE(f->closeupLevels, 0.0);
+    EXPECT_LT(f->closeupLevels, 4.0);
+    EXPECT_GT(f->closeupVoxelLevels, f->closeupLevels);
+    EXPECT_GT(f->hdMsP50, 0.0);
+    EXPECT_EQ(f->volumes, 1u);
+    for (const char* name : {"cu_000.png", "cu_001.png", "cu_002.png"}) EXPECT_TRUE(std::filesystem::is_regular_file(dir.path() / name)) << name;
+    r = test::runCli("bench --path closeup --glyph diamond --backend cpu --json --width 160 --height 160");
+    ASSERT_EQ(r.status, 0) << r.output;
+    const auto voxels = bench::Figures::fromJson(r.output.substr(r.output.find('{')));
+    ASSERT_TRUE(voxels) << r.output;
+    EXPECT_GT(voxels->closeupLevels, f->closeupLevels + 2.0);  // the voxels' steps against the formula's reference
 }
 
 }  // namespace
