@@ -81,12 +81,13 @@ std::optional<Shading> parseShadingName(std::string_view s) {
 WallPreferences wallPreferencesOf(const ScenePreferences& p) {
     return {.glyphSize = p.glyphSize, .grid = p.grid, .axes = p.axes, .background = p.background, .rim = p.rim, .ambient = p.ambient,
             .specularExponent = p.specularExponent, .texture = p.texturePattern, .shading = p.slicing.shading,
-            .topRight = p.topRight};
+            .topRight = p.topRight, .nearFormula = p.lod.nearFormula};
 }
 
 void applyWallPreferences(ScenePreferences& p, const WallPreferences& w) {
     p.glyphSize = w.glyphSize, p.grid = w.grid, p.axes = w.axes, p.background = w.background, p.rim = w.rim, p.ambient = w.ambient;
     p.specularExponent = w.specularExponent, p.texturePattern = w.texture, p.slicing.shading = w.shading, p.topRight = w.topRight;
+    p.lod.nearFormula = w.nearFormula;
 }
 
 bool WallState::sameScene(const WallState& o) const {
@@ -107,7 +108,8 @@ std::string wallStateToJson(const WallState& s) {
              {"head", vec(s.head)},
              {"preferences", {{"glyph_size", p.glyphSize}, {"grid", p.grid}, {"axes", p.axes}, {"background", backgroundName(p.background)},
                               {"rim", rimName(p.rim)}, {"ambient", p.ambient}, {"specular_exponent", p.specularExponent},
-                              {"texture", texturePatternName(p.texture)}, {"shading", shadingName(p.shading)}, {"top_right", p.topRight}}}};
+                              {"texture", texturePatternName(p.texture)}, {"shading", shadingName(p.shading)}, {"top_right", p.topRight},
+                              {"near_formula", p.nearFormula}}}};
     return doc.dump();
 }
 
@@ -138,6 +140,7 @@ WallState parseWallState(std::string_view text, const std::string& where) {
     s.prefs.texture = named<TexturePattern>(p, "texture", parseTexturePattern, "noise, stripes or dots");
     s.prefs.shading = named<Shading>(p, "shading", parseShadingName, "lambert, depth or none");
     s.prefs.topRight = p.flag("top_right");
+    s.prefs.nearFormula = p.flag("near_formula");
     return s;
 }
 

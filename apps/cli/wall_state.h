@@ -30,6 +30,7 @@ struct WallPreferences {
     TexturePattern texture = TexturePattern::Noise;
     Shading shading = Shading::Lambert;
     bool topRight = false;
+    bool nearFormula = false;  // LevelOfDetail::nearFormula
     bool operator==(const WallPreferences&) const = default;
 };
 WallPreferences wallPreferencesOf(const ScenePreferences& p);
