@@ -10,7 +10,7 @@ endif()
 # The viewer's GUI, headless: EGL plus synthesized Dear ImGui input (no X server needed).
 if(VOL_BUILD_GL_TESTS AND TARGET vol_viewer)
   vol_add_test(vol_viewer_tests SOURCES gl/viewer_gui_test.cpp gl/viewer_remote_test.cpp gl/viewer_panels_test.cpp LIBS vol_viewer SQLite::SQLite3 LABELS gl)
-  vol_add_test(vol_viewer_motion_tests SOURCES gl/viewer_motion_test.cpp gl/viewer_auto_cluster_test.cpp LIBS vol_viewer LABELS gl)
+  vol_add_test(vol_viewer_motion_tests SOURCES gl/viewer_motion_test.cpp gl/viewer_auto_cluster_test.cpp gl/viewer_near_formula_test.cpp LIBS vol_viewer LABELS gl)
   # Two viewers over loopback, one driving the other (docs/viewer.md, Remote control).
   add_test(NAME viewer_remote_two_viewers
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/gl/remote/remote_two_viewers.sh $<TARGET_FILE:volumetrics>
