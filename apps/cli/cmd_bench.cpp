@@ -282,11 +282,14 @@ void addBenchCommand(CLI::App& app) {
     CLI::Option* composite = addCompositeOption(*cmd, o->composite);
     CLI::Option* width = cmd->get_option("--width");
     CLI::Option* height = cmd->get_option("--height");
-    cmd->callback([o, composite, projection, stops, width, height] {
+    CLI::Option* records = cmd->get_option("--records");
+    cmd->callback([o, composite, projection, stops, width, height, records] {
         requireMpiFor(composite);
         const bench::Path path = *bench::pathNamed(o->path);
         const Projection proj = o->projection == "perspective" ? Projection::Perspective : Projection::Orthographic;
         if (path == bench::Path::Closeup) {  // one glyph, 500x500 unless asked otherwise
+            if (records->count() > 0) throw InputError("-n: the closeup path draws one glyph; leave -n out");
+            if (o->unshared || o->noLod) throw InputError("--unshared, --no-lod: the closeup path draws one glyph at its level of detail; leave them out");
             o->counts = {1};
             if (width->count() == 0) o->width = 500;
             if (height->count() == 0) o->height = 500;

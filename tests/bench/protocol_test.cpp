@@ -116,6 +116,12 @@ TEST(BenchCli, PathFlagsThatCannotHoldAreRefused) {
     EXPECT_NE(r.output.find("one backend"), std::string::npos) << r.output;
     r = test::runCli("bench -n 50 --path sideways");
     EXPECT_EQ(r.status, 2) << r.output;
+    r = test::runCli("bench -n 50 --path closeup");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("-n: the closeup path draws one glyph"), std::string::npos) << r.output;
+    r = test::runCli("bench --path closeup --unshared");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("--unshared, --no-lod: the closeup path"), std::string::npos) << r.output;
 }
 
 }  // namespace
