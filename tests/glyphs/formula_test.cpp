@@ -8,6 +8,7 @@
 #include <glm/vec3.hpp>
 
 #include "vol/glyphs/cross.h"
+#include "vol/glyphs/glyph_formulas.h"
 #include "vol/glyphs/glyph_type.h"
 #include "vol/glyphs/hourglass.h"
 #include "vol/volume/label_volume.h"
@@ -61,6 +62,25 @@ TEST(GlyphFormula, EachRegionsFieldIsNegativeExactlyWhereItsMaterialIs) {
             EXPECT_GT(checked, 0u);
         }
     }
+}
+
+// The shaders' dispatcher (formulaMaterial, formulaRegionField by GlyphType::formula()) reads the same
+// formula as each type's own materialAt and regionField.
+TEST(GlyphFormula, TheShadersNumbersNameEachTypesOwnFormula) {
+    for (const char* name : {"cross", "diamond", "hourglass"}) {
+        const GlyphType* type = findGlyphType(name);
+        ASSERT_GT(type->formula(), 0) << name;
+        for (const ShapeParams& p : kShapes)
+            for (int i = 0; i < 9261; ++i) {
+                const double a = -1.0 + 2.0 * ((i % 21) + 0.3) / 21.0, b = -1.0 + 2.0 * ((i / 21 % 21) + 0.6) / 21.0, c = -1.0 + 2.0 * ((i / 441) + 0.2) / 21.0;
+                const int m = formula::formulaMaterial(type->formula(), a, b, c, p.shape, p.sand);
+                ASSERT_EQ(m, type->materialAt(p, a, b, c)) << name;
+                if (m > 0)
+                    ASSERT_EQ(formula::formulaRegionField(type->formula(), m, a, b, c, p.shape, p.sand),
+                              type->regionField(static_cast<std::uint8_t>(m), p, a, b, c)) << name;
+            }
+    }
+    EXPECT_EQ(formula::formulaMaterial(0, 0.0, 0.0, 0.0, 0.5, 0.5), 0);  // no formula: nothing
 }
 
 glm::dvec3 gradient(const GlyphType& t, std::uint8_t m, const ShapeParams& p, glm::dvec3 q) {
