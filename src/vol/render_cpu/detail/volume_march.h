@@ -147,12 +147,14 @@ struct VolumeMarch {
         int occupied = 0, run = 1;
         std::uint16_t voxel = 0;
         float lambertByte = 0;
+        // One sample a plane: its voxel (v in voxel coordinates), or none outside the volume.
+        const glm::vec3 v = (q + 1.0f) * scale;
+        const bool inVolume = v.x >= 0.0f && v.y >= 0.0f && v.z >= 0.0f && v.x < fd && v.y < fd && v.z < fd;
+        if (k == 1 && !inVolume) return i - 1;
+        const int vi = inVolume ? static_cast<int>(v.x) : 0, vj = inVolume ? static_cast<int>(v.y) : 0, vk = inVolume ? static_cast<int>(v.z) : 0;
+        const glm::ivec3 brick(vi >> 2, vj >> 2, vk >> 2);
         if (type) {
-            const glm::vec3 v = (q + 1.0f) * scale;
-            if (!(v.x >= 0.0f && v.y >= 0.0f && v.z >= 0.0f && v.x < fd && v.y < fd && v.z < fd)) return i - 1;
-            const glm::ivec3 brick(static_cast<int>(v.x) >> 2, static_cast<int>(v.y) >> 2, static_cast<int>(v.z) >> 2);
             if (const int reach = vol->emptyReach(brick.x, brick.y, brick.z); reach > 1) return skipTo(i, leaveEmpty(ray, t, v, brick, reach - 1), last) - 1;
-            const int vi = static_cast<int>(v.x), vj = static_cast<int>(v.y), vk = static_cast<int>(v.z);
             if (!vol->nearMaterial(vi, vj, vk)) return skipTo(i, leave(ray, t, v, 0), last) - 1;  // no surface in this voxel
             const std::uint16_t inside = vol->voxel(vol->brickIndex(vi, vj, vk));
             if ((inside & 0xFF) != 0 && (inside >> 8) == 0) {
@@ -171,10 +173,6 @@ struct VolumeMarch {
             voxel = m, occupied = 1;
             lambertByte = formulaLambert(m, q);
         } else if (k == 1) {
-            const glm::vec3 v = (q + 1.0f) * scale;
-            if (!(v.x >= 0.0f && v.y >= 0.0f && v.z >= 0.0f && v.x < fd && v.y < fd && v.z < fd)) return i - 1;
-            const int vi = static_cast<int>(v.x), vj = static_cast<int>(v.y), vk = static_cast<int>(v.z);
-            const glm::ivec3 brick(vi >> 2, vj >> 2, vk >> 2);
             if (const int reach = vol->emptyReach(brick.x, brick.y, brick.z)) return skipTo(i, leaveEmpty(ray, t, v, brick, reach), last) - 1;
             voxel = vol->voxel(vol->brickIndex(vi, vj, vk));
             if ((voxel & 0xFF) == 0) return skipTo(i, leave(ray, t, v, 0), last) - 1;  // the voxel's other planes too
